@@ -1,0 +1,177 @@
+"""The `cellplan` command line: a thin click layer over the library.
+
+Exit codes are decided here only: 0 all good, 1 the command ran and found
+problems, 2 the input could not be loaded or the arguments are wrong. Heavy
+modules are imported inside the commands that need them.
+"""
+
+from __future__ import annotations
+
+import functools
+import json
+import os
+import sys
+
+import click
+
+from . import __version__
+from .errors import EXIT_INPUT, EXIT_OK, EXIT_PROBLEMS, CellplanError, UsageError, exit_code_for
+
+
+def _fail(exc: BaseException) -> None:
+    findings = getattr(exc, "findings", None) or []
+    click.echo(f"cellplan: {exc}", err=True)
+    for f in findings[:50]:
+        click.echo(f"  {f.text()}", err=True)
+    if len(findings) > 50:
+        click.echo(f"  ... and {len(findings) - 50} more", err=True)
+    sys.exit(exit_code_for(exc))
+
+
+def command(fn):
+    """Map cellplan errors (and stray exceptions) to messages and exit codes."""
+
+    @functools.wraps(fn)
+    def wrapper(*args, **kwargs):
+        try:
+            code = fn(*args, **kwargs)
+        except CellplanError as exc:
+            _fail(exc)
+        except (click.exceptions.Exit, click.ClickException, SystemExit, KeyboardInterrupt):
+            raise
+        except Exception as exc:  # noqa: BLE001 - never show a traceback to a user
+            if os.environ.get("CELLPLAN_DEBUG"):
+                raise
+            click.echo(f"cellplan: internal error: {type(exc).__name__}: {exc}\n"
+                       "  (this is a bug in cellplan; set CELLPLAN_DEBUG=1 to see the traceback)", err=True)
+            sys.exit(EXIT_INPUT)
+        sys.exit(code or EXIT_OK)
+
+    return wrapper
+
+
+def emit_json(obj) -> None:
+    click.echo(json.dumps(obj, indent=2, allow_nan=False))
+
+
+@click.group(context_settings={"help_option_names": ["-h", "--help"], "max_content_width": 100})
+@click.version_option(__version__, prog_name="cellplan")
+def cli():
+    """Plan and test industrial robot cells described in YAML.
+
+    \b
+    Exit codes: 0 all good; 1 the command ran and found problems;
+    2 the input could not be loaded or the arguments are wrong.
+    """
+
+
+# --------------------------------------------------------------------------- #
+
+
+@cli.command()
+@click.argument("files", nargs=-1, required=True, type=click.Path(dir_okay=False))
+@click.option("--format", "fmt", type=click.Choice(["text", "json", "junit", "github"]), default="text",
+              show_default=True, help="Output format.")
+@click.option("--strict", is_flag=True, help="Warnings fail too.")
+@command
+def validate(files, fmt, strict):
+    """Check cell files: syntax, schema, references, geometry files.
+
+    Prints every problem of every file as FILE:LINE:COL: message.
+    """
+    from .errors import Finding, InputError, Severity
+    from .model import load_cell
+    from .render import findings as R
+    from .render.text import use_colour
+
+    results = []
+    unreadable = False
+    for path in files:
+        try:
+            res = load_cell(path)
+            results.append((path, res.findings))
+        except InputError as exc:
+            unreadable = True
+            found = exc.findings or [Finding(Severity.ERROR, "CP002", str(exc).split(": ", 1)[-1], path)]
+            results.append((path, found))
+    if fmt == "text":
+        click.echo(R.as_text(results, strict, use_colour()))
+    else:
+        click.echo(R.FORMATS[fmt](results, strict))
+    if unreadable:
+        return EXIT_INPUT
+    return EXIT_OK if all(R.file_ok(f, strict) for _, f in results) else EXIT_PROBLEMS
+
+
+@cli.command()
+@click.option("-o", "--output", type=click.Path(dir_okay=False), help="Write to a file instead of stdout.")
+@command
+def schema(output):
+    """Print the JSON Schema (draft 2020-12) of cell files, for editors."""
+    from .model.jsonschema import cell_schema
+    from .io import write_atomic
+
+    text = json.dumps(cell_schema(), indent=2)
+    if output:
+        write_atomic(output, text + "\n")
+    else:
+        click.echo(text)
+
+
+# --------------------------------------------------------------------------- #
+
+
+def _pick_robot(cell, name):
+    names = [r.name for r in cell.robots]
+    if name is None:
+        if len(names) == 1:
+            return cell.robots[0]
+        raise UsageError("the cell has " + (f"robots {', '.join(names)}; choose one with --robot" if names
+                                            else "no robots"))
+    try:
+        return cell.robot(name)
+    except KeyError:
+        raise UsageError(f"no robot `{name}` in the cell; robots: {', '.join(names) or 'none'}") from None
+
+
+def _parse_numbers(text: str, what: str) -> list[float]:
+    try:
+        vals = [float(v) for v in text.replace(";", ",").split(",") if v.strip()]
+    except ValueError:
+        raise UsageError(f"{what} must be numbers separated by commas, got {text!r}") from None
+    return vals
+
+
+@cli.command()
+@click.argument("cell_file", metavar="CELL", type=click.Path(dir_okay=False))
+@click.option("--robot", help="Robot name (default: the only robot).")
+@click.option("--joints", required=True, help="Joint values q1,q2,... (deg or rad for R joints, cell length unit for T).")
+@click.option("--units", type=click.Choice(["deg", "rad"]), default="deg", show_default=True,
+              help="Unit of rotational joint values.")
+@click.option("--json", "as_json", is_flag=True, help="Print JSON.")
+@command
+def fk(cell_file, robot, joints, units, as_json):
+    """Forward kinematics: TCP and flange poses for the given joint values."""
+    from .model import require_cell, robot_kinematics
+    from .render import poses
+
+    cell = require_cell(cell_file)
+    r = _pick_robot(cell, robot)
+    kin = robot_kinematics(r, cell)
+    values = _parse_numbers(joints, "--joints")
+    if len(values) != kin.dof:
+        raise UsageError(f"robot `{r.name}` has {kin.dof} joints, --joints gave {len(values)} values")
+    result = poses.fk_result(kin, values, units, cell.cell.units.length)
+    if as_json:
+        emit_json(result)
+    else:
+        click.echo(poses.fk_text(result, cell.cell.units.length))
+    return EXIT_OK if result["within_limits"] else EXIT_PROBLEMS
+
+
+def main():  # console-script entry point
+    cli(prog_name="cellplan")
+
+
+if __name__ == "__main__":  # pragma: no cover
+    main()

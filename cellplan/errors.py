@@ -1,0 +1,103 @@
+"""One error hierarchy for cellplan, and the findings that validation reports.
+
+Exit codes are decided in one place (:func:`exit_code_for`), following the
+project convention: 0 all good, 1 the command ran and found problems, 2 the
+input could not be loaded or the arguments are wrong.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from enum import Enum
+
+EXIT_OK = 0
+EXIT_PROBLEMS = 1
+EXIT_INPUT = 2
+
+
+class Severity(str, Enum):
+    ERROR = "error"
+    WARNING = "warning"
+    INFO = "info"
+
+
+@dataclass(frozen=True)
+class Finding:
+    """One located message about a cell file.
+
+    ``code`` is stable (documented in docs/cell-format.md); ``key`` is the
+    dotted path of the offending value (``robots[0].kinematics.vector``).
+    """
+
+    severity: Severity
+    code: str
+    message: str
+    path: str = ""
+    line: int | None = None
+    column: int | None = None
+    key: str = ""
+    hint: str = ""
+
+    def location(self) -> str:
+        loc = self.path or "<input>"
+        if self.line is not None:
+            loc += f":{self.line}"
+            if self.column is not None:
+                loc += f":{self.column}"
+        return loc
+
+    def text(self) -> str:
+        msg = f"{self.location()}: {self.severity.value}[{self.code}]: {self.message}"
+        if self.key:
+            msg += f" (at `{self.key}`)"
+        if self.hint:
+            msg += f"; {self.hint}"
+        return msg
+
+    def as_dict(self) -> dict:
+        return {
+            "severity": self.severity.value,
+            "code": self.code,
+            "message": self.message + (f"; {self.hint}" if self.hint else ""),
+            "line": self.line,
+            "column": self.column,
+            "key": self.key,
+        }
+
+
+class CellplanError(Exception):
+    """Base of every error cellplan raises on purpose."""
+
+    exit_code = EXIT_PROBLEMS
+
+
+class InputError(CellplanError):
+    """The input could not be read or loaded (exit 2)."""
+
+    exit_code = EXIT_INPUT
+
+    def __init__(self, message: str, findings: list[Finding] | None = None):
+        super().__init__(message)
+        self.findings = list(findings or [])
+
+
+class CellError(InputError):
+    """A cell file has errors; carries every finding of the file."""
+
+
+class UsageError(CellplanError):
+    """Arguments are wrong (exit 2)."""
+
+    exit_code = EXIT_INPUT
+
+
+class AnalysisError(CellplanError):
+    """The command ran and found a problem it cannot go past (exit 1)."""
+
+    exit_code = EXIT_PROBLEMS
+
+
+def exit_code_for(exc: BaseException) -> int:
+    if isinstance(exc, CellplanError):
+        return exc.exit_code
+    return EXIT_INPUT

@@ -1,0 +1,301 @@
+"""Forward kinematics and the geometric Jacobian of serial chains (method.md §2-§3).
+
+Every serial chain, whether given by vector parameters, a DH table or a URDF,
+is reduced to one canonical form::
+
+    flange_in_base = F_0 · M_1(q_1) · F_1 · M_2(q_2) · ... · M_n(q_n) · F_n
+
+where the ``F_i`` are constant 4x4 transforms and every joint motion ``M_i`` is
+a rotation about, or a translation along, its local z axis (a joint about any
+other axis e is rotated onto z by folding a constant rotation into F_{i-1} and
+its inverse into F_i). The batched evaluation then needs one small matrix
+product per joint and a few element-wise operations, for N poses at once.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import transforms as tf
+
+REVOLUTE = "R"
+PRISMATIC = "T"
+
+
+@dataclass(frozen=True)
+class Chain:
+    """A serial chain in canonical form (SI units: m, rad).
+
+    fixed: (n+1, 4, 4) constant transforms F_0..F_n.
+    types: n joint types, "R" or "T".
+    offsets: (n,) added to the joint variables before the motion.
+    lower, upper: (n,) position limits (±inf when unlimited).
+    velocity, acceleration: (n,) limits (nan when unknown).
+    """
+
+    fixed: np.ndarray
+    types: tuple[str, ...]
+    offsets: np.ndarray
+    lower: np.ndarray
+    upper: np.ndarray
+    velocity: np.ndarray
+    acceleration: np.ndarray
+    names: tuple[str, ...]
+    source: str = ""
+
+    def __post_init__(self):
+        for name in ("fixed", "offsets", "lower", "upper", "velocity", "acceleration"):
+            arr = np.array(getattr(self, name), dtype=float)
+            arr.setflags(write=False)
+            object.__setattr__(self, name, arr)
+
+    @property
+    def dof(self) -> int:
+        return len(self.types)
+
+    @property
+    def revolute(self) -> np.ndarray:
+        return np.array([t == REVOLUTE for t in self.types])
+
+    def within_limits(self, q, tol: float = 1e-9) -> np.ndarray:
+        q = np.asarray(q, dtype=float)
+        return np.all((q >= self.lower - tol) & (q <= self.upper + tol), axis=-1)
+
+
+@dataclass
+class _Builder:
+    """Collects fixed transforms and joints, then canonicalises them."""
+
+    fixed: list = field(default_factory=list)
+    pending: np.ndarray = field(default_factory=lambda: np.eye(4))
+    types: list = field(default_factory=list)
+    offsets: list = field(default_factory=list)
+    lower: list = field(default_factory=list)
+    upper: list = field(default_factory=list)
+    velocity: list = field(default_factory=list)
+    acceleration: list = field(default_factory=list)
+    names: list = field(default_factory=list)
+
+    def fix(self, H) -> None:
+        self.pending = self.pending @ np.asarray(H, dtype=float)
+
+    def joint(self, jtype: str, axis, offset=0.0, limits=None, velocity=None, acceleration=None, name=None):
+        Q = np.eye(4)
+        Q[:3, :3] = tf.rotation_z_to(axis)
+        self.fixed.append(self.pending @ Q)
+        self.pending = tf.invert_transform(Q)
+        self.types.append(jtype)
+        self.offsets.append(float(offset))
+        lo, hi = limits if limits is not None else (-np.inf, np.inf)
+        self.lower.append(lo)
+        self.upper.append(hi)
+        self.velocity.append(np.nan if velocity is None else velocity)
+        self.acceleration.append(np.nan if acceleration is None else acceleration)
+        self.names.append(name or f"j{len(self.types)}")
+
+    def build(self, source: str) -> Chain:
+        fixed = np.array(self.fixed + [self.pending])
+        return Chain(fixed, tuple(self.types), np.array(self.offsets), np.array(self.lower), np.array(self.upper),
+                     np.array(self.velocity), np.array(self.acceleration), tuple(self.names), source)
+
+
+def chain_from_vectors(joints, end=(0.0, 0.0, 0.0)) -> Chain:
+    """[K1]-[K2]: ^{i-1}H_i = Trans(b_{i-1}) · Trans(d_i e_i) · Rot(e_i, ϑ_i); ^0H_n = ∏ ^{i-1}H_i · Trans(b_n).
+
+    ``joints`` are mappings or objects with ``type``, ``e`` (unit vector),
+    ``b`` (m) and optional ``limits``, ``velocity``, ``acceleration``, ``name``.
+    """
+    b = _Builder()
+    for j in joints:
+        g = _getter(j)
+        b.fix(tf.trans(g("b", (0.0, 0.0, 0.0))))
+        b.joint(g("type"), g("e"), 0.0, g("limits"), g("velocity"), g("acceleration"), g("name"))
+    b.fix(tf.trans(end))
+    return b.build("vector")
+
+
+def chain_from_dh(joints, convention: str = "standard", flange=None) -> Chain:
+    """Denavit-Hartenberg chains.
+
+    standard: ^{i-1}H_i = Rot(z, θ_i) · Trans(z, d_i) · Trans(x, a_i) · Rot(x, α_i)
+    modified (Craig): ^{i-1}H_i = Rot(x, α_{i-1}) · Trans(x, a_{i-1}) · Rot(z, θ_i) · Trans(z, d_i)
+    (each row of a modified table holds α_{i-1}, a_{i-1}, θ_i, d_i). The joint
+    variable plus ``offset`` is θ_i for an R joint and d_i for a T joint.
+    """
+    if convention not in ("standard", "modified"):
+        raise ValueError(f"unknown DH convention {convention!r}")
+    b = _Builder()
+    z = (0.0, 0.0, 1.0)
+    for j in joints:
+        g = _getter(j)
+        jtype, d, a, alpha, theta, off = g("type"), g("d", 0.0), g("a", 0.0), g("alpha", 0.0), g("theta", 0.0), g("offset", 0.0)
+        lim, vel, acc, name = g("limits"), g("velocity"), g("acceleration"), g("name")
+        if convention == "modified":
+            b.fix(tf.rot_x(alpha) @ tf.trans([a, 0.0, 0.0]))
+        if jtype == REVOLUTE:
+            b.joint(REVOLUTE, z, off, lim, vel, acc, name)
+            b.fix(tf.trans([0.0, 0.0, d]))
+        else:
+            b.fix(tf.rot_z(theta) @ tf.trans([0.0, 0.0, d]))
+            b.joint(PRISMATIC, z, off, lim, vel, acc, name)
+        if convention == "standard":
+            b.fix(tf.trans([a, 0.0, 0.0]) @ tf.rot_x(alpha))
+    if flange is not None:
+        b.fix(flange)
+    return b.build(f"dh-{convention}")
+
+
+def chain_from_axes(elements, source: str = "axes") -> Chain:
+    """A chain from a sequence of ``("fixed", H)`` and ``("joint", dict)`` items.
+
+    Joint dicts hold ``type``, ``axis`` (any unit vector) and optional
+    ``offset``, ``limits``, ``velocity``, ``acceleration``, ``name``. URDF chains
+    are built this way (origin transform, then motion about the joint axis).
+    """
+    b = _Builder()
+    for kind, item in elements:
+        if kind == "fixed":
+            b.fix(item)
+        else:
+            b.joint(item["type"], item["axis"], item.get("offset", 0.0), item.get("limits"),
+                    item.get("velocity"), item.get("acceleration"), item.get("name"))
+    return b.build(source)
+
+
+def _getter(obj):
+    if isinstance(obj, dict):
+        return lambda k, default=None: obj.get(k, default)
+    return lambda k, default=None: getattr(obj, k, default) if getattr(obj, k, None) is not None else default
+
+
+# --------------------------------------------------------------------------- #
+# evaluation
+
+
+def _as_batch(chain: Chain, q) -> tuple[np.ndarray, bool]:
+    q = np.asarray(q, dtype=float)
+    single = q.ndim == 1
+    q = np.atleast_2d(q)
+    if q.shape[-1] != chain.dof:
+        raise ValueError(f"expected {chain.dof} joint values, got {q.shape[-1]}")
+    return q + chain.offsets, single
+
+
+def _mul_fixed(R, p, F):
+    """(R, p) · F for a batch (R: (N,3,3), p: (N,3)) and one constant F (4x4)."""
+    n = R.shape[0]
+    R2 = R.reshape(n * 3, 3)
+    Rn = (R2 @ F[:3, :3]).reshape(n, 3, 3)
+    pn = p + (R2 @ F[:3, 3]).reshape(n, 3)
+    return Rn, pn
+
+
+def _motion(R, p, jtype, v):
+    if jtype == REVOLUTE:
+        c, s = np.cos(v)[:, None], np.sin(v)[:, None]
+        x, y = R[:, :, 0], R[:, :, 1]
+        Rn = np.empty_like(R)
+        Rn[:, :, 0] = x * c + y * s
+        Rn[:, :, 1] = y * c - x * s
+        Rn[:, :, 2] = R[:, :, 2]
+        return Rn, p
+    return R, p + R[:, :, 2] * v[:, None]
+
+
+def fk(chain: Chain, q, frames: bool = False):
+    """Flange pose in the base frame for joint values ``q`` (rad / m).
+
+    ``q`` of shape (n,) gives (4, 4); (N, n) gives (N, 4, 4). With ``frames``,
+    also return the joint frames (N, n, 4, 4): frame i has its z along joint
+    i's axis and its origin on it, as needed by the Jacobian.
+    """
+    qv, single = _as_batch(chain, q)
+    n = qv.shape[0]
+    R = np.broadcast_to(chain.fixed[0, :3, :3], (n, 3, 3)).copy()
+    p = np.broadcast_to(chain.fixed[0, :3, 3], (n, 3)).copy()
+    joint_frames = []
+    for i, jtype in enumerate(chain.types):
+        if i:
+            R, p = _mul_fixed(R, p, chain.fixed[i])
+        if frames:
+            joint_frames.append(tf.make_transform(R, p))
+        R, p = _motion(R, p, jtype, qv[:, i])
+    R, p = _mul_fixed(R, p, chain.fixed[-1])
+    out = tf.make_transform(R, p)
+    if single:
+        out = out[0]
+    if frames:
+        jf = np.stack(joint_frames, axis=1) if joint_frames else np.zeros((n, 0, 4, 4))
+        return out, (jf[0] if single else jf)
+    return out
+
+
+def jacobian(chain: Chain, q, tip=None) -> np.ndarray:
+    """Geometric Jacobian (6 x n; rows vx, vy, vz, wx, wy, wz) in the base frame.
+
+    ``tip`` is an optional constant transform from the flange to the point of
+    interest (a TCP). Batched like :func:`fk`.
+    """
+    q = np.asarray(q, dtype=float)
+    single = q.ndim == 1
+    H, frames = fk(chain, np.atleast_2d(q), frames=True)
+    if tip is not None:
+        H = H @ np.asarray(tip, dtype=float)
+    pe = H[:, :3, 3]
+    z = frames[:, :, :3, 2]
+    o = frames[:, :, :3, 3]
+    J = np.zeros((H.shape[0], 6, chain.dof))
+    rev = chain.revolute
+    lin = np.cross(z, pe[:, None, :] - o)
+    J[:, :3, :] = np.where(rev[None, :, None], lin, z).transpose(0, 2, 1)
+    J[:, 3:, :] = np.where(rev[None, :, None], z, 0.0).transpose(0, 2, 1)
+    return J[0] if single else J
+
+
+def manipulability(J) -> np.ndarray:
+    """Yoshikawa's measure sqrt(det(J Jᵀ)) (batched)."""
+    J = np.asarray(J, dtype=float)
+    M = J @ np.swapaxes(J, -1, -2)
+    if J.shape[-1] < J.shape[-2]:
+        M = np.swapaxes(J, -1, -2) @ J
+    return np.sqrt(np.clip(np.linalg.det(M), 0.0, None))
+
+
+def joint_torques(J, force) -> np.ndarray:
+    """[K6] Statics: τ = Jᵀ f."""
+    J = np.asarray(J, dtype=float)
+    return np.swapaxes(J, -1, -2) @ np.asarray(force, dtype=float)
+
+
+# --------------------------------------------------------------------------- #
+# a robot: chain placed in the world, with a tool
+
+
+@dataclass(frozen=True)
+class RobotKinematics:
+    """A chain with its base pose (base in world) and tool (TCP in flange)."""
+
+    name: str
+    chain: Chain
+    base: np.ndarray = field(default_factory=lambda: np.eye(4))
+    tool: np.ndarray = field(default_factory=lambda: np.eye(4))
+
+    @property
+    def dof(self) -> int:
+        return self.chain.dof
+
+    def flange(self, q, frame: str = "world") -> np.ndarray:
+        H = fk(self.chain, q)
+        return self.base @ H if frame == "world" else H
+
+    def tcp(self, q, frame: str = "world") -> np.ndarray:
+        return self.flange(q, frame) @ self.tool
+
+    def jacobian(self, q, frame: str = "world") -> np.ndarray:
+        J = jacobian(self.chain, q, self.tool)
+        if frame == "world":
+            R = self.base[:3, :3]
+            J = np.concatenate([R @ J[..., :3, :], R @ J[..., 3:, :]], axis=-2)
+        return J

@@ -1,0 +1,581 @@
+"""Semantic checks of a validated cell, each with a stable code and severity.
+
+The codes are listed in docs/cell-format.md ("Validation codes"). Checks run
+on the SI model and locate their findings through the YAML document.
+"""
+
+from __future__ import annotations
+
+import difflib
+import math
+import os
+
+import networkx as nx
+
+from ..errors import Finding, Severity
+from .. import yamlio
+from . import frames as F
+from . import schema as S
+
+E, W, I = Severity.ERROR, Severity.WARNING, Severity.INFO
+
+
+class _Report:
+    def __init__(self, doc: yamlio.Document):
+        self.doc = doc
+        self.findings: list[Finding] = []
+
+    def add(self, severity, code, message, loc: tuple, hint: str = "", key_loc: bool = False):
+        line, col = self.doc.locate_key(loc) if key_loc else self.doc.locate(loc)
+        self.findings.append(Finding(severity, code, message, self.doc.path, line, col, yamlio.dotted(loc), hint))
+
+    def unknown(self, what: str, name: str, known, loc: tuple, code: str = "CP102"):
+        known = sorted(set(known))
+        close = difflib.get_close_matches(name, known, n=1, cutoff=0.5)
+        if close:
+            hint = f"did you mean `{close[0]}`?"
+        elif known:
+            hint = f"known {what}s: " + ", ".join(known[:12]) + (" ..." if len(known) > 12 else "")
+        else:
+            hint = f"the cell defines no {what}"
+        self.add(E, code, f"unknown {what} `{name}`", loc, hint)
+
+
+def check_cell(cell: S.Cell, doc: yamlio.Document) -> list[Finding]:
+    rep = _Report(doc)
+    _duplicates(cell, rep)
+    _frames(cell, rep)
+    _robots(cell, rep)
+    _grippers(cell, rep)
+    _feeders(cell, rep)
+    _conveyors(cell, rep)
+    _safety(cell, rep)
+    _products(cell, rep)
+    _targets(cell, rep)
+    _tasks(cell, rep)
+    _shapes(cell, rep)
+    return rep.findings
+
+
+# --------------------------------------------------------------------------- #
+
+
+def _duplicates(cell: S.Cell, rep: _Report):
+    sections = {
+        "robots": cell.robots, "grippers": cell.grippers, "feeders": cell.feeders,
+        "conveyors": cell.conveyors, "obstacles": cell.obstacles, "targets": cell.targets,
+        "products": cell.products, "tasks": cell.tasks,
+    }
+    frames_seen: dict[str, tuple] = {}
+    for section, items in sections.items():
+        seen: dict[str, int] = {}
+        for i, item in enumerate(items):
+            if item.name in seen:
+                rep.add(E, "CP103", f"duplicate {section[:-1]} name `{item.name}` (also {section}[{seen[item.name]}])",
+                        (section, i, "name"), "names must be unique")
+            else:
+                seen[item.name] = i
+            if section in ("robots", "feeders", "conveyors", "obstacles", "targets"):
+                if item.name in frames_seen and frames_seen[item.name][0] != section:
+                    other = frames_seen[item.name]
+                    rep.add(E, "CP103", f"`{item.name}` names both a {other[0][:-1]} and a {section[:-1]}; "
+                            "frame names must be unique", (section, i, "name"), "rename one of them")
+                frames_seen.setdefault(item.name, (section, i))
+        if item_is_world := [i for i, it in enumerate(items) if getattr(it, "name", None) == "world"]:
+            for i in item_is_world:
+                rep.add(E, "CP103", "`world` is the name of the world frame", (section, i, "name"), "choose another name")
+    for sname, items in (("fences", cell.safety.fences), ("light_curtains", cell.safety.light_curtains),
+                         ("floor_mats", cell.safety.floor_mats), ("zones", cell.safety.zones)):
+        seen = {}
+        for i, item in enumerate(items):
+            if item.name in seen:
+                rep.add(E, "CP103", f"duplicate name `{item.name}` in safety.{sname}", ("safety", sname, i, "name"))
+            seen[item.name] = i
+    for c, conv in enumerate(cell.conveyors):
+        seen = set()
+        for s, stop in enumerate(conv.stops):
+            if stop.name in seen:
+                rep.add(E, "CP103", f"duplicate stop `{stop.name}` on conveyor `{conv.name}`",
+                        ("conveyors", c, "stops", s, "name"))
+            seen.add(stop.name)
+
+
+def _pose_refs(cell: S.Cell):
+    """(location, relative_to) of every pose that may name a frame."""
+    for i, r in enumerate(cell.robots):
+        yield ("robots", i, "base", "relative_to"), r.base.relative_to
+    for i, f in enumerate(cell.feeders):
+        yield ("feeders", i, "pose", "relative_to"), f.pose.relative_to
+        for j, p in enumerate(f.picks):
+            yield ("feeders", i, "picks", j, "relative_to"), p.relative_to
+    for i, c in enumerate(cell.conveyors):
+        yield ("conveyors", i, "pose", "relative_to"), c.pose.relative_to
+    for i, o in enumerate(cell.obstacles):
+        yield ("obstacles", i, "pose", "relative_to"), o.pose.relative_to
+    for i, t in enumerate(cell.targets):
+        yield ("targets", i, "relative_to"), t.relative_to
+    for i, z in enumerate(cell.safety.zones):
+        yield ("safety", "zones", i, "relative_to"), z.relative_to
+    for i, t in enumerate(cell.tasks):
+        if t.place is not None:
+            yield ("tasks", i, "place", "relative_to"), t.place.relative_to
+
+
+def _frames(cell: S.Cell, rep: _Report):
+    table = F.frame_table(cell)
+    known = list(table) + ["world"]
+    moving = F.moving_frames(cell)
+    reported_cycle = False
+    for loc, ref in _pose_refs(cell):
+        if ref is None or ref == "world":
+            continue
+        if ref in moving:
+            rep.add(E, "CP121", f"`{ref}` moves with the robot's joints; a fixed pose cannot be given in it",
+                    loc, "give the pose in the world frame or in a fixed frame (a robot base, a feeder ...)")
+            continue
+        if ref not in table:
+            rep.unknown("frame", ref, known, loc)
+            continue
+        try:
+            F.resolve(cell, ref, table)
+        except F.FrameError as exc:
+            if exc.kind == "cycle" and not reported_cycle:
+                rep.add(E, "CP105", str(exc), loc, "one of these poses must be given in the world frame")
+                reported_cycle = True
+
+
+def _robots(cell: S.Cell, rep: _Report):
+    gripper_names = [g.name for g in cell.grippers]
+    for i, r in enumerate(cell.robots):
+        base = ("robots", i)
+        if r.kinematics is None:
+            rep.add(E, "CP108", f"robot `{r.name}` has no kinematic model", base + ("name",),
+                    "add `kinematics:` (vector, dh or urdf) or `model: <template>`")
+            continue
+        kin = r.kinematics
+        joints = ()
+        if kin.vector is not None:
+            joints = kin.vector.joints
+            jloc = base + ("kinematics", "vector", "joints")
+        elif kin.dh is not None:
+            joints = kin.dh.joints
+            jloc = base + ("kinematics", "dh", "joints")
+        else:
+            u = kin.urdf
+            if not os.path.isfile(u.file):
+                rep.add(E, "CP106", f"URDF file not found: {u.file}", base + ("kinematics", "urdf", "file"),
+                        "paths are relative to the cell file")
+            for k, d in enumerate(u.package_dirs):
+                if not os.path.isdir(d):
+                    rep.add(W, "CP106", f"package folder not found: {d}", base + ("kinematics", "urdf", "package_dirs", k))
+        names = set()
+        for k, j in enumerate(joints):
+            if j.limits is not None and j.limits[0] > j.limits[1]:
+                rep.add(E, "CP104", f"joint {k + 1} limits are reversed (min > max)", jloc + (k, "limits"),
+                        "write them as [min, max]")
+            if j.limits is not None and j.limits[0] == j.limits[1]:
+                rep.add(W, "CP104", f"joint {k + 1} has equal limits: it cannot move", jloc + (k, "limits"))
+            if j.name:
+                if j.name in names:
+                    rep.add(E, "CP103", f"duplicate joint name `{j.name}`", jloc + (k, "name"))
+                names.add(j.name)
+            if j.type == "R" and j.limits is not None and j.limits[1] - j.limits[0] > 4 * math.pi + 1e-9:
+                rep.add(W, "CP110", f"joint {k + 1} turns more than two revolutions between its limits",
+                        jloc + (k, "limits"), "check the unit (deg by default)")
+        if kin.vector is not None:
+            raw = _raw(rep.doc.data, jloc)
+            for k, jr in enumerate(raw if isinstance(raw, list) else []):
+                e = jr.get("e") if isinstance(jr, dict) else None
+                if isinstance(e, list) and len(e) == 3 and all(isinstance(x, (int, float)) for x in e):
+                    norm = math.sqrt(sum(float(x) ** 2 for x in e))
+                    if abs(norm - 1.0) > 1e-6:
+                        rep.add(I, "CP109", f"joint {k + 1} axis {e} has length {norm:.4g}; it is used normalised",
+                                jloc + (k, "e"))
+        n = len(joints) if joints else None
+        for k, enc in enumerate(r.encoders):
+            if n is not None and enc.joint > n:
+                rep.add(E, "CP111", f"encoder for joint {enc.joint}, but the robot has {n} joints",
+                        base + ("encoders", k, "joint"))
+        for k, link in enumerate(r.links):
+            if isinstance(link.link, int) and n is not None and not 0 <= link.link <= n:
+                rep.add(E, "CP115", f"link {link.link} does not exist (0 = base .. {n} = last link)",
+                        base + ("links", k, "link"))
+            elif isinstance(link.link, str) and joints and link.link not in {j.name for j in joints if j.name}:
+                rep.unknown("joint", link.link, [j.name for j in joints if j.name], base + ("links", k, "link"))
+        if r.tool.gripper is not None:
+            if r.tool.gripper not in gripper_names:
+                rep.unknown("gripper", r.tool.gripper, gripper_names, base + ("tool", "gripper"))
+            elif r.payload is not None:
+                g = cell.gripper(r.tool.gripper)
+                if g.mass > r.payload:
+                    rep.add(E, "CP112", f"gripper `{g.name}` ({g.mass:.3g} kg) is heavier than the payload of "
+                            f"`{r.name}` ({r.payload:.3g} kg)", base + ("tool", "gripper"))
+        if r.max_tcp_speed is None:
+            rep.add(I, "CP113", f"robot `{r.name}` has no `max_tcp_speed`; cycle times will use joint limits only",
+                    base + ("name",))
+
+
+def _raw(data, loc):
+    node = data
+    for part in loc:
+        try:
+            node = node[part]
+        except (KeyError, IndexError, TypeError):
+            return None
+    return node
+
+
+def _grippers(cell: S.Cell, rep: _Report):
+    for i, g in enumerate(cell.grippers):
+        loc = ("grippers", i)
+        if g.kind == "vacuum" and g.vacuum is None:
+            rep.add(W, "CP116", f"vacuum gripper `{g.name}` has no `vacuum:` section (source, cups)", loc + ("kind",))
+        if g.kind == "magnetic" and g.magnetic is None:
+            rep.add(W, "CP116", f"magnetic gripper `{g.name}` has no `magnetic:` section", loc + ("kind",))
+        if g.kind == "multi_finger" and g.fingers is None:
+            rep.add(W, "CP116", f"multi-finger gripper `{g.name}` does not say how many `fingers`", loc + ("kind",))
+        if g.vacuum is not None and g.vacuum.pattern is not None and g.vacuum.pitch is None:
+            rep.add(E, "CP116", "a cup `pattern` needs a `pitch`", loc + ("vacuum", "pattern"))
+        if g.kind.startswith("two_finger") and g.stroke is None:
+            rep.add(I, "CP116", f"two-finger gripper `{g.name}` has no `stroke`", loc + ("kind",))
+
+
+def _part_names(cell: S.Cell, product: str | None) -> tuple[list[str], str | None]:
+    if product is not None:
+        for p in cell.products:
+            if p.name == product:
+                return list(p.part_names), None
+        return [], "product"
+    names = []
+    for p in cell.products:
+        names.extend(p.part_names)
+    return names, None
+
+
+def _part_ref(cell: S.Cell, rep: _Report, part, product, loc):
+    if part is None:
+        return
+    if product is not None and product not in [p.name for p in cell.products]:
+        rep.unknown("product", product, [p.name for p in cell.products], loc[:-1] + ("product",))
+        return
+    names, _ = _part_names(cell, product)
+    if part not in names:
+        rep.unknown("part", part, names, loc)
+
+
+def _feeders(cell: S.Cell, rep: _Report):
+    for i, f in enumerate(cell.feeders):
+        loc = ("feeders", i)
+        _part_ref(cell, rep, f.part, f.product, loc + ("part",))
+        if f.kind == "pallet" and f.pallet is None:
+            rep.add(E, "CP116", f"pallet `{f.name}` needs a `pallet:` section (rows, columns, pitch)", loc + ("kind",))
+        if f.kind == "rotating_table" and f.table is None:
+            rep.add(E, "CP116", f"rotating table `{f.name}` needs a `table:` section (positions, radius)", loc + ("kind",))
+        if f.table is not None and f.table.work_position > f.table.positions:
+            rep.add(E, "CP116", f"work position {f.table.work_position} of a {f.table.positions}-position table",
+                    loc + ("table", "work_position"))
+        if f.kind in ("fixture_table", "vibratory_bowl", "magazine") and not f.picks:
+            rep.add(W, "CP116", f"{f.kind.replace('_', ' ')} `{f.name}` has no `picks:`; the pick pose is "
+                    "its own frame", loc + ("kind",))
+        if f.kind in ("vibratory_bowl", "magazine") and f.rate is None:
+            rep.add(W, "CP117", f"feeder `{f.name}` has no `rate`; it cannot be checked against the cycle time",
+                    loc + ("kind",))
+        if f.kind == "magazine" and f.capacity is not None and f.reload_time is None:
+            rep.add(I, "CP117", f"magazine `{f.name}` has a capacity but no `reload_time`", loc + ("capacity",))
+
+
+def _conveyors(cell: S.Cell, rep: _Report):
+    for i, c in enumerate(cell.conveyors):
+        loc = ("conveyors", i)
+        length = sum(math.dist(a, b) for a, b in zip(c.path, c.path[1:]))
+        if length <= 0:
+            rep.add(E, "CP118", f"conveyor `{c.name}` has a path of zero length", loc + ("path",))
+        for k, s in enumerate(c.stops):
+            if s.at is None and s.pose is None:
+                rep.add(E, "CP118", f"stop `{s.name}` needs `at` (distance along the path) or `pose`",
+                        loc + ("stops", k, "name"))
+            if s.at is not None and s.at > length + 1e-9:
+                rep.add(E, "CP118", f"stop `{s.name}` is {s.at * 1e3:.0f} mm along a path of {length * 1e3:.0f} mm",
+                        loc + ("stops", k, "at"), "a stop must lie on the path")
+        _part_ref(cell, rep, c.part, c.product, loc + ("part",))
+
+
+def iso13855_distance(T: float, d: float, K: float | None = None) -> float:
+    """Minimum distance S (m) of a light curtain (ISO 13855), T in s, d in m (method.md §8)."""
+    d_mm = d * 1e3
+    if K is not None:
+        C = 8.0 * (d_mm - 14.0) if d_mm <= 40 else 850.0
+        return (K * 1e3 * T + max(C, 0.0)) / 1e3
+    if d_mm <= 40:
+        C = max(8.0 * (d_mm - 14.0), 0.0)
+        S = 2000.0 * T + C
+        if S > 500.0:
+            S = max(1600.0 * T + C, 500.0)
+        return max(S, 100.0) / 1e3
+    return (1600.0 * T + 850.0) / 1e3
+
+
+def _seg_dist(p, a, b) -> float:
+    ax, ay = a
+    bx, by = b
+    px, py = p
+    dx, dy = bx - ax, by - ay
+    L2 = dx * dx + dy * dy
+    t = 0.0 if L2 == 0 else max(0.0, min(1.0, ((px - ax) * dx + (py - ay) * dy) / L2))
+    return math.hypot(px - ax - t * dx, py - ay - t * dy)
+
+
+def _safety(cell: S.Cell, rep: _Report):
+    robots = [r.name for r in cell.robots]
+    zones = {z.name: z for z in cell.safety.zones}
+    for i, z in enumerate(cell.safety.zones):
+        loc = ("safety", "zones", i)
+        if z.box is not None and any(lo >= hi for lo, hi in zip(*z.box)):
+            rep.add(E, "CP104", f"zone `{z.name}` box corners are not [min, max]", loc + ("box",),
+                    "give [[xmin, ymin, zmin], [xmax, ymax, zmax]]")
+        if z.z is not None and z.z[0] >= z.z[1]:
+            rep.add(E, "CP104", f"zone `{z.name}` has z range [min, max] reversed", loc + ("z",))
+        for k, r in enumerate(z.robots):
+            if r not in robots:
+                rep.unknown("robot", r, robots, loc + ("robots", k))
+        if z.rule == "reduced_speed" and z.speed > 0.25 + 1e-12:
+            rep.add(W, "CP119", f"zone `{z.name}` allows {z.speed * 1e3:.0f} mm/s; ISO 10218-1 reduced speed is "
+                    "at most 250 mm/s", loc + ("speed",))
+    for i, lc in enumerate(cell.safety.light_curtains):
+        loc = ("safety", "light_curtains", i)
+        if math.dist(*lc.posts) <= 0:
+            rep.add(E, "CP119", f"light curtain `{lc.name}` has both posts at the same point", loc + ("posts",))
+            continue
+        if lc.protects is None:
+            continue
+        stopping = 0.0
+        hazard_pts = None
+        if lc.protects in robots:
+            r = cell.robot(lc.protects)
+            stopping = r.stopping.time or 0.0
+            if r.stopping.time is None:
+                rep.add(W, "CP119", f"robot `{r.name}` has no stopping time; the light curtain distance check "
+                        "uses the curtain's response time alone", loc + ("protects",))
+            reach = _reach_bound(r)
+            if reach is None:
+                continue
+            base = F.resolve(cell, r.name)[:2, 3]
+            dist = min(_seg_dist(base, *lc.posts), 1e9) - reach
+        elif lc.protects in zones:
+            z = zones[lc.protects]
+            times = [r.stopping.time for r in cell.robots
+                     if (not z.robots or r.name in z.robots) and r.stopping.time is not None]
+            stopping = max(times, default=0.0)
+            H = F.resolve(cell, z.relative_to) if z.relative_to in F.frame_table(cell) or z.relative_to is None else None
+            if H is None:
+                continue
+            if z.box is not None:
+                (x0, y0, _), (x1, y1, _) = z.box
+                hazard_pts = [(x0, y0), (x1, y0), (x1, y1), (x0, y1)]
+            else:
+                hazard_pts = list(z.polygon)
+            hazard_pts = [tuple((H @ [x, y, 0, 1])[:2]) for x, y in hazard_pts]
+            dist = min(_seg_dist(p, *lc.posts) for p in hazard_pts)
+        else:
+            rep.unknown("robot or zone", lc.protects, robots + list(zones), loc + ("protects",))
+            continue
+        S_min = iso13855_distance(lc.response_time + stopping, lc.resolution, lc.approach_speed)
+        if dist < S_min - 1e-9:
+            rep.add(E, "CP120", f"light curtain `{lc.name}` is {max(dist, 0) * 1e3:.0f} mm from the hazard "
+                    f"`{lc.protects}`; ISO 13855 needs S = {S_min * 1e3:.0f} mm "
+                    f"(T = {(lc.response_time + stopping) * 1e3:.0f} ms, d = {lc.resolution * 1e3:.0f} mm)",
+                    loc + ("posts",), "move the curtain out, or use a faster stop or finer resolution")
+
+
+def _reach_bound(robot: S.Robot) -> float | None:
+    """Largest flange distance from the base axis over sampled joint values (lower bound of the reach)."""
+    try:
+        from . import robot_kinematics
+        import numpy as np
+
+        kin = robot_kinematics(robot)
+    except Exception:  # noqa: BLE001 - a robot whose model cannot be built is reported elsewhere
+        return None
+    ch = kin.chain
+    rng = np.random.default_rng(0)
+    lo = np.where(np.isfinite(ch.lower), ch.lower, -math.pi)
+    hi = np.where(np.isfinite(ch.upper), ch.upper, math.pi)
+    q = lo + (hi - lo) * rng.random((4000, ch.dof))
+    p = kin.tcp(q, frame="base")[:, :3, 3]
+    return float(np.hypot(p[:, 0], p[:, 1]).max())
+
+
+def _products(cell: S.Cell, rep: _Report):
+    for i, p in enumerate(cell.products):
+        loc = ("products", i)
+        names = list(p.part_names)
+        seen = set()
+        for k, n in enumerate(names):
+            if n in seen:
+                rep.add(E, "CP103", f"duplicate part `{n}` in product `{p.name}`", loc + ("parts", k))
+            seen.add(n)
+        conn_names = []
+        G = nx.Graph()
+        G.add_nodes_from(names)
+        pairs = set()
+        for k, c in enumerate(p.connections):
+            conn_names.append(p.connection_name(k))
+            a, b = c.parts
+            for j, part in enumerate(c.parts):
+                if part not in names:
+                    rep.unknown("part", part, names, loc + ("connections", k, "parts", j))
+            if a == b:
+                rep.add(E, "CP122", f"connection {p.connection_name(k)} joins `{a}` to itself",
+                        loc + ("connections", k, "parts"))
+            key = frozenset((a, b))
+            if key in pairs and a != b:
+                rep.add(W, "CP122", f"a second connection between `{a}` and `{b}`", loc + ("connections", k, "parts"),
+                        "merge them into one connection")
+            pairs.add(key)
+            G.add_edge(a, b)
+        if len(set(conn_names)) != len(conn_names):
+            dup = sorted({n for n in conn_names if conn_names.count(n) > 1})
+            rep.add(E, "CP103", f"duplicate connection names: {', '.join(dup)}", loc + ("connections",))
+        if len(names) > 1 and all(n in G for n in names) and not nx.is_connected(G.subgraph(names)):
+            comps = [sorted(c) for c in nx.connected_components(G.subgraph(names))]
+            rep.add(W, "CP123", f"product `{p.name}` falls apart: its connections join "
+                    + " | ".join(", ".join(c) for c in comps), loc + ("connections",),
+                    "add the missing connections, or split the product")
+        for k, b in enumerate(p.blocking):
+            for j, part in enumerate(b.parts):
+                if part not in names:
+                    rep.unknown("part", part, names, loc + ("blocking", k, "parts", j))
+        for k, pr in enumerate(p.precedence):
+            for side in ("before", "after"):
+                ref = getattr(pr, side)
+                if ref not in conn_names:
+                    rep.unknown("connection", ref, conn_names, loc + ("precedence", k, side))
+        if p.precedence:
+            D = nx.DiGraph((pr.before, pr.after) for pr in p.precedence)
+            if not nx.is_directed_acyclic_graph(D):
+                cyc = nx.find_cycle(D)
+                rep.add(E, "CP105", "precedence constraints form a cycle: " + " -> ".join(a for a, _ in cyc)
+                        + f" -> {cyc[0][0]}", loc + ("precedence",))
+
+
+def _targets(cell: S.Cell, rep: _Report):
+    robots = [r.name for r in cell.robots]
+    for i, t in enumerate(cell.targets):
+        if t.robot is not None and t.robot not in robots:
+            rep.unknown("robot", t.robot, robots, ("targets", i, "robot"))
+
+
+def _tasks(cell: S.Cell, rep: _Report):
+    robots = [r.name for r in cell.robots]
+    grippers = {g.name: g for g in cell.grippers}
+    feeders = {f.name: f for f in cell.feeders}
+    stops = {f"{c.name}.{s.name}": c for c in cell.conveyors for s in c.stops}
+    targets = [t.name for t in cell.targets]
+    places = list(feeders) + list(stops) + targets + [o.name for o in cell.obstacles]
+    for i, t in enumerate(cell.tasks):
+        loc = ("tasks", i)
+        if t.robot not in robots:
+            rep.unknown("robot", t.robot, robots, loc + ("robot",))
+        _part_ref(cell, rep, t.part, t.product, loc + ("part",))
+        if t.source is not None:
+            if t.source in feeders:
+                f = feeders[t.source]
+                if t.part is not None and f.part is not None and f.part != t.part:
+                    rep.add(W, "CP124", f"task `{t.name}` takes `{t.part}` from `{f.name}`, which presents `{f.part}`",
+                            loc + ("from",))
+                if t.pick is not None:
+                    _pick_ref(rep, f, t.pick, loc + ("pick",))
+            elif t.source not in stops:
+                rep.unknown("feeder or conveyor stop", t.source, list(feeders) + list(stops), loc + ("from",))
+        if t.to is not None and t.to not in places:
+            rep.unknown("place (target, feeder or conveyor stop)", t.to, places, loc + ("to",))
+        if t.to is None and t.place is None and t.source is not None:
+            rep.add(W, "CP124", f"task `{t.name}` has no `to` or `place`", loc + ("name",))
+        gname = t.gripper
+        if gname is not None and gname not in grippers:
+            rep.unknown("gripper", gname, list(grippers), loc + ("gripper",))
+        if gname is None and t.robot in robots:
+            gname = cell.robot(t.robot).tool.gripper
+        if t.part is not None and gname in grippers:
+            mass = _part_mass(cell, t.part)
+            g = grippers[gname]
+            if mass is not None and g.payload is not None and mass > g.payload:
+                rep.add(E, "CP112", f"part `{t.part}` ({mass:.3g} kg) exceeds the payload of gripper `{g.name}` "
+                        f"({g.payload:.3g} kg)", loc + ("part",))
+            if mass is not None and t.robot in robots:
+                r = cell.robot(t.robot)
+                if r.payload is not None and mass + g.mass > r.payload:
+                    rep.add(E, "CP112", f"part and gripper weigh {mass + g.mass:.3g} kg, more than the "
+                            f"{r.payload:.3g} kg payload of `{r.name}`", loc + ("part",))
+        if t.connection is not None:
+            conns = [p.connection_name(k) for p in cell.products for k in range(len(p.connections))]
+            if t.connection not in conns:
+                rep.unknown("connection", t.connection, conns, loc + ("connection",))
+
+
+def _pick_ref(rep, feeder: S.Feeder, pick, loc):
+    if isinstance(pick, int):
+        n = len(feeder.picks)
+        if feeder.pallet is not None:
+            n = feeder.pallet.rows * feeder.pallet.columns * feeder.pallet.layers
+        elif feeder.table is not None:
+            n = feeder.table.positions
+        if not 1 <= pick <= max(n, 1):
+            rep.add(E, "CP125", f"pick {pick} of feeder `{feeder.name}`, which has {n} pick poses", loc)
+    else:
+        names = [p.name for p in feeder.picks if p.name]
+        if pick not in names:
+            rep.unknown("pick pose", pick, names, loc)
+
+
+def _part_mass(cell: S.Cell, name: str):
+    for p in cell.products:
+        for part in p.parts:
+            if isinstance(part, S.Part) and part.name == name:
+                return part.mass
+    return None
+
+
+def _iter_shapes(cell: S.Cell):
+    for i, r in enumerate(cell.robots):
+        for k, link in enumerate(r.links):
+            for j, s in enumerate(link.shapes):
+                yield ("robots", i, "links", k, "shapes", j), s
+    for i, g in enumerate(cell.grippers):
+        for j, s in enumerate(g.shapes):
+            yield ("grippers", i, "shapes", j), s
+    for i, f in enumerate(cell.feeders):
+        for j, s in enumerate(f.shapes):
+            yield ("feeders", i, "shapes", j), s
+    for i, o in enumerate(cell.obstacles):
+        yield ("obstacles", i), o
+    for i, p in enumerate(cell.products):
+        for k, part in enumerate(p.parts):
+            if isinstance(part, S.Part) and part.shape is not None:
+                yield ("products", i, "parts", k, "shape"), part.shape
+
+
+def _shapes(cell: S.Cell, rep: _Report):
+    for loc, s in _iter_shapes(cell):
+        if s.kind != "mesh":
+            continue
+        if not os.path.isfile(s.file):
+            rep.add(E, "CP106", f"mesh file not found: {s.file}", loc + ("file",),
+                    "paths are relative to the file that names them")
+            continue
+        err = mesh_problem(s.file)
+        if err:
+            rep.add(E, "CP107", f"mesh {os.path.basename(s.file)} cannot be used: {err}", loc + ("file",))
+
+
+def mesh_problem(path: str) -> str | None:
+    """None if trimesh loads ``path`` as a non-empty mesh, else what is wrong."""
+    import trimesh  # heavy: only imported when a cell has meshes
+
+    try:
+        mesh = trimesh.load(path, force="mesh")
+    except Exception as exc:  # noqa: BLE001 - trimesh raises many kinds
+        return f"{type(exc).__name__}: {exc}"
+    if mesh is None or len(getattr(mesh, "faces", ())) == 0:
+        return "no triangles in the file"
+    return None

@@ -1,0 +1,608 @@
+"""The cell file format as pydantic models (validated, frozen, SI units).
+
+This module and :mod:`cellplan.model.loader` are the only code that knows the
+file format. Field descriptions here feed the JSON Schema that
+``cellplan schema`` prints; docs/cell-format.md documents the same keys.
+
+Every value is in SI after validation: lengths in m, angles in rad, times in s,
+speeds in m/s, masses in kg, rates in parts/s.
+"""
+
+from __future__ import annotations
+
+from typing import Literal
+
+from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validator, model_validator
+
+from .types import (
+    Acceleration,
+    Angle,
+    AngularAcceleration,
+    AngularSpeed,
+    Direction,
+    FilePath,
+    Force,
+    Inertia,
+    Length,
+    Mass,
+    Power,
+    Rate,
+    Ratio,
+    RawQuantity,
+    Speed,
+    Temperature,
+    Time,
+    Torque,
+    convert_raw,
+)
+
+Name = str
+Vec3 = tuple[Length, Length, Length]
+Vec2 = tuple[Length, Length]
+
+
+class Model(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True, populate_by_name=True)
+
+
+# --------------------------------------------------------------------------- #
+# cell header
+
+
+class Units(Model):
+    length: Literal["mm", "m", "cm", "in"] = Field("mm", description="unit of bare length numbers")
+    angle: Literal["deg", "rad"] = Field("deg", description="unit of bare angle numbers")
+
+
+class World(Model):
+    gravity: tuple[float, float, float] = Field(
+        (0.0, 0.0, -9.81),
+        description="gravity in the world frame, m/s^2; ISO 9787 puts world z against gravity",
+    )
+
+
+class ReachChecks(Model):
+    joint_margin: Angle = Field(0.08726646259971647, description="warn when a joint is closer than this to a limit (default 5 deg; for a translational joint the same number in length units)")
+    joint_margin_length: Length = Field(0.005, description="margin for translational joints (default 5 mm)")
+    min_manipulability: float = Field(1e-3, ge=0, description="warn as `singular` below this Yoshikawa manipulability (m^3, default 1e-3)")
+    max_condition: float = Field(100.0, gt=1, description="warn as `singular` above this Jacobian condition number (default 100)")
+    position_tolerance: Length = Field(1e-5, gt=0, description="position error accepted as reached (default 0.01 mm)")
+    orientation_tolerance: Angle = Field(1.7453292519943295e-4, gt=0, description="orientation error accepted (default 0.01 deg)")
+
+
+class Checks(Model):
+    reach: ReachChecks = ReachChecks()
+
+
+class CellInfo(Model):
+    name: str = Field("cell", description="name of the cell, used in reports")
+    description: str = ""
+    units: Units = Units()
+    world: World = World()
+    checks: Checks = Checks()
+
+
+# --------------------------------------------------------------------------- #
+# poses and shapes
+
+
+class Pose(Model):
+    """A frame: position ``xyz`` and orientation ``rpy`` (R = Rz(yaw) Ry(pitch) Rx(roll))."""
+
+    xyz: Vec3 = Field((0.0, 0.0, 0.0), description="position [x, y, z] (mm by default)")
+    rpy: tuple[Angle, Angle, Angle] = Field(
+        (0.0, 0.0, 0.0), description="[roll, pitch, yaw] about the fixed x, y, z axes (deg by default)"
+    )
+    relative_to: Name | None = Field(
+        None, description="the named frame this pose is given in (default: the world frame)"
+    )
+
+
+ShapeKind = Literal["box", "cylinder", "sphere", "capsule", "mesh"]
+
+
+class Shape(Model):
+    """A collision/visual primitive or a mesh, placed by ``pose`` in its owner's frame."""
+
+    name: Name | None = None
+    kind: ShapeKind
+    size: Vec3 | None = Field(None, description="box: edge lengths [x, y, z]")
+    radius: Length | None = Field(None, gt=0, description="cylinder, sphere, capsule")
+    length: Length | None = Field(None, gt=0, description="cylinder, capsule: length along the shape's z")
+    file: FilePath | None = Field(None, description="mesh: STL, OBJ, PLY or DAE file, relative to this file")
+    scale: float = Field(1.0, gt=0, description="mesh: factor applied to the mesh's coordinates")
+    mesh_units: Literal["m", "mm"] = Field("m", description="mesh: unit of the file's coordinates")
+    pose: Pose = Pose()
+
+    @model_validator(mode="after")
+    def _fields_of_kind(self):
+        need = {"box": ["size"], "cylinder": ["radius", "length"], "capsule": ["radius", "length"],
+                "sphere": ["radius"], "mesh": ["file"]}[self.kind]
+        missing = [f for f in need if getattr(self, f) is None]
+        if missing:
+            raise ValueError(f"a {self.kind} needs `{'`, `'.join(missing)}`")
+        if self.size is not None and min(self.size) <= 0:
+            raise ValueError("box `size` must be positive in every direction")
+        return self
+
+
+# --------------------------------------------------------------------------- #
+# robots
+
+JointType = Literal["R", "T"]
+
+
+def _limit_dimension(info: ValidationInfo) -> str:
+    return "length" if info.data.get("type") == "T" else "angle"
+
+
+class JointBase(Model):
+    name: Name | None = Field(None, description="joint name (default j1, j2, ...)")
+    type: JointType = Field(..., description="R rotational, T translational")
+    limits: tuple[RawQuantity, RawQuantity] | None = Field(
+        None, description="[min, max] position: deg for R, mm for T (default: unlimited)"
+    )
+    velocity: RawQuantity | None = Field(None, description="maximum speed: deg/s for R, mm/s for T")
+    acceleration: RawQuantity | None = Field(None, description="maximum acceleration: deg/s^2 for R, mm/s^2 for T")
+    effort: float | None = Field(None, gt=0, description="maximum torque (Nm) or force (N)")
+
+    @field_validator("limits", mode="after")
+    @classmethod
+    def _limits_si(cls, v, info: ValidationInfo):
+        if v is None:
+            return v
+        dim = _limit_dimension(info)
+        lo, hi = (convert_raw(x, dim, info) for x in v)
+        return (lo, hi)
+
+    @field_validator("velocity", mode="after")
+    @classmethod
+    def _velocity_si(cls, v, info: ValidationInfo):
+        if v is None:
+            return v
+        out = convert_raw(v, "speed" if info.data.get("type") == "T" else "angular_speed", info)
+        if out <= 0:
+            raise ValueError("joint velocity must be positive")
+        return out
+
+    @field_validator("acceleration", mode="after")
+    @classmethod
+    def _acceleration_si(cls, v, info: ValidationInfo):
+        if v is None:
+            return v
+        dim = "acceleration" if info.data.get("type") == "T" else "angular_acceleration"
+        out = convert_raw(v, dim, info)
+        if out <= 0:
+            raise ValueError("joint acceleration must be positive")
+        return out
+
+
+class VectorJoint(JointBase):
+    """method.md §2: joint vector e_i and segment vector b_{i-1}."""
+
+    e: Direction = Field(..., description="joint axis: x, y, z, -x, -y, -z or a unit vector")
+    b: Vec3 = Field((0.0, 0.0, 0.0), description="segment vector b_{i-1} from the previous frame to this joint")
+
+
+class VectorKinematics(Model):
+    joints: tuple[VectorJoint, ...] = Field(..., min_length=1)
+    end: Vec3 = Field((0.0, 0.0, 0.0), description="b_n: from the last joint to the flange")
+
+
+class DHJoint(JointBase):
+    d: Length = Field(0.0, description="link offset along z (the variable of a T joint is added to it)")
+    a: Length = Field(0.0, description="link length along x")
+    alpha: Angle = Field(0.0, description="link twist about x")
+    theta: Angle = Field(0.0, description="joint angle of a T joint (the variable of an R joint is added to it)")
+    offset: RawQuantity = Field(0.0, description="added to the joint variable: deg for R, mm for T")
+
+    @field_validator("offset", mode="after")
+    @classmethod
+    def _offset_si(cls, v, info: ValidationInfo):
+        return convert_raw(v, _limit_dimension(info), info)
+
+
+class DHKinematics(Model):
+    convention: Literal["standard", "modified"] = Field(
+        "standard", description="standard (distal) DH, or modified (proximal, Craig) DH"
+    )
+    joints: tuple[DHJoint, ...] = Field(..., min_length=1)
+    flange: Pose = Field(Pose(), description="from the last DH frame to the mechanical interface (flange)")
+
+
+class URDFKinematics(Model):
+    file: FilePath = Field(..., description="URDF file, relative to this file")
+    base_link: Name = Field(..., description="link the chain starts at (the robot base frame)")
+    tip_link: Name = Field(..., description="link the chain ends at (the flange)")
+    package_dirs: tuple[FilePath, ...] = Field(
+        (), description="folders searched for package://NAME/... mesh paths (NAME is a folder in one of them)"
+    )
+
+
+class Kinematics(Model):
+    vector: VectorKinematics | None = None
+    dh: DHKinematics | None = None
+    urdf: URDFKinematics | None = None
+
+    @model_validator(mode="after")
+    def _exactly_one(self):
+        given = [k for k in ("vector", "dh", "urdf") if getattr(self, k) is not None]
+        if len(given) != 1:
+            raise ValueError(
+                "give exactly one kinematic model: `vector`, `dh` or `urdf`"
+                + (f" (got {', '.join(given)})" if given else "")
+            )
+        return self
+
+    @property
+    def kind(self) -> str:
+        return next(k for k in ("vector", "dh", "urdf") if getattr(self, k) is not None)
+
+
+class Tool(Model):
+    gripper: Name | None = Field(None, description="a gripper of `grippers:` whose TCP becomes the robot's TCP")
+    tcp: Pose | None = Field(None, description="TCP pose in the flange frame (overrides the gripper's)")
+
+
+class LinkGeometry(Model):
+    link: int | Name = Field(..., description="link index (0 = base, i = after joint i) or joint name")
+    shapes: tuple[Shape, ...] = ()
+    mass: Mass | None = Field(None, ge=0)
+    com: Vec3 | None = Field(None, description="centre of mass in the link frame")
+    inertia: tuple[Inertia, Inertia, Inertia, Inertia, Inertia, Inertia] | None = Field(
+        None, description="[Ixx, Iyy, Izz, Ixy, Ixz, Iyz] about the centre of mass, kg m^2"
+    )
+
+
+class Encoder(Model):
+    joint: int = Field(..., ge=1, description="joint number, 1-based")
+    counts_per_turn: int = Field(..., gt=0, description="encoder counts per turn")
+    gear_ratio: float = Field(1.0, gt=0, description="reducer ratio k_r between encoder and joint")
+    side: Literal["motor", "joint"] = "motor"
+    absolute: bool = False
+    lead: Length | None = Field(None, gt=0, description="T joints: travel per joint-side turn (screw lead)")
+
+
+class Stopping(Model):
+    time: Time | None = Field(None, ge=0, description="stopping time (ISO 10218-1 category 0/1)")
+    distance: Length | None = Field(None, ge=0, description="stopping distance at the TCP")
+
+
+RobotApplication = Literal[
+    "material_handling", "assembly", "spot_welding", "arc_welding", "machining",
+    "spray_painting", "adhesive_application", "tool_manipulation", "inspection", "palletizing",
+]
+
+
+class Robot(Model):
+    name: Name = Field(..., description="unique robot name, also the name of its base frame")
+    model: str | None = Field(None, description="a template from templates/robots (e.g. ur5e) or a path to one")
+    manufacturer: str | None = None
+    serial_number: str | None = None
+    base: Pose = Field(Pose(), description="base frame in the world (or relative_to) frame")
+    kinematics: Kinematics | None = None
+    payload: Mass | None = Field(None, gt=0, description="rated payload")
+    max_tcp_speed: Speed | None = Field(None, gt=0, description="maximum TCP speed")
+    tool: Tool = Tool()
+    links: tuple[LinkGeometry, ...] = ()
+    encoders: tuple[Encoder, ...] = ()
+    stopping: Stopping = Stopping()
+    applications: tuple[RobotApplication, ...] = ()
+    power: Power | None = Field(None, gt=0, description="maximum power drawn")
+    power_source: Literal["electric", "hydraulic", "pneumatic"] | None = None
+    controller: str | None = Field(None, description="control system")
+    programming: tuple[str, ...] = Field((), description="programming methods (teach pendant, offline ...)")
+    max_torque: Torque | None = Field(None, gt=0, description="rated torque at the flange")
+    max_inertia: Inertia | None = Field(None, gt=0, description="rated moment of inertia at the flange")
+    max_thrust: Force | None = Field(None, gt=0, description="rated thrust")
+
+
+class RobotTemplate(Robot):
+    """A robot model in templates/robots: a robot without a name or base."""
+
+    name: Name = "template"
+
+
+# --------------------------------------------------------------------------- #
+# grippers
+
+GripperKind = Literal[
+    "two_finger_parallel", "two_finger_angular", "multi_finger", "vacuum", "magnetic",
+    "perforation", "adhesive", "twofold",
+]
+
+
+class VacuumCup(Model):
+    xyz: Vec3 = (0.0, 0.0, 0.0)
+    diameter: Length = Field(..., gt=0)
+
+
+class Vacuum(Model):
+    source: Literal["venturi", "pump"] = Field("venturi", description="Venturi (~70 % vacuum) or pump (~90 %)")
+    level: Ratio | None = Field(None, gt=0, le=1, description="vacuum level; default 70 % (venturi) or 90 % (pump)")
+    cups: tuple[VacuumCup, ...] = Field((), description="cup positions in the gripper frame")
+    pattern: tuple[int, int] | None = Field(None, description="cups as rows x columns (with `pitch`)")
+    pitch: Vec2 | None = None
+    cup_diameter: Length | None = Field(None, gt=0)
+
+    @property
+    def effective_level(self) -> float:
+        return self.level if self.level is not None else (0.7 if self.source == "venturi" else 0.9)
+
+
+class Magnetic(Model):
+    type: Literal["electro", "permanent"] = "electro"
+    max_temperature: Temperature | None = Field(
+        None, description="defaults: electromagnet ~100 degC, permanent magnet ~500 degC"
+    )
+
+    @property
+    def effective_max_temperature(self) -> float:
+        if self.max_temperature is not None:
+            return self.max_temperature
+        return 100.0 if self.type == "electro" else 500.0
+
+
+class Gripper(Model):
+    name: Name
+    kind: GripperKind
+    grip: Literal["external", "internal", "intermediate"] = "external"
+    closure: Literal["form", "force"] = "force"
+    fingers: int | None = Field(None, ge=2, description="multi-finger: number of fingers")
+    payload: Mass | None = Field(None, gt=0)
+    mass: Mass = Field(0.0, ge=0)
+    stroke: Length | None = Field(None, gt=0, description="finger stroke")
+    force: Force | None = Field(None, gt=0, description="grip force")
+    open_time: Time = Field(0.0, ge=0)
+    close_time: Time = Field(0.0, ge=0)
+    tcp: Pose = Field(Pose(), description="TCP in the flange frame")
+    shapes: tuple[Shape, ...] = ()
+    vacuum: Vacuum | None = None
+    magnetic: Magnetic | None = None
+
+
+# --------------------------------------------------------------------------- #
+# feeders and conveyors
+
+FeederKind = Literal["fixture_table", "pallet", "rotating_table", "vibratory_bowl", "magazine"]
+
+
+class PickPose(Pose):
+    name: Name | None = None
+
+
+class Pallet(Model):
+    material: Literal["vacuum_formed", "injection_moulded", "metal"] = "injection_moulded"
+    rows: int = Field(..., ge=1)
+    columns: int = Field(..., ge=1)
+    layers: int = Field(1, ge=1)
+    pitch: Vec2 = Field(..., description="[row pitch along y, column pitch along x] in the pallet frame")
+    layer_height: Length = 0.0
+    first: Pose = Field(Pose(), description="pick pose of slot (row 1, column 1) in the pallet frame")
+
+
+class RotatingTable(Model):
+    positions: int = Field(..., ge=2, description="number of indexed positions")
+    radius: Length = Field(..., gt=0, description="radius of the pick poses about the table axis")
+    index_time: Time = Field(0.0, ge=0, description="time to index one position")
+    work_position: int = Field(1, ge=1, description="the position the robot works at")
+    pick: Pose = Field(Pose(), description="pick pose at position 1, in the table frame")
+
+
+class Feeder(Model):
+    name: Name
+    kind: FeederKind
+    pose: Pose = Pose()
+    part: Name | None = Field(None, description="the product part this feeder presents")
+    product: Name | None = Field(None, description="the product the part belongs to (default: the only one)")
+    picks: tuple[PickPose, ...] = Field((), description="pick poses in the feeder frame")
+    pallet: Pallet | None = None
+    table: RotatingTable | None = None
+    rate: Rate | None = Field(None, gt=0, description="parts per minute the feeder presents")
+    capacity: int | None = Field(None, ge=1, description="parts it holds")
+    reload_time: Time | None = Field(None, ge=0)
+    tubes: int | None = Field(None, ge=1, description="magazine: number of tubes")
+    shapes: tuple[Shape, ...] = ()
+
+
+ConveyorKind = Literal["chain", "belt", "roller"]
+
+
+class ConveyorStop(Model):
+    name: Name
+    at: Length | None = Field(None, ge=0, description="distance along the path from its start")
+    pose: Pose | None = Field(None, description="the pick/place pose at the stop, in the conveyor frame")
+
+
+class Conveyor(Model):
+    name: Name
+    kind: ConveyorKind
+    pose: Pose = Field(Pose(), description="conveyor frame; `path` is given in it")
+    path: tuple[Vec3, ...] = Field(..., min_length=2, description="polyline of the transport path")
+    width: Length | None = Field(None, gt=0)
+    speed: Speed = Field(..., gt=0)
+    stops: tuple[ConveyorStop, ...] = ()
+    queue: int = Field(0, ge=0, description="pallets or parts that can wait in front of a stop")
+    part: Name | None = None
+    product: Name | None = None
+
+
+# --------------------------------------------------------------------------- #
+# obstacles and safety
+
+
+class Obstacle(Shape):
+    name: Name
+
+
+class Gate(Model):
+    name: Name
+    at: Length = Field(..., ge=0, description="distance along the fence polyline")
+    width: Length = Field(..., gt=0)
+    interlocked: bool = True
+
+
+class Fence(Model):
+    name: Name
+    path: tuple[Vec2, ...] = Field(..., min_length=2, description="polyline [x, y] on the floor")
+    height: Length = Field(..., gt=0)
+    gates: tuple[Gate, ...] = ()
+
+
+class LightCurtain(Model):
+    name: Name
+    posts: tuple[Vec2, Vec2] = Field(..., description="the two posts [x, y] on the floor")
+    bottom: Length = Field(0.3, ge=0, description="height of the lowest beam (default 300 mm)")
+    height: Length = Field(..., gt=0, description="height of the protective field")
+    resolution: Length = Field(..., gt=0, description="detection capability d")
+    response_time: Time = Field(..., ge=0, description="detection (response) time of the curtain")
+    protects: Name | None = Field(None, description="the hazard: a robot or a zone")
+    approach_speed: Speed | None = Field(None, gt=0, description="K of ISO 13855 (default from its rules)")
+
+
+class FloorMat(Model):
+    name: Name
+    polygon: tuple[Vec2, ...] = Field(..., min_length=3)
+    response_time: Time = Field(0.0, ge=0)
+    protects: Name | None = None
+
+
+class Zone(Model):
+    name: Name
+    rule: Literal["forbidden", "reduced_speed", "monitored"]
+    box: tuple[Vec3, Vec3] | None = Field(None, description="[[xmin, ymin, zmin], [xmax, ymax, zmax]]")
+    polygon: tuple[Vec2, ...] | None = Field(None, min_length=3, description="floor polygon of a prism")
+    z: Vec2 | None = Field(None, description="prism: [zmin, zmax] (default [0, 2500 mm])")
+    speed: Speed = Field(0.25, gt=0, description="reduced_speed: TCP speed limit (default 250 mm/s)")
+    robots: tuple[Name, ...] = Field((), description="robots the rule applies to (default all)")
+    relative_to: Name | None = None
+
+    @model_validator(mode="after")
+    def _one_shape(self):
+        if (self.box is None) == (self.polygon is None):
+            raise ValueError("a zone needs exactly one of `box` or `polygon`")
+        return self
+
+
+class Safety(Model):
+    fences: tuple[Fence, ...] = ()
+    light_curtains: tuple[LightCurtain, ...] = ()
+    floor_mats: tuple[FloorMat, ...] = ()
+    zones: tuple[Zone, ...] = ()
+
+
+# --------------------------------------------------------------------------- #
+# products and tasks
+
+ConnectionKind = Literal["plane", "cylindrical", "prismatic", "screw", "press_fit", "weld", "snap"]
+RESIDUAL_DOF = {"plane": 3, "cylindrical": 2, "prismatic": 1, "screw": 0, "press_fit": 0, "weld": 0, "snap": 0}
+
+
+class Part(Model):
+    name: Name
+    mass: Mass | None = Field(None, ge=0)
+    shape: Shape | None = None
+    pose: Pose = Field(Pose(), description="pose in the product frame")
+
+
+class Connection(Model):
+    name: Name | None = Field(None, description="default c1, c2, ... in file order")
+    parts: tuple[Name, Name]
+    kind: ConnectionKind
+    dof: int | None = Field(None, ge=0, le=6, description="residual degrees of freedom (default from kind)")
+    cost: float | None = Field(None, ge=0, description="cost of the task that makes this connection")
+    duration: Time | None = Field(None, ge=0, description="duration of that task")
+    free: tuple[Direction, ...] | None = Field(
+        None, description="directions in which the first part can translate away from the second (omitted: any)"
+    )
+
+    @property
+    def residual_dof(self) -> int:
+        return self.dof if self.dof is not None else RESIDUAL_DOF[self.kind]
+
+
+class Blocking(Model):
+    parts: tuple[Name, Name] = Field(..., description="the first part cannot move in `directions` relative to the second")
+    directions: tuple[Direction, ...] = Field(..., min_length=1)
+
+
+class Precedence(Model):
+    before: Name = Field(..., description="a connection (by name) that must be made first")
+    after: Name
+
+
+class Product(Model):
+    name: Name
+    parts: tuple[Name | Part, ...] = Field(..., min_length=1)
+    connections: tuple[Connection, ...] = ()
+    blocking: tuple[Blocking, ...] = ()
+    precedence: tuple[Precedence, ...] = ()
+
+    @property
+    def part_names(self) -> tuple[str, ...]:
+        return tuple(p if isinstance(p, str) else p.name for p in self.parts)
+
+    def connection_name(self, index: int) -> str:
+        c = self.connections[index]
+        return c.name or f"c{index + 1}"
+
+
+class Target(Model):
+    name: Name
+    robot: Name | None = Field(None, description="robot that must reach it (default: every robot)")
+    xyz: Vec3
+    rpy: tuple[Angle, Angle, Angle] = (0.0, 0.0, 0.0)
+    relative_to: Name | None = None
+    tolerance: Angle | None = Field(None, ge=0, description="accepted orientation error (default: exact)")
+
+    @property
+    def pose(self) -> Pose:
+        return Pose(xyz=self.xyz, rpy=self.rpy, relative_to=self.relative_to)
+
+
+class Offset(Model):
+    distance: Length = Field(..., description="along `direction`")
+    direction: Direction = Field("-z", description="in the TCP frame (default -z: back along the tool axis)")
+
+
+class Task(Model):
+    name: Name
+    robot: Name
+    part: Name | None = None
+    product: Name | None = None
+    source: Name | None = Field(None, alias="from", description="feeder, or conveyor.stop, the part is taken from")
+    pick: int | Name | None = Field(None, description="pick pose of the feeder: index (1-based) or name")
+    to: Name | None = Field(None, description="a target, feeder, or conveyor.stop the part is placed at")
+    place: Pose | None = Field(None, description="place pose (default: the `to` frame)")
+    gripper: Name | None = None
+    approach: Offset | Length | None = Field(None, description="approach offset before pick and place")
+    retreat: Offset | Length | None = Field(None, description="retreat offset after pick and place")
+    duration: Time | None = Field(None, ge=0)
+    connection: Name | None = Field(None, description="the product connection this task makes")
+
+
+class Cell(Model):
+    """A whole cell file."""
+
+    cell: CellInfo = CellInfo()
+    robots: tuple[Robot, ...] = ()
+    targets: tuple[Target, ...] = ()
+    grippers: tuple[Gripper, ...] = ()
+    feeders: tuple[Feeder, ...] = ()
+    conveyors: tuple[Conveyor, ...] = ()
+    obstacles: tuple[Obstacle, ...] = ()
+    safety: Safety = Safety()
+    products: tuple[Product, ...] = ()
+    tasks: tuple[Task, ...] = ()
+
+    def robot(self, name: str) -> Robot:
+        for r in self.robots:
+            if r.name == name:
+                return r
+        raise KeyError(name)
+
+    def gripper(self, name: str) -> Gripper:
+        for g in self.grippers:
+            if g.name == name:
+                return g
+        raise KeyError(name)

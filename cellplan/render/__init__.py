@@ -1,0 +1,1 @@
+"""Renderers: result objects -> text for people, JSON for programs, reports."""

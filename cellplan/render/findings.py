@@ -1,0 +1,85 @@
+"""Validation findings as text, JSON, JUnit XML and GitHub annotations."""
+
+from __future__ import annotations
+
+import json
+from xml.sax.saxutils import escape, quoteattr
+
+from ..errors import Severity
+from .text import paint
+
+
+def file_ok(findings, strict: bool) -> bool:
+    bad = {Severity.ERROR, Severity.WARNING} if strict else {Severity.ERROR}
+    return not any(f.severity in bad for f in findings)
+
+
+def as_text(results, strict: bool, colour: bool = False) -> str:
+    lines = []
+    colours = {Severity.ERROR: "red", Severity.WARNING: "yellow", Severity.INFO: "blue"}
+    n_err = n_warn = 0
+    for path, findings in results:
+        for f in findings:
+            lines.append(paint(f.text(), colours[f.severity], colour))
+        n_err += sum(f.severity is Severity.ERROR for f in findings)
+        n_warn += sum(f.severity is Severity.WARNING for f in findings)
+        if not findings:
+            lines.append(f"{path}: ok")
+    bad = sum(not file_ok(f, strict) for _, f in results)
+    summary = f"{len(results)} file(s) checked: {n_err} error(s), {n_warn} warning(s)"
+    if bad:
+        summary += f"; {bad} file(s) failed" + (" (--strict: warnings fail)" if strict and n_warn else "")
+    lines.append(paint(summary, "red" if bad else "green", colour))
+    return "\n".join(lines)
+
+
+def as_json(results, strict: bool) -> str:
+    files = [{"path": path, "ok": file_ok(findings, strict), "findings": [f.as_dict() for f in findings]}
+             for path, findings in results]
+    return json.dumps({"files": files}, indent=2)
+
+
+def as_junit(results, strict: bool) -> str:
+    failures = sum(not file_ok(f, strict) for _, f in results)
+    out = ['<?xml version="1.0" encoding="UTF-8"?>',
+           f'<testsuites name="cellplan validate" tests="{len(results)}" failures="{failures}">',
+           f'  <testsuite name="cellplan validate" tests="{len(results)}" failures="{failures}" errors="0">']
+    for path, findings in results:
+        out.append(f'    <testcase classname="cellplan.validate" name={quoteattr(path)}>')
+        if not file_ok(findings, strict):
+            bad = [f for f in findings if f.severity is Severity.ERROR or (strict and f.severity is Severity.WARNING)]
+            msg = f"{len(bad)} problem(s)"
+            body = "\n".join(f.text() for f in bad)
+            out.append(f"      <failure message={quoteattr(msg)} type=\"validation\">{escape(body)}</failure>")
+        others = [f.text() for f in findings if file_ok([f], strict)]
+        if others:
+            out.append(f"      <system-out>{escape(chr(10).join(others))}</system-out>")
+        out.append("    </testcase>")
+    out += ["  </testsuite>", "</testsuites>"]
+    return "\n".join(out)
+
+
+def _gh_escape(s: str, prop: bool = False) -> str:
+    s = s.replace("%", "%25").replace("\r", "%0D").replace("\n", "%0A")
+    if prop:
+        s = s.replace(":", "%3A").replace(",", "%2C")
+    return s
+
+
+def as_github(results, strict: bool) -> str:
+    level = {Severity.ERROR: "error", Severity.WARNING: "warning", Severity.INFO: "notice"}
+    out = []
+    for path, findings in results:
+        for f in findings:
+            props = [f"file={_gh_escape(path, True)}"]
+            if f.line is not None:
+                props.append(f"line={f.line}")
+            if f.column is not None:
+                props.append(f"col={f.column}")
+            props.append(f"title={_gh_escape(f.code, True)}")
+            msg = f.message + (f"; {f.hint}" if f.hint else "")
+            out.append(f"::{level[f.severity]} {','.join(props)}::{_gh_escape(msg)}")
+    return "\n".join(out)
+
+
+FORMATS = {"json": as_json, "junit": as_junit, "github": as_github}

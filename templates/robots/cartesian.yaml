@@ -1,0 +1,16 @@
+# Generic cartesian gantry (ISO 9946 structure: cartesian, TTT + wrist roll):
+# three mutually perpendicular translations, prism-shaped workspace.
+units: {length: mm, angle: deg}
+robot:
+  payload: 50 kg
+  max_tcp_speed: 2000 mm/s
+  power_source: electric
+  applications: [palletizing, material_handling]
+  kinematics:
+    vector:
+      joints:
+        - {name: x, type: T, e: x,  b: [0, 0, 2000], limits: [0, 3000], velocity: 2000, acceleration: 3000}
+        - {name: y, type: T, e: y,  b: [0, 0, 0],    limits: [0, 2000], velocity: 2000, acceleration: 3000}
+        - {name: z, type: T, e: -z, b: [0, 0, 0],    limits: [0, 1500], velocity: 1000, acceleration: 3000}
+        - {name: c, type: R, e: -z, b: [0, 0, -150], limits: [-180, 180], velocity: 180}
+      end: [0, 0, -100]

@@ -1,0 +1,15 @@
+# Generic cylindrical robot (ISO 9946 structure: cylindrical, RTT): a column
+# turning about z, a vertical lift and a radial arm; cylinder-shaped workspace.
+units: {length: mm, angle: deg}
+robot:
+  payload: 10 kg
+  max_tcp_speed: 1500 mm/s
+  power_source: electric
+  applications: [material_handling]
+  kinematics:
+    vector:
+      joints:
+        - {name: turn,   type: R, e: z, b: [0, 0, 300], limits: [-170, 170], velocity: 120}
+        - {name: lift,   type: T, e: z, b: [0, 0, 0],   limits: [0, 800],    velocity: 800}
+        - {name: radial, type: T, e: x, b: [300, 0, 0], limits: [0, 600],    velocity: 1000}
+      end: [100, 0, 0]

@@ -1,0 +1,15 @@
+# Generic polar (spherical) robot (ISO 9946 structure: polar, RRT): turn
+# about z, tilt about y, telescopic arm along x; spherical-shell workspace.
+units: {length: mm, angle: deg}
+robot:
+  payload: 20 kg
+  max_tcp_speed: 2000 mm/s
+  power_source: hydraulic
+  applications: [spot_welding, material_handling]
+  kinematics:
+    vector:
+      joints:
+        - {name: turn,      type: R, e: z, b: [0, 0, 700],   limits: [-150, 150], velocity: 90}
+        - {name: tilt,      type: R, e: y, b: [0, 0, 0],     limits: [-45, 60],   velocity: 60}
+        - {name: telescope, type: T, e: x, b: [500, 0, 0],   limits: [0, 700],    velocity: 700}
+      end: [150, 0, 0]
