@@ -14,6 +14,7 @@ raises on bad input except :class:`InputError` for unreadable files.
 from __future__ import annotations
 
 import os
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -109,11 +110,22 @@ def _pos(raw: bytes, offset: int) -> tuple[int, int]:
     return line, offset - start + 1
 
 
+class _Loader(yaml.SafeLoader):
+    """PyYAML's safe loader, reading YAML 1.2 floats too (``1e-4`` is a number, not a string)."""
+
+
+_Loader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"^[-+]?(?:[0-9][0-9_]*)(?:\.[0-9_]*)?[eE][-+]?[0-9]+$"),
+    list("-+0123456789"),
+)
+
+
 class _Builder:
     def __init__(self, doc: Document, max_nodes: int):
         self.doc = doc
         self.budget = max_nodes
-        self.constructor = yaml.SafeLoader("")  # only its scalar constructors are used
+        self.constructor = _Loader("")  # only its scalar constructors are used
 
     def mark(self, node) -> tuple[int, int]:
         return (node.start_mark.line + 1, node.start_mark.column + 1)
@@ -229,7 +241,7 @@ def parse(text: str, path: str = "<input>", max_nodes: int = MAX_NODES) -> Docum
         doc.findings.extend(tabs)
         return doc
     try:
-        loader = yaml.SafeLoader(text)
+        loader = _Loader(text)
         try:
             root = loader.get_single_node()
         finally:

@@ -7,7 +7,7 @@ cell:
   description: One SCARA joins cup, stick, receptacle and bottom on a fixture.
   units: {length: mm, angle: deg}
   checks:
-    reach: {joint_margin: 3 deg, min_manipulability: 1e-4}
+    reach: {joint_margin: 3 deg, min_manipulability: 1.0e-4}
 
 robots:
   - name: scara

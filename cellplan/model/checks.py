@@ -149,6 +149,8 @@ def _robots(cell: S.Cell, rep: _Report):
     for i, r in enumerate(cell.robots):
         base = ("robots", i)
         if r.kinematics is None:
+            if r.model is not None:
+                continue  # the template could not be used: reported with it
             rep.add(E, "CP108", f"robot `{r.name}` has no kinematic model", base + ("name",),
                     "add `kinematics:` (vector, dh or urdf) or `model: <template>`")
             continue

@@ -149,6 +149,12 @@ def _schema_findings(exc: ValidationError, doc: yamlio.Document, root_model) -> 
         specific = [e for e in errs if not is_type_error(e)]
         if deeper and all(is_type_error(e) for e in errs):
             continue  # a deeper error explains the value better
+        if deeper:
+            # "should have at least 1 item after validation": its items failed, said deeper
+            errs = [e for e in errs if not (e["type"] == "too_short" and "after validation" in e["msg"])]
+            specific = [e for e in errs if not is_type_error(e)]
+            if not errs:
+                continue
         chosen = specific or errs
         seen = set()
         for e in chosen:

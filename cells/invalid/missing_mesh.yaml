@@ -1,0 +1,3 @@
+# expect: CP106
+obstacles:
+  - {name: machine, kind: mesh, file: meshes/does_not_exist.stl}

@@ -1,0 +1,3 @@
+# expect: CP108
+robots:
+  - {name: r1, payload: 5 kg}

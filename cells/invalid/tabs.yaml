@@ -1,0 +1,3 @@
+# expect: CP006
+robots:
+	- name: r1

@@ -1,0 +1,3 @@
+# expect: CP101
+robots:
+  - {name: r1, model: ur5x}
