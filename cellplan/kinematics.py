@@ -101,11 +101,12 @@ class _Builder:
                      np.array(self.velocity), np.array(self.acceleration), tuple(self.names), source)
 
 
-def chain_from_vectors(joints, end=(0.0, 0.0, 0.0)) -> Chain:
+def chain_from_vectors(joints, end=(0.0, 0.0, 0.0), flange=None) -> Chain:
     """[K1]-[K2]: ^{i-1}H_i = Trans(b_{i-1}) · Trans(d_i e_i) · Rot(e_i, ϑ_i); ^0H_n = ∏ ^{i-1}H_i · Trans(b_n).
 
     ``joints`` are mappings or objects with ``type``, ``e`` (unit vector),
     ``b`` (m) and optional ``limits``, ``velocity``, ``acceleration``, ``name``.
+    ``flange`` is an optional constant transform applied after Trans(b_n).
     """
     b = _Builder()
     for j in joints:
@@ -113,6 +114,8 @@ def chain_from_vectors(joints, end=(0.0, 0.0, 0.0)) -> Chain:
         b.fix(tf.trans(g("b", (0.0, 0.0, 0.0))))
         b.joint(g("type"), g("e"), 0.0, g("limits"), g("velocity"), g("acceleration"), g("name"))
     b.fix(tf.trans(end))
+    if flange is not None:
+        b.fix(flange)
     return b.build("vector")
 
 

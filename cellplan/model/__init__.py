@@ -29,7 +29,7 @@ def robot_chain(robot: schema.Robot):
     if kin is None:
         raise AnalysisError(f"robot `{robot.name}` has no kinematic model")
     if kin.vector is not None:
-        return K.chain_from_vectors(kin.vector.joints, kin.vector.end)
+        return K.chain_from_vectors(kin.vector.joints, kin.vector.end, pose_matrix(kin.vector.flange))
     if kin.dh is not None:
         return K.chain_from_dh(kin.dh.joints, kin.dh.convention, pose_matrix(kin.dh.flange))
     from ..urdf import chain_from_urdf

@@ -187,6 +187,8 @@ class VectorJoint(JointBase):
 class VectorKinematics(Model):
     joints: tuple[VectorJoint, ...] = Field(..., min_length=1)
     end: Vec3 = Field((0.0, 0.0, 0.0), description="b_n: from the last joint to the flange")
+    flange: Pose = Field(Pose(), description="orientation (and further offset) of the mechanical interface "
+                         "frame after b_n; ISO 9787 puts its z away from the flange, toward the tool")
 
 
 class DHJoint(JointBase):

@@ -17,3 +17,4 @@ robot:
         - {name: a5, type: R, e: y, b: [420, 0, 0],  limits: [-120, 120], velocity: 390}
         - {name: a6, type: R, e: x, b: [0, 0, 0],    limits: [-350, 350], velocity: 615}
       end: [80, 0, 0]
+      flange: {rpy: [0, 90, 0]}   # mechanical interface z toward the tool (ISO 9787)

@@ -14,3 +14,4 @@ robot:
         - {name: z, type: T, e: -z, b: [0, 0, 0],    limits: [0, 1500], velocity: 1000, acceleration: 3000}
         - {name: c, type: R, e: -z, b: [0, 0, -150], limits: [-180, 180], velocity: 180}
       end: [0, 0, -100]
+      flange: {rpy: [180, 0, 0]}   # mechanical interface z toward the tool (ISO 9787)

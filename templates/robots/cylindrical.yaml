@@ -13,3 +13,4 @@ robot:
         - {name: lift,   type: T, e: z, b: [0, 0, 0],   limits: [0, 800],    velocity: 800}
         - {name: radial, type: T, e: x, b: [300, 0, 0], limits: [0, 600],    velocity: 1000}
       end: [100, 0, 0]
+      flange: {rpy: [0, 90, 0]}   # mechanical interface z toward the tool (ISO 9787)

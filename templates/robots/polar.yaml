@@ -13,3 +13,4 @@ robot:
         - {name: tilt,      type: R, e: y, b: [0, 0, 0],     limits: [-45, 60],   velocity: 60}
         - {name: telescope, type: T, e: x, b: [500, 0, 0],   limits: [0, 700],    velocity: 700}
       end: [150, 0, 0]
+      flange: {rpy: [0, 90, 0]}   # mechanical interface z toward the tool (ISO 9787)

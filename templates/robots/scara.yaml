@@ -15,3 +15,4 @@ robot:
         - {name: j3, type: T, e: -z, b: [0, 275, 0], limits: [0, 200],    velocity: 1100}
         - {name: j4, type: R, e: -z, b: [0, 0, 0],   limits: [-360, 360], velocity: 2000}
       end: [0, 0, -40]
+      flange: {rpy: [180, 0, 0]}   # mechanical interface z toward the tool (ISO 9787)
