@@ -67,6 +67,14 @@ def urdf_path(model, base_link: str, tip_link: str):
     return [(j, False) for j in up] + [(j, True) for j in down]
 
 
+def root_link(path: str, package_dirs=()) -> str:
+    """The URDF's root link (the one that is no joint's child)."""
+    model = _load(str(path), tuple(package_dirs))
+    children = {j.child for j in model.robot.joints}
+    roots = [l.name for l in model.robot.links if l.name not in children]
+    return roots[0]
+
+
 def chain_from_urdf(path: str, base_link: str, tip_link: str, package_dirs=()):
     """The canonical chain of the URDF path from ``base_link`` to ``tip_link``."""
     from .kinematics import chain_from_axes

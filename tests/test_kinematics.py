@@ -200,3 +200,10 @@ def test_urdf_form_equals_dh_form(urdf, dh):
     d = _ur_dh(*dh)
     q = rng.uniform(-np.pi, np.pi, (300, 6))
     np.testing.assert_allclose(K.fk(u, q), K.fk(d, q), atol=1e-9)
+
+
+def test_sincos_half_angle_matches_numpy():
+    q = np.concatenate([rng.uniform(-50, 50, 100000), [0.0, np.pi, -np.pi, np.pi / 2, 1e-300, 2 * np.pi]])
+    c, s = K._sincos(q)
+    np.testing.assert_allclose(c, np.cos(q), rtol=0, atol=5e-15)
+    np.testing.assert_allclose(s, np.sin(q), rtol=0, atol=5e-15)
