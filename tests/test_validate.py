@@ -193,3 +193,16 @@ def test_schema_output_file_written_atomically(run, tmp_path):
     assert run("schema", "-o", out).exit_code == 0
     assert json.loads(out.read_text())["title"] == "cellplan cell file"
     assert [p.name for p in tmp_path.iterdir()] == ["cell.schema.json"]
+
+
+def test_format_doc_is_up_to_date_and_lists_every_code():
+    from cellplan.model import docs
+
+    text = docs.DOC.read_text(encoding="utf-8")
+    assert docs.updated(text) == text, "run: python -m cellplan.model.docs --write"
+    import pathlib
+
+    src = "".join(p.read_text() for p in pathlib.Path(ROOT / "cellplan").rglob("*.py"))
+    used = set(re.findall(r'"(CP\d{3})"', src))
+    documented = set(re.findall(r"^\| (CP\d{3}) \|", text, re.M))
+    assert used <= documented, used - documented

@@ -71,15 +71,15 @@ class ReachChecks(Model):
 
 
 class Checks(Model):
-    reach: ReachChecks = ReachChecks()
+    reach: ReachChecks = Field(ReachChecks(), description="thresholds of `cellplan reach`")
 
 
 class CellInfo(Model):
     name: str = Field("cell", description="name of the cell, used in reports")
-    description: str = ""
-    units: Units = Units()
-    world: World = World()
-    checks: Checks = Checks()
+    description: str = Field("", description="free text, shown in reports")
+    units: Units = Field(Units(), description="default units of bare numbers in this file")
+    world: World = Field(World(), description="the world frame (ISO 9787: z against gravity)")
+    checks: Checks = Field(Checks(), description="thresholds of the analysis commands")
 
 
 # --------------------------------------------------------------------------- #
@@ -104,15 +104,15 @@ ShapeKind = Literal["box", "cylinder", "sphere", "capsule", "mesh"]
 class Shape(Model):
     """A collision/visual primitive or a mesh, placed by ``pose`` in its owner's frame."""
 
-    name: Name | None = None
-    kind: ShapeKind
+    name: Name | None = Field(None, description="shape name (optional)")
+    kind: ShapeKind = Field(..., description="box, cylinder, sphere, capsule or mesh")
     size: Vec3 | None = Field(None, description="box: edge lengths [x, y, z]")
     radius: Length | None = Field(None, gt=0, description="cylinder, sphere, capsule")
     length: Length | None = Field(None, gt=0, description="cylinder, capsule: length along the shape's z")
     file: FilePath | None = Field(None, description="mesh: STL, OBJ, PLY or DAE file, relative to this file")
     scale: float = Field(1.0, gt=0, description="mesh: factor applied to the mesh's coordinates")
     mesh_units: Literal["m", "mm"] = Field("m", description="mesh: unit of the file's coordinates")
-    pose: Pose = Pose()
+    pose: Pose = Field(Pose(), description="placement in the owner's frame")
 
     @model_validator(mode="after")
     def _fields_of_kind(self):
@@ -185,7 +185,7 @@ class VectorJoint(JointBase):
 
 
 class VectorKinematics(Model):
-    joints: tuple[VectorJoint, ...] = Field(..., min_length=1)
+    joints: tuple[VectorJoint, ...] = Field(..., min_length=1, description="joints from the base outwards")
     end: Vec3 = Field((0.0, 0.0, 0.0), description="b_n: from the last joint to the flange")
     flange: Pose = Field(Pose(), description="orientation (and further offset) of the mechanical interface "
                          "frame after b_n; ISO 9787 puts its z away from the flange, toward the tool")
@@ -208,7 +208,7 @@ class DHKinematics(Model):
     convention: Literal["standard", "modified"] = Field(
         "standard", description="standard (distal) DH, or modified (proximal, Craig) DH"
     )
-    joints: tuple[DHJoint, ...] = Field(..., min_length=1)
+    joints: tuple[DHJoint, ...] = Field(..., min_length=1, description="one row per joint")
     flange: Pose = Field(Pose(), description="from the last DH frame to the mechanical interface (flange)")
 
 
@@ -222,9 +222,9 @@ class URDFKinematics(Model):
 
 
 class Kinematics(Model):
-    vector: VectorKinematics | None = None
-    dh: DHKinematics | None = None
-    urdf: URDFKinematics | None = None
+    vector: VectorKinematics | None = Field(None, description="vector parameters (method.md §2)")
+    dh: DHKinematics | None = Field(None, description="a Denavit-Hartenberg table")
+    urdf: URDFKinematics | None = Field(None, description="a chain of a URDF file")
 
     @model_validator(mode="after")
     def _exactly_one(self):
@@ -248,8 +248,8 @@ class Tool(Model):
 
 class LinkGeometry(Model):
     link: int | Name = Field(..., description="link index (0 = base, i = after joint i) or joint name")
-    shapes: tuple[Shape, ...] = ()
-    mass: Mass | None = Field(None, ge=0)
+    shapes: tuple[Shape, ...] = Field((), description="collision shapes in the link frame")
+    mass: Mass | None = Field(None, ge=0, description="link mass")
     com: Vec3 | None = Field(None, description="centre of mass in the link frame")
     inertia: tuple[Inertia, Inertia, Inertia, Inertia, Inertia, Inertia] | None = Field(
         None, description="[Ixx, Iyy, Izz, Ixy, Ixz, Iyz] about the centre of mass, kg m^2"
@@ -260,8 +260,8 @@ class Encoder(Model):
     joint: int = Field(..., ge=1, description="joint number, 1-based")
     counts_per_turn: int = Field(..., gt=0, description="encoder counts per turn")
     gear_ratio: float = Field(1.0, gt=0, description="reducer ratio k_r between encoder and joint")
-    side: Literal["motor", "joint"] = "motor"
-    absolute: bool = False
+    side: Literal["motor", "joint"] = Field("motor", description="encoder before (motor) or after the reducer")
+    absolute: bool = Field(False, description="absolute (multi-turn) encoder")
     lead: Length | None = Field(None, gt=0, description="T joints: travel per joint-side turn (screw lead)")
 
 
@@ -279,19 +279,19 @@ RobotApplication = Literal[
 class Robot(Model):
     name: Name = Field(..., description="unique robot name, also the name of its base frame")
     model: str | None = Field(None, description="a template from templates/robots (e.g. ur5e) or a path to one")
-    manufacturer: str | None = None
-    serial_number: str | None = None
+    manufacturer: str | None = Field(None, description="shown in ISO 9946 / ISO 9283 reports")
+    serial_number: str | None = Field(None, description="shown in ISO 9283 reports")
     base: Pose = Field(Pose(), description="base frame in the world (or relative_to) frame")
-    kinematics: Kinematics | None = None
+    kinematics: Kinematics | None = Field(None, description="the kinematic model (or take it from `model`)")
     payload: Mass | None = Field(None, gt=0, description="rated payload")
     max_tcp_speed: Speed | None = Field(None, gt=0, description="maximum TCP speed")
-    tool: Tool = Tool()
-    links: tuple[LinkGeometry, ...] = ()
-    encoders: tuple[Encoder, ...] = ()
-    stopping: Stopping = Stopping()
-    applications: tuple[RobotApplication, ...] = ()
+    tool: Tool = Field(Tool(), description="the tool on the flange and its TCP")
+    links: tuple[LinkGeometry, ...] = Field((), description="link geometry (collision) and mass data")
+    encoders: tuple[Encoder, ...] = Field((), description="encoder data per joint, for ISO 9946 resolution")
+    stopping: Stopping = Field(Stopping(), description="stopping time and distance (safety distances)")
+    applications: tuple[RobotApplication, ...] = Field((), description="ISO 9946 application classes")
     power: Power | None = Field(None, gt=0, description="maximum power drawn")
-    power_source: Literal["electric", "hydraulic", "pneumatic"] | None = None
+    power_source: Literal["electric", "hydraulic", "pneumatic"] | None = Field(None, description="ISO 9946 power source")
     controller: str | None = Field(None, description="control system")
     programming: tuple[str, ...] = Field((), description="programming methods (teach pendant, offline ...)")
     max_torque: Torque | None = Field(None, gt=0, description="rated torque at the flange")
@@ -315,8 +315,8 @@ GripperKind = Literal[
 
 
 class VacuumCup(Model):
-    xyz: Vec3 = (0.0, 0.0, 0.0)
-    diameter: Length = Field(..., gt=0)
+    xyz: Vec3 = Field((0.0, 0.0, 0.0), description="cup centre in the gripper frame")
+    diameter: Length = Field(..., gt=0, description="cup diameter")
 
 
 class Vacuum(Model):
@@ -324,8 +324,8 @@ class Vacuum(Model):
     level: Ratio | None = Field(None, gt=0, le=1, description="vacuum level; default 70 % (venturi) or 90 % (pump)")
     cups: tuple[VacuumCup, ...] = Field((), description="cup positions in the gripper frame")
     pattern: tuple[int, int] | None = Field(None, description="cups as rows x columns (with `pitch`)")
-    pitch: Vec2 | None = None
-    cup_diameter: Length | None = Field(None, gt=0)
+    pitch: Vec2 | None = Field(None, description="pattern: distance between cups [along x, along y]")
+    cup_diameter: Length | None = Field(None, gt=0, description="pattern: cup diameter")
 
     @property
     def effective_level(self) -> float:
@@ -333,7 +333,7 @@ class Vacuum(Model):
 
 
 class Magnetic(Model):
-    type: Literal["electro", "permanent"] = "electro"
+    type: Literal["electro", "permanent"] = Field("electro", description="electromagnet or permanent magnet")
     max_temperature: Temperature | None = Field(
         None, description="defaults: electromagnet ~100 degC, permanent magnet ~500 degC"
     )
@@ -346,21 +346,21 @@ class Magnetic(Model):
 
 
 class Gripper(Model):
-    name: Name
-    kind: GripperKind
-    grip: Literal["external", "internal", "intermediate"] = "external"
-    closure: Literal["form", "force"] = "force"
+    name: Name = Field(..., description="unique gripper name")
+    kind: GripperKind = Field(..., description="gripper principle (method.md §8)")
+    grip: Literal["external", "internal", "intermediate"] = Field("external", description="where the fingers hold the part")
+    closure: Literal["form", "force"] = Field("force", description="form closure or force (friction) closure")
     fingers: int | None = Field(None, ge=2, description="multi-finger: number of fingers")
-    payload: Mass | None = Field(None, gt=0)
-    mass: Mass = Field(0.0, ge=0)
+    payload: Mass | None = Field(None, gt=0, description="heaviest part it holds")
+    mass: Mass = Field(0.0, ge=0, description="its own mass (counts against the robot payload)")
     stroke: Length | None = Field(None, gt=0, description="finger stroke")
     force: Force | None = Field(None, gt=0, description="grip force")
-    open_time: Time = Field(0.0, ge=0)
-    close_time: Time = Field(0.0, ge=0)
+    open_time: Time = Field(0.0, ge=0, description="time to release")
+    close_time: Time = Field(0.0, ge=0, description="time to grip")
     tcp: Pose = Field(Pose(), description="TCP in the flange frame")
-    shapes: tuple[Shape, ...] = ()
-    vacuum: Vacuum | None = None
-    magnetic: Magnetic | None = None
+    shapes: tuple[Shape, ...] = Field((), description="collision shapes in the flange frame")
+    vacuum: Vacuum | None = Field(None, description="vacuum grippers: source, level, cups")
+    magnetic: Magnetic | None = Field(None, description="magnetic grippers: magnet type, temperature limit")
 
 
 # --------------------------------------------------------------------------- #
@@ -370,16 +370,18 @@ FeederKind = Literal["fixture_table", "pallet", "rotating_table", "vibratory_bow
 
 
 class PickPose(Pose):
-    name: Name | None = None
+    """A pick pose of a feeder, in the feeder frame unless `relative_to` says otherwise."""
+
+    name: Name | None = Field(None, description="name, to refer to it as FEEDER.NAME or in `tasks[].pick`")
 
 
 class Pallet(Model):
-    material: Literal["vacuum_formed", "injection_moulded", "metal"] = "injection_moulded"
-    rows: int = Field(..., ge=1)
-    columns: int = Field(..., ge=1)
-    layers: int = Field(1, ge=1)
+    material: Literal["vacuum_formed", "injection_moulded", "metal"] = Field("injection_moulded", description="pallet kind (method.md §8)")
+    rows: int = Field(..., ge=1, description="slots along the pallet y axis")
+    columns: int = Field(..., ge=1, description="slots along the pallet x axis")
+    layers: int = Field(1, ge=1, description="layers stacked along z")
     pitch: Vec2 = Field(..., description="[row pitch along y, column pitch along x] in the pallet frame")
-    layer_height: Length = 0.0
+    layer_height: Length = Field(0.0, description="distance between layers")
     first: Pose = Field(Pose(), description="pick pose of slot (row 1, column 1) in the pallet frame")
 
 
@@ -392,41 +394,41 @@ class RotatingTable(Model):
 
 
 class Feeder(Model):
-    name: Name
-    kind: FeederKind
-    pose: Pose = Pose()
+    name: Name = Field(..., description="unique name, also a frame name")
+    kind: FeederKind = Field(..., description="feeder principle (method.md §8)")
+    pose: Pose = Field(Pose(), description="feeder frame")
     part: Name | None = Field(None, description="the product part this feeder presents")
     product: Name | None = Field(None, description="the product the part belongs to (default: the only one)")
     picks: tuple[PickPose, ...] = Field((), description="pick poses in the feeder frame")
-    pallet: Pallet | None = None
-    table: RotatingTable | None = None
+    pallet: Pallet | None = Field(None, description="kind pallet: the slot grid")
+    table: RotatingTable | None = Field(None, description="kind rotating_table: indexed positions")
     rate: Rate | None = Field(None, gt=0, description="parts per minute the feeder presents")
     capacity: int | None = Field(None, ge=1, description="parts it holds")
-    reload_time: Time | None = Field(None, ge=0)
+    reload_time: Time | None = Field(None, ge=0, description="time to refill it")
     tubes: int | None = Field(None, ge=1, description="magazine: number of tubes")
-    shapes: tuple[Shape, ...] = ()
+    shapes: tuple[Shape, ...] = Field((), description="collision shapes in the feeder frame")
 
 
 ConveyorKind = Literal["chain", "belt", "roller"]
 
 
 class ConveyorStop(Model):
-    name: Name
+    name: Name = Field(..., description="stop name; the frame CONVEYOR.NAME")
     at: Length | None = Field(None, ge=0, description="distance along the path from its start")
     pose: Pose | None = Field(None, description="the pick/place pose at the stop, in the conveyor frame")
 
 
 class Conveyor(Model):
-    name: Name
-    kind: ConveyorKind
+    name: Name = Field(..., description="unique name, also a frame name")
+    kind: ConveyorKind = Field(..., description="sliding chain, belt or roller conveyor")
     pose: Pose = Field(Pose(), description="conveyor frame; `path` is given in it")
     path: tuple[Vec3, ...] = Field(..., min_length=2, description="polyline of the transport path")
-    width: Length | None = Field(None, gt=0)
-    speed: Speed = Field(..., gt=0)
-    stops: tuple[ConveyorStop, ...] = ()
+    width: Length | None = Field(None, gt=0, description="belt / chain width")
+    speed: Speed = Field(..., gt=0, description="transport speed")
+    stops: tuple[ConveyorStop, ...] = Field((), description="stop positions where robots pick or place")
     queue: int = Field(0, ge=0, description="pallets or parts that can wait in front of a stop")
-    part: Name | None = None
-    product: Name | None = None
+    part: Name | None = Field(None, description="the part it carries")
+    product: Name | None = Field(None, description="the product of that part")
 
 
 # --------------------------------------------------------------------------- #
@@ -434,25 +436,27 @@ class Conveyor(Model):
 
 
 class Obstacle(Shape):
-    name: Name
+    """A fixed obstacle: a shape with a name (also a frame name)."""
+
+    name: Name = Field(..., description="unique name")
 
 
 class Gate(Model):
-    name: Name
+    name: Name = Field(..., description="gate name")
     at: Length = Field(..., ge=0, description="distance along the fence polyline")
-    width: Length = Field(..., gt=0)
-    interlocked: bool = True
+    width: Length = Field(..., gt=0, description="gate width")
+    interlocked: bool = Field(True, description="opening the gate stops the robots")
 
 
 class Fence(Model):
-    name: Name
+    name: Name = Field(..., description="fence name")
     path: tuple[Vec2, ...] = Field(..., min_length=2, description="polyline [x, y] on the floor")
-    height: Length = Field(..., gt=0)
-    gates: tuple[Gate, ...] = ()
+    height: Length = Field(..., gt=0, description="fence height")
+    gates: tuple[Gate, ...] = Field((), description="gates in the fence")
 
 
 class LightCurtain(Model):
-    name: Name
+    name: Name = Field(..., description="curtain name")
     posts: tuple[Vec2, Vec2] = Field(..., description="the two posts [x, y] on the floor")
     bottom: Length = Field(0.3, ge=0, description="height of the lowest beam (default 300 mm)")
     height: Length = Field(..., gt=0, description="height of the protective field")
@@ -463,21 +467,22 @@ class LightCurtain(Model):
 
 
 class FloorMat(Model):
-    name: Name
-    polygon: tuple[Vec2, ...] = Field(..., min_length=3)
-    response_time: Time = Field(0.0, ge=0)
-    protects: Name | None = None
+    name: Name = Field(..., description="mat name")
+    polygon: tuple[Vec2, ...] = Field(..., min_length=3, description="floor outline [x, y]")
+    response_time: Time = Field(0.0, ge=0, description="detection time")
+    protects: Name | None = Field(None, description="the robot or zone it guards")
 
 
 class Zone(Model):
-    name: Name
-    rule: Literal["forbidden", "reduced_speed", "monitored"]
+    name: Name = Field(..., description="zone name")
+    rule: Literal["forbidden", "reduced_speed", "monitored"] = Field(
+        ..., description="forbidden: robots never enter; reduced_speed: TCP at most `speed` inside; monitored: report entries")
     box: tuple[Vec3, Vec3] | None = Field(None, description="[[xmin, ymin, zmin], [xmax, ymax, zmax]]")
     polygon: tuple[Vec2, ...] | None = Field(None, min_length=3, description="floor polygon of a prism")
     z: Vec2 | None = Field(None, description="prism: [zmin, zmax] (default [0, 2500 mm])")
     speed: Speed = Field(0.25, gt=0, description="reduced_speed: TCP speed limit (default 250 mm/s)")
     robots: tuple[Name, ...] = Field((), description="robots the rule applies to (default all)")
-    relative_to: Name | None = None
+    relative_to: Name | None = Field(None, description="frame the zone coordinates are given in")
 
     @model_validator(mode="after")
     def _one_shape(self):
@@ -487,10 +492,10 @@ class Zone(Model):
 
 
 class Safety(Model):
-    fences: tuple[Fence, ...] = ()
-    light_curtains: tuple[LightCurtain, ...] = ()
-    floor_mats: tuple[FloorMat, ...] = ()
-    zones: tuple[Zone, ...] = ()
+    fences: tuple[Fence, ...] = Field((), description="guard fences")
+    light_curtains: tuple[LightCurtain, ...] = Field((), description="light curtains (ISO 13855 distance checked)")
+    floor_mats: tuple[FloorMat, ...] = Field((), description="pressure-sensitive mats")
+    zones: tuple[Zone, ...] = Field((), description="forbidden, reduced-speed and monitored zones")
 
 
 # --------------------------------------------------------------------------- #
@@ -501,16 +506,16 @@ RESIDUAL_DOF = {"plane": 3, "cylindrical": 2, "prismatic": 1, "screw": 0, "press
 
 
 class Part(Model):
-    name: Name
-    mass: Mass | None = Field(None, ge=0)
-    shape: Shape | None = None
+    name: Name = Field(..., description="part name, unique in its product")
+    mass: Mass | None = Field(None, ge=0, description="part mass (checked against payloads)")
+    shape: Shape | None = Field(None, description="shape or mesh, in the part frame")
     pose: Pose = Field(Pose(), description="pose in the product frame")
 
 
 class Connection(Model):
     name: Name | None = Field(None, description="default c1, c2, ... in file order")
-    parts: tuple[Name, Name]
-    kind: ConnectionKind
+    parts: tuple[Name, Name] = Field(..., description="the two parts it joins")
+    kind: ConnectionKind = Field(..., description="plane (3 residual DOF), cylindrical (2), prismatic (1), screw / press_fit / weld / snap (0)")
     dof: int | None = Field(None, ge=0, le=6, description="residual degrees of freedom (default from kind)")
     cost: float | None = Field(None, ge=0, description="cost of the task that makes this connection")
     duration: Time | None = Field(None, ge=0, description="duration of that task")
@@ -525,20 +530,20 @@ class Connection(Model):
 
 class Blocking(Model):
     parts: tuple[Name, Name] = Field(..., description="the first part cannot move in `directions` relative to the second")
-    directions: tuple[Direction, ...] = Field(..., min_length=1)
+    directions: tuple[Direction, ...] = Field(..., min_length=1, description="blocked directions of motion")
 
 
 class Precedence(Model):
     before: Name = Field(..., description="a connection (by name) that must be made first")
-    after: Name
+    after: Name = Field(..., description="a connection (by name) that must be made later")
 
 
 class Product(Model):
-    name: Name
-    parts: tuple[Name | Part, ...] = Field(..., min_length=1)
-    connections: tuple[Connection, ...] = ()
-    blocking: tuple[Blocking, ...] = ()
-    precedence: tuple[Precedence, ...] = ()
+    name: Name = Field(..., description="product name")
+    parts: tuple[Name | Part, ...] = Field(..., min_length=1, description="part names, or part mappings")
+    connections: tuple[Connection, ...] = Field((), description="the graph of connections (method.md §9)")
+    blocking: tuple[Blocking, ...] = Field((), description="extra geometric blocking between parts")
+    precedence: tuple[Precedence, ...] = Field((), description="connections that must be made before others")
 
     @property
     def part_names(self) -> tuple[str, ...]:
@@ -550,11 +555,13 @@ class Product(Model):
 
 
 class Target(Model):
-    name: Name
+    """A named TCP pose for reach checks; also a frame name."""
+
+    name: Name = Field(..., description="target name")
     robot: Name | None = Field(None, description="robot that must reach it (default: every robot)")
-    xyz: Vec3
-    rpy: tuple[Angle, Angle, Angle] = (0.0, 0.0, 0.0)
-    relative_to: Name | None = None
+    xyz: Vec3 = Field(..., description="TCP position")
+    rpy: tuple[Angle, Angle, Angle] = Field((0.0, 0.0, 0.0), description="TCP orientation [roll, pitch, yaw]")
+    relative_to: Name | None = Field(None, description="frame the pose is given in (default world)")
     tolerance: Angle | None = Field(None, ge=0, description="accepted orientation error (default: exact)")
 
     @property
@@ -568,34 +575,36 @@ class Offset(Model):
 
 
 class Task(Model):
-    name: Name
-    robot: Name
-    part: Name | None = None
-    product: Name | None = None
+    """One pick-and-place operation of a robot."""
+
+    name: Name = Field(..., description="task name")
+    robot: Name = Field(..., description="the robot that does it")
+    part: Name | None = Field(None, description="the part it moves")
+    product: Name | None = Field(None, description="the product of that part (default: any)")
     source: Name | None = Field(None, alias="from", description="feeder, or conveyor.stop, the part is taken from")
     pick: int | Name | None = Field(None, description="pick pose of the feeder: index (1-based) or name")
     to: Name | None = Field(None, description="a target, feeder, or conveyor.stop the part is placed at")
     place: Pose | None = Field(None, description="place pose (default: the `to` frame)")
-    gripper: Name | None = None
+    gripper: Name | None = Field(None, description="gripper used (default: the robot's tool)")
     approach: Offset | Length | None = Field(None, description="approach offset before pick and place")
     retreat: Offset | Length | None = Field(None, description="retreat offset after pick and place")
-    duration: Time | None = Field(None, ge=0)
+    duration: Time | None = Field(None, ge=0, description="task duration, if known")
     connection: Name | None = Field(None, description="the product connection this task makes")
 
 
 class Cell(Model):
-    """A whole cell file."""
+    """A whole cell file. Every section is optional."""
 
-    cell: CellInfo = CellInfo()
-    robots: tuple[Robot, ...] = ()
-    targets: tuple[Target, ...] = ()
-    grippers: tuple[Gripper, ...] = ()
-    feeders: tuple[Feeder, ...] = ()
-    conveyors: tuple[Conveyor, ...] = ()
-    obstacles: tuple[Obstacle, ...] = ()
-    safety: Safety = Safety()
-    products: tuple[Product, ...] = ()
-    tasks: tuple[Task, ...] = ()
+    cell: CellInfo = Field(CellInfo(), description="name, units, world frame, check thresholds")
+    robots: tuple[Robot, ...] = Field((), description="the robots")
+    targets: tuple[Target, ...] = Field((), description="named poses to reach")
+    grippers: tuple[Gripper, ...] = Field((), description="end-effectors")
+    feeders: tuple[Feeder, ...] = Field((), description="fixture tables, pallets, rotating tables, bowl and magazine feeders")
+    conveyors: tuple[Conveyor, ...] = Field((), description="chain, belt and roller conveyors")
+    obstacles: tuple[Obstacle, ...] = Field((), description="fixed obstacles")
+    safety: Safety = Field(Safety(), description="fences, light curtains, floor mats, zones")
+    products: tuple[Product, ...] = Field((), description="products: parts and connections")
+    tasks: tuple[Task, ...] = Field((), description="pick-and-place tasks")
 
     def robot(self, name: str) -> Robot:
         for r in self.robots:

@@ -22,6 +22,16 @@ def _defaults(info: ValidationInfo) -> dict[str, str]:
     return ctx.get("units") or U.BASE_DEFAULTS
 
 
+class Dim:
+    """Marks an annotated float as a quantity of ``dimension`` (read by the docs generator)."""
+
+    def __init__(self, dimension: str):
+        self.dimension = dimension
+
+    def __repr__(self) -> str:
+        return f"Dim({self.dimension!r})"
+
+
 def quantity(dimension: str, description: str = ""):
     """An ``Annotated[float]`` that reads a number or ``"<number> <unit>"`` as SI."""
 
@@ -41,7 +51,7 @@ def quantity(dimension: str, description: str = ""):
         or f"a {dimension.replace('_', ' ')}: a number in the file's default unit ({unit} unless "
         f"`cell.units` says otherwise) or a string with its unit, e.g. \"12 {unit}\"",
     }
-    return Annotated[float, BeforeValidator(convert), WithJsonSchema(schema)]
+    return Annotated[float, BeforeValidator(convert), WithJsonSchema(schema), Dim(dimension)]
 
 
 Length = quantity("length")
