@@ -7,8 +7,6 @@
 
 from __future__ import annotations
 
-import numpy as np
-
 from ..errors import AnalysisError
 from . import schema
 from .frames import pose_matrix, resolve, world_pose
@@ -37,7 +35,7 @@ def robot_chain(robot: schema.Robot):
     return chain_from_urdf(kin.urdf.file, kin.urdf.base_link, kin.urdf.tip_link, kin.urdf.package_dirs)
 
 
-def tool_matrix(robot: schema.Robot, cell: Cell | None = None) -> np.ndarray:
+def tool_matrix(robot: schema.Robot, cell: Cell | None = None):
     """TCP in the flange frame: the robot's `tool.tcp`, else its gripper's TCP, else identity."""
     if robot.tool.tcp is not None:
         return pose_matrix(robot.tool.tcp)
@@ -46,6 +44,8 @@ def tool_matrix(robot: schema.Robot, cell: Cell | None = None) -> np.ndarray:
             return pose_matrix(cell.gripper(robot.tool.gripper).tcp)
         except KeyError:
             pass
+    import numpy as np
+
     return np.eye(4)
 
 

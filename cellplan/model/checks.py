@@ -7,10 +7,9 @@ on the SI model and locate their findings through the YAML document.
 from __future__ import annotations
 
 import difflib
+import graphlib
 import math
 import os
-
-import networkx as nx
 
 from ..errors import Finding, Severity
 from .. import yamlio
@@ -137,7 +136,7 @@ def _frames(cell: S.Cell, rep: _Report):
             rep.unknown("frame", ref, known, loc)
             continue
         try:
-            F.resolve(cell, ref, table)
+            F.ancestry(cell, ref, table)
         except F.FrameError as exc:
             if exc.kind == "cycle" and not reported_cycle:
                 rep.add(E, "CP105", str(exc), loc, "one of these poses must be given in the world frame")
@@ -289,7 +288,7 @@ def _feeders(cell: S.Cell, rep: _Report):
 def _conveyors(cell: S.Cell, rep: _Report):
     for i, c in enumerate(cell.conveyors):
         loc = ("conveyors", i)
-        length = sum(math.dist(a, b) for a, b in zip(c.path, c.path[1:]))
+        length = F.path_length(c.path)
         if length <= 0:
             rep.add(E, "CP118", f"conveyor `{c.name}` has a path of zero length", loc + ("path",))
         for k, s in enumerate(c.stops):
@@ -368,15 +367,17 @@ def _safety(cell: S.Cell, rep: _Report):
             times = [r.stopping.time for r in cell.robots
                      if (not z.robots or r.name in z.robots) and r.stopping.time is not None]
             stopping = max(times, default=0.0)
-            H = F.resolve(cell, z.relative_to) if z.relative_to in F.frame_table(cell) or z.relative_to is None else None
-            if H is None:
-                continue
             if z.box is not None:
                 (x0, y0, _), (x1, y1, _) = z.box
                 hazard_pts = [(x0, y0), (x1, y0), (x1, y1), (x0, y1)]
             else:
                 hazard_pts = list(z.polygon)
-            hazard_pts = [tuple((H @ [x, y, 0, 1])[:2]) for x, y in hazard_pts]
+            if z.relative_to not in (None, "world"):
+                try:
+                    H = F.resolve(cell, z.relative_to)
+                except F.FrameError:
+                    continue  # reported by the frame checks
+                hazard_pts = [tuple((H @ [x, y, 0, 1])[:2]) for x, y in hazard_pts]
             dist = min(_seg_dist(p, *lc.posts) for p in hazard_pts)
         else:
             rep.unknown("robot or zone", lc.protects, robots + list(zones), loc + ("protects",))
@@ -417,8 +418,6 @@ def _products(cell: S.Cell, rep: _Report):
                 rep.add(E, "CP103", f"duplicate part `{n}` in product `{p.name}`", loc + ("parts", k))
             seen.add(n)
         conn_names = []
-        G = nx.Graph()
-        G.add_nodes_from(names)
         pairs = set()
         for k, c in enumerate(p.connections):
             conn_names.append(p.connection_name(k))
@@ -434,12 +433,11 @@ def _products(cell: S.Cell, rep: _Report):
                 rep.add(W, "CP122", f"a second connection between `{a}` and `{b}`", loc + ("connections", k, "parts"),
                         "merge them into one connection")
             pairs.add(key)
-            G.add_edge(a, b)
         if len(set(conn_names)) != len(conn_names):
             dup = sorted({n for n in conn_names if conn_names.count(n) > 1})
             rep.add(E, "CP103", f"duplicate connection names: {', '.join(dup)}", loc + ("connections",))
-        if len(names) > 1 and all(n in G for n in names) and not nx.is_connected(G.subgraph(names)):
-            comps = [sorted(c) for c in nx.connected_components(G.subgraph(names))]
+        comps = _components(names, [c.parts for c in p.connections])
+        if len(comps) > 1:
             rep.add(W, "CP123", f"product `{p.name}` falls apart: its connections join "
                     + " | ".join(", ".join(c) for c in comps), loc + ("connections",),
                     "add the missing connections, or split the product")
@@ -453,11 +451,31 @@ def _products(cell: S.Cell, rep: _Report):
                 if ref not in conn_names:
                     rep.unknown("connection", ref, conn_names, loc + ("precedence", k, side))
         if p.precedence:
-            D = nx.DiGraph((pr.before, pr.after) for pr in p.precedence)
-            if not nx.is_directed_acyclic_graph(D):
-                cyc = nx.find_cycle(D)
-                rep.add(E, "CP105", "precedence constraints form a cycle: " + " -> ".join(a for a, _ in cyc)
-                        + f" -> {cyc[0][0]}", loc + ("precedence",))
+            order = graphlib.TopologicalSorter()
+            for pr in p.precedence:
+                order.add(pr.after, pr.before)
+            try:
+                order.prepare()
+            except graphlib.CycleError as exc:
+                cycle = exc.args[1]
+                rep.add(E, "CP105", "precedence constraints form a cycle: " + " -> ".join(reversed(cycle)),
+                        loc + ("precedence",))
+
+
+def _components(nodes, edges) -> list[list[str]]:
+    """Connected components of a small undirected graph (parts and connections)."""
+    comp = {n: {n} for n in nodes}
+    for a, b in edges:
+        if a in comp and b in comp and comp[a] is not comp[b]:
+            merged = comp[a] | comp[b]
+            for n in merged:
+                comp[n] = merged
+    seen, out = set(), []
+    for n in nodes:
+        if id(comp[n]) not in seen:
+            seen.add(id(comp[n]))
+            out.append(sorted(comp[n], key=list(nodes).index))
+    return out
 
 
 def _targets(cell: S.Cell, rep: _Report):

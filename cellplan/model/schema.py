@@ -8,7 +8,7 @@ Every value is in SI after validation: lengths in m, angles in rad, times in s,
 speeds in m/s, masses in kg, rates in parts/s.
 """
 
-from __future__ import annotations
+
 
 from typing import Literal
 
@@ -42,7 +42,7 @@ Vec2 = tuple[Length, Length]
 
 
 class Model(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True, populate_by_name=True)
+    model_config = ConfigDict(extra="forbid", frozen=True, populate_by_name=True, defer_build=True)
 
 
 # --------------------------------------------------------------------------- #
