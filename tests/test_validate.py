@@ -206,3 +206,14 @@ def test_format_doc_is_up_to_date_and_lists_every_code():
     used = set(re.findall(r'"(CP\d{3})"', src))
     documented = set(re.findall(r"^\| (CP\d{3}) \|", text, re.M))
     assert used <= documented, used - documented
+
+
+def test_template_by_path_and_gravity_check(tmp_path):
+    import shutil
+
+    shutil.copy(ROOT / "templates" / "robots" / "irb120.yaml", tmp_path / "my_arm.yaml")
+    cell = tmp_path / "c.yaml"
+    cell.write_text("cell: {world: {gravity: [0, -9.81, 0]}}\nrobots:\n  - {name: a, model: my_arm.yaml}\n")
+    res = load_cell(cell)
+    assert res.ok and res.cell.robots[0].manufacturer == "ABB"
+    assert [f.code for f in res.warnings] == ["CP126"]

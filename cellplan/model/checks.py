@@ -42,6 +42,7 @@ class _Report:
 
 def check_cell(cell: S.Cell, doc: yamlio.Document) -> list[Finding]:
     rep = _Report(doc)
+    _world(cell, rep)
     _duplicates(cell, rep)
     _frames(cell, rep)
     _robots(cell, rep)
@@ -57,6 +58,16 @@ def check_cell(cell: S.Cell, doc: yamlio.Document) -> list[Finding]:
 
 
 # --------------------------------------------------------------------------- #
+
+
+def _world(cell: S.Cell, rep: _Report):
+    gx, gy, gz = cell.cell.world.gravity
+    norm = math.sqrt(gx * gx + gy * gy + gz * gz)
+    if norm == 0:
+        rep.add(E, "CP126", "gravity is a zero vector", ("cell", "world", "gravity"), "use [0, 0, -9.81]")
+    elif -gz / norm < 1 - 1e-9:
+        rep.add(W, "CP126", "gravity is not along -z: ISO 9787 puts the world z axis against gravity",
+                ("cell", "world", "gravity"), "choose the world frame with z up, gravity [0, 0, -9.81]")
 
 
 def _duplicates(cell: S.Cell, rep: _Report):
