@@ -217,3 +217,9 @@ def test_template_by_path_and_gravity_check(tmp_path):
     res = load_cell(cell)
     assert res.ok and res.cell.robots[0].manufacturer == "ABB"
     assert [f.code for f in res.warnings] == ["CP126"]
+
+
+def test_radians_written_as_degrees_are_flagged():
+    res = parse_cell("robots:\n  - name: r\n    kinematics:\n      vector:\n        joints:\n"
+                     "          - {type: R, e: z, limits: [-3.14, 3.14]}\n")
+    assert [f.code for f in res.warnings] == ["CP110"] and "radians" in res.warnings[0].message

@@ -191,9 +191,14 @@ def _robots(cell: S.Cell, rep: _Report):
                 if j.name in names:
                     rep.add(E, "CP103", f"duplicate joint name `{j.name}`", jloc + (k, "name"))
                 names.add(j.name)
-            if j.type == "R" and j.limits is not None and j.limits[1] - j.limits[0] > 4 * math.pi + 1e-9:
-                rep.add(W, "CP110", f"joint {k + 1} turns more than two revolutions between its limits",
-                        jloc + (k, "limits"), "check the unit (deg by default)")
+            if j.type == "R" and j.limits is not None:
+                lo, hi = j.limits
+                if hi - lo > 6 * math.pi + 1e-9:
+                    rep.add(W, "CP110", f"joint {k + 1} turns more than three revolutions between its limits",
+                            jloc + (k, "limits"), "check the unit (deg by default)")
+                elif 0 < hi - lo < math.radians(10) and max(abs(lo), abs(hi)) <= math.radians(2 * math.pi + 1e-9):
+                    rep.add(W, "CP110", f"joint {k + 1} moves only {math.degrees(hi - lo):.2f} deg; were radians meant?",
+                            jloc + (k, "limits"), "write e.g. ['-3.14 rad', '3.14 rad'] or set cell.units.angle: rad")
         if kin.vector is not None:
             raw = _raw(rep.doc.data, jloc)
             for k, jr in enumerate(raw if isinstance(raw, list) else []):
