@@ -56,6 +56,17 @@ class Document:
         return self.locate(loc)
 
 
+def value_at(data, path: tuple):
+    """The value at a path of keys and indices into parsed data, or None."""
+    node = data
+    for part in path:
+        try:
+            node = node[part]
+        except (KeyError, IndexError, TypeError):
+            return None
+    return node
+
+
 def _finding(path, code, message, line=None, col=None, hint="", key="") -> Finding:
     return Finding(Severity.ERROR, code, message, path=path, line=line, column=col, key=key, hint=hint)
 

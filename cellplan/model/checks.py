@@ -200,7 +200,7 @@ def _robots(cell: S.Cell, rep: _Report):
                     rep.add(W, "CP110", f"joint {k + 1} moves only {math.degrees(hi - lo):.2f} deg; were radians meant?",
                             jloc + (k, "limits"), "write e.g. ['-3.14 rad', '3.14 rad'] or set cell.units.angle: rad")
         if kin.vector is not None:
-            raw = _raw(rep.doc.data, jloc)
+            raw = yamlio.value_at(rep.doc.data, jloc)
             for k, jr in enumerate(raw if isinstance(raw, list) else []):
                 e = jr.get("e") if isinstance(jr, dict) else None
                 if isinstance(e, list) and len(e) == 3 and all(isinstance(x, (int, float)) for x in e):
@@ -230,16 +230,6 @@ def _robots(cell: S.Cell, rep: _Report):
         if r.max_tcp_speed is None:
             rep.add(I, "CP113", f"robot `{r.name}` has no `max_tcp_speed`; cycle times will use joint limits only",
                     base + ("name",))
-
-
-def _raw(data, loc):
-    node = data
-    for part in loc:
-        try:
-            node = node[part]
-        except (KeyError, IndexError, TypeError):
-            return None
-    return node
 
 
 def _grippers(cell: S.Cell, rep: _Report):

@@ -111,16 +111,6 @@ def _is_tag(part: str) -> bool:
     return "[" in part or part in {"str", "int", "float", "bool", "tuple", "list", "dict"} or part[:1].isupper()
 
 
-def _value_at(data, loc):
-    node = data
-    for part in loc:
-        try:
-            node = node[part]
-        except (KeyError, IndexError, TypeError):
-            return None
-    return node
-
-
 def _describe(value) -> str:
     if isinstance(value, dict):
         return "a mapping"
@@ -199,7 +189,7 @@ def _finding_for(err: dict, path: tuple, doc: yamlio.Document, root_model) -> Fi
         msg = msg[len("Value error, "):]
     elif msg.startswith("Assertion failed, "):
         msg = msg[len("Assertion failed, "):]
-    value = _value_at(data, path)
+    value = yamlio.value_at(data, path)
     if etype == "literal_error":
         expected = [s.strip(" '") for s in str(err.get("ctx", {}).get("expected", "")).replace(" or ", ",").split(",")]
         expected = [e for e in expected if e]
