@@ -169,6 +169,109 @@ def fk(cell_file, robot, joints, units, as_json):
     return EXIT_OK if result["within_limits"] else EXIT_PROBLEMS
 
 
+def _pose_from_text(text: str, cell_units: str):
+    from .model.frames import pose_matrix
+    from .model.schema import Pose
+
+    vals = _parse_numbers(text, "--pose")
+    if len(vals) != 6:
+        raise UsageError(f"--pose takes x,y,z,roll,pitch,yaw (6 numbers), got {len(vals)}")
+    return pose_matrix(Pose.model_validate({"xyz": vals[:3], "rpy": vals[3:]},
+                                           context={"units": _units(cell_units)}))
+
+
+def _units(length: str):
+    from .units import defaults_for
+
+    return defaults_for(length, "deg")
+
+
+def read_poses_csv(path: str):
+    """(names, (N, 4, 4) world poses) from a CSV with name,x_mm,y_mm,z_mm,roll_deg,pitch_deg,yaw_deg."""
+    import csv
+
+    from .errors import InputError
+    from .transforms import pose_to_matrix
+
+    try:
+        with open(path, newline="", encoding="utf-8-sig") as fh:
+            text = fh.read(8 * 1024 * 1024)
+    except OSError as exc:
+        raise InputError(f"{path}: cannot read: {exc.strerror or exc}") from None
+    dialect = csv.excel
+    first = text.splitlines()[0] if text else ""
+    if first.count(";") > first.count(","):
+        dialect = csv.excel
+        dialect.delimiter = ";"  # noqa
+    rows = list(csv.reader(text.splitlines(), delimiter=";" if first.count(";") > first.count(",") else ","))
+    if not rows:
+        raise InputError(f"{path}:1:1: empty file; expected a header name,x_mm,y_mm,z_mm,roll_deg,pitch_deg,yaw_deg")
+    header = [h.strip().lower() for h in rows[0]]
+    need = ["name", "x_mm", "y_mm", "z_mm", "roll_deg", "pitch_deg", "yaw_deg"]
+    missing = [h for h in need if h not in header]
+    if missing:
+        raise InputError(f"{path}:1:1: missing column(s) {', '.join(missing)}; the header must name "
+                         + ",".join(need))
+    idx = [header.index(h) for h in need]
+    names, poses, errors = [], [], []
+    for n, row in enumerate(rows[1:], start=2):
+        if not any(c.strip() for c in row):
+            continue
+        try:
+            cells = [row[i].strip() for i in idx]
+            vals = [float(c.replace(",", ".")) for c in cells[1:]]
+            if not all(map(__import__("math").isfinite, vals)):
+                raise ValueError("not finite")
+        except (IndexError, ValueError):
+            errors.append(f"{path}:{n}:1: row {n} needs a name and six numbers")
+            continue
+        names.append(cells[0] or f"row{n}")
+        xyz = [v * 1e-3 for v in vals[:3]]
+        rpy = [__import__("math").radians(v) for v in vals[3:]]
+        poses.append(pose_to_matrix(xyz, rpy))
+    if errors:
+        raise InputError(f"{path}: {len(errors)} bad row(s):\n  " + "\n  ".join(errors[:20]))
+    if not poses:
+        raise InputError(f"{path}: no poses in the file")
+    import numpy as np
+
+    return names, np.array(poses)
+
+
+@cli.command()
+@click.argument("cell_file", metavar="CELL", type=click.Path(dir_okay=False))
+@click.option("--robot", help="Robot name (default: the only robot).")
+@click.option("--pose", "pose_text", help="TCP pose x,y,z,roll,pitch,yaw in the world frame (cell units, deg).")
+@click.option("--poses", "poses_file", type=click.Path(dir_okay=False),
+              help="CSV of poses: name,x_mm,y_mm,z_mm,roll_deg,pitch_deg,yaw_deg (world frame).")
+@click.option("--all-turns", is_flag=True, help="List every in-limit 2π variant of each solution.")
+@click.option("--json", "as_json", is_flag=True, help="Print JSON.")
+@command
+def ik(cell_file, robot, pose_text, poses_file, all_turns, as_json):
+    """Inverse kinematics: every joint solution for TCP poses, or why there is none."""
+    from .model import require_cell, robot_kinematics
+    from .reach import RobotReach, Thresholds
+    from .render import reach as R
+    from .render.text import use_colour
+
+    if bool(pose_text) == bool(poses_file):
+        raise UsageError("give exactly one of --pose or --poses")
+    cell = require_cell(cell_file)
+    r = _pick_robot(cell, robot)
+    kin = robot_kinematics(r, cell)
+    if pose_text:
+        names, T = ["pose"], _pose_from_text(pose_text, cell.cell.units.length)[None]
+    else:
+        names, T = read_poses_csv(poses_file)
+    rr = RobotReach(kin, Thresholds.from_cell(cell))
+    checks = rr.check(T, names)
+    if as_json:
+        emit_json(R.ik_json(r.name, rr.chain, checks, all_turns))
+    else:
+        click.echo(R.ik_text(r.name, rr.chain, checks, use_colour()))
+    return EXIT_OK if all(c.verdict not in ("unreachable", "orientation") for c in checks) else EXIT_PROBLEMS
+
+
 def main():  # console-script entry point
     cli(prog_name="cellplan")
 

@@ -183,9 +183,9 @@ class Scara(AnalyticSolver):
 
     @classmethod
     def detect(cls, chain, S):
-        if chain.dof not in (3, 4) or chain.types[:3] != ("R", "R", "T"):
+        if chain.dof not in (3, 4) or chain.kinds[:3] != ("R", "R", "T"):
             return None
-        if chain.dof == 4 and chain.types[3] != "R":
+        if chain.dof == 4 and chain.kinds[3] != "R":
             return None
         if not all(_parallel(S.omega[0], S.omega[k]) for k in range(1, chain.dof)):
             return None
@@ -273,7 +273,7 @@ class SphericalWrist(AnalyticSolver):
                     t6, _ = _sp1(w6, np.broadcast_to(e, (N, 3)), np.einsum("nij,j->ni", R6, e))
                     k = 4 * a + 2 * b + c
                     q[:, k] = np.stack([t1, t2[:, b], t3[:, b], t4, t5, t6], axis=1)
-                    ok[:, k] = ok1[a] & ok23[:, b] & ok5
+                    ok[:, k] = ok1 & ok23[:, b] & ok5
         return q, ok
 
 
@@ -339,7 +339,7 @@ class URWrist(AnalyticSolver):
                     t4 = (phi - t2[:, c] - s3 * t3[:, c]) * s4
                     k = 4 * a + 2 * b + c
                     q[:, k] = np.stack([t1, t2[:, c], t3[:, c], t4, t5, t6], axis=1)
-                    ok[:, k] = ok1[a] & ok5 & ok23[:, c]
+                    ok[:, k] = ok1 & ok5 & ok23[:, c]
         return q, ok
 
 
@@ -348,6 +348,8 @@ ANALYTIC = (Planar2R, Scara, SphericalWrist, URWrist)
 
 def analytic_solver(chain: K.Chain) -> AnalyticSolver | None:
     """The analytic solver for this chain's structure, or None."""
+    if chain.coupling is not None:
+        return None  # mimic joints: numerical
     S = screws(chain)
     for cls in ANALYTIC:
         solver = cls.detect(chain, S)
@@ -465,7 +467,7 @@ def _wrap_into_limits(chain, q):
     q = q.copy()
     two_pi = 2 * np.pi
     for j in range(chain.dof):
-        if chain.types[j] != "R":
+        if chain.kinds[j] != "R":
             continue
         lo, hi = chain.lower[j], chain.upper[j]
         v = np.mod(q[..., j] + np.pi, two_pi) - np.pi  # in [-π, π)
@@ -486,7 +488,7 @@ def turn_variants(chain: K.Chain, q) -> list[np.ndarray]:
     """Every 2π variant of the solution ``q`` that lies within the joint limits."""
     options = []
     for j in range(chain.dof):
-        if chain.types[j] != "R":
+        if chain.kinds[j] != "R":
             options.append([q[j]])
             continue
         lo, hi = chain.lower[j], chain.upper[j]

@@ -29,10 +29,12 @@ class Chain:
     """A serial chain in canonical form (SI units: m, rad).
 
     fixed: (n+1, 4, 4) constant transforms F_0..F_n.
-    types: n joint types, "R" or "T".
+    types: n joint motion types, "R" or "T", one per moving joint of the chain.
     offsets: (n,) added to the joint variables before the motion.
-    lower, upper: (n,) position limits (±inf when unlimited).
-    velocity, acceleration: (n,) limits (nan when unknown).
+    lower, upper: (dof,) position limits (±inf when unlimited).
+    velocity, acceleration: (dof,) limits (nan when unknown).
+    coupling, coupling_offset: with mimic joints, the n moving joints follow the
+    dof independent ones as q_moving = coupling @ q + coupling_offset.
     """
 
     fixed: np.ndarray
@@ -44,6 +46,8 @@ class Chain:
     acceleration: np.ndarray
     names: tuple[str, ...]
     source: str = ""
+    coupling: np.ndarray | None = None
+    coupling_offset: np.ndarray | None = None
 
     def __post_init__(self):
         fixed = np.array(self.fixed, dtype=float)
@@ -59,11 +63,18 @@ class Chain:
 
     @property
     def dof(self) -> int:
-        return len(self.types)
+        return len(self.types) if self.coupling is None else self.coupling.shape[1]
+
+    @property
+    def kinds(self) -> tuple[str, ...]:
+        """Types of the independent joints."""
+        if self.coupling is None:
+            return self.types
+        return tuple(self.types[int(np.argmax(np.abs(self.coupling[:, j])))] for j in range(self.dof))
 
     @property
     def revolute(self) -> np.ndarray:
-        return np.array([t == REVOLUTE for t in self.types])
+        return np.array([t == REVOLUTE for t in self.kinds])
 
     def within_limits(self, q, tol: float = 1e-9) -> np.ndarray:
         q = np.asarray(q, dtype=float)
@@ -101,10 +112,29 @@ class _Builder:
         self.acceleration.append(np.nan if acceleration is None else acceleration)
         self.names.append(name or f"j{len(self.types)}")
 
-    def build(self, source: str) -> Chain:
+    def build(self, source: str, mimic: dict | None = None) -> Chain:
+        """``mimic``: joint name -> (master name, multiplier, offset) for coupled joints."""
         fixed = np.array(self.fixed + [self.pending])
-        return Chain(fixed, tuple(self.types), np.array(self.offsets), np.array(self.lower), np.array(self.upper),
-                     np.array(self.velocity), np.array(self.acceleration), tuple(self.names), source)
+        if not mimic:
+            return Chain(fixed, tuple(self.types), np.array(self.offsets), np.array(self.lower), np.array(self.upper),
+                         np.array(self.velocity), np.array(self.acceleration), tuple(self.names), source)
+        free = [i for i, n in enumerate(self.names) if n not in mimic]
+        col = {self.names[i]: k for k, i in enumerate(free)}
+        E = np.zeros((len(self.names), len(free)))
+        c = np.zeros(len(self.names))
+        for i, name in enumerate(self.names):
+            if name in mimic:
+                master, mult, off = mimic[name]
+                if master not in col:
+                    raise ValueError(f"joint `{name}` mimics `{master}`, which is not an independent joint of the chain")
+                E[i, col[master]] = mult
+                c[i] = off
+            else:
+                E[i, col[name]] = 1.0
+        pick = lambda arr: np.array([arr[i] for i in free])  # noqa: E731
+        return Chain(fixed, tuple(self.types), np.array(self.offsets), pick(self.lower), pick(self.upper),
+                     pick(self.velocity), pick(self.acceleration), tuple(self.names[i] for i in free), source,
+                     E, c)
 
 
 def chain_from_vectors(joints, end=(0.0, 0.0, 0.0), flange=None) -> Chain:
@@ -156,7 +186,7 @@ def chain_from_dh(joints, convention: str = "standard", flange=None) -> Chain:
     return b.build(f"dh-{convention}")
 
 
-def chain_from_axes(elements, source: str = "axes") -> Chain:
+def chain_from_axes(elements, source: str = "axes", mimic: dict | None = None) -> Chain:
     """A chain from a sequence of ``("fixed", H)`` and ``("joint", dict)`` items.
 
     Joint dicts hold ``type``, ``axis`` (any unit vector) and optional
@@ -170,7 +200,7 @@ def chain_from_axes(elements, source: str = "axes") -> Chain:
         else:
             b.joint(item["type"], item["axis"], item.get("offset", 0.0), item.get("limits"),
                     item.get("velocity"), item.get("acceleration"), item.get("name"))
-    return b.build(source)
+    return b.build(source, mimic)
 
 
 def _getter(obj):
@@ -189,6 +219,8 @@ def _as_batch(chain: Chain, q) -> tuple[np.ndarray, bool]:
     q = np.atleast_2d(q)
     if q.shape[-1] != chain.dof:
         raise ValueError(f"expected {chain.dof} joint values, got {q.shape[-1]}")
+    if chain.coupling is not None:
+        q = q @ chain.coupling.T + chain.coupling_offset
     return q + chain.offsets, single
 
 
@@ -251,8 +283,8 @@ def _fk_chunk(chain: Chain, qv: np.ndarray, fixed: list, out: np.ndarray, jf: np
     rev = [t == REVOLUTE for t in chain.types]
     cos, sin = _sincos(qT[rev]) if any(rev) else (None, None)
     idx = np.cumsum(rev) - 1
-    cos = {i: cos[idx[i]] for i in range(chain.dof) if rev[i]}
-    sin = {i: sin[idx[i]] for i in range(chain.dof) if rev[i]}
+    cos = {i: cos[idx[i]] for i in range(len(rev)) if rev[i]}
+    sin = {i: sin[idx[i]] for i in range(len(rev)) if rev[i]}
     for i, jtype in enumerate(chain.types):
         if i:
             R, p = _fixed(R, p, fixed[i])
@@ -277,7 +309,7 @@ def _fk_chunk(chain: Chain, qv: np.ndarray, fixed: list, out: np.ndarray, jf: np
     planar[3, 3] = 1.0
     out[...] = planar.transpose(2, 0, 1)
     if jf is not None:
-        for i in range(chain.dof):
+        for i in range(len(chain.types)):
             for r in range(3):
                 jf[:, i, 0, r] = zs[i][r]
                 jf[:, i, 1, r] = os_[i][r]
@@ -298,7 +330,7 @@ def fk(chain: Chain, q, frames: bool = False):
     fixed = chain._fixed_lists
     n = qv.shape[0]
     H = np.empty((n, 4, 4))
-    jf = np.empty((n, chain.dof, 2, 3)) if frames else None
+    jf = np.empty((n, len(chain.types), 2, 3)) if frames else None
     size = -(-n // max(1, round(n / CHUNK)))  # equal chunks of about CHUNK poses
     for a in range(0, n, size):
         b = a + size
@@ -323,11 +355,13 @@ def jacobian(chain: Chain, q, tip=None) -> np.ndarray:
     pe = H[:, :3, 3]
     z = frames[:, :, 0, :]
     o = frames[:, :, 1, :]
-    J = np.zeros((H.shape[0], 6, chain.dof))
-    rev = chain.revolute
+    J = np.zeros((H.shape[0], 6, len(chain.types)))
+    rev = np.array([t == REVOLUTE for t in chain.types])
     lin = np.cross(z, pe[:, None, :] - o)
     J[:, :3, :] = np.where(rev[None, :, None], lin, z).transpose(0, 2, 1)
     J[:, 3:, :] = np.where(rev[None, :, None], z, 0.0).transpose(0, 2, 1)
+    if chain.coupling is not None:
+        J = J @ chain.coupling
     return J[0] if single else J
 
 
@@ -369,6 +403,15 @@ class RobotKinematics:
 
     def tcp(self, q, frame: str = "world") -> np.ndarray:
         return self.flange(q, frame) @ self.tool
+
+    @property
+    def tcp_chain(self) -> Chain:
+        """The chain with the tool folded into its last constant transform (its "flange" is the TCP)."""
+        from dataclasses import replace
+
+        fixed = np.array(self.chain.fixed)
+        fixed[-1] = fixed[-1] @ self.tool
+        return replace(self.chain, fixed=fixed)
 
     def jacobian(self, q, frame: str = "world") -> np.ndarray:
         J = jacobian(self.chain, q, self.tool)

@@ -175,8 +175,9 @@ def rotation_between(R1, R2) -> np.ndarray:
     """Angle (rad) of the rotation that takes R1 to R2."""
     R1 = np.asarray(R1, dtype=float)[..., :3, :3]
     R2 = np.asarray(R2, dtype=float)[..., :3, :3]
-    tr = np.einsum("...ij,...ij->...", R1, R2)
-    return np.arccos(np.clip((tr - 1.0) / 2.0, -1.0, 1.0))
+    # ||R1 - R2||_F = 2√2 sin(θ/2): accurate for small angles, unlike arccos of the trace
+    d = np.sqrt(np.sum((R1 - R2) ** 2, axis=(-2, -1)))
+    return 2.0 * np.arcsin(np.clip(d / (2.0 * np.sqrt(2.0)), 0.0, 1.0))
 
 
 def rotation_z_to(axis) -> np.ndarray:

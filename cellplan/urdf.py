@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
@@ -81,6 +82,7 @@ def chain_from_urdf(path: str, base_link: str, tip_link: str, package_dirs=()):
 
     model = _load(str(path), tuple(package_dirs))
     elements = []
+    mimic: dict = {}
     for joint, forward in urdf_path(model, base_link, tip_link):
         if not forward:
             if joint.type != "fixed":
@@ -95,8 +97,8 @@ def chain_from_urdf(path: str, base_link: str, tip_link: str, package_dirs=()):
             raise AnalysisError(f"URDF joint `{joint.name}` is of type {joint.type}; serial chains take revolute, "
                                 "continuous, prismatic and fixed joints")
         if joint.mimic is not None:
-            raise AnalysisError(f"URDF joint `{joint.name}` mimics `{joint.mimic.joint}`; mimic joints inside the "
-                                "chain are not supported yet")
+            mimic[joint.name] = (joint.mimic.joint, float(joint.mimic.multiplier if joint.mimic.multiplier is not None
+                                                          else 1.0), float(joint.mimic.offset or 0.0))
         limits = None
         vel = None
         if joint.limit is not None and joint.type != "continuous":
@@ -107,4 +109,59 @@ def chain_from_urdf(path: str, base_link: str, tip_link: str, package_dirs=()):
         axis = np.asarray(joint.axis if joint.axis is not None else (1.0, 0.0, 0.0), dtype=float)
         elements.append(("joint", {"type": "R" if joint.type != "prismatic" else "T", "axis": axis,
                                    "limits": limits, "velocity": vel, "name": joint.name}))
-    return chain_from_axes(elements, source="urdf")
+    try:
+        return chain_from_axes(elements, source="urdf", mimic=mimic)
+    except ValueError as exc:
+        raise AnalysisError(f"{path}: {exc}") from None
+
+
+@dataclass(frozen=True)
+class LinkGeometry:
+    link: str
+    role: str  # "collision" | "visual"
+    kind: str  # "mesh" | "box" | "cylinder" | "sphere"
+    origin: np.ndarray  # geometry frame in the link frame
+    file: str | None = None  # resolved mesh path (None when it cannot be found)
+    url: str | None = None  # the mesh reference as written in the URDF
+    size: tuple | None = None  # box size, (radius, length) or (radius,)
+    scale: tuple | None = None
+
+
+def link_geometry(path: str, package_dirs=(), links=None) -> list[LinkGeometry]:
+    """Collision and visual geometry of the URDF's links (all, or those named in ``links``)."""
+    model = _load(str(path), tuple(package_dirs))
+    dirs = tuple(package_dirs) or (os.path.dirname(os.path.dirname(os.path.abspath(path))),)
+    out = []
+    for link in model.robot.links:
+        if links is not None and link.name not in links:
+            continue
+        for role, items in (("collision", link.collisions), ("visual", link.visuals)):
+            for item in items:
+                g = item.geometry
+                origin = np.eye(4) if item.origin is None else np.asarray(item.origin, dtype=float)
+                if g.mesh is not None:
+                    url = g.mesh.filename
+                    base = os.path.dirname(os.path.abspath(path))
+                    resolved = resolve_package(url, dirs) if url.startswith("package://") else (
+                        url if os.path.isabs(url) else os.path.join(base, url))
+                    if resolved is not None and not os.path.exists(resolved):
+                        resolved = None
+                    scale = tuple(np.atleast_1d(g.mesh.scale).tolist()) if g.mesh.scale is not None else None
+                    out.append(LinkGeometry(link.name, role, "mesh", origin, resolved, url, None, scale))
+                elif g.box is not None:
+                    out.append(LinkGeometry(link.name, role, "box", origin, size=tuple(g.box.size)))
+                elif g.cylinder is not None:
+                    out.append(LinkGeometry(link.name, role, "cylinder", origin,
+                                            size=(g.cylinder.radius, g.cylinder.length)))
+                elif g.sphere is not None:
+                    out.append(LinkGeometry(link.name, role, "sphere", origin, size=(g.sphere.radius,)))
+    return out
+
+
+def chain_links(path: str, base_link: str, tip_link: str, package_dirs=()) -> list[str]:
+    """Links on the chain from base_link to tip_link (both included)."""
+    model = _load(str(path), tuple(package_dirs))
+    names = [base_link]
+    for joint, forward in urdf_path(model, base_link, tip_link):
+        names.append(joint.child if forward else joint.parent)
+    return names

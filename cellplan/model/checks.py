@@ -180,6 +180,8 @@ def _robots(cell: S.Cell, rep: _Report):
             for k, d in enumerate(u.package_dirs):
                 if not os.path.isdir(d):
                     rep.add(W, "CP106", f"package folder not found: {d}", base + ("kinematics", "urdf", "package_dirs", k))
+            if os.path.isfile(u.file):
+                _urdf(u, rep, base + ("kinematics", "urdf"))
         names = set()
         for k, j in enumerate(joints):
             if j.limits is not None and j.limits[0] > j.limits[1]:
@@ -230,6 +232,34 @@ def _robots(cell: S.Cell, rep: _Report):
         if r.max_tcp_speed is None:
             rep.add(I, "CP113", f"robot `{r.name}` has no `max_tcp_speed`; cycle times will use joint limits only",
                     base + ("name",))
+
+
+def _urdf(u: S.URDFKinematics, rep: _Report, loc):
+    """A URDF robot: the chain must build; collision meshes must exist (visual ones should)."""
+    from .. import urdf as U  # yourdfpy: only for cells with URDF robots
+    from ..errors import CellplanError
+
+    try:
+        U.chain_from_urdf(u.file, u.base_link, u.tip_link, u.package_dirs)
+        links = U.chain_links(u.file, u.base_link, u.tip_link, u.package_dirs)
+        geometry = U.link_geometry(u.file, u.package_dirs, links)
+    except CellplanError as exc:
+        rep.add(E, "CP127", f"URDF robot cannot be used: {exc}", loc + ("file",))
+        return
+    collision_links = {g.link for g in geometry if g.role == "collision"}
+    for g in geometry:
+        if g.kind != "mesh" or g.file is not None:
+            continue
+        if g.role == "collision":
+            rep.add(E, "CP106", f"collision mesh of link `{g.link}` not found: {g.url}", loc + ("package_dirs",),
+                    "add the folder that holds the package to `package_dirs`")
+        else:
+            rep.add(W, "CP106", f"visual mesh of link `{g.link}` not found: {g.url} (collision geometry is used)",
+                    loc + ("file",))
+    bare = [l for l in links[1:] if l not in collision_links]
+    if bare and len(bare) == len(links) - 1:
+        rep.add(W, "CP128", "the URDF chain has no collision geometry: collision checks will not see this robot",
+                loc + ("file",))
 
 
 def _grippers(cell: S.Cell, rep: _Report):

@@ -23,12 +23,12 @@ def pose_dict(H) -> dict:
 def fk_result(kin, values, angle_unit: str, length_unit: str) -> dict:
     ch = kin.chain
     q = np.array(values, dtype=float)
-    for i, t in enumerate(ch.types):
+    for i, t in enumerate(ch.kinds):
         q[i] = U.parse_quantity(values[i], "angle" if t == "R" else "length",
                                 U.defaults_for(length_unit, angle_unit))
     joints = []
     outside = []
-    for i, (name, t) in enumerate(zip(ch.names, ch.types)):
+    for i, (name, t) in enumerate(zip(ch.names, ch.kinds)):
         entry = {"name": name, "type": t}
         if t == "R":
             entry["value_deg"] = round(math.degrees(q[i]), 9)

@@ -1,0 +1,119 @@
+"""IK and reach results as JSON-ready dicts and aligned text."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .. import transforms as tf
+from .text import fmt, paint, table
+
+
+def joint_values(chain, q) -> list[float]:
+    """Joint values for output: deg for revolute joints, mm for prismatic ones."""
+    return [math.degrees(v) if r else v * 1e3 for v, r in zip(q, chain.revolute)]
+
+
+def joint_units(chain) -> list[str]:
+    return ["deg" if r else "mm" for r in chain.revolute]
+
+
+def _r(x, nd=6):
+    return None if x is None else round(float(x), nd)
+
+
+def pose_xyz_rpy(T) -> tuple[list[float], list[float]]:
+    xyz, rpy = tf.matrix_to_pose(T)
+    return [float(v) * 1e3 for v in xyz], [math.degrees(float(v)) for v in rpy]
+
+
+def ik_json(robot: str, chain, checks, all_turns: bool = False) -> dict:
+    from ..ik import turn_variants
+
+    results = []
+    for c in checks:
+        sols = []
+        for s in c.solutions:
+            variants = turn_variants(chain, s.joints) if all_turns else [s.joints]
+            for q in variants:
+                sols.append({"joints_deg": [_r(v) for v in joint_values(chain, q)], "branch": s.branch,
+                             "position_error_mm": _r(s.position_error * 1e3, 9),
+                             "orientation_error_deg": _r(math.degrees(s.orientation_error), 9),
+                             "turn_variants": s.turn_variants})
+        xyz, rpy = pose_xyz_rpy(c.target)
+        results.append({"name": c.name, "target": {"xyz_mm": [_r(v) for v in xyz], "rpy_deg": [_r(v) for v in rpy]},
+                        "reachable": c.verdict not in ("unreachable", "orientation"), "verdict": c.verdict,
+                        "solutions": sols, "reason": c.reason or None})
+    return {"robot": robot, "frame": "world", "point": "tcp", "joint_units": joint_units(chain), "results": results}
+
+
+def ik_text(robot: str, chain, checks, colour: bool = False) -> str:
+    lines = [f"robot {robot}: TCP poses in the world frame; joints in {', '.join(joint_units(chain))}"]
+    for c in checks:
+        xyz, rpy = pose_xyz_rpy(c.target)
+        head = (f"{c.name}: xyz [{', '.join(fmt(v, 1) for v in xyz)}] mm, rpy [{', '.join(fmt(v, 1) for v in rpy)}] deg")
+        if c.solutions:
+            lines.append(paint(head + f" — {len(c.solutions)} solution(s)", "green", colour))
+            rows = []
+            for k, s in enumerate(c.solutions, 1):
+                rows.append([k, s.branch] + [fmt(v, 2) for v in joint_values(chain, s.joints)]
+                            + [f"{s.position_error * 1e3:.1e}", f"{math.degrees(s.orientation_error):.1e}"])
+            hdr = ["#", "branch"] + [f"q{j + 1}" for j in range(chain.dof)] + ["err mm", "err deg"]
+            lines.append(_indent(table(hdr, rows, "ll" + "r" * (chain.dof + 2))))
+        else:
+            lines.append(paint(head + f" — {c.verdict.upper()}: {c.reason}", "red", colour))
+    return "\n".join(lines)
+
+
+def reach_json(robots) -> dict:
+    out = []
+    for name, chain, checks in robots:
+        items = []
+        for c in checks:
+            xyz, rpy = pose_xyz_rpy(c.target)
+            m = None
+            if c.joint_margin is not None:
+                m = math.degrees(c.joint_margin) if chain.revolute[c.joint_margin_joint] else c.joint_margin * 1e3
+            items.append({
+                "name": c.name, "task": c.task, "ok": c.verdict == "ok", "verdict": c.verdict, "severity": c.severity,
+                "reason": c.reason or None,
+                "xyz_mm": [_r(v) for v in xyz], "rpy_deg": [_r(v) for v in rpy],
+                "joints_deg": None if c.joints is None else [_r(v) for v in joint_values(chain, c.joints)],
+                "branch": c.branch or None,
+                "position_error_mm": None if c.position_error is None else _r(c.position_error * 1e3, 9),
+                "orientation_error_deg": None if c.orientation_error is None else _r(math.degrees(c.orientation_error), 9),
+                "joint_margin_deg": _r(m), "joint_margin_joint": None if c.joint_margin_joint is None else c.joint_margin_joint + 1,
+                "manipulability": _r(c.manipulability, 9), "condition": _r(c.condition, 3) if c.condition not in (None, math.inf) else None,
+                "boundary_distance_mm": None if c.boundary_distance is None else _r(c.boundary_distance * 1e3, 1),
+            })
+        out.append({"name": name, "joint_units": joint_units(chain), "targets": items})
+    return {"robots": out}
+
+
+def reach_text(robots, colour: bool = False) -> str:
+    colours = {"ok": "green", "warning": "yellow", "error": "red"}
+    lines = []
+    for name, chain, checks in robots:
+        lines.append(paint(f"robot {name}", "bold", colour) + f" ({len(checks)} poses)")
+        rows = []
+        for c in checks:
+            m = ""
+            if c.joint_margin is not None:
+                j = c.joint_margin_joint
+                m = (f"{math.degrees(c.joint_margin):.1f}° j{j + 1}" if chain.revolute[j]
+                     else f"{c.joint_margin * 1e3:.1f} mm j{j + 1}")
+            w = "" if c.manipulability is None else f"{c.manipulability:.2e}"
+            b = "" if c.boundary_distance is None else f"{c.boundary_distance * 1e3:.0f}"
+            rows.append([c.name, paint(c.verdict, colours[c.severity], colour), m, w, b, c.reason])
+        lines.append(_indent(table(["pose", "verdict", "joint margin", "manipulability", "to boundary mm", "reason"],
+                                   rows, "lllrrl")))
+    n = sum(len(c) for _, _, c in robots)
+    bad = sum(c.severity == "error" for _, _, cs in robots for c in cs)
+    warn = sum(c.severity == "warning" for _, _, cs in robots for c in cs)
+    lines.append(f"{n} pose(s): {n - bad - warn} ok, {warn} warning(s), {bad} error(s)")
+    return "\n".join(lines)
+
+
+def _indent(text: str, n: int = 2) -> str:
+    return "\n".join(" " * n + line for line in text.splitlines())
