@@ -272,6 +272,143 @@ def ik(cell_file, robot, pose_text, poses_file, all_turns, as_json):
     return EXIT_OK if all(c.verdict not in ("unreachable", "orientation") for c in checks) else EXIT_PROBLEMS
 
 
+def _progress(enabled: bool):
+    """A progress callback drawing a bar on stderr when it is a terminal."""
+    if not enabled or not sys.stderr.isatty():
+        return None
+    state = {"last": -1}
+
+    def cb(fraction, text):
+        pct = int(fraction * 100)
+        if pct == state["last"]:
+            return
+        state["last"] = pct
+        bar = "#" * (pct // 4)
+        sys.stderr.write(f"\r{text:<22} [{bar:<25}] {pct:3d}%")
+        if pct >= 100:
+            sys.stderr.write("\n")
+        sys.stderr.flush()
+
+    return cb
+
+
+def _resolution(text: str) -> float:
+    from .units import UnitError, parse_quantity
+
+    try:
+        value = parse_quantity(text, "length")
+    except UnitError as exc:
+        raise UsageError(f"--resolution: {exc}") from None
+    if not 0.001 <= value <= 0.5:
+        raise UsageError("--resolution must be between 1 mm and 500 mm")
+    return value
+
+
+@cli.command()
+@click.argument("cell_file", metavar="CELL", type=click.Path(dir_okay=False))
+@click.option("--robot", help="Robot name (default: the only robot).")
+@click.option("--resolution", default="10mm", show_default=True, help="Voxel size, e.g. 10mm or 0.02m.")
+@click.option("--cone", type=float, default=None,
+              help="Dexterity: tool z within this half-angle (deg) of -z; default 30° (≥ 5 joints).")
+@click.option("--samples", type=int, default=1_500_000, show_default=True, help="Joint-space samples.")
+@click.option("--plot", "plot_file", type=click.Path(dir_okay=False), help="Write the figure (.png or .svg).")
+@click.option("--mesh", "mesh_file", type=click.Path(dir_okay=False), help="Write the boundary mesh (.stl, .ply, .obj).")
+@click.option("--no-cache", is_flag=True, help="Rebuild even if a cached model exists.")
+@click.option("--json", "as_json", is_flag=True, help="Print JSON.")
+@command
+def workspace(cell_file, robot, resolution, cone, samples, plot_file, mesh_file, no_cache, as_json):
+    """Reachable and dexterous workspace of a robot (ISO 9946 style)."""
+    import math
+
+    from .io import write_atomic
+    from .model import require_cell, robot_kinematics
+    from .render import workspace as RW
+    from .taskposes import task_poses
+    from . import workspace as W
+
+    cell = require_cell(cell_file)
+    r = _pick_robot(cell, robot)
+    kin = robot_kinematics(r, cell)
+    settings = W.Settings(resolution=_resolution(resolution), samples=samples,
+                          cone_half_angle=None if cone is None else math.radians(cone))
+    if samples < 1000:
+        raise UsageError("--samples must be at least 1000")
+    chain = kin.tcp_chain
+    ws, cached = W.load_or_build(chain, settings, _progress(not as_json), use_cache=not no_cache)
+    import numpy as np
+
+    pts = [tf_apply(np.linalg.inv(kin.base), tp.pose[:3, 3]) for tp in task_poses(cell, r.name)]
+    summary = RW.summary(r, chain, ws, settings, np.array(pts) if pts else None, cached)
+    if plot_file:
+        from .render.figures import save
+
+        fig = RW.figure(r.name, ws, summary, np.array(pts) if pts else None)
+        write_atomic(plot_file, save(fig, plot_file))
+    if mesh_file:
+        mesh = ws.boundary_mesh()
+        write_atomic(mesh_file, mesh.export(file_type=mesh_file.rsplit(".", 1)[-1].lower()))
+    if as_json:
+        emit_json(summary)
+    else:
+        click.echo(RW.text(summary))
+    return EXIT_OK
+
+
+def tf_apply(H, p):
+    from .transforms import apply
+
+    return apply(H, p)
+
+
+@cli.command()
+@click.argument("cell_file", metavar="CELL", type=click.Path(dir_okay=False))
+@click.option("--robot", help="Only this robot.")
+@click.option("--workspace/--no-workspace", "use_ws", default=True, show_default=True,
+              help="Report the distance to the workspace boundary (builds or loads the cached model).")
+@click.option("--resolution", default="20mm", show_default=True, help="Workspace voxel size for the boundary distance.")
+@click.option("--json", "as_json", is_flag=True, help="Print JSON.")
+@command
+def reach(cell_file, robot, use_ws, resolution, as_json):
+    """Check every task pose of the cell: reachable, oriented, away from limits and singularities."""
+    import numpy as np
+
+    from .model import require_cell, robot_kinematics
+    from .reach import RobotReach, Thresholds, configuration_changes
+    from .render import reach as R
+    from .render.text import use_colour
+    from .taskposes import task_poses
+    from . import workspace as W
+
+    cell = require_cell(cell_file)
+    if robot is not None:
+        _pick_robot(cell, robot)
+    th = Thresholds.from_cell(cell)
+    out = []
+    for r in cell.robots:
+        if robot is not None and r.name != robot:
+            continue
+        poses = task_poses(cell, r.name)
+        kin = robot_kinematics(r, cell)
+        rr = RobotReach(kin, th)
+        ws = None
+        if use_ws and poses:
+            ws, _ = W.load_or_build(rr.chain, W.Settings(resolution=_resolution(resolution)), _progress(not as_json))
+            if ws.planar:
+                ws = None
+        checks = rr.check(np.array([p.pose for p in poses]), [p.name for p in poses],
+                          [p.tolerance for p in poses], workspace=ws) if poses else []
+        for c, p in zip(checks, poses):
+            c.task = p.task
+        configuration_changes(checks)
+        out.append((r.name, rr.chain, checks))
+    if as_json:
+        emit_json(R.reach_json(out))
+    else:
+        click.echo(R.reach_text(out, use_colour()))
+    bad = any(c.severity == "error" for _, _, cs in out for c in cs)
+    return EXIT_PROBLEMS if bad else EXIT_OK
+
+
 def main():  # console-script entry point
     cli(prog_name="cellplan")
 

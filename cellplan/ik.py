@@ -524,7 +524,7 @@ class Batch:
 
 
 def solve_arrays(chain: K.Chain, T, position_tol: float = 1e-5, orientation_tol: float = 1.7453292519943295e-4,
-                 position_only: bool = False, seeds: int = 24) -> Batch:
+                 position_only: bool = False, seeds: int = 24, retry: bool = True, iterations: int = 200) -> Batch:
     """Vectorised core of :func:`solve`: all candidates of flange targets ``T`` ((N, 4, 4), base frame)."""
     T = np.asarray(T, dtype=float)
     if T.ndim == 2:
@@ -537,7 +537,7 @@ def solve_arrays(chain: K.Chain, T, position_tol: float = 1e-5, orientation_tol:
         method = solver.kind
     else:
         weights = (1, 1, 1, 0, 0, 0) if position_only else (1, 1, 1, 0.3, 0.3, 0.3)
-        q, _ = numeric_solve(chain, T, seeds=seeds, weights=weights)
+        q, _ = numeric_solve(chain, T, seeds=seeds, weights=weights, iterations=iterations)
         branches = [""] * q.shape[1]
         method = "numeric"
     q = _wrap_into_limits(chain, q)
@@ -548,7 +548,7 @@ def solve_arrays(chain: K.Chain, T, position_tol: float = 1e-5, orientation_tol:
         dR = np.zeros_like(dR)
     exact = (dp <= position_tol) & (dR <= orientation_tol)
     batch = Batch(q, dp, dR, exact, chain.within_limits(q), branches, method)
-    if solver is not None and chain.dof >= 6 and not batch.success.all():
+    if retry and solver is not None and chain.dof >= 6 and not batch.success.all():
         _numeric_retry(chain, T, batch, position_tol, orientation_tol, seeds)
     return batch
 

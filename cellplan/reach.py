@@ -252,8 +252,36 @@ class RobotReach:
         k = int(np.argmin(np.where(ok, dR, np.inf)))
         return q[0, k].copy(), float(dR[k])
 
+    @cached_property
+    def axial_ranges(self):
+        """For robots whose first two axes are parallel: (radial min, max) from axis 1 and (min, max) along it."""
+        S = self._screws
+        w, r = S.omega[0], S.point[0]
+        ch = self.chain
+        lo = np.where(np.isfinite(ch.lower), ch.lower, -np.pi)
+        hi = np.where(np.isfinite(ch.upper), ch.upper, np.pi)
+        q = lo + (hi - lo) * np.random.default_rng(0).random((40000, ch.dof))
+        corners = np.array(np.meshgrid(*[np.linspace(lo[j], hi[j], 5) for j in range(ch.dof)])).reshape(ch.dof, -1).T
+        p = K.fk(ch, np.concatenate([q, corners]))[:, :3, 3] - r
+        axial = p @ w
+        radial = np.linalg.norm(p - np.outer(axial, w), axis=1)
+        return (float(radial.min()), float(radial.max())), (float(axial.min()), float(axial.max()))
+
     def _distance_reason(self, T) -> str:
         p = T[:3, 3]
+        S = self._screws
+        if self.shoulder is None and self.chain.dof >= 2 and S.revolute[0]:
+            w, r = S.omega[0], S.point[0]
+            (rlo, rhi), (alo, ahi) = self.axial_ranges
+            a = float((p - r) @ w)
+            rad = float(np.linalg.norm((p - r) - a * w))
+            if rad > rhi + 1e-6:
+                return f"{rad * 1e3:.0f} mm from axis 1, reach is {rhi * 1e3:.0f} mm"
+            if rad < rlo - 1e-6:
+                return f"{rad * 1e3:.0f} mm from axis 1, the arm reaches no closer than {rlo * 1e3:.0f} mm"
+            if not alo - 1e-6 <= a <= ahi + 1e-6:
+                return (f"{a * 1e3:.0f} mm along axis 1, outside the stroke {alo * 1e3:.0f}..{ahi * 1e3:.0f} mm "
+                        "(base frame)")
         if self.shoulder is not None:
             d = float(np.linalg.norm(p - self.shoulder))
             lo, hi = self.reach_range

@@ -69,7 +69,7 @@ feeders:
     picks: [{name: nest, xyz: [0, 0, 80], rpy: [180, 0, 0]}]
 
 targets:
-  - {name: home, robot: scara, xyz: [0, 600, 160], rpy: [180, 0, 0]}
+  - {name: home, robot: scara, xyz: [0, 520, 160], rpy: [180, 0, 0]}
   - {name: assembly_point, robot: scara, xyz: [0, 0, 80], rpy: [180, 0, 0], relative_to: fixture}
 
 obstacles:

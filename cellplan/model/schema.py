@@ -566,7 +566,8 @@ class Target(Model):
 
     @property
     def pose(self) -> Pose:
-        return Pose(xyz=self.xyz, rpy=self.rpy, relative_to=self.relative_to)
+        # the values are SI already: construct without validating (which would read them as mm / deg)
+        return Pose.model_construct(xyz=self.xyz, rpy=self.rpy, relative_to=self.relative_to)
 
 
 class Offset(Model):

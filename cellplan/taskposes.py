@@ -1,0 +1,125 @@
+"""Every TCP pose a cell asks of its robots: targets, picks, places, approach and retreat points.
+
+* targets: for their robot, or for every robot when they name none;
+* a task's pick: the named or numbered pick pose of its feeder, every pick pose
+  when it names none (every slot of a pallet); a rotating table presents its
+  ``work_position`` (or the index given as ``pick``); a conveyor stop its frame;
+* a task's place: ``place`` (in the frame of ``to`` unless it says otherwise) or
+  the frame of ``to`` (a target, a conveyor stop, a feeder's pick poses — every
+  slot of a pallet);
+* approach and retreat points: the pick and place poses moved by the task's
+  offset along the TCP's own axes (a bare distance goes back along the tool
+  axis, -z of the TCP).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import transforms as tf
+from .model import frames as F
+from .model import schema as S
+
+
+@dataclass(frozen=True)
+class TaskPose:
+    robot: str
+    name: str
+    pose: np.ndarray  # 4x4, world frame
+    task: str | None = None
+    tolerance: float | None = None  # rad, accepted orientation error
+
+
+def _pallet_slots(f: S.Feeder):
+    p = f.pallet
+    out = []
+    for layer in range(p.layers):
+        for r in range(p.rows):
+            for c in range(p.columns):
+                H = tf.trans([c * p.pitch[1], r * p.pitch[0], layer * p.layer_height]) @ F.pose_matrix(p.first)
+                out.append((f"r{r + 1}c{c + 1}" + (f"l{layer + 1}" if p.layers > 1 else ""), H))
+    return out
+
+
+def _table_position(f: S.Feeder, k: int):
+    t = f.table
+    return tf.rot_z(2 * math.pi * (k - 1) / t.positions) @ tf.trans([t.radius, 0.0, 0.0]) @ F.pose_matrix(t.pick)
+
+
+def feeder_poses(cell: S.Cell, f: S.Feeder, pick=None, table=None):
+    """[(label, world pose)] of a feeder's pick poses (one when ``pick`` names or numbers one)."""
+    table = table if table is not None else F.frame_table(cell)
+    base = F.resolve(cell, f.name, table)
+    if f.pallet is not None:
+        slots = _pallet_slots(f)
+        if isinstance(pick, int):
+            slots = [slots[pick - 1]]
+        return [(label, base @ H) for label, H in slots]
+    if f.table is not None:
+        k = pick if isinstance(pick, int) else f.table.work_position
+        return [(f"position{k}", base @ _table_position(f, k))]
+    picks = list(enumerate(f.picks, start=1))
+    if isinstance(pick, int):
+        picks = [picks[pick - 1]]
+    elif isinstance(pick, str):
+        picks = [(k, p) for k, p in picks if p.name == pick]
+    if not picks:
+        return [("frame", base)]
+    out = []
+    for k, p in picks:
+        parent = F.resolve(cell, p.relative_to, table) if p.relative_to else base
+        out.append((p.name or f"pick{k}", parent @ F.pose_matrix(p)))
+    return out
+
+
+def _frame_poses(cell, name, table):
+    feeders = {f.name: f for f in cell.feeders}
+    if name in feeders:
+        return feeder_poses(cell, feeders[name], table=table)
+    return [("", F.resolve(cell, name, table))]
+
+
+def _offset_matrix(offset) -> np.ndarray | None:
+    if offset is None:
+        return None
+    if isinstance(offset, (int, float)):
+        return tf.trans([0.0, 0.0, -float(offset)])
+    return tf.trans(np.asarray(offset.direction) * offset.distance)
+
+
+def task_poses(cell: S.Cell, robot: str | None = None) -> list[TaskPose]:
+    """Every TCP pose of the cell, for one robot or all."""
+    table = F.frame_table(cell)
+    robots = [r.name for r in cell.robots if robot is None or r.name == robot]
+    out: list[TaskPose] = []
+    for t in cell.targets:
+        for r in robots:
+            if t.robot in (None, r):
+                out.append(TaskPose(r, t.name, F.world_pose(cell, t.pose, table), None, t.tolerance))
+    feeders = {f.name: f for f in cell.feeders}
+    for task in cell.tasks:
+        if task.robot not in robots:
+            continue
+        picks = []
+        if task.source in feeders:
+            picks = feeder_poses(cell, feeders[task.source], task.pick, table)
+        elif task.source is not None:
+            picks = [("", F.resolve(cell, task.source, table))]
+        places = []
+        if task.place is not None:
+            rel = task.place.relative_to or task.to
+            places = [("", F.resolve(cell, rel, table) @ F.pose_matrix(task.place))]
+        elif task.to is not None:
+            places = _frame_poses(cell, task.to, table)
+        for kind, poses in (("pick", picks), ("place", places)):
+            for label, H in poses:
+                base = f"{task.name}:{kind}" + (f"[{label}]" if label and len(poses) > 1 else "")
+                out.append(TaskPose(task.robot, base, H, task.name))
+                for word, off in (("approach", task.approach), ("retreat", task.retreat)):
+                    M = _offset_matrix(off)
+                    if M is not None:
+                        out.append(TaskPose(task.robot, f"{base}:{word}", H @ M, task.name))
+    return out
