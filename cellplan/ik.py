@@ -405,7 +405,8 @@ def numeric_solve(chain: K.Chain, T, seeds: int = 24, iterations: int = 200, tol
     TT = np.repeat(T, seeds, axis=0)
     Wt = np.asarray(weights, dtype=float)
     lam = np.full(N * seeds, 1e-2)
-    H = K.fk(chain, q)
+    H, frames = K.fk(chain, q, frames=True)
+    J_all = K.jacobian_from_frames(chain, H, frames)
     e = pose_error(H, TT) * Wt
     err = np.linalg.norm(e, axis=1)
     for _ in range(iterations):
@@ -413,16 +414,17 @@ def numeric_solve(chain: K.Chain, T, seeds: int = 24, iterations: int = 200, tol
         if not active.any():
             break
         idx = np.nonzero(active)[0]
-        J = K.jacobian(chain, q[idx]) * Wt[None, :, None]
+        J = J_all[idx] * Wt[None, :, None]
         JJt = J @ np.swapaxes(J, 1, 2) + (lam[idx] ** 2)[:, None, None] * np.eye(6)
         dq = np.einsum("nji,nj->ni", J, np.linalg.solve(JJt, e[idx][..., None])[..., 0])
         q_new = np.clip(q[idx] + dq, lo, hi)
-        H_new = K.fk(chain, q_new)
+        H_new, fr_new = K.fk(chain, q_new, frames=True)
         e_new = pose_error(H_new, TT[idx]) * Wt
         err_new = np.linalg.norm(e_new, axis=1)
         better = err_new < err[idx]
         sel = idx[better]
         q[sel], e[sel], err[sel] = q_new[better], e_new[better], err_new[better]
+        J_all[sel] = K.jacobian_from_frames(chain, H_new[better], fr_new[better])
         lam[sel] = np.maximum(lam[sel] * 0.3, 1e-6)
         lam[idx[~better]] = np.minimum(lam[idx[~better]] * 4.0, 1e3)
     return q.reshape(N, seeds, n), err.reshape(N, seeds)

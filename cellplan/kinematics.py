@@ -352,6 +352,12 @@ def jacobian(chain: Chain, q, tip=None) -> np.ndarray:
     H, frames = fk(chain, np.atleast_2d(q), frames=True)
     if tip is not None:
         H = H @ np.asarray(tip, dtype=float)
+    J = jacobian_from_frames(chain, H, frames)
+    return J[0] if single else J
+
+
+def jacobian_from_frames(chain: Chain, H, frames) -> np.ndarray:
+    """The geometric Jacobian from an evaluation of :func:`fk` with ``frames=True`` (batched)."""
     pe = H[:, :3, 3]
     z = frames[:, :, 0, :]
     o = frames[:, :, 1, :]
@@ -362,7 +368,7 @@ def jacobian(chain: Chain, q, tip=None) -> np.ndarray:
     J[:, 3:, :] = np.where(rev[None, :, None], z, 0.0).transpose(0, 2, 1)
     if chain.coupling is not None:
         J = J @ chain.coupling
-    return J[0] if single else J
+    return J
 
 
 def manipulability(J) -> np.ndarray:

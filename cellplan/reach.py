@@ -121,109 +121,158 @@ class RobotReach:
                         self.th.orientation_tolerance, reference=reference)
 
     def check(self, T_world, names=None, tolerances=None, reference=None, workspace=None) -> list[PoseCheck]:
-        """Verdicts for TCP targets (N, 4, 4) in the world frame."""
+        """Verdicts for TCP targets (N, 4, 4) in the world frame (every step batched over the targets)."""
         T_world = np.asarray(T_world, dtype=float).reshape(-1, 4, 4)
         N = T_world.shape[0]
         names = names or [f"pose{i + 1}" for i in range(N)]
         tolerances = tolerances or [None] * N
-        results = self.solve(T_world, reference)
-        out = []
-        for i, res in enumerate(results):
-            tol = tolerances[i]
-            if not res.solutions and tol:
-                self._relaxed(res, tol)
-            out.append(self._verdict(names[i], T_world[i], res))
+        far = self._beyond_reach(T_world)
+        near = np.nonzero(~far)[0]
+        results: list = [None] * N
+        for i, r in zip(near, self.solve(T_world[near], reference) if len(near) else []):
+            results[i] = r
+        for i in np.nonzero(far)[0]:
+            results[i] = ik.IKResult(self.to_base(T_world[i]), method="reach bound")
+        relax = [i for i, r in enumerate(results) if not r.solutions and tolerances[i]]
+        if relax:
+            self._relaxed([results[i] for i in relax], [tolerances[i] for i in relax])
+        out: list[PoseCheck | None] = [None] * N
+        good = [i for i, r in enumerate(results) if r.solutions]
+        for i, c in zip(good, self._verdicts([names[i] for i in good], T_world[good], [results[i] for i in good])):
+            out[i] = c
+        bad = [i for i, r in enumerate(results) if not r.solutions]
+        for i, c in zip(bad, self._explain_all([names[i] for i in bad], T_world[bad], [results[i] for i in bad])):
+            out[i] = c
         if workspace is not None:
             d = workspace.boundary_distance(self.to_base(T_world)[:, :3, 3])
             for c, di in zip(out, d):
                 c.boundary_distance = float(di)
         return out
 
-    def _relaxed(self, res: ik.IKResult, tol: float):
-        """A target with an orientation tolerance: accept the best in-limit pose within it."""
-        q, _ = ik.numeric_solve(self.chain, res.target[None], weights=(1, 1, 1, 0.05, 0.05, 0.05))
-        dp, dR = ik._errors(self.chain, q[0], np.repeat(res.target[None], q.shape[1], axis=0))
-        inside = self.chain.within_limits(q[0])
-        ok = (dp <= self.th.position_tolerance) & (dR <= tol) & inside
-        if ok.any():
-            k = int(np.argmin(np.where(ok, dR, np.inf)))
-            res.solutions.append(ik.Solution(q[0, k].copy(), float(dp[k]), float(dR[k]), "within tolerance", True))
+    def _beyond_reach(self, T_world) -> np.ndarray:
+        """Targets farther from the shoulder than the arm can reach (plus a margin): no IK needed."""
+        if self.shoulder is None:
+            return np.zeros(len(T_world), bool)
+        lo, hi = self.reach_range
+        d = np.linalg.norm(self.to_base(T_world)[:, :3, 3] - self.shoulder, axis=1)
+        return d > hi * 1.02 + 0.005
+
+    def _relaxed(self, results: list[ik.IKResult], tols: list[float]):
+        """Targets with an orientation tolerance: accept the best in-limit pose within it."""
+        T = np.array([r.target for r in results])
+        q, _ = ik.numeric_solve(self.chain, T, weights=(1, 1, 1, 0.05, 0.05, 0.05))
+        M = q.shape[1]
+        dp, dR = ik._errors(self.chain, q.reshape(-1, self.chain.dof), np.repeat(T, M, axis=0))
+        dp, dR = dp.reshape(-1, M), dR.reshape(-1, M)
+        inside = self.chain.within_limits(q)
+        for i, (res, tol) in enumerate(zip(results, tols)):
+            ok = (dp[i] <= self.th.position_tolerance) & (dR[i] <= tol) & inside[i]
+            if ok.any():
+                k = int(np.argmin(np.where(ok, dR[i], np.inf)))
+                res.solutions.append(ik.Solution(q[i, k].copy(), float(dp[i, k]), float(dR[i, k]),
+                                                 "within tolerance", True))
 
     # -- verdicts ------------------------------------------------------------ #
+
+    def _margin_limits(self) -> np.ndarray:
+        return np.where(self.chain.revolute, self.th.joint_margin, self.th.joint_margin_length)
 
     def margins(self, q) -> tuple[float, int, np.ndarray]:
         """Smallest normalised joint margin: (margin in the joint's unit, joint index, all margins)."""
         ch = self.chain
         m = np.minimum(q - ch.lower, ch.upper - q)
-        limit = np.where(ch.revolute, self.th.joint_margin, self.th.joint_margin_length)
-        rel = m / limit
-        j = int(np.argmin(rel))
+        j = int(np.argmin(m / self._margin_limits()))
         return float(m[j]), j, m
 
-    def conditioning(self, q) -> tuple[float, float]:
+    def conditioning(self, q):
+        """Manipulability and condition number (batched over q of shape (..., n))."""
         J = K.jacobian(self.chain, q)
-        w = float(K.manipulability(J))
+        w = K.manipulability(J)
         s = np.linalg.svd(J, compute_uv=False)
-        cond = float(s[0] / s[-1]) if s[-1] > 1e-12 else math.inf
+        cond = np.where(s[..., -1] > 1e-12, s[..., 0] / np.maximum(s[..., -1], 1e-300), np.inf)
         return w, cond
 
-    def _verdict(self, name, T, res: ik.IKResult) -> PoseCheck:
-        if res.solutions:
-            # prefer solutions away from limits and singularities
-            scored = []
-            for sol in res.solutions:
-                m, j, _ = self.margins(sol.joints)
-                limit = self.th.joint_margin if self.chain.revolute[j] else self.th.joint_margin_length
-                w, cond = self.conditioning(sol.joints)
-                scored.append((min(m / limit, 1.0) + min(w / max(self.th.min_manipulability, 1e-12), 1.0), sol, m, j, w, cond))
-            scored.sort(key=lambda s: -s[0])
-            _, sol, m, j, w, cond = scored[0]
-            c = PoseCheck(name, T, "ok", "", sol.joints, res.solutions, sol.position_error, sol.orientation_error,
-                          m, j, w, cond, sol.branch)
-            limit = self.th.joint_margin if self.chain.revolute[j] else self.th.joint_margin_length
-            if m < limit:
+    def _verdicts(self, names, T, results) -> list[PoseCheck]:
+        if not results:
+            return []
+        ch = self.chain
+        owner = np.concatenate([[i] * len(r.solutions) for i, r in enumerate(results)]).astype(int)
+        Q = np.array([s.joints for r in results for s in r.solutions])
+        M = np.minimum(Q - ch.lower, ch.upper - Q)
+        lim = self._margin_limits()
+        rel = M / lim
+        jmin = np.argmin(rel, axis=1)
+        mmin = M[np.arange(len(Q)), jmin]
+        W_, C_ = self.conditioning(Q)
+        score = np.minimum(rel[np.arange(len(Q)), jmin], 1.0) + np.minimum(W_ / max(self.th.min_manipulability, 1e-12), 1.0)
+        out = []
+        start = 0
+        for i, res in enumerate(results):
+            n = len(res.solutions)
+            k = start + int(np.argmax(score[start:start + n]))
+            sol = res.solutions[k - start]
+            m, j, w, cond = float(mmin[k]), int(jmin[k]), float(W_[k]), float(C_[k])
+            c = PoseCheck(names[i], T[i], "ok", "", sol.joints, res.solutions, sol.position_error,
+                          sol.orientation_error, m, j, w, cond, sol.branch)
+            if m < lim[j]:
                 c.verdict = "joint_margin"
-                c.reason = (f"joint {j + 1} is {_q_text(self.chain, j, m)} from its limit "
-                            f"(threshold {_q_text(self.chain, j, limit)})")
+                c.reason = (f"joint {j + 1} is {_q_text(ch, j, m)} from its limit "
+                            f"(threshold {_q_text(ch, j, lim[j])})")
             elif w < self.th.min_manipulability or cond > self.th.max_condition:
                 c.verdict = "singular"
                 c.reason = (f"near a singularity: manipulability {w:.2e} (threshold {self.th.min_manipulability:.1e}), "
                             f"condition number {cond:.3g} (threshold {self.th.max_condition:.3g})")
-            return c
-        return self._explain(name, T, res)
+            out.append(c)
+            start += n
+        return out
 
-    def _explain(self, name, T, res: ik.IKResult) -> PoseCheck:
-        closest = res.closest
-        c = PoseCheck(name, T, "unreachable", "", None, [],
-                      closest.position_error if closest else None, closest.orientation_error if closest else None)
-        # exact solutions exist, but every one breaks a limit
-        rejected = res.rejected or self._unlimited(res.target)
-        if rejected:
-            c.reason = self._limit_reason(rejected)
-            return c
-        # position alone?
-        pos = self._position_only(res.target)
-        if pos is not None:
-            q, ori = pos
-            c.verdict = "orientation"
-            c.joints = q
-            c.orientation_error = ori
-            c.position_error = 0.0
-            c.reason = f"position reachable, orientation off by {math.degrees(ori):.1f}°"
-            return c
-        c.reason = self._distance_reason(res.target)
-        return c
+    def _explain_all(self, names, T, results) -> list[PoseCheck]:
+        """Why each target has no solution: a joint limit, the orientation, or the distance."""
+        out = []
+        for name, Ti, res in zip(names, T, results):
+            cl = res.closest
+            out.append(PoseCheck(name, Ti, "unreachable", "", None, [], cl.position_error if cl else None,
+                                 cl.orientation_error if cl else None))
+        far = [i for i, r in enumerate(results) if r.method == "reach bound"]
+        for i in far:
+            out[i].reason = self._distance_reason(self.to_base(T[i]))
+        todo = [i for i, r in enumerate(results) if not r.rejected and r.method != "reach bound"]
+        for i, r in enumerate(results):
+            if r.rejected:
+                out[i].reason = self._limit_reason(r.rejected)
+        if todo:
+            unlimited = self._unlimited(T[todo])
+            rest = []
+            for i, sols in zip(todo, unlimited):
+                if sols:
+                    out[i].reason = self._limit_reason(sols)
+                else:
+                    rest.append(i)
+            if rest:
+                for i, pos in zip(rest, self._position_only(T[rest])):
+                    if pos is not None:
+                        q, ori = pos
+                        c = out[i]
+                        c.verdict, c.joints, c.orientation_error, c.position_error = "orientation", q, ori, 0.0
+                        c.reason = f"position reachable, orientation off by {math.degrees(ori):.1f}°"
+                    else:
+                        out[i].reason = self._distance_reason(self.to_base(T[i]))
+        return out
 
-    def _unlimited(self, T) -> list[ik.Solution]:
+    def _unlimited(self, T_world) -> list[list[ik.Solution]]:
         """Exact solutions ignoring joint limits (numerically), to name the limit in the way."""
         from dataclasses import replace
 
+        T = self.to_base(T_world)
         free = replace(self.chain, lower=np.full(self.chain.dof, -np.inf), upper=np.full(self.chain.dof, np.inf))
-        q, _ = ik.numeric_solve(free, T[None], seeds=16)
-        dp, dR = ik._errors(free, q[0], np.repeat(T[None], q.shape[1], axis=0))
-        ok = (dp <= self.th.position_tolerance) & (dR <= self.th.orientation_tolerance)
-        return [ik.Solution(ik._wrap_into_limits(self.chain, q[0, k][None])[0], float(dp[k]), float(dR[k]), "", False)
-                for k in np.nonzero(ok)[0]]
+        q, _ = ik.numeric_solve(free, T, seeds=16)
+        M = q.shape[1]
+        dp, dR = ik._errors(free, q.reshape(-1, free.dof), np.repeat(T, M, axis=0))
+        ok = ((dp <= self.th.position_tolerance) & (dR <= self.th.orientation_tolerance)).reshape(-1, M)
+        qw = ik._wrap_into_limits(self.chain, q)
+        dp, dR = dp.reshape(-1, M), dR.reshape(-1, M)
+        return [[ik.Solution(qw[i, k], float(dp[i, k]), float(dR[i, k]), "", False) for k in np.nonzero(ok[i])[0]]
+                for i in range(len(T))]
 
     def _limit_reason(self, rejected) -> str:
         ch = self.chain
@@ -242,15 +291,23 @@ class RobotReach:
         joints = ", ".join(str(j + 1) for j in bad)
         return f"outside joint {joints} limits ({'; '.join(parts)})"
 
-    def _position_only(self, T):
-        q, _ = ik.numeric_solve(self.chain, T[None], seeds=16, weights=(1, 1, 1, 0.02, 0.02, 0.02))
-        dp, dR = ik._errors(self.chain, q[0], np.repeat(T[None], q.shape[1], axis=0))
-        inside = self.chain.within_limits(q[0])
-        ok = (dp <= max(self.th.position_tolerance, 1e-6)) & inside
-        if not ok.any():
-            return None
-        k = int(np.argmin(np.where(ok, dR, np.inf)))
-        return q[0, k].copy(), float(dR[k])
+    def _position_only(self, T_world) -> list:
+        """Per target: (joints, smallest orientation error) when the position alone is reachable, else None."""
+        T = self.to_base(T_world)
+        q, _ = ik.numeric_solve(self.chain, T, seeds=16, weights=(1, 1, 1, 0.02, 0.02, 0.02))
+        M = q.shape[1]
+        dp, dR = ik._errors(self.chain, q.reshape(-1, self.chain.dof), np.repeat(T, M, axis=0))
+        dp, dR = dp.reshape(-1, M), dR.reshape(-1, M)
+        inside = self.chain.within_limits(q)
+        out = []
+        for i in range(len(T)):
+            ok = (dp[i] <= max(self.th.position_tolerance, 1e-6)) & inside[i]
+            if not ok.any():
+                out.append(None)
+                continue
+            k = int(np.argmin(np.where(ok, dR[i], np.inf)))
+            out.append((q[i, k].copy(), float(dR[i, k])))
+        return out
 
     @cached_property
     def axial_ranges(self):

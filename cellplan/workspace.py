@@ -154,9 +154,7 @@ class Workspace:
         from scipy import ndimage
 
         if self._edt is None:
-            inside = ndimage.distance_transform_edt(self.reachable)
-            outside = ndimage.distance_transform_edt(~self.reachable)
-            self._edt = ((inside - 0.5) * (inside > 0) - (outside - 0.5) * (outside > 0)).astype(np.float32)
+            self._edt = self._distance_field()
         idx, inside = self._index(points)
         out = np.full(len(idx), -np.inf)
         i = idx[inside]
@@ -167,6 +165,14 @@ class Workspace:
             lo, hi = self.origin, self.origin + (np.array(self.reachable.shape) - 1) * self.resolution
             out[~inside] = -np.linalg.norm(np.maximum(lo - p, 0) + np.maximum(p - hi, 0), axis=1)
         return out
+
+    def _distance_field(self) -> np.ndarray:
+        """Signed distance to the boundary in voxels (float32), positive inside."""
+        from scipy import ndimage
+
+        inside = ndimage.distance_transform_edt(self.reachable)
+        outside = ndimage.distance_transform_edt(~self.reachable)
+        return ((inside - 0.5) * (inside > 0) - (outside - 0.5) * (outside > 0)).astype(np.float32)
 
     def boundary_mesh(self, dexterous: bool = False):
         """The boundary as a trimesh.Trimesh (marching cubes over the voxel grid)."""
@@ -191,6 +197,11 @@ class Workspace:
         extra = {}
         if self.area_grid is not None:
             extra = {"area_grid": self.area_grid, "area_origin": self.area_origin, "plane_axis": self.plane_axis}
+        if self._edt is None and not self.planar:
+            self._edt = self._distance_field()
+        if self._edt is not None:
+            # tenths of a voxel, clipped: compact and exact enough for margins
+            extra["edt"] = np.clip(np.rint(self._edt * 10), -32000, 32000).astype(np.int16)
         np.savez_compressed(buf, origin=self.origin, resolution=self.resolution, reachable=self.reachable,
                             dexterity=self.dexterity, symmetric=self.symmetric, planar=self.planar,
                             max_reach=self.max_reach, max_distance=self.max_distance,
@@ -206,7 +217,8 @@ class Workspace:
                    z["plane_axis"] if "plane_axis" in z else None,
                    z["area_grid"] if "area_grid" in z else None,
                    z["area_origin"] if "area_origin" in z else None, float(z["max_reach"]),
-                   float(z["max_distance"]), bool(z["natural"]))
+                   float(z["max_distance"]), bool(z["natural"]),
+                   (z["edt"].astype(np.float32) / 10.0) if "edt" in z else None)
 
 
 # --------------------------------------------------------------------------- #
