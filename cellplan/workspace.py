@@ -319,6 +319,15 @@ def _tcp_points(chain, q):
     return H[:, :3, 3]
 
 
+def _sample_points(chain, q, progress, chunk: int = 250_000) -> np.ndarray:
+    """TCP positions of joint samples, chunk by chunk (bounded memory), reporting progress up to 50 %."""
+    pts = []
+    for a in range(0, len(q), chunk):
+        pts.append(_tcp_points(chain, q[a:a + chunk]))
+        progress(0.5 * min(1.0, (a + chunk) / len(q)), "sampling joint space")
+    return np.concatenate(pts)
+
+
 def _build_symmetric(chain, settings, progress) -> Workspace:
     res = settings.resolution
     lo, hi = _limits(chain)
@@ -326,13 +335,7 @@ def _build_symmetric(chain, settings, progress) -> Workspace:
     u = _halton(settings.samples, max(n - 1, 1), settings.seed)
     q = np.zeros((settings.samples, n))
     q[:, 1:] = lo[1:] + (hi[1:] - lo[1:]) * u[:, : n - 1]
-    # include the corners of the arm joints: the reach envelope lies there
-    pts = []
-    chunk = 250_000
-    for a in range(0, len(q), chunk):
-        pts.append(_tcp_points(chain, q[a:a + chunk]))
-        progress(0.5 * min(1.0, (a + chunk) / len(q)), "sampling joint space")
-    p = np.concatenate(pts)
+    p = _sample_points(chain, q, progress)
     rho = np.hypot(p[:, 0], p[:, 1])
     phi = np.arctan2(p[:, 1], p[:, 0])
     z = p[:, 2]
@@ -428,12 +431,7 @@ def _build_generic(chain, settings, progress) -> Workspace:
         counts = [max(1, int(c * scale)) for c in counts]
     axes = [np.linspace(lo[j], hi[j], c) if c > 1 else np.array([0.5 * (lo[j] + hi[j])]) for j, c in enumerate(counts)]
     grid = np.stack(np.meshgrid(*axes, indexing="ij"), -1).reshape(-1, chain.dof)
-    pts = []
-    chunk = 500_000
-    for a in range(0, len(grid), chunk):
-        pts.append(_tcp_points(chain, grid[a:a + chunk]))
-        progress(0.5 * min(1.0, (a + chunk) / len(grid)), "sampling joint space")
-    p = np.concatenate(pts)
+    p = _sample_points(chain, grid, progress)
     origin = np.floor(p.min(axis=0) / res) * res - res
     idx = np.rint((p - origin) / res).astype(int)
     shape = idx.max(axis=0) + 2
