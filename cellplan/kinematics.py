@@ -48,6 +48,7 @@ class Chain:
     source: str = ""
     coupling: np.ndarray | None = None
     coupling_offset: np.ndarray | None = None
+    effort: np.ndarray | None = None  # (dof,) torque (Nm) / force (N) limits, nan when unknown
 
     def __post_init__(self):
         fixed = np.array(self.fixed, dtype=float)
@@ -56,7 +57,9 @@ class Chain:
             fixed[np.abs(fixed - target) < 1e-14] = target
         object.__setattr__(self, "fixed", fixed)
         object.__setattr__(self, "_fixed_lists", [[[float(v) for v in row] for row in F] for F in fixed])
-        for name in ("fixed", "offsets", "lower", "upper", "velocity", "acceleration"):
+        if self.effort is None:
+            object.__setattr__(self, "effort", np.full(len(self.lower), np.nan))
+        for name in ("fixed", "offsets", "lower", "upper", "velocity", "acceleration", "effort"):
             arr = np.array(getattr(self, name), dtype=float)
             arr.setflags(write=False)
             object.__setattr__(self, name, arr)
@@ -94,11 +97,13 @@ class _Builder:
     velocity: list = field(default_factory=list)
     acceleration: list = field(default_factory=list)
     names: list = field(default_factory=list)
+    effort: list = field(default_factory=list)
 
     def fix(self, H) -> None:
         self.pending = self.pending @ np.asarray(H, dtype=float)
 
-    def joint(self, jtype: str, axis, offset=0.0, limits=None, velocity=None, acceleration=None, name=None):
+    def joint(self, jtype: str, axis, offset=0.0, limits=None, velocity=None, acceleration=None, name=None,
+              effort=None):
         Q = np.eye(4)
         Q[:3, :3] = tf.rotation_z_to(axis)
         self.fixed.append(self.pending @ Q)
@@ -111,13 +116,15 @@ class _Builder:
         self.velocity.append(np.nan if velocity is None else velocity)
         self.acceleration.append(np.nan if acceleration is None else acceleration)
         self.names.append(name or f"j{len(self.types)}")
+        self.effort.append(np.nan if effort is None else effort)
 
     def build(self, source: str, mimic: dict | None = None) -> Chain:
         """``mimic``: joint name -> (master name, multiplier, offset) for coupled joints."""
         fixed = np.array(self.fixed + [self.pending])
         if not mimic:
             return Chain(fixed, tuple(self.types), np.array(self.offsets), np.array(self.lower), np.array(self.upper),
-                         np.array(self.velocity), np.array(self.acceleration), tuple(self.names), source)
+                         np.array(self.velocity), np.array(self.acceleration), tuple(self.names), source,
+                         effort=np.array(self.effort))
         free = [i for i, n in enumerate(self.names) if n not in mimic]
         col = {self.names[i]: k for k, i in enumerate(free)}
         E = np.zeros((len(self.names), len(free)))
@@ -134,7 +141,7 @@ class _Builder:
         pick = lambda arr: np.array([arr[i] for i in free])  # noqa: E731
         return Chain(fixed, tuple(self.types), np.array(self.offsets), pick(self.lower), pick(self.upper),
                      pick(self.velocity), pick(self.acceleration), tuple(self.names[i] for i in free), source,
-                     E, c)
+                     E, c, pick(self.effort))
 
 
 def chain_from_vectors(joints, end=(0.0, 0.0, 0.0), flange=None) -> Chain:
@@ -148,7 +155,7 @@ def chain_from_vectors(joints, end=(0.0, 0.0, 0.0), flange=None) -> Chain:
     for j in joints:
         g = _getter(j)
         b.fix(tf.trans(g("b", (0.0, 0.0, 0.0))))
-        b.joint(g("type"), g("e"), 0.0, g("limits"), g("velocity"), g("acceleration"), g("name"))
+        b.joint(g("type"), g("e"), 0.0, g("limits"), g("velocity"), g("acceleration"), g("name"), g("effort"))
     b.fix(tf.trans(end))
     if flange is not None:
         b.fix(flange)
@@ -170,15 +177,15 @@ def chain_from_dh(joints, convention: str = "standard", flange=None) -> Chain:
     for j in joints:
         g = _getter(j)
         jtype, d, a, alpha, theta, off = g("type"), g("d", 0.0), g("a", 0.0), g("alpha", 0.0), g("theta", 0.0), g("offset", 0.0)
-        lim, vel, acc, name = g("limits"), g("velocity"), g("acceleration"), g("name")
+        lim, vel, acc, name, eff = g("limits"), g("velocity"), g("acceleration"), g("name"), g("effort")
         if convention == "modified":
             b.fix(tf.rot_x(alpha) @ tf.trans([a, 0.0, 0.0]))
         if jtype == REVOLUTE:
-            b.joint(REVOLUTE, z, off, lim, vel, acc, name)
+            b.joint(REVOLUTE, z, off, lim, vel, acc, name, eff)
             b.fix(tf.trans([0.0, 0.0, d]))
         else:
             b.fix(tf.rot_z(theta) @ tf.trans([0.0, 0.0, d]))
-            b.joint(PRISMATIC, z, off, lim, vel, acc, name)
+            b.joint(PRISMATIC, z, off, lim, vel, acc, name, eff)
         if convention == "standard":
             b.fix(tf.trans([a, 0.0, 0.0]) @ tf.rot_x(alpha))
     if flange is not None:
@@ -199,7 +206,7 @@ def chain_from_axes(elements, source: str = "axes", mimic: dict | None = None) -
             b.fix(item)
         else:
             b.joint(item["type"], item["axis"], item.get("offset", 0.0), item.get("limits"),
-                    item.get("velocity"), item.get("acceleration"), item.get("name"))
+                    item.get("velocity"), item.get("acceleration"), item.get("name"), item.get("effort"))
     return b.build(source, mimic)
 
 

@@ -104,11 +104,14 @@ def chain_from_urdf(path: str, base_link: str, tip_link: str, package_dirs=()):
         if joint.limit is not None and joint.type != "continuous":
             if joint.limit.lower is not None and joint.limit.upper is not None:
                 limits = (float(joint.limit.lower), float(joint.limit.upper))
+        eff = None
         if joint.limit is not None and joint.limit.velocity:
             vel = float(joint.limit.velocity)
+        if joint.limit is not None and joint.limit.effort:
+            eff = float(joint.limit.effort)
         axis = np.asarray(joint.axis if joint.axis is not None else (1.0, 0.0, 0.0), dtype=float)
         elements.append(("joint", {"type": "R" if joint.type != "prismatic" else "T", "axis": axis,
-                                   "limits": limits, "velocity": vel, "name": joint.name}))
+                                   "limits": limits, "velocity": vel, "effort": eff, "name": joint.name}))
     try:
         return chain_from_axes(elements, source="urdf", mimic=mimic)
     except ValueError as exc:

@@ -45,6 +45,17 @@ def _cell(rel, base, tip):
             f"tip_link: {tip}, package_dirs: [{ROBOTS}]}}\n")
 
 
+def test_limits_velocity_and_effort_come_from_the_urdf():
+    from cellplan.urdf import chain_from_urdf
+
+    path = str(ROBOTS / URDFS["ur5"][0])
+    ch = chain_from_urdf(path, "base_link", "tool0")
+    assert ch.names[0] == "shoulder_pan_joint"
+    np.testing.assert_allclose(ch.lower[2], -np.pi, atol=1e-9)  # elbow ±180°
+    np.testing.assert_allclose(ch.velocity[:3], 3.15)
+    np.testing.assert_allclose(ch.effort[:3], [150.0, 150.0, 150.0])
+
+
 def test_urdf_cell_validates_and_warns_about_missing_visual_meshes():
     # the UR10 package ships collision meshes only, on purpose
     res = parse_cell(_cell(URDFS["ur10"][0], "base_link", "tool0"))
