@@ -1,0 +1,252 @@
+"""Assembly plans: JSON, text (four notations of a sequence, a Gantt table), graph exports and figures."""
+
+from __future__ import annotations
+
+import json
+
+from .text import fmt, table
+
+
+def _parts(p, m):
+    return p.names(m)
+
+
+def _task(p, a, b):
+    return {"tasks": [_parts(p, a), _parts(p, b)], "connections": [p.conns[k].name for k in p.crossing(a, b)]}
+
+
+def plan_json(pl, robots: int) -> dict:
+    p = pl.problem
+    out = {
+        "product": p.name,
+        "method": pl.method,
+        "parts": p.parts,
+        "connections": [{"name": c.name, "parts": [p.parts[c.a], p.parts[c.b]], "kind": c.kind, "dof": c.dof,
+                         "cost": c.cost, "duration_s": c.duration,
+                         "free": None if c.free is None else [list(v) for v in c.free]} for c in p.conns],
+        "counts": {k: v for k, v in pl.counts.items()},
+        "best_tree": {"cost": pl.best_tree_cost, "tasks": [_task(p, a, b) for a, b in pl.best_tree.tasks()]},
+        "best": [{"cost": c, "tasks": [[_parts(p, a), _parts(p, b)] for a, b in seq],
+                  "connections": [[p.conns[k].name for k in p.crossing(a, b)] for a, b in seq]}
+                 for c, seq in pl.sequences],
+        "best_source": pl.sequences_source,
+        "lower_bound": pl.lower_bound,
+        "notes": pl.notes,
+    }
+    for key in ("subassemblies", "states", "states_on_paths", "directed_edges", "sequences", "trees", "hyperarcs"):
+        out.setdefault(key, pl.counts.get(key))
+    g = pl.and_or
+    if g is not None and len(g.arcs) <= 5000:
+        nodes = sorted(set(g.arcs) | {1 << i for i in range(p.n)}, key=lambda m: (-bin(m).count("1"), m))
+        out["subassemblies"] = [_parts(p, m) for m in nodes]
+        out["hyperarcs"] = [{"from": _parts(p, S), "to": [_parts(p, a), _parts(p, b)],
+                             "connections": [p.conns[k].name for k in p.crossing(a, b)]}
+                            for S in nodes for a, b in g.arcs.get(S, ())]
+    sg = pl.states
+    if sg is not None and len(sg.states) <= 5000:
+        out["states"] = [[_parts(p, B) for B in s] for s in sg.states]
+        out["states_on_paths"] = [[_parts(p, B) for B in s] for s in sg.on_paths]
+        out["directed_edges"] = [{"from": [_parts(p, B) for B in s], "to": [_parts(p, B) for B in t],
+                                  "task": [_parts(p, a), _parts(p, b)]}
+                                 for s, outs in sg.edges.items() for t, (a, b) in outs]
+    if pl.schedule is not None:
+        s = pl.schedule
+        out["schedule"] = {"robots": s.robots, "makespan": s.makespan, "makespan_one_robot": s.single_robot,
+                           "gain": s.gain,
+                           "tasks": [{"task": i + 1, "parts": [_parts(p, a), _parts(p, b)], "robot": r + 1,
+                                      "start": st, "end": en} for i, (a, b), r, st, en in s.tasks],
+                           "simultaneous": _simultaneous(s)}
+    return out
+
+
+def _simultaneous(s):
+    pairs = []
+    for x in s.tasks:
+        for y in s.tasks:
+            if x[0] < y[0] and x[3] < y[4] - 1e-12 and y[3] < x[4] - 1e-12:
+                pairs.append([x[0] + 1, y[0] + 1])
+    return pairs
+
+
+def _set(p, m):
+    return "{" + ", ".join(_parts(p, m)) + "}"
+
+
+def plan_text(pl) -> str:
+    p = pl.problem
+    c = pl.counts
+    lines = [f"product {p.name}: {p.n} parts, {len(p.conns)} connections ({pl.method})"]
+    rows = []
+    for key, label in (("subassemblies", "feasible subassemblies (AND/OR nodes)"), ("hyperarcs", "AND/OR hyperarcs"),
+                       ("states", "assembly states"), ("states_on_paths", "states on complete sequences"),
+                       ("directed_edges", "directed-graph edges"), ("sequences", "assembly sequences"),
+                       ("trees", "assembly trees")):
+        v = c.get(key)
+        rows.append([label, "—" if v is None else (f"{v:,}" if v < 10 ** 15 else f"{v:.4e} ({len(str(v))} digits)")])
+    lines.append(table(["count", "value"], rows, "lr"))
+    if c.get("source"):
+        lines.append(f"  ({c['source']} where not enumerated)")
+    cost, seq = pl.sequences[0]
+    lines.append("")
+    lines.append(f"best sequence (cost {fmt(cost, 2)}, {pl.sequences_source}):")
+    lines.append("  1. tasks:")
+    for i, (a, b) in enumerate(seq, 1):
+        made = ", ".join(p.conns[k].name for k in p.crossing(a, b))
+        lines.append(f"     {i}. join {_set(p, a)} + {_set(p, b)}  (makes {made})")
+    est = [False] * len(p.conns)
+    state = [1 << i for i in range(p.n)]
+    vectors, states = ["".join("1" if e else "0" for e in est)], [" ".join(_set(p, B) for B in state)]
+    sets = []
+    for a, b in seq:
+        made = p.crossing(a, b)
+        for k in made:
+            est[k] = True
+        state = [B for B in state if B not in (a, b)] + [a | b]
+        vectors.append("".join("1" if e else "0" for e in est))
+        states.append(" ".join(_set(p, B) for B in sorted(state)))
+        sets.append("{" + ", ".join(p.conns[k].name for k in made) + "}")
+    lines.append(f"  2. binary vectors over ({', '.join(cn.name for cn in p.conns)}): " + " → ".join(vectors))
+    lines.append("  3. states: " + "  →  ".join(f"[{s}]" for s in states))
+    lines.append("  4. connection sets: (" + ", ".join(sets) + ")")
+    if len(pl.sequences) > 1:
+        lines.append("")
+        lines.append("next best sequences:")
+        for k, (cst, sq) in enumerate(pl.sequences[1:], 2):
+            lines.append(f"  {k}. cost {fmt(cst, 2)}: " + " → ".join(
+                "{" + ", ".join(p.conns[j].name for j in p.crossing(a, b)) + "}" for a, b in sq))
+    lines.append("")
+    lines.append(f"best assembly tree: cost {fmt(pl.best_tree_cost, 2)}")
+    if pl.lower_bound is not None:
+        lines.append(f"  lower bound {fmt(pl.lower_bound, 2)} (gap {fmt(pl.best_tree_cost - pl.lower_bound, 2)})")
+    s = pl.schedule
+    if s is not None:
+        lines.append("")
+        lines.append(f"schedule on {s.robots} robot(s): makespan {fmt(s.makespan, 2)} s "
+                     f"(one robot {fmt(s.single_robot, 2)} s, gain {fmt(s.gain, 2)} s)")
+        rows = []
+        span = max(s.makespan, 1e-9)
+        for i, (a, b), r, st, en in s.tasks:
+            bar = " " * int(round(st / span * 30)) + "#" * max(1, int(round((en - st) / span * 30)))
+            rows.append([i + 1, f"R{r + 1}", fmt(st, 2), fmt(en, 2), f"{_set(p, a)} + {_set(p, b)}", bar])
+        lines.append(table(["task", "robot", "start s", "end s", "joins", "gantt"], rows, "llrrll"))
+        sim = _simultaneous(s)
+        if sim:
+            lines.append("  simultaneous: " + ", ".join(f"{x} ‖ {y}" for x, y in sim))
+    for n in pl.notes:
+        lines.append(f"note: {n}")
+    return "\n".join(lines)
+
+
+# --------------------------------------------------------------------------- #
+# graphs for export and figures
+
+
+def graph(pl, which: str):
+    """A networkx graph of the connections, the directed graph of states, or the AND/OR graph."""
+    import networkx as nx
+
+    p = pl.problem
+    if which == "connections":
+        G = nx.Graph(name=f"{p.name}: graph of connections")
+        for name in p.parts:
+            G.add_node(name, label=name)
+        for c in p.conns:
+            G.add_edge(p.parts[c.a], p.parts[c.b], label=f"{c.name} {c.kind}", name=c.name, kind=c.kind,
+                       dof=c.dof, cost=c.cost)
+        return G
+    if which == "directed":
+        sg = pl.states
+        if sg is None:
+            raise ValueError("the directed graph of states was not built (too large)")
+        G = nx.DiGraph(name=f"{p.name}: directed graph of assembly states")
+
+        def lab(s):
+            return " ".join(_set(p, B) for B in s)
+
+        for s in sg.on_paths:
+            G.add_node(lab(s), label=lab(s), blocks=len(s))
+        for s, outs in sg.edges.items():
+            for t, (a, b) in outs:
+                made = ",".join(p.conns[k].name for k in p.crossing(a, b))
+                G.add_edge(lab(t), lab(s), label=made)  # assembly direction: from parts towards the product
+        return G
+    if which == "andor":
+        g = pl.and_or
+        if g is None:
+            raise ValueError("the AND/OR graph was not built explicitly (too large, or vectorised)")
+        G = nx.DiGraph(name=f"{p.name}: AND/OR graph")
+        nodes = set(g.arcs) | {1 << i for i in range(p.n)}
+        for m in nodes:
+            G.add_node(_set(p, m), label=_set(p, m), kind="subassembly", size=bin(m).count("1"))
+        for S, arcs in g.arcs.items():
+            for k, (a, b) in enumerate(arcs):
+                h = f"{_set(p, S)}#{k + 1}"
+                made = ",".join(p.conns[j].name for j in p.crossing(a, b))
+                G.add_node(h, label=made, kind="hyperarc", size=bin(S).count("1") - 0.5)
+                G.add_edge(_set(p, S), h)
+                G.add_edge(h, _set(p, a))
+                G.add_edge(h, _set(p, b))
+        return G
+    raise ValueError(f"unknown graph {which!r}")
+
+
+def export(G, fmt_: str) -> str:
+    import networkx as nx
+
+    if fmt_ == "graphml":
+        return "\n".join(nx.generate_graphml(G))
+    if fmt_ == "json":
+        return json.dumps(nx.node_link_data(G, edges="edges"), indent=2)
+    if fmt_ == "dot":
+        directed = G.is_directed()
+        out = [f"{'digraph' if directed else 'graph'} G {{", f'  label="{_q(G.graph.get("name", ""))}";',
+               "  node [shape=box, fontsize=10];"]
+        ids = {n: f"n{i}" for i, n in enumerate(G.nodes)}
+        for n, d in G.nodes(data=True):
+            shape = ', shape=point' if d.get("kind") == "hyperarc" else ""
+            out.append(f'  {ids[n]} [label="{_q(str(d.get("label", n)))}"{shape}];')
+        arrow = "->" if directed else "--"
+        for a, b, d in G.edges(data=True):
+            lab = f' [label="{_q(str(d["label"]))}"]' if "label" in d else ""
+            out.append(f"  {ids[a]} {arrow} {ids[b]}{lab};")
+        out.append("}")
+        return "\n".join(out)
+    raise ValueError(fmt_)
+
+
+def _q(s: str) -> str:
+    return s.replace("\\", "\\\\").replace('"', '\\"')
+
+
+def figure(G, which: str):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    matplotlib.rcParams["svg.hashsalt"] = "cellplan"
+    import matplotlib.pyplot as plt
+    import networkx as nx
+
+    fig, ax = plt.subplots(figsize=(11, 7))
+    if which == "connections":
+        pos = nx.spring_layout(G, seed=1)
+        nx.draw_networkx(G, pos, ax=ax, node_color="#9ecae1", node_size=1200, font_size=9)
+        nx.draw_networkx_edge_labels(G, pos, nx.get_edge_attributes(G, "label"), ax=ax, font_size=7)
+    else:
+        key = "blocks" if which == "directed" else "size"
+        layers = {}
+        for n, d in G.nodes(data=True):
+            layers.setdefault(d.get(key, 0), []).append(n)
+        pos = {}
+        for lvl, (k, ns) in enumerate(sorted(layers.items(), reverse=(which == "andor"))):
+            for i, n in enumerate(sorted(ns)):
+                pos[n] = ((i + 1) / (len(ns) + 1), -lvl)
+        colours = ["#fdae6b" if G.nodes[n].get("kind") == "hyperarc" else "#9ecae1" for n in G.nodes]
+        sizes = [40 if G.nodes[n].get("kind") == "hyperarc" else 500 for n in G.nodes]
+        nx.draw_networkx_nodes(G, pos, ax=ax, node_color=colours, node_size=sizes)
+        nx.draw_networkx_edges(G, pos, ax=ax, arrows=G.is_directed(), arrowsize=8, width=0.6, alpha=0.6)
+        labels = {n: G.nodes[n].get("label", n) for n in G.nodes if G.nodes[n].get("kind") != "hyperarc"}
+        nx.draw_networkx_labels(G, pos, labels, ax=ax, font_size=6)
+    ax.set_title(G.graph.get("name", which))
+    ax.axis("off")
+    fig.tight_layout()
+    return fig
