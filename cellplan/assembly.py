@@ -112,7 +112,8 @@ class Problem:
         self.all_dirs = all_bits
         self.constrained = any(c.free is not None for c in self.conns) or bool(self.blocking) or bool(self.precedence)
         self.conn_bits = [(1 << c.a, 1 << c.b) for c in self.conns]
-        self.pen_cache: dict[int, float] = {}
+        self.constrained_bits = [(1 << c.a, 1 << c.b) for c in self.conns if c.free is not None]
+        self.in_cache: dict[int, tuple[float, float]] = {}
 
     # -- basic set functions ------------------------------------------------ #
 
@@ -139,19 +140,29 @@ class Problem:
     def crossing(self, S1: int, S2: int) -> list[int]:
         return [k for k, (ba, bb) in enumerate(self.conn_bits) if (ba & S1 and bb & S2) or (ba & S2 and bb & S1)]
 
+    def _inside_sums(self, S: int) -> tuple[float, float, float]:
+        """(cost, residual DOF, duration) summed over the connections inside S (cached)."""
+        v = self.in_cache.get(S)
+        if v is None:
+            if S & (S - 1) == 0:
+                v = (0.0, 0.0, 0.0)
+            else:
+                ks = self.inside(S)
+                v = (sum(self.conns[k].cost for k in ks), float(sum(self.conns[k].dof for k in ks)),
+                     sum(self.conns[k].duration for k in ks))
+            self.in_cache[S] = v
+        return v
+
     def penalty(self, S: int) -> float:
         """Stability penalty of subassembly S (0 for single parts)."""
-        p = self.pen_cache.get(S)
-        if p is None:
-            p = self.stability_weight * sum(self.conns[k].dof for k in self.inside(S)) if S & (S - 1) else 0.0
-            self.pen_cache[S] = p
-        return p
+        return self.stability_weight * self._inside_sums(S)[1]
 
     def task_cost(self, S1: int, S2: int) -> float:
-        return sum(self.conns[k].cost for k in self.crossing(S1, S2))
+        """Cost of the task joining S1 and S2: the connections it makes."""
+        return self._inside_sums(S1 | S2)[0] - self._inside_sums(S1)[0] - self._inside_sums(S2)[0]
 
     def task_duration(self, S1: int, S2: int) -> float:
-        return sum(self.conns[k].duration for k in self.crossing(S1, S2))
+        return self._inside_sums(S1 | S2)[2] - self._inside_sums(S1)[2] - self._inside_sums(S2)[2]
 
     def names(self, S: int) -> list[str]:
         return [self.parts[i] for i in range(self.n) if S >> i & 1]
@@ -174,6 +185,8 @@ class Problem:
         return allowed
 
     def split_feasible(self, S1: int, S2: int) -> bool:
+        if not self.constrained:
+            return True
         # with no constrained connection across the cut, only finitely many directions are blocked: free
         if self._any_constrained(S1, S2) and self.split_directions(S1, S2) == 0:
             return False
@@ -188,7 +201,10 @@ class Problem:
         return True
 
     def _any_constrained(self, S1, S2) -> bool:
-        return any(self.conns[k].free is not None for k in self.crossing(S1, S2))
+        for ba, bb in self.constrained_bits:
+            if (ba & S1 and bb & S2) or (ba & S2 and bb & S1):
+                return True
+        return False
 
     # -- enumeration ---------------------------------------------------------- #
 
@@ -215,8 +231,34 @@ class Problem:
             M ^= low
         return nb
 
+    @property
+    def acyclic(self) -> bool:
+        """True when the graph of connections is a tree (every split cuts exactly one connection)."""
+        if "_acyclic" not in self.__dict__:
+            pairs = {frozenset((c.a, c.b)) for c in self.conns}
+            self.__dict__["_acyclic"] = len(pairs) == len(self.conns) == self.n - 1 and self.connected(self.full)
+        return self.__dict__["_acyclic"]
+
+    def _component(self, start: int, S: int) -> int:
+        reach = frontier = start
+        while frontier:
+            frontier = self._nbrs(frontier) & S & ~reach
+            reach |= frontier
+        return reach
+
     def splits(self, S: int):
         """Feasible splits (S1, S2) of S, S1 holding S's lowest part."""
+        if self.acyclic:
+            low = S & -S
+            for ba, bb in self.conn_bits:
+                if ba & S and bb & S:
+                    T = self._component(ba, S & ~bb)
+                    R = S ^ T
+                    if not T & low:
+                        T, R = R, T
+                    if self.split_feasible(T, R):
+                        yield T, R
+            return
         v = (S & -S).bit_length() - 1
         for T in self.connected_subsets(S, v):
             if T == S:
@@ -765,9 +807,8 @@ def explain_infeasible(g: AndOr) -> dict:
         for k in p.crossing(T, R):
             c = p.conns[k]
             if c.free is not None:
-                side = "+" if T >> c.a & 1 else "-"
-                reasons.append(f"{c.name} ({p.parts[c.a]}–{p.parts[c.b]}) frees "
-                               + ", ".join(_dir_text(v) for v in c.free) + ("" if side == "+" else " (reversed)"))
+                reasons.append(f"{c.name}: {p.parts[c.a]} leaves {p.parts[c.b]} only along "
+                               + (", ".join(_dir_text(v) for v in c.free) or "no direction"))
         for bp, bq, ds in p.blocking:
             if (T >> bp & 1 and R >> bq & 1) or (T >> bq & 1 and R >> bp & 1):
                 reasons.append(f"blocking {p.parts[bp]} by {p.parts[bq]}: " + ", ".join(_dir_text(v) for v in ds))
@@ -897,20 +938,24 @@ def dense_exact(p: Problem, max_parts: int = 14) -> DenseResult:
     s1, s2, S = s1[order], s2[order], S[order]
     task = cost_in[S] - cost_in[s1] - cost_in[s2]
     best = np.where(size == 1, 0.0, np.inf)
+    inner = best.copy()  # best + own penalty: the cost of a subassembly used as an input
     trees = (size == 1).astype(np.int64)
     bounds = np.searchsorted(size[S], np.arange(2, n + 2))
     for k in range(2, n + 1):
         a, b = bounds[k - 2], bounds[k - 1]
-        cand = best[s1[a:b]] + pen[s1[a:b]] + best[s2[a:b]] + pen[s2[a:b]] + task[a:b]
-        np.minimum.at(best, S[a:b], cand)
-        np.add.at(trees, S[a:b], trees[s1[a:b]] * trees[s2[a:b]])
+        x1, x2, xs = s1[a:b], s2[a:b], S[a:b]
+        cand = inner[x1] + inner[x2] + task[a:b]
+        np.minimum.at(best, xs, cand)
+        np.add.at(trees, xs, trees[x1] * trees[x2])
+        layer = size == k
+        inner[layer] = best[layer] + pen[layer]
     full = M - 1
 
     def rebuild(m):
         if m & (m - 1) == 0:
             return Tree(int(m))
         sel = np.nonzero(S == m)[0]
-        cand = best[s1[sel]] + pen[s1[sel]] + best[s2[sel]] + pen[s2[sel]] + task[sel]
+        cand = inner[s1[sel]] + inner[s2[sel]] + task[sel]
         j = sel[int(np.argmin(cand))]
         return Tree(int(m), rebuild(int(s1[j])), rebuild(int(s2[j])))
 
@@ -954,12 +999,22 @@ def plan(p: Problem, robots: int = 1, best: int = 1, exact_limit: int = 2_000_00
     notes = []
     lower = None
     try:
-        if not p.constrained and p.n <= 14 and len(p.conns) > 2 * p.n:
+        path = _path_order(p) if p.n > 30 and not (p.blocking or p.precedence) else None
+        if path is not None:
+            d = chain_exact(p, path)
+            method = "exact (chain, vectorised)"
+            cost, tree = d.cost, d.tree
+            counts.update(subassemblies=d.subassemblies, hyperarcs=d.hyperarcs, trees=d.trees)
+        elif not p.constrained and p.n <= 14 and len(p.conns) > 2 * p.n:
             d = dense_exact(p)
             method = "exact (vectorised)"
             cost, tree = d.cost, d.tree
             counts.update(subassemblies=d.subassemblies, hyperarcs=d.hyperarcs, trees=d.trees)
         else:
+            if closed is not None and closed.get("hyperarcs", 0) > exact_limit:
+                raise TooLarge(f"{closed['hyperarcs']:,} hyperarcs (closed form)")
+            if closed is not None and "hyperarcs" not in closed and closed["subassemblies"] > exact_limit:
+                raise TooLarge(f"{closed['subassemblies']:,} subassemblies (closed form)")
             g = build_and_or(p, exact_limit)
             method = "exact"
             if not g.solvable(p.full):
@@ -967,14 +1022,15 @@ def plan(p: Problem, robots: int = 1, best: int = 1, exact_limit: int = 2_000_00
                 raise Infeasible(f"`{p.name}` cannot be assembled: subassembly {{{', '.join(expl['subassembly'])}}} "
                                  "cannot be split", expl)
             cost, tree = best_tree(g)
-            counts.update(subassemblies=len(g.arcs) + p.n, hyperarcs=g.hyperarc_count, trees=g.trees(p.full))
+            counts.update(subassemblies=len(set(g.arcs) | {1 << i for i in range(p.n)}), hyperarcs=g.hyperarc_count,
+                          trees=g.trees(p.full))
     except TooLarge as exc:
         method = "anytime"
         cost, tree, lower, restarts = anytime_tree(p, anytime_seconds)
         notes.append(f"beyond the exact limit ({exc}): randomised greedy search, {restarts} restarts in "
                      f"{anytime_seconds:g} s; lower bound {lower:g}")
     seqs, source = [], "exact"
-    if g is not None:
+    if g is not None and (closed is None or closed["states"] <= state_limit):
         try:
             sg = build_states(g, state_limit)
             counts.update(states=len(sg.states), states_on_paths=len(sg.on_paths), directed_edges=sg.edge_count,
@@ -998,3 +1054,81 @@ def plan(p: Problem, robots: int = 1, best: int = 1, exact_limit: int = 2_000_00
             sched = schedule_tree(p, tree, robots)
             notes.append("schedule of the best tree (the feasible trees are too many to try all)")
     return Plan(p, method, counts, g, sg, tree, cost, seqs, source, sched, lower, notes)
+
+
+def chain_exact(p: Problem, order: list[int]) -> DenseResult:
+    """Exact planning of a chain product (graph of connections a path) by interval dynamic programming,
+    vectorised over intervals of one length. Every split cuts one connection; a split is feasible when
+    that connection has a free direction (blocking pairs and precedence take the general planner)."""
+    if p.blocking or p.precedence:
+        raise TooLarge("the chain planner takes products without blocking pairs or precedence")
+    n = len(order)
+    pos = {v: i for i, v in enumerate(order)}
+    edge = [None] * (n - 1)
+    for k, c in enumerate(p.conns):
+        i, j = sorted((pos[c.a], pos[c.b]))
+        edge[i] = k
+    cost = np.array([p.conns[k].cost for k in edge])
+    dof = np.array([p.conns[k].dof for k in edge], dtype=float)
+    feas = np.array([p.conns[k].free is None or len(p.conns[k].free) > 0 for k in edge])
+    D = np.concatenate([[0.0], np.cumsum(dof)])  # D[j] - D[i]: DOF of edges i..j-1 (inside interval i..j)
+
+    def pen(i, j):  # arrays of interval ends, inclusive; 0 for single parts
+        return np.where(j > i, p.stability_weight * (D[j] - D[i]), 0.0)
+
+    best = np.full((n, n), np.inf)
+    arg = np.full((n, n), -1, dtype=np.int64)
+    best[np.arange(n), np.arange(n)] = 0.0
+    for L in range(2, n + 1):
+        i = np.arange(n - L + 1)[:, None]
+        j = i + L - 1
+        k = i + np.arange(L - 1)[None, :]
+        cand = (best[i, k] + pen(i, k) + best[k + 1, j] + pen(k + 1, j) + cost[k])
+        cand = np.where(feas[k], cand, np.inf)
+        a = np.argmin(cand, axis=1)
+        rows = np.arange(n - L + 1)
+        best[rows, rows + L - 1] = cand[rows, a]
+        arg[rows, rows + L - 1] = rows + a
+    if not np.isfinite(best[0, n - 1]):
+        bad = [p.conns[edge[k]].name for k in range(n - 1) if not feas[k]]
+        raise Infeasible(f"`{p.name}` cannot be assembled: connection(s) {', '.join(bad)} free no direction",
+                         {"subassembly": p.names(p.full), "splits": [{"parts": [], "blocked_by": bad}]})
+
+    def mask(i, j):
+        m = 0
+        for v in order[i:j + 1]:
+            m |= 1 << v
+        return m
+
+    def rebuild(i, j):
+        if i == j:
+            return Tree(mask(i, i))
+        k = int(arg[i, j])
+        return Tree(mask(i, j), rebuild(i, k), rebuild(k + 1, j))
+
+    import sys
+
+    old = sys.getrecursionlimit()
+    sys.setrecursionlimit(max(old, 4 * n + 1000))
+    try:
+        tree = rebuild(0, n - 1)
+    finally:
+        sys.setrecursionlimit(old)
+    if feas.all():
+        trees = math.comb(2 * (n - 1), n - 1) // n
+        subs = n * (n + 1) // 2
+        arcs = (n - 1) * n * (n + 1) // 6
+    else:
+        T = [[0] * n for _ in range(n)]
+        for v in range(n):
+            T[v][v] = 1
+        for L in range(2, n + 1):
+            for i0 in range(n - L + 1):
+                j0 = i0 + L - 1
+                T[i0][j0] = sum(T[i0][kk] * T[kk + 1][j0] for kk in range(i0, j0) if feas[kk])
+        trees = T[0][n - 1]
+        reach = [(i0, j0) for i0 in range(n) for j0 in range(i0, n)
+                 if (i0 == 0 or feas[i0 - 1]) and (j0 == n - 1 or feas[j0])]
+        subs = len(reach)
+        arcs = sum(int(feas[i0:j0].sum()) for i0, j0 in reach if j0 > i0)
+    return DenseResult(p, subs, arcs, trees, float(best[0, n - 1]), tree)

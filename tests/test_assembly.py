@@ -1,0 +1,293 @@
+"""Assembly planning (method.md §9): closed forms, the reference product by hand, brute force."""
+
+import itertools
+import json
+import math
+import random
+
+import pytest
+
+from cellplan import assembly as A
+from cellplan.model import load_cell
+
+from .conftest import CELLS
+
+
+def generated(n, edges, free=None, kind="plane"):
+    parts = [f"p{i}" for i in range(n)]
+    conns = [A.Conn(f"c{k + 1}", a, b, kind, A.RESIDUAL_DOF[kind], A.DEFAULT_COSTS[kind], A.DEFAULT_COSTS[kind],
+                    None if free is None else free[k]) for k, (a, b) in enumerate(edges)]
+    return A.Problem("gen", parts, conns)
+
+
+def dense(n):
+    return generated(n, list(itertools.combinations(range(n), 2)))
+
+
+def chain(n):
+    return generated(n, [(i, i + 1) for i in range(n - 1)])
+
+
+@pytest.mark.parametrize("n", [2, 3, 4, 5, 6, 7])
+def test_strongly_connected_closed_forms(n):
+    p = dense(n)
+    g = A.build_and_or(p)
+    sg = A.build_states(g)
+    assert len(g.arcs) + n == 2 ** n - 1  # AND/OR nodes incl. single parts
+    assert len(sg.states) == A.bell(n)  # every partition is a state
+    assert g.trees(p.full) == math.prod(range(1, 2 * n - 2, 2))  # (2n - 3)!!
+    assert sg.sequences() == math.factorial(n) * math.factorial(n - 1) // 2 ** (n - 1)
+    d = A.dense_exact(p)
+    assert (d.subassemblies, d.hyperarcs, d.trees) == (2 ** n - 1, g.hyperarc_count, g.trees(p.full))
+    assert d.cost == pytest.approx(A.best_tree(g)[0])
+    cf = A.closed_form_counts(p)
+    assert cf["states"] == A.bell(n) and cf["hyperarcs"] == g.hyperarc_count
+
+
+@pytest.mark.parametrize("n", [2, 3, 4, 5, 6, 8])
+def test_chain_closed_forms(n):
+    p = chain(n)
+    g = A.build_and_or(p)
+    sg = A.build_states(g)
+    assert len(g.arcs) + n == n * (n + 1) // 2
+    assert len(sg.states) == 2 ** (n - 1)
+    assert sg.sequences() == math.factorial(n - 1)
+    assert g.trees(p.full) == math.comb(2 * (n - 1), n - 1) // n  # Catalan(n - 1)
+    cf = A.closed_form_counts(p)
+    assert (cf["subassemblies"], cf["states"], cf["sequences"], cf["trees"], cf["hyperarcs"]) == (
+        n * (n + 1) // 2, 2 ** (n - 1), math.factorial(n - 1), g.trees(p.full), g.hyperarc_count)
+
+
+def test_counts_stay_exact_when_astronomical():
+    p = chain(200)
+    cf = A.closed_form_counts(p)
+    assert cf["states"] == 2 ** 199 and cf["sequences"] == math.factorial(199)
+    assert A.bell(30) == 846749014511809332450147
+    pl = A.plan(p)
+    assert pl.counts["subassemblies"] == 200 * 201 // 2 and pl.method.startswith("exact")
+    assert pl.counts["trees"] == math.comb(398, 199) // 200
+
+
+def reference():
+    cell = load_cell(CELLS / "scara_flashlight.yaml").cell
+    return A.problem_from_product(cell.products[0], cell)
+
+
+def test_reference_product_by_hand():
+    # Cup C, Stick S, Receptacle R, Bottom B; c1 C-S (+z), c2 C-R (+z), c3 S-R (±z), c4 B-S (-z), c5 B-R (-z).
+    # Splits of CSRB (S1 leaves S2): C|SRB along +z; B|CSR along -z; CS|RB along +z; CR|SB along +z.
+    # S|CRB is blocked (c1 needs -z, c4 needs +z), R|CSB too (c2 -z, c5 +z); C and B do not touch.
+    # SRB splits 3 ways (S|RB, R|SB, B|SR), CSR 3 ways (C|SR, S|CR, R|CS), every pair once.
+    # AND/OR nodes: CSRB, SRB, CSR, CS, CR, SR, SB, RB and the 4 parts = 12; hyperarcs 4 + 3 + 3 + 5 = 15.
+    # Trees: C|SRB 3 + B|CSR 3 + CS|RB 1 + CR|SB 1 = 8.
+    # States: [CSRB]; [C,SRB] [B,CSR] [CS,RB] [CR,SB]; [C,S,RB] [C,R,SB] [B,C,SR] [B,S,CR] [B,R,CS]; singles = 11.
+    # Edges 4 + (3 + 3 + 2 + 2) + 5 = 19; sequences 3 + 3 + 2 + 2 = 10.
+    p = reference()
+    g = A.build_and_or(p)
+    sg = A.build_states(g)
+    assert len(g.arcs) + p.n == 12 and g.hyperarc_count == 15 and g.trees(p.full) == 8
+    assert len(sg.states) == 11 and len(sg.on_paths) == 11 and sg.edge_count == 19 and sg.sequences() == 10
+    full_splits = {frozenset((tuple(p.names(a)), tuple(p.names(b)))) for a, b in g.arcs[p.full]}
+    assert full_splits == {frozenset(x) for x in [(("cup",), ("stick", "receptacle", "bottom")),
+                                                  (("bottom",), ("cup", "stick", "receptacle")),
+                                                  (("cup", "stick"), ("receptacle", "bottom")),
+                                                  (("cup", "receptacle"), ("stick", "bottom"))]}
+    # method.md's sequence: screw cup to receptacle, insert stick, screw bottom = ({c2}, {c1, c3}, {c4, c5})
+    seqs = _all_sequences(sg)
+    as_sets = {tuple(frozenset(p.conns[k].name for k in p.crossing(a, b)) for a, b in s) for s in seqs}
+    assert (frozenset({"c2"}), frozenset({"c1", "c3"}), frozenset({"c4", "c5"})) in as_sets
+
+
+def _all_sequences(sg):
+    """Every complete sequence by depth-first search (assembly order)."""
+    p = sg.problem
+    final = tuple(sorted(1 << i for i in range(p.n)))
+    out = []
+
+    def walk(s, path):
+        if s == final:
+            out.append(list(reversed(path)))
+            return
+        for t, ab in sg.edges.get(s, ()):
+            walk(t, path + [ab])
+
+    walk((p.full,), [])
+    return out
+
+
+def _all_trees(g):
+    return list(A.iter_trees(g, g.problem.full, 10 ** 6))
+
+
+def random_product(seed, max_parts=6):
+    rnd = random.Random(seed)
+    n = rnd.randint(3, max_parts)
+    edges = [(i, rnd.randrange(i)) for i in range(1, n)]  # spanning tree
+    for a, b in itertools.combinations(range(n), 2):
+        if (a, b) not in edges and (b, a) not in edges and rnd.random() < 0.35:
+            edges.append((a, b))
+    kinds = list(A.DEFAULT_COSTS)
+    dirs = [(0, 0, 1), (0, 0, -1), (1, 0, 0)]
+    conns = []
+    for k, (a, b) in enumerate(edges):
+        kind = rnd.choice(kinds)
+        free = None if rnd.random() < 0.4 else tuple(rnd.sample(dirs, rnd.randint(1, 2)))
+        conns.append(A.Conn(f"c{k + 1}", a, b, kind, A.RESIDUAL_DOF[kind], rnd.randint(1, 6), rnd.randint(1, 5), free))
+    return A.Problem(f"r{seed}", [f"p{i}" for i in range(n)], conns)
+
+
+@pytest.mark.parametrize("seed", range(25))
+def test_best_costs_equal_brute_force(seed):
+    p = random_product(seed)
+    g = A.build_and_or(p)
+    if not g.solvable(p.full):
+        with pytest.raises(A.Infeasible):
+            A.plan(p)
+        return
+    trees = _all_trees(g)
+    assert len(trees) == g.trees(p.full)
+    cost, _ = A.best_tree(g)
+    assert cost == pytest.approx(min(A.tree_cost(p, t) for t in trees))
+    sg = A.build_states(g)
+    seqs = _all_sequences(sg)
+    assert len(seqs) == sg.sequences()
+    costs = sorted(A.sequence_cost(p, s) for s in seqs)
+    best = A.best_sequences(sg, 3)
+    assert [c for c, _ in best] == pytest.approx(costs[:3])
+    for c, s in best:
+        assert A.sequence_cost(p, s) == pytest.approx(c)
+
+
+def _brute_makespan(p, tree, robots):
+    tasks = tree.tasks()
+    dur = [p.task_duration(a, b) for a, b in tasks]
+    node = {a | b: i for i, (a, b) in enumerate(tasks)}
+    preds = [[node[x] for x in t if x in node] for t in tasks]
+    best = math.inf
+    for perm in itertools.permutations(range(len(tasks))):
+        pos = {t: k for k, t in enumerate(perm)}
+        if any(pos[j] > pos[i] for i in perm for j in preds[i]):
+            continue
+        for assign in itertools.product(range(robots), repeat=len(tasks)):
+            free = [0.0] * robots
+            end = {}
+            for i in perm:
+                s = max([free[assign[i]]] + [end[j] for j in preds[i]])
+                end[i] = s + dur[i]
+                free[assign[i]] = end[i]
+            best = min(best, max(end.values()))
+    return best
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_schedule_equals_brute_force(seed):
+    k = 0
+    while True:  # the first feasible random product of at most 5 parts from this seed
+        p = random_product(100 + 37 * seed + k, max_parts=5)
+        g = A.build_and_or(p)
+        if g.solvable(p.full):
+            break
+        k += 1
+    trees = _all_trees(g)
+    for robots in (2, 3):
+        sched, tree = A.best_schedule(p, g, robots)
+        brute = min(_brute_makespan(p, t, robots) for t in trees)
+        assert sched.makespan == pytest.approx(brute)
+        # every task starts after the tasks that built its inputs, one task at a time per robot
+        by_robot = {}
+        ends = {}
+        for i, (a, b), r, s, e in sched.tasks:
+            ends[a | b] = e
+            by_robot.setdefault(r, []).append((s, e))
+        for i, (a, b), r, s, e in sched.tasks:
+            for x in (a, b):
+                if x in ends:
+                    assert s >= ends[x] - 1e-9
+        for iv in by_robot.values():
+            iv.sort()
+            assert all(x[1] <= y[0] + 1e-9 for x, y in zip(iv, iv[1:]))
+
+
+def test_precedence_and_blocking_change_the_plan():
+    p = chain(3)
+    base = A.build_and_or(p).trees(p.full)
+    q = A.Problem("prec", p.parts, p.conns, precedence=[(1, 0)])  # c2 before c1
+    g = A.build_and_or(q)
+    for t in A.iter_trees(g, q.full, 100):
+        order = [set(q.crossing(a, b)) for a, b in t.tasks()]
+        assert order.index({1}) < order.index({0})
+    assert g.trees(q.full) < base
+    r = A.Problem("blk", p.parts, [A.Conn(c.name, c.a, c.b, c.kind, c.dof, c.cost, c.duration, ((0, 0, 1),))
+                                   for c in p.conns], blocking=[(0, 1, ((0, 0, 1),))])
+    assert A.build_and_or(r).trees(r.full) < base
+
+
+def test_infeasible_product_exits_1_and_says_why(run):
+    r = run("assembly", CELLS / "invalid_product.yaml", "--json")
+    assert r.exit_code == 1
+    data = json.loads(r.output)
+    assert data["feasible"] is False
+    assert set(data["explanation"]["subassembly"]) == {"cap", "pin", "base"}
+    reasons = " ".join(x for s in data["explanation"]["splits"] for x in s["blocked_by"])
+    assert "c1" in reasons and "c2" in reasons
+    r = run("assembly", CELLS / "invalid_product.yaml")
+    assert r.exit_code == 1 and "NOT FEASIBLE" in r.output
+
+
+def test_cli_json_keys_and_exports(run, tmp_path):
+    r = run("assembly", CELLS / "scara_flashlight.yaml", "--robots", "2", "--best", "2", "--json")
+    assert r.exit_code == 0, r.output
+    d = json.loads(r.output)
+    for key in ("product", "parts", "connections", "subassemblies", "hyperarcs", "states", "states_on_paths",
+                "directed_edges", "sequences", "trees", "best", "schedule"):
+        assert key in d, key
+    assert len(d["subassemblies"]) == 12 and len(d["states"]) == 11 and d["counts"]["sequences"] == 10
+    assert d["best"][0]["cost"] == pytest.approx(15.5) and len(d["best"]) == 2
+    assert d["schedule"]["robots"] == 2 and d["schedule"]["makespan"] < d["schedule"]["makespan_one_robot"]
+    for fmt in ("graphml", "dot", "json"):
+        out = tmp_path / f"g.{fmt}"
+        assert run("assembly", CELLS / "scara_flashlight.yaml", "--export", fmt, "-o", out).exit_code == 0
+        text = out.read_text()
+        assert "{cup, receptacle}" in text
+    import networkx as nx
+
+    G = nx.read_graphml(tmp_path / "g.graphml")
+    assert sum(1 for _, k in G.nodes(data="kind") if k == "subassembly") == 12
+    for kind in ("connections", "directed", "andor"):
+        png = tmp_path / f"{kind}.png"
+        assert run("assembly", CELLS / "scara_flashlight.yaml", "--plot", kind, "-o", png).exit_code == 0
+        assert png.read_bytes()[:4] == b"\x89PNG"
+    assert run("assembly", CELLS / "scara_flashlight.yaml", "--plot", "andor").exit_code == 2
+
+
+def test_anytime_search_beyond_the_exact_limit():
+    p = dense(20)
+    pl = A.plan(p, anytime_seconds=1.0, exact_limit=10_000)
+    assert pl.method == "anytime" and pl.lower_bound is not None
+    assert pl.best_tree_cost >= pl.lower_bound
+    assert pl.counts["states"] == A.bell(20) and pl.counts["subassemblies"] == 2 ** 20 - 1
+    tasks = pl.best_tree.tasks()
+    assert len(tasks) == 19
+    assert A.tree_cost(p, pl.best_tree) == pytest.approx(pl.best_tree_cost)
+
+
+@pytest.mark.parametrize("n,blocked", [(6, None), (9, 3), (12, None), (12, 5)])
+def test_chain_planner_equals_the_general_one(n, blocked):
+    free = [((0, 0, 1),)] * (n - 1)
+    if blocked is not None:
+        free[blocked] = ()  # this connection frees no direction: the chain cannot be split there
+    kinds = ["plane", "screw", "cylindrical", "snap"]
+    conns = [A.Conn(f"c{k + 1}", k, k + 1, kinds[k % 4], A.RESIDUAL_DOF[kinds[k % 4]], 1 + k % 3, 1.0, free[k])
+             for k in range(n - 1)]
+    p = A.Problem("chain", [f"p{i}" for i in range(n)], conns)
+    order = A._path_order(p)
+    if blocked is not None:
+        with pytest.raises(A.Infeasible):
+            A.chain_exact(p, order)
+        return
+    d = A.chain_exact(p, order)
+    g = A.build_and_or(p)
+    cost, _ = A.best_tree(g)
+    assert d.cost == pytest.approx(cost)
+    assert (d.subassemblies, d.hyperarcs, d.trees) == (len(g.arcs) + n, g.hyperarc_count, g.trees(p.full))
+    assert A.tree_cost(p, d.tree) == pytest.approx(d.cost)
