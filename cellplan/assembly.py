@@ -828,8 +828,10 @@ def _dir_text(v) -> str:
     return "[" + ", ".join(f"{x:.3g}" for x in v) + "]"
 
 
-def anytime_tree(p: Problem, seconds: float = 2.0, seed: int = 0) -> tuple[float, Tree, float, int]:
-    """A feasible tree found by randomised greedy top-down splitting within ``seconds``.
+def anytime_tree(p: Problem, seconds: float = 10.0, seed: int = 0, restarts_max: int = 20
+                 ) -> tuple[float, Tree, float, int]:
+    """A feasible tree by greedy top-down splitting, then ``restarts_max`` randomised restarts (fixed
+    seed: the same product gives the same plan), stopping early at ``seconds``.
 
     Returns (cost, tree, lower bound, restarts). The lower bound: every tree makes
     every connection once (the sum of the task costs) and has n - 2 intermediate
@@ -842,7 +844,7 @@ def anytime_tree(p: Problem, seconds: float = 2.0, seed: int = 0) -> tuple[float
     best = (math.inf, None)
     deadline = time.perf_counter() + seconds
     restarts = 0
-    while restarts == 0 or time.perf_counter() < deadline:
+    while restarts == 0 or (restarts < restarts_max and time.perf_counter() < deadline):
         restarts += 1
         greedy = restarts == 1
         t = _greedy_split(p, p.full, rng, greedy, deadline)
@@ -983,7 +985,7 @@ class Plan:
 
 
 def plan(p: Problem, robots: int = 1, best: int = 1, exact_limit: int = 2_000_000, state_limit: int = 200_000,
-         anytime_seconds: float = 2.0, tree_limit: int = 2000) -> Plan:
+         anytime_seconds: float = 10.0, tree_limit: int = 2000) -> Plan:
     """Plan a product: counts, best tree, K best sequences and a schedule on ``robots`` robots.
 
     Raises :class:`Infeasible` when no assembly exists.
@@ -1026,9 +1028,12 @@ def plan(p: Problem, robots: int = 1, best: int = 1, exact_limit: int = 2_000_00
                           trees=g.trees(p.full))
     except TooLarge as exc:
         method = "anytime"
+        t0 = time.perf_counter()
         cost, tree, lower, restarts = anytime_tree(p, anytime_seconds)
-        notes.append(f"beyond the exact limit ({exc}): randomised greedy search, {restarts} restarts in "
-                     f"{anytime_seconds:g} s; lower bound {lower:g}")
+        cut = " (stopped by the time limit: a faster machine may find more)" if \
+            time.perf_counter() - t0 >= anytime_seconds else ""
+        notes.append(f"beyond the exact limit ({exc}): greedy search and {restarts - 1} randomised restarts"
+                     f"{cut}; lower bound {lower:g}")
     seqs, source = [], "exact"
     if g is not None and (closed is None or closed["states"] <= state_limit):
         try:

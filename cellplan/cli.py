@@ -422,7 +422,7 @@ def reach(cell_file, robot, use_ws, resolution, as_json):
 @click.option("--stability", type=float, default=0.5, show_default=True, help="Penalty per residual DOF.")
 @click.option("--gripper-change", type=float, default=0.0, show_default=True, help="Cost of a gripper change.")
 @click.option("--robot-change", type=float, default=0.0, show_default=True, help="Cost of a robot change.")
-@click.option("--seconds", type=float, default=2.0, show_default=True, help="Time budget beyond the exact limit.")
+@click.option("--seconds", type=float, default=10.0, show_default=True, help="Time cap of the search beyond the exact limit.")
 @click.option("--json", "as_json", is_flag=True, help="Print JSON.")
 @command
 def assembly(cell_file, product, robots, best_k, export_fmt, plot_kind, graph_kind, output, stability,
