@@ -484,6 +484,308 @@ def assembly(cell_file, product, robots, best_k, export_fmt, plot_kind, graph_ki
     return EXIT_OK
 
 
+def _load_yaml_mapping(path: str, what: str) -> dict:
+    from .errors import InputError
+    from .yamlio import load
+
+    doc = load(path)
+    if doc.findings:
+        raise InputError(f"{path}: {what} has errors", doc.findings)
+    if not isinstance(doc.data, dict):
+        raise InputError(f"{path}:1:1: {what} must be a mapping of keys to values")
+    return doc.data
+
+
+def _template(path):
+    from pathlib import Path
+
+    if path is None:
+        path = Path(__file__).resolve().parents[1] / "templates" / "reports" / "default.yaml"
+        if not path.is_file():
+            return {}
+    return _load_yaml_mapping(str(path), "report template")
+
+
+@cli.group()
+def iso9283():
+    """ISO 9283 acceptance test: plan the test poses, evaluate tracker measurements."""
+
+
+@iso9283.command("plan")
+@click.argument("cell_file", metavar="CELL", type=click.Path(dir_okay=False))
+@click.option("--robot", help="Robot name (default: the only robot).")
+@click.option("--centre", help="Cube centre x,y,z in the world frame (cell units); default: the cell's task points.")
+@click.option("--rpy", default="180,0,0", show_default=True, help="Tool orientation at the test poses (base frame, deg).")
+@click.option("--csv", "csv_file", type=click.Path(dir_okay=False), help="Write the command sequence as CSV.")
+@click.option("--json", "as_json", is_flag=True, help="Print JSON.")
+@command
+def iso9283_plan(cell_file, robot, centre, rpy, csv_file, as_json):
+    """The largest test cube in the workspace, the measuring plane, P1-P5 and the test sequence."""
+    import csv
+    import io as _io
+    import math
+
+    import numpy as np
+
+    from . import ik, iso9283 as I
+    from . import transforms as tf
+    from .errors import AnalysisError
+    from .io import write_atomic
+    from .model import require_cell, robot_kinematics
+    from .taskposes import task_poses
+
+    cell = require_cell(cell_file)
+    r = _pick_robot(cell, robot)
+    kin = robot_kinematics(r, cell)
+    chain = kin.tcp_chain
+    base_inv = np.linalg.inv(kin.base)
+    ang = [math.radians(v) for v in _parse_numbers(rpy, "--rpy")]
+    if len(ang) != 3:
+        raise UsageError("--rpy takes roll,pitch,yaw")
+    R = tf.rpy_to_matrix(ang)
+    if centre:
+        c = _parse_numbers(centre, "--centre")
+        if len(c) != 3:
+            raise UsageError("--centre takes x,y,z")
+        scale = {"mm": 1e-3, "m": 1.0, "cm": 1e-2, "in": 0.0254}[cell.cell.units.length]
+        c_base = tf.apply(base_inv, np.array(c) * scale)
+        source = "--centre"
+    else:
+        pts = [tf.apply(base_inv, p.pose[:3, 3]) for p in task_poses(cell, r.name)]
+        if pts:
+            c_base, source = np.mean(pts, axis=0), "mean of the cell's task points"
+        else:
+            from . import workspace as W
+
+            ws, _ = W.load_or_build(chain, W.Settings(resolution=0.02))
+            c_base, source = ws.centroid(dexterous=True), "centroid of the dexterous workspace"
+
+    def reachable(points, Rm):
+        T = np.broadcast_to(np.eye(4), (len(points), 4, 4)).copy()
+        T[:, :3, :3] = Rm
+        T[:, :3, 3] = points
+        return ik.solve_arrays(chain, T, retry=False, seeds=8, iterations=100).success
+
+    edge = I.largest_cube(reachable, c_base, R, edge_max=2.0)
+    if edge <= 0 and not centre:
+        from . import workspace as W
+
+        ws, _ = W.load_or_build(chain, W.Settings(resolution=0.02))
+        c_try = ws.centroid(dexterous=True)
+        e2 = I.largest_cube(reachable, c_try, R, edge_max=2.0)
+        if e2 > 0:
+            c_base, edge = c_try, e2
+            source += " was not reachable; centroid of the dexterous workspace"
+    if edge <= 0:
+        raise AnalysisError(f"no test cube fits at {np.round(c_base * 1e3, 1).tolist()} mm (base frame) with the "
+                            f"tool at rpy {rpy}: the centre itself is not reachable; give --centre or --rpy")
+    points = I.test_points(c_base, edge)
+    rpy_deg = [math.degrees(v) for v in ang]
+    plane = I.plane_of(c_base, edge)
+    plan = {
+        "robot": r.name, "frame": "base", "centre_mm": [round(v * 1e3, 3) for v in c_base],
+        "centre_source": source, "edge_mm": round(edge * 1e3, 3),
+        "plane": {"corners": plane["corners"], "points_mm": [[round(v * 1e3, 3) for v in q] for q in plane["points_m"]],
+                  "normal": [round(float(v), 6) for v in plane["normal"]], "diagonal_mm": round(plane["diagonal_m"] * 1e3, 3)},
+        "poses": {k: {"xyz_mm": [round(float(v) * 1e3, 3) for v in p], "rpy_deg": rpy_deg} for k, p in points.items()},
+        "poses_world": {k: {"xyz_mm": [round(float(v) * 1e3, 3) for v in tf.apply(kin.base, p)]}
+                        for k, p in points.items()},
+    }
+    seq = I.test_sequence(points)
+    if csv_file:
+        buf = _io.StringIO()
+        w = csv.writer(buf, lineterminator="\n")
+        w.writerow(["test", "cycle", "step", "pose", "x_mm", "y_mm", "z_mm", "a_deg", "b_deg", "c_deg",
+                    "load_pct", "velocity_pct", "note"])
+        for row in seq:
+            p = plan["poses"][row["pose"]]
+            w.writerow([row["test"], row["cycle"], row["step"], row["pose"], *p["xyz_mm"], *p["rpy_deg"],
+                        row["load_pct"], row["velocity_pct"], row.get("note", "")])
+        write_atomic(csv_file, buf.getvalue())
+    if as_json:
+        plan["sequence_rows"] = len(seq)
+        emit_json(plan)
+    else:
+        lines = [f"robot {r.name}: ISO 9283 test cube (base frame), centre {plan['centre_mm']} mm ({source}), "
+                 f"edge {plan['edge_mm']:.1f} mm",
+                 f"measuring plane C1-C2-C7-C8, diagonal {plan['plane']['diagonal_mm']:.1f} mm; P2-P5 at 10 % of it "
+                 "from the corners; tool rpy " + rpy + " deg"]
+        from .render.text import table
+
+        lines.append(table(["pose", "x mm", "y mm", "z mm"],
+                           [[k] + [f"{v:.1f}" for v in p["xyz_mm"]] for k, p in plan["poses"].items()], "lrrr"))
+        lines.append(f"sequence: {len(seq)} command rows (pose, distance, stabilisation at 100/50/10 % velocity and "
+                     "100/10 % load; drift 8 h)" + (f", written to {csv_file}" if csv_file else ""))
+        click.echo("\n".join(lines))
+    return EXIT_OK
+
+
+@iso9283.command("evaluate")
+@click.argument("measurements", type=click.Path(dir_okay=False))
+@click.option("--commands", "commands_file", type=click.Path(dir_okay=False),
+              help="Command poses: the JSON of `iso9283 plan` or a CSV pose,x_mm,y_mm,z_mm[,a_deg,b_deg,c_deg].")
+@click.option("--spec", "spec_file", type=click.Path(dir_okay=False), help="Manufacturer's stated values (YAML).")
+@click.option("--pdf", "pdf_file", type=click.Path(dir_okay=False), help="Write the signed-off report.")
+@click.option("--template", type=click.Path(dir_okay=False), help="Report template (templates/reports).")
+@click.option("--tester", help="Tester's name (title block).")
+@click.option("--witness", help="Witness's name (title block).")
+@click.option("--date", help="Test date (title block; none by default, for reproducible PDFs).")
+@click.option("--json", "as_json", is_flag=True, help="Print JSON.")
+@command
+def iso9283_evaluate(measurements, commands_file, spec_file, pdf_file, template, tester, witness, date, as_json):
+    """Pose accuracy and repeatability, distance, stabilisation, drift from tracker measurements."""
+    import json as _json
+    import math
+
+    import numpy as np
+
+    from . import iso9283 as I
+    from .errors import Finding, InputError, Severity
+    from .io import write_atomic
+    from .yamlio import read_text
+
+    commands, plan = None, None
+    problems = []
+    if commands_file:
+        text = read_text(commands_file)
+        if commands_file.lower().endswith(".json"):
+            try:
+                plan = _json.loads(text)
+                commands = {k: (tuple(v * 1e-3 for v in p["xyz_mm"]), tuple(math.radians(x) for x in p["rpy_deg"]))
+                            for k, p in plan["poses"].items()}
+            except (ValueError, KeyError, TypeError) as exc:
+                raise InputError(f"{commands_file}: not a plan from `cellplan iso9283 plan` ({exc})") from None
+        else:
+            commands, cp = I.parse_commands(text, commands_file)
+            problems += [(sev, ln, msg, commands_file) for sev, ln, msg in cp]
+    spec = _load_yaml_mapping(spec_file, "spec") if spec_file else {}
+    m = I.parse_measurements(read_text(measurements), measurements, set(commands) if commands else None)
+    problems += [(sev, ln, msg, measurements) for sev, ln, msg in m.problems]
+    errors = [p for p in problems if p[0] == "error"]
+    for sev, ln, msg, path in problems:
+        click.echo(f"{path}:{ln}:1: {sev}: {msg}", err=True)
+    if errors:
+        raise InputError(f"{measurements}: {len(errors)} problem(s) in the data (listed above)")
+    if not m.rows:
+        raise InputError(f"{measurements}: no measurements")
+    res = I.evaluate(m, commands, spec)
+    if pdf_file:
+        from .render.pdf import iso9283_pdf
+
+        info = {"cell": spec.get("cell"), "robot": spec.get("robot") or (plan or {}).get("robot"),
+                "serial": spec.get("serial_number"), "date": date or spec.get("date"),
+                "tester": tester or spec.get("tester"), "witness": witness or spec.get("witness"),
+                "measurements": measurements.replace("\\", "/").rsplit("/", 1)[-1],
+                "instrument": spec.get("instrument"), "conditions": spec.get("conditions")}
+        write_atomic(pdf_file, iso9283_pdf(res, info, commands, plan, _template(template)))
+    out = _iso_json(res)
+    if as_json:
+        emit_json(out)
+    else:
+        click.echo(_iso_text(out))
+    v = res["verdict"]
+    return EXIT_OK if v["pass"] else EXIT_PROBLEMS
+
+
+def _iso_json(res: dict) -> dict:
+    import math
+
+    mm, deg = 1e3, 180 / math.pi
+
+    def r(x, s):
+        return None if x is None else round(float(x) * s, 6) if math.isfinite(x) else None
+
+    poses = {}
+    for k, p in res["poses"].items():
+        poses[k] = {"AP_mm": r(p.get("AP"), mm), "APx_mm": r(p.get("APx"), mm), "APy_mm": r(p.get("APy"), mm),
+                    "APz_mm": r(p.get("APz"), mm), "APa_deg": r(p.get("APa"), deg), "APb_deg": r(p.get("APb"), deg),
+                    "APc_deg": r(p.get("APc"), deg), "RP_mm": r(p.get("RP"), mm), "RPa_deg": r(p.get("RPa"), deg),
+                    "RPb_deg": r(p.get("RPb"), deg), "RPc_deg": r(p.get("RPc"), deg), "cycles": p["cycles"],
+                    "barycentre_mm": [round(float(v) * mm, 6) for v in p["barycentre"]]}
+    out = {"poses": poses, "accuracy_measured": res["accuracy_measured"], "warnings": res["warnings"]}
+    if "distance" in res:
+        d = res["distance"]
+        out["distance"] = {"AD_mm": r(d.get("AD"), mm), "RD_mm": r(d.get("RD"), mm), "D_c_mm": r(d.get("D_c"), mm),
+                           "D_mean_mm": r(d.get("D_mean"), mm), "pairs": d["pairs"], "poses": d["poses"]}
+    if "stabilization" in res:
+        out["stabilization"] = {k: {"time_s": r(v["time"], 1), "cycles": v["cycles"], "band_mm": r(v["band"], mm)}
+                                for k, v in res["stabilization"].items()}
+        out["overshoot"] = {k: {"overshoot_mm": r(v["overshoot"], mm)} for k, v in res["stabilization"].items()}
+    if "drift" in res:
+        d = res["drift"]
+        out["drift"] = {"dAP_mm": r(d["dAP"], mm), "dRP_mm": r(d["dRP"], mm), "duration_h": round(d["duration_s"] / 3600, 4),
+                        "window": d["window"]} | {f"{k}_deg": r(d[k], deg) for k in ("dAPa", "dAPb", "dAPc") if k in d}
+    if "multidirectional" in res:
+        out["multidirectional"] = {k: {"vAP_mm": r(v["vAP"], mm), "directions": v["directions"]}
+                                   for k, v in res["multidirectional"].items()}
+    if "path" in res:
+        out["path"] = {"AT_mm": r(res["path"].get("AT"), mm), "RT_mm": r(res["path"]["RT"], mm),
+                       "points": res["path"]["points"]}
+    out["verdict"] = res["verdict"]
+    return out
+
+
+def _iso_text(out: dict) -> str:
+    from .render.text import table
+
+    def f(v):
+        return "—" if v is None else f"{v:.4f}"
+
+    lines = ["ISO 9283 pose characteristics (mm, deg)" + ("" if out["accuracy_measured"] else
+                                                          " — accuracy not measured: no command poses given")]
+    rows = [[k, p["cycles"], f(p["AP_mm"]), f(p["RP_mm"]), f(p["APa_deg"]), f(p["APb_deg"]), f(p["APc_deg"]),
+             f(p["RPa_deg"]), f(p["RPb_deg"]), f(p["RPc_deg"])] for k, p in out["poses"].items()]
+    lines.append(table(["pose", "cycles", "AP", "RP", "APa", "APb", "APc", "RPa", "RPb", "RPc"], rows, "lrrrrrrrrr"))
+    if "distance" in out:
+        d = out["distance"]
+        lines.append(f"distance {'-'.join(d['poses'])}: AD {f(d['AD_mm'])} mm, RD {f(d['RD_mm'])} mm ({d['pairs']} pairs)")
+    if "stabilization" in out:
+        lines.append("stabilisation: " + ", ".join(f"{k} {f(v['time_s'])} s / overshoot {f(out['overshoot'][k]['overshoot_mm'])} mm"
+                                                   for k, v in out["stabilization"].items()))
+    if "drift" in out:
+        d = out["drift"]
+        lines.append(f"drift over {d['duration_h']:.2f} h: AP {f(d['dAP_mm'])} mm, RP {f(d['dRP_mm'])} mm")
+    for w in out["warnings"]:
+        lines.append(f"warning: {w}")
+    v = out["verdict"]
+    if v["stated"]:
+        lines.append(("PASS" if v["pass"] else "FAIL") + f": {sum(c['pass'] for c in v['checks'])} of {v['stated']} "
+                     "stated characteristics within specification")
+        for c in v["checks"]:
+            if not c["pass"]:
+                lines.append(f"  FAIL {c['characteristic']}: {c['value']:.4f} > {c['limit']:.4f} {c['unit']}")
+    return "\n".join(lines)
+
+
+@cli.group()
+def report():
+    """PDF reports."""
+
+
+@report.command("iso9946")
+@click.argument("cell_file", metavar="CELL", type=click.Path(dir_okay=False))
+@click.option("--robot", help="Robot name (default: the only robot).")
+@click.option("-o", "--output", required=True, type=click.Path(dir_okay=False), help="PDF file to write.")
+@click.option("--template", type=click.Path(dir_okay=False), help="Report template (templates/reports).")
+@click.option("--date", help="Date for the title block (none by default).")
+@click.option("--resolution", default="20mm", show_default=True, help="Workspace voxel size.")
+@command
+def report_iso9946(cell_file, robot, output, template, date, resolution):
+    """ISO 9946 characteristics of a robot from the cell model, as PDF."""
+    from .io import write_atomic
+    from .iso9946 import characteristics
+    from .model import require_cell
+    from .render.pdf import iso9946_pdf
+
+    cell = require_cell(cell_file)
+    r = _pick_robot(cell, robot)
+    info, figs = characteristics(cell, r, _resolution(resolution))
+    info["date"] = date
+    write_atomic(output, iso9946_pdf(info, _template(template), figs))
+    click.echo(f"{output}: ISO 9946 characteristics of {r.name} ({len(info['items'])} items)")
+    return EXIT_OK
+
+
 def main():  # console-script entry point
     cli(prog_name="cellplan")
 

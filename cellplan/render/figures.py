@@ -107,3 +107,196 @@ def area_figure(ws, title: str):
     ax.legend(fontsize=8)
     ax.set_title(title)
     return fig
+
+
+# --------------------------------------------------------------------------- #
+# ISO 9283 figures (mm)
+
+
+def cube_figure(plan: dict):
+    """The test cube and P1..P5 in plan view (x-y) and side view (x-z), base frame, mm."""
+    plt = _mpl()
+    from ..iso9283 import cube_corners
+
+    c = np.asarray(plan["centre_mm"], dtype=float)
+    a = float(plan["edge_mm"])
+    C = cube_corners(c, a)
+    P = {k: np.asarray(v["xyz_mm"]) for k, v in plan["poses"].items()}
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4.6))
+    edges = [(0, 1), (1, 2), (2, 3), (3, 0), (4, 5), (5, 6), (6, 7), (7, 4), (0, 4), (1, 5), (2, 6), (3, 7)]
+    for ax, (i, j, lab) in zip(axes, ((0, 1, ("x", "y")), (0, 2, ("x", "z")))):
+        for e0, e1 in edges:
+            ax.plot([C[e0, i], C[e1, i]], [C[e0, j], C[e1, j]], color="#6baed6", lw=0.8)
+        plane = C[[0, 1, 6, 7, 0]]
+        ax.plot(plane[:, i], plane[:, j], color="#e6550d", lw=1.0, ls="--", label="plane C1-C2-C7-C8")
+        for k, p in P.items():
+            ax.plot(p[i], p[j], "ko", ms=4)
+            ax.annotate(k, (p[i], p[j]), textcoords="offset points", xytext=(4, 4), fontsize=8)
+        ax.set_xlabel(f"{lab[0]} (mm, base frame)")
+        ax.set_ylabel(f"{lab[1]} (mm, base frame)")
+        ax.set_aspect("equal")
+        ax.grid(True, lw=0.3)
+    axes[0].set_title("plan view")
+    axes[1].set_title("side view")
+    axes[0].legend(fontsize=7, loc="upper right")
+    fig.tight_layout()
+    return fig
+
+
+def cluster_figure(res: dict, commands: dict | None):
+    """Each pose's attained positions relative to their barycentre (x-y and x-z, µm) with the RP circle."""
+    plt = _mpl()
+    poses = list(res["poses"].items())
+    fig, axes = plt.subplots(2, max(1, len(poses)), figsize=(2.4 * max(1, len(poses)), 4.8), squeeze=False)
+    t = np.linspace(0, 2 * math.pi, 181)
+    for col, (name, r) in enumerate(poses):
+        att = np.asarray(r["attained"]) * 1e6
+        g = att.mean(axis=0)
+        for row, (i, j, lab) in enumerate(((0, 1, "y"), (0, 2, "z"))):
+            ax = axes[row][col]
+            ax.plot(att[:, i] - g[i], att[:, j] - g[j], ".", ms=3, color="#3182bd")
+            ax.plot(0, 0, "k+", ms=8, label="barycentre")
+            rp = r["RP"] * 1e6
+            ax.plot(rp * np.cos(t), rp * np.sin(t), "r-", lw=0.8, label=f"RP {r['RP'] * 1e3:.4f} mm")
+            if commands and name in commands:
+                cmd = np.asarray(commands[name][0]) * 1e6
+                ax.plot(cmd[i] - g[i], cmd[j] - g[j], "gx", ms=6, label="command")
+            ax.set_aspect("equal")
+            ax.set_xlabel("x − x̄ (µm)", fontsize=7)
+            ax.set_ylabel(f"{lab} − {lab}̄ (µm)", fontsize=7)
+            ax.tick_params(labelsize=6)
+            if row == 0:
+                ax.set_title(name, fontsize=9)
+            ax.legend(fontsize=5, loc="upper right")
+    fig.suptitle("attained positions around their barycentre, RP circle", fontsize=9)
+    fig.tight_layout()
+    return fig
+
+
+def error_bar_figure(res: dict):
+    """Per-axis accuracy (barycentre − command) with ±3 S per axis, mm."""
+    plt = _mpl()
+    names = list(res["poses"])
+    fig, ax = plt.subplots(figsize=(8, 3.6))
+    w = 0.25
+    x = np.arange(len(names))
+    for k, axis in enumerate("xyz"):
+        vals, errs = [], []
+        for n in names:
+            r = res["poses"][n]
+            att = np.asarray(r["attained"])
+            vals.append(r.get(f"AP{axis}", 0.0) * 1e3)
+            errs.append(3 * att[:, k].std(ddof=1) * 1e3 if len(att) > 1 else 0.0)
+        ax.errorbar(x + (k - 1) * w, vals, yerr=errs, fmt="o", capsize=3, label=f"AP{axis} ± 3 S{axis}")
+    ax.axhline(0, color="k", lw=0.5)
+    ax.set_xticks(x, names)
+    ax.set_ylabel("mm")
+    ax.set_title("accuracy per axis" + ("" if res["accuracy_measured"] else " (no commands: spread only)"))
+    ax.grid(True, lw=0.3)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    return fig
+
+
+def stabilization_figure(stab: dict):
+    """Distance from the settled position over time after the attained-pose signal, with the band."""
+    plt = _mpl()
+    fig, ax = plt.subplots(figsize=(8, 3.8))
+    band = None
+    for name, r in stab.items():
+        band = r["band"]
+        for k, (t, xyz) in enumerate(r["series"]):
+            t = np.asarray(t)
+            p = np.asarray(xyz)
+            order = np.argsort(t)
+            t, p = t[order], p[order]
+            ref = p[-max(1, len(p) // 10):].mean(axis=0)
+            d = np.linalg.norm(p - ref, axis=1) * 1e3
+            ax.plot(t, d, lw=0.8, label=name if k == 0 else None)
+        ax.axvline(r["time"], lw=0.5, ls=":", color="grey")
+    if band is not None:
+        ax.axhline(band * 1e3, color="r", lw=0.8, ls="--", label=f"band {band * 1e3:g} mm")
+    ax.set_xlabel("time after the attained-pose signal (s)")
+    ax.set_ylabel("deviation (mm)")
+    ax.set_title("time response: stabilisation and overshoot")
+    ax.grid(True, lw=0.3)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    return fig
+
+
+def drift_figure(d: dict):
+    """Position at P4 over the drift test, per axis relative to the start, mm."""
+    plt = _mpl()
+    t, p = d["series"]
+    fig, ax = plt.subplots(figsize=(8, 3.4))
+    p0 = p[: d["window"]].mean(axis=0)
+    for k, axis in enumerate("xyz"):
+        ax.plot(t / 3600, (p[:, k] - p0[k]) * 1e3, lw=0.6, label=axis)
+    ax.set_xlabel("time (h)")
+    ax.set_ylabel("position − start (mm)")
+    ax.set_title(f"drift at P4: |ΔAP| {d['dAP'] * 1e3:.4f} mm, ΔRP {d['dRP'] * 1e3:.4f} mm")
+    ax.grid(True, lw=0.3)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    return fig
+
+
+def structure_figure(chain, name: str):
+    """ISO 9946 schematic: the chain at its home pose in side (x-z) and top (x-y) view, joints numbered
+    with their type, base and mechanical interface frames."""
+    plt = _mpl()
+    from .. import kinematics as K
+
+    H, frames = K.fk(chain, np.zeros(chain.dof), frames=True)
+    # side view in the vertical plane through the base axis that holds the arm
+    u = H[:3, 3].copy()
+    u[2] = 0.0
+    u = u / np.linalg.norm(u) if np.linalg.norm(u) > 1e-9 else np.array([1.0, 0.0, 0.0])
+    P = np.array([u, np.cross([0.0, 0.0, 1.0], u), [0.0, 0.0, 1.0]])  # rows: s, t, z
+    frames = frames.copy()
+    frames[:, 0, :] = frames[:, 0, :] @ P.T
+    frames[:, 1, :] = frames[:, 1, :] @ P.T
+    H = H.copy()
+    H[:3, :3] = P @ H[:3, :3]
+    H[:3, 3] = P @ H[:3, 3]
+    base_axes = P
+    pts = np.vstack([np.zeros(3), frames[:, 1, :], H[:3, 3]]) * 1e3
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4.8))
+    side = "along the arm"
+    for ax, (i, j, lab) in zip(axes, ((0, 2, (f"distance from the base axis, {side}", "z")),
+                                     (0, 1, ("along the arm", "across the arm")))):
+        ax.plot(pts[:, i], pts[:, j], "-", color="#525252", lw=2.5, zorder=1)
+        for k in range(len(chain.types)):
+            p = frames[k, 1, :] * 1e3
+            w = frames[k, 0, :]
+            kind = chain.types[k]
+            marker = "o" if kind == "R" else "s"
+            ax.plot(p[i], p[j], marker, ms=11, mfc="white", mec="#08519c", mew=1.8, zorder=3)
+            L = 60
+            ax.annotate("", (p[i] + L * w[i], p[j] + L * w[j]), (p[i], p[j]),
+                        arrowprops=dict(arrowstyle="->", color="#08519c", lw=1.2), zorder=2)
+            ax.annotate(f"{kind}{k + 1}", (p[i], p[j]), textcoords="offset points", xytext=(7, -12), fontsize=8)
+        for (frame, origin, colour, tag) in ((base_axes, np.zeros(3), "#a50f15", "base"),
+                                             (H[:3, :3], H[:3, 3] * 1e3, "#006d2c", "flange")):
+            for axis_k, axis_name in enumerate("xyz"):
+                v = frame[:, axis_k] * 80
+                if abs(v[i]) + abs(v[j]) < 1e-6:
+                    continue
+                ax.annotate("", (origin[i] + v[i], origin[j] + v[j]), (origin[i], origin[j]),
+                            arrowprops=dict(arrowstyle="->", color=colour, lw=1.0))
+                ax.annotate(f"{axis_name}", (origin[i] + v[i], origin[j] + v[j]), fontsize=7, color=colour)
+            ax.annotate(tag, (origin[i], origin[j]), textcoords="offset points", xytext=(-10, 8), fontsize=7,
+                        color=colour)
+        ax.set_xlabel(f"{lab[0]} (mm)")
+        ax.set_ylabel(f"{lab[1]} (mm)")
+        ax.set_aspect("equal")
+        ax.grid(True, lw=0.3)
+        span = max(np.ptp(pts[:, i]), np.ptp(pts[:, j]), 200.0)
+        ax.set_xlim(pts[:, i].min() - 0.2 * span, pts[:, i].min() + 1.2 * span)
+        ax.set_ylim(pts[:, j].min() - 0.2 * span, pts[:, j].min() + 1.2 * span)
+    axes[0].set_title("side view (home pose, vertical plane of the arm)")
+    axes[1].set_title("top view (home pose)")
+    fig.suptitle(f"{name}: joints (○ rotational, □ translational; arrows: joint axes)", fontsize=9)
+    fig.tight_layout()
+    return fig
