@@ -503,7 +503,12 @@ def _template(path):
         path = Path(__file__).resolve().parents[1] / "templates" / "reports" / "default.yaml"
         if not path.is_file():
             return {}
-    return _load_yaml_mapping(str(path), "report template")
+    data = _load_yaml_mapping(str(path), "report template")
+    if data.get("logo"):  # relative to the template file
+        import os
+
+        data["logo"] = os.path.join(os.path.dirname(os.path.abspath(str(path))), str(data["logo"]))
+    return data
 
 
 @cli.group()

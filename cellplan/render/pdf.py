@@ -83,6 +83,15 @@ class Report:
     def title_block(self, fields: list[tuple[str, str]]):
         R = self.rl
         company = self.template.get("company", "")
+        logo = self.template.get("logo")
+        if logo:
+            import os
+
+            if os.path.isfile(logo):
+                from reportlab.lib.utils import ImageReader
+
+                iw, ih = ImageReader(logo).getSize()
+                self.story.append(R["Image"](logo, width=40 * R["mm"], height=40 * R["mm"] * ih / iw))
         if company:
             self.para(f"<b>{company}</b>")
         self.heading(self.title)
@@ -137,13 +146,25 @@ def iso9283_pdf(res: dict, info: dict, commands: dict | None, plan: dict | None,
     rep.heading("Summary", 2)
     if v["stated"]:
         rep.para(f"<b>{'PASS' if v['pass'] else 'FAIL'}</b>: {sum(c['pass'] for c in v['checks'])} of {v['stated']} "
-                 "stated characteristics within the specification.")
-        rows = [["characteristic", "measured", "specified", "unit", "result"]]
+                 "stated characteristics within the specification (worst pose of each shown; failures first).")
+        groups: dict = {}
+        for c in v["checks"]:
+            fam, _, pose = c["characteristic"].rpartition(" ") if c["characteristic"][-2:-1] == "P" else (
+                c["characteristic"], "", "")
+            g = groups.setdefault(fam or c["characteristic"], {"worst": None, "n": 0, "fails": 0})
+            g["n"] += 1
+            g["fails"] += not c["pass"]
+            if g["worst"] is None or c["value"] / max(c["limit"], 1e-300) > g["worst"][0]["value"] / max(
+                    g["worst"][0]["limit"], 1e-300):
+                g["worst"] = (c, pose)
+        rows = [["characteristic", "worst", "measured", "specified", "unit", "result"]]
         hl = {}
-        for i, c in enumerate(sorted(v["checks"], key=lambda c: (c["pass"], c["characteristic"])), 1):
-            rows.append([c["characteristic"], f"{c['value']:.4f}", f"{c['limit']:.4f}", c["unit"],
-                         "pass" if c["pass"] else "FAIL"])
-            hl[i] = "#c7e9c0" if c["pass"] else "#fcbba1"
+        order = sorted(groups.items(), key=lambda kv: (kv[1]["fails"] == 0, kv[0]))
+        for i, (fam, g) in enumerate(order, 1):
+            c, pose = g["worst"]
+            rows.append([fam, pose or "—", f"{c['value']:.4f}", f"{c['limit']:.4f}", c["unit"],
+                         "pass" if not g["fails"] else f"FAIL ({g['fails']} of {g['n']})"])
+            hl[i] = "#c7e9c0" if not g["fails"] else "#fcbba1"
         rep.table(rows, highlight=hl)
     else:
         rep.para("No specification given: values are reported without pass/fail.")
