@@ -186,58 +186,6 @@ def _units(length: str):
     return defaults_for(length, "deg")
 
 
-def read_poses_csv(path: str):
-    """(names, (N, 4, 4) world poses) from a CSV with name,x_mm,y_mm,z_mm,roll_deg,pitch_deg,yaw_deg."""
-    import csv
-
-    from .errors import InputError
-    from .transforms import pose_to_matrix
-
-    try:
-        with open(path, newline="", encoding="utf-8-sig") as fh:
-            text = fh.read(8 * 1024 * 1024)
-    except OSError as exc:
-        raise InputError(f"{path}: cannot read: {exc.strerror or exc}") from None
-    dialect = csv.excel
-    first = text.splitlines()[0] if text else ""
-    if first.count(";") > first.count(","):
-        dialect = csv.excel
-        dialect.delimiter = ";"  # noqa
-    rows = list(csv.reader(text.splitlines(), delimiter=";" if first.count(";") > first.count(",") else ","))
-    if not rows:
-        raise InputError(f"{path}:1:1: empty file; expected a header name,x_mm,y_mm,z_mm,roll_deg,pitch_deg,yaw_deg")
-    header = [h.strip().lower() for h in rows[0]]
-    need = ["name", "x_mm", "y_mm", "z_mm", "roll_deg", "pitch_deg", "yaw_deg"]
-    missing = [h for h in need if h not in header]
-    if missing:
-        raise InputError(f"{path}:1:1: missing column(s) {', '.join(missing)}; the header must name "
-                         + ",".join(need))
-    idx = [header.index(h) for h in need]
-    names, poses, errors = [], [], []
-    for n, row in enumerate(rows[1:], start=2):
-        if not any(c.strip() for c in row):
-            continue
-        try:
-            cells = [row[i].strip() for i in idx]
-            vals = [float(c.replace(",", ".")) for c in cells[1:]]
-            if not all(map(__import__("math").isfinite, vals)):
-                raise ValueError("not finite")
-        except (IndexError, ValueError):
-            errors.append(f"{path}:{n}:1: row {n} needs a name and six numbers")
-            continue
-        names.append(cells[0] or f"row{n}")
-        xyz = [v * 1e-3 for v in vals[:3]]
-        rpy = [__import__("math").radians(v) for v in vals[3:]]
-        poses.append(pose_to_matrix(xyz, rpy))
-    if errors:
-        raise InputError(f"{path}: {len(errors)} bad row(s):\n  " + "\n  ".join(errors[:20]))
-    if not poses:
-        raise InputError(f"{path}: no poses in the file")
-    import numpy as np
-
-    return names, np.array(poses)
-
-
 @cli.command()
 @click.argument("cell_file", metavar="CELL", type=click.Path(dir_okay=False))
 @click.option("--robot", help="Robot name (default: the only robot).")
@@ -262,6 +210,8 @@ def ik(cell_file, robot, pose_text, poses_file, all_turns, as_json):
     if pose_text:
         names, T = ["pose"], _pose_from_text(pose_text, cell.cell.units.length)[None]
     else:
+        from .io import read_poses_csv
+
         names, T = read_poses_csv(poses_file)
     rr = RobotReach(kin, Thresholds.from_cell(cell))
     checks = rr.check(T, names)
@@ -399,7 +349,7 @@ def reach(cell_file, robot, use_ws, resolution, as_json):
                           [p.tolerance for p in poses], workspace=ws) if poses else []
         for c, p in zip(checks, poses):
             c.task = p.task
-        configuration_changes(checks)
+        configuration_changes(checks, rr)
         out.append((r.name, rr.chain, checks))
     if as_json:
         emit_json(R.reach_json(out))
@@ -683,83 +633,15 @@ def iso9283_evaluate(measurements, commands_file, spec_file, pdf_file, template,
                 "measurements": measurements.replace("\\", "/").rsplit("/", 1)[-1],
                 "instrument": spec.get("instrument"), "conditions": spec.get("conditions")}
         write_atomic(pdf_file, iso9283_pdf(res, info, commands, plan, _template(template)))
-    out = _iso_json(res)
+    from .render.iso9283 import iso_json, iso_text
+
+    out = iso_json(res)
     if as_json:
         emit_json(out)
     else:
-        click.echo(_iso_text(out))
+        click.echo(iso_text(out))
     v = res["verdict"]
     return EXIT_OK if v["pass"] else EXIT_PROBLEMS
-
-
-def _iso_json(res: dict) -> dict:
-    import math
-
-    mm, deg = 1e3, 180 / math.pi
-
-    def r(x, s):
-        return None if x is None else round(float(x) * s, 6) if math.isfinite(x) else None
-
-    poses = {}
-    for k, p in res["poses"].items():
-        poses[k] = {"AP_mm": r(p.get("AP"), mm), "APx_mm": r(p.get("APx"), mm), "APy_mm": r(p.get("APy"), mm),
-                    "APz_mm": r(p.get("APz"), mm), "APa_deg": r(p.get("APa"), deg), "APb_deg": r(p.get("APb"), deg),
-                    "APc_deg": r(p.get("APc"), deg), "RP_mm": r(p.get("RP"), mm), "RPa_deg": r(p.get("RPa"), deg),
-                    "RPb_deg": r(p.get("RPb"), deg), "RPc_deg": r(p.get("RPc"), deg), "cycles": p["cycles"],
-                    "barycentre_mm": [round(float(v) * mm, 6) for v in p["barycentre"]]}
-    out = {"poses": poses, "accuracy_measured": res["accuracy_measured"], "warnings": res["warnings"]}
-    if "distance" in res:
-        d = res["distance"]
-        out["distance"] = {"AD_mm": r(d.get("AD"), mm), "RD_mm": r(d.get("RD"), mm), "D_c_mm": r(d.get("D_c"), mm),
-                           "D_mean_mm": r(d.get("D_mean"), mm), "pairs": d["pairs"], "poses": d["poses"]}
-    if "stabilization" in res:
-        out["stabilization"] = {k: {"time_s": r(v["time"], 1), "cycles": v["cycles"], "band_mm": r(v["band"], mm)}
-                                for k, v in res["stabilization"].items()}
-        out["overshoot"] = {k: {"overshoot_mm": r(v["overshoot"], mm)} for k, v in res["stabilization"].items()}
-    if "drift" in res:
-        d = res["drift"]
-        out["drift"] = {"dAP_mm": r(d["dAP"], mm), "dRP_mm": r(d["dRP"], mm), "duration_h": round(d["duration_s"] / 3600, 4),
-                        "window": d["window"]} | {f"{k}_deg": r(d[k], deg) for k in ("dAPa", "dAPb", "dAPc") if k in d}
-    if "multidirectional" in res:
-        out["multidirectional"] = {k: {"vAP_mm": r(v["vAP"], mm), "directions": v["directions"]}
-                                   for k, v in res["multidirectional"].items()}
-    if "path" in res:
-        out["path"] = {"AT_mm": r(res["path"].get("AT"), mm), "RT_mm": r(res["path"]["RT"], mm),
-                       "points": res["path"]["points"]}
-    out["verdict"] = res["verdict"]
-    return out
-
-
-def _iso_text(out: dict) -> str:
-    from .render.text import table
-
-    def f(v):
-        return "—" if v is None else f"{v:.4f}"
-
-    lines = ["ISO 9283 pose characteristics (mm, deg)" + ("" if out["accuracy_measured"] else
-                                                          " — accuracy not measured: no command poses given")]
-    rows = [[k, p["cycles"], f(p["AP_mm"]), f(p["RP_mm"]), f(p["APa_deg"]), f(p["APb_deg"]), f(p["APc_deg"]),
-             f(p["RPa_deg"]), f(p["RPb_deg"]), f(p["RPc_deg"])] for k, p in out["poses"].items()]
-    lines.append(table(["pose", "cycles", "AP", "RP", "APa", "APb", "APc", "RPa", "RPb", "RPc"], rows, "lrrrrrrrrr"))
-    if "distance" in out:
-        d = out["distance"]
-        lines.append(f"distance {'-'.join(d['poses'])}: AD {f(d['AD_mm'])} mm, RD {f(d['RD_mm'])} mm ({d['pairs']} pairs)")
-    if "stabilization" in out:
-        lines.append("stabilisation: " + ", ".join(f"{k} {f(v['time_s'])} s / overshoot {f(out['overshoot'][k]['overshoot_mm'])} mm"
-                                                   for k, v in out["stabilization"].items()))
-    if "drift" in out:
-        d = out["drift"]
-        lines.append(f"drift over {d['duration_h']:.2f} h: AP {f(d['dAP_mm'])} mm, RP {f(d['dRP_mm'])} mm")
-    for w in out["warnings"]:
-        lines.append(f"warning: {w}")
-    v = out["verdict"]
-    if v["stated"]:
-        lines.append(("PASS" if v["pass"] else "FAIL") + f": {sum(c['pass'] for c in v['checks'])} of {v['stated']} "
-                     "stated characteristics within specification")
-        for c in v["checks"]:
-            if not c["pass"]:
-                lines.append(f"  FAIL {c['characteristic']}: {c['value']:.4f} > {c['limit']:.4f} {c['unit']}")
-    return "\n".join(lines)
 
 
 @cli.group()

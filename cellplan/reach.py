@@ -355,8 +355,11 @@ def _q_text(chain, j, value, unit: bool = True) -> str:
     return f"{value * 1e3:.1f} mm" if unit else f"{value * 1e3:.1f}"
 
 
-def configuration_changes(checks: list[PoseCheck]) -> list[str]:
-    """Names of checks whose task needs a branch change: no common IK branch over the task's poses."""
+def configuration_changes(checks: list[PoseCheck], reach: "RobotReach | None" = None) -> list[str]:
+    """Names of checks whose task needs a branch change: no common IK branch over the task's poses.
+
+    Where a common branch exists, every pose of the task is given its best solution on that branch
+    (margins and conditioning recomputed with ``reach``)."""
     by_task: dict[str, list[PoseCheck]] = {}
     for c in checks:
         if c.task and c.solutions:
@@ -373,6 +376,11 @@ def configuration_changes(checks: list[PoseCheck]) -> list[str]:
                 if c.branch not in common:
                     sols = [s for s in c.solutions if s.branch in common]
                     c.joints, c.branch = sols[0].joints, sols[0].branch
+                    c.position_error, c.orientation_error = sols[0].position_error, sols[0].orientation_error
+                    if reach is not None:
+                        c.joint_margin, c.joint_margin_joint, _ = reach.margins(c.joints)
+                        w, cond = reach.conditioning(c.joints)
+                        c.manipulability, c.condition = float(w), float(cond)
             continue
         for c in items:
             if c.verdict == "ok":
