@@ -613,7 +613,19 @@ def iso9283_evaluate(measurements, commands_file, spec_file, pdf_file, template,
         else:
             commands, cp = I.parse_commands(text, commands_file)
             problems += [(sev, ln, msg, commands_file) for sev, ln, msg in cp]
-    spec = _load_yaml_mapping(spec_file, "spec") if spec_file else {}
+    spec = {}
+    if spec_file:
+        from .yamlio import load as _yload
+
+        doc = _yload(spec_file)
+        spec = _load_yaml_mapping(spec_file, "spec")
+        bad = I.check_spec(spec)
+        if bad:
+            found = []
+            for key, msg in bad:
+                line, col = doc.locate_key((key,))
+                found.append(Finding(Severity.ERROR, "CP201", msg, spec_file, line, col, key))
+            raise InputError(f"{spec_file}: {len(found)} problem(s) in the spec", found)
     m = I.parse_measurements(read_text(measurements), measurements, set(commands) if commands else None)
     problems += [(sev, ln, msg, measurements) for sev, ln, msg in m.problems]
     errors = [p for p in problems if p[0] == "error"]

@@ -429,6 +429,30 @@ def evaluate(m: Measurements, commands: dict | None, spec: dict | None = None) -
     return out
 
 
+SPEC_NUMBERS = ("RP_mm", "AP_mm", "RPa_deg", "RPb_deg", "RPc_deg", "RPori_deg", "APa_deg", "APb_deg", "APc_deg",
+                "APori_deg", "AD_mm", "RD_mm", "stabilization_band_mm", "stabilization_time_s", "overshoot_mm",
+                "dAP_mm", "dRP_mm", "vAP_mm", "AT_mm", "RT_mm")
+SPEC_TEXT = ("cell", "robot", "serial_number", "date", "tester", "witness", "instrument", "conditions")
+
+
+def check_spec(spec: dict) -> list[tuple[str, str]]:
+    """(key, problem) for every key of a spec that is unknown or not a positive number."""
+    import difflib
+
+    out = []
+    for k, v in spec.items():
+        if k in SPEC_NUMBERS:
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v <= 0:
+                out.append((k, f"`{k}` must be a positive number, got {v!r}"))
+        elif k in SPEC_TEXT:
+            if not isinstance(v, (str, int, float)):
+                out.append((k, f"`{k}` must be text"))
+        else:
+            close = difflib.get_close_matches(str(k), SPEC_NUMBERS + SPEC_TEXT, n=1)
+            out.append((k, f"unknown key `{k}`" + (f"; did you mean `{close[0]}`?" if close else "")))
+    return out
+
+
 def verdict(res: dict, spec: dict) -> dict:
     """Pass/fail of each characteristic that the spec states (mm, deg, s)."""
     checks = []

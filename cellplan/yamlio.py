@@ -101,7 +101,7 @@ def decode(raw: bytes, path: str) -> str:
     if nul >= 0:
         line, col = _pos(raw, nul)
         raise InputError(
-            f"{path}:{line}:{col}: file contains a NUL byte; this is not a text (YAML) file",
+            f"{path}:{line}:{col}: file contains a NUL byte; this is not a text file",
             [_finding(path, "CP002", "NUL byte: not a text file", line, col)],
         )
     try:

@@ -194,6 +194,14 @@ def test_bad_data_is_named_with_rows(run, tmp_path):
         assert message in r.output, (name, r.output)
 
 
+def test_bad_spec_is_located(run, tmp_path):
+    spec = _csv(tmp_path, "RP_mm: abc\nRPmm: 0.1\n", "spec.yaml")
+    r = run("iso9283", "evaluate", ISO / "measurements.csv", "--spec", spec)
+    assert r.exit_code == 2
+    assert "spec.yaml:1:1: error[CP201]: `RP_mm` must be a positive number" in r.output
+    assert "did you mean `RP_mm`" in r.output
+
+
 def test_semicolons_and_decimal_commas(run, tmp_path):
     plan = json.loads((ISO / "plan.json").read_text())
     text = iso_synth.make(plan, seed=3, drift_hours=0.1, decimal_comma=True)
