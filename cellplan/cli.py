@@ -283,6 +283,8 @@ def workspace(cell_file, robot, resolution, cone, samples, plot_file, mesh_file,
                           cone_half_angle=None if cone is None else math.radians(cone))
     if samples < 1000:
         raise UsageError("--samples must be at least 1000")
+    if cone is not None and not 0 <= cone <= 180:
+        raise UsageError("--cone is a half-angle between 0 and 180 degrees")
     chain = kin.tcp_chain
     ws, cached = W.load_or_build(chain, settings, _progress(not as_json), use_cache=not no_cache)
     import numpy as np

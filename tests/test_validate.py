@@ -223,3 +223,12 @@ def test_radians_written_as_degrees_are_flagged():
     res = parse_cell("robots:\n  - name: r\n    kinematics:\n      vector:\n        joints:\n"
                      "          - {type: R, e: z, limits: [-3.14, 3.14]}\n")
     assert [f.code for f in res.warnings] == ["CP110"] and "radians" in res.warnings[0].message
+
+
+@pytest.mark.skipif(not (ROOT.parent / "shared" / "data" / "robots").is_dir(), reason="../shared not present")
+def test_urdf_example_cell_validates_cleanly(run):
+    path = CELLS / "shared_robots" / "ur5_pallet.yaml"
+    res = load_cell(path)
+    assert res.ok and not res.warnings, [f.text() for f in res.findings]
+    r = run("reach", path, "--no-workspace")
+    assert r.exit_code == 0, r.output

@@ -1,4 +1,5 @@
-# A UR5 loaded from its URDF (../shared/data/robots, beside the checkout) picking
+# A UR5 loaded from its URDF (../shared/data/robots beside the checkout; kept apart from
+# cells/*.yaml because it needs that folder) picking
 # from a 3 x 4 injection-moulded pallet onto a fixture. Lengths in mm, angles in deg.
 cell:
   name: ur5-urdf-pallet
@@ -9,10 +10,10 @@ robots:
     base: {xyz: [0, 0, 750]}
     kinematics:
       urdf:
-        file: ../../shared/data/robots/example-robot-data/robots/ur_description/urdf/ur5_robot.urdf
+        file: ../../../shared/data/robots/example-robot-data/robots/ur_description/urdf/ur5_robot.urdf
         base_link: base_link
         tip_link: tool0
-        package_dirs: [../../shared/data/robots]
+        package_dirs: [../../../shared/data/robots]
     payload: 5 kg
     max_tcp_speed: 1000 mm/s
     tool: {gripper: suction}
