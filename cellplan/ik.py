@@ -501,7 +501,15 @@ def turn_variants(chain: K.Chain, q) -> list[np.ndarray]:
 
 
 def _count_variants(chain, q) -> int:
-    return len(turn_variants(chain, q))
+    """len(turn_variants(chain, q)) without listing them: the product of each joint's in-limit variants."""
+    n = 1
+    for j in range(chain.dof):
+        if chain.kinds[j] != "R" or not (np.isfinite(chain.lower[j]) and np.isfinite(chain.upper[j])):
+            continue
+        k = np.arange(-3, 4)
+        v = q[j] + 2 * np.pi * k
+        n *= max(1, int(np.count_nonzero((v >= chain.lower[j] - 1e-9) & (v <= chain.upper[j] + 1e-9))))
+    return n
 
 
 @dataclass

@@ -125,11 +125,15 @@ class _Loader(yaml.SafeLoader):
     """PyYAML's safe loader, reading YAML 1.2 floats too (``1e-4`` is a number, not a string)."""
 
 
-_Loader.add_implicit_resolver(
-    "tag:yaml.org,2002:float",
-    re.compile(r"^[-+]?(?:[0-9][0-9_]*)(?:\.[0-9_]*)?[eE][-+]?[0-9]+$"),
-    list("-+0123456789"),
-)
+# the same with libyaml's parser where PyYAML was built with it (an order of magnitude faster)
+_Fast = type("_Fast", (yaml.CSafeLoader,), {}) if getattr(yaml, "__with_libyaml__", False) else _Loader
+
+for _cls in {_Loader, _Fast}:
+    _cls.add_implicit_resolver(
+        "tag:yaml.org,2002:float",
+        re.compile(r"^[-+]?(?:[0-9][0-9_]*)(?:\.[0-9_]*)?[eE][-+]?[0-9]+$"),
+        list("-+0123456789"),
+    )
 
 
 class _Builder:
@@ -252,7 +256,7 @@ def parse(text: str, path: str = "<input>", max_nodes: int = MAX_NODES) -> Docum
         doc.findings.extend(tabs)
         return doc
     try:
-        loader = _Loader(text)
+        loader = _Fast(text)
         try:
             root = loader.get_single_node()
         finally:
