@@ -144,8 +144,3 @@ def parse_quantity(value, dimension: str, defaults: dict[str, str] | None = None
 def _example(dimension: str) -> str:
     unit = BASE_DEFAULTS.get(dimension, "")
     return f"12.5 {unit}".strip()
-
-
-def to_unit(value_si: float, unit: str) -> float:
-    """Convert an SI value to ``unit``."""
-    return value_si / UNITS[unit][1]

@@ -232,3 +232,19 @@ def test_urdf_example_cell_validates_cleanly(run):
     assert res.ok and not res.warnings, [f.text() for f in res.findings]
     r = run("reach", path, "--no-workspace")
     assert r.exit_code == 0, r.output
+
+
+def test_gripper_defaults_of_method_md():
+    # method.md §8: Venturi about 70 % vacuum, pump about 90 %; electromagnet up to ~100 °C, permanent ~500 °C
+    res = parse_cell(
+        "grippers:\n"
+        "  - {name: v1, kind: vacuum, vacuum: {source: venturi}}\n"
+        "  - {name: v2, kind: vacuum, vacuum: {source: pump}}\n"
+        "  - {name: v3, kind: vacuum, vacuum: {source: pump, level: 80 %}}\n"
+        "  - {name: m1, kind: magnetic, magnetic: {type: electro}}\n"
+        "  - {name: m2, kind: magnetic, magnetic: {type: permanent}}\n"
+    )
+    g = {x.name: x for x in res.cell.grippers}
+    assert [g[n].vacuum.effective_level for n in ("v1", "v2", "v3")] == pytest.approx([0.7, 0.9, 0.8])
+    assert g["m1"].magnetic.effective_max_temperature == 100.0
+    assert g["m2"].magnetic.effective_max_temperature == 500.0

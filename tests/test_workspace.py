@@ -90,6 +90,9 @@ def test_six_axis_queries_and_dexterity():
     # every FK point lies in (or on the boundary of) the reachable model
     assert ws.is_reachable(pts).mean() > 0.99
     assert np.all(ws.boundary_distance(pts) > -ws.resolution)
+    d = ws.dexterity_at(pts)
+    assert np.all((d >= 0) & (d <= 1)) and d.max() == 1.0
+    assert ws.dexterity_at([[3.0, 0.0, 0.0]])[0] == 0.0
     far = np.array([[3.0, 0.0, 0.0]])
     assert not ws.is_reachable(far)[0] and ws.boundary_distance(far)[0] < -1.0
     # the dexterous region is inside the reachable one and shrinks with a wider cone
