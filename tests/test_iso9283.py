@@ -228,3 +228,28 @@ def test_iso9946_report(run, tmp_path):
     again = tmp_path / "again.pdf"
     run("report", "iso9946", CELLS / "scara_flashlight.yaml", "-o", again, "--resolution", "20mm")
     assert pdf.read_bytes() == again.read_bytes()
+
+
+def test_multidirectional_and_path_characteristics(run, tmp_path):
+    # P1 approached from +x and from -x: barycentres 0.04 mm apart in x -> vAP = 0.04 mm
+    rows = ["test,pose,cycle,t_s,x_mm,y_mm,z_mm,approach"]
+    for c in range(1, 31):
+        e = 0.001 * ((c % 3) - 1)
+        rows.append(f"multidirectional,P1,{c},0,{100.02 + e},0,0,+x")
+        rows.append(f"multidirectional,P1,{c},0,{99.98 + e},0,0,-x")
+    # a path of two points, attained 0.05 mm and 0.01 mm off in y
+    for c in range(1, 11):
+        e = 0.002 * ((c % 2) - 0.5)
+        rows.append(f"path,A,{c},0,0,{10.05 + e},0,")
+        rows.append(f"path,B,{c},0,0,{20.01 + e},0,")
+    data = _csv(tmp_path, "\n".join(rows) + "\n")
+    cmds = _csv(tmp_path, "pose,x_mm,y_mm,z_mm\nP1,100,0,0\nA,0,10,0\nB,0,20,0\n", "cmd.csv")
+    r = run("iso9283", "evaluate", data, "--commands", cmds, "--json")
+    assert r.exit_code == 0, r.output
+    d = json.loads(r.output)
+    assert d["multidirectional"]["P1"]["vAP_mm"] == pytest.approx(0.04, abs=1e-9)
+    assert d["multidirectional"]["P1"]["directions"] == 2
+    assert d["path"]["AT_mm"] == pytest.approx(0.05, abs=1e-9)
+    # RT: l̄ + 3 S_l of the ±0.001 mm spread at each point
+    l = np.full(10, 0.001)
+    assert d["path"]["RT_mm"] == pytest.approx(l.mean() + 3 * l.std(ddof=1), abs=1e-9)
