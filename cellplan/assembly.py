@@ -273,7 +273,9 @@ class Problem:
 
 
 def problem_from_product(product, cell=None, stability_weight: float = STABILITY_WEIGHT,
-                         gripper_change: float = 0.0, robot_change: float = 0.0) -> Problem:
+                         gripper_change: float = 0.0, robot_change: float = 0.0, derived_free=None) -> Problem:
+    """``derived_free``: connection index -> free directions derived from part shapes (for connections
+    that state none; see :func:`cellplan.geometry.derive_product_free_directions`)."""
     names = list(product.part_names)
     index = {n: i for i, n in enumerate(names)}
     conns = []
@@ -283,8 +285,9 @@ def problem_from_product(product, cell=None, stability_weight: float = STABILITY
         cnames.append(name)
         cost = c.cost if c.cost is not None else DEFAULT_COSTS[c.kind]
         dur = c.duration if c.duration is not None else cost * SECONDS_PER_COST
+        free = c.free if c.free is not None else (derived_free or {}).get(k)
         conns.append(Conn(name, index[c.parts[0]], index[c.parts[1]], c.kind, c.residual_dof, cost, dur,
-                          None if c.free is None else tuple(tuple(v) for v in c.free)))
+                          None if free is None else tuple(tuple(v) for v in free)))
     blocking = [(index[b.parts[0]], index[b.parts[1]], tuple(tuple(v) for v in b.directions)) for b in product.blocking]
     precedence = [(cnames.index(p.before), cnames.index(p.after)) for p in product.precedence]
     tg, tr = {}, {}

@@ -375,10 +375,12 @@ def reach(cell_file, robot, use_ws, resolution, as_json):
 @click.option("--gripper-change", type=float, default=0.0, show_default=True, help="Cost of a gripper change.")
 @click.option("--robot-change", type=float, default=0.0, show_default=True, help="Cost of a robot change.")
 @click.option("--seconds", type=float, default=10.0, show_default=True, help="Time cap of the search beyond the exact limit.")
+@click.option("--derive-free", is_flag=True,
+              help="Derive the free directions of connections that state none from the parts' shapes (FCL sweeps).")
 @click.option("--json", "as_json", is_flag=True, help="Print JSON.")
 @command
 def assembly(cell_file, product, robots, best_k, export_fmt, plot_kind, graph_kind, output, stability,
-             gripper_change, robot_change, seconds, as_json):
+             gripper_change, robot_change, seconds, derive_free, as_json):
     """Assembly planning: graphs, counts, best sequences and trees, multi-robot schedule."""
     from . import assembly as A
     from .errors import AnalysisError
@@ -405,7 +407,12 @@ def assembly(cell_file, product, robots, best_k, export_fmt, plot_kind, graph_ki
         prod = cell.products[names.index(product)]
     if robots is None:
         robots = max(1, len({t.robot for t in cell.tasks if t.product in (None, prod.name)}))
-    prob = A.problem_from_product(prod, cell, stability, gripper_change, robot_change)
+    derived = None
+    if derive_free:
+        from .geometry import derive_product_free_directions
+
+        derived = derive_product_free_directions(prod)
+    prob = A.problem_from_product(prod, cell, stability, gripper_change, robot_change, derived)
     try:
         pl = A.plan(prob, robots=robots, best=best_k, anytime_seconds=seconds)
     except A.Infeasible as exc:
@@ -429,6 +436,9 @@ def assembly(cell_file, product, robots, best_k, export_fmt, plot_kind, graph_ki
             from .render.figures import save
 
             write_atomic(output, save(RA.figure(G, plot_kind), output))
+    if derived:
+        pl.notes.append("free directions derived from the part shapes: " + "; ".join(
+            f"{prob.conns[k].name}: {', '.join(A._dir_text(v) for v in d) or 'none'}" for k, d in sorted(derived.items())))
     if as_json:
         emit_json(RA.plan_json(pl, robots))
     else:

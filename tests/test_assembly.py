@@ -291,3 +291,44 @@ def test_chain_planner_equals_the_general_one(n, blocked):
     assert d.cost == pytest.approx(cost)
     assert (d.subassemblies, d.hyperarcs, d.trees) == (len(g.arcs) + n, g.hyperarc_count, g.trees(p.full))
     assert A.tree_cost(p, d.tree) == pytest.approx(d.cost)
+
+
+def test_free_directions_from_meshes():
+    import trimesh
+
+    from cellplan.geometry import free_directions
+
+    # a peg in a tube: it can only leave along the tube's axis
+    tube = trimesh.creation.annulus(r_min=0.010, r_max=0.020, height=0.040)
+    peg = trimesh.creation.cylinder(radius=0.010, height=0.040)
+    assert set(free_directions(peg, tube)) == {(0.0, 0.0, 1.0), (0.0, 0.0, -1.0)}
+    # a box resting on another: everything but down
+    low = trimesh.creation.box((0.1, 0.1, 0.1))
+    top = trimesh.creation.box((0.1, 0.1, 0.1))
+    top.apply_translation((0, 0, 0.1))
+    assert (0.0, 0.0, -1.0) not in free_directions(top, low) and len(free_directions(top, low)) == 5
+
+
+def test_cli_derives_free_directions_from_shapes(run, tmp_path):
+    cell = tmp_path / "stack.yaml"
+    cell.write_text(
+        "products:\n"
+        "  - name: stack\n"
+        "    parts:\n"
+        "      - {name: base, shape: {kind: box, size: [100, 100, 20]}}\n"
+        "      - {name: plate, shape: {kind: box, size: [100, 100, 10]}, pose: {xyz: [0, 0, 15]}}\n"
+        "      - {name: stop, shape: {kind: box, size: [20, 100, 10]}, pose: {xyz: [60, 0, 15]}}\n"
+        "      - {name: pin, shape: {kind: cylinder, radius: 5, length: 60}, pose: {xyz: [0, 0, 20]}}\n"
+        "    connections:\n"
+        "      - {parts: [plate, base], kind: plane}\n"
+        "      - {parts: [stop, plate], kind: plane}\n"
+        "      - {parts: [stop, base], kind: plane}\n"
+        "      - {parts: [pin, plate], kind: cylindrical, free: ['+z']}\n")
+    r = run("assembly", cell, "--derive-free", "--json")
+    assert r.exit_code == 0, r.output
+    d = json.loads(r.output)
+    free = {c["name"]: c["free"] for c in d["connections"]}
+    assert [0.0, 0.0, -1.0] not in free["c1"] and len(free["c1"]) == 5  # the plate lies on the base
+    assert [-1.0, 0.0, 0.0] not in free["c2"] and [1.0, 0.0, 0.0] in free["c2"]  # the stop sits at +x
+    assert free["c4"] == [[0.0, 0.0, 1.0]]  # stated, kept (the pin overlaps: nothing to derive anyway)
+    assert any("derived from the part shapes" in n for n in d["notes"])
