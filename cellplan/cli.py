@@ -535,14 +535,22 @@ def iso9283_plan(cell_file, robot, centre, rpy, csv_file, as_json):
 
     edge = I.largest_cube(reachable, c_base, R, edge_max=2.0)
     if edge <= 0 and not centre:
-        from . import workspace as W
+        # the work centre itself is out of reach (near the base axis, say): move it outwards, at its
+        # height, and keep the centre with the largest cube
+        from .reach import RobotReach
 
-        ws, _ = W.load_or_build(chain, W.Settings(resolution=0.02))
-        c_try = ws.centroid(dexterous=True)
-        e2 = I.largest_cube(reachable, c_try, R, edge_max=2.0)
-        if e2 > 0:
-            c_base, edge = c_try, e2
-            source += " was not reachable; centroid of the dexterous workspace"
+        u = np.array([c_base[0], c_base[1], 0.0])
+        u = u / np.linalg.norm(u) if np.linalg.norm(u) > 1e-9 else np.array([1.0, 0.0, 0.0])
+        reach_max = RobotReach(kin).reach_range[1]
+        best = (0.0, c_base)
+        for frac in np.linspace(0.15, 0.9, 16):
+            c_try = np.array([0.0, 0.0, c_base[2]]) + u * frac * reach_max
+            e = I.largest_cube(reachable, c_try, R, edge_max=2.0)
+            if e > best[0]:
+                best = (e, c_try)
+        if best[0] > 0:
+            edge, c_base = best
+            source += " (out of reach there: moved outwards from the base axis at the same height)"
     if edge <= 0:
         raise AnalysisError(f"no test cube fits at {np.round(c_base * 1e3, 1).tolist()} mm (base frame) with the "
                             f"tool at rpy {rpy}: the centre itself is not reachable; give --centre or --rpy")
@@ -550,9 +558,10 @@ def iso9283_plan(cell_file, robot, centre, rpy, csv_file, as_json):
     rpy_deg = [math.degrees(v) for v in ang]
     plane = I.plane_of(c_base, edge)
     plan = {
-        "robot": r.name, "frame": "base", "centre_mm": [round(v * 1e3, 3) for v in c_base],
+        "robot": r.name, "frame": "base", "centre_mm": [round(float(v) * 1e3, 3) for v in c_base],
         "centre_source": source, "edge_mm": round(edge * 1e3, 3),
-        "plane": {"corners": plane["corners"], "points_mm": [[round(v * 1e3, 3) for v in q] for q in plane["points_m"]],
+        "plane": {"corners": plane["corners"],
+                  "points_mm": [[round(float(v) * 1e3, 3) for v in q] for q in plane["points_m"]],
                   "normal": [round(float(v), 6) for v in plane["normal"]], "diagonal_mm": round(plane["diagonal_m"] * 1e3, 3)},
         "poses": {k: {"xyz_mm": [round(float(v) * 1e3, 3) for v in p], "rpy_deg": rpy_deg} for k, p in points.items()},
         "poses_world": {k: {"xyz_mm": [round(float(v) * 1e3, 3) for v in tf.apply(kin.base, p)]}
