@@ -248,7 +248,10 @@ def structure_figure(chain, name: str):
     plt = _mpl()
     from .. import kinematics as K
 
-    H, frames = K.fk(chain, np.zeros(chain.dof), frames=True)
+    # drawing pose: rotational joints at 0, translational ones at mid-stroke (so that they spread out)
+    q = np.where(chain.revolute, 0.0, np.where(np.isfinite(chain.lower + chain.upper),
+                                               0.5 * (chain.lower + chain.upper), 0.0))
+    H, frames = K.fk(chain, q, frames=True)
     # side view in the vertical plane through the base axis that holds the arm
     u = H[:3, 3].copy()
     u[2] = 0.0
@@ -295,8 +298,9 @@ def structure_figure(chain, name: str):
         span = max(np.ptp(pts[:, i]), np.ptp(pts[:, j]), 200.0)
         ax.set_xlim(pts[:, i].min() - 0.2 * span, pts[:, i].min() + 1.2 * span)
         ax.set_ylim(pts[:, j].min() - 0.2 * span, pts[:, j].min() + 1.2 * span)
-    axes[0].set_title("side view (home pose, vertical plane of the arm)")
-    axes[1].set_title("top view (home pose)")
+    pose = "home pose" if not (~chain.revolute).any() else "R joints at 0, T joints mid-stroke"
+    axes[0].set_title(f"side view ({pose})", fontsize=9)
+    axes[1].set_title(f"top view ({pose})", fontsize=9)
     fig.suptitle(f"{name}: joints (○ rotational, □ translational; arrows: joint axes)", fontsize=9)
     fig.tight_layout()
     return fig

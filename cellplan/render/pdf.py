@@ -246,7 +246,8 @@ def iso9946_pdf(info: dict, template: dict | None, figures: dict) -> bytes:
     rows = [["item", "value"]] + [[k, v if v not in (None, "", []) else "not given"] for k, v in info["items"]]
     rep.table(rows, widths=None)
     rep.heading("Mechanical structure", 2)
-    rep.para(f"Structure: <b>{info.get('structure')}</b>. Joints at the home pose (all joint values zero), "
+    rep.para(f"Structure: <b>{info.get('structure')}</b>. Joints drawn with rotational joints at zero and "
+             "translational joints at mid-stroke, "
              "base frame (x, y, z at the base) and mechanical interface frame at the flange; each joint is marked "
              "with its type (R rotational, T translational) and number: the robot has "
              f"{info.get('dof')} degrees of freedom.")
