@@ -164,6 +164,10 @@ class Problem:
     def task_duration(self, S1: int, S2: int) -> float:
         return self._inside_sums(S1 | S2)[2] - self._inside_sums(S1)[2] - self._inside_sums(S2)[2]
 
+    def made(self, S1: int, S2: int) -> list[str]:
+        """Names of the connections the task joining S1 and S2 makes."""
+        return [self.conns[k].name for k in self.crossing(S1, S2)]
+
     def names(self, S: int) -> list[str]:
         return [self.parts[i] for i in range(self.n) if S >> i & 1]
 
@@ -321,6 +325,11 @@ class AndOr:
     @property
     def nodes(self) -> list[int]:
         return sorted(self.arcs, key=lambda m: (-bin(m).count("1"), m))
+
+    @property
+    def all_nodes(self) -> set[int]:
+        """Every subassembly of the graph, single parts included."""
+        return set(self.arcs) | {1 << i for i in range(self.problem.n)}
 
     @property
     def hyperarc_count(self) -> int:
@@ -640,7 +649,7 @@ def closed_form_counts(p: Problem) -> dict | None:
         return {"subassemblies": 2 ** n - 1, "hyperarcs": (3 ** n - 2 ** (n + 1) + 1) // 2, "states": bell(n),
                 "states_on_paths": bell(n), "sequences": math.factorial(n) * math.factorial(n - 1) // 2 ** (n - 1),
                 "trees": math.prod(range(1, 2 * n - 2, 2)), "source": "closed form (strongly connected)"}
-    if L == n - 1 and len(pairs) == L and _is_tree(p):
+    if p.acyclic:
         out = {"subassemblies": _subtree_count(p), "states": 2 ** (n - 1), "states_on_paths": 2 ** (n - 1),
                "sequences": math.factorial(n - 1), "source": "closed form (tree of connections)"}
         if _path_order(p) is not None or n == 2:
@@ -648,10 +657,6 @@ def closed_form_counts(p: Problem) -> dict | None:
             out["hyperarcs"] = (n - 1) * n * (n + 1) // 6
         return out
     return None
-
-
-def _is_tree(p: Problem) -> bool:
-    return p.connected(p.full)
 
 
 def _subtree_count(p: Problem) -> int:
@@ -1027,7 +1032,7 @@ def plan(p: Problem, robots: int = 1, best: int = 1, exact_limit: int = 2_000_00
                 raise Infeasible(f"`{p.name}` cannot be assembled: subassembly {{{', '.join(expl['subassembly'])}}} "
                                  "cannot be split", expl)
             cost, tree = best_tree(g)
-            counts.update(subassemblies=len(set(g.arcs) | {1 << i for i in range(p.n)}), hyperarcs=g.hyperarc_count,
+            counts.update(subassemblies=len(g.all_nodes), hyperarcs=g.hyperarc_count,
                           trees=g.trees(p.full))
     except TooLarge as exc:
         method = "anytime"

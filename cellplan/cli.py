@@ -289,7 +289,9 @@ def workspace(cell_file, robot, resolution, cone, samples, plot_file, mesh_file,
     ws, cached = W.load_or_build(chain, settings, _progress(not as_json), use_cache=not no_cache)
     import numpy as np
 
-    pts = [tf_apply(np.linalg.inv(kin.base), tp.pose[:3, 3]) for tp in task_poses(cell, r.name)]
+    from .transforms import apply
+
+    pts = [apply(np.linalg.inv(kin.base), tp.pose[:3, 3]) for tp in task_poses(cell, r.name)]
     summary = RW.summary(r, chain, ws, settings, np.array(pts) if pts else None, cached)
     if plot_file:
         from .render.figures import save
@@ -304,12 +306,6 @@ def workspace(cell_file, robot, resolution, cone, samples, plot_file, mesh_file,
     else:
         click.echo(RW.text(summary))
     return EXIT_OK
-
-
-def tf_apply(H, p):
-    from .transforms import apply
-
-    return apply(H, p)
 
 
 @cli.command()
@@ -446,7 +442,8 @@ def assembly(cell_file, product, robots, best_k, export_fmt, plot_kind, graph_ki
     return EXIT_OK
 
 
-def _load_yaml_mapping(path: str, what: str) -> dict:
+def _load_yaml_doc(path: str, what: str):
+    """A YAML file holding one mapping, as a located :class:`cellplan.yamlio.Document`."""
     from .errors import InputError
     from .yamlio import load
 
@@ -455,7 +452,11 @@ def _load_yaml_mapping(path: str, what: str) -> dict:
         raise InputError(f"{path}: {what} has errors", doc.findings)
     if not isinstance(doc.data, dict):
         raise InputError(f"{path}:1:1: {what} must be a mapping of keys to values")
-    return doc.data
+    return doc
+
+
+def _load_yaml_mapping(path: str, what: str) -> dict:
+    return _load_yaml_doc(path, what).data
 
 
 def _template(path):
@@ -535,21 +536,11 @@ def iso9283_plan(cell_file, robot, centre, rpy, csv_file, as_json):
 
     edge = I.largest_cube(reachable, c_base, R, edge_max=2.0)
     if edge <= 0 and not centre:
-        # the work centre itself is out of reach (near the base axis, say): move it outwards, at its
-        # height, and keep the centre with the largest cube
         from .reach import RobotReach
 
-        u = np.array([c_base[0], c_base[1], 0.0])
-        u = u / np.linalg.norm(u) if np.linalg.norm(u) > 1e-9 else np.array([1.0, 0.0, 0.0])
-        reach_max = RobotReach(kin).reach_range[1]
-        best = (0.0, c_base)
-        for frac in np.linspace(0.15, 0.9, 16):
-            c_try = np.array([0.0, 0.0, c_base[2]]) + u * frac * reach_max
-            e = I.largest_cube(reachable, c_try, R, edge_max=2.0)
-            if e > best[0]:
-                best = (e, c_try)
-        if best[0] > 0:
-            edge, c_base = best
+        moved, e = I.move_outwards(reachable, c_base, R, RobotReach(kin).reach_range[1])
+        if e > 0:
+            c_base, edge = moved, e
             source += " (out of reach there: moved outwards from the base axis at the same height)"
     if edge <= 0:
         raise AnalysisError(f"no test cube fits at {np.round(c_base * 1e3, 1).tolist()} mm (base frame) with the "
@@ -636,10 +627,8 @@ def iso9283_evaluate(measurements, commands_file, spec_file, pdf_file, template,
             problems += [(sev, ln, msg, commands_file) for sev, ln, msg in cp]
     spec = {}
     if spec_file:
-        from .yamlio import load as _yload
-
-        doc = _yload(spec_file)
-        spec = _load_yaml_mapping(spec_file, "spec")
+        doc = _load_yaml_doc(spec_file, "spec")
+        spec = doc.data
         bad = I.check_spec(spec)
         if bad:
             found = []

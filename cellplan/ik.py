@@ -22,6 +22,7 @@ every in-limit 2π variant on request.
 from __future__ import annotations
 
 import itertools
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -486,30 +487,24 @@ def _wrap_into_limits(chain, q):
     return q
 
 
+def _joint_variants(chain: K.Chain, j: int, v: float) -> list[float]:
+    """The 2π variants of joint j's value v within its limits (v itself for prismatic or unlimited joints)."""
+    if chain.kinds[j] != "R":
+        return [v]
+    lo, hi = chain.lower[j], chain.upper[j]
+    ks = range(-3, 4) if np.isfinite(lo) and np.isfinite(hi) else [0]
+    vals = [v + 2 * np.pi * k for k in ks if lo - 1e-9 <= v + 2 * np.pi * k <= hi + 1e-9]
+    return vals or [v]
+
+
 def turn_variants(chain: K.Chain, q) -> list[np.ndarray]:
     """Every 2π variant of the solution ``q`` that lies within the joint limits."""
-    options = []
-    for j in range(chain.dof):
-        if chain.kinds[j] != "R":
-            options.append([q[j]])
-            continue
-        lo, hi = chain.lower[j], chain.upper[j]
-        ks = range(-3, 4) if np.isfinite(lo) and np.isfinite(hi) else [0]
-        vals = [q[j] + 2 * np.pi * k for k in ks if lo - 1e-9 <= q[j] + 2 * np.pi * k <= hi + 1e-9]
-        options.append(vals or [q[j]])
-    return [np.array(c) for c in itertools.product(*options)]
+    return [np.array(c) for c in itertools.product(*(_joint_variants(chain, j, q[j]) for j in range(chain.dof)))]
 
 
 def _count_variants(chain, q) -> int:
     """len(turn_variants(chain, q)) without listing them: the product of each joint's in-limit variants."""
-    n = 1
-    for j in range(chain.dof):
-        if chain.kinds[j] != "R" or not (np.isfinite(chain.lower[j]) and np.isfinite(chain.upper[j])):
-            continue
-        k = np.arange(-3, 4)
-        v = q[j] + 2 * np.pi * k
-        n *= max(1, int(np.count_nonzero((v >= chain.lower[j] - 1e-9) & (v <= chain.upper[j] + 1e-9))))
-    return n
+    return math.prod(len(_joint_variants(chain, j, q[j])) for j in range(chain.dof))
 
 
 @dataclass

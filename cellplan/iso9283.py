@@ -72,6 +72,21 @@ def largest_cube(reachable, centre, orientation, edge_max: float = 2.0, tol: flo
     return lo
 
 
+def move_outwards(reachable, centre, orientation, reach: float, tries: int = 16) -> tuple[np.ndarray, float]:
+    """For a work centre out of reach (near the base axis, say): centres moved outwards from the base z
+    axis at the same height, from 15 % to 90 % of ``reach``; the one with the largest cube and its edge."""
+    c = np.asarray(centre, dtype=float)
+    u = np.array([c[0], c[1], 0.0])
+    u = u / np.linalg.norm(u) if np.linalg.norm(u) > 1e-9 else np.array([1.0, 0.0, 0.0])
+    best = (c, 0.0)
+    for frac in np.linspace(0.15, 0.9, tries):
+        c_try = np.array([0.0, 0.0, c[2]]) + u * frac * reach
+        e = largest_cube(reachable, c_try, orientation)
+        if e > best[1]:
+            best = (c_try, e)
+    return best
+
+
 def test_sequence(points: dict, velocities=(100, 50, 10), loads=(100, 10)) -> list[dict]:
     """Command poses in the order ISO 9283 runs them, for each load and velocity."""
     rows = []

@@ -210,7 +210,7 @@ def _finding_for(err: dict, path: tuple, doc: yamlio.Document, root_model) -> Fi
 # loading
 
 
-def _context(doc: yamlio.Document, findings: list[Finding]) -> dict:
+def _context(doc: yamlio.Document) -> dict:
     units = {"length": "mm", "angle": "deg"}
     data = doc.data if isinstance(doc.data, dict) else {}
     info = data.get("cell")
@@ -264,7 +264,7 @@ def load_template(path: Path) -> tuple[S.RobotTemplate | None, list[Finding]]:
             findings.append(Finding(Severity.ERROR, "CP013", "a robot template holds one `robot:` mapping",
                                     str(path), 1, 1))
         else:
-            ctx = _context(doc, findings)
+            ctx = _context(doc)
             units = data.get("units")
             if isinstance(units, dict):
                 ctx["units"] = U.defaults_for(units.get("length", "mm"), units.get("angle", "deg"))
@@ -344,7 +344,7 @@ def _validate(doc: yamlio.Document) -> LoadResult:
                                 f"a cell file is a mapping of sections (cell, robots, ...), got {_describe(doc.data)}",
                                 doc.path, 1, 1, "", "start with e.g. `robots:`"))
         return LoadResult(doc.path, None, findings, doc)
-    ctx = _context(doc, findings)
+    ctx = _context(doc)
     try:
         cell = S.Cell.model_validate(doc.data, context=ctx)
     except ValidationError as exc:

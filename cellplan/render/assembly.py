@@ -12,7 +12,7 @@ def _parts(p, m):
 
 
 def _task(p, a, b):
-    return {"tasks": [_parts(p, a), _parts(p, b)], "connections": [p.conns[k].name for k in p.crossing(a, b)]}
+    return {"tasks": [_parts(p, a), _parts(p, b)], "connections": p.made(a, b)}
 
 
 def plan_json(pl, robots: int) -> dict:
@@ -27,7 +27,7 @@ def plan_json(pl, robots: int) -> dict:
         "counts": {k: v for k, v in pl.counts.items()},
         "best_tree": {"cost": pl.best_tree_cost, "tasks": [_task(p, a, b) for a, b in pl.best_tree.tasks()]},
         "best": [{"cost": c, "tasks": [[_parts(p, a), _parts(p, b)] for a, b in seq],
-                  "connections": [[p.conns[k].name for k in p.crossing(a, b)] for a, b in seq]}
+                  "connections": [p.made(a, b) for a, b in seq]}
                  for c, seq in pl.sequences],
         "best_source": pl.sequences_source,
         "lower_bound": pl.lower_bound,
@@ -37,10 +37,10 @@ def plan_json(pl, robots: int) -> dict:
         out.setdefault(key, pl.counts.get(key))
     g = pl.and_or
     if g is not None and len(g.arcs) <= 5000:
-        nodes = sorted(set(g.arcs) | {1 << i for i in range(p.n)}, key=lambda m: (-bin(m).count("1"), m))
+        nodes = sorted(g.all_nodes, key=lambda m: (-bin(m).count("1"), m))
         out["subassemblies"] = [_parts(p, m) for m in nodes]
         out["hyperarcs"] = [{"from": _parts(p, S), "to": [_parts(p, a), _parts(p, b)],
-                             "connections": [p.conns[k].name for k in p.crossing(a, b)]}
+                             "connections": p.made(a, b)}
                             for S in nodes for a, b in g.arcs.get(S, ())]
     sg = pl.states
     if sg is not None and len(sg.states) <= 5000:
@@ -91,7 +91,7 @@ def plan_text(pl) -> str:
     lines.append(f"best sequence (cost {fmt(cost, 2)}, {pl.sequences_source}):")
     lines.append("  1. tasks:")
     for i, (a, b) in enumerate(seq, 1):
-        made = ", ".join(p.conns[k].name for k in p.crossing(a, b))
+        made = ", ".join(p.made(a, b))
         lines.append(f"     {i}. join {_set(p, a)} + {_set(p, b)}  (makes {made})")
     est = [False] * len(p.conns)
     state = [1 << i for i in range(p.n)]
@@ -113,7 +113,7 @@ def plan_text(pl) -> str:
         lines.append("next best sequences:")
         for k, (cst, sq) in enumerate(pl.sequences[1:], 2):
             lines.append(f"  {k}. cost {fmt(cst, 2)}: " + " → ".join(
-                "{" + ", ".join(p.conns[j].name for j in p.crossing(a, b)) + "}" for a, b in sq))
+                "{" + ", ".join(p.made(a, b)) + "}" for a, b in sq))
     lines.append("")
     lines.append(f"best assembly tree: cost {fmt(pl.best_tree_cost, 2)}")
     if pl.lower_bound is not None:
@@ -167,7 +167,7 @@ def graph(pl, which: str):
             G.add_node(lab(s), label=lab(s), blocks=len(s))
         for s, outs in sg.edges.items():
             for t, (a, b) in outs:
-                made = ",".join(p.conns[k].name for k in p.crossing(a, b))
+                made = ",".join(p.made(a, b))
                 G.add_edge(lab(t), lab(s), label=made)  # assembly direction: from parts towards the product
         return G
     if which == "andor":
@@ -175,13 +175,13 @@ def graph(pl, which: str):
         if g is None:
             raise ValueError("the AND/OR graph was not built explicitly (too large, or vectorised)")
         G = nx.DiGraph(name=f"{p.name}: AND/OR graph")
-        nodes = set(g.arcs) | {1 << i for i in range(p.n)}
+        nodes = g.all_nodes
         for m in nodes:
             G.add_node(_set(p, m), label=_set(p, m), kind="subassembly", size=bin(m).count("1"))
         for S, arcs in g.arcs.items():
             for k, (a, b) in enumerate(arcs):
                 h = f"{_set(p, S)}#{k + 1}"
-                made = ",".join(p.conns[j].name for j in p.crossing(a, b))
+                made = ",".join(p.made(a, b))
                 G.add_node(h, label=made, kind="hyperarc", size=bin(S).count("1") - 0.5)
                 G.add_edge(_set(p, S), h)
                 G.add_edge(h, _set(p, a))
