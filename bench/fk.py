@@ -49,7 +49,7 @@ def main(argv=None):
     import pinocchio as pin
 
     from cellplan import kinematics as K
-    from cellplan.urdf import chain_from_urdf, root_link
+    from cellplan.kinematics.urdf import chain_from_urdf; from cellplan.model.urdf import root_link
 
     model = pin.buildModelFromUrdf(args.urdf)
     data = model.createData()

@@ -86,10 +86,10 @@ def main(argv=None):
     ap.add_argument("--peer-n", type=int, default=2_000)
     args = ap.parse_args(argv)
 
-    from cellplan import ik
+    from cellplan.kinematics import ik
     from cellplan import kinematics as K
     from cellplan.transforms import rotation_between
-    from cellplan.urdf import chain_from_urdf, root_link
+    from cellplan.kinematics.urdf import chain_from_urdf; from cellplan.model.urdf import root_link
 
     print(f"{'arm':<9} {'solver':<26} {'poses':>6} {'success':>9} {'poses/s':>10} {'sol/pose':>9}")
     worst = 1.0

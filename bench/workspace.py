@@ -28,16 +28,18 @@ UR5 = ROOT.parent / "shared/data/robots/example-robot-data/robots/ur_description
 CHILD = r"""
 import json, resource, sys, time
 sys.path.insert(0, {root!r})
-from cellplan import workspace as W
-from cellplan.model import parse_cell, robot_chain
-from cellplan.urdf import chain_from_urdf, root_link
+from cellplan.reach import workspace as W
+from cellplan.reach import workspace_build as WB
+from cellplan.cache import cached_workspace
+from cellplan.model import parse_cell; from cellplan.kinematics import robot_chain
+from cellplan.kinematics.urdf import chain_from_urdf; from cellplan.model.urdf import root_link
 which = {which!r}
 if which == "ur5":
     chain = chain_from_urdf({ur5!r}, root_link({ur5!r}), "tool0")
 else:
     chain = robot_chain(parse_cell("robots:\n  - {{name: r, model: ur10e}}\n").cell.robots[0])
 t = time.perf_counter()
-ws = W.build(chain, W.Settings(resolution={res}))
+ws = WB.build(chain, W.Settings(resolution={res}))
 dt = time.perf_counter() - t
 print(json.dumps({{"seconds": dt, "peak_gb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1e6,
                   "volume_m3": ws.volume, "dexterous_m3": ws.dexterous_volume(), "voxels": int(ws.reachable.size)}}))
@@ -65,22 +67,22 @@ def main(argv=None):
     import numpy as np
 
     from cellplan import kinematics as K
-    from cellplan import workspace as W
-    from cellplan.model import parse_cell, robot_kinematics
-    from cellplan.reach import RobotReach
+    from cellplan.reach import workspace as W
+    from cellplan.model import parse_cell; from cellplan.kinematics import robot_kinematics
+    from cellplan.reach.verdicts import RobotReach
 
     with tempfile.TemporaryDirectory() as cache:
-        os.environ["CELLPLAN_CACHE"] = cache
+        os.environ["CELLPLAN_CACHE_DIR"] = cache
         cell = parse_cell("robots:\n  - {name: r, model: ur10e}\n").cell
         kin = robot_kinematics(cell.robots[0], cell)
         rr = RobotReach(kin)
-        W.load_or_build(rr.chain, W.Settings(resolution=0.02))  # fill the cache
+        cached_workspace(rr.chain, W.Settings(resolution=0.02))  # fill the cache
         rng = np.random.default_rng(1)
         q = rng.uniform(-np.pi, np.pi, (args.poses, 6))
         T = kin.tcp(q)
         T[: args.poses // 10, 0, 3] += 2.0  # a tenth unreachable: the explanations cost too
         t = time.perf_counter()
-        ws, cached = W.load_or_build(rr.chain, W.Settings(resolution=0.02))
+        ws, cached = cached_workspace(rr.chain, W.Settings(resolution=0.02))
         checks = rr.check(T, workspace=ws)
         dt = time.perf_counter() - t
     verdicts = {}

@@ -2,7 +2,8 @@
 
 Exit codes are decided in one place (:func:`exit_code_for`), following the
 project convention: 0 all good, 1 the command ran and found problems, 2 the
-input could not be loaded or the arguments are wrong.
+input could not be loaded or the arguments are wrong, 3 an internal error (a
+bug in cellplan).
 """
 
 from __future__ import annotations
@@ -13,6 +14,7 @@ from enum import Enum
 EXIT_OK = 0
 EXIT_PROBLEMS = 1
 EXIT_INPUT = 2
+EXIT_INTERNAL = 3
 
 
 class Severity(str, Enum):
@@ -91,13 +93,47 @@ class UsageError(CellplanError):
     exit_code = EXIT_INPUT
 
 
+class OutputError(CellplanError):
+    """An output file cannot be written (missing folder, full disk, a folder in the way): exit 2."""
+
+    exit_code = EXIT_INPUT
+
+
 class AnalysisError(CellplanError):
     """The command ran and found a problem it cannot go past (exit 1)."""
 
     exit_code = EXIT_PROBLEMS
 
 
+class Infeasible(AnalysisError):
+    """No solution exists (an assembly that cannot be built); ``explanation`` says what is in the way."""
+
+    def __init__(self, message: str, explanation: dict | None = None):
+        super().__init__(message)
+        self.explanation = explanation or {}
+
+
+class TooLarge(AnalysisError):
+    """The problem is beyond an exact method's stated limit (the caller may fall back to an anytime one)."""
+
+
+class FrameError(InputError, ValueError):
+    """A frame reference cannot be resolved; ``kind`` is "unknown", "cycle" or "moving"."""
+
+    def __init__(self, message: str, kind: str = "unknown"):
+        InputError.__init__(self, message)
+        self.kind = kind
+
+
+class UnitError(InputError, ValueError):
+    """A quantity has a wrong or unknown unit."""
+
+    def __init__(self, message: str, findings: list[Finding] | None = None):
+        InputError.__init__(self, message, findings)
+
+
 def exit_code_for(exc: BaseException) -> int:
+    """The exit code of an exception: its own for cellplan errors, 3 (a bug) for anything else."""
     if isinstance(exc, CellplanError):
         return exc.exit_code
-    return EXIT_INPUT
+    return EXIT_INTERNAL

@@ -10,6 +10,8 @@ from __future__ import annotations
 import math
 import re
 
+from .errors import UnitError  # noqa: F401 - raised here, one home in cellplan.errors
+
 # unit symbol -> (dimension, factor to SI)
 UNITS: dict[str, tuple[str, float]] = {
     "m": ("length", 1.0),
@@ -97,8 +99,6 @@ def defaults_for(length: str = "mm", angle: str = "deg") -> dict[str, str]:
     return d
 
 
-class UnitError(ValueError):
-    pass
 
 
 def parse_quantity(value, dimension: str, defaults: dict[str, str] | None = None) -> float:

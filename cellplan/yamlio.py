@@ -71,26 +71,25 @@ def _finding(path, code, message, line=None, col=None, hint="", key="") -> Findi
     return Finding(Severity.ERROR, code, message, path=path, line=line, column=col, key=key, hint=hint)
 
 
-def read_text(path: str | os.PathLike, max_bytes: int = MAX_BYTES) -> str:
-    """Read a text file with a size limit; raise InputError with a location on bad bytes."""
-    p = Path(path)
-    try:
-        size = p.stat().st_size
-    except OSError as exc:
-        raise InputError(f"{path}: cannot read: {exc.strerror or exc}") from None
-    if p.is_dir():
-        raise InputError(f"{path}: is a directory, expected a cell file")
+def read_text(path: str | os.PathLike, max_bytes: int = MAX_BYTES, what: str = "cell file") -> str:
+    """Read a regular text file with a size limit; raise InputError with a location on bad bytes."""
+    from .io import check_regular
+
+    st = check_regular(path, what)
+    size = st.st_size
     if size > max_bytes:
         raise InputError(
             f"{path}:1:1: file is {size / 1e6:.1f} MB, larger than the {max_bytes / 1e6:.0f} MB limit "
-            "for cell files; split it or check that this is the right file",
-            [_finding(str(path), "CP003", f"file is {size} bytes, over the {max_bytes}-byte limit", 1, 1)],
+            f"for a {what}; split it or check that this is the right file",
+            [_finding(str(path), "CP003", f"file is {size} bytes, over the {max_bytes}-byte limit for a {what}", 1, 1)],
         )
     try:
-        with open(p, "rb") as fh:
+        with open(path, "rb") as fh:
             raw = fh.read(max_bytes + 1)
     except OSError as exc:
         raise InputError(f"{path}: cannot read: {exc.strerror or exc}") from None
+    if len(raw) > max_bytes:
+        raise InputError(f"{path}:1:1: larger than the {max_bytes / 1e6:.0f} MB limit for a {what}")
     return decode(raw, str(path))
 
 

@@ -8,6 +8,7 @@ import random
 import pytest
 
 from cellplan import assembly as A
+from cellplan.assembly.andor import path_order
 from cellplan.model import load_cell
 
 from .conftest import CELLS
@@ -280,7 +281,7 @@ def test_chain_planner_equals_the_general_one(n, blocked):
     conns = [A.Conn(f"c{k + 1}", k, k + 1, kinds[k % 4], A.RESIDUAL_DOF[kinds[k % 4]], 1 + k % 3, 1.0, free[k])
              for k in range(n - 1)]
     p = A.Problem("chain", [f"p{i}" for i in range(n)], conns)
-    order = A._path_order(p)
+    order = path_order(p)
     if blocked is not None:
         with pytest.raises(A.Infeasible):
             A.chain_exact(p, order)
@@ -296,7 +297,7 @@ def test_chain_planner_equals_the_general_one(n, blocked):
 def test_free_directions_from_meshes():
     import trimesh
 
-    from cellplan.geometry import free_directions
+    from cellplan.assembly.shapes import free_directions
 
     # a peg in a tube: it can only leave along the tube's axis
     tube = trimesh.creation.annulus(r_min=0.010, r_max=0.020, height=0.040)

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from cellplan import kinematics as K
-from cellplan.model import load_cell, robot_kinematics
+from cellplan.model import load_cell; from cellplan.kinematics import robot_kinematics
 
 from .conftest import CELLS, ROOT
 

@@ -6,10 +6,10 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from cellplan import ik
+from cellplan.kinematics import ik
 from cellplan import kinematics as K
-from cellplan.model import parse_cell, robot_chain
-from cellplan.reach import RobotReach
+from cellplan.model import parse_cell; from cellplan.kinematics import robot_chain
+from cellplan.reach.verdicts import RobotReach
 
 from .conftest import ROBOTS, needs_shared
 
@@ -182,7 +182,7 @@ def test_mimic_joint_follows_its_master():
     ("kuka_kr16_support/urdf/kr16_2.urdf", "spherical_wrist"),
 ])
 def test_analytic_ik_on_real_urdf_robots(urdf, kind):
-    from cellplan.urdf import chain_from_urdf, root_link
+    from cellplan.kinematics.urdf import chain_from_urdf; from cellplan.model.urdf import root_link
 
     path = str(ROBOTS / urdf)
     ch = chain_from_urdf(path, root_link(path), "tool0")
@@ -198,7 +198,7 @@ def test_analytic_ik_on_real_urdf_robots(urdf, kind):
 
 @needs_shared
 def test_panda_seven_axes_numerically():
-    from cellplan.urdf import chain_from_urdf, root_link
+    from cellplan.kinematics.urdf import chain_from_urdf; from cellplan.model.urdf import root_link
 
     path = str(ROBOTS / "example-robot-data/robots/panda_description/urdf/panda.urdf")
     ch = chain_from_urdf(path, root_link(path), "panda_link8")

@@ -8,7 +8,8 @@ import subprocess
 import numpy as np
 import pytest
 
-from cellplan import iso9283 as I
+from cellplan.iso import characteristics as I
+from cellplan.iso import plan as IP
 
 from . import iso_synth
 from .conftest import CELLS
@@ -18,7 +19,7 @@ ISO = CELLS / "iso9283"
 
 @pytest.fixture(autouse=True)
 def cache(tmp_path, monkeypatch):
-    monkeypatch.setenv("CELLPLAN_CACHE", str(tmp_path / "cache"))
+    monkeypatch.setenv("CELLPLAN_CACHE_DIR", str(tmp_path / "cache"))
 
 
 def test_hand_computed_pose_characteristics():
@@ -89,7 +90,7 @@ def test_plan_geometry(run, tmp_path):
     assert a > 300
     P = {k: np.array(v["xyz_mm"]) for k, v in plan["poses"].items()}
     np.testing.assert_allclose(P["P1"], c, atol=1e-3)
-    corners = I.cube_corners(c, a)
+    corners = IP.cube_corners(c, a)
     diag = plan["plane"]["diagonal_mm"]
     assert diag == pytest.approx(a * math.sqrt(3), rel=1e-6)
     for name, k in (("P2", 0), ("P3", 1), ("P4", 6), ("P5", 7)):
@@ -98,8 +99,8 @@ def test_plan_geometry(run, tmp_path):
         n = np.array(plan["plane"]["normal"])
         assert abs((P[name] - c) @ n) < 1e-6  # on the measuring plane
     # every pose and the cube's corners are reachable with the tool down
-    from cellplan import ik
-    from cellplan.model import load_cell, robot_kinematics
+    from cellplan.kinematics import ik
+    from cellplan.model import load_cell; from cellplan.kinematics import robot_kinematics
     from cellplan import transforms as tf
 
     cell = load_cell(CELLS / "dual_arm_conveyor.yaml").cell
@@ -180,9 +181,9 @@ def test_bad_data_is_named_with_rows(run, tmp_path):
     r = run("iso9283", "evaluate", _csv(tmp_path, head + good), "--json")
     assert r.exit_code == 0 and "5 cycles, ISO 9283 asks 30" in json.loads(r.output)["warnings"][0]
     cases = {
-        "nan": (head + good + "pose,P1,6,0,nan,2,3\n", "row 7: x is missing or not a number"),
+        "nan": (head + good + "pose,P1,6,0,nan,2,3\n", "nan.csv:7:5: error[CP210]: row 7: `x_mm` = 'nan' is not finite"),
         "missing": ("test,pose,cycle,x_mm,y_mm\n" + "pose,P1,1,1,2\n", "missing column(s): z"),
-        "unknown pose": (head + good + "pose,P9,1,0,1,2,3\n", "unknown pose `P9`"),
+        "unknown pose": (head + good + "pose,P9,1,0,1,2,3\n", "pose `P9` is not in the commands (P1)"),
         "mixed units": ("test,pose,cycle,t_s,x_mm,y_m,z_mm\n" + good, "mixed units"),
         "duplicate": (head + good + "pose,P1,1,0,1,2,3\n", "row 7 repeats row 2"),
         "unknown test": (head + good + "wobble,P1,1,0,1,2,3\n", "unknown test `wobble`"),

@@ -194,7 +194,7 @@ def _ur_dh(d1, a2, a3, d4, d5, d6):
 ], ids=["ur5", "ur10"])
 def test_urdf_form_equals_dh_form(urdf, dh):
     # shared/data/robots/README.md: tool0 relative to `base` equals the DH end frame
-    from cellplan.urdf import chain_from_urdf
+    from cellplan.kinematics.urdf import chain_from_urdf
 
     u = chain_from_urdf(str(urdf), "base", "tool0")
     d = _ur_dh(*dh)
@@ -204,6 +204,8 @@ def test_urdf_form_equals_dh_form(urdf, dh):
 
 def test_sincos_half_angle_matches_numpy():
     q = np.concatenate([rng.uniform(-50, 50, 100000), [0.0, np.pi, -np.pi, np.pi / 2, 1e-300, 2 * np.pi]])
-    c, s = K._sincos(q)
+    from cellplan.kinematics.chain import _sincos
+
+    c, s = _sincos(q)
     np.testing.assert_allclose(c, np.cos(q), rtol=0, atol=5e-15)
     np.testing.assert_allclose(s, np.sin(q), rtol=0, atol=5e-15)

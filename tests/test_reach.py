@@ -6,14 +6,14 @@ import numpy as np
 import pytest
 
 from cellplan.model import load_cell
-from cellplan.taskposes import task_poses
+from cellplan.reach.taskposes import task_poses
 
 from .conftest import CELLS
 
 
 @pytest.fixture(autouse=True)
 def cache(tmp_path, monkeypatch):
-    monkeypatch.setenv("CELLPLAN_CACHE", str(tmp_path / "cache"))
+    monkeypatch.setenv("CELLPLAN_CACHE_DIR", str(tmp_path / "cache"))
 
 
 def test_every_verdict_on_the_verdict_cell(run):
@@ -32,12 +32,12 @@ def test_every_verdict_on_the_verdict_cell(run):
     assert got["unreachable_far"]["reason"] == "900 mm from axis 1, reach is 600 mm"
     assert got["unreachable_high"]["reason"].startswith("outside joint 3 limits")
     assert got["orientation_tilted"]["reason"] == "position reachable, orientation off by 30.0°"
-    assert got["joint_margin_bottom"]["joint_margin_deg"] == pytest.approx(2.0, abs=1e-6)  # mm for joint 3
+    assert got["joint_margin_bottom"]["joint_margin"] == {"value": pytest.approx(2.0, abs=1e-6), "unit": "mm"}  # joint 3
     assert got["singular_stretched"]["manipulability"] < 1e-6
     ok = got["ok_front"]
-    assert ok["ok"] and ok["joints_deg"] is not None and ok["position_error_mm"] < 1e-6
-    assert set(ok) >= {"name", "ok", "verdict", "reason", "joints_deg", "position_error_mm", "orientation_error_deg",
-                       "joint_margin_deg", "manipulability"}
+    assert ok["ok"] and ok["joints"] is not None and ok["position_error_mm"] < 1e-6
+    assert set(ok) >= {"name", "ok", "verdict", "reason", "joints", "position_error_mm", "orientation_error_deg",
+                       "joint_margin", "manipulability"}
 
 
 def test_example_cells_reach(run):

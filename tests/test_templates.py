@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from cellplan import kinematics as K
-from cellplan.model import parse_cell, robot_chain, template_names
+from cellplan.model import parse_cell, template_names; from cellplan.kinematics import robot_chain
 
 D = np.pi / 180
 

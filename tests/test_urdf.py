@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from cellplan import kinematics as K
-from cellplan.model import parse_cell, robot_chain
+from cellplan.model import parse_cell; from cellplan.kinematics import robot_chain
 
 from .conftest import ROBOTS, needs_shared
 
@@ -22,7 +22,7 @@ URDFS = {
 
 @pytest.mark.parametrize("name", sorted(URDFS))
 def test_fk_equals_pinocchio(name):
-    from cellplan.urdf import chain_from_urdf, root_link
+    from cellplan.kinematics.urdf import chain_from_urdf; from cellplan.model.urdf import root_link
 
     rel, tip = URDFS[name]
     path = str(ROBOTS / rel)
@@ -46,7 +46,7 @@ def _cell(rel, base, tip):
 
 
 def test_limits_velocity_and_effort_come_from_the_urdf():
-    from cellplan.urdf import chain_from_urdf
+    from cellplan.kinematics.urdf import chain_from_urdf
 
     path = str(ROBOTS / URDFS["ur5"][0])
     ch = chain_from_urdf(path, "base_link", "tool0")
@@ -84,7 +84,7 @@ def test_irb2400_reach_honours_joint_3_limits():
     # shared/data/robots/README.md: the IRB 2400 reaches about 1.55 m only within joint 3's limits
     from dataclasses import replace
 
-    from cellplan.urdf import chain_from_urdf, root_link
+    from cellplan.kinematics.urdf import chain_from_urdf; from cellplan.model.urdf import root_link
 
     path = str(ROBOTS / URDFS["irb2400"][0])
     ch = chain_from_urdf(path, root_link(path), "tool0")
@@ -103,7 +103,7 @@ def test_irb2400_reach_honours_joint_3_limits():
                    upper=np.where(np.arange(6) == 2, np.pi, ch.upper))
     assert wrist_reach(free) > 1.565
     # and a pose only the unlimited arm reaches is refused, naming joint 3
-    from cellplan.reach import RobotReach
+    from cellplan.reach.verdicts import RobotReach
 
     q = np.array([0.0, np.radians(60), np.radians(-80), 0.0, np.radians(20), 0.0])  # joint 3 below -60°
     T = K.fk(ch, q)

@@ -7,15 +7,17 @@ import numpy as np
 import pytest
 
 from cellplan import kinematics as K
-from cellplan import workspace as W
-from cellplan.model import parse_cell, robot_chain
+from cellplan.reach import workspace as W
+from cellplan.reach import workspace_build as WB
+from cellplan.cache import cached_workspace
+from cellplan.model import parse_cell; from cellplan.kinematics import robot_chain
 
 from .conftest import CELLS
 
 
 @pytest.fixture(autouse=True)
 def cache(tmp_path, monkeypatch):
-    monkeypatch.setenv("CELLPLAN_CACHE", str(tmp_path / "cache"))
+    monkeypatch.setenv("CELLPLAN_CACHE_DIR", str(tmp_path / "cache"))
 
 
 def template(name):
@@ -32,7 +34,7 @@ def test_W1_ring_sector_area(t1, t2):
     l1, l2 = 0.5, 0.3
     ch = two_segment(l1, l2, tuple(map(math.radians, t1)), tuple(map(math.radians, t2)))
     res = 0.005
-    ws = W.build(ch, W.Settings(resolution=res, samples=400_000))
+    ws = WB.build(ch, W.Settings(resolution=res, samples=400_000))
     r1 = math.sqrt(l1 ** 2 + l2 ** 2 + 2 * l1 * l2 * math.cos(math.radians(t2[0])))
     r2 = math.sqrt(l1 ** 2 + l2 ** 2 + 2 * l1 * l2 * math.cos(math.radians(t2[1])))
     area = (t1[1] - t1[0]) * math.pi / 360 * (r1 ** 2 - r2 ** 2)
@@ -42,8 +44,8 @@ def test_W1_ring_sector_area(t1, t2):
 
 def test_full_rotation_ring_is_largest_for_equal_segments():
     full = (-math.pi, math.pi)
-    a_equal = W.build(two_segment(0.4, 0.4, full, full), W.Settings(resolution=0.01, samples=300_000)).working_area
-    a_uneq = W.build(two_segment(0.6, 0.2, full, full), W.Settings(resolution=0.01, samples=300_000)).working_area
+    a_equal = WB.build(two_segment(0.4, 0.4, full, full), W.Settings(resolution=0.01, samples=300_000)).working_area
+    a_uneq = WB.build(two_segment(0.6, 0.2, full, full), W.Settings(resolution=0.01, samples=300_000)).working_area
     assert a_equal == pytest.approx(math.pi * 0.8 ** 2, rel=0.03)  # (l1 - l2) = 0: a full disc
     assert a_uneq == pytest.approx(math.pi * (0.8 ** 2 - 0.4 ** 2), rel=0.04)
     assert a_equal > a_uneq
@@ -52,11 +54,11 @@ def test_full_rotation_ring_is_largest_for_equal_segments():
 def test_scara_volume_is_area_times_stroke():
     ch = template("scara")
     res = 0.01
-    ws = W.build(ch, W.Settings(resolution=res, samples=600_000))
+    ws = WB.build(ch, W.Settings(resolution=res, samples=600_000))
     planar = K.chain_from_vectors([{"type": "R", "e": (0, 0, 1), "limits": tuple(ch.lower[:1]) + tuple(ch.upper[:1])},
                                    {"type": "R", "e": (0, 0, 1), "b": (0, 0.325, 0),
                                     "limits": (ch.lower[1], ch.upper[1])}], end=(0, 0.275, 0))
-    area = W.build(planar, W.Settings(resolution=res, samples=600_000)).working_area
+    area = WB.build(planar, W.Settings(resolution=res, samples=600_000)).working_area
     stroke = ch.upper[2] - ch.lower[2]
     # voxel counting adds a half-voxel layer on every face: compare with the faces taken off
     assert ws.volume == pytest.approx(area * (stroke + res), rel=0.05)
@@ -73,7 +75,7 @@ def test_iso9946_structure_classes(name, kind):
 def test_cartesian_workspace_is_the_travel_box():
     ch = template("cartesian")
     res = 0.05
-    ws = W.build(ch, W.Settings(resolution=res))
+    ws = WB.build(ch, W.Settings(resolution=res))
     box = 3.0 * 2.0 * 1.5
     assert ws.volume == pytest.approx((3.0 + res) * (2.0 + res) * (1.5 + res), rel=0.01)
     assert ws.volume > box
@@ -81,7 +83,7 @@ def test_cartesian_workspace_is_the_travel_box():
 
 def test_six_axis_queries_and_dexterity():
     ch = template("ur5e")
-    ws = W.build(ch, W.Settings(resolution=0.04, samples=300_000))
+    ws = WB.build(ch, W.Settings(resolution=0.04, samples=300_000))
     assert 0 < ws.dexterous_volume() < ws.volume
     assert np.all(ws.dexterity <= ws.reachable)
     rng = np.random.default_rng(3)
@@ -96,8 +98,8 @@ def test_six_axis_queries_and_dexterity():
     far = np.array([[3.0, 0.0, 0.0]])
     assert not ws.is_reachable(far)[0] and ws.boundary_distance(far)[0] < -1.0
     # the dexterous region is inside the reachable one and shrinks with a wider cone
-    narrow = W.build(ch, W.Settings(resolution=0.04, samples=300_000, cone_half_angle=math.radians(10)))
-    wide = W.build(ch, W.Settings(resolution=0.04, samples=300_000, cone_half_angle=math.radians(60)))
+    narrow = WB.build(ch, W.Settings(resolution=0.04, samples=300_000, cone_half_angle=math.radians(10)))
+    wide = WB.build(ch, W.Settings(resolution=0.04, samples=300_000, cone_half_angle=math.radians(60)))
     assert wide.dexterous_volume() < narrow.dexterous_volume()
     mesh = ws.boundary_mesh()
     assert mesh.is_watertight and mesh.volume == pytest.approx(ws.volume, rel=0.1)
@@ -106,12 +108,12 @@ def test_six_axis_queries_and_dexterity():
 def test_model_is_cached_and_deterministic(tmp_path):
     ch = template("irb120")
     s = W.Settings(resolution=0.05, samples=200_000)
-    a, cached_a = W.load_or_build(ch, s)
-    b, cached_b = W.load_or_build(ch, s)
+    a, cached_a = cached_workspace(ch, s)
+    b, cached_b = cached_workspace(ch, s)
     assert (cached_a, cached_b) == (False, True)
     np.testing.assert_array_equal(a.reachable, b.reachable)
     np.testing.assert_array_equal(a.dexterity, b.dexterity)
-    c = W.build(ch, s)
+    c = WB.build(ch, s)
     np.testing.assert_array_equal(a.reachable, c.reachable)
     other = W.cache_key(ch, W.Settings(resolution=0.04, samples=200_000))
     assert other != W.cache_key(ch, s)

@@ -97,5 +97,5 @@ def test_truncated_file(tmp_path):
 def test_missing_file_and_directory(tmp_path):
     with pytest.raises(InputError, match="cannot read"):
         yamlio.load(tmp_path / "nope.yaml")
-    with pytest.raises(InputError, match="directory"):
+    with pytest.raises(InputError, match="is a folder"):
         yamlio.load(tmp_path)

@@ -19,7 +19,9 @@ from . import schema as S
 E, W, I = Severity.ERROR, Severity.WARNING, Severity.INFO
 
 
-class _Report:
+class Report:
+    """Collects located findings of one cell document (shared with the checks of analysis packages)."""
+
     def __init__(self, doc: yamlio.Document):
         self.doc = doc
         self.findings: list[Finding] = []
@@ -41,7 +43,7 @@ class _Report:
 
 
 def check_cell(cell: S.Cell, doc: yamlio.Document) -> list[Finding]:
-    rep = _Report(doc)
+    rep = Report(doc)
     _world(cell, rep)
     _duplicates(cell, rep)
     _frames(cell, rep)
@@ -60,7 +62,7 @@ def check_cell(cell: S.Cell, doc: yamlio.Document) -> list[Finding]:
 # --------------------------------------------------------------------------- #
 
 
-def _world(cell: S.Cell, rep: _Report):
+def _world(cell: S.Cell, rep: Report):
     gx, gy, gz = cell.cell.world.gravity
     norm = math.sqrt(gx * gx + gy * gy + gz * gz)
     if norm == 0:
@@ -70,7 +72,7 @@ def _world(cell: S.Cell, rep: _Report):
                 ("cell", "world", "gravity"), "choose the world frame with z up, gravity [0, 0, -9.81]")
 
 
-def _duplicates(cell: S.Cell, rep: _Report):
+def _duplicates(cell: S.Cell, rep: Report):
     sections = {
         "robots": cell.robots, "grippers": cell.grippers, "feeders": cell.feeders,
         "conveyors": cell.conveyors, "obstacles": cell.obstacles, "targets": cell.targets,
@@ -131,7 +133,7 @@ def _pose_refs(cell: S.Cell):
             yield ("tasks", i, "place", "relative_to"), t.place.relative_to
 
 
-def _frames(cell: S.Cell, rep: _Report):
+def _frames(cell: S.Cell, rep: Report):
     table = F.frame_table(cell)
     known = list(table) + ["world"]
     moving = F.moving_frames(cell)
@@ -154,7 +156,7 @@ def _frames(cell: S.Cell, rep: _Report):
                 reported_cycle = True
 
 
-def _robots(cell: S.Cell, rep: _Report):
+def _robots(cell: S.Cell, rep: Report):
     gripper_names = [g.name for g in cell.grippers]
     for i, r in enumerate(cell.robots):
         base = ("robots", i)
@@ -234,13 +236,17 @@ def _robots(cell: S.Cell, rep: _Report):
                     base + ("name",))
 
 
-def _urdf(u: S.URDFKinematics, rep: _Report, loc):
+def _urdf(u: S.URDFKinematics, rep: Report, loc):
     """A URDF robot: the chain must build; collision meshes must exist (visual ones should)."""
-    from .. import urdf as U  # yourdfpy: only for cells with URDF robots
+    from . import urdf as U  # yourdfpy: only for cells with URDF robots
     from ..errors import CellplanError
 
     try:
-        U.chain_from_urdf(u.file, u.base_link, u.tip_link, u.package_dirs)
+        problems = U.chain_problems(u.file, u.base_link, u.tip_link, u.package_dirs)
+        for msg in problems:
+            rep.add(E, "CP127", f"URDF robot cannot be used: {msg}", loc + ("file",))
+        if problems:
+            return
         links = U.chain_links(u.file, u.base_link, u.tip_link, u.package_dirs)
         geometry = U.link_geometry(u.file, u.package_dirs, links)
     except CellplanError as exc:
@@ -262,7 +268,7 @@ def _urdf(u: S.URDFKinematics, rep: _Report, loc):
                 loc + ("file",))
 
 
-def _grippers(cell: S.Cell, rep: _Report):
+def _grippers(cell: S.Cell, rep: Report):
     for i, g in enumerate(cell.grippers):
         loc = ("grippers", i)
         if g.kind == "vacuum" and g.vacuum is None:
@@ -289,7 +295,7 @@ def _part_names(cell: S.Cell, product: str | None) -> tuple[list[str], str | Non
     return names, None
 
 
-def _part_ref(cell: S.Cell, rep: _Report, part, product, loc):
+def _part_ref(cell: S.Cell, rep: Report, part, product, loc):
     if part is None:
         return
     if product is not None and product not in [p.name for p in cell.products]:
@@ -300,7 +306,7 @@ def _part_ref(cell: S.Cell, rep: _Report, part, product, loc):
         rep.unknown("part", part, names, loc)
 
 
-def _feeders(cell: S.Cell, rep: _Report):
+def _feeders(cell: S.Cell, rep: Report):
     for i, f in enumerate(cell.feeders):
         loc = ("feeders", i)
         _part_ref(cell, rep, f.part, f.product, loc + ("part",))
@@ -321,7 +327,7 @@ def _feeders(cell: S.Cell, rep: _Report):
             rep.add(I, "CP117", f"magazine `{f.name}` has a capacity but no `reload_time`", loc + ("capacity",))
 
 
-def _conveyors(cell: S.Cell, rep: _Report):
+def _conveyors(cell: S.Cell, rep: Report):
     for i, c in enumerate(cell.conveyors):
         loc = ("conveyors", i)
         length = F.path_length(c.path)
@@ -337,32 +343,7 @@ def _conveyors(cell: S.Cell, rep: _Report):
         _part_ref(cell, rep, c.part, c.product, loc + ("part",))
 
 
-def iso13855_distance(T: float, d: float, K: float | None = None) -> float:
-    """Minimum distance S (m) of a light curtain (ISO 13855), T in s, d in m (method.md §8)."""
-    d_mm = d * 1e3
-    if K is not None:
-        C = 8.0 * (d_mm - 14.0) if d_mm <= 40 else 850.0
-        return (K * 1e3 * T + max(C, 0.0)) / 1e3
-    if d_mm <= 40:
-        C = max(8.0 * (d_mm - 14.0), 0.0)
-        S = 2000.0 * T + C
-        if S > 500.0:
-            S = max(1600.0 * T + C, 500.0)
-        return max(S, 100.0) / 1e3
-    return (1600.0 * T + 850.0) / 1e3
-
-
-def _seg_dist(p, a, b) -> float:
-    ax, ay = a
-    bx, by = b
-    px, py = p
-    dx, dy = bx - ax, by - ay
-    L2 = dx * dx + dy * dy
-    t = 0.0 if L2 == 0 else max(0.0, min(1.0, ((px - ax) * dx + (py - ay) * dy) / L2))
-    return math.hypot(px - ax - t * dx, py - ay - t * dy)
-
-
-def _safety(cell: S.Cell, rep: _Report):
+def _safety(cell: S.Cell, rep: Report):
     robots = [r.name for r in cell.robots]
     zones = {z.name: z for z in cell.safety.zones}
     for i, z in enumerate(cell.safety.zones):
@@ -383,68 +364,11 @@ def _safety(cell: S.Cell, rep: _Report):
         if math.dist(*lc.posts) <= 0:
             rep.add(E, "CP119", f"light curtain `{lc.name}` has both posts at the same point", loc + ("posts",))
             continue
-        if lc.protects is None:
-            continue
-        stopping = 0.0
-        hazard_pts = None
-        if lc.protects in robots:
-            r = cell.robot(lc.protects)
-            stopping = r.stopping.time or 0.0
-            if r.stopping.time is None:
-                rep.add(W, "CP119", f"robot `{r.name}` has no stopping time; the light curtain distance check "
-                        "uses the curtain's response time alone", loc + ("protects",))
-            reach = _reach_bound(r)
-            if reach is None:
-                continue
-            base = F.resolve(cell, r.name)[:2, 3]
-            dist = min(_seg_dist(base, *lc.posts), 1e9) - reach
-        elif lc.protects in zones:
-            z = zones[lc.protects]
-            times = [r.stopping.time for r in cell.robots
-                     if (not z.robots or r.name in z.robots) and r.stopping.time is not None]
-            stopping = max(times, default=0.0)
-            if z.box is not None:
-                (x0, y0, _), (x1, y1, _) = z.box
-                hazard_pts = [(x0, y0), (x1, y0), (x1, y1), (x0, y1)]
-            else:
-                hazard_pts = list(z.polygon)
-            if z.relative_to not in (None, "world"):
-                try:
-                    H = F.resolve(cell, z.relative_to)
-                except F.FrameError:
-                    continue  # reported by the frame checks
-                hazard_pts = [tuple((H @ [x, y, 0, 1])[:2]) for x, y in hazard_pts]
-            dist = min(_seg_dist(p, *lc.posts) for p in hazard_pts)
-        else:
+        if lc.protects is not None and lc.protects not in robots and lc.protects not in zones:
             rep.unknown("robot or zone", lc.protects, robots + list(zones), loc + ("protects",))
-            continue
-        S_min = iso13855_distance(lc.response_time + stopping, lc.resolution, lc.approach_speed)
-        if dist < S_min - 1e-9:
-            rep.add(E, "CP120", f"light curtain `{lc.name}` is {max(dist, 0) * 1e3:.0f} mm from the hazard "
-                    f"`{lc.protects}`; ISO 13855 needs S = {S_min * 1e3:.0f} mm "
-                    f"(T = {(lc.response_time + stopping) * 1e3:.0f} ms, d = {lc.resolution * 1e3:.0f} mm)",
-                    loc + ("posts",), "move the curtain out, or use a faster stop or finer resolution")
 
 
-def _reach_bound(robot: S.Robot) -> float | None:
-    """Largest flange distance from the base axis over sampled joint values (lower bound of the reach)."""
-    try:
-        from . import robot_kinematics
-        import numpy as np
-
-        kin = robot_kinematics(robot)
-    except Exception:  # noqa: BLE001 - a robot whose model cannot be built is reported elsewhere
-        return None
-    ch = kin.chain
-    rng = np.random.default_rng(0)
-    lo = np.where(np.isfinite(ch.lower), ch.lower, -math.pi)
-    hi = np.where(np.isfinite(ch.upper), ch.upper, math.pi)
-    q = lo + (hi - lo) * rng.random((4000, ch.dof))
-    p = kin.tcp(q, frame="base")[:, :3, 3]
-    return float(np.hypot(p[:, 0], p[:, 1]).max())
-
-
-def _products(cell: S.Cell, rep: _Report):
+def _products(cell: S.Cell, rep: Report):
     for i, p in enumerate(cell.products):
         loc = ("products", i)
         names = list(p.part_names)
@@ -514,14 +438,14 @@ def _components(nodes, edges) -> list[list[str]]:
     return out
 
 
-def _targets(cell: S.Cell, rep: _Report):
+def _targets(cell: S.Cell, rep: Report):
     robots = [r.name for r in cell.robots]
     for i, t in enumerate(cell.targets):
         if t.robot is not None and t.robot not in robots:
             rep.unknown("robot", t.robot, robots, ("targets", i, "robot"))
 
 
-def _tasks(cell: S.Cell, rep: _Report):
+def _tasks(cell: S.Cell, rep: Report):
     robots = [r.name for r in cell.robots]
     grippers = {g.name: g for g in cell.grippers}
     feeders = {f.name: f for f in cell.feeders}
@@ -611,7 +535,7 @@ def _iter_shapes(cell: S.Cell):
                 yield ("products", i, "parts", k, "shape"), part.shape
 
 
-def _shapes(cell: S.Cell, rep: _Report):
+def _shapes(cell: S.Cell, rep: Report):
     for loc, s in _iter_shapes(cell):
         if s.kind != "mesh":
             continue

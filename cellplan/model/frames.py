@@ -14,13 +14,8 @@ from __future__ import annotations
 import math
 from typing import Callable
 
+from ..errors import FrameError  # noqa: F401 - raised here, one home in cellplan.errors
 from . import schema as S
-
-
-class FrameError(ValueError):
-    def __init__(self, message: str, kind: str):
-        super().__init__(message)
-        self.kind = kind  # "unknown" | "cycle" | "moving"
 
 
 def pose_matrix(pose: S.Pose):

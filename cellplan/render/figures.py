@@ -18,11 +18,27 @@ def _mpl():
     return plt
 
 
+FIGURE_SUFFIXES = ("png", "svg", "pdf")
+
+
+def check_suffix(path: str) -> str:
+    """The figure format of ``path`` (png, svg, pdf; ``-`` is PNG on stdout); UsageError for any other."""
+    from ..errors import UsageError
+
+    if str(path) == "-":
+        return "png"
+    ext = str(path).rsplit(".", 1)[-1].lower() if "." in str(path) else ""
+    if ext not in FIGURE_SUFFIXES:
+        raise UsageError(f"{path}: a figure is written as .png, .svg or .pdf (got {'.' + ext if ext else 'no suffix'})")
+    return ext
+
+
 def save(fig, path: str) -> bytes:
-    """Render to PNG or SVG bytes (deterministic: no dates in the metadata)."""
-    fmt = "svg" if str(path).lower().endswith(".svg") else "png"
+    """Render to PNG, SVG or PDF bytes by the suffix of ``path`` (deterministic: no dates in the metadata)."""
+    fmt = check_suffix(path)
     buf = io.BytesIO()
-    meta = {"Date": None} if fmt == "svg" else {"Software": "cellplan"}
+    meta = {"svg": {"Date": None}, "png": {"Software": "cellplan"}, "pdf": {"CreationDate": None, "ModDate": None,
+                                                                          "Producer": "cellplan"}}[fmt]
     fig.savefig(buf, format=fmt, dpi=130, metadata=meta, bbox_inches="tight")
     return buf.getvalue()
 
@@ -113,14 +129,11 @@ def area_figure(ws, title: str):
 # ISO 9283 figures (mm)
 
 
-def cube_figure(plan: dict):
-    """The test cube and P1..P5 in plan view (x-y) and side view (x-z), base frame, mm."""
+def cube_figure(plan: dict, corners_mm):
+    """The test cube (corners C1..C8, (8, 3) mm) and P1..P5 of a plan in plan view (x-y) and side view (x-z)."""
     plt = _mpl()
-    from ..iso9283 import cube_corners
 
-    c = np.asarray(plan["centre_mm"], dtype=float)
-    a = float(plan["edge_mm"])
-    C = cube_corners(c, a)
+    C = np.asarray(corners_mm, dtype=float)
     P = {k: np.asarray(v["xyz_mm"]) for k, v in plan["poses"].items()}
     fig, axes = plt.subplots(1, 2, figsize=(10, 4.6))
     edges = [(0, 1), (1, 2), (2, 3), (3, 0), (4, 5), (5, 6), (6, 7), (7, 4), (0, 4), (1, 5), (2, 6), (3, 7)]
@@ -242,16 +255,11 @@ def drift_figure(d: dict):
     return fig
 
 
-def structure_figure(chain, name: str):
-    """ISO 9946 schematic: the chain at its home pose in side (x-z) and top (x-y) view, joints numbered
-    with their type, base and mechanical interface frames."""
+def structure_figure(schem, name: str):
+    """ISO 9946 schematic of a :class:`cellplan.iso.iso9946.Schematic`: side (x-z) and top (x-y) view, joints
+    numbered with their type, base and mechanical interface frames."""
     plt = _mpl()
-    from .. import kinematics as K
-
-    # drawing pose: rotational joints at 0, translational ones at mid-stroke (so that they spread out)
-    q = np.where(chain.revolute, 0.0, np.where(np.isfinite(chain.lower + chain.upper),
-                                               0.5 * (chain.lower + chain.upper), 0.0))
-    H, frames = K.fk(chain, q, frames=True)
+    H, frames = schem.flange, schem.frames
     # side view in the vertical plane through the base axis that holds the arm
     u = H[:3, 3].copy()
     u[2] = 0.0
@@ -270,10 +278,10 @@ def structure_figure(chain, name: str):
     for ax, (i, j, lab) in zip(axes, ((0, 2, (f"distance from the base axis, {side}", "z")),
                                      (0, 1, ("along the arm", "across the arm")))):
         ax.plot(pts[:, i], pts[:, j], "-", color="#525252", lw=2.5, zorder=1)
-        for k in range(len(chain.types)):
+        for k in range(len(schem.types)):
             p = frames[k, 1, :] * 1e3
             w = frames[k, 0, :]
-            kind = chain.types[k]
+            kind = schem.types[k]
             marker = "o" if kind == "R" else "s"
             ax.plot(p[i], p[j], marker, ms=11, mfc="white", mec="#08519c", mew=1.8, zorder=3)
             L = 60
@@ -298,7 +306,7 @@ def structure_figure(chain, name: str):
         span = max(np.ptp(pts[:, i]), np.ptp(pts[:, j]), 200.0)
         ax.set_xlim(pts[:, i].min() - 0.2 * span, pts[:, i].min() + 1.2 * span)
         ax.set_ylim(pts[:, j].min() - 0.2 * span, pts[:, j].min() + 1.2 * span)
-    pose = "home pose" if not (~chain.revolute).any() else "R joints at 0, T joints mid-stroke"
+    pose = schem.pose
     axes[0].set_title(f"side view ({pose})", fontsize=9)
     axes[1].set_title(f"top view ({pose})", fontsize=9)
     fig.suptitle(f"{name}: joints (○ rotational, □ translational; arrows: joint axes)", fontsize=9)

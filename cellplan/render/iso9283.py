@@ -17,7 +17,8 @@ def iso_json(res: dict) -> dict:
                     "APz_mm": r(p.get("APz"), mm), "APa_deg": r(p.get("APa"), deg), "APb_deg": r(p.get("APb"), deg),
                     "APc_deg": r(p.get("APc"), deg), "RP_mm": r(p.get("RP"), mm), "RPa_deg": r(p.get("RPa"), deg),
                     "RPb_deg": r(p.get("RPb"), deg), "RPc_deg": r(p.get("RPc"), deg), "cycles": p["cycles"],
-                    "barycentre_mm": [round(float(v) * mm, 6) for v in p["barycentre"]]}
+                    "barycentre_mm": [round(float(v) * mm, 6) for v in p["barycentre"]],
+                    "not_computable": p.get("not_computable") or None}
     out = {"poses": poses, "accuracy_measured": res["accuracy_measured"], "warnings": res["warnings"]}
     if "distance" in res:
         d = res["distance"]
@@ -37,7 +38,12 @@ def iso_json(res: dict) -> dict:
     if "path" in res:
         out["path"] = {"AT_mm": r(res["path"].get("AT"), mm), "RT_mm": r(res["path"]["RT"], mm),
                        "points": res["path"]["points"]}
-    out["verdict"] = res["verdict"]
+    v = res["verdict"]
+    out["verdict"] = {"pass": v.passed, "stated": v.stated,
+                      "checks": [{"characteristic": c.characteristic, "family": c.family, "pose": c.pose or None,
+                                  "value": None if c.value is None else round(c.value, 9), "limit": c.limit,
+                                  "unit": c.unit, "status": str(c.status), "pass": c.passed, "note": c.note or None}
+                                 for c in v.checks]}
     return out
 
 
@@ -68,6 +74,69 @@ def iso_text(out: dict) -> str:
         lines.append(("PASS" if v["pass"] else "FAIL") + f": {sum(c['pass'] for c in v['checks'])} of {v['stated']} "
                      "stated characteristics within specification")
         for c in v["checks"]:
-            if not c["pass"]:
+            if c["status"] == "fail":
                 lines.append(f"  FAIL {c['characteristic']}: {c['value']:.4f} > {c['limit']:.4f} {c['unit']}")
+            elif not c["pass"]:
+                lines.append(f"  {c['status'].upper()} {c['characteristic']}: {c['note']}")
+    return "\n".join(lines)
+
+
+# --------------------------------------------------------------------------- #
+# the test plan
+
+
+def _mm(v):
+    return [round(float(x) * 1e3, 3) for x in v]
+
+
+def plan_json(plan) -> dict:
+    """JSON of a :class:`cellplan.iso.plan.TestPlan`: base-frame and world-frame coordinates, mm and deg."""
+    import math
+
+    rpy_deg = [math.degrees(v) for v in plan.rpy]
+    pl = plan.plane
+    return {
+        "robot": plan.robot, "frame": "base", "centre_mm": _mm(plan.centre),
+        "centre_world_mm": _mm(plan.world(plan.centre)),
+        "centre_source": plan.centre_source, "edge_mm": round(plan.edge * 1e3, 3),
+        "plane": {"corners": pl["corners"], "points_mm": [_mm(q) for q in pl["points_m"]],
+                  "normal": [round(float(v), 6) for v in pl["normal"]], "diagonal_mm": round(pl["diagonal_m"] * 1e3, 3)},
+        "poses": {k: {"xyz_mm": _mm(p), "rpy_deg": rpy_deg} for k, p in plan.points.items()},
+        "poses_world": {k: {"xyz_mm": _mm(plan.world(p))} for k, p in plan.points.items()},
+        "sequence_rows": len(plan.sequence),
+    }
+
+
+def sequence_csv(plan) -> str:
+    """The command sequence as CSV: one row per commanded pose, in the order ISO 9283 runs them."""
+    import csv
+    import io
+    import math
+
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(["test", "cycle", "step", "pose", "x_mm", "y_mm", "z_mm", "a_deg", "b_deg", "c_deg",
+                "load_pct", "velocity_pct", "note"])
+    rpy = [math.degrees(v) for v in plan.rpy]
+    for row in plan.sequence:
+        w.writerow([row["test"], row["cycle"], row["step"], row["pose"], *_mm(plan.points[row["pose"]]), *rpy,
+                    row["load_pct"], row["velocity_pct"], row.get("note", "")])
+    return buf.getvalue()
+
+
+def plan_text(plan, csv_file=None) -> str:
+    from .text import table
+
+    j = plan_json(plan)
+    rpy = ",".join(f"{v:g}" for v in j["poses"]["P1"]["rpy_deg"])
+    lines = [f"robot {plan.robot}: ISO 9283 test cube, centre {j['centre_mm']} mm in the base frame "
+             f"({j['centre_world_mm']} mm in the world frame; {plan.centre_source}), edge {j['edge_mm']:.1f} mm",
+             f"measuring plane C1-C2-C7-C8, diagonal {j['plane']['diagonal_mm']:.1f} mm; P2-P5 at 10 % of it "
+             f"from the corners; tool rpy {rpy} deg (base frame)"]
+    rows = [[k] + [f"{v:.1f}" for v in p["xyz_mm"]] + [f"{v:.1f}" for v in j["poses_world"][k]["xyz_mm"]]
+            for k, p in j["poses"].items()]
+    lines.append(table(["pose", "base x mm", "base y mm", "base z mm", "world x mm", "world y mm", "world z mm"],
+                       rows, "lrrrrrr"))
+    lines.append(f"sequence: {len(plan.sequence)} command rows (pose, distance, stabilisation at 100/50/10 % velocity "
+                 "and 100/10 % load; drift 8 h)" + (f", written to {csv_file}" if csv_file and csv_file != "-" else ""))
     return "\n".join(lines)

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import io
 import math
+from xml.sax.saxutils import escape
 
 import numpy as np
 
@@ -52,8 +53,8 @@ class Report:
 
     def table(self, rows, widths=None, highlight=None):
         R = self.rl
-        t = R["Table"]([[R["Paragraph"](str(c), self.small) for c in row] for row in rows], colWidths=widths,
-                       repeatRows=1)
+        t = R["Table"]([[R["Paragraph"](escape(str(c)), self.small) for c in row] for row in rows],
+                       colWidths=widths, repeatRows=1)
         style = [("GRID", (0, 0), (-1, -1), 0.4, R["colors"].grey),
                  ("BACKGROUND", (0, 0), (-1, 0), R["colors"].HexColor("#deebf7")),
                  ("VALIGN", (0, 0), (-1, -1), "TOP")]
@@ -85,17 +86,15 @@ class Report:
         company = self.template.get("company", "")
         logo = self.template.get("logo")
         if logo:
-            import os
+            data = _image_bytes(logo)
+            from reportlab.lib.utils import ImageReader
 
-            if os.path.isfile(logo):
-                from reportlab.lib.utils import ImageReader
-
-                iw, ih = ImageReader(logo).getSize()
-                self.story.append(R["Image"](logo, width=40 * R["mm"], height=40 * R["mm"] * ih / iw))
+            iw, ih = ImageReader(io.BytesIO(data)).getSize()
+            self.story.append(R["Image"](io.BytesIO(data), width=40 * R["mm"], height=40 * R["mm"] * ih / iw))
         if company:
-            self.para(f"<b>{company}</b>")
-        self.heading(self.title)
-        rows = [[k, v if v not in (None, "") else "—"] for k, v in fields]
+            self.para(f"<b>{escape(str(company))}</b>")
+        self.heading(escape(self.title))
+        rows = [[k, R["Paragraph"](escape(str(v)), self.small) if v not in (None, "") else "—"] for k, v in fields]
         rows += [["Tester signature", ""], ["Witness signature", ""], ["Date of signature", ""]]
         t = R["Table"](rows, colWidths=[55 * R["mm"], 115 * R["mm"]], rowHeights=[None] * len(fields) + [12 * R["mm"]] * 3)
         t.setStyle(R["TableStyle"]([("GRID", (0, 0), (-1, -1), 0.4, R["colors"].grey),
@@ -124,6 +123,17 @@ class Report:
         return buf.getvalue()
 
 
+def _image_bytes(path: str) -> bytes:
+    """The bytes of a PNG or JPEG logo (a regular file of at most 5 MB); InputError for anything else."""
+    from ..errors import InputError
+    from ..io import read_bytes
+
+    data = read_bytes(path, 5 * 1024 * 1024, "report logo")
+    if not (data.startswith(b"\x89PNG\r\n\x1a\n") or data.startswith(b"\xff\xd8\xff")):
+        raise InputError(f"{path}: the report logo must be a PNG or JPEG image")
+    return data
+
+
 def _f(v, scale=1.0, nd=4):
     if v is None or (isinstance(v, float) and not math.isfinite(v)):
         return "—" if v is None else "∞ (never settled)"
@@ -134,7 +144,9 @@ def _f(v, scale=1.0, nd=4):
 # ISO 9283
 
 
-def iso9283_pdf(res: dict, info: dict, commands: dict | None, plan: dict | None, template: dict | None) -> bytes:
+def iso9283_pdf(res: dict, info: dict, commands: dict | None, plan: dict | None, template: dict | None,
+                corners_mm=None) -> bytes:
+    from ..iso.evaluate import Status
     from . import figures as F
 
     rep = Report("ISO 9283 performance acceptance test", info, template)
@@ -144,35 +156,41 @@ def iso9283_pdf(res: dict, info: dict, commands: dict | None, plan: dict | None,
                      ("Load / velocity", info.get("conditions"))])
     v = res["verdict"]
     rep.heading("Summary", 2)
-    if v["stated"]:
-        rep.para(f"<b>{'PASS' if v['pass'] else 'FAIL'}</b>: {sum(c['pass'] for c in v['checks'])} of {v['stated']} "
-                 "stated characteristics within the specification (worst pose of each shown; failures first).")
+    if v.stated:
+        failed = v.stated - v.count(Status.PASS)
+        rep.para(f"<b>{'PASS' if v.passed else 'FAIL'}</b>: {v.count(Status.PASS)} of {v.stated} stated "
+                 "characteristics within the specification" + (f"; {failed} failed, not computable or not measured"
+                                                                if failed else "")
+                 + " (worst pose of each shown; failures first).")
         groups: dict = {}
-        for c in v["checks"]:
-            fam, _, pose = c["characteristic"].rpartition(" ") if c["characteristic"][-2:-1] == "P" else (
-                c["characteristic"], "", "")
-            g = groups.setdefault(fam or c["characteristic"], {"worst": None, "n": 0, "fails": 0})
+        for c in v.checks:
+            g = groups.setdefault(c.family, {"worst": None, "n": 0, "fails": 0})
             g["n"] += 1
-            g["fails"] += not c["pass"]
-            if g["worst"] is None or c["value"] / max(c["limit"], 1e-300) > g["worst"][0]["value"] / max(
-                    g["worst"][0]["limit"], 1e-300):
-                g["worst"] = (c, pose)
+            g["fails"] += not c.passed
+            score = math.inf if c.value is None else c.value / max(c.limit, 1e-300)
+            if g["worst"] is None or score > g["worst"][0]:
+                g["worst"] = (score, c)
         rows = [["characteristic", "worst", "measured", "specified", "unit", "result"]]
         hl = {}
         order = sorted(groups.items(), key=lambda kv: (kv[1]["fails"] == 0, kv[0]))
         for i, (fam, g) in enumerate(order, 1):
-            c, pose = g["worst"]
-            rows.append([fam, pose or "—", f"{c['value']:.4f}", f"{c['limit']:.4f}", c["unit"],
-                         "pass" if not g["fails"] else f"FAIL ({g['fails']} of {g['n']})"])
+            c = g["worst"][1]
+            result = "pass" if not g["fails"] else (f"{c.status} ({g['fails']} of {g['n']})" if c.status is not Status.FAIL
+                                                    else f"FAIL ({g['fails']} of {g['n']})")
+            rows.append([fam, c.pose or "—", "—" if c.value is None else f"{c.value:.4f}", f"{c.limit:.4f}", c.unit,
+                         result])
             hl[i] = "#c7e9c0" if not g["fails"] else "#fcbba1"
         rep.table(rows, highlight=hl)
+        notes = sorted({f"{c.characteristic}: {c.status}, {c.note}" for c in v.checks if c.value is None})
+        for n in notes[:20]:
+            rep.para(escape(n), rep.small)
     else:
         rep.para("No specification given: values are reported without pass/fail.")
     if not res["accuracy_measured"]:
         rep.para("<b>Accuracy was not measured</b>: no command poses were given, so AP, AD and the path "
                  "accuracy cannot be computed; repeatability is.")
     for w in res["warnings"]:
-        rep.para(f"<font color='#b30000'>Warning: {w}</font>")
+        rep.para(f"<font color='#b30000'>Warning: {escape(w)}</font>")
     rep.heading("Method", 2)
     rep.para("Pose characteristics per ISO 9283: the pose test runs 30 cycles P5 → P4 → P3 → P2 → P1 after "
              "starting at P1, every point approached from the same direction (unidirectional); the distance test "
@@ -187,7 +205,8 @@ def iso9283_pdf(res: dict, info: dict, commands: dict | None, plan: dict | None,
         rep.heading("Test cube and poses", 2)
         rep.para(f"Cube centre {_vec(plan['centre_mm'])} mm, edge {plan['edge_mm']:.1f} mm, measuring plane "
                  f"C1-C2-C7-C8; P2-P5 at 10 % of the plane's diagonal from its corners.")
-        rep.figure(F.cube_figure(plan), 170)
+        if corners_mm is not None:
+            rep.figure(F.cube_figure(plan, corners_mm), 170)
     rep.page_break()
     rep.heading("Pose accuracy and repeatability", 2)
     rows = [["pose", "cycles", "AP", "APx", "APy", "APz", "RP", "APa", "APb", "APc", "RPa", "RPb", "RPc"]]
@@ -238,7 +257,16 @@ def _vec(v):
 # ISO 9946
 
 
-def iso9946_pdf(info: dict, template: dict | None, figures: dict) -> bytes:
+def iso9946_pdf(ch, date: str | None, template: dict | None) -> bytes:
+    """The ISO 9946 report of a :class:`cellplan.iso.iso9946.Characteristics`."""
+    from . import figures as F
+
+    info = dict(ch.info, date=date)
+    ws = ch.workspace
+    name = info.get("robot")
+    figures = {"structure": F.structure_figure(ch.schematic, name),
+               "workspace": F.area_figure(ws, name) if ws.planar else
+               F.workspace_figure(ws, f"{name}: workspace", ch.centre, ch.task_points)}
     rep = Report("ISO 9946 robot characteristics", info, template)
     rep.title_block([("Cell", info.get("cell")), ("Robot", info.get("robot")), ("Manufacturer", info.get("manufacturer")),
                      ("Serial number", info.get("serial")), ("Date", info.get("date"))])
@@ -246,7 +274,7 @@ def iso9946_pdf(info: dict, template: dict | None, figures: dict) -> bytes:
     rows = [["item", "value"]] + [[k, v if v not in (None, "", []) else "not given"] for k, v in info["items"]]
     rep.table(rows, widths=None)
     rep.heading("Mechanical structure", 2)
-    rep.para(f"Structure: <b>{info.get('structure')}</b>. Joints drawn with rotational joints at zero and "
+    rep.para(f"Structure: <b>{escape(str(info.get('structure')))}</b>. Joints drawn with rotational joints at zero and "
              "translational joints at mid-stroke, "
              "base frame (x, y, z at the base) and mechanical interface frame at the flange; each joint is marked "
              "with its type (R rotational, T translational) and number: the robot has "
@@ -254,7 +282,7 @@ def iso9946_pdf(info: dict, template: dict | None, figures: dict) -> bytes:
     rep.figure(figures["structure"], 165)
     rep.page_break()
     rep.heading("Workspace", 2)
-    rep.para(info.get("workspace_text", ""))
+    rep.para(escape(info.get("workspace_text", "")))
     rep.figure(figures["workspace"], 170)
     rep.heading("Axes", 2)
     rep.table(info["axes"])

@@ -20,33 +20,28 @@ def pose_dict(H) -> dict:
     }
 
 
-def fk_result(kin, values, angle_unit: str, length_unit: str) -> dict:
-    ch = kin.chain
-    q = np.array(values, dtype=float)
-    for i, t in enumerate(ch.kinds):
-        q[i] = U.parse_quantity(values[i], "angle" if t == "R" else "length",
-                                U.defaults_for(length_unit, angle_unit))
+def fk_result(r) -> dict:
+    """JSON of a :class:`cellplan.kinematics.robot.FKResult`: joints with their unit, poses in every frame."""
     joints = []
-    outside = []
-    for i, (name, t) in enumerate(zip(ch.names, ch.kinds)):
+    for i, (name, t) in enumerate(zip(r.names, r.kinds)):
         entry = {"name": name, "type": t}
         if t == "R":
-            entry["value_deg"] = round(math.degrees(q[i]), 9)
+            entry["value_deg"] = round(math.degrees(r.q[i]), 9)
         else:
-            entry["value_mm"] = round(q[i] * 1e3, 9)
-        lo, hi = ch.lower[i], ch.upper[i]
-        entry["within_limits"] = bool(lo - 1e-12 <= q[i] <= hi + 1e-12)
-        if not entry["within_limits"]:
-            outside.append(i)
+            entry["value_mm"] = round(r.q[i] * 1e3, 9)
+        entry["within_limits"] = bool(r.within[i])
+        if not r.within[i]:
+            lo, hi = (math.degrees(r.lower[i]), math.degrees(r.upper[i])) if t == "R" else (r.lower[i] * 1e3, r.upper[i] * 1e3)
+            entry["limits_" + ("deg" if t == "R" else "mm")] = [round(lo, 6), round(hi, 6)]
         joints.append(entry)
     return {
-        "robot": kin.name,
+        "robot": r.robot,
         "joints": joints,
-        "within_limits": not outside,
-        "tcp_world": pose_dict(kin.tcp(q, "world")),
-        "tcp_base": pose_dict(kin.tcp(q, "base")),
-        "flange_world": pose_dict(kin.flange(q, "world")),
-        "flange_base": pose_dict(kin.flange(q, "base")),
+        "within_limits": r.within_limits,
+        "tcp_world": pose_dict(r.tcp_world),
+        "tcp_base": pose_dict(r.tcp_base),
+        "flange_world": pose_dict(r.flange_world),
+        "flange_base": pose_dict(r.flange_base),
     }
 
 
@@ -56,7 +51,11 @@ def fk_text(result: dict, length_unit: str = "mm") -> str:
     jrows = []
     for j in result["joints"]:
         val = f"{fmt(j['value_deg'])} deg" if j["type"] == "R" else f"{fmt(j['value_mm'] * 1e-3 / U.UNITS[length_unit][1])} {length_unit}"
-        jrows.append([j["name"], j["type"], val, "ok" if j["within_limits"] else "OUTSIDE LIMITS"])
+        lim = j.get("limits_deg") or j.get("limits_mm")
+        unit = "deg" if "limits_deg" in j else length_unit
+        sc = 1.0 if "limits_deg" in j else 1e-3 / U.UNITS[length_unit][1]
+        jrows.append([j["name"], j["type"], val, "ok" if j["within_limits"] else
+                      f"OUTSIDE LIMITS {fmt(lim[0] * sc)}..{fmt(lim[1] * sc)} {unit}"])
     lines.append(table(["joint", "type", "value", "limits"], jrows, "llrl"))
     lines.append("")
     rows = []

@@ -28,41 +28,45 @@ def pose_xyz_rpy(T) -> tuple[list[float], list[float]]:
     return [float(v) * 1e3 for v in xyz], [math.degrees(float(v)) for v in rpy]
 
 
-def ik_json(robot: str, chain, checks, all_turns: bool = False) -> dict:
-    from ..ik import turn_variants
+def joints_json(chain, q) -> list[dict]:
+    """Joint values with their unit each: ``{"value": 12.5, "unit": "deg"}`` (mm for prismatic joints)."""
+    return [{"value": _r(v), "unit": u} for v, u in zip(joint_values(chain, q), joint_units(chain))]
 
+
+def ik_json(robot: str, chain, checks, variants=None) -> dict:
+    """JSON of IK checks; ``variants[i][k]``: the 2π variants of solution k of check i (``--all-turns``)."""
     results = []
-    for c in checks:
+    for i, c in enumerate(checks):
         sols = []
-        for s in c.solutions:
-            variants = turn_variants(chain, s.joints) if all_turns else [s.joints]
-            for q in variants:
-                sols.append({"joints_deg": [_r(v) for v in joint_values(chain, q)], "branch": s.branch,
+        for k, s in enumerate(c.solutions):
+            for q in (variants[i][k] if variants is not None else [s.joints]):
+                sols.append({"joints": joints_json(chain, q), "branch": s.branch,
                              "position_error_mm": _r(s.position_error * 1e3, 9),
                              "orientation_error_deg": _r(math.degrees(s.orientation_error), 9),
                              "turn_variants": s.turn_variants})
         xyz, rpy = pose_xyz_rpy(c.target)
         results.append({"name": c.name, "target": {"xyz_mm": [_r(v) for v in xyz], "rpy_deg": [_r(v) for v in rpy]},
-                        "reachable": c.verdict not in ("unreachable", "orientation"), "verdict": c.verdict,
+                        "reachable": c.verdict not in ("unreachable", "orientation"), "verdict": str(c.verdict),
                         "solutions": sols, "reason": c.reason or None})
     return {"robot": robot, "frame": "world", "point": "tcp", "joint_units": joint_units(chain), "results": results}
 
 
-def ik_text(robot: str, chain, checks, colour: bool = False) -> str:
+def ik_text(robot: str, chain, checks, colour: bool = False, variants=None) -> str:
     lines = [f"robot {robot}: TCP poses in the world frame; joints in {', '.join(joint_units(chain))}"]
-    for c in checks:
+    for i, c in enumerate(checks):
         xyz, rpy = pose_xyz_rpy(c.target)
         head = (f"{c.name}: xyz [{', '.join(fmt(v, 1) for v in xyz)}] mm, rpy [{', '.join(fmt(v, 1) for v in rpy)}] deg")
         if c.solutions:
             lines.append(paint(head + f" — {len(c.solutions)} solution(s)", "green", colour))
             rows = []
             for k, s in enumerate(c.solutions, 1):
-                rows.append([k, s.branch] + [fmt(v, 2) for v in joint_values(chain, s.joints)]
-                            + [f"{s.position_error * 1e3:.1e}", f"{math.degrees(s.orientation_error):.1e}"])
+                for t, q in enumerate(variants[i][k - 1] if variants is not None else [s.joints]):
+                    rows.append([k if t == 0 else f"{k}.{t}", s.branch] + [fmt(v, 2) for v in joint_values(chain, q)]
+                                + [f"{s.position_error * 1e3:.1e}", f"{math.degrees(s.orientation_error):.1e}"])
             hdr = ["#", "branch"] + [f"q{j + 1}" for j in range(chain.dof)] + ["err mm", "err deg"]
             lines.append(_indent(table(hdr, rows, "ll" + "r" * (chain.dof + 2))))
         else:
-            lines.append(paint(head + f" — {c.verdict.upper()}: {c.reason}", "red", colour))
+            lines.append(paint(head + f" — {str(c.verdict).upper()}: {c.reason}", "red", colour))
     return "\n".join(lines)
 
 
@@ -76,14 +80,14 @@ def reach_json(robots) -> dict:
             if c.joint_margin is not None:
                 m = math.degrees(c.joint_margin) if chain.revolute[c.joint_margin_joint] else c.joint_margin * 1e3
             items.append({
-                "name": c.name, "task": c.task, "ok": c.verdict == "ok", "verdict": c.verdict, "severity": c.severity,
+                "name": c.name, "task": c.task, "ok": c.verdict == "ok", "verdict": str(c.verdict), "severity": c.severity,
                 "reason": c.reason or None,
                 "xyz_mm": [_r(v) for v in xyz], "rpy_deg": [_r(v) for v in rpy],
-                "joints_deg": None if c.joints is None else [_r(v) for v in joint_values(chain, c.joints)],
+                "joints": None if c.joints is None else joints_json(chain, c.joints),
                 "branch": c.branch or None,
                 "position_error_mm": None if c.position_error is None else _r(c.position_error * 1e3, 9),
                 "orientation_error_deg": None if c.orientation_error is None else _r(math.degrees(c.orientation_error), 9),
-                "joint_margin_deg": _r(m), "joint_margin_joint": None if c.joint_margin_joint is None else c.joint_margin_joint + 1,
+                "joint_margin": None if m is None else {"value": _r(m), "unit": joint_units(chain)[c.joint_margin_joint]}, "joint_margin_joint": None if c.joint_margin_joint is None else c.joint_margin_joint + 1,
                 "manipulability": _r(c.manipulability, 9), "condition": _r(c.condition, 3) if c.condition not in (None, math.inf) else None,
                 "boundary_distance_mm": None if c.boundary_distance is None else _r(c.boundary_distance * 1e3, 1),
             })
@@ -105,7 +109,7 @@ def reach_text(robots, colour: bool = False) -> str:
                      else f"{c.joint_margin * 1e3:.1f} mm j{j + 1}")
             w = "" if c.manipulability is None else f"{c.manipulability:.2e}"
             b = "" if c.boundary_distance is None else f"{c.boundary_distance * 1e3:.0f}"
-            rows.append([c.name, paint(c.verdict, colours[c.severity], colour), m, w, b, c.reason])
+            rows.append([c.name, paint(str(c.verdict), colours[c.severity], colour), m, w, b, c.reason])
         lines.append(_indent(table(["pose", "verdict", "joint margin", "manipulability", "to boundary mm", "reason"],
                                    rows, "lllrrl")))
     n = sum(len(c) for _, _, c in robots)

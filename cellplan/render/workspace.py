@@ -9,14 +9,9 @@ import numpy as np
 from .text import table
 
 
-def summary(robot, chain, ws, settings, task_points_base, cached: bool) -> dict:
-    from ..workspace import structure
-
-    if task_points_base is not None and len(task_points_base):
-        c_w, source = np.asarray(task_points_base).mean(axis=0), "mean of the cell's task points"
-    else:
-        c_w, source = ws.centroid(dexterous=True), "centroid of the dexterous workspace"
-    cone = settings.effective_cone(chain)
+def summary_json(s) -> dict:
+    """JSON of a :class:`cellplan.reach.workspace.WorkspaceSummary` (mm, deg, m², m³; keys fixed)."""
+    chain = s.chain
     axes = []
     for j, (name, kind) in enumerate(zip(chain.names, chain.kinds)):
         u, f = ("deg", math.degrees) if kind == "R" else ("mm", lambda v: v * 1e3)
@@ -26,31 +21,30 @@ def summary(robot, chain, ws, settings, task_points_base, cached: bool) -> dict:
             a[f"max_velocity_{u}_per_s"] = _num(f(chain.velocity[j]))
         axes.append(a)
     out = {
-        "robot": robot.name,
-        "structure": structure(chain),
+        "robot": s.robot,
+        "structure": s.structure,
         "frame": "base",
-        "resolution_mm": settings.resolution * 1e3,
-        "max_reach_mm": round(ws.max_reach * 1e3, 1),
-        "max_distance_mm": round(ws.max_distance * 1e3, 1),
-        "workspace_centre_mm": [round(v * 1e3, 1) for v in c_w],
-        "workspace_centre_source": source,
+        "resolution_mm": s.resolution * 1e3,
+        "max_reach_mm": round(s.max_reach * 1e3, 1),
+        "max_distance_mm": round(s.max_distance * 1e3, 1),
+        "workspace_centre_mm": [round(float(v) * 1e3, 1) for v in s.centre],
+        "workspace_centre_source": s.centre_source,
         "axes": axes,
-        "orientation_set": ({"kind": "cone", "axis": list(settings.cone_axis),
-                             "half_angle_deg": round(math.degrees(cone), 3),
-                             "directions": int(len(settings.directions(cone)))} if cone is not None else
+        "orientation_set": ({"kind": "cone", "axis": list(s.cone_axis),
+                             "half_angle_deg": round(math.degrees(s.cone_half_angle), 3),
+                             "directions": s.directions} if s.cone_half_angle is not None else
                             {"kind": "structure", "note": "fewer than five joints: the tool keeps the direction "
                              "its structure gives it; dexterous = reachable"}),
-        "cached": cached,
+        "cached": s.cached,
     }
-    if ws.planar:
-        out["working_area_m2"] = round(ws.working_area, 6)
+    if s.planar:
+        out["working_area_m2"] = round(s.working_area, 6)
     else:
-        out["reachable_volume_m3"] = round(ws.volume, 6)
-        out["dexterous_volume_m3"] = round(ws.dexterous_volume(), 6)
-        if task_points_base is not None and len(task_points_base):
-            d = ws.boundary_distance(task_points_base)
-            out["task_points"] = int(len(task_points_base))
-            out["task_points_reachable"] = int((d >= 0).sum())
+        out["reachable_volume_m3"] = round(s.volume, 6)
+        out["dexterous_volume_m3"] = round(s.dexterous_volume, 6)
+        if s.task_points is not None:
+            out["task_points"] = s.task_points
+            out["task_points_reachable"] = s.task_points_reachable
     return out
 
 
@@ -86,11 +80,10 @@ def text(s: dict) -> str:
     return "\n".join(lines)
 
 
-def figure(name, ws, s, task_points_base):
+def figure(s, ws, task_points_base):
     from .figures import area_figure, workspace_figure
 
     if ws.planar:
-        return area_figure(ws, f"{name}: working area")
-    c = np.array(s["workspace_centre_mm"]) / 1e3
-    return workspace_figure(ws, f"{name}: workspace ({s['structure']}), voxels {s['resolution_mm']:g} mm",
-                            c, task_points_base)
+        return area_figure(ws, f"{s.robot}: working area")
+    return workspace_figure(ws, f"{s.robot}: workspace ({s.structure}), voxels {s.resolution * 1e3:g} mm",
+                            s.centre, task_points_base)

@@ -1,4 +1,8 @@
-"""URDF robots, read with yourdfpy (imported lazily: it brings trimesh)."""
+"""URDF files, read with yourdfpy (imported lazily: it brings trimesh).
+
+The file format only: the joints on a path between two links, link geometry,
+package:// resolution. :mod:`cellplan.kinematics.urdf` builds chains from it.
+"""
 
 from __future__ import annotations
 
@@ -8,8 +12,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from .errors import AnalysisError, InputError
-from . import transforms as tf
+from ..errors import AnalysisError, InputError
 
 
 def resolve_package(url: str, package_dirs) -> str | None:
@@ -25,7 +28,7 @@ def resolve_package(url: str, package_dirs) -> str | None:
 
 
 @lru_cache(maxsize=16)
-def _load(path: str, package_dirs: tuple[str, ...]):
+def load(path: str, package_dirs: tuple[str, ...]):
     try:
         import yourdfpy
     except ImportError as exc:  # pragma: no cover - a declared dependency
@@ -42,80 +45,103 @@ def _load(path: str, package_dirs: tuple[str, ...]):
         raise InputError(f"{path}: cannot read URDF: {exc}") from None
 
 
-def _origin(joint) -> np.ndarray:
+def origin(joint) -> np.ndarray:
     return np.eye(4) if joint.origin is None else np.asarray(joint.origin, dtype=float)
 
 
 def urdf_path(model, base_link: str, tip_link: str):
-    """Joints from ``base_link`` to ``tip_link`` as (joint, forward) pairs."""
+    """Joints from ``base_link`` to ``tip_link`` as (joint, forward) pairs.
+
+    A URDF whose joints form a cycle, or a link with two parents, is refused
+    (:class:`InputError`) instead of walked forever.
+    """
     links = {l.name for l in model.robot.links}
     for name in (base_link, tip_link):
         if name not in links:
             raise AnalysisError(f"URDF has no link `{name}`; links: {', '.join(sorted(links))}")
-    parent_of = {j.child: j for j in model.robot.joints}
+    parent_of: dict = {}
+    for j in model.robot.joints:
+        if j.child in parent_of:
+            raise InputError(f"URDF link `{j.child}` is the child of two joints (`{parent_of[j.child].name}`, "
+                             f"`{j.name}`): a URDF must be a tree")
+        parent_of[j.child] = j
 
     def ancestors(link):
         out = [link]
+        seen = {link}
         while link in parent_of:
             link = parent_of[link].parent
+            if link in seen:
+                raise InputError(f"URDF joints form a cycle through link `{link}`: a URDF must be a tree")
+            seen.add(link)
             out.append(link)
         return out
 
     up_base, up_tip = ancestors(base_link), ancestors(tip_link)
-    common = next(l for l in up_base if l in up_tip)
+    common = next((l for l in up_base if l in up_tip), None)
+    if common is None:
+        raise InputError(f"URDF links `{base_link}` and `{tip_link}` lie in separate trees (roots "
+                         f"`{up_base[-1]}`, `{up_tip[-1]}`): a URDF has one root")
     up = [parent_of[l] for l in up_base[: up_base.index(common)]]  # walked backwards
     down = [parent_of[l] for l in reversed(up_tip[: up_tip.index(common)])]
     return [(j, False) for j in up] + [(j, True) for j in down]
 
 
 def root_link(path: str, package_dirs=()) -> str:
-    """The URDF's root link (the one that is no joint's child)."""
-    model = _load(str(path), tuple(package_dirs))
+    """The URDF's root link (the one that is no joint's child); exactly one is allowed."""
+    model = load(str(path), tuple(package_dirs))
     children = {j.child for j in model.robot.joints}
     roots = [l.name for l in model.robot.links if l.name not in children]
+    if len(roots) != 1:
+        raise InputError(f"{path}: a URDF has one root link, this one has {len(roots)}"
+                         + (f" ({', '.join(roots[:5])})" if roots else " (its joints form a cycle)"))
     return roots[0]
 
 
-def chain_from_urdf(path: str, base_link: str, tip_link: str, package_dirs=()):
-    """The canonical chain of the URDF path from ``base_link`` to ``tip_link``."""
-    from .kinematics import chain_from_axes
+MAX_LENGTH = 100.0  # m: a joint origin farther than this is a unit slip or a broken file
 
-    model = _load(str(path), tuple(package_dirs))
-    elements = []
-    mimic: dict = {}
+
+def chain_problems(path: str, base_link: str, tip_link: str, package_dirs=()) -> list[str]:
+    """What keeps the URDF path from being a serial chain: each problem as a sentence (empty when none).
+
+    Checks the file format only: joint types on the path, moving joints walked
+    backwards, axes that are zero or not finite, limits that are not finite or
+    reversed, origins that are not finite or absurdly far.
+    """
+    model = load(str(path), tuple(package_dirs))
+    out = []
     for joint, forward in urdf_path(model, base_link, tip_link):
-        if not forward:
-            if joint.type != "fixed":
-                raise AnalysisError(f"the chain {base_link} -> {tip_link} runs backwards through moving joint "
-                                    f"`{joint.name}`; choose a base_link that is an ancestor of tip_link")
-            elements.append(("fixed", tf.invert_transform(_origin(joint))))
-            continue
-        elements.append(("fixed", _origin(joint)))
+        H = origin(joint)
+        if not np.all(np.isfinite(H)):
+            out.append(f"joint `{joint.name}` has an origin that is not finite")
+        elif np.linalg.norm(H[:3, 3]) > MAX_LENGTH:
+            out.append(f"joint `{joint.name}` is {np.linalg.norm(H[:3, 3]):.3g} m from its parent link "
+                       f"(more than {MAX_LENGTH:.0f} m): URDF lengths are in metres")
         if joint.type == "fixed":
             continue
+        if not forward:
+            out.append(f"the chain {base_link} -> {tip_link} runs backwards through moving joint `{joint.name}`; "
+                       "choose a base_link that is an ancestor of tip_link")
+            continue
         if joint.type not in ("revolute", "continuous", "prismatic"):
-            raise AnalysisError(f"URDF joint `{joint.name}` is of type {joint.type}; serial chains take revolute, "
-                                "continuous, prismatic and fixed joints")
-        if joint.mimic is not None:
-            mimic[joint.name] = (joint.mimic.joint, float(joint.mimic.multiplier if joint.mimic.multiplier is not None
-                                                          else 1.0), float(joint.mimic.offset or 0.0))
-        limits = None
-        vel = None
-        if joint.limit is not None and joint.type != "continuous":
-            if joint.limit.lower is not None and joint.limit.upper is not None:
-                limits = (float(joint.limit.lower), float(joint.limit.upper))
-        eff = None
-        if joint.limit is not None and joint.limit.velocity:
-            vel = float(joint.limit.velocity)
-        if joint.limit is not None and joint.limit.effort:
-            eff = float(joint.limit.effort)
+            out.append(f"joint `{joint.name}` is of type {joint.type}; serial chains take revolute, continuous, "
+                       "prismatic and fixed joints")
+            continue
         axis = np.asarray(joint.axis if joint.axis is not None else (1.0, 0.0, 0.0), dtype=float)
-        elements.append(("joint", {"type": "R" if joint.type != "prismatic" else "T", "axis": axis,
-                                   "limits": limits, "velocity": vel, "effort": eff, "name": joint.name}))
-    try:
-        return chain_from_axes(elements, source="urdf", mimic=mimic)
-    except ValueError as exc:
-        raise AnalysisError(f"{path}: {exc}") from None
+        if axis.shape != (3,) or not np.all(np.isfinite(axis)) or np.linalg.norm(axis) < 1e-9:
+            out.append(f"joint `{joint.name}` has axis {axis.tolist()}: an axis is a non-zero, finite vector")
+        lim = joint.limit
+        if lim is not None and joint.type != "continuous":
+            vals = [v for v in (lim.lower, lim.upper) if v is not None]
+            if any(not np.isfinite(v) for v in vals):
+                out.append(f"joint `{joint.name}` has limits {lim.lower}..{lim.upper} that are not finite")
+            elif lim.lower is not None and lim.upper is not None and lim.lower > lim.upper:
+                out.append(f"joint `{joint.name}` has lower limit {lim.lower} above upper limit {lim.upper}")
+        for what in ("velocity", "effort"):
+            v = getattr(lim, what, None) if lim is not None else None
+            if v is not None and not (np.isfinite(v) and v >= 0):
+                out.append(f"joint `{joint.name}` has {what} limit {v}: a limit is finite and not negative")
+    return out
 
 
 @dataclass(frozen=True)
@@ -132,7 +158,7 @@ class LinkGeometry:
 
 def link_geometry(path: str, package_dirs=(), links=None) -> list[LinkGeometry]:
     """Collision and visual geometry of the URDF's links (all, or those named in ``links``)."""
-    model = _load(str(path), tuple(package_dirs))
+    model = load(str(path), tuple(package_dirs))
     dirs = tuple(package_dirs) or (os.path.dirname(os.path.dirname(os.path.abspath(path))),)
     out = []
     for link in model.robot.links:
@@ -163,7 +189,7 @@ def link_geometry(path: str, package_dirs=(), links=None) -> list[LinkGeometry]:
 
 def chain_links(path: str, base_link: str, tip_link: str, package_dirs=()) -> list[str]:
     """Links on the chain from base_link to tip_link (both included)."""
-    model = _load(str(path), tuple(package_dirs))
+    model = load(str(path), tuple(package_dirs))
     names = [base_link]
     for joint, forward in urdf_path(model, base_link, tip_link):
         names.append(joint.child if forward else joint.parent)

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import transforms as tf
+from .. import transforms as tf
 
 AXIS_DIRECTIONS = ((1.0, 0.0, 0.0), (-1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, -1.0, 0.0), (0.0, 0.0, 1.0),
                    (0.0, 0.0, -1.0))
@@ -18,7 +18,7 @@ def shape_mesh(shape):
     """A validated :class:`cellplan.model.schema.Shape` as a trimesh.Trimesh in its owner's frame (m)."""
     import trimesh
 
-    from .model.frames import pose_matrix
+    from ..model.frames import pose_matrix
 
     if shape.kind == "box":
         m = trimesh.creation.box(extents=shape.size)
@@ -72,8 +72,8 @@ def free_directions(mesh_a, mesh_b, directions=AXIS_DIRECTIONS, steps: int = 40,
 def derive_product_free_directions(product) -> dict[int, tuple]:
     """For every connection of ``product`` without ``free`` whose two parts have shapes (and do not
     overlap): the free directions derived by sweeping (connection index -> tuple of unit vectors)."""
-    from .model import schema as S
-    from .model.frames import pose_matrix
+    from ..model import schema as S
+    from ..model.frames import pose_matrix
 
     parts = {p.name: p for p in product.parts if isinstance(p, S.Part) and p.shape is not None}
     meshes = {}

@@ -19,9 +19,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import transforms as tf
-from .model import frames as F
-from .model import schema as S
+from .. import transforms as tf
+from ..model import frames as F
+from ..model import schema as S
 
 
 @dataclass(frozen=True)

@@ -6,8 +6,17 @@ Missing data is reported as missing ("not given"), never invented.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
+
+from .. import transforms as tf
+from ..kinematics import chain as K
+from ..kinematics.robot import robot_kinematics
+from ..reach.taskposes import task_poses
+from ..reach.workspace import structure as arm_structure, workspace_centre
+
+apply = tf.apply
 
 
 def resolution(robot, chain) -> list[str]:
@@ -31,24 +40,46 @@ def resolution(robot, chain) -> list[str]:
     return out
 
 
-def characteristics(cell, robot, voxel: float = 0.02):
-    from . import workspace as W
-    from .model import robot_kinematics
-    from .render import figures as F
-    from .taskposes import task_poses
-    from .transforms import apply
+@dataclass(frozen=True)
+class Schematic:
+    """What the ISO 9946 structure drawing shows: joint axes and origins at the drawing pose (base frame, m)."""
 
+    frames: np.ndarray  # (n, 2, 3): per moving joint its unit axis and a point on it
+    flange: np.ndarray  # (4, 4)
+    types: tuple[str, ...]
+    pose: str  # which pose is drawn
+
+
+def schematic(chain) -> Schematic:
+    """The chain at its drawing pose: rotational joints at 0, translational ones at mid-stroke."""
+    q = np.where(chain.revolute, 0.0, np.where(np.isfinite(chain.lower + chain.upper),
+                                               0.5 * (chain.lower + chain.upper), 0.0))
+    H, frames = K.fk(chain, q, frames=True)
+    pose = "home pose" if not (~chain.revolute).any() else "R joints at 0, T joints mid-stroke"
+    return Schematic(frames, H, tuple(chain.types), pose)
+
+
+@dataclass(frozen=True)
+class Characteristics:
+    """The ISO 9946 items of one robot, ready to render (text values with units)."""
+
+    info: dict  # cell, robot, manufacturer, serial, structure, dof, items [(label, text)], axes (table rows)
+    workspace: object  # the reach.workspace.Workspace model shown
+    centre: np.ndarray  # c_w, base frame, m
+    task_points: np.ndarray | None  # base frame, m
+    schematic: Schematic
+
+
+def characteristics(cell, robot, ws) -> Characteristics:
+    """ISO 9946 characteristics of ``robot`` (method.md §10) with its workspace model ``ws`` (built by the caller)."""
     kin = robot_kinematics(robot, cell)
     chain = kin.tcp_chain
-    ws, _ = W.load_or_build(chain, W.Settings(resolution=voxel))
     base_inv = np.linalg.inv(kin.base)
     pts = [apply(base_inv, p.pose[:3, 3]) for p in task_poses(cell, robot.name)]
-    if pts:
-        c_w, src = np.mean(pts, axis=0), "mean of the cell's task points"
-    else:
-        c_w, src = ws.centroid(True), "centroid of the dexterous workspace"
+    c_w, src = workspace_centre(ws, pts)
+    voxel = ws.settings.resolution
     res = resolution(robot, chain)
-    structure = W.structure(chain)
+    structure = arm_structure(chain)
 
     def q(v, unit, fmt="{:g}"):
         return None if v is None else fmt.format(v) + f" {unit}"
@@ -84,7 +115,4 @@ def characteristics(cell, robot, voxel: float = 0.02):
             "workspace_text": (f"Reachable (light) and dexterous (dark) workspace of the TCP, voxels {voxel * 1e3:g} mm, "
                                f"top view and side view through the base axis; maximum reach {ws.max_reach * 1e3:.0f} mm; "
                                f"c_w marked; task points of the cell in orange.")}
-    figs = {"structure": F.structure_figure(kin.chain, robot.name),
-            "workspace": F.area_figure(ws, robot.name) if ws.planar else
-            F.workspace_figure(ws, f"{robot.name}: workspace", c_w, np.array(pts) if pts else None)}
-    return info, figs
+    return Characteristics(info, ws, c_w, np.array(pts) if pts else None, schematic(kin.chain))

@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import transforms as tf
+from .. import transforms as tf
 
 REVOLUTE = "R"
 PRISMATIC = "T"
@@ -78,6 +78,26 @@ class Chain:
     @property
     def revolute(self) -> np.ndarray:
         return np.array([t == REVOLUTE for t in self.kinds])
+
+    def reach_bound(self) -> float:
+        """An upper bound (m) of the flange's distance from the base origin at any joint values.
+
+        The sum of the constant transforms' translations and of every prismatic
+        joint's largest travel (infinite for an unlimited prismatic joint).
+        """
+        total = float(np.linalg.norm(self.fixed[:, :3, 3], axis=1).sum())
+        travel = np.maximum(np.abs(self.lower), np.abs(self.upper))
+        moving = travel if self.coupling is None else np.abs(self.coupling) @ travel + np.abs(self.coupling_offset)
+        for k, t in enumerate(self.types):
+            if t == PRISMATIC:
+                total += float(moving[k]) + abs(float(self.offsets[k]))
+        return total
+
+    def sampling_limits(self) -> tuple[np.ndarray, np.ndarray]:
+        """(lower, upper), (dof,) each, with unlimited joints taken as ±π: the range samplers draw from."""
+        lo = np.where(np.isfinite(self.lower), self.lower, -np.pi)
+        hi = np.where(np.isfinite(self.upper), self.upper, np.pi)
+        return lo, hi
 
     def within_limits(self, q, tol: float = 1e-9) -> np.ndarray:
         q = np.asarray(q, dtype=float)

@@ -7,17 +7,34 @@ plain dataclasses that the renderers turn into text and JSON.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, replace
+from enum import Enum
 from functools import cached_property
 
 import numpy as np
 
-from . import ik
-from . import kinematics as K
-from . import transforms as tf
+from .. import transforms as tf
+from ..kinematics import chain as K
+from ..kinematics import ik
 
-ERROR_VERDICTS = ("unreachable", "orientation")
-WARNING_VERDICTS = ("joint_margin", "singular", "configuration_change")
+
+
+class Verdict(str, Enum):
+    """The verdict of one pose; the value is the stable word in text and JSON."""
+
+    OK = "ok"
+    UNREACHABLE = "unreachable"
+    ORIENTATION = "orientation"
+    JOINT_MARGIN = "joint_margin"
+    SINGULAR = "singular"
+    CONFIGURATION_CHANGE = "configuration_change"
+
+    def __str__(self) -> str:
+        return self.value
+
+
+ERROR_VERDICTS = (Verdict.UNREACHABLE, Verdict.ORIENTATION)
+WARNING_VERDICTS = (Verdict.JOINT_MARGIN, Verdict.SINGULAR, Verdict.CONFIGURATION_CHANGE)
 
 
 @dataclass(frozen=True)
@@ -26,8 +43,8 @@ class Thresholds:
     joint_margin_length: float = 0.005  # m, prismatic joints
     min_manipulability: float = 1e-3
     max_condition: float = 100.0
-    position_tolerance: float = 1e-5
-    orientation_tolerance: float = math.radians(0.01)
+    position_tolerance: float = ik.POSITION_TOL
+    orientation_tolerance: float = ik.ORIENTATION_TOL
 
     @classmethod
     def from_cell(cls, cell) -> "Thresholds":
@@ -36,16 +53,16 @@ class Thresholds:
                    r.position_tolerance, r.orientation_tolerance)
 
 
-@dataclass
+@dataclass(frozen=True)
 class PoseCheck:
-    """The verdict for one TCP pose."""
+    """The verdict for one TCP pose (immutable: :func:`dataclasses.replace` makes changed copies)."""
 
     name: str
     target: np.ndarray  # 4x4 world
-    verdict: str
+    verdict: Verdict
     reason: str
     joints: np.ndarray | None = None  # the chosen solution (rad / m)
-    solutions: list = field(default_factory=list)  # every in-limit solution (ik.Solution)
+    solutions: tuple = ()  # every in-limit solution (ik.Solution)
     position_error: float | None = None  # m
     orientation_error: float | None = None  # rad
     joint_margin: float | None = None  # smallest distance to a limit: rad (R) or m (T), of the chosen solution
@@ -90,7 +107,7 @@ class RobotReach:
         S = self._screws
         if self.chain.dof < 2 or not (S.revolute[0] and S.revolute[1]):
             return None
-        p, _ = ik._closest_point(S.point[0], S.omega[0], S.point[1], S.omega[1])
+        p, _ = ik.closest_point(S.point[0], S.omega[0], S.point[1], S.omega[1])
         return p
 
     @cached_property
@@ -99,10 +116,8 @@ class RobotReach:
         if self.shoulder is None:
             return (0.0, np.inf)
         ch = self.chain
-        lo = np.where(np.isfinite(ch.lower), ch.lower, -np.pi)
-        hi = np.where(np.isfinite(ch.upper), ch.upper, np.pi)
-        rng = np.random.default_rng(0)
-        q = lo + (hi - lo) * rng.random((40000, ch.dof))
+        lo, hi = ch.sampling_limits()
+        q = sample_joints(ch, 40000)
         # extremes of the arm joints are where reach peaks: add the corners of joints 2-3
         corners = np.array(np.meshgrid(*[np.linspace(lo[j], hi[j], 25) for j in (1, 2)])).reshape(2, -1).T
         qc = np.zeros((corners.shape[0], ch.dof))
@@ -120,12 +135,19 @@ class RobotReach:
         return ik.solve(self.chain, self.to_base(T_world), self.th.position_tolerance,
                         self.th.orientation_tolerance, reference=reference)
 
-    def check(self, T_world, names=None, tolerances=None, reference=None, workspace=None) -> list[PoseCheck]:
-        """Verdicts for TCP targets (N, 4, 4) in the world frame (every step batched over the targets)."""
+    def check(self, T_world, names=None, tolerances=None, reference=None, workspace=None, tasks=None
+              ) -> list[PoseCheck]:
+        """Verdicts for TCP targets (N, 4, 4) in the world frame (every step batched over the targets).
+
+        ``tolerances``: per target an orientation tolerance (rad) or None; ``tasks``: per
+        target the task it belongs to (for :func:`configuration_changes`); ``workspace``:
+        a model whose boundary distance is reported.
+        """
         T_world = np.asarray(T_world, dtype=float).reshape(-1, 4, 4)
         N = T_world.shape[0]
         names = names or [f"pose{i + 1}" for i in range(N)]
         tolerances = tolerances or [None] * N
+        tasks = tasks or [None] * N
         far = self._beyond_reach(T_world)
         near = np.nonzero(~far)[0]
         results: list = [None] * N
@@ -143,11 +165,10 @@ class RobotReach:
         bad = [i for i, r in enumerate(results) if not r.solutions]
         for i, c in zip(bad, self._explain_all([names[i] for i in bad], T_world[bad], [results[i] for i in bad])):
             out[i] = c
-        if workspace is not None:
-            d = workspace.boundary_distance(self.to_base(T_world)[:, :3, 3])
-            for c, di in zip(out, d):
-                c.boundary_distance = float(di)
-        return out
+        d = (workspace.boundary_distance(self.to_base(T_world)[:, :3, 3]) if workspace is not None
+             else [None] * N)
+        return [replace(c, task=t, boundary_distance=None if di is None else float(di))
+                for c, t, di in zip(out, tasks, d)]
 
     def _beyond_reach(self, T_world) -> np.ndarray:
         """Targets farther from the shoulder than the arm can reach (plus a margin): no IK needed."""
@@ -162,7 +183,7 @@ class RobotReach:
         T = np.array([r.target for r in results])
         q, _ = ik.numeric_solve(self.chain, T, weights=(1, 1, 1, 0.05, 0.05, 0.05))
         M = q.shape[1]
-        dp, dR = ik._errors(self.chain, q.reshape(-1, self.chain.dof), np.repeat(T, M, axis=0))
+        dp, dR = ik.pose_errors(self.chain, q.reshape(-1, self.chain.dof), np.repeat(T, M, axis=0))
         dp, dR = dp.reshape(-1, M), dR.reshape(-1, M)
         inside = self.chain.within_limits(q)
         for i, (res, tol) in enumerate(zip(results, tols)):
@@ -212,52 +233,50 @@ class RobotReach:
             k = start + int(np.argmax(score[start:start + n]))
             sol = res.solutions[k - start]
             m, j, w, cond = float(mmin[k]), int(jmin[k]), float(W_[k]), float(C_[k])
-            c = PoseCheck(names[i], T[i], "ok", "", sol.joints, res.solutions, sol.position_error,
-                          sol.orientation_error, m, j, w, cond, sol.branch)
+            verdict, reason = Verdict.OK, ""
             if m < lim[j]:
-                c.verdict = "joint_margin"
-                c.reason = (f"joint {j + 1} is {_q_text(ch, j, m)} from its limit "
-                            f"(threshold {_q_text(ch, j, lim[j])})")
+                verdict = Verdict.JOINT_MARGIN
+                reason = (f"joint {j + 1} is {_q_text(ch, j, m)} from its limit "
+                          f"(threshold {_q_text(ch, j, lim[j])})")
             elif w < self.th.min_manipulability or cond > self.th.max_condition:
-                c.verdict = "singular"
-                c.reason = (f"near a singularity: manipulability {w:.2e} (threshold {self.th.min_manipulability:.1e}), "
-                            f"condition number {cond:.3g} (threshold {self.th.max_condition:.3g})")
-            out.append(c)
+                verdict = Verdict.SINGULAR
+                reason = (f"near a singularity: manipulability {w:.2e} (threshold {self.th.min_manipulability:.1e}), "
+                          f"condition number {cond:.3g} (threshold {self.th.max_condition:.3g})")
+            out.append(PoseCheck(names[i], T[i], verdict, reason, sol.joints, tuple(res.solutions),
+                                 sol.position_error, sol.orientation_error, m, j, w, cond, sol.branch))
             start += n
         return out
 
     def _explain_all(self, names, T, results) -> list[PoseCheck]:
         """Why each target has no solution: a joint limit, the orientation, or the distance."""
-        out = []
+        fields = []
         for name, Ti, res in zip(names, T, results):
             cl = res.closest
-            out.append(PoseCheck(name, Ti, "unreachable", "", None, [], cl.position_error if cl else None,
-                                 cl.orientation_error if cl else None))
-        far = [i for i, r in enumerate(results) if r.method == "reach bound"]
-        for i in far:
-            out[i].reason = self._distance_reason(self.to_base(T[i]))
-        todo = [i for i, r in enumerate(results) if not r.rejected and r.method != "reach bound"]
+            fields.append(dict(name=name, target=Ti, verdict=Verdict.UNREACHABLE, reason="",
+                               position_error=cl.position_error if cl else None,
+                               orientation_error=cl.orientation_error if cl else None))
         for i, r in enumerate(results):
-            if r.rejected:
-                out[i].reason = self._limit_reason(r.rejected)
+            if r.method == "reach bound":
+                fields[i]["reason"] = self._distance_reason(self.to_base(T[i]))
+            elif r.rejected:
+                fields[i]["reason"] = self._limit_reason(r.rejected)
+        todo = [i for i, r in enumerate(results) if not r.rejected and r.method != "reach bound"]
         if todo:
             unlimited = self._unlimited(T[todo])
             rest = []
             for i, sols in zip(todo, unlimited):
                 if sols:
-                    out[i].reason = self._limit_reason(sols)
+                    fields[i]["reason"] = self._limit_reason(sols)
                 else:
                     rest.append(i)
-            if rest:
-                for i, pos in zip(rest, self._position_only(T[rest])):
-                    if pos is not None:
-                        q, ori = pos
-                        c = out[i]
-                        c.verdict, c.joints, c.orientation_error, c.position_error = "orientation", q, ori, 0.0
-                        c.reason = f"position reachable, orientation off by {math.degrees(ori):.1f}°"
-                    else:
-                        out[i].reason = self._distance_reason(self.to_base(T[i]))
-        return out
+            for i, pos in zip(rest, self._position_only(T[rest]) if rest else []):
+                if pos is not None:
+                    q, ori = pos
+                    fields[i].update(verdict=Verdict.ORIENTATION, joints=q, orientation_error=ori, position_error=0.0,
+                                     reason=f"position reachable, orientation off by {math.degrees(ori):.1f}°")
+                else:
+                    fields[i]["reason"] = self._distance_reason(self.to_base(T[i]))
+        return [PoseCheck(**f) for f in fields]
 
     def _unlimited(self, T_world) -> list[list[ik.Solution]]:
         """Exact solutions ignoring joint limits (numerically), to name the limit in the way."""
@@ -267,9 +286,9 @@ class RobotReach:
         free = replace(self.chain, lower=np.full(self.chain.dof, -np.inf), upper=np.full(self.chain.dof, np.inf))
         q, _ = ik.numeric_solve(free, T, seeds=16)
         M = q.shape[1]
-        dp, dR = ik._errors(free, q.reshape(-1, free.dof), np.repeat(T, M, axis=0))
+        dp, dR = ik.pose_errors(free, q.reshape(-1, free.dof), np.repeat(T, M, axis=0))
         ok = ((dp <= self.th.position_tolerance) & (dR <= self.th.orientation_tolerance)).reshape(-1, M)
-        qw = ik._wrap_into_limits(self.chain, q)
+        qw = ik.wrap_into_limits(self.chain, q)
         dp, dR = dp.reshape(-1, M), dR.reshape(-1, M)
         return [[ik.Solution(qw[i, k], float(dp[i, k]), float(dR[i, k]), "", False) for k in np.nonzero(ok[i])[0]]
                 for i in range(len(T))]
@@ -296,7 +315,7 @@ class RobotReach:
         T = self.to_base(T_world)
         q, _ = ik.numeric_solve(self.chain, T, seeds=16, weights=(1, 1, 1, 0.02, 0.02, 0.02))
         M = q.shape[1]
-        dp, dR = ik._errors(self.chain, q.reshape(-1, self.chain.dof), np.repeat(T, M, axis=0))
+        dp, dR = ik.pose_errors(self.chain, q.reshape(-1, self.chain.dof), np.repeat(T, M, axis=0))
         dp, dR = dp.reshape(-1, M), dR.reshape(-1, M)
         inside = self.chain.within_limits(q)
         out = []
@@ -315,9 +334,8 @@ class RobotReach:
         S = self._screws
         w, r = S.omega[0], S.point[0]
         ch = self.chain
-        lo = np.where(np.isfinite(ch.lower), ch.lower, -np.pi)
-        hi = np.where(np.isfinite(ch.upper), ch.upper, np.pi)
-        q = lo + (hi - lo) * np.random.default_rng(0).random((40000, ch.dof))
+        lo, hi = ch.sampling_limits()
+        q = sample_joints(ch, 40000)
         corners = np.array(np.meshgrid(*[np.linspace(lo[j], hi[j], 5) for j in range(ch.dof)])).reshape(ch.dof, -1).T
         p = K.fk(ch, np.concatenate([q, corners]))[:, :3, 3] - r
         axial = p @ w
@@ -349,43 +367,62 @@ class RobotReach:
         return "position outside the workspace within the joint limits"
 
 
+def sample_joints(chain: K.Chain, n: int, seed: int = 0) -> np.ndarray:
+    """(n, dof) joint values drawn uniformly within the limits (unlimited joints over ±π), seeded."""
+    lo, hi = chain.sampling_limits()
+    return lo + (hi - lo) * np.random.default_rng(seed).random((n, chain.dof))
+
+
+def horizontal_reach(chain: K.Chain, samples: int = 4000) -> float:
+    """Largest TCP distance (m) from the base z axis over sampled joint values: a lower bound of the reach."""
+    p = K.fk(chain, sample_joints(chain, samples))[:, :3, 3]
+    return float(np.hypot(p[:, 0], p[:, 1]).max())
+
+
 def _q_text(chain, j, value, unit: bool = True) -> str:
     if chain.revolute[j]:
         return f"{math.degrees(value):.1f}°" if unit else f"{math.degrees(value):.1f}"
     return f"{value * 1e3:.1f} mm" if unit else f"{value * 1e3:.1f}"
 
 
-def configuration_changes(checks: list[PoseCheck], reach: "RobotReach | None" = None) -> list[str]:
-    """Names of checks whose task needs a branch change: no common IK branch over the task's poses.
+def configuration_changes(checks: list[PoseCheck], reach: "RobotReach | None" = None
+                          ) -> tuple[list[PoseCheck], list[str]]:
+    """(checks, flagged): checks whose task needs a branch change get the verdict configuration_change.
 
-    Where a common branch exists, every pose of the task is given its best solution on that branch
-    (margins and conditioning recomputed with ``reach``)."""
-    by_task: dict[str, list[PoseCheck]] = {}
-    for c in checks:
+    A task's poses need a branch change when no IK branch is common to all of them.
+    Where a common branch exists, every pose of the task is given its best solution
+    on that branch (margins and conditioning recomputed with ``reach``). Returns new
+    checks (the inputs are not changed) and the names of the flagged ones.
+    """
+    by_task: dict[str, list[int]] = {}
+    for i, c in enumerate(checks):
         if c.task and c.solutions:
-            by_task.setdefault(c.task, []).append(c)
+            by_task.setdefault(c.task, []).append(i)
+    out = list(checks)
     flagged = []
-    for task, items in by_task.items():
+    for task, idx in by_task.items():
+        items = [checks[i] for i in idx]
         branch_sets = [{s.branch for s in c.solutions if s.branch} for c in items]
         if any(not b for b in branch_sets) or len(items) < 2:
             continue
         common = set.intersection(*branch_sets)
         if common:
-            # choose, for every pose, the best solution on a common branch
-            for c in items:
-                if c.branch not in common:
-                    sols = [s for s in c.solutions if s.branch in common]
-                    c.joints, c.branch = sols[0].joints, sols[0].branch
-                    c.position_error, c.orientation_error = sols[0].position_error, sols[0].orientation_error
-                    if reach is not None:
-                        c.joint_margin, c.joint_margin_joint, _ = reach.margins(c.joints)
-                        w, cond = reach.conditioning(c.joints)
-                        c.manipulability, c.condition = float(w), float(cond)
+            for i, c in zip(idx, items):
+                if c.branch in common:
+                    continue
+                s = [s for s in c.solutions if s.branch in common][0]
+                new = dict(joints=s.joints, branch=s.branch, position_error=s.position_error,
+                           orientation_error=s.orientation_error)
+                if reach is not None:
+                    m, j, _ = reach.margins(s.joints)
+                    w, cond = reach.conditioning(s.joints)
+                    new.update(joint_margin=m, joint_margin_joint=j, manipulability=float(w), condition=float(cond))
+                out[i] = replace(c, **new)
             continue
-        for c in items:
-            if c.verdict == "ok":
-                c.verdict = "configuration_change"
-                c.reason = (f"task `{task}` needs different arm configurations: "
-                            + ", ".join(f"{x.name}: {'/'.join(sorted({s.branch for s in x.solutions}))}" for x in items))
+        reason = (f"task `{task}` needs different arm configurations: "
+                  + ", ".join(f"{x.name}: {'/'.join(sorted({s.branch for s in x.solutions}))}" for x in items))
+        for i, c in zip(idx, items):
+            if c.verdict == Verdict.OK:
+                out[i] = replace(c, verdict=Verdict.CONFIGURATION_CHANGE, reason=reason)
             flagged.append(c.name)
-    return flagged
+    return out, flagged

@@ -1,0 +1,177 @@
+"""The AND/OR graph of feasible subassemblies and splits; assembly trees and their costs (method.md §9)."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from ..errors import TooLarge
+from .problem import Problem
+
+
+
+@dataclass
+class AndOr:
+    problem: Problem
+    arcs: dict  # subassembly mask -> list of (S1, S2)
+    exact: bool = True
+
+    @property
+    def nodes(self) -> list[int]:
+        return sorted(self.arcs, key=lambda m: (-bin(m).count("1"), m))
+
+    @property
+    def all_nodes(self) -> set[int]:
+        """Every subassembly of the graph, single parts included."""
+        return set(self.arcs) | {1 << i for i in range(self.problem.n)}
+
+    @property
+    def hyperarc_count(self) -> int:
+        return sum(len(v) for v in self.arcs.values())
+
+    def trees(self, S: int) -> int:
+        """Number of feasible assembly trees of S (exact Python integers)."""
+        if S & (S - 1) == 0:
+            return 1
+        memo = self.__dict__.setdefault("_trees", {})
+        if not memo:
+            for node in sorted(self.arcs, key=lambda m: bin(m).count("1")):
+                memo[node] = sum((memo.get(a, 1) if a & (a - 1) else 1) * (memo.get(b, 1) if b & (b - 1) else 1)
+                                 for a, b in self.arcs[node])
+        return memo.get(S, 0)
+
+    def solvable(self, S: int) -> bool:
+        return self.trees(S) > 0
+
+
+def build_and_or(p: Problem, limit: int = 2_000_000) -> AndOr:
+    """Top-down AND/OR graph of the feasible subassemblies (each once) and their feasible splits."""
+    arcs: dict[int, list] = {}
+    if p.n == 1:
+        return AndOr(p, {p.full: []})
+    path = path_order(p)
+    stack = [p.full]
+    count = 0
+    while stack:
+        S = stack.pop()
+        if S in arcs or S & (S - 1) == 0:
+            continue
+        if path is not None:
+            lst = list(path_splits(p, path, S))
+        else:
+            lst = list(p.splits(S))
+        count += len(lst)
+        if count > limit:
+            raise TooLarge(f"more than {limit} hyperarcs")
+        arcs[S] = lst
+        for a, b in lst:
+            for x in (a, b):
+                if x & (x - 1) and x not in arcs:
+                    stack.append(x)
+    return AndOr(p, arcs)
+
+
+def path_order(p: Problem):
+    """Parts in order along the path if the graph of connections is a simple path (chain products)."""
+    if p.n < 3 or len(p.conns) != p.n - 1:
+        return None
+    deg = [bin(a).count("1") for a in p.adj]
+    if max(deg) > 2 or deg.count(1) != 2:
+        return None
+    start = deg.index(1)
+    order, prev, cur = [start], -1, start
+    while len(order) < p.n:
+        nxt = [j for j in range(p.n) if p.adj[cur] >> j & 1 and j != prev]
+        if not nxt:
+            return None
+        prev, cur = cur, nxt[0]
+        order.append(cur)
+    return order
+
+
+def path_splits(p: Problem, order, S):
+    """Splits of a connected subset of a chain: an interval cut between neighbours."""
+    idx = [i for i in order if S >> i & 1]
+    low = S & -S
+    prefix = 0
+    for k in range(len(idx) - 1):
+        prefix |= 1 << idx[k]
+        T, R = prefix, S ^ prefix
+        if not T & low:
+            T, R = R, T
+        if p.split_feasible(T, R):
+            yield T, R
+
+
+# --------------------------------------------------------------------------- #
+# best tree
+
+
+@dataclass
+class Tree:
+    """An assembly tree: ``node`` split into ``left`` and ``right`` (None for a single part)."""
+
+    node: int
+    left: "Tree | None" = None
+    right: "Tree | None" = None
+
+    def tasks(self) -> list[tuple[int, int]]:
+        """(S1, S2) of every task, children before parents (a valid assembly order)."""
+        if self.left is None:
+            return []
+        return self.left.tasks() + self.right.tasks() + [(self.left.node, self.right.node)]
+
+
+def tree_cost(p: Problem, tree: Tree, root: bool = True) -> float:
+    if tree.left is None:
+        return 0.0
+    c = p.task_cost(tree.left.node, tree.right.node) + tree_cost(p, tree.left, False) + tree_cost(p, tree.right, False)
+    return c + (0.0 if root else p.penalty(tree.node))
+
+
+def best_tree(g: AndOr) -> tuple[float, Tree]:
+    p = g.problem
+    memo: dict[int, tuple[float, Tree]] = {}
+
+    def inner(S):  # best cost of building S, counting S's own penalty as an intermediate
+        if S & (S - 1) == 0:
+            return 0.0, Tree(S)
+        if S in memo:
+            return memo[S]
+        best = (math.inf, None)
+        for a, b in g.arcs.get(S, ()):
+            ca, ta = inner(a)
+            if ca == math.inf:
+                continue
+            cb, tb = inner(b)
+            if cb == math.inf:
+                continue
+            c = ca + cb + p.task_cost(a, b) + p.penalty(a) + p.penalty(b)
+            if c < best[0]:
+                best = (c, Tree(S, ta, tb))
+        memo[S] = best
+        return best
+
+    import sys
+
+    old = sys.getrecursionlimit()
+    sys.setrecursionlimit(max(old, 10 * p.n + 1000))
+    try:
+        return inner(p.full)
+    finally:
+        sys.setrecursionlimit(old)
+
+
+def iter_trees(g: AndOr, S: int, limit: int):
+    """Up to ``limit`` feasible trees of S."""
+    if S & (S - 1) == 0:
+        yield Tree(S)
+        return
+    n = 0
+    for a, b in g.arcs.get(S, ()):
+        for ta in iter_trees(g, a, limit):
+            for tb in iter_trees(g, b, limit):
+                yield Tree(S, ta, tb)
+                n += 1
+                if n >= limit:
+                    return

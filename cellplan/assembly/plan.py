@@ -1,0 +1,109 @@
+"""One entry point: the plan of a product (graphs, counts, best sequences and trees, schedule)."""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+from ..errors import Infeasible, TooLarge
+from .andor import AndOr, Tree, best_tree, build_and_or, path_order
+from .counts import closed_form_counts
+from .exact import chain_exact, dense_exact
+from .problem import Problem
+from .schedule import Schedule, best_schedule, schedule_tree
+from .search import anytime_tree, explain_infeasible
+from .states import StateGraph, best_sequences, build_states, sequence_cost
+
+
+
+@dataclass
+class Plan:
+    problem: Problem
+    method: str  # "exact", "exact (vectorised)", "anytime"
+    counts: dict
+    and_or: AndOr | None
+    states: StateGraph | None
+    best_tree: Tree
+    best_tree_cost: float
+    sequences: list  # [(cost, [(S1, S2), ...])], best first
+    sequences_source: str
+    schedule: Schedule | None
+    lower_bound: float | None = None
+    notes: list = field(default_factory=list)
+
+
+def plan(p: Problem, robots: int = 1, best: int = 1, exact_limit: int = 2_000_000, state_limit: int = 200_000,
+         anytime_seconds: float = 10.0, tree_limit: int = 2000) -> Plan:
+    """Plan a product: counts, best tree, K best sequences and a schedule on ``robots`` robots.
+
+    Raises :class:`Infeasible` when no assembly exists.
+    """
+    if p.n == 0:
+        raise Infeasible("the product has no parts", {})
+    if not p.connected(p.full):
+        raise Infeasible(f"the connections of `{p.name}` do not join all its parts",
+                         {"subassembly": p.names(p.full), "splits": []})
+    counts: dict = {}
+    closed = closed_form_counts(p)
+    g = sg = None
+    notes = []
+    lower = None
+    try:
+        path = path_order(p) if p.n > 30 and not (p.blocking or p.precedence) else None
+        if path is not None:
+            d = chain_exact(p, path)
+            method = "exact (chain, vectorised)"
+            cost, tree = d.cost, d.tree
+            counts.update(subassemblies=d.subassemblies, hyperarcs=d.hyperarcs, trees=d.trees)
+        elif not p.constrained and p.n <= 14 and len(p.conns) > 2 * p.n:
+            d = dense_exact(p)
+            method = "exact (vectorised)"
+            cost, tree = d.cost, d.tree
+            counts.update(subassemblies=d.subassemblies, hyperarcs=d.hyperarcs, trees=d.trees)
+        else:
+            if closed is not None and closed.get("hyperarcs", 0) > exact_limit:
+                raise TooLarge(f"{closed['hyperarcs']:,} hyperarcs (closed form)")
+            if closed is not None and "hyperarcs" not in closed and closed["subassemblies"] > exact_limit:
+                raise TooLarge(f"{closed['subassemblies']:,} subassemblies (closed form)")
+            g = build_and_or(p, exact_limit)
+            method = "exact"
+            if not g.solvable(p.full):
+                expl = explain_infeasible(g)
+                raise Infeasible(f"`{p.name}` cannot be assembled: subassembly {{{', '.join(expl['subassembly'])}}} "
+                                 "cannot be split", expl)
+            cost, tree = best_tree(g)
+            counts.update(subassemblies=len(g.all_nodes), hyperarcs=g.hyperarc_count,
+                          trees=g.trees(p.full))
+    except TooLarge as exc:
+        method = "anytime"
+        t0 = time.perf_counter()
+        cost, tree, lower, restarts = anytime_tree(p, anytime_seconds)
+        cut = " (stopped by the time limit: a faster machine may find more)" if \
+            time.perf_counter() - t0 >= anytime_seconds else ""
+        notes.append(f"beyond the exact limit ({exc}): greedy search and {restarts - 1} randomised restarts"
+                     f"{cut}; lower bound {lower:g}")
+    seqs, source = [], "exact"
+    if g is not None and (closed is None or closed["states"] <= state_limit):
+        try:
+            sg = build_states(g, state_limit)
+            counts.update(states=len(sg.states), states_on_paths=len(sg.on_paths), directed_edges=sg.edge_count,
+                          sequences=sg.sequences())
+            seqs = best_sequences(sg, best)
+        except TooLarge as exc:
+            notes.append(f"state graph not enumerated ({exc})")
+    if closed is not None:
+        for k, v in closed.items():
+            if k != "source":
+                counts.setdefault(k, v)
+        counts.setdefault("source", closed["source"])
+    if not seqs:
+        seq = tree.tasks()
+        seqs, source = [(sequence_cost(p, seq), seq)], "an order of the best tree"
+    sched = None
+    if robots >= 1:
+        if g is not None and counts.get("trees", 0) and counts["trees"] <= tree_limit:
+            sched, _ = best_schedule(p, g, robots, tree_limit=tree_limit)
+        else:
+            sched = schedule_tree(p, tree, robots)
+            notes.append("schedule of the best tree (the feasible trees are too many to try all)")
+    return Plan(p, method, counts, g, sg, tree, cost, seqs, source, sched, lower, notes)

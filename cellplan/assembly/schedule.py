@@ -1,0 +1,123 @@
+"""Multi-robot schedules of an assembly tree: the smallest makespan (exact branch and bound)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from .andor import AndOr, Tree, iter_trees, tree_cost
+from .problem import Problem
+
+
+
+@dataclass
+class Schedule:
+    robots: int
+    makespan: float
+    tasks: list  # (task index, (S1, S2), robot, start, end)
+    single_robot: float
+
+    @property
+    def gain(self) -> float:
+        return self.single_robot - self.makespan
+
+
+def schedule_tree(p: Problem, tree: Tree, robots: int, exact_limit: int = 11) -> Schedule:
+    """Smallest makespan of one tree's tasks on ``robots`` identical robots (a task after the two
+    tasks that built its inputs). Exact (branch and bound over list orders) up to ``exact_limit``
+    tasks, critical-path list scheduling beyond."""
+    tasks = tree.tasks()
+    m = len(tasks)
+    dur = [p.task_duration(a, b) for a, b in tasks]
+    node_task = {a | b: i for i, (a, b) in enumerate(tasks)}
+    preds = []
+    for a, b in tasks:
+        preds.append([node_task[x] for x in (a, b) if x in node_task])
+    total = sum(dur)
+    if m == 0:
+        return Schedule(robots, 0.0, [], 0.0)
+    succ = [[] for _ in range(m)]
+    for i, ps in enumerate(preds):
+        for j in ps:
+            succ[j].append(i)
+    tail = [0.0] * m  # longest path to the end, including the task
+    for i in reversed(range(m)):
+        tail[i] = dur[i] + max((tail[j] for j in succ[i]), default=0.0)
+
+    def list_schedule(order):
+        free = [0.0] * robots
+        end = [0.0] * m
+        out = []
+        for i in order:
+            ready = max((end[j] for j in preds[i]), default=0.0)
+            r = min(range(robots), key=lambda k: (max(free[k], ready), k))
+            s = max(free[r], ready)
+            end[i] = s + dur[i]
+            free[r] = end[i]
+            out.append((i, r, s, end[i]))
+        return max(end), out
+
+    order = sorted(range(m), key=lambda i: (-tail[i], i))
+    order = _topological(order, preds)
+    best_ms, best_out = list_schedule(order)
+    lb = max(max(tail), total / robots)
+    if m <= exact_limit and best_ms > lb + 1e-12:
+        best = [best_ms, best_out]
+
+        def rec(prefix, placed, free, end):
+            cur = max(end.values(), default=0.0)
+            remaining = sum(dur[i] for i in range(m) if i not in placed)
+            bound = max(cur, (sum(free) + remaining) / robots,
+                        max((max((end[j] for j in preds[i] if j in end), default=0.0) + tail[i]
+                             for i in range(m) if i not in placed), default=0.0))
+            if bound >= best[0] - 1e-12:
+                return
+            if len(placed) == m:
+                best[0] = cur
+                best[1] = list(prefix)
+                return
+            for i in range(m):
+                if i in placed or any(j not in placed for j in preds[i]):
+                    continue
+                ready = max((end[j] for j in preds[i]), default=0.0)
+                r = min(range(robots), key=lambda k: (max(free[k], ready), k))
+                s = max(free[r], ready)
+                nf = list(free)
+                nf[r] = s + dur[i]
+                end[i] = s + dur[i]
+                placed.add(i)
+                prefix.append((i, r, s, s + dur[i]))
+                rec(prefix, placed, nf, end)
+                prefix.pop()
+                placed.discard(i)
+                del end[i]
+
+        rec([], set(), [0.0] * robots, {})
+        best_ms, best_out = best
+    rows = sorted(((i, tasks[i], r, s, e) for i, r, s, e in best_out), key=lambda t: (t[3], t[2]))
+    return Schedule(robots, best_ms, rows, total)
+
+
+def _topological(order, preds):
+    done, out = set(), []
+    pending = list(order)
+    while pending:
+        for i in pending:
+            if all(j in done for j in preds[i]):
+                out.append(i)
+                done.add(i)
+                pending.remove(i)
+                break
+    return out
+
+
+def best_schedule(p: Problem, g: AndOr | None, robots: int, candidates: list[Tree] | None = None,
+                  tree_limit: int = 2000) -> tuple[Schedule, Tree]:
+    """The smallest makespan over the feasible trees (all of them up to ``tree_limit``)."""
+    trees = candidates if candidates is not None else list(iter_trees(g, p.full, tree_limit))
+    best = None
+    for t in trees:
+        s = schedule_tree(p, t, robots)
+        key = (round(s.makespan, 9), tree_cost(p, t))
+        if best is None or key < best[0]:
+            best = (key, s, t)
+    return best[1], best[2]

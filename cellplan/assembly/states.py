@@ -1,0 +1,148 @@
+"""The directed graph of assembly states and the K best sequences (method.md §9)."""
+
+from __future__ import annotations
+
+import heapq
+import itertools
+from dataclasses import dataclass
+
+from ..errors import TooLarge
+from .andor import AndOr
+from .problem import Problem
+
+
+
+@dataclass
+class StateGraph:
+    """Assembly states (partitions into subassemblies, as sorted tuples of masks) and tasks between them.
+
+    Built in the disassembly view from the full assembly; ``edges[s]`` lists
+    (state after splitting one block, (S1, S2)). Only states from which the
+    single parts can still be reached (states on complete sequences) are kept.
+    """
+
+    problem: Problem
+    states: list  # every state reached from the full assembly
+    on_paths: list  # those on some complete sequence
+    edges: dict  # state -> list of (next state, (S1, S2)), between states on paths
+
+    @property
+    def edge_count(self) -> int:
+        return sum(len(v) for v in self.edges.values())
+
+    def sequences(self) -> int:
+        """Number of complete sequences (paths from the full assembly to the single parts)."""
+        final = tuple(sorted(1 << i for i in range(self.problem.n)))
+        count: dict = {final: 1}
+        for s in sorted(self.on_paths, key=len, reverse=True):
+            if s == final:
+                continue
+            count[s] = sum(count.get(t, 0) for t, _ in self.edges.get(s, ()))
+        start = (self.problem.full,)
+        return count.get(start, 0)
+
+
+def build_states(g: AndOr, limit: int = 200_000) -> StateGraph:
+    p = g.problem
+    start = (p.full,)
+    seen = {start}
+    order = [start]
+    edges: dict = {}
+    queue = [start]
+    while queue:
+        s = queue.pop()
+        out = []
+        for i, B in enumerate(s):
+            for a, b in g.arcs.get(B, ()):
+                t = tuple(sorted(s[:i] + s[i + 1:] + (a, b)))
+                out.append((t, (a, b)))
+                if t not in seen:
+                    seen.add(t)
+                    order.append(t)
+                    queue.append(t)
+                    if len(seen) > limit:
+                        raise TooLarge(f"more than {limit} states")
+        edges[s] = out
+    good = [s for s in order if all(g.solvable(B) for B in s)]
+    goodset = set(good)
+    edges = {s: [(t, ab) for t, ab in edges.get(s, []) if t in goodset] for s in good}
+    return StateGraph(p, order, good, edges)
+
+
+def state_penalty(p: Problem, s) -> float:
+    return sum(p.penalty(B) for B in s)
+
+
+def best_sequences(sg: StateGraph, k: int = 1) -> list[tuple[float, list]]:
+    """The k cheapest complete sequences, exact: [(cost, [(S1, S2) in assembly order])].
+
+    Cost = task costs + the stability penalty of every intermediate state +
+    gripper and robot changes between consecutive tasks.
+    """
+    p = sg.problem
+    final = tuple(sorted(1 << i for i in range(p.n)))
+    start = (p.full,)
+    if start not in sg.edges and start != final:
+        return []
+    # search in assembly order: from the single parts (final) towards the full assembly,
+    # label = (state, last task's gripper, robot); K-best by Dijkstra-like enumeration
+    rev: dict = {}
+    for s, outs in sg.edges.items():
+        for t, ab in outs:
+            rev.setdefault(t, []).append((s, ab))
+    heap = [(0.0, 0, final, None, None, ())]
+    counter = itertools.count(1)
+    done: dict = {}
+    results = []
+    while heap and len(results) < k:
+        cost, _, s, g_last, r_last, path = heapq.heappop(heap)
+        key = (s, g_last, r_last)
+        done[key] = done.get(key, 0) + 1
+        if done[key] > k:
+            continue
+        if s == start:
+            results.append((cost, list(path)))
+            continue
+        for prev, (a, b) in rev.get(s, ()):
+            made = p.crossing(a, b)
+            c = p.task_cost(a, b)
+            if prev != start:
+                c += state_penalty(p, prev)
+            g_now = _label(p.task_gripper, made)
+            r_now = _label(p.task_robot, made)
+            if g_last is not None and g_now is not None and g_now != g_last:
+                c += p.gripper_change
+            if r_last is not None and r_now is not None and r_now != r_last:
+                c += p.robot_change
+            heapq.heappush(heap, (cost + c, next(counter), prev, g_now if g_now is not None else g_last,
+                                  r_now if r_now is not None else r_last, path + ((a, b),)))
+    return results
+
+
+def _label(mapping, made):
+    for k in made:
+        if k in mapping:
+            return mapping[k]
+    return None
+
+
+def sequence_cost(p: Problem, seq) -> float:
+    """Cost of a sequence of tasks (S1, S2) in assembly order (as :func:`best_sequences` counts it)."""
+    state = {1 << i for i in range(p.n)}
+    cost = 0.0
+    g_last = r_last = None
+    for i, (a, b) in enumerate(seq):
+        made = p.crossing(a, b)
+        cost += p.task_cost(a, b)
+        state -= {a, b}
+        state.add(a | b)
+        if i < len(seq) - 1:
+            cost += sum(p.penalty(B) for B in state)
+        g_now, r_now = _label(p.task_gripper, made), _label(p.task_robot, made)
+        if g_last is not None and g_now is not None and g_now != g_last:
+            cost += p.gripper_change
+        if r_last is not None and r_now is not None and r_now != r_last:
+            cost += p.robot_change
+        g_last = g_now if g_now is not None else g_last
+        r_last = r_now if r_now is not None else r_last
+    return cost

@@ -1,0 +1,42 @@
+"""Cell checks that need analyses, on top of the model's static checks.
+
+Today: a file's static findings plus the ISO 13855 light-curtain distances
+(safety, against each robot's reach). `cellplan validate` and every command
+that loads a cell go through :func:`load_checked`; `cellplan check` will add
+reach, simulation and requirements here.
+"""
+
+from __future__ import annotations
+
+import os
+
+from ..errors import CellError
+from ..model import LoadResult, load_cell
+from ..model import schema as S
+from ..model.checks import Report
+
+
+def load_checked(path: str | os.PathLike) -> LoadResult:
+    """:func:`cellplan.model.load_cell` plus the checks that need analyses (when the file has no errors)."""
+    result = load_cell(path)
+    if result.cell is None or result.errors or result.document is None:
+        return result
+    from ..safety.checks import check_light_curtains
+
+    rep = Report(result.document)
+    if result.cell.safety.light_curtains:
+        check_light_curtains(result.cell, rep)
+    if rep.findings:
+        doc_path = result.document.path
+        result.findings.extend(rep.findings)
+        result.findings.sort(key=lambda f: (f.path != doc_path, f.line or 0, f.column or 0, f.code))
+    return result
+
+
+def require_checked(path: str | os.PathLike) -> S.Cell:
+    """A cell for analysis; :class:`CellError` (exit 2) when it has errors, static or not."""
+    result = load_checked(path)
+    if not result.ok:
+        errs = result.errors
+        raise CellError(f"{path}: {len(errs)} error(s); run `cellplan validate {path}` for details", errs)
+    return result.cell

@@ -1,0 +1,196 @@
+"""`cellplan iso9283 plan|evaluate` and `cellplan report iso9946`."""
+
+from __future__ import annotations
+
+import math
+import os
+from pathlib import Path
+
+import click
+
+from ..errors import EXIT_OK, EXIT_PROBLEMS, InputError
+from . import cli
+from .common import Length, Numbers, command, emit_json, load, pick_robot, read_yaml_mapping, workspace_model
+
+TEMPLATE_DIRS = [Path(__file__).resolve().parents[2] / "templates" / "reports",
+                 Path(__file__).resolve().parents[1] / "templates" / "reports"]
+
+
+def _template(path):
+    """The report template (YAML): the given file, else the shipped default; the logo is relative to it."""
+    if path is None:
+        path = next((d / "default.yaml" for d in TEMPLATE_DIRS if (d / "default.yaml").is_file()), None)
+        if path is None:
+            return {}
+    data = dict(read_yaml_mapping(str(path), "report template").data)
+    if data.get("logo"):
+        data["logo"] = os.path.join(os.path.dirname(os.path.abspath(str(path))), str(data["logo"]))
+    return data
+
+
+@cli.group()
+def iso9283():
+    """ISO 9283 acceptance test: plan the test poses, evaluate tracker measurements."""
+
+
+@iso9283.command("plan")
+@click.argument("cell_file", metavar="CELL", type=click.Path(dir_okay=False))
+@click.option("--robot", help="Robot name (default: the only robot).")
+@click.option("--centre", type=Numbers(3, "x,y,z"),
+              help="Cube centre x,y,z in the world frame (cell units); default: the cell's task points.")
+@click.option("--rpy", default="180,0,0", show_default=True, type=Numbers(3, "roll,pitch,yaw"),
+              help="Tool orientation at the test poses (base frame, deg).")
+@click.option("--csv", "csv_file", type=click.Path(dir_okay=False), help="Write the command sequence as CSV (- for stdout).")
+@click.option("--json", "as_json", is_flag=True, help="Print JSON.")
+@command
+def iso9283_plan(cell_file, robot, centre, rpy, csv_file, as_json):
+    """The largest test cube in the workspace, the measuring plane, P1-P5 and the test sequence."""
+    from .. import units as U
+    from ..io import write_atomic
+    from ..iso.plan import plan_test
+    from ..kinematics.robot import robot_kinematics
+    from ..reach import workspace as W
+    from ..reach.taskposes import task_poses
+    from ..reach.verdicts import RobotReach
+    from ..render import iso9283 as RI
+
+    cell = load(cell_file)
+    r = pick_robot(cell, robot)
+    kin = robot_kinematics(r, cell)
+    scale = U.UNITS[cell.cell.units.length][1]
+    centre_world = [v * scale for v in centre] if centre else None
+
+    def centroid():
+        ws, _ = workspace_model(kin.tcp_chain, W.Settings(resolution=0.02))
+        return ws.centroid(dexterous=True)
+
+    plan = plan_test(kin, [math.radians(v) for v in rpy], centre_world,
+                     [p.pose[:3, 3] for p in task_poses(cell, r.name)], centroid,
+                     RobotReach(kin).reach_range[1])
+    if csv_file:
+        write_atomic(csv_file, RI.sequence_csv(plan))
+    if as_json:
+        emit_json(RI.plan_json(plan))
+    else:
+        click.echo(RI.plan_text(plan, csv_file))
+    return EXIT_OK
+
+
+@iso9283.command("evaluate")
+@click.argument("measurements", type=click.Path(dir_okay=False))
+@click.option("--commands", "commands_file", type=click.Path(dir_okay=False),
+              help="Command poses: the JSON of `iso9283 plan` or a CSV pose,x_mm,y_mm,z_mm[,a_deg,b_deg,c_deg].")
+@click.option("--spec", "spec_file", type=click.Path(dir_okay=False), help="Manufacturer's stated values (YAML).")
+@click.option("--pdf", "pdf_file", type=click.Path(dir_okay=False), help="Write the signed-off report.")
+@click.option("--template", type=click.Path(dir_okay=False), help="Report template (templates/reports).")
+@click.option("--tester", help="Tester's name (title block).")
+@click.option("--witness", help="Witness's name (title block).")
+@click.option("--date", help="Test date (title block; none by default, for reproducible PDFs).")
+@click.option("--json", "as_json", is_flag=True, help="Print JSON.")
+@command
+def iso9283_evaluate(measurements, commands_file, spec_file, pdf_file, template, tester, witness, date, as_json):
+    """Pose accuracy and repeatability, distance, stabilisation, drift from tracker measurements."""
+    import json as _json
+
+    from ..errors import Finding, Severity
+    from ..io import read_text_table, write_atomic
+    from ..iso.evaluate import check_spec, evaluate
+    from ..iso.measurements import parse_commands, parse_measurements
+    from ..iso.plan import cube_corners
+    from ..render.iso9283 import iso_json, iso_text
+
+    commands, plan = None, None
+    problems: list[Finding] = []
+    if commands_file:
+        text = read_text_table(commands_file, "commands file")
+        if commands_file.lower().endswith(".json"):
+            try:
+                plan = _json.loads(text)
+                commands = {k: (tuple(float(v) * 1e-3 for v in p["xyz_mm"]),
+                                tuple(math.radians(float(x)) for x in p["rpy_deg"]))
+                            for k, p in plan["poses"].items()}
+                if not all(math.isfinite(v) for c in commands.values() for part in c for v in part):
+                    raise ValueError("a pose is not finite")
+            except (ValueError, KeyError, TypeError, AttributeError) as exc:
+                raise InputError(f"{commands_file}: not a plan from `cellplan iso9283 plan` ({exc})") from None
+        else:
+            commands, cp = parse_commands(text, commands_file)
+            problems += cp
+    spec = {}
+    if spec_file:
+        doc = read_yaml_mapping(spec_file, "spec")
+        spec = doc.data
+        bad = check_spec(spec)
+        if bad:
+            found = []
+            for key, msg in bad:
+                line, col = doc.locate_key((key,))
+                found.append(Finding(Severity.ERROR, "CP201", msg, spec_file, line, col, key))
+            raise InputError(f"{spec_file}: {len(found)} problem(s) in the spec", found)
+    cmd_errors = [p for p in problems if p.severity is Severity.ERROR]
+    if cmd_errors:
+        raise InputError(f"{commands_file}: {len(cmd_errors)} problem(s) in the commands", cmd_errors)
+    m = parse_measurements(read_text_table(measurements, "measurement file"), measurements,
+                           set(commands) if commands else None)
+    problems += m.problems
+    errors = [p for p in problems if p.severity is Severity.ERROR]
+    for p in problems:
+        if p.severity is not Severity.ERROR:
+            click.echo(p.text(), err=True)
+    if errors:
+        raise InputError(f"{measurements}: {len(errors)} problem(s) in the data", errors)
+    if not m.rows:
+        raise InputError(f"{measurements}: no measurements")
+    res = evaluate(m, commands, spec)
+    if pdf_file:
+        from ..render.pdf import iso9283_pdf
+
+        info = {"cell": spec.get("cell"), "robot": spec.get("robot") or (plan or {}).get("robot"),
+                "serial": spec.get("serial_number"), "date": date or spec.get("date"),
+                "tester": tester or spec.get("tester"), "witness": witness or spec.get("witness"),
+                "measurements": measurements.replace("\\", "/").rsplit("/", 1)[-1],
+                "instrument": spec.get("instrument"), "conditions": spec.get("conditions")}
+        corners = None
+        if plan is not None:
+            try:
+                corners = cube_corners([float(v) for v in plan["centre_mm"]], float(plan["edge_mm"]))
+            except (KeyError, TypeError, ValueError):
+                corners = None
+        write_atomic(pdf_file, iso9283_pdf(res, info, commands, plan, _template(template), corners))
+    out = iso_json(res)
+    if as_json:
+        emit_json(out)
+    else:
+        click.echo(iso_text(out))
+    return EXIT_OK if res["verdict"].passed else EXIT_PROBLEMS
+
+
+@cli.group()
+def report():
+    """PDF reports."""
+
+
+@report.command("iso9946")
+@click.argument("cell_file", metavar="CELL", type=click.Path(dir_okay=False))
+@click.option("--robot", help="Robot name (default: the only robot).")
+@click.option("-o", "--output", required=True, type=click.Path(dir_okay=False), help="PDF file to write (- for stdout).")
+@click.option("--template", type=click.Path(dir_okay=False), help="Report template (templates/reports).")
+@click.option("--date", help="Date for the title block (none by default).")
+@click.option("--resolution", default="20mm", show_default=True, type=Length(0.001, 0.5), help="Workspace voxel size.")
+@command
+def report_iso9946(cell_file, robot, output, template, date, resolution):
+    """ISO 9946 characteristics of a robot from the cell model, as PDF."""
+    from ..io import write_atomic
+    from ..iso.iso9946 import characteristics
+    from ..kinematics.robot import robot_kinematics
+    from ..reach import workspace as W
+    from ..render.pdf import iso9946_pdf
+
+    cell = load(cell_file)
+    r = pick_robot(cell, robot)
+    ws, _ = workspace_model(robot_kinematics(r, cell).tcp_chain, W.Settings(resolution=resolution))
+    ch = characteristics(cell, r, ws)
+    write_atomic(output, iso9946_pdf(ch, date, _template(template)))
+    if output != "-":
+        click.echo(f"{output}: ISO 9946 characteristics of {r.name} ({len(ch.info['items'])} items)")
+    return EXIT_OK

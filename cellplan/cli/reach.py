@@ -1,0 +1,116 @@
+"""`cellplan reach` and `cellplan workspace`."""
+
+from __future__ import annotations
+
+import math
+
+import click
+
+from ..errors import EXIT_OK, EXIT_PROBLEMS, UsageError
+from . import cli
+from .common import Finite, Length, command, emit_json, load, pick_robot, workspace_model
+
+
+@cli.command()
+@click.argument("cell_file", metavar="CELL", type=click.Path(dir_okay=False))
+@click.option("--robot", help="Robot name (default: the only robot).")
+@click.option("--resolution", default="10mm", show_default=True, type=Length(0.001, 0.5),
+              help="Voxel size, e.g. 10mm or 0.02m.")
+@click.option("--cone", type=Finite(0, 180), default=None,
+              help="Dexterity: tool z within this half-angle (deg) of -z; default 30° (≥ 5 joints).")
+@click.option("--samples", type=click.IntRange(1000, 50_000_000), default=1_500_000, show_default=True,
+              help="Joint-space samples.")
+@click.option("--plot", "plot_file", type=click.Path(dir_okay=False),
+              help="Write the figure (.png, .svg or .pdf; - for PNG on stdout).")
+@click.option("--mesh", "mesh_file", type=click.Path(dir_okay=False), help="Write the boundary mesh (.stl, .ply, .obj).")
+@click.option("--no-cache", is_flag=True, help="Rebuild even if a cached model exists.")
+@click.option("--json", "as_json", is_flag=True, help="Print JSON.")
+@command
+def workspace(cell_file, robot, resolution, cone, samples, plot_file, mesh_file, no_cache, as_json):
+    """Reachable and dexterous workspace of a robot (ISO 9946 style)."""
+    import numpy as np
+
+    from .. import transforms as tf
+    from ..io import write_atomic
+    from ..kinematics.robot import robot_kinematics
+    from ..reach import workspace as W
+    from ..reach.taskposes import task_poses
+    from ..render import workspace as RW
+    from ..render.figures import check_suffix, save
+
+    if plot_file:
+        check_suffix(plot_file)
+    if mesh_file and mesh_file.rsplit(".", 1)[-1].lower() not in ("stl", "ply", "obj"):
+        raise UsageError(f"--mesh {mesh_file}: give a .stl, .ply or .obj file")
+    cell = load(cell_file)
+    r = pick_robot(cell, robot)
+    kin = robot_kinematics(r, cell)
+    settings = W.Settings(resolution=resolution, samples=samples,
+                          cone_half_angle=None if cone is None else math.radians(cone))
+    chain = kin.tcp_chain
+    ws, cached = workspace_model(chain, settings, True, use_cache=not no_cache)
+    pts = [tf.apply(np.linalg.inv(kin.base), tp.pose[:3, 3]) for tp in task_poses(cell, r.name)]
+    pts = np.array(pts) if pts else None
+    summary = W.summarize(r.name, chain, ws, pts, cached)
+    if plot_file:
+        write_atomic(plot_file, save(RW.figure(summary, ws, pts), plot_file))
+    if mesh_file:
+        write_atomic(mesh_file, ws.boundary_mesh().export(file_type=mesh_file.rsplit(".", 1)[-1].lower()))
+    if as_json:
+        emit_json(RW.summary_json(summary))
+    else:
+        click.echo(RW.text(RW.summary_json(summary)))
+    return EXIT_OK
+
+
+@cli.command()
+@click.argument("cell_file", metavar="CELL", type=click.Path(dir_okay=False))
+@click.option("--robot", help="Only this robot.")
+@click.option("--workspace/--no-workspace", "use_ws", default=True, show_default=True,
+              help="Report the distance to the workspace boundary (builds or loads the cached model).")
+@click.option("--resolution", default="20mm", show_default=True, type=Length(0.001, 0.5),
+              help="Workspace voxel size for the boundary distance.")
+@click.option("--json", "as_json", is_flag=True, help="Print JSON.")
+@command
+def reach(cell_file, robot, use_ws, resolution, as_json):
+    """Check every task pose of the cell: reachable, oriented, away from limits and singularities."""
+    import numpy as np
+
+    from ..kinematics.robot import robot_kinematics
+    from ..reach import workspace as W
+    from ..reach.taskposes import task_poses
+    from ..reach.verdicts import RobotReach, Thresholds, configuration_changes
+    from ..render import reach as R
+    from ..render.text import use_colour
+    from .common import progress
+
+    cell = load(cell_file)
+    if robot is not None:
+        pick_robot(cell, robot)
+    th = Thresholds.from_cell(cell)
+    out = []
+    for r in cell.robots:
+        if robot is not None and r.name != robot:
+            continue
+        poses = task_poses(cell, r.name)
+        rr = RobotReach(robot_kinematics(r, cell), th)
+        ws = None
+        if use_ws and poses:
+            ws, _ = workspace_model(rr.chain, W.Settings(resolution=resolution), not as_json)
+            if ws.planar:
+                ws = None
+        cb = progress(not as_json)
+        if cb and poses:
+            cb(0.0, f"reach {r.name}: {len(poses)} poses")
+        checks = rr.check(np.array([p.pose for p in poses]), [p.name for p in poses], [p.tolerance for p in poses],
+                          workspace=ws, tasks=[p.task for p in poses]) if poses else []
+        checks, _ = configuration_changes(checks, rr)
+        if cb and poses:
+            cb(1.0, f"reach {r.name}: {len(poses)} poses")
+        out.append((r.name, rr.chain, checks))
+    if as_json:
+        emit_json(R.reach_json(out))
+    else:
+        click.echo(R.reach_text(out, use_colour()))
+    bad = any(c.severity == "error" for _, _, cs in out for c in cs)
+    return EXIT_PROBLEMS if bad else EXIT_OK

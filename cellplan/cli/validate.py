@@ -1,0 +1,96 @@
+"""`cellplan validate` and `cellplan schema`."""
+
+from __future__ import annotations
+
+import json
+import os
+
+import click
+
+from ..errors import EXIT_INPUT, EXIT_OK, EXIT_PROBLEMS
+from . import cli
+from .common import command
+
+
+def _cell_files(paths) -> list[str]:
+    """Files as given; folders become their ``*.yaml`` / ``*.yml`` files, recursively, sorted."""
+    out = []
+    for p in paths:
+        if os.path.isdir(p):
+            for root, dirs, files in os.walk(p):
+                dirs.sort()
+                out += [os.path.join(root, f) for f in sorted(files) if f.endswith((".yaml", ".yml"))]
+        else:
+            out.append(p)
+    return out
+
+
+@cli.command()
+@click.argument("files", nargs=-1, required=True, type=click.Path())
+@click.option("--format", "fmt", type=click.Choice(["text", "json", "junit", "github"]), default="text",
+              show_default=True, help="Output format.")
+@click.option("--strict", is_flag=True, help="Warnings fail too.")
+@click.option("--select", help="Only these codes (comma-separated prefixes, e.g. CP1,CP205).")
+@click.option("--ignore", help="Leave out these codes (comma-separated prefixes).")
+@command
+def validate(files, fmt, strict, select, ignore):
+    """Check cell files (or folders of them): syntax, schema, references, geometry files.
+
+    Prints every problem of every file as FILE:LINE:COL: message.
+    """
+    from ..check import load_checked
+    from ..errors import CellplanError, Finding, Severity
+    from ..render import findings as R
+    from ..render.text import use_colour
+
+    sel = [c.strip() for c in select.split(",") if c.strip()] if select else None
+    ign = [c.strip() for c in ignore.split(",") if c.strip()] if ignore else []
+
+    def keep(f):
+        return (sel is None or any(f.code.startswith(c) for c in sel)) and not any(f.code.startswith(c) for c in ign)
+
+    results = []
+    unreadable = False
+    for path in _cell_files(files):
+        try:
+            res = load_checked(path)
+            found = res.findings
+            if res.cell is None and not res.errors:  # an empty file
+                found = found + [Finding(Severity.ERROR, "CP007", "the file holds no cell (it is empty)", path, 1, 1)]
+            results.append((path, [f for f in found if keep(f)]))
+        except CellplanError as exc:
+            unreadable = True
+            found = getattr(exc, "findings", None) or [
+                Finding(Severity.ERROR, "CP002", str(exc).split(": ", 1)[-1], path)]
+            results.append((path, found))
+        except Exception as exc:  # noqa: BLE001 - one bad file must not cost the results of the others
+            if os.environ.get("CELLPLAN_DEBUG"):
+                raise
+            unreadable = True
+            results.append((path, [Finding(Severity.ERROR, "CP000", f"internal error reading this file "
+                                           f"({type(exc).__name__}: {exc}); this is a bug, please report it", path)]))
+    if not results:
+        click.echo("cellplan: no cell files found (*.yaml) in " + ", ".join(files), err=True)
+        return EXIT_INPUT
+    if fmt == "text":
+        click.echo(R.as_text(results, strict, use_colour()))
+    else:
+        click.echo(R.FORMATS[fmt](results, strict))
+    if unreadable:
+        return EXIT_INPUT
+    return EXIT_OK if all(R.file_ok(f, strict) for _, f in results) else EXIT_PROBLEMS
+
+
+@cli.command()
+@click.option("-o", "--output", type=click.Path(dir_okay=False), help="Write to a file instead of stdout (- for stdout).")
+@command
+def schema(output):
+    """Print the JSON Schema (draft 2020-12) of cell files, for editors."""
+    from ..io import write_atomic
+    from ..model.jsonschema import cell_schema
+
+    text = json.dumps(cell_schema(), indent=2)
+    if output:
+        write_atomic(output, text + "\n")
+    else:
+        click.echo(text)

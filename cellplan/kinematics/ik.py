@@ -1,0 +1,314 @@
+"""Inverse kinematics (method.md §3): analytic where the structure allows, numerical otherwise.
+
+Every solver works on the canonical chain of :mod:`cellplan.kinematics` seen as
+a product of exponentials: at q = 0 joint i has the unit axis ω_i through the
+point r_i (base frame) and the flange is at M, so that
+``fk(q) = e^{ξ1 q1} ··· e^{ξn qn} · M``. The analytic solvers reduce a target
+to Paden-Kahan subproblems and are vectorised over N targets:
+
+* ``planar2r`` — two parallel revolute axes ([K5], elbow up / down);
+* ``scara`` — R R T (R) with all axes parallel (both elbow solutions);
+* ``spherical_wrist`` — 6R, axes 2 ∥ 3, wrist axes 4-5-6 meeting in a point
+  (shoulder and lateral offsets allowed): up to 8 solutions;
+* ``ur_wrist`` — 6R, axes 2 ∥ 3 ∥ 4, axes 5 and 6 meeting (Universal Robots
+  type): up to 8 solutions.
+
+Any other chain uses damped least squares with joint limits from deterministic
+multi-start seeds, returning every distinct solution found. All solutions are
+checked by forward kinematics; joints whose limits span more than one turn get
+every in-limit 2π variant on request.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .. import transforms as tf
+from . import chain as K
+from .ik_analytic import AnalyticSolver, analytic_solver, closest_point, screws  # noqa: F401 (public API)
+
+POSITION_TOL = 1e-5  # m: a solution is exact when FK is this close to the target...
+ORIENTATION_TOL = math.radians(0.01)  # rad: ...and turned by at most this
+
+
+# --------------------------------------------------------------------------- #
+# numerical solver
+
+
+def pose_error(H, T, position_only: bool = False):
+    """Twist-like error (N, 6) from poses H to targets T: position difference and rotation vector."""
+    dp = T[..., :3, 3] - H[..., :3, 3]
+    Rerr = T[..., :3, :3] @ np.swapaxes(H[..., :3, :3], -1, -2)
+    angle = np.arccos(np.clip((np.trace(Rerr, axis1=-2, axis2=-1) - 1) / 2, -1, 1))
+    axis = np.stack([Rerr[..., 2, 1] - Rerr[..., 1, 2], Rerr[..., 0, 2] - Rerr[..., 2, 0],
+                     Rerr[..., 1, 0] - Rerr[..., 0, 1]], axis=-1)
+    s = np.sin(angle)
+    scale = np.where(s > 1e-9, angle / np.where(s > 1e-9, 2 * s, 1.0), 0.5)
+    rv = axis * scale[..., None]
+    # near 180° the antisymmetric part vanishes; use the symmetric part
+    near_pi = angle > np.pi - 1e-3
+    if np.any(near_pi):
+        B = (Rerr[near_pi] + np.eye(3)) / 2
+        k = np.argmax(np.diagonal(B, axis1=-2, axis2=-1), axis=-1)
+        col = B[np.arange(len(k)), :, k]
+        col /= np.linalg.norm(col, axis=-1, keepdims=True)
+        rv[near_pi] = col * angle[near_pi][:, None]
+    if position_only:
+        rv = rv * 0.0
+    return np.concatenate([dp, rv], axis=-1)
+
+
+def numeric_solve(chain: K.Chain, T, seeds: int = 24, iterations: int = 200, tol: float = 1e-10,
+                  weights=(1.0, 1.0, 1.0, 0.3, 0.3, 0.3), rng_seed: int = 0, q_seed=None):
+    """Damped least squares with joint limits from ``seeds`` deterministic starts per target.
+
+    T: (N, 4, 4) flange targets in the base frame. Returns q (N, seeds, n) and the
+    final weighted error norm (N, seeds).
+    """
+    T = np.asarray(T, dtype=float)
+    N, n = T.shape[0], chain.dof
+    lo, hi = chain.sampling_limits()
+    rng = np.random.default_rng(rng_seed)
+    q0 = lo + (hi - lo) * rng.random((seeds, n))
+    q0[0] = np.clip(0.0, lo, hi)
+    if q_seed is not None:
+        q0[1] = np.clip(q_seed, lo, hi)
+    q = np.broadcast_to(q0, (N, seeds, n)).reshape(N * seeds, n).copy()
+    TT = np.repeat(T, seeds, axis=0)
+    Wt = np.asarray(weights, dtype=float)
+    lam = np.full(N * seeds, 1e-2)
+    H, frames = K.fk(chain, q, frames=True)
+    J_all = K.jacobian_from_frames(chain, H, frames)
+    e = pose_error(H, TT) * Wt
+    err = np.linalg.norm(e, axis=1)
+    for _ in range(iterations):
+        active = err > tol
+        if not active.any():
+            break
+        idx = np.nonzero(active)[0]
+        J = J_all[idx] * Wt[None, :, None]
+        JJt = J @ np.swapaxes(J, 1, 2) + (lam[idx] ** 2)[:, None, None] * np.eye(6)
+        dq = np.einsum("nji,nj->ni", J, np.linalg.solve(JJt, e[idx][..., None])[..., 0])
+        q_new = np.clip(q[idx] + dq, lo, hi)
+        H_new, fr_new = K.fk(chain, q_new, frames=True)
+        e_new = pose_error(H_new, TT[idx]) * Wt
+        err_new = np.linalg.norm(e_new, axis=1)
+        better = err_new < err[idx]
+        sel = idx[better]
+        q[sel], e[sel], err[sel] = q_new[better], e_new[better], err_new[better]
+        J_all[sel] = K.jacobian_from_frames(chain, H_new[better], fr_new[better])
+        lam[sel] = np.maximum(lam[sel] * 0.3, 1e-6)
+        lam[idx[~better]] = np.minimum(lam[idx[~better]] * 4.0, 1e3)
+    return q.reshape(N, seeds, n), err.reshape(N, seeds)
+
+
+# --------------------------------------------------------------------------- #
+# the public entry point
+
+
+@dataclass
+class Solution:
+    joints: np.ndarray  # (n,) rad / m
+    position_error: float  # m
+    orientation_error: float  # rad
+    branch: str = ""
+    within_limits: bool = True
+    turn_variants: int = 1
+
+
+@dataclass
+class IKResult:
+    target: np.ndarray  # flange in base, 4x4
+    solutions: list[Solution] = field(default_factory=list)  # within limits and exact, best first
+    rejected: list[Solution] = field(default_factory=list)  # exact but outside limits
+    closest: Solution | None = None  # the best attempt when nothing is exact
+    method: str = ""
+
+    @property
+    def reachable(self) -> bool:
+        return bool(self.solutions)
+
+
+def pose_errors(chain, q, T):
+    H = K.fk(chain, q)
+    dp = np.linalg.norm(H[..., :3, 3] - T[..., :3, 3], axis=-1)
+    dR = tf.rotation_between(H, T)
+    return dp, dR
+
+
+def wrap_into_limits(chain, q):
+    """Shift revolute values by multiples of 2π into [lower, upper] where possible (nearest to 0)."""
+    q = q.copy()
+    two_pi = 2 * np.pi
+    for j in range(chain.dof):
+        if chain.kinds[j] != "R":
+            continue
+        lo, hi = chain.lower[j], chain.upper[j]
+        v = np.mod(q[..., j] + np.pi, two_pi) - np.pi  # in [-π, π)
+        if np.isfinite(lo) and np.isfinite(hi):
+            # the in-limit variant closest to the middle of the range... prefer the one nearest 0
+            cands = v[..., None] + two_pi * np.arange(-3, 4)
+            inside = (cands >= lo - 1e-9) & (cands <= hi + 1e-9)
+            score = np.where(inside, np.abs(cands), np.inf)
+            best = np.argmin(score, axis=-1)
+            chosen = np.take_along_axis(cands, best[..., None], -1)[..., 0]
+            q[..., j] = np.where(np.isfinite(np.min(score, axis=-1)), chosen, v)
+        else:
+            q[..., j] = v
+    return q
+
+
+def _joint_variants(chain: K.Chain, j: int, v: float) -> list[float]:
+    """The 2π variants of joint j's value v within its limits (v itself for prismatic or unlimited joints)."""
+    if chain.kinds[j] != "R":
+        return [v]
+    lo, hi = chain.lower[j], chain.upper[j]
+    ks = range(-3, 4) if np.isfinite(lo) and np.isfinite(hi) else [0]
+    vals = [v + 2 * np.pi * k for k in ks if lo - 1e-9 <= v + 2 * np.pi * k <= hi + 1e-9]
+    return vals or [v]
+
+
+def turn_variants(chain: K.Chain, q) -> list[np.ndarray]:
+    """Every 2π variant of the solution ``q`` that lies within the joint limits."""
+    return [np.array(c) for c in itertools.product(*(_joint_variants(chain, j, q[j]) for j in range(chain.dof)))]
+
+
+def count_variants(chain, q) -> int:
+    """len(turn_variants(chain, q)) without listing them: the product of each joint's in-limit variants."""
+    return math.prod(len(_joint_variants(chain, j, q[j])) for j in range(chain.dof))
+
+
+@dataclass
+class Batch:
+    """Every candidate of N targets: q (N, K, n), with errors and masks (N, K)."""
+
+    q: np.ndarray
+    position_error: np.ndarray
+    orientation_error: np.ndarray
+    exact: np.ndarray  # within the tolerances
+    inside: np.ndarray  # within the joint limits
+    branches: list[str]
+    method: str
+
+    @property
+    def valid(self) -> np.ndarray:
+        return self.exact & self.inside
+
+    @property
+    def success(self) -> np.ndarray:
+        return self.valid.any(axis=1)
+
+
+def solve_arrays(chain: K.Chain, T, position_tol: float = POSITION_TOL, orientation_tol: float = ORIENTATION_TOL,
+                 position_only: bool = False, seeds: int = 24, retry: bool = True, iterations: int = 200) -> Batch:
+    """Vectorised core of :func:`solve`: all candidates of flange targets ``T`` ((N, 4, 4), base frame)."""
+    T = np.asarray(T, dtype=float)
+    if T.ndim == 2:
+        T = T[None]
+    N = T.shape[0]
+    solver = None if position_only else analytic_solver(chain)
+    if solver is not None:
+        q, _ = solver.solve(T)
+        branches = list(solver.branches)
+        method = solver.kind
+    else:
+        weights = (1, 1, 1, 0, 0, 0) if position_only else (1, 1, 1, 0.3, 0.3, 0.3)
+        q, _ = numeric_solve(chain, T, seeds=seeds, weights=weights, iterations=iterations)
+        branches = [""] * q.shape[1]
+        method = "numeric"
+    q = wrap_into_limits(chain, q)
+    Kc = q.shape[1]
+    dp, dR = pose_errors(chain, q.reshape(N * Kc, -1), np.repeat(T, Kc, axis=0))
+    dp, dR = dp.reshape(N, Kc), dR.reshape(N, Kc)
+    if position_only:
+        dR = np.zeros_like(dR)
+    exact = (dp <= position_tol) & (dR <= orientation_tol)
+    batch = Batch(q, dp, dR, exact, chain.within_limits(q), branches, method)
+    if retry and solver is not None and chain.dof >= 6 and not batch.success.all():
+        _numeric_retry(chain, T, batch, position_tol, orientation_tol, seeds)
+    return batch
+
+
+def solve(chain: K.Chain, T, position_tol: float = POSITION_TOL, orientation_tol: float = ORIENTATION_TOL,
+          position_only: bool = False, seeds: int = 24, reference=None) -> list[IKResult]:
+    """Solve flange targets ``T`` (4x4 or (N, 4, 4), base frame) for every distinct solution.
+
+    Solutions within limits are sorted by distance to ``reference`` (default: zero);
+    exact solutions outside the limits are kept as ``rejected`` (to explain a "no").
+    """
+    T = np.asarray(T, dtype=float)
+    if T.ndim == 2:
+        T = T[None]
+    b = solve_arrays(chain, T, position_tol, orientation_tol, position_only, seeds)
+    ref = np.zeros(chain.dof) if reference is None else np.asarray(reference, dtype=float)
+    results = []
+    for i in range(T.shape[0]):
+        res = IKResult(T[i], method=b.method)
+        seen: list[np.ndarray] = []
+        order = np.argsort(np.linalg.norm(b.q[i] - ref, axis=1))
+        for k in order:
+            if not b.exact[i, k]:
+                continue
+            if any(np.max(np.abs(_angle_diff(chain, b.q[i, k], s))) < 1e-6 for s in seen):
+                continue
+            seen.append(b.q[i, k])
+            sol = Solution(b.q[i, k].copy(), float(b.position_error[i, k]), float(b.orientation_error[i, k]),
+                           b.branches[k], bool(b.inside[i, k]))
+            if sol.within_limits:
+                sol.turn_variants = count_variants(chain, sol.joints)
+                res.solutions.append(sol)
+            else:
+                res.rejected.append(sol)
+        if not res.solutions:
+            score = b.position_error[i] + 0.1 * b.orientation_error[i] + np.where(b.inside[i], 0.0, 1.0)
+            k = int(np.argmin(score))
+            res.closest = Solution(b.q[i, k].copy(), float(b.position_error[i, k]),
+                                   float(b.orientation_error[i, k]), b.branches[k], bool(b.inside[i, k]))
+        results.append(res)
+    return results
+
+
+def _angle_diff(chain, a, b):
+    d = a - b
+    rev = chain.revolute
+    d[rev] = np.mod(d[rev] + np.pi, 2 * np.pi) - np.pi
+    return d
+
+
+def _numeric_retry(chain, T, batch: Batch, position_tol, orientation_tol, seeds):
+    """Targets the analytic solver placed only approximately or outside the limits: add numeric candidates."""
+    idx = np.nonzero(~batch.success)[0]
+    q, _ = numeric_solve(chain, T[idx], seeds=seeds)
+    Kn = q.shape[1]
+    dp, dR = pose_errors(chain, q.reshape(len(idx) * Kn, -1), np.repeat(T[idx], Kn, axis=0))
+    dp, dR = dp.reshape(len(idx), Kn), dR.reshape(len(idx), Kn)
+    exact = (dp <= position_tol) & (dR <= orientation_tol)
+    inside = chain.within_limits(q)
+    score = np.where(exact & inside, dp + dR, np.inf)
+    best = np.argmin(score, axis=1)
+    found = np.isfinite(score[np.arange(len(idx)), best])
+    if not found.any():
+        return
+    # one extra candidate column holding the best numeric solution (NaN-free copy of column 0 elsewhere)
+    N, Kc, n = batch.q.shape
+    extra_q = batch.q[:, :1].copy()
+    extra = np.zeros((N, 1), bool)
+    extra_dp = batch.position_error[:, :1].copy()
+    extra_dR = batch.orientation_error[:, :1].copy()
+    rows = idx[found]
+    pick = best[found]
+    extra_q[rows, 0] = q[found, pick]
+    extra_dp[rows, 0] = dp[found, pick]
+    extra_dR[rows, 0] = dR[found, pick]
+    extra[rows, 0] = True
+    batch.q = np.concatenate([batch.q, extra_q], axis=1)
+    batch.position_error = np.concatenate([batch.position_error, extra_dp], axis=1)
+    batch.orientation_error = np.concatenate([batch.orientation_error, extra_dR], axis=1)
+    batch.exact = np.concatenate([batch.exact, extra], axis=1)
+    batch.inside = np.concatenate([batch.inside, extra | batch.inside[:, :1]], axis=1)
+    batch.branches = batch.branches + ["numeric"]
+    batch.method += "+numeric"
