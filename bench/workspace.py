@@ -67,8 +67,10 @@ def main(argv=None):
     import numpy as np
 
     from cellplan import kinematics as K
+    from cellplan.cache import cached_workspace
+    from cellplan.kinematics import robot_kinematics
+    from cellplan.model import parse_cell
     from cellplan.reach import workspace as W
-    from cellplan.model import parse_cell; from cellplan.kinematics import robot_kinematics
     from cellplan.reach.verdicts import RobotReach
 
     with tempfile.TemporaryDirectory() as cache:

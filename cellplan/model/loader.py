@@ -15,7 +15,9 @@ from ..errors import CellError, Finding, Severity
 from .. import yamlio
 from . import schema as S
 
-TEMPLATE_DIRS = [Path(__file__).resolve().parents[2] / "templates" / "robots"]
+# the repository's templates/ (a checkout, an editable install) or the copy inside the wheel (cellplan/templates)
+TEMPLATE_DIRS = [d for d in (Path(__file__).resolve().parents[2] / "templates" / "robots",
+                             Path(__file__).resolve().parents[1] / "templates" / "robots") if d.is_dir()][:1]
 
 
 @dataclass
@@ -228,12 +230,27 @@ def _context(doc: yamlio.Document) -> dict:
 
 
 def find_template(ref: str, base_dir: str) -> Path | None:
-    """A robot template by name (templates/robots/NAME.yaml) or by path."""
-    if ref.endswith((".yaml", ".yml")) or "/" in ref or os.sep in ref:
+    """A robot template by name (templates/robots/NAME.yaml) or by a path to a ``.yaml`` file.
+
+    A path resolves relative to the cell file and must name a regular ``.yaml`` /
+    ``.yml`` file (never a device, a FIFO or a file such as /etc/passwd); a name
+    resolves inside the template folders only.
+    """
+    import re
+    import stat
+
+    if "/" in ref or os.sep in ref or ref.endswith((".yaml", ".yml")):
+        if not ref.endswith((".yaml", ".yml")):
+            return None
         p = Path(ref)
         if not p.is_absolute():
             p = Path(base_dir) / p
-        return p if p.is_file() else None
+        try:
+            return p if stat.S_ISREG(p.stat().st_mode) else None
+        except OSError:
+            return None
+    if not re.fullmatch(r"[A-Za-z0-9][A-Za-z0-9_.-]*", ref):
+        return None
     for d in TEMPLATE_DIRS:
         p = d / f"{ref}.yaml"
         if p.is_file():

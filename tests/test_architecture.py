@@ -1,0 +1,152 @@
+"""The layering of ARCHITECTURE.md, enforced: imports only point down, no private names across modules.
+
+Layers (a module may import its own layer and the ones below):
+  foundation  errors, units, io, yamlio, transforms (no cellplan imports above them)
+  model       the file format only
+  analysis    kinematics, reach, assembly, iso, safety, sim, check
+  render      formatting only
+  cli         parse, call, render, exit code
+cache.py sits beside the foundation but may call an analysis to build what it stores.
+"""
+
+from __future__ import annotations
+
+import ast
+from pathlib import Path
+
+import pytest
+
+PKG = Path(__file__).resolve().parents[1] / "cellplan"
+FOUNDATION = {"errors", "units", "io", "yamlio", "transforms", "__init__"}
+ANALYSES = {"kinematics", "reach", "assembly", "iso", "safety", "sim", "check"}
+
+
+def layer(top: str) -> str:
+    if top in FOUNDATION:
+        return "foundation"
+    if top == "cache":
+        return "cache"
+    if top == "model":
+        return "model"
+    if top in ANALYSES:
+        return "analysis"
+    return top  # render, cli
+
+
+ALLOWED = {
+    "foundation": {"foundation"},
+    "model": {"foundation", "model"},
+    "analysis": {"foundation", "model", "analysis"},
+    "cache": {"foundation", "cache", "analysis"},
+    "render": {"foundation", "model", "analysis", "render"},
+    "cli": {"foundation", "model", "analysis", "cache", "render", "cli"},
+}
+
+
+def modules():
+    for path in sorted(PKG.rglob("*.py")):
+        rel = path.relative_to(PKG).with_suffix("")
+        yield path, list(rel.parts)
+
+
+def imports(path: Path, parts: list[str]):
+    """(line, imported module parts, names) for every cellplan import of a file, lazy ones included."""
+    tree = ast.parse(path.read_text(encoding="utf-8"))
+    pkg = parts[:-1] if parts[-1] != "__init__" else parts[:-1]
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ImportFrom):
+            if node.level:
+                base = pkg[: len(pkg) - (node.level - 1)] if node.level > 1 else pkg
+                target = base + (node.module.split(".") if node.module else [])
+            elif node.module and node.module.split(".")[0] == "cellplan":
+                target = node.module.split(".")[1:]
+            else:
+                continue
+            names = [a.name for a in node.names]
+            if not node.module:  # from . import x: each name is a module, or a name of the package
+                for n in names:
+                    sub = PKG.joinpath(*target, n)
+                    if sub.is_dir() or sub.with_suffix(".py").is_file():
+                        yield node.lineno, target + [n], []
+                    else:
+                        yield node.lineno, target, [n]
+            else:
+                yield node.lineno, target, names
+        elif isinstance(node, ast.Import):
+            for a in node.names:
+                if a.name.split(".")[0] == "cellplan":
+                    yield node.lineno, a.name.split(".")[1:], []
+
+
+def top_of(target: list[str]) -> str:
+    return target[0] if target else "__init__"
+
+
+def test_imports_point_down_the_layers():
+    wrong = []
+    for path, parts in modules():
+        own = layer(parts[0] if len(parts) > 1 else parts[0])
+        for line, target, _ in imports(path, parts):
+            other = layer(top_of(target))
+            if other not in ALLOWED[own]:
+                wrong.append(f"{path.relative_to(PKG.parent)}:{line}: {own} imports {'.'.join(target)} ({other})")
+    assert not wrong, "wrong-way imports:\n" + "\n".join(wrong)
+
+
+def test_no_private_names_across_modules():
+    wrong = []
+    for path, parts in modules():
+        for line, target, names in imports(path, parts):
+            same = target == parts
+            for n in names:
+                if n.startswith("_") and not n.startswith("__") and not same:
+                    wrong.append(f"{path.relative_to(PKG.parent)}:{line}: imports private {'.'.join(target)}.{n}")
+        # attribute access on an imported cellplan module alias: K._x
+        tree = ast.parse(path.read_text(encoding="utf-8"))
+        aliases = set()
+        for node in ast.walk(tree):
+            if isinstance(node, ast.ImportFrom) and (node.level or (node.module or "").startswith("cellplan")):
+                aliases |= {a.asname or a.name for a in node.names}
+            elif isinstance(node, ast.Import):
+                aliases |= {a.asname or a.name for a in node.names if a.name.startswith("cellplan")}
+        for node in ast.walk(tree):
+            if (isinstance(node, ast.Attribute) and isinstance(node.value, ast.Name) and node.value.id in aliases
+                    and node.attr.startswith("_") and not node.attr.startswith("__")):
+                wrong.append(f"{path.relative_to(PKG.parent)}:{node.lineno}: uses {node.value.id}.{node.attr}")
+    assert not wrong, "\n".join(wrong)
+
+
+def test_no_module_over_600_lines():
+    long = {str(p.relative_to(PKG.parent)): n for p, _ in modules()
+            if (n := len(p.read_text(encoding="utf-8").splitlines())) > 600}
+    assert not long, long
+
+
+def test_every_package_says_what_it_owns():
+    for init in PKG.rglob("__init__.py"):
+        doc = ast.get_docstring(ast.parse(init.read_text(encoding="utf-8")))
+        assert doc and len(doc) > 40, f"{init}: the package's docstring says in two lines what it owns"
+
+
+def test_the_contract_catches_a_wrong_way_import(tmp_path, monkeypatch):
+    """The checker itself: a model module that imports an analysis is caught."""
+    bad = tmp_path / "cellplan" / "model"
+    bad.mkdir(parents=True)
+    (bad / "x.py").write_text("from ..kinematics import chain\nfrom ..reach.verdicts import _q_text\n")
+    found = list(imports(bad / "x.py", ["model", "x"]))
+    assert [layer(top_of(t)) for _, t, _ in found] == ["analysis", "analysis"]
+    assert layer("model") == "model" and "analysis" not in ALLOWED["model"]
+    assert found[1][2] == ["_q_text"]
+
+
+@pytest.mark.parametrize("module", ["cellplan.model", "cellplan.model.loader", "cellplan.model.checks"])
+def test_the_model_loads_no_analysis(module):
+    import subprocess
+    import sys
+
+    code = (f"import sys, {module}\n"
+            "bad = [m for m in sys.modules if m.split('.')[:2] in (['cellplan', x] for x in "
+            f"{sorted(ANALYSES)!r}) or m.startswith('cellplan.render') or m.startswith('cellplan.cli')]\n"
+            "print(','.join(bad))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.strip()
+    assert out == ""
