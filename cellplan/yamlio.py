@@ -170,6 +170,10 @@ class _Builder:
             return self.constructor.construct_object(node, deep=True)
         except yaml.YAMLError as exc:
             raise _Abort("CP001", f"cannot read value: {getattr(exc, 'problem', exc)}", node, "") from None
+        except (KeyError, ValueError, TypeError, OverflowError):
+            short = tag.rsplit(":", 1)[-1]
+            raise _Abort("CP001", f"`{node.value}` is not a valid !!{short} value", node,
+                         f"remove the explicit tag `!!{short}` or give a {short} value") from None
 
     def build_mapping(self, node, path, depth):
         out: dict = {}

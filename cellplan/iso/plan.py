@@ -163,7 +163,9 @@ def plan_test(kin, rpy, centre_world=None, task_points_world=(), workspace_centr
         return ik.solve_arrays(chain, T, retry=False, seeds=8, iterations=100).success
 
     edge = largest_cube(reachable, c_base, R, edge_max=2.0)
-    if edge <= 0 and centre_world is None and reach_bound:
+    if reach_bound is None or not math.isfinite(reach_bound):
+        reach_bound = kin.tcp_chain.reach_bound()
+    if edge <= 0 and centre_world is None and math.isfinite(reach_bound) and reach_bound > 0:
         moved, e = move_outwards(reachable, c_base, R, reach_bound)
         if e > 0:
             c_base, edge = moved, e

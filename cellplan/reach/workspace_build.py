@@ -38,10 +38,45 @@ def _close(mask):
     return closed | mask
 
 
+MEMORY_BUDGET = 2 * 1024 ** 3  # bytes: the most a workspace build may take at its peak
+BYTES_PER_VOXEL = 40  # peak: grids, distance transforms and the dexterity pass
+
+
+def estimate_voxels(chain: K.Chain, resolution: float) -> float:
+    """Voxels of the model's grid at ``resolution`` (m), from the extent of 20 000 sampled TCP positions."""
+    from .verdicts import sample_joints
+
+    p = K.fk(chain, sample_joints(chain, 20000, seed=7))[:, :3, 3]
+    if first_axis_is_base_z(chain):
+        r = float(np.hypot(p[:, 0], p[:, 1]).max()) * 1.05
+        ext = np.array([2 * r, 2 * r, np.ptp(p[:, 2]) * 1.05])
+    else:
+        ext = np.ptp(p, axis=0) * 1.05
+    return float(np.prod(ext / resolution + 4))
+
+
+def check_memory(chain: K.Chain, resolution: float) -> None:
+    """:class:`UsageError` before allocating when the build would exceed :data:`MEMORY_BUDGET`."""
+    from ..errors import UsageError
+
+    if planar_axis(chain) is not None:
+        return
+    need = estimate_voxels(chain, resolution) * BYTES_PER_VOXEL
+    if need > MEMORY_BUDGET:
+        finest = resolution * (need / MEMORY_BUDGET) ** (1 / 3)
+        finest = math.ceil(finest * 1e3) / 1e3
+        raise UsageError(f"a workspace model at {resolution * 1e3:g} mm voxels would need about {need / 1024 ** 3:.1f} "
+                         f"GB; the limit is {MEMORY_BUDGET / 1024 ** 3:.0f} GB: use --resolution {finest * 1e3:.0f}mm "
+                         "or coarser")
+
+
 def build(chain: K.Chain, settings: Settings = Settings(), progress=None) -> Workspace:
-    """Build the workspace model of a TCP chain (base frame). ``progress(fraction, text)`` is optional."""
+    """Build the workspace model of a TCP chain (base frame). ``progress(fraction, text)`` is optional.
+
+    Refuses (UsageError, exit 2) before allocating anything when the grid would exceed 2 GB.
+    """
     progress = progress or (lambda f, t: None)
-    res = settings.resolution
+    check_memory(chain, settings.resolution)
     plane = planar_axis(chain)
     if plane is not None:
         return _build_planar(chain, settings, plane, progress)
@@ -177,17 +212,35 @@ def _build_generic(chain, settings, progress) -> Workspace:
         scale = (budget * 20 / total) ** (1.0 / chain.dof)
         counts = [max(1, int(c * scale)) for c in counts]
     axes = [np.linspace(lo[j], hi[j], c) if c > 1 else np.array([0.5 * (lo[j] + hi[j])]) for j, c in enumerate(counts)]
-    grid = np.stack(np.meshgrid(*axes, indexing="ij"), -1).reshape(-1, chain.dof)
-    p = _sample_points(chain, grid, progress)
-    origin = np.floor(p.min(axis=0) / res) * res - res
-    idx = np.rint((p - origin) / res).astype(int)
-    shape = idx.max(axis=0) + 2
+    total = int(np.prod([len(a) for a in axes]))
+    chunk = 250_000
+
+    def grid_chunks():
+        # the joint grid chunk by chunk: memory stays bounded whatever the grid's size
+        for a in range(0, total, chunk):
+            flat = np.arange(a, min(a + chunk, total))
+            ij = np.unravel_index(flat, [len(x) for x in axes])
+            yield a, np.stack([axes[j][ij[j]] for j in range(chain.dof)], axis=-1)
+
+    lo_p, hi_p = np.full(3, np.inf), np.full(3, -np.inf)
+    max_rho = max_dist = 0.0
+    for a, q in grid_chunks():  # pass 1: the extent
+        p = _tcp_points(chain, q)
+        lo_p, hi_p = np.minimum(lo_p, p.min(axis=0)), np.maximum(hi_p, p.max(axis=0))
+        max_rho = max(max_rho, float(np.hypot(p[:, 0], p[:, 1]).max()))
+        max_dist = max(max_dist, float(np.linalg.norm(p, axis=1).max()))
+        progress(0.25 * min(1.0, (a + chunk) / total), "sampling joint space")
+    origin = np.floor(lo_p / res) * res - res
+    shape = np.rint((hi_p - origin) / res).astype(int) + 2
     reach = np.zeros(shape, bool)
-    reach[idx[:, 0], idx[:, 1], idx[:, 2]] = True
+    for a, q in grid_chunks():  # pass 2: the voxels
+        idx = np.rint((_tcp_points(chain, q) - origin) / res).astype(int)
+        reach[idx[:, 0], idx[:, 1], idx[:, 2]] = True
+        progress(0.25 + 0.25 * min(1.0, (a + chunk) / total), "sampling joint space")
     reach = _close(reach)
     ws = Workspace(origin, res, reach, np.zeros(reach.shape, np.float32), settings)
-    ws.max_reach = float(np.hypot(p[:, 0], p[:, 1]).max())
-    ws.max_distance = float(np.linalg.norm(p, axis=1).max())
+    ws.max_reach = max_rho
+    ws.max_distance = max_dist
     return ws
 
 
