@@ -240,11 +240,13 @@ def test_cli_json_keys_and_exports(run, tmp_path):
     assert r.exit_code == 0, r.output
     d = json.loads(r.output)
     for key in ("product", "parts", "connections", "subassemblies", "hyperarcs", "states", "states_on_paths",
-                "directed_edges", "sequences", "trees", "best", "schedule"):
+                "directed_edges", "best", "schedule", "counts"):
         assert key in d, key
+    assert set(d["counts"]) >= {"subassemblies", "hyperarcs", "trees", "states", "states_on_paths", "directed_edges",
+                                "sequences"} and all(isinstance(v, int) for k, v in d["counts"].items() if k != "source")
     assert len(d["subassemblies"]) == 12 and len(d["states"]) == 11 and d["counts"]["sequences"] == 10
     assert d["best"][0]["cost"] == pytest.approx(15.5) and len(d["best"]) == 2
-    assert d["schedule"]["robots"] == 2 and d["schedule"]["makespan"] < d["schedule"]["makespan_one_robot"]
+    assert d["schedule"]["robots"] == 2 and d["schedule"]["makespan_s"] < d["schedule"]["makespan_one_robot_s"]
     for fmt in ("graphml", "dot", "json"):
         out = tmp_path / f"g.{fmt}"
         assert run("assembly", CELLS / "scara_flashlight.yaml", "--export", fmt, "-o", out).exit_code == 0

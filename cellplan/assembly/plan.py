@@ -16,11 +16,38 @@ from .states import StateGraph, best_sequences, build_states, sequence_cost
 
 
 
+@dataclass(frozen=True)
+class AssemblyCounts:
+    """Exact counts of a product's graphs (Python ints, any size); None where neither enumerated nor known
+    in closed form. ``source`` names the closed form used for counts that were not enumerated."""
+
+    subassemblies: int | None = None
+    hyperarcs: int | None = None
+    trees: int | None = None
+    states: int | None = None
+    states_on_paths: int | None = None
+    directed_edges: int | None = None
+    sequences: int | None = None
+    source: str | None = None
+
+    KEYS = ("subassemblies", "hyperarcs", "trees", "states", "states_on_paths", "directed_edges", "sequences")
+
+    def __getitem__(self, key: str):
+        return getattr(self, key)
+
+    def get(self, key: str, default=None):
+        v = getattr(self, key, None)
+        return default if v is None else v
+
+    def as_dict(self) -> dict:
+        return {k: getattr(self, k) for k in self.KEYS + ("source",)}
+
+
 @dataclass
 class Plan:
     problem: Problem
     method: str  # "exact", "exact (vectorised)", "anytime"
-    counts: dict
+    counts: AssemblyCounts
     and_or: AndOr | None
     states: StateGraph | None
     best_tree: Tree
@@ -106,4 +133,5 @@ def plan(p: Problem, robots: int = 1, best: int = 1, exact_limit: int = 2_000_00
         else:
             sched = schedule_tree(p, tree, robots)
             notes.append("schedule of the best tree (the feasible trees are too many to try all)")
-    return Plan(p, method, counts, g, sg, tree, cost, seqs, source, sched, lower, notes)
+    known = {k: v for k, v in counts.items() if k in AssemblyCounts.KEYS + ("source",)}
+    return Plan(p, method, AssemblyCounts(**known), g, sg, tree, cost, seqs, source, sched, lower, notes)

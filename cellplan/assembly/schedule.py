@@ -3,17 +3,29 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import NamedTuple
 
 from .andor import AndOr, Tree, iter_trees, tree_cost
 from .problem import Problem
 
 
 
+class ScheduledTask(NamedTuple):
+    """One task of a schedule: its index in the tree's task list, the two subassemblies it joins (masks),
+    the robot (0-based) and its start and end (s)."""
+
+    index: int
+    joins: tuple
+    robot: int
+    start: float
+    end: float
+
+
 @dataclass
 class Schedule:
     robots: int
     makespan: float
-    tasks: list  # (task index, (S1, S2), robot, start, end)
+    tasks: list  # ScheduledTask, by start time
     single_robot: float
 
     @property
@@ -93,7 +105,7 @@ def schedule_tree(p: Problem, tree: Tree, robots: int, exact_limit: int = 11) ->
 
         rec([], set(), [0.0] * robots, {})
         best_ms, best_out = best
-    rows = sorted(((i, tasks[i], r, s, e) for i, r, s, e in best_out), key=lambda t: (t[3], t[2]))
+    rows = sorted((ScheduledTask(i, tasks[i], r, s, e) for i, r, s, e in best_out), key=lambda t: (t.start, t.robot))
     return Schedule(robots, best_ms, rows, total)
 
 

@@ -21,10 +21,10 @@ def load_checked(path: str | os.PathLike) -> LoadResult:
     result = load_cell(path)
     if result.cell is None or result.errors or result.document is None:
         return result
-    from ..safety.checks import check_light_curtains
-
     rep = Report(result.document)
-    if result.cell.safety.light_curtains:
+    if any(lc.protects for lc in result.cell.safety.light_curtains):
+        from ..safety.checks import check_light_curtains  # numpy and the kinematics: only when needed
+
         check_light_curtains(result.cell, rep)
     if rep.findings:
         doc_path = result.document.path

@@ -15,6 +15,9 @@ def _task(p, a, b):
     return {"tasks": [_parts(p, a), _parts(p, b)], "connections": p.made(a, b)}
 
 
+LIST_LIMIT = 5000  # graphs larger than this are counted, not listed, in JSON
+
+
 def plan_json(pl, robots: int) -> dict:
     p = pl.problem
     out = {
@@ -24,37 +27,42 @@ def plan_json(pl, robots: int) -> dict:
         "connections": [{"name": c.name, "parts": [p.parts[c.a], p.parts[c.b]], "kind": c.kind, "dof": c.dof,
                          "cost": c.cost, "duration_s": c.duration,
                          "free": None if c.free is None else [list(v) for v in c.free]} for c in p.conns],
-        "counts": {k: v for k, v in pl.counts.items()},
+        "counts": pl.counts.as_dict(),
         "best_tree": {"cost": pl.best_tree_cost, "tasks": [_task(p, a, b) for a, b in pl.best_tree.tasks()]},
         "best": [{"cost": c, "tasks": [[_parts(p, a), _parts(p, b)] for a, b in seq],
                   "connections": [p.made(a, b) for a, b in seq]}
                  for c, seq in pl.sequences],
         "best_source": pl.sequences_source,
         "lower_bound": pl.lower_bound,
-        "notes": pl.notes,
+        "notes": list(pl.notes),
     }
-    for key in ("subassemblies", "states", "states_on_paths", "directed_edges", "sequences", "trees", "hyperarcs"):
-        out.setdefault(key, pl.counts.get(key))
+    # the lists keep their own keys, present only when small enough to print (the counts are always under counts)
     g = pl.and_or
-    if g is not None and len(g.arcs) <= 5000:
+    if g is not None and len(g.arcs) <= LIST_LIMIT:
         nodes = sorted(g.all_nodes, key=lambda m: (-bin(m).count("1"), m))
         out["subassemblies"] = [_parts(p, m) for m in nodes]
         out["hyperarcs"] = [{"from": _parts(p, S), "to": [_parts(p, a), _parts(p, b)],
                              "connections": p.made(a, b)}
                             for S in nodes for a, b in g.arcs.get(S, ())]
+    else:
+        out["notes"].append(f"subassemblies and hyperarcs not listed (more than {LIST_LIMIT:,}, or not enumerated); "
+                            "see counts")
     sg = pl.states
-    if sg is not None and len(sg.states) <= 5000:
+    if sg is not None and len(sg.states) <= LIST_LIMIT:
         out["states"] = [[_parts(p, B) for B in s] for s in sg.states]
         out["states_on_paths"] = [[_parts(p, B) for B in s] for s in sg.on_paths]
         out["directed_edges"] = [{"from": [_parts(p, B) for B in s], "to": [_parts(p, B) for B in t],
                                   "task": [_parts(p, a), _parts(p, b)]}
                                  for s, outs in sg.edges.items() for t, (a, b) in outs]
+    else:
+        out["notes"].append(f"states and directed edges not listed (more than {LIST_LIMIT:,}, or not enumerated); "
+                            "see counts")
     if pl.schedule is not None:
         s = pl.schedule
-        out["schedule"] = {"robots": s.robots, "makespan": s.makespan, "makespan_one_robot": s.single_robot,
-                           "gain": s.gain,
-                           "tasks": [{"task": i + 1, "parts": [_parts(p, a), _parts(p, b)], "robot": r + 1,
-                                      "start": st, "end": en} for i, (a, b), r, st, en in s.tasks],
+        out["schedule"] = {"robots": s.robots, "makespan_s": s.makespan, "makespan_one_robot_s": s.single_robot,
+                           "gain_s": s.gain,
+                           "tasks": [{"task": t.index + 1, "parts": [_parts(p, t.joins[0]), _parts(p, t.joins[1])],
+                                      "robot": t.robot + 1, "start_s": t.start, "end_s": t.end} for t in s.tasks],
                            "simultaneous": _simultaneous(s)}
     return out
 

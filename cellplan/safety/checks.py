@@ -10,11 +10,9 @@ from __future__ import annotations
 import math
 
 from ..errors import CellplanError, Severity
-from ..kinematics.robot import robot_kinematics
 from ..model import frames as F
 from ..model import schema as S
 from ..model.checks import Report
-from ..reach.verdicts import horizontal_reach
 from .iso13855 import iso13855_distance
 
 E, W = Severity.ERROR, Severity.WARNING
@@ -47,6 +45,9 @@ def check_light_curtains(cell: S.Cell, rep: Report) -> None:
             if r.stopping.time is None:
                 rep.add(W, "CP119", f"robot `{r.name}` has no stopping time; the light curtain distance check "
                         "uses the curtain's response time alone", loc + ("protects",))
+            from ..kinematics.robot import robot_kinematics  # numpy: only for curtains that protect a robot
+            from ..reach.verdicts import horizontal_reach
+
             try:
                 reach = horizontal_reach(robot_kinematics(r).tcp_chain)
             except CellplanError:
