@@ -57,7 +57,7 @@ def rot_z(angle) -> np.ndarray:
 
 
 def rot_axis(axis, angle) -> np.ndarray:
-    """Rotation by ``angle`` about the unit vector ``axis`` (Rodrigues), as 4x4."""
+    """[T2] Rotation by ``angle`` about the unit vector ``axis`` (Rodrigues), as 4x4."""
     k = np.asarray(axis, dtype=float)
     k = k / np.linalg.norm(k, axis=-1, keepdims=True)
     a = np.asarray(angle, dtype=float)

@@ -18,6 +18,14 @@ def pytest_configure(config):
     os.environ.setdefault("NO_COLOR", "1")
 
 
+@pytest.fixture(autouse=True)
+def cache_dir(tmp_path, monkeypatch):
+    """Every test gets its own workspace cache (CELLPLAN_CACHE_DIR), never the user's."""
+    folder = tmp_path / "cellplan-cache"
+    monkeypatch.setenv("CELLPLAN_CACHE_DIR", str(folder))
+    return folder
+
+
 @pytest.fixture
 def run():
     """Run the CLI in-process; returns click's Result (exit_code, output)."""

@@ -150,3 +150,15 @@ def test_the_model_loads_no_analysis(module):
             "print(','.join(bad))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.strip()
     assert out == ""
+
+
+def test_every_tag_of_the_method_doc_names_code():
+    """docs/method.md's equation tags each appear in a docstring or comment of the code (grep finds them)."""
+    import re
+
+    doc = (PKG.parent / "docs" / "method.md").read_text(encoding="utf-8")
+    tags = sorted(set(re.findall(r"\*\*\[([A-Z]\d)\]\*\*", doc)))
+    assert len(tags) >= 15
+    code = "\n".join(p.read_text(encoding="utf-8") for p, _ in modules())
+    missing = [t for t in tags if f"[{t}]" not in code]
+    assert not missing, f"tags in docs/method.md without code naming them: {missing}"

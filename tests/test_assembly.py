@@ -137,26 +137,112 @@ def random_product(seed, max_parts=6):
     return A.Problem(f"r{seed}", [f"p{i}" for i in range(n)], conns)
 
 
+class Oracle:
+    """An assembly planner written from docs/assembly.md alone (frozensets of part names, no cellplan code):
+    feasibility by free directions, every sequence from the separate parts, every tree, their costs."""
+
+    def __init__(self, parts, conns, weight=0.5):
+        self.parts = list(parts)
+        self.conns = [(c.name, parts[c.a], parts[c.b], c.cost, c.dof, c.free) for c in conns]
+        self.weight = weight
+
+    def connected(self, S):
+        S = set(S)
+        seen, todo = set(), [next(iter(S))]
+        while todo:
+            x = todo.pop()
+            if x in seen:
+                continue
+            seen.add(x)
+            todo += [b if a == x else a for _, a, b, *_ in self.conns if x in (a, b) and {a, b} <= S]
+        return seen == S
+
+    def crossing(self, A, B):
+        return [c for c in self.conns if (c[1] in A and c[2] in B) or (c[1] in B and c[2] in A)]
+
+    def feasible(self, A, B):
+        """A leaves B along some d: for a connection (a, b), d when a is in A, -d when a is in B."""
+        cross = self.crossing(A, B)
+        if not cross:
+            return False
+        cands = {tuple(v) for c in cross if c[5] for v in c[5]}
+        cands |= {tuple(-x for x in v) for v in cands}
+        if all(c[5] is None for c in cross):
+            return True
+        for d in cands:
+            nd = tuple(-x for x in d)
+            if all(c[5] is None or (d if c[1] in A else nd) in {tuple(v) for v in c[5]} for c in cross):
+                return True
+        return False
+
+    def dof(self, S):
+        return sum(c[4] for c in self.conns if c[1] in S and c[2] in S)
+
+    def sequences(self):
+        """Every complete sequence (assembly order) with its cost: tasks + the penalty of each intermediate state."""
+        out = []
+
+        def walk(state, cost, path):
+            if len(state) == 1:
+                out.append((cost, path))
+                return
+            blocks = sorted(state, key=sorted)
+            for i, A in enumerate(blocks):
+                for B in blocks[i + 1:]:
+                    if self.connected(A | B) and self.feasible(A, B):
+                        new = (state - {A, B}) | {A | B}
+                        c = cost + sum(x[3] for x in self.crossing(A, B))
+                        if len(new) > 1:
+                            c += self.weight * sum(self.dof(X) for X in new)
+                        walk(new, c, path + [(A, B)])
+
+        walk(frozenset(frozenset([x]) for x in self.parts), 0.0, [])
+        return out
+
+    def tree_costs(self, S=None, root=True):
+        """Costs of every assembly tree of S: task costs + the penalty of each intermediate subassembly once."""
+        S = frozenset(self.parts) if S is None else S
+        if len(S) == 1:
+            return [0.0]
+        out = []
+        items = sorted(S)
+        for r in range(1, len(items)):
+            for A in itertools.combinations(items, r):
+                A = frozenset(A)
+                B = S - A
+                if min(sorted(A)) > min(sorted(B)) or not (self.connected(A) and self.connected(B)):
+                    continue
+                if not self.feasible(A, B):
+                    continue
+                task = sum(x[3] for x in self.crossing(A, B)) + (0.0 if root else self.weight * self.dof(S))
+                out += [task + a + b for a in self.tree_costs(A, False) for b in self.tree_costs(B, False)]
+        return out
+
+
+def test_oracle_reproduces_the_hand_worked_reference_product():
+    """The oracle itself against the counts worked by hand for method.md's 4-part product (10 sequences, 8 trees)."""
+    p = reference()
+    o = Oracle(p.parts, p.conns, p.stability_weight)
+    assert len(o.sequences()) == 10 and len(o.tree_costs()) == 8
+
+
 @pytest.mark.parametrize("seed", range(25))
 def test_best_costs_equal_brute_force(seed):
     p = random_product(seed)
-    g = A.build_and_or(p)
-    if not g.solvable(p.full):
+    o = Oracle(p.parts, p.conns, p.stability_weight)
+    seqs = sorted(c for c, _ in o.sequences())
+    if not seqs:
         with pytest.raises(A.Infeasible):
             A.plan(p)
         return
-    trees = _all_trees(g)
-    assert len(trees) == g.trees(p.full)
+    g = A.build_and_or(p)
+    assert g.trees(p.full) == len(o.tree_costs())
     cost, _ = A.best_tree(g)
-    assert cost == pytest.approx(min(A.tree_cost(p, t) for t in trees))
+    assert cost == pytest.approx(min(o.tree_costs()))
     sg = A.build_states(g)
-    seqs = _all_sequences(sg)
-    assert len(seqs) == sg.sequences()
-    costs = sorted(A.sequence_cost(p, s) for s in seqs)
+    assert sg.sequences() == len(seqs)
     best = A.best_sequences(sg, 3)
-    assert [c for c, _ in best] == pytest.approx(costs[:3])
-    for c, s in best:
-        assert A.sequence_cost(p, s) == pytest.approx(c)
+    assert [c for c, _ in best] == pytest.approx(seqs[:3])
 
 
 def _brute_makespan(p, tree, robots):

@@ -86,11 +86,9 @@ def test_help_and_validate_do_not_import_heavy_modules():
     assert not {m.split(".")[0] for m in mods} & HEAVY
 
 
-def test_validate_is_fast():
-    # one example cell, whole process, including interpreter start: generous bound for slow CI
-    import time
+def test_validate_runs_as_a_module():
+    # `python -m cellplan.cli` works (bench/startup.py measures how fast)
 
-    t = time.perf_counter()
-    subprocess.run([sys.executable, "-m", "cellplan.cli", "validate", str(SCARA)], check=True,
-                   capture_output=True, cwd=ROOT)
-    assert time.perf_counter() - t < 3.0
+    r = subprocess.run([sys.executable, "-m", "cellplan.cli", "validate", str(SCARA)], capture_output=True,
+                       text=True, cwd=ROOT)
+    assert r.returncode == 0 and "ok" in r.stdout

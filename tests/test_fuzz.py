@@ -77,8 +77,7 @@ def test_validate_survives_mutations(run, mutants):
     assert not slow, slow
 
 
-def test_commands_survive_mutations_that_validate(run, mutants, monkeypatch, tmp_path):
-    monkeypatch.setenv("CELLPLAN_CACHE_DIR", str(tmp_path / "cache"))
+def test_commands_survive_mutations_that_validate(run, mutants):
     valid = [p for p in mutants if run("validate", p).exit_code == 0][:25]
     assert len(valid) >= 10  # the mutations leave enough cells valid to exercise the commands
     for p in valid:

@@ -259,3 +259,116 @@ def test_templates_resolve_inside_their_folders_only(run, tmp_path):
         cell = _write(tmp_path, "c.yaml", f"robots:\n  - name: r\n    model: {ref}\n")
         r = run("validate", cell)
         assert r.exit_code == 1 and "CP101" in r.output, (ref, r.output)
+
+
+def test_assembly_time_cap_holds_on_dense_products(run, tmp_path):
+    """30 parts, 120 connections: the subset enumeration used to run before any limit applied."""
+    import random
+    import time
+
+    rnd = random.Random(3)
+    edges = {(i, rnd.randrange(i)) for i in range(1, 30)}
+    while len(edges) < 120:
+        a, b = rnd.sample(range(30), 2)
+        if (b, a) not in edges:
+            edges.add((a, b))
+    conns = "\n".join(f"      - {{name: c{k}, parts: [p{a}, p{b}], kind: plane, free: [{rnd.choice(['+z', '-z', '+x'])}]}}"
+                      for k, (a, b) in enumerate(sorted(edges)))
+    cell = _write(tmp_path, "big.yaml", "products:\n  - name: big\n    parts: [" + ", ".join(f"p{i}" for i in range(30))
+                  + "]\n    connections:\n" + conns + "\n")
+    t = time.perf_counter()
+    r = run("assembly", cell, "--seconds", "2", "--json")
+    assert time.perf_counter() - t < 2 + 2.0  # the cap plus the stated margin (docs/limits.md)
+    assert r.exit_code in (0, 1) and "internal error" not in r.output
+    d = json.loads(r.stdout)
+    assert d["feasible"] or d["proven"] is False
+
+
+def test_unknown_keys_cost_linear_time(run, tmp_path):
+    import time
+
+    text = "robots:\n  - name: r\n    model: ur5e\n" + "".join(f"    zz{i}: 1\n" for i in range(10000))
+    t = time.perf_counter()
+    r = run("validate", _write(tmp_path, "keys.yaml", text))
+    assert time.perf_counter() - t < 10  # was 27 s (quadratic)
+    assert r.exit_code == 1 and "9990 more error[CP011]" in r.output  # grouped, not 10,000 lines
+
+
+@pytest.mark.parametrize("text", [
+    "obstacles:\n  - {name: o, kind: box, size: [1e12, 1, 1]}\n",
+    "obstacles:\n  - {name: o, kind: mesh, file: x.stl, scale: 1e308}\n",
+    "obstacles:\n  - {name: o, kind: sphere, radius: .nan}\n",
+])
+def test_absurd_sizes_are_cp010(run, tmp_path, text):
+    r = run("validate", _write(tmp_path, "c.yaml", text))
+    assert r.exit_code == 1 and "CP010" in r.output, r.output
+
+
+def test_mesh_limits_are_checked_before_loading(run, tmp_path):
+    import struct
+    import time
+
+    huge = tmp_path / "huge.stl"
+    with open(huge, "wb") as fh:  # 2 GB, sparse
+        fh.seek(2 * 1024 ** 3)
+        fh.write(b"\0")
+    many = tmp_path / "many.stl"  # a binary STL whose header claims 10 million triangles
+    many.write_bytes(b"\0" * 80 + struct.pack("<I", 10_000_000) + b"\0" * 50)
+    (tmp_path / "bomb.zip").write_bytes(b"PK\x05\x06" + b"\0" * 18)
+    for name, message in (("huge.stl", "limit for a mesh file"), ("bomb.zip", "not a mesh format")):
+        t = time.perf_counter()
+        r = run("validate", _write(tmp_path, "c.yaml", f"obstacles:\n  - {{name: o, kind: mesh, file: {name}}}\n"))
+        assert r.exit_code == 1 and "CP107" in r.output and message in r.output, r.output
+        assert time.perf_counter() - t < 5
+    from cellplan.model.meshes import precheck
+
+    assert "triangles" in precheck(str(many)) or "triangles" in str(precheck(str(many)))
+
+
+def test_package_urls_stay_inside_their_package(tmp_path):
+    from cellplan.model.urdf import resolve_package
+
+    pkg = tmp_path / "pkg" / "meshes"
+    pkg.mkdir(parents=True)
+    (pkg / "a.stl").write_text("solid a\nendsolid a\n")
+    (tmp_path / "secret.stl").write_text("x")
+    assert resolve_package("package://pkg/meshes/a.stl", [str(tmp_path)]) == str(pkg / "a.stl")
+    assert resolve_package("package://pkg/../secret.stl", [str(tmp_path)]) is None
+    assert resolve_package("package://pkg/meshes/../../secret.stl", [str(tmp_path)]) is None
+
+
+def test_zero_variance_data_still_writes_the_pdf(run, tmp_path):
+    text = "test,pose,cycle,t_s,x_mm,y_mm,z_mm,a_deg,b_deg,c_deg\n" + "".join(
+        f"pose,{p},{c},0,100,200,300,180,0,0\n" for p in ("P1", "P2", "P3", "P4", "P5") for c in range(1, 31)) + "".join(
+        f"drift,P4,{c},{c * 1000},100,200,300,180,0,0\n" for c in range(1, 31))
+    pdf = tmp_path / "r.pdf"
+    r = run("iso9283", "evaluate", _write(tmp_path, "m.csv", text), "--pdf", pdf)
+    assert r.exit_code == 0, r.output
+    assert pdf.read_bytes().startswith(b"%PDF")
+
+
+def test_poses_file_over_the_limit_is_an_error_not_a_cut(tmp_path, monkeypatch):
+    from cellplan import io
+    from cellplan.errors import InputError
+
+    monkeypatch.setattr(io, "MAX_TABLE_BYTES", 1000)
+    p = _write(tmp_path, "poses.csv", "name,x_mm,y_mm,z_mm,roll_deg,pitch_deg,yaw_deg\n" + "p,1,2,3,0,0,0\n" * 200)
+    with pytest.raises(InputError, match="limit"):
+        io.read_poses_csv(str(p))
+
+
+def test_a_stray_quote_is_located(run, tmp_path):
+    text = HEAD + _rows(3) + 'pose,P1,4,0,"1,2,3\n' + _rows(3)
+    r = run("iso9283", "evaluate", _write(tmp_path, "m.csv", text))
+    assert r.exit_code == 2 and "internal error" not in r.output
+
+
+@pytest.mark.skipif(not os.path.exists("/dev/full"), reason="needs /dev/full")
+def test_a_full_stdout_is_a_clean_error():
+    import subprocess
+    import sys
+
+    with open("/dev/full", "w") as full:
+        r = subprocess.run([sys.executable, "-m", "cellplan.cli", "schema"], stdout=full, stderr=subprocess.PIPE,
+                           text=True)
+    assert r.returncode == 2 and "No space left" in r.stderr and "Traceback" not in r.stderr

@@ -17,11 +17,6 @@ from .conftest import CELLS
 ISO = CELLS / "iso9283"
 
 
-@pytest.fixture(autouse=True)
-def cache(tmp_path, monkeypatch):
-    monkeypatch.setenv("CELLPLAN_CACHE_DIR", str(tmp_path / "cache"))
-
-
 def test_hand_computed_pose_characteristics():
     # four attained points around (1, 2, 3) mm, command at the origin
     att = np.array([[1, 2, 3], [1.2, 2, 3], [1, 2.2, 3], [0.8, 1.8, 3]]) * 1e-3

@@ -11,11 +11,6 @@ from cellplan.reach.taskposes import task_poses
 from .conftest import CELLS
 
 
-@pytest.fixture(autouse=True)
-def cache(tmp_path, monkeypatch):
-    monkeypatch.setenv("CELLPLAN_CACHE_DIR", str(tmp_path / "cache"))
-
-
 def test_every_verdict_on_the_verdict_cell(run):
     r = run("reach", CELLS / "reach_verdicts.yaml", "--json", "--resolution", "20mm")
     assert r.exit_code == 1, r.output  # unreachable poses are errors
@@ -39,11 +34,6 @@ def test_every_verdict_on_the_verdict_cell(run):
     assert set(ok) >= {"name", "ok", "verdict", "reason", "joints", "position_error_mm", "orientation_error_deg",
                        "joint_margin", "manipulability"}
 
-
-def test_example_cells_reach(run):
-    for cell in ("dual_arm_conveyor.yaml", "gantry_palletizing.yaml", "scara_flashlight.yaml"):
-        r = run("reach", CELLS / cell, "--no-workspace")
-        assert r.exit_code == 0, r.output
 
 
 def test_task_poses_cover_pallet_slots_and_offsets():

@@ -15,11 +15,6 @@ from cellplan.model import parse_cell; from cellplan.kinematics import robot_cha
 from .conftest import CELLS
 
 
-@pytest.fixture(autouse=True)
-def cache(tmp_path, monkeypatch):
-    monkeypatch.setenv("CELLPLAN_CACHE_DIR", str(tmp_path / "cache"))
-
-
 def template(name):
     return robot_chain(parse_cell(f"robots:\n  - {{name: r, model: {name}}}\n").cell.robots[0])
 

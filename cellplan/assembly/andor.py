@@ -44,8 +44,11 @@ class AndOr:
         return self.trees(S) > 0
 
 
-def build_and_or(p: Problem, limit: int = 2_000_000) -> AndOr:
-    """Top-down AND/OR graph of the feasible subassemblies (each once) and their feasible splits."""
+def build_and_or(p: Problem, limit: int = 2_000_000, deadline: float | None = None) -> AndOr:
+    """Top-down AND/OR graph of the feasible subassemblies (each once) and their feasible splits.
+
+    :class:`TooLarge` beyond ``limit`` hyperarcs or past ``deadline`` (a time.perf_counter() value).
+    """
     arcs: dict[int, list] = {}
     if p.n == 1:
         return AndOr(p, {p.full: []})
@@ -59,7 +62,7 @@ def build_and_or(p: Problem, limit: int = 2_000_000) -> AndOr:
         if path is not None:
             lst = list(path_splits(p, path, S))
         else:
-            lst = list(p.splits(S))
+            lst = list(p.splits(S, deadline))
         count += len(lst)
         if count > limit:
             raise TooLarge(f"more than {limit} hyperarcs")

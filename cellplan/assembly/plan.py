@@ -71,6 +71,8 @@ def plan(p: Problem, robots: int = 1, best: int = 1, exact_limit: int = 2_000_00
         raise Infeasible(f"the connections of `{p.name}` do not join all its parts",
                          {"subassembly": p.names(p.full), "splits": []})
     counts: dict = {}
+    t_start = time.perf_counter()
+    exact_deadline = t_start + 0.5 * anytime_seconds  # the exact phase gets half of the time cap
     closed = closed_form_counts(p)
     g = sg = None
     notes = []
@@ -92,7 +94,7 @@ def plan(p: Problem, robots: int = 1, best: int = 1, exact_limit: int = 2_000_00
                 raise TooLarge(f"{closed['hyperarcs']:,} hyperarcs (closed form)")
             if closed is not None and "hyperarcs" not in closed and closed["subassemblies"] > exact_limit:
                 raise TooLarge(f"{closed['subassemblies']:,} subassemblies (closed form)")
-            g = build_and_or(p, exact_limit)
+            g = build_and_or(p, exact_limit, exact_deadline)
             method = "exact"
             if not g.solvable(p.full):
                 expl = explain_infeasible(g)
@@ -104,9 +106,10 @@ def plan(p: Problem, robots: int = 1, best: int = 1, exact_limit: int = 2_000_00
     except TooLarge as exc:
         method = "anytime"
         t0 = time.perf_counter()
-        cost, tree, lower, restarts = anytime_tree(p, anytime_seconds)
+        left = max(anytime_seconds - (t0 - t_start), 0.1 * anytime_seconds)
+        cost, tree, lower, restarts = anytime_tree(p, left)
         cut = " (stopped by the time limit: a faster machine may find more)" if \
-            time.perf_counter() - t0 >= anytime_seconds else ""
+            time.perf_counter() - t0 >= left else ""
         notes.append(f"beyond the exact limit ({exc}): greedy search and {restarts - 1} randomised restarts"
                      f"{cut}; lower bound {lower:g}")
     seqs, source = [], "exact"

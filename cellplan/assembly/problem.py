@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..errors import TooLarge
 
 DEFAULT_COSTS = {"plane": 1.0, "cylindrical": 2.0, "prismatic": 2.0, "snap": 3.0, "press_fit": 4.0,
                  "screw": 5.0, "weld": 6.0}
@@ -120,11 +122,11 @@ class Problem:
         return v
 
     def penalty(self, S: int) -> float:
-        """Stability penalty of subassembly S (0 for single parts)."""
+        """[A2] Stability penalty of subassembly S: the weight times its residual degrees of freedom (0 for parts)."""
         return self.stability_weight * self._inside_sums(S)[1]
 
     def task_cost(self, S1: int, S2: int) -> float:
-        """Cost of the task joining S1 and S2: the connections it makes."""
+        """[A2] Cost of the task joining S1 and S2: the summed costs of the connections it makes."""
         return self._inside_sums(S1 | S2)[0] - self._inside_sums(S1)[0] - self._inside_sums(S2)[0]
 
     def task_duration(self, S1: int, S2: int) -> float:
@@ -155,6 +157,7 @@ class Problem:
         return allowed
 
     def split_feasible(self, S1: int, S2: int) -> bool:
+        """[A1] Whether S1 can leave S2: a direction free for every connection across, no blocking, no precedence."""
         if not self.constrained:
             return True
         # with no constrained connection across the cut, only finitely many directions are blocked: free
@@ -216,8 +219,14 @@ class Problem:
             reach |= frontier
         return reach
 
-    def splits(self, S: int):
-        """Feasible splits (S1, S2) of S, S1 holding S's lowest part."""
+    def splits(self, S: int, deadline: float | None = None):
+        """Feasible splits (S1, S2) of S, S1 holding S's lowest part.
+
+        With a ``deadline`` (time.perf_counter() value) the enumeration of candidate
+        subsets stops with :class:`TooLarge` once it is passed (checked every 2,048
+        candidates): the number of connected subsets grows exponentially with dense
+        products, long before any count of feasible splits could stop it.
+        """
         if self.acyclic:
             low = S & -S
             for ba, bb in self.conn_bits:
@@ -230,7 +239,9 @@ class Problem:
                         yield T, R
             return
         v = (S & -S).bit_length() - 1
-        for T in self.connected_subsets(S, v):
+        for k, T in enumerate(self.connected_subsets(S, v)):
+            if deadline is not None and k & 2047 == 2047 and time.perf_counter() > deadline:
+                raise TooLarge("the enumeration of subassemblies ran past its time budget")
             if T == S:
                 continue
             R = S ^ T

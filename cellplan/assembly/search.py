@@ -7,7 +7,7 @@ import time
 
 import numpy as np
 
-from ..errors import Infeasible
+from ..errors import Infeasible, TooLarge
 from .andor import AndOr, Tree, tree_cost
 from .problem import Problem
 
@@ -71,7 +71,10 @@ def anytime_tree(p: Problem, seconds: float = 10.0, seed: int = 0, restarts_max:
     while restarts == 0 or (restarts < restarts_max and time.perf_counter() < deadline):
         restarts += 1
         greedy = restarts == 1
-        t = _greedy_split(p, p.full, rng, greedy, deadline)
+        try:
+            t = _greedy_split(p, p.full, rng, greedy, deadline)
+        except TooLarge:  # the time cap: keep the best tree found so far
+            break
         if t is not None:
             c = tree_cost(p, t)
             if c < best[0]:
@@ -79,7 +82,8 @@ def anytime_tree(p: Problem, seconds: float = 10.0, seed: int = 0, restarts_max:
             if c <= lower + 1e-12:
                 break
     if best[1] is None:
-        raise Infeasible(f"no feasible assembly found for `{p.name}` within {seconds:g} s", {})
+        raise Infeasible(f"no feasible assembly of `{p.name}` found within the {seconds:.1f} s search (the product "
+                         "may still be feasible: a longer --seconds may find one)", {})
     return best[0], best[1], lower, restarts
 
 
@@ -87,7 +91,9 @@ def _greedy_split(p: Problem, S: int, rng, greedy: bool, deadline: float, budget
     if S & (S - 1) == 0:
         return Tree(S)
     cands = []
-    for k, (T, R) in enumerate(p.splits(S)):
+    if time.perf_counter() > deadline:
+        raise TooLarge("time cap")
+    for k, (T, R) in enumerate(p.splits(S, deadline)):
         # prefer splits leaving stable halves (low penalty), balanced for parallel work
         score = p.penalty(T) + p.penalty(R) + p.task_cost(T, R)
         cands.append((score + (0 if greedy else rng.random() * 2.0), T, R))

@@ -29,7 +29,14 @@ def shape_mesh(shape):
     elif shape.kind == "sphere":
         m = trimesh.creation.icosphere(subdivisions=3, radius=shape.radius)
     else:
-        m = trimesh.load(shape.file, force="mesh")
+        from ..model import meshes
+
+        try:
+            m = meshes.load(shape.file)
+        except ValueError as exc:
+            from ..errors import InputError
+
+            raise InputError(f"{shape.file}: {exc}") from None
         m.apply_scale(shape.scale * (1e-3 if shape.mesh_units == "mm" else 1.0))
     m.apply_transform(pose_matrix(shape.pose))
     return m

@@ -64,9 +64,10 @@ def assembly(cell_file, product, robots, best_k, export_fmt, plot_kind, graph_ki
         pl = A.plan(prob, robots=robots, best=best_k, anytime_seconds=seconds)
     except A.Infeasible as exc:
         if as_json:
-            emit_json({"product": prod.name, "feasible": False, "reason": str(exc), "explanation": exc.explanation})
+            emit_json({"product": prod.name, "feasible": False, "proven": bool(exc.explanation), "reason": str(exc),
+                       "explanation": exc.explanation})
         else:
-            click.echo(f"{prod.name}: NOT FEASIBLE: {exc}")
+            click.echo(f"{prod.name}: {'NOT FEASIBLE' if exc.explanation else 'NO PLAN FOUND'}: {exc}")
             for sp in exc.explanation.get("splits", []):
                 a, b = sp["parts"]
                 why = "; ".join(sp["blocked_by"]) or "no common free direction"

@@ -7,6 +7,7 @@ Exit codes are decided here only (through :func:`cellplan.errors.exit_code_for`)
 
 from __future__ import annotations
 
+import errno
 import functools
 import json
 import math
@@ -29,6 +30,15 @@ def fail(exc: BaseException) -> None:
     sys.exit(exit_code_for(exc))
 
 
+def _quiet_stdout() -> None:
+    """After a failed write to stdout, point it at /dev/null so that the exit flush raises nothing."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError, AttributeError):
+        pass
+
+
 def command(fn):
     """Map cellplan errors to messages and exit codes; anything else is a bug: exit 3, one line."""
 
@@ -41,7 +51,14 @@ def command(fn):
         except (click.exceptions.Exit, click.ClickException, SystemExit, KeyboardInterrupt):
             raise
         except BrokenPipeError:
+            _quiet_stdout()
             sys.exit(EXIT_OK)
+        except OSError as exc:
+            if exc.errno not in (errno.ENOSPC, errno.EIO, errno.EDQUOT, errno.EFBIG):
+                raise
+            _quiet_stdout()
+            click.echo(f"cellplan: cannot write the output: {exc.strerror}", err=True)
+            sys.exit(2)
         except MemoryError:
             click.echo("cellplan: out of memory; try a coarser --resolution or a smaller input", err=True)
             sys.exit(2)

@@ -20,7 +20,7 @@ apply = tf.apply
 
 
 def resolution(robot, chain) -> list[str]:
-    """Resolution per axis from encoder data: Δϑ = 2π / n_c, divided by the reducer ratio for a motor-side
+    """[E1] Resolution per axis from encoder data: Δϑ = 2π / n_c, divided by the reducer ratio for a motor-side
     encoder; a translational axis with a screw `lead` resolves lead / (n_c · k_r) (method.md §7)."""
     out = ["not given"] * chain.dof
     for e in robot.encoders:

@@ -369,7 +369,7 @@ def fk(chain: Chain, q, frames: bool = False):
 
 
 def jacobian(chain: Chain, q, tip=None) -> np.ndarray:
-    """Geometric Jacobian (6 x n; rows vx, vy, vz, wx, wy, wz) in the base frame.
+    """[K4] Geometric Jacobian (6 x n; rows vx, vy, vz, wx, wy, wz) in the base frame.
 
     ``tip`` is an optional constant transform from the flange to the point of
     interest (a TCP). Batched like :func:`fk`.

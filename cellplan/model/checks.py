@@ -549,13 +549,11 @@ def _shapes(cell: S.Cell, rep: Report):
 
 
 def mesh_problem(path: str) -> str | None:
-    """None if trimesh loads ``path`` as a non-empty mesh, else what is wrong."""
-    import trimesh  # heavy: only imported when a cell has meshes
+    """None if ``path`` loads as a non-empty mesh within the limits of :mod:`cellplan.model.meshes`, else why not."""
+    from . import meshes
 
     try:
-        mesh = trimesh.load(path, force="mesh")
-    except Exception as exc:  # noqa: BLE001 - trimesh raises many kinds
-        return f"{type(exc).__name__}: {exc}"
-    if mesh is None or len(getattr(mesh, "faces", ())) == 0:
-        return "no triangles in the file"
+        meshes.load(path)
+    except ValueError as exc:
+        return str(exc)
     return None

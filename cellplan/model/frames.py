@@ -111,7 +111,7 @@ def ancestry(cell: S.Cell, name: str | None, table: Table | None = None) -> list
 
 
 def resolve(cell: S.Cell, name: str | None, table: Table | None = None):
-    """World pose (4x4) of the named frame; None and "world" are the world frame."""
+    """[T3] World pose (4x4) of the named frame (poses relative to a frame post-multiply it); None and "world" are the world frame."""
     table = table if table is not None else frame_table(cell)
     H = _eye()
     for frame in ancestry(cell, name, table):

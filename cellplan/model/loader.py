@@ -135,9 +135,10 @@ def _schema_findings(exc: ValidationError, doc: yamlio.Document, root_model) -> 
         return e["type"].endswith("_type") or e["type"] in {"model_attributes_type", "dict_type"}
 
     kept: list[tuple[tuple, dict]] = []
-    paths = list(grouped)
+    # every proper prefix of an error's path: "a deeper error exists" in O(1) (was quadratic in the errors)
+    prefixes = {p[:k] for p in grouped for k in range(len(p))}
     for path, errs in grouped.items():
-        deeper = any(p != path and p[: len(path)] == path for p in paths)
+        deeper = path in prefixes
         specific = [e for e in errs if not is_type_error(e)]
         if deeper and all(is_type_error(e) for e in errs):
             continue  # a deeper error explains the value better

@@ -100,7 +100,8 @@ class Shape(Model):
     radius: Length | None = Field(None, gt=0, description="cylinder, sphere, capsule")
     length: Length | None = Field(None, gt=0, description="cylinder, capsule: length along the shape's z")
     file: FilePath | None = Field(None, description="mesh: STL, OBJ, PLY or DAE file, relative to this file")
-    scale: float = Field(1.0, gt=0, description="mesh: factor applied to the mesh's coordinates")
+    scale: float = Field(1.0, gt=0, le=1e6, allow_inf_nan=False,
+                         description="mesh: factor applied to the mesh's coordinates (at most 10^6)")
     mesh_units: Literal["m", "mm"] = Field("m", description="mesh: unit of the file's coordinates")
     pose: Pose = Field(Pose(), description="placement in the owner's frame")
 

@@ -32,14 +32,22 @@ class Dim:
         return f"Dim({self.dimension!r})"
 
 
+MAX_LENGTH = 1000.0  # m: a length beyond this in a cell file is a unit slip or a broken value
+
+
 def quantity(dimension: str, description: str = ""):
     """An ``Annotated[float]`` that reads a number or ``"<number> <unit>"`` as SI."""
 
     def convert(value: Any, info: ValidationInfo) -> float:
         try:
-            return U.parse_quantity(value, dimension, _defaults(info))
+            v = U.parse_quantity(value, dimension, _defaults(info))
         except U.UnitError as exc:
             raise ValueError(str(exc)) from None
+        if not math.isfinite(v):
+            raise ValueError(f"{value!r} is not a finite {dimension.replace('_', ' ')}")
+        if dimension == "length" and abs(v) > MAX_LENGTH:
+            raise ValueError(f"{value!r} is {abs(v):.3g} m: no cell is larger than {MAX_LENGTH:g} m; check the unit")
+        return v
 
     unit = U.BASE_DEFAULTS[dimension]
     schema = {

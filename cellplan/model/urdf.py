@@ -20,8 +20,12 @@ def resolve_package(url: str, package_dirs) -> str | None:
     if not url.startswith("package://"):
         return url if os.path.exists(url) else None
     rest = url[len("package://"):]
+    package = rest.split("/", 1)[0]
     for d in package_dirs:
-        cand = os.path.join(d, rest)
+        root = os.path.realpath(os.path.join(d, package))
+        cand = os.path.realpath(os.path.join(d, rest))
+        if not (cand == root or cand.startswith(root + os.sep)):
+            return None  # `package://pkg/../../etc/passwd` escapes its package: never resolved
         if os.path.exists(cand):
             return cand
     return None

@@ -303,7 +303,7 @@ def any_perpendicular(w) -> np.ndarray:
 
 
 def workspace_centre(ws: Workspace, task_points_base=None) -> tuple[np.ndarray, str]:
-    """The workspace centre c_w (3,) in m, base frame, and where it comes from (method.md §4, ISO 9946).
+    """[W2] The workspace centre c_w (3,) in m, base frame, and where it comes from (method.md §4, ISO 9946).
 
     The mean of the cell's task points when there are any; else the centroid of
     the dexterous workspace (of the reachable one when nothing is dexterous).

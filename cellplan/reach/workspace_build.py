@@ -245,7 +245,7 @@ def _build_generic(chain, settings, progress) -> Workspace:
 
 
 def _build_planar(chain, settings, axis, progress) -> Workspace:
-    """Chains whose TCP moves in a plane: the working area (2D grid in the plane)."""
+    """Chains whose TCP moves in a plane: the working area (2D grid in the plane), [W1] for two segments."""
     res = settings.resolution
     lo, hi = _limits(chain)
     n = chain.dof

@@ -22,6 +22,7 @@ def plan_json(pl, robots: int) -> dict:
     p = pl.problem
     out = {
         "product": p.name,
+        "feasible": True,
         "method": pl.method,
         "parts": p.parts,
         "connections": [{"name": c.name, "parts": [p.parts[c.a], p.parts[c.b]], "kind": c.kind, "dof": c.dof,

@@ -9,6 +9,9 @@ from ..errors import Severity
 from .text import paint
 
 
+GROUP_AFTER = 10  # text output: after this many findings of one code in a file, the rest are counted
+
+
 def file_ok(findings, strict: bool) -> bool:
     bad = {Severity.ERROR, Severity.WARNING} if strict else {Severity.ERROR}
     return not any(f.severity in bad for f in findings)
@@ -19,8 +22,20 @@ def as_text(results, strict: bool, colour: bool = False) -> str:
     colours = {Severity.ERROR: "red", Severity.WARNING: "yellow", Severity.INFO: "blue"}
     n_err = n_warn = 0
     for path, findings in results:
+        shown: dict = {}
+        hidden: dict = {}
         for f in findings:
-            lines.append(paint(f.text(), colours[f.severity], colour))
+            n = shown.get(f.code, 0)
+            if n < GROUP_AFTER:
+                shown[f.code] = n + 1
+                lines.append(paint(f.text(), colours[f.severity], colour))
+            else:
+                hidden.setdefault(f.code, []).append(f)
+        for code, rest in hidden.items():
+            where = ", ".join(str(f.line) for f in rest[:8] if f.line is not None)
+            lines.append(paint(f"{path}: ... and {len(rest)} more {rest[0].severity.value}[{code}] like the above"
+                               + (f" (lines {where}{', ...' if len(rest) > 8 else ''})" if where else "")
+                               + "; --format json lists every one", colours[rest[0].severity], colour))
         n_err += sum(f.severity is Severity.ERROR for f in findings)
         n_warn += sum(f.severity is Severity.WARNING for f in findings)
         if not findings:

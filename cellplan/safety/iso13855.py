@@ -4,7 +4,7 @@ from __future__ import annotations
 
 
 def iso13855_distance(T: float, d: float, K: float | None = None) -> float:
-    """Minimum distance S (m) of an electro-sensitive device to the hazard, ISO 13855 [S1].
+    """[S1] Minimum distance S (m) of an electro-sensitive device to the hazard, ISO 13855.
 
     Parameters
     ----------

@@ -1,0 +1,59 @@
+"""Mesh files named by a cell (shapes, URDF geometry): checked for size and triangles before loading.
+
+Limits (docs/limits.md): a mesh file of at most 100 MB and 2,000,000 triangles, of
+a suffix trimesh reads as a single mesh (STL, OBJ, PLY, OFF, GLB, GLTF, DAE; no
+archives), from a regular file. A binary STL's triangle count is read from its
+header before anything else.
+"""
+
+from __future__ import annotations
+
+import os
+import stat
+import struct
+
+MAX_MESH_BYTES = 100 * 1024 * 1024
+MAX_TRIANGLES = 2_000_000
+SUFFIXES = ("stl", "obj", "ply", "off", "glb", "gltf", "dae")
+
+
+def precheck(path: str) -> str | None:
+    """What keeps ``path`` from being loaded as a mesh (without loading it), or None."""
+    ext = path.rsplit(".", 1)[-1].lower() if "." in os.path.basename(path) else ""
+    if ext not in SUFFIXES:
+        return f"`.{ext}` is not a mesh format cellplan reads (use {', '.join(SUFFIXES)})"
+    try:
+        st = os.stat(path)
+    except OSError as exc:
+        return f"cannot read: {exc.strerror or exc}"
+    if not stat.S_ISREG(st.st_mode):
+        return "not a regular file"
+    if st.st_size > MAX_MESH_BYTES:
+        return f"{st.st_size / 1e6:.0f} MB is over the {MAX_MESH_BYTES / 1e6:.0f} MB limit for a mesh file"
+    if ext == "stl" and st.st_size >= 84:
+        with open(path, "rb") as fh:
+            head = fh.read(84)
+        n = struct.unpack("<I", head[80:84])[0]
+        if not head[:5].lower().startswith(b"solid") or 84 + 50 * n == st.st_size:
+            if n > MAX_TRIANGLES:
+                return f"{n:,} triangles is over the {MAX_TRIANGLES:,} limit"
+    return None
+
+
+def load(path: str):
+    """The mesh at ``path`` as a trimesh.Trimesh; ValueError saying what is wrong (limits checked first)."""
+    problem = precheck(path)
+    if problem:
+        raise ValueError(problem)
+    import trimesh  # heavy: only when a cell has meshes
+
+    try:
+        mesh = trimesh.load(path, force="mesh")
+    except Exception as exc:  # noqa: BLE001 - trimesh raises many kinds
+        raise ValueError(f"{type(exc).__name__}: {exc}") from None
+    faces = len(getattr(mesh, "faces", ()))
+    if mesh is None or faces == 0:
+        raise ValueError("no triangles in the file")
+    if faces > MAX_TRIANGLES:
+        raise ValueError(f"{faces:,} triangles is over the {MAX_TRIANGLES:,} limit")
+    return mesh
