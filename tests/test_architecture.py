@@ -162,3 +162,22 @@ def test_every_tag_of_the_method_doc_names_code():
     code = "\n".join(p.read_text(encoding="utf-8") for p, _ in modules())
     missing = [t for t in tags if f"[{t}]" not in code]
     assert not missing, f"tags in docs/method.md without code naming them: {missing}"
+
+
+def test_public_functions_of_the_analyses_are_documented():
+    """Every public function, class and method of kinematics, reach, assembly and iso has a docstring."""
+    missing = []
+    for pkg in ("kinematics", "reach", "assembly", "iso", "safety"):
+        for path in sorted((PKG / pkg).glob("*.py")):
+            tree = ast.parse(path.read_text(encoding="utf-8"))
+
+            def visit(nodes, prefix=""):
+                for node in nodes:
+                    if isinstance(node, (ast.FunctionDef, ast.ClassDef)) and not node.name.startswith("_"):
+                        if not ast.get_docstring(node):
+                            missing.append(f"{path.relative_to(PKG.parent)}:{node.lineno} {prefix}{node.name}")
+                        if isinstance(node, ast.ClassDef):
+                            visit(node.body, node.name + ".")
+
+            visit(tree.body)
+    assert not missing, "\n".join(missing)

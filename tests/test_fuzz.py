@@ -82,7 +82,9 @@ def test_commands_survive_mutations_that_validate(run, mutants):
     assert len(valid) >= 10  # the mutations leave enough cells valid to exercise the commands
     for p in valid:
         for args in (("reach", p, "--no-workspace", "--json"), ("assembly", p, "--json", "--seconds", "2"),
-                     ("iso9283", "plan", p, "--json")):
+                     ("iso9283", "plan", p, "--json"), ("fk", p, "--joints", "0,0,0,0,0,0", "--json"),
+                     ("ik", p, "--pose", "400,100,300,180,0,0", "--json"),
+                     ("workspace", p, "--json", "--resolution", "100mm", "--samples", "20000")):
             t = time.perf_counter()
             r = run(*args)
             assert r.exit_code in (0, 1, 2), (args, r.output)

@@ -12,12 +12,14 @@ from .problem import Problem
 
 @dataclass
 class AndOr:
+    """The AND/OR graph: for each feasible subassembly (mask) its feasible splits (S1, S2)."""
     problem: Problem
     arcs: dict  # subassembly mask -> list of (S1, S2)
     exact: bool = True
 
     @property
     def nodes(self) -> list[int]:
+        """The subassemblies that have splits (masks)."""
         return sorted(self.arcs, key=lambda m: (-bin(m).count("1"), m))
 
     @property
@@ -27,6 +29,7 @@ class AndOr:
 
     @property
     def hyperarc_count(self) -> int:
+        """Number of hyperarcs (feasible splits)."""
         return sum(len(v) for v in self.arcs.values())
 
     def trees(self, S: int) -> int:
@@ -41,6 +44,7 @@ class AndOr:
         return memo.get(S, 0)
 
     def solvable(self, S: int) -> bool:
+        """Whether subassembly S can be fully disassembled (has at least one assembly tree)."""
         return self.trees(S) > 0
 
 
@@ -126,6 +130,7 @@ class Tree:
 
 
 def tree_cost(p: Problem, tree: Tree, root: bool = True) -> float:
+    """[A2] Cost of an assembly tree: its task costs plus the penalty of each intermediate subassembly once."""
     if tree.left is None:
         return 0.0
     c = p.task_cost(tree.left.node, tree.right.node) + tree_cost(p, tree.left, False) + tree_cost(p, tree.right, False)
@@ -133,6 +138,7 @@ def tree_cost(p: Problem, tree: Tree, root: bool = True) -> float:
 
 
 def best_tree(g: AndOr) -> tuple[float, Tree]:
+    """(cost, tree) of the cheapest assembly tree of the full product, by dynamic programming over the AND/OR graph."""
     p = g.problem
     memo: dict[int, tuple[float, Tree]] = {}
 

@@ -10,6 +10,7 @@ from .problem import Problem
 
 
 def bell(n: int) -> int:
+    """Bell number B(n): the number of partitions of n parts (states of a strongly connected product)."""
     row = [1]
     for _ in range(n - 1):
         nxt = [row[-1]]

@@ -17,6 +17,7 @@ from .problem import Problem
 
 @dataclass
 class DenseResult:
+    """Result of an exact planner without an AND/OR graph: counts, best cost and tree."""
     problem: Problem
     subassemblies: int
     hyperarcs: int

@@ -36,15 +36,18 @@ class AssemblyCounts:
         return getattr(self, key)
 
     def get(self, key: str, default=None):
+        """The count ``key``, or ``default`` when it is not known."""
         v = getattr(self, key, None)
         return default if v is None else v
 
     def as_dict(self) -> dict:
+        """The counts as a dict (every key present, None where unknown)."""
         return {k: getattr(self, k) for k in self.KEYS + ("source",)}
 
 
 @dataclass
 class Plan:
+    """Everything `cellplan assembly` reports about a product: method, counts, graphs, best tree and sequences, schedule."""
     problem: Problem
     method: str  # "exact", "exact (vectorised)", "anytime"
     counts: AssemblyCounts

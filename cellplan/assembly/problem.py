@@ -17,6 +17,7 @@ SECONDS_PER_COST = 1.0  # task duration from its cost when no duration is given
 
 @dataclass(frozen=True)
 class Conn:
+    """A connection between parts a and b (bit indices): kind, residual DOF, cost, duration (s), free directions."""
     name: str
     a: int
     b: int
@@ -29,6 +30,7 @@ class Conn:
 
 @dataclass
 class Problem:
+    """A product as a planning problem: part names, connections, blocking, precedence and cost settings."""
     name: str
     parts: list[str]
     conns: list[Conn]
@@ -86,6 +88,7 @@ class Problem:
     # -- basic set functions ------------------------------------------------ #
 
     def connected(self, S: int) -> bool:
+        """Whether the parts of S (a mask) are connected through its connections."""
         if S == 0:
             return False
         reach = S & -S
@@ -106,6 +109,7 @@ class Problem:
         return [k for k, (ba, bb) in enumerate(self.conn_bits) if ba & S and bb & S]
 
     def crossing(self, S1: int, S2: int) -> list[int]:
+        """Indices of the connections between S1 and S2."""
         return [k for k, (ba, bb) in enumerate(self.conn_bits) if (ba & S1 and bb & S2) or (ba & S2 and bb & S1)]
 
     def _inside_sums(self, S: int) -> tuple[float, float, float]:
@@ -130,6 +134,7 @@ class Problem:
         return self._inside_sums(S1 | S2)[0] - self._inside_sums(S1)[0] - self._inside_sums(S2)[0]
 
     def task_duration(self, S1: int, S2: int) -> float:
+        """Duration (s) of the task joining S1 and S2: the sum of its connections' durations."""
         return self._inside_sums(S1 | S2)[2] - self._inside_sums(S1)[2] - self._inside_sums(S2)[2]
 
     def made(self, S1: int, S2: int) -> list[str]:
@@ -137,6 +142,7 @@ class Problem:
         return [self.conns[k].name for k in self.crossing(S1, S2)]
 
     def names(self, S: int) -> list[str]:
+        """Part names of subassembly S."""
         return [self.parts[i] for i in range(self.n) if S >> i & 1]
 
     # -- feasibility ---------------------------------------------------------- #

@@ -23,6 +23,7 @@ class ScheduledTask(NamedTuple):
 
 @dataclass
 class Schedule:
+    """A schedule of one tree's tasks on several robots: makespan (s), the tasks, the one-robot time."""
     robots: int
     makespan: float
     tasks: list  # ScheduledTask, by start time
@@ -30,6 +31,7 @@ class Schedule:
 
     @property
     def gain(self) -> float:
+        """Time saved (s) against one robot."""
         return self.single_robot - self.makespan
 
 

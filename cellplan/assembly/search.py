@@ -43,6 +43,7 @@ def explain_infeasible(g: AndOr) -> dict:
 
 
 def direction_text(v) -> str:
+    """A unit vector as text: ``+z``, ``-x``, or its components."""
     v = tuple(float(x) for x in v)
     for name, axis in (("x", (1, 0, 0)), ("y", (0, 1, 0)), ("z", (0, 0, 1))):
         if np.allclose(v, axis):

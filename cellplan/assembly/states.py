@@ -28,6 +28,7 @@ class StateGraph:
 
     @property
     def edge_count(self) -> int:
+        """Number of edges (feasible tasks) of the directed graph of states."""
         return sum(len(v) for v in self.edges.values())
 
     def sequences(self) -> int:
@@ -43,6 +44,7 @@ class StateGraph:
 
 
 def build_states(g: AndOr, limit: int = 200_000) -> StateGraph:
+    """The directed graph of assembly states reachable from the full product by feasible splits (TooLarge past ``limit``)."""
     p = g.problem
     start = (p.full,)
     seen = {start}
@@ -70,6 +72,7 @@ def build_states(g: AndOr, limit: int = 200_000) -> StateGraph:
 
 
 def state_penalty(p: Problem, s) -> float:
+    """[A2] Stability penalty of a state: the sum over its subassemblies."""
     return sum(p.penalty(B) for B in s)
 
 

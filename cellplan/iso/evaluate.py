@@ -22,6 +22,7 @@ from .plan import CYCLES, DRIFT_HOURS
 
 
 class Status(str, Enum):
+    """The status of one stated characteristic."""
     PASS = "pass"
     FAIL = "fail"
     NOT_COMPUTABLE = "not computable"
@@ -46,26 +47,32 @@ class Check:
 
     @property
     def characteristic(self) -> str:
+        """Family and pose, e.g. ``RP P1``."""
         return f"{self.family} {self.pose}".strip()
 
     @property
     def passed(self) -> bool:
+        """Only a passed check passes (not failed, not computable, not measured)."""
         return self.status is Status.PASS
 
 
 @dataclass(frozen=True)
 class IsoVerdict:
+    """The checks of every characteristic a spec states."""
     checks: tuple[Check, ...]
 
     @property
     def stated(self) -> int:
+        """Number of stated characteristics."""
         return len(self.checks)
 
     @property
     def passed(self) -> bool:
+        """Every stated characteristic passed."""
         return all(c.passed for c in self.checks)
 
     def count(self, status: Status) -> int:
+        """Number of checks with ``status``."""
         return sum(c.status is status for c in self.checks)
 
 

@@ -36,6 +36,7 @@ class Measurements:
     problems: list[Finding] = field(default_factory=list)
 
     def select(self, test, pose=None, condition=None):
+        """Rows of one test (and pose, and load/velocity condition)."""
         return [r for r in self.rows if r["test"] == test and (pose is None or r["pose"] == pose)
                 and (condition is None or (r["load_pct"], r["velocity_pct"]) == condition)]
 

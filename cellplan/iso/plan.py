@@ -36,6 +36,7 @@ def test_points(centre, edge, fraction: float = 0.10) -> dict[str, np.ndarray]:
 
 
 def plane_of(centre, edge) -> dict:
+    """The measuring plane C1-C2-C7-C8 of a cube (centre (3,) m, edge m): corners, points (m), unit normal, diagonal (m)."""
     C = cube_corners(centre, edge)
     n = np.cross(C[1] - C[0], C[7] - C[0])
     return {"corners": ["C1", "C2", "C7", "C8"], "points_m": [C[i] for i in (0, 1, 6, 7)],

@@ -66,6 +66,7 @@ class Chain:
 
     @property
     def dof(self) -> int:
+        """Number of independent joint variables."""
         return len(self.types) if self.coupling is None else self.coupling.shape[1]
 
     @property
@@ -77,6 +78,7 @@ class Chain:
 
     @property
     def revolute(self) -> np.ndarray:
+        """(dof,) bool: True for revolute joints."""
         return np.array([t == REVOLUTE for t in self.kinds])
 
     def reach_bound(self) -> float:
@@ -100,6 +102,7 @@ class Chain:
         return lo, hi
 
     def within_limits(self, q, tol: float = 1e-9) -> np.ndarray:
+        """Whether joint values ``q`` (..., dof) in rad / m lie within the limits (± ``tol``): (...,) bool."""
         q = np.asarray(q, dtype=float)
         return np.all((q >= self.lower - tol) & (q <= self.upper + tol), axis=-1)
 
@@ -428,13 +431,16 @@ class RobotKinematics:
 
     @property
     def dof(self) -> int:
+        """Number of independent joint variables."""
         return self.chain.dof
 
     def flange(self, q, frame: str = "world") -> np.ndarray:
+        """Flange poses (N, 4, 4) in m for joint values ``q`` (N, dof) in rad / m, world or base frame ([K2])."""
         H = fk(self.chain, q)
         return self.base @ H if frame == "world" else H
 
     def tcp(self, q, frame: str = "world") -> np.ndarray:
+        """TCP poses (N, 4, 4) in m for joint values ``q`` (N, dof), world or base frame: flange · tool."""
         return self.flange(q, frame) @ self.tool
 
     @property
@@ -447,6 +453,7 @@ class RobotKinematics:
         return replace(self.chain, fixed=fixed)
 
     def jacobian(self, q, frame: str = "world") -> np.ndarray:
+        """[K4] Geometric Jacobian (N, 6, dof) of the TCP, rows v (m/s) then ω (rad/s), world or base frame."""
         J = jacobian(self.chain, q, self.tool)
         if frame == "world":
             R = self.base[:3, :3]

@@ -112,6 +112,7 @@ def numeric_solve(chain: K.Chain, T, seeds: int = 24, iterations: int = 200, tol
 
 @dataclass
 class Solution:
+    """One IK solution: joint values (dof,) in rad / m, FK errors (m, rad), its branch label, limits kept."""
     joints: np.ndarray  # (n,) rad / m
     position_error: float  # m
     orientation_error: float  # rad
@@ -122,6 +123,7 @@ class Solution:
 
 @dataclass
 class IKResult:
+    """Every distinct solution of one target (4, 4, base frame): in-limit ones, exact ones outside the limits, the closest attempt."""
     target: np.ndarray  # flange in base, 4x4
     solutions: list[Solution] = field(default_factory=list)  # within limits and exact, best first
     rejected: list[Solution] = field(default_factory=list)  # exact but outside limits
@@ -130,6 +132,7 @@ class IKResult:
 
     @property
     def reachable(self) -> bool:
+        """At least one exact solution within the joint limits."""
         return bool(self.solutions)
 
 
@@ -196,10 +199,12 @@ class Batch:
 
     @property
     def valid(self) -> np.ndarray:
+        """(N, K) bool: exact and within the limits."""
         return self.exact & self.inside
 
     @property
     def success(self) -> np.ndarray:
+        """(N,) bool: some candidate of the target is valid."""
         return self.valid.any(axis=1)
 
 

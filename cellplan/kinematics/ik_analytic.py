@@ -26,6 +26,7 @@ PAR_TOL = 1e-9  # parallel / intersecting axes
 
 @dataclass(frozen=True)
 class Screws:
+    """The chain as a product of exponentials at q = 0: unit axes ω (n, 3), points on them r (n, 3), revolute flags, home flange pose (4, 4), m."""
     omega: np.ndarray  # (n, 3) unit axes at q = 0
     point: np.ndarray  # (n, 3) a point on each axis (the joint origin)
     revolute: np.ndarray  # (n,) bool
@@ -33,6 +34,7 @@ class Screws:
 
 
 def screws(chain: K.Chain) -> Screws:
+    """The :class:`Screws` of a chain (one FK evaluation at q = 0)."""
     H, frames = K.fk(chain, np.zeros(chain.dof), frames=True)
     return Screws(frames[:, 0, :].copy(), frames[:, 1, :].copy(), chain.revolute, H)
 
@@ -136,6 +138,7 @@ def _rigid_inv_rot(S: Screws, i: int, theta, X):
 
 
 class AnalyticSolver:
+    """A closed-form IK solver for one chain structure ([K5]); ``detect`` builds it when the structure fits."""
     kind = "analytic"
     branches: tuple[str, ...] = ()
 
@@ -143,20 +146,24 @@ class AnalyticSolver:
         self.chain, self.S = chain, S
 
     def solve(self, H):  # pragma: no cover - interface
+        """Candidates q (N, K, dof) in rad / m for flange targets T (N, 4, 4), base frame, with (N, K) validity."""
         raise NotImplementedError
 
 
 class Planar2R(AnalyticSolver):
+    """Two parallel revolute axes: elbow up and down ([K5])."""
     kind = "planar2r"
     branches = ("elbow A", "elbow B")
 
     @classmethod
     def detect(cls, chain, S):
+        """The solver when the chain has two parallel revolute axes, else None."""
         if chain.dof == 2 and S.revolute.all() and _parallel(*S.omega):
             return cls(chain, S)
         return None
 
     def solve(self, H):
+        """Candidates q (N, 2, 2) for targets T (N, 4, 4); positions in the plane of the axes."""
         S = self.S
         G0 = H @ np.linalg.inv(S.home)
         P = np.broadcast_to(S.home[:3, 3], (H.shape[0], 3))
@@ -166,11 +173,13 @@ class Planar2R(AnalyticSolver):
 
 
 class Scara(AnalyticSolver):
+    """R R T (R) with all axes parallel: both elbow solutions."""
     kind = "scara"
     branches = ("elbow A", "elbow B")
 
     @classmethod
     def detect(cls, chain, S):
+        """The solver when the chain is of SCARA type, else None."""
         if chain.dof not in (3, 4) or chain.kinds[:3] != ("R", "R", "T"):
             return None
         if chain.dof == 4 and chain.kinds[3] != "R":
@@ -180,6 +189,7 @@ class Scara(AnalyticSolver):
         return cls(chain, S)
 
     def solve(self, H):
+        """Candidates q (N, 2, dof) in rad / m for targets T (N, 4, 4)."""
         S, n = self.S, self.chain.dof
         N = H.shape[0]
         G0 = H @ np.linalg.inv(S.home)
@@ -207,12 +217,14 @@ def _any_perp(w):
 
 
 class SphericalWrist(AnalyticSolver):
+    """6R, axes 2 ∥ 3, wrist axes 4-5-6 meeting in a point (offsets allowed): up to 8 solutions."""
     kind = "spherical_wrist"
     branches = tuple(f"{s} {e} {w}" for s in ("front", "back") for e in ("elbow A", "elbow B")
                      for w in ("wrist A", "wrist B"))
 
     @classmethod
     def detect(cls, chain, S):
+        """The solver when the chain has a spherical wrist, else None."""
         if chain.dof != 6 or not S.revolute.all():
             return None
         w, r = S.omega, S.point
@@ -229,6 +241,7 @@ class SphericalWrist(AnalyticSolver):
         return solver
 
     def solve(self, H):
+        """Candidates q (N, 8, 6) in rad for targets T (N, 4, 4)."""
         S = self.S
         N = H.shape[0]
         G0 = H @ np.linalg.inv(S.home)
@@ -266,12 +279,14 @@ class SphericalWrist(AnalyticSolver):
 
 
 class URWrist(AnalyticSolver):
+    """6R, axes 2 ∥ 3 ∥ 4, axes 5 and 6 meeting (Universal Robots type): up to 8 solutions."""
     kind = "ur_wrist"
     branches = tuple(f"{s} {w} {e}" for s in ("shoulder A", "shoulder B") for w in ("wrist A", "wrist B")
                      for e in ("elbow A", "elbow B"))
 
     @classmethod
     def detect(cls, chain, S):
+        """The solver when the chain has a UR-type wrist, else None."""
         if chain.dof != 6 or not S.revolute.all():
             return None
         w, r = S.omega, S.point
@@ -287,6 +302,7 @@ class URWrist(AnalyticSolver):
         return solver
 
     def solve(self, H):
+        """Candidates q (N, 8, 6) in rad for targets T (N, 4, 4)."""
         S = self.S
         N = H.shape[0]
         w1, w2, w5, w6 = S.omega[0], S.omega[1], S.omega[4], S.omega[5]

@@ -62,6 +62,7 @@ class FKResult:
 
     @property
     def within_limits(self) -> bool:
+        """Every joint within its limits."""
         return bool(self.within.all())
 
 

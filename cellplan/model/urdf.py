@@ -37,6 +37,11 @@ def load(path: str, package_dirs: tuple[str, ...]):
         import yourdfpy
     except ImportError as exc:  # pragma: no cover - a declared dependency
         raise InputError(f"URDF robots need yourdfpy: {exc}") from None
+    from ..io import check_regular
+
+    st = check_regular(path, "URDF file")
+    if st.st_size > 16 * 1024 * 1024:
+        raise InputError(f"{path}: {st.st_size / 1e6:.0f} MB is over the 16 MB limit for a URDF file")
     dirs = tuple(package_dirs) or (os.path.dirname(os.path.dirname(os.path.abspath(path))),)
 
     def handler(fname):

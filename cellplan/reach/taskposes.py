@@ -26,6 +26,7 @@ from ..model import schema as S
 
 @dataclass(frozen=True)
 class TaskPose:
+    """One TCP pose a cell asks of a robot: (4, 4) world pose in m, its name, task and orientation tolerance (rad)."""
     robot: str
     name: str
     pose: np.ndarray  # 4x4, world frame

@@ -39,6 +39,7 @@ WARNING_VERDICTS = (Verdict.JOINT_MARGIN, Verdict.SINGULAR, Verdict.CONFIGURATIO
 
 @dataclass(frozen=True)
 class Thresholds:
+    """Reach thresholds: joint margins (rad, m), minimum manipulability, largest condition number, IK tolerances (m, rad)."""
     joint_margin: float = math.radians(5.0)  # rad, revolute joints
     joint_margin_length: float = 0.005  # m, prismatic joints
     min_manipulability: float = 1e-3
@@ -48,6 +49,7 @@ class Thresholds:
 
     @classmethod
     def from_cell(cls, cell) -> "Thresholds":
+        """The thresholds of a cell's `cell.checks.reach` section."""
         r = cell.cell.checks.reach
         return cls(r.joint_margin, r.joint_margin_length, r.min_manipulability, r.max_condition,
                    r.position_tolerance, r.orientation_tolerance)
@@ -75,10 +77,12 @@ class PoseCheck:
 
     @property
     def ok(self) -> bool:
+        """The verdict is ok."""
         return self.verdict == "ok"
 
     @property
     def severity(self) -> str:
+        """ok, warning or error, by the verdict."""
         if self.verdict in ERROR_VERDICTS:
             return "error"
         if self.verdict in WARNING_VERDICTS:
@@ -129,9 +133,11 @@ class RobotReach:
     # -- solving ------------------------------------------------------------ #
 
     def to_base(self, T_world) -> np.ndarray:
+        """World poses (N, 4, 4) in the robot's base frame."""
         return self.base_inv @ np.asarray(T_world, dtype=float)
 
     def solve(self, T_world, reference=None) -> list[ik.IKResult]:
+        """IK of TCP targets (N, 4, 4) in the world frame: every solution, sorted by distance to ``reference``."""
         return ik.solve(self.chain, self.to_base(T_world), self.th.position_tolerance,
                         self.th.orientation_tolerance, reference=reference)
 

@@ -40,6 +40,7 @@ MAX_DECOMPRESSED = 2 * 1024 ** 3  # bytes: a cache entry that would expand beyon
 
 @dataclass(frozen=True)
 class Settings:
+    """How a workspace model is built: voxel size (m), joint samples, the orientation set of the dexterity, seed."""
     resolution: float = 0.02  # m
     samples: int = 1_500_000  # joint-space samples (symmetric case: of joints 2..n)
     cone_half_angle: float | None = None  # dexterity set: tool z within this cone (None: see effective_cone) ...
@@ -100,10 +101,12 @@ class Workspace:
 
     @property
     def voxel_volume(self) -> float:
+        """Volume of one voxel (m³)."""
         return self.resolution ** 3
 
     @property
     def volume(self) -> float:
+        """Reachable volume (m³): the voxel count times the voxel volume."""
         return float(self.reachable.sum()) * self.voxel_volume
 
     def dexterous_volume(self, threshold: float = 1.0) -> float:
@@ -112,15 +115,18 @@ class Workspace:
 
     @property
     def working_area(self) -> float | None:
+        """Planar chains: the working area (m²), else None."""
         if self.area_grid is None:
             return None
         return float(self.area_grid.sum()) * self.resolution ** 2
 
     def centres(self, mask) -> np.ndarray:
+        """Centres (M, 3) in m of the voxels selected by the bool grid ``mask``."""
         idx = np.argwhere(mask)
         return self.origin + idx * self.resolution
 
     def centroid(self, dexterous: bool = True) -> np.ndarray:
+        """Centroid (3,) in m of the dexterous (or reachable) voxels; the origin when there are none."""
         mask = self.dexterity >= 1.0 - 1e-9 if dexterous else self.reachable
         if not mask.any():
             mask = self.reachable
@@ -137,6 +143,7 @@ class Workspace:
         return idx, inside
 
     def is_reachable(self, points) -> np.ndarray:
+        """(N,) bool for points (N, 3) in m, base frame (voxel accuracy)."""
         idx, inside = self._index(points)
         out = np.zeros(len(idx), bool)
         i = idx[inside]
@@ -144,6 +151,7 @@ class Workspace:
         return out
 
     def dexterity_at(self, points) -> np.ndarray:
+        """(N,) fraction of the orientation set reached at points (N, 3) in m, base frame."""
         idx, inside = self._index(points)
         out = np.zeros(len(idx))
         i = idx[inside]
@@ -194,6 +202,7 @@ class Workspace:
     # -- storage ---------------------------------------------------------------- #
 
     def to_bytes(self) -> bytes:
+        """The model as compressed npz bytes (for :mod:`cellplan.cache`)."""
         buf = io.BytesIO()
         extra = {}
         if self.area_grid is not None:
@@ -278,6 +287,7 @@ def structure(chain: K.Chain) -> str:
 
 
 def first_axis_is_base_z(chain: K.Chain) -> bool:
+    """Whether joint 1 is revolute about the base z axis (the workspace is then a solid of revolution)."""
     S = ik.screws(chain)
     return bool(S.revolute[0] and abs(abs(S.omega[0][2]) - 1) < 1e-9 and np.hypot(*S.point[0][:2]) < 1e-9)
 
