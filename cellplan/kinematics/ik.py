@@ -137,6 +137,7 @@ class IKResult:
 
 
 def pose_errors(chain, q, T):
+    """Position (m) and rotation (rad) errors of FK(q) against targets T: two (N,) arrays; q (N, n), T (N, 4, 4)."""
     H = K.fk(chain, q)
     dp = np.linalg.norm(H[..., :3, 3] - T[..., :3, 3], axis=-1)
     dR = tf.rotation_between(H, T)
