@@ -372,3 +372,14 @@ def test_a_full_stdout_is_a_clean_error():
         r = subprocess.run([sys.executable, "-m", "cellplan.cli", "schema"], stdout=full, stderr=subprocess.PIPE,
                            text=True)
     assert r.returncode == 2 and "No space left" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_one_cycle_still_writes_a_marked_report(run, tmp_path):
+    pdf = tmp_path / "r.pdf"
+    spec = _write(tmp_path, "spec.yaml", "RP_mm: 0.1\n")
+    r = run("iso9283", "evaluate", _write(tmp_path, "m.csv", HEAD + _rows(1)), "--spec", spec, "--pdf", pdf)
+    assert r.exit_code == 1 and pdf.read_bytes().startswith(b"%PDF")
+    from pypdf import PdfReader
+
+    text = "".join(p.extract_text() for p in PdfReader(pdf).pages)
+    assert "not computable" in text and "PASS" not in text.split("Method")[0]

@@ -57,6 +57,37 @@ class Check:
 
 
 @dataclass(frozen=True)
+class PoseCharacteristics:
+    """The pose test at one pose ([I1]-[I4]): m and rad; None where the data does not allow it."""
+
+    cycles: int
+    attained: np.ndarray  # (cycles, 3) m
+    barycentre: np.ndarray  # (3,) m
+    AP: float | None = None
+    APx: float | None = None
+    APy: float | None = None
+    APz: float | None = None
+    APa: float | None = None
+    APb: float | None = None
+    APc: float | None = None
+    RP: float | None = None
+    l_mean: float | None = None
+    S_l: float | None = None
+    RPa: float | None = None
+    RPb: float | None = None
+    RPc: float | None = None
+    not_computable: dict | None = None  # characteristic -> why
+
+    def get(self, name: str, default=None):
+        """A characteristic by name (``"AP"``, ``"RPa"``), or ``default`` when it was not computed."""
+        v = getattr(self, name, None)
+        return default if v is None else v
+
+    def __getitem__(self, name: str):
+        return getattr(self, name)
+
+
+@dataclass(frozen=True)
 class IsoVerdict:
     """The checks of every characteristic a spec states."""
     checks: tuple[Check, ...]
@@ -102,7 +133,7 @@ def evaluate(m: Measurements, commands: dict | None, spec: dict | None = None) -
         else:
             res["barycentre"] = att.mean(axis=0)
         res["attained"] = att
-        out["poses"][name] = res
+        out["poses"][name] = PoseCharacteristics(**res)
     dist = m.select("distance")
     if dist:
         names = sorted({r["pose"] for r in dist})

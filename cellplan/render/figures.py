@@ -169,8 +169,9 @@ def cluster_figure(res: dict, commands: dict | None):
             ax = axes[row][col]
             ax.plot(att[:, i] - g[i], att[:, j] - g[j], ".", ms=3, color="#3182bd")
             ax.plot(0, 0, "k+", ms=8, label="barycentre")
-            rp = r["RP"] * 1e6
-            ax.plot(rp * np.cos(t), rp * np.sin(t), "r-", lw=0.8, label=f"RP {r['RP'] * 1e3:.4f} mm")
+            if r.get("RP") is not None:
+                rp = r["RP"] * 1e6
+                ax.plot(rp * np.cos(t), rp * np.sin(t), "r-", lw=0.8, label=f"RP {r['RP'] * 1e3:.4f} mm")
             if commands and name in commands:
                 cmd = np.asarray(commands[name][0]) * 1e6
                 ax.plot(cmd[i] - g[i], cmd[j] - g[j], "gx", ms=6, label="command")

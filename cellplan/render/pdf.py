@@ -14,6 +14,7 @@ import numpy as np
 
 MM = 1e3
 DEG = 180 / math.pi
+MAX_FIGURE_HEIGHT_MM = 200
 
 
 def _rl():
@@ -73,7 +74,10 @@ class Report:
         w, h = fig.get_size_inches()
         plt.close(fig)
         R = self.rl
-        img = R["Image"](io.BytesIO(data), width=width_mm * R["mm"], height=width_mm * R["mm"] * h / w)
+        height_mm = width_mm * h / w
+        if height_mm > MAX_FIGURE_HEIGHT_MM:  # a tall figure (one pose, say) is shrunk to fit the page
+            width_mm, height_mm = width_mm * MAX_FIGURE_HEIGHT_MM / height_mm, MAX_FIGURE_HEIGHT_MM
+        img = R["Image"](io.BytesIO(data), width=width_mm * R["mm"], height=height_mm * R["mm"])
         self.story.append(img)
         self.story.append(R["Spacer"](1, 3 * R["mm"]))
 
