@@ -100,6 +100,9 @@ products:
     connections:
       - {parts: [lid, housing], kind: snap, free: ["+z"], cost: 2}
 
+cycle:
+  takt: 4 s
+
 tasks:
   - {name: belt_to_table, robot: left, part: housing, from: belt.infeed, to: table_left,
      approach: 80, retreat: 80}

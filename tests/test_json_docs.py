@@ -11,6 +11,8 @@ from .conftest import CELLS, ROOT
 
 C = CELLS
 RUNS = {
+    "simulate": [["simulate", C / "dual_arm_conveyor.yaml", "--json", "--units", "4"],
+                 ["simulate", C / "invalid/takt_missed.yaml", "--json", "--units", "4"]],
     "validate": [["validate", "--format", "json", C / "dual_arm_conveyor.yaml", C / "invalid/bad_reference.yaml"]],
     "fk": [["fk", C / "dual_arm_conveyor.yaml", "--robot", "left", "--joints", "0,-90,90,-90,-90,0", "--json"],
            ["fk", C / "gantry_palletizing.yaml", "--joints", "100,100,100,0", "--json"],
@@ -27,7 +29,7 @@ RUNS = {
     "iso9283 evaluate": [["iso9283", "evaluate", C / "iso9283/measurements.csv", "--commands", C / "iso9283/plan.json",
                           "--spec", C / "iso9283/spec.yaml", "--json"]],
 }
-DYN = ("poses", "poses_world", "stabilization", "overshoot", "multidirectional")
+DYN = ("poses", "poses_world", "stabilization", "overshoot", "multidirectional", "robots")
 
 
 def tname(v):

@@ -18,10 +18,17 @@ BAD = sorted((CELLS / "invalid").glob("*.yaml"))
 
 
 def expected_codes(path):
+    """The codes a file of cells/invalid/ must produce: `# expect: CODES` (validate) or
+    `# expect simulate: CODES` (a valid file whose simulated cycle fails)."""
     first = path.read_text(encoding="utf-8", errors="replace").splitlines()[0]
-    m = re.match(r"#\s*expect:\s*(.*)", first)
-    assert m, f"{path} must start with '# expect: CODES'"
-    return {c.strip() for c in m.group(1).split(",")}
+    m = re.match(r"#\s*expect( simulate)?:\s*(.*)", first)
+    assert m, f"{path} must start with '# expect: CODES' or '# expect simulate: CODES'"
+    return {c.strip() for c in m.group(2).split(",")}
+
+
+def command_of(path) -> str:
+    return "simulate" if path.read_text(encoding="utf-8", errors="replace").startswith("# expect simulate") \
+        else "validate"
 
 
 def test_there_are_enough_examples():
@@ -38,6 +45,12 @@ def test_example_cells_validate_cleanly(path):
 @pytest.mark.parametrize("path", BAD, ids=lambda p: p.name)
 def test_invalid_cells_produce_their_codes(path, run):
     want = expected_codes(path)
+    if command_of(path) == "simulate":
+        assert run("validate", path).exit_code == 0
+        r = run("simulate", path, "--json", "--units", "6")
+        assert r.exit_code == 1, r.output
+        assert want <= {f["code"] for f in json.loads(r.stdout)["findings"] if f["severity"] == "error"}
+        return
     r = run("validate", "--format", "json", path)
     assert r.exit_code == 1, r.output
     data = json.loads(r.output)

@@ -36,12 +36,10 @@ from .types import (
     convert_raw,
 )
 
-Name = str
-Vec3 = tuple[Length, Length, Length]
-Vec2 = tuple[Length, Length]
 
 
-from .schema_base import Model, Units, World, ReachChecks, Checks, CellInfo, Pose, Shape  # noqa: F401 - part of the schema
+from .schema_equipment import PickPose, Pallet, RotatingTable, Feeder, ConveyorStop, Conveyor, FeederKind, ConveyorKind  # noqa: F401 - part of the schema
+from .schema_base import Name, Vec2, Vec3, Model, Units, World, ReachChecks, Checks, CellInfo, Pose, Shape  # noqa: F401 - part of the schema
 
 
 # --------------------------------------------------------------------------- #
@@ -61,7 +59,10 @@ class JointBase(Model):
         None, description="[min, max] position: deg for R, mm for T (default: unlimited)"
     )
     velocity: RawQuantity | None = Field(None, description="maximum speed: deg/s for R, mm/s for T")
-    acceleration: RawQuantity | None = Field(None, description="maximum acceleration: deg/s^2 for R, mm/s^2 for T")
+    acceleration: RawQuantity | None = Field(None, description="maximum acceleration: deg/s^2 for R, mm/s^2 for T "
+                                             "(default for the simulation: the velocity reached in 0.25 s, CP130)")
+    jerk: RawQuantity | None = Field(None, description="maximum jerk: deg/s^3 for R, mm/s^3 for T "
+                                     "(for `--profile jerk_limited`)")
     effort: float | None = Field(None, gt=0, description="maximum torque (Nm) or force (N)")
 
     @field_validator("limits", mode="after")
@@ -92,6 +93,18 @@ class JointBase(Model):
         out = convert_raw(v, dim, info)
         if out <= 0:
             raise ValueError("joint acceleration must be positive")
+        return out
+
+    @field_validator("jerk", mode="after")
+    @classmethod
+    def _jerk_si(cls, v, info: ValidationInfo):
+        if v is None:
+            return v
+        # jerk = acceleration per second: convert the acceleration part, the extra 1/s is the file's own
+        dim = "acceleration" if info.data.get("type") == "T" else "angular_acceleration"
+        out = convert_raw(v, dim, info)
+        if out <= 0:
+            raise ValueError("joint jerk must be positive")
         return out
 
 
@@ -203,6 +216,11 @@ class Robot(Model):
     kinematics: Kinematics | None = Field(None, description="the kinematic model (or take it from `model`)")
     payload: Mass | None = Field(None, gt=0, description="rated payload")
     max_tcp_speed: Speed | None = Field(None, gt=0, description="maximum TCP speed")
+    max_tcp_acceleration: Acceleration | None = Field(
+        None, gt=0, description="maximum TCP acceleration of linear moves (default: max_tcp_speed reached in 0.25 s)")
+    home: tuple[RawQuantity, ...] | None = Field(
+        None, description="home joint values (deg for R, mm for T): where the cycle starts and ends")
+    speed_override: Ratio = Field(1.0, gt=0, le=1, description="speed override of every move, percent (100)")
     tool: Tool = Field(Tool(), description="the tool on the flange and its TCP")
     links: tuple[LinkGeometry, ...] = Field((), description="link geometry (collision) and mass data")
     encoders: tuple[Encoder, ...] = Field((), description="encoder data per joint, for ISO 9946 resolution")
@@ -279,74 +297,6 @@ class Gripper(Model):
     shapes: tuple[Shape, ...] = Field((), description="collision shapes in the flange frame")
     vacuum: Vacuum | None = Field(None, description="vacuum grippers: source, level, cups")
     magnetic: Magnetic | None = Field(None, description="magnetic grippers: magnet type, temperature limit")
-
-
-# --------------------------------------------------------------------------- #
-# feeders and conveyors
-
-FeederKind = Literal["fixture_table", "pallet", "rotating_table", "vibratory_bowl", "magazine"]
-
-
-class PickPose(Pose):
-    """A pick pose of a feeder, in the feeder frame unless `relative_to` says otherwise."""
-
-    name: Name | None = Field(None, description="name, to refer to it as FEEDER.NAME or in `tasks[].pick`")
-
-
-class Pallet(Model):
-    material: Literal["vacuum_formed", "injection_moulded", "metal"] = Field("injection_moulded", description="pallet kind (method.md §8)")
-    rows: int = Field(..., ge=1, description="slots along the pallet y axis")
-    columns: int = Field(..., ge=1, description="slots along the pallet x axis")
-    layers: int = Field(1, ge=1, description="layers stacked along z")
-    pitch: Vec2 = Field(..., description="[row pitch along y, column pitch along x] in the pallet frame")
-    layer_height: Length = Field(0.0, description="distance between layers")
-    first: Pose = Field(Pose(), description="pick pose of slot (row 1, column 1) in the pallet frame")
-
-
-class RotatingTable(Model):
-    positions: int = Field(..., ge=2, description="number of indexed positions")
-    radius: Length = Field(..., gt=0, description="radius of the pick poses about the table axis")
-    index_time: Time = Field(0.0, ge=0, description="time to index one position")
-    work_position: int = Field(1, ge=1, description="the position the robot works at")
-    pick: Pose = Field(Pose(), description="pick pose at position 1, in the table frame")
-
-
-class Feeder(Model):
-    name: Name = Field(..., description="unique name, also a frame name")
-    kind: FeederKind = Field(..., description="feeder principle (method.md §8)")
-    pose: Pose = Field(Pose(), description="feeder frame")
-    part: Name | None = Field(None, description="the product part this feeder presents")
-    product: Name | None = Field(None, description="the product the part belongs to (default: the only one)")
-    picks: tuple[PickPose, ...] = Field((), description="pick poses in the feeder frame")
-    pallet: Pallet | None = Field(None, description="kind pallet: the slot grid")
-    table: RotatingTable | None = Field(None, description="kind rotating_table: indexed positions")
-    rate: Rate | None = Field(None, gt=0, description="parts per minute the feeder presents")
-    capacity: int | None = Field(None, ge=1, description="parts it holds")
-    reload_time: Time | None = Field(None, ge=0, description="time to refill it")
-    tubes: int | None = Field(None, ge=1, description="magazine: number of tubes")
-    shapes: tuple[Shape, ...] = Field((), description="collision shapes in the feeder frame")
-
-
-ConveyorKind = Literal["chain", "belt", "roller"]
-
-
-class ConveyorStop(Model):
-    name: Name = Field(..., description="stop name; the frame CONVEYOR.NAME")
-    at: Length | None = Field(None, ge=0, description="distance along the path from its start")
-    pose: Pose | None = Field(None, description="the pick/place pose at the stop, in the conveyor frame")
-
-
-class Conveyor(Model):
-    name: Name = Field(..., description="unique name, also a frame name")
-    kind: ConveyorKind = Field(..., description="sliding chain, belt or roller conveyor")
-    pose: Pose = Field(Pose(), description="conveyor frame; `path` is given in it")
-    path: tuple[Vec3, ...] = Field(..., min_length=2, description="polyline of the transport path")
-    width: Length | None = Field(None, gt=0, description="belt / chain width")
-    speed: Speed = Field(..., gt=0, description="transport speed")
-    stops: tuple[ConveyorStop, ...] = Field((), description="stop positions where robots pick or place")
-    queue: int = Field(0, ge=0, description="pallets or parts that can wait in front of a stop")
-    part: Name | None = Field(None, description="the part it carries")
-    product: Name | None = Field(None, description="the product of that part")
 
 
 # --------------------------------------------------------------------------- #
@@ -509,6 +459,21 @@ class Task(Model):
     retreat: Offset | Length | None = Field(None, description="retreat offset after pick and place")
     duration: Time | None = Field(None, ge=0, description="task duration, if known")
     connection: Name | None = Field(None, description="the product connection this task makes")
+    motion: Literal["ptp", "linear"] = Field("ptp", description="the long moves (to the pick and place approach)")
+    speed: Ratio = Field(1.0, gt=0, le=1, description="speed of the moves, percent of the robot's limits (100)")
+    tcp_speed: Speed | None = Field(None, gt=0, description="TCP speed of the linear moves (default max_tcp_speed)")
+    blend: Length = Field(0.0, ge=0, description="fly-by radius at the approach points (0: stop there)")
+    dwell: Time = Field(0.0, ge=0, description="a pause at the end of the task")
+    after: tuple[Name, ...] = Field((), description="tasks (of the same unit) that must be done before this one starts")
+    repeat: int = Field(1, ge=1, le=10000, description="how many times per unit (e.g. every slot of a pallet)")
+
+
+class Cycle(Model):
+    """What `cellplan simulate` checks and how far it runs."""
+
+    takt: Time | None = Field(None, gt=0, description="the cycle time the cell must hold (exit 1 when missed)")
+    units: int | None = Field(None, ge=1, le=50, description="units to simulate (default: until the timeline "
+                              "repeats, at most 50)")
 
 
 class Cell(Model):
@@ -524,6 +489,7 @@ class Cell(Model):
     safety: Safety = Field(Safety(), description="fences, light curtains, floor mats, zones")
     products: tuple[Product, ...] = Field((), description="products: parts and connections")
     tasks: tuple[Task, ...] = Field((), description="pick-and-place tasks")
+    cycle: Cycle = Field(Cycle(), description="takt and how many units `cellplan simulate` runs")
 
     def robot(self, name: str) -> Robot:
         for r in self.robots:

@@ -31,6 +31,11 @@ Vec3 = tuple[Length, Length, Length]
 Vec2 = tuple[Length, Length]
 
 
+Name = str
+Vec3 = tuple[Length, Length, Length]
+Vec2 = tuple[Length, Length]
+
+
 class Model(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True, populate_by_name=True, defer_build=True)
 

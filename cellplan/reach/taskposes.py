@@ -100,27 +100,44 @@ def task_poses(cell: S.Cell, robot: str | None = None) -> list[TaskPose]:
         for r in robots:
             if t.robot in (None, r):
                 out.append(TaskPose(r, t.name, F.world_pose(cell, t.pose, table), None, t.tolerance))
-    feeders = {f.name: f for f in cell.feeders}
     for task in cell.tasks:
         if task.robot not in robots:
             continue
-        picks = []
-        if task.source in feeders:
-            picks = feeder_poses(cell, feeders[task.source], task.pick, table)
-        elif task.source is not None:
-            picks = [("", F.resolve(cell, task.source, table))]
-        places = []
-        if task.place is not None:
-            rel = task.place.relative_to or task.to
-            places = [("", F.resolve(cell, rel, table) @ F.pose_matrix(task.place))]
-        elif task.to is not None:
-            places = _frame_poses(cell, task.to, table)
-        for kind, poses in (("pick", picks), ("place", places)):
+        tp = task_pose_sets(cell, task, table)
+        for kind, poses in (("pick", tp.picks), ("place", tp.places)):
             for label, H in poses:
                 base = f"{task.name}:{kind}" + (f"[{label}]" if label and len(poses) > 1 else "")
                 out.append(TaskPose(task.robot, base, H, task.name))
-                for word, off in (("approach", task.approach), ("retreat", task.retreat)):
-                    M = _offset_matrix(off)
+                for word, M in (("approach", tp.approach), ("retreat", tp.retreat)):
                     if M is not None:
                         out.append(TaskPose(task.robot, f"{base}:{word}", H @ M, task.name))
     return out
+
+
+@dataclass(frozen=True)
+class TaskPoses:
+    """The poses of one task: picks and places as [(label, (4, 4) world pose, m)], approach and retreat offsets
+    as (4, 4) transforms in the TCP frame (None when the task has none)."""
+
+    picks: list
+    places: list
+    approach: np.ndarray | None
+    retreat: np.ndarray | None
+
+
+def task_pose_sets(cell: S.Cell, task: S.Task, table=None) -> TaskPoses:
+    """Every pick and place pose of ``task`` (every slot of a pallet), with its approach and retreat offsets."""
+    table = table if table is not None else F.frame_table(cell)
+    feeders = {f.name: f for f in cell.feeders}
+    picks = []
+    if task.source in feeders:
+        picks = feeder_poses(cell, feeders[task.source], task.pick, table)
+    elif task.source is not None:
+        picks = [("", F.resolve(cell, task.source, table))]
+    places = []
+    if task.place is not None:
+        rel = task.place.relative_to or task.to
+        places = [("", F.resolve(cell, rel, table) @ F.pose_matrix(task.place))]
+    elif task.to is not None:
+        places = _frame_poses(cell, task.to, table)
+    return TaskPoses(picks, places, _offset_matrix(task.approach), _offset_matrix(task.retreat))

@@ -8,6 +8,11 @@ import math
 import numpy as np
 
 
+def mpl():
+    """matplotlib.pyplot, headless (Agg), with reproducible SVG ids."""
+    return _mpl()
+
+
 def _mpl():
     import matplotlib
 

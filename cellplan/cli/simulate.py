@@ -1,0 +1,60 @@
+"""`cellplan simulate`."""
+
+from __future__ import annotations
+
+import click
+
+from ..errors import EXIT_OK, EXIT_PROBLEMS, UsageError
+from . import cli
+from .common import command, emit_json, load, progress
+
+
+def _period(text: str) -> float:
+    from ..units import UnitError, parse_quantity
+
+    try:
+        v = parse_quantity(text, "time", {"time": "ms"})
+    except UnitError as exc:
+        raise UsageError(f"--sample: {exc}") from None
+    if not 1e-4 <= v <= 10:
+        raise UsageError("--sample must be between 0.1 ms and 10 s")
+    return v
+
+
+@cli.command()
+@click.argument("cell_file", metavar="CELL", type=click.Path(dir_okay=False))
+@click.option("--units", type=click.IntRange(1, 50), default=None, help="Units to simulate (default: cycle.units, else 20).")
+@click.option("--profile", type=click.Choice(["trapezoid", "jerk_limited"]), default="trapezoid", show_default=True,
+              help="PTP profiles: trapezoids, or ruckig's jerk-limited time-optimal profiles (needs joint `jerk`).")
+@click.option("--gantt", "gantt_file", type=click.Path(dir_okay=False), help="Write the Gantt chart (.png, .svg, .pdf).")
+@click.option("--trajectory", "traj_file", type=click.Path(dir_okay=False),
+              help="Write the sampled joint trajectories (CSV; - for stdout).")
+@click.option("--sample", default="4ms", show_default=True, help="Sample period of --trajectory.")
+@click.option("--json", "as_json", is_flag=True, help="Print JSON.")
+@command
+def simulate(cell_file, units, profile, gantt_file, traj_file, sample, as_json):
+    """Simulate the cycle: every robot's moves, waits for parts and equipment, cycle time and takt."""
+    from ..io import write_atomic
+    from ..render import simulate as R
+    from ..render.figures import check_suffix, save
+    from ..sim.simulate import sample_trajectories
+    from ..sim.simulate import simulate as run_sim
+
+    if gantt_file:
+        check_suffix(gantt_file)
+    period = _period(sample)
+    cell = load(cell_file)
+    if not cell.tasks:
+        raise UsageError(f"{cell_file}: the cell has no tasks to simulate")
+    res = run_sim(cell, units, profile, progress(True))
+    if gantt_file:
+        write_atomic(gantt_file, save(R.gantt_figure(res, cell.cell.name or ""), gantt_file))
+    if traj_file:
+        rows = sample_trajectories(res, period)
+        write_atomic(traj_file, R.trajectory_csv(rows, {n: b.chain for n, b in res.builders.items()}))
+    if as_json:
+        emit_json(R.sim_json(res))
+    else:
+        click.echo(R.sim_text(res, cell.cell.name or ""))
+    bad = any(f.severity == "error" for f in res.findings)
+    return EXIT_PROBLEMS if bad else EXIT_OK

@@ -1,0 +1,79 @@
+"""Cell equipment in the file format: feeders (pallets, rotating tables, bowls, magazines) and conveyors."""
+
+from typing import Literal
+
+from pydantic import Field
+
+from .schema_base import Model, Name, Pose, Shape, Vec2, Vec3
+from .types import Length, Rate, Speed, Time
+
+
+FeederKind = Literal["fixture_table", "pallet", "rotating_table", "vibratory_bowl", "magazine"]
+
+
+class PickPose(Pose):
+    """A pick pose of a feeder, in the feeder frame unless `relative_to` says otherwise."""
+
+    name: Name | None = Field(None, description="name, to refer to it as FEEDER.NAME or in `tasks[].pick`")
+
+
+class Pallet(Model):
+    material: Literal["vacuum_formed", "injection_moulded", "metal"] = Field("injection_moulded", description="pallet kind (method.md §8)")
+    rows: int = Field(..., ge=1, description="slots along the pallet y axis")
+    columns: int = Field(..., ge=1, description="slots along the pallet x axis")
+    layers: int = Field(1, ge=1, description="layers stacked along z")
+    pitch: Vec2 = Field(..., description="[row pitch along y, column pitch along x] in the pallet frame")
+    layer_height: Length = Field(0.0, description="distance between layers")
+    first: Pose = Field(Pose(), description="pick pose of slot (row 1, column 1) in the pallet frame")
+
+
+class RotatingTable(Model):
+    positions: int = Field(..., ge=2, description="number of indexed positions")
+    radius: Length = Field(..., gt=0, description="radius of the pick poses about the table axis")
+    index_time: Time = Field(0.0, ge=0, description="time to index one position")
+    work_position: int = Field(1, ge=1, description="the position the robot works at")
+    pick: Pose = Field(Pose(), description="pick pose at position 1, in the table frame")
+
+
+class Feeder(Model):
+    name: Name = Field(..., description="unique name, also a frame name")
+    kind: FeederKind = Field(..., description="feeder principle (method.md §8)")
+    pose: Pose = Field(Pose(), description="feeder frame")
+    part: Name | None = Field(None, description="the product part this feeder presents")
+    product: Name | None = Field(None, description="the product the part belongs to (default: the only one)")
+    picks: tuple[PickPose, ...] = Field((), description="pick poses in the feeder frame")
+    pallet: Pallet | None = Field(None, description="kind pallet: the slot grid")
+    table: RotatingTable | None = Field(None, description="kind rotating_table: indexed positions")
+    rate: Rate | None = Field(None, gt=0, description="parts per minute the feeder presents")
+    capacity: int | None = Field(None, ge=1, description="parts it holds")
+    reload_time: Time | None = Field(None, ge=0, description="time to refill it")
+    tubes: int | None = Field(None, ge=1, description="magazine: number of tubes")
+    shapes: tuple[Shape, ...] = Field((), description="collision shapes in the feeder frame")
+
+
+ConveyorKind = Literal["chain", "belt", "roller"]
+
+
+class ConveyorStop(Model):
+    name: Name = Field(..., description="stop name; the frame CONVEYOR.NAME")
+    at: Length | None = Field(None, ge=0, description="distance along the path from its start")
+    pose: Pose | None = Field(None, description="the pick/place pose at the stop, in the conveyor frame")
+
+
+class Conveyor(Model):
+    name: Name = Field(..., description="unique name, also a frame name")
+    kind: ConveyorKind = Field(..., description="sliding chain, belt or roller conveyor")
+    pose: Pose = Field(Pose(), description="conveyor frame; `path` is given in it")
+    path: tuple[Vec3, ...] = Field(..., min_length=2, description="polyline of the transport path")
+    width: Length | None = Field(None, gt=0, description="belt / chain width")
+    speed: Speed = Field(..., gt=0, description="transport speed")
+    stops: tuple[ConveyorStop, ...] = Field((), description="stop positions where robots pick or place")
+    queue: int = Field(0, ge=0, description="pallets or parts that can wait in front of a stop")
+    spacing: Length | None = Field(None, gt=0, description="distance between parts on the conveyor (arrivals every "
+                                   "spacing / speed)")
+    interval: Time | None = Field(None, gt=0, description="time between part arrivals (instead of spacing; default: "
+                                  "a part is always waiting)")
+    part: Name | None = Field(None, description="the part it carries")
+    product: Name | None = Field(None, description="the product of that part")
+
+

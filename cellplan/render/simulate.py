@@ -1,0 +1,123 @@
+"""Simulation results: JSON (keys fixed, units in the names), text, the Gantt chart, the trajectory CSV."""
+
+from __future__ import annotations
+
+import csv
+import io
+import math
+
+from .text import table
+
+KIND_COLOURS = {"ptp": "#4292c6", "linear": "#9ecae1", "grip": "#41ab5d", "release": "#a1d99b", "dwell": "#bdbdbd",
+                "wait": "#fdae6b", "index": "#807dba", "reload": "#e7969c"}
+
+
+def _r(x, nd=6):
+    return None if x is None else round(float(x), nd)
+
+
+def sim_json(res) -> dict:
+    """The JSON of a :class:`cellplan.sim.simulate.SimResult` (docs/json.md)."""
+    crit = {e.id for e in res.critical_path}
+    return {
+        "cycle_time_s": _r(res.cycle_time),
+        "steady_state": res.steady,
+        "first_unit_s": _r(res.first_unit),
+        "units_per_hour": _r(res.units_per_hour, 3),
+        "takt_s": _r(res.takt),
+        "takt_met": res.takt_met,
+        "units": [{"unit": u + 1, "start_s": _r(a), "end_s": _r(b)} for u, a, b in res.unit_times],
+        "robots": {name: {"busy_s": _r(u.busy), "waiting_s": _r(u.waiting), "idle_s": _r(u.idle),
+                          "utilisation": _r(u.utilisation, 4),
+                          "waits": [{"reason": w, "total_s": _r(t)} for w, t in u.waits]}
+                   for name, u in res.robots.items()},
+        "bottleneck": res.bottleneck,
+        "timeline": [{"robot": e.lane, "task": e.task or None, "step": e.step, "kind": e.kind, "unit": e.unit + 1,
+                      "start_s": _r(e.start), "end_s": _r(e.end), "waits_for": e.waits_for,
+                      "critical": e.id in crit} for e in res.entries],
+        "critical_path": [{"robot": e.lane, "task": e.task or None, "step": e.step, "kind": e.kind, "unit": e.unit + 1,
+                           "start_s": _r(e.start), "end_s": _r(e.end)} for e in res.critical_path],
+        "findings": [{"severity": f.severity, "code": f.code, "message": f.message, "task": f.task, "robot": f.robot}
+                     for f in res.findings],
+    }
+
+
+def sim_text(res, cell_name: str = "") -> str:
+    j = sim_json(res)
+    lines = []
+    ct = j["cycle_time_s"]
+    head = f"cell {cell_name}: " if cell_name else ""
+    lines.append(head + (f"cycle time {ct:.3f} s ({'steady state' if res.steady else 'not yet steady: mean of the last half'}"
+                         f", {j['units_per_hour']:.1f} units/h)" if ct is not None else "no unit finished"))
+    if j["first_unit_s"] is not None:
+        lines.append(f"first unit after {j['first_unit_s']:.3f} s; {res.units} units simulated")
+    if res.takt is not None:
+        lines.append(f"takt {res.takt:.3f} s: " + ("MET" if res.takt_met else f"MISSED by {ct - res.takt:.3f} s"))
+    rows = [[n, f"{u['busy_s']:.2f}", f"{u['waiting_s']:.2f}", f"{u['idle_s']:.2f}", f"{u['utilisation'] * 100:.0f} %"]
+            for n, u in j["robots"].items()]
+    lines.append(table(["robot", "busy s", "waiting s", "idle s", "utilisation"], rows, "lrrrr"))
+    waits = sorted(((t["total_s"], n, t["reason"]) for n, u in j["robots"].items() for t in u["waits"]), reverse=True)
+    if waits:
+        lines.append("waits that cost the most:")
+        for t, n, why in waits[:5]:
+            lines.append(f"  {n} waits for {why}: {t:.2f} s in all")
+    if res.bottleneck:
+        lines.append(f"bottleneck: {res.bottleneck}")
+    cp = res.critical_path[-12:]
+    if cp:
+        lines.append("critical path (the last steps before the last unit finished):")
+        lines.append(table(["lane", "task", "step", "unit", "start s", "end s"],
+                           [[e.lane, e.task, e.step, e.unit + 1, f"{e.start:.3f}", f"{e.end:.3f}"] for e in cp],
+                           "llllrr"))
+    for f in res.findings:
+        if f.severity != "info":
+            lines.append(f"{f.severity}[{f.code}]: {f.message}")
+    return "\n".join(lines)
+
+
+def trajectory_csv(rows, chains: dict) -> str:
+    """``t_s,robot,q1..qn (deg/mm),x_mm,y_mm,z_mm`` per sample (robots may differ in their joint count)."""
+    n = max((len(q) for _, _, q, _ in rows), default=0)
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(["t_s", "robot"] + [f"q{j + 1}" for j in range(n)] + ["x_mm", "y_mm", "z_mm"])
+    for t, robot, q, p in rows:
+        kinds = chains[robot].kinds
+        vals = [f"{math.degrees(v):.6f}" if k == "R" else f"{v * 1e3:.6f}" for v, k in zip(q, kinds)]
+        w.writerow([f"{t:.6f}", robot] + vals + [""] * (n - len(vals)) + [f"{v * 1e3:.4f}" for v in p])
+    return buf.getvalue()
+
+
+def gantt_figure(res, title: str = ""):
+    """One lane per robot and piece of equipment, steps coloured by kind, waits hatched with their reason,
+    the critical path outlined, time in s."""
+    from .figures import mpl
+
+    plt = mpl()
+    lanes = list(res.robots) + sorted({e.lane for e in res.entries if e.lane not in res.robots})
+    crit = {e.id for e in res.critical_path}
+    fig, ax = plt.subplots(figsize=(12, 1.0 + 0.7 * len(lanes)))
+    for e in res.entries:
+        y = lanes.index(e.lane)
+        w = e.end - e.start
+        if w <= 0:
+            continue
+        ax.barh(y, w, left=e.start, height=0.6, color=KIND_COLOURS.get(e.kind, "#cccccc"),
+                hatch="//" if e.kind == "wait" else None, edgecolor="#d62728" if e.id in crit else "white",
+                linewidth=1.4 if e.id in crit else 0.3)
+        if e.kind == "wait" and w > 0.03 * max(res.makespan, 1e-9) and e.waits_for:
+            ax.text(e.start + w / 2, y, e.waits_for, ha="center", va="center", fontsize=6)
+    ax.set_yticks(range(len(lanes)), lanes)
+    ax.invert_yaxis()
+    ax.set_xlabel("time (s)")
+    from matplotlib.patches import Patch
+
+    handles = [Patch(facecolor=c, label=k, hatch="//" if k == "wait" else None) for k, c in KIND_COLOURS.items()]
+    handles.append(Patch(facecolor="white", edgecolor="#d62728", label="critical path"))
+    ax.legend(handles=handles, fontsize=7, ncol=len(handles), loc="upper center", bbox_to_anchor=(0.5, -0.18),
+              frameon=False)
+    ct = f"cycle time {res.cycle_time:.2f} s" if res.cycle_time else ""
+    ax.set_title((title + ": " if title else "") + ct, fontsize=10)
+    ax.grid(True, axis="x", lw=0.3)
+    fig.tight_layout()
+    return fig

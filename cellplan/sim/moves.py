@@ -1,0 +1,212 @@
+"""A robot's moves between task poses: PTP in joint space, linear in Cartesian space, IK on one branch.
+
+Joint values in rad / m, poses (4, 4) in m, times in s. Every move knows its
+duration and gives (q, q̇) at any time from its analytic profile.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .. import transforms as tf
+from ..kinematics import chain as K
+from ..kinematics import ik
+from .motion import PTP, PathProfile, ptp, ptp_jerk_limited
+
+DEFAULT_ACCEL_TIME = 0.25  # s: a joint without a stated acceleration reaches its top speed in this time
+DEFAULT_VELOCITY = {"R": math.radians(90.0), "T": 0.5}  # rad/s, m/s: joints without a stated speed
+DEFAULT_TCP_SPEED = 1.0  # m/s: robots without max_tcp_speed
+LINEAR_STEP = 0.005  # m: IK samples along a linear move (the TCP stays on the line between them to < 0.01 mm)
+
+
+@dataclass(frozen=True)
+class Limits:
+    """Per-joint limits (dof,) and what was defaulted (joint indices), plus the TCP limits of linear moves."""
+
+    velocity: np.ndarray
+    acceleration: np.ndarray
+    jerk: np.ndarray | None
+    tcp_speed: float
+    tcp_acceleration: float
+    defaulted: tuple[int, ...] = ()
+
+
+def robot_limits(chain: K.Chain, max_tcp_speed=None, max_tcp_acceleration=None, jerk=None) -> Limits:
+    """Joint speed and acceleration limits with the documented defaults where the model states none."""
+    v = np.array(chain.velocity, dtype=float)
+    a = np.array(chain.acceleration, dtype=float)
+    defaulted = []
+    for j, kind in enumerate(chain.kinds):
+        if not np.isfinite(v[j]):
+            v[j] = DEFAULT_VELOCITY[kind]
+            defaulted.append(j)
+        if not np.isfinite(a[j]):
+            a[j] = v[j] / DEFAULT_ACCEL_TIME
+            if j not in defaulted:
+                defaulted.append(j)
+    vt = max_tcp_speed or DEFAULT_TCP_SPEED
+    at = max_tcp_acceleration or vt / DEFAULT_ACCEL_TIME
+    jk = None if jerk is None or not np.all(np.isfinite(jerk)) else np.asarray(jerk, dtype=float)
+    return Limits(v, a, jk, float(vt), float(at), tuple(sorted(defaulted)))
+
+
+def nearest_variant(chain: K.Chain, q, q_ref) -> np.ndarray:
+    """``q`` (..., n) with each revolute joint shifted by whole turns to lie nearest ``q_ref``, within the limits."""
+    q = np.array(q, dtype=float)
+    ref = np.asarray(q_ref, dtype=float)
+    for j, kind in enumerate(chain.kinds):
+        if kind != "R":
+            continue
+        v = q[..., j] + 2 * np.pi * np.round((ref[j] - q[..., j]) / (2 * np.pi))
+        ok = (v >= chain.lower[j] - 1e-9) & (v <= chain.upper[j] + 1e-9)
+        q[..., j] = np.where(ok, v, q[..., j])
+    return q
+
+
+def nearest_solution(chain: K.Chain, T_base, q_ref) -> np.ndarray | None:
+    """The in-limit IK solution of the flange-chain target ``T_base`` (4, 4) closest to ``q_ref`` (same branch)."""
+    res = ik.solve(chain, np.asarray(T_base)[None], reference=q_ref)[0]
+    if not res.solutions:
+        return None
+    best = None
+    for s in res.solutions:
+        for q in ik.turn_variants(chain, s.joints) if s.turn_variants <= 64 else [s.joints]:
+            d = float(np.max(np.abs(q - q_ref)))
+            if best is None or d < best[0]:
+                best = (d, q)
+    return best[1]
+
+
+class Move:
+    """A motion step: ``duration`` (s) and ``at(t)`` → (q, q̇), (m, n) each."""
+
+    duration: float
+    q0: np.ndarray
+    q1: np.ndarray
+
+    def at(self, t):  # pragma: no cover - interface
+        raise NotImplementedError
+
+
+@dataclass
+class JointMove(Move):
+    """A PTP move ([P1] trapezoids, or ruckig's jerk-limited profile)."""
+
+    q0: np.ndarray
+    q1: np.ndarray
+    duration: float
+    profile: PTP | None = None
+    sampler: object = None
+
+    def at(self, t):
+        if self.profile is not None:
+            return self.profile.at(t)
+        return self.sampler(t)
+
+
+def joint_move(q0, q1, lim: Limits, scale: float = 1.0, profile: str = "trapezoid") -> JointMove:
+    """A synchronised PTP move at ``scale`` of the speed limits."""
+    if profile == "jerk_limited" and lim.jerk is not None and np.any(np.abs(np.asarray(q1) - q0) > 0):
+        T, sampler = ptp_jerk_limited(q0, q1, lim.velocity, lim.acceleration, lim.jerk, scale)
+        return JointMove(np.asarray(q0, float), np.asarray(q1, float), T, None, sampler)
+    p = ptp(q0, q1, lim.velocity, lim.acceleration, scale)
+    return JointMove(p.q0, p.q1, p.duration, p)
+
+
+@dataclass
+class LinearMove(Move):
+    """A straight TCP line (orientation by slerp), a trapezoid in path length, IK samples on one branch."""
+
+    q0: np.ndarray
+    q1: np.ndarray
+    duration: float
+    path: PathProfile
+    s: np.ndarray  # (m,) path length of the IK samples
+    q: np.ndarray  # (m, n) joint values at them
+    slowed: float = 1.0  # the TCP speed factor the joint speed limits forced (1: none)
+    problems: list = field(default_factory=list)
+
+    def at(self, t):
+        s, sd = self.path.at(t)
+        q = np.stack([np.interp(s, self.s, self.q[:, j]) for j in range(self.q.shape[1])], axis=-1)
+        dqds = np.gradient(self.q, self.s, axis=0) if len(self.s) > 1 else np.zeros_like(self.q)
+        g = np.stack([np.interp(s, self.s, dqds[:, j]) for j in range(self.q.shape[1])], axis=-1)
+        return q, g * sd[:, None]
+
+
+def _slerp(R0, R1, u):
+    """Rotations from R0 to R1 at fractions u (m,): (m, 3, 3)."""
+    Rrel = R0.T @ R1
+    angle = float(tf.rotation_between(R0, R1))
+    if angle < 1e-12:
+        return np.broadcast_to(R0, (len(u), 3, 3)).copy()
+    w = np.array([Rrel[2, 1] - Rrel[1, 2], Rrel[0, 2] - Rrel[2, 0], Rrel[1, 0] - Rrel[0, 1]])
+    if np.linalg.norm(w) < 1e-9:  # 180°: the axis from the symmetric part
+        B = (Rrel + np.eye(3)) / 2
+        w = B[:, int(np.argmax(np.diag(B)))]
+    w = w / np.linalg.norm(w)
+    return np.array([R0 @ tf.rot_axis(w, angle * x)[:3, :3] for x in u])
+
+
+ROT_RADIUS = 0.1  # m: a pure reorientation counts as this radius times the angle of path length
+
+
+def linear_move(chain: K.Chain, q0, T0, T1, lim: Limits, tcp_speed: float | None = None, scale: float = 1.0,
+                min_manipulability: float = 1e-4) -> LinearMove:
+    """A linear TCP move from ``T0`` to ``T1`` ((4, 4), the chain's base frame) starting at joints ``q0``.
+
+    Every IK sample stays on the branch of ``q0`` (the nearest solution, checked for jumps); the path
+    speed is the trapezoid under the TCP limits, slowed uniformly where a joint would exceed its speed
+    limit. Problems (no solution, a branch change, a singularity) are listed with the fraction of the way.
+    """
+    p0, p1 = T0[:3, 3], T1[:3, 3]
+    L_pos = float(np.linalg.norm(p1 - p0))
+    ang = float(tf.rotation_between(T0[:3, :3], T1[:3, :3]))
+    L = max(L_pos, ang * ROT_RADIUS)
+    m = max(2, int(math.ceil(L / LINEAR_STEP)) + 1)
+    u = np.linspace(0.0, 1.0, m)
+    Rs = _slerp(T0[:3, :3], T1[:3, :3], u)
+    T = np.broadcast_to(np.eye(4), (m, 4, 4)).copy()
+    T[:, :3, :3] = Rs
+    T[:, :3, 3] = p0 + np.outer(u, p1 - p0)
+    qs = np.empty((m, chain.dof))
+    qs[0] = q0
+    problems = []
+    q_prev = np.asarray(q0, dtype=float)
+    # the batch's candidates, nearest to the previous sample each time (one IK call for the whole line)
+    batch = ik.solve_arrays(chain, T)
+    for k in range(1, m):
+        ok = batch.valid[k]
+        if not ok.any():
+            problems.append((float(u[k]), "no joint solution on the line (out of reach or past a joint limit)"))
+            qs[k:] = q_prev
+            break
+        cands = nearest_variant(chain, batch.q[k][ok], q_prev)
+        d = np.max(np.abs(cands - q_prev), axis=1)
+        j = int(np.argmin(d))
+        step_limit = max(0.35, 20 * LINEAR_STEP)  # rad: a larger jump between 5 mm samples is a branch change
+        if d[j] > step_limit and not problems:
+            problems.append((float(u[k]), f"the arm changes configuration on the way (a joint jumps "
+                                          f"{math.degrees(d[j]):.0f}°)"))
+        q_prev = cands[j]
+        qs[k] = q_prev
+    if chain.dof >= 6:
+        w = K.manipulability(K.jacobian(chain, qs[:: max(1, m // 50)]))
+        if np.min(w) < min_manipulability:
+            k = int(np.argmin(w)) * max(1, m // 50)
+            problems.append((float(u[min(k, m - 1)]), f"near a singularity (manipulability {np.min(w):.1e})"))
+    s = u * L
+    v = min(tcp_speed or lim.tcp_speed, lim.tcp_speed) * scale
+    a = lim.tcp_acceleration
+    slowed = 1.0
+    if L > 0 and m > 1:
+        dqds = np.abs(np.gradient(qs, s, axis=0))
+        need = np.max(dqds * v / lim.velocity[None, :])
+        if need > 1.0:
+            slowed = 1.0 / need
+            v = v * slowed
+    path = PathProfile(L, v, a)
+    return LinearMove(qs[0], qs[-1], path.duration, path, s, qs, slowed, problems)

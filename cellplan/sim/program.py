@@ -1,0 +1,222 @@
+"""Robot programs from the cell's tasks: each pick-and-place task expands into its steps.
+
+A task instance: PTP (or linear, by `motion`) to the pick approach, [wait for the part],
+linear to the pick, grip (`close_time`), linear retreat, PTP to the place approach,
+[wait for the place], linear to the place, release (`open_time`), linear retreat,
+`dwell`. Without an approach offset the robot moves straight to the pose. The next
+task starts where this one ends. Moves between the same joint values are built once.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .. import transforms as tf
+from ..kinematics.robot import robot_kinematics
+from ..model import schema as S
+from ..reach.taskposes import task_pose_sets
+from .moves import Limits, joint_move, linear_move, nearest_solution, robot_limits
+
+MOTION_KINDS = ("ptp", "linear", "grip", "release", "dwell", "wait")
+
+
+@dataclass(frozen=True)
+class Gate:
+    """What a step waits for before it starts: a part at a source, the place being free, another task."""
+
+    kind: str  # "source" | "place" | "after"
+    name: str  # the feeder, conveyor.stop, or task
+    unit: int
+
+
+@dataclass(frozen=True)
+class Step:
+    """One step of a robot's program for one unit."""
+
+    robot: str
+    task: str
+    unit: int
+    index: int  # which repetition of the task within the unit
+    step: str  # e.g. "pick approach", "grip"
+    kind: str  # ptp | linear | grip | release | dwell
+    duration: float
+    move: object = None  # a sim.moves.Move for ptp/linear steps
+    gate: Gate | None = None  # waited for before the step starts
+    done: Gate | None = None  # the station's work this step completes (the part taken or placed)
+    note: str = ""
+
+
+@dataclass(frozen=True)
+class Finding:
+    """A problem met while building the program, about a task of the cell file."""
+
+    severity: str  # error | warning | info
+    code: str
+    message: str
+    task: str | None = None
+    robot: str | None = None
+
+
+class ProgramBuilder:
+    """Builds the steps of one robot's tasks for every unit, reusing identical moves."""
+
+    def __init__(self, cell: S.Cell, robot: S.Robot, profile: str = "trapezoid"):
+        self.cell, self.robot, self.profile = cell, robot, profile
+        self.kin = robot_kinematics(robot, cell)
+        self.chain = self.kin.tcp_chain
+        self.base_inv = tf.invert_transform(self.kin.base)
+        jerk = None
+        if robot.kinematics is not None:
+            self.lim = robot_limits(self.chain, robot.max_tcp_speed, robot.max_tcp_acceleration, self._jerk())
+        else:  # pragma: no cover - validated cells have kinematics
+            self.lim = robot_limits(self.chain, robot.max_tcp_speed, robot.max_tcp_acceleration, jerk)
+        self.findings: list[Finding] = []
+        no_v = [j + 1 for j in range(self.chain.dof) if not np.isfinite(self.chain.velocity[j])]
+        no_a = [j + 1 for j in range(self.chain.dof) if not np.isfinite(self.chain.acceleration[j])]
+        if no_v:
+            self.findings.append(Finding("info", "CP130", f"robot `{robot.name}`: joints {', '.join(map(str, no_v))} "
+                                         "state no speed limit; the simulation uses 90°/s (500 mm/s)", None, robot.name))
+        if no_a:
+            self.findings.append(Finding("info", "CP130", f"robot `{robot.name}`: joints {', '.join(map(str, no_a))} "
+                                         "state no acceleration limit; the simulation reaches their top speed in "
+                                         "0.25 s (docs/simulate.md)", None, robot.name))
+        self._cache: dict = {}
+        self.home = self._home()
+
+    def _jerk(self):
+        kin = self.robot.kinematics
+        joints = (kin.vector.joints if kin.vector is not None else kin.dh.joints if kin.dh is not None else None)
+        if not joints:
+            return None
+        return np.array([j.jerk if j.jerk is not None else np.nan for j in joints], dtype=float)
+
+    def _home(self) -> np.ndarray | None:
+        h = self.robot.home
+        if h is None:
+            return None
+        from .. import units as U
+
+        d = U.defaults_for(self.cell.cell.units.length, self.cell.cell.units.angle)
+        vals = [U.parse_quantity(v, "angle" if k == "R" else "length", d) for v, k in zip(h, self.chain.kinds)]
+        return np.array(vals, dtype=float)
+
+    def solve(self, H_world, q_ref, task: str, what: str) -> np.ndarray | None:
+        key = ("ik", np.asarray(H_world).tobytes(), np.asarray(q_ref).tobytes())
+        if key not in self._cache:
+            self._cache[key] = nearest_solution(self.chain, self.base_inv @ H_world, q_ref)
+        q = self._cache[key]
+        if q is None:
+            self.findings.append(Finding("error", "CP301", f"task `{task}`: the {what} pose is not reachable "
+                                         "(see `cellplan reach`)", task, self.robot.name))
+        return q
+
+    def ptp(self, q0, q1, scale):
+        key = ("ptp", q0.tobytes(), q1.tobytes(), scale)
+        if key not in self._cache:
+            self._cache[key] = joint_move(q0, q1, self.lim, scale * self.robot.speed_override, self.profile)
+        return self._cache[key]
+
+    def linear(self, q0, T0w, T1w, task: S.Task, what: str):
+        key = ("lin", q0.tobytes(), T0w.tobytes(), T1w.tobytes(), task.speed, task.tcp_speed)
+        if key not in self._cache:
+            mv = linear_move(self.chain, q0, self.base_inv @ T0w, self.base_inv @ T1w, self.lim, task.tcp_speed,
+                             task.speed * self.robot.speed_override,
+                             self.cell.cell.checks.reach.min_manipulability)
+            for frac, msg in mv.problems:
+                self.findings.append(Finding("error" if "no joint solution" in msg else "warning", "CP302",
+                                             f"task `{task.name}`, {what}: {msg} at {frac * 100:.0f} % of the way",
+                                             task.name, self.robot.name))
+            self._cache[key] = mv
+        return self._cache[key]
+
+    def steps(self, tasks: list[S.Task], units: int, q_start=None) -> tuple[list[Step], np.ndarray | None]:
+        """Every step of ``tasks`` (in order) for units 0..units-1; the joints the program starts from."""
+        q = self.home if q_start is None else q_start
+        out: list[Step] = []
+        poses = {t.name: task_pose_sets(self.cell, t) for t in tasks}
+        first = None
+        for u in range(units):
+            for task in tasks:
+                tp = poses[task.name]
+                if not tp.picks or not tp.places:
+                    continue
+                for r in range(task.repeat):
+                    i = u * task.repeat + r
+                    _, pick = tp.picks[i % len(tp.picks)]
+                    _, place = tp.places[i % len(tp.places)]
+                    res = self._task_steps(task, u, r, pick, place, tp.approach, tp.retreat, q)
+                    if res is None:
+                        return out, first
+                    steps, q_end, q_first = res
+                    if first is None:
+                        first = q_first
+                    out += steps
+                    q = q_end
+        return out, first
+
+    def _task_steps(self, task, u, r, pick, place, approach, retreat, q):
+        cell = self.cell
+        grip = cell.gripper(task.gripper or self.robot.tool.gripper) if (task.gripper or self.robot.tool.gripper) \
+            else None
+        pts = {"pick": pick, "place": place}
+        out = []
+        q_first = None
+        for side in ("pick", "place"):
+            H = pts[side]
+            H_app = H @ approach if approach is not None else None
+            H_ret = H @ retreat if retreat is not None else None
+            ref = q if q is not None else np.zeros(self.chain.dof)
+            target_first = H_app if H_app is not None else H
+            q_a = self.solve(target_first, ref, task.name, f"{side} approach" if H_app is not None else side)
+            if q_a is None:
+                return None
+            q_p = self.solve(H, q_a, task.name, side) if H_app is not None else q_a
+            if q_p is None:
+                return None
+            if q is None:
+                q = q_a  # no home: the program starts at the first pose
+                q_first = q_a
+            gate_name = (task.source if side == "pick" else task.to) or ""
+            gate = Gate("source" if side == "pick" else "place", gate_name, u)
+            long_kind = task.motion
+            if long_kind == "linear":
+                T_now = self.kin.tcp(q, "world")
+                mv = self.linear(q, T_now, target_first, task, f"move to the {side}")
+            else:
+                mv = self.ptp(q, q_a, task.speed)
+            first_gate = Gate("after", ",".join(task.after), u) if side == "pick" and task.after and r == 0 else None
+            out.append(Step(self.robot.name, task.name, u, r, f"to {side}" + (" approach" if H_app is not None else ""),
+                            long_kind, mv.duration, mv, gate=first_gate))
+            q = mv.q1
+            if H_app is not None:
+                mv = self.linear(q, H_app, H, task, f"approach to the {side}")
+                out.append(Step(self.robot.name, task.name, u, r, f"{side} approach", "linear", mv.duration, mv,
+                                gate=gate))
+                q = mv.q1
+                gate = None
+            t_act = (grip.close_time if side == "pick" else grip.open_time) if grip is not None else 0.0
+            station = Gate("source" if side == "pick" else "place", gate_name, u)
+            out.append(Step(self.robot.name, task.name, u, r, "grip" if side == "pick" else "release",
+                            "grip" if side == "pick" else "release", float(t_act), gate=gate,
+                            done=None if H_ret is not None else station))
+            if H_ret is not None:
+                mv = self.linear(q, H, H_ret, task, f"retreat from the {side}")
+                out.append(Step(self.robot.name, task.name, u, r, f"{side} retreat", "linear", mv.duration, mv,
+                                done=station))
+                q = mv.q1
+        if task.dwell > 0:
+            out.append(Step(self.robot.name, task.name, u, r, "dwell", "dwell", float(task.dwell)))
+        return out, q, q_first
+
+
+def tcp_positions(builder: ProgramBuilder, q) -> np.ndarray:
+    """World TCP positions (m, 3) in m of joint values (m, n)."""
+    return builder.kin.tcp(np.atleast_2d(q))[:, :3, 3]
+
+
+def deg_or_mm(chain, q) -> list[float]:
+    """Joint values for output: deg for revolute joints, mm for prismatic ones."""
+    return [math.degrees(v) if k == "R" else v * 1e3 for v, k in zip(q, chain.kinds)]

@@ -1,0 +1,171 @@
+"""`cellplan simulate`: the cycle of a cell from its tasks — programs, timeline, cycle time, critical path.
+
+Pure: takes a validated cell, returns a :class:`SimResult`. What is simulated and what
+is not is stated in docs/simulate.md.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..model import schema as S
+from .program import Finding, ProgramBuilder
+from .timeline import Entry, schedule, stations
+
+DEFAULT_UNITS = 20
+
+
+@dataclass(frozen=True)
+class RobotUse:
+    busy: float  # s: moving, gripping, dwelling
+    waiting: float  # s: waiting for a station or another task
+    idle: float  # s: before its first and after its last step
+    waits: tuple  # ((reason, seconds), ...) largest first
+
+    @property
+    def utilisation(self) -> float:
+        total = self.busy + self.waiting + self.idle
+        return self.busy / total if total > 0 else 0.0
+
+
+@dataclass
+class SimResult:
+    """The simulated cycle (SI units)."""
+
+    units: int
+    unit_times: list  # (unit, start s, end s)
+    cycle_time: float | None  # s, steady state
+    steady: bool  # the intervals between finished units repeat
+    first_unit: float | None
+    takt: float | None
+    entries: list[Entry]
+    robots: dict  # name -> RobotUse
+    critical_path: list[Entry]
+    bottleneck: str | None
+    findings: list[Finding]
+    builders: dict = field(default_factory=dict)  # robot -> ProgramBuilder (for trajectories)
+    programs: dict = field(default_factory=dict)
+    makespan: float = 0.0
+
+    @property
+    def units_per_hour(self) -> float | None:
+        return 3600.0 / self.cycle_time if self.cycle_time else None
+
+    @property
+    def takt_met(self) -> bool | None:
+        if self.takt is None or self.cycle_time is None:
+            return None
+        return self.cycle_time <= self.takt + 1e-9
+
+
+def steady_cycle(ends: list[float], max_period: int = 12) -> tuple[float | None, bool]:
+    """(cycle time, steady?) from the finish times of consecutive units.
+
+    The intervals between finished units become periodic once the cell runs in steady
+    state: the smallest period p such that every interval of the second half of the run
+    equals the one p units later (at least two full periods seen) gives the cycle time as
+    the mean interval over the last period; without one, the mean of the second half.
+    """
+    d = np.diff(np.asarray(ends, dtype=float))
+    if len(d) == 0:
+        return None, False
+    half = len(d) // 2
+    for p in range(1, max_period + 1):
+        if len(d) - half < 2 * p:
+            break
+        if np.allclose(d[half:len(d) - p], d[half + p:], atol=1e-6):
+            return float(np.mean(d[-p:])), True
+    return float(np.mean(d[half:])), False
+
+
+def simulate(cell: S.Cell, units: int | None = None, profile: str = "trapezoid", progress=None) -> SimResult:
+    """Simulate ``units`` units of the cell (default `cycle.units`, else 20)."""
+    n_units = units or cell.cycle.units or DEFAULT_UNITS
+    progress = progress or (lambda f, t: None)
+    findings: list[Finding] = []
+    programs, builders = {}, {}
+    robots = [r for r in cell.robots if any(t.robot == r.name for t in cell.tasks)]
+    for i, r in enumerate(robots):
+        progress(i / max(len(robots), 1) * 0.8, f"programs: {r.name}")
+        b = ProgramBuilder(cell, r, profile)
+        tasks = [t for t in cell.tasks if t.robot == r.name]
+        steps, _ = b.steps(tasks, n_units)
+        findings += b.findings
+        programs[r.name], builders[r.name] = steps, b
+    progress(0.85, "timeline")
+    tl = schedule(programs, stations(cell), n_units)
+    for s in tl.stuck:
+        findings.append(Finding("error", "CP303", f"the cell stops: {s} waits for something that never happens "
+                                "(a deadlock of `after`, a table or a feeder)", s.split(":")[1].split("/")[0].strip()))
+    units_done = sorted(u for u in tl.unit_end if all(u in {s.unit for s in p} for p in programs.values() if p))
+    ends = [tl.unit_end[u] for u in units_done]
+    cycle, steady = steady_cycle(ends)
+    makespan = max((e.end for e in tl.entries), default=0.0)
+    use = {}
+    for name in programs:
+        mine = [e for e in tl.entries if e.lane == name]
+        busy = sum(e.end - e.start for e in mine if e.kind != "wait")
+        waits: dict = {}
+        for e in mine:
+            if e.kind == "wait":
+                waits[e.waits_for] = waits.get(e.waits_for, 0.0) + e.end - e.start
+        waiting = sum(waits.values())
+        use[name] = RobotUse(busy, waiting, max(makespan - busy - waiting, 0.0),
+                             tuple(sorted(waits.items(), key=lambda kv: -kv[1])))
+    crit = _critical_path(tl.entries, ends)
+    lanes: dict = {}
+    for e in crit:
+        if e.kind != "wait":
+            lanes[e.lane] = lanes.get(e.lane, 0.0) + e.end - e.start
+    bottleneck = max(lanes, key=lambda k: lanes[k]) if lanes else None
+    takt = cell.cycle.takt
+    res = SimResult(n_units, [(u, tl.unit_start[u], tl.unit_end[u]) for u in units_done], cycle, steady,
+                    ends[0] if ends else None, takt, tl.entries, use, crit, bottleneck, findings, builders, programs,
+                    makespan)
+    if res.takt_met is False:
+        findings.append(Finding("error", "CP304", f"cycle time {cycle:.2f} s misses the takt of {takt:.2f} s "
+                                f"(bottleneck: {bottleneck})", None))
+    progress(1.0, "done")
+    return res
+
+
+def _critical_path(entries: list[Entry], ends: list[float]) -> list[Entry]:
+    """The chain of entries that fixed the finish of the last unit, walked back through each start's cause."""
+    if not ends:
+        return []
+    by_id = {e.id: e for e in entries}
+    last = max((e for e in entries if e.kind not in ("index", "reload")), key=lambda e: (e.end, e.id))
+    path = [last]
+    seen = {last.id}
+    while path[-1].pred is not None and path[-1].pred not in seen:
+        e = by_id[path[-1].pred]
+        seen.add(e.id)
+        path.append(e)
+    return list(reversed(path))
+
+
+def sample_trajectories(res: SimResult, period: float):
+    """Rows (t_s, robot, q (n,) rad / m, tcp (3,) m) every ``period`` s over every robot's motion."""
+    rows = []
+    for name, steps in res.programs.items():
+        b = res.builders[name]
+        ents = [e for e in res.entries if e.lane == name and e.kind != "wait"]
+        q_last = None
+        for s, e in zip(steps, ents):
+            if s.move is not None and s.duration > 0:
+                t0 = math.ceil(e.start / period) * period
+                ts = np.arange(t0, e.end + 1e-12, period)
+                if len(ts):
+                    q, _ = s.move.at(ts - e.start)
+                    tcp = b.kin.tcp(q)[:, :3, 3]
+                    rows += [(float(t), name, q[i], tcp[i]) for i, t in enumerate(ts)]
+                q_last = s.move.q1
+            elif q_last is not None:
+                ts = np.arange(math.ceil(e.start / period) * period, e.end + 1e-12, period)
+                tcp = b.kin.tcp(q_last)[:3, 3]
+                rows += [(float(t), name, q_last, tcp) for t in ts]
+    rows.sort(key=lambda r: (r[0], r[1]))
+    return rows

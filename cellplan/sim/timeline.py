@@ -1,0 +1,252 @@
+"""The multi-robot timeline: a deterministic discrete-event schedule of the robots' programs and the equipment.
+
+Stations decide when a step may start:
+* a conveyor stop presents part u at ``travel + u·interval`` (travel = the stop's distance
+  along the path / speed; interval = spacing / speed, or `interval`; without either a part
+  is always waiting);
+* a feeder with a `rate` presents part k at k / rate; one with a `capacity` and a
+  `reload_time` is refilled (as a source) or exchanged (as a place: a full pallet) after
+  every `capacity` parts, the reload starting when the last part is done;
+* a rotating table indexes once every robot working on it has finished the current
+  position (`index_time`); a part placed on it at one position is picked where the table
+  brings it, so many indexes later;
+* `after`: a task waits until the named tasks of the same unit are done.
+A robot waits at the approach point for its station. The schedule is computed by a
+fixed-point iteration: every step starts as early as its robot and its gate allow.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .. import transforms as tf
+from ..model import frames as F
+from ..model import schema as S
+from .program import Gate, Step
+
+
+@dataclass(frozen=True)
+class Entry:
+    """One bar of the timeline: a robot step, a wait (with its reason) or an equipment action."""
+
+    id: int
+    lane: str  # robot or equipment name
+    task: str
+    step: str
+    kind: str  # ptp | linear | grip | release | dwell | wait | index | reload
+    unit: int
+    start: float
+    end: float
+    waits_for: str | None = None
+    pred: int | None = None  # the entry whose end fixed this one's start (critical path)
+
+
+@dataclass
+class Stations:
+    """Arrival times and station rules of a cell's equipment."""
+
+    cell: S.Cell
+    interval: dict = field(default_factory=dict)  # conveyor.stop -> (travel s, interval s)
+    feeders: dict = field(default_factory=dict)  # feeder -> (rate 1/s or None, capacity or None, reload s or None)
+    tables: dict = field(default_factory=dict)  # table -> (index_time, place offset in indexes)
+    table_of: dict = field(default_factory=dict)  # a `to` / `from` name -> the table it is on
+
+
+def stations(cell: S.Cell) -> Stations:
+    """The station rules of ``cell``."""
+    st = Stations(cell)
+    for c in cell.conveyors:
+        period = c.spacing / c.speed if c.spacing else (c.interval or 0.0)
+        for s in c.stops:
+            travel = (s.at or 0.0) / c.speed if period > 0 else 0.0
+            st.interval[f"{c.name}.{s.name}"] = (travel, period)
+    table = F.frame_table(cell)
+    for f in cell.feeders:
+        if f.table is not None:
+            st.tables[f.name] = [f.table.index_time, None]
+            st.table_of[f.name] = f.name
+        else:
+            st.feeders[f.name] = (f.rate, f.capacity, f.reload_time)
+    for t in cell.targets:
+        if t.relative_to in st.tables:
+            st.table_of[t.name] = t.relative_to
+    # how many indexes bring a part from where it is placed on a table to where it is picked
+    for name in st.tables:
+        f = next(x for x in cell.feeders if x.name == name)
+        H_inv = tf.invert_transform(F.resolve(cell, name, table))
+        step = 2 * math.pi / f.table.positions
+        place = [t for t in cell.tasks if st.table_of.get(t.to) == name]
+        if not place:
+            continue
+        if place[0].to == name:
+            p_place = None
+        else:
+            tgt = next(x for x in cell.targets if x.name == place[0].to)
+            p_place = tf.apply(H_inv, F.world_pose(cell, tgt.pose, table)[:3, 3])
+        wp = f.table.work_position
+        a_pick = 2 * math.pi * (wp - 1) / f.table.positions
+        a_place = a_pick if p_place is None else math.atan2(p_place[1], p_place[0])
+        st.tables[name][1] = int(round(((a_pick - a_place) % (2 * math.pi)) / step)) % f.table.positions
+    return st
+
+
+@dataclass
+class Timeline:
+    """The schedule: entries, per-unit finish times, and what could not be scheduled."""
+
+    entries: list[Entry]
+    unit_end: dict  # unit -> end time (s)
+    unit_start: dict
+    stuck: list[str]
+
+
+def schedule(programs: dict[str, list[Step]], st: Stations, units: int) -> Timeline:
+    """Schedule every robot's steps (``programs``: robot → steps in order) against the stations."""
+    entries: list[Entry] = []
+    free = {r: 0.0 for r in programs}
+    last = {r: None for r in programs}  # the robot's last entry id
+    ptr = {r: 0 for r in programs}
+    done_time: dict = {}  # (task, unit) -> (end, entry id) of the task's last step
+    task_last = {}
+    for r, steps in programs.items():
+        for k, s in enumerate(steps):
+            task_last[(s.task, s.unit)] = (r, k)
+    # stations: table ops per cycle; feeder counters
+    table_ops: dict = {}  # (table, cycle) -> set of (robot, step index) that complete there
+    op_cycle: dict = {}  # (robot, step index) -> (table, cycle)
+    for r, steps in programs.items():
+        for k, s in enumerate(steps):
+            for g in (s.gate, s.done):
+                if g is not None and g.kind in ("source", "place") and st.table_of.get(g.name) in st.tables:
+                    tname = st.table_of[g.name]
+                    offset = st.tables[tname][1] or 0
+                    cycle = g.unit + (offset if g.kind == "source" else 0)
+                    if g is s.done:
+                        table_ops.setdefault((tname, cycle), set()).add((r, k))
+                    op_cycle[(r, k, g.kind)] = (tname, cycle)
+    op_done: dict = {}  # (robot, step index) -> (end, entry id)
+    index_end: dict = {}  # (table, cycle) -> (end, entry id)
+    feeder_count: dict = {}  # (feeder, kind) -> instances seen, for rate and capacity
+    feeder_done: dict = {}  # (feeder, kind, k) -> (end, entry id) of instance k's completion
+    counts: dict = {}  # (robot, step index) -> k for feeder instances
+
+    def table_ready(tname, cycle):
+        """(time, entry id) when the table stands at ``cycle`` (None: not yet known)."""
+        if cycle <= 0:
+            return (0.0, None)
+        if (tname, cycle - 1) in index_end:
+            return index_end[(tname, cycle - 1)]
+        ops = table_ops.get((tname, cycle - 1), set())
+        if not all(o in op_done for o in ops):
+            return None
+        t_ops = max((op_done[o] for o in ops), default=(0.0, None))
+        prev = table_ready(tname, cycle - 1)
+        if prev is None:
+            return None
+        t0, pred = max(t_ops, prev, key=lambda x: x[0])
+        e = Entry(len(entries), tname, "", "index", "index", cycle - 1, t0, t0 + st.tables[tname][0], None, pred)
+        entries.append(e)
+        index_end[(tname, cycle - 1)] = (e.end, e.id)
+        return index_end[(tname, cycle - 1)]
+
+    def gate_time(r, k, s: Step):
+        """(time, pred entry id, reason) the step's gate opens, or None when it is not known yet."""
+        g = s.gate
+        if g is None:
+            return (0.0, None, None)
+        if g.kind == "after":
+            t, pred = 0.0, None
+            for name in g.name.split(","):
+                if (name, g.unit) in task_last:
+                    if (name, g.unit) not in done_time:
+                        return None
+                    tt, pid = done_time[(name, g.unit)]
+                    if tt > t:
+                        t, pred = tt, pid
+            return (t, pred, f"task {g.name} (unit {g.unit + 1})")
+        if (r, k, g.kind) in op_cycle:
+            tname, cycle = op_cycle[(r, k, g.kind)]
+            tr = table_ready(tname, cycle)
+            if tr is None:
+                return None
+            return (tr[0], tr[1], f"{tname} indexing")
+        if g.kind == "source" and g.name in st.interval:
+            travel, period = st.interval[g.name]
+            return (travel + g.unit * period, None, f"part at {g.name}")
+        if g.name in st.feeders:
+            rate, cap, reload = st.feeders[g.name]
+            key = (g.name, g.kind)
+            if (r, k) not in counts:
+                counts[(r, k)] = feeder_count.get(key, 0)
+                feeder_count[key] = counts[(r, k)] + 1
+            n = counts[(r, k)]
+            t, pred, why = 0.0, None, None
+            if rate and g.kind == "source":
+                t, why = n / rate, f"{g.name} (rate)"
+            if cap and reload and n > 0 and n % cap == 0:
+                prev = feeder_done.get((g.name, g.kind, n - 1))
+                if prev is None:
+                    return None
+                t0, pid = prev
+                e = next((x for x in entries if x.lane == g.name and x.unit == n // cap - 1 and x.kind == "reload"), None)
+                if e is None:
+                    e = Entry(len(entries), g.name, "", "refill" if g.kind == "source" else "exchange", "reload",
+                              n // cap - 1, t0, t0 + reload, None, pid)
+                    entries.append(e)
+                if e.end > t:
+                    t, pred, why = e.end, e.id, f"{g.name} " + ("refill" if g.kind == "source" else "exchange")
+            return (t, pred, why)
+        return (0.0, None, None)
+
+    progress = True
+    while progress:
+        progress = False
+        for r, steps in programs.items():
+            while ptr[r] < len(steps):
+                k = ptr[r]
+                s = steps[k]
+                g = gate_time(r, k, s)
+                if g is None:
+                    break
+                t_gate, gpred, why = g
+                start, pred = free[r], last[r]
+                if t_gate > start + 1e-12:
+                    w = Entry(len(entries), r, s.task, s.step, "wait", s.unit, start, t_gate, why, last[r])
+                    entries.append(w)
+                    start, pred = t_gate, gpred if gpred is not None else w.id
+                e = Entry(len(entries), r, s.task, s.step, s.kind, s.unit, start, start + s.duration, None, pred)
+                entries.append(e)
+                free[r], last[r] = e.end, e.id
+                if s.done is not None:
+                    op_done[(r, k)] = (e.end, e.id)
+                    if s.done.name in st.feeders:
+                        n = counts.get(_gate_step(steps, k, r, counts))
+                        if n is not None:
+                            feeder_done[(s.done.name, s.done.kind, n)] = (e.end, e.id)
+                if task_last.get((s.task, s.unit)) == (r, k):
+                    done_time[(s.task, s.unit)] = (e.end, e.id)
+                ptr[r] += 1
+                progress = True
+    stuck = [f"{r}: {programs[r][ptr[r]].task} / {programs[r][ptr[r]].step} (unit {programs[r][ptr[r]].unit + 1})"
+             for r in programs if ptr[r] < len(programs[r])]
+    unit_end: dict = {}
+    unit_start: dict = {}
+    for e in entries:
+        if e.kind in ("index", "reload"):
+            continue
+        unit_end[e.unit] = max(unit_end.get(e.unit, 0.0), e.end)
+        unit_start[e.unit] = min(unit_start.get(e.unit, math.inf), e.start)
+    return Timeline(sorted(entries, key=lambda x: (x.start, x.lane, x.id)), unit_end, unit_start, stuck)
+
+
+def _gate_step(steps, k, r, counts):
+    """The (robot, index) of the gated step of the station visit that step ``k`` completes."""
+    j = k
+    while j >= 0:
+        if steps[j].gate is not None and steps[j].gate.kind in ("source", "place") and (r, j) in counts:
+            return (r, j)
+        j -= 1
+    return None
