@@ -84,27 +84,16 @@ class JointBase(Model):
             raise ValueError("joint velocity must be positive")
         return out
 
-    @field_validator("acceleration", mode="after")
+    @field_validator("acceleration", "jerk", mode="after")
     @classmethod
     def _acceleration_si(cls, v, info: ValidationInfo):
+        """Acceleration (and jerk: acceleration per second, its extra 1/s the file's own) in SI, positive."""
         if v is None:
             return v
         dim = "acceleration" if info.data.get("type") == "T" else "angular_acceleration"
         out = convert_raw(v, dim, info)
         if out <= 0:
-            raise ValueError("joint acceleration must be positive")
-        return out
-
-    @field_validator("jerk", mode="after")
-    @classmethod
-    def _jerk_si(cls, v, info: ValidationInfo):
-        if v is None:
-            return v
-        # jerk = acceleration per second: convert the acceleration part, the extra 1/s is the file's own
-        dim = "acceleration" if info.data.get("type") == "T" else "angular_acceleration"
-        out = convert_raw(v, dim, info)
-        if out <= 0:
-            raise ValueError("joint jerk must be positive")
+            raise ValueError(f"joint {info.field_name} must be positive")
         return out
 
 
