@@ -91,4 +91,4 @@ def test_validate_runs_as_a_module():
 
     r = subprocess.run([sys.executable, "-m", "cellplan.cli", "validate", str(SCARA)], capture_output=True,
                        text=True, cwd=ROOT)
-    assert r.returncode == 0 and "ok" in r.stdout
+    assert r.returncode == 0 and "0 error(s)" in r.stdout

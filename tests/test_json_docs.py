@@ -29,7 +29,7 @@ RUNS = {
     "iso9283 evaluate": [["iso9283", "evaluate", C / "iso9283/measurements.csv", "--commands", C / "iso9283/plan.json",
                           "--spec", C / "iso9283/spec.yaml", "--json"]],
 }
-DYN = ("poses", "poses_world", "stabilization", "overshoot", "multidirectional", "robots")
+DYN = ("poses", "poses_world", "stabilization", "overshoot", "multidirectional", "robots", "latency")
 
 
 def tname(v):

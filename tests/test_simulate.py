@@ -247,3 +247,90 @@ def test_same_cell_same_bytes_and_outputs(run, tmp_path):
     assert r.exit_code == 0 and g.read_bytes().startswith(b"\x89PNG")
     head = t.read_text().splitlines()
     assert head[0] == "t_s,robot,q1,q2,q3,q4,q5,q6,x_mm,y_mm,z_mm" and len(head) > 100
+
+
+APPROACH = GANTRY.replace("to: drop}}", "to: drop, approach: 200, retreat: 200, blend: {blend}}}")
+
+
+def _approach_cell(blend, source="fixture", extra=None):
+    extra = extra or "feeders:\n  - {name: fixture, kind: fixture_table, picks: [{xyz: [0, 0, 0]}]}"
+    res = parse_cell(APPROACH.format(extra=extra, source=source, blend=blend))
+    assert res.ok, [f.text() for f in res.errors]
+    return res.cell
+
+
+def test_blend_flies_by_the_approach_points():
+    stop = simulate(_approach_cell(0), units=6)
+    fly = simulate(_approach_cell(50), units=6)
+    assert fly.cycle_time < stop.cycle_time - 0.05  # the fly-by saves time at the four approach/retreat points
+    # never more than the moves spend within the blend radius: four points, both moves at most half
+    overlaps = [s.overlap for s in fly.programs["g"] if s.unit == 3]
+    assert stop.cycle_time - fly.cycle_time == pytest.approx(sum(overlaps), abs=1e-9)
+    assert all(o <= 0.5 * s.duration + 1e-12 for o, s in zip(overlaps, fly.programs["g"]))
+
+
+def test_signal_latency_is_added_to_the_waits_and_reported():
+    extra = ("conveyors:\n  - {name: belt, kind: belt, path: [[-300, 0, 0], [2000, 0, 0]], speed: 100 mm/s, "
+             "spacing: 500, stops: [{name: s, at: 300}], latency: {sensor: 20 ms, scan: 10 ms}}")
+    r = simulate(_gantry("belt.s", extra), units=6)
+    plain = simulate(_gantry("belt.s", extra.replace(", latency: {sensor: 20 ms, scan: 10 ms}", "")), units=6)
+    assert r.cycle_time == pytest.approx(5.0)  # the arrival period still sets the pace
+    assert r.first_unit == pytest.approx(plain.first_unit + 0.03)  # every part is known 30 ms late
+    first = next(e for e in r.entries if e.kind == "wait")
+    assert first.end == pytest.approx(3.03) and "+30 ms signal" in first.waits_for
+    assert r.latency["g"] == pytest.approx(0.03 * 6)  # reported separately: 30 ms in each of the six waits
+
+
+PROGRAMS = """
+cell: {name: handshake}
+robots:
+  - name: a
+    kinematics: &gantry
+      vector:
+        joints:
+          - {name: x, type: T, e: x, limits: [-5000, 5000], velocity: 1000, acceleration: 2000}
+          - {name: y, type: T, e: y, limits: [-5000, 5000], velocity: 1000, acceleration: 2000}
+          - {name: z, type: T, e: z, limits: [-5000, 5000], velocity: 1000, acceleration: 2000}
+    home: [0, 0, 0]
+    tool: {gripper: jaw}
+    program:
+      - grip: true
+      - move: {to: handover}
+      - release: true
+      - set: ready
+      - move: {joints: [0, 0, 0]}
+  - name: b
+    base: {xyz: [0, 3000, 0]}
+    kinematics: *gantry
+    home: [1000, -2000, 0]
+    tool: {gripper: jaw}
+    program:
+      - wait: ready
+      - grip: true
+      - dwell: 2 s
+      - release: true
+grippers:
+  - {name: jaw, kind: two_finger_parallel, close_time: 0.3 s, open_time: 0.2 s}
+targets:
+  - {name: handover, xyz: [1000, 1000, 0]}
+"""
+
+
+def test_explicit_programs_with_a_signal_handshake_by_hand():
+    res = parse_cell(PROGRAMS)
+    assert res.ok, [f.text() for f in res.errors]
+    r = simulate(res.cell, units=5)
+    # a: grip 0.3, move x 1 m and y 1 m (1.5 s), release 0.2, set, back (1.5 s): 3.5 s a unit
+    # b waits for `ready` (a's release end), grips 0.3, dwells 2, releases 0.2: 2.5 s, within a's 3.5 s
+    assert r.cycle_time == pytest.approx(3.5) and r.steady
+    sets = [e for e in r.entries if e.lane == "a" and "set ready" in e.step]
+    gets = [e for e in r.entries if e.lane == "b" and e.kind == "grip"]
+    assert [g.start for g in gets] == pytest.approx([s.end for s in sets])
+    assert r.robots["b"].waits[0][0] == "signal ready"
+
+
+def test_program_references_are_checked(run, tmp_path):
+    p = tmp_path / "c.yaml"
+    p.write_text(PROGRAMS.replace("wait: ready", "wait: redy").replace("to: handover", "to: handovr"))
+    r = run("validate", p)
+    assert r.exit_code == 1 and r.output.count("CP102") == 2 and "did you mean `ready`" in r.output

@@ -40,3 +40,22 @@ def require_checked(path: str | os.PathLike) -> S.Cell:
         errs = result.errors
         raise CellError(f"{path}: {len(errs)} error(s); run `cellplan validate {path}` for details", errs)
     return result.cell
+
+
+def require_located(path: str | os.PathLike):
+    """(cell, locate): a cell for analysis and ``locate(section, name) -> (path, line, column)`` of an element."""
+    result = load_checked(path)
+    if not result.ok:
+        errs = result.errors
+        raise CellError(f"{path}: {len(errs)} error(s); run `cellplan validate {path}` for details", errs)
+    cell, doc = result.cell, result.document
+
+    def locate(section: str, name: str | None):
+        items = getattr(cell, section, ())
+        for i, item in enumerate(items):
+            if getattr(item, "name", None) == name:
+                line, col = doc.locate_key((section, i, "name")) if doc else (None, None)
+                return str(path), line, col
+        return str(path), None, None
+
+    return cell, locate

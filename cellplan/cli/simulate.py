@@ -6,7 +6,7 @@ import click
 
 from ..errors import EXIT_OK, EXIT_PROBLEMS, UsageError
 from . import cli
-from .common import command, emit_json, load, progress
+from .common import command, emit_json, progress
 
 
 def _period(text: str) -> float:
@@ -42,19 +42,23 @@ def simulate(cell_file, units, profile, gantt_file, traj_file, sample, as_json):
 
     if gantt_file:
         check_suffix(gantt_file)
+    from ..check import require_located
+
     period = _period(sample)
-    cell = load(cell_file)
-    if not cell.tasks:
-        raise UsageError(f"{cell_file}: the cell has no tasks to simulate")
+    cell, locate = require_located(cell_file)
+    if not cell.tasks and not any(r.program for r in cell.robots):
+        raise UsageError(f"{cell_file}: the cell has no tasks or robot programs to simulate")
     res = run_sim(cell, units, profile, progress(True))
+    where = {id(f): (locate("tasks", f.task) if f.task else locate("robots", f.robot) if f.robot
+                     else (cell_file, None, None)) for f in res.findings}
     if gantt_file:
         write_atomic(gantt_file, save(R.gantt_figure(res, cell.cell.name or ""), gantt_file))
     if traj_file:
         rows = sample_trajectories(res, period)
         write_atomic(traj_file, R.trajectory_csv(rows, {n: b.chain for n, b in res.builders.items()}))
     if as_json:
-        emit_json(R.sim_json(res))
+        emit_json(R.sim_json(res, where))
     else:
-        click.echo(R.sim_text(res, cell.cell.name or ""))
+        click.echo(R.sim_text(res, cell.cell.name or "", where))
     bad = any(f.severity == "error" for f in res.findings)
     return EXIT_PROBLEMS if bad else EXIT_OK

@@ -156,7 +156,25 @@ def _frames(cell: S.Cell, rep: Report):
                 reported_cycle = True
 
 
+def _programs(cell: S.Cell, rep: Report):
+    """CP102: every frame a program moves to exists; every `wait` is a signal some program sets, or a station."""
+    table = F.frame_table(cell)
+    signals = {ins.set for r in cell.robots for ins in r.program if ins.set}
+    stations = {f"{c.name}.{s.name}" for c in cell.conveyors for s in c.stops} | {f.name for f in cell.feeders}
+    for i, r in enumerate(cell.robots):
+        for k, ins in enumerate(r.program):
+            loc = ("robots", i, "program", k)
+            if ins.move is not None and ins.move.to is not None and ins.move.to not in table:
+                rep.unknown("frame", ins.move.to, list(table), loc + ("move", "to"))
+            if ins.wait is not None and ins.wait not in signals | stations:
+                rep.unknown("signal or station", ins.wait, signals | stations, loc + ("wait",))
+        if r.program and any(t.robot == r.name for t in cell.tasks):
+            rep.add(I, "CP131", f"robot `{r.name}` has a `program`: `simulate` runs it instead of the robot's tasks "
+                    "(`reach` still checks the tasks' poses)", ("robots", i, "program"))
+
+
 def _robots(cell: S.Cell, rep: Report):
+    _programs(cell, rep)
     gripper_names = [g.name for g in cell.grippers]
     for i, r in enumerate(cell.robots):
         base = ("robots", i)
@@ -234,6 +252,14 @@ def _robots(cell: S.Cell, rep: Report):
         if r.max_tcp_speed is None:
             rep.add(I, "CP113", f"robot `{r.name}` has no `max_tcp_speed`; cycle times will use joint limits only",
                     base + ("name",))
+        kin = r.kinematics
+        joints = (kin.vector.joints if kin is not None and kin.vector is not None else
+                  kin.dh.joints if kin is not None and kin.dh is not None else ())
+        no_acc = [str(k + 1) for k, j in enumerate(joints) if j.acceleration is None]
+        if no_acc:
+            rep.add(I, "CP130", f"robot `{r.name}`: joints {', '.join(no_acc)} state no acceleration (the maker "
+                    "publishes none); `simulate` reaches their top speed in 0.25 s", base + ("name",),
+                    "give `acceleration` per joint for cycle times you can sign")
 
 
 def _urdf(u: S.URDFKinematics, rep: Report, loc):

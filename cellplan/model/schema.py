@@ -38,7 +38,7 @@ from .types import (
 
 
 
-from .schema_equipment import PickPose, Pallet, RotatingTable, Feeder, ConveyorStop, Conveyor, FeederKind, ConveyorKind  # noqa: F401 - part of the schema
+from .schema_equipment import Latency, PickPose, Pallet, RotatingTable, Feeder, ConveyorStop, Conveyor, FeederKind, ConveyorKind  # noqa: F401 - part of the schema
 from .schema_base import Name, Vec2, Vec3, Model, Units, World, ReachChecks, Checks, CellInfo, Pose, Shape  # noqa: F401 - part of the schema
 
 
@@ -196,6 +196,43 @@ RobotApplication = Literal[
 ]
 
 
+class ProgramMove(Model):
+    """A move of an explicit program: to a frame (a target, a feeder's pick pose, a conveyor stop) or joints."""
+
+    to: Name | None = Field(None, description="a target, feeder, FEEDER.PICK or CONVEYOR.STOP frame")
+    joints: tuple[RawQuantity, ...] | None = Field(None, description="joint values (deg for R, mm for T)")
+    motion: Literal["ptp", "linear"] = Field("ptp", description="joint-space or straight-line move")
+    speed: Ratio = Field(1.0, gt=0, le=1, description="percent of the robot's speed limits (100)")
+    tcp_speed: Speed | None = Field(None, gt=0, description="TCP speed of a linear move (default max_tcp_speed)")
+    offset: Length = Field(0.0, description="stop this far back along the tool axis (-z of the TCP): an approach point")
+
+    @model_validator(mode="after")
+    def _one_goal(self):
+        if (self.to is None) == (self.joints is None):
+            raise ValueError("a move needs exactly one of `to` and `joints`")
+        return self
+
+
+class Instruction(Model):
+    """One line of a robot program: exactly one of move, grip, release, dwell, wait, set."""
+
+    move: ProgramMove | None = Field(None, description="move to a frame or to joint values")
+    grip: bool | None = Field(None, description="close the gripper (its `close_time`)")
+    release: bool | None = Field(None, description="open the gripper (its `open_time`)")
+    dwell: Time | None = Field(None, ge=0, description="wait this long")
+    wait: Name | None = Field(None, description="wait for a signal another program `set`s, or for a station: a "
+                              "conveyor stop's part, a feeder's part, a rotating table in position")
+    set: Name | None = Field(None, description="raise a signal (once per unit)")
+
+    @model_validator(mode="after")
+    def _exactly_one(self):
+        given = [k for k in ("move", "grip", "release", "dwell", "wait", "set") if getattr(self, k) is not None]
+        if len(given) != 1:
+            raise ValueError("a program line holds exactly one of move, grip, release, dwell, wait, set"
+                             + (f" (got {', '.join(given)})" if given else ""))
+        return self
+
+
 class Robot(Model):
     name: Name = Field(..., description="unique robot name, also the name of its base frame")
     model: str | None = Field(None, description="a template from templates/robots (e.g. ur5e) or a path to one")
@@ -210,6 +247,8 @@ class Robot(Model):
     home: tuple[RawQuantity, ...] | None = Field(
         None, description="home joint values (deg for R, mm for T): where the cycle starts and ends")
     speed_override: Ratio = Field(1.0, gt=0, le=1, description="speed override of every move, percent (100)")
+    program: tuple[Instruction, ...] = Field((), description="an explicit program run once per unit (instead of "
+                                             "the robot's tasks): move, grip, release, dwell, wait, set")
     tool: Tool = Field(Tool(), description="the tool on the flange and its TCP")
     links: tuple[LinkGeometry, ...] = Field((), description="link geometry (collision) and mass data")
     encoders: tuple[Encoder, ...] = Field((), description="encoder data per joint, for ISO 9946 resolution")

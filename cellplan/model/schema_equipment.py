@@ -11,6 +11,17 @@ from .types import Length, Rate, Speed, Time
 FeederKind = Literal["fixture_table", "pallet", "rotating_table", "vibratory_bowl", "magazine"]
 
 
+class Latency(Model):
+    """How late a robot learns that a station is ready: the sensor's response plus the PLC's scan."""
+
+    sensor: Time = Field(0.0, ge=0, description="sensor response time")
+    scan: Time = Field(0.0, ge=0, description="PLC scan (and bus) time")
+
+    @property
+    def total(self) -> float:
+        return self.sensor + self.scan
+
+
 class PickPose(Pose):
     """A pick pose of a feeder, in the feeder frame unless `relative_to` says otherwise."""
 
@@ -49,6 +60,7 @@ class Feeder(Model):
     reload_time: Time | None = Field(None, ge=0, description="time to refill it")
     tubes: int | None = Field(None, ge=1, description="magazine: number of tubes")
     shapes: tuple[Shape, ...] = Field((), description="collision shapes in the feeder frame")
+    latency: Latency = Field(Latency(), description="signal latency of a part ready / the table in position")
 
 
 ConveyorKind = Literal["chain", "belt", "roller"]
@@ -75,5 +87,6 @@ class Conveyor(Model):
                                   "a part is always waiting)")
     part: Name | None = Field(None, description="the part it carries")
     product: Name | None = Field(None, description="the product of that part")
+    latency: Latency = Field(Latency(), description="signal latency of a part arriving at a stop")
 
 

@@ -16,9 +16,14 @@ def _r(x, nd=6):
     return None if x is None else round(float(x), nd)
 
 
-def sim_json(res) -> dict:
-    """The JSON of a :class:`cellplan.sim.simulate.SimResult` (docs/json.md)."""
+def _loc(where, f):
+    return (where or {}).get(id(f), (None, None, None))
+
+
+def sim_json(res, where=None) -> dict:
+    """The JSON of a :class:`cellplan.sim.simulate.SimResult` (docs/json.md); ``where``: finding → (file, line, col)."""
     crit = {e.id for e in res.critical_path}
+    slack = res.slack()
     return {
         "cycle_time_s": _r(res.cycle_time),
         "steady_state": res.steady,
@@ -34,16 +39,17 @@ def sim_json(res) -> dict:
         "bottleneck": res.bottleneck,
         "timeline": [{"robot": e.lane, "task": e.task or None, "step": e.step, "kind": e.kind, "unit": e.unit + 1,
                       "start_s": _r(e.start), "end_s": _r(e.end), "waits_for": e.waits_for,
-                      "critical": e.id in crit} for e in res.entries],
+                      "critical": e.id in crit, "slack_s": _r(slack.get(e.id, 0.0))} for e in res.entries],
         "critical_path": [{"robot": e.lane, "task": e.task or None, "step": e.step, "kind": e.kind, "unit": e.unit + 1,
                            "start_s": _r(e.start), "end_s": _r(e.end)} for e in res.critical_path],
-        "findings": [{"severity": f.severity, "code": f.code, "message": f.message, "task": f.task, "robot": f.robot}
-                     for f in res.findings],
+        "latency": {name: _r(t) for name, t in res.latency.items()},
+        "findings": [{"severity": f.severity, "code": f.code, "message": f.message, "task": f.task, "robot": f.robot,
+                      "line": _loc(where, f)[1], "column": _loc(where, f)[2]} for f in res.findings],
     }
 
 
-def sim_text(res, cell_name: str = "") -> str:
-    j = sim_json(res)
+def sim_text(res, cell_name: str = "", where=None) -> str:
+    j = sim_json(res, where)
     lines = []
     ct = j["cycle_time_s"]
     head = f"cell {cell_name}: " if cell_name else ""
@@ -69,9 +75,14 @@ def sim_text(res, cell_name: str = "") -> str:
         lines.append(table(["lane", "task", "step", "unit", "start s", "end s"],
                            [[e.lane, e.task, e.step, e.unit + 1, f"{e.start:.3f}", f"{e.end:.3f}"] for e in cp],
                            "llllrr"))
+    if any(res.latency.values()):
+        lines.append("sensor and PLC latency in the waits: " + ", ".join(
+            f"{n} {t:.2f} s" for n, t in res.latency.items() if t))
     for f in res.findings:
         if f.severity != "info":
-            lines.append(f"{f.severity}[{f.code}]: {f.message}")
+            path, line, col = _loc(where, f)
+            loc = f"{path}:{line}:{col}: " if path and line else ""
+            lines.append(f"{loc}{f.severity}[{f.code}]: {f.message}")
     return "\n".join(lines)
 
 

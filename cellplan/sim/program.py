@@ -46,6 +46,7 @@ class Step:
     move: object = None  # a sim.moves.Move for ptp/linear steps
     gate: Gate | None = None  # waited for before the step starts
     done: Gate | None = None  # the station's work this step completes (the part taken or placed)
+    overlap: float = 0.0  # s: the next step may start this early when it need not wait (a fly-by, `blend`)
     note: str = ""
 
 
@@ -132,6 +133,45 @@ class ProgramBuilder:
             self._cache[key] = mv
         return self._cache[key]
 
+    def sphere_time(self, move, radius: float, at_end: bool) -> float:
+        """How long ``move`` keeps its TCP within ``radius`` (m) of its end (or start) point, in s."""
+        T = move.duration
+        if T <= 0 or radius <= 0:
+            return 0.0
+        t = np.linspace(0.0, T, 81)
+        q, _ = move.at(t)
+        p = self.kin.tcp(q)[:, :3, 3]
+        ref = p[-1] if at_end else p[0]
+        inside = np.linalg.norm(p - ref, axis=1) <= radius
+        if at_end:
+            k = len(t) - 1
+            while k > 0 and inside[k - 1]:
+                k -= 1
+            return float(T - t[k])
+        k = 0
+        while k < len(t) - 1 and inside[k + 1]:
+            k += 1
+        return float(t[k])
+
+    def blended(self, steps: list[Step], radius: float) -> list[Step]:
+        """Fly-by at approach and retreat points: consecutive moves overlap by the time both spend within
+        ``radius`` of the point (at most half of either); a move into a gated step only overlaps when
+        the gate is open by then (the timeline decides)."""
+        if radius <= 0:
+            return steps
+        from dataclasses import replace
+
+        out = list(steps)
+        for i in range(len(out) - 1):
+            a, b = out[i], out[i + 1]
+            if a.move is None or b.move is None or a.duration <= 0 or b.duration <= 0:
+                continue
+            ov = min(self.sphere_time(a.move, radius, True), self.sphere_time(b.move, radius, False),
+                     a.duration / 2, b.duration / 2)
+            if ov > 0:
+                out[i] = replace(a, overlap=ov)
+        return out
+
     def steps(self, tasks: list[S.Task], units: int, q_start=None) -> tuple[list[Step], np.ndarray | None]:
         """Every step of ``tasks`` (in order) for units 0..units-1; the joints the program starts from."""
         q = self.home if q_start is None else q_start
@@ -153,6 +193,17 @@ class ProgramBuilder:
                     steps, q_end, q_first = res
                     if first is None:
                         first = q_first
+                    key = ("blend", i % len(tp.picks), i % len(tp.places), task.name,
+                           q.tobytes() if q is not None else b"")
+                    if task.blend > 0:
+                        if key not in self._cache:
+                            self._cache[key] = [x.overlap for x in self.blended(steps, task.blend)]
+                        from dataclasses import replace
+
+                        steps = [replace(x, overlap=o) for x, o in zip(steps, self._cache[key])]
+                    if out and task.blend > 0 and out[-1].move is not None and steps and steps[0].move is not None:
+                        prev = self.blended([out[-1], steps[0]], task.blend)[0]
+                        out[-1] = prev
                     out += steps
                     q = q_end
         return out, first
@@ -210,6 +261,78 @@ class ProgramBuilder:
         if task.dwell > 0:
             out.append(Step(self.robot.name, task.name, u, r, "dwell", "dwell", float(task.dwell)))
         return out, q, q_first
+
+
+def program_steps(b: ProgramBuilder, units: int) -> list[Step]:
+    """The steps of the robot's explicit `program`, run once per unit.
+
+    ``move`` goes to a frame (a FEEDER moves to its pick pose of that unit, cyclically) or to
+    joint values, PTP or linear; ``grip``/``release`` take the gripper's times; ``wait`` waits
+    for a signal another program ``set``s in the same unit, or for a station (a conveyor
+    stop's part, a feeder's part, a rotating table in position); ``set`` raises a signal.
+    """
+    from .. import units as U
+    from ..model import frames as F
+    from ..reach.taskposes import feeder_poses
+
+    cell, robot = b.cell, b.robot
+    grip = cell.gripper(robot.tool.gripper) if robot.tool.gripper else None
+    feeders = {f.name: f for f in cell.feeders}
+    table = F.frame_table(cell)
+    defaults = U.defaults_for(cell.cell.units.length, cell.cell.units.angle)
+    name = "program"
+    q = b.home
+    out: list[Step] = []
+    pending: Gate | None = None  # a wait's gate goes on the next step (the robot waits where it stands)
+    for u in range(units):
+        for k, ins in enumerate(robot.program):
+            label = f"line {k + 1}"
+            if ins.move is not None:
+                mv_def = ins.move
+                if mv_def.joints is not None:
+                    q1 = np.array([U.parse_quantity(v, "angle" if kind == "R" else "length", defaults)
+                                   for v, kind in zip(mv_def.joints, b.chain.kinds)], dtype=float)
+                    H = b.kin.tcp(q1)
+                else:
+                    if mv_def.to in feeders:
+                        picks = feeder_poses(cell, feeders[mv_def.to], table=table)
+                        H = picks[u % len(picks)][1]
+                    else:
+                        H = F.resolve(cell, mv_def.to, table)
+                    if mv_def.offset:
+                        H = H @ np.array([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, -mv_def.offset], [0, 0, 0, 1.0]])
+                    q1 = b.solve(H, q if q is not None else np.zeros(b.chain.dof), name, f"{label} ({mv_def.to})")
+                    if q1 is None:
+                        return out
+                if q is None:
+                    q = q1
+                if mv_def.motion == "linear":
+                    task = S.Task.model_construct(name=f"{name} {label}", robot=robot.name, speed=mv_def.speed,
+                                                  tcp_speed=mv_def.tcp_speed)
+                    mv = b.linear(q, b.kin.tcp(q), H, task, "the move")
+                else:
+                    mv = b.ptp(q, q1, mv_def.speed)
+                out.append(Step(robot.name, name, u, 0, f"{label}: move to {mv_def.to or 'joints'}", mv_def.motion,
+                                mv.duration, mv, gate=pending))
+                q = mv.q1
+            elif ins.grip or ins.release:
+                kind = "grip" if ins.grip else "release"
+                t = (grip.close_time if ins.grip else grip.open_time) if grip is not None else 0.0
+                out.append(Step(robot.name, name, u, 0, f"{label}: {kind}", kind, float(t), gate=pending))
+            elif ins.dwell is not None:
+                out.append(Step(robot.name, name, u, 0, f"{label}: dwell", "dwell", float(ins.dwell), gate=pending))
+            elif ins.wait is not None:
+                is_station = ins.wait in feeders or any(ins.wait == f"{c.name}.{s.name}" for c in cell.conveyors
+                                                       for s in c.stops)
+                gate = Gate("source" if is_station else "signal", ins.wait, u)
+                out.append(Step(robot.name, name, u, 0, f"{label}: wait {ins.wait}", "dwell", 0.0, gate=gate,
+                                done=gate if is_station else None))
+                continue
+            elif ins.set is not None:
+                out.append(Step(robot.name, name, u, 0, f"{label}: set {ins.set}", "dwell", 0.0,
+                                done=Gate("signal", ins.set, u), gate=pending))
+            pending = None
+    return out
 
 
 def tcp_positions(builder: ProgramBuilder, q) -> np.ndarray:

@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..model import schema as S
-from .program import Finding, ProgramBuilder
+from .program import Finding, ProgramBuilder, program_steps
 from .timeline import Entry, schedule, stations
 
 DEFAULT_UNITS = 20
@@ -49,6 +49,23 @@ class SimResult:
     builders: dict = field(default_factory=dict)  # robot -> ProgramBuilder (for trajectories)
     programs: dict = field(default_factory=dict)
     makespan: float = 0.0
+    latency: dict = field(default_factory=dict)  # robot -> seconds of its waits that were signal latency
+
+    def slack(self) -> dict:
+        """Entry id -> free slack (s): how much a step could be late without delaying its robot's next step
+        (the wait that follows it in its lane; 0 on the critical path and before back-to-back steps)."""
+        crit = {e.id for e in self.critical_path}
+        out = {}
+        by_lane: dict = {}
+        for e in self.entries:
+            by_lane.setdefault(e.lane, []).append(e)
+        for lane, es in by_lane.items():
+            es.sort(key=lambda e: (e.start, e.id))
+            for a, b in zip(es, es[1:] + [None]):
+                if a.kind == "wait":
+                    continue
+                out[a.id] = 0.0 if a.id in crit or b is None or b.kind != "wait" else b.end - b.start
+        return out
 
     @property
     def units_per_hour(self) -> float | None:
@@ -82,17 +99,29 @@ def steady_cycle(ends: list[float], max_period: int = 12) -> tuple[float | None,
 
 
 def simulate(cell: S.Cell, units: int | None = None, profile: str = "trapezoid", progress=None) -> SimResult:
-    """Simulate ``units`` units of the cell (default `cycle.units`, else 20)."""
-    n_units = units or cell.cycle.units or DEFAULT_UNITS
+    """Simulate ``units`` units of the cell (default `cycle.units`, else until the timeline repeats: 20 units,
+    then 50 when 20 did not reach a steady state)."""
+    if units is None and cell.cycle.units is None:
+        res = _simulate(cell, DEFAULT_UNITS, profile, progress)
+        return res if res.steady else _simulate(cell, MAX_UNITS, profile, progress)
+    return _simulate(cell, units or cell.cycle.units, profile, progress)
+
+
+MAX_UNITS = 50
+
+
+def _simulate(cell: S.Cell, n_units: int, profile: str, progress) -> SimResult:
     progress = progress or (lambda f, t: None)
     findings: list[Finding] = []
     programs, builders = {}, {}
-    robots = [r for r in cell.robots if any(t.robot == r.name for t in cell.tasks)]
+    robots = [r for r in cell.robots if r.program or any(t.robot == r.name for t in cell.tasks)]
     for i, r in enumerate(robots):
         progress(i / max(len(robots), 1) * 0.8, f"programs: {r.name}")
         b = ProgramBuilder(cell, r, profile)
-        tasks = [t for t in cell.tasks if t.robot == r.name]
-        steps, _ = b.steps(tasks, n_units)
+        if r.program:
+            steps = program_steps(b, n_units)
+        else:
+            steps, _ = b.steps([t for t in cell.tasks if t.robot == r.name], n_units)
         findings += b.findings
         programs[r.name], builders[r.name] = steps, b
     progress(0.85, "timeline")
@@ -124,7 +153,7 @@ def simulate(cell: S.Cell, units: int | None = None, profile: str = "trapezoid",
     takt = cell.cycle.takt
     res = SimResult(n_units, [(u, tl.unit_start[u], tl.unit_end[u]) for u in units_done], cycle, steady,
                     ends[0] if ends else None, takt, tl.entries, use, crit, bottleneck, findings, builders, programs,
-                    makespan)
+                    makespan, tl.latency)
     if res.takt_met is False:
         findings.append(Finding("error", "CP304", f"cycle time {cycle:.2f} s misses the takt of {takt:.2f} s "
                                 f"(bottleneck: {bottleneck})", None))

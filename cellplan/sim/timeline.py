@@ -53,6 +53,7 @@ class Stations:
     feeders: dict = field(default_factory=dict)  # feeder -> (rate 1/s or None, capacity or None, reload s or None)
     tables: dict = field(default_factory=dict)  # table -> (index_time, place offset in indexes)
     table_of: dict = field(default_factory=dict)  # a `to` / `from` name -> the table it is on
+    latency: dict = field(default_factory=dict)  # station name -> sensor + scan latency (s)
 
 
 def stations(cell: S.Cell) -> Stations:
@@ -63,8 +64,10 @@ def stations(cell: S.Cell) -> Stations:
         for s in c.stops:
             travel = (s.at or 0.0) / c.speed if period > 0 else 0.0
             st.interval[f"{c.name}.{s.name}"] = (travel, period)
+            st.latency[f"{c.name}.{s.name}"] = c.latency.total
     table = F.frame_table(cell)
     for f in cell.feeders:
+        st.latency[f.name] = f.latency.total
         if f.table is not None:
             st.tables[f.name] = [f.table.index_time, None]
             st.table_of[f.name] = f.name
@@ -101,12 +104,15 @@ class Timeline:
     unit_end: dict  # unit -> end time (s)
     unit_start: dict
     stuck: list[str]
+    latency: dict  # robot -> seconds of its waits that were signal latency
 
 
 def schedule(programs: dict[str, list[Step]], st: Stations, units: int) -> Timeline:
     """Schedule every robot's steps (``programs``: robot → steps in order) against the stations."""
     entries: list[Entry] = []
     free = {r: 0.0 for r in programs}
+    blend_from = {r: 0.0 for r in programs}  # the previous move may be left this early (fly-by)
+    lat_total = {r: 0.0 for r in programs}
     last = {r: None for r in programs}  # the robot's last entry id
     ptr = {r: 0 for r in programs}
     done_time: dict = {}  # (task, unit) -> (end, entry id) of the task's last step
@@ -132,6 +138,7 @@ def schedule(programs: dict[str, list[Step]], st: Stations, units: int) -> Timel
     feeder_count: dict = {}  # (feeder, kind) -> instances seen, for rate and capacity
     feeder_done: dict = {}  # (feeder, kind, k) -> (end, entry id) of instance k's completion
     counts: dict = {}  # (robot, step index) -> k for feeder instances
+    signal_done: dict = {}  # (signal, unit) -> (time, entry id) a program set it
 
     def table_ready(tname, cycle):
         """(time, entry id) when the table stands at ``cycle`` (None: not yet known)."""
@@ -157,6 +164,11 @@ def schedule(programs: dict[str, list[Step]], st: Stations, units: int) -> Timel
         g = s.gate
         if g is None:
             return (0.0, None, None)
+        if g.kind == "signal":
+            if (g.name, g.unit) not in signal_done:
+                return None
+            t, pid = signal_done[(g.name, g.unit)]
+            return (t, pid, f"signal {g.name}")
         if g.kind == "after":
             t, pred = 0.0, None
             for name in g.name.split(","):
@@ -212,7 +224,15 @@ def schedule(programs: dict[str, list[Step]], st: Stations, units: int) -> Timel
                 if g is None:
                     break
                 t_gate, gpred, why = g
+                lat = st.latency.get(s.gate.name, 0.0) if s.gate is not None and s.gate.kind != "after" else 0.0
+                if lat and why:
+                    t_gate += lat
+                    why += f" (+{lat * 1e3:.0f} ms signal)"
                 start, pred = free[r], last[r]
+                if t_gate <= blend_from[r] + 1e-12:
+                    start = blend_from[r]  # fly-by: the robot never stops at the point
+                elif t_gate > start + 1e-12 and lat:
+                    lat_total[r] += min(lat, t_gate - start)
                 if t_gate > start + 1e-12:
                     w = Entry(len(entries), r, s.task, s.step, "wait", s.unit, start, t_gate, why, last[r])
                     entries.append(w)
@@ -220,7 +240,10 @@ def schedule(programs: dict[str, list[Step]], st: Stations, units: int) -> Timel
                 e = Entry(len(entries), r, s.task, s.step, s.kind, s.unit, start, start + s.duration, None, pred)
                 entries.append(e)
                 free[r], last[r] = e.end, e.id
-                if s.done is not None:
+                blend_from[r] = e.end - s.overlap
+                if s.done is not None and s.done.kind == "signal":
+                    signal_done[(s.done.name, s.done.unit)] = (e.end, e.id)
+                elif s.done is not None:
                     op_done[(r, k)] = (e.end, e.id)
                     if s.done.name in st.feeders:
                         n = counts.get(_gate_step(steps, k, r, counts))
@@ -239,7 +262,7 @@ def schedule(programs: dict[str, list[Step]], st: Stations, units: int) -> Timel
             continue
         unit_end[e.unit] = max(unit_end.get(e.unit, 0.0), e.end)
         unit_start[e.unit] = min(unit_start.get(e.unit, math.inf), e.start)
-    return Timeline(sorted(entries, key=lambda x: (x.start, x.lane, x.id)), unit_end, unit_start, stuck)
+    return Timeline(sorted(entries, key=lambda x: (x.start, x.lane, x.id)), unit_end, unit_start, stuck, lat_total)
 
 
 def _gate_step(steps, k, r, counts):

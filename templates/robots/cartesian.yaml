@@ -1,5 +1,7 @@
 # Generic cartesian gantry (ISO 9946 structure: cartesian, TTT + wrist roll):
 # three mutually perpendicular translations, prism-shaped workspace.
+# Accelerations (where not stated above): a generic structure, no maker's data: top speed
+# reached in 0.25 s (4 x the velocity per second), as docs/simulate.md states.
 units: {length: mm, angle: deg}
 robot:
   payload: 50 kg
@@ -12,6 +14,6 @@ robot:
         - {name: x, type: T, e: x,  b: [0, 0, 2000], limits: [0, 3000], velocity: 2000, acceleration: 3000}
         - {name: y, type: T, e: y,  b: [0, 0, 0],    limits: [0, 2000], velocity: 2000, acceleration: 3000}
         - {name: z, type: T, e: -z, b: [0, 0, 0],    limits: [0, 1500], velocity: 1000, acceleration: 3000}
-        - {name: c, type: R, e: -z, b: [0, 0, -150], limits: [-180, 180], velocity: 180}
+        - {name: c, type: R, e: -z, b: [0, 0, -150], limits: [-180, 180], velocity: 180, acceleration: 720}
       end: [0, 0, -100]
       flange: {rpy: [180, 0, 0]}   # mechanical interface z toward the tool (ISO 9787)

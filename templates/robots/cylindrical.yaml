@@ -1,5 +1,7 @@
 # Generic cylindrical robot (ISO 9946 structure: cylindrical, RTT): a column
 # turning about z, a vertical lift and a radial arm; cylinder-shaped workspace.
+# Accelerations (where not stated above): a generic structure, no maker's data: top speed
+# reached in 0.25 s (4 x the velocity per second), as docs/simulate.md states.
 units: {length: mm, angle: deg}
 robot:
   payload: 10 kg
@@ -9,8 +11,8 @@ robot:
   kinematics:
     vector:
       joints:
-        - {name: turn,   type: R, e: z, b: [0, 0, 300], limits: [-170, 170], velocity: 120}
-        - {name: lift,   type: T, e: z, b: [0, 0, 0],   limits: [0, 800],    velocity: 800}
-        - {name: radial, type: T, e: x, b: [300, 0, 0], limits: [0, 600],    velocity: 1000}
+        - {name: turn,   type: R, e: z, b: [0, 0, 300], limits: [-170, 170], velocity: 120, acceleration: 480}
+        - {name: lift,   type: T, e: z, b: [0, 0, 0],   limits: [0, 800],    velocity: 800, acceleration: 3200}
+        - {name: radial, type: T, e: x, b: [300, 0, 0], limits: [0, 600],    velocity: 1000, acceleration: 4000}
       end: [100, 0, 0]
       flange: {rpy: [0, 90, 0]}   # mechanical interface z toward the tool (ISO 9787)

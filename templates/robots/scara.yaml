@@ -1,6 +1,8 @@
 # Generic SCARA (ISO 9946 structure: SCARA, RRT + wrist roll), method.md §2
 # vector parameters: e = (z, z, -z, -z); b_0 = (0, 0, l1), b_1 = (0, l2, 0),
 # b_2 = (0, l3, 0). Dimensions close to a 6 kg / 600 mm class SCARA.
+# Accelerations (where not stated above): a generic structure, no maker's data: top speed
+# reached in 0.25 s (4 x the velocity per second), as docs/simulate.md states.
 units: {length: mm, angle: deg}
 robot:
   payload: 6 kg
@@ -10,9 +12,9 @@ robot:
   kinematics:
     vector:
       joints:
-        - {name: j1, type: R, e: z,  b: [0, 0, 400], limits: [-132, 132], velocity: 420}
-        - {name: j2, type: R, e: z,  b: [0, 325, 0], limits: [-141, 141], velocity: 720}
-        - {name: j3, type: T, e: -z, b: [0, 275, 0], limits: [0, 200],    velocity: 1100}
-        - {name: j4, type: R, e: -z, b: [0, 0, 0],   limits: [-360, 360], velocity: 2000}
+        - {name: j1, type: R, e: z,  b: [0, 0, 400], limits: [-132, 132], velocity: 420, acceleration: 1680}
+        - {name: j2, type: R, e: z,  b: [0, 325, 0], limits: [-141, 141], velocity: 720, acceleration: 2880}
+        - {name: j3, type: T, e: -z, b: [0, 275, 0], limits: [0, 200],    velocity: 1100, acceleration: 4400}
+        - {name: j4, type: R, e: -z, b: [0, 0, 0],   limits: [-360, 360], velocity: 2000, acceleration: 8000}
       end: [0, 0, -40]
       flange: {rpy: [180, 0, 0]}   # mechanical interface z toward the tool (ISO 9787)
