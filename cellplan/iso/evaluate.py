@@ -108,7 +108,24 @@ class IsoVerdict:
 
 
 def evaluate(m: Measurements, commands: dict | None, spec: dict | None = None) -> dict:
-    """Every characteristic the data allows, with pass/fail against ``spec`` (values in mm / deg / s)."""
+    """[I1]-[I7] Every characteristic the data allows, checked against the spec.
+
+    Parameters
+    ----------
+    m : Measurements
+        Parsed rows (m, rad, s).
+    commands : dict or None
+        Pose name -> ((3,) command position m, (3,) command angles rad or None); None: accuracy not measured.
+    spec : dict, optional
+        The manufacturer's stated values (mm, deg, s keys of :data:`SPEC_NUMBERS`).
+
+    Returns
+    -------
+    dict
+        ``poses`` (name -> :class:`PoseCharacteristics`), ``distance``, ``stabilization``, ``drift``,
+        ``multidirectional``, ``path`` where measured, ``warnings``, ``accuracy_measured`` and
+        ``verdict`` (an :class:`IsoVerdict`).
+    """
     spec = spec or {}
     band = spec.get("stabilization_band_mm", 0.1) * 1e-3
     out = {"poses": {}, "warnings": [], "accuracy_measured": bool(commands)}

@@ -346,12 +346,23 @@ def _fk_chunk(chain: Chain, qv: np.ndarray, fixed: list, out: np.ndarray, jf: np
 
 
 def fk(chain: Chain, q, frames: bool = False):
-    """Flange pose in the base frame for joint values ``q`` (rad / m).
+    """[K2] Flange pose in the base frame for joint values ``q``.
 
-    ``q`` of shape (n,) gives (4, 4); (N, n) gives (N, 4, 4). With ``frames``,
-    also return per joint its axis and a point on it, both in the base frame,
-    as an array (N, n, 2, 3) ([..., 0, :] axis, [..., 1, :] origin), as the
-    Jacobian needs them.
+    Parameters
+    ----------
+    chain : Chain
+        The canonical chain.
+    q : array_like, shape (n,) or (N, n)
+        Joint values, rad for revolute and m for prismatic joints (the independent ones with mimic joints).
+    frames : bool
+        Also return per moving joint its axis and a point on it, base frame.
+
+    Returns
+    -------
+    H : ndarray, shape (4, 4) or (N, 4, 4)
+        Flange poses, m.
+    frames : ndarray, shape (N, n, 2, 3)
+        With ``frames``: [..., 0, :] the unit axis, [..., 1, :] a point on it (m), as the Jacobian needs.
 
     The evaluation works on structure-of-arrays rotation entries, chunk by
     chunk, skipping the zero entries of the constant transforms.
@@ -372,10 +383,20 @@ def fk(chain: Chain, q, frames: bool = False):
 
 
 def jacobian(chain: Chain, q, tip=None) -> np.ndarray:
-    """[K4] Geometric Jacobian (6 x n; rows vx, vy, vz, wx, wy, wz) in the base frame.
+    """[K4] Geometric Jacobian in the base frame.
 
-    ``tip`` is an optional constant transform from the flange to the point of
-    interest (a TCP). Batched like :func:`fk`.
+    Parameters
+    ----------
+    chain : Chain
+    q : array_like, shape (n,) or (N, n)
+        Joint values, rad / m.
+    tip : array_like, shape (4, 4), optional
+        Constant transform from the flange to the point of interest (a TCP), m.
+
+    Returns
+    -------
+    ndarray, shape (6, n) or (N, 6, n)
+        Rows vx, vy, vz (m/s per unit joint speed) then wx, wy, wz (rad/s).
     """
     q = np.asarray(q, dtype=float)
     single = q.ndim == 1

@@ -241,10 +241,27 @@ def solve_arrays(chain: K.Chain, T, position_tol: float = POSITION_TOL, orientat
 
 def solve(chain: K.Chain, T, position_tol: float = POSITION_TOL, orientation_tol: float = ORIENTATION_TOL,
           position_only: bool = False, seeds: int = 24, reference=None) -> list[IKResult]:
-    """Solve flange targets ``T`` (4x4 or (N, 4, 4), base frame) for every distinct solution.
+    """[K5] Every distinct IK solution of flange targets.
 
-    Solutions within limits are sorted by distance to ``reference`` (default: zero);
-    exact solutions outside the limits are kept as ``rejected`` (to explain a "no").
+    Parameters
+    ----------
+    chain : Chain
+    T : array_like, shape (4, 4) or (N, 4, 4)
+        Targets in the base frame, m.
+    position_tol, orientation_tol : float
+        m and rad: a solution is exact within these.
+    position_only : bool
+        Ignore the orientation.
+    seeds : int
+        Starts of the numeric solver.
+    reference : array_like, shape (n,), optional
+        Solutions are sorted by their distance to it (default: zero).
+
+    Returns
+    -------
+    list of IKResult, length N
+        In-limit solutions best first; exact solutions outside the limits as ``rejected`` (to explain a
+        "no"); the closest attempt when nothing is exact.
     """
     T = np.asarray(T, dtype=float)
     if T.ndim == 2:

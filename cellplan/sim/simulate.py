@@ -99,8 +99,25 @@ def steady_cycle(ends: list[float], max_period: int = 12) -> tuple[float | None,
 
 
 def simulate(cell: S.Cell, units: int | None = None, profile: str = "trapezoid", progress=None) -> SimResult:
-    """Simulate ``units`` units of the cell (default `cycle.units`, else until the timeline repeats: 20 units,
-    then 50 when 20 did not reach a steady state)."""
+    """Simulate the cycle of a cell.
+
+    Parameters
+    ----------
+    cell : Cell
+        A validated cell with tasks or robot programs.
+    units : int, optional
+        Units to run (default `cycle.units`, else until the timeline repeats: 20, then 50 when 20 did not
+        reach a steady state).
+    profile : {"trapezoid", "jerk_limited"}
+        PTP profiles: [P1] trapezoids, or ruckig's jerk-limited ones.
+    progress : callable(fraction, text), optional
+
+    Returns
+    -------
+    SimResult
+        Timeline entries (s), per-unit times, the steady-state cycle time (s), per-robot use, the
+        critical path, the bottleneck and findings.
+    """
     if units is None and cell.cycle.units is None:
         res = _simulate(cell, DEFAULT_UNITS, profile, progress)
         return res if res.steady else _simulate(cell, MAX_UNITS, profile, progress)
