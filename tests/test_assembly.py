@@ -83,11 +83,16 @@ def test_reference_product_by_hand():
     # Trees: C|SRB 3 + B|CSR 3 + CS|RB 1 + CR|SB 1 = 8.
     # States: [CSRB]; [C,SRB] [B,CSR] [CS,RB] [CR,SB]; [C,S,RB] [C,R,SB] [B,C,SR] [B,S,CR] [B,R,CS]; singles = 11.
     # Edges 4 + (3 + 3 + 2 + 2) + 5 = 19; sequences 3 + 3 + 2 + 2 = 10.
+    # Dead ends (the textbook's v8 and v10, Fig. 8.19): [CSB, R] (from [CS, B, R] or [C, SB, R]) and [CRB, S]
+    # (from [CR, B, S] or [C, RB, S]) can be built from the parts, but R|CSB and S|CRB are blocked:
+    # 13 states, 11 on complete sequences, 19 + 4 = 23 edges.
     p = reference()
     g = A.build_and_or(p)
     sg = A.build_states(g)
     assert len(g.arcs) + p.n == 12 and g.hyperarc_count == 15 and g.trees(p.full) == 8
-    assert len(sg.states) == 11 and len(sg.on_paths) == 11 and sg.edge_count == 19 and sg.sequences() == 10
+    assert len(sg.states) == 13 and len(sg.on_paths) == 11 and sg.edge_count == 23 and sg.sequences() == 10
+    dead = {tuple(sorted(tuple(p.names(B)) for B in s)) for s in sg.dead_ends}
+    assert dead == {(("cup", "stick", "bottom"), ("receptacle",)), (("cup", "receptacle", "bottom"), ("stick",))}
     full_splits = {frozenset((tuple(p.names(a)), tuple(p.names(b)))) for a, b in g.arcs[p.full]}
     assert full_splits == {frozenset(x) for x in [(("cup",), ("stick", "receptacle", "bottom")),
                                                   (("bottom",), ("cup", "stick", "receptacle")),
@@ -330,7 +335,8 @@ def test_cli_json_keys_and_exports(run, tmp_path):
         assert key in d, key
     assert set(d["counts"]) >= {"subassemblies", "hyperarcs", "trees", "states", "states_on_paths", "directed_edges",
                                 "sequences"} and all(isinstance(v, int) for k, v in d["counts"].items() if k != "source")
-    assert len(d["subassemblies"]) == 12 and len(d["states"]) == 11 and d["counts"]["sequences"] == 10
+    assert len(d["subassemblies"]) == 12 and len(d["states"]) == 13 and len(d["states_on_paths"]) == 11
+    assert d["counts"]["sequences"] == 10 and d["counts"]["states"] == 13 and d["counts"]["directed_edges"] == 23
     assert d["best"][0]["cost"] == pytest.approx(15.5) and len(d["best"]) == 2
     assert d["schedule"]["robots"] == 2 and d["schedule"]["makespan_s"] < d["schedule"]["makespan_one_robot_s"]
     for fmt in ("graphml", "dot", "json"):
@@ -421,3 +427,17 @@ def test_cli_derives_free_directions_from_shapes(run, tmp_path):
     assert [-1.0, 0.0, 0.0] not in free["c2"] and [1.0, 0.0, 0.0] in free["c2"]  # the stop sits at +x
     assert free["c4"] == [[0.0, 0.0, 1.0]]  # stated, kept (the pin overlaps: nothing to derive anyway)
     assert any("derived from the part shapes" in n for n in d["notes"])
+
+
+def test_text_prints_the_best_tree_and_the_figures_mark_dead_ends(run):
+    r = run("assembly", CELLS / "scara_flashlight.yaml")
+    assert "├─ {cup, receptacle}  (joins by c2)" in r.output and "└─ {stick, bottom}  (joins by c4)" in r.output
+    from cellplan.render import assembly as RA
+
+    cell = load_cell(CELLS / "scara_flashlight.yaml").cell
+    pl = A.plan(A.problem_from_product(cell.products[0], cell), best=1)
+    G = RA.graph(pl, "directed")
+    assert sum(d["dead"] for _, d in G.nodes(data=True)) == 2 and G.number_of_nodes() == 13
+    assert sum(d["best"] for _, _, d in G.edges(data=True)) == 3  # the best sequence's three tasks
+    H = RA.graph(pl, "andor")
+    assert sum(d["best"] for _, d in H.nodes(data=True) if d["kind"] == "hyperarc") == 3

@@ -34,7 +34,21 @@ def test_W1_ring_sector_area(t1, t2):
     r2 = math.sqrt(l1 ** 2 + l2 ** 2 + 2 * l1 * l2 * math.cos(math.radians(t2[1])))
     area = (t1[1] - t1[0]) * math.pi / 360 * (r1 ** 2 - r2 ** 2)
     perimeter = math.radians(t1[1] - t1[0]) * (r1 + r2) + 2 * (r1 - r2)
-    assert ws.planar and ws.working_area == pytest.approx(area, abs=perimeter * res)
+    assert ws.planar and ws.working_area == pytest.approx(area, abs=perimeter * res / 4)
+
+
+def test_W1_area_unbiased_at_the_default_resolution():
+    """The textbook arm l1 = l2 = 1 m, ϑ1 ∈ [30°, 60°], ϑ2 ∈ [60°, 90°]: A = 0.2618 m² by [W1]; counting voxels
+    used to report 0.2784 (+6.3 %) at 10 mm."""
+    ch = two_segment(1.0, 1.0, (math.radians(30), math.radians(60)), (math.radians(60), math.radians(90)))
+    area = 30 * math.pi / 360 * (3.0 - 2.0)  # r1² = 1 + 1 + 2 cos 60° = 3, r2² = 2 + 2 cos 90° = 2
+    for res, rel in ((0.01, 0.01), (0.02, 0.01)):
+        ws = WB.build(ch, W.Settings(resolution=res))
+        assert ws.working_area == pytest.approx(area, rel=rel), res
+    # its centre lies inside the working area, off the base axis (joint 1 is limited)
+    c = WB.build(ch, W.Settings(resolution=0.01)).centroid()
+    rho, phi = math.hypot(c[0], c[1]), math.degrees(math.atan2(c[1], c[0]))
+    assert math.sqrt(2) < rho < math.sqrt(3) and 30 < phi < 60 + 45
 
 
 def test_full_rotation_ring_is_largest_for_equal_segments():
@@ -55,8 +69,7 @@ def test_scara_volume_is_area_times_stroke():
                                     "limits": (ch.lower[1], ch.upper[1])}], end=(0, 0.275, 0))
     area = WB.build(planar, W.Settings(resolution=res, samples=600_000)).working_area
     stroke = ch.upper[2] - ch.lower[2]
-    # voxel counting adds a half-voxel layer on every face: compare with the faces taken off
-    assert ws.volume == pytest.approx(area * (stroke + res), rel=0.05)
+    assert ws.volume == pytest.approx(area * stroke, rel=0.01)  # unbiased: no half-voxel layer
     assert W.structure(ch) == "scara"
 
 
@@ -72,8 +85,7 @@ def test_cartesian_workspace_is_the_travel_box():
     res = 0.05
     ws = WB.build(ch, W.Settings(resolution=res))
     box = 3.0 * 2.0 * 1.5
-    assert ws.volume == pytest.approx((3.0 + res) * (2.0 + res) * (1.5 + res), rel=0.01)
-    assert ws.volume > box
+    assert ws.volume == pytest.approx(box, rel=0.01)
 
 
 def test_six_axis_queries_and_dexterity():
@@ -97,7 +109,10 @@ def test_six_axis_queries_and_dexterity():
     wide = WB.build(ch, W.Settings(resolution=0.04, samples=300_000, cone_half_angle=math.radians(60)))
     assert wide.dexterous_volume() < narrow.dexterous_volume()
     mesh = ws.boundary_mesh()
-    assert mesh.is_watertight and mesh.volume == pytest.approx(ws.volume, rel=0.1)
+    # the mesh wraps the marked voxels (it is the boundary the figures draw); the reported volume takes the
+    # half-voxel boundary layer off, so it lies below the mesh's by about half the boundary faces
+    assert mesh.is_watertight and mesh.volume == pytest.approx(ws.reachable.sum() * ws.voxel_volume, rel=0.1)
+    assert ws.volume < mesh.volume
 
 
 def test_model_is_cached_and_deterministic(tmp_path):

@@ -14,17 +14,25 @@ from .problem import Problem
 
 @dataclass
 class StateGraph:
-    """Assembly states (partitions into subassemblies, as sorted tuples of masks) and tasks between them.
+    """Assembly states (partitions into subassemblies, as sorted tuples of masks) and the tasks between them.
 
-    Built in the disassembly view from the full assembly; ``edges[s]`` lists
-    (state after splitting one block, (S1, S2)). Only states from which the
-    single parts can still be reached (states on complete sequences) are kept.
+    ``states``: every stable state that can be built from the separate parts by feasible
+    joins (dead ends included: states that can be built but never completed);
+    ``on_paths``: those on a complete sequence; ``edges[s]`` lists (the state before the
+    task, (S1, S2)) in the disassembly view: splitting one block of ``s``. Edges join
+    every pair of states one feasible task apart, dead ends included.
     """
 
     problem: Problem
-    states: list  # every state reached from the full assembly
+    states: list  # every state reachable from the separate parts
     on_paths: list  # those on some complete sequence
-    edges: dict  # state -> list of (next state, (S1, S2)), between states on paths
+    edges: dict  # coarser state -> list of (finer state, (S1, S2))
+
+    @property
+    def dead_ends(self) -> list:
+        """States that can be built but not completed."""
+        on = set(self.on_paths)
+        return [s for s in self.states if s not in on]
 
     @property
     def edge_count(self) -> int:
@@ -32,7 +40,7 @@ class StateGraph:
         return sum(len(v) for v in self.edges.values())
 
     def sequences(self) -> int:
-        """Number of complete sequences (paths from the full assembly to the single parts)."""
+        """Number of complete sequences (paths from the single parts to the full assembly)."""
         final = tuple(sorted(1 << i for i in range(self.problem.n)))
         count: dict = {final: 1}
         for s in sorted(self.on_paths, key=len, reverse=True):
@@ -44,31 +52,49 @@ class StateGraph:
 
 
 def build_states(g: AndOr, limit: int = 200_000) -> StateGraph:
-    """The directed graph of assembly states reachable from the full product by feasible splits (TooLarge past ``limit``)."""
+    """The directed graph of assembly states, built from the separate parts by feasible joins.
+
+    A join of blocks A and B of a state is feasible when a connection joins them and A can
+    leave B (the disassembly view of the AND/OR graph's splits). States whose blocks are all
+    subassemblies of the AND/OR graph and that lead to the full product are on complete
+    sequences; the others are dead ends. TooLarge past ``limit`` states.
+    """
     p = g.problem
-    start = (p.full,)
-    seen = {start}
-    order = [start]
+    final = tuple(sorted(1 << i for i in range(p.n)))
+    seen = {final}
+    order = [final]
     edges: dict = {}
-    queue = [start]
+    queue = [final]
     while queue:
         s = queue.pop()
-        out = []
-        for i, B in enumerate(s):
-            for a, b in g.arcs.get(B, ()):
-                t = tuple(sorted(s[:i] + s[i + 1:] + (a, b)))
-                out.append((t, (a, b)))
+        for i, A in enumerate(s):
+            for B in s[i + 1:]:
+                if not p.crossing(A, B):
+                    continue
+                S = A | B
+                a, b = (A, B) if (S & -S) & A else (B, A)
+                if not p.split_feasible(a, b):
+                    continue
+                t = tuple(sorted([x for x in s if x not in (A, B)] + [S]))
+                edges.setdefault(t, []).append((s, (a, b)))
                 if t not in seen:
                     seen.add(t)
                     order.append(t)
                     queue.append(t)
                     if len(seen) > limit:
                         raise TooLarge(f"more than {limit} states")
-        edges[s] = out
-    good = [s for s in order if all(g.solvable(B) for B in s)]
-    goodset = set(good)
-    edges = {s: [(t, ab) for t, ab in edges.get(s, []) if t in goodset] for s in good}
-    return StateGraph(p, order, good, edges)
+    # on complete sequences: reachable from the full assembly in the disassembly direction
+    start = (p.full,)
+    on = set()
+    stack = [start] if start in seen else []
+    while stack:
+        s = stack.pop()
+        if s in on:
+            continue
+        on.add(s)
+        stack += [t for t, _ in edges.get(s, ())]
+    order.sort(key=lambda s: (len(s), s))
+    return StateGraph(p, order, [s for s in order if s in on], edges)
 
 
 def state_penalty(p: Problem, s) -> float:

@@ -106,19 +106,19 @@ class Workspace:
 
     @property
     def volume(self) -> float:
-        """Reachable volume (m³): the voxel count times the voxel volume."""
-        return float(self.reachable.sum()) * self.voxel_volume
+        """Reachable volume (m³), unbiased: voxels counted, boundary voxels as half (:func:`unbiased_measure`)."""
+        return unbiased_measure(self.reachable) * self.voxel_volume
 
     def dexterous_volume(self, threshold: float = 1.0) -> float:
-        """Volume of the voxels reaching at least ``threshold`` of the orientation set (1.0: all of it)."""
-        return float((self.dexterity >= threshold - 1e-9).sum()) * self.voxel_volume
+        """Volume (m³) of the voxels reaching at least ``threshold`` of the orientation set (1.0: all of it)."""
+        return unbiased_measure(self.dexterity >= threshold - 1e-9) * self.voxel_volume
 
     @property
     def working_area(self) -> float | None:
-        """Planar chains: the working area (m²), else None."""
+        """Planar chains: the working area (m²), unbiased like :attr:`volume`; else None."""
         if self.area_grid is None:
             return None
-        return float(self.area_grid.sum()) * self.resolution ** 2
+        return unbiased_measure(self.area_grid) * self.resolution ** 2
 
     def centres(self, mask) -> np.ndarray:
         """Centres (M, 3) in m of the voxels selected by the bool grid ``mask``."""
@@ -126,13 +126,37 @@ class Workspace:
         return self.origin + idx * self.resolution
 
     def centroid(self, dexterous: bool = True) -> np.ndarray:
-        """Centroid (3,) in m of the dexterous (or reachable) voxels; the origin when there are none."""
+        """[W2] A central point (3,) in m, base frame, that lies in the dexterous (or reachable) workspace.
+
+        The centroid of its voxels (of the working area's cells for planar chains) when that lies
+        inside; otherwise (a ring around the base axis, say) the voxel deepest inside, farthest
+        from the boundary. The origin when the model is empty.
+        """
+        if self.planar and self.area_grid is not None and self.area_grid.any():
+            from scipy import ndimage
+
+            idx = np.argwhere(self.area_grid)
+            uv = self.area_origin[:2] + idx.mean(axis=0) * self.resolution
+            k = np.rint((uv - self.area_origin[:2]) / self.resolution).astype(int)
+            if not self.area_grid[tuple(k)]:
+                depth = ndimage.distance_transform_edt(self.area_grid)
+                uv = self.area_origin[:2] + np.array(np.unravel_index(np.argmax(depth), depth.shape)) * self.resolution
+            e1 = any_perpendicular(self.plane_axis)
+            e2 = np.cross(self.plane_axis, e1)
+            return uv[0] * e1 + uv[1] * e2 + self.area_origin[2] * np.asarray(self.plane_axis)
         mask = self.dexterity >= 1.0 - 1e-9 if dexterous else self.reachable
         if not mask.any():
             mask = self.reachable
         if not mask.any():
             return np.zeros(3)
-        return self.centres(mask).mean(axis=0)
+        c = self.centres(mask).mean(axis=0)
+        k = np.rint((c - self.origin) / self.resolution).astype(int)
+        if np.all((k >= 0) & (k < np.array(mask.shape))) and mask[tuple(k)]:
+            return c
+        from scipy import ndimage
+
+        depth = ndimage.distance_transform_edt(mask)
+        return self.origin + np.array(np.unravel_index(np.argmax(depth), depth.shape)) * self.resolution
 
     # -- queries ---------------------------------------------------------------- #
 
@@ -303,6 +327,25 @@ def planar_axis(chain: K.Chain):
             return None
     return w if S.revolute.any() else None
 
+
+
+def unbiased_measure(mask) -> float:
+    """Cells of a bool grid (2-D or 3-D) counted so that the voxel size does not bias the measure: the
+    count minus half the boundary faces.
+
+    A cell is marked when a sample of the region falls in it, so the marked cells cover the
+    region dilated by one cell: the count exceeds the true measure by the boundary length
+    (area) times the cell's mean half-width, (2/π)·res in 2-D ((3/4)·res in 3-D). The staircase
+    boundary of the marked cells has (4/π) (3/2 in 3-D) times the true boundary's length
+    (area), on average over orientations; both together make the bias exactly half the number
+    of boundary faces, which is subtracted.
+    """
+    m = np.asarray(mask, dtype=bool)
+    if not m.any():
+        return 0.0
+    padded = np.pad(m, 1)
+    faces = sum(int(np.count_nonzero(np.diff(padded, axis=k))) for k in range(m.ndim))
+    return float(m.sum()) - faces / 2.0
 
 
 def any_perpendicular(w) -> np.ndarray:

@@ -125,6 +125,7 @@ def plan_text(pl) -> str:
                 "{" + ", ".join(p.made(a, b)) + "}" for a, b in sq))
     lines.append("")
     lines.append(f"best assembly tree: cost {fmt(pl.best_tree_cost, 2)}")
+    lines += ["  " + line for line in _tree_lines(p, pl.best_tree)]
     if pl.lower_bound is not None:
         lines.append(f"  lower bound {fmt(pl.lower_bound, 2)} (gap {fmt(pl.best_tree_cost - pl.lower_bound, 2)})")
     s = pl.schedule
@@ -172,12 +173,21 @@ def graph(pl, which: str):
         def lab(s):
             return " ".join(_set(p, B) for B in s)
 
-        for s in sg.on_paths:
-            G.add_node(lab(s), label=lab(s), blocks=len(s))
+        on = set(sg.on_paths)
+        best = set()
+        if pl.sequences:
+            state = tuple(sorted(1 << i for i in range(p.n)))
+            for a, b in pl.sequences[0][1]:
+                nxt = tuple(sorted([x for x in state if x not in (a, b)] + [a | b]))
+                best.add((lab(state), lab(nxt)))
+                state = nxt
+        for s in sg.states:
+            G.add_node(lab(s), label=lab(s), blocks=len(s), dead=s not in on)
         for s, outs in sg.edges.items():
             for t, (a, b) in outs:
                 made = ",".join(p.made(a, b))
-                G.add_edge(lab(t), lab(s), label=made)  # assembly direction: from parts towards the product
+                # assembly direction: from the parts towards the product
+                G.add_edge(lab(t), lab(s), label=made, best=(lab(t), lab(s)) in best)
         return G
     if which == "andor":
         g = pl.and_or
@@ -185,18 +195,43 @@ def graph(pl, which: str):
             raise ValueError("the AND/OR graph was not built explicitly (too large, or vectorised)")
         G = nx.DiGraph(name=f"{p.name}: AND/OR graph")
         nodes = g.all_nodes
+        in_best = {t.node for t in _tree_nodes(pl.best_tree)}
+        best_arcs = {(t.node, t.left.node, t.right.node) for t in _tree_nodes(pl.best_tree) if t.left is not None}
         for m in nodes:
-            G.add_node(_set(p, m), label=_set(p, m), kind="subassembly", size=bin(m).count("1"))
+            G.add_node(_set(p, m), label=_set(p, m), kind="subassembly", size=bin(m).count("1"), best=m in in_best)
         for S, arcs in g.arcs.items():
             for k, (a, b) in enumerate(arcs):
                 h = f"{_set(p, S)}#{k + 1}"
                 made = ",".join(p.made(a, b))
-                G.add_node(h, label=made, kind="hyperarc", size=bin(S).count("1") - 0.5)
+                G.add_node(h, label=made, kind="hyperarc", size=bin(S).count("1") - 0.5,
+                           best=(S, a, b) in best_arcs or (S, b, a) in best_arcs)
                 G.add_edge(_set(p, S), h)
                 G.add_edge(h, _set(p, a))
                 G.add_edge(h, _set(p, b))
         return G
     raise ValueError(f"unknown graph {which!r}")
+
+
+def _tree_lines(p, tree, prefix: str = "", last: bool = True, root: bool = True) -> list[str]:
+    """The tree drawn with box characters: each subassembly, the connections its task makes, its two halves."""
+    head = "" if root else prefix + ("└─ " if last else "├─ ")
+    made = f"  (joins by {', '.join(p.made(tree.left.node, tree.right.node))})" if tree.left is not None else ""
+    out = [head + _set(p, tree.node) + made]
+    if tree.left is not None:
+        child = "" if root else prefix + ("   " if last else "│  ")
+        out += _tree_lines(p, tree.left, child, False, False)
+        out += _tree_lines(p, tree.right, child, True, False)
+    return out
+
+
+def _tree_nodes(tree):
+    out, stack = [], [tree]
+    while stack:
+        t = stack.pop()
+        out.append(t)
+        if t.left is not None:
+            stack += [t.left, t.right]
+    return out
 
 
 def export(G, fmt_: str) -> str:
@@ -249,12 +284,33 @@ def figure(G, which: str):
         for lvl, (k, ns) in enumerate(sorted(layers.items(), reverse=(which == "andor"))):
             for i, n in enumerate(sorted(ns)):
                 pos[n] = ((i + 1) / (len(ns) + 1), -lvl)
-        colours = ["#fdae6b" if G.nodes[n].get("kind") == "hyperarc" else "#9ecae1" for n in G.nodes]
-        sizes = [40 if G.nodes[n].get("kind") == "hyperarc" else 500 for n in G.nodes]
-        nx.draw_networkx_nodes(G, pos, ax=ax, node_color=colours, node_size=sizes)
-        nx.draw_networkx_edges(G, pos, ax=ax, arrows=G.is_directed(), arrowsize=8, width=0.6, alpha=0.6)
-        labels = {n: G.nodes[n].get("label", n) for n in G.nodes if G.nodes[n].get("kind") != "hyperarc"}
-        nx.draw_networkx_labels(G, pos, labels, ax=ax, font_size=6)
+        from matplotlib.patches import Patch
+
+        best_edges = [(u, v) for u, v, d in G.edges(data=True)
+                      if d.get("best") or (G.nodes[u].get("best") and G.nodes[v].get("best"))]
+        other = [e for e in G.edges if e not in set(best_edges)]
+        nx.draw_networkx_edges(G, pos, edgelist=other, ax=ax, arrows=G.is_directed(), arrowsize=8, width=0.6,
+                               alpha=0.5, node_size=900)
+        nx.draw_networkx_edges(G, pos, edgelist=best_edges, ax=ax, arrows=G.is_directed(), arrowsize=10, width=2.2,
+                               edge_color="#d62728", node_size=900)
+        junctions = [n for n in G.nodes if G.nodes[n].get("kind") == "hyperarc"]
+        nx.draw_networkx_nodes(G, pos, nodelist=junctions, ax=ax, node_color="#fd8d3c", node_size=30, node_shape="s")
+        for n in G.nodes:  # labels inside their node boxes
+            d = G.nodes[n]
+            if d.get("kind") == "hyperarc":
+                continue
+            fc = "#fcbba1" if d.get("dead") else ("#fee0d2" if d.get("best") else "#deebf7")
+            ax.text(*pos[n], d.get("label", n), ha="center", va="center", fontsize=6, zorder=3,
+                    bbox=dict(boxstyle="round,pad=0.3", fc=fc, ec="#d62728" if d.get("best") else "#6baed6"))
+        handles = [Patch(fc="#deebf7", ec="#6baed6", label="assembly state" if which == "directed" else "subassembly")]
+        if which == "directed":
+            handles += [Patch(fc="#fcbba1", ec="#6baed6", label="dead end: can be built, never completed"),
+                        Patch(fc="white", ec="#d62728", label="best sequence")]
+        else:
+            handles += [Patch(fc="#fd8d3c", label="AND junction: one split (a task), its edges lead to both halves"),
+                        Patch(fc="#fee0d2", ec="#d62728", label="best assembly tree")]
+        ax.legend(handles=handles, loc="lower center", bbox_to_anchor=(0.5, -0.08), ncol=len(handles), fontsize=7,
+                  frameon=False)
     ax.set_title(G.graph.get("name", which))
     ax.axis("off")
     fig.tight_layout()
