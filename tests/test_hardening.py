@@ -383,3 +383,20 @@ def test_one_cycle_still_writes_a_marked_report(run, tmp_path):
 
     text = "".join(p.extract_text() for p in PdfReader(pdf).pages)
     assert "not computable" in text and "PASS" not in text.split("Method")[0]
+
+
+def test_schema_and_reference_errors_in_one_run(run, tmp_path):
+    p = _write(tmp_path, "c.yaml", "robots:\n  - name: r1\n    model: ur5e\n    payload: lots\n"
+               "tasks:\n  - {name: t, robot: r2, to: nowhere}\n")
+    r = run("validate", p)
+    assert r.exit_code == 1 and "CP010" in r.output and "unknown robot `r2`" in r.output
+    assert "did you mean `r1`" in r.output and "unknown frame `nowhere`" in r.output
+
+
+def test_unit_slips_are_warned(run, tmp_path):
+    p = _write(tmp_path, "c.yaml", "robots:\n  - name: r\n    model: ur5e\n    base: {xyz: [0.8, 0, 0.5]}\n"
+               "    tool: {tcp: {xyz: [0, 0, 0.15]}}\n")
+    r = run("validate", p)
+    assert r.output.count("CP129") == 2 and "were metres meant" in r.output and r.exit_code == 0
+    r = run("fk", CELLS / "dual_arm_conveyor.yaml", "--robot", "left", "--joints", "0,-1.57,1.57,-1.57,-1.57,0")
+    assert "look like radians" in r.output and "--units rad" in r.output

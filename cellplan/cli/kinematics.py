@@ -32,6 +32,11 @@ def fk(cell_file, robot, joints, units, as_json):
     if len(joints) != kin.dof:
         raise UsageError(f"robot `{r.name}` has {kin.dof} joints, --joints gave {len(joints)} values")
     length = cell.cell.units.length
+    rev = [v for v, t in zip(joints, kin.chain.kinds) if t == "R"]
+    if units == "deg" and rev and all(abs(v) <= 2 * math.pi for v in rev) and any(
+            abs(v) > 0.3 and abs(v - round(v)) > 1e-9 for v in rev):
+        click.echo("cellplan: warning: the joint values look like radians (all within ±2π, not whole degrees); "
+                   "they are read as degrees: add --units rad if radians were meant", err=True)
     q = [U.parse_quantity(v, "angle" if t == "R" else "length", U.defaults_for(length, units))
          for v, t in zip(joints, kin.chain.kinds)]
     result = poses.fk_result(forward(kin, q))

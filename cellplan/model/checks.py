@@ -156,6 +156,33 @@ def _frames(cell: S.Cell, rep: Report):
                 reported_cycle = True
 
 
+def _metres_in_mm(cell: S.Cell, rep: Report):
+    """CP129: lengths that look like metres written in a mm file (a robot base at 0.8, a TCP at 0.15)."""
+    if cell.cell.units.length != "mm":
+        return
+
+    def small(xyz) -> bool:
+        m = max((abs(v) for v in xyz), default=0.0)
+        return 0.0 < m < 0.005  # every coordinate under 5 mm, one of them not zero
+
+    hint = "lengths are in mm in this file: write 800 (or \"0.8 m\") for 0.8 m"
+    for i, r in enumerate(cell.robots):
+        if small(r.base.xyz):
+            rep.add(W, "CP129", f"robot `{r.name}` stands {max(abs(v) for v in r.base.xyz) * 1e3:.3g} mm from its "
+                    "frame's origin: were metres meant?", ("robots", i, "base", "xyz"), hint)
+        if r.tool.tcp is not None and small(r.tool.tcp.xyz):
+            rep.add(W, "CP129", f"robot `{r.name}`: its TCP is {max(abs(v) for v in r.tool.tcp.xyz) * 1e3:.3g} mm from "
+                    "the flange: were metres meant?", ("robots", i, "tool", "tcp", "xyz"), hint)
+    for i, g in enumerate(cell.grippers):
+        if small(g.tcp.xyz):
+            rep.add(W, "CP129", f"gripper `{g.name}`: its TCP is {max(abs(v) for v in g.tcp.xyz) * 1e3:.3g} mm from the "
+                    "flange: were metres meant?", ("grippers", i, "tcp", "xyz"), hint)
+    pts = [t for t in cell.targets if any(t.xyz)]
+    if pts and all(small(t.xyz) for t in pts):
+        rep.add(W, "CP129", "every target lies within 5 mm of its frame's origin: were metres meant?",
+                ("targets", 0, "xyz"), hint)
+
+
 def _programs(cell: S.Cell, rep: Report):
     """CP102: every frame a program moves to exists; every `wait` is a signal some program sets, or a station."""
     table = F.frame_table(cell)
@@ -175,6 +202,7 @@ def _programs(cell: S.Cell, rep: Report):
 
 def _robots(cell: S.Cell, rep: Report):
     _programs(cell, rep)
+    _metres_in_mm(cell, rep)
     gripper_names = [g.name for g in cell.grippers]
     for i, r in enumerate(cell.robots):
         base = ("robots", i)

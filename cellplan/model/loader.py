@@ -366,7 +366,12 @@ def _validate(doc: yamlio.Document) -> LoadResult:
     try:
         cell = S.Cell.model_validate(doc.data, context=ctx)
     except ValidationError as exc:
-        findings.extend(_schema_findings(exc, doc, S.Cell))
+        from .rawchecks import raw_reference_findings
+
+        schema = _schema_findings(exc, doc, S.Cell)
+        findings.extend(schema)
+        at = {(f.line, f.column) for f in schema}
+        findings.extend(f for f in raw_reference_findings(doc) if (f.line, f.column) not in at)
         findings.sort(key=lambda f: (f.line or 0, f.column or 0))
         return LoadResult(doc.path, None, findings, doc)
     cell = _apply_templates(cell, doc, ctx, findings)
