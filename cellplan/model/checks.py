@@ -7,7 +7,6 @@ on the SI model and locate their findings through the YAML document.
 from __future__ import annotations
 
 import difflib
-import graphlib
 import math
 import os
 
@@ -15,6 +14,7 @@ from ..errors import Finding, Severity
 from .. import yamlio
 from . import frames as F
 from . import schema as S
+from .checks_products import check_products
 
 E, W, I = Severity.ERROR, Severity.WARNING, Severity.INFO
 
@@ -52,7 +52,7 @@ def check_cell(cell: S.Cell, doc: yamlio.Document) -> list[Finding]:
     _feeders(cell, rep)
     _conveyors(cell, rep)
     _safety(cell, rep)
-    _products(cell, rep)
+    check_products(cell, rep)
     _targets(cell, rep)
     _tasks(cell, rep)
     _shapes(cell, rep)
@@ -420,76 +420,6 @@ def _safety(cell: S.Cell, rep: Report):
             continue
         if lc.protects is not None and lc.protects not in robots and lc.protects not in zones:
             rep.unknown("robot or zone", lc.protects, robots + list(zones), loc + ("protects",))
-
-
-def _products(cell: S.Cell, rep: Report):
-    for i, p in enumerate(cell.products):
-        loc = ("products", i)
-        names = list(p.part_names)
-        seen = set()
-        for k, n in enumerate(names):
-            if n in seen:
-                rep.add(E, "CP103", f"duplicate part `{n}` in product `{p.name}`", loc + ("parts", k))
-            seen.add(n)
-        conn_names = []
-        pairs = set()
-        for k, c in enumerate(p.connections):
-            conn_names.append(p.connection_name(k))
-            a, b = c.parts
-            for j, part in enumerate(c.parts):
-                if part not in names:
-                    rep.unknown("part", part, names, loc + ("connections", k, "parts", j))
-            if a == b:
-                rep.add(E, "CP122", f"connection {p.connection_name(k)} joins `{a}` to itself",
-                        loc + ("connections", k, "parts"))
-            key = frozenset((a, b))
-            if key in pairs and a != b:
-                rep.add(W, "CP122", f"a second connection between `{a}` and `{b}`", loc + ("connections", k, "parts"),
-                        "merge them into one connection")
-            pairs.add(key)
-        if len(set(conn_names)) != len(conn_names):
-            dup = sorted({n for n in conn_names if conn_names.count(n) > 1})
-            rep.add(E, "CP103", f"duplicate connection names: {', '.join(dup)}", loc + ("connections",))
-        comps = _components(names, [c.parts for c in p.connections])
-        if len(comps) > 1:
-            rep.add(W, "CP123", f"product `{p.name}` falls apart: its connections join "
-                    + " | ".join(", ".join(c) for c in comps), loc + ("connections",),
-                    "add the missing connections, or split the product")
-        for k, b in enumerate(p.blocking):
-            for j, part in enumerate(b.parts):
-                if part not in names:
-                    rep.unknown("part", part, names, loc + ("blocking", k, "parts", j))
-        for k, pr in enumerate(p.precedence):
-            for side in ("before", "after"):
-                ref = getattr(pr, side)
-                if ref not in conn_names:
-                    rep.unknown("connection", ref, conn_names, loc + ("precedence", k, side))
-        if p.precedence:
-            order = graphlib.TopologicalSorter()
-            for pr in p.precedence:
-                order.add(pr.after, pr.before)
-            try:
-                order.prepare()
-            except graphlib.CycleError as exc:
-                cycle = exc.args[1]
-                rep.add(E, "CP105", "precedence constraints form a cycle: " + " -> ".join(reversed(cycle)),
-                        loc + ("precedence",))
-
-
-def _components(nodes, edges) -> list[list[str]]:
-    """Connected components of a small undirected graph (parts and connections)."""
-    comp = {n: {n} for n in nodes}
-    for a, b in edges:
-        if a in comp and b in comp and comp[a] is not comp[b]:
-            merged = comp[a] | comp[b]
-            for n in merged:
-                comp[n] = merged
-    seen, out = set(), []
-    for n in nodes:
-        if id(comp[n]) not in seen:
-            seen.add(id(comp[n]))
-            out.append(sorted(comp[n], key=list(nodes).index))
-    return out
 
 
 def _targets(cell: S.Cell, rep: Report):
