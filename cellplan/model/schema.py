@@ -12,13 +12,11 @@ speeds in m/s, masses in kg, rates in parts/s.
 
 from typing import Literal
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validator, model_validator
+from pydantic import Field, ValidationInfo, field_validator, model_validator
 
 from .types import (
     Acceleration,
     Angle,
-    AngularAcceleration,
-    AngularSpeed,
     Direction,
     FilePath,
     Force,
@@ -26,7 +24,6 @@ from .types import (
     Length,
     Mass,
     Power,
-    Rate,
     Ratio,
     RawQuantity,
     Speed,

@@ -2,28 +2,12 @@
 
 from typing import Literal
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validator, model_validator
+from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from .types import (
-    Acceleration,
     Angle,
-    AngularAcceleration,
-    AngularSpeed,
-    Direction,
     FilePath,
-    Force,
-    Inertia,
     Length,
-    Mass,
-    Power,
-    Rate,
-    Ratio,
-    RawQuantity,
-    Speed,
-    Temperature,
-    Time,
-    Torque,
-    convert_raw,
 )
 
 Name = str
