@@ -174,7 +174,7 @@ def test_bad_data_is_named_with_rows(run, tmp_path):
     good = "".join(f"pose,P1,{c},0,{1 + c * 1e-4},2,3\n" for c in range(1, 6))
     # fewer cycles than the standard asks: warns, still computes, marks the report
     r = run("iso9283", "evaluate", _csv(tmp_path, head + good), "--json")
-    assert r.exit_code == 0 and "5 cycles, ISO 9283 asks 30" in json.loads(r.output)["warnings"][0]
+    assert r.exit_code == 0 and "5 cycles, ISO 9283 asks 30" in json.loads(r.stdout)["warnings"][0]
     cases = {
         "nan": (head + good + "pose,P1,6,0,nan,2,3\n", "nan.csv:7:5: error[CP210]: row 7: `x_mm` = 'nan' is not finite"),
         "missing": ("test,pose,cycle,x_mm,y_mm\n" + "pose,P1,1,1,2\n", "missing column(s): z"),

@@ -8,7 +8,8 @@ from pathlib import Path
 
 import click
 
-from ..errors import EXIT_OK, EXIT_PROBLEMS, InputError
+from .. import __version__
+from ..errors import EXIT_OK, EXIT_PROBLEMS, InputError, UsageError
 from . import cli
 from .common import Length, Numbers, command, emit_json, load, pick_robot, read_yaml_mapping, workspace_model
 
@@ -86,9 +87,14 @@ def iso9283_plan(cell_file, robot, centre, rpy, csv_file, as_json):
 @click.option("--tester", help="Tester's name (title block).")
 @click.option("--witness", help="Witness's name (title block).")
 @click.option("--date", help="Test date (title block; none by default, for reproducible PDFs).")
+@click.option("--tracker-frame", "tracker_frame", type=click.Path(dir_okay=False),
+              help="YAML: the tracker frame in the robot base frame (matrix_m, or xyz_mm and rpy_deg).")
+@click.option("--registration", type=click.Path(dir_okay=False),
+              help="CSV of a separate registration set: x_mm,y_mm,z_mm (base) and tx_mm,ty_mm,tz_mm (tracker).")
 @click.option("--json", "as_json", is_flag=True, help="Print JSON.")
 @command
-def iso9283_evaluate(measurements, commands_file, spec_file, pdf_file, template, tester, witness, date, as_json):
+def iso9283_evaluate(measurements, commands_file, spec_file, pdf_file, template, tester, witness, date, tracker_frame,
+                     registration, as_json):
     """Pose accuracy and repeatability, distance, stabilisation, drift from tracker measurements."""
     import json as _json
 
@@ -141,28 +147,104 @@ def iso9283_evaluate(measurements, commands_file, spec_file, pdf_file, template,
         raise InputError(f"{measurements}: {len(errors)} problem(s) in the data", errors)
     if not m.rows:
         raise InputError(f"{measurements}: no measurements")
-    res = evaluate(m, commands, spec)
-    if pdf_file:
-        from ..render.pdf import iso9283_pdf
+    from ..iso import registration as REG
 
+    H, how = None, None
+    if tracker_frame and registration:
+        raise UsageError("give --tracker-frame or --registration, not both")
+    if tracker_frame:
+        try:
+            H = REG.read_transform(read_yaml_mapping(tracker_frame, "tracker frame").data)
+        except (ValueError, TypeError) as exc:
+            raise InputError(f"{tracker_frame}: not a transform ({exc})") from None
+        how = f"tracker frame from {os.path.basename(tracker_frame)}"
+    if registration:
+        H, rms = _registration(registration)
+        how = f"tracker frame fitted to {os.path.basename(registration)} (RMS residual {rms * 1e3:.3f} mm)"
+        click.echo(f"cellplan: registration: {how}", err=True)
+    if H is not None:
+        m = REG.transformed(m, H)
+    slips = REG.sanity(m, commands, measurements, commands_file)
+    for f in slips:
+        if f.severity is not Severity.ERROR:
+            click.echo(f.text(), err=True)
+    if any(f.severity is Severity.ERROR for f in slips):
+        raise InputError(f"{measurements}: the data and the commands do not fit (listed below)",
+                         [f for f in slips if f.severity is Severity.ERROR])
+    results = []
+    for cond in m.conditions:
+        label = f"load {cond[0]:g} %, velocity {cond[1]:g} %"
+        results.append((label, cond, evaluate(m.only(cond), commands, spec)))
+    if pdf_file:
+        from ..render.pdf_iso9283 import iso9283_pdf
+
+        inputs = [(os.path.basename(p), _sha256(p)) for p in (measurements, commands_file, spec_file, tracker_frame,
+                                                                registration) if p]
         info = {"cell": spec.get("cell"), "robot": spec.get("robot") or (plan or {}).get("robot"),
                 "serial": spec.get("serial_number"), "date": date or spec.get("date"),
                 "tester": tester or spec.get("tester"), "witness": witness or spec.get("witness"),
-                "measurements": measurements.replace("\\", "/").rsplit("/", 1)[-1],
-                "instrument": spec.get("instrument"), "conditions": spec.get("conditions")}
+                "instrument": spec.get("instrument"), "conditions": spec.get("conditions"),
+                "temperature": spec.get("temperature"), "warm_up": spec.get("warm_up"), "version": __version__,
+                "inputs": inputs, "frame": how}
         corners = None
         if plan is not None:
             try:
                 corners = cube_corners([float(v) for v in plan["centre_mm"]], float(plan["edge_mm"]))
             except (KeyError, TypeError, ValueError):
                 corners = None
-        write_atomic(pdf_file, iso9283_pdf(res, info, commands, plan, _template(template), corners))
-    out = iso_json(res)
+        write_atomic(pdf_file, iso9283_pdf([(label, res) for label, _, res in results], info, commands, plan,
+                                           _template(template), corners))
+    out = iso_json(results[0][2])
+    out["conditions"] = [dict(iso_json(res), load_pct=c[0], velocity_pct=c[1]) for _, c, res in results]
+    out["all_conditions_pass"] = all(res["verdict"].passed for _, _, res in results)
     if as_json:
         emit_json(out)
     else:
-        click.echo(iso_text(out))
-    return EXIT_OK if res["verdict"].passed else EXIT_PROBLEMS
+        for label, _, res in results:
+            if len(results) > 1:
+                click.echo(f"== {label}")
+            click.echo(iso_text(iso_json(res)))
+    return EXIT_OK if out["all_conditions_pass"] else EXIT_PROBLEMS
+
+
+def _sha256(path: str) -> str:
+    import hashlib
+
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for chunk in iter(lambda: fh.read(1 << 20), b""):
+            h.update(chunk)
+    return h.hexdigest()
+
+
+def _registration(path: str):
+    """(H, RMS residual m) fitted to a registration CSV of base-frame and tracker-frame positions."""
+    import numpy as np
+
+    from ..io import csv_rows, read_text_table
+    from ..iso.registration import fit_rigid
+
+    header, rows, error = csv_rows(read_text_table(path, "registration file"))
+    need = ["x_mm", "y_mm", "z_mm", "tx_mm", "ty_mm", "tz_mm"]
+    if error or any(h not in header for h in need):
+        raise InputError(f"{path}:1:1: a registration file has the columns " + ",".join(need))
+    pts = []
+    for n, raw in rows:
+        try:
+            pts.append([float(raw[header.index(h)].replace(",", ".")) * 1e-3 for h in need])
+        except (IndexError, ValueError):
+            raise InputError(f"{path}:{n}:1: row {n} needs six numbers (mm)") from None
+    P = np.array(pts)
+    if not np.all(np.isfinite(P)):
+        raise InputError(f"{path}: registration values must be finite")
+    try:
+        H, rms = fit_rigid(P[:, 3:], P[:, :3])
+    except ValueError as exc:
+        raise InputError(f"{path}: {exc}") from None
+    if rms > 0.5e-3:
+        raise InputError(f"{path}: the registration fits with an RMS residual of {rms * 1e3:.3f} mm (over 0.5 mm): "
+                         "check the point pairs")
+    return H, rms
 
 
 @cli.group()

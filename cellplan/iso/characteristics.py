@@ -83,8 +83,9 @@ def stabilization(t, xyz, band: float, reference=None) -> dict:
 
 def drift(t, xyz, angles=None, window: int = 30) -> dict:
     """[I7] Drift over the test: AP and RP of the first ``window`` and the last ``window`` measurements
-    at P4. Accuracy drift |AP(0) - AP(T)| is computed between the barycentres (command-free); repeatability
-    drift RP(0) - RP(T)."""
+    at P4. One convention for both: a drift is a magnitude, |AP(0) − AP(T)| (between the barycentres,
+    command-free) and |RP(0) − RP(T)|, which the verdict compares with the spec; ``RP_change`` keeps the
+    sign (RP(T) − RP(0): positive when the repeatability got worse)."""
     t = np.asarray(t, dtype=float)
     p = np.asarray(xyz, dtype=float)
     order = np.argsort(t)
@@ -92,9 +93,9 @@ def drift(t, xyz, angles=None, window: int = 30) -> dict:
     w = max(2, min(window, len(p) // 2))
     first, last = p[:w], p[-w:]
     g0, g1 = first.mean(axis=0), last.mean(axis=0)
-    out = {"dAP": float(np.linalg.norm(g1 - g0)), "dRP": position_repeatability(first)["RP"]
-           - position_repeatability(last)["RP"], "duration_s": float(t[-1] - t[0]), "window": w,
-           "barycentre_start": g0, "barycentre_end": g1}
+    rp0, rp1 = position_repeatability(first)["RP"], position_repeatability(last)["RP"]
+    out = {"dAP": float(np.linalg.norm(g1 - g0)), "dRP": abs(rp1 - rp0), "RP_change": rp1 - rp0,
+           "duration_s": float(t[-1] - t[0]), "window": w, "barycentre_start": g0, "barycentre_end": g1}
     if angles is not None:
         a = np.asarray(angles, dtype=float)[order]
         d = wrap_angle(a[-w:] - a[0]).mean(axis=0) - wrap_angle(a[:w] - a[0]).mean(axis=0)

@@ -231,7 +231,8 @@ def evaluate(m: Measurements, commands: dict | None, spec: dict | None = None) -
 SPEC_NUMBERS = ("RP_mm", "AP_mm", "RPa_deg", "RPb_deg", "RPc_deg", "RPori_deg", "APa_deg", "APb_deg", "APc_deg",
                 "APori_deg", "AD_mm", "RD_mm", "stabilization_band_mm", "stabilization_time_s", "overshoot_mm",
                 "dAP_mm", "dRP_mm", "vAP_mm", "AT_mm", "RT_mm")
-SPEC_TEXT = ("cell", "robot", "serial_number", "date", "tester", "witness", "instrument", "conditions")
+SPEC_TEXT = ("cell", "robot", "serial_number", "date", "tester", "witness", "instrument", "conditions", "temperature",
+             "warm_up")
 
 
 def check_spec(spec: dict) -> list[tuple[str, str]]:

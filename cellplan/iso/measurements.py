@@ -40,6 +40,12 @@ class Measurements:
         return [r for r in self.rows if r["test"] == test and (pose is None or r["pose"] == pose)
                 and (condition is None or (r["load_pct"], r["velocity_pct"]) == condition)]
 
+    def only(self, condition) -> "Measurements":
+        """The rows of one (load %, velocity %) condition."""
+        from dataclasses import replace
+
+        return replace(self, rows=[r for r in self.rows if (r["load_pct"], r["velocity_pct"]) == condition])
+
     @property
     def conditions(self) -> list[tuple[float, float]]:
         """The (load %, velocity %) conditions in the file, rated (100, 100) first."""

@@ -185,10 +185,13 @@ def cluster_figure(res: dict, commands: dict | None):
             ax.set_ylabel(f"{lab} − {lab}̄ (µm)", fontsize=7)
             ax.tick_params(labelsize=6)
             if row == 0:
-                ax.set_title(name, fontsize=9)
-            ax.legend(fontsize=5, loc="upper right")
+                ax.set_title(name + (f"  RP {r['RP'] * 1e3:.4f} mm" if r.get("RP") is not None else ""), fontsize=8)
+    # one legend below the panels: none covers a repeatability circle
+    h, labels = axes[0][0].get_legend_handles_labels()
+    labels = [("RP circle" if lab.startswith("RP ") else lab) for lab in labels]
+    fig.legend(h, labels, loc="lower center", ncol=len(labels), fontsize=7, frameon=False)
     fig.suptitle("attained positions around their barycentre, RP circle", fontsize=9)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.06, 1, 1))
     return fig
 
 

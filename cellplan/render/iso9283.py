@@ -30,7 +30,8 @@ def iso_json(res: dict) -> dict:
         out["overshoot"] = {k: {"overshoot_mm": r(v["overshoot"], mm)} for k, v in res["stabilization"].items()}
     if "drift" in res:
         d = res["drift"]
-        out["drift"] = {"dAP_mm": r(d["dAP"], mm), "dRP_mm": r(d["dRP"], mm), "duration_h": round(d["duration_s"] / 3600, 4),
+        out["drift"] = {"dAP_mm": r(d["dAP"], mm), "dRP_mm": r(d["dRP"], mm), "RP_change_mm": r(d["RP_change"], mm),
+                        "duration_h": round(d["duration_s"] / 3600, 4),
                         "window": d["window"]} | {f"{k}_deg": r(d[k], deg) for k in ("dAPa", "dAPb", "dAPc") if k in d}
     if "multidirectional" in res:
         out["multidirectional"] = {k: {"vAP_mm": r(v["vAP"], mm), "directions": v["directions"]}
@@ -66,7 +67,9 @@ def iso_text(out: dict) -> str:
                                                    for k, v in out["stabilization"].items()))
     if "drift" in out:
         d = out["drift"]
-        lines.append(f"drift over {d['duration_h']:.2f} h: AP {f(d['dAP_mm'])} mm, RP {f(d['dRP_mm'])} mm")
+        lines.append(f"drift over {d['duration_h']:.2f} h: AP {f(d['dAP_mm'])} mm, RP {f(d['dRP_mm'])} mm "
+                     f"(|value at start − value at end|; RP {'grew' if d['RP_change_mm'] > 0 else 'shrank'} by "
+                     f"{abs(d['RP_change_mm']):.4f} mm)")
     for w in out["warnings"]:
         lines.append(f"warning: {w}")
     v = out["verdict"]

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
 
 from .. import transforms as tf
 from .text import fmt, paint, table
