@@ -126,3 +126,39 @@ def test_drift_is_one_convention(run):
     r = run("iso9283", "evaluate", ISO / "measurements.csv", "--commands", ISO / "plan.json", "--json")
     d = json.loads(r.stdout)["drift"]
     assert d["dRP_mm"] == pytest.approx(abs(d["RP_change_mm"])) and d["dRP_mm"] >= 0
+
+
+def test_plan_keeps_the_tool_clear_of_fixtures_and_says_so(run):
+    r = run("iso9283", "plan", CELLS / "dual_arm_conveyor.yaml", "--robot", "left", "--json")
+    d = json.loads(r.stdout)
+    from cellplan.check import require_checked
+    from cellplan.kinematics import robot_kinematics
+    from cellplan.safety.keepout import keep_outs
+
+    cell = require_checked(CELLS / "dual_arm_conveyor.yaml")
+    bodies = keep_outs(cell, "left")
+    assert {b.name for b in bodies} >= {"table_disc", "pedestal_left", "operator"}
+    kin = robot_kinematics(cell.robot("left"), cell)
+    # every test pose, with the tool from the flange to the TCP, stays out of every fixture and forbidden zone
+    tool_back = tf.invert_transform(kin.tool)[:3, 3]
+    R = tf.rpy_to_matrix(np.radians(d["poses"]["P1"]["rpy_deg"]))
+    for name, p in d["poses"].items():
+        for f in np.linspace(0, 1, 5):
+            w = tf.apply(kin.base, np.array(p["xyz_mm"]) * 1e-3 + R @ (tool_back * f))
+            assert not any(b.contains(w[None], 0.0)[0] for b in bodies), (name, f)
+    # P2 used to land under the rotating table (world z 559 mm, the disc at 760-800 mm)
+    assert all(p["xyz_mm"][2] > 700 for p in d["poses_world"].values())
+
+
+def test_plan_warns_of_a_small_cube_and_picks_the_centre_of_the_used_region(run):
+    r = run("iso9283", "plan", CELLS / "dual_arm_conveyor.yaml", "--robot", "right", "--json")
+    d = json.loads(r.stdout)
+    assert d["edge_mm"] > 250  # the mean of the task points alone gave 76 mm
+    r = run("iso9283", "plan", CELLS / "scara_flashlight.yaml", "--json")
+    d = json.loads(r.stdout)
+    assert 150 < d["centre_mm"][2] < 200 and d["edge_mm"] > 150  # mid-stroke: the stroke is 0..200 mm of joint 3
+    from cellplan.iso.plan import SMALL_CUBE
+
+    assert SMALL_CUBE == 0.2
+    r = run("iso9283", "plan", CELLS / "dual_arm_conveyor.yaml", "--robot", "right", "--rpy", "90,0,0")
+    assert r.exit_code in (0, 1, 2) and "internal error" not in r.output

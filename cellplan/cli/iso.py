@@ -65,9 +65,13 @@ def iso9283_plan(cell_file, robot, centre, rpy, csv_file, as_json):
         ws, _ = workspace_model(kin.tcp_chain, W.Settings(resolution=0.02))
         return ws.centroid(dexterous=True)
 
+    from ..safety.keepout import keep_outs
+
     plan = plan_test(kin, [math.radians(v) for v in rpy], centre_world,
                      [p.pose[:3, 3] for p in task_poses(cell, r.name)], centroid,
-                     RobotReach(kin).reach_range[1])
+                     RobotReach(kin).reach_range[1], keep_outs(cell, r.name))
+    for n in plan.notes:
+        click.echo(f"cellplan: note: {n}", err=True)
     if csv_file:
         write_atomic(csv_file, RI.sequence_csv(plan))
     if as_json:

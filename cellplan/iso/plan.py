@@ -122,6 +122,8 @@ class TestPlan:
     base: np.ndarray  # (4, 4) base in the world
     plane: dict  # corners, points_m, normal, diagonal_m
     sequence: tuple  # command rows (dicts), see test_sequence
+    notes: tuple = ()  # what limited or moved the cube, and warnings (a small cube)
+    reach_edge: float | None = None  # m: the edge the robot's reach alone would allow at this centre
 
     @property
     def corners(self) -> np.ndarray:
@@ -133,14 +135,20 @@ class TestPlan:
         return self.base[:3, :3] @ np.asarray(p, dtype=float) + self.base[:3, 3]
 
 
+SMALL_CUBE = 0.2  # a test cube with an edge under this fraction of the robot's reach is small: warn
+
+
 def plan_test(kin, rpy, centre_world=None, task_points_world=(), workspace_centroid=None,
-              reach_bound: float | None = None) -> TestPlan:
+              reach_bound: float | None = None, keep_out=(), margin: float = 0.02) -> TestPlan:
     """The largest test cube (edges parallel to the base frame) for the robot ``kin`` with the tool at ``rpy``.
 
-    The centre is ``centre_world`` when given (world frame, m); else the mean of the
-    cell's task points; else ``workspace_centroid()`` (base frame). A centre out of
-    reach (and not given by the user) moves outwards from the base axis to where the
-    largest cube fits. :class:`cellplan.errors.AnalysisError` when no cube fits.
+    The centre is ``centre_world`` when given (world frame, m); else the one, near the mean of the
+    cell's task points, that gives the largest cube (the mean, or moved to the middle of the height
+    the robot reaches there, as for a SCARA's stroke); else ``workspace_centroid()`` (base frame).
+    Every corner, face point and P1-P5, with the tool from the flange to the TCP, must be reachable
+    and clear (``margin``) of the ``keep_out`` bodies (:mod:`cellplan.safety.keepout`): the cube
+    shrinks or moves, and the plan says so. A centre out of reach (not given by the user) moves
+    outwards from the base axis. :class:`cellplan.errors.AnalysisError` when no cube fits.
     """
     from .. import transforms as tf
     from ..errors import AnalysisError
@@ -149,32 +157,83 @@ def plan_test(kin, rpy, centre_world=None, task_points_world=(), workspace_centr
     chain = kin.tcp_chain
     base_inv = np.linalg.inv(kin.base)
     R = tf.rpy_to_matrix(rpy)
-    if centre_world is not None:
-        c_base, source = tf.apply(base_inv, np.asarray(centre_world, dtype=float)), "--centre"
-    elif len(task_points_world):
-        c_base = np.mean([tf.apply(base_inv, p) for p in task_points_world], axis=0)
-        source = "mean of the cell's task points"
-    else:
-        c_base, source = workspace_centroid(), "centroid of the dexterous workspace"
+    notes = []
+    extent = None  # m: the height the robot reaches above and below the centre (a SCARA's stroke)
+    tool = np.asarray(kin.tool)
+    tool_pts = [tf.invert_transform(tool)[:3, 3] * f for f in (0.0, 0.25, 0.5, 0.75, 1.0)]  # TCP→flange, TCP frame
 
-    def reachable(points, Rm):
+    def solvable(points, Rm):
         T = np.broadcast_to(np.eye(4), (len(points), 4, 4)).copy()
         T[:, :3, :3] = Rm
         T[:, :3, 3] = points
         return ik.solve_arrays(chain, T, retry=False, seeds=8, iterations=100).success
 
-    edge = largest_cube(reachable, c_base, R, edge_max=2.0)
+    def clear(points, Rm):
+        if not keep_out:
+            return np.ones(len(points), bool)
+        ok = np.ones(len(points), bool)
+        for t in tool_pts:
+            world = tf.apply(kin.base, np.asarray(points) + np.asarray(Rm) @ t)
+            for b in keep_out:
+                ok &= ~b.contains(world, margin)
+        return ok
+
+    def reachable(points, Rm):
+        return solvable(points, Rm) & clear(points, Rm)
+
     if reach_bound is None or not math.isfinite(reach_bound):
         reach_bound = kin.tcp_chain.reach_bound()
+    if centre_world is not None:
+        c_base, source = tf.apply(base_inv, np.asarray(centre_world, dtype=float)), "--centre"
+        edge = largest_cube(reachable, c_base, R, edge_max=2.0)
+    elif len(task_points_world):
+        mean = np.mean([tf.apply(base_inv, p) for p in task_points_world], axis=0)
+        cands = [(mean, "mean of the cell's task points")]
+        zs = mean[2] + np.linspace(-1.0, 1.0, 81) * max(reach_bound or 1.0, 0.1)
+        col = np.array([[mean[0], mean[1], z] for z in zs])
+        ok = reachable(col, R)
+        if ok.any():
+            z_mid = 0.5 * (zs[ok].min() + zs[ok].max())
+            extent = float(zs[ok].max() - zs[ok].min())
+            cands.append((np.array([mean[0], mean[1], z_mid]), "above the cell's task points, at the middle of the "
+                          "height the robot reaches there"))
+        # the used region around the task points: a little higher, a little farther out or in
+        rho = math.hypot(mean[0], mean[1])
+        u = np.array([mean[0], mean[1], 0.0]) / rho if rho > 1e-9 else np.array([1.0, 0.0, 0.0])
+        for dz in (0.1, 0.2, 0.3):
+            for dr in (-0.1, 0.0, 0.1):
+                c = mean + np.array([0.0, 0.0, dz * reach_bound]) + u * dr * reach_bound
+                cands.append((c, f"near the cell's task points ({dz * reach_bound * 1e3:+.0f} mm in z, "
+                              f"{dr * reach_bound * 1e3:+.0f} mm radially: the largest cube there)"))
+        best = max(((largest_cube(reachable, c, R, edge_max=2.0), c, why) for c, why in cands), key=lambda x: x[0])
+        edge, c_base, source = best
+    else:
+        c_base, source = workspace_centroid(), "centroid of the dexterous workspace"
+        edge = largest_cube(reachable, c_base, R, edge_max=2.0)
     if edge <= 0 and centre_world is None and math.isfinite(reach_bound) and reach_bound > 0:
         moved, e = move_outwards(reachable, c_base, R, reach_bound)
         if e > 0:
             c_base, edge = moved, e
-            source += " (out of reach there: moved outwards from the base axis at the same height)"
+            source += " (out of reach or blocked there: moved outwards from the base axis at the same height)"
     if edge <= 0:
         raise AnalysisError(f"no test cube fits at {np.round(c_base * 1e3, 1).tolist()} mm (base frame) with the "
                             f"tool at rpy {[round(math.degrees(a), 3) for a in rpy]} deg: the centre itself is not "
-                            "reachable; give --centre or --rpy")
+                            "reachable, or the tool hits a fixture there; give --centre or --rpy")
+    reach_edge = largest_cube(solvable, c_base, R, edge_max=2.0) if keep_out else edge
+    if keep_out and reach_edge > edge + 0.002:
+        from ..safety.keepout import blocked_by
+
+        big = cube_corners(c_base, min(reach_edge, edge + 0.01))
+        pts = np.concatenate([big, np.array(list(test_points(c_base, min(reach_edge, edge + 0.01)).values()))])
+        hit = sorted({n for t in tool_pts for n in blocked_by(keep_out, tf.apply(kin.base, pts + R @ t), margin)})
+        notes.append(f"cube shrunk from {reach_edge * 1e3:.0f} mm to {edge * 1e3:.0f} mm to keep the tool "
+                     f"{margin * 1e3:.0f} mm clear of " + (", ".join(hit) if hit else "the cell's fixtures"))
+    scale = min(reach_bound, extent) if extent else reach_bound
+    if math.isfinite(scale) and edge < SMALL_CUBE * scale:
+        what = "reach" if scale == reach_bound else "reachable height there"
+        notes.append(f"small test cube: {edge * 1e3:.0f} mm is under {SMALL_CUBE:.0%} of the robot's {what} "
+                     f"({scale * 1e3:.0f} mm); ISO 9283 asks for the largest cube in the most used part of "
+                     "the workspace: check the tool orientation (--rpy) and the centre (--centre)")
     points = test_points(c_base, edge)
     return TestPlan(kin.name, c_base, source, edge, R, tuple(rpy), points, np.asarray(kin.base), plane_of(c_base, edge),
-                    tuple(test_sequence(points)))
+                    tuple(test_sequence(points)), tuple(notes), reach_edge)

@@ -107,6 +107,8 @@ def plan_json(plan) -> dict:
         "poses": {k: {"xyz_mm": _mm(p), "rpy_deg": rpy_deg} for k, p in plan.points.items()},
         "poses_world": {k: {"xyz_mm": _mm(plan.world(p))} for k, p in plan.points.items()},
         "sequence_rows": len(plan.sequence),
+        "notes": list(plan.notes),
+        "reach_edge_mm": None if plan.reach_edge is None else round(plan.reach_edge * 1e3, 3),
     }
 
 
@@ -140,6 +142,7 @@ def plan_text(plan, csv_file=None) -> str:
             for k, p in j["poses"].items()]
     lines.append(table(["pose", "base x mm", "base y mm", "base z mm", "world x mm", "world y mm", "world z mm"],
                        rows, "lrrrrrr"))
+    lines += [f"note: {n}" for n in plan.notes]
     lines.append(f"sequence: {len(plan.sequence)} command rows (pose, distance, stabilisation at 100/50/10 % velocity "
                  "and 100/10 % load; drift 8 h)" + (f", written to {csv_file}" if csv_file and csv_file != "-" else ""))
     return "\n".join(lines)

@@ -1,0 +1,101 @@
+"""Keep-out geometry of a cell: which points lie inside (or within a margin of) an obstacle or a forbidden zone.
+
+Point tests on the cell's primitives (boxes, cylinders, spheres, capsules; a mesh by its
+bounding box, which contains it), in the world frame, m. Used to keep ISO 9283 test poses
+and the tool out of the fixtures; the certified collision check of the simulation is
+another matter (docs/collision.md, later).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .. import transforms as tf
+from ..model import frames as F
+from ..model import schema as S
+
+
+@dataclass(frozen=True)
+class KeepOut:
+    """One body to stay out of: its name, kind ("obstacle" or "zone") and a point test."""
+
+    name: str
+    kind: str
+    inv: np.ndarray  # world -> body frame (4, 4)
+    shape: str  # box | cylinder | sphere | capsule | prism
+    size: tuple  # per shape: half extents / (radius, half length) / (radius,) / polygon and z range
+
+    def contains(self, points, margin: float = 0.0) -> np.ndarray:
+        """(N,) bool: points (N, 3) in m, world frame, within ``margin`` of the body."""
+        p = tf.apply(self.inv, np.atleast_2d(np.asarray(points, dtype=float)))
+        if self.shape == "box":
+            return np.all(np.abs(p) <= np.asarray(self.size) + margin, axis=1)
+        if self.shape == "cylinder":
+            r, h = self.size
+            return (np.hypot(p[:, 0], p[:, 1]) <= r + margin) & (np.abs(p[:, 2]) <= h + margin)
+        if self.shape == "sphere":
+            return np.linalg.norm(p, axis=1) <= self.size[0] + margin
+        if self.shape == "capsule":
+            r, h = self.size
+            z = np.clip(p[:, 2], -h, h)
+            return np.linalg.norm(p - np.stack([0 * z, 0 * z, z], axis=1), axis=1) <= r + margin
+        poly, (z0, z1) = self.size  # prism
+        inside = _in_polygon(p[:, :2], np.asarray(poly))
+        return inside & (p[:, 2] >= z0 - margin) & (p[:, 2] <= z1 + margin)
+
+
+def _in_polygon(xy, poly) -> np.ndarray:
+    """Even-odd rule, vectorised over points (N, 2)."""
+    x, y = xy[:, 0], xy[:, 1]
+    inside = np.zeros(len(xy), bool)
+    for (x0, y0), (x1, y1) in zip(poly, np.roll(poly, -1, axis=0)):
+        crosses = (y0 > y) != (y1 > y)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            xc = x0 + (y - y0) * (x1 - x0) / (y1 - y0)
+        inside ^= crosses & (x < xc)
+    return inside
+
+
+def keep_outs(cell: S.Cell, robot: str | None = None) -> list[KeepOut]:
+    """The obstacles and the forbidden zones (that apply to ``robot``) of a cell."""
+    table = F.frame_table(cell)
+    out = []
+    for o in cell.obstacles:
+        H = F.world_pose(cell, o.pose, table)
+        if o.kind == "box":
+            out.append(KeepOut(o.name, "obstacle", tf.invert_transform(H), "box", tuple(np.asarray(o.size) / 2)))
+        elif o.kind in ("cylinder", "capsule"):
+            out.append(KeepOut(o.name, "obstacle", tf.invert_transform(H), o.kind, (o.radius, o.length / 2)))
+        elif o.kind == "sphere":
+            out.append(KeepOut(o.name, "obstacle", tf.invert_transform(H), "sphere", (o.radius,)))
+        elif o.kind == "mesh" and o.file:
+            try:
+                from ..model import meshes
+
+                m = meshes.load(o.file)
+                m.apply_scale(o.scale * (1e-3 if o.mesh_units == "mm" else 1.0))
+                lo, hi = m.bounds
+                c = (lo + hi) / 2
+                out.append(KeepOut(o.name, "obstacle", tf.invert_transform(H @ tf.trans(c)), "box",
+                                   tuple((hi - lo) / 2)))
+            except (ValueError, OSError):
+                continue
+    for z in cell.safety.zones:
+        if z.rule != "forbidden" or (z.robots and robot not in z.robots):
+            continue
+        H = F.resolve(cell, z.relative_to, table) if z.relative_to not in (None, "world") else np.eye(4)
+        if z.box is not None:
+            lo, hi = np.asarray(z.box[0]), np.asarray(z.box[1])
+            out.append(KeepOut(z.name, "zone", tf.invert_transform(H @ tf.trans((lo + hi) / 2)), "box",
+                               tuple((hi - lo) / 2)))
+        else:
+            out.append(KeepOut(z.name, "zone", tf.invert_transform(H), "prism",
+                               (tuple(map(tuple, z.polygon)), tuple(z.z) if z.z else (0.0, 2.5))))
+    return out
+
+
+def blocked_by(bodies: list[KeepOut], points, margin: float) -> list[str]:
+    """Names of the bodies any of ``points`` (N, 3) lies in (within ``margin``)."""
+    return [b.name for b in bodies if b.contains(points, margin).any()]
