@@ -162,3 +162,43 @@ def test_plan_warns_of_a_small_cube_and_picks_the_centre_of_the_used_region(run)
     assert SMALL_CUBE == 0.2
     r = run("iso9283", "plan", CELLS / "dual_arm_conveyor.yaml", "--robot", "right", "--rpy", "90,0,0")
     assert r.exit_code in (0, 1, 2) and "internal error" not in r.output
+
+
+def test_iso9946_report_and_figures_for_a_new_user(run, tmp_path):
+    pdf = tmp_path / "r.pdf"
+    assert run("report", "iso9946", CELLS / "dual_arm_conveyor.yaml", "--robot", "left", "-o", pdf).exit_code == 0
+    from pypdf import PdfReader
+
+    pages = PdfReader(pdf).pages
+    first = pages[0].extract_text()
+    assert "Robot model" in first and "ur10e" in first
+    flat = " ".join(first.split())
+    assert "to the TCP (vac)" in flat and "mechanical interface (flange)" in flat
+    assert "Mechanical structure" in first and len(pages[0].images) >= 1  # the structure drawing on page 1
+    # a gantry's links are drawn along its axes: no diagonal between its first two axes
+    from cellplan.check import require_checked
+    from cellplan.iso.iso9946 import schematic
+    from cellplan.kinematics import robot_kinematics
+    from cellplan.render.figures import structure_figure
+
+    cell = require_checked(CELLS / "gantry_palletizing.yaml")
+    fig = structure_figure(schematic(robot_kinematics(cell.robots[0], cell).chain), "gantry")
+    for ax in fig.axes[:2]:
+        xy = np.column_stack(ax.lines[0].get_data())
+        steps = np.abs(np.diff(xy, axis=0))
+        assert np.all(np.min(steps, axis=1) < 1e-6), steps  # every segment parallel to a plot axis
+
+
+def test_workspace_figure_side_view_is_scaled_to_the_robot(tmp_path):
+    from cellplan.check import require_checked
+    from cellplan.kinematics import robot_kinematics
+    from cellplan.reach import workspace as W
+    from cellplan.reach.workspace_build import build
+    from cellplan.render.figures import workspace_figure
+
+    cell = require_checked(CELLS / "scara_flashlight.yaml")
+    ws = build(robot_kinematics(cell.robots[0], cell).tcp_chain, W.Settings(resolution=0.04, samples=100_000))
+    fig = workspace_figure(ws, "scara", ws.centroid(), None)
+    lo, hi = fig.axes[1].get_xlim()
+    assert hi - lo < 2.6 * ws.max_reach * 1e3  # the section's extent, not the whole grid's
+    assert "plane at" in fig.axes[1].get_xlabel() and fig.legends  # the angle explained, one legend outside

@@ -78,6 +78,9 @@ def characteristics(cell, robot, ws) -> Characteristics:
     pts = [apply(base_inv, p.pose[:3, 3]) for p in task_poses(cell, robot.name)]
     c_w, src = workspace_centre(ws, pts)
     voxel = ws.settings.resolution
+    from ..reach.verdicts import horizontal_reach
+
+    flange_reach = horizontal_reach(kin.chain, 20000)
     res = resolution(robot, chain)
     structure = arm_structure(chain)
 
@@ -92,7 +95,9 @@ def characteristics(cell, robot, ws) -> Characteristics:
         ("Power source", robot.power_source),
         ("Maximum power", q(robot.power, "W")),
         ("Mechanical structure", f"{structure}, {chain.dof} axes ({''.join(chain.kinds)})"),
-        ("Maximum reach", f"{ws.max_reach * 1e3:.0f} mm from the base axis"),
+        ("Maximum reach", f"{ws.max_reach * 1e3:.0f} mm to the TCP" + (f" ({robot.tool.gripper})" if robot.tool.gripper
+                                                                      else "") +
+         f", {flange_reach * 1e3:.0f} mm to the mechanical interface (flange); horizontal, from the base axis"),
         ("Workspace centre c_w", f"[{', '.join(f'{v * 1e3:.0f}' for v in c_w)}] mm, base frame ({src})"),
         ("Reachable volume", f"{ws.volume:.3f} m³" if not ws.planar else f"working area {ws.working_area:.4f} m²"),
         ("Load characteristics", load),
@@ -110,7 +115,8 @@ def characteristics(cell, robot, ws) -> Characteristics:
         v = chain.velocity[j]
         vel = "not given" if not np.isfinite(v) else (f"{math.degrees(v):g} °/s" if r else f"{v * 1e3:g} mm/s")
         axes.append([f"{j + 1} ({chain.names[j]})", "R" if r else "T", rng, vel, res[j]])
-    info = {"cell": cell.cell.name, "robot": robot.name, "manufacturer": robot.manufacturer,
+    info = {"cell": cell.cell.name, "robot": robot.name, "model": robot.model or "given in the cell file",
+            "manufacturer": robot.manufacturer,
             "serial": robot.serial_number, "structure": structure, "dof": chain.dof, "items": items, "axes": axes,
             "workspace_text": (f"Reachable (light) and dexterous (dark) workspace of the TCP, voxels {voxel * 1e3:g} mm, "
                                f"top view and side view through the base axis; maximum reach {ws.max_reach * 1e3:.0f} mm; "

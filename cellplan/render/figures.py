@@ -83,9 +83,18 @@ def workspace_figure(ws, title: str, c_w=None, points=None, point_labels=None):
     ax2 = axes[1]
     _fill(ax2, s * mm, z, side_r.T, "#9ecae1", "reachable")
     _fill(ax2, s * mm, z, side_d.T, "#3182bd", "dexterous")
-    ax2.set_xlabel(f"distance from the base axis along {math.degrees(ang):.0f}° (mm)")
+    ax2.set_xlabel(f"signed distance from the base axis in the vertical plane at {math.degrees(ang):.0f}° "
+                   "from the base x axis (mm)", fontsize=8)
     ax2.set_ylabel("z (mm, base frame)")
-    ax2.set_title("side view (section through the base axis)")
+    ax2.set_title(f"side view: section through the base axis, in the plane of c_w ({math.degrees(ang):.0f}°)",
+                  fontsize=9)
+    # scaled to the robot: the section's extent, not the grid's
+    cols = np.nonzero(side_r.any(axis=1))[0]
+    rows_ = np.nonzero(side_r.any(axis=0))[0]
+    if len(cols) and len(rows_):
+        pad = 0.08 * max(np.ptp(s[cols]), np.ptp(z[rows_] / mm), res) * mm
+        ax2.set_xlim(s[cols].min() * mm - pad, s[cols].max() * mm + pad)
+        ax2.set_ylim(z[rows_].min() - pad, z[rows_].max() + pad)
     for a in axes:
         a.plot([0], [0], marker="+", color="k", ms=12, mew=1.5, label="base axis")
     if c_w is not None:
@@ -93,15 +102,23 @@ def workspace_figure(ws, title: str, c_w=None, points=None, point_labels=None):
         axes[1].plot(math.hypot(c_w[0], c_w[1]) * mm * (1 if abs(ang) < 7 else 1), c_w[2] * mm, "r*", ms=12, label="c_w")
     if points is not None and len(points):
         P = np.asarray(points) * mm
-        axes[0].plot(P[:, 0], P[:, 1], "o", color="#e6550d", ms=4, label="task points")
+        axes[0].plot(P[:, 0], P[:, 1], "o", color="#e6550d", mec="k", mew=0.5, ms=5, label="task points",
+                     zorder=5)
         d = P[:, 0] * math.cos(ang) + P[:, 1] * math.sin(ang)
-        axes[1].plot(d, P[:, 2], "o", color="#e6550d", ms=4, label="task points (projected)")
+        axes[1].plot(d, P[:, 2], "o", color="#e6550d", mec="k", mew=0.5, ms=5, label="task points (projected)",
+                     zorder=5)
     for a in axes:
         a.set_aspect("equal")
         a.grid(True, lw=0.3)
-        a.legend(loc="upper right", fontsize=7)
+    # one legend below both views: it covers no task point
+    handles, labels = {}, {}
+    for a in axes:
+        for h, lab in zip(*a.get_legend_handles_labels()):
+            handles.setdefault(lab, h)
+    fig.legend(list(handles.values()), list(handles), loc="lower center", ncol=len(handles), fontsize=8,
+               frameon=False)
     fig.suptitle(title)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.07, 1, 1))
     return fig
 
 
@@ -273,6 +290,8 @@ def structure_figure(schem, name: str):
     u = H[:3, 3].copy()
     u[2] = 0.0
     u = u / np.linalg.norm(u) if np.linalg.norm(u) > 1e-9 else np.array([1.0, 0.0, 0.0])
+    if schem.types and schem.types[0] == "T":
+        u = np.array([1.0, 0.0, 0.0])  # a gantry: the base axes themselves, so that its links stay axis-parallel
     P = np.array([u, np.cross([0.0, 0.0, 1.0], u), [0.0, 0.0, 1.0]])  # rows: s, t, z
     frames = frames.copy()
     frames[:, 0, :] = frames[:, 0, :] @ P.T
@@ -282,11 +301,21 @@ def structure_figure(schem, name: str):
     H[:3, 3] = P @ H[:3, 3]
     base_axes = P
     pts = np.vstack([np.zeros(3), frames[:, 1, :], H[:3, 3]]) * 1e3
+    # links run along the translational joints' axes: a gantry's x then y, never a diagonal between them
+    path = [pts[0]]
+    for k in range(len(pts) - 1):
+        a, b = pts[k], pts[k + 1]  # pts[k] is joint k's origin (1-based; pts[0] the base)
+        if 1 <= k <= len(schem.types) and schem.types[k - 1] == "T":
+            w = frames[k - 1, 0, :]
+            path.append(a + np.dot(b - a, w) * w)
+        path.append(b)
+    path = np.array(path)
     fig, axes = plt.subplots(1, 2, figsize=(10, 4.8))
     side = "along the arm"
     for ax, (i, j, lab) in zip(axes, ((0, 2, (f"distance from the base axis, {side}", "z")),
                                      (0, 1, ("along the arm", "across the arm")))):
-        ax.plot(pts[:, i], pts[:, j], "-", color="#525252", lw=2.5, zorder=1)
+        ax.plot(path[:, i], path[:, j], "-", color="#525252", lw=2.5, zorder=1)
+        placed: list = []  # label positions so far: joints at one point share a label
         for k in range(len(schem.types)):
             p = frames[k, 1, :] * 1e3
             w = frames[k, 0, :]
@@ -296,7 +325,12 @@ def structure_figure(schem, name: str):
             L = 60
             ax.annotate("", (p[i] + L * w[i], p[j] + L * w[j]), (p[i], p[j]),
                         arrowprops=dict(arrowstyle="->", color="#08519c", lw=1.2), zorder=2)
-            ax.annotate(f"{kind}{k + 1}", (p[i], p[j]), textcoords="offset points", xytext=(7, -12), fontsize=8)
+            near = [q for q in placed if abs(q[0] - p[i]) + abs(q[1] - p[j]) < 0.04 * max(np.ptp(pts[:, i]),
+                                                                                            np.ptp(pts[:, j]), 1)]
+            offsets = ((7, -12), (7, 6), (-24, 6), (-24, -12), (7, 18), (-24, 18))
+            ax.annotate(f"{kind}{k + 1}", (p[i], p[j]), textcoords="offset points",
+                        xytext=offsets[len(near) % len(offsets)], fontsize=8)
+            placed.append((p[i], p[j]))
         for (frame, origin, colour, tag) in ((base_axes, np.zeros(3), "#a50f15", "base"),
                                              (H[:3, :3], H[:3, 3] * 1e3, "#006d2c", "flange")):
             for axis_k, axis_name in enumerate("xyz"):
@@ -306,8 +340,8 @@ def structure_figure(schem, name: str):
                 ax.annotate("", (origin[i] + v[i], origin[j] + v[j]), (origin[i], origin[j]),
                             arrowprops=dict(arrowstyle="->", color=colour, lw=1.0))
                 ax.annotate(f"{axis_name}", (origin[i] + v[i], origin[j] + v[j]), fontsize=7, color=colour)
-            ax.annotate(tag, (origin[i], origin[j]), textcoords="offset points", xytext=(-10, 8), fontsize=7,
-                        color=colour)
+            ax.annotate(tag, (origin[i], origin[j]), textcoords="offset points",
+                        xytext=(-10, 8) if tag == "base" else (10, 22), fontsize=7, color=colour)
         ax.set_xlabel(f"{lab[0]} (mm)")
         ax.set_ylabel(f"{lab[1]} (mm)")
         ax.set_aspect("equal")

@@ -71,8 +71,10 @@ class Report:
         data = save(fig, "x.png")
         import matplotlib.pyplot as plt
 
-        w, h = fig.get_size_inches()
         plt.close(fig)
+        from reportlab.lib.utils import ImageReader
+
+        w, h = ImageReader(io.BytesIO(data)).getSize()  # the saved image's own aspect (tight bounding box)
         R = self.rl
         height_mm = width_mm * h / w
         if height_mm > MAX_FIGURE_HEIGHT_MM:  # a tall figure (one pose, say) is shrunk to fit the page
@@ -100,7 +102,7 @@ class Report:
         self.heading(escape(self.title))
         rows = [[k, R["Paragraph"](escape(str(v)), self.small) if v not in (None, "") else "—"] for k, v in fields]
         rows += [["Tester signature", ""], ["Witness signature", ""], ["Date of signature", ""]]
-        t = R["Table"](rows, colWidths=[55 * R["mm"], 115 * R["mm"]], rowHeights=[None] * len(fields) + [12 * R["mm"]] * 3)
+        t = R["Table"](rows, colWidths=[55 * R["mm"], 115 * R["mm"]], rowHeights=[None] * len(fields) + [10 * R["mm"]] * 3)
         t.setStyle(R["TableStyle"]([("GRID", (0, 0), (-1, -1), 0.4, R["colors"].grey),
                                     ("BACKGROUND", (0, 0), (0, -1), R["colors"].HexColor("#f0f0f0"))]))
         self.story.append(t)
@@ -174,8 +176,9 @@ def iso9946_pdf(ch, date: str | None, template: dict | None) -> bytes:
                "workspace": F.area_figure(ws, name) if ws.planar else
                F.workspace_figure(ws, f"{name}: workspace", ch.centre, ch.task_points)}
     rep = Report("ISO 9946 robot characteristics", info, template)
-    rep.title_block([("Cell", info.get("cell")), ("Robot", info.get("robot")), ("Manufacturer", info.get("manufacturer")),
-                     ("Serial number", info.get("serial")), ("Date", info.get("date"))])
+    rep.title_block([("Cell", info.get("cell")), ("Robot", info.get("robot")), ("Robot model", info.get("model")),
+                     ("Manufacturer", info.get("manufacturer")), ("Serial number", info.get("serial")),
+                     ("Date", info.get("date"))])
     rep.heading("Characteristics", 2)
     rows = [["item", "value"]] + [[k, v if v not in (None, "", []) else "not given"] for k, v in info["items"]]
     rep.table(rows, widths=None)
@@ -185,8 +188,7 @@ def iso9946_pdf(ch, date: str | None, template: dict | None) -> bytes:
              "base frame (x, y, z at the base) and mechanical interface frame at the flange; each joint is marked "
              "with its type (R rotational, T translational) and number: the robot has "
              f"{info.get('dof')} degrees of freedom.")
-    rep.figure(figures["structure"], 165)
-    rep.page_break()
+    rep.figure(figures["structure"], 100)
     rep.heading("Workspace", 2)
     rep.para(escape(info.get("workspace_text", "")))
     rep.figure(figures["workspace"], 170)
