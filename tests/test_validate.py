@@ -121,9 +121,11 @@ def test_strict_makes_warnings_fail(run, tmp_path):
     assert run("validate", "--strict", p).exit_code == 1
 
 
-def test_only_robots_is_valid_and_empty_file_is_valid():
+def test_only_robots_is_valid_and_an_empty_file_is_an_error():
     assert parse_cell("robots:\n  - {name: a, model: ur5e}\n").ok
-    assert parse_cell("").ok
+    for text in ("", "# only a comment\n", "{}\n"):
+        res = parse_cell(text)
+        assert not res.ok and [f.code for f in res.errors] == ["CP007"]
     assert not parse_cell("- just\n- a list\n").ok
 
 

@@ -87,6 +87,8 @@ def assembly(cell_file, product, robots, best_k, export_fmt, plot_kind, graph_ki
     if derived:
         pl.notes.append("free directions derived from the part shapes: " + "; ".join(
             f"{prob.conns[k].name}: {', '.join(A.direction_text(v) for v in d) or 'none'}" for k, d in sorted(derived.items())))
+    if output == "-":
+        return EXIT_OK  # the export or figure went to stdout: nothing else may
     if as_json:
         emit_json(RA.plan_json(pl, robots))
     else:

@@ -54,10 +54,7 @@ def validate(files, fmt, strict, select, ignore):
     for path in _cell_files(files):
         try:
             res = load_checked(path)
-            found = res.findings
-            if res.cell is None and not res.errors:  # an empty file
-                found = found + [Finding(Severity.ERROR, "CP007", "the file holds no cell (it is empty)", path, 1, 1)]
-            results.append((path, [f for f in found if keep(f)]))
+            results.append((path, [f for f in res.findings if keep(f)]))
         except CellplanError as exc:
             unreadable = True
             found = getattr(exc, "findings", None) or [

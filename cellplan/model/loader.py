@@ -355,6 +355,9 @@ def load_cell(path: str | os.PathLike) -> LoadResult:
 
 def _validate(doc: yamlio.Document) -> LoadResult:
     findings = list(doc.findings)
+    if (doc.data is None or doc.data == {}) and not any(f.severity is Severity.ERROR for f in findings):
+        findings.append(Finding(Severity.ERROR, "CP007", "the file holds no cell (it is empty)", doc.path, 1, 1, "",
+                                "start with e.g. `robots:` (cellplan init writes a cell to start from)"))
     if doc.data is None or any(f.severity is Severity.ERROR for f in findings):
         return LoadResult(doc.path, None, findings, doc)
     if not isinstance(doc.data, dict):

@@ -1,0 +1,77 @@
+"""What a new user hits at the terminal and in CI (issue: the CLI in CI)."""
+
+from __future__ import annotations
+
+import json
+import os
+import stat
+import subprocess
+import sys
+
+from .conftest import CELLS, ROOT
+
+
+def test_dash_writes_to_stdout(run):
+    r = run("schema", "-o", "-")
+    assert r.exit_code == 0 and json.loads(r.stdout)["$schema"]
+    r = run("assembly", CELLS / "scara_flashlight.yaml", "--export", "json", "-o", "-")
+    assert r.exit_code == 0 and json.loads(r.stdout)["directed"]
+
+
+def test_plot_suffixes(run, tmp_path):
+    pdf = tmp_path / "ws.pdf"
+    r = run("workspace", CELLS / "scara_flashlight.yaml", "--resolution", "40mm", "--samples", "50000", "--plot", pdf)
+    assert r.exit_code == 0 and pdf.read_bytes().startswith(b"%PDF")
+    r = run("workspace", CELLS / "scara_flashlight.yaml", "--plot", tmp_path / "ws.jpg")
+    assert r.exit_code == 2 and ".png, .svg or .pdf" in r.output
+
+
+def test_all_turns_in_text(run):
+    args = ("ik", CELLS / "dual_arm_conveyor.yaml", "--robot", "left", "--pose", "-600,300,900,180,0,0")
+    plain, turns = run(*args), run(*args, "--all-turns")
+    assert plain.exit_code == 0 and turns.exit_code == 0
+    assert turns.output.count("\n") > plain.output.count("\n")  # every in-limit 2π variant listed
+    assert " 1.1 " in turns.output or "1.1  " in turns.output
+
+
+def test_new_files_get_the_umask(tmp_path):
+    out = tmp_path / "s.json"
+    subprocess.run(f"umask 022; {sys.executable} -m cellplan.cli schema -o {out}", shell=True, check=True, cwd=ROOT)
+    assert stat.S_IMODE(os.stat(out).st_mode) == 0o644
+
+
+def test_validate_takes_folders_and_refuses_an_empty_file(run, tmp_path):
+    r = run("validate", CELLS)
+    assert r.exit_code in (0, 1) and "gantry_palletizing.yaml" in r.output and "invalid/tabs.yaml" in r.output
+    empty = tmp_path / "empty.yaml"
+    empty.write_text("")
+    r = run("validate", empty)
+    assert r.exit_code == 1 and "CP007" in r.output
+
+
+def test_did_you_mean_for_robots_and_fk_limits(run):
+    r = run("fk", CELLS / "dual_arm_conveyor.yaml", "--robot", "lefft", "--joints", "0,0,0,0,0,0")
+    assert r.exit_code == 2 and "did you mean `left`" in r.output
+    r = run("fk", CELLS / "gantry_palletizing.yaml", "--joints", "100,100,99999,0")
+    assert r.exit_code == 1 and "OUTSIDE LIMITS 0.000..1500.000 mm" in r.output
+
+
+def test_select_and_ignore_codes(run):
+    bad = CELLS / "invalid" / "many_errors.yaml"
+    every = run("validate", "--format", "json", bad)
+    codes = {f["code"] for f in json.loads(every.stdout)["files"][0]["findings"]}
+    assert len(codes) >= 2
+    one = sorted(codes)[0]
+    sel = run("validate", "--format", "json", "--select", one, bad)
+    assert {f["code"] for f in json.loads(sel.stdout)["files"][0]["findings"]} == {one}
+    ign = run("validate", "--format", "json", "--ignore", one, bad)
+    assert one not in {f["code"] for f in json.loads(ign.stdout)["files"][0]["findings"]}
+
+
+def test_progress_on_stderr_when_not_a_terminal(tmp_path):
+    env = dict(os.environ, CELLPLAN_CACHE_DIR=str(tmp_path / "c"))
+    r = subprocess.run([sys.executable, "-m", "cellplan.cli", "workspace", str(CELLS / "dual_arm_conveyor.yaml"),
+                        "--robot", "left", "--resolution", "20mm", "--json"], capture_output=True, text=True,
+                       env=env, cwd=ROOT)
+    assert r.returncode == 0 and json.loads(r.stdout)["robot"] == "left"
+    assert "cellplan: " in r.stderr and "%" in r.stderr  # a line every few seconds, also into a pipe
