@@ -178,7 +178,7 @@ def test_bad_data_is_named_with_rows(run, tmp_path):
     cases = {
         "nan": (head + good + "pose,P1,6,0,nan,2,3\n", "nan.csv:7:5: error[CP210]: row 7: `x_mm` = 'nan' is not finite"),
         "missing": ("test,pose,cycle,x_mm,y_mm\n" + "pose,P1,1,1,2\n", "missing column(s): z"),
-        "unknown pose": (head + good + "pose,P9,1,0,1,2,3\n", "pose `P9` is not in the commands (P1)"),
+        "unknown pose": (head + good + "pose,P9,1,0,1,2,3\n", "cmd.csv:1:1: error[CP213]: the commands have no pose `P9`"),
         "mixed units": ("test,pose,cycle,t_s,x_mm,y_m,z_mm\n" + good, "mixed units"),
         "duplicate": (head + good + "pose,P1,1,0,1,2,3\n", "row 7 repeats row 2"),
         "unknown test": (head + good + "wobble,P1,1,0,1,2,3\n", "unknown test `wobble`"),

@@ -202,3 +202,14 @@ def test_workspace_figure_side_view_is_scaled_to_the_robot(tmp_path):
     lo, hi = fig.axes[1].get_xlim()
     assert hi - lo < 2.6 * ws.max_reach * 1e3  # the section's extent, not the whole grid's
     assert "plane at" in fig.axes[1].get_xlabel() and fig.legends  # the angle explained, one legend outside
+
+
+def test_repeated_problems_are_grouped_and_blamed_on_the_right_file(run, tmp_path):
+    rows = "".join(f"pose,P{1 + c % 5},{c // 5 + 1},0,\"1,234.5\",2,3,100,100\n" for c in range(150))
+    r = run("iso9283", "evaluate", _write(tmp_path, "m.csv", HEAD + rows))
+    assert r.exit_code == 2 and r.output.count("thousands separator") == 1 and "149 more rows like it" in r.output
+    assert "`x_mm` = '1,234.5'" in r.output
+    cmds = _write(tmp_path, "cmd.csv", "pose,x_mm,y_mm,z_mm\nP1,0,0,0\nP2,1,0,0\nP3,0,1,0\n")
+    r = run("iso9283", "evaluate", _write(tmp_path, "m2.csv", HEAD + _pose_rows()), "--commands", cmds)
+    assert r.exit_code == 2 and "cmd.csv:1:1: error[CP213]: the commands have no pose `P4`" in r.output
+    assert r.output.count("CP213") == 2  # P4 and P5, once each, not once per row

@@ -10,8 +10,8 @@ from __future__ import annotations
 
 import os
 
-from ..errors import CellError
 from ..model import LoadResult, load_cell
+from ..model.loader import ensure_ok
 from ..model import schema as S
 from ..model.checks import Report
 
@@ -35,20 +35,13 @@ def load_checked(path: str | os.PathLike) -> LoadResult:
 
 def require_checked(path: str | os.PathLike) -> S.Cell:
     """A cell for analysis; :class:`CellError` (exit 2) when it has errors, static or not."""
-    result = load_checked(path)
-    if not result.ok:
-        errs = result.errors
-        raise CellError(f"{path}: {len(errs)} error(s); run `cellplan validate {path}` for details", errs)
-    return result.cell
+    return ensure_ok(load_checked(path), path)
 
 
 def require_located(path: str | os.PathLike):
     """(cell, locate): a cell for analysis and ``locate(section, name) -> (path, line, column)`` of an element."""
     result = load_checked(path)
-    if not result.ok:
-        errs = result.errors
-        raise CellError(f"{path}: {len(errs)} error(s); run `cellplan validate {path}` for details", errs)
-    cell, doc = result.cell, result.document
+    cell, doc = ensure_ok(result, path), result.document
 
     def locate(section: str, name: str | None):
         items = getattr(cell, section, ())

@@ -142,7 +142,10 @@ def iso9283_evaluate(measurements, commands_file, spec_file, pdf_file, template,
         raise InputError(f"{commands_file}: {len(cmd_errors)} problem(s) in the commands", cmd_errors)
     m = parse_measurements(read_text_table(measurements, "measurement file"), measurements,
                            set(commands) if commands else None)
-    problems += m.problems
+    from dataclasses import replace as _replace
+
+    # a pose the commands lack is the commands' problem: blame that file (first line), with the rows that use it
+    problems += [_replace(p, path=commands_file, line=1, column=1) if p.code == "CP213" else p for p in m.problems]
     errors = [p for p in problems if p.severity is Severity.ERROR]
     for p in problems:
         if p.severity is not Severity.ERROR:

@@ -123,6 +123,7 @@ def parse_measurements(text: str, path: str = "<measurements>", known_poses=None
         return Measurements(path, [], False, probs.findings())
     has_ori = all(k in cols for k in ("a", "b", "c"))
     names = {k: (header[v[0]] if isinstance(v, tuple) else header[v]) for k, v in cols.items()}
+    missing_poses: dict = {}  # pose -> rows: the commands lack it (blamed on the commands file by the caller)
     rows, seen = [], {}
     for n, raw in rows_iter:
         if not any(c.strip() for c in raw):
@@ -182,9 +183,7 @@ def parse_measurements(text: str, path: str = "<measurements>", known_poses=None
                       cols["test"] + 1, kind=f"test:{test}")
             continue
         if known_poses is not None and test != "path" and pose not in known_poses:
-            probs.add(E, n, f"row {n}: pose `{pose}` is not in the commands ({', '.join(sorted(known_poses))}); "
-                      "check that the commands file is the plan of this test", "pose", cols["pose"] + 1,
-                      kind=f"pose:{pose}")
+            missing_poses.setdefault(pose, []).append(n)
             continue
         approach = raw[cols["approach"]].strip() if "approach" in cols and cols["approach"] < len(raw) else ""
         key = (test, pose, int(cycle), t, approach, load, vel)
@@ -196,7 +195,13 @@ def parse_measurements(text: str, path: str = "<measurements>", known_poses=None
         rows.append({"test": test, "pose": pose, "cycle": int(cycle), "t_s": t, "xyz": tuple(xyz),
                      "abc": tuple(abc) if abc is not None else None, "approach": approach,
                      "load_pct": load, "velocity_pct": vel, "line": n})
-    return Measurements(path, rows, has_ori, probs.findings())
+    out = probs.findings()
+    for pose, lines in missing_poses.items():
+        out.append(Finding(E, "CP213", f"the commands have no pose `{pose}` (they have "
+                           f"{', '.join(sorted(known_poses))}), but {len(lines)} measurement row(s) use it (rows "
+                           f"{', '.join(map(str, lines[:5]))}{', ...' if len(lines) > 5 else ''})", path, lines[0],
+                           cols["pose"] + 1, "pose", "check that the commands are the plan this test was run with"))
+    return Measurements(path, rows, has_ori, out)
 
 
 def parse_commands(text: str, path: str = "<commands>") -> tuple[dict, list[Finding]]:

@@ -387,7 +387,11 @@ def _validate(doc: yamlio.Document) -> LoadResult:
 
 def require_cell(path: str | os.PathLike) -> S.Cell:
     """Load a cell for analysis; raise :class:`CellError` (exit 2) if it has errors."""
-    result = load_cell(path)
+    return ensure_ok(load_cell(path), path)
+
+
+def ensure_ok(result: LoadResult, path) -> S.Cell:
+    """The cell of a load result; :class:`CellError` (exit 2) with every error when it has any."""
     if not result.ok:
         errs = result.errors
         raise CellError(f"{path}: {len(errs)} error(s); run `cellplan validate {path}` for details", errs)
