@@ -166,7 +166,7 @@ def plan_test(kin, rpy, centre_world=None, task_points_world=(), workspace_centr
         T = np.broadcast_to(np.eye(4), (len(points), 4, 4)).copy()
         T[:, :3, :3] = Rm
         T[:, :3, 3] = points
-        return ik.solve_arrays(chain, T, retry=False, seeds=8, iterations=100).success
+        return ik.solve_arrays(chain, T, retry=False, first_only=True, stages=((8, 60),)).success
 
     def clear(points, Rm):
         if not keep_out:

@@ -63,17 +63,21 @@ def pose_error(H, T, position_only: bool = False):
 
 
 def numeric_solve(chain: K.Chain, T, seeds: int = 24, iterations: int = 200, tol: float = 1e-10,
-                  weights=(1.0, 1.0, 1.0, 0.3, 0.3, 0.3), rng_seed: int = 0, q_seed=None):
+                  weights=(1.0, 1.0, 1.0, 0.3, 0.3, 0.3), rng_seed: int = 0, q_seed=None, first_only: bool = False):
     """Damped least squares with joint limits from ``seeds`` deterministic starts per target.
 
     T: (N, 4, 4) flange targets in the base frame. Returns q (N, seeds, n) and the
-    final weighted error norm (N, seeds).
+    final weighted error norm (N, seeds). With ``first_only`` a target's starts stop as
+    soon as one of them converged (the fastest first solution).
     """
     T = np.asarray(T, dtype=float)
     N, n = T.shape[0], chain.dof
     lo, hi = chain.sampling_limits()
     rng = np.random.default_rng(rng_seed)
-    q0 = lo + (hi - lo) * rng.random((seeds, n))
+    u = rng.random((seeds, n))
+    if rng_seed > 0:  # later stages: half the starts near the limits, where the first ones fail most
+        u[seeds // 2:] = rng.beta(0.3, 0.3, (seeds - seeds // 2, n))
+    q0 = lo + (hi - lo) * u
     q0[0] = np.clip(0.0, lo, hi)
     if q_seed is not None:
         q0[1] = np.clip(q_seed, lo, hi)
@@ -87,13 +91,23 @@ def numeric_solve(chain: K.Chain, T, seeds: int = 24, iterations: int = 200, tol
     err = np.linalg.norm(e, axis=1)
     for _ in range(iterations):
         active = err > tol
+        if first_only:
+            active &= np.repeat(~(err.reshape(N, seeds) <= tol).any(axis=1), seeds)
         if not active.any():
             break
         idx = np.nonzero(active)[0]
         J = J_all[idx] * Wt[None, :, None]
         JJt = J @ np.swapaxes(J, 1, 2) + (lam[idx] ** 2)[:, None, None] * np.eye(6)
         dq = np.einsum("nji,nj->ni", J, np.linalg.solve(JJt, e[idx][..., None])[..., 0])
-        q_new = np.clip(q[idx] + dq, lo, hi)
+        # a joint at its limit that the step pushes further is held there: the step is solved again without it
+        qi = q[idx]
+        held = ((qi <= lo + 1e-9) & (dq < 0)) | ((qi >= hi - 1e-9) & (dq > 0))
+        rows = held.any(axis=1)
+        if rows.any():
+            Jh = J[rows] * ~held[rows][:, None, :]
+            JJh = Jh @ np.swapaxes(Jh, 1, 2) + (lam[idx[rows]] ** 2)[:, None, None] * np.eye(6)
+            dq[rows] = np.einsum("nji,nj->ni", Jh, np.linalg.solve(JJh, e[idx[rows]][..., None])[..., 0])
+        q_new = np.clip(qi + dq, lo, hi)
         H_new, fr_new = K.fk(chain, q_new, frames=True)
         e_new = pose_error(H_new, TT[idx]) * Wt
         err_new = np.linalg.norm(e_new, axis=1)
@@ -209,9 +223,57 @@ class Batch:
         return self.valid.any(axis=1)
 
 
+STAGES = ((4, 40), (16, 120), (64, 200))  # (starts, iterations): every target, then only the unsolved ones
+KEEP = 4  # candidate columns a numeric solve returns per target (the best distinct ones)
+
+
+def staged_numeric(chain: K.Chain, T, weights, position_tol: float, orientation_tol: float, stages=STAGES,
+                   keep: int = KEEP, first_only: bool = False) -> tuple[np.ndarray, int]:
+    """[K5] Damped least squares in stages: a few seeded starts for every target, more only for those still
+    unsolved (seeded, so the same target gives the same solutions).
+
+    Returns (q (N, keep, n): per target its best candidates, the exact in-limit ones first, from different
+    starts (different branches of a redundant arm where the starts find them); the number of starts tried
+    for the hardest target). ``first_only`` stops a target's starts at its first solution.
+    """
+    T = np.asarray(T, dtype=float)
+    N, n = T.shape[0], chain.dof
+    out = np.zeros((N, keep, n))
+    score = np.full((N, keep), np.inf)
+    todo = np.arange(N)
+    tried = 0
+    for stage, (seeds, iters) in enumerate(stages):
+        if not len(todo):
+            break
+        tried += seeds
+        q, _ = numeric_solve(chain, T[todo], seeds=seeds, iterations=iters, weights=weights, rng_seed=stage,
+                             tol=1e-9, first_only=first_only)
+        q = wrap_into_limits(chain, q)
+        M = q.shape[1]
+        dp, dR = pose_errors(chain, q.reshape(-1, n), np.repeat(T[todo], M, axis=0))
+        dp, dR = dp.reshape(-1, M), dR.reshape(-1, M)
+        if weights[3] == 0:
+            dR = np.zeros_like(dR)
+        ok = (dp <= position_tol) & (dR <= orientation_tol) & chain.within_limits(q)
+        sc = np.where(ok, 0.0, 1.0) + dp + 0.1 * dR
+        cand = np.concatenate([out[todo], q], axis=1)
+        csc = np.concatenate([score[todo], sc], axis=1)
+        order = np.argsort(csc, axis=1, kind="stable")[:, :keep]
+        out[todo] = np.take_along_axis(cand, order[..., None], axis=1)
+        score[todo] = np.take_along_axis(csc, order, axis=1)
+        todo = todo[~(score[todo, 0] < 1.0)]
+    return out, tried
+
+
 def solve_arrays(chain: K.Chain, T, position_tol: float = POSITION_TOL, orientation_tol: float = ORIENTATION_TOL,
-                 position_only: bool = False, seeds: int = 24, retry: bool = True, iterations: int = 200) -> Batch:
-    """Vectorised core of :func:`solve`: all candidates of flange targets ``T`` ((N, 4, 4), base frame)."""
+                 position_only: bool = False, seeds: int = 24, retry: bool = True, iterations: int = 200,
+                 first_only: bool = False, stages=None) -> Batch:
+    """Vectorised core of :func:`solve`: all candidates of flange targets ``T`` ((N, 4, 4), base frame).
+
+    Numeric chains: :func:`staged_numeric` over ``stages`` (default :data:`STAGES`; a caller that only
+    needs a quick yes, e.g. the test-cube search, gives one short stage); ``first_only`` returns as soon as
+    each target has one solution.
+    """
     T = np.asarray(T, dtype=float)
     if T.ndim == 2:
         T = T[None]
@@ -223,7 +285,8 @@ def solve_arrays(chain: K.Chain, T, position_tol: float = POSITION_TOL, orientat
         method = solver.kind
     else:
         weights = (1, 1, 1, 0, 0, 0) if position_only else (1, 1, 1, 0.3, 0.3, 0.3)
-        q, _ = numeric_solve(chain, T, seeds=seeds, weights=weights, iterations=iterations)
+        q, _ = staged_numeric(chain, T, weights, position_tol, orientation_tol, stages or STAGES,
+                              first_only=first_only)
         branches = [""] * q.shape[1]
         method = "numeric"
     q = wrap_into_limits(chain, q)

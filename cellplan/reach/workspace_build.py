@@ -353,8 +353,8 @@ def _fraction(chain, pts, dirs, rolls, progress) -> np.ndarray:
             idx = np.nonzero(todo)[0]
             for a in range(0, len(idx), 20000):
                 part = idx[a:a + 20000]
-                b = ik.solve_arrays(chain, T[part], position_tol=1e-6, orientation_tol=1e-5, seeds=4,
-                                    retry=False, iterations=60)
+                b = ik.solve_arrays(chain, T[part], position_tol=1e-6, orientation_tol=1e-5, retry=False,
+                                    first_only=True, stages=((4, 60),))
                 hit[part, d] |= b.success
         progress((d + 1) / len(dirs))
     return hit.mean(axis=1)
