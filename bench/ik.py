@@ -123,7 +123,82 @@ def main(argv=None):
                 succ += 1
         dt = time.perf_counter() - t
         print(f"{arm:<9} {name:<26} {m:>6} {100 * succ / m:>8.2f}% {m / dt:>10,.0f} {1.0:>9.2f}")
+    worst = min(worst, numeric_section(args.n, args.peer_n))
     return 0 if worst >= 0.999 else 1
+
+
+NUMERIC = {
+    "Panda": (ROBOTS / "example-robot-data/robots/panda_description/urdf/panda.urdf", "panda_link8"),
+    "UR5 (numeric)": (ROBOTS / "example-robot-data/robots/ur_description/urdf/ur5_robot.urdf", "tool0"),
+}
+
+
+def tracik_peer(path, base, tip, chain):
+    """pytracik (TRAC-IK's bindings) on the same URDF: Speed mode, 5 ms timeout, 1e-5 epsilon, the limits set."""
+    import pytracik
+    from scipy.spatial.transform import Rotation
+
+    t = pytracik.TRAC_IK(base, tip, Path(path).read_text(), 0.005, 1e-5, pytracik.SolveType.Speed)
+    pytracik.set_joint_limits(t, list(chain.lower), list(chain.upper))
+
+    def solve(T, q0):
+        x, y, z = T[:3, 3]
+        qx, qy, qz, qw = Rotation.from_matrix(T[:3, :3]).as_quat()
+        sol = pytracik.ik(t, q0, x, y, z, qx, qy, qz, qw)
+        return np.asarray(sol[1:]), bool(sol[0] >= 0)
+
+    return "pytracik (TRAC-IK)", solve
+
+
+def numeric_section(n, peer_n) -> float:
+    """Issue 15: the numeric path (the Panda, and the UR5 with its analytic solver off) against TRAC-IK."""
+    from cellplan import kinematics as K
+    from cellplan.kinematics import ik
+    from cellplan.kinematics.urdf import chain_from_urdf
+    from cellplan.model.urdf import root_link
+    from cellplan.transforms import rotation_between
+
+    print(f"\n{'arm':<14} {'solver':<26} {'poses':>6} {'success':>9} {'mean ms':>8} {'p99 ms':>8} {'batch ms/pose':>14}")
+    worst = 1.0
+    for arm, (path, tip) in NUMERIC.items():
+        base = root_link(str(path))
+        chain = chain_from_urdf(str(path), base, tip)
+        rng = np.random.default_rng(42)
+        q = chain.lower + (chain.upper - chain.lower) * rng.random((n, chain.dof))
+        T = K.fk(chain, q)
+        saved = ik.analytic_solver
+        ik.analytic_solver = lambda c: None  # the numeric path for every arm
+        try:
+            t = time.perf_counter()
+            b = ik.solve_arrays(chain, T, POS_TOL, ORI_TOL, first_only=True)
+            batch = (time.perf_counter() - t) / n * 1e3
+            m = min(peer_n, n)
+            one = []
+            for i in range(m):  # the latency of one pose at a time
+                t = time.perf_counter()
+                ik.solve_arrays(chain, T[i:i + 1], POS_TOL, ORI_TOL, first_only=True)
+                one.append((time.perf_counter() - t) * 1e3)
+        finally:
+            ik.analytic_solver = saved
+        worst = min(worst, b.success.mean())
+        print(f"{arm:<14} {'cellplan staged DLS':<26} {n:>6} {100 * b.success.mean():>8.2f}% {np.mean(one):>8.3f} "
+              f"{np.percentile(one, 99):>8.3f} {batch:>14.3f}")
+        try:
+            name, solve = tracik_peer(path, base, tip, chain)
+        except ImportError:
+            print(f"{arm:<14} (pytracik does not import: pip install pytracik)")
+            continue
+        times, succ = [], 0
+        for i in range(m):
+            t = time.perf_counter()
+            qs, flag = solve(T[i], np.clip(np.zeros(chain.dof), chain.lower, chain.upper))
+            times.append((time.perf_counter() - t) * 1e3)
+            if flag:
+                H = K.fk(chain, qs)
+                succ += bool(np.linalg.norm(H[:3, 3] - T[i, :3, 3]) <= POS_TOL and rotation_between(H, T[i]) <= ORI_TOL)
+        print(f"{arm:<14} {name:<26} {m:>6} {100 * succ / m:>8.2f}% {np.mean(times):>8.3f} "
+              f"{np.percentile(times, 99):>8.3f} {'':>14}")
+    return worst
 
 
 if __name__ == "__main__":

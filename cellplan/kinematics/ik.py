@@ -143,6 +143,7 @@ class IKResult:
     rejected: list[Solution] = field(default_factory=list)  # exact but outside limits
     closest: Solution | None = None  # the best attempt when nothing is exact
     method: str = ""
+    unlimited: list[Solution] = field(default_factory=list)  # exact solutions found without the joint limits
 
     @property
     def reachable(self) -> bool:

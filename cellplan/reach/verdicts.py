@@ -28,13 +28,14 @@ class Verdict(str, Enum):
     JOINT_MARGIN = "joint_margin"
     SINGULAR = "singular"
     CONFIGURATION_CHANGE = "configuration_change"
+    SEARCH_FAILED = "search_failed"  # within reach, no solution found by the numeric search: no evidence either way
 
     def __str__(self) -> str:
         return self.value
 
 
 ERROR_VERDICTS = (Verdict.UNREACHABLE, Verdict.ORIENTATION)
-WARNING_VERDICTS = (Verdict.JOINT_MARGIN, Verdict.SINGULAR, Verdict.CONFIGURATION_CHANGE)
+WARNING_VERDICTS = (Verdict.JOINT_MARGIN, Verdict.SINGULAR, Verdict.CONFIGURATION_CHANGE, Verdict.SEARCH_FAILED)
 
 
 @dataclass(frozen=True)
@@ -98,6 +99,8 @@ class RobotReach:
         self.chain = kin.tcp_chain
         self.th = thresholds or Thresholds()
         self.base_inv = tf.invert_transform(kin.base)
+        # analytic solvers give every solution: a "no" from them is evidence; the numeric search's is not
+        self.exhaustive = ik.analytic_solver(self.chain) is not None
 
     # -- geometry used in explanations ------------------------------------- #
 
@@ -164,6 +167,15 @@ class RobotReach:
         relax = [i for i, r in enumerate(results) if not r.solutions and tolerances[i]]
         if relax:
             self._relaxed([results[i] for i in relax], [tolerances[i] for i in relax])
+        missing = [i for i, r in enumerate(results) if not r.solutions and r.method != "reach bound"]
+        if missing:  # a second search without the limits: a solution it finds inside them is a solution
+            for i, sols in zip(missing, self._unlimited(T_world[missing])):
+                inside = [x for x in sols if bool(self.chain.within_limits(x.joints[None])[0])]
+                if inside:
+                    results[i].solutions.extend(ik.Solution(x.joints, x.position_error, x.orientation_error,
+                                                            "numeric", True) for x in inside[:1])
+                else:
+                    results[i].unlimited = sols
         out: list[PoseCheck | None] = [None] * N
         good = [i for i, r in enumerate(results) if r.solutions]
         for i, c in zip(good, self._verdicts([names[i] for i in good], T_world[good], [results[i] for i in good])):
@@ -268,20 +280,39 @@ class RobotReach:
                 fields[i]["reason"] = self._limit_reason(r.rejected)
         todo = [i for i, r in enumerate(results) if not r.rejected and r.method != "reach bound"]
         if todo:
-            unlimited = self._unlimited(T[todo])
+            unlimited = [results[i].unlimited for i in todo]
             rest = []
             for i, sols in zip(todo, unlimited):
                 if sols:
-                    fields[i]["reason"] = self._limit_reason(sols)
+                    reason = self._limit_reason(sols)
+                    if self.exhaustive:
+                        fields[i]["reason"] = reason
+                    else:  # the numeric search found only solutions past a limit: that proves nothing
+                        fields[i].update(verdict=Verdict.SEARCH_FAILED, reason=(
+                            f"no solution within the joint limits found by the numeric search "
+                            f"({self._starts()} starts); without the limits the pose is reached with {reason[8:]}"))
                 else:
                     rest.append(i)
             for i, pos in zip(rest, self._position_only(T[rest]) if rest else []):
                 if pos is not None:
                     q, ori = pos
-                    fields[i].update(verdict=Verdict.ORIENTATION, joints=q, orientation_error=ori, position_error=0.0,
-                                     reason=f"position reachable, orientation off by {math.degrees(ori):.1f}°")
-                else:
+                    if self.exhaustive or ori > 10 * self.th.orientation_tolerance + math.radians(1.0):
+                        fields[i].update(verdict=Verdict.ORIENTATION, joints=q, orientation_error=ori,
+                                         position_error=0.0,
+                                         reason=f"position reachable, orientation off by {math.degrees(ori):.1f}°")
+                    else:
+                        fields[i].update(verdict=Verdict.SEARCH_FAILED, joints=q, orientation_error=ori,
+                                         reason=f"the position is reached with the orientation {math.degrees(ori):.3f}° "
+                                         f"off; no exact solution found by the numeric search ({self._starts()} "
+                                         "starts): the search, not the pose, failed")
+                elif self.exhaustive:
                     fields[i]["reason"] = self._distance_reason(self.to_base(T[i]))
+                else:
+                    why = self._distance_reason(self.to_base(T[i]))
+                    generic = why.startswith("position outside the workspace")
+                    fields[i].update(verdict=Verdict.SEARCH_FAILED, reason=(
+                        f"no solution found by the numeric search ({self._starts()} starts) for a pose within the "
+                        "reach bound" + (": the search, not necessarily the pose, failed" if generic else f" ({why})")))
         return [PoseCheck(**f) for f in fields]
 
     def _unlimited(self, T_world) -> list[list[ik.Solution]]:
@@ -298,6 +329,9 @@ class RobotReach:
         dp, dR = dp.reshape(-1, M), dR.reshape(-1, M)
         return [[ik.Solution(qw[i, k], float(dp[i, k]), float(dR[i, k]), "", False) for k in np.nonzero(ok[i])[0]]
                 for i in range(len(T))]
+
+    def _starts(self) -> int:
+        return sum(k for k, _ in ik.STAGES)
 
     def _limit_reason(self, rejected) -> str:
         ch = self.chain

@@ -1,0 +1,101 @@
+"""The numeric IK path (issue 15): redundant and general arms, solved within the limits, verdicts with evidence."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from cellplan import kinematics as K
+from cellplan.kinematics import ik
+
+from .conftest import ROBOTS, needs_shared
+
+PANDA = ROBOTS / "example-robot-data/robots/panda_description/urdf/panda.urdf"
+UR5 = ROBOTS / "example-robot-data/robots/ur_description/urdf/ur5_robot.urdf"
+
+
+def _chain(path, tip):
+    from cellplan.kinematics.urdf import chain_from_urdf
+    from cellplan.model.urdf import root_link
+
+    return chain_from_urdf(str(path), root_link(str(path)), tip)
+
+
+@pytest.fixture
+def numeric_only(monkeypatch):
+    monkeypatch.setattr(ik, "analytic_solver", lambda chain: None)
+
+
+def _fk_made(chain, n, seed=42):
+    rng = np.random.default_rng(seed)
+    q = chain.lower + (chain.upper - chain.lower) * rng.random((n, chain.dof))
+    return q, K.fk(chain, q)
+
+
+@needs_shared
+@pytest.mark.parametrize("path,tip", [(PANDA, "panda_link8"), (UR5, "tool0")], ids=["panda", "ur5-numeric"])
+def test_fk_of_ik_on_1000_fk_made_poses(numeric_only, path, tip):
+    chain = _chain(path, tip)
+    _, T = _fk_made(chain, 1000)
+    b = ik.solve_arrays(chain, T, first_only=True)
+    assert b.method == "numeric" and b.success.mean() >= 0.999
+    for i in np.nonzero(b.success)[0][:200]:  # every solution checked by FK, within the limits
+        k = int(np.argmax(b.valid[i]))
+        H = K.fk(chain, b.q[i, k])
+        assert np.linalg.norm(H[:3, 3] - T[i, :3, 3]) <= 1e-5
+        assert chain.within_limits(b.q[i, k][None])[0]
+
+
+@needs_shared
+def test_redundant_arm_gets_several_solutions_and_they_are_deterministic(numeric_only):
+    chain = _chain(PANDA, "panda_link8")
+    _, T = _fk_made(chain, 50, seed=3)
+    a = ik.solve(chain, T)
+    b = ik.solve(chain, T)
+    assert all(len(x.solutions) == len(y.solutions) and all(np.array_equal(s.joints, t.joints) for s, t in
+                                                             zip(x.solutions, y.solutions)) for x, y in zip(a, b))
+    assert np.mean([len(r.solutions) for r in a]) >= 1.5  # different starts, different arm configurations
+
+
+@needs_shared
+def test_solutions_near_the_limits_and_the_boundary(numeric_only):
+    """The kinds that failed: the only solutions with a joint within a few degrees of its limit; a stretched arm."""
+    chain = _chain(PANDA, "panda_link8")
+    rng = np.random.default_rng(7)
+    q = chain.lower + (chain.upper - chain.lower) * rng.random((40, chain.dof))
+    q[:20, 3] = chain.lower[3] + np.radians(rng.uniform(0.1, 3.0, 20))  # joint 4 just inside its lower limit
+    q[20:, 5] = chain.lower[5] + math.radians(0.5)  # joint 6 at -0.5° of its -1° limit
+    q[30:, 1:4] = [0.0, 0.0, chain.upper[3]]  # stretched: near the workspace boundary
+    b = ik.solve_arrays(chain, K.fk(chain, q), first_only=True)
+    assert b.success.all()
+
+
+@needs_shared
+def test_a_failed_search_is_not_called_unreachable(numeric_only, monkeypatch):
+    from cellplan.kinematics import RobotKinematics
+    from cellplan.reach.verdicts import RobotReach, Verdict
+
+    chain = _chain(PANDA, "panda_link8")
+    q, T = _fk_made(chain, 6, seed=11)
+    crippled = ik.numeric_solve
+
+    def one_step(*a, **k):  # a search crippled on purpose: one iteration cannot converge
+        k["iterations"] = 1
+        return crippled(*a, **k)
+
+    monkeypatch.setattr(ik, "STAGES", ((1, 1),))
+    monkeypatch.setattr(ik, "numeric_solve", one_step)
+    rr = RobotReach(RobotKinematics("panda", chain))
+    checks = rr.check(T)
+    failed = [c for c in checks if not c.solutions]
+    assert failed
+    for c in failed:
+        assert c.verdict == Verdict.SEARCH_FAILED and c.severity == "warning", (c.verdict, c.reason)
+        assert "numeric search (1 starts)" in c.reason and "off by 0.0°" not in c.reason
+        assert "joint  limits ()" not in c.reason
+    T_far = T[:1].copy()
+    T_far[0, 0, 3] += 5.0
+    far = rr.check(T_far)
+    assert far[0].verdict == Verdict.UNREACHABLE and "reach" in far[0].reason  # beyond the reach bound: evidence
