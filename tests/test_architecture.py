@@ -30,7 +30,7 @@ def layer(top: str) -> str:
         return "model"
     if top in ANALYSES:
         return "analysis"
-    return top  # render, cli
+    return top  # study (runs analyses on pools and clusters, with the cache), render, cli
 
 
 ALLOWED = {
@@ -38,8 +38,9 @@ ALLOWED = {
     "model": {"foundation", "model"},
     "analysis": {"foundation", "model", "analysis"},
     "cache": {"foundation", "cache", "analysis"},
+    "study": {"foundation", "model", "analysis", "cache", "study"},
     "render": {"foundation", "model", "analysis", "render"},
-    "cli": {"foundation", "model", "analysis", "cache", "render", "cli"},
+    "cli": {"foundation", "model", "analysis", "cache", "study", "render", "cli"},
 }
 
 

@@ -285,7 +285,13 @@ class RobotReach:
             for i, sols in zip(todo, unlimited):
                 if sols:
                     reason = self._limit_reason(sols)
-                    if self.exhaustive:
+                    distinct = []
+                    for x in sols:
+                        if not any(np.max(np.abs(x.joints - d)) < 1e-4 for d in distinct):
+                            distinct.append(x.joints)
+                    # every start of the search converged to one solution (a gantry's, say): it is the only one
+                    unique = len(distinct) == 1 and len(sols) >= 8
+                    if self.exhaustive or unique:
                         fields[i]["reason"] = reason
                     else:  # the numeric search found only solutions past a limit: that proves nothing
                         fields[i].update(verdict=Verdict.SEARCH_FAILED, reason=(

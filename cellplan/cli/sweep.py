@@ -1,0 +1,51 @@
+"""`cellplan sweep`."""
+
+from __future__ import annotations
+
+import click
+
+from ..errors import EXIT_OK, EXIT_PROBLEMS, UsageError
+from . import cli
+from .common import command, emit_json, progress
+
+
+@cli.command()
+@click.argument("study_file", metavar="STUDY", type=click.Path(dir_okay=False))
+@click.option("--jobs", type=click.IntRange(1, 256), default=None, help="Local worker processes (default: the cores).")
+@click.option("--scheduler", help="A Dask scheduler (tcp://HOST:8786; or $DASK_SCHEDULER): run the variants there.")
+@click.option("-o", "--output", type=click.Path(dir_okay=False), help="The results table (.csv; - for stdout).")
+@click.option("--best", "best_file", type=click.Path(dir_okay=False), help="Write the best variant as a cell file.")
+@click.option("--plot", "plot_file", type=click.Path(dir_okay=False),
+              help="A figure (.png, .svg, .pdf): a metric over one varied value, a heat map over two, the Pareto front.")
+@click.option("--no-cache", is_flag=True, help="Score every variant again.")
+@click.option("--json", "as_json", is_flag=True, help="Print JSON.")
+@command
+def sweep(study_file, jobs, scheduler, output, best_file, plot_file, no_cache, as_json):
+    """A layout study: score every variant of a cell (reach, and the cycle time), locally or on a Dask cluster."""
+    import os
+
+    from ..io import write_atomic
+    from ..model.study import load_study
+    from ..render.figures import check_suffix, save
+    from ..render.study import study_figure, study_text
+    from ..study.run import best_cell_text, best_rows, resolve_scheduler, run, table_csv
+
+    if plot_file:
+        check_suffix(plot_file)
+    if output and output != "-" and not output.lower().endswith(".csv"):
+        raise UsageError(f"-o {output}: the results table is written as .csv")
+    study, cell_path = load_study(study_file)
+    rows = run(study, cell_path, jobs or os.cpu_count() or 1, resolve_scheduler(scheduler), not no_cache,
+               progress(True))
+    best = best_rows(study, rows)
+    if output:
+        write_atomic(output, table_csv(rows))
+    if best_file and best:
+        write_atomic(best_file, best_cell_text(study, cell_path, rows[best[0]]))
+    if plot_file:
+        write_atomic(plot_file, save(study_figure(study, rows, best), plot_file))
+    if as_json:
+        emit_json({"variants": len(rows), "feasible": sum(r["feasible"] for r in rows), "best": best, "rows": rows})
+    elif output != "-":
+        click.echo(study_text(study, rows, best))
+    return EXIT_OK if best else EXIT_PROBLEMS

@@ -1,0 +1,94 @@
+"""The study file format (`cellplan sweep`): a base cell, what varies, what is measured, what is best."""
+
+from __future__ import annotations
+
+from typing import Literal
+
+from pydantic import BaseModel, ConfigDict, Field, field_validator
+
+METRICS = {
+    "reachable": "fraction of the task poses every robot reaches (1 = all)",
+    "unreachable": "number of task poses with an error verdict",
+    "worst_joint_margin": "smallest joint margin over every reached pose (deg for revolute joints)",
+    "worst_manipulability": "smallest manipulability over every reached pose",
+    "boundary_margin": "smallest distance of a task point inside the workspace boundary (mm)",
+    "cycle_time": "steady-state cycle time of the simulated cycle (s)",
+}
+CONSTRAINTS = {"all_reachable": "every task pose reachable", "takt_met": "the cycle holds cycle.takt"}
+
+
+class _M(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class Search(_M):
+    method: Literal["grid", "random", "lhs"] = Field("grid", description="full grid, seeded random, Latin hypercube")
+    samples: int = Field(0, ge=0, le=1_000_000, description="variants drawn (random, lhs)")
+    seed: int = Field(0, description="seed of random and lhs")
+
+
+class Objective(_M):
+    minimize: str | None = Field(None, description="a metric to minimise")
+    maximize: str | None = Field(None, description="a metric to maximise")
+
+
+class Study(_M):
+    cell: str = Field(..., description="the base cell file, relative to the study file")
+    vary: dict[str, list | dict] = Field(..., min_length=1, description="path -> values or {from, to, step}")
+    linked: dict[str, str] = Field({}, description="path -> the varied path it moves with (by the same change)")
+    metrics: tuple[str, ...] = Field(("reachable", "worst_joint_margin", "worst_manipulability"),
+                                     description="what each variant is scored by")
+    constraints: tuple[str, ...] = Field((), description="what a feasible variant must satisfy")
+    objectives: tuple[Objective, ...] = Field((), description="best = the Pareto front of these")
+    search: Search = Field(Search(), description="how the variants are chosen")
+
+    @field_validator("metrics")
+    @classmethod
+    def _known_metrics(cls, v):
+        bad = [m for m in v if m not in METRICS]
+        if bad:
+            raise ValueError(f"unknown metric(s) {', '.join(bad)}; metrics: {', '.join(METRICS)}")
+        return v
+
+    @field_validator("constraints")
+    @classmethod
+    def _known_constraints(cls, v):
+        bad = [m for m in v if m not in CONSTRAINTS]
+        if bad:
+            raise ValueError(f"unknown constraint(s) {', '.join(bad)}; constraints: {', '.join(CONSTRAINTS)}")
+        return v
+
+
+def load_study(path: str) -> tuple[Study, str]:
+    """(study, the base cell's path): located errors (InputError) for a bad study file."""
+    import os
+
+    from pydantic import ValidationError
+
+    from .. import yamlio
+    from ..errors import Finding, InputError, Severity
+
+    doc = yamlio.load(path)
+    if doc.findings:
+        raise InputError(f"{path}: the study file has errors", doc.findings)
+    data = doc.data.get("study") if isinstance(doc.data, dict) and "study" in doc.data else doc.data
+    loc0 = ("study",) if isinstance(doc.data, dict) and "study" in doc.data else ()
+    try:
+        study = Study.model_validate(data)
+    except ValidationError as exc:
+        found = []
+        for e in exc.errors(include_url=False):
+            line, col = doc.locate(loc0 + tuple(e["loc"]))
+            found.append(Finding(Severity.ERROR, "CP401", f"{'.'.join(map(str, e['loc'])) or 'study'}: {e['msg']}",
+                                 path, line, col, yamlio.dotted(loc0 + tuple(e["loc"]))))
+        raise InputError(f"{path}: {len(found)} problem(s) in the study", found) from None
+    for o in study.objectives:
+        name = o.minimize or o.maximize
+        if (o.minimize is None) == (o.maximize is None) or name not in METRICS:
+            line, col = doc.locate(loc0 + ("objectives",))
+            raise InputError(f"{path}:{line}:{col}: an objective is `minimize: METRIC` or `maximize: METRIC` "
+                             f"(metrics: {', '.join(METRICS)})")
+        if name not in study.metrics:
+            study = study.model_copy(update={"metrics": study.metrics + (name,)})
+    cell = os.path.join(os.path.dirname(os.path.abspath(path)), study.cell)
+    return study, cell

@@ -1,0 +1,82 @@
+"""Study results: a text summary and the figures (a metric over one varied value, a heat map, the Pareto front)."""
+
+from __future__ import annotations
+
+from .text import table
+
+
+def study_text(study, rows, best) -> str:
+    metrics = list(study.metrics)
+    paths = list(study.vary)
+    n_ok = sum(r["feasible"] for r in rows)
+    lines = [f"{len(rows)} variants, {n_ok} feasible"]
+    show = [rows[i] for i in best[:10]]
+    if show:
+        lines.append("best" + (" (the Pareto front)" if len(study.objectives) > 1 else "") + ":")
+        lines.append(table(paths + metrics, [[_fmt(r[p]) for p in paths] + [_fmt(r[m]) for m in metrics]
+                                              for r in show], "l" * len(paths) + "r" * len(metrics)))
+    bad = [r for r in rows if not r["feasible"]]
+    if bad:
+        reasons: dict = {}
+        for r in bad:
+            reasons[r["reason"]] = reasons.get(r["reason"], 0) + 1
+        lines.append("infeasible: " + "; ".join(f"{n} × {why}" for why, n in sorted(reasons.items(),
+                                                                                     key=lambda kv: -kv[1])[:5]))
+    return "\n".join(lines)
+
+
+def _fmt(v):
+    if isinstance(v, float):
+        return f"{v:.4g}"
+    return "—" if v is None else str(v)
+
+
+def study_figure(study, rows, best):
+    """One varied value: each metric over it; two: a heat map of the first metric; with two objectives: the
+    Pareto front."""
+    import numpy as np
+
+    from .figures import mpl
+
+    plt = mpl()
+    paths = list(study.vary)
+    metric = (study.objectives[0].minimize or study.objectives[0].maximize) if study.objectives else study.metrics[0]
+    if len(study.objectives) >= 2:
+        a = study.objectives[0].minimize or study.objectives[0].maximize
+        b = study.objectives[1].minimize or study.objectives[1].maximize
+        fig, ax = plt.subplots(figsize=(6, 4.5))
+        pts = [(r[a], r[b]) for r in rows if r["feasible"] and r[a] is not None and r[b] is not None]
+        if pts:
+            ax.plot(*zip(*pts), "o", color="#9ecae1", label="feasible variants")
+        front = sorted((rows[i][a], rows[i][b]) for i in best)
+        if front:
+            ax.plot(*zip(*front), "o-", color="#d62728", label="Pareto front")
+        ax.set_xlabel(a)
+        ax.set_ylabel(b)
+        ax.legend(fontsize=8)
+    elif len(paths) >= 2:
+        xs = sorted({r[paths[0]] for r in rows}, key=str)
+        ys = sorted({r[paths[1]] for r in rows}, key=str)
+        grid = np.full((len(ys), len(xs)), np.nan)
+        for r in rows:
+            if r[metric] is not None and r["feasible"]:
+                grid[ys.index(r[paths[1]]), xs.index(r[paths[0]])] = r[metric]
+        fig, ax = plt.subplots(figsize=(7, 4.5))
+        im = ax.imshow(grid, origin="lower", aspect="auto", cmap="viridis")
+        ax.set_xticks(range(len(xs)), [str(x) for x in xs], rotation=45, fontsize=7)
+        ax.set_yticks(range(len(ys)), [str(y) for y in ys], fontsize=7)
+        ax.set_xlabel(paths[0])
+        ax.set_ylabel(paths[1])
+        fig.colorbar(im, ax=ax, label=f"{metric} (blank: infeasible)")
+    else:
+        fig, ax = plt.subplots(figsize=(7, 4.2))
+        xs = [r[paths[0]] for r in rows]
+        for m in study.metrics:
+            ax.plot(range(len(xs)) if not study.vary or not all(isinstance(x, (int, float)) for x in xs) else xs,
+                    [r[m] if r[m] is not None else np.nan for r in rows], "o-", label=m)
+        ax.set_xlabel(paths[0])
+        ax.legend(fontsize=8)
+    ax.set_title(f"cellplan sweep: {len(rows)} variants")
+    ax.grid(True, lw=0.3)
+    fig.tight_layout()
+    return fig

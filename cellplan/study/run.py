@@ -1,0 +1,123 @@
+"""Running a study: every variant scored on a local process pool or a Dask cluster, cached, in a fixed order.
+
+Workers load nothing but what a job carries (the variant's cell text); every finished
+variant is stored in :mod:`cellplan.cache` by a hash of that text and the metrics, so a
+re-run (after an interruption, or with more variants) computes only what is missing.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+
+import yaml
+
+from .. import cache
+from .score import feasible, pareto, score, variant_key
+from .variants import Axis, apply, axis_values, variants
+
+
+def jobs_of(study, cell_path: str) -> tuple[list[Axis], list[dict], list[tuple]]:
+    """(axes, variants, jobs): the study's variants and, per variant, the job its score needs."""
+    from ..yamlio import load
+
+    doc = load(cell_path)
+    if doc.findings or not isinstance(doc.data, dict):
+        from ..errors import InputError
+
+        raise InputError(f"{cell_path}: the base cell has errors; run `cellplan validate {cell_path}`", doc.findings)
+    axes = [Axis(p, axis_values(v)) for p, v in study.vary.items()]
+    vs = variants(axes, study.search.method, study.search.samples, study.search.seed)
+    jobs = []
+    for v in vs:
+        try:
+            data = apply(doc.data, v, study.linked)
+            text = yaml.safe_dump(data, sort_keys=False)
+        except (KeyError, TypeError, ValueError) as exc:
+            text = f"# cellplan: this variant cannot be made: {exc}\n"
+        jobs.append((text, cell_path, tuple(study.metrics)))
+    return axes, vs, jobs
+
+
+def run(study, cell_path: str, n_jobs: int = 1, scheduler: str | None = None, use_cache: bool = True,
+        progress=None) -> list[dict]:
+    """Every variant's row (varied values, metrics, feasible, reason), in the variants' order."""
+    axes, vs, jobs = jobs_of(study, cell_path)
+    progress = progress or (lambda f, t: None)
+    rows: list = [None] * len(jobs)
+    todo = []
+    for i, job in enumerate(jobs):
+        if job[0].startswith("# cellplan: this variant cannot be made"):
+            rows[i] = {"reason": job[0].split(": ", 2)[-1].strip()}
+            continue
+        key = variant_key(job[0], job[2])
+        hit = cache.read_entry("variant", key) if use_cache else None
+        if hit is not None:
+            rows[i] = json.loads(hit)
+        else:
+            todo.append((i, key))
+    done = 0
+
+    def store(i, key, row):
+        nonlocal done
+        rows[i] = row
+        if use_cache:
+            cache.write_entry("variant", key, json.dumps(row, sort_keys=True).encode())
+        done += 1
+        progress(done / max(len(todo), 1), f"variants {done}/{len(todo)}")
+
+    if scheduler:
+        from dask.distributed import Client, as_completed
+
+        with Client(scheduler) as client:
+            futures = {client.submit(score, jobs[i], pure=False): (i, key) for i, key in todo}
+            for fut in as_completed(futures):
+                i, key = futures[fut]
+                store(i, key, fut.result())
+    elif n_jobs > 1 and len(todo) > 1:
+        from concurrent.futures import ProcessPoolExecutor
+
+        with ProcessPoolExecutor(max_workers=n_jobs) as pool:
+            for (i, key), row in zip(todo, pool.map(score, [jobs[i] for i, _ in todo], chunksize=4)):
+                store(i, key, row)
+    else:
+        for i, key in todo:
+            store(i, key, score(jobs[i]))
+    out = []
+    for v, row in zip(vs, rows):
+        ok, why = feasible(row, study.constraints)
+        out.append({**v, **{m: row.get(m) for m in study.metrics}, "feasible": ok, "reason": why or None})
+    return out
+
+
+def best_rows(study, rows: list[dict]) -> list[int]:
+    """The Pareto front of the objectives over the feasible rows (the best row when there is one objective)."""
+    objs = [((o.minimize or o.maximize), 1 if o.minimize else -1) for o in study.objectives]
+    if not objs:
+        objs = [("reachable", -1)] if "reachable" in study.metrics else []
+    return pareto(rows, objs) if objs else [i for i, r in enumerate(rows) if r["feasible"]][:1]
+
+
+def best_cell_text(study, cell_path: str, row: dict) -> str:
+    """The cell file of a row's variant (YAML), for `--best`."""
+    from ..yamlio import load
+
+    data = apply(load(cell_path).data, {p: row[p] for p in study.vary}, study.linked)
+    return "# the best variant of a cellplan sweep: " + ", ".join(f"{p} = {row[p]}" for p in study.vary) + "\n" + \
+        yaml.safe_dump(data, sort_keys=False)
+
+
+def table_csv(rows: list[dict]) -> str:
+    import csv
+    import io
+
+    buf = io.StringIO()
+    if rows:
+        w = csv.DictWriter(buf, fieldnames=list(rows[0]), lineterminator="\n")
+        w.writeheader()
+        w.writerows(rows)
+    return buf.getvalue()
+
+
+def resolve_scheduler(option: str | None) -> str | None:
+    return option or os.environ.get("DASK_SCHEDULER") or None

@@ -1,0 +1,129 @@
+"""Layout studies: the variants of a cell a study asks for, and the paths into the cell's YAML they change.
+
+A path names a value of the cell file: sections and keys by name, list items by index
+(``xyz[0]``) or, for lists of named items, by name (``robots.left.base.xyz[0]``).
+Values vary as ranges (``{from, to, step}``) or lists; ``linked`` paths follow a varied
+one by the same change (a target moved with its fixture). Searches: the full grid, seeded
+random sampling, a Latin hypercube (scipy), each deterministic for its seed.
+"""
+
+from __future__ import annotations
+
+import copy
+import itertools
+import math
+import re
+from dataclasses import dataclass
+
+import numpy as np
+
+_TOKEN = re.compile(r"([^.\[\]]+)|\[(\d+)\]")
+
+
+def parse_path(path: str) -> list:
+    """``robots.left.base.xyz[0]`` -> ["robots", "left", "base", "xyz", 0]."""
+    out = []
+    for name, index in _TOKEN.findall(path):
+        out.append(int(index) if index else name)
+    if not out:
+        raise ValueError(f"empty path `{path}`")
+    return out
+
+
+def _step(node, key, path):
+    if isinstance(node, dict):
+        if key not in node:
+            raise KeyError(f"`{path}`: no key `{key}`")
+        return node, key
+    if isinstance(node, list):
+        if isinstance(key, int):
+            if key >= len(node):
+                raise KeyError(f"`{path}`: index {key} is beyond the list's {len(node)} items")
+            return node, key
+        for i, item in enumerate(node):
+            if isinstance(item, dict) and item.get("name") == key:
+                return node, i
+        raise KeyError(f"`{path}`: no item named `{key}`")
+    raise KeyError(f"`{path}`: `{key}` is inside a value, not a section")
+
+
+def get_path(data, path: str):
+    """The value at ``path`` of the cell's raw YAML data."""
+    node = data
+    for key in parse_path(path):
+        parent, k = _step(node, key, path)
+        node = parent[k]
+    return node
+
+
+def set_path(data, path: str, value):
+    """A copy of ``data`` with the value at ``path`` replaced (the path must exist)."""
+    out = copy.deepcopy(data)
+    node = out
+    keys = parse_path(path)
+    for key in keys[:-1]:
+        parent, k = _step(node, key, path)
+        node = parent[k]
+    parent, k = _step(node, keys[-1], path)
+    parent[k] = value
+    return out
+
+
+@dataclass(frozen=True)
+class Axis:
+    """One varied path and its values."""
+
+    path: str
+    values: tuple
+
+    @property
+    def numeric(self) -> bool:
+        return all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in self.values)
+
+
+def axis_values(spec) -> tuple:
+    """The values of a ``vary`` entry: a list as given, or ``{from, to, step}`` (both ends included)."""
+    if isinstance(spec, list):
+        if not spec:
+            raise ValueError("a list of values is empty")
+        return tuple(spec)
+    if isinstance(spec, dict) and {"from", "to", "step"} <= set(spec):
+        a, b, s = (float(spec[k]) for k in ("from", "to", "step"))
+        if not all(math.isfinite(v) for v in (a, b, s)) or s <= 0 or b < a:
+            raise ValueError("a range needs finite from <= to and a positive step")
+        n = int(math.floor((b - a) / s + 1e-9)) + 1
+        if n > 100_000:
+            raise ValueError(f"the range has {n} values: more than 100,000")
+        return tuple(round(a + k * s, 9) for k in range(n))
+    raise ValueError("a varied path takes a list of values or {from, to, step}")
+
+
+def variants(axes: list[Axis], method: str = "grid", samples: int = 0, seed: int = 0) -> list[dict]:
+    """The variants (path -> value) of a search, in a fixed order: grid, random or lhs."""
+    if method == "grid":
+        return [dict(zip([a.path for a in axes], combo)) for combo in itertools.product(*(a.values for a in axes))]
+    if samples < 1:
+        raise ValueError(f"search `{method}` needs `samples`")
+    if method == "random":
+        rng = np.random.default_rng(seed)
+        picks = [rng.integers(0, len(a.values), samples) for a in axes]
+    elif method == "lhs":
+        from scipy.stats import qmc
+
+        u = qmc.LatinHypercube(d=len(axes), seed=seed).random(samples)
+        picks = [np.minimum((u[:, k] * len(a.values)).astype(int), len(a.values) - 1) for k, a in enumerate(axes)]
+    else:
+        raise ValueError(f"unknown search `{method}` (grid, random, lhs)")
+    return [{a.path: a.values[int(p[i])] for a, p in zip(axes, picks)} for i in range(samples)]
+
+
+def apply(data, variant: dict, linked: dict | None = None) -> dict:
+    """The cell data of a variant: every varied path set; each linked path moved by its leader's change."""
+    out = data
+    for path, value in variant.items():
+        old = get_path(data, path)
+        out = set_path(out, path, value)
+        for follower, leader in (linked or {}).items():
+            if leader == path and isinstance(old, (int, float)) and isinstance(value, (int, float)):
+                out = set_path(out, follower, get_path(data, follower) + (value - old))
+    return out

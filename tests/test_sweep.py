@@ -1,0 +1,106 @@
+"""Layout studies: a grid whose best is known by construction, the same rows whatever runs them, resume, broken
+variants as rows."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from .conftest import CELLS
+
+# a 3-axis gantry (each axis 0..1000 mm) on a base moved along x: target `far` (world x 1500) needs base x >= 500,
+# target `near` (world x 520) needs base x <= 520; on a 50 mm grid only x = 500 reaches both
+CELL = """
+robots:
+  - name: g
+    base: {xyz: [0, 0, 0]}
+    kinematics:
+      vector:
+        joints:
+          - {name: x, type: T, e: x, limits: [0, 1000], velocity: 1000, acceleration: 2000}
+          - {name: y, type: T, e: y, limits: [0, 1000], velocity: 1000, acceleration: 2000}
+          - {name: z, type: T, e: z, limits: [0, 1000], velocity: 1000, acceleration: 2000}
+targets:
+  - {name: far, robot: g, xyz: [1500, 500, 500]}
+  - {name: near, robot: g, xyz: [520, 500, 500]}
+"""
+STUDY = """
+study:
+  cell: cell.yaml
+  vary:
+    robots.g.base.xyz[0]: {from: 0, to: 1000, step: 50}
+  metrics: [reachable, unreachable]
+  constraints: [all_reachable]
+  objectives:
+    - maximize: reachable
+"""
+
+
+@pytest.fixture
+def study(tmp_path):
+    (tmp_path / "cell.yaml").write_text(CELL)
+    p = tmp_path / "study.yaml"
+    p.write_text(STUDY)
+    return p
+
+
+def _rows(run, *args):
+    r = run("sweep", *args, "--json")
+    assert r.exit_code in (0, 1), r.output
+    return json.loads(r.stdout)
+
+
+def test_grid_finds_the_only_base_that_reaches_both_targets(run, study, tmp_path):
+    d = _rows(run, study, "--jobs", "1", "--no-cache", "--best", tmp_path / "best.yaml")
+    assert d["variants"] == 21
+    feasible = [r["robots.g.base.xyz[0]"] for r in d["rows"] if r["feasible"]]
+    assert feasible == [500]
+    assert [d["rows"][i]["robots.g.base.xyz[0]"] for i in d["best"]] == [500]
+    best = (tmp_path / "best.yaml").read_text()
+    assert run("validate", tmp_path / "best.yaml").exit_code == 0 and "500" in best
+    # the infeasible rows say why
+    assert all(r["reason"] == "1 task pose(s) unreachable" for r in d["rows"] if not r["feasible"])
+
+
+def test_same_rows_with_one_or_two_workers_and_on_a_dask_cluster(run, study):
+    one = _rows(run, study, "--jobs", "1", "--no-cache")["rows"]
+    two = _rows(run, study, "--jobs", "2", "--no-cache")["rows"]
+    assert one == two
+    distributed = pytest.importorskip("distributed")
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None,
+                                  host="127.0.0.1") as cluster:
+        dask_rows = _rows(run, study, "--scheduler", cluster.scheduler_address, "--no-cache")["rows"]
+    assert dask_rows == one
+
+
+def test_resume_computes_only_what_is_missing(run, study, tmp_path, monkeypatch):
+    from cellplan.study import run as R
+
+    half = tmp_path / "half.yaml"
+    half.write_text(STUDY.replace("to: 1000", "to: 500"))
+    first = _rows(run, half)["rows"]  # an earlier, shorter run (or one interrupted half way)
+    calls = []
+    real = R.score
+    monkeypatch.setattr(R, "score", lambda job: calls.append(1) or real(job))
+    full = _rows(run, study, "--jobs", "1")["rows"]
+    assert len(calls) == 21 - 11  # the 11 variants of the first run came from the cache
+    assert full[:11] == first
+
+
+def test_a_variant_that_breaks_the_cell_is_a_row_with_its_reason(run, study, tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(STUDY.replace("    robots.g.base.xyz[0]: {from: 0, to: 1000, step: 50}",
+                                 "    robots.g.base.xyz[0]: [500]\n    robots.g.kinematics.vector.joints[0].limits: "
+                                 "[[0, 1000], [5, 1], [0, 500]]\n    targets.nope.xyz[0]: [1]"))
+    d = _rows(run, bad, "--jobs", "1", "--no-cache")
+    reasons = [r["reason"] for r in d["rows"]]
+    assert all(r and not r.startswith("internal") for r in reasons), reasons  # every variant a row, with a reason
+
+
+def test_example_study_runs(run, tmp_path):
+    r = run("sweep", CELLS / "studies" / "left_base.yaml", "--jobs", "1", "-o", tmp_path / "r.csv", "--plot",
+            tmp_path / "r.png")
+    assert r.exit_code == 0, r.output
+    assert (tmp_path / "r.csv").read_text().startswith("robots.left.base.xyz[0],robots.left.model,reachable")
+    assert (tmp_path / "r.png").read_bytes().startswith(b"\x89PNG")
