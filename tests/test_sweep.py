@@ -104,3 +104,20 @@ def test_example_study_runs(run, tmp_path):
     assert r.exit_code == 0, r.output
     assert (tmp_path / "r.csv").read_text().startswith("robots.left.base.xyz[0],robots.left.model,reachable")
     assert (tmp_path / "r.png").read_bytes().startswith(b"\x89PNG")
+
+
+def test_optimizer_search_finds_the_best_base(run, study, tmp_path):
+    opt = tmp_path / "opt.yaml"
+    opt.write_text(STUDY.replace("  objectives:\n    - maximize: reachable\n",
+                                 "  objectives:\n    - maximize: reachable\n  search: {method: optimize, samples: 60, "
+                                 "seed: 1}\n"))
+    d = _rows(run, opt, "--no-cache")
+    assert d["variants"] <= 60 and [d["rows"][i]["robots.g.base.xyz[0]"] for i in d["best"]][:1] == [500]
+
+
+def test_parquet_table(run, study, tmp_path):
+    pq = pytest.importorskip("pyarrow.parquet")
+    out = tmp_path / "r.parquet"
+    assert run("sweep", study, "--jobs", "1", "-o", out).exit_code == 0
+    t = pq.read_table(out)
+    assert t.num_rows == 21 and "reachable" in t.column_names

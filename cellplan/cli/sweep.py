@@ -13,7 +13,8 @@ from .common import command, emit_json, progress
 @click.argument("study_file", metavar="STUDY", type=click.Path(dir_okay=False))
 @click.option("--jobs", type=click.IntRange(1, 256), default=None, help="Local worker processes (default: the cores).")
 @click.option("--scheduler", help="A Dask scheduler (tcp://HOST:8786; or $DASK_SCHEDULER): run the variants there.")
-@click.option("-o", "--output", type=click.Path(dir_okay=False), help="The results table (.csv; - for stdout).")
+@click.option("-o", "--output", type=click.Path(dir_okay=False),
+              help="The results table (.csv or .parquet; - for CSV on stdout).")
 @click.option("--best", "best_file", type=click.Path(dir_okay=False), help="Write the best variant as a cell file.")
 @click.option("--plot", "plot_file", type=click.Path(dir_okay=False),
               help="A figure (.png, .svg, .pdf): a metric over one varied value, a heat map over two, the Pareto front.")
@@ -28,18 +29,18 @@ def sweep(study_file, jobs, scheduler, output, best_file, plot_file, no_cache, a
     from ..model.study import load_study
     from ..render.figures import check_suffix, save
     from ..render.study import study_figure, study_text
-    from ..study.run import best_cell_text, best_rows, resolve_scheduler, run, table_csv
+    from ..study.run import best_cell_text, best_rows, resolve_scheduler, run, table_csv, table_parquet
 
     if plot_file:
         check_suffix(plot_file)
-    if output and output != "-" and not output.lower().endswith(".csv"):
-        raise UsageError(f"-o {output}: the results table is written as .csv")
+    if output and output != "-" and not output.lower().endswith((".csv", ".parquet")):
+        raise UsageError(f"-o {output}: the results table is written as .csv or .parquet")
     study, cell_path = load_study(study_file)
     rows = run(study, cell_path, jobs or os.cpu_count() or 1, resolve_scheduler(scheduler), not no_cache,
                progress(True))
     best = best_rows(study, rows)
     if output:
-        write_atomic(output, table_csv(rows))
+        write_atomic(output, table_parquet(rows) if output.lower().endswith(".parquet") else table_csv(rows))
     if best_file and best:
         write_atomic(best_file, best_cell_text(study, cell_path, rows[best[0]]))
     if plot_file:

@@ -22,8 +22,11 @@ class _M(BaseModel):
 
 
 class Search(_M):
-    method: Literal["grid", "random", "lhs"] = Field("grid", description="full grid, seeded random, Latin hypercube")
-    samples: int = Field(0, ge=0, le=1_000_000, description="variants drawn (random, lhs)")
+    method: Literal["grid", "random", "lhs", "optimize"] = Field(
+        "grid", description="full grid, seeded random, Latin hypercube, or scipy's differential evolution on the "
+        "first objective (numeric ranges, values kept on their steps)")
+    samples: int = Field(0, ge=0, le=1_000_000, description="variants drawn (random, lhs), or the evaluation "
+                         "budget (optimize)")
     seed: int = Field(0, description="seed of random and lhs")
 
 

@@ -39,9 +39,53 @@ def jobs_of(study, cell_path: str) -> tuple[list[Axis], list[dict], list[tuple]]
     return axes, vs, jobs
 
 
+def optimize(study, cell_path: str, use_cache: bool = True) -> list[dict]:
+    """scipy's differential evolution on the first objective over the numeric ranges (values snapped to their
+    steps, lists by index), seeded; at most ``search.samples`` evaluations. Rows of every evaluated variant."""
+    import numpy as np
+    from scipy.optimize import differential_evolution
+
+    from ..yamlio import load
+
+    if not study.objectives:
+        from ..errors import UsageError
+
+        raise UsageError("search `optimize` needs an objective")
+    obj = study.objectives[0]
+    name, sense = (obj.minimize, 1.0) if obj.minimize else (obj.maximize, -1.0)
+    axes = [Axis(p, axis_values(v)) for p, v in study.vary.items()]
+    data = load(cell_path).data
+    seen: dict = {}
+
+    def evaluate(x):
+        v = {a.path: a.values[int(min(max(round(xi), 0), len(a.values) - 1))] for a, xi in zip(axes, x)}
+        key = tuple(v.items())
+        if key not in seen:
+            text = yaml.safe_dump(apply(data, v, study.linked), sort_keys=False)
+            k = variant_key(text, tuple(study.metrics))
+            hit = cache.read_entry("variant", k) if use_cache else None
+            row = json.loads(hit) if hit is not None else score((text, cell_path, tuple(study.metrics)))
+            if hit is None and use_cache:
+                cache.write_entry("variant", k, json.dumps(row, sort_keys=True).encode())
+            ok, why = feasible(row, study.constraints)
+            seen[key] = {**v, **{m: row.get(m) for m in study.metrics}, "feasible": ok, "reason": why or None}
+        r = seen[key]
+        val = r.get(name)
+        return 1e9 if not r["feasible"] or val is None else sense * float(val)
+
+    budget = max(study.search.samples, 10)
+    pop = 5
+    differential_evolution(evaluate, [(0, len(a.values) - 1) for a in axes], seed=study.search.seed, popsize=pop,
+                           maxiter=max(1, budget // (pop * len(axes)) - 1), polish=False, init="latinhypercube",
+                           tol=0, atol=-1, updating="immediate")  # run the whole budget: flat regions do not stop it
+    return list(seen.values())
+
+
 def run(study, cell_path: str, n_jobs: int = 1, scheduler: str | None = None, use_cache: bool = True,
         progress=None) -> list[dict]:
     """Every variant's row (varied values, metrics, feasible, reason), in the variants' order."""
+    if study.search.method == "optimize":
+        return optimize(study, cell_path, use_cache)
     axes, vs, jobs = jobs_of(study, cell_path)
     progress = progress or (lambda f, t: None)
     rows: list = [None] * len(jobs)
@@ -105,6 +149,23 @@ def best_cell_text(study, cell_path: str, row: dict) -> str:
     data = apply(load(cell_path).data, {p: row[p] for p in study.vary}, study.linked)
     return "# the best variant of a cellplan sweep: " + ", ".join(f"{p} = {row[p]}" for p in study.vary) + "\n" + \
         yaml.safe_dump(data, sort_keys=False)
+
+
+def table_parquet(rows: list[dict]) -> bytes:
+    """The rows as a Parquet table (needs pyarrow: pip install 'cellplan[parquet]')."""
+    import io
+
+    try:
+        import pyarrow as pa
+        import pyarrow.parquet as pq
+    except ImportError:
+        from ..errors import UsageError
+
+        raise UsageError("a .parquet table needs pyarrow: pip install 'cellplan[parquet]' (or write .csv)") from None
+    cols = {k: [r.get(k) for r in rows] for k in (rows[0] if rows else {})}
+    buf = io.BytesIO()
+    pq.write_table(pa.table(cols), buf)
+    return buf.getvalue()
 
 
 def table_csv(rows: list[dict]) -> str:
