@@ -190,7 +190,7 @@ class Problem:
     def connected_subsets(self, S: int, v: int):
         """Every connected subset of S that contains bit v (each once)."""
         start = 1 << v
-        stack = [(start, self._nbrs(start) & S & ~start, 0)]
+        stack = [(start, self.neighbours(start) & S & ~start, 0)]
         while stack:
             T, frontier, forbidden = stack.pop()
             yield T
@@ -199,10 +199,11 @@ class Problem:
                 u = f & -f
                 f ^= u
                 nT = T | u
-                stack.append((nT, (frontier | self._nbrs(u)) & S & ~nT, forbidden))
+                stack.append((nT, (frontier | self.neighbours(u)) & S & ~nT, forbidden))
                 forbidden |= u
 
-    def _nbrs(self, M: int) -> int:
+    def neighbours(self, M: int) -> int:
+        """Bit mask of the parts connected to any part of M."""
         nb = 0
         while M:
             low = M & -M
@@ -221,7 +222,7 @@ class Problem:
     def _component(self, start: int, S: int) -> int:
         reach = frontier = start
         while frontier:
-            frontier = self._nbrs(frontier) & S & ~reach
+            frontier = self.neighbours(frontier) & S & ~reach
             reach |= frontier
         return reach
 

@@ -68,8 +68,9 @@ def build_states(g: AndOr, limit: int = 200_000) -> StateGraph:
     while queue:
         s = queue.pop()
         for i, A in enumerate(s):
+            nA = p.neighbours(A)
             for B in s[i + 1:]:
-                if not p.crossing(A, B):
+                if not nA & B:  # no connection joins them
                     continue
                 S = A | B
                 a, b = (A, B) if (S & -S) & A else (B, A)
