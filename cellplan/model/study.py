@@ -76,6 +76,9 @@ def load_study(path: str) -> tuple[Study, str]:
         raise InputError(f"{path}: the study file has errors", doc.findings)
     data = doc.data.get("study") if isinstance(doc.data, dict) and "study" in doc.data else doc.data
     loc0 = ("study",) if isinstance(doc.data, dict) and "study" in doc.data else ()
+    if not isinstance(data, dict) or "vary" not in data:
+        raise InputError(f"{path}:1:1: not a study file: a study names `cell:` and `vary:` (at the top, or in a "
+                         "`study:` section); see docs/sweep.md")
     try:
         study = Study.model_validate(data)
     except ValidationError as exc:

@@ -84,6 +84,10 @@ class ProgramBuilder:
             self.findings.append(Finding("info", "CP130", f"robot `{robot.name}`: joints {', '.join(map(str, no_a))} "
                                          "state no acceleration limit; the simulation reaches their top speed in "
                                          "0.25 s (docs/simulate.md)", None, robot.name))
+        if profile == "jerk_limited" and self.lim.jerk is None:
+            self.findings.append(Finding("info", "CP132", f"robot `{robot.name}` states no joint `jerk`: its moves "
+                                         "use trapezoids (--profile jerk_limited needs a jerk for every joint)", None,
+                                         robot.name))
         self._cache: dict = {}
         self.home = self._home()
 
