@@ -107,7 +107,7 @@ def gantt_figure(res, title: str = ""):
     plt = mpl()
     lanes = list(res.robots) + sorted({e.lane for e in res.entries if e.lane not in res.robots})
     crit = {e.id for e in res.critical_path}
-    fig, ax = plt.subplots(figsize=(12, 1.0 + 0.7 * len(lanes)))
+    fig, ax = plt.subplots(figsize=(12, 1.8 + 0.7 * len(lanes)))
     for e in res.entries:
         y = lanes.index(e.lane)
         w = e.end - e.start
@@ -125,10 +125,9 @@ def gantt_figure(res, title: str = ""):
 
     handles = [Patch(facecolor=c, label=k, hatch="//" if k == "wait" else None) for k, c in KIND_COLOURS.items()]
     handles.append(Patch(facecolor="white", edgecolor="#d62728", label="critical path"))
-    ax.legend(handles=handles, fontsize=7, ncol=len(handles), loc="upper center", bbox_to_anchor=(0.5, -0.18),
-              frameon=False)
+    fig.legend(handles=handles, fontsize=7, ncol=len(handles), loc="lower center", frameon=False)
     ct = f"cycle time {res.cycle_time:.2f} s" if res.cycle_time else ""
     ax.set_title((title + ": " if title else "") + ct, fontsize=10)
     ax.grid(True, axis="x", lw=0.3)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.12, 1, 1))
     return fig

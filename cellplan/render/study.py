@@ -55,8 +55,13 @@ def study_figure(study, rows, best):
         ax.set_ylabel(b)
         ax.legend(fontsize=8)
     elif len(paths) >= 2:
-        xs = sorted({r[paths[0]] for r in rows}, key=str)
-        ys = sorted({r[paths[1]] for r in rows}, key=str)
+        def order(vals):
+            vals = set(vals)
+            numeric = all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in vals)
+            return sorted(vals) if numeric else sorted(vals, key=str)
+
+        xs = order(r[paths[0]] for r in rows)
+        ys = order(r[paths[1]] for r in rows)
         grid = np.full((len(ys), len(xs)), np.nan)
         for r in rows:
             if r[metric] is not None and r["feasible"]:
