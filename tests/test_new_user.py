@@ -75,3 +75,17 @@ def test_progress_on_stderr_when_not_a_terminal(tmp_path):
                        env=env, cwd=ROOT)
     assert r.returncode == 0 and json.loads(r.stdout)["robot"] == "left"
     assert "cellplan: " in r.stderr and "%" in r.stderr  # a line every few seconds, also into a pipe
+
+
+def test_init_writes_a_valid_cell_to_start_from(run, tmp_path):
+    out = tmp_path / "cell.yaml"
+    r = run("init", "--robot", "ur5e", "-o", out)
+    assert r.exit_code == 0 and "next: cellplan validate" in r.output
+    v = run("validate", "--strict", out)
+    assert v.exit_code == 0, v.output
+    assert run("reach", out, "--no-workspace").exit_code == 0  # every task pose of the starter cell is reached
+    assert run("simulate", out, "--units", "3").exit_code == 0  # and it holds its takt
+    assert run("init", "-o", out).exit_code == 2  # never replaces a file
+    listed = run("init", "--list").output.split()
+    assert "ur5e" in listed and "scara" in listed
+    assert "did you mean `ur5e`" in run("init", "--robot", "ur5").output or "ur5" in listed
