@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import math
 import os
-from pathlib import Path
 
 import click
 
@@ -13,15 +12,13 @@ from ..errors import EXIT_OK, EXIT_PROBLEMS, InputError, UsageError
 from . import cli
 from .common import Length, Numbers, command, emit_json, load, pick_robot, read_yaml_mapping, workspace_model
 
-TEMPLATE_DIRS = [Path(__file__).resolve().parents[2] / "templates" / "reports",
-                 Path(__file__).resolve().parents[1] / "templates" / "reports"]
-
-
 def _template(path):
     """The report template (YAML): the given file, else the shipped default; the logo is relative to it."""
     if path is None:
-        path = next((d / "default.yaml" for d in TEMPLATE_DIRS if (d / "default.yaml").is_file()), None)
-        if path is None:
+        from ..model.loader import templates_root
+
+        path = templates_root() / "reports" / "default.yaml"
+        if not path.is_file():
             return {}
     data = dict(read_yaml_mapping(str(path), "report template").data)
     if data.get("logo"):

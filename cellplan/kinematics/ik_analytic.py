@@ -9,7 +9,6 @@ Solvers are vectorised over N targets: planar 2R, SCARA, 6R spherical wrist,
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -202,7 +201,7 @@ class Scara(AnalyticSolver):
         q = np.zeros((N, 2, n))
         q[:, :, 0], q[:, :, 1], q[:, :, 2] = t1, t2, d3[:, None]
         if n == 4:
-            e = _any_perp(S.omega[3])
+            e = any_perpendicular(S.omega[3])
             for k in range(2):
                 R12 = _rot(S.omega[0], t1[:, k]) @ _rot(S.omega[1], t2[:, k])
                 target = np.einsum("nji,njk,k->ni", R12, G0[:, :3, :3], e)
@@ -210,7 +209,8 @@ class Scara(AnalyticSolver):
         return q, ok
 
 
-def _any_perp(w):
+def any_perpendicular(w) -> np.ndarray:
+    """A unit vector perpendicular to the unit vector ``w`` (3,)."""
     a = np.array([1.0, 0.0, 0.0]) if abs(w[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
     v = np.cross(w, a)
     return v / np.linalg.norm(v)
@@ -270,7 +270,7 @@ class SphericalWrist(AnalyticSolver):
                     t4, defined = _sp1(w4, x, g6)
                     t4 = np.where(defined, t4, 0.0)
                     R6 = np.swapaxes(R5, 1, 2) @ np.swapaxes(_rot(w4, t4), 1, 2) @ G
-                    e = _any_perp(w6)
+                    e = any_perpendicular(w6)
                     t6, _ = _sp1(w6, np.broadcast_to(e, (N, 3)), np.einsum("nij,j->ni", R6, e))
                     k = 4 * a + 2 * b + c
                     q[:, k] = np.stack([t1, t2[:, b], t3[:, b], t4, t5, t6], axis=1)
@@ -330,7 +330,7 @@ class URWrist(AnalyticSolver):
                 t6 = np.where(defined, t6, 0.0)
                 R6 = _rot(w6, t6)
                 R234 = G @ np.swapaxes(R6, 1, 2) @ np.swapaxes(R5, 1, 2)
-                e = _any_perp(w2)
+                e = any_perpendicular(w2)
                 phi, _ = _sp1(w2, np.broadcast_to(e, (N, 3)), np.einsum("nij,j->ni", R234, e))
                 # e^{ξ2θ2} e^{ξ3θ3} r4 = e^{-ξ1θ1} G0 e^{-ξ6θ6} e^{-ξ5θ5} r4
                 X = np.broadcast_to(S.point[3], (N, 3))

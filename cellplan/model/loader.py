@@ -15,9 +15,15 @@ from ..errors import CellError, Finding, Severity
 from .. import yamlio
 from . import schema as S
 
-# the repository's templates/ (a checkout, an editable install) or the copy inside the wheel (cellplan/templates)
-TEMPLATE_DIRS = [d for d in (Path(__file__).resolve().parents[2] / "templates" / "robots",
-                             Path(__file__).resolve().parents[1] / "templates" / "robots") if d.is_dir()][:1]
+def templates_root() -> Path:
+    """The repository's templates/ (a checkout, an editable install) or the copy inside the wheel."""
+    for d in (Path(__file__).resolve().parents[2] / "templates", Path(__file__).resolve().parents[1] / "templates"):
+        if (d / "robots").is_dir():
+            return d
+    return Path(__file__).resolve().parents[1] / "templates"
+
+
+TEMPLATE_DIRS = [templates_root() / "robots"]
 
 
 @dataclass

@@ -45,20 +45,14 @@ class Study(_M):
     objectives: tuple[Objective, ...] = Field((), description="best = the Pareto front of these")
     search: Search = Field(Search(), description="how the variants are chosen")
 
-    @field_validator("metrics")
+    @field_validator("metrics", "constraints")
     @classmethod
-    def _known_metrics(cls, v):
-        bad = [m for m in v if m not in METRICS]
+    def _known(cls, v, info):
+        known = METRICS if info.field_name == "metrics" else CONSTRAINTS
+        bad = [m for m in v if m not in known]
         if bad:
-            raise ValueError(f"unknown metric(s) {', '.join(bad)}; metrics: {', '.join(METRICS)}")
-        return v
-
-    @field_validator("constraints")
-    @classmethod
-    def _known_constraints(cls, v):
-        bad = [m for m in v if m not in CONSTRAINTS]
-        if bad:
-            raise ValueError(f"unknown constraint(s) {', '.join(bad)}; constraints: {', '.join(CONSTRAINTS)}")
+            raise ValueError(f"unknown {info.field_name[:-1]}(s) {', '.join(bad)}; {info.field_name}: "
+                             f"{', '.join(known)}")
         return v
 
 

@@ -167,7 +167,8 @@ class RobotReach:
         relax = [i for i, r in enumerate(results) if not r.solutions and tolerances[i]]
         if relax:
             self._relaxed([results[i] for i in relax], [tolerances[i] for i in relax])
-        missing = [i for i, r in enumerate(results) if not r.solutions and r.method != "reach bound"]
+        missing = [i for i, r in enumerate(results) if not r.solutions and r.method != "reach bound"
+                   and not (self.exhaustive and r.rejected)]
         if missing:  # a second search without the limits: a solution it finds inside them is a solution
             for i, sols in zip(missing, self._unlimited(T_world[missing])):
                 inside = [x for x in sols if bool(self.chain.within_limits(x.joints[None])[0])]
@@ -235,7 +236,6 @@ class RobotReach:
         if not results:
             return []
         ch = self.chain
-        owner = np.concatenate([[i] * len(r.solutions) for i, r in enumerate(results)]).astype(int)
         Q = np.array([s.joints for r in results for s in r.solutions])
         M = np.minimum(Q - ch.lower, ch.upper - Q)
         lim = self._margin_limits()

@@ -33,6 +33,7 @@ import numpy as np
 
 from ..kinematics import chain as K
 from ..kinematics import ik
+from ..kinematics.ik_analytic import any_perpendicular
 
 CACHE_VERSION = 4
 MAX_DECOMPRESSED = 2 * 1024 ** 3  # bytes: a cache entry that would expand beyond this is refused
@@ -184,8 +185,6 @@ class Workspace:
 
     def boundary_distance(self, points) -> np.ndarray:
         """Signed distance (m) to the reachable boundary: positive inside, negative outside (voxel accuracy)."""
-        from scipy import ndimage
-
         if self._edt is None:
             self._edt = self._distance_field()
         idx, inside = self._index(points)
@@ -346,13 +345,6 @@ def unbiased_measure(mask) -> float:
     padded = np.pad(m, 1)
     faces = sum(int(np.count_nonzero(np.diff(padded, axis=k))) for k in range(m.ndim))
     return float(m.sum()) - faces / 2.0
-
-
-def any_perpendicular(w) -> np.ndarray:
-    """A unit vector perpendicular to the unit vector ``w`` (3,)."""
-    a = np.array([1.0, 0.0, 0.0]) if abs(w[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
-    v = np.cross(w, a)
-    return v / np.linalg.norm(v)
 
 
 def workspace_centre(ws: Workspace, task_points_base=None) -> tuple[np.ndarray, str]:

@@ -8,15 +8,11 @@ import numpy as np
 
 from ..kinematics import chain as K
 from ..kinematics import ik
-from .workspace import Settings, Workspace, any_perpendicular, first_axis_is_base_z, planar_axis
+from ..kinematics.ik_analytic import any_perpendicular
+from .workspace import Settings, Workspace, first_axis_is_base_z, planar_axis
 
 # --------------------------------------------------------------------------- #
 # building
-
-
-def reach_bound(chain: K.Chain) -> float:
-    """Upper bound (m) of the TCP's distance from the base origin (the check applied to cached models)."""
-    return chain.reach_bound()
 
 
 def _limits(chain):

@@ -9,7 +9,6 @@ task starts where this one ends. Moves between the same joint values are built o
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -18,10 +17,7 @@ from .. import transforms as tf
 from ..kinematics.robot import robot_kinematics
 from ..model import schema as S
 from ..reach.taskposes import task_pose_sets
-from .moves import Limits, joint_move, linear_move, nearest_solution, robot_limits
-
-MOTION_KINDS = ("ptp", "linear", "grip", "release", "dwell", "wait")
-
+from .moves import joint_move, linear_move, nearest_solution, robot_limits
 
 @dataclass(frozen=True)
 class Gate:
@@ -69,11 +65,7 @@ class ProgramBuilder:
         self.kin = robot_kinematics(robot, cell)
         self.chain = self.kin.tcp_chain
         self.base_inv = tf.invert_transform(self.kin.base)
-        jerk = None
-        if robot.kinematics is not None:
-            self.lim = robot_limits(self.chain, robot.max_tcp_speed, robot.max_tcp_acceleration, self._jerk())
-        else:  # pragma: no cover - validated cells have kinematics
-            self.lim = robot_limits(self.chain, robot.max_tcp_speed, robot.max_tcp_acceleration, jerk)
+        self.lim = robot_limits(self.chain, robot.max_tcp_speed, robot.max_tcp_acceleration, self._jerk())
         self.findings: list[Finding] = []
         no_v = [j + 1 for j in range(self.chain.dof) if not np.isfinite(self.chain.velocity[j])]
         no_a = [j + 1 for j in range(self.chain.dof) if not np.isfinite(self.chain.acceleration[j])]
@@ -337,13 +329,3 @@ def program_steps(b: ProgramBuilder, units: int) -> list[Step]:
                                 done=Gate("signal", ins.set, u), gate=pending))
             pending = None
     return out
-
-
-def tcp_positions(builder: ProgramBuilder, q) -> np.ndarray:
-    """World TCP positions (m, 3) in m of joint values (m, n)."""
-    return builder.kin.tcp(np.atleast_2d(q))[:, :3, 3]
-
-
-def deg_or_mm(chain, q) -> list[float]:
-    """Joint values for output: deg for revolute joints, mm for prismatic ones."""
-    return [math.degrees(v) if k == "R" else v * 1e3 for v, k in zip(q, chain.kinds)]

@@ -20,12 +20,10 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
-import numpy as np
-
 from .. import transforms as tf
 from ..model import frames as F
 from ..model import schema as S
-from .program import Gate, Step
+from .program import Step
 
 
 @dataclass(frozen=True)

@@ -39,10 +39,21 @@ def jobs_of(study, cell_path: str) -> tuple[list[Axis], list[dict], list[tuple]]
     return axes, vs, jobs
 
 
+def scored(job: tuple, use_cache: bool) -> dict:
+    """The score of one job, from the variant cache when it holds it (stored there when computed)."""
+    key = variant_key(job[0], job[2])
+    hit = cache.read_entry("variant", key) if use_cache else None
+    if hit is not None:
+        return json.loads(hit)
+    row = score(job)
+    if use_cache:
+        cache.write_entry("variant", key, json.dumps(row, sort_keys=True).encode())
+    return row
+
+
 def optimize(study, cell_path: str, use_cache: bool = True) -> list[dict]:
     """scipy's differential evolution on the first objective over the numeric ranges (values snapped to their
     steps, lists by index), seeded; at most ``search.samples`` evaluations. Rows of every evaluated variant."""
-    import numpy as np
     from scipy.optimize import differential_evolution
 
     from ..yamlio import load
@@ -62,11 +73,7 @@ def optimize(study, cell_path: str, use_cache: bool = True) -> list[dict]:
         key = tuple(v.items())
         if key not in seen:
             text = yaml.safe_dump(apply(data, v, study.linked), sort_keys=False)
-            k = variant_key(text, tuple(study.metrics))
-            hit = cache.read_entry("variant", k) if use_cache else None
-            row = json.loads(hit) if hit is not None else score((text, cell_path, tuple(study.metrics)))
-            if hit is None and use_cache:
-                cache.write_entry("variant", k, json.dumps(row, sort_keys=True).encode())
+            row = scored((text, cell_path, tuple(study.metrics)), use_cache)
             ok, why = feasible(row, study.constraints)
             seen[key] = {**v, **{m: row.get(m) for m in study.metrics}, "feasible": ok, "reason": why or None}
         r = seen[key]

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import hashlib
-import json
 import math
 
 import numpy as np
@@ -114,7 +113,3 @@ def pareto(rows: list[dict], objectives) -> list[int]:
         if not any(all(a <= b for a, b in zip(q, p)) and any(a < b for a, b in zip(q, p)) for _, q in pts):
             front.append(i)
     return front
-
-
-def to_json(row: dict) -> str:
-    return json.dumps(row, sort_keys=True)
