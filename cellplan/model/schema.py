@@ -36,6 +36,7 @@ from .types import (
 
 
 from .schema_equipment import Latency, PickPose, Pallet, RotatingTable, Feeder, ConveyorStop, Conveyor, FeederKind, ConveyorKind  # noqa: F401 - part of the schema
+from .schema_equipment import AllowedContact, Collision, Scenario  # noqa: F401 - part of the schema
 from .schema_base import Name, Vec2, Vec3, Model, Units, World, ReachChecks, Checks, CellInfo, Pose, Shape  # noqa: F401 - part of the schema
 
 
@@ -185,6 +186,7 @@ class Encoder(Model):
 class Stopping(Model):
     time: Time | None = Field(None, ge=0, description="stopping time (ISO 10218-1 category 0/1)")
     distance: Length | None = Field(None, ge=0, description="stopping distance at the TCP")
+    reaction: Time = Field(0.0, ge=0, description="time before the robot starts to stop (T_r of ISO/TS 15066)")
 
 
 RobotApplication = Literal[
@@ -374,6 +376,10 @@ class Zone(Model):
     polygon: tuple[Vec2, ...] | None = Field(None, min_length=3, description="floor polygon of a prism")
     z: Vec2 | None = Field(None, description="prism: [zmin, zmax] (default [0, 2500 mm])")
     speed: Speed = Field(0.25, gt=0, description="reduced_speed: TCP speed limit (default 250 mm/s)")
+    applies_to: Literal["tcp", "robot"] = Field("tcp", description="reduced_speed: the TCP inside, or any point of "
+                                                "the robot, gripper or part inside")
+    collaborative: bool = Field(False, description="speed and separation monitoring (ISO/TS 15066): report the "
+                                "protective separation distance along the cycle")
     robots: tuple[Name, ...] = Field((), description="robots the rule applies to (default all)")
     relative_to: Name | None = Field(None, description="frame the zone coordinates are given in")
 
@@ -515,6 +521,9 @@ class Cell(Model):
     products: tuple[Product, ...] = Field((), description="products: parts and connections")
     tasks: tuple[Task, ...] = Field((), description="pick-and-place tasks")
     cycle: Cycle = Field(Cycle(), description="takt and how many units `cellplan simulate` runs")
+    collision: Collision = Field(Collision(), description="certified collision checking: link radius, tolerance, "
+                                 "clearance, allowed contacts")
+    scenarios: tuple[Scenario, ...] = Field((), description="presence scenarios: a person interrupts a device")
 
     def robot(self, name: str) -> Robot:
         for r in self.robots:

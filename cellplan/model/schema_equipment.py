@@ -5,7 +5,7 @@ from typing import Literal
 from pydantic import Field
 
 from .schema_base import Model, Name, Pose, Shape, Vec2, Vec3
-from .types import Length, Rate, Speed, Time
+from .types import Length, Rate, Ratio, Speed, Time
 
 
 FeederKind = Literal["fixture_table", "pallet", "rotating_table", "vibratory_bowl", "magazine"]
@@ -90,3 +90,41 @@ class Conveyor(Model):
     latency: Latency = Field(Latency(), description="signal latency of a part arriving at a stop")
 
 
+
+
+# --------------------------------------------------------------------------- #
+# collision checking and presence scenarios (docs/collision.md)
+
+
+class AllowedContact(Model):
+    bodies: tuple[Name, Name] = Field(..., description="two bodies that may touch: an obstacle, feeder, conveyor or "
+                                      "fence name, ROBOT (any of its bodies), ROBOT/LINK, ROBOT/gripper, ROBOT/part")
+    reason: str | None = Field(None, description="why the contact is wanted (listed in the output)")
+
+
+class Collision(Model):
+    """How `cellplan simulate` certifies the cycle collision-free (docs/collision.md)."""
+
+    link_radius: Length = Field(0.06, gt=0, description="radius of the capsules along links without geometry "
+                                "(default 60 mm)")
+    tolerance: Length = Field(1e-4, gt=0, description="a distance at most this is a contact (ε, default 0.1 mm)")
+    clearance: Length = Field(0.0, ge=0, description="pairs closer than this over the cycle are a warning (default 0: "
+                              "none)")
+    fence_thickness: Length = Field(0.05, gt=0, description="thickness of the fence walls (default 50 mm)")
+    allowed_contacts: tuple[AllowedContact, ...] = Field((), description="contacts the cell wants (besides the "
+                                                         "gripper and part at their pick and place)")
+
+
+class Scenario(Model):
+    """A presence scenario: a person interrupts a protective device at intervals (docs/collision.md)."""
+
+    name: Name = Field(..., description="scenario name")
+    device: Name = Field(..., description="the light curtain, floor mat or gate that is interrupted")
+    every: int = Field(..., ge=1, description="once every this many units")
+    duration: Time = Field(..., gt=0, description="how long the device stays interrupted")
+    response: Literal["protective_stop", "reduced_speed"] = Field(
+        "protective_stop", description="what the protected robots do: stop (with their `stopping` time) or slow down "
+        "to the zone speed")
+    speed: Ratio = Field(0.25, gt=0, le=1, description="reduced_speed: fraction of the programmed speed (default 25)")
+    restart_delay: Time = Field(0.0, ge=0, description="after the device clears, before the robots resume")
+    robots: tuple[Name, ...] = Field((), description="the robots it stops (default: the device's `protects`, else all)")

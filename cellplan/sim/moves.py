@@ -132,7 +132,10 @@ class LinearMove(Move):
     def at(self, t):
         s, sd = self.path.at(t)
         q = np.stack([np.interp(s, self.s, self.q[:, j]) for j in range(self.q.shape[1])], axis=-1)
-        dqds = np.gradient(self.q, self.s, axis=0) if len(self.s) > 1 else np.zeros_like(self.q)
+        dqds = self.__dict__.get("_dqds")
+        if dqds is None:
+            dqds = np.gradient(self.q, self.s, axis=0) if len(self.s) > 1 else np.zeros_like(self.q)
+            self.__dict__["_dqds"] = dqds
         g = np.stack([np.interp(s, self.s, dqds[:, j]) for j in range(self.q.shape[1])], axis=-1)
         return q, g * sd[:, None]
 

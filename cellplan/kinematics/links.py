@@ -1,0 +1,106 @@
+"""Link frames of a canonical chain: where each link's geometry sits, for collision checking (method.md §2, §11).
+
+Link k's frame is P_k = F_0 · M_1 · F_1 · … · M_k (P_0 = the base frame): the frame of
+joint k after its motion, whose origin lies on joint k's axis. Link k runs from there
+to the next joint's origin, P_k · F_k (the last link to the flange, P_n · F_n).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .chain import PRISMATIC, Chain
+
+
+def moving_values(chain: Chain, q) -> np.ndarray:
+    """The values of every moving joint (with mimic joints), offsets added: (N, n) from ``q`` (N, dof) or (dof,)."""
+    q = np.atleast_2d(np.asarray(q, dtype=float))
+    if chain.coupling is not None:
+        q = q @ chain.coupling.T + chain.coupling_offset
+    return q + chain.offsets
+
+
+def link_frames_moving(chain: Chain, qm) -> np.ndarray:
+    """[K2] Link frames P_0..P_n, (N, n + 1, 4, 4) in m, from moving-joint values ``qm`` (N, n) (offsets included)."""
+    qm = np.atleast_2d(np.asarray(qm, dtype=float))
+    N, n = qm.shape[0], len(chain.types)
+    if N == 1:  # one pose (the collision check's case): plain 4x4 products
+        out = np.empty((1, n + 1, 4, 4))
+        P = np.eye(4)
+        out[0, 0] = P
+        for i, kind in enumerate(chain.types):
+            M = np.eye(4)
+            v = qm[0, i]
+            if kind == PRISMATIC:
+                M[2, 3] = v
+            else:
+                c, s = np.cos(v), np.sin(v)
+                M[0, 0], M[0, 1], M[1, 0], M[1, 1] = c, -s, s, c
+            P = P @ chain.fixed[i] @ M
+            out[0, i + 1] = P
+        return out
+    out = np.empty((N, n + 1, 4, 4))
+    P = np.broadcast_to(np.eye(4), (N, 4, 4)).copy()
+    out[:, 0] = P
+    for i, kind in enumerate(chain.types):
+        P = P @ chain.fixed[i]
+        M = np.broadcast_to(np.eye(4), (N, 4, 4)).copy()
+        if kind == PRISMATIC:
+            M[:, 2, 3] = qm[:, i]
+        else:
+            c, s = np.cos(qm[:, i]), np.sin(qm[:, i])
+            M[:, 0, 0], M[:, 0, 1], M[:, 1, 0], M[:, 1, 1] = c, -s, s, c
+        P = P @ M
+        out[:, i + 1] = P
+    return out
+
+
+def link_frames(chain: Chain, q) -> np.ndarray:
+    """Link frames P_0..P_n in the base frame, (N, n + 1, 4, 4) in m, for joint values ``q`` (N, dof) or (dof,)."""
+    return link_frames_moving(chain, moving_values(chain, q))
+
+
+def joint_variation_to_moving(chain: Chain, V) -> np.ndarray:
+    """Bound of the moving joints' variation (n,) from the independent joints' variation ``V`` (dof,)."""
+    V = np.asarray(V, dtype=float)
+    return np.abs(chain.coupling) @ V if chain.coupling is not None else V
+
+
+def axis_radii(chain: Chain, rho) -> np.ndarray:
+    """[C1] Configuration-independent bounds of how far link k's geometry lies from joint j's axis.
+
+    Parameters
+    ----------
+    chain : Chain
+    rho : array_like, shape (n + 1,)
+        Per link, the radius (m) of a sphere about its frame's origin that encloses its geometry.
+
+    Returns
+    -------
+    ndarray, shape (n + 1, n)
+        Coefficient c_{k,j} of the moving joint j's variation in link k's motion bound
+        L_k = Σ_j c_{k,j} V_j: r_{j,k} = Σ_{i=j}^{k-1} |o_{i+1} - o_i| + ρ_k for a revolute joint
+        j ≤ k, 1 for a prismatic one, 0 for j > k. |o_{i+1} - o_i| is |F_i's translation| plus,
+        when joint i + 1 is prismatic, its largest |value|.
+    """
+    n = len(chain.types)
+    rho = np.asarray(rho, dtype=float)
+    step = np.linalg.norm(chain.fixed[1:n + 1, :3, 3], axis=1)[:n]  # |F_i t| for i = 1..n (o_i -> o_{i+1})
+    travel = np.zeros(n)
+    lo = chain.lower if chain.coupling is None else None
+    for i, kind in enumerate(chain.types):
+        if kind == PRISMATIC:
+            if lo is not None:
+                travel[i] = max(abs(chain.lower[i] + chain.offsets[i]), abs(chain.upper[i] + chain.offsets[i]))
+            else:
+                travel[i] = np.inf
+    c = np.zeros((n + 1, n))
+    for k in range(1, n + 1):
+        for j in range(1, k + 1):  # moving joint j (1-based) sits at the origin of P_j
+            if chain.types[j - 1] == PRISMATIC:
+                c[k, j - 1] = 1.0
+                continue
+            # o_j .. o_k: F_j .. F_{k-1} translations and the prismatic travels of joints j+1 .. k
+            r = sum(step[i - 1] + travel[i] for i in range(j, k)) + rho[k]
+            c[k, j - 1] = r
+    return c

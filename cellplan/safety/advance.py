@@ -1,0 +1,157 @@
+"""[C2] Conservative advancement: certify that pairs of moving bodies do not touch over time intervals.
+
+Pure algorithm over callbacks, after Schwarzer, Saha and Latombe (IEEE T-RO 21(3), 2005;
+method.md §11). Over [a, b] the points of the two bodies of pair i together move at most
+L_i(a, b) (:func:`bound`); their distance d_i(t) is at least (d_i(a) + d_i(b) - L_i) / 2
+everywhere in between, so the pair cannot touch when L_i < d_i(a) + d_i(b). Otherwise the
+interval is split. A distance at most ε at a sample is a contact; the intervals are
+visited in time order, so the first contact found is the earliest. The same lower bound
+gives each pair's minimum clearance to within its tolerance. The proof is in
+docs/collision.md.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+MIN_DT = 1e-6  # s: an interval this short that still cannot be certified counts as a contact
+
+
+def default_tolerance(best: float) -> float:
+    """How far (m) a reported minimum clearance may lie above the true one: 0.05 mm + 1 % up to 100 mm, 5 % beyond."""
+    return 5e-5 + 1e-2 * min(best, 0.1) + 5e-2 * max(best - 0.1, 0.0)
+
+
+@dataclass
+class PairOutcome:
+    """What conservative advancement found for one pair over the intervals it was given."""
+
+    contact_time: float | None = None  # s: the earliest sample with d <= ε (None: certified free)
+    contact_distance: float = np.inf  # m
+    contact_points: tuple | None = None  # ((3,), (3,)) m, world
+    certified: bool = True  # False when an interval could not be decided (counted as a contact)
+    min_distance: float = np.inf  # m: the smallest sampled distance (within the tolerance of the true minimum)
+    min_time: float | None = None
+    min_points: tuple | None = None
+    lower_bound: float = np.inf  # m: a proven lower bound of the distance over every certified interval
+
+
+def advance(n_pairs: int, place, distance, bound, breaks, eps: float, clearance_tol=None, evaluations=None,
+            active=None):
+    """Certify ``n_pairs`` pairs over the intervals between consecutive ``breaks``.
+
+    Parameters
+    ----------
+    n_pairs : int
+    place : callable(t)
+        Puts every body where it is at time ``t`` (s).
+    distance : callable(i) -> (d, pa, pb)
+        Distance (m) of pair i at the current placement, a lower bound of the true one
+        (0 or less when they overlap), and the closest points (3,) each.
+    bound : callable(a, b) -> ndarray, shape (n_pairs,)
+        [C1] L_A + L_B over [a, b] for every pair (m).
+    breaks : array_like, shape (m,)
+        Increasing times (s): the intervals to certify.
+    eps : float
+        Contact tolerance ε (m).
+    clearance_tol : callable(best) -> tolerance (m), optional
+        How close the reported minimum must be to the true one (default :func:`default_tolerance`).
+    evaluations : list, optional
+        Gets the number of distance evaluations appended.
+    active : callable(a, b) -> ndarray of bool, shape (n_pairs,), optional
+        Which pairs exist over the interval [a, b] between two breaks (a held part only
+        between its grip and release; default all).
+
+    Returns
+    -------
+    list of PairOutcome
+    """
+    tol = clearance_tol or default_tolerance
+    out = [PairOutcome() for _ in range(n_pairs)]
+    count = 0
+    alive = np.ones(n_pairs, bool)
+    seen: dict = {}  # (pair, t) -> closest points of the samples within ε
+
+    def sample(t, idx):
+        nonlocal count
+        place(t)
+        d = np.empty(len(idx))
+        for n, i in enumerate(idx):
+            di, pa, pb = distance(i)
+            count += 1
+            d[n] = max(di, 0.0)
+            if d[n] <= eps:
+                seen[(i, t)] = (pa, pb)
+            o = out[i]
+            if d[n] < o.min_distance:
+                o.min_distance, o.min_time, o.min_points = d[n], t, (pa, pb)
+        return d
+
+    breaks = np.asarray(breaks, dtype=float)
+    idx_all = np.arange(n_pairs)
+    d_left = np.full(n_pairs, np.nan)
+    for a0, b0 in zip(breaks[:-1], breaks[1:]):
+        on = alive & (np.ones(n_pairs, bool) if active is None else np.asarray(active(a0, b0), bool))
+        idx0 = idx_all[on]
+        d_right_all = np.full(n_pairs, np.nan)
+        if not len(idx0):
+            d_left = d_right_all
+            continue
+        fresh = idx0[np.isnan(d_left[idx0])]
+        if len(fresh):
+            d_left[fresh] = sample(a0, fresh)
+        d_right_all[idx0] = sample(b0, idx0)
+        stack = [(a0, b0, idx0, d_left[idx0], d_right_all[idx0])]
+        while stack:
+            a, b, idx, da, db = stack.pop()
+            keep = alive[idx]
+            idx, da, db = idx[keep], da[keep], db[keep]
+            if not len(idx):
+                continue
+            hit = da <= eps
+            for i, d in zip(idx[hit], da[hit]):
+                o = out[i]
+                o.contact_time, o.contact_distance = a, d
+                o.contact_points = seen.get((i, a))
+                alive[i] = False
+            idx, da, db = idx[~hit], da[~hit], db[~hit]
+            if not len(idx):
+                continue
+            L = np.asarray(bound(a, b), dtype=float)[idx]
+            lower = (da + db - L) / 2
+            best = np.array([out[i].min_distance for i in idx])
+            free = lower > 0
+            done = free & (lower >= best - np.array([tol(x) for x in best]))
+            for i, lo in zip(idx[done], lower[done]):
+                out[i].lower_bound = min(out[i].lower_bound, lo)
+            rest = ~done
+            if not rest.any():
+                continue
+            if b - a < MIN_DT:
+                for i, f, d, lo in zip(idx[rest], free[rest], da[rest], lower[rest]):
+                    if f:
+                        out[i].lower_bound = min(out[i].lower_bound, lo)
+                    else:  # cannot be decided: a contact, never a pass
+                        o = out[i]
+                        o.contact_time, o.contact_distance, o.certified = a, d, False
+                        alive[i] = False
+                continue
+            idx, da, db = idx[rest], da[rest], db[rest]
+            m = (a + b) / 2
+            dm = sample(m, idx)
+            stack.append((m, b, idx, dm, db))
+            stack.append((a, m, idx, da, dm))
+        for i in idx0[alive[idx0] & (d_right_all[idx0] <= eps)]:  # a contact at the interval's right end
+            o = out[i]
+            o.contact_time, o.contact_distance = b0, d_right_all[i]
+            o.contact_points = seen.get((i, b0))
+            alive[i] = False
+        d_left = d_right_all  # the right end's distances are the next interval's left ones
+    if evaluations is not None:
+        evaluations.append(count)
+    for o in out:
+        if o.contact_time is None:
+            o.lower_bound = min(o.lower_bound, o.min_distance)
+    return out

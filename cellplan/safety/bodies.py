@@ -1,0 +1,366 @@
+"""The bodies of a cell as convex collision geometry (python-fcl), for the certified collision check.
+
+Every body is a set of convex pieces whose fcl distances are lower bounds of the true
+distance: primitives as they are, meshes by their convex hull (made once per file and
+scale, cached in the process). Robots: per link the URDF collision meshes, else the
+cell's `links` shapes, else a capsule along the link (`collision.link_radius`); the
+gripper's `shapes` on the flange; the part it holds (its product `shape`, the part
+frame at the TCP). Environment: obstacles, fences (walls of their height and
+`collision.fence_thickness`), conveyors (belt volume: `width`, 50 mm deep under the
+path), feeders (their `shapes`, a rotating table's disc), forbidden zones.
+See docs/collision.md.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .. import transforms as tf
+from ..kinematics import links as KL
+from ..kinematics.robot import robot_kinematics
+from ..model import frames as F
+from ..model import schema as S
+
+BELT_DEPTH = 0.05  # m under the conveyor path
+BELT_WIDTH = 0.3  # m when a conveyor has no `width`
+TABLE_THICKNESS = 0.03  # m: a rotating table's disc, under its frame
+_HULLS: dict = {}
+
+
+@dataclass
+class Piece:
+    """One convex piece: an fcl geometry placed by ``local`` (4, 4) in its body's frame."""
+
+    geom: object
+    local: np.ndarray
+    gr: float  # m: the piece lies within this distance of its own origin
+    obj: object = None
+
+    def __post_init__(self):
+        import fcl
+
+        self.obj = fcl.CollisionObject(self.geom, fcl.Transform(self.local[:3, :3], self.local[:3, 3]))
+
+    @property
+    def radius(self) -> float:
+        """m: the piece lies within this distance of its body frame's origin."""
+        return float(np.linalg.norm(self.local[:3, 3])) + self.gr
+
+    def place(self, H) -> None:
+        M = H @ self.local
+        import fcl
+
+        self.obj.setTransform(fcl.Transform(M[:3, :3], M[:3, 3]))
+
+
+@dataclass
+class Body:
+    """A named rigid body: convex pieces, and for a robot body the link frame it rides on."""
+
+    name: str
+    kind: str  # link | gripper | part | obstacle | fence | conveyor | feeder | zone
+    pieces: list = field(default_factory=list)
+    link: int | None = None  # robot bodies: the link frame index
+    owner: str | None = None  # robot bodies: the robot; environment: the element name
+
+    radius: float = 0.0  # ρ: a sphere about the body frame's origin holds every piece
+
+    def __post_init__(self):
+        self.radius = max((p.radius for p in self.pieces), default=0.0)
+
+
+def _hull(path: str, scale: float):
+    key = (path, scale)
+    if key not in _HULLS:
+        from ..model import meshes
+
+        m = meshes.load(path)
+        m.apply_scale(scale)
+        h = m.convex_hull
+        _HULLS[key] = (np.asarray(h.vertices, float), np.asarray(h.faces, int))
+    return _HULLS[key]
+
+
+def convex_piece(verts, faces, local) -> Piece:
+    import fcl
+
+    flat = np.hstack([np.full((len(faces), 1), 3), faces]).ravel()
+    return Piece(fcl.Convex(verts, len(faces), flat), local, float(np.linalg.norm(verts, axis=1).max()))
+
+
+def shape_piece(shape: S.Shape, H) -> Piece | None:
+    """The convex piece of a cell shape placed by ``H`` (4, 4) in its owner's frame; None when a mesh cannot load."""
+    import fcl
+
+    local = H @ F.pose_matrix(shape.pose)
+    if shape.kind == "box":
+        sx, sy, sz = shape.size
+        return Piece(fcl.Box(sx, sy, sz), local, math.sqrt(sx * sx + sy * sy + sz * sz) / 2)
+    if shape.kind == "sphere":
+        return Piece(fcl.Sphere(shape.radius), local, shape.radius)
+    if shape.kind == "cylinder":
+        return Piece(fcl.Cylinder(shape.radius, shape.length), local, math.hypot(shape.radius, shape.length / 2))
+    if shape.kind == "capsule":
+        return Piece(fcl.Capsule(shape.radius, shape.length), local, shape.radius + shape.length / 2)
+    try:
+        v, f = _hull(shape.file, shape.scale * (1e-3 if shape.mesh_units == "mm" else 1.0))
+    except (ValueError, OSError):
+        return None
+    return convex_piece(v, f, local)
+
+
+def capsule_between(a, b, radius: float, H=None) -> Piece | None:
+    """A capsule from point ``a`` to ``b`` (3,) in a body frame (further placed by ``H``); None when they coincide."""
+    import fcl
+
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    L = float(np.linalg.norm(b - a))
+    if L < 1e-6:
+        return None
+    local = tf.make_transform(tf.rotation_z_to((b - a) / L), (a + b) / 2)
+    if H is not None:
+        local = H @ local
+    return Piece(fcl.Capsule(radius, L), local, L / 2 + radius)
+
+
+# --------------------------------------------------------------------------- #
+# robots
+
+
+@dataclass
+class RobotBodies:
+    """A robot's bodies and the coefficients of their motion bounds ([C1])."""
+
+    name: str
+    kin: object  # RobotKinematics
+    bodies: list  # Body per link frame that has geometry, then the gripper (on the last link)
+    coeff: np.ndarray  # (n + 1, n): L_k = coeff[k] @ V (moving joints)
+    rho: np.ndarray  # (n + 1,)
+    tool_local: np.ndarray  # TCP in the last link frame (4, 4)
+    adjacent: set = field(default_factory=set)  # pairs of body indices never checked against each other
+
+    def frames(self, q) -> np.ndarray:
+        """World link frames (N, n + 1, 4, 4) for joint values ``q`` (N, dof)."""
+        return self.kin.base @ KL.link_frames(self.kin.chain, q)
+
+    def part_body(self, shape: S.Shape | None, label: str) -> Body | None:
+        """The held part as a body on the last link (its frame at the TCP), or None without a shape."""
+        if shape is None:
+            return None
+        p = shape_piece(shape, self.tool_local)
+        if p is None:
+            return None
+        return Body(f"{self.name}/part {label}", "part", [p], len(self.kin.chain.types), self.name)
+
+    def coefficients(self, body: Body, after: int = 0) -> np.ndarray:
+        """[C1] (n,) coefficients of ``body``'s motion bound L = c @ V over the moving joints' variations V;
+        with ``after`` = m, its motion relative to link m (the joints after m only: a self pair)."""
+        k = body.link
+        n = len(self.kin.chain.types)
+        if k is None or k == 0:
+            return np.zeros(n)
+        extra = max(body.radius - self.rho[k], 0.0)
+        rev = np.array([t == "R" for t in self.kin.chain.types])
+        j = np.arange(n)
+        c = self.coeff[k] + np.where(rev & (j < k), extra, 0.0)
+        return np.where(j >= after, c, 0.0)
+
+
+def _urdf_link_offsets(robot: S.Robot, chain):
+    """URDF links on the chain -> (link frame index, constant transform link-in-P_k) from the joint origins."""
+    from ..model import urdf as U
+
+    u = robot.kinematics.urdf
+    model = U.load(str(u.file), tuple(u.package_dirs))
+    n = len(chain.types)
+    P0 = KL.link_frames_moving(chain, np.zeros((1, n)))[0]
+    T = np.eye(4)
+    k = 0
+    out = {u.base_link: (0, np.eye(4))}
+    for joint, forward in U.urdf_path(model, u.base_link, u.tip_link):
+        if forward:
+            T = T @ U.origin(joint)
+            if joint.type != "fixed":
+                k += 1
+            out[joint.child] = (k, tf.invert_transform(P0[k]) @ T)
+        else:
+            T = T @ tf.invert_transform(U.origin(joint))
+            out[joint.parent] = (k, tf.invert_transform(P0[k]) @ T)
+    return out
+
+
+def robot_bodies(cell: S.Cell, robot: S.Robot) -> RobotBodies:
+    """The collision bodies of ``robot`` in ``cell`` and their motion-bound coefficients."""
+    kin = robot_kinematics(robot, cell)
+    ch = kin.chain
+    n = len(ch.types)
+    per_link: list[list[Piece]] = [[] for _ in range(n + 1)]
+    names = [f"link{k}" for k in range(n + 1)]
+    given = {}
+    for lg in robot.links:
+        k = lg.link if isinstance(lg.link, int) else (list(ch.names).index(lg.link) + 1 if lg.link in ch.names else None)
+        if k is not None and 0 <= k <= n and lg.shapes:
+            given[k] = lg.shapes
+    urdf_done = False
+    if robot.kinematics is not None and robot.kinematics.urdf is not None and not given:
+        from ..model import urdf as U
+
+        u = robot.kinematics.urdf
+        offsets = _urdf_link_offsets(robot, ch)
+        for g in U.link_geometry(str(u.file), tuple(u.package_dirs), set(offsets)):
+            if g.role != "collision":
+                continue
+            k, off = offsets[g.link]
+            local = off @ g.origin
+            names[k] = g.link
+            piece = _urdf_piece(g, local)
+            if piece is not None:
+                per_link[k].append(piece)
+                urdf_done = True
+    for k in range(n + 1):
+        if k in given:
+            per_link[k] = [p for p in (shape_piece(s, np.eye(4)) for s in given[k]) if p is not None]
+        elif not urdf_done:  # along the joint axis (a DH `d`), then across to the next joint (`a`)
+            nxt = ch.fixed[k][:3, 3]
+            mid = np.array([0.0, 0.0, nxt[2]])
+            for a, b in ((np.zeros(3), mid), (mid, nxt)):
+                p = capsule_between(a, b, cell.collision.link_radius)
+                if p is not None:
+                    per_link[k].append(p)
+    flange = ch.fixed[n]
+    gripper = cell.gripper(robot.tool.gripper) if robot.tool.gripper in {g.name for g in cell.grippers} else None
+    bodies = [Body(f"{robot.name}/{names[k]}", "link", ps, k, robot.name) for k, ps in enumerate(per_link) if ps]
+    if gripper is not None and gripper.shapes:
+        ps = [p for p in (shape_piece(s, flange) for s in gripper.shapes) if p is not None]
+        if ps:
+            bodies.append(Body(f"{robot.name}/{gripper.name}", "gripper", ps, n, robot.name))
+    rho = np.zeros(n + 1)
+    for b in bodies:
+        rho[b.link] = max(rho[b.link], b.radius)
+    coeff = KL.axis_radii(ch, rho)
+    rb = RobotBodies(robot.name, kin, bodies, coeff, rho, flange @ kin.tool)
+    # adjacent links (consecutive bodies along the chain) and the gripper with the last link are never checked
+    links = [i for i, b in enumerate(bodies) if b.kind == "link"]
+    for a, b in zip(links, links[1:]):
+        rb.adjacent.add((a, b))
+    for i, b in enumerate(bodies):
+        if b.kind == "gripper":
+            for j in links:
+                if bodies[j].link >= n - 1:
+                    rb.adjacent.add((j, i))
+    return rb
+
+
+def _urdf_piece(g, local) -> Piece | None:
+    import fcl
+
+    if g.kind == "mesh":
+        if g.file is None:
+            return None
+        s = g.scale or (1.0,)
+        scale = float(s[0]) if len(s) == 1 or (len(set(s)) == 1) else None
+        if scale is None:
+            return None
+        try:
+            v, f = _hull(g.file, scale)
+        except (ValueError, OSError):
+            return None
+        return convex_piece(v, f, local)
+    if g.kind == "box":
+        return Piece(fcl.Box(*g.size), local, float(np.linalg.norm(g.size)) / 2)
+    if g.kind == "cylinder":
+        r, L = g.size
+        return Piece(fcl.Cylinder(r, L), local, math.hypot(r, L / 2))
+    return Piece(fcl.Sphere(g.size[0]), local, g.size[0])
+
+
+# --------------------------------------------------------------------------- #
+# the environment
+
+
+def environment(cell: S.Cell) -> list[Body]:
+    """The fixed bodies of ``cell`` in the world frame (their pieces placed once)."""
+    table = F.frame_table(cell)
+    out = []
+    for o in cell.obstacles:
+        H = F.world_pose(cell, o.pose, table)
+        base = S.Shape.model_construct(**{**o.__dict__, "pose": S.Pose()})
+        p = shape_piece(base, H)
+        if p is not None:
+            out.append(Body(o.name, "obstacle", [p], owner=o.name))
+    t = cell.collision.fence_thickness
+    for fe in cell.safety.fences:
+        ps = []
+        for (x0, y0), (x1, y1) in zip(fe.path, fe.path[1:]):
+            L = math.hypot(x1 - x0, y1 - y0)
+            if L <= 0:
+                continue
+            import fcl
+
+            H = tf.make_transform(tf.rot_z(math.atan2(y1 - y0, x1 - x0))[:3, :3], ((x0 + x1) / 2, (y0 + y1) / 2,
+                                                                                     fe.height / 2))
+            ps.append(Piece(fcl.Box(L, t, fe.height), H, math.sqrt(L * L + t * t + fe.height ** 2) / 2))
+        if ps:
+            out.append(Body(fe.name, "fence", ps, owner=fe.name))
+    for c in cell.conveyors:
+        H0 = F.world_pose(cell, c.pose, table)
+        ps = []
+        for a, b in zip(c.path, c.path[1:]):
+            a, b = np.asarray(a, float), np.asarray(b, float)
+            L = float(np.linalg.norm(b - a))
+            if L <= 0:
+                continue
+            import fcl
+
+            d = (b - a) / L
+            R = np.column_stack([d, np.cross([0, 0, 1.0], d) if abs(d[2]) < 0.99 else [0, 1.0, 0], [0, 0, 0]])
+            R[:, 1] /= np.linalg.norm(R[:, 1])
+            R[:, 2] = np.cross(R[:, 0], R[:, 1])
+            mid = (a + b) / 2 - R[:, 2] * BELT_DEPTH / 2
+            w = c.width or BELT_WIDTH
+            ps.append(Piece(fcl.Box(L, w, BELT_DEPTH), H0 @ tf.make_transform(R, mid),
+                            math.sqrt(L * L + w * w + BELT_DEPTH ** 2) / 2))
+        if ps:
+            out.append(Body(c.name, "conveyor", ps, owner=c.name))
+    for f in cell.feeders:
+        H = F.world_pose(cell, f.pose, table)
+        ps = [p for p in (shape_piece(s, H) for s in f.shapes) if p is not None]
+        if f.table is not None:
+            import fcl
+
+            r = f.table.radius * 1.25
+            ps.append(Piece(fcl.Cylinder(r, TABLE_THICKNESS), H @ tf.trans((0, 0, -TABLE_THICKNESS / 2)),
+                            math.hypot(r, TABLE_THICKNESS / 2)))
+        if ps:
+            out.append(Body(f.name, "feeder", ps, owner=f.name))
+    return out
+
+
+def zone_bodies(cell: S.Cell, rule: str) -> list[Body]:
+    """The zones of ``rule`` as bodies (boxes, and prisms by their polygon's convex hull), world frame."""
+    import fcl
+
+    table = F.frame_table(cell)
+    out = []
+    for z in cell.safety.zones:
+        if z.rule != rule:
+            continue
+        H = F.resolve(cell, z.relative_to, table) if z.relative_to not in (None, "world") else np.eye(4)
+        if z.box is not None:
+            lo, hi = np.asarray(z.box[0]), np.asarray(z.box[1])
+            p = Piece(fcl.Box(*(hi - lo)), H @ tf.trans((lo + hi) / 2), float(np.linalg.norm(hi - lo)) / 2)
+        else:
+            z0, z1 = z.z if z.z else (0.0, 2.5)
+            poly = np.asarray(z.polygon, float)
+            verts = np.vstack([np.column_stack([poly, np.full(len(poly), z0)]),
+                               np.column_stack([poly, np.full(len(poly), z1)])])
+            import trimesh
+
+            h = trimesh.convex.convex_hull(verts)
+            c = verts.mean(axis=0)
+            p = convex_piece(np.asarray(h.vertices) - c, np.asarray(h.faces), H @ tf.trans(c))
+        out.append(Body(z.name, "zone", [p], owner=z.name))
+    return out

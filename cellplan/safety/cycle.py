@@ -1,0 +1,414 @@
+"""Collision and forbidden-zone certification of a simulated cycle (method.md §11, docs/collision.md).
+
+Pairs: each robot body (links, gripper, the part it holds) against the environment and
+the forbidden zones; robot against robot; each robot against itself (links that are not
+neighbours along the chain and do not touch at its first pose). Every pair is certified
+over the whole cycle by conservative advancement ([C2]) with the motion bounds [C1] of
+both bodies, or its first contact is named. ``mode="discrete"`` samples instead (for
+comparison: it misses what passes between samples).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..model import frames as F
+from ..model import schema as S
+from ..sim.track import robot_tracks
+from .advance import PairOutcome, advance
+from .bodies import environment, robot_bodies, zone_bodies
+
+FAR = 0.2  # m: pairs whose bounding spheres are this far apart use the sphere distance (a lower bound)
+TOOL_STEPS = ("pick approach", "grip", "pick retreat", "place approach", "release", "place retreat")
+
+
+@dataclass(frozen=True)
+class Contact:
+    time: float  # s
+    a: str
+    b: str
+    point: tuple | None  # (3,) m, world: midway between the closest points
+    distance: float  # m
+    certified: bool = True  # False: an interval that could not be decided (counted as a contact)
+    kind: str = "collision"  # collision | zone
+
+
+@dataclass(frozen=True)
+class Clearance:
+    a: str
+    b: str
+    min_distance: float  # m (a lower bound when ``bound``)
+    time: float | None
+    lower_bound: float  # m: proven over the whole cycle
+
+
+@dataclass
+class CollisionReport:
+    mode: str  # certified | discrete | off
+    collisions: list = field(default_factory=list)  # Contact, time order
+    zone_entries: list = field(default_factory=list)  # Contact with forbidden zones
+    clearance: list = field(default_factory=list)  # Clearance, closest first
+    allowed: list = field(default_factory=list)  # (a, b, rule)
+    pairs: int = 0
+    evaluations: int = 0
+    tolerance: float = 1e-4
+    clearance_required: float = 0.0
+
+    @property
+    def certified(self) -> bool:
+        return self.mode == "certified" and not self.collisions and not self.zone_entries
+
+    @property
+    def below_clearance(self) -> list:
+        return [c for c in self.clearance if c.min_distance < self.clearance_required]
+
+
+@dataclass
+class _Item:
+    """A body in the scene and how it is placed."""
+
+    body: object
+    robot: str | None  # None: fixed
+    part_of: tuple | None = None  # (task, part) for a held part
+    centre: np.ndarray | None = None  # fixed bodies: piece sphere centres (world)
+
+
+def _part_shape(cell: S.Cell, task: S.Task):
+    for p in cell.products:
+        if task.product not in (None, p.name):
+            continue
+        for item in p.parts:
+            if not isinstance(item, str) and item.name == task.part and item.shape is not None:
+                return item.shape
+    return None
+
+
+def _station_names(cell: S.Cell, name: str | None) -> set:
+    if not name:
+        return set()
+    out = {name.split(".")[0]}
+    try:
+        out |= set(F.ancestry(cell, name))
+    except Exception:  # noqa: BLE001 - an unknown frame has been reported by validate
+        pass
+    return out
+
+
+def _matches(name: str, pattern: str) -> bool:
+    return name == pattern or name.startswith(pattern + "/")
+
+
+def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.01) -> CollisionReport:
+    """Check every pair of bodies over the simulated cycle ``res`` (a sim.simulate.SimResult).
+
+    Parameters
+    ----------
+    cell : Cell
+    res : SimResult
+    mode : {"certified", "discrete", "off"}
+    sample : float
+        Sample period (s) of ``mode="discrete"``.
+
+    Returns
+    -------
+    CollisionReport
+    """
+    eps = cell.collision.tolerance
+    rep = CollisionReport(mode, tolerance=eps, clearance_required=cell.collision.clearance)
+    if mode == "off":
+        return rep
+    tracks = robot_tracks(res)
+    rbs = {name: robot_bodies(cell, cell.robot(name)) for name in tracks}
+    items: list[_Item] = []
+    for name, rb in rbs.items():
+        items += [_Item(b, name) for b in rb.bodies]
+        for t in cell.tasks:
+            if t.robot == name and t.part:
+                pb = rb.part_body(_part_shape(cell, t), t.part)
+                if pb is not None and not any(i.body.name == pb.name for i in items):
+                    items.append(_Item(pb, name, (t.name, t.part)))
+    n_moving = len(items)
+    for b in environment(cell) + zone_bodies(cell, "forbidden"):
+        it = _Item(b, None)
+        it.centre = [p.local[:3, 3].copy() for p in b.pieces]
+        for p in b.pieces:
+            p.place(np.eye(4))
+        items.append(it)
+    zones = {z.name: z for z in cell.safety.zones if z.rule == "forbidden"}
+    allowed_cfg = [(a.bodies, a.reason or "allowed_contacts") for a in cell.collision.allowed_contacts]
+
+    # holding intervals and the tool steps of every robot
+    holds: dict = {n: [] for n in tracks}  # robot -> [(start, end, part label)]
+    tool: dict = {n: [] for n in tracks}  # robot -> [(start, end, exempt names)]
+    for name, tr in tracks.items():
+        grip_at = None
+        for a, b, st in tr.events:
+            task = next((t for t in cell.tasks if t.name == st.task), None)
+            if st.kind == "grip":
+                grip_at = (a, task.part if task is not None else None)
+            elif st.kind == "release" and grip_at is not None:
+                holds[name].append((grip_at[0], b, grip_at[1]))
+                grip_at = None
+            if task is not None and st.step in TOOL_STEPS:
+                side = task.source if st.step.startswith(("pick", "grip")) else task.to
+                tool[name].append((a, b, _station_names(cell, side)))
+    pairs, rules = [], []
+    for i in range(n_moving):
+        for j in range(i + 1, len(items)):
+            A, B = items[i], items[j]
+            if B.robot is not None:
+                if A.robot == B.robot:
+                    rb = rbs[A.robot]
+                    if A.part_of or B.part_of or A.body.kind == "gripper" and B.body.kind == "gripper":
+                        continue
+                    ia, ib = rb.bodies.index(A.body), rb.bodies.index(B.body)
+                    if (min(ia, ib), max(ia, ib)) in rb.adjacent:
+                        continue
+            elif B.body.kind == "zone":
+                z = zones[B.body.name]
+                if z.robots and A.robot not in z.robots:
+                    continue
+            why = next((r for (pa, pb), r in allowed_cfg if (_matches(A.body.name, pa) and _matches(B.body.name, pb))
+                        or (_matches(A.body.name, pb) and _matches(B.body.name, pa))), None)
+            if why is not None:
+                rep.allowed.append((A.body.name, B.body.name, why))
+                continue
+            pairs.append((i, j))
+            rules.append(None)
+    # self pairs touching at the first pose are neighbours by geometry
+    t0 = 0.0
+    _place_all(items, rbs, tracks, t0, {})
+    keep = []
+    stands_on = {(items[i].robot, items[j].body.name) for i, j in pairs
+                 if items[j].robot is None and items[i].body.link == 0 and _exact(items[i], items[j])[0] <= eps}
+    for (i, j) in pairs:
+        A, B = items[i], items[j]
+        if A.robot is not None and A.robot == B.robot and _exact(A, B)[0] <= eps:
+            rep.allowed.append((A.body.name, B.body.name, "touch at the first pose (neighbours)"))
+            continue
+        if B.robot is None and A.body.link is not None and A.body.link <= 1 and (A.robot, B.body.name) in stands_on:
+            rep.allowed.append((A.body.name, B.body.name, "the robot stands on it"))
+            continue
+        keep.append((i, j))
+    pairs = keep
+    rep.pairs = len(pairs)
+    if not pairs:
+        return rep
+
+    held_now: dict = {}
+    exempt_pairs: set = set()
+
+    def place(t):
+        _place_all(items, rbs, tracks, t, held_now)
+
+    def active(a, b):
+        m = (a + b) / 2
+        on = np.ones(len(pairs), bool)
+        for k, (i, j) in enumerate(pairs):
+            for it in (items[i], items[j]):
+                if it.part_of is not None and not any(s <= m <= e and p == it.part_of[1]
+                                                      for s, e, p in holds[it.robot]):
+                    on[k] = False
+            A, B = items[i], items[j]
+            if B.robot is None and A.body.kind in ("gripper", "part") and on[k]:
+                if any(s <= m <= e and B.body.owner in names for s, e, names in tool[A.robot]):
+                    on[k] = False
+                    exempt_pairs.add((A.body.name, B.body.name))
+        return on
+
+    def distance(k):
+        i, j = pairs[k]
+        return _distance(items[i], items[j], rbs, held_now)
+
+    # [C1] per robot a matrix: L (n_pairs,) = Σ_robots C_r @ V_r; a self pair moves relative to its lower link
+    C = {n: np.zeros((len(pairs), len(rb.kin.chain.types))) for n, rb in rbs.items()}
+    for k, (i, j) in enumerate(pairs):
+        A, B = items[i], items[j]
+        if A.robot is not None and A.robot == B.robot:
+            lo, hi = (A, B) if A.body.link <= B.body.link else (B, A)
+            C[A.robot][k] += rbs[A.robot].coefficients(hi.body, after=lo.body.link)
+            continue
+        for it in (A, B):
+            if it.robot is not None:
+                C[it.robot][k] += rbs[it.robot].coefficients(it.body)
+
+    def runner(sel, robots):
+        """place, distance, bound and active for the pairs ``sel`` (global indices) moved by ``robots``."""
+        sel = np.asarray(sel, int)
+        Cs = {n: C[n][sel] for n in robots}
+        sub = {n: tracks[n] for n in robots}
+
+        def place_s(t):
+            _place_all(items, rbs, sub, t, held_now)
+
+        def distance_s(k):
+            i, j = pairs[sel[k]]
+            return _distance(items[i], items[j], rbs, held_now)
+
+        def bound_s(a, b):
+            return sum(Cs[n] @ _moving_V(rbs[n], tracks[n].variation(a, b)) for n in robots)
+
+        def active_s(a, b):
+            return active(a, b)[sel]
+
+        return place_s, distance_s, bound_s, active_s
+
+    outcomes = [PairOutcome() for _ in pairs]
+    groups = [([k for k, (i, j) in enumerate(pairs) if items[j].robot in (None, items[i].robot)
+                and items[i].robot == n], [n]) for n in tracks]
+    cross = [k for k, (i, j) in enumerate(pairs) if items[j].robot not in (None, items[i].robot)]
+    if cross:
+        groups.append((cross, sorted({items[i].robot for k in cross for i in pairs[k]})))
+    for sel, robots in groups:
+        if not sel:
+            continue
+        place_s, distance_s, bound_s, active_s = runner(sel, robots)
+        if mode == "discrete":
+            end = max(max(tracks[n].breaks(), default=0.0) for n in robots)
+            times = list(np.arange(0.0, end + sample / 2, sample))
+            outs = _discrete(len(sel), place_s, distance_s, times, eps, active_s)
+        else:
+            breaks = sorted({t for n in robots for t in tracks[n].breaks()} | {0.0})
+            key_fn = (lambda a, b, rs=tuple(robots): tuple(_interval_key(tracks[r], a, b, holds, tool) for r in rs))
+            ev: list = []
+            outs = _advance_dedup(len(sel), place_s, distance_s, bound_s, breaks, eps, active_s, key_fn, ev)
+            rep.evaluations += sum(ev)
+        for k, o in zip(sel, outs):
+            outcomes[k] = o
+    for (a, b) in sorted(exempt_pairs):
+        rep.allowed.append((a, b, "gripper or part at its pick or place station"))
+    for (i, j), o in zip(pairs, outcomes):
+        A, B = items[i], items[j]
+        if o.contact_time is not None:
+            pt = tuple(((np.asarray(o.contact_points[0]) + o.contact_points[1]) / 2).tolist()) \
+                if o.contact_points and o.contact_points[0] is not None else None
+            c = Contact(round(o.contact_time, 6), A.body.name, B.body.name, pt, float(o.contact_distance),
+                        o.certified, "zone" if B.body.kind == "zone" else "collision")
+            (rep.zone_entries if c.kind == "zone" else rep.collisions).append(c)
+        elif B.body.kind != "zone":
+            d = float(o.min_distance)
+            if o.min_time is not None and o.min_points is not None and o.min_points[0] is None:
+                _place_all(items, rbs, tracks, o.min_time, held_now)  # a sphere bound: the exact distance then
+                d = max(float(_exact(A, B)[0]), d)
+            rep.clearance.append(Clearance(A.body.name, B.body.name, d, o.min_time, float(o.lower_bound)))
+    rep.collisions.sort(key=lambda c: (c.time, c.a, c.b))
+    rep.zone_entries.sort(key=lambda c: (c.time, c.a, c.b))
+    rep.clearance.sort(key=lambda c: (c.min_distance, c.a, c.b))
+    return rep
+
+
+def _interval_key(tr, a, b, holds, tool):
+    """What decides a robot's solo pairs over [a, b]: the moves active (and where in them), else its pose,
+    and what it holds and where it works. Equal keys give equal outcomes (shifted in time)."""
+    m = (a + b) / 2
+    act = [(id(s.move), round(a - s.start, 9), round(b - s.start, 9)) for s in tr.segments
+           if s.start < b and s.end > a]
+    pose = tuple(np.round(tr.q(m), 12)) if not act else ()
+    held = tuple(p for s, e, p in holds[tr.robot] if s <= m <= e)
+    at = tuple(sorted(n for s, e, names in tool[tr.robot] if s <= m <= e for n in names))
+    return (tuple(act), pose, held, at, round(b - a, 9))
+
+
+def _advance_dedup(n, place, distance, bound, breaks, eps, active, key_fn, ev):
+    """[C2] over consecutive intervals, each distinct one once: repeated intervals reuse its outcome, shifted."""
+    from dataclasses import replace
+
+    total = [PairOutcome() for _ in range(n)]
+    cache: dict = {}
+    for a, b in zip(breaks[:-1], breaks[1:]):
+        key = key_fn(a, b)
+        if key is not None and key in cache:
+            a_ref, outs = cache[key]
+            shift = a - a_ref
+            outs = [replace(o, contact_time=None if o.contact_time is None else o.contact_time + shift,
+                            min_time=None if o.min_time is None else o.min_time + shift) for o in outs]
+        else:
+            outs = advance(n, place, distance, bound, [a, b], eps, evaluations=ev, active=active)
+            if key is not None:
+                cache[key] = (a, outs)
+        for t, o in zip(total, outs):
+            if o.contact_time is not None and t.contact_time is None:
+                t.contact_time, t.contact_distance, t.contact_points, t.certified = (
+                    o.contact_time, o.contact_distance, o.contact_points, o.certified)
+            if o.min_distance < t.min_distance:
+                t.min_distance, t.min_time, t.min_points = o.min_distance, o.min_time, o.min_points
+            if o.contact_time is None and o.min_time is not None:
+                t.lower_bound = min(t.lower_bound, o.lower_bound)
+    return total
+
+
+def _moving_V(rb, V):
+    from ..kinematics.links import joint_variation_to_moving
+
+    return joint_variation_to_moving(rb.kin.chain, V)
+
+
+def _place_all(items, rbs, tracks, t, held_now):
+    frames = {n: rbs[n].frames(tr.q(t))[0] for n, tr in tracks.items()}
+    held_now.clear()
+    held_now.update(frames)
+    for it in items:
+        if it.robot not in frames:
+            continue
+        H = frames[it.robot][it.body.link]
+        for p in it.body.pieces:
+            p.place(H)
+
+
+def _distance(A, B, rbs, frames):
+    """Distance of two bodies at the current placement: exact (fcl) when their spheres are near, else a lower bound."""
+    ca = frames[A.robot][A.body.link][:3, 3]
+    ra = A.body.radius
+    if B.robot is not None:
+        lb = float(np.linalg.norm(ca - frames[B.robot][B.body.link][:3, 3])) - ra - B.body.radius
+    else:
+        lb = min(float(np.linalg.norm(ca - c)) - ra - p.gr for c, p in zip(B.centre, B.body.pieces))
+    if lb > FAR:
+        return lb, None, None
+    return _exact(A, B)
+
+
+def _exact(A, B):
+    """fcl distance of two bodies (min over their pieces) and the closest points; when they overlap, 0 and a
+    contact point (unsigned distances: fcl's signed distance can loop forever on coincident spheres)."""
+    import fcl
+
+    best = (np.inf, None, None)
+    req = fcl.DistanceRequest(enable_nearest_points=True)
+    for pa in A.body.pieces:
+        for pb in B.body.pieces:
+            r = fcl.DistanceResult()
+            d = fcl.distance(pa.obj, pb.obj, req, r)
+            if d <= 0:
+                c = fcl.CollisionResult()
+                fcl.collide(pa.obj, pb.obj, fcl.CollisionRequest(num_max_contacts=1, enable_contact=True), c)
+                p = np.array(c.contacts[0].pos) if c.contacts else None
+                return 0.0, p, p
+            if d < best[0]:
+                best = (d, np.array(r.nearest_points[0]), np.array(r.nearest_points[1]))
+    return best
+
+
+def _discrete(n_pairs, place, distance, times, eps, active):
+    """Sampled check (for comparison only): a contact when a sample's distance is at most ε."""
+    from .advance import PairOutcome
+
+    out = [PairOutcome() for _ in range(n_pairs)]
+    for a, b in zip(times, list(times[1:]) + [times[-1]]):
+        on = active(a, b) if b > a else np.ones(n_pairs, bool)
+        place(a)
+        for k in np.flatnonzero(on):
+            o = out[k]
+            if o.contact_time is not None:
+                continue
+            d, pa, pb = distance(k)
+            d = max(d, 0.0)
+            if d < o.min_distance:
+                o.min_distance, o.min_time, o.min_points = d, a, (pa, pb)
+            if d <= eps:
+                o.contact_time, o.contact_distance, o.contact_points = a, d, (pa, pb)
+    for o in out:
+        o.lower_bound = o.min_distance
+    return out

@@ -1,0 +1,135 @@
+"""A robot's joint trajectory over the whole simulated cycle, with bounds of its joint variation (method.md §11).
+
+The timeline's steps of one robot, in time order: a move's joints follow its profile over
+its entry; between moves the robot stands still. Two moves that overlap (a fly-by
+`blend`) superpose: q(t) = q_a(t) + q_b(t) - q_b(0), continuous at both ends of the overlap.
+"""
+
+from __future__ import annotations
+
+import bisect
+from dataclasses import dataclass
+
+import numpy as np
+
+from .moves import JointMove, LinearMove
+
+
+def move_variation(move, ta: float, tb: float, vlim=None) -> np.ndarray:
+    """[C1] V_j: a bound of each joint's total variation over [ta, tb] of ``move`` (times from its start), (n,).
+
+    Trapezoid PTP moves are monotone per joint (|q(tb) - q(ta)|, exact); linear moves are
+    piecewise linear in the path length between their IK samples (the exact total variation
+    over the samples passed); other profiles (ruckig's): the joint speed limits ``vlim`` × Δt.
+    """
+    ta, tb = max(ta, 0.0), min(tb, move.duration)
+    if tb <= ta:
+        return np.zeros(len(move.q0))
+    if isinstance(move, JointMove) and move.profile is not None:
+        q, _ = move.at(np.array([ta, tb]))
+        return np.abs(q[1] - q[0])
+    if isinstance(move, LinearMove):
+        s, _ = move.path.at(np.array([ta, tb]))
+        qa, _ = move.at(np.array([ta, tb]))
+        inner = (move.s > s[0]) & (move.s < s[1])
+        pts = np.vstack([qa[:1], move.q[inner], qa[1:]])
+        return np.abs(np.diff(pts, axis=0)).sum(axis=0)
+    v = np.asarray(vlim, dtype=float) if vlim is not None else np.full(len(move.q0), np.inf)
+    return np.where(np.isfinite(v), v, np.inf) * (tb - ta)
+
+
+@dataclass
+class Segment:
+    start: float
+    end: float
+    move: object  # a sim.moves.Move
+    step: object  # the program Step
+
+
+class Track:
+    """One robot's joints over the cycle: ``q(t)`` and ``variation(a, b)``."""
+
+    def __init__(self, robot: str, q_start, segments: list[Segment], vlim=None, events=()):
+        self.robot = robot
+        self.q_start = np.asarray(q_start, dtype=float)
+        self.segments = sorted(segments, key=lambda s: s.start)
+        self.starts = [s.start for s in self.segments]
+        self.vlim = vlim
+        self.events = list(events)  # (start, end, step) of every entry, moves or not
+        # jumps between consecutive moves (none in a consistent program): counted in the bound
+        self.jumps = []
+        prev = self.q_start
+        for s in self.segments:
+            gap = np.abs(s.move.q0 - prev)
+            if np.any(gap > 1e-9):
+                self.jumps.append((s.start, gap))
+            prev = s.move.q1
+
+    def _active(self, t: float) -> list[Segment]:
+        k = bisect.bisect_right(self.starts, t)
+        out = []
+        for s in self.segments[max(k - 3, 0):k]:
+            if s.start <= t <= s.end:
+                out.append(s)
+        return out
+
+    def q(self, t: float) -> np.ndarray:
+        """Joint values (dof,) at time ``t`` (s)."""
+        act = self._active(t)
+        if not act:
+            k = bisect.bisect_right(self.starts, t)
+            return self.segments[k - 1].move.q1 if k > 0 else self.q_start
+        q = act[0].move.at(np.array([t - act[0].start]))[0][0]
+        for s in act[1:]:
+            q = q + s.move.at(np.array([t - s.start]))[0][0] - s.move.q0
+        return q
+
+    def qd(self, t: float) -> np.ndarray:
+        """Joint velocities (dof,) at time ``t``: the sum over the moves active then."""
+        out = np.zeros(len(self.q_start))
+        for s in self._active(t):
+            out = out + s.move.at(np.array([t - s.start]))[1][0]
+        return out
+
+    def variation(self, a: float, b: float) -> np.ndarray:
+        """[C1] Bound (dof,) of each joint's total variation over [a, b]."""
+        V = np.zeros(len(self.q_start))
+        k0 = max(bisect.bisect_right(self.starts, a) - 3, 0)
+        for s in self.segments[k0:]:
+            if s.start > b:
+                break
+            if s.end < a:
+                continue
+            V = V + move_variation(s.move, a - s.start, b - s.start, self.vlim)
+        for t, gap in self.jumps:
+            if a <= t <= b:
+                V = V + gap
+        return V
+
+    def breaks(self) -> list[float]:
+        """The times at which a step starts or ends."""
+        out = set()
+        for a, b, _ in self.events:
+            out.add(a)
+            out.add(b)
+        return sorted(out)
+
+
+def robot_tracks(res) -> dict:
+    """Robot name -> :class:`Track` of a simulation result (sim.simulate.SimResult)."""
+    out = {}
+    for name, steps in res.programs.items():
+        b = res.builders[name]
+        ents = [e for e in res.entries if e.lane == name and e.kind != "wait"]
+        segs, events = [], []
+        q0 = None
+        for s, e in zip(steps, ents):
+            events.append((e.start, e.end, s))
+            if s.move is not None and s.duration > 0:
+                segs.append(Segment(e.start, e.end, s.move, s))
+                if q0 is None:
+                    q0 = s.move.q0
+        if q0 is None:
+            q0 = b.home if b.home is not None else np.zeros(b.chain.dof)
+        out[name] = Track(name, q0, segs, b.lim.velocity, events)
+    return out

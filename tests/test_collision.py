@@ -1,0 +1,238 @@
+"""Certified collision checking (method.md §11): analytic contact times and clearances worked by hand,
+the sampled check as the foil, real URDF meshes."""
+
+from __future__ import annotations
+
+import math
+import re
+
+import numpy as np
+import pytest
+
+from cellplan.model import parse_cell
+from cellplan.model.urdf import chain_links
+from cellplan.safety.cycle import certify_cycle
+from cellplan.sim.motion import blend_time, trapezoid_time
+from cellplan.sim.simulate import simulate
+
+from .conftest import ROBOTS, needs_shared
+
+V_DEG, A_DEG = 573.0, 6000.0  # joint limits of the swinging arm, deg/s and deg/s²
+
+
+def arm_cell(obstacles: str, q0: float, q1: float, extra_robot: str = "", extra: str = "", tip: float = 10) -> str:
+    """A one-joint arm about z: a sphere of radius ``tip`` mm at 1000 mm from the axis swings from q0 to q1 (deg)."""
+    return f"""
+robots:
+  - name: arm
+    kinematics:
+      vector:
+        joints: [{{name: j1, type: R, e: z, limits: [-180, 180], velocity: {V_DEG}, acceleration: {A_DEG}}}]
+        end: [1000, 0, 0]
+    links: [{{link: 1, shapes: [{{kind: sphere, radius: {tip}, pose: {{xyz: [1000, 0, 0]}}}}]}}]
+    home: [{q0}]
+    program:
+      - move: {{joints: [{q1}]}}
+{extra_robot}
+obstacles:
+{obstacles}
+{extra}
+cycle: {{units: 1}}
+"""
+
+
+def run(text: str, mode: str = "certified", sample: float = 0.01):
+    res = parse_cell(text)
+    assert not res.errors, res.errors
+    cell = res.cell
+    sim = simulate(cell)
+    return certify_cycle(cell, sim, mode, sample), sim
+
+
+def ptp_time_of(angle_deg: float, q0: float, q1: float) -> float:
+    """Hand-worked [P1]: the time a single-joint trapezoid from q0 to q1 passes ``angle`` (deg)."""
+    v, a = math.radians(V_DEG), math.radians(A_DEG)
+    dq = math.radians(abs(q1 - q0))
+    T = float(trapezoid_time(dq, v, a))
+    tc = float(blend_time(dq, T, a))
+    x = math.radians(abs(angle_deg - q0))
+    if x <= a * tc * tc / 2:
+        return math.sqrt(2 * x / a)
+    if x <= dq - a * tc * tc / 2:
+        return x / (a * tc) + tc / 2
+    return T - math.sqrt(2 * (dq - x) / a)
+
+
+def test_thin_sheet_between_samples_is_found_discrete_misses_it():
+    # a 2 mm sheet on the 45° ray; the 10 mm tip sphere touches its face when its centre is r + h from the plane
+    sheet = "  - {name: sheet, kind: box, size: [400, 2, 200], pose: {xyz: [707.1, 707.1, 0], rpy: [0, 0, 45]}}"
+    rep, _ = run(arm_cell(sheet, 0, 90))
+    theta = 45.0 - math.degrees(math.asin((0.010 + 0.001) / 1.0))
+    t_star = ptp_time_of(theta, 0, 90)
+    assert [(c.a, c.b) for c in rep.collisions] == [("arm/link1", "sheet")]
+    assert rep.collisions[0].time == pytest.approx(t_star, abs=1e-3)
+    assert not rep.certified
+    # the tip is within the sheet (± r) for a window far shorter than 10 ms and no 10 ms sample falls in it
+    t_out = ptp_time_of(45.0 + math.degrees(math.asin(0.011)), 0, 90)
+    assert t_out - t_star < 0.01 and not any(t_star <= k * 0.01 <= t_out for k in range(200))
+    rep_d, _ = run(arm_cell(sheet, 0, 90), "discrete", 0.01)
+    assert rep_d.collisions == []
+
+
+def test_chord_problem_arc_hits_a_post_the_straight_line_misses():
+    # tip from -30° to +30° on a 1 m arc; a post (r = 20 mm) on the arc at 10°: the chord between the two poses
+    # runs at x = cos 30° = 0.866 m, 0.12 m from the post, while the arc goes through it
+    px, py = math.cos(math.radians(10)), math.sin(math.radians(10))
+    post = f"  - {{name: post, kind: cylinder, radius: 20, length: 500, pose: {{xyz: [{px * 1000}, {py * 1000}, 0]}}}}"
+    assert px - math.cos(math.radians(30)) > 0.03 + 0.05  # the straight line stays well clear
+    rep, _ = run(arm_cell(post, -30, 30))
+    assert [(c.a, c.b) for c in rep.collisions] == [("arm/link1", "post")]
+    # contact when the chord between tip and post centres is 30 mm: 2 sin(Δ/2) = 0.03
+    theta = 10 - math.degrees(2 * math.asin(0.015))
+    assert rep.collisions[0].time == pytest.approx(ptp_time_of(theta, -30, 30), abs=1e-3)
+
+
+def test_tangent_pass_minimum_clearance_is_the_closed_form():
+    # post at x = 1.035 m, radius 20 mm; tip sphere radius 10 mm on a 1 m arc: clearance 1.035 - 1 - 0.03 = 5 mm at θ = 0
+    post = "  - {name: post, kind: cylinder, radius: 20, length: 500, pose: {xyz: [1035, 0, 0]}}"
+    rep, _ = run(arm_cell(post, -30, 30))
+    assert rep.collisions == [] and rep.certified
+    c = next(c for c in rep.clearance if c.b == "post")
+    assert c.min_distance == pytest.approx(0.005, abs=1e-4)
+    assert c.lower_bound <= 0.005 + 1e-9  # proven: never closer than the lower bound
+    assert c.lower_bound > 0.005 - 2e-4
+    assert c.time == pytest.approx(ptp_time_of(0.0, -30, 30), abs=2e-3)
+
+
+def test_clearance_requirement_is_a_warning_below_it():
+    post = "  - {name: post, kind: cylinder, radius: 20, length: 500, pose: {xyz: [1035, 0, 0]}}"
+    rep, _ = run(arm_cell(post, -30, 30, extra="collision: {clearance: 10}"))
+    assert [(c.a, c.b) for c in rep.below_clearance] == [("arm/link1", "post")]
+    rep, _ = run(arm_cell(post, -30, 30, extra="collision: {clearance: 4}"))
+    assert rep.below_clearance == []
+
+
+OTHER = """  - name: other
+    base: {{xyz: [2000, 0, 0], rpy: [0, 0, 180]}}
+    kinematics:
+      vector:
+        joints: [{{name: j1, type: R, e: z, limits: [-180, 180], velocity: {v}, acceleration: {a}}}]
+        end: [1000, 0, 0]
+    links: [{{link: 1, shapes: [{{kind: sphere, radius: 10, pose: {{xyz: [1000, 0, 0]}}}}]}}]
+    home: [{q0}]
+    program:
+{program}
+"""
+
+
+def test_two_robots_whose_paths_cross():
+    # both tips sweep through (1 m, 0) at the same time (mirror-image moves): they meet there
+    prog = f"      - move: {{joints: [30]}}"
+    other = OTHER.format(v=V_DEG, a=A_DEG, q0=-30, program=prog)
+    far = "  - {name: far, kind: box, size: [10, 10, 10], pose: {xyz: [0, 0, -3000]}}"
+    rep, _ = run(arm_cell(far, -30, 30, extra_robot=other))
+    assert [(c.a, c.b) for c in rep.collisions] == [("arm/link1", "other/link1")]
+    # tips at (cos q, sin q) and (2 - cos q, -sin q): 4 |sin(q/2)| apart; the 10 mm spheres touch at 20 mm
+    theta = -math.degrees(2 * math.asin(0.005))
+    assert rep.collisions[0].time == pytest.approx(ptp_time_of(theta, -30, 30), abs=1e-3)
+    # the other robot waits 1 s first: the first arm is long gone, the cycle is certified
+    prog_late = "      - dwell: 1 s\n" + prog
+    rep, _ = run(arm_cell(far, -30, 30, extra_robot=OTHER.format(v=V_DEG, a=A_DEG, q0=-30, program=prog_late)))
+    assert rep.collisions == [] and rep.certified
+    pair = next(c for c in rep.clearance if {c.a, c.b} == {"arm/link1", "other/link1"})
+    # arm rests at +30°: (0.866, 0.5); the other passes (1, 0) from its side; closest when it sweeps by
+    assert pair.min_distance > 0.05
+
+
+GANTRY_TASK = """
+robots:
+  - name: g
+    kinematics:
+      vector:
+        joints:
+          - {{name: x, type: T, e: x, limits: [-3000, 3000], velocity: 1000, acceleration: 2000}}
+          - {{name: z, type: T, e: z, limits: [-3000, 3000], velocity: 1000, acceleration: 2000}}
+        flange: {{rpy: [180, 0, 0]}}
+    links: [{{link: 2, shapes: [{{kind: sphere, radius: 5}}]}}]
+    home: [0, 1040]
+    tool: {{gripper: jaw}}
+grippers:
+  - {{name: jaw, kind: two_finger_parallel, shapes: [{{kind: box, size: [40, 40, 40], pose: {{xyz: [0, 0, 20]}}}}],
+     tcp: {{xyz: [0, 0, 40]}}}}
+products:
+  - name: p
+    parts:
+      - {{name: rod, mass: 0.1, shape: {{kind: box, size: [30, 30, 400], pose: {{xyz: [0, 0, 200]}}}}}}
+      - {{name: other, mass: 0.1}}
+    connections: [{{parts: [rod, other], kind: snap}}]
+feeders:
+  - {{name: f, kind: fixture_table, pose: {{xyz: [0, 0, 500]}}, part: {part}, picks: [{{name: p1, rpy: [180, 0, 0]}}]}}
+targets:
+  - {{name: drop, xyz: [2000, 0, 500], rpy: [180, 0, 0]}}
+safety:
+  fences:
+    - {{name: low_fence, path: [[1000, -500], [1000, 500]], height: 850}}
+tasks:
+  - {{name: move_rod, robot: g, part: {part}, from: f, to: drop, approach: 500, retreat: 500}}
+cycle: {{units: 1}}
+"""
+
+
+def test_held_part_hits_the_fence_while_the_gripper_clears_it():
+    # the TCP travels at 1000 mm: the gripper (TCP to 40 mm above it) clears the 850 mm fence by 150 mm; the
+    # 400 mm rod hanging under the TCP reaches down to 600 mm and hits it
+    rep, sim = run(GANTRY_TASK.format(part="rod"))
+    hits = [(c.a, c.b) for c in rep.collisions]
+    assert hits == [("g/part rod", "low_fence")]
+    # the rod's leading face (TCP x + 15 mm) meets the fence's face (x = 1000 - 25 mm)
+    c = rep.collisions[0]
+    assert c.point is not None and 0.970 <= c.point[0] <= 0.980
+    rep, _ = run(GANTRY_TASK.format(part="other"))  # a part without a shape: only the gripper, which clears
+    assert rep.collisions == [] and rep.certified
+    grip = next(c for c in rep.clearance if c.a == "g/jaw" and c.b == "low_fence")
+    assert grip.min_distance == pytest.approx(0.150, abs=1e-3)
+
+
+def test_off_and_sampled_modes():
+    post = "  - {name: post, kind: cylinder, radius: 20, length: 500, pose: {xyz: [1000, 0, 0]}}"
+    rep, _ = run(arm_cell(post, -30, 30), "off")
+    assert rep.collisions == [] and not rep.certified and rep.pairs == 0
+    rep, _ = run(arm_cell(post, -30, 30), "discrete", 0.001)
+    assert [(c.a, c.b) for c in rep.collisions] == [("arm/link1", "post")]
+
+
+URDF_CELL = """
+robots:
+  - name: r
+    kinematics:
+      urdf: {{file: {file}, base_link: base_link, tip_link: {tip}, package_dirs: [{dirs}]}}
+    home: [{q0}]
+    program:
+      - move: {{joints: [{q1}]}}
+obstacles:
+  - {{name: box, kind: box, size: [400, 400, 400], pose: {{xyz: [{x}, 0, 200]}}}}
+cycle: {{units: 1}}
+"""
+
+
+@needs_shared
+@pytest.mark.parametrize("robot, tip, q0, q1, x", [
+    # UR5: from the upright pose the shoulder swings the arm down onto a box 700 mm in front of it
+    ("example-robot-data/robots/ur_description/urdf/ur5_robot.urdf", "tool0", "0, -90, 0, -90, 0, 0",
+     "0, 0, 0, -90, 0, 0", 700),
+    # KR 16: from upright (tool0 at z = 2.18 m) to 30° forward (tool0 at x = 1.55 m, z = -0.11 m): a box at 1.3 m
+    ("kuka_kr16_support/urdf/kr16_2.urdf", "tool0", "0, -90, 0, 0, 0, 0", "0, 30, 0, 0, 0, 0", 1300),
+])
+def test_real_meshes_moving_into_a_box(robot, tip, q0, q1, x):
+    path = ROBOTS / robot
+    # the arm swings its shoulder down toward a box on the floor in front of it: the URDF collision meshes hit it
+    text = URDF_CELL.format(file=path, tip=tip, dirs=ROBOTS, q0=q0, q1=q1, x=x)
+    rep, _ = run(text)
+    assert rep.collisions, "the arm should hit the box"
+    c = rep.collisions[0]
+    names = {f"r/{n}" for n in chain_links(str(path), "base_link", tip, (str(ROBOTS),))}
+    assert c.b == "box" and c.a in names  # a URDF link (its collision mesh's hull), not a capsule
+    assert not re.fullmatch(r"r/link\d+", c.a)
+    # far away, the same move is certified free
+    rep, _ = run(URDF_CELL.format(file=path, tip=tip, dirs=ROBOTS, q0=q0, q1=q1, x=5000))
+    assert rep.certified and rep.collisions == []
