@@ -227,9 +227,15 @@ def test_linear_moves_stay_on_the_line_within_joint_speed_limits():
                                   "reach_verdicts.yaml"])
 def test_every_example_cell_simulates(run, name):
     r = run("simulate", CELLS / name, "--json", "--units", "5")
-    assert r.exit_code == 0, r.output
     d = json.loads(r.stdout)
     assert d["cycle_time_s"] > 0 and d["timeline"]
+    errors = {f["code"] for f in d["findings"] if f["severity"] == "error"}
+    # the timing holds; what the certified check finds in the example motions is a located finding (exit 1)
+    assert errors <= {"CP310", "CP311", "CP315"}, d["findings"]
+    assert r.exit_code == (1 if errors else 0), r.output
+    assert all(f["line"] for f in d["findings"] if f["code"] in ("CP310", "CP311", "CP315"))
+    r = run("simulate", CELLS / name, "--json", "--units", "5", "--collision", "off")
+    assert r.exit_code == 0 and json.loads(r.stdout)["collisions"] == []
 
 
 def test_takt_missed_is_a_located_finding_and_exit_1(run):
@@ -243,7 +249,7 @@ def test_same_cell_same_bytes_and_outputs(run, tmp_path):
     assert a == b
     g, t = tmp_path / "g.png", tmp_path / "t.csv"
     r = run("simulate", CELLS / "dual_arm_conveyor.yaml", "--units", "3", "--gantt", g, "--trajectory", t,
-            "--sample", "10ms")
+            "--sample", "10ms", "--collision", "off")
     assert r.exit_code == 0 and g.read_bytes().startswith(b"\x89PNG")
     head = t.read_text().splitlines()
     assert head[0] == "t_s,robot,q1,q2,q3,q4,q5,q6,x_mm,y_mm,z_mm" and len(head) > 100

@@ -44,10 +44,14 @@ def require_located(path: str | os.PathLike):
     cell, doc = ensure_ok(result, path), result.document
 
     def locate(section: str, name: str | None):
-        items = getattr(cell, section, ())
+        """``section`` is a top-level list (``obstacles``) or a dotted one (``safety.zones``)."""
+        parts = tuple(section.split("."))
+        items = cell
+        for p in parts:
+            items = getattr(items, p, ())
         for i, item in enumerate(items):
             if getattr(item, "name", None) == name:
-                line, col = doc.locate_key((section, i, "name")) if doc else (None, None)
+                line, col = doc.locate_key(parts + (i, "name")) if doc else (None, None)
                 return str(path), line, col
         return str(path), None, None
 

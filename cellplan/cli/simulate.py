@@ -29,36 +29,66 @@ def _period(text: str) -> float:
 @click.option("--gantt", "gantt_file", type=click.Path(dir_okay=False), help="Write the Gantt chart (.png, .svg, .pdf).")
 @click.option("--trajectory", "traj_file", type=click.Path(dir_okay=False),
               help="Write the sampled joint trajectories (CSV; - for stdout).")
-@click.option("--sample", default="4ms", show_default=True, help="Sample period of --trajectory.")
+@click.option("--sample", default="4ms", show_default=True, help="Sample period of --trajectory and of "
+              "--collision discrete.")
+@click.option("--collision", type=click.Choice(["certified", "discrete", "off"]), default="certified",
+              show_default=True, help="certified: every motion proven collision-free or its first contact named "
+              "(docs/collision.md); discrete: distances at samples only (misses what passes between them).")
+@click.option("--layout", "layout_file", type=click.Path(dir_okay=False),
+              help="Write the top view: fences, zones, curtains with their ISO 13855 distances, swept TCP paths.")
 @click.option("--json", "as_json", is_flag=True, help="Print JSON.")
 @command
-def simulate(cell_file, units, profile, gantt_file, traj_file, sample, as_json):
-    """Simulate the cycle: every robot's moves, waits for parts and equipment, cycle time and takt."""
+def simulate(cell_file, units, profile, gantt_file, traj_file, sample, collision, layout_file, as_json):
+    """Simulate the cycle: every robot's moves, waits for parts and equipment, cycle time and takt; collisions,
+    zones, safety distances and presence scenarios."""
     from ..io import write_atomic
     from ..render import simulate as R
     from ..render.figures import check_suffix, save
     from ..sim.simulate import sample_trajectories
-    from ..sim.simulate import simulate as run_sim
 
-    if gantt_file:
-        check_suffix(gantt_file)
+    for f in (gantt_file, layout_file):
+        if f:
+            check_suffix(f)
     from ..check import require_located
 
     period = _period(sample)
     cell, locate = require_located(cell_file)
     if not cell.tasks and not any(r.program for r in cell.robots):
         raise UsageError(f"{cell_file}: the cell has no tasks or robot programs to simulate")
-    res = run_sim(cell, units, profile, progress(True))
-    where = {id(f): (locate("tasks", f.task) if f.task else locate("robots", f.robot) if f.robot
-                     else (cell_file, None, None)) for f in res.findings}
+    from ..safety.report import analyse
+
+    res, safety = analyse(cell, units, profile, collision, period, progress(True))
+    res.findings.extend(safety.findings)
+    where = {id(f): _where(f, cell, locate, cell_file) for f in res.findings}
     if gantt_file:
         write_atomic(gantt_file, save(R.gantt_figure(res, cell.cell.name or ""), gantt_file))
+    if layout_file:
+        write_atomic(layout_file, save(R.layout_figure(cell, res, safety), layout_file))
     if traj_file:
         rows = sample_trajectories(res, period)
         write_atomic(traj_file, R.trajectory_csv(rows, {n: b.chain for n, b in res.builders.items()}))
     if as_json:
-        emit_json(R.sim_json(res, where))
+        emit_json(R.sim_json(res, where, safety))
     else:
-        click.echo(R.sim_text(res, cell.cell.name or "", where))
+        click.echo(R.sim_text(res, cell.cell.name or "", where, safety))
     bad = any(f.severity == "error" for f in res.findings)
     return EXIT_PROBLEMS if bad else EXIT_OK
+
+
+SECTIONS = {"zone": ("safety.zones",), "device": ("safety.light_curtains", "safety.floor_mats"),
+            "obstacle": ("obstacles", "safety.fences", "conveyors", "feeders", "robots")}
+
+
+def _where(f, cell, locate, cell_file):
+    """file, line, column of what a finding is about: its element (obstacle, zone, device), task or robot."""
+    if f.element is not None:
+        kind, name = f.element
+        for section in SECTIONS.get(kind, ()):
+            loc = locate(section, name.split("/")[0])
+            if loc[1] is not None:
+                return loc
+    if f.task:
+        return locate("tasks", f.task)
+    if f.robot:
+        return locate("robots", f.robot)
+    return cell_file, None, None

@@ -359,6 +359,9 @@ class LightCurtain(Model):
     response_time: Time = Field(..., ge=0, description="detection (response) time of the curtain")
     protects: Name | None = Field(None, description="the hazard: a robot or a zone")
     approach_speed: Speed | None = Field(None, gt=0, description="K of ISO 13855 (default from its rules)")
+    kind: Literal["curtain", "multi_beam", "single_beam", "parallel"] = Field(
+        "curtain", description="ISO 13855 case: a curtain approached normally (resolution d), a multi-beam or "
+        "single-beam device, or a horizontal field (parallel approach, at height `bottom`)")
 
 
 class FloorMat(Model):
@@ -395,6 +398,10 @@ class Safety(Model):
     light_curtains: tuple[LightCurtain, ...] = Field((), description="light curtains (ISO 13855 distance checked)")
     floor_mats: tuple[FloorMat, ...] = Field((), description="pressure-sensitive mats")
     zones: tuple[Zone, ...] = Field((), description="forbidden, reduced-speed and monitored zones")
+    iso13855_edition: Literal["2010", "2024"] = Field("2010", description="ISO 13855 edition of the distances")
+    supplementary_distance: Length = Field(0.0, ge=0, description="ISO 13855:2024 Z added to every device distance")
+    sensor_uncertainty: Length = Field(0.0, ge=0, description="ISO/TS 15066 Z_d of the person-detecting sensor")
+    robot_uncertainty: Length = Field(0.0, ge=0, description="ISO/TS 15066 Z_r of the robot's position")
 
 
 # --------------------------------------------------------------------------- #

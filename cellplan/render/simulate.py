@@ -20,11 +20,12 @@ def _loc(where, f):
     return (where or {}).get(id(f), (None, None, None))
 
 
-def sim_json(res, where=None) -> dict:
-    """The JSON of a :class:`cellplan.sim.simulate.SimResult` (docs/json.md); ``where``: finding → (file, line, col)."""
+def sim_json(res, where=None, safety=None) -> dict:
+    """The JSON of a :class:`cellplan.sim.simulate.SimResult` (docs/json.md); ``where``: finding → (file, line, col);
+    ``safety``: a safety.report.SafetyReport (collisions, zones, distances, scenarios)."""
     crit = {e.id for e in res.critical_path}
     slack = res.slack()
-    return {
+    out = {
         "cycle_time_s": _r(res.cycle_time),
         "steady_state": res.steady,
         "first_unit_s": _r(res.first_unit),
@@ -46,9 +47,14 @@ def sim_json(res, where=None) -> dict:
         "findings": [{"severity": f.severity, "code": f.code, "message": f.message, "task": f.task, "robot": f.robot,
                       "line": _loc(where, f)[1], "column": _loc(where, f)[2]} for f in res.findings],
     }
+    if safety is not None:
+        from .safety import safety_json
+
+        out.update(safety_json(safety))
+    return out
 
 
-def sim_text(res, cell_name: str = "", where=None) -> str:
+def sim_text(res, cell_name: str = "", where=None, safety=None) -> str:
     j = sim_json(res, where)
     lines = []
     ct = j["cycle_time_s"]
@@ -78,6 +84,10 @@ def sim_text(res, cell_name: str = "", where=None) -> str:
     if any(res.latency.values()):
         lines.append("sensor and PLC latency in the waits: " + ", ".join(
             f"{n} {t:.2f} s" for n, t in res.latency.items() if t))
+    if safety is not None:
+        from .safety import safety_text
+
+        lines += safety_text(safety)
     for f in res.findings:
         if f.severity != "info":
             path, line, col = _loc(where, f)
@@ -131,3 +141,10 @@ def gantt_figure(res, title: str = ""):
     ax.grid(True, axis="x", lw=0.3)
     fig.tight_layout(rect=(0, 0.12, 1, 1))
     return fig
+
+
+def layout_figure(cell, res, safety):
+    """The top view of the cell with the safety results (render.safety.layout_figure)."""
+    from .safety import layout_figure as fig
+
+    return fig(cell, res, safety)

@@ -50,6 +50,7 @@ class Piece:
         return float(np.linalg.norm(self.local[:3, 3])) + self.gr
 
     def place(self, H) -> None:
+        """Put the piece where its body frame is: ``H`` (4, 4) in the world, m."""
         M = H @ self.local
         import fcl
 
@@ -65,6 +66,7 @@ class Body:
     pieces: list = field(default_factory=list)
     link: int | None = None  # robot bodies: the link frame index
     owner: str | None = None  # robot bodies: the robot; environment: the element name
+    skeleton: bool = False  # capsules along the kinematic skeleton (no URDF mesh, no `links` shapes)
 
     radius: float = 0.0  # ρ: a sphere about the body frame's origin holds every piece
 
@@ -85,6 +87,7 @@ def _hull(path: str, scale: float):
 
 
 def convex_piece(verts, faces, local) -> Piece:
+    """A convex piece from hull vertices (N, 3) m and triangles (M, 3), placed by ``local`` (4, 4)."""
     import fcl
 
     flat = np.hstack([np.full((len(faces), 1), 3), faces]).ravel()
@@ -232,7 +235,8 @@ def robot_bodies(cell: S.Cell, robot: S.Robot) -> RobotBodies:
                     per_link[k].append(p)
     flange = ch.fixed[n]
     gripper = cell.gripper(robot.tool.gripper) if robot.tool.gripper in {g.name for g in cell.grippers} else None
-    bodies = [Body(f"{robot.name}/{names[k]}", "link", ps, k, robot.name) for k, ps in enumerate(per_link) if ps]
+    bodies = [Body(f"{robot.name}/{names[k]}", "link", ps, k, robot.name, skeleton=k not in given and not urdf_done)
+              for k, ps in enumerate(per_link) if ps]
     if gripper is not None and gripper.shapes:
         ps = [p for p in (shape_piece(s, flange) for s in gripper.shapes) if p is not None]
         if ps:
@@ -363,4 +367,35 @@ def zone_bodies(cell: S.Cell, rule: str) -> list[Body]:
             c = verts.mean(axis=0)
             p = convex_piece(np.asarray(h.vertices) - c, np.asarray(h.faces), H @ tf.trans(c))
         out.append(Body(z.name, "zone", [p], owner=z.name))
+    return out
+
+
+DEVICE_HEIGHT = 3.0  # m: devices are walls from the floor up, so the distance to them is horizontal
+
+
+def device_bodies(cell: S.Cell) -> list[Body]:
+    """Light curtains (the vertical plane between their posts) and floor mats (their outline) as bodies reaching
+    from the floor to 3 m, so that a body's distance to them is its horizontal distance, world frame."""
+    import fcl
+
+    out = []
+    for lc in cell.safety.light_curtains:
+        (x0, y0), (x1, y1) = lc.posts
+        L = math.hypot(x1 - x0, y1 - y0)
+        if L <= 0:
+            continue
+        H = tf.make_transform(tf.rot_z(math.atan2(y1 - y0, x1 - x0))[:3, :3], ((x0 + x1) / 2, (y0 + y1) / 2,
+                                                                                 DEVICE_HEIGHT / 2))
+        out.append(Body(lc.name, "device", [Piece(fcl.Box(L, 1e-3, DEVICE_HEIGHT), H,
+                                                  math.hypot(L, DEVICE_HEIGHT) / 2)], owner=lc.name))
+    for m in cell.safety.floor_mats:
+        poly = np.asarray(m.polygon, float)
+        verts = np.vstack([np.column_stack([poly, np.zeros(len(poly))]),
+                           np.column_stack([poly, np.full(len(poly), DEVICE_HEIGHT)])])
+        import trimesh
+
+        h = trimesh.convex.convex_hull(verts)
+        c = verts.mean(axis=0)
+        out.append(Body(m.name, "device", [convex_piece(np.asarray(h.vertices) - c, np.asarray(h.faces),
+                                                        tf.trans(c))], owner=m.name))
     return out

@@ -18,7 +18,7 @@ from ..model import frames as F
 from ..model import schema as S
 from ..sim.track import robot_tracks
 from .advance import PairOutcome, advance
-from .bodies import environment, robot_bodies, zone_bodies
+from .bodies import device_bodies, environment, robot_bodies, zone_bodies
 
 FAR = 0.2  # m: pairs whose bounding spheres are this far apart use the sphere distance (a lower bound)
 TOOL_STEPS = ("pick approach", "grip", "pick retreat", "place approach", "release", "place retreat")
@@ -26,6 +26,8 @@ TOOL_STEPS = ("pick approach", "grip", "pick retreat", "place approach", "releas
 
 @dataclass(frozen=True)
 class Contact:
+    """The first contact of a pair: time (s), the two bodies, the point (m, world) and the distance (≤ ε, m)."""
+
     time: float  # s
     a: str
     b: str
@@ -37,6 +39,8 @@ class Contact:
 
 @dataclass(frozen=True)
 class Clearance:
+    """A pair's smallest distance over the cycle (m), when, and the proven lower bound over the whole cycle."""
+
     a: str
     b: str
     min_distance: float  # m (a lower bound when ``bound``)
@@ -46,11 +50,14 @@ class Clearance:
 
 @dataclass
 class CollisionReport:
+    """What the collision check of a cycle found: contacts, zone entries, clearances, allowed contacts."""
+
     mode: str  # certified | discrete | off
     collisions: list = field(default_factory=list)  # Contact, time order
     zone_entries: list = field(default_factory=list)  # Contact with forbidden zones
     clearance: list = field(default_factory=list)  # Clearance, closest first
     allowed: list = field(default_factory=list)  # (a, b, rule)
+    device_distance: dict = field(default_factory=dict)  # device -> (proven min distance m, body, robot)
     pairs: int = 0
     evaluations: int = 0
     tolerance: float = 1e-4
@@ -58,10 +65,16 @@ class CollisionReport:
 
     @property
     def certified(self) -> bool:
+        """Every motion certified free of contacts and forbidden-zone entries."""
         return self.mode == "certified" and not self.collisions and not self.zone_entries
+
+    def distance_to(self, device: str):
+        """(proven nearest distance m, body, robot) of the robots' bodies to a light curtain or mat, or None."""
+        return self.device_distance.get(device)
 
     @property
     def below_clearance(self) -> list:
+        """Pairs closer than `collision.clearance` (none when it is 0)."""
         return [c for c in self.clearance if c.min_distance < self.clearance_required]
 
 
@@ -130,13 +143,15 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
                 if pb is not None and not any(i.body.name == pb.name for i in items):
                     items.append(_Item(pb, name, (t.name, t.part)))
     n_moving = len(items)
-    for b in environment(cell) + zone_bodies(cell, "forbidden"):
+    for b in environment(cell) + zone_bodies(cell, "forbidden") + device_bodies(cell):
         it = _Item(b, None)
         it.centre = [p.local[:3, 3].copy() for p in b.pieces]
         for p in b.pieces:
             p.place(np.eye(4))
         items.append(it)
     zones = {z.name: z for z in cell.safety.zones if z.rule == "forbidden"}
+    devices = {d.name: d.protects for d in cell.safety.light_curtains + cell.safety.floor_mats}
+    robot_names = {r.name for r in cell.robots}
     allowed_cfg = [(a.bodies, a.reason or "allowed_contacts") for a in cell.collision.allowed_contacts]
 
     # holding intervals and the tool steps of every robot
@@ -166,10 +181,15 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
                     ia, ib = rb.bodies.index(A.body), rb.bodies.index(B.body)
                     if (min(ia, ib), max(ia, ib)) in rb.adjacent:
                         continue
+                    if A.body.skeleton or B.body.skeleton:
+                        continue  # capsules on the kinematic skeleton: real arms fold past where they would
             elif B.body.kind == "zone":
                 z = zones[B.body.name]
                 if z.robots and A.robot not in z.robots:
                     continue
+            elif B.body.kind == "device":
+                if devices.get(B.body.name) not in (None, A.robot) and devices[B.body.name] in robot_names:
+                    continue  # a device that protects another robot
             why = next((r for (pa, pb), r in allowed_cfg if (_matches(A.body.name, pa) and _matches(B.body.name, pb))
                         or (_matches(A.body.name, pb) and _matches(B.body.name, pa))), None)
             if why is not None:
@@ -182,7 +202,8 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
     _place_all(items, rbs, tracks, t0, {})
     keep = []
     stands_on = {(items[i].robot, items[j].body.name) for i, j in pairs
-                 if items[j].robot is None and items[i].body.link == 0 and _exact(items[i], items[j])[0] <= eps}
+                 if items[j].robot is None and items[j].body.kind != "device" and items[i].body.link is not None
+                 and items[i].body.link <= 1 and _exact(items[i], items[j])[0] <= eps}
     for (i, j) in pairs:
         A, B = items[i], items[j]
         if A.robot is not None and A.robot == B.robot and _exact(A, B)[0] <= eps:
@@ -281,6 +302,12 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
         rep.allowed.append((a, b, "gripper or part at its pick or place station"))
     for (i, j), o in zip(pairs, outcomes):
         A, B = items[i], items[j]
+        if B.body.kind == "device":
+            d = 0.0 if o.contact_time is not None else float(o.lower_bound)
+            prev = rep.device_distance.get(B.body.name)
+            if prev is None or d < prev[0]:
+                rep.device_distance[B.body.name] = (d, A.body.name, A.robot)
+            continue
         if o.contact_time is not None:
             pt = tuple(((np.asarray(o.contact_points[0]) + o.contact_points[1]) / 2).tolist()) \
                 if o.contact_points and o.contact_points[0] is not None else None
@@ -358,7 +385,10 @@ def _place_all(items, rbs, tracks, t, held_now):
 
 
 def _distance(A, B, rbs, frames):
-    """Distance of two bodies at the current placement: exact (fcl) when their spheres are near, else a lower bound."""
+    """Distance of two bodies at the current placement: exact (fcl) when their spheres are near (and to a safety
+    device, always), else a lower bound."""
+    if B.body.kind == "device":
+        return _exact(A, B)
     ca = frames[A.robot][A.body.link][:3, 3]
     ra = A.body.radius
     if B.robot is not None:

@@ -34,3 +34,71 @@ def iso13855_distance(T: float, d: float, K: float | None = None) -> float:
             S = max(1600.0 * T + C, 500.0)
         return max(S, 100.0) / 1e3
     return (1600.0 * T + 850.0) / 1e3
+
+
+DEVICE_KINDS = ("curtain", "multi_beam", "single_beam", "parallel", "mat")
+
+
+def iso13855_device_distance(kind: str, T: float, d: float | None = None, height: float | None = None,
+                             K: float | None = None, edition: str = "2010", Z: float = 0.0) -> float:
+    """[S1] Minimum distance S (m) of a protective device to the hazard by its kind (method.md §12).
+
+    Parameters
+    ----------
+    kind : {"curtain", "multi_beam", "single_beam", "parallel", "mat"}
+        Approach normal to a curtain of resolution ``d``; a multi-beam or single-beam
+        device (whole body); a horizontal field (parallel approach) at ``height``; a
+        pressure-sensitive mat.
+    T : float
+        Overall stopping time (s): device response plus machine stopping time.
+    d : float, optional
+        Curtain resolution (m).
+    height : float, optional
+        Parallel approach: height H of the detection plane above the floor (m, at most 1 m).
+    K : float, optional
+        Approach speed (m/s) replacing the standard's.
+    edition : {"2010", "2024"}
+        ISO 13855:2010 writes S = K·T + C; the 2024 edition S = K·T + D_DS + Z, with the same
+        intrusion distances as D_DS here and the supplementary distance ``Z`` (m) added.
+    Z : float
+        2024 edition: supplementary distance for device and mounting tolerances (m).
+
+    Returns
+    -------
+    float
+        S (m). Curtain: :func:`iso13855_distance`. Multi-beam: 1600·T + 850 mm; single beam
+        and mat: 1600·T + 1200 mm; parallel: 1600·T + (1200 - 0.4·H) mm with C ≥ 850 mm.
+    """
+    if edition not in ("2010", "2024"):
+        raise ValueError(f"ISO 13855 edition {edition!r}: use 2010 or 2024")
+    extra = Z if edition == "2024" else 0.0
+    if kind == "curtain":
+        return iso13855_distance(T, d, K) + extra
+    v = 1600.0 if K is None else K * 1e3
+    if kind == "multi_beam":
+        C = 850.0
+    elif kind in ("single_beam", "mat"):
+        C = 1200.0
+    elif kind == "parallel":
+        H = (height or 0.0) * 1e3
+        C = max(1200.0 - 0.4 * H, 850.0)
+    else:
+        raise ValueError(f"device kind {kind!r}: use one of {', '.join(DEVICE_KINDS)}")
+    return (v * T + C) / 1e3 + extra
+
+
+def separation_distance(v_robot: float, T_r: float, T_s: float, S_s: float, C: float = 0.0, Z_d: float = 0.0,
+                        Z_r: float = 0.0, v_human: float | None = None) -> float:
+    """[S2] ISO/TS 15066 protective separation distance S_p (m) with constant speeds (method.md §12).
+
+    S_p = v_h·(T_r + T_s) + v_r·T_r + S_s + C + Z_d + Z_r, with v_h = 1600 mm/s, or 2000 mm/s when
+    that S_p stays below 500 mm (the ISO 13855 rule), unless ``v_human`` (m/s) is given.
+    Speeds in m/s, times in s, distances in m.
+    """
+    def sp(vh):
+        return vh * (T_r + T_s) + v_robot * T_r + S_s + C + Z_d + Z_r
+
+    if v_human is not None:
+        return sp(v_human)
+    s = sp(2.0)
+    return s if s < 0.5 else sp(1.6)

@@ -2,8 +2,8 @@
 
 Point tests on the cell's primitives (boxes, cylinders, spheres, capsules; a mesh by its
 bounding box, which contains it), in the world frame, m. Used to keep ISO 9283 test poses
-and the tool out of the fixtures; the certified collision check of the simulation is
-another matter (docs/collision.md, later).
+and the tool out of the fixtures, and for the zones' point tests (safety.zones); the
+certified collision check of the simulation is safety.cycle (docs/collision.md).
 """
 
 from __future__ import annotations
@@ -82,8 +82,16 @@ def keep_outs(cell: S.Cell, robot: str | None = None) -> list[KeepOut]:
                                    tuple((hi - lo) / 2)))
             except (ValueError, OSError):
                 continue
+    names = [z.name for z in cell.safety.zones if z.rule == "forbidden" and (not z.robots or robot in z.robots)]
+    return out + keep_outs_of_zones(cell, names, table)
+
+
+def keep_outs_of_zones(cell: S.Cell, names, table=None) -> list[KeepOut]:
+    """The zones named in ``names`` (any rule) as point tests, world frame."""
+    table = table if table is not None else F.frame_table(cell)
+    out = []
     for z in cell.safety.zones:
-        if z.rule != "forbidden" or (z.robots and robot not in z.robots):
+        if z.name not in names:
             continue
         H = F.resolve(cell, z.relative_to, table) if z.relative_to not in (None, "world") else np.eye(4)
         if z.box is not None:

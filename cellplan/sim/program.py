@@ -55,6 +55,7 @@ class Finding:
     message: str
     task: str | None = None
     robot: str | None = None
+    element: tuple | None = None  # (kind, name) of the cell element it is about: obstacle, zone, device
 
 
 class ProgramBuilder:
@@ -82,6 +83,7 @@ class ProgramBuilder:
                                          robot.name))
         self._cache: dict = {}
         self.home = self._home()
+        self.slow: dict = {}  # move key -> speed factor a reduced-speed zone asks for
 
     def _jerk(self):
         kin = self.robot.kinematics
@@ -113,15 +115,20 @@ class ProgramBuilder:
     def ptp(self, q0, q1, scale):
         key = ("ptp", q0.tobytes(), q1.tobytes(), scale)
         if key not in self._cache:
-            self._cache[key] = joint_move(q0, q1, self.lim, scale * self.robot.speed_override, self.profile)
+            f = self.slow.get(key, 1.0)  # a reduced-speed zone's slow-down (sim.simulate.simulate's `slow`)
+            mv = joint_move(q0, q1, self.lim, scale * self.robot.speed_override * f, self.profile)
+            mv.key, mv.slowed_for_zone = key, f
+            self._cache[key] = mv
         return self._cache[key]
 
     def linear(self, q0, T0w, T1w, task: S.Task, what: str):
         key = ("lin", q0.tobytes(), T0w.tobytes(), T1w.tobytes(), task.speed, task.tcp_speed)
         if key not in self._cache:
+            f = self.slow.get(key, 1.0)
             mv = linear_move(self.chain, q0, self.base_inv @ T0w, self.base_inv @ T1w, self.lim, task.tcp_speed,
-                             task.speed * self.robot.speed_override,
+                             task.speed * self.robot.speed_override * f,
                              self.cell.cell.checks.reach.min_manipulability)
+            mv.key, mv.slowed_for_zone = key, f
             for frac, msg in mv.problems:
                 self.findings.append(Finding("error" if "no joint solution" in msg else "warning", "CP302",
                                              f"task `{task.name}`, {what}: {msg} at {frac * 100:.0f} % of the way",

@@ -98,7 +98,8 @@ def steady_cycle(ends: list[float], max_period: int = 12) -> tuple[float | None,
     return float(np.mean(d[half:])), False
 
 
-def simulate(cell: S.Cell, units: int | None = None, profile: str = "trapezoid", progress=None) -> SimResult:
+def simulate(cell: S.Cell, units: int | None = None, profile: str = "trapezoid", progress=None,
+             slow: dict | None = None, pauses: dict | None = None) -> SimResult:
     """Simulate the cycle of a cell.
 
     Parameters
@@ -111,6 +112,11 @@ def simulate(cell: S.Cell, units: int | None = None, profile: str = "trapezoid",
     profile : {"trapezoid", "jerk_limited"}
         PTP profiles: [P1] trapezoids, or ruckig's jerk-limited ones.
     progress : callable(fraction, text), optional
+    slow : dict, optional
+        Robot -> {move key: speed factor}: moves slowed down for reduced-speed zones (safety.zones).
+    pauses : dict, optional
+        Robot -> {unit (0-based): (seconds, reason)}: a stop before the robot's first step of that unit
+        (presence scenarios, safety.scenarios).
 
     Returns
     -------
@@ -119,15 +125,15 @@ def simulate(cell: S.Cell, units: int | None = None, profile: str = "trapezoid",
         critical path, the bottleneck and findings.
     """
     if units is None and cell.cycle.units is None:
-        res = _simulate(cell, DEFAULT_UNITS, profile, progress)
-        return res if res.steady else _simulate(cell, MAX_UNITS, profile, progress)
-    return _simulate(cell, units or cell.cycle.units, profile, progress)
+        res = _simulate(cell, DEFAULT_UNITS, profile, progress, slow, pauses)
+        return res if res.steady else _simulate(cell, MAX_UNITS, profile, progress, slow, pauses)
+    return _simulate(cell, units or cell.cycle.units, profile, progress, slow, pauses)
 
 
 MAX_UNITS = 50
 
 
-def _simulate(cell: S.Cell, n_units: int, profile: str, progress) -> SimResult:
+def _simulate(cell: S.Cell, n_units: int, profile: str, progress, slow=None, pauses=None) -> SimResult:
     progress = progress or (lambda f, t: None)
     findings: list[Finding] = []
     programs, builders = {}, {}
@@ -135,11 +141,14 @@ def _simulate(cell: S.Cell, n_units: int, profile: str, progress) -> SimResult:
     for i, r in enumerate(robots):
         progress(i / max(len(robots), 1) * 0.8, f"programs: {r.name}")
         b = ProgramBuilder(cell, r, profile)
+        b.slow = dict((slow or {}).get(r.name, {}))
         if r.program:
             steps = program_steps(b, n_units)
         else:
             steps, _ = b.steps([t for t in cell.tasks if t.robot == r.name], n_units)
         findings += b.findings
+        if pauses and pauses.get(r.name):
+            steps = _with_pauses(steps, pauses[r.name])
         programs[r.name], builders[r.name] = steps, b
     progress(0.85, "timeline")
     tl = schedule(programs, stations(cell), n_units)
@@ -176,6 +185,20 @@ def _simulate(cell: S.Cell, n_units: int, profile: str, progress) -> SimResult:
                                 f"(bottleneck: {bottleneck})", None))
     progress(1.0, "done")
     return res
+
+
+def _with_pauses(steps: list, pauses: dict) -> list:
+    """``steps`` with a stop (a dwell) before the first step of each unit named in ``pauses``."""
+    from .program import Step
+
+    out, seen = [], set()
+    for st in steps:
+        if st.unit in pauses and st.unit not in seen:
+            seen.add(st.unit)
+            secs, why = pauses[st.unit]
+            out.append(Step(st.robot, why, st.unit, 0, why, "dwell", float(secs)))
+        out.append(st)
+    return out
 
 
 def _critical_path(entries: list[Entry], ends: list[float]) -> list[Entry]:

@@ -1,0 +1,159 @@
+"""Collision and safety results of a simulated cycle: JSON (keys fixed, units in the names), text, the layout."""
+
+from __future__ import annotations
+
+import math
+
+
+def _r(x, nd=6):
+    return None if x is None else round(float(x), nd)
+
+
+def _mm(x, nd=3):
+    return None if x is None else round(float(x) * 1e3, nd)
+
+
+def safety_json(rep) -> dict:
+    """The safety keys of `cellplan simulate --json` (docs/json.md) from a safety.report.SafetyReport."""
+    col = rep.collision
+    return {
+        "collision_mode": col.mode,
+        "certified": col.certified,
+        "collisions": [{"time_s": _r(c.time), "a": c.a, "b": c.b,
+                        "point_mm": None if c.point is None else [_mm(v) for v in c.point],
+                        "distance_mm": _mm(c.distance), "decided": c.certified} for c in col.collisions],
+        "clearance": [{"a": c.a, "b": c.b, "min_mm": _mm(c.min_distance), "time_s": _r(c.time),
+                       "lower_bound_mm": _mm(c.lower_bound)} for c in col.clearance],
+        "allowed_contacts": [{"a": a, "b": b, "rule": why} for a, b, why in col.allowed],
+        "zones": [{"zone": z.zone, "rule": z.rule, "entries": len(z.entries),
+                   "entry_list": [{"robot": r, "body": b, "start_s": _r(s), "end_s": _r(e)} for r, b, s, e in z.entries],
+                   "max_speed_mm_s": _mm(z.max_speed, 1), "limit_mm_s": _mm(z.limit, 1), "verdict": z.verdict}
+                  for z in rep.zones] +
+                 [{"zone": c.b, "rule": "forbidden", "entries": 1,
+                   "entry_list": [{"robot": c.a.split("/")[0], "body": c.a, "start_s": _r(c.time), "end_s": None}],
+                   "max_speed_mm_s": None, "limit_mm_s": None, "verdict": "fail"} for c in col.zone_entries],
+        "safety_distances": [{"device": d.device, "kind": d.kind, "robot": d.robot, "body": d.body,
+                              "required_mm": _mm(d.required, 1), "actual_mm": _mm(d.actual, 1),
+                              "stopping_time_s": _r(d.T), "verdict": d.verdict} for d in rep.distances],
+        "scenarios": [{"name": n, "cycle_time_s": _r(ct), "lost_per_stop_s": _r(lost)} for n, ct, lost in rep.scenarios],
+        "separation": [{"zone": z, "robot": r, "max_mm": _mm(s, 1), "time_s": _r(t)} for z, r, s, t, _ in rep.separation],
+        "pairs_checked": col.pairs,
+        "distance_evaluations": col.evaluations,
+    }
+
+
+def safety_text(rep) -> list[str]:
+    from .text import table
+
+    col = rep.collision
+    lines = []
+    if col.mode == "off":
+        lines.append("collisions: not checked (--collision off)")
+    elif col.certified:
+        lines.append(f"collisions: none; every motion certified ({col.pairs} pairs, {col.evaluations} distance "
+                     f"evaluations, ε = {col.tolerance * 1e3:.2f} mm)")
+    else:
+        what = "certified check" if col.mode == "certified" else "sampled check (not a proof)"
+        lines.append(f"collisions ({what}): {len(col.collisions)} pair(s) touch")
+        if col.collisions:
+            lines.append(table(["time s", "body", "touches", "at x, y, z mm"],
+                               [[f"{c.time:.3f}", c.a, c.b, "" if c.point is None else
+                                 ", ".join(f"{v * 1e3:.0f}" for v in c.point)] for c in col.collisions], "rlll"))
+    if col.clearance:
+        lines.append("closest pairs:")
+        lines.append(table(["body", "and", "min mm", "at s", "proven ≥ mm"],
+                           [[c.a, c.b, f"{c.min_distance * 1e3:.1f}", "" if c.time is None else f"{c.time:.3f}",
+                             f"{c.lower_bound * 1e3:.1f}"] for c in col.clearance[:8]], "llrrr"))
+    if col.allowed:
+        lines.append(f"allowed contacts: {len(col.allowed)} pair(s) (" + "; ".join(
+            sorted({why for _, _, why in col.allowed})) + ")")
+    rows = []
+    for z in rep.zones:
+        lim = f"{z.limit * 1e3:.0f}" if z.limit else ""
+        rows.append([z.zone, z.rule, len(z.entries), f"{z.max_speed * 1e3:.0f}", lim, z.verdict])
+    for c in col.zone_entries:
+        rows.append([c.b, "forbidden", f"at {c.time:.3f} s", "", "", "fail"])
+    if rows:
+        lines.append(table(["zone", "rule", "entries", "max mm/s", "limit mm/s", "verdict"], rows, "llrrrl"))
+    if rep.distances:
+        lines.append(table(["device", "ISO 13855", "required mm", "actual mm", "verdict"],
+                           [[d.device, d.kind, f"{d.required * 1e3:.0f}",
+                             "" if d.actual is None else f"{d.actual * 1e3:.0f}", d.verdict] for d in rep.distances],
+                           "llrrl"))
+    for n, ct, lost in rep.scenarios:
+        lines.append(f"scenario {n}: cycle time {ct:.3f} s ({lost:.2f} s lost per stop)" if ct is not None else
+                     f"scenario {n}: no cycle time (too few units)")
+    for z, r, s, t, _ in rep.separation:
+        lines.append(f"separation (ISO/TS 15066) in {z}: a person keeps at least {s * 1e3:.0f} mm from {r} "
+                     f"(largest at {t:.2f} s)")
+    return lines
+
+
+def layout_figure(cell, res, rep):
+    """Top view: obstacles, fences, zones, light curtains and mats with their ISO 13855 distance bands, robot
+    bases and the TCP paths swept over the cycle; mm."""
+    from matplotlib.patches import Circle, Polygon, Rectangle
+
+    from .figures import mpl
+
+    plt = mpl()
+    fig, ax = plt.subplots(figsize=(8, 8))
+    zc = {"forbidden": "#d62728", "reduced_speed": "#ff7f0e", "monitored": "#1f77b4"}
+    for z in cell.safety.zones:
+        if z.box is not None:
+            (x0, y0, _), (x1, y1, _) = z.box
+            ax.add_patch(Rectangle((x0 * 1e3, y0 * 1e3), (x1 - x0) * 1e3, (y1 - y0) * 1e3, alpha=0.15,
+                                   color=zc[z.rule], label=f"zone {z.name} ({z.rule})"))
+        else:
+            ax.add_patch(Polygon([(x * 1e3, y * 1e3) for x, y in z.polygon], alpha=0.15, color=zc[z.rule],
+                                 label=f"zone {z.name} ({z.rule})"))
+    for o in cell.obstacles:
+        x, y = o.pose.xyz[0] * 1e3, o.pose.xyz[1] * 1e3
+        if o.kind == "box":
+            sx, sy = o.size[0] * 1e3, o.size[1] * 1e3
+            ax.add_patch(Rectangle((x - sx / 2, y - sy / 2), sx, sy, color="#7f7f7f", alpha=0.5))
+        elif o.radius:
+            ax.add_patch(Circle((x, y), o.radius * 1e3, color="#7f7f7f", alpha=0.5))
+        ax.annotate(o.name, (x, y), fontsize=6, ha="center")
+    for c in cell.conveyors:
+        x0, y0 = c.pose.xyz[0], c.pose.xyz[1]  # the path in the conveyor frame (its yaw ignored in this sketch)
+        ax.plot([(x0 + p[0]) * 1e3 for p in c.path], [(y0 + p[1]) * 1e3 for p in c.path], color="#bcbd22",
+                lw=max((c.width or 0.3) * 40, 2), alpha=0.5, solid_capstyle="butt")
+        ax.annotate(c.name, ((x0 + c.path[0][0]) * 1e3, (y0 + c.path[0][1]) * 1e3), fontsize=6)
+    for fe in cell.safety.fences:
+        ax.plot([p[0] * 1e3 for p in fe.path], [p[1] * 1e3 for p in fe.path], color="k", lw=2)
+    req = {d.device: d for d in rep.distances}
+    for lc in cell.safety.light_curtains:
+        (x0, y0), (x1, y1) = lc.posts
+        ax.plot([x0 * 1e3, x1 * 1e3], [y0 * 1e3, y1 * 1e3], color="#9467bd", lw=3)
+        d = req.get(lc.name)
+        if d is not None:
+            L = math.hypot(x1 - x0, y1 - y0)
+            nx, ny = -(y1 - y0) / L, (x1 - x0) / L
+            for sgn in (1, -1):
+                S = d.required * sgn
+                ax.plot([(x0 + nx * S) * 1e3, (x1 + nx * S) * 1e3], [(y0 + ny * S) * 1e3, (y1 + ny * S) * 1e3],
+                        color="#9467bd", ls="--", lw=0.8)
+            ax.annotate(f"{lc.name}: S = {d.required * 1e3:.0f} mm ({d.verdict})", ((x0 + x1) * 500, (y0 + y1) * 500),
+                        fontsize=7, color="#9467bd")
+    for m in cell.safety.floor_mats:
+        ax.add_patch(Polygon([(x * 1e3, y * 1e3) for x, y in m.polygon], fill=False, hatch="..", color="#8c564b"))
+    colours = ["#2ca02c", "#e377c2", "#17becf", "#bcbd22"]
+    for i, (name, pts) in enumerate(sorted(rep.swept.items())):
+        ax.plot(pts[:, 0] * 1e3, pts[:, 1] * 1e3, ".", ms=1.5, color=colours[i % 4], label=f"{name}: TCP path")
+    for i, r in enumerate(cell.robots):
+        x, y = r.base.xyz[0] * 1e3, r.base.xyz[1] * 1e3
+        ax.plot([x], [y], "s", color=colours[i % 4], ms=8)
+        ax.annotate(r.name, (x, y), fontsize=8, xytext=(5, 5), textcoords="offset points")
+    for c in rep.collision.collisions:
+        if c.point is not None:
+            ax.plot([c.point[0] * 1e3], [c.point[1] * 1e3], "x", color="#d62728", ms=8)
+    ax.set_aspect("equal")
+    ax.autoscale_view()
+    ax.set_xlabel("x (mm)")
+    ax.set_ylabel("y (mm)")
+    ax.grid(True, lw=0.3)
+    ax.legend(fontsize=7, loc="upper right")
+    ax.set_title((cell.cell.name or "") + ": layout (top view); x: contacts", fontsize=10)
+    fig.tight_layout()
+    return fig
