@@ -1,0 +1,123 @@
+"""Safety in the simulated cycle: ISO 13855 / ISO/TS 15066 formulas by hand, reduced-speed, monitored and
+forbidden zones on a swinging arm with closed-form times, curtain distances against the swept volume,
+presence scenarios."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from cellplan.model import parse_cell
+from cellplan.safety.iso13855 import iso13855_device_distance, separation_distance
+from cellplan.safety.report import analyse
+
+from .test_collision import arm_cell, ptp_time_of
+
+FAR = "  - {name: far, kind: box, size: [10, 10, 10], pose: {xyz: [0, 0, -3000]}}"
+
+
+def cell_of(text):
+    res = parse_cell(text)
+    assert not res.errors, res.errors
+    return res.cell
+
+
+@pytest.mark.parametrize("kind, kw, mm", [
+    ("multi_beam", {}, 1600 * 0.2 + 850),
+    ("single_beam", {}, 1600 * 0.2 + 1200),
+    ("mat", {}, 1600 * 0.2 + 1200),
+    ("parallel", {"height": 0.5}, 1600 * 0.2 + 1200 - 0.4 * 500),
+    ("parallel", {"height": 1.0}, 1600 * 0.2 + 850),  # 1200 - 400 = 800 < 850: C at least 850 mm
+    ("curtain", {"d": 0.014}, 2000 * 0.2),  # C = 0, 400 mm ≤ 500 mm
+    ("curtain", {"d": 0.030}, 500),  # 2000·0.2 + 8·16 = 528 > 500, so 1600·0.2 + 128 = 448, raised to 500
+])
+def test_iso13855_device_kinds(kind, kw, mm):
+    assert iso13855_device_distance(kind, 0.2, **kw) * 1e3 == pytest.approx(mm)
+
+
+def test_iso13855_2024_edition_adds_z():
+    a = iso13855_device_distance("multi_beam", 0.2)
+    assert iso13855_device_distance("multi_beam", 0.2, edition="2024", Z=0.1) == pytest.approx(a + 0.1)
+    assert iso13855_device_distance("multi_beam", 0.2, edition="2010", Z=0.1) == pytest.approx(a)
+    with pytest.raises(ValueError):
+        iso13855_device_distance("multi_beam", 0.2, edition="2019")
+
+
+def test_separation_distance_by_hand():
+    # 2000 mm/s gives 2·0.4 + 0.1 + 0.2 = 1.1 m > 0.5 m, so 1600 mm/s: 1.6·0.4 + 1·0.1 + 0.2 = 0.94 m
+    assert separation_distance(1.0, 0.1, 0.3, 0.2) == pytest.approx(0.94)
+    # slow and short: 2·0.15 + 0 + 0.05 = 0.35 m < 0.5 m stays at 2000 mm/s
+    assert separation_distance(0.0, 0.05, 0.1, 0.05) == pytest.approx(0.35)
+    assert separation_distance(0.5, 0.1, 0.2, 0.1, C=0.05, Z_d=0.02, Z_r=0.01, v_human=1.6) == pytest.approx(
+        1.6 * 0.3 + 0.05 + 0.1 + 0.05 + 0.03)
+
+
+def zone_cell(rule, box, extra_zone=""):
+    z = f"safety:\n  zones:\n    - {{name: z, rule: {rule}, box: {box}{extra_zone}}}\n"
+    return arm_cell(FAR, -30, 30, extra=z)
+
+
+def test_reduced_speed_zone_slows_the_move_down():
+    # the tip reaches ω·R = 10 rad/s · 1 m; inside the zone (x 0.9..1.1 m) it must stay at 250 mm/s
+    cell = cell_of(zone_cell("reduced_speed", "[[900, -600, -100], [1100, 600, 100]]"))
+    res, rep = analyse(cell, mode="off")
+    z = rep.zones[0]
+    assert z.verdict == "pass" and 0.2 < z.max_speed <= 0.25 * (1 + 1e-6)
+    assert any(f.code == "CP314" for f in rep.findings)
+    free, _ = analyse(cell_of(arm_cell(FAR, -30, 30)), mode="off")
+    assert res.makespan > free.makespan * 5  # the whole swing lies in the zone: it runs at a fortieth of the speed
+
+
+def test_monitored_zone_entry_times():
+    # the tip enters y ≥ 0 at θ = 0 and leaves y ≤ sin 10° at θ = 10°
+    y1 = math.sin(math.radians(10)) * 1000
+    cell = cell_of(zone_cell("monitored", f"[[900, 0, -100], [1100, {y1}, 100]]"))
+    _, rep = analyse(cell, mode="off")
+    (robot, body, a, b), = rep.zones[0].entries
+    assert robot == "arm" and body == "TCP"
+    assert a == pytest.approx(ptp_time_of(0.0, -30, 30), abs=2.5e-3)
+    assert b == pytest.approx(ptp_time_of(10.0, -30, 30), abs=2.5e-3)
+
+
+def test_forbidden_zone_entry_is_certified():
+    cell = cell_of(zone_cell("forbidden", "[[900, 300, -100], [1100, 600, 100]]"))
+    _, rep = analyse(cell)
+    (c,) = rep.collision.zone_entries
+    assert c.a == "arm/link1" and c.b == "z"
+    # the 10 mm tip sphere meets y = 0.3 m when sin θ = 0.29
+    assert c.time == pytest.approx(ptp_time_of(math.degrees(math.asin(0.29)), -30, 30), abs=1e-3)
+    assert any(f.code == "CP311" for f in rep.findings)
+
+
+CURTAIN = """safety:
+  light_curtains:
+    - {{name: lc, posts: [[1300, -1000], [1300, 1000]], height: 1500, resolution: 14, response_time: 20 ms,
+       protects: arm}}
+"""
+
+
+@pytest.mark.parametrize("stop_mm, verdict", [(0, "pass"), (100, "fail")])
+def test_curtain_distance_against_the_swept_volume(stop_mm, verdict):
+    # the tip sphere reaches x = 1.01 m at θ = 0: 290 mm from the curtain; S = 2000 · (0.02 + 0.1) = 240 mm
+    text = arm_cell(FAR, -30, 30, extra=CURTAIN.format()).replace(
+        "    home: [-30]", f"    home: [-30]\n    stopping: {{time: 0.1 s, distance: {stop_mm}}}")
+    _, rep = analyse(cell_of(text))
+    (d,) = rep.distances
+    assert d.required == pytest.approx(0.240)
+    assert 0.290 - stop_mm / 1e3 - 0.011 <= d.actual <= 0.290 - stop_mm / 1e3 + 1e-6
+    assert d.verdict == verdict and d.body == "arm/link1"
+    assert any(f.code == "CP315" for f in rep.findings) == (verdict == "fail")
+
+
+def test_presence_scenario_cycle_time():
+    # one swing each way per unit; a stop of 3 s + 0.2 s stopping + 0.5 s restart every 2 units adds 1.85 s per unit
+    text = arm_cell(FAR, -30, 30, extra=CURTAIN.format() + """scenarios:
+  - {name: loading, device: lc, every: 2, duration: 3 s, restart_delay: 0.5 s}
+""").replace("    home: [-30]", "    home: [-30]\n    stopping: {time: 0.2 s}").replace(
+        "      - move: {joints: [30]}", "      - move: {joints: [30]}\n      - move: {joints: [-30]}").replace(
+        "cycle: {units: 1}", "cycle: {units: 8}")
+    res, rep = analyse(cell_of(text), mode="off")
+    (name, ct, lost), = rep.scenarios
+    assert name == "loading" and lost == pytest.approx(3.7)
+    assert ct == pytest.approx(res.cycle_time + 3.7 / 2, abs=1e-6)
