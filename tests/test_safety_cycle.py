@@ -121,3 +121,26 @@ def test_presence_scenario_cycle_time():
     (name, ct, lost), = rep.scenarios
     assert name == "loading" and lost == pytest.approx(3.7)
     assert ct == pytest.approx(res.cycle_time + 3.7 / 2, abs=1e-6)
+
+
+def test_cli_collision_is_located_at_the_obstacle_and_figures(run, tmp_path):
+    px, py = math.cos(math.radians(10)) * 1000, math.sin(math.radians(10)) * 1000
+    post = f"  - {{name: post, kind: cylinder, radius: 20, length: 500, pose: {{xyz: [{px}, {py}, 0]}}}}"
+    f = tmp_path / "arm.yaml"
+    f.write_text(arm_cell(FAR + "\n" + post, -30, 30))
+    line = next(i for i, t in enumerate(f.read_text().splitlines(), 1) if "name: post" in t)
+    lay, cl = tmp_path / "lay.png", tmp_path / "cl.svg"
+    r = run("simulate", f, "--layout", lay, "--clearance-plot", cl)
+    assert r.exit_code == 1
+    assert f"{f}:{line}:" in r.output and "CP310" in r.output and "arm/link1 touches post" in r.output
+    assert lay.read_bytes().startswith(b"\x89PNG") and b"<svg" in cl.read_bytes()
+    r = run("simulate", f, "--json", "--collision", "discrete", "--sample", "10ms")
+    import json
+
+    d = json.loads(r.stdout)
+    assert d["collision_mode"] == "discrete" and d["certified"] is False
+    assert run("simulate", f, "--collision", "maybe").exit_code == 2
+    f.write_text(arm_cell(FAR, -30, 30))
+    r = run("simulate", f, "--json")
+    d = json.loads(r.stdout)
+    assert r.exit_code == 0 and d["certified"] is True and d["collisions"] == []

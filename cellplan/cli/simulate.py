@@ -36,9 +36,11 @@ def _period(text: str) -> float:
               "(docs/collision.md); discrete: distances at samples only (misses what passes between them).")
 @click.option("--layout", "layout_file", type=click.Path(dir_okay=False),
               help="Write the top view: fences, zones, curtains with their ISO 13855 distances, swept TCP paths.")
+@click.option("--clearance-plot", "clear_file", type=click.Path(dir_okay=False),
+              help="Write the distance over time of the five closest pairs.")
 @click.option("--json", "as_json", is_flag=True, help="Print JSON.")
 @command
-def simulate(cell_file, units, profile, gantt_file, traj_file, sample, collision, layout_file, as_json):
+def simulate(cell_file, units, profile, gantt_file, traj_file, sample, collision, layout_file, clear_file, as_json):
     """Simulate the cycle: every robot's moves, waits for parts and equipment, cycle time and takt; collisions,
     zones, safety distances and presence scenarios."""
     from ..io import write_atomic
@@ -46,7 +48,7 @@ def simulate(cell_file, units, profile, gantt_file, traj_file, sample, collision
     from ..render.figures import check_suffix, save
     from ..sim.simulate import sample_trajectories
 
-    for f in (gantt_file, layout_file):
+    for f in (gantt_file, layout_file, clear_file):
         if f:
             check_suffix(f)
     from ..check import require_located
@@ -57,13 +59,15 @@ def simulate(cell_file, units, profile, gantt_file, traj_file, sample, collision
         raise UsageError(f"{cell_file}: the cell has no tasks or robot programs to simulate")
     from ..safety.report import analyse
 
-    res, safety = analyse(cell, units, profile, collision, period, progress(True))
+    res, safety = analyse(cell, units, profile, collision, period, progress(True), 5 if clear_file else 0)
     res.findings.extend(safety.findings)
     where = {id(f): _where(f, cell, locate, cell_file) for f in res.findings}
     if gantt_file:
         write_atomic(gantt_file, save(R.gantt_figure(res, cell.cell.name or ""), gantt_file))
     if layout_file:
         write_atomic(layout_file, save(R.layout_figure(cell, res, safety), layout_file))
+    if clear_file:
+        write_atomic(clear_file, save(R.clearance_figure(safety, cell.cell.name or ""), clear_file))
     if traj_file:
         rows = sample_trajectories(res, period)
         write_atomic(traj_file, R.trajectory_csv(rows, {n: b.chain for n, b in res.builders.items()}))

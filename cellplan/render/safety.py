@@ -157,3 +157,27 @@ def layout_figure(cell, res, rep):
     ax.set_title((cell.cell.name or "") + ": layout (top view); x: contacts", fontsize=10)
     fig.tight_layout()
     return fig
+
+
+def clearance_figure(rep, title: str = ""):
+    """Distance over time of the closest pairs (mm), with the clearance requirement and the tolerance."""
+    from .figures import mpl
+
+    plt = mpl()
+    col = rep.collision
+    fig, ax = plt.subplots(figsize=(11, 4.5))
+    for (a, b), (t, d) in col.series.items():
+        ax.plot(t, d * 1e3, lw=1, label=f"{a} – {b}")
+    if col.clearance_required > 0:
+        ax.axhline(col.clearance_required * 1e3, color="#d62728", ls="--", lw=0.8, label="required clearance")
+    for c in col.collisions:
+        ax.axvline(c.time, color="#d62728", lw=0.5, alpha=0.5)
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("distance (mm)")
+    ax.set_ylim(bottom=0)
+    ax.grid(True, lw=0.3)
+    ax.legend(fontsize=7, loc="upper right")
+    ax.set_title((title + ": " if title else "") + "clearance of the closest pairs (20 ms samples; red: contacts)",
+                 fontsize=10)
+    fig.tight_layout()
+    return fig

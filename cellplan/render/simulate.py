@@ -148,3 +148,10 @@ def layout_figure(cell, res, safety):
     from .safety import layout_figure as fig
 
     return fig(cell, res, safety)
+
+
+def clearance_figure(safety, title: str = ""):
+    """Clearance over time of the closest pairs (render.safety.clearance_figure)."""
+    from .safety import clearance_figure as fig
+
+    return fig(safety, title)

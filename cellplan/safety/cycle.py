@@ -62,6 +62,7 @@ class CollisionReport:
     evaluations: int = 0
     tolerance: float = 1e-4
     clearance_required: float = 0.0
+    series: dict = field(default_factory=dict)  # (a, b) -> (times s, distances m) of the closest pairs
 
     @property
     def certified(self) -> bool:
@@ -113,7 +114,7 @@ def _matches(name: str, pattern: str) -> bool:
     return name == pattern or name.startswith(pattern + "/")
 
 
-def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.01) -> CollisionReport:
+def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.01, series: int = 0) -> CollisionReport:
     """Check every pair of bodies over the simulated cycle ``res`` (a sim.simulate.SimResult).
 
     Parameters
@@ -123,6 +124,8 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
     mode : {"certified", "discrete", "off"}
     sample : float
         Sample period (s) of ``mode="discrete"``.
+    series : int
+        Also sample the distance of the ``series`` closest pairs every 20 ms (for the clearance figure).
 
     Returns
     -------
@@ -320,6 +323,17 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
                 _place_all(items, rbs, tracks, o.min_time, held_now)  # a sphere bound: the exact distance then
                 d = max(float(_exact(A, B)[0]), d)
             rep.clearance.append(Clearance(A.body.name, B.body.name, d, o.min_time, float(o.lower_bound)))
+    if series and rep.clearance:
+        by_name = {(items[i].body.name, items[j].body.name): (items[i], items[j]) for i, j in pairs}
+        want = [(c.a, c.b) for c in sorted(rep.clearance, key=lambda c: c.min_distance)[:series]]
+        end = max((max(tr.breaks(), default=0.0) for tr in tracks.values()), default=0.0)
+        ts = np.arange(0.0, end + 1e-9, 0.02)
+        ds = {k: np.empty(len(ts)) for k in want}
+        for n, t in enumerate(ts):
+            _place_all(items, rbs, tracks, float(t), held_now)
+            for k in want:
+                ds[k][n] = max(_exact(*by_name[k])[0], 0.0)
+        rep.series = {k: (ts, ds[k]) for k in want}
     rep.collisions.sort(key=lambda c: (c.time, c.a, c.b))
     rep.zone_entries.sort(key=lambda c: (c.time, c.a, c.b))
     rep.clearance.sort(key=lambda c: (c.min_distance, c.a, c.b))

@@ -54,9 +54,10 @@ class SafetyReport:
 
 
 def analyse(cell: S.Cell, units=None, profile: str = "trapezoid", mode: str = "certified", sample: float = 0.01,
-            progress=None):
+            progress=None, series: int = 0):
     """Simulate ``cell`` and check its safety. Returns (SimResult, SafetyReport).
 
+    ``series``: sample the distance of that many closest pairs over the cycle (the clearance figure).
     Reduced-speed zones slow the moves that were too fast inside them (by the ratio of the
     limit to the speed reached, up to four rounds), so the cycle time includes the slow-down.
     """
@@ -77,7 +78,7 @@ def analyse(cell: S.Cell, units=None, profile: str = "trapezoid", mode: str = "c
             break
         res = simulate(cell, units, profile, None, slow)
     progress(0.3, "collision check")
-    col = certify_cycle(cell, res, mode, sample)
+    col = certify_cycle(cell, res, mode, sample, series)
     rep = SafetyReport(col, zones, slowed=slow)
     rep.distances = _distances(cell, col)
     progress(0.8, "presence scenarios")
