@@ -43,30 +43,12 @@ def iso9283():
 @command
 def iso9283_plan(cell_file, robot, centre, rpy, csv_file, as_json):
     """The largest test cube in the workspace, the measuring plane, P1-P5 and the test sequence."""
-    from .. import units as U
     from ..io import write_atomic
-    from ..iso.plan import plan_test
-    from ..kinematics.robot import robot_kinematics
-    from ..reach import workspace as W
-    from ..reach.taskposes import task_poses
-    from ..reach.verdicts import RobotReach
     from ..render import iso9283 as RI
 
     cell = load(cell_file)
     r = pick_robot(cell, robot)
-    kin = robot_kinematics(r, cell)
-    scale = U.UNITS[cell.cell.units.length][1]
-    centre_world = [v * scale for v in centre] if centre else None
-
-    def centroid():
-        ws, _ = workspace_model(kin.tcp_chain, W.Settings(resolution=0.02))
-        return ws.centroid(dexterous=True)
-
-    from ..safety.keepout import keep_outs
-
-    plan = plan_test(kin, [math.radians(v) for v in rpy], centre_world,
-                     [p.pose[:3, 3] for p in task_poses(cell, r.name)], centroid,
-                     RobotReach(kin).reach_range[1], keep_outs(cell, r.name))
+    plan = make_plan(cell, r, centre, rpy)
     for n in plan.notes:
         click.echo(f"cellplan: note: {n}", err=True)
     if csv_file:
@@ -76,6 +58,29 @@ def iso9283_plan(cell_file, robot, centre, rpy, csv_file, as_json):
     else:
         click.echo(RI.plan_text(plan, csv_file))
     return EXIT_OK
+
+
+def make_plan(cell, r, centre, rpy):
+    """The ISO 9283 test plan of robot ``r`` (the cube where `iso9283 plan` puts it)."""
+    from .. import units as U
+    from ..iso.plan import plan_test
+    from ..kinematics.robot import robot_kinematics
+    from ..reach import workspace as W
+    from ..reach.taskposes import task_poses
+    from ..reach.verdicts import RobotReach
+    from ..safety.keepout import keep_outs
+
+    kin = robot_kinematics(r, cell)
+    scale = U.UNITS[cell.cell.units.length][1]
+    centre_world = [v * scale for v in centre] if centre else None
+
+    def centroid():
+        ws, _ = workspace_model(kin.tcp_chain, W.Settings(resolution=0.02))
+        return ws.centroid(dexterous=True)
+
+    return plan_test(kin, [math.radians(v) for v in rpy], centre_world,
+                     [p.pose[:3, 3] for p in task_poses(cell, r.name)], centroid,
+                     RobotReach(kin).reach_range[1], keep_outs(cell, r.name))
 
 
 @iso9283.command("evaluate")
@@ -189,7 +194,7 @@ def iso9283_evaluate(measurements, commands_file, spec_file, pdf_file, template,
                 "tester": tester or spec.get("tester"), "witness": witness or spec.get("witness"),
                 "instrument": spec.get("instrument"), "conditions": spec.get("conditions"),
                 "temperature": spec.get("temperature"), "warm_up": spec.get("warm_up"), "version": __version__,
-                "inputs": inputs, "frame": how}
+                "inputs": inputs, "frame": how, "virtual": m.virtual}
         corners = None
         if plan is not None:
             try:
@@ -201,9 +206,14 @@ def iso9283_evaluate(measurements, commands_file, spec_file, pdf_file, template,
     out = iso_json(results[0][2])
     out["conditions"] = [dict(iso_json(res), load_pct=c[0], velocity_pct=c[1]) for _, c, res in results]
     out["all_conditions_pass"] = all(res["verdict"].passed for _, _, res in results)
+    out["virtual"] = bool(m.virtual)
+    out["assumptions"] = list(m.virtual)
     if as_json:
         emit_json(out)
     else:
+        if m.virtual:
+            click.echo("VIRTUAL TEST: simulated, not measured. Model assumptions:\n" +
+                       "\n".join(f"  - {a}" for a in m.virtual))
         for label, _, res in results:
             if len(results) > 1:
                 click.echo(f"== {label}")

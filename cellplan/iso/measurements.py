@@ -34,6 +34,7 @@ class Measurements:
     rows: list
     has_orientation: bool
     problems: list[Finding] = field(default_factory=list)
+    virtual: tuple = ()  # a virtual test's header lines (`# assumption: ...`): simulated, not measured
 
     def select(self, test, pose=None, condition=None):
         """Rows of one test (and pose, and load/velocity condition)."""
@@ -93,9 +94,32 @@ def _read_rows(text: str, probs: _Problems):
     return header, rows
 
 
+def virtual_header(text: str) -> tuple[tuple, str]:
+    """(the assumptions of a virtual test, the text with its `# ...` header lines blanked, line numbers kept)."""
+    lines = text.split("\n")
+    notes = []
+    k = 0
+    while k < len(lines) and lines[k].startswith("#"):
+        notes.append(lines[k][1:].strip())
+        k += 1
+    if not notes or not notes[0].startswith("cellplan virtual test"):
+        return (), text
+    return tuple(n.removeprefix("assumption: ") for n in notes[1:]), "\n".join(lines[k:])
+
+
 def parse_measurements(text: str, path: str = "<measurements>", known_poses=None) -> Measurements:
     """Tracker CSV → :class:`Measurements`; problems are Findings with row, column and value."""
     probs = _Problems(path)
+    virtual, body = virtual_header(text)
+    if virtual:  # the header lines are dropped; every line number below is shifted back
+        from dataclasses import replace
+
+        skip = len(text.split("\n")) - len(body.split("\n"))
+        m = parse_measurements(body, path, known_poses)
+        for r in m.rows:
+            r["line"] += skip
+        return replace(m, virtual=virtual, problems=[replace(f, line=f.line + skip) if f.line else f
+                                                     for f in m.problems])
     if not text.strip():
         probs.add(E, 1, "empty file; expected a header test,pose,cycle,t_s,x_mm,y_mm,z_mm")
         return Measurements(path, [], False, probs.findings())

@@ -36,7 +36,7 @@ from .types import (
 
 
 from .schema_equipment import Latency, PickPose, Pallet, RotatingTable, Feeder, ConveyorStop, Conveyor, FeederKind, ConveyorKind  # noqa: F401 - part of the schema
-from .schema_equipment import AllowedContact, Collision, Scenario  # noqa: F401 - part of the schema
+from .schema_equipment import AllowedContact, Collision, Control, Drive, Scenario  # noqa: F401 - part of the schema
 from .schema_base import Name, Vec2, Vec3, Model, Units, World, ReachChecks, Checks, CellInfo, Pose, Shape  # noqa: F401 - part of the schema
 
 
@@ -252,6 +252,9 @@ class Robot(Model):
     links: tuple[LinkGeometry, ...] = Field((), description="link geometry (collision) and mass data")
     encoders: tuple[Encoder, ...] = Field((), description="encoder data per joint, for ISO 9946 resolution")
     stopping: Stopping = Field(Stopping(), description="stopping time and distance (safety distances)")
+    drives: tuple[Drive, ...] = Field((), description="gears, motor inertia and friction per joint (virtual ISO 9283 "
+                                      "test)")
+    control: Control = Field(Control(), description="the joint controller of the virtual ISO 9283 test")
     applications: tuple[RobotApplication, ...] = Field((), description="ISO 9946 application classes")
     power: Power | None = Field(None, gt=0, description="maximum power drawn")
     power_source: Literal["electric", "hydraulic", "pneumatic"] | None = Field(None, description="ISO 9946 power source")

@@ -128,3 +128,28 @@ class Scenario(Model):
     speed: Ratio = Field(0.25, gt=0, le=1, description="reduced_speed: fraction of the programmed speed (default 25)")
     restart_delay: Time = Field(0.0, ge=0, description="after the device clears, before the robots resume")
     robots: tuple[Name, ...] = Field((), description="the robots it stops (default: the device's `protects`, else all)")
+
+
+# --------------------------------------------------------------------------- #
+# drives and control (the virtual ISO 9283 test, docs/iso9283.md)
+
+
+class Drive(Model):
+    joint: int = Field(..., ge=1, description="joint number, 1-based")
+    gear_ratio: float = Field(1.0, gt=0, description="reducer ratio k_r (motor turns per joint turn)")
+    motor_inertia: float = Field(0.0, ge=0, description="rotor inertia J_m on the motor side, kg m^2 (armature "
+                                 "k_r^2 J_m)")
+    viscous: float = Field(0.0, ge=0, description="viscous friction on the joint side, N m s/rad")
+    coulomb: float = Field(0.0, ge=0, description="Coulomb friction on the joint side, N m")
+    variation: Ratio = Field(0.0, ge=0, le=1, description="per-cycle random variation of the friction, percent "
+                             "(uniform ±)")
+
+
+class Control(Model):
+    law: Literal["pd", "pd_gravity", "computed_torque"] = Field(
+        "computed_torque", description="joint controller (method.md §7)")
+    period: Time = Field(1e-3, gt=0, le=0.1, description="controller period (default 1 ms)")
+    bandwidth: float = Field(10.0, gt=0, le=1000, description="closed-loop natural frequency, Hz: critically damped "
+                             "gains K_p = ω², K_d = 2ω (scaled by the joint inertia for the PD laws)")
+    kp: tuple[float, ...] | None = Field(None, description="per joint K_p instead of the bandwidth")
+    kd: tuple[float, ...] | None = Field(None, description="per joint K_d instead of the bandwidth")

@@ -29,6 +29,9 @@ def iso9283_pdf(results: list, info: dict, commands: dict | None, plan: dict | N
               ("Instrument", info.get("instrument")), ("Conditions", info.get("conditions"))]
     fields += [(k, v) for k, v in (("Temperature", info.get("temperature")), ("Warm-up", info.get("warm_up")),
                                    ("Measuring frame", info.get("frame"))) if v]
+    if info.get("virtual"):
+        fields = [("Test", "VIRTUAL TEST: simulated, not measured (cellplan iso9283 simulate)")] + fields
+        fields += [("Model assumption", a) for a in info["virtual"]]
     fields += [
               ("Standard", f"{EDITION} (clauses cited per characteristic)"),
               ("Evaluated by", f"cellplan {info.get('version', '')}"),

@@ -23,3 +23,16 @@ robot:
         - {name: wrist_1,       type: R, d: 174.15, a: 0,       alpha: 90,  limits: [-360, 360], velocity: 180}
         - {name: wrist_2,       type: R, d: 119.85, a: 0,       alpha: -90, limits: [-360, 360], velocity: 180}
         - {name: wrist_3,       type: R, d: 116.55, a: 0,       alpha: 0,   limits: [-360, 360], velocity: 180}
+  # Link masses: Universal Robots, physical_parameters.yaml of Universal_Robots_ROS2_Description
+  # (ur10e, commit 2221ec0f). Centres of mass: UR's values turned into cellplan's link frames P_k
+  # (the frame of joint k after its motion; x along the link from joint k): shoulder and wrists as
+  # given, the upper arm at 380 mm and the forearm at 240 mm from their proximal joints (UR's
+  # "model.x"), with UR's z offsets. UR publishes no inertia tensors: each link is taken as a solid
+  # 50 mm sphere about its centre of mass (docs/iso9283.md). The base mass does not enter the dynamics.
+  links:
+    - {link: 1, mass: 7.369 kg, com: [21.0, 0, 153.7]}
+    - {link: 2, mass: 13.051 kg, com: [-380.0, 0, 158.0]}
+    - {link: 3, mass: 3.989 kg, com: [-240.0, 0, 68.0]}
+    - {link: 4, mass: 2.1 kg, com: [0, -7.0, 156.2]}
+    - {link: 5, mass: 1.98 kg, com: [0, -7.0, 101.8]}
+    - {link: 6, mass: 0.615 kg, com: [0, 0, 90.6]}
