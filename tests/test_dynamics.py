@@ -114,3 +114,30 @@ def test_perfect_robot_behind_a_noisy_instrument_gives_rp_3_616_sigma():
     got = position_repeatability(pts)["RP"]
     assert got == pytest.approx(sigma * (2 * math.sqrt(2 / math.pi) + 3 * math.sqrt(3 - 8 / math.pi)), rel=0.02)
     assert (2 * math.sqrt(2 / math.pi) + 3 * math.sqrt(3 - 8 / math.pi)) == pytest.approx(3.616, abs=1e-3)
+
+
+def test_urdf_inertials_give_pinocchios_own_urdf_model():
+    # the UR5 URDF: our canonical model with its <inertial> elements against pinocchio's URDF parser
+    import pinocchio as pin
+
+    from cellplan.kinematics.links import urdf_inertials
+    from cellplan.kinematics.urdf import chain_from_urdf
+
+    from .conftest import ROBOTS, UR5_URDF
+
+    if not UR5_URDF.exists():
+        pytest.skip("../shared not present")
+    ch = chain_from_urdf(str(UR5_URDF), "base_link", "tool0", (str(ROBOTS),))
+    links = {k: LinkInertia(m, c, I) for k, (m, c, I) in
+             urdf_inertials(UR5_URDF, "base_link", "tool0", (str(ROBOTS),), ch).items() if k >= 1}
+    ours = chain_dynamics(ch, links)
+    ref = pin.buildModelFromUrdf(str(UR5_URDF))
+    data = ref.createData()
+    rng = np.random.default_rng(2)
+    for _ in range(5):
+        q, qd, qdd = rng.uniform(-2, 2, (3, 6))
+        assert ours.rnea(q, qd, qdd) == pytest.approx(np.array(pin.rnea(ref, data, q, qd, qdd)), abs=1e-9)
+        B = np.array(pin.crba(ref, data, q))
+        B = np.triu(B) + np.triu(B, 1).T
+        assert ours.mass_matrix(q) == pytest.approx(B, abs=1e-9)
+        assert ours.gravity(q) == pytest.approx(np.array(pin.computeGeneralizedGravity(ref, data, q)), abs=1e-9)

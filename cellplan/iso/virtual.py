@@ -68,19 +68,17 @@ def control(dyn, loop: Loop, q_hat, qd_hat, ref) -> np.ndarray:
         return loop.kp * e + loop.kd * ed
     if loop.controller == "pd_gravity":
         return loop.kp * e + loop.kd * ed + dyn.gravity(q_hat)
-    if loop.controller == "computed_torque":
-        y = qdd_r + loop.kp * e + loop.kd * ed
-        return dyn.mass_matrix(q_hat) @ y + dyn.rnea(q_hat, qd_hat, np.zeros(dyn.n))
+    if loop.controller == "computed_torque":  # B̂(q) y + n̂(q, q̇) is the RNEA at q̈ = y
+        return dyn.rnea(q_hat, qd_hat, qdd_r + loop.kp * e + loop.kd * ed)
     raise ValueError(f"controller {loop.controller!r}: use one of {', '.join(CONTROLLERS)}")
 
 
 def _accel(dyn, loop, q, qd, tau):
-    f = np.zeros(dyn.n)
-    if loop.viscous is not None:
-        f = f + loop.viscous * qd
-    if loop.coulomb is not None:
-        f = f + loop.coulomb * np.tanh(qd / 1e-3)  # smoothed sign (1 mrad/s)
-    return dyn.aba(q, qd, tau - f)
+    if loop.viscous is not None and loop.viscous.any():
+        tau = tau - loop.viscous * qd
+    if loop.coulomb is not None and loop.coulomb.any():
+        tau = tau - loop.coulomb * np.tanh(qd / 1e-3)  # smoothed sign (1 mrad/s)
+    return dyn.aba(q, qd, tau)
 
 
 def run_loop(dyn, loop: Loop, reference, T: float, q0, qd0=None) -> LoopResult:
@@ -104,24 +102,40 @@ def run_loop(dyn, loop: Loop, reference, T: float, q0, qd0=None) -> LoopResult:
     prev = quantise(q, loop.resolution)
     sat = 0
     h = dt / loop.substeps
+    lim = None if loop.effort is None else np.where(np.isfinite(loop.effort), loop.effort, np.inf)
+    if lim is not None and not np.isfinite(lim).any():
+        lim = None
+    friction = (loop.viscous is not None and loop.viscous.any()) or (loop.coulomb is not None and loop.coulomb.any())
+    import pinocchio as pin
+
+    model, data = dyn.model, dyn.data
+    off = dyn.offsets if dyn.offsets is not None else np.zeros(n)
+
+    def acc(q, qd, tau):
+        if friction:
+            return _accel(dyn, loop, q, qd, tau)
+        return pin.aba(model, data, q + off, qd, tau)
+
     for k in range(m):
         t = k * dt
         q_hat = quantise(q, loop.resolution)
         qd_hat = (q_hat - prev) / dt if k else np.zeros(n)
         prev = q_hat
         tau = control(dyn, loop, q_hat, qd_hat, reference(t))
-        if loop.effort is not None:
-            lim = np.where(np.isfinite(loop.effort), loop.effort, np.inf)
+        if lim is not None:
             if np.any(np.abs(tau) > lim):
                 sat += 1
             tau = np.clip(tau, -lim, lim)
         out_q[k], out_qd[k], out_r[k], out_tau[k] = q, qd, q_hat, tau
         for _ in range(loop.substeps):  # RK4 with the torque held
-            k1v, k1a = qd, _accel(dyn, loop, q, qd, tau)
-            k2v, k2a = qd + h / 2 * k1a, _accel(dyn, loop, q + h / 2 * k1v, qd + h / 2 * k1a, tau)
-            k3v, k3a = qd + h / 2 * k2a, _accel(dyn, loop, q + h / 2 * k2v, qd + h / 2 * k2a, tau)
-            k4v, k4a = qd + h * k3a, _accel(dyn, loop, q + h * k3v, qd + h * k3a, tau)
-            q = q + h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v)
+            k1a = acc(q, qd, tau).copy()
+            k2v = qd + h / 2 * k1a
+            k2a = acc(q + h / 2 * qd, k2v, tau).copy()
+            k3v = qd + h / 2 * k2a
+            k3a = acc(q + h / 2 * k2v, k3v, tau).copy()
+            k4v = qd + h * k3a
+            k4a = acc(q + h * k3v, k4v, tau)
+            q = q + h / 6 * (qd + 2 * k2v + 2 * k3v + k4v)
             qd = qd + h / 6 * (k1a + 2 * k2a + 2 * k3a + k4a)
     return LoopResult(np.arange(m) * dt, out_q, out_qd, out_r, out_tau, sat)
 

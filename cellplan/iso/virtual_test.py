@@ -51,9 +51,11 @@ def _inertials(robot: S.Robot, n: int) -> dict:
 
 def virtual_test(cell: S.Cell, robot: S.Robot, points: dict, rotation, law: str | None = None, velocity: float = 1.0,
                  load: float = 1.0, seed: int = 0, noise: float = 5e-6, noise_angle: float = 1e-5,
-                 rate: float = 100.0, dwell: float = 0.5) -> VirtualTest:
+                 rate: float = 100.0, dwell: float = 0.5, cycles: dict | None = None) -> VirtualTest:
     """Run the virtual test of ``robot`` through the plan poses ``points`` (P1..P5 -> (3,) m, base frame) with the
-    tool orientation ``rotation`` (3, 3); ``noise``: the instrument's σ per axis (m), ``noise_angle`` (rad)."""
+    tool orientation ``rotation`` (3, 3); ``noise``: the instrument's σ per axis (m), ``noise_angle`` (rad);
+    ``cycles``: per test, instead of ISO 9283's (30 pose, 30 distance, 3 stabilisation)."""
+    cycles = dict(CYCLES, **(cycles or {}))
     kin = robot_kinematics(robot, cell)
     ch = kin.chain
     n = len(ch.types)
@@ -82,6 +84,13 @@ def virtual_test(cell: S.Cell, robot: S.Robot, points: dict, rotation, law: str 
         qs[name] = q
         q_ref = q
     links = _inertials(robot, n)
+    if not links and robot.kinematics is not None and robot.kinematics.urdf is not None:
+        from ..kinematics.links import urdf_inertials
+
+        u = robot.kinematics.urdf
+        links = {k: LinkInertia(m, c, I) for k, (m, c, I) in
+                 urdf_inertials(u.file, u.base_link, u.tip_link, u.package_dirs, ch).items() if k >= 1}
+        notes.append("link inertials from the URDF's <inertial> elements")
     grip = cell.gripper(robot.tool.gripper) if robot.tool.gripper in {g.name for g in cell.grippers} else None
     tool_p = (ch.fixed[n] @ kin.tool)[:3, 3]
     flange_p = ch.fixed[n][:3, 3]
@@ -151,10 +160,10 @@ def virtual_test(cell: S.Cell, robot: S.Robot, points: dict, rotation, law: str 
                 else:
                     rows.append(_row(test, name, cyc, 0.0, tcp_chain, r.q[-1], rng, noise, noise_angle, cond))
 
-    run("pose", ("P5", "P4", "P3", "P2", "P1"), CYCLES["pose"], dwell)
-    run("distance", ("P2", "P4"), CYCLES["distance"], dwell)
+    run("pose", ("P5", "P4", "P3", "P2", "P1"), cycles["pose"], dwell)
+    run("distance", ("P2", "P4"), cycles["distance"], dwell)
     if velocity >= 1.0 - 1e-9:
-        run("stabilization", ("P1", "P2", "P3", "P4", "P5"), CYCLES["stabilization"], max(dwell, STAB_WINDOW))
+        run("stabilization", ("P1", "P2", "P3", "P4", "P5"), cycles["stabilization"], max(dwell, STAB_WINDOW))
     if sat:
         notes.append(f"torque limits reached at {sat} control instants")
     return VirtualTest(rows, notes, steps, sat)

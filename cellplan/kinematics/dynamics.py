@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import AnalysisError
+from ..errors import AnalysisError, InputError
 from .chain import PRISMATIC, Chain
 
 DEFAULT_RADIUS = 0.05  # m
@@ -58,15 +58,16 @@ class Dynamics:
         """Forward dynamics: q̈ (n,) under joint torques ``tau`` (n,)."""
         import pinocchio as pin
 
-        return np.array(pin.aba(self.model, self.data, self._q(q), np.asarray(qd, float),
-                                np.asarray(tau, float)))
+        return pin.aba(self.model, self.data, self._q(q), np.asarray(qd, float), np.asarray(tau, float)).copy()
 
     def mass_matrix(self, q) -> np.ndarray:
         """B(q), (n, n)."""
         import pinocchio as pin
 
         B = np.array(pin.crba(self.model, self.data, self._q(q)))
-        return np.triu(B) + np.triu(B, 1).T
+        lower = np.tril_indices(self.n, -1)
+        B[lower] = B.T[lower]  # crba fills the upper triangle
+        return B
 
     def coriolis(self, q, qd) -> np.ndarray:
         """C(q, q̇), (n, n): C q̇ is the Coriolis and centrifugal torque."""
@@ -106,14 +107,16 @@ def chain_dynamics(chain: Chain, links: dict, payload: LinkInertia | None = None
     armature : array_like, shape (n,), optional
         Reflected motor inertias k_r² J_m (kg m²).
     """
-    import pinocchio as pin
-
+    try:
+        import pinocchio as pin
+    except ImportError:
+        raise InputError("the dynamic model needs pinocchio: pip install 'cellplan[dynamics]'") from None
     if chain.coupling is not None:
         raise AnalysisError("the dynamic model takes chains without mimic joints")
     n = len(chain.types)
     if not any(li.mass > 0 for li in links.values()):
-        raise AnalysisError("no link masses: give the links' `mass` and `com` (robot `links:`) or a URDF with "
-                            "<inertial> elements")
+        raise InputError("no link masses: give the links' `mass` and `com` (robot `links:`, in the link frames "
+                         "of docs/collision.md) for the dynamic model")
     model = pin.Model()
     parent = 0
     for i, kind in enumerate(chain.types):

@@ -104,3 +104,52 @@ def axis_radii(chain: Chain, rho) -> np.ndarray:
             r = sum(step[i - 1] + travel[i] for i in range(j, k)) + rho[k]
             c[k, j - 1] = r
     return c
+
+
+def urdf_link_offsets(path, base_link: str, tip_link: str, package_dirs, chain: Chain) -> dict:
+    """URDF links on the chain -> (link frame index k, constant transform (4, 4) of the URDF link in P_k), from the
+    joint origins at zero (the canonical form folds each joint axis onto z by constant rotations)."""
+    from .. import transforms as tf
+    from ..model import urdf as U
+
+    model = U.load(str(path), tuple(package_dirs))
+    n = len(chain.types)
+    P0 = link_frames_moving(chain, np.zeros((1, n)))[0]
+    T = np.eye(4)
+    k = 0
+    out = {base_link: (0, np.eye(4))}
+    for joint, forward in U.urdf_path(model, base_link, tip_link):
+        if forward:
+            T = T @ U.origin(joint)
+            if joint.type != "fixed":
+                k += 1
+            out[joint.child] = (k, tf.invert_transform(P0[k]) @ T)
+        else:
+            T = T @ tf.invert_transform(U.origin(joint))
+            out[joint.parent] = (k, tf.invert_transform(P0[k]) @ T)
+    return out
+
+
+def urdf_inertials(path, base_link: str, tip_link: str, package_dirs, chain: Chain) -> dict:
+    """Link index k -> (mass kg, centre of mass (3,) m in P_k, inertia (3, 3) kg m² about it in P_k) from the
+    URDF's <inertial> elements of the links on the chain (links sharing a frame are combined)."""
+    from ..model import urdf as U
+
+    offsets = urdf_link_offsets(path, base_link, tip_link, package_dirs, chain)
+    model = U.load(str(path), tuple(package_dirs))
+    acc: dict = {}
+    for link in model.robot.links:
+        if link.name not in offsets or link.inertial is None or not link.inertial.mass:
+            continue
+        k, off = offsets[link.name]
+        M = off @ np.asarray(link.inertial.origin if link.inertial.origin is not None else np.eye(4), float)
+        R = M[:3, :3]
+        I = R @ np.asarray(link.inertial.inertia, float) @ R.T
+        acc.setdefault(k, []).append((float(link.inertial.mass), M[:3, 3], I))
+    out = {}
+    for k, parts in acc.items():
+        m = sum(p[0] for p in parts)
+        c = sum(p[0] * p[1] for p in parts) / m
+        I = sum(p[2] + p[0] * (np.dot(p[1] - c, p[1] - c) * np.eye(3) - np.outer(p[1] - c, p[1] - c)) for p in parts)
+        out[k] = (m, c, I)
+    return out

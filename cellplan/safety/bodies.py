@@ -172,29 +172,6 @@ class RobotBodies:
         return np.where(j >= after, c, 0.0)
 
 
-def _urdf_link_offsets(robot: S.Robot, chain):
-    """URDF links on the chain -> (link frame index, constant transform link-in-P_k) from the joint origins."""
-    from ..model import urdf as U
-
-    u = robot.kinematics.urdf
-    model = U.load(str(u.file), tuple(u.package_dirs))
-    n = len(chain.types)
-    P0 = KL.link_frames_moving(chain, np.zeros((1, n)))[0]
-    T = np.eye(4)
-    k = 0
-    out = {u.base_link: (0, np.eye(4))}
-    for joint, forward in U.urdf_path(model, u.base_link, u.tip_link):
-        if forward:
-            T = T @ U.origin(joint)
-            if joint.type != "fixed":
-                k += 1
-            out[joint.child] = (k, tf.invert_transform(P0[k]) @ T)
-        else:
-            T = T @ tf.invert_transform(U.origin(joint))
-            out[joint.parent] = (k, tf.invert_transform(P0[k]) @ T)
-    return out
-
-
 def robot_bodies(cell: S.Cell, robot: S.Robot) -> RobotBodies:
     """The collision bodies of ``robot`` in ``cell`` and their motion-bound coefficients."""
     kin = robot_kinematics(robot, cell)
@@ -212,7 +189,7 @@ def robot_bodies(cell: S.Cell, robot: S.Robot) -> RobotBodies:
         from ..model import urdf as U
 
         u = robot.kinematics.urdf
-        offsets = _urdf_link_offsets(robot, ch)
+        offsets = KL.urdf_link_offsets(u.file, u.base_link, u.tip_link, u.package_dirs, ch)
         for g in U.link_geometry(str(u.file), tuple(u.package_dirs), set(offsets)):
             if g.role != "collision":
                 continue
