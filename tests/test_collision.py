@@ -236,3 +236,12 @@ def test_real_meshes_moving_into_a_box(robot, tip, q0, q1, x):
     # far away, the same move is certified free
     rep, _ = run(URDF_CELL.format(file=path, tip=tip, dirs=ROBOTS, q0=q0, q1=q1, x=5000))
     assert rep.certified and rep.collisions == []
+
+
+def test_allowed_contacts_of_the_cell_are_skipped_and_listed():
+    px, py = math.cos(math.radians(10)) * 1000, math.sin(math.radians(10)) * 1000
+    post = f"  - {{name: post, kind: cylinder, radius: 20, length: 500, pose: {{xyz: [{px}, {py}, 0]}}}}"
+    extra = "collision: {allowed_contacts: [{bodies: [arm, post], reason: the arm pushes the post}]}"
+    rep, _ = run(arm_cell(post, -30, 30, extra=extra))
+    assert rep.collisions == [] and rep.certified
+    assert ("arm/link1", "post", "the arm pushes the post") in rep.allowed

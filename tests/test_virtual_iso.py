@@ -103,3 +103,12 @@ def test_bad_input(run, plan, tmp_path):
     bad.write_text("{}")
     assert run("iso9283", "simulate", CELL, "--robot", "left", "--plan", bad, "-o", out).exit_code == 2
     assert not out.exists()
+
+
+def test_noise_from_the_spec_mpe():
+    from cellplan.cli.iso_virtual import mpe_sigma
+
+    # 0.015 mm + 6 µm/m at 3 m = 0.033 mm MPE (95 %): σ = 0.0165 mm
+    assert mpe_sigma("laser tracker, 0.015 mm + 6 µm/m (MPE)", 3.0) == pytest.approx(16.5e-6)
+    assert mpe_sigma("CMM 0.002 mm", 1.0) == pytest.approx(1e-6)
+    assert mpe_sigma("a tracker", 1.0) is None

@@ -43,14 +43,22 @@ def _mm(text: str, what: str) -> float:
               help="Tool orientation without --plan (base frame, deg).")
 @click.option("--controller", type=click.Choice(["pd", "pd_gravity", "computed_torque"]),
               help="Joint controller (default: the robot's `control.law`).")
-@click.option("--velocity", default="100%", show_default=True, help="Velocity, percent of the joint limits.")
-@click.option("--load", "load_", default="100%", show_default=True, help="Load, percent of the rated payload.")
-@click.option("--noise", default="0.005mm", show_default=True, help="Instrument noise σ per axis.")
+@click.option("--velocity", default="100%", show_default=True,
+              help="Velocity, percent of the joint limits; a list (100,50,10) runs every condition into one file.")
+@click.option("--load", "load_", default="100%", show_default=True,
+              help="Load, percent of the rated payload; a list (100,10) runs every condition.")
+@click.option("--noise", default=None, help="Instrument noise σ per axis (default: half the MPE of the --spec "
+              "file's `instrument`, else 0.005 mm).")
+@click.option("--spec", "spec_file", type=click.Path(dir_okay=False),
+              help="The spec YAML of `iso9283 evaluate`: its `instrument` MPE (e.g. 0.015 mm + 6 µm/m) sets the noise.")
+@click.option("--tracker-distance", default="3m", show_default=True,
+              help="Distance of the instrument from the poses, for an MPE with a per-metre part.")
 @click.option("--seed", default=0, show_default=True, type=click.IntRange(0, 2**31 - 1), help="Random seed.")
 @click.option("-o", "--output", required=True, type=click.Path(dir_okay=False),
               help="The measurement CSV `iso9283 evaluate` reads (- for stdout).")
 @command
-def iso9283_simulate(cell_file, robot, plan_file, centre, rpy, controller, velocity, load_, noise, seed, output):
+def iso9283_simulate(cell_file, robot, plan_file, centre, rpy, controller, velocity, load_, noise, spec_file,
+                     tracker_distance, seed, output):
     """Run the ISO 9283 test on the robot's dynamic model, controller and encoders: a virtual measurement file."""
     import json
 
@@ -76,10 +84,55 @@ def iso9283_simulate(cell_file, robot, plan_file, centre, rpy, controller, veloc
     else:
         p = make_plan(cell, r, centre, rpy)
         points, rot = p.points, p.rotation
+    vels = [_percent(v, "velocity") for v in str(velocity).split(",")]
+    loads = [_percent(v, "load") for v in str(load_).split(",")]
+    if noise is not None:
+        sigma = _mm(noise, "noise")
+    elif spec_file:
+        from .common import read_yaml_mapping
+
+        text = str(read_yaml_mapping(spec_file, "spec").data.get("instrument") or "")
+        sigma = mpe_sigma(text, _metres(tracker_distance))
+        if sigma is None:
+            raise UsageError(f"{spec_file}: `instrument` gives no MPE in mm ({text!r}); give --noise")
+    else:
+        sigma = 5e-6
     tick = progress(True)
-    tick(0.0, "virtual ISO 9283 test")
-    vt = virtual_test(cell, r, points, rot, controller, _percent(velocity, "velocity"), _percent(load_, "load"),
-                      seed, _mm(noise, "noise"))
+    runs = [(ld, v) for ld in loads for v in vels]
+    vt = None
+    for i, (ld, v) in enumerate(runs):
+        tick(i / len(runs), f"virtual ISO 9283 test: load {ld * 100:g} %, velocity {v * 100:g} %")
+        one = virtual_test(cell, r, points, rot, controller, v, ld, seed + i, sigma)
+        if vt is None:
+            vt = one
+        else:
+            vt.rows += one.rows
+            vt.steps += one.steps
+            vt.saturated += one.saturated
+            vt.notes += [n for n in one.notes if n not in vt.notes]
     tick(1.0, f"{vt.steps} control steps")
     write_atomic(output, measurements_csv(vt))
     return EXIT_OK
+
+
+def _metres(text: str) -> float:
+    from ..units import UnitError, parse_quantity
+
+    try:
+        v = parse_quantity(text, "length", {"length": "m"})
+    except UnitError as exc:
+        raise UsageError(f"--tracker-distance: {exc}") from None
+    if not 0 < v <= 100:
+        raise UsageError("--tracker-distance must be between 0 and 100 m")
+    return v
+
+
+def mpe_sigma(text: str, distance: float) -> float | None:
+    """σ (m) per axis from an instrument's MPE text "A mm [+ B µm/m]": (A + B·distance) / 2 (an MPE at 95 %)."""
+    import re
+
+    m = re.search(r"([0-9.]+)\s*mm(?:\s*\+\s*([0-9.]+)\s*(?:µm|um)/m)?", text)
+    if not m:
+        return None
+    mpe = float(m.group(1)) * 1e-3 + (float(m.group(2)) * 1e-6 * distance if m.group(2) else 0.0)
+    return mpe / 2

@@ -51,6 +51,8 @@ def quantise(q, resolution) -> np.ndarray:
 
 @dataclass
 class LoopResult:
+    """The closed loop over time: control instants (s), true joints, readings, commanded torques."""
+
     t: np.ndarray  # (m,) s, the control instants
     q: np.ndarray  # (m, n) true joint values
     qd: np.ndarray

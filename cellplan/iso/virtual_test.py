@@ -30,6 +30,8 @@ STAB_WINDOW = 1.0  # s of stabilisation samples after each move
 
 @dataclass
 class VirtualTest:
+    """The rows of a virtual measurement file and the model's assumptions."""
+
     rows: list  # dicts: test, pose, cycle, t_s, xyz (m, base), abc (rad), load_pct, velocity_pct
     notes: list = field(default_factory=list)  # the model's assumptions, for the report
     steps: int = 0  # control steps simulated

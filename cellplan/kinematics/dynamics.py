@@ -29,6 +29,7 @@ class LinkInertia:
     inertia: np.ndarray | None = None
 
     def tensor(self) -> np.ndarray:
+        """(3, 3) kg m² about the centre of mass: the given one, else a solid sphere of DEFAULT_RADIUS."""
         if self.inertia is not None:
             return np.asarray(self.inertia, dtype=float)
         return np.eye(3) * 0.4 * self.mass * DEFAULT_RADIUS ** 2
