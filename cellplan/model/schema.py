@@ -36,7 +36,7 @@ from .types import (
 
 
 from .schema_equipment import Latency, PickPose, Pallet, RotatingTable, Feeder, ConveyorStop, Conveyor, FeederKind, ConveyorKind  # noqa: F401 - part of the schema
-from .schema_equipment import AllowedContact, Collision, Control, Drive, Scenario  # noqa: F401 - part of the schema
+from .schema_equipment import AllowedContact, Collision, Control, Drive, Requirements, Scenario  # noqa: F401 - part of the schema
 from .schema_base import Name, Vec2, Vec3, Model, Units, World, ReachChecks, Checks, CellInfo, Pose, Shape  # noqa: F401 - part of the schema
 
 
@@ -534,6 +534,7 @@ class Cell(Model):
     collision: Collision = Field(Collision(), description="certified collision checking: link radius, tolerance, "
                                  "clearance, allowed contacts")
     scenarios: tuple[Scenario, ...] = Field((), description="presence scenarios: a person interrupts a device")
+    requirements: Requirements = Field(Requirements(), description="what `cellplan check` gates the cell on")
 
     def robot(self, name: str) -> Robot:
         for r in self.robots:

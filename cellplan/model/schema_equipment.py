@@ -2,10 +2,10 @@
 
 from typing import Literal
 
-from pydantic import Field
+from pydantic import Field, model_validator
 
 from .schema_base import Model, Name, Pose, Shape, Vec2, Vec3
-from .types import Length, Rate, Ratio, Speed, Time
+from .types import Angle, Length, Rate, Ratio, Speed, Time
 
 
 FeederKind = Literal["fixture_table", "pallet", "rotating_table", "vibratory_bowl", "magazine"]
@@ -153,3 +153,31 @@ class Control(Model):
                              "gains K_p = ω², K_d = 2ω (scaled by the joint inertia for the PD laws)")
     kp: tuple[float, ...] | None = Field(None, description="per joint K_p instead of the bandwidth")
     kd: tuple[float, ...] | None = Field(None, description="per joint K_d instead of the bandwidth")
+
+
+# --------------------------------------------------------------------------- #
+# requirements (`cellplan check`)
+
+
+class Requirements(Model):
+    """What `cellplan check` gates a cell on, beyond its findings (docs/ci.md)."""
+
+    takt: Time | None = Field(None, gt=0, description="the simulated cycle time must be at most this")
+    clearance: Length | None = Field(None, ge=0, description="every checked pair of bodies at least this far apart "
+                                     "over the cycle")
+    joint_margin: Angle | None = Field(None, ge=0, description="every task pose at least this far from a joint limit")
+    manipulability: float | None = Field(None, ge=0, description="every task pose at least this manipulability")
+    safety_margin: Length | None = Field(None, ge=0, description="every light curtain and mat at least this much "
+                                         "beyond its ISO 13855 distance")
+    assembly: Literal["feasible"] | None = Field(None, description="feasible: every product can be assembled")
+    severity: dict[str, Literal["error", "warning"]] = Field(
+        {}, description="per requirement (takt, clearance, ...): error (default) or warning")
+
+    @model_validator(mode="after")
+    def _known_severities(self):
+        unknown = sorted(set(self.severity) - {"takt", "clearance", "joint_margin", "manipulability", "safety_margin",
+                                               "assembly"})
+        if unknown:
+            raise ValueError(f"`severity` names no requirement `{'`, `'.join(unknown)}`; use takt, clearance, "
+                             "joint_margin, manipulability, safety_margin, assembly")
+        return self

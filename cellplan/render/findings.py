@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import os
 from xml.sax.saxutils import escape, quoteattr
 
 from ..errors import Severity
@@ -97,4 +98,29 @@ def as_github(results, strict: bool) -> str:
     return "\n".join(out)
 
 
-FORMATS = {"json": as_json, "junit": as_junit, "github": as_github}
+def as_sarif(results, strict: bool, tool: str = "cellplan", version: str = "") -> str:
+    """SARIF 2.1.0: one run, a rule per code, a result per finding with its file, line and column."""
+    level = {Severity.ERROR: "error", Severity.WARNING: "warning", Severity.INFO: "note"}
+    codes = sorted({f.code for _, fs in results for f in fs})
+    res = []
+    for path, findings in results:
+        for f in findings:
+            region = {}
+            if f.line is not None:
+                region["startLine"] = f.line
+                if f.column is not None:
+                    region["startColumn"] = f.column
+            loc = {"physicalLocation": {"artifactLocation": {"uri": path.replace(os.sep, "/")}}}
+            if region:
+                loc["physicalLocation"]["region"] = region
+            res.append({"ruleId": f.code, "level": level[f.severity],
+                        "message": {"text": f.message + (f"; {f.hint}" if f.hint else "")}, "locations": [loc]})
+    doc = {"$schema": "https://json.schemastore.org/sarif-2.1.0.json", "version": "2.1.0",
+           "runs": [{"tool": {"driver": {"name": tool, "version": version or "0",
+                                         "informationUri": "https://github.com/cellplan/cellplan",
+                                         "rules": [{"id": c, "shortDescription": {"text": c}} for c in codes]}},
+                     "results": res}]}
+    return json.dumps(doc, indent=2)
+
+
+FORMATS = {"json": as_json, "junit": as_junit, "github": as_github, "sarif": as_sarif}

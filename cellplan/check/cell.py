@@ -1,0 +1,146 @@
+"""`cellplan check` of one cell: validate → reach → assembly → simulate (certified collisions and safety) →
+requirements, every result a located finding (docs/ci.md).
+
+Pure apart from reading the cell file: returns the findings; the CLI renders them.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+
+from ..errors import CellplanError, Finding, Severity
+
+STAGES = ("validate", "reach", "assembly", "simulate", "requirements")
+E, W = Severity.ERROR, Severity.WARNING
+
+
+def check_cell(path: str | os.PathLike, only=None, skip=()) -> list[Finding]:
+    """Every finding of the cell at ``path``: the stages of :data:`STAGES` in ``only`` (default all) less ``skip``."""
+    from . import load_checked
+
+    path = str(path)
+    want = [s for s in STAGES if (only is None or s in only) and s not in skip]
+    res = load_checked(path)
+    out = list(res.findings)
+    if res.cell is None or any(f.severity is E for f in out):
+        return out
+    cell, doc = res.cell, res.document
+
+    def at(section: str, name: str | None, key: str = "name"):
+        parts = tuple(section.split("."))
+        items = cell
+        for p in parts:
+            items = getattr(items, p, ())
+        for i, item in enumerate(items):
+            if getattr(item, "name", None) == name:
+                return doc.locate_key(parts + (i, key)) if doc else (None, None)
+        return (None, None)
+
+    def add(sev, code, msg, loc=(None, None), key="", hint=""):
+        out.append(Finding(sev, code, msg, path, loc[0], loc[1], key, hint))
+
+    req = cell.requirements
+
+    def rsev(name):
+        return W if req.severity.get(name) == "warning" else E
+
+    def req_loc(name):
+        return doc.locate_key(("requirements", name)) if doc else (None, None)
+
+    try:
+        if "reach" in want:
+            _reach(cell, add, at, req, rsev, req_loc)
+        if "assembly" in want and cell.products:
+            _assembly(cell, add, at, req, rsev, req_loc)
+        if "simulate" in want and (cell.tasks or any(r.program for r in cell.robots)):
+            _simulate(cell, add, at, req, rsev, req_loc, path)
+    except CellplanError as exc:
+        add(E, "CP400", f"the check could not finish: {exc}")
+    return out
+
+
+def _reach(cell, add, at, req, rsev, req_loc):
+    import numpy as np
+
+    from ..kinematics.robot import robot_kinematics
+    from ..reach.taskposes import task_poses
+    from ..reach.verdicts import RobotReach, Thresholds, configuration_changes
+
+    th = Thresholds.from_cell(cell)
+    for r in cell.robots:
+        poses = task_poses(cell, r.name)
+        if not poses:
+            continue
+        rr = RobotReach(robot_kinematics(r, cell), th)
+        checks = rr.check(np.array([p.pose for p in poses]), [p.name for p in poses], [p.tolerance for p in poses],
+                          tasks=[p.task for p in poses])
+        checks, _ = configuration_changes(checks, rr)
+        for c in checks:
+            loc = at("tasks", c.task) if c.task else at("targets", c.name)
+            if loc == (None, None):
+                loc = at("robots", r.name)
+            if c.severity == "error":
+                add(E, "CP410", f"{r.name}: pose `{c.name}` {c.verdict}: {c.reason}", loc)
+            elif c.severity == "warning":
+                add(W, "CP411", f"{r.name}: pose `{c.name}` {c.verdict}: {c.reason}", loc)
+            if c.ok or c.severity == "warning":
+                if req.joint_margin is not None and c.joint_margin is not None and c.joint_margin < req.joint_margin:
+                    add(rsev("joint_margin"), "CP401", f"{r.name}: pose `{c.name}` is {math.degrees(c.joint_margin):.1f}° "
+                        f"from a joint limit; `requirements.joint_margin` asks {math.degrees(req.joint_margin):.1f}°",
+                        loc)
+                if req.manipulability is not None and c.manipulability is not None \
+                        and c.manipulability < req.manipulability:
+                    add(rsev("manipulability"), "CP402", f"{r.name}: pose `{c.name}` has manipulability "
+                        f"{c.manipulability:.4g} < {req.manipulability:g} (`requirements.manipulability`)", loc)
+
+
+def _assembly(cell, add, at, req, rsev, req_loc):
+    from ..assembly.plan import plan
+    from ..assembly.problem import problem_from_product
+    from ..errors import Infeasible
+
+    for p in cell.products:
+        try:
+            plan(problem_from_product(p, cell), 1, 1)
+        except Infeasible as exc:
+            sev = rsev("assembly") if req.assembly == "feasible" else W
+            add(sev, "CP406", f"product `{p.name}`: {exc}", at("products", p.name))
+
+
+def _simulate(cell, add, at, req, rsev, req_loc, path):
+    from ..safety.report import analyse
+
+    res, rep = analyse(cell)
+    sections = {"zone": ("safety.zones",), "device": ("safety.light_curtains", "safety.floor_mats"),
+                "obstacle": ("obstacles", "safety.fences", "conveyors", "feeders", "robots")}
+    for f in list(res.findings) + list(rep.findings):
+        if f.severity == "info":
+            continue
+        loc = (None, None)
+        if f.element is not None:
+            for sec in sections.get(f.element[0], ()):
+                loc = at(sec, f.element[1].split("/")[0])
+                if loc != (None, None):
+                    break
+        if loc == (None, None) and f.task:
+            loc = at("tasks", f.task)
+        if loc == (None, None) and f.robot:
+            loc = at("robots", f.robot)
+        add(E if f.severity == "error" else W, f.code, f.message, loc)
+    if req.takt is not None and res.cycle_time is not None and res.cycle_time > req.takt + 1e-9:
+        add(rsev("takt"), "CP403", f"cycle time {res.cycle_time:.3f} s is over `requirements.takt` {req.takt:.3f} s "
+            f"(bottleneck: {res.bottleneck})", req_loc("takt"))
+    if req.clearance is not None:
+        for c in rep.collision.clearance:
+            if c.min_distance < req.clearance:
+                add(rsev("clearance"), "CP404", f"{c.a} and {c.b} come within {c.min_distance * 1e3:.1f} mm (at "
+                    f"{c.time:.3f} s); `requirements.clearance` asks {req.clearance * 1e3:.0f} mm",
+                    at("obstacles", c.b) if at("obstacles", c.b) != (None, None) else req_loc("clearance"))
+    if req.safety_margin is not None:
+        for d in rep.distances:
+            if d.actual is not None and d.actual < d.required + req.safety_margin:
+                sec = "safety.floor_mats" if d.kind == "mat" else "safety.light_curtains"
+                add(rsev("safety_margin"), "CP405", f"`{d.device}` is {d.actual * 1e3:.0f} mm from the hazard: "
+                    f"{(d.actual - d.required) * 1e3:.0f} mm beyond ISO 13855's {d.required * 1e3:.0f} mm, "
+                    f"`requirements.safety_margin` asks {req.safety_margin * 1e3:.0f} mm", at(sec, d.device))

@@ -1,0 +1,111 @@
+"""`cellplan check`: gate cells in CI — validate, reach, assembly, certified simulation, requirements."""
+
+from __future__ import annotations
+
+import fnmatch
+import os
+
+import click
+
+from ..errors import EXIT_INPUT, EXIT_OK, EXIT_PROBLEMS, UsageError
+from . import cli
+from .common import command
+
+STAGES = ("validate", "reach", "assembly", "simulate", "requirements")
+
+
+def _ignored(path: str, root: str, patterns) -> bool:
+    rel = os.path.relpath(path, root).replace(os.sep, "/")
+    return any(fnmatch.fnmatch(rel, p) or fnmatch.fnmatch(os.path.basename(path), p) or rel.startswith(p.rstrip("/") + "/")
+               for p in patterns)
+
+
+def cell_files(paths) -> list[str]:
+    """Files as given; folders become their ``*.yaml`` files, recursively, sorted, less what the folder's
+    ``.cellplanignore`` names (one glob per line, relative to the folder; # comments)."""
+    out = []
+    for p in paths:
+        if not os.path.isdir(p):
+            out.append(p)
+            continue
+        patterns = []
+        ign = os.path.join(p, ".cellplanignore")
+        if os.path.isfile(ign):
+            with open(ign, encoding="utf-8") as fh:
+                patterns = [ln.strip() for ln in fh if ln.strip() and not ln.lstrip().startswith("#")]
+        for root, dirs, files in os.walk(p):
+            dirs.sort()
+            for f in sorted(files):
+                full = os.path.join(root, f)
+                if f.endswith((".yaml", ".yml")) and not _ignored(full, p, patterns):
+                    out.append(full)
+    return out
+
+
+def _stages(text):
+    if not text:
+        return None
+    got = [s.strip() for s in text.split(",") if s.strip()]
+    bad = [s for s in got if s not in STAGES]
+    if bad:
+        raise UsageError(f"unknown stage(s) {', '.join(bad)}; use {', '.join(STAGES)}")
+    return got
+
+
+def _one(args):
+    path, only, skip = args
+    from ..check.cell import check_cell
+    from ..errors import CellplanError, Finding, Severity
+
+    try:
+        return path, check_cell(path, only, skip), False
+    except CellplanError as exc:
+        found = getattr(exc, "findings", None) or [Finding(Severity.ERROR, "CP002", str(exc).split(": ", 1)[-1], path)]
+        return path, list(found), True
+    except Exception as exc:  # noqa: BLE001 - one bad file must not cost the results of the others
+        if os.environ.get("CELLPLAN_DEBUG"):
+            raise
+        return path, [Finding(Severity.ERROR, "CP000", f"internal error checking this file ({type(exc).__name__}: "
+                              f"{exc}); this is a bug, please report it", path)], True
+
+
+@cli.command()
+@click.argument("paths", nargs=-1, required=True, type=click.Path())
+@click.option("--format", "fmt", type=click.Choice(["text", "json", "junit", "github", "sarif"]), default="text",
+              show_default=True, help="Output format (github: workflow annotations; sarif: code scanning).")
+@click.option("--only", help="Only these stages (comma-separated: validate, reach, assembly, simulate, requirements).")
+@click.option("--skip", help="Leave out these stages.")
+@click.option("--jobs", type=click.IntRange(1, 256), default=None, help="Files checked in parallel (default: the cores).")
+@click.option("--strict", is_flag=True, help="Warnings fail too.")
+@command
+def check(paths, fmt, only, skip, jobs, strict):
+    """Gate cell files (or folders of them) in CI: validate, reach, assembly, the simulated cycle certified
+    collision-free with its safety checks, and the cell's `requirements:`, every finding located in the file."""
+    from .. import __version__
+    from ..render import findings as R
+    from ..render.text import use_colour
+
+    only_s, skip_s = _stages(only), _stages(skip) or []
+    files = cell_files(paths)
+    if not files:
+        click.echo("cellplan: no cell files found (*.yaml) in " + ", ".join(paths), err=True)
+        return EXIT_INPUT
+    jobs = jobs or os.cpu_count() or 1
+    work = [(f, only_s, skip_s) for f in files]
+    if jobs > 1 and len(files) > 1:
+        from concurrent.futures import ProcessPoolExecutor
+
+        with ProcessPoolExecutor(min(jobs, len(files))) as pool:
+            done = list(pool.map(_one, work))
+    else:
+        done = [_one(w) for w in work]
+    results = [(p, fs) for p, fs, _ in done]
+    if fmt == "text":
+        click.echo(R.as_text(results, strict, use_colour()))
+    elif fmt == "sarif":
+        click.echo(R.as_sarif(results, strict, "cellplan", __version__))
+    else:
+        click.echo(R.FORMATS[fmt](results, strict))
+    if any(bad for _, _, bad in done):
+        return EXIT_INPUT
+    return EXIT_OK if all(R.file_ok(f, strict) for _, f in results) else EXIT_PROBLEMS

@@ -1,0 +1,126 @@
+"""`cellplan check`: stages, requirements (each passing and failing), located findings in every format, folders
+with `.cellplanignore`, parallel files."""
+
+from __future__ import annotations
+
+import json
+import math
+import xml.etree.ElementTree as ET
+
+from .test_collision import arm_cell
+
+FAR = "  - {name: far, kind: box, size: [10, 10, 10], pose: {xyz: [0, 0, -3000]}}"
+POST = "  - {name: post, kind: cylinder, radius: 20, length: 500, pose: {xyz: [1035, 0, 0]}}"  # 5 mm clearance
+HIT = (f"  - {{name: post, kind: cylinder, radius: 20, length: 500, pose: "
+       f"{{xyz: [{math.cos(math.radians(10)) * 1000}, {math.sin(math.radians(10)) * 1000}, 0]}}}}")
+
+
+def write(tmp_path, name, text):
+    f = tmp_path / name
+    f.write_text(text)
+    return f
+
+
+def line_of(f, needle):
+    return next(i for i, t in enumerate(f.read_text().splitlines(), 1) if needle in t)
+
+
+def codes(run, *args):
+    r = run("check", *args, "--format", "json", "--jobs", "1")
+    d = json.loads(r.stdout)
+    return r.exit_code, [(fd["code"], fd["severity"], fd["line"]) for f in d["files"] for fd in f["findings"]
+                         if fd["severity"] != "info"]
+
+
+def test_a_fixture_moved_into_collision_fails_at_the_obstacle_line(run, tmp_path):
+    ok = write(tmp_path, "ok.yaml", arm_cell(FAR + "\n" + POST, -30, 30))
+    assert codes(run, ok) == (0, [])
+    bad = write(tmp_path, "bad.yaml", arm_cell(FAR + "\n" + HIT, -30, 30))
+    rc, found = codes(run, bad)
+    assert rc == 1 and ("CP310", "error", line_of(bad, "name: post")) in found
+
+
+def test_requirement_clearance(run, tmp_path):
+    f = write(tmp_path, "c.yaml", arm_cell(FAR + "\n" + POST, -30, 30, extra="requirements: {clearance: 10}"))
+    rc, found = codes(run, f)
+    assert rc == 1 and ("CP404", "error", line_of(f, "name: post")) in found
+    f.write_text(arm_cell(FAR + "\n" + POST, -30, 30, extra="requirements: {clearance: 4}"))
+    assert codes(run, f) == (0, [])
+    f.write_text(arm_cell(FAR + "\n" + POST, -30, 30,
+                          extra="requirements: {clearance: 10, severity: {clearance: warning}}"))
+    rc, found = codes(run, f)
+    assert rc == 0 and [c for c, s, _ in found] == ["CP404"] and found[0][1] == "warning"
+    rc, _ = codes(run, f, "--strict")
+    assert rc == 1
+
+
+def test_requirement_takt(run, tmp_path):
+    # one swing of 60° at 573°/s and 6000°/s²: under 0.3 s a unit
+    f = write(tmp_path, "t.yaml", arm_cell(FAR, -30, 30, extra="requirements: {takt: 0.1 s}").replace(
+        "cycle: {units: 1}", "cycle: {units: 3}").replace("      - move: {joints: [30]}",
+                                                          "      - move: {joints: [30]}\n      - move: {joints: [-30]}"))
+    rc, found = codes(run, f)
+    assert rc == 1 and ("CP403", "error", line_of(f, "takt")) in found
+    f.write_text(f.read_text().replace("takt: 0.1 s", "takt: 5 s"))
+    assert codes(run, f) == (0, [])
+
+
+def test_requirement_joint_margin_and_manipulability(run, tmp_path):
+    text = arm_cell(FAR, -30, 30) + "targets:\n  - {name: t1, robot: arm, xyz: [1000, 0, 0]}\n"
+    f = write(tmp_path, "j.yaml", text + "requirements: {joint_margin: 170}\n")
+    rc, found = codes(run, f, "--only", "validate,reach")
+    # at 0° the joint is 180° from its limits: 170° passes, 185° fails
+    assert rc == 0 and found == []
+    f.write_text(text + "requirements: {joint_margin: 185}\n")
+    rc, found = codes(run, f, "--only", "reach")
+    assert rc == 1 and ("CP401", "error", line_of(f, "name: t1")) in found
+
+
+def test_requirement_safety_margin(run, tmp_path):
+    curtain = """safety:
+  light_curtains:
+    - {name: lc, posts: [[1300, -1000], [1300, 1000]], height: 1500, resolution: 14, response_time: 20 ms,
+       protects: arm}
+"""
+    base = arm_cell(FAR, -30, 30, extra=curtain).replace("    home: [-30]", "    home: [-30]\n    stopping: {time: 0.1 s}")
+    # 290 mm reached, 240 mm required: 50 mm of margin (less the 5 % clearance tolerance of the proof)
+    f = write(tmp_path, "s.yaml", base + "requirements: {safety_margin: 20}\n")
+    assert codes(run, f) == (0, [])
+    f.write_text(base + "requirements: {safety_margin: 100}\n")
+    rc, found = codes(run, f)
+    assert rc == 1 and ("CP405", "error", line_of(f, "name: lc")) in found
+
+
+def test_requirements_are_validated(run, tmp_path):
+    f = write(tmp_path, "r.yaml", arm_cell(FAR, -30, 30, extra="requirements: {severity: {tact: warning}}"))
+    rc, found = codes(run, f)
+    assert rc == 1 and found[0][0].startswith("CP0")
+
+
+def test_folder_with_one_bad_cell_and_ignore_file_and_formats(run, tmp_path):
+    d = tmp_path / "cells"
+    d.mkdir()
+    write(d, "good.yaml", arm_cell(FAR + "\n" + POST, -30, 30))
+    bad = write(d, "bad.yaml", arm_cell(FAR + "\n" + HIT, -30, 30))
+    write(d, "notes.yaml", "just: notes\n")
+    (d / ".cellplanignore").write_text("# not cells\nnotes.yaml\n")
+    r = run("check", d, "--jobs", "2")
+    assert r.exit_code == 1 and f"{bad}:{line_of(bad, 'name: post')}:" in r.output
+    assert "2 file(s) checked: 1 error(s)" in r.output and "1 file(s) failed" in r.output
+    assert not any("good.yaml" in ln and "error" in ln for ln in r.output.splitlines())
+    assert "notes.yaml" not in r.output
+    gh = run("check", d, "--format", "github").stdout
+    assert f"::error file={bad},line={line_of(bad, 'name: post')}" in gh
+    junit = ET.fromstring(run("check", d, "--format", "junit").stdout)
+    assert junit.get("tests") == "2" and junit.get("failures") == "1"
+    sarif = json.loads(run("check", d, "--format", "sarif").stdout)
+    assert sarif["version"] == "2.1.0"
+    res = [x for x in sarif["runs"][0]["results"] if x["level"] != "note"]
+    assert {x["ruleId"] for x in res} == {"CP310"} and all(x["level"] == "error" for x in res)
+    region = res[0]["locations"][0]["physicalLocation"]
+    assert region["artifactLocation"]["uri"].endswith("bad.yaml") and region["region"]["startLine"] == line_of(
+        bad, "name: post")
+    assert {x["id"] for x in sarif["runs"][0]["tool"]["driver"]["rules"]} == {x["ruleId"] for x in
+                                                                               sarif["runs"][0]["results"]}
+    assert run("check", d, "--only", "nothing").exit_code == 2
+    assert run("check", tmp_path / "missing").exit_code == 2
