@@ -38,13 +38,11 @@ def require_checked(path: str | os.PathLike) -> S.Cell:
     return ensure_ok(load_checked(path), path)
 
 
-def require_located(path: str | os.PathLike):
-    """(cell, locate): a cell for analysis and ``locate(section, name) -> (path, line, column)`` of an element."""
-    result = load_checked(path)
-    cell, doc = ensure_ok(result, path), result.document
+def locator(cell: S.Cell, doc, path: str):
+    """``locate(section, name) -> (path, line, column)`` of an element's ``name`` key; ``section`` is a top-level
+    list (``obstacles``) or a dotted one (``safety.zones``)."""
 
     def locate(section: str, name: str | None):
-        """``section`` is a top-level list (``obstacles``) or a dotted one (``safety.zones``)."""
         parts = tuple(section.split("."))
         items = cell
         for p in parts:
@@ -55,4 +53,11 @@ def require_located(path: str | os.PathLike):
                 return str(path), line, col
         return str(path), None, None
 
-    return cell, locate
+    return locate
+
+
+def require_located(path: str | os.PathLike):
+    """(cell, locate): a cell for analysis and ``locate(section, name) -> (path, line, column)`` of an element."""
+    result = load_checked(path)
+    cell, doc = ensure_ok(result, path), result.document
+    return cell, locator(cell, doc, str(path))

@@ -27,15 +27,12 @@ def check_cell(path: str | os.PathLike, only=None, skip=()) -> list[Finding]:
         return out
     cell, doc = res.cell, res.document
 
-    def at(section: str, name: str | None, key: str = "name"):
-        parts = tuple(section.split("."))
-        items = cell
-        for p in parts:
-            items = getattr(items, p, ())
-        for i, item in enumerate(items):
-            if getattr(item, "name", None) == name:
-                return doc.locate_key(parts + (i, key)) if doc else (None, None)
-        return (None, None)
+    from . import locator
+
+    locate = locator(cell, doc, path)
+
+    def at(section: str, name: str | None):
+        return locate(section, name)[1:]
 
     def add(sev, code, msg, loc=(None, None), key="", hint=""):
         out.append(Finding(sev, code, msg, path, loc[0], loc[1], key, hint))
