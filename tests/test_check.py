@@ -124,3 +124,31 @@ def test_folder_with_one_bad_cell_and_ignore_file_and_formats(run, tmp_path):
                                                                                sarif["runs"][0]["results"]}
     assert run("check", d, "--only", "nothing").exit_code == 2
     assert run("check", tmp_path / "missing").exit_code == 2
+
+
+def test_cell_report_pdf(run, tmp_path):
+    import shutil
+    import subprocess
+
+    from pypdf import PdfReader
+
+    text = arm_cell(FAR + "\n" + HIT, -30, 30, extra="requirements: {takt: 5 s}").replace(
+        "cycle: {units: 1}", "cycle: {units: 3}").replace("      - move: {joints: [30]}",
+                                                          "      - move: {joints: [30]}\n      - move: {joints: [-30]}")
+    f = write(tmp_path, "arm.yaml", text)
+    a, b = tmp_path / "a.pdf", tmp_path / "b.pdf"
+    assert run("check", f, "--report", a).exit_code == 1
+    assert run("check", f, "--report", b).exit_code == 1
+    assert a.read_bytes() == b.read_bytes()  # reproducible: no timestamps
+    reader = PdfReader(str(a))
+    text = "".join(p.extract_text() for p in reader.pages)
+    n = len(reader.pages)
+    import hashlib
+
+    assert "Cell report" in text and hashlib.sha256(f.read_bytes()).hexdigest() in text.replace("\n", "")
+    assert "arm/link1" in text and "post" in text and "takt" in text and f"page {n} of {n}" in text
+    assert "Tester signature" in text
+    if shutil.which("pdftoppm"):
+        subprocess.run(["pdftoppm", "-r", "30", "-png", str(a), str(tmp_path / "pg")], check=True)
+        assert len(list(tmp_path.glob("pg*.png"))) == n
+    assert run("check", f, f, "--report", tmp_path / "c.pdf").exit_code == 2

@@ -15,8 +15,13 @@ STAGES = ("validate", "reach", "assembly", "simulate", "requirements")
 E, W = Severity.ERROR, Severity.WARNING
 
 
-def check_cell(path: str | os.PathLike, only=None, skip=()) -> list[Finding]:
-    """Every finding of the cell at ``path``: the stages of :data:`STAGES` in ``only`` (default all) less ``skip``."""
+def check_cell(path: str | os.PathLike, only=None, skip=(), keep: dict | None = None) -> list[Finding]:
+    """Every finding of the cell at ``path``: the stages of :data:`STAGES` in ``only`` (default all) less ``skip``.
+
+    ``keep``: a dict that receives what the stages computed (cell, reach checks, assembly verdicts, the
+    simulation and its safety report, the requirement rows), for the cell report.
+    """
+    keep = {} if keep is None else keep
     from . import load_checked
 
     path = str(path)
@@ -26,6 +31,8 @@ def check_cell(path: str | os.PathLike, only=None, skip=()) -> list[Finding]:
     if res.cell is None or any(f.severity is E for f in out):
         return out
     cell, doc = res.cell, res.document
+    keep["cell"] = cell
+    keep["requirements"] = []  # (requirement, asked, got, passed)
 
     from . import locator
 
@@ -47,11 +54,12 @@ def check_cell(path: str | os.PathLike, only=None, skip=()) -> list[Finding]:
 
     try:
         if "reach" in want:
-            _reach(cell, add, at, req, rsev, req_loc)
+            keep["reach"] = _reach(cell, add, at, req, rsev, req_loc)
         if "assembly" in want and cell.products:
-            _assembly(cell, add, at, req, rsev, req_loc)
+            keep["assembly"] = _assembly(cell, add, at, req, rsev, req_loc)
         if "simulate" in want and (cell.tasks or any(r.program for r in cell.robots)):
-            _simulate(cell, add, at, req, rsev, req_loc, path)
+            keep["sim"], keep["safety"] = _simulate(cell, add, at, req, rsev, req_loc, path)
+            _requirement_rows(cell, keep)
     except CellplanError as exc:
         add(E, "CP400", f"the check could not finish: {exc}")
     return out
@@ -65,6 +73,7 @@ def _reach(cell, add, at, req, rsev, req_loc):
     from ..reach.verdicts import RobotReach, Thresholds, configuration_changes
 
     th = Thresholds.from_cell(cell)
+    kept = []
     for r in cell.robots:
         poses = task_poses(cell, r.name)
         if not poses:
@@ -73,6 +82,7 @@ def _reach(cell, add, at, req, rsev, req_loc):
         checks = rr.check(np.array([p.pose for p in poses]), [p.name for p in poses], [p.tolerance for p in poses],
                           tasks=[p.task for p in poses])
         checks, _ = configuration_changes(checks, rr)
+        kept.append((r.name, checks))
         for c in checks:
             loc = at("tasks", c.task) if c.task else at("targets", c.name)
             if loc == (None, None):
@@ -90,6 +100,7 @@ def _reach(cell, add, at, req, rsev, req_loc):
                         and c.manipulability < req.manipulability:
                     add(rsev("manipulability"), "CP402", f"{r.name}: pose `{c.name}` has manipulability "
                         f"{c.manipulability:.4g} < {req.manipulability:g} (`requirements.manipulability`)", loc)
+    return kept
 
 
 def _assembly(cell, add, at, req, rsev, req_loc):
@@ -97,18 +108,29 @@ def _assembly(cell, add, at, req, rsev, req_loc):
     from ..assembly.problem import problem_from_product
     from ..errors import Infeasible
 
+    kept = []
     for p in cell.products:
         try:
-            plan(problem_from_product(p, cell), 1, 1)
+            pl = plan(problem_from_product(p, cell), 1, 1)
+            kept.append((p.name, True, _best_sequence(pl)))
         except Infeasible as exc:
             sev = rsev("assembly") if req.assembly == "feasible" else W
             add(sev, "CP406", f"product `{p.name}`: {exc}", at("products", p.name))
+            kept.append((p.name, False, str(exc)))
+    return kept
+
+
+def _best_sequence(pl) -> str:
+    if not pl.sequences:
+        return f"feasible ({pl.method})"
+    cost, steps = pl.sequences[0]
+    return f"feasible: best sequence of {len(steps)} tasks, cost {cost:g} ({pl.method}; `cellplan assembly` details it)"
 
 
 def _simulate(cell, add, at, req, rsev, req_loc, path):
     from ..safety.report import analyse
 
-    res, rep = analyse(cell)
+    res, rep = analyse(cell, series=5)
     sections = {"zone": ("safety.zones",), "device": ("safety.light_curtains", "safety.floor_mats"),
                 "obstacle": ("obstacles", "safety.fences", "conveyors", "feeders", "robots")}
     for f in list(res.findings) + list(rep.findings):
@@ -141,3 +163,21 @@ def _simulate(cell, add, at, req, rsev, req_loc, path):
                 add(rsev("safety_margin"), "CP405", f"`{d.device}` is {d.actual * 1e3:.0f} mm from the hazard: "
                     f"{(d.actual - d.required) * 1e3:.0f} mm beyond ISO 13855's {d.required * 1e3:.0f} mm, "
                     f"`requirements.safety_margin` asks {req.safety_margin * 1e3:.0f} mm", at(sec, d.device))
+
+    return res, rep
+
+
+def _requirement_rows(cell, keep):
+    """(requirement, asked, got, passed) for the cell report."""
+    req, res, rep = cell.requirements, keep["sim"], keep["safety"]
+    rows = keep["requirements"]
+    if req.takt is not None and res.cycle_time is not None:
+        rows.append(("takt", f"≤ {req.takt:.3f} s", f"{res.cycle_time:.3f} s", res.cycle_time <= req.takt + 1e-9))
+    if req.clearance is not None and rep.collision.clearance:
+        m = min(c.min_distance for c in rep.collision.clearance)
+        rows.append(("clearance", f"≥ {req.clearance * 1e3:.0f} mm", f"{m * 1e3:.1f} mm", m >= req.clearance))
+    if req.safety_margin is not None:
+        for d in rep.distances:
+            if d.actual is not None:
+                rows.append((f"safety margin ({d.device})", f"≥ {(d.required + req.safety_margin) * 1e3:.0f} mm",
+                             f"{d.actual * 1e3:.0f} mm", d.actual >= d.required + req.safety_margin))

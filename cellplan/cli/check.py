@@ -77,19 +77,24 @@ def _one(args):
 @click.option("--skip", help="Leave out these stages.")
 @click.option("--jobs", type=click.IntRange(1, 256), default=None, help="Files checked in parallel (default: the cores).")
 @click.option("--strict", is_flag=True, help="Warnings fail too.")
+@click.option("--report", "report_file", type=click.Path(dir_okay=False),
+              help="Write the cell report (PDF) of a single cell file.")
+@click.option("--date", help="Date on the report (none by default: reproducible PDFs).")
 @command
-def check(paths, fmt, only, skip, jobs, strict):
+def check(paths, fmt, only, skip, jobs, strict, report_file, date):
     """Gate cell files (or folders of them) in CI: validate, reach, assembly, the simulated cycle certified
     collision-free with its safety checks, and the cell's `requirements:`, every finding located in the file."""
-    from .. import __version__
     from ..render import findings as R
-    from ..render.text import use_colour
 
     only_s, skip_s = _stages(only), _stages(skip) or []
     files = cell_files(paths)
     if not files:
         click.echo("cellplan: no cell files found (*.yaml) in " + ", ".join(paths), err=True)
         return EXIT_INPUT
+    if report_file:
+        if len(files) != 1:
+            raise UsageError(f"--report writes the report of one cell file; {len(files)} were given")
+        return _with_report(files[0], only_s, skip_s, fmt, strict, report_file, date)
     jobs = jobs or os.cpu_count() or 1
     work = [(f, only_s, skip_s) for f in files]
     if jobs > 1 and len(files) > 1:
@@ -100,12 +105,39 @@ def check(paths, fmt, only, skip, jobs, strict):
     else:
         done = [_one(w) for w in work]
     results = [(p, fs) for p, fs, _ in done]
+    _emit(results, fmt, strict)
+    if any(bad for _, _, bad in done):
+        return EXIT_INPUT
+    return EXIT_OK if all(R.file_ok(f, strict) for _, f in results) else EXIT_PROBLEMS
+
+
+def _with_report(path, only, skip, fmt, strict, report_file, date):
+    import hashlib
+
+    from .. import __version__
+    from ..check.cell import check_cell
+    from ..io import write_atomic
+    from ..render import findings as R
+    from ..render.pdf_cell import cell_report_pdf
+
+    kept: dict = {}
+    findings = check_cell(path, only, skip, kept)
+    with open(path, "rb") as fh:
+        sha = hashlib.sha256(fh.read()).hexdigest()
+    write_atomic(report_file, cell_report_pdf(os.path.basename(path), sha, __version__, date, findings, kept))
+    results = [(path, findings)]
+    _emit(results, fmt, strict)
+    return EXIT_OK if R.file_ok(findings, strict) else EXIT_PROBLEMS
+
+
+def _emit(results, fmt, strict):
+    from .. import __version__
+    from ..render import findings as R
+    from ..render.text import use_colour
+
     if fmt == "text":
         click.echo(R.as_text(results, strict, use_colour()))
     elif fmt == "sarif":
         click.echo(R.as_sarif(results, strict, "cellplan", __version__))
     else:
         click.echo(R.FORMATS[fmt](results, strict))
-    if any(bad for _, _, bad in done):
-        return EXIT_INPUT
-    return EXIT_OK if all(R.file_ok(f, strict) for _, f in results) else EXIT_PROBLEMS

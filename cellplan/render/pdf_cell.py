@@ -1,0 +1,104 @@
+"""The cell report of `cellplan check --report` (reportlab): what an integrator hands to the customer with the
+layout. Reproducible: no timestamps (the date only when given), page X of Y, headings kept with what follows."""
+
+from __future__ import annotations
+
+from xml.sax.saxutils import escape
+
+from .pdf import Report
+
+
+def cell_report_pdf(path_name: str, sha256: str, version: str, date: str | None, findings: list, kept: dict,
+                    template: dict | None = None) -> bytes:
+    """The report of one checked cell: ``findings`` (errors.Finding) and ``kept`` (what check_cell computed)."""
+    from ..errors import Severity
+
+    cell = kept.get("cell")
+    name = (cell.cell.name if cell is not None else "") or path_name
+    rep = Report(f"Cell report: {name}", {}, template)
+    errors = [f for f in findings if f.severity is Severity.ERROR]
+    warnings = [f for f in findings if f.severity is Severity.WARNING]
+    rep.title_block([("Cell", name), ("Cell file", path_name), ("Revision", f"SHA-256 {sha256}"),
+                     ("Checked by", f"cellplan {version} (cellplan check: validate, reach, assembly, simulate "
+                                    "with certified collisions, requirements)"),
+                     ("Date", date), ("Result", "PASS" if not errors else f"FAIL: {len(errors)} error(s)")
+                     ])
+    rep.heading("Summary", 2)
+    rep.para(f"<b>{'PASS' if not errors else 'FAIL'}</b>: {len(errors)} error(s), {len(warnings)} warning(s).")
+    if kept.get("requirements"):
+        rows = [["requirement", "asked", "got", "result"]]
+        hl = {}
+        for i, (what, asked, got, ok) in enumerate(kept["requirements"], 1):
+            rows.append([what, asked, got, "pass" if ok else "FAIL"])
+            hl[i] = "#c7e9c0" if ok else "#fcbba1"
+        rep.table(rows, highlight=hl)
+    sim, safety = kept.get("sim"), kept.get("safety")
+    if sim is not None and cell is not None:
+        from .safety import clearance_figure, layout_figure
+        from .simulate import gantt_figure
+
+        rep.heading("Plan view", 2)
+        rep.para("Top view of the cell: zones, fences, light curtains with their ISO 13855 distance (dashed), the "
+                 "robots' bases and the TCP paths of the simulated cycle; x marks contacts.")
+        rep.figure(layout_figure(cell, sim, safety), 150)
+    if kept.get("reach"):
+        rep.page_break()
+        rep.heading("Reach", 2)
+        rows = [["robot", "pose", "verdict", "reason"]]
+        hl = {}
+        for robot, checks in kept["reach"]:
+            for c in checks:
+                rows.append([robot, c.name, c.verdict, c.reason])
+                if c.severity != "ok":
+                    hl[len(rows) - 1] = "#fcbba1" if c.severity == "error" else "#fdd0a2"
+        rep.table(rows, highlight=hl)
+    if kept.get("assembly"):
+        rep.heading("Assembly", 2)
+        rep.table([["product", "feasible", "plan"]] + [[p, "yes" if ok else "NO", txt] for p, ok, txt in
+                                                       kept["assembly"]])
+    if sim is not None:
+        rep.page_break()
+        rep.heading("Cycle", 2)
+        ct = f"{sim.cycle_time:.3f} s" if sim.cycle_time is not None else "no unit finished"
+        rep.para(f"Cycle time {ct} ({'steady state' if sim.steady else 'not yet steady'}), {sim.units} units "
+                 f"simulated" + (f"; takt {sim.takt:.3f} s: {'met' if sim.takt_met else 'MISSED'}" if sim.takt else "")
+                 + (f"; bottleneck {escape(sim.bottleneck)}" if sim.bottleneck else "") + ".")
+        rep.figure(gantt_figure(sim, name), 170)
+        if safety.scenarios:
+            rep.table([["presence scenario", "cycle time", "lost per stop"]] +
+                      [[n, "—" if c is None else f"{c:.3f} s", f"{lost:.2f} s"] for n, c, lost in safety.scenarios])
+        col = safety.collision
+        rep.page_break()
+        rep.heading("Collisions and clearance", 2)
+        if col.certified:
+            rep.para(f"Every motion of the cycle is certified collision-free ({col.pairs} pairs, conservative "
+                     "advancement, docs/collision.md).")
+        else:
+            rep.para(f"<b>{len(col.collisions)} pair(s) touch</b> ({col.mode} check): the first contact of each.")
+            rep.table([["time s", "body", "touches"]] + [[f"{c.time:.3f}", c.a, c.b] for c in col.collisions])
+        if col.clearance:
+            rep.table([["body", "and", "min mm", "at s", "proven ≥ mm"]] +
+                      [[c.a, c.b, f"{c.min_distance * 1e3:.1f}", "—" if c.time is None else f"{c.time:.3f}",
+                        f"{c.lower_bound * 1e3:.1f}"] for c in col.clearance[:10]])
+        if col.series:
+            rep.figure(clearance_figure(safety, name), 170)
+        rows = [["zone / device", "rule", "measured", "limit", "verdict"]]
+        for z in safety.zones:
+            rows.append([z.zone, z.rule, f"{len(z.entries)} entries, {z.max_speed * 1e3:.0f} mm/s",
+                         f"{z.limit * 1e3:.0f} mm/s" if z.limit else "—", z.verdict])
+        for c in col.zone_entries:
+            rows.append([c.b, "forbidden", f"entered at {c.time:.3f} s", "—", "fail"])
+        for d in safety.distances:
+            rows.append([d.device, f"ISO 13855 ({d.kind})", "—" if d.actual is None else f"{d.actual * 1e3:.0f} mm",
+                         f"{d.required * 1e3:.0f} mm", d.verdict])
+        if len(rows) > 1:
+            rep.heading("Safety", 2)
+            rep.table(rows)
+    rep.heading("Findings", 2)
+    shown = [f for f in findings if f.severity is not Severity.INFO]
+    if shown:
+        rep.table([["line", "severity", "code", "message"]] +
+                  [["—" if f.line is None else str(f.line), f.severity.value, f.code, f.message] for f in shown])
+    else:
+        rep.para("None.")
+    return rep.build()
