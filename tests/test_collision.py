@@ -6,7 +6,6 @@ from __future__ import annotations
 import math
 import re
 
-import numpy as np
 import pytest
 
 from cellplan.model import parse_cell
@@ -127,7 +126,7 @@ OTHER = """  - name: other
 
 def test_two_robots_whose_paths_cross():
     # both tips sweep through (1 m, 0) at the same time (mirror-image moves): they meet there
-    prog = f"      - move: {{joints: [30]}}"
+    prog = "      - move: {joints: [30]}"
     other = OTHER.format(v=V_DEG, a=A_DEG, q0=-30, program=prog)
     far = "  - {name: far, kind: box, size: [10, 10, 10], pose: {xyz: [0, 0, -3000]}}"
     rep, _ = run(arm_cell(far, -30, 30, extra_robot=other))

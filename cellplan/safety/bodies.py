@@ -264,6 +264,8 @@ def _urdf_piece(g, local) -> Piece | None:
 
 def environment(cell: S.Cell) -> list[Body]:
     """The fixed bodies of ``cell`` in the world frame (their pieces placed once)."""
+    import fcl
+
     table = F.frame_table(cell)
     out = []
     for o in cell.obstacles:
@@ -279,8 +281,6 @@ def environment(cell: S.Cell) -> list[Body]:
             L = math.hypot(x1 - x0, y1 - y0)
             if L <= 0:
                 continue
-            import fcl
-
             H = tf.make_transform(tf.rot_z(math.atan2(y1 - y0, x1 - x0))[:3, :3], ((x0 + x1) / 2, (y0 + y1) / 2,
                                                                                      fe.height / 2))
             ps.append(Piece(fcl.Box(L, t, fe.height), H, math.sqrt(L * L + t * t + fe.height ** 2) / 2))
@@ -294,8 +294,6 @@ def environment(cell: S.Cell) -> list[Body]:
             L = float(np.linalg.norm(b - a))
             if L <= 0:
                 continue
-            import fcl
-
             d = (b - a) / L
             R = np.column_stack([d, np.cross([0, 0, 1.0], d) if abs(d[2]) < 0.99 else [0, 1.0, 0], [0, 0, 0]])
             R[:, 1] /= np.linalg.norm(R[:, 1])
@@ -310,8 +308,6 @@ def environment(cell: S.Cell) -> list[Body]:
         H = F.world_pose(cell, f.pose, table)
         ps = [p for p in (shape_piece(s, H) for s in f.shapes) if p is not None]
         if f.table is not None:
-            import fcl
-
             r = f.table.radius * 1.25
             ps.append(Piece(fcl.Cylinder(r, TABLE_THICKNESS), H @ tf.trans((0, 0, -TABLE_THICKNESS / 2)),
                             math.hypot(r, TABLE_THICKNESS / 2)))
