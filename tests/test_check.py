@@ -152,3 +152,24 @@ def test_cell_report_pdf(run, tmp_path):
         subprocess.run(["pdftoppm", "-r", "30", "-png", str(a), str(tmp_path / "pg")], check=True)
         assert len(list(tmp_path.glob("pg*.png"))) == n
     assert run("check", f, f, "--report", tmp_path / "c.pdf").exit_code == 2
+
+
+def test_config_file_and_ignore_comments(run, tmp_path):
+    bad = write(tmp_path, "bad.yaml", arm_cell(FAR + "\n" + HIT, -30, 30))
+    assert codes(run, bad)[0] == 1
+    (tmp_path / "pyproject.toml").write_text('[tool.cellplan]\nignore = ["CP310"]\n')
+    assert codes(run, bad) == (0, [])
+    (tmp_path / "pyproject.toml").write_text('[tool.cellplan]\nselect = ["CP4"]\n')
+    assert codes(run, bad) == (0, [])
+    (tmp_path / "pyproject.toml").write_text('[tool.cellplan]\nignore = "CP310"\n')
+    assert run("check", bad).exit_code == 2
+    (tmp_path / "pyproject.toml").unlink()
+    # a comment on the obstacle's line waives that code there only
+    text = bad.read_text().replace("name: post,", "name: post,", 1)
+    lines = text.splitlines()
+    k = next(i for i, t in enumerate(lines) if "name: post" in t)
+    lines[k] += "  # cellplan: ignore[CP310]"
+    bad.write_text("\n".join(lines) + "\n")
+    assert codes(run, bad) == (0, [])
+    (tmp_path / "cellplan.toml").write_text('select = ["CP9"]\n')
+    assert codes(run, bad) == (0, [])

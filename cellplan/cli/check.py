@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import fnmatch
 import os
+import re
 
 import click
 
@@ -39,6 +40,59 @@ def cell_files(paths) -> list[str]:
                 full = os.path.join(root, f)
                 if f.endswith((".yaml", ".yml")) and not _ignored(full, p, patterns):
                     out.append(full)
+    return out
+
+
+def config(start: str) -> dict:
+    """The `[tool.cellplan]` table of the nearest pyproject.toml, or the nearest cellplan.toml, from ``start`` up."""
+    import tomllib
+
+    d = os.path.abspath(start if os.path.isdir(start) else os.path.dirname(start) or ".")
+    while True:
+        for name, table in (("cellplan.toml", None), ("pyproject.toml", ("tool", "cellplan"))):
+            f = os.path.join(d, name)
+            if os.path.isfile(f):
+                try:
+                    with open(f, "rb") as fh:
+                        doc = tomllib.load(fh)
+                except (OSError, tomllib.TOMLDecodeError) as exc:
+                    raise UsageError(f"{f}: not TOML ({exc})") from None
+                if table is None:
+                    return doc
+                got = doc.get(table[0], {}).get(table[1])
+                if got is not None:
+                    return got
+        parent = os.path.dirname(d)
+        if parent == d:
+            return {}
+        d = parent
+
+
+IGNORE = re.compile(r"#\s*cellplan:\s*ignore\[([A-Z0-9, ]+)\]")
+
+
+def filtered(path: str, findings: list, select=None, ignore=()) -> list:
+    """Findings less those the configuration leaves out (code prefixes) and those a `# cellplan: ignore[CODE]`
+    comment on their line waives."""
+    try:
+        with open(path, encoding="utf-8", errors="replace") as fh:
+            lines = fh.read().splitlines()
+    except OSError:
+        lines = []
+    waived = {}
+    for n, text in enumerate(lines, 1):
+        m = IGNORE.search(text)
+        if m:
+            waived[n] = {c.strip() for c in m.group(1).split(",") if c.strip()}
+    out = []
+    for f in findings:
+        if select and not any(f.code.startswith(c) for c in select):
+            continue
+        if any(f.code.startswith(c) for c in ignore):
+            continue
+        if f.line is not None and any(f.code.startswith(c) for c in waived.get(f.line, ())):
+            continue
+        out.append(f)
     return out
 
 
@@ -104,7 +158,7 @@ def check(paths, fmt, only, skip, jobs, strict, report_file, date):
             done = list(pool.map(_one, work))
     else:
         done = [_one(w) for w in work]
-    results = [(p, fs) for p, fs, _ in done]
+    results = [(p, _apply(p, fs)) for p, fs, _ in done]
     _emit(results, fmt, strict)
     if any(bad for _, _, bad in done):
         return EXIT_INPUT
@@ -125,7 +179,7 @@ def _with_report(path, only, skip, fmt, strict, report_file, date):
     with open(path, "rb") as fh:
         sha = hashlib.sha256(fh.read()).hexdigest()
     write_atomic(report_file, cell_report_pdf(os.path.basename(path), sha, __version__, date, findings, kept))
-    results = [(path, findings)]
+    results = [(path, _apply(path, findings))]
     _emit(results, fmt, strict)
     return EXIT_OK if R.file_ok(findings, strict) else EXIT_PROBLEMS
 
@@ -141,3 +195,12 @@ def _emit(results, fmt, strict):
         click.echo(R.as_sarif(results, strict, "cellplan", __version__))
     else:
         click.echo(R.FORMATS[fmt](results, strict))
+
+
+def _apply(path, findings):
+    cfg = config(path)
+    sel, ign = cfg.get("select"), cfg.get("ignore")
+    for key, v in (("select", sel), ("ignore", ign)):
+        if v is not None and not (isinstance(v, list) and all(isinstance(x, str) for x in v)):
+            raise UsageError(f"[tool.cellplan] `{key}` must be a list of code prefixes (\"CP3\", \"CP411\")")
+    return filtered(path, findings, sel, ign or ())
