@@ -68,8 +68,10 @@ safety:
       path: [[-200, -200], [3200, -200], [3200, 2200], [-200, 2200], [-200, -200]]
       height: 2200
       gates: [{name: pallet_gate, at: 3600, width: 1400}]
+  # the mat lies outside the gate: ISO 13855 asks S = 1600·T + 1200 mm = 1920 mm from what the gantry reaches
+  # to the mat's outer edge (T = 50 ms mat + the gantry's stopping time)
   floor_mats:
-    - {name: pallet_mat, polygon: [[800, -150], [2200, -150], [2200, 0], [800, 0]], response_time: 0.05 s,
+    - {name: pallet_mat, polygon: [[800, -2300], [2200, -2300], [2200, -200], [800, -200]], response_time: 0.05 s,
        protects: gantry}
   zones:
     - {name: pallet_exchange, rule: reduced_speed, box: [[800, 0, 0], [2200, 1200, 1500]], speed: 250 mm/s}

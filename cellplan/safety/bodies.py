@@ -347,9 +347,9 @@ DEVICE_HEIGHT = 3.0  # m: devices are walls from the floor up, so the distance t
 
 
 def device_bodies(cell: S.Cell) -> list[Body]:
-    """Light curtains (the vertical plane between their posts) and floor mats (the walls of their outline: S is
-    measured from a mat's edge) as bodies reaching from the floor to 3 m, so that a body's distance to them is its
-    horizontal distance, world frame."""
+    """Light curtains (the vertical plane between their posts) and floor mats (one wall per edge of their outline,
+    named MAT#k: S is measured from a mat's outer edge) as bodies reaching from the floor to 3 m, so that a body's
+    distance to them is its horizontal distance, world frame."""
     import fcl
 
     out = []
@@ -362,16 +362,14 @@ def device_bodies(cell: S.Cell) -> list[Body]:
                                                                                  DEVICE_HEIGHT / 2))
         out.append(Body(lc.name, "device", [Piece(fcl.Box(L, 1e-3, DEVICE_HEIGHT), H,
                                                   math.hypot(L, DEVICE_HEIGHT) / 2)], owner=lc.name))
-    for m in cell.safety.floor_mats:  # ISO 13855 measures a mat's S from its outer edge: its outline, as walls
-        ps = []
+    for m in cell.safety.floor_mats:  # ISO 13855 measures a mat's S from its outer edge: one body per edge
         pts = list(m.polygon) + [m.polygon[0]]
-        for (x0, y0), (x1, y1) in zip(pts, pts[1:]):
+        for k, ((x0, y0), (x1, y1)) in enumerate(zip(pts, pts[1:]), 1):
             L = math.hypot(x1 - x0, y1 - y0)
             if L <= 0:
                 continue
             H = tf.make_transform(tf.rot_z(math.atan2(y1 - y0, x1 - x0))[:3, :3],
                                   ((x0 + x1) / 2, (y0 + y1) / 2, DEVICE_HEIGHT / 2))
-            ps.append(Piece(fcl.Box(L, 1e-3, DEVICE_HEIGHT), H, math.hypot(L, DEVICE_HEIGHT) / 2))
-        if ps:
-            out.append(Body(m.name, "device", ps, owner=m.name))
+            out.append(Body(f"{m.name}#{k}", "device", [Piece(fcl.Box(L, 1e-3, DEVICE_HEIGHT), H,
+                                                              math.hypot(L, DEVICE_HEIGHT) / 2)], owner=m.name))
     return out

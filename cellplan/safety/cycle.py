@@ -191,7 +191,7 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
                 if z.robots and A.robot not in z.robots:
                     continue
             elif B.body.kind == "device":
-                if devices.get(B.body.name) not in (None, A.robot) and devices[B.body.name] in robot_names:
+                if devices.get(B.body.owner) not in (None, A.robot) and devices[B.body.owner] in robot_names:
                     continue  # a device that protects another robot
             why = next((r for (pa, pb), r in allowed_cfg if (_matches(A.body.name, pa) and _matches(B.body.name, pb))
                         or (_matches(A.body.name, pb) and _matches(B.body.name, pa))), None)

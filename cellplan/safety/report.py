@@ -101,7 +101,13 @@ def _distances(cell: S.Cell, col: CollisionReport) -> list:
     for dev in list(cell.safety.light_curtains) + list(cell.safety.floor_mats):
         if dev.protects is None:
             continue
-        got = col.distance_to(dev.name) if col.mode != "off" else None
+        if col.mode == "off":
+            got = None
+        elif isinstance(dev, S.FloorMat):  # the outer edge: the edge farthest from what the robot reaches
+            edges = [v for k, v in col.device_distance.items() if k.split("#")[0] == dev.name]
+            got = max(edges, key=lambda e: e[0]) if edges else None
+        else:
+            got = col.distance_to(dev.name)
         robot = robots.get(got[2]) if got else robots.get(dev.protects)
         stop_t = robot.stopping.time if robot is not None and robot.stopping.time is not None else 0.0
         stop_d = robot.stopping.distance if robot is not None and robot.stopping.distance is not None else 0.0
