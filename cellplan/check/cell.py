@@ -21,6 +21,7 @@ def check_cell(path: str | os.PathLike, only=None, skip=(), keep: dict | None = 
     ``keep``: a dict that receives what the stages computed (cell, reach checks, assembly verdicts, the
     simulation and its safety report, the requirement rows), for the cell report.
     """
+    wants = keep is not None  # the report: also the clearance series
     keep = {} if keep is None else keep
     from . import load_checked
 
@@ -58,7 +59,7 @@ def check_cell(path: str | os.PathLike, only=None, skip=(), keep: dict | None = 
         if "assembly" in want and cell.products:
             keep["assembly"] = _assembly(cell, add, at, req, rsev, req_loc)
         if "simulate" in want and (cell.tasks or any(r.program for r in cell.robots)):
-            keep["sim"], keep["safety"] = _simulate(cell, add, at, req, rsev, req_loc, path)
+            keep["sim"], keep["safety"] = _simulate(cell, add, at, req, rsev, req_loc, path, 5 if wants else 0)
             _requirement_rows(cell, keep)
     except CellplanError as exc:
         add(E, "CP400", f"the check could not finish: {exc}")
@@ -127,10 +128,10 @@ def _best_sequence(pl) -> str:
     return f"feasible: best sequence of {len(steps)} tasks, cost {cost:g} ({pl.method}; `cellplan assembly` details it)"
 
 
-def _simulate(cell, add, at, req, rsev, req_loc, path):
+def _simulate(cell, add, at, req, rsev, req_loc, path, series=0):
     from ..safety.report import analyse
 
-    res, rep = analyse(cell, series=5)
+    res, rep = analyse(cell, series=series)
     sections = {"zone": ("safety.zones",), "device": ("safety.light_curtains", "safety.floor_mats"),
                 "obstacle": ("obstacles", "safety.fences", "conveyors", "feeders", "robots")}
     for f in list(res.findings) + list(rep.findings):
