@@ -173,3 +173,16 @@ def test_config_file_and_ignore_comments(run, tmp_path):
     assert codes(run, bad) == (0, [])
     (tmp_path / "cellplan.toml").write_text('select = ["CP9"]\n')
     assert codes(run, bad) == (0, [])
+
+
+def test_requirement_boundary_margin(run, tmp_path):
+    from .conftest import CELLS
+
+    text = (CELLS / "scara_flashlight.yaml").read_text()
+    f = write(tmp_path, "scara.yaml", text + "\nrequirements: {boundary_margin: 5000}\n")
+    rc, found = codes(run, f, "--only", "validate,reach")
+    hits = [c for c in found if c[0] == "CP407"]
+    assert rc == 1 and hits and all(s == "error" and line for _, s, line in hits)
+    f.write_text(text + "\nrequirements: {boundary_margin: 0}\n")
+    rc, found = codes(run, f, "--only", "validate,reach")
+    assert not [c for c in found if c[0] == "CP407"]

@@ -15,11 +15,12 @@ STAGES = ("validate", "reach", "assembly", "simulate", "requirements")
 E, W = Severity.ERROR, Severity.WARNING
 
 
-def check_cell(path: str | os.PathLike, only=None, skip=(), keep: dict | None = None) -> list[Finding]:
+def check_cell(path: str | os.PathLike, only=None, skip=(), keep: dict | None = None, workspace=None) -> list[Finding]:
     """Every finding of the cell at ``path``: the stages of :data:`STAGES` in ``only`` (default all) less ``skip``.
 
     ``keep``: a dict that receives what the stages computed (cell, reach checks, assembly verdicts, the
-    simulation and its safety report, the requirement rows), for the cell report.
+    simulation and its safety report, the requirement rows), for the cell report. ``workspace``: chain ->
+    workspace model (the CLI's cached builder), for `requirements.boundary_margin`.
     """
     wants = keep is not None  # the report: also the clearance series
     keep = {} if keep is None else keep
@@ -55,7 +56,7 @@ def check_cell(path: str | os.PathLike, only=None, skip=(), keep: dict | None = 
 
     try:
         if "reach" in want:
-            keep["reach"] = _reach(cell, add, at, req, rsev, req_loc)
+            keep["reach"] = _reach(cell, add, at, req, rsev, req_loc, workspace)
         if "assembly" in want and cell.products:
             keep["assembly"] = _assembly(cell, add, at, req, rsev, req_loc)
         if "simulate" in want and (cell.tasks or any(r.program for r in cell.robots)):
@@ -66,7 +67,7 @@ def check_cell(path: str | os.PathLike, only=None, skip=(), keep: dict | None = 
     return out
 
 
-def _reach(cell, add, at, req, rsev, req_loc):
+def _reach(cell, add, at, req, rsev, req_loc, workspace=None):
     import numpy as np
 
     from ..kinematics.robot import robot_kinematics
@@ -80,8 +81,15 @@ def _reach(cell, add, at, req, rsev, req_loc):
         if not poses:
             continue
         rr = RobotReach(robot_kinematics(r, cell), th)
+        ws = None
+        if req.boundary_margin is not None and workspace is not None:
+            ws = workspace(rr.chain)
+            if ws.planar:
+                ws = None
+                add(W, "CP407", f"{r.name}: a planar robot's workspace has no volume; `requirements.boundary_margin` "
+                    "is not checked", at("robots", r.name))
         checks = rr.check(np.array([p.pose for p in poses]), [p.name for p in poses], [p.tolerance for p in poses],
-                          tasks=[p.task for p in poses])
+                          workspace=ws, tasks=[p.task for p in poses])
         checks, _ = configuration_changes(checks, rr)
         kept.append((r.name, checks))
         for c in checks:
@@ -101,6 +109,10 @@ def _reach(cell, add, at, req, rsev, req_loc):
                         and c.manipulability < req.manipulability:
                     add(rsev("manipulability"), "CP402", f"{r.name}: pose `{c.name}` has manipulability "
                         f"{c.manipulability:.4g} < {req.manipulability:g} (`requirements.manipulability`)", loc)
+            if ws is not None and c.boundary_distance is not None and c.boundary_distance < req.boundary_margin:
+                add(rsev("boundary_margin"), "CP407", f"{r.name}: pose `{c.name}` is {c.boundary_distance * 1e3:.0f} mm "
+                    f"inside the workspace boundary; `requirements.boundary_margin` asks "
+                    f"{req.boundary_margin * 1e3:.0f} mm", loc)
     return kept
 
 

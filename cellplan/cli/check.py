@@ -106,13 +106,21 @@ def _stages(text):
     return got
 
 
+def _workspace(chain):
+    """The robot's workspace model at 20 mm from the disk cache (built once per chain)."""
+    from ..reach import workspace as W
+    from .common import workspace_model
+
+    return workspace_model(chain, W.Settings(resolution=0.02), False)[0]
+
+
 def _one(args):
     path, only, skip = args
     from ..check.cell import check_cell
     from ..errors import CellplanError, Finding, Severity
 
     try:
-        return path, check_cell(path, only, skip), False
+        return path, check_cell(path, only, skip, workspace=_workspace), False
     except CellplanError as exc:
         found = getattr(exc, "findings", None) or [Finding(Severity.ERROR, "CP002", str(exc).split(": ", 1)[-1], path)]
         return path, list(found), True
@@ -175,7 +183,7 @@ def _with_report(path, only, skip, fmt, strict, report_file, date):
     from ..render.pdf_cell import cell_report_pdf
 
     kept: dict = {}
-    findings = check_cell(path, only, skip, kept)
+    findings = check_cell(path, only, skip, kept, _workspace)
     with open(path, "rb") as fh:
         sha = hashlib.sha256(fh.read()).hexdigest()
     write_atomic(report_file, cell_report_pdf(os.path.basename(path), sha, __version__, date, findings, kept))

@@ -167,6 +167,8 @@ class Requirements(Model):
                                      "over the cycle")
     joint_margin: Angle | None = Field(None, ge=0, description="every task pose at least this far from a joint limit")
     manipulability: float | None = Field(None, ge=0, description="every task pose at least this manipulability")
+    boundary_margin: Length | None = Field(None, ge=0, description="every task pose at least this far inside the "
+                                           "robot's reachable workspace (its model at 20 mm)")
     safety_margin: Length | None = Field(None, ge=0, description="every light curtain and mat at least this much "
                                          "beyond its ISO 13855 distance")
     assembly: Literal["feasible"] | None = Field(None, description="feasible: every product can be assembled")
@@ -176,8 +178,8 @@ class Requirements(Model):
     @model_validator(mode="after")
     def _known_severities(self):
         unknown = sorted(set(self.severity) - {"takt", "clearance", "joint_margin", "manipulability", "safety_margin",
-                                               "assembly"})
+                                               "assembly", "boundary_margin"})
         if unknown:
             raise ValueError(f"`severity` names no requirement `{'`, `'.join(unknown)}`; use takt, clearance, "
-                             "joint_margin, manipulability, safety_margin, assembly")
+                             "joint_margin, manipulability, boundary_margin, safety_margin, assembly")
         return self
