@@ -186,3 +186,17 @@ def test_requirement_boundary_margin(run, tmp_path):
     f.write_text(text + "\nrequirements: {boundary_margin: 0}\n")
     rc, found = codes(run, f, "--only", "validate,reach")
     assert not [c for c in found if c[0] == "CP407"]
+
+
+def test_requirement_iso9283_runs_the_virtual_test(run, tmp_path):
+    from .conftest import CELLS
+
+    spec = write(tmp_path, "spec.yaml", "RP_mm: 0.05\nAP_mm: 0.10\n")
+    text = (CELLS / "dual_arm_conveyor.yaml").read_text().replace(
+        "\ncycle:", "\nrequirements: {iso9283: spec.yaml, iso9283_robot: left}\n\ncycle:", 1)
+    f = write(tmp_path, "cell.yaml", text)
+    assert codes(run, f, "--only", "validate,requirements") == (0, [])  # RP ≈ 3.6 × 5 µm, AP ≈ 0
+    spec.write_text("RP_mm: 0.001\nAP_mm: 0.10\n")  # tighter than the instrument's own noise
+    rc, found = codes(run, f, "--only", "validate,requirements")
+    line = line_of(f, "iso9283:")
+    assert rc == 1 and found and all(c == ("CP408", "error", line) for c in found)

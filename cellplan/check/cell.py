@@ -62,6 +62,8 @@ def check_cell(path: str | os.PathLike, only=None, skip=(), keep: dict | None = 
         if "simulate" in want and (cell.tasks or any(r.program for r in cell.robots)):
             keep["sim"], keep["safety"] = _simulate(cell, add, at, req, rsev, req_loc, path, 5 if wants else 0)
             _requirement_rows(cell, keep)
+        if "requirements" in want and req.iso9283:
+            _iso9283(cell, add, req, rsev, req_loc, workspace, keep)
     except CellplanError as exc:
         add(E, "CP400", f"the check could not finish: {exc}")
     return out
@@ -194,3 +196,50 @@ def _requirement_rows(cell, keep):
             if d.actual is not None:
                 rows.append((f"safety margin ({d.device})", f"≥ {(d.required + req.safety_margin) * 1e3:.0f} mm",
                              f"{d.actual * 1e3:.0f} mm", d.actual >= d.required + req.safety_margin))
+
+
+def _iso9283(cell, add, req, rsev, req_loc, workspace, keep):
+    """The virtual ISO 9283 test of the requirement's robot against its spec (docs/iso9283.md)."""
+    import numpy as np
+
+    from ..iso.evaluate import Status, check_spec, evaluate
+    from ..iso.measurements import parse_measurements
+    from ..iso.plan import plan_test
+    from ..iso.virtual_test import measurements_csv, virtual_test
+    from ..kinematics.robot import robot_kinematics
+    from ..reach.taskposes import task_poses
+    from ..reach.verdicts import RobotReach
+    from ..safety.keepout import keep_outs
+    from ..yamlio import load as load_yaml
+
+    loc = req_loc("iso9283")
+    names = [r.name for r in cell.robots]
+    name = req.iso9283_robot or (names[0] if len(names) == 1 else None)
+    if name not in names:
+        add(E, "CP408", "`requirements.iso9283`: name the robot in `requirements.iso9283_robot` (robots: "
+            f"{', '.join(names)})", loc)
+        return
+    doc = load_yaml(req.iso9283)
+    spec = doc.data if isinstance(doc.data, dict) and not doc.findings else None
+    if spec is None or check_spec(spec):
+        add(E, "CP408", f"`requirements.iso9283`: {req.iso9283} is not a valid spec (see `iso9283 evaluate --spec`)",
+            loc)
+        return
+    r = cell.robot(name)
+    kin = robot_kinematics(r, cell)
+    centroid = (lambda: workspace(kin.tcp_chain).centroid(dexterous=True)) if workspace is not None else None
+    plan = plan_test(kin, [np.pi, 0.0, 0.0], None, [p.pose[:3, 3] for p in task_poses(cell, name)], centroid,
+                     RobotReach(kin).reach_range[1], keep_outs(cell, name))
+    vt = virtual_test(cell, r, plan.points, plan.rotation)
+    m = parse_measurements(measurements_csv(vt), "<virtual test>")
+    commands = {k: (tuple(v), tuple(plan.rpy)) for k, v in plan.points.items()}
+    v = evaluate(m, commands, spec)["verdict"]
+    keep["requirements"].append((f"ISO 9283 virtual test ({name})", f"{v.stated} stated characteristics",
+                                 f"{v.count(Status.PASS)} pass", v.passed))
+    for c in v.checks:
+        if c.status is Status.FAIL:
+            add(rsev("iso9283"), "CP408", f"virtual ISO 9283 test of {name}: {c.characteristic} = {c.value:.4f} "
+                f"{c.unit} exceeds the spec's {c.limit:.4f} {c.unit}", loc)
+        elif not c.passed:
+            add(W, "CP408", f"virtual ISO 9283 test of {name}: {c.characteristic} {c.status.value} (the virtual test "
+                "does not give it: not a pass)", loc)

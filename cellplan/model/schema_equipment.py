@@ -5,7 +5,7 @@ from typing import Literal
 from pydantic import Field, model_validator
 
 from .schema_base import Model, Name, Pose, Shape, Vec2, Vec3
-from .types import Angle, Length, Rate, Ratio, Speed, Time
+from .types import Angle, FilePath, Length, Rate, Ratio, Speed, Time
 
 
 FeederKind = Literal["fixture_table", "pallet", "rotating_table", "vibratory_bowl", "magazine"]
@@ -172,14 +172,17 @@ class Requirements(Model):
     safety_margin: Length | None = Field(None, ge=0, description="every light curtain and mat at least this much "
                                          "beyond its ISO 13855 distance")
     assembly: Literal["feasible"] | None = Field(None, description="feasible: every product can be assembled")
+    iso9283: FilePath | None = Field(None, description="a spec YAML (as `iso9283 evaluate --spec` reads) the virtual "
+                                     "ISO 9283 test of `iso9283_robot` must meet")
+    iso9283_robot: Name | None = Field(None, description="the robot of the virtual test (default: the only robot)")
     severity: dict[str, Literal["error", "warning"]] = Field(
         {}, description="per requirement (takt, clearance, ...): error (default) or warning")
 
     @model_validator(mode="after")
     def _known_severities(self):
         unknown = sorted(set(self.severity) - {"takt", "clearance", "joint_margin", "manipulability", "safety_margin",
-                                               "assembly", "boundary_margin"})
+                                               "assembly", "boundary_margin", "iso9283"})
         if unknown:
             raise ValueError(f"`severity` names no requirement `{'`, `'.join(unknown)}`; use takt, clearance, "
-                             "joint_margin, manipulability, boundary_margin, safety_margin, assembly")
+                             "joint_margin, manipulability, boundary_margin, safety_margin, assembly, iso9283")
         return self
