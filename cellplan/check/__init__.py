@@ -56,6 +56,27 @@ def locator(cell: S.Cell, doc, path: str):
     return locate
 
 
+SECTIONS = {"zone": ("safety.zones",), "device": ("safety.light_curtains", "safety.floor_mats"),
+            "obstacle": ("obstacles", "safety.fences", "conveyors", "feeders", "robots")}
+
+
+def locate_finding(f, locate):
+    """(path, line, column) of what a simulation finding (sim.program.Finding) is about: its element (obstacle,
+    zone, device: ``ROBOT/BODY`` names the robot), else its task, else its robot; ``locate`` from :func:`locator`."""
+    if f.element is not None:
+        kind, name = f.element
+        for section in SECTIONS.get(kind, ()):
+            loc = locate(section, name.split("/")[0])
+            if loc[1] is not None:
+                return loc
+    for section, name in (("tasks", f.task), ("robots", f.robot)):
+        if name:
+            loc = locate(section, name)
+            if loc[1] is not None:
+                return loc
+    return locate("", None)
+
+
 def require_located(path: str | os.PathLike):
     """(cell, locate): a cell for analysis and ``locate(section, name) -> (path, line, column)`` of an element."""
     result = load_checked(path)

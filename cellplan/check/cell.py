@@ -60,7 +60,7 @@ def check_cell(path: str | os.PathLike, only=None, skip=(), keep: dict | None = 
         if "assembly" in want and cell.products:
             keep["assembly"] = _assembly(cell, add, at, req, rsev, req_loc)
         if "simulate" in want and (cell.tasks or any(r.program for r in cell.robots)):
-            keep["sim"], keep["safety"] = _simulate(cell, add, at, req, rsev, req_loc, path, 5 if wants else 0)
+            keep["sim"], keep["safety"] = _simulate(cell, add, at, req, rsev, req_loc, locate, 5 if wants else 0)
             _requirement_rows(cell, keep)
         if "requirements" in want and req.iso9283:
             _iso9283(cell, add, req, rsev, req_loc, workspace, keep)
@@ -70,49 +70,37 @@ def check_cell(path: str | os.PathLike, only=None, skip=(), keep: dict | None = 
 
 
 def _reach(cell, add, at, req, rsev, req_loc, workspace=None):
-    import numpy as np
+    from ..reach.verdicts import cell_reach
 
-    from ..kinematics.robot import robot_kinematics
-    from ..reach.taskposes import task_poses
-    from ..reach.verdicts import RobotReach, Thresholds, configuration_changes
-
-    th = Thresholds.from_cell(cell)
     kept = []
-    for r in cell.robots:
-        poses = task_poses(cell, r.name)
-        if not poses:
+    wanted = workspace if req.boundary_margin is not None else None
+    for name, _, checks, ws in cell_reach(cell, workspace=wanted):
+        if not checks:
             continue
-        rr = RobotReach(robot_kinematics(r, cell), th)
-        ws = None
-        if req.boundary_margin is not None and workspace is not None:
-            ws = workspace(rr.chain)
-            if ws.planar:
-                ws = None
-                add(W, "CP407", f"{r.name}: a planar robot's workspace has no volume; `requirements.boundary_margin` "
-                    "is not checked", at("robots", r.name))
-        checks = rr.check(np.array([p.pose for p in poses]), [p.name for p in poses], [p.tolerance for p in poses],
-                          workspace=ws, tasks=[p.task for p in poses])
-        checks, _ = configuration_changes(checks, rr)
-        kept.append((r.name, checks))
+        if ws is not None and ws.planar:
+            ws = None
+            add(W, "CP407", f"{name}: a planar robot's workspace has no volume; `requirements.boundary_margin` "
+                "is not checked", at("robots", name))
+        kept.append((name, checks))
         for c in checks:
             loc = at("tasks", c.task) if c.task else at("targets", c.name)
             if loc == (None, None):
-                loc = at("robots", r.name)
+                loc = at("robots", name)
             if c.severity == "error":
-                add(E, "CP410", f"{r.name}: pose `{c.name}` {c.verdict}: {c.reason}", loc)
+                add(E, "CP410", f"{name}: pose `{c.name}` {c.verdict}: {c.reason}", loc)
             elif c.severity == "warning":
-                add(W, "CP411", f"{r.name}: pose `{c.name}` {c.verdict}: {c.reason}", loc)
+                add(W, "CP411", f"{name}: pose `{c.name}` {c.verdict}: {c.reason}", loc)
             if c.ok or c.severity == "warning":
                 if req.joint_margin is not None and c.joint_margin is not None and c.joint_margin < req.joint_margin:
-                    add(rsev("joint_margin"), "CP401", f"{r.name}: pose `{c.name}` is {math.degrees(c.joint_margin):.1f}° "
+                    add(rsev("joint_margin"), "CP401", f"{name}: pose `{c.name}` is {math.degrees(c.joint_margin):.1f}° "
                         f"from a joint limit; `requirements.joint_margin` asks {math.degrees(req.joint_margin):.1f}°",
                         loc)
                 if req.manipulability is not None and c.manipulability is not None \
                         and c.manipulability < req.manipulability:
-                    add(rsev("manipulability"), "CP402", f"{r.name}: pose `{c.name}` has manipulability "
+                    add(rsev("manipulability"), "CP402", f"{name}: pose `{c.name}` has manipulability "
                         f"{c.manipulability:.4g} < {req.manipulability:g} (`requirements.manipulability`)", loc)
             if ws is not None and c.boundary_distance is not None and c.boundary_distance < req.boundary_margin:
-                add(rsev("boundary_margin"), "CP407", f"{r.name}: pose `{c.name}` is {c.boundary_distance * 1e3:.0f} mm "
+                add(rsev("boundary_margin"), "CP407", f"{name}: pose `{c.name}` is {c.boundary_distance * 1e3:.0f} mm "
                     f"inside the workspace boundary; `requirements.boundary_margin` asks "
                     f"{req.boundary_margin * 1e3:.0f} mm", loc)
     return kept
@@ -142,25 +130,16 @@ def _best_sequence(pl) -> str:
     return f"feasible: best sequence of {len(steps)} tasks, cost {cost:g} ({pl.method}; `cellplan assembly` details it)"
 
 
-def _simulate(cell, add, at, req, rsev, req_loc, path, series=0):
+def _simulate(cell, add, at, req, rsev, req_loc, locate, series=0):
     from ..safety.report import analyse
 
+    from . import locate_finding
+
     res, rep = analyse(cell, series=series)
-    sections = {"zone": ("safety.zones",), "device": ("safety.light_curtains", "safety.floor_mats"),
-                "obstacle": ("obstacles", "safety.fences", "conveyors", "feeders", "robots")}
     for f in list(res.findings) + list(rep.findings):
         if f.severity == "info":
             continue
-        loc = (None, None)
-        if f.element is not None:
-            for sec in sections.get(f.element[0], ()):
-                loc = at(sec, f.element[1].split("/")[0])
-                if loc != (None, None):
-                    break
-        if loc == (None, None) and f.task:
-            loc = at("tasks", f.task)
-        if loc == (None, None) and f.robot:
-            loc = at("robots", f.robot)
+        loc = locate_finding(f, locate)[1:]
         add(E if f.severity == "error" else W, f.code, f.message, loc)
     if req.takt is not None and res.cycle_time is not None and res.cycle_time > req.takt + 1e-9:
         add(rsev("takt"), "CP403", f"cycle time {res.cycle_time:.3f} s is over `requirements.takt` {req.takt:.3f} s "

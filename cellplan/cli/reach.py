@@ -74,12 +74,8 @@ def workspace(cell_file, robot, resolution, cone, samples, plot_file, mesh_file,
 @command
 def reach(cell_file, robot, use_ws, resolution, as_json):
     """Check every task pose of the cell: reachable, oriented, away from limits and singularities."""
-    import numpy as np
-
-    from ..kinematics.robot import robot_kinematics
     from ..reach import workspace as W
-    from ..reach.taskposes import task_poses
-    from ..reach.verdicts import RobotReach, Thresholds, configuration_changes
+    from ..reach.verdicts import cell_reach
     from ..render import reach as R
     from ..render.text import use_colour
     from .common import progress
@@ -87,27 +83,19 @@ def reach(cell_file, robot, use_ws, resolution, as_json):
     cell = load(cell_file)
     if robot is not None:
         pick_robot(cell, robot)
-    th = Thresholds.from_cell(cell)
-    out = []
-    for r in cell.robots:
-        if robot is not None and r.name != robot:
-            continue
-        poses = task_poses(cell, r.name)
-        rr = RobotReach(robot_kinematics(r, cell), th)
-        ws = None
-        if use_ws and poses:
-            ws, _ = workspace_model(rr.chain, W.Settings(resolution=resolution), not as_json)
-            if ws.planar:
-                ws = None
-        cb = progress(not as_json)
-        if cb and poses:
-            cb(0.0, f"reach {r.name}: {len(poses)} poses")
-        checks = rr.check(np.array([p.pose for p in poses]), [p.name for p in poses], [p.tolerance for p in poses],
-                          workspace=ws, tasks=[p.task for p in poses]) if poses else []
-        checks, _ = configuration_changes(checks, rr)
-        if cb and poses:
-            cb(1.0, f"reach {r.name}: {len(poses)} poses")
-        out.append((r.name, rr.chain, checks))
+    bars: dict = {}
+
+    def tell(fraction, text):  # a fresh progress line per robot
+        if fraction == 0.0:
+            bars["cb"] = progress(not as_json)
+        if bars.get("cb"):
+            bars["cb"](fraction, text)
+
+    def model(chain):
+        return workspace_model(chain, W.Settings(resolution=resolution), not as_json)[0]
+
+    out = [(name, rr.chain, checks) for name, rr, checks, _ in
+           cell_reach(cell, robot, model if use_ws else None, progress=tell)]
     if as_json:
         emit_json(R.reach_json(out))
     else:

@@ -51,7 +51,7 @@ def simulate(cell_file, units, profile, gantt_file, traj_file, sample, collision
     for f in (gantt_file, layout_file, clear_file):
         if f:
             check_suffix(f)
-    from ..check import require_located
+    from ..check import locate_finding, require_located
 
     period = _period(sample)
     cell, locate = require_located(cell_file)
@@ -61,7 +61,7 @@ def simulate(cell_file, units, profile, gantt_file, traj_file, sample, collision
 
     res, safety = analyse(cell, units, profile, collision, period, progress(True), 5 if clear_file else 0)
     res.findings.extend(safety.findings)
-    where = {id(f): _where(f, cell, locate, cell_file) for f in res.findings}
+    where = {id(f): locate_finding(f, locate) for f in res.findings}
     if gantt_file:
         write_atomic(gantt_file, save(R.gantt_figure(res, cell.cell.name or ""), gantt_file))
     if layout_file:
@@ -78,21 +78,3 @@ def simulate(cell_file, units, profile, gantt_file, traj_file, sample, collision
     bad = any(f.severity == "error" for f in res.findings)
     return EXIT_PROBLEMS if bad else EXIT_OK
 
-
-SECTIONS = {"zone": ("safety.zones",), "device": ("safety.light_curtains", "safety.floor_mats"),
-            "obstacle": ("obstacles", "safety.fences", "conveyors", "feeders", "robots")}
-
-
-def _where(f, cell, locate, cell_file):
-    """file, line, column of what a finding is about: its element (obstacle, zone, device), task or robot."""
-    if f.element is not None:
-        kind, name = f.element
-        for section in SECTIONS.get(kind, ()):
-            loc = locate(section, name.split("/")[0])
-            if loc[1] is not None:
-                return loc
-    if f.task:
-        return locate("tasks", f.task)
-    if f.robot:
-        return locate("robots", f.robot)
-    return cell_file, None, None

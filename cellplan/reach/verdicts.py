@@ -472,3 +472,34 @@ def configuration_changes(checks: list[PoseCheck], reach: "RobotReach | None" = 
                 out[i] = replace(c, verdict=Verdict.CONFIGURATION_CHANGE, reason=reason)
             flagged.append(c.name)
     return out, flagged
+
+
+def cell_reach(cell, robot: str | None = None, workspace=None, branches: bool = True, progress=None) -> list:
+    """Every robot's task poses of ``cell`` checked: [(robot name, RobotReach, [PoseCheck], workspace or None)].
+
+    ``robot`` limits it to one robot; ``workspace`` (chain -> model) gives the boundary distances (a planar
+    model is returned but not used); ``branches`` applies :func:`configuration_changes`; ``progress``
+    (fraction, text) is told before and after each robot's poses.
+    """
+    from ..kinematics.robot import robot_kinematics
+    from .taskposes import task_poses
+
+    th = Thresholds.from_cell(cell)
+    out = []
+    for r in cell.robots:
+        if robot is not None and r.name != robot:
+            continue
+        poses = task_poses(cell, r.name)
+        rr = RobotReach(robot_kinematics(r, cell), th)
+        ws = workspace(rr.chain) if workspace is not None and poses else None
+        if progress and poses:
+            progress(0.0, f"reach {r.name}: {len(poses)} poses")
+        checks = rr.check(np.array([p.pose for p in poses]), [p.name for p in poses], [p.tolerance for p in poses],
+                          workspace=None if ws is None or ws.planar else ws,
+                          tasks=[p.task for p in poses]) if poses else []
+        if branches:
+            checks, _ = configuration_changes(checks, rr)
+        if progress and poses:
+            progress(1.0, f"reach {r.name}: {len(poses)} poses")
+        out.append((r.name, rr, checks, ws))
+    return out

@@ -5,7 +5,6 @@ from __future__ import annotations
 import hashlib
 import math
 
-import numpy as np
 
 VERSION = 1  # of the scoring: part of every cached result's key
 
@@ -41,30 +40,22 @@ def score(job: tuple) -> dict:
 
 
 def _metrics(cell, metrics) -> dict:
-    from ..kinematics.robot import robot_kinematics
-    from ..reach.taskposes import task_poses
-    from ..reach.verdicts import RobotReach, Thresholds
+    from ..reach.verdicts import cell_reach
 
     out: dict = {}
     reach_metrics = {"reachable", "unreachable", "worst_joint_margin", "worst_manipulability", "boundary_margin"}
     if reach_metrics & set(metrics):
-        th = Thresholds.from_cell(cell)
         n = bad = 0
         margins, manips, bounds = [], [], []
-        for r in cell.robots:
-            poses = task_poses(cell, r.name)
-            if not poses:
-                continue
-            rr = RobotReach(robot_kinematics(r, cell), th)
-            ws = None
-            if "boundary_margin" in metrics:
-                from ..cache import cached_workspace
-                from ..reach import workspace as W
 
-                ws, _ = cached_workspace(rr.chain, W.Settings(resolution=0.02))
-                ws = None if ws.planar else ws
-            checks = rr.check(np.array([p.pose for p in poses]), [p.name for p in poses],
-                              [p.tolerance for p in poses], workspace=ws)
+        def model(chain):
+            from ..cache import cached_workspace
+            from ..reach import workspace as W
+
+            return cached_workspace(chain, W.Settings(resolution=0.02))[0]
+
+        for _, rr, checks, _ in cell_reach(cell, workspace=model if "boundary_margin" in metrics else None,
+                                          branches=False):
             n += len(checks)
             for c in checks:
                 if c.severity == "error" or not c.solutions:  # unreachable, or no solution found: not reached
