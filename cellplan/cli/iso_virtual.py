@@ -7,7 +7,7 @@ import math
 import click
 
 from ..errors import EXIT_OK, UsageError
-from .common import Numbers, command, load, pick_robot
+from .common import Length, Numbers, command, load, pick_robot
 from .iso import iso9283, make_plan
 
 
@@ -19,18 +19,6 @@ def _percent(text: str, what: str) -> float:
     if not 0 < v <= 100:
         raise UsageError(f"--{what} must be between 0 and 100 %")
     return v / 100
-
-
-def _mm(text: str, what: str) -> float:
-    from ..units import UnitError, parse_quantity
-
-    try:
-        v = parse_quantity(text, "length", {"length": "mm"})
-    except UnitError as exc:
-        raise UsageError(f"--{what}: {exc}") from None
-    if not 0 <= v <= 0.01:
-        raise UsageError(f"--{what} must be between 0 and 10 mm")
-    return v
 
 
 @iso9283.command("simulate")
@@ -47,11 +35,11 @@ def _mm(text: str, what: str) -> float:
               help="Velocity, percent of the joint limits; a list (100,50,10) runs every condition into one file.")
 @click.option("--load", "load_", default="100%", show_default=True,
               help="Load, percent of the rated payload; a list (100,10) runs every condition.")
-@click.option("--noise", default=None, help="Instrument noise σ per axis (default: half the MPE of the --spec "
+@click.option("--noise", default=None, type=Length(0.0, 0.01), help="Instrument noise σ per axis (default: half the MPE of the --spec "
               "file's `instrument`, else 0.005 mm).")
 @click.option("--spec", "spec_file", type=click.Path(dir_okay=False),
               help="The spec YAML of `iso9283 evaluate`: its `instrument` MPE (e.g. 0.015 mm + 6 µm/m) sets the noise.")
-@click.option("--tracker-distance", default="3m", show_default=True,
+@click.option("--tracker-distance", default="3m", show_default=True, type=Length(0.001, 100.0),
               help="Distance of the instrument from the poses, for an MPE with a per-metre part.")
 @click.option("--seed", default=0, show_default=True, type=click.IntRange(0, 2**31 - 1), help="Random seed.")
 @click.option("-o", "--output", required=True, type=click.Path(dir_okay=False),
@@ -87,12 +75,12 @@ def iso9283_simulate(cell_file, robot, plan_file, centre, rpy, controller, veloc
     vels = [_percent(v, "velocity") for v in str(velocity).split(",")]
     loads = [_percent(v, "load") for v in str(load_).split(",")]
     if noise is not None:
-        sigma = _mm(noise, "noise")
+        sigma = noise
     elif spec_file:
         from .common import read_yaml_mapping
 
         text = str(read_yaml_mapping(spec_file, "spec").data.get("instrument") or "")
-        sigma = mpe_sigma(text, _metres(tracker_distance))
+        sigma = mpe_sigma(text, tracker_distance)
         if sigma is None:
             raise UsageError(f"{spec_file}: `instrument` gives no MPE in mm ({text!r}); give --noise")
     else:
@@ -113,18 +101,6 @@ def iso9283_simulate(cell_file, robot, plan_file, centre, rpy, controller, veloc
     tick(1.0, f"{vt.steps} control steps")
     write_atomic(output, measurements_csv(vt))
     return EXIT_OK
-
-
-def _metres(text: str) -> float:
-    from ..units import UnitError, parse_quantity
-
-    try:
-        v = parse_quantity(text, "length", {"length": "m"})
-    except UnitError as exc:
-        raise UsageError(f"--tracker-distance: {exc}") from None
-    if not 0 < v <= 100:
-        raise UsageError("--tracker-distance must be between 0 and 100 m")
-    return v
 
 
 def mpe_sigma(text: str, distance: float) -> float | None:

@@ -143,17 +143,9 @@ def run_loop(dyn, loop: Loop, reference, T: float, q0, qd0=None) -> LoopResult:
 
 
 def free_motion(dyn, q0, qd0, T: float, dt: float) -> tuple[np.ndarray, np.ndarray]:
-    """RK4 (ABA) without torques or friction over [0, T]: (q, q̇) at every step, for energy checks."""
-    q, qd = np.asarray(q0, float).copy(), np.asarray(qd0, float).copy()
-    m = int(round(T / dt)) + 1
-    Q, QD = np.empty((m, dyn.n)), np.empty((m, dyn.n))
-    z = np.zeros(dyn.n)
-    for k in range(m):
-        Q[k], QD[k] = q, qd
-        k1v, k1a = qd, dyn.aba(q, qd, z)
-        k2v, k2a = qd + dt / 2 * k1a, dyn.aba(q + dt / 2 * k1v, qd + dt / 2 * k1a, z)
-        k3v, k3a = qd + dt / 2 * k2a, dyn.aba(q + dt / 2 * k2v, qd + dt / 2 * k2a, z)
-        k4v, k4a = qd + dt * k3a, dyn.aba(q + dt * k3v, qd + dt * k3a, z)
-        q = q + dt / 6 * (k1v + 2 * k2v + 2 * k3v + k4v)
-        qd = qd + dt / 6 * (k1a + 2 * k2a + 2 * k3a + k4a)
-    return Q, QD
+    """The same RK4 without torques or friction over [0, T] (a PD loop with zero gains): (q, q̇) at every step, for
+    energy checks."""
+    n = dyn.n
+    z = np.zeros(n)
+    r = run_loop(dyn, Loop("pd", dt, z, z, substeps=1), lambda t: (z, z, z), T, q0, qd0)
+    return r.q, r.qd

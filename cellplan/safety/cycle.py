@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..kinematics.links import joint_variation_to_moving
 from ..model import frames as F
 from ..model import schema as S
 from ..sim.track import robot_tracks
@@ -172,7 +173,7 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
             if task is not None and st.step in TOOL_STEPS:
                 side = task.source if st.step.startswith(("pick", "grip")) else task.to
                 tool[name].append((a, b, _station_names(cell, side)))
-    pairs, rules = [], []
+    pairs = []
     for i in range(n_moving):
         for j in range(i + 1, len(items)):
             A, B = items[i], items[j]
@@ -199,7 +200,6 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
                 rep.allowed.append((A.body.name, B.body.name, why))
                 continue
             pairs.append((i, j))
-            rules.append(None)
     # self pairs touching at the first pose are neighbours by geometry
     t0 = 0.0
     _place_all(items, rbs, tracks, t0, {})
@@ -381,8 +381,6 @@ def _advance_dedup(n, place, distance, bound, breaks, eps, active, key_fn, ev):
 
 
 def _moving_V(rb, V):
-    from ..kinematics.links import joint_variation_to_moving
-
     return joint_variation_to_moving(rb.kin.chain, V)
 
 

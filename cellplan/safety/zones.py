@@ -81,7 +81,7 @@ def zone_report(cell: S.Cell, res, tracks: dict) -> list[ZoneResult]:
                 if len(ts) == 0:
                     continue
                 q, qd = seg.move.at(ts - seg.start)
-                if z.applies_to == "tcp" or z.rule == "monitored" and z.applies_to == "tcp":
+                if z.applies_to == "tcp":
                     p = kin.tcp(q)[:, :3, 3]
                     inside = ko.contains(p)
                     v = np.linalg.norm(np.einsum("nij,nj->ni", kin.jacobian(q)[:, :3, :], qd), axis=1)
