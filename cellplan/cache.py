@@ -116,3 +116,11 @@ def cached_workspace(chain, settings, progress=None, use_cache: bool = True):
     bound = chain.reach_bound()
     return load_or_build("workspace", W.cache_key(chain, settings), lambda: build(chain, settings, progress),
                          lambda ws: ws.to_bytes(), lambda data: W.Workspace.from_bytes(data, settings, bound), use_cache)
+
+
+def mesh_pieces(key: str, build):
+    """The covering convex pieces of a mesh ([C3]) stored under ``key`` (method and the file's SHA-256), or
+    built and stored: the store that :func:`cellplan.safety.bodies.use_store` takes."""
+    from .safety import convex
+
+    return load_or_build("mesh-pieces", key, build, convex.to_bytes, convex.from_bytes)[0]

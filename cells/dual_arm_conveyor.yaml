@@ -13,12 +13,14 @@ robots:
     serial_number: UR10E-20265501
     base: {xyz: [-600, 500, 800], rpy: [0, 0, -90]}
     tool: {gripper: vac}
+    home: [90, -90, 90, -90, -90, 0]  # elbow up, wrist down: the configuration it keeps from pose to pose
     stopping: {time: 0.3 s, distance: 250}
   - name: right
     model: ur5e
     serial_number: UR5E-20264410
     base: {xyz: [600, 500, 800], rpy: [0, 0, -90]}
     tool: {gripper: jaw}
+    home: [90, -90, 90, -90, -90, 0]
     stopping: {time: 0.25 s, distance: 200}
 
 grippers:
@@ -105,6 +107,6 @@ cycle:
 
 tasks:
   - {name: belt_to_table, robot: left, part: housing, from: belt.infeed, to: table_left,
-     approach: 80, retreat: 80}
+     approach: 80, retreat: 80, blend: 30}
   - {name: table_to_belt, robot: right, part: housing, from: table, pick: 1, to: belt.outfeed,
-     gripper: jaw, approach: 80, retreat: 80}
+     gripper: jaw, approach: 80, retreat: 80, blend: 30}

@@ -340,3 +340,50 @@ def test_program_references_are_checked(run, tmp_path):
     p.write_text(PROGRAMS.replace("wait: ready", "wait: redy").replace("to: handover", "to: handovr"))
     r = run("validate", p)
     assert r.exit_code == 1 and r.output.count("CP102") == 2 and "did you mean `ready`" in r.output
+
+
+def test_ptp_keeps_the_arm_configuration_it_is_in():
+    """From a pose on one IK branch, the next target is taken on that branch even when another branch's
+    solution needs a (slightly) smaller largest joint change: here 146° on the same branch against 145.5°
+    on another one (a shoulder flip), worked out from the solutions themselves."""
+    from cellplan.kinematics import chain as K
+    from cellplan.kinematics import ik
+    from cellplan.kinematics.robot import robot_kinematics
+    from cellplan.sim.moves import branch_of, nearest_solution
+
+    cell = parse_cell("robots:\n  - {name: a, model: ur5e}\n").cell
+    ch = robot_kinematics(cell.robots[0], cell).chain
+    q_ref = np.radians([-56, -72, 103, 59, 90, 34.0])
+    q_goal = q_ref + np.radians([146, 10, -8, 0, 0, 0])
+    T = K.fk(ch, q_goal)
+    here = branch_of(ch, q_ref)
+    assert here and branch_of(ch, q_goal) == here
+    every = [(float(np.max(np.abs(q - q_ref))), s.branch, q) for s in ik.solve(ch, T[None], reference=q_ref)[0].solutions
+             for q in ik.turn_variants(ch, s.joints)]
+    smallest = min(every, key=lambda x: x[0])
+    assert smallest[1] != here  # the nearest solution overall is on another branch ...
+    q = nearest_solution(ch, T, q_ref)
+    assert branch_of(ch, q) == here  # ... and is not taken
+    assert np.allclose(K.fk(ch, q), T, atol=1e-9)
+    assert math.degrees(np.max(np.abs(q - q_ref))) == pytest.approx(146.0, abs=1e-6)
+    assert math.degrees(smallest[0]) < 146.0
+
+
+def test_a_target_off_the_branch_takes_another_one():
+    """A SCARA's elbow-left pose whose target only the other elbow reaches within the joint limits."""
+    from cellplan.kinematics import chain as K
+    from cellplan.kinematics.robot import robot_kinematics
+    from cellplan.sim.moves import branch_of, nearest_solution
+
+    cell = parse_cell("robots:\n  - {name: a, model: scara}\n").cell
+    ch = robot_kinematics(cell.robots[0], cell).chain
+    lo, hi = np.asarray(ch.lower), np.asarray(ch.upper)
+    q_ref = np.where(ch.revolute, 0.0, (lo + hi) / 2)
+    q_ref[1] = 0.6 * hi[1]  # elbow bent one way
+    q_goal = q_ref.copy()
+    q_goal[1] = 0.6 * lo[1]  # the other way
+    q_goal[0] = lo[0] + 0.05  # near the first joint's limit: the mirrored elbow of this pose is out of its range
+    T = K.fk(ch, q_goal)
+    q = nearest_solution(ch, T, q_ref)
+    assert q is not None and np.allclose(K.fk(ch, q), T, atol=1e-9)
+    assert branch_of(ch, q_ref) and branch_of(ch, q) != branch_of(ch, q_ref)

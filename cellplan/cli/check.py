@@ -118,7 +118,9 @@ def _one(args):
     path, only, skip = args
     from ..check.cell import check_cell
     from ..errors import CellplanError, Finding, Severity
+    from .common import keep_mesh_pieces
 
+    keep_mesh_pieces()  # in each worker process too
     try:
         return path, check_cell(path, only, skip, workspace=_workspace), False
     except CellplanError as exc:
@@ -182,6 +184,9 @@ def _with_report(path, only, skip, fmt, strict, report_file, date):
     from ..render import findings as R
     from ..render.pdf_cell import cell_report_pdf
 
+    from .common import keep_mesh_pieces
+
+    keep_mesh_pieces()
     kept: dict = {}
     findings = check_cell(path, only, skip, kept, _workspace)
     with open(path, "rb") as fh:

@@ -212,6 +212,14 @@ def workspace_model(chain, settings, show_progress: bool = True, use_cache: bool
     return cache.cached_workspace(chain, settings, progress(show_progress), use_cache)
 
 
+def keep_mesh_pieces() -> None:
+    """Mesh decompositions of the collision check ([C3]) from the disk cache (:mod:`cellplan.cache`) from now on."""
+    from .. import cache
+    from ..safety import bodies
+
+    bodies.use_store(cache.mesh_pieces)
+
+
 def read_yaml_mapping(path: str, what: str):
     """A YAML file holding one mapping, as a located :class:`cellplan.yamlio.Document`."""
     from ..errors import InputError

@@ -18,7 +18,7 @@ robots:
   - name: arm
     model: {robot}                     # a template of templates/robots (`cellplan init --list`)
     base: {{xyz: [0, 0, 800], rpy: [0, 0, 0]}}   # on an 800 mm pedestal
-    tool: {{gripper: jaw}}
+    tool: {{gripper: jaw}}{home}
     stopping: {{time: 0.3 s, distance: 250}}     # for the ISO 13855 distances of safety devices
 
 grippers:
@@ -57,6 +57,10 @@ cycle:
 """
 
 
+# where the cycle starts: it picks the arm configuration (IK branch) the robot keeps from pose to pose
+HOMES = {name: "[0, -90, 90, -90, -90, 0]" for name in ("ur5", "ur5e", "ur10", "ur10e")}
+
+
 @cli.command()
 @click.option("--robot", default="ur5e", show_default=True, help="A robot template (see --list).")
 @click.option("--list", "list_", is_flag=True, help="List the robot templates.")
@@ -77,7 +81,9 @@ def init(robot, list_, output):
         close = difflib.get_close_matches(robot, names, n=1)
         raise UsageError(f"no robot template `{robot}`" + (f"; did you mean `{close[0]}`?" if close else "")
                          + f" (templates: {', '.join(names)})")
-    text = CELL.format(robot=robot)
+    home = HOMES.get(robot, "")
+    text = CELL.format(robot=robot, home=f"\n    home: {home}   # elbow up, wrist down: the arm configuration it keeps"
+                       if home else "")
     if output and output != "-":
         import os
 

@@ -6,7 +6,7 @@ import click
 
 from ..errors import EXIT_OK, EXIT_PROBLEMS, UsageError
 from . import cli
-from .common import command, emit_json, progress
+from .common import command, emit_json, keep_mesh_pieces, progress
 
 
 def _period(text: str) -> float:
@@ -59,6 +59,7 @@ def simulate(cell_file, units, profile, gantt_file, traj_file, sample, collision
         raise UsageError(f"{cell_file}: the cell has no tasks or robot programs to simulate")
     from ..safety.report import analyse
 
+    keep_mesh_pieces()
     res, safety = analyse(cell, units, profile, collision, period, progress(True), 5 if clear_file else 0)
     res.findings.extend(safety.findings)
     where = {id(f): locate_finding(f, locate) for f in res.findings}

@@ -244,7 +244,8 @@ class Robot(Model):
     max_tcp_acceleration: Acceleration | None = Field(
         None, gt=0, description="maximum TCP acceleration of linear moves (default: max_tcp_speed reached in 0.25 s)")
     home: tuple[RawQuantity, ...] | None = Field(
-        None, description="home joint values (deg for R, mm for T): where the cycle starts and ends")
+        None, description="home joint values (deg for R, mm for T): where the cycle starts and ends; its arm "
+        "configuration (IK branch) is kept from pose to pose (docs/simulate.md)")
     speed_override: Ratio = Field(1.0, gt=0, le=1, description="speed override of every move, percent (100)")
     program: tuple[Instruction, ...] = Field((), description="an explicit program run once per unit (instead of "
                                              "the robot's tasks): move, grip, release, dwell, wait, set")

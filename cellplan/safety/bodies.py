@@ -1,8 +1,9 @@
 """The bodies of a cell as convex collision geometry (python-fcl), for the certified collision check.
 
 Every body is a set of convex pieces whose fcl distances are lower bounds of the true
-distance: primitives as they are, meshes by their convex hull (made once per file and
-scale, cached in the process). Robots: per link the URDF collision meshes, else the
+distance: primitives as they are, meshes by convex pieces that cover them ([C3],
+safety.convex; made once per file, cached in the process and, when the caller gives a
+store, between runs). Robots: per link the URDF collision meshes, else the
 cell's `links` shapes, else a capsule along the link (`collision.link_radius`); the
 gripper's `shapes` on the flange; the part it holds (its product `shape`, the part
 frame at the TCP). Environment: obstacles, fences (walls of their height and
@@ -28,6 +29,14 @@ BELT_DEPTH = 0.05  # m under the conveyor path
 BELT_WIDTH = 0.3  # m when a conveyor has no `width`
 TABLE_THICKNESS = 0.03  # m: a rotating table's disc, under its frame
 _HULLS: dict = {}
+_STORE = None  # (digest, build) -> pieces: the caller's store of decompositions between runs (the CLI: cache.py)
+
+
+def use_store(store) -> None:
+    """Keep mesh decompositions between runs: ``store(key, build)`` returns the pieces stored under ``key``
+    (the mesh file's SHA-256 and the method) or builds and stores them; None: this process only."""
+    global _STORE
+    _STORE = store
 
 
 @dataclass
@@ -74,15 +83,26 @@ class Body:
         self.radius = max((p.radius for p in self.pieces), default=0.0)
 
 
-def _hull(path: str, scale: float):
+def _hull(path: str, scale: float) -> list:
+    """The covering convex pieces ([C3]) of the mesh file at ``path``, scaled: [(vertices (N, 3), triangles)]."""
     key = (path, scale)
     if key not in _HULLS:
-        from ..model import meshes
+        import hashlib
 
-        m = meshes.load(path)
-        m.apply_scale(scale)
-        h = m.convex_hull
-        _HULLS[key] = (np.asarray(h.vertices, float), np.asarray(h.faces, int))
+        from ..model import meshes
+        from . import convex
+
+        problem = meshes.precheck(path)
+        if problem:
+            raise ValueError(problem)
+        with open(path, "rb") as fh:
+            digest = hashlib.sha256(fh.read()).hexdigest()
+
+        def build():
+            return convex.covering_pieces(meshes.load(path))
+
+        unit = _STORE(f"{convex.METHOD}:{digest}", build) if _STORE is not None else build()
+        _HULLS[key] = [(v * scale, f) for v, f in unit]
     return _HULLS[key]
 
 
@@ -94,25 +114,25 @@ def convex_piece(verts, faces, local) -> Piece:
     return Piece(fcl.Convex(verts, len(faces), flat), local, float(np.linalg.norm(verts, axis=1).max()))
 
 
-def shape_piece(shape: S.Shape, H) -> Piece | None:
-    """The convex piece of a cell shape placed by ``H`` (4, 4) in its owner's frame; None when a mesh cannot load."""
+def shape_pieces(shape: S.Shape, H) -> list[Piece]:
+    """The convex pieces of a cell shape placed by ``H`` (4, 4) in its owner's frame; none when a mesh cannot load."""
     import fcl
 
     local = H @ F.pose_matrix(shape.pose)
     if shape.kind == "box":
         sx, sy, sz = shape.size
-        return Piece(fcl.Box(sx, sy, sz), local, math.sqrt(sx * sx + sy * sy + sz * sz) / 2)
+        return [Piece(fcl.Box(sx, sy, sz), local, math.sqrt(sx * sx + sy * sy + sz * sz) / 2)]
     if shape.kind == "sphere":
-        return Piece(fcl.Sphere(shape.radius), local, shape.radius)
+        return [Piece(fcl.Sphere(shape.radius), local, shape.radius)]
     if shape.kind == "cylinder":
-        return Piece(fcl.Cylinder(shape.radius, shape.length), local, math.hypot(shape.radius, shape.length / 2))
+        return [Piece(fcl.Cylinder(shape.radius, shape.length), local, math.hypot(shape.radius, shape.length / 2))]
     if shape.kind == "capsule":
-        return Piece(fcl.Capsule(shape.radius, shape.length), local, shape.radius + shape.length / 2)
+        return [Piece(fcl.Capsule(shape.radius, shape.length), local, shape.radius + shape.length / 2)]
     try:
-        v, f = _hull(shape.file, shape.scale * (1e-3 if shape.mesh_units == "mm" else 1.0))
+        return [convex_piece(v, f, local)
+                for v, f in _hull(shape.file, shape.scale * (1e-3 if shape.mesh_units == "mm" else 1.0))]
     except (ValueError, OSError):
-        return None
-    return convex_piece(v, f, local)
+        return []
 
 
 def capsule_between(a, b, radius: float, H=None) -> Piece | None:
@@ -153,10 +173,10 @@ class RobotBodies:
         """The held part as a body on the last link (its frame at the TCP), or None without a shape."""
         if shape is None:
             return None
-        p = shape_piece(shape, self.tool_local)
-        if p is None:
+        ps = shape_pieces(shape, self.tool_local)
+        if not ps:
             return None
-        return Body(f"{self.name}/part {label}", "part", [p], len(self.kin.chain.types), self.name)
+        return Body(f"{self.name}/part {label}", "part", ps, len(self.kin.chain.types), self.name)
 
     def coefficients(self, body: Body, after: int = 0) -> np.ndarray:
         """[C1] (n,) coefficients of ``body``'s motion bound L = c @ V over the moving joints' variations V;
@@ -196,13 +216,12 @@ def robot_bodies(cell: S.Cell, robot: S.Robot) -> RobotBodies:
             k, off = offsets[g.link]
             local = off @ g.origin
             names[k] = g.link
-            piece = _urdf_piece(g, local)
-            if piece is not None:
-                per_link[k].append(piece)
-                urdf_done = True
+            pieces = _urdf_pieces(g, local)
+            per_link[k] += pieces
+            urdf_done = urdf_done or bool(pieces)
     for k in range(n + 1):
         if k in given:
-            per_link[k] = [p for p in (shape_piece(s, np.eye(4)) for s in given[k]) if p is not None]
+            per_link[k] = [p for s in given[k] for p in shape_pieces(s, np.eye(4))]
         elif not urdf_done:  # along the joint axis (a DH `d`), then across to the next joint (`a`)
             nxt = ch.fixed[k][:3, 3]
             mid = np.array([0.0, 0.0, nxt[2]])
@@ -215,7 +234,7 @@ def robot_bodies(cell: S.Cell, robot: S.Robot) -> RobotBodies:
     bodies = [Body(f"{robot.name}/{names[k]}", "link", ps, k, robot.name, skeleton=k not in given and not urdf_done)
               for k, ps in enumerate(per_link) if ps]
     if gripper is not None and gripper.shapes:
-        ps = [p for p in (shape_piece(s, flange) for s in gripper.shapes) if p is not None]
+        ps = [p for s in gripper.shapes for p in shape_pieces(s, flange)]
         if ps:
             bodies.append(Body(f"{robot.name}/{gripper.name}", "gripper", ps, n, robot.name))
     rho = np.zeros(n + 1)
@@ -235,27 +254,26 @@ def robot_bodies(cell: S.Cell, robot: S.Robot) -> RobotBodies:
     return rb
 
 
-def _urdf_piece(g, local) -> Piece | None:
+def _urdf_pieces(g, local) -> list[Piece]:
     import fcl
 
     if g.kind == "mesh":
         if g.file is None:
-            return None
+            return []
         s = g.scale or (1.0,)
         scale = float(s[0]) if len(s) == 1 or (len(set(s)) == 1) else None
         if scale is None:
-            return None
+            return []
         try:
-            v, f = _hull(g.file, scale)
+            return [convex_piece(v, f, local) for v, f in _hull(g.file, scale)]
         except (ValueError, OSError):
-            return None
-        return convex_piece(v, f, local)
+            return []
     if g.kind == "box":
-        return Piece(fcl.Box(*g.size), local, float(np.linalg.norm(g.size)) / 2)
+        return [Piece(fcl.Box(*g.size), local, float(np.linalg.norm(g.size)) / 2)]
     if g.kind == "cylinder":
         r, L = g.size
-        return Piece(fcl.Cylinder(r, L), local, math.hypot(r, L / 2))
-    return Piece(fcl.Sphere(g.size[0]), local, g.size[0])
+        return [Piece(fcl.Cylinder(r, L), local, math.hypot(r, L / 2))]
+    return [Piece(fcl.Sphere(g.size[0]), local, g.size[0])]
 
 
 # --------------------------------------------------------------------------- #
@@ -271,9 +289,9 @@ def environment(cell: S.Cell) -> list[Body]:
     for o in cell.obstacles:
         H = F.world_pose(cell, o.pose, table)
         base = S.Shape.model_construct(**{**o.__dict__, "pose": S.Pose()})
-        p = shape_piece(base, H)
-        if p is not None:
-            out.append(Body(o.name, "obstacle", [p], owner=o.name))
+        ps = shape_pieces(base, H)
+        if ps:
+            out.append(Body(o.name, "obstacle", ps, owner=o.name))
     t = cell.collision.fence_thickness
     for fe in cell.safety.fences:
         ps = []
@@ -306,7 +324,7 @@ def environment(cell: S.Cell) -> list[Body]:
             out.append(Body(c.name, "conveyor", ps, owner=c.name))
     for f in cell.feeders:
         H = F.world_pose(cell, f.pose, table)
-        ps = [p for p in (shape_piece(s, H) for s in f.shapes) if p is not None]
+        ps = [p for s in f.shapes for p in shape_pieces(s, H)]
         if f.table is not None:
             r = f.table.radius * 1.25
             ps.append(Piece(fcl.Cylinder(r, TABLE_THICKNESS), H @ tf.trans((0, 0, -TABLE_THICKNESS / 2)),

@@ -66,13 +66,31 @@ def nearest_variant(chain: K.Chain, q, q_ref) -> np.ndarray:
     return q
 
 
+def branch_of(chain: K.Chain, q) -> str:
+    """The label of the analytic IK branch that joint values ``q`` (n,) lie on; "" when the chain has no
+    labelled branches (numeric IK) or none of them reproduces ``q``."""
+    q = np.asarray(q, dtype=float)
+    res = ik.solve(chain, K.fk(chain, q)[None], reference=q)[0]
+    for s in res.solutions:
+        d = np.where(chain.revolute, np.angle(np.exp(1j * (s.joints - q))), s.joints - q)
+        if s.branch and float(np.max(np.abs(d))) < 1e-6:
+            return s.branch
+    return ""
+
+
 def nearest_solution(chain: K.Chain, T_base, q_ref) -> np.ndarray | None:
-    """The in-limit IK solution of the flange-chain target ``T_base`` (4, 4) closest to ``q_ref`` (same branch)."""
+    """The in-limit IK solution of the flange-chain target ``T_base`` (4, 4) closest to ``q_ref`` (largest
+    joint change, i.e. the PTP time at equal speeds), on the arm configuration (analytic IK branch) ``q_ref``
+    is on when that branch reaches the target: the robot keeps its configuration — shoulder, elbow, wrist —
+    from pose to pose, as a controller's configuration data does, instead of swinging over its back
+    for a few degrees less. Another branch only when the target is out of reach on this one."""
     res = ik.solve(chain, np.asarray(T_base)[None], reference=q_ref)[0]
     if not res.solutions:
         return None
+    here = branch_of(chain, q_ref)
+    same = [s for s in res.solutions if here and s.branch == here]
     best = None
-    for s in res.solutions:
+    for s in same or res.solutions:
         for q in ik.turn_variants(chain, s.joints) if s.turn_variants <= 64 else [s.joints]:
             d = float(np.max(np.abs(q - q_ref)))
             if best is None or d < best[0]:

@@ -17,6 +17,7 @@ robots:
     payload: 5 kg
     max_tcp_speed: 1000 mm/s
     tool: {gripper: suction}
+    home: [0, -90, 90, -90, -90, 0]  # elbow up, wrist down: the configuration it keeps
     stopping: {time: 0.3 s}
 
 grippers:

@@ -1,0 +1,117 @@
+"""Convex pieces that cover a mesh ([C3]): parallel slabs, each by its convex hull.
+
+One convex hull of a long, bent link (an upper arm with a joint housing at each end)
+bridges the bend and touches what the real link clears. V-HACD and CoACD approximate a
+mesh by convex pieces but do not promise to *contain* it, and a piece that leaves part of
+the link out makes a distance that is no longer a lower bound. So the pieces are made here,
+the one way that provably covers the solid:
+
+cut a closed (watertight) mesh by parallel planes u·x = c_i across its longest axis u and
+take the convex hull of the surface within each slab (the cut vertices included). The
+solid within the slab is bounded by that surface and by its cross-sections on the two
+planes; each cross-section is bounded by the cut curve, which belongs to the slab's
+surface, so it lies in the hull of that surface — and with it the whole solid within the
+slab. The union of the slab hulls therefore contains the solid. (With planes that meet,
+as in a recursive split, the corner where three planes meet inside the solid belongs to no
+surface piece, and the proof fails: parallel planes only.)
+
+The number of slabs is the smallest n ≤ ``MAX_SLABS`` whose hulls' summed volume is within
+5 % of the best of them (a mesh that is nearly convex keeps its single hull). A mesh that is
+not closed has no inside to cover: its single hull, as before.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+MAX_SLABS = 8
+TOLERANCE = 1.05  # accept n slabs when their hull volume is within this factor of the best n
+METHOD = "slabs-1"  # bump when the decomposition changes (cache keys)
+
+
+def _slabs(mesh, u: np.ndarray, n: int) -> list | None:
+    """Hull of the surface within each of ``n`` equal slabs along ``u``; None when a slab has no volume."""
+    proj = np.asarray(mesh.vertices) @ u
+    lo, hi = float(proj.min()), float(proj.max())
+    cuts = np.linspace(lo, hi, n + 1)
+    out = []
+    for a, b in zip(cuts[:-1], cuts[1:]):
+        piece = mesh
+        if a > lo:
+            piece = piece.slice_plane(u * a, u, cap=False)
+        if piece is not None and len(piece.faces) and b < hi:
+            piece = piece.slice_plane(u * b, -u, cap=False)
+        if piece is None or len(piece.faces) == 0:
+            continue  # a gap between parts of the mesh: nothing of the solid lies there
+        try:
+            hull = piece.convex_hull
+        except Exception:  # noqa: BLE001 - Qhull on a flat piece
+            return None
+        if hull.volume <= 0:
+            return None
+        out.append(hull)
+    return out or None
+
+
+def covering_pieces(mesh) -> list[tuple[np.ndarray, np.ndarray]]:
+    """[C3] Convex pieces whose union contains the solid of ``mesh`` (a trimesh.Trimesh), as
+    (vertices (N, 3), triangles (M, 3)) pairs in the mesh's frame and units.
+
+    Parameters
+    ----------
+    mesh : trimesh.Trimesh
+
+    Returns
+    -------
+    list of (ndarray (N, 3) float, ndarray (M, 3) int)
+        One hull when the mesh is not closed or is nearly convex, else 2..MAX_SLABS.
+    """
+    import trimesh
+
+    hull = mesh.convex_hull
+    single = [(np.asarray(hull.vertices, float), np.asarray(hull.faces, int))]
+    if not mesh.is_watertight or len(mesh.faces) < 8 or hull.volume <= 0:
+        return single
+    T, extents = trimesh.bounds.oriented_bounds(mesh)
+    u = np.linalg.inv(T)[:3, int(np.argmax(extents))]
+    u = u * (1.0 if u[np.argmax(np.abs(u))] > 0 else -1.0)  # one sign: the same pieces every run
+    options = {1: [hull]}
+    for n in range(2, MAX_SLABS + 1):
+        hs = _slabs(mesh, u, n)
+        if hs is not None:
+            options[n] = hs
+    volume = {n: sum(h.volume for h in hs) for n, hs in options.items()}
+    best = min(volume.values())
+    n = min(k for k, v in volume.items() if v <= TOLERANCE * best)
+    return [(np.asarray(h.vertices, float), np.asarray(h.faces, int)) for h in options[n]]
+
+
+def to_bytes(pieces) -> bytes:
+    """The pieces as one .npz payload (for the disk cache)."""
+    import io
+
+    buf = io.BytesIO()
+    arrays = {}
+    for i, (v, f) in enumerate(pieces):
+        arrays[f"v{i}"], arrays[f"f{i}"] = np.asarray(v, np.float64), np.asarray(f, np.int64)
+    np.savez(buf, n=np.array(len(pieces)), **arrays)
+    return buf.getvalue()
+
+
+def from_bytes(data: bytes, bound: float = 1e3) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Pieces back from :func:`to_bytes`; ValueError unless every array has its shape, finite vertices within
+    ``bound`` and triangles that index them."""
+    import io
+
+    with np.load(io.BytesIO(data), allow_pickle=False) as z:
+        n = int(z["n"])
+        if not 1 <= n <= MAX_SLABS:
+            raise ValueError("piece count")
+        out = []
+        for i in range(n):
+            v, f = z[f"v{i}"], z[f"f{i}"]
+            if (v.ndim != 2 or v.shape[1] != 3 or len(v) < 4 or not np.isfinite(v).all() or np.abs(v).max() > bound
+                    or f.ndim != 2 or f.shape[1] != 3 or len(f) < 4 or f.min() < 0 or f.max() >= len(v)):
+                raise ValueError("piece shape")
+            out.append((v.astype(float), f.astype(int)))
+    return out
