@@ -115,14 +115,18 @@ def _workspace(chain):
 
 
 def _one(args):
-    path, only, skip = args
+    path, only, skip, report_to, date = args
     from ..check.cell import check_cell
     from ..errors import CellplanError, Finding, Severity
     from .common import keep_mesh_pieces
 
     keep_mesh_pieces()  # in each worker process too
     try:
-        return path, check_cell(path, only, skip, workspace=_workspace), False
+        kept = {} if report_to else None
+        findings = check_cell(path, only, skip, kept, _workspace)
+        if report_to:
+            _write_report(path, report_to, date, findings, kept)
+        return path, findings, False
     except CellplanError as exc:
         found = getattr(exc, "findings", None) or [Finding(Severity.ERROR, "CP002", str(exc).split(": ", 1)[-1], path)]
         return path, list(found), True
@@ -133,6 +137,42 @@ def _one(args):
                               f"{exc}); this is a bug, please report it", path)], True
 
 
+def _write_report(path, report_to, date, findings, kept):
+    import hashlib
+
+    from .. import __version__
+    from ..io import write_atomic
+    from ..render.pdf_cell import cell_report_pdf
+
+    with open(path, "rb") as fh:
+        sha = hashlib.sha256(fh.read()).hexdigest()
+    folder = os.path.dirname(report_to)
+    if folder:
+        os.makedirs(folder, exist_ok=True)
+    write_atomic(report_to, cell_report_pdf(os.path.basename(path), sha, __version__, date, findings, kept))
+
+
+def report_paths(files, paths, report: str) -> list:
+    """Where each file's cell report goes: ``report`` itself for one file given as a file; for folders or
+    several files, ``report`` is a folder and each report mirrors the file's place under the folder it was
+    found in (cells/shared_robots/ur5_pallet.yaml → REPORT/shared_robots/ur5_pallet.pdf)."""
+    one_file = len(files) == 1 and len(paths) == 1 and not os.path.isdir(paths[0])
+    if one_file and not (report.endswith(("/", os.sep)) or os.path.isdir(report)):
+        return [report]
+    if (os.path.exists(report) and not os.path.isdir(report)) or report.lower().endswith(".pdf"):
+        raise UsageError(f"--report {report}: with a folder or several cell files, --report names a folder "
+                         "(one report per cell)")
+    roots = [p for p in paths if os.path.isdir(p)]
+    out = []
+    for f in files:
+        root = next((r for r in roots if os.path.abspath(f).startswith(os.path.abspath(r) + os.sep)), None)
+        rel = os.path.relpath(f, root) if root else os.path.basename(f)
+        out.append(os.path.join(report, os.path.splitext(rel)[0] + ".pdf"))
+    if len(set(out)) < len(out):
+        raise UsageError("--report: two cell files would write the same report; give their folder instead")
+    return out
+
+
 @cli.command()
 @click.argument("paths", nargs=-1, required=True, type=click.Path())
 @click.option("--format", "fmt", type=click.Choice(["text", "json", "junit", "github", "sarif"]), default="text",
@@ -141,8 +181,8 @@ def _one(args):
 @click.option("--skip", help="Leave out these stages.")
 @click.option("--jobs", type=click.IntRange(1, 256), default=None, help="Files checked in parallel (default: the cores).")
 @click.option("--strict", is_flag=True, help="Warnings fail too.")
-@click.option("--report", "report_file", type=click.Path(dir_okay=False),
-              help="Write the cell report (PDF) of a single cell file.")
+@click.option("--report", "report_file", type=click.Path(),
+              help="Write the cell report (PDF): a .pdf for one cell file; a folder for several (one report each).")
 @click.option("--date", help="Date on the report (none by default: reproducible PDFs).")
 @command
 def check(paths, fmt, only, skip, jobs, strict, report_file, date):
@@ -155,12 +195,9 @@ def check(paths, fmt, only, skip, jobs, strict, report_file, date):
     if not files:
         click.echo("cellplan: no cell files found (*.yaml) in " + ", ".join(paths), err=True)
         return EXIT_INPUT
-    if report_file:
-        if len(files) != 1:
-            raise UsageError(f"--report writes the report of one cell file; {len(files)} were given")
-        return _with_report(files[0], only_s, skip_s, fmt, strict, report_file, date)
+    reports = report_paths(files, paths, report_file) if report_file else [None] * len(files)
     jobs = jobs or os.cpu_count() or 1
-    work = [(f, only_s, skip_s) for f in files]
+    work = [(f, only_s, skip_s, r, date) for f, r in zip(files, reports)]
     if jobs > 1 and len(files) > 1:
         from concurrent.futures import ProcessPoolExecutor
 
@@ -173,28 +210,6 @@ def check(paths, fmt, only, skip, jobs, strict, report_file, date):
     if any(bad for _, _, bad in done):
         return EXIT_INPUT
     return EXIT_OK if all(R.file_ok(f, strict) for _, f in results) else EXIT_PROBLEMS
-
-
-def _with_report(path, only, skip, fmt, strict, report_file, date):
-    import hashlib
-
-    from .. import __version__
-    from ..check.cell import check_cell
-    from ..io import write_atomic
-    from ..render import findings as R
-    from ..render.pdf_cell import cell_report_pdf
-
-    from .common import keep_mesh_pieces
-
-    keep_mesh_pieces()
-    kept: dict = {}
-    findings = check_cell(path, only, skip, kept, _workspace)
-    with open(path, "rb") as fh:
-        sha = hashlib.sha256(fh.read()).hexdigest()
-    write_atomic(report_file, cell_report_pdf(os.path.basename(path), sha, __version__, date, findings, kept))
-    results = [(path, _apply(path, findings))]
-    _emit(results, fmt, strict)
-    return EXIT_OK if R.file_ok(findings, strict) else EXIT_PROBLEMS
 
 
 def _emit(results, fmt, strict):
