@@ -244,3 +244,39 @@ def test_allowed_contacts_of_the_cell_are_skipped_and_listed():
     rep, _ = run(arm_cell(post, -30, 30, extra=extra))
     assert rep.collisions == [] and rep.certified
     assert ("arm/link1", "post", "the arm pushes the post") in rep.allowed
+
+
+def test_motion_bounds_of_a_link_seen_from_another_hold():
+    """[C1] on the UR5e: over 300 random joint changes, points within ρ of link m's origin, watched from link f,
+    move at most Σ_j r_j |Δq_j| — forward (f < m: r_{j,m} of axis_radii) and backwards (f > m:
+    reverse_axis_radii), the two halves of a self pair's bound."""
+    import numpy as np
+
+    from cellplan.kinematics import links as KL
+    from cellplan.kinematics.robot import robot_kinematics
+
+    cell = parse_cell("robots:\n  - {name: a, model: ur5e}\n").cell
+    ch = robot_kinematics(cell.robots[0], cell).chain
+    n, rho = len(ch.types), 0.12
+    fwd = KL.axis_radii(ch, np.full(n + 1, rho))
+    rng = np.random.default_rng(7)
+    worst = 0.0
+    for _ in range(300):
+        m, f = rng.choice(n + 1, 2, replace=False)
+        qa = rng.uniform(-np.pi, np.pi, n)
+        qb = qa + rng.uniform(-0.5, 0.5, n)
+        Pa, Pb = KL.link_frames(ch, np.vstack([qa, qb]))
+        d = rng.normal(size=(20, 3))
+        pts = np.c_[d / np.linalg.norm(d, axis=1, keepdims=True) * rho * rng.random((20, 1)), np.ones(20)]
+        seen_a = (np.linalg.inv(Pa[f]) @ Pa[m] @ pts.T)[:3]
+        seen_b = (np.linalg.inv(Pb[f]) @ Pb[m] @ pts.T)[:3]
+        moved = np.linalg.norm(seen_b - seen_a, axis=0).max()
+        dq = np.abs(qb - qa)
+        if f < m:
+            bound = fwd[m, f:] @ dq[f:]  # joints f+1..m (0-based f..m-1); fwd is 0 beyond m
+        else:
+            r = KL.reverse_axis_radii(ch, m, rho)
+            bound = r[m:f] @ dq[m:f]  # joints m+1..f
+        assert moved <= bound + 1e-12
+        worst = max(worst, moved / bound if bound else 0.0)
+    assert worst > 0.3  # the bounds are not vacuous

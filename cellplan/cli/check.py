@@ -137,6 +137,31 @@ def _one(args):
                               f"{exc}); this is a bug, please report it", path)], True
 
 
+def _timed(args):
+    import time
+
+    t = time.perf_counter()
+    return (*_one(args), time.perf_counter() - t)
+
+
+def _durations(update: dict | None = None) -> dict:
+    """How long each cell file took in the last parallel run (the disk cache), so the next one starts the
+    longest first; with ``update``, merged in and stored. Only the order of the work depends on it."""
+    import json
+
+    from .. import cache
+
+    try:
+        old = json.loads(cache.read_entry("check-durations", "v1") or b"{}")
+        old = {k: float(v) for k, v in old.items()} if isinstance(old, dict) else {}
+    except (ValueError, TypeError):
+        old = {}
+    if update:
+        old.update(update)
+        cache.write_entry("check-durations", "v1", json.dumps(dict(sorted(old.items())[-5000:])).encode())
+    return old
+
+
 def _write_report(path, report_to, date, findings, kept):
     import hashlib
 
@@ -201,13 +226,17 @@ def check(paths, fmt, only, skip, jobs, strict, report_file, date):
     if jobs > 1 and len(files) > 1:
         from concurrent.futures import ProcessPoolExecutor
 
-        with ProcessPoolExecutor(min(jobs, len(files))) as pool:
-            done = list(pool.map(_one, work))
+        took = _durations()
+        order = sorted(range(len(work)), key=lambda i: -took.get(os.path.abspath(files[i]), float("inf")))
+        with ProcessPoolExecutor(min(jobs, len(files))) as pool:  # the longest first (the last run's times)
+            got = dict(zip(order, pool.map(_timed, [work[i] for i in order])))
+        done = [got[i] for i in range(len(work))]
+        _durations({os.path.abspath(p): t for p, _, _, t in done})
     else:
-        done = [_one(w) for w in work]
-    results = [(p, _apply(p, fs)) for p, fs, _ in done]
+        done = [_timed(w) for w in work]
+    results = [(p, _apply(p, fs)) for p, fs, _, _ in done]
     _emit(results, fmt, strict)
-    if any(bad for _, _, bad in done):
+    if any(bad for _, _, bad, _ in done):
         return EXIT_INPUT
     return EXIT_OK if all(R.file_ok(f, strict) for _, f in results) else EXIT_PROBLEMS
 

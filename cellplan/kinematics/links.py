@@ -106,6 +106,26 @@ def axis_radii(chain: Chain, rho) -> np.ndarray:
     return c
 
 
+def reverse_axis_radii(chain: Chain, m: int, radius: float) -> np.ndarray:
+    """[C1] How far geometry on link ``m`` (within ``radius`` of its frame's origin) lies from the axes of the
+    joints after it: (n,) r'_j = ρ_m + Σ_{i=m}^{j-1} |o_{i+1} - o_i| for revolute j > m, 1 for prismatic ones,
+    0 for j ≤ m — the coefficients of link m's motion seen from a later link (a self pair's bound)."""
+    n = len(chain.types)
+    step = np.linalg.norm(chain.fixed[:n, :3, 3], axis=1)  # |F_i t| for i = 0..n-1 (o_i -> o_{i+1})
+    travel = np.zeros(n)
+    for i, kind in enumerate(chain.types):
+        if kind == PRISMATIC:
+            travel[i] = (max(abs(chain.lower[i] + chain.offsets[i]), abs(chain.upper[i] + chain.offsets[i]))
+                         if chain.coupling is None else np.inf)
+    c = np.zeros(n)
+    for j in range(m + 1, n + 1):  # 1-based joint j, at the origin of P_j
+        if chain.types[j - 1] == PRISMATIC:
+            c[j - 1] = 1.0
+        else:
+            c[j - 1] = radius + sum(step[i] + travel[i] for i in range(m, j))
+    return c
+
+
 def urdf_link_offsets(path, base_link: str, tip_link: str, package_dirs, chain: Chain) -> dict:
     """URDF links on the chain -> (link frame index k, constant transform (4, 4) of the URDF link in P_k), from the
     joint origins at zero (the canonical form folds each joint axis onto z by constant rotations)."""

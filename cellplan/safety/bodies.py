@@ -191,6 +191,19 @@ class RobotBodies:
         c = self.coeff[k] + np.where(rev & (j < k), extra, 0.0)
         return np.where(j >= after, c, 0.0)
 
+    def relative_coefficients(self, lo: Body, hi: Body) -> np.ndarray:
+        """[C1] (f, n): per link frame f between ``lo``'s link m and ``hi``'s link k, the coefficients of the two
+        bodies' motions relative to link f (lo by joints m+1..f seen backwards, hi by joints f+1..k). The
+        distance of a self pair does not depend on the frame it is watched from, so each row bounds the pair's
+        relative motion and the smallest of them may be used (f = m: lo stands still)."""
+        m, k = lo.link, hi.link
+        rows = []
+        for f in range(m, k):
+            back = KL.reverse_axis_radii(self.kin.chain, m, max(lo.radius, self.rho[m]))
+            back[f:] = 0.0  # joints after f move hi, not lo
+            rows.append(back + self.coefficients(hi, after=f))
+        return np.array(rows)
+
 
 def robot_bodies(cell: S.Cell, robot: S.Robot) -> RobotBodies:
     """The collision bodies of ``robot`` in ``cell`` and their motion-bound coefficients."""

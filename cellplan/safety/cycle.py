@@ -246,13 +246,18 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
         i, j = pairs[k]
         return _distance(items[i], items[j], rbs, held_now)
 
-    # [C1] per robot a matrix: L (n_pairs,) = Σ_robots C_r @ V_r; a self pair moves relative to its lower link
+    # [C1] per robot a matrix: L (n_pairs,) = Σ_robots C_r @ V_r; a self pair: both bodies' motions relative to a
+    # link between them, the smallest over those links (rows of `alt`)
     C = {n: np.zeros((len(pairs), len(rb.kin.chain.types))) for n, rb in rbs.items()}
+    alt: dict = {n: ([], []) for n in rbs}  # robot -> (pair indices, coefficient rows)
     for k, (i, j) in enumerate(pairs):
         A, B = items[i], items[j]
         if A.robot is not None and A.robot == B.robot:
             lo, hi = (A, B) if A.body.link <= B.body.link else (B, A)
-            C[A.robot][k] += rbs[A.robot].coefficients(hi.body, after=lo.body.link)
+            rows = rbs[A.robot].relative_coefficients(lo.body, hi.body)
+            C[A.robot][k] += rows[0] if len(rows) else 0.0
+            alt[A.robot][0].extend([k] * (len(rows) - 1))
+            alt[A.robot][1].extend(rows[1:])
             continue
         for it in (A, B):
             if it.robot is not None:
@@ -263,6 +268,10 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
         sel = np.asarray(sel, int)
         Cs = {n: C[n][sel] for n in robots}
         sub = {n: tracks[n] for n in robots}
+        where = {int(g): s for s, g in enumerate(sel)}
+        alts = {n: (np.array([where[k] for k in alt[n][0] if k in where], int),
+                    np.array([r for k, r in zip(*alt[n]) if k in where]).reshape(-1, len(rbs[n].kin.chain.types)))
+                for n in robots}
 
         def place_s(t):
             _place_all(items, rbs, sub, t, held_now)
@@ -272,7 +281,13 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
             return _distance(items[i], items[j], rbs, held_now)
 
         def bound_s(a, b):
-            return sum(Cs[n] @ _moving_V(rbs[n], tracks[n].variation(a, b)) for n in robots)
+            Vs = {n: _moving_V(rbs[n], tracks[n].variation(a, b)) for n in robots}
+            L = sum(Cs[n] @ Vs[n] for n in robots)
+            for n in robots:
+                idx, rows = alts[n]
+                if len(idx):
+                    np.minimum.at(L, idx, rows @ Vs[n])
+            return L
 
         def active_s(a, b):
             return active(a, b)[sel]
