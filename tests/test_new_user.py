@@ -8,6 +8,8 @@ import stat
 import subprocess
 import sys
 
+import pytest
+
 from .conftest import CELLS, ROOT
 
 
@@ -89,3 +91,15 @@ def test_init_writes_a_valid_cell_to_start_from(run, tmp_path):
     listed = run("init", "--list").output.split()
     assert "ur5e" in listed and "scara" in listed
     assert "did you mean `ur5e`" in run("init", "--robot", "ur5").output or "ur5" in listed
+
+
+@pytest.mark.parametrize("template", ["cartesian", "cylindrical", "polar", "scara", "ur10e"])
+def test_every_starter_cell_passes_check(run, tmp_path, template):
+    """`cellplan init --robot T` for structures the arm layout does not suit (a gantry, cylindrical, polar):
+    the fixture and the drop where the template reaches, the fence around it — `cellplan check` passes."""
+    out = tmp_path / f"{template}.yaml"
+    assert run("init", "--robot", template, "-o", out).exit_code == 0
+    r = run("check", out, "--format", "json")
+    assert r.exit_code == 0, r.output
+    found = json.loads(r.stdout)["files"][0]["findings"]
+    assert not [f for f in found if f["severity"] in ("error", "warning")]

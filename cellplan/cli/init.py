@@ -34,11 +34,11 @@ grippers:
 feeders:
   - name: fixture                      # where the part is picked
     kind: fixture_table
-    pose: {{xyz: [450, -150, 800]}}
-    picks: [{{xyz: [0, 0, 50], rpy: [180, 0, 0]}}]
+    pose: {{xyz: {fixture}}}
+    picks: [{{xyz: [0, 0, 50], rpy: {pick_rpy}}}]
 
 targets:
-  - {{name: drop, robot: arm, xyz: [450, 200, 850], rpy: [180, 0, 0]}}   # where it is placed
+  - {{name: drop, robot: arm, xyz: {drop}, rpy: {drop_rpy}}}   # where it is placed
 
 obstacles:
   - {{name: pedestal, kind: box, size: [300, 300, 800], pose: {{xyz: [0, 0, 400]}}}}
@@ -46,7 +46,7 @@ obstacles:
 safety:
   fences:
     - name: perimeter
-      path: [[-1200, -1200], [1200, -1200], [1200, 1200], [-1200, 1200], [-1200, -1200]]
+      path: {fence}
       height: 2000
 
 tasks:
@@ -59,6 +59,66 @@ cycle:
 
 # where the cycle starts: it picks the arm configuration (IK branch) the robot keeps from pose to pose
 HOMES = {name: "[0, -90, 90, -90, -90, 0]" for name in ("ur5", "ur5e", "ur10", "ur10e")}
+
+
+DEFAULT = {"fixture": "[450, -150, 800]", "pick_rpy": "[180, 0, 0]", "drop": "[450, 200, 850]",
+           "drop_rpy": "[180, 0, 0]", "fence": "[[-1200, -1200], [1200, -1200], [1200, 1200], [-1200, 1200], [-1200, -1200]]"}
+
+
+def _fmt(v) -> str:
+    return "[" + ", ".join((f"{x:.3f}".rstrip("0").rstrip(".") if abs(x) >= 5e-4 else "0") for x in v) + "]"
+
+
+def _reaches(text: str) -> bool:
+    from ..model import parse_cell
+    from ..reach.verdicts import Verdict, cell_reach
+
+    res = parse_cell(text)
+    if res.errors:
+        return False
+    return all(c.verdict == Verdict.OK for _, _, checks, _ in cell_reach(res.cell) for c in checks)
+
+
+def _fitted(robot: str, home: str) -> dict:
+    """A fixture, a drop and a fence for a template that does not reach the arm layout (a gantry, a
+    cylindrical or polar robot): the poses the TCP takes at 35 % and 65 % of each joint's range (the
+    orientation the structure gives there), the fence 500 mm around where the TCP goes over the ranges."""
+    import numpy as np
+
+    from .. import transforms as tf
+    from ..kinematics.robot import robot_kinematics
+    from ..model import parse_cell
+
+    cell = parse_cell(CELL.format(robot=robot, home=home, **DEFAULT)).cell
+    kin = robot_kinematics(cell.robots[0], cell)
+    ch = kin.chain
+    lo = np.where(np.isfinite(ch.lower), ch.lower, -np.pi)
+    hi = np.where(np.isfinite(ch.upper), ch.upper, np.pi)
+    out = {}
+    for name, f in (("pick", 0.35), ("drop", 0.65)):
+        q = lo + f * (hi - lo)
+        q = np.where(ch.revolute, np.radians(np.round(np.degrees(q))), np.round(q * 1e3) / 1e3)  # whole ° and mm
+        H = kin.tcp(q, "world")
+        H = H[0] if H.ndim == 3 else H
+        out[name] = (H[:3, 3] * 1e3, np.degrees(tf.matrix_to_rpy(H[:3, :3])))
+    grid = np.random.default_rng(0).uniform(lo, hi, (2000, len(lo)))
+    P = kin.tcp(grid, "world")[:, :3, 3] * 1e3
+    (x0, y0), (x1, y1) = P[:, :2].min(axis=0) - 500, P[:, :2].max(axis=0) + 500
+    pick, drop = out["pick"], out["drop"]
+    return {"fixture": _fmt(pick[0] - [0, 0, 50]),  # the fixture frame is the world's, its pick 50 mm up
+            "pick_rpy": _fmt(pick[1]), "drop": _fmt(drop[0]), "drop_rpy": _fmt(drop[1]),
+            "fence": "[" + ", ".join(_fmt(p) for p in ((x0, y0), (x1, y0), (x1, y1), (x0, y1), (x0, y0))) + "]"}
+
+
+def starter_cell(robot: str) -> str:
+    """The text of a starter cell for the template ``robot``: the arm layout, or one fitted to the template."""
+    home = HOMES.get(robot, "")
+    home = f"\n    home: {home}   # elbow up, wrist down: the arm configuration it keeps" if home else ""
+    text = CELL.format(robot=robot, home=home, **DEFAULT)
+    if _reaches(text):
+        return text
+    fitted = CELL.format(robot=robot, home=home, **_fitted(robot, home))
+    return fitted if _reaches(fitted) else text
 
 
 @cli.command()
@@ -81,9 +141,7 @@ def init(robot, list_, output):
         close = difflib.get_close_matches(robot, names, n=1)
         raise UsageError(f"no robot template `{robot}`" + (f"; did you mean `{close[0]}`?" if close else "")
                          + f" (templates: {', '.join(names)})")
-    home = HOMES.get(robot, "")
-    text = CELL.format(robot=robot, home=f"\n    home: {home}   # elbow up, wrist down: the arm configuration it keeps"
-                       if home else "")
+    text = starter_cell(robot)
     if output and output != "-":
         import os
 
