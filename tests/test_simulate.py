@@ -229,11 +229,9 @@ def test_every_example_cell_simulates(run, name):
     r = run("simulate", CELLS / name, "--json", "--units", "5")
     d = json.loads(r.stdout)
     assert d["cycle_time_s"] > 0 and d["timeline"]
-    errors = {f["code"] for f in d["findings"] if f["severity"] == "error"}
-    # the timing holds; what the certified check finds in the example motions is a located finding (exit 1)
-    assert errors <= {"CP310", "CP311", "CP315"}, d["findings"]
-    assert r.exit_code == (1 if errors else 0), r.output
-    assert all(f["line"] for f in d["findings"] if f["code"] in ("CP310", "CP311", "CP315"))
+    # the timing holds and every motion is certified collision-free, every safety distance kept
+    assert not [f for f in d["findings"] if f["severity"] == "error"], d["findings"]
+    assert r.exit_code == 0 and d["certified"] and d["collisions"] == [], r.output
     r = run("simulate", CELLS / name, "--json", "--units", "5", "--collision", "off")
     assert r.exit_code == 0 and json.loads(r.stdout)["collisions"] == []
 
