@@ -15,12 +15,14 @@ STAGES = ("validate", "reach", "assembly", "simulate", "requirements")
 E, W = Severity.ERROR, Severity.WARNING
 
 
-def check_cell(path: str | os.PathLike, only=None, skip=(), keep: dict | None = None, workspace=None) -> list[Finding]:
+def check_cell(path: str | os.PathLike, only=None, skip=(), keep: dict | None = None, workspace=None,
+               progress=None) -> list[Finding]:
     """Every finding of the cell at ``path``: the stages of :data:`STAGES` in ``only`` (default all) less ``skip``.
 
     ``keep``: a dict that receives what the stages computed (cell, reach checks, assembly verdicts, the
     simulation and its safety report, the requirement rows), for the cell report. ``workspace``: chain ->
-    workspace model (the CLI's cached builder), for `requirements.boundary_margin`.
+    workspace model (the CLI's cached builder), for `requirements.boundary_margin`. ``progress``:
+    (fraction, text) callback told which stage runs.
     """
     wants = keep is not None  # the report: also the clearance series
     keep = {} if keep is None else keep
@@ -60,7 +62,8 @@ def check_cell(path: str | os.PathLike, only=None, skip=(), keep: dict | None = 
         if "assembly" in want and cell.products:
             keep["assembly"] = _assembly(cell, add, at, req, rsev, req_loc)
         if "simulate" in want and (cell.tasks or any(r.program for r in cell.robots)):
-            keep["sim"], keep["safety"] = _simulate(cell, add, at, req, rsev, req_loc, locate, 5 if wants else 0)
+            keep["sim"], keep["safety"] = _simulate(cell, add, at, req, rsev, req_loc, locate, 5 if wants else 0,
+                                                    progress)
             _requirement_rows(cell, keep)
         if "requirements" in want and req.iso9283:
             _iso9283(cell, add, req, rsev, req_loc, workspace, keep)
@@ -130,12 +133,12 @@ def _best_sequence(pl) -> str:
     return f"feasible: best sequence of {len(steps)} tasks, cost {cost:g} ({pl.method}; `cellplan assembly` details it)"
 
 
-def _simulate(cell, add, at, req, rsev, req_loc, locate, series=0):
+def _simulate(cell, add, at, req, rsev, req_loc, locate, series=0, progress=None):
     from ..safety.report import analyse
 
     from . import locate_finding
 
-    res, rep = analyse(cell, series=series)
+    res, rep = analyse(cell, series=series, progress=progress)
     for f in list(res.findings) + list(rep.findings):
         if f.severity == "info":
             continue

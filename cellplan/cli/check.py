@@ -10,7 +10,7 @@ import click
 
 from ..errors import EXIT_INPUT, EXIT_OK, EXIT_PROBLEMS, UsageError
 from . import cli
-from .common import command
+from .common import command, progress
 
 STAGES = ("validate", "reach", "assembly", "simulate", "requirements")
 
@@ -114,7 +114,7 @@ def _workspace(chain):
     return workspace_model(chain, W.Settings(resolution=0.02), False)[0]
 
 
-def _one(args):
+def _one(args, show=None):
     path, only, skip, report_to, date = args
     from ..check.cell import check_cell
     from ..errors import CellplanError, Finding, Severity
@@ -123,7 +123,8 @@ def _one(args):
     keep_mesh_pieces()  # in each worker process too
     try:
         kept = {} if report_to else None
-        findings = check_cell(path, only, skip, kept, _workspace)
+        findings = check_cell(path, only, skip, kept, _workspace,
+                              None if show is None else (lambda f, t: show(f, f"{os.path.basename(path)}: {t}")))
         if report_to:
             _write_report(path, report_to, date, findings, kept)
         return path, findings, False
@@ -137,11 +138,11 @@ def _one(args):
                               f"{exc}); this is a bug, please report it", path)], True
 
 
-def _timed(args):
+def _timed(args, show=None):
     import time
 
     t = time.perf_counter()
-    return (*_one(args), time.perf_counter() - t)
+    return (*_one(args, show), time.perf_counter() - t)
 
 
 def _durations(update: dict | None = None) -> dict:
@@ -228,12 +229,19 @@ def check(paths, fmt, only, skip, jobs, strict, report_file, date):
 
         took = _durations()
         order = sorted(range(len(work)), key=lambda i: -took.get(os.path.abspath(files[i]), float("inf")))
+        from concurrent.futures import as_completed
+
+        show = progress(True)
+        got = {}
         with ProcessPoolExecutor(min(jobs, len(files))) as pool:  # the longest first (the last run's times)
-            got = dict(zip(order, pool.map(_timed, [work[i] for i in order])))
+            futures = {pool.submit(_timed, work[i]): i for i in order}
+            for n, fut in enumerate(as_completed(futures), 1):
+                got[futures[fut]] = fut.result()
+                show(n / len(work), f"check: {n}/{len(work)} files")
         done = [got[i] for i in range(len(work))]
         _durations({os.path.abspath(p): t for p, _, _, t in done})
     else:
-        done = [_timed(w) for w in work]
+        done = [_timed(w, progress(True)) for w in work]
     results = [(p, _apply(p, fs)) for p, fs, _, _ in done]
     _emit(results, fmt, strict)
     if any(bad for _, _, bad, _ in done):
