@@ -261,3 +261,19 @@ def test_the_ci_job_of_the_docs_passes_on_the_example_cells_and_fails_on_the_inv
                      "shared_robots/ur5_pallet.yaml": True}
     bad = run("check", CELLS / "invalid", "--format", "github", "--jobs", "2")
     assert bad.exit_code == 1 and bad.stdout.count("::error file=") >= 20
+
+
+def test_plan_reach_circles_of_the_top_view():
+    """A one-joint arm about z with its sphere 1,000 mm out: its reach circle is 1 m about the axis; a robot whose
+    first joint is not a vertical revolute one has none; the two-arm example's UR10e reaches 1,300 mm to its
+    flange (Universal Robots' figure) plus the 150 mm vacuum gripper, so no less than 1.45 m."""
+    from cellplan.model import load_cell, parse_cell
+    from cellplan.reach.verdicts import plan_reach
+
+    cell = parse_cell(arm_cell(FAR, -30, 30)).cell
+    x, y, r = plan_reach(cell)["arm"]
+    assert (x, y) == pytest.approx((0.0, 0.0), abs=1e-12) and r == pytest.approx(1.0, abs=1e-9)
+    gantry = parse_cell("robots:\n  - {name: g, model: cartesian}\n").cell
+    assert plan_reach(gantry) == {}
+    left = plan_reach(load_cell(CELLS / "dual_arm_conveyor.yaml").cell)["left"]
+    assert left[:2] == pytest.approx((-0.6, 0.5)) and 1.45 <= left[2] <= 1.30 + 0.15 + 0.2

@@ -64,6 +64,10 @@ def check_cell(path: str | os.PathLike, only=None, skip=(), keep: dict | None = 
         if "simulate" in want and (cell.tasks or any(r.program for r in cell.robots)):
             keep["sim"], keep["safety"] = _simulate(cell, add, at, req, rsev, req_loc, locate, 5 if wants else 0,
                                                     progress)
+            if wants:
+                from ..reach.verdicts import plan_reach
+
+                keep["plan_reach"] = plan_reach(cell)
             _requirement_rows(cell, keep)
         if "requirements" in want and req.iso9283:
             _iso9283(cell, add, req, rsev, req_loc, workspace, keep)

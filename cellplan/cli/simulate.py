@@ -66,7 +66,9 @@ def simulate(cell_file, units, profile, gantt_file, traj_file, sample, collision
     if gantt_file:
         write_atomic(gantt_file, save(R.gantt_figure(res, cell.cell.name or ""), gantt_file))
     if layout_file:
-        write_atomic(layout_file, save(R.layout_figure(cell, res, safety), layout_file))
+        from ..reach.verdicts import plan_reach
+
+        write_atomic(layout_file, save(R.layout_figure(cell, res, safety, plan_reach(cell)), layout_file))
     if clear_file:
         write_atomic(clear_file, save(R.clearance_figure(safety, cell.cell.name or ""), clear_file))
     if traj_file:

@@ -503,3 +503,23 @@ def cell_reach(cell, robot: str | None = None, workspace=None, branches: bool = 
             progress(1.0, f"reach {r.name}: {len(poses)} poses")
         out.append((r.name, rr, checks, ws))
     return out
+
+
+def plan_reach(cell) -> dict:
+    """Per robot whose first joint turns about the world's vertical: (x, y, r) in m — the point of that axis
+    and the largest distance from it the TCP reaches (the reach circle of a top view); other robots left out."""
+    from ..kinematics.robot import robot_kinematics
+
+    out = {}
+    for r in cell.robots:
+        rr = RobotReach(robot_kinematics(r, cell))
+        S = rr._screws
+        if rr.chain.dof < 1 or not S.revolute[0]:
+            continue
+        R, t = rr.kin.base[:3, :3], rr.kin.base[:3, 3]
+        w = R @ S.omega[0]
+        if abs(abs(w[2]) - 1.0) > 1e-6:
+            continue
+        c = R @ S.point[0] + t
+        out[r.name] = (float(c[0]), float(c[1]), rr.axial_ranges[0][1])
+    return out

@@ -39,8 +39,9 @@ def cell_report_pdf(path_name: str, sha256: str, version: str, date: str | None,
 
         rep.heading("Plan view", 2)
         rep.para("Top view of the cell: zones, fences, light curtains with their ISO 13855 distance (dashed), the "
-                 "robots' bases and the TCP paths of the simulated cycle; x marks contacts.")
-        rep.figure(layout_figure(cell, sim, safety), 150)
+                 "robots' bases with their reach (dotted: the farthest the TCP gets from the first axis), the TCP "
+                 "paths of the simulated cycle; x marks contacts.")
+        rep.figure(layout_figure(cell, sim, safety, kept.get("plan_reach")), 150)
     if kept.get("reach"):
         rep.page_break()
         rep.heading("Reach", 2)

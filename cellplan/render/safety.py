@@ -89,9 +89,10 @@ def safety_text(rep) -> list[str]:
     return lines
 
 
-def layout_figure(cell, res, rep):
+def layout_figure(cell, res, rep, reach=None):
     """Top view: obstacles, fences, zones, light curtains and mats with their ISO 13855 distance bands, robot
-    bases and the TCP paths swept over the cycle; mm."""
+    bases with their reach circles (``reach``: robot -> (x, y, r) m, reach.verdicts.plan_reach) and the TCP
+    paths swept over the cycle; mm."""
     from matplotlib.patches import Circle, Polygon, Rectangle
 
     from .figures import mpl
@@ -114,7 +115,7 @@ def layout_figure(cell, res, rep):
             ax.add_patch(Rectangle((x - sx / 2, y - sy / 2), sx, sy, color="#7f7f7f", alpha=0.5))
         elif o.radius:
             ax.add_patch(Circle((x, y), o.radius * 1e3, color="#7f7f7f", alpha=0.5))
-        ax.annotate(o.name, (x, y), fontsize=6, ha="center")
+        ax.annotate(o.name, (x, y), fontsize=6, ha="center", xytext=(0, 6), textcoords="offset points")
     for c in cell.conveyors:
         x0, y0 = c.pose.xyz[0], c.pose.xyz[1]  # the path in the conveyor frame (its yaw ignored in this sketch)
         ax.plot([(x0 + p[0]) * 1e3 for p in c.path], [(y0 + p[1]) * 1e3 for p in c.path], color="#bcbd22",
@@ -135,7 +136,8 @@ def layout_figure(cell, res, rep):
                 ax.plot([(x0 + nx * S) * 1e3, (x1 + nx * S) * 1e3], [(y0 + ny * S) * 1e3, (y1 + ny * S) * 1e3],
                         color="#9467bd", ls="--", lw=0.8)
             ax.annotate(f"{lc.name}: S = {d.required * 1e3:.0f} mm ({d.verdict})", ((x0 + x1) * 500, (y0 + y1) * 500),
-                        fontsize=7, color="#9467bd")
+                        fontsize=7, color="#9467bd", xytext=(0, 6), textcoords="offset points", ha="center",
+                        bbox={"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none", "alpha": 0.8})
     for m in cell.safety.floor_mats:
         ax.add_patch(Polygon([(x * 1e3, y * 1e3) for x, y in m.polygon], fill=False, hatch="..", color="#8c564b"))
     colours = ["#2ca02c", "#e377c2", "#17becf", "#bcbd22"]
@@ -144,7 +146,12 @@ def layout_figure(cell, res, rep):
     for i, r in enumerate(cell.robots):
         x, y = r.base.xyz[0] * 1e3, r.base.xyz[1] * 1e3
         ax.plot([x], [y], "s", color=colours[i % 4], ms=8)
-        ax.annotate(r.name, (x, y), fontsize=8, xytext=(5, 5), textcoords="offset points")
+        ax.annotate(r.name, (x, y), fontsize=8, xytext=(6, -12), textcoords="offset points", color=colours[i % 4],
+                    fontweight="bold")
+        if reach and r.name in reach:
+            cx, cy, rad = reach[r.name]
+            ax.add_patch(Circle((cx * 1e3, cy * 1e3), rad * 1e3, fill=False, ls=":", lw=1, color=colours[i % 4],
+                                label=f"{r.name}: reach {rad * 1e3:.0f} mm"))
     for c in rep.collision.collisions:
         if c.point is not None:
             ax.plot([c.point[0] * 1e3], [c.point[1] * 1e3], "x", color="#d62728", ms=8)

@@ -143,11 +143,11 @@ def gantt_figure(res, title: str = ""):
     return fig
 
 
-def layout_figure(cell, res, safety):
+def layout_figure(cell, res, safety, reach=None):
     """The top view of the cell with the safety results (render.safety.layout_figure)."""
     from .safety import layout_figure as fig
 
-    return fig(cell, res, safety)
+    return fig(cell, res, safety, reach)
 
 
 def clearance_figure(safety, title: str = ""):
