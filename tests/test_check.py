@@ -198,6 +198,9 @@ def test_reports_of_a_folder_mirror_its_cells(run, tmp_path):
         assert cell.name in text
     assert "post" in "".join(p.extract_text() for p in PdfReader(str(out / "sub" / "two.pdf")).pages)
     assert run("check", d, "--report", tmp_path / "all.pdf").exit_code == 2  # several cells: a folder
+    (tmp_path / "plain").write_text("a file, not a folder")
+    r = run("check", one, "--report", tmp_path / "plain" / "one.pdf")  # refused before the check runs
+    assert r.exit_code == 2 and "--report: cannot make the folder" in r.output and "internal" not in r.output
 
 
 def test_config_file_and_ignore_comments(run, tmp_path):

@@ -8,7 +8,7 @@ import re
 
 import click
 
-from ..errors import EXIT_INPUT, EXIT_OK, EXIT_PROBLEMS, UsageError
+from ..errors import EXIT_INPUT, EXIT_OK, EXIT_PROBLEMS, OutputError, UsageError
 from . import cli
 from .common import command, progress
 
@@ -222,6 +222,13 @@ def check(paths, fmt, only, skip, jobs, strict, report_file, date):
         click.echo("cellplan: no cell files found (*.yaml) in " + ", ".join(paths), err=True)
         return EXIT_INPUT
     reports = report_paths(files, paths, report_file) if report_file else [None] * len(files)
+    for folder in sorted({os.path.dirname(os.path.abspath(r)) for r in reports if r}):
+        try:  # before an hour of checking: where the reports go must be a folder we can write
+            os.makedirs(folder, exist_ok=True)
+        except OSError as exc:
+            raise OutputError(f"--report: cannot make the folder {folder} ({exc.strerror or exc})") from None
+        if not os.access(folder, os.W_OK):
+            raise OutputError(f"--report: the folder {folder} is not writable")
     jobs = jobs or os.cpu_count() or 1
     work = [(f, only_s, skip_s, r, date) for f, r in zip(files, reports)]
     if jobs > 1 and len(files) > 1:
