@@ -280,3 +280,24 @@ def test_plan_reach_circles_of_the_top_view():
     assert plan_reach(gantry) == {}
     left = plan_reach(load_cell(CELLS / "dual_arm_conveyor.yaml").cell)["left"]
     assert left[:2] == pytest.approx((-0.6, 0.5)) and 1.45 <= left[2] <= 1.30 + 0.15 + 0.2
+
+
+def test_requirement_clearance_per_class_and_never_an_unproven_pass(run, tmp_path):
+    """The post is 5 mm from the swinging sphere at q = 0 (1035 - 20 - 1000 - 10): an environment pair."""
+    f = write(tmp_path, "c.yaml", arm_cell(FAR + "\n" + POST, -30, 30,
+                                           extra="requirements: {clearance: {robot: 50, self: 10}}"))
+    assert codes(run, f) == (0, [])  # no robot-robot or self pair here; the environment is not gated
+    f.write_text(arm_cell(FAR + "\n" + POST, -30, 30, extra="requirements: {clearance: {environment: 10}}"))
+    rc, found = codes(run, f)
+    assert rc == 1 and ("CP404", "error", line_of(f, "name: post")) in found
+    j = json.loads(run("check", f, "--format", "json").stdout)["files"][0]["findings"]
+    assert "(environment) asks 10 mm" in next(x["message"] for x in j if x["code"] == "CP404")
+    # the minimum is 5 mm; the proof's lower bound lies a little below it (its tolerance): asking for 4.999 mm is
+    # sampled as kept but not proven — a finding, never a pass
+    f.write_text(arm_cell(FAR + "\n" + POST, -30, 30, extra="requirements: {clearance: {environment: 4.999}}"))
+    rc, found = codes(run, f)
+    msg = next(x["message"] for x in json.loads(run("check", f, "--format", "json").stdout)["files"][0]["findings"]
+               if x["code"] == "CP404")
+    assert rc == 1 and "proven only" in msg
+    f.write_text(arm_cell(FAR + "\n" + POST, -30, 30, extra="requirements: {clearance: {environment: 4.5}}"))
+    assert codes(run, f) == (0, [])

@@ -53,8 +53,11 @@ def check_cell(path: str | os.PathLike, only=None, skip=(), keep: dict | None = 
     def rsev(name):
         return W if req.severity.get(name) == "warning" else E
 
-    def req_loc(name):
-        return doc.locate_key(("requirements", name)) if doc else (None, None)
+    def req_loc(*names):
+        if not doc:
+            return (None, None)
+        loc = doc.locate_key(("requirements", *names))
+        return loc if loc != (None, None) or len(names) == 1 else doc.locate_key(("requirements", names[0]))
 
     try:
         if "reach" in want:
@@ -151,12 +154,21 @@ def _simulate(cell, add, at, req, rsev, req_loc, locate, series=0, progress=None
     if req.takt is not None and res.cycle_time is not None and res.cycle_time > req.takt + 1e-9:
         add(rsev("takt"), "CP403", f"cycle time {res.cycle_time:.3f} s is over `requirements.takt` {req.takt:.3f} s "
             f"(bottleneck: {res.bottleneck})", req_loc("takt"))
-    if req.clearance is not None:
-        for c in rep.collision.clearance:
-            if c.min_distance < req.clearance:
-                add(rsev("clearance"), "CP404", f"{c.a} and {c.b} come within {c.min_distance * 1e3:.1f} mm (at "
-                    f"{c.time:.3f} s); `requirements.clearance` asks {req.clearance * 1e3:.0f} mm",
-                    at("obstacles", c.b) if at("obstacles", c.b) != (None, None) else req_loc("clearance"))
+    for c in rep.collision.clearance:
+        cls = clearance_class(cell, c.a, c.b)
+        asked = clearance_asked(req, cls)
+        if asked is None or c.lower_bound >= asked:
+            continue  # proven
+        what = "`requirements.clearance`" + ("" if isinstance(req.clearance, float) else f" ({cls})")
+        if c.min_distance < asked:
+            msg = (f"{c.a} and {c.b} come within {c.min_distance * 1e3:.1f} mm (at {c.time:.3f} s); {what} asks "
+                   f"{asked * 1e3:.0f} mm")
+        else:  # the tolerance of the minimum straddles the requirement: not shown, so not a pass
+            msg = (f"{c.a} and {c.b}: proven only ≥ {c.lower_bound * 1e3:.2f} mm apart (closest sample "
+                   f"{c.min_distance * 1e3:.2f} mm); {what} asks {asked * 1e3:.0f} mm")
+        loc = at("obstacles", c.b)
+        add(rsev("clearance"), "CP404", msg, loc if loc != (None, None) else
+            req_loc("clearance", *([] if isinstance(req.clearance, float) else [cls])))
     if req.safety_margin is not None:
         for d in rep.distances:
             if d.actual is not None and d.actual < d.required + req.safety_margin:
@@ -168,15 +180,38 @@ def _simulate(cell, add, at, req, rsev, req_loc, locate, series=0, progress=None
     return res, rep
 
 
+def clearance_class(cell, a: str, b: str) -> str:
+    """The class of a checked pair for `requirements.clearance`: self (one robot's bodies), robot (two robots'),
+    environment (a robot's body against a fixed one)."""
+    robots = {r.name for r in cell.robots}
+    owner = [n.split("/", 1)[0] if "/" in n and n.split("/", 1)[0] in robots else None for n in (a, b)]
+    if owner[0] and owner[1]:
+        return "self" if owner[0] == owner[1] else "robot"
+    return "environment"
+
+
+def clearance_asked(req, cls: str) -> float | None:
+    """The clearance (m) ``requirements.clearance`` asks of pairs of class ``cls``; None: not gated."""
+    c = req.clearance
+    if c is None or isinstance(c, float):
+        return c
+    return getattr(c, cls)
+
+
 def _requirement_rows(cell, keep):
     """(requirement, asked, got, passed) for the cell report."""
     req, res, rep = cell.requirements, keep["sim"], keep["safety"]
     rows = keep["requirements"]
     if req.takt is not None and res.cycle_time is not None:
         rows.append(("takt", f"≤ {req.takt:.3f} s", f"{res.cycle_time:.3f} s", res.cycle_time <= req.takt + 1e-9))
-    if req.clearance is not None and rep.collision.clearance:
-        m = min(c.min_distance for c in rep.collision.clearance)
-        rows.append(("clearance", f"≥ {req.clearance * 1e3:.0f} mm", f"{m * 1e3:.1f} mm", m >= req.clearance))
+    for cls in ("environment", "robot", "self"):
+        asked = clearance_asked(req, cls)
+        got = [c for c in rep.collision.clearance if clearance_class(cell, c.a, c.b) == cls]
+        if asked is None or not got:
+            continue
+        m, lb = min(c.min_distance for c in got), min(c.lower_bound for c in got)
+        rows.append((f"clearance ({cls})", f"≥ {asked * 1e3:.0f} mm", f"{m * 1e3:.1f} mm (proven ≥ {lb * 1e3:.1f})",
+                     lb >= asked))
     if req.safety_margin is not None:
         for d in rep.distances:
             if d.actual is not None:

@@ -30,6 +30,8 @@ def _type_name(tp) -> str:
             if isinstance(meta, Dim):
                 return f"{meta.dimension.replace('_', ' ')} ({U.BASE_DEFAULTS[meta.dimension]})"
         base = args[0]
+        if any(type(m).__name__ == "Discriminator" for m in args[1:]):  # a tagged union: its members
+            return _type_name(base)
         if base == tuple[float, float, float]:
             return "direction (x, -z, [x, y, z])"
         if base is str:

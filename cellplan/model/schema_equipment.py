@@ -1,8 +1,8 @@
 """Cell equipment in the file format: feeders (pallets, rotating tables, bowls, magazines) and conveyors."""
 
-from typing import Literal
+from typing import Annotated, Literal, Union
 
-from pydantic import Field, model_validator
+from pydantic import Discriminator, Field, Tag, model_validator
 
 from .schema_base import Model, Name, Pose, Shape, Vec2, Vec3
 from .types import Angle, FilePath, Length, Rate, Ratio, Speed, Time
@@ -159,12 +159,24 @@ class Control(Model):
 # requirements (`cellplan check`)
 
 
+class Clearances(Model):
+    """`requirements.clearance` per class of pair (a class not given is not gated)."""
+
+    environment: Length | None = Field(None, ge=0, description="a robot's link, gripper or held part against "
+                                       "the fixed bodies: obstacles, fences, conveyors, feeders")
+    robot: Length | None = Field(None, ge=0, description="bodies of two different robots")
+    self: Length | None = Field(None, ge=0, description="two bodies of one robot (links, gripper, held part)")
+
+
 class Requirements(Model):
     """What `cellplan check` gates a cell on, beyond its findings (docs/ci.md)."""
 
     takt: Time | None = Field(None, gt=0, description="the simulated cycle time must be at most this")
-    clearance: Length | None = Field(None, ge=0, description="every checked pair of bodies at least this far apart "
-                                     "over the cycle")
+    clearance: Annotated[Union[Annotated[Annotated[Length, Field(ge=0)], Tag("length")],
+                               Annotated[Clearances, Tag("classes")]],
+                         Discriminator(lambda v: "classes" if isinstance(v, (dict, Clearances)) else "length")] | None = Field(
+        None, description="every checked pair of bodies proven at least this far apart over the cycle: one length "
+        "for every pair, or per class {environment, robot, self}")
     joint_margin: Angle | None = Field(None, ge=0, description="every task pose at least this far from a joint limit")
     manipulability: float | None = Field(None, ge=0, description="every task pose at least this manipulability")
     boundary_margin: Length | None = Field(None, ge=0, description="every task pose at least this far inside the "
