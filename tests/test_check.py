@@ -141,6 +141,14 @@ def test_folder_with_one_bad_cell_and_ignore_file_and_formats(run, tmp_path):
     assert f"::error file={bad},line={line_of(bad, 'name: post')}" in gh
     junit = ET.fromstring(run("check", d, "--format", "junit").stdout)
     assert junit.get("tests") == "2" and junit.get("failures") == "1"
+    from junitparser import Failure, JUnitXml  # an independent reader of the format (what CI dashboards parse)
+
+    suites = list(JUnitXml.fromstring(run("check", d, "--format", "junit").stdout.encode()))
+    cases = {c.name: c for s in suites for c in s}
+    assert suites[0].name == "cellplan check" and suites[0].tests == 2 and suites[0].failures == 1
+    assert set(cases) == {str(bad), str(d / "good.yaml")} and cases[str(d / "good.yaml")].is_passed
+    (fail,) = cases[str(bad)].result
+    assert isinstance(fail, Failure) and f"{bad}:{line_of(bad, 'name: post')}:" in fail.text and "CP310" in fail.text
     sarif = json.loads(run("check", d, "--format", "sarif").stdout)
     assert sarif["version"] == "2.1.0"
     res = [x for x in sarif["runs"][0]["results"] if x["level"] != "note"]

@@ -265,6 +265,8 @@ def _emit(results, fmt, strict):
         click.echo(R.as_text(results, strict, use_colour()))
     elif fmt == "sarif":
         click.echo(R.as_sarif(results, strict, "cellplan", __version__))
+    elif fmt == "junit":
+        click.echo(R.as_junit(results, strict, "check"))
     else:
         click.echo(R.FORMATS[fmt](results, strict))
 

@@ -55,18 +55,19 @@ def as_json(results, strict: bool) -> str:
     return json.dumps({"files": files}, indent=2)
 
 
-def as_junit(results, strict: bool) -> str:
+def as_junit(results, strict: bool, command: str = "validate") -> str:
+    """JUnit XML: one test case per file (``cellplan COMMAND``), a failure holding its problems."""
     failures = sum(not file_ok(f, strict) for _, f in results)
     out = ['<?xml version="1.0" encoding="UTF-8"?>',
-           f'<testsuites name="cellplan validate" tests="{len(results)}" failures="{failures}">',
-           f'  <testsuite name="cellplan validate" tests="{len(results)}" failures="{failures}" errors="0">']
+           f'<testsuites name="cellplan {command}" tests="{len(results)}" failures="{failures}">',
+           f'  <testsuite name="cellplan {command}" tests="{len(results)}" failures="{failures}" errors="0">']
     for path, findings in results:
-        out.append(f'    <testcase classname="cellplan.validate" name={quoteattr(path)}>')
+        out.append(f'    <testcase classname="cellplan.{command}" name={quoteattr(path)}>')
         if not file_ok(findings, strict):
             bad = [f for f in findings if f.severity is Severity.ERROR or (strict and f.severity is Severity.WARNING)]
             msg = f"{len(bad)} problem(s)"
             body = "\n".join(f.text() for f in bad)
-            out.append(f"      <failure message={quoteattr(msg)} type=\"validation\">{escape(body)}</failure>")
+            out.append(f"      <failure message={quoteattr(msg)} type=\"{command}\">{escape(body)}</failure>")
         others = [f.text() for f in findings if file_ok([f], strict)]
         if others:
             out.append(f"      <system-out>{escape(chr(10).join(others))}</system-out>")
