@@ -309,3 +309,25 @@ def test_requirement_clearance_per_class_and_never_an_unproven_pass(run, tmp_pat
     assert rc == 1 and "proven only" in msg
     f.write_text(arm_cell(FAR + "\n" + POST, -30, 30, extra="requirements: {clearance: {environment: 4.5}}"))
     assert codes(run, f) == (0, [])
+
+
+def test_github_annotations_escape_as_the_runner_reads_them():
+    """GitHub's workflow command `::LEVEL k=v,k=v::MESSAGE` (docs.github.com, workflow commands): in the message
+    % CR LF are %25 %0D %0A, in property values also : and , (%3A %2C). Decoded here by those rules."""
+    from cellplan.errors import Finding, Severity
+    from cellplan.render.findings import as_github
+
+    def unescape(s, prop=False):
+        if prop:
+            s = s.replace("%3A", ":").replace("%2C", ",")
+        return s.replace("%0D", "\r").replace("%0A", "\n").replace("%25", "%")
+
+    path, msg = "cells/a,b:c%1.yaml", "first line\nsecond, 100%: done"
+    line = as_github([(path, [Finding(Severity.WARNING, "CP411", msg, path, 7, 3, hint="do: this")])], False)
+    assert "\n" not in line
+    head, _, body = line[2:].partition("::")
+    level, _, props = head.partition(" ")
+    fields = dict(kv.split("=", 1) for kv in props.split(","))
+    assert level == "warning" and unescape(fields["file"], True) == path
+    assert fields["line"] == "7" and fields["col"] == "3" and fields["title"] == "CP411"
+    assert unescape(body) == msg + "; do: this"
