@@ -57,3 +57,14 @@ def load(path: str):
     if faces > MAX_TRIANGLES:
         raise ValueError(f"{faces:,} triangles is over the {MAX_TRIANGLES:,} limit")
     return mesh
+
+
+def sha256(path: str) -> str:
+    """The SHA-256 of the mesh file at ``path`` (the key of what is derived from it); ValueError as :func:`load`."""
+    import hashlib
+
+    problem = precheck(path)
+    if problem:
+        raise ValueError(problem)
+    with open(path, "rb") as fh:
+        return hashlib.sha256(fh.read()).hexdigest()

@@ -87,16 +87,10 @@ def _hull(path: str, scale: float) -> list:
     """The covering convex pieces ([C3]) of the mesh file at ``path``, scaled: [(vertices (N, 3), triangles)]."""
     key = (path, scale)
     if key not in _HULLS:
-        import hashlib
-
         from ..model import meshes
         from . import convex
 
-        problem = meshes.precheck(path)
-        if problem:
-            raise ValueError(problem)
-        with open(path, "rb") as fh:
-            digest = hashlib.sha256(fh.read()).hexdigest()
+        digest = meshes.sha256(path)
 
         def build():
             return convex.covering_pieces(meshes.load(path))

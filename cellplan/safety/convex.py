@@ -98,7 +98,7 @@ def to_bytes(pieces) -> bytes:
     return buf.getvalue()
 
 
-def from_bytes(data: bytes, bound: float = 1e3) -> list[tuple[np.ndarray, np.ndarray]]:
+def from_bytes(data: bytes, bound: float = 1e6) -> list[tuple[np.ndarray, np.ndarray]]:
     """Pieces back from :func:`to_bytes`; ValueError unless every array has its shape, finite vertices within
     ``bound`` and triangles that index them."""
     import io
