@@ -385,3 +385,18 @@ def test_a_target_off_the_branch_takes_another_one():
     q = nearest_solution(ch, T, q_ref)
     assert q is not None and np.allclose(K.fk(ch, q), T, atol=1e-9)
     assert branch_of(ch, q_ref) and branch_of(ch, q) != branch_of(ch, q_ref)
+
+
+def test_steady_cycle_leaves_out_the_drain_of_the_last_units():
+    """Finish intervals 4 s apart after a start-up, the last unit 1 s early (nothing follows it): 4 s, steady;
+    a 4/3 s alternation with the same drain: 3.5 s; no rhythm at all: the mean of the second half, not steady."""
+    from cellplan.sim.simulate import steady_cycle
+
+    def ends(gaps):
+        return list(np.cumsum([10.0] + gaps))
+
+    assert steady_cycle(ends([5, 4, 4, 4, 4, 4, 4, 4, 4, 3])) == (pytest.approx(4.0), True)
+    assert steady_cycle(ends([4, 3] * 6 + [2.5])) == (pytest.approx(3.5), True)
+    assert steady_cycle(ends([4, 4, 4, 4, 4, 4, 4, 4])) == (pytest.approx(4.0), True)  # no drain: as before
+    t, steady = steady_cycle(ends([1, 7, 2, 9, 3, 3.5, 8, 1.5, 6, 2]))
+    assert not steady and t == pytest.approx(np.mean([3.5, 8, 1.5, 6, 2]))

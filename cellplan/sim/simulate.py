@@ -78,23 +78,28 @@ class SimResult:
         return self.cycle_time <= self.takt + 1e-9
 
 
-def steady_cycle(ends: list[float], max_period: int = 12) -> tuple[float | None, bool]:
+def steady_cycle(ends: list[float], max_period: int = 12, max_drain: int = 3) -> tuple[float | None, bool]:
     """(cycle time, steady?) from the finish times of consecutive units.
 
     The intervals between finished units become periodic once the cell runs in steady
     state: the smallest period p such that every interval of the second half of the run
     equals the one p units later (at least two full periods seen) gives the cycle time as
     the mean interval over the last period; without one, the mean of the second half.
+    The last units may finish sooner than the steady rhythm (nothing follows them to wait
+    for: the line drains), so up to ``max_drain`` final intervals may be left out, the
+    fewest that make the rest periodic.
     """
     d = np.diff(np.asarray(ends, dtype=float))
     if len(d) == 0:
         return None, False
     half = len(d) // 2
-    for p in range(1, max_period + 1):
-        if len(d) - half < 2 * p:
-            break
-        if np.allclose(d[half:len(d) - p], d[half + p:], atol=1e-6):
-            return float(np.mean(d[-p:])), True
+    for drain in range(0, max_drain + 1):
+        dd = d[:len(d) - drain]
+        for p in range(1, max_period + 1):
+            if len(dd) - half < 2 * p:
+                break
+            if np.allclose(dd[half:len(dd) - p], dd[half + p:], atol=1e-6):
+                return float(np.mean(dd[-p:])), True
     return float(np.mean(d[half:])), False
 
 
