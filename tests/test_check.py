@@ -331,3 +331,16 @@ def test_github_annotations_escape_as_the_runner_reads_them():
     assert level == "warning" and unescape(fields["file"], True) == path
     assert fields["line"] == "7" and fields["col"] == "3" and fields["title"] == "CP411"
     assert unescape(body) == msg + "; do: this"
+
+
+def test_report_headings_stay_with_their_figures(run, tmp_path):
+    """No stranded heading: the page that says "Plan view" (and "Cycle") holds its figure (the SCARA cell's plan
+    view does not fit under the title block and moves to page 2 with its heading and caption)."""
+    from pypdf import PdfReader
+
+    out = tmp_path / "scara.pdf"
+    assert run("check", CELLS / "scara_flashlight.yaml", "--report", out).exit_code == 0
+    pages = PdfReader(str(out)).pages
+    for heading in ("Plan view", "Cycle"):
+        (page,) = [p for p in pages if heading + "\n" in p.extract_text() or p.extract_text().startswith(heading)]
+        assert len(page.images) >= 1, heading

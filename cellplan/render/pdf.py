@@ -45,8 +45,12 @@ class Report:
         self.h1, self.h2, self.body = st["Heading1"], st["Heading2"], st["BodyText"]
         self.small = st["BodyText"].clone("small", fontSize=8, leading=10)
 
-    def para(self, text, style=None):
-        self.story.append(self.rl["Paragraph"](text, style or self.body))
+    def para(self, text, style=None, keep_with_next: bool = False):
+        """A paragraph; ``keep_with_next``: on the page of what follows (a figure's caption)."""
+        style = style or self.body
+        if keep_with_next:
+            style = style.clone(f"{style.name}-keep", keepWithNext=1)
+        self.story.append(self.rl["Paragraph"](text, style))
 
     def heading(self, text, level=1):
         style = (self.h1 if level == 1 else self.h2).clone(f"keep{level}", keepWithNext=1)

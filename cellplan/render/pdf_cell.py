@@ -40,7 +40,7 @@ def cell_report_pdf(path_name: str, sha256: str, version: str, date: str | None,
         rep.heading("Plan view", 2)
         rep.para("Top view of the cell: zones, fences, light curtains with their ISO 13855 distance (dashed), the "
                  "robots' bases with their reach (dotted: the farthest the TCP gets from the first axis), the TCP "
-                 "paths of the simulated cycle; x marks contacts.")
+                 "paths of the simulated cycle; x marks contacts.", keep_with_next=True)
         rep.figure(layout_figure(cell, sim, safety, kept.get("plan_reach")), 150)
     if kept.get("reach"):
         rep.page_break()
@@ -63,7 +63,7 @@ def cell_report_pdf(path_name: str, sha256: str, version: str, date: str | None,
         ct = f"{sim.cycle_time:.3f} s" if sim.cycle_time is not None else "no unit finished"
         rep.para(f"Cycle time {ct} ({'steady state' if sim.steady else 'not yet steady'}), {sim.units} units "
                  f"simulated" + (f"; takt {sim.takt:.3f} s: {'met' if sim.takt_met else 'MISSED'}" if sim.takt else "")
-                 + (f"; bottleneck {escape(sim.bottleneck)}" if sim.bottleneck else "") + ".")
+                 + (f"; bottleneck {escape(sim.bottleneck)}" if sim.bottleneck else "") + ".", keep_with_next=True)
         rep.figure(gantt_figure(sim, name), 170)
         if safety.scenarios:
             rep.table([["presence scenario", "cycle time", "lost per stop"]] +
