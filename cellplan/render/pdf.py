@@ -191,7 +191,7 @@ def iso9946_pdf(ch, date: str | None, template: dict | None) -> bytes:
              "translational joints at mid-stroke, "
              "base frame (x, y, z at the base) and mechanical interface frame at the flange; each joint is marked "
              "with its type (R rotational, T translational) and number: the robot has "
-             f"{info.get('dof')} degrees of freedom.")
+             f"{info.get('dof')} degrees of freedom.", keep_with_next=True)
     rep.figure(figures["structure"], 100)
     rep.heading("Workspace", 2)
     rep.para(escape(info.get("workspace_text", "")))

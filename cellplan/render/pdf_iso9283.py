@@ -93,7 +93,8 @@ def iso9283_pdf(results: list, info: dict, commands: dict | None, plan: dict | N
     if plan is not None:
         rep.heading("Test cube and poses", 2)
         rep.para(f"Cube centre {fmt_vector(plan['centre_mm'])} mm, edge {plan['edge_mm']:.1f} mm, measuring plane "
-                 f"C1-C2-C7-C8; P2-P5 at 10 % of the plane's diagonal from its corners.")
+                 f"C1-C2-C7-C8; P2-P5 at 10 % of the plane's diagonal from its corners.",
+                 keep_with_next=corners_mm is not None)
         if corners_mm is not None:
             rep.figure(F.cube_figure(plan, corners_mm), 170)
     for label, res in results:
