@@ -88,25 +88,14 @@ def _fitted(robot: str, home: str) -> dict:
     from .. import transforms as tf
     from ..kinematics.robot import robot_kinematics
     from ..model import parse_cell
+    from ..reach.verdicts import starter_poses
 
     cell = parse_cell(CELL.format(robot=robot, home=home, **DEFAULT)).cell
-    kin = robot_kinematics(cell.robots[0], cell)
-    ch = kin.chain
-    lo = np.where(np.isfinite(ch.lower), ch.lower, -np.pi)
-    hi = np.where(np.isfinite(ch.upper), ch.upper, np.pi)
-    out = {}
-    for name, f in (("pick", 0.35), ("drop", 0.65)):
-        q = lo + f * (hi - lo)
-        q = np.where(ch.revolute, np.radians(np.round(np.degrees(q))), np.round(q * 1e3) / 1e3)  # whole ° and mm
-        H = kin.tcp(q, "world")
-        H = H[0] if H.ndim == 3 else H
-        out[name] = (H[:3, 3] * 1e3, np.degrees(tf.matrix_to_rpy(H[:3, :3])))
-    grid = np.random.default_rng(0).uniform(lo, hi, (2000, len(lo)))
-    P = kin.tcp(grid, "world")[:, :3, 3] * 1e3
-    (x0, y0), (x1, y1) = P[:, :2].min(axis=0) - 500, P[:, :2].max(axis=0) + 500
-    pick, drop = out["pick"], out["drop"]
-    return {"fixture": _fmt(pick[0] - [0, 0, 50]),  # the fixture frame is the world's, its pick 50 mm up
-            "pick_rpy": _fmt(pick[1]), "drop": _fmt(drop[0]), "drop_rpy": _fmt(drop[1]),
+    (pick, drop), box = starter_poses(robot_kinematics(cell.robots[0], cell))
+    (x0, y0), (x1, y1) = box[0] * 1e3 - 500, box[1] * 1e3 + 500
+    rpy = [np.degrees(tf.matrix_to_rpy(H[:3, :3])) for H in (pick, drop)]
+    return {"fixture": _fmt(pick[:3, 3] * 1e3 - [0, 0, 50]),  # the fixture frame is the world's, its pick 50 mm up
+            "pick_rpy": _fmt(rpy[0]), "drop": _fmt(drop[:3, 3] * 1e3), "drop_rpy": _fmt(rpy[1]),
             "fence": "[" + ", ".join(_fmt(p) for p in ((x0, y0), (x1, y0), (x1, y1), (x0, y1), (x0, y0))) + "]"}
 
 

@@ -523,3 +523,20 @@ def plan_reach(cell) -> dict:
         c = R @ S.point[0] + t
         out[r.name] = (float(c[0]), float(c[1]), rr.axial_ranges[0][1])
     return out
+
+
+def starter_poses(kin, fractions=(0.35, 0.65), samples: int = 2000) -> tuple[list, np.ndarray]:
+    """Where a robot surely reaches, for a starter cell: the world TCP poses (4, 4) at ``fractions`` of every
+    joint's range (rounded to whole degrees and millimetres, so a structure with fewer than six axes gets its
+    orientation exactly), and the (2, 2) xy bounding box (m) of the TCP over ``samples`` seeded random joint values."""
+    ch = kin.chain
+    lo = np.where(np.isfinite(ch.lower), ch.lower, -np.pi)
+    hi = np.where(np.isfinite(ch.upper), ch.upper, np.pi)
+    poses = []
+    for f in fractions:
+        q = lo + f * (hi - lo)
+        q = np.where(ch.revolute, np.radians(np.round(np.degrees(q))), np.round(q * 1e3) / 1e3)
+        H = kin.tcp(q, "world")
+        poses.append(H[0] if H.ndim == 3 else H)
+    P = kin.tcp(np.random.default_rng(0).uniform(lo, hi, (samples, len(lo))), "world")[:, :3, 3]
+    return poses, np.array([P[:, :2].min(axis=0), P[:, :2].max(axis=0)])
