@@ -121,3 +121,40 @@ def test_parquet_table(run, study, tmp_path):
     assert run("sweep", study, "--jobs", "1", "-o", out).exit_code == 0
     t = pq.read_table(out)
     assert t.num_rows == 21 and "reachable" in t.column_names
+
+
+def test_clearance_and_collision_free_from_the_certified_check(run, tmp_path):
+    """The one-joint arm of the collision tests (a 10 mm sphere swinging through x = 1000 mm) and a 20 mm post moved
+    along x: at 1015 mm it overlaps the sphere (touch), at 1035 and 1055 mm it leaves 5 and 25 mm (by hand:
+    x - 20 - 1000 - 10). min_clearance is the proven lower bound (within the proof's tolerance below the true
+    minimum); the collision_free constraint keeps only the free variants; the best clearance is at 1055 mm."""
+    from .test_collision import arm_cell
+
+    post = "  - {name: post, kind: cylinder, radius: 20, length: 500, pose: {xyz: [1035, 0, 0]}}"
+    (tmp_path / "arm.yaml").write_text(arm_cell(post, -30, 30))
+    (tmp_path / "s.yaml").write_text("""
+study:
+  cell: arm.yaml
+  vary:
+    obstacles.post.pose.xyz[0]: [1015, 1035, 1055]
+  metrics: [min_clearance]
+  constraints: [collision_free]
+  objectives:
+    - maximize: min_clearance
+""")
+    d = _rows(run, tmp_path / "s.yaml", "--jobs", "1", "--no-cache")
+    rows = {r["obstacles.post.pose.xyz[0]"]: r for r in d["rows"]}
+    assert rows[1015]["min_clearance"] == 0.0 and not rows[1015]["feasible"]
+    assert "touch" in rows[1015]["reason"]
+    for x, want in ((1035, 5.0), (1055, 25.0)):
+        assert rows[x]["feasible"] and want * 0.98 - 0.05 <= rows[x]["min_clearance"] <= want + 1e-6
+    assert [d["rows"][i]["obstacles.post.pose.xyz[0]"] for i in d["best"]] == [1055]
+
+
+def test_a_constraint_that_was_not_measured_is_never_met(run, study, tmp_path):
+    """takt_met on a cell without a takt: every variant infeasible, with the reason (it used to pass)."""
+    s = tmp_path / "takt.yaml"
+    s.write_text(STUDY.replace("constraints: [all_reachable]", "constraints: [all_reachable, takt_met]"))
+    d = _rows(run, s, "--jobs", "1", "--no-cache")
+    assert not any(r["feasible"] for r in d["rows"])
+    assert all("takt" in (r["reason"] or "") for r in d["rows"] if r["robots.g.base.xyz[0]"] == 500)

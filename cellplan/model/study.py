@@ -13,8 +13,18 @@ METRICS = {
     "worst_manipulability": "smallest manipulability over every reached pose",
     "boundary_margin": "smallest distance of a task point inside the workspace boundary (mm)",
     "cycle_time": "steady-state cycle time of the simulated cycle (s)",
+    "min_clearance": "smallest proven distance between two checked bodies over the simulated cycle, certified "
+                     "(mm; 0 when two touch)",
+    "safety_margin": "smallest distance of a light curtain or mat beyond its ISO 13855 minimum over the cycle (mm)",
 }
-CONSTRAINTS = {"all_reachable": "every task pose reachable", "takt_met": "the cycle holds cycle.takt"}
+UNITS = {"worst_joint_margin": "deg", "boundary_margin": "mm", "cycle_time": "s", "min_clearance": "mm",
+         "safety_margin": "mm"}  # of the metrics, for people (text and figures; JSON keeps the bare names)
+CONSTRAINTS = {"all_reachable": "every task pose reachable", "takt_met": "the cycle holds cycle.takt",
+               "collision_free": "no two bodies touch over the simulated cycle (certified check)",
+               "safety_distances": "every light curtain and mat at least its ISO 13855 distance over the cycle"}
+# the metric a constraint is decided on: scored with the variant even when the study does not list it
+CONSTRAINT_METRIC = {"all_reachable": "unreachable", "takt_met": "cycle_time", "collision_free": "min_clearance",
+                     "safety_distances": "safety_margin"}
 
 
 class _M(BaseModel):
@@ -90,5 +100,8 @@ def load_study(path: str) -> tuple[Study, str]:
                              f"(metrics: {', '.join(METRICS)})")
         if name not in study.metrics:
             study = study.model_copy(update={"metrics": study.metrics + (name,)})
+    for c in study.constraints:
+        if CONSTRAINT_METRIC[c] not in study.metrics:
+            study = study.model_copy(update={"metrics": study.metrics + (CONSTRAINT_METRIC[c],)})
     cell = os.path.join(os.path.dirname(os.path.abspath(path)), study.cell)
     return study, cell

@@ -2,7 +2,12 @@
 
 from __future__ import annotations
 
+from ..model.study import UNITS
 from .text import table
+
+
+def _label(metric: str) -> str:
+    return f"{metric} ({UNITS[metric]})" if metric in UNITS else metric
 
 
 def study_text(study, rows, best) -> str:
@@ -13,7 +18,7 @@ def study_text(study, rows, best) -> str:
     show = [rows[i] for i in best[:10]]
     if show:
         lines.append("best" + (" (the Pareto front)" if len(study.objectives) > 1 else "") + ":")
-        lines.append(table(paths + metrics, [[_fmt(r[p]) for p in paths] + [_fmt(r[m]) for m in metrics]
+        lines.append(table(paths + [_label(m) for m in metrics], [[_fmt(r[p]) for p in paths] + [_fmt(r[m]) for m in metrics]
                                               for r in show], "l" * len(paths) + "r" * len(metrics)))
     bad = [r for r in rows if not r["feasible"]]
     if bad:
@@ -51,8 +56,8 @@ def study_figure(study, rows, best):
         front = sorted((rows[i][a], rows[i][b]) for i in best)
         if front:
             ax.plot(*zip(*front), "o-", color="#d62728", label="Pareto front")
-        ax.set_xlabel(a)
-        ax.set_ylabel(b)
+        ax.set_xlabel(_label(a))
+        ax.set_ylabel(_label(b))
         ax.legend(fontsize=8)
     elif len(paths) >= 2:
         def order(vals):
@@ -72,14 +77,16 @@ def study_figure(study, rows, best):
         ax.set_yticks(range(len(ys)), [str(y) for y in ys], fontsize=7)
         ax.set_xlabel(paths[0])
         ax.set_ylabel(paths[1])
-        fig.colorbar(im, ax=ax, label=f"{metric} (blank: infeasible)")
+        fig.colorbar(im, ax=ax, label=f"{_label(metric)} (blank: infeasible)")
     else:
         fig, ax = plt.subplots(figsize=(7, 4.2))
         xs = [r[paths[0]] for r in rows]
         for m in study.metrics:
             ax.plot(range(len(xs)) if not study.vary or not all(isinstance(x, (int, float)) for x in xs) else xs,
-                    [r[m] if r[m] is not None else np.nan for r in rows], "o-", label=m)
+                    [r[m] if r[m] is not None else np.nan for r in rows], "o-", label=_label(m))
         ax.set_xlabel(paths[0])
+        if len(study.metrics) == 1:
+            ax.set_ylabel(_label(study.metrics[0]))
         ax.legend(fontsize=8)
     ax.set_title(f"cellplan sweep: {len(rows)} variants")
     ax.grid(True, lw=0.3)

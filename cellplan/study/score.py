@@ -6,7 +6,7 @@ import hashlib
 import math
 
 
-VERSION = 1  # of the scoring: part of every cached result's key
+VERSION = 2  # of the scoring: part of every cached result's key (2: IK branch kept, clearance and safety metrics)
 
 
 def variant_key(cell_text: str, metrics) -> str:
@@ -73,25 +73,55 @@ def _metrics(cell, metrics) -> dict:
         out["worst_joint_margin"] = min(margins) if margins else None
         out["worst_manipulability"] = min(manips) if manips else None
         out["boundary_margin"] = min(bounds) if bounds else None
-    if "cycle_time" in metrics or "takt_met" in metrics:
+    if {"min_clearance", "safety_margin"} & set(metrics):
+        from ..safety.report import analyse
+
+        res, rep = analyse(cell, units=10)  # the certified collision check and the safety distances
+        col = rep.collision
+        out["collision_free"] = not col.collisions and col.certified
+        out["min_clearance"] = 0.0 if col.collisions else (min(c.lower_bound for c in col.clearance) * 1e3
+                                                            if col.clearance else None)
+        got = [d for d in rep.distances if d.actual is not None]
+        out["safety_ok"] = len(got) == len(rep.distances) and all(d.actual >= d.required for d in got)
+        out["safety_margin"] = min((d.actual - d.required) * 1e3 for d in got) if got else None
+    elif "cycle_time" in metrics or "takt_met" in metrics:
         from ..sim.simulate import simulate
 
         res = simulate(cell, units=10)
+    else:
+        res = None
+    if res is not None:
         out["cycle_time"] = res.cycle_time
         out["takt_met"] = res.takt_met
     return {k: (None if isinstance(v, float) and not math.isfinite(v) else v) for k, v in out.items()
-            if k in metrics or k in ("unreachable", "takt_met")}
+            if k in metrics or k in ("unreachable", "takt_met", "collision_free", "safety_ok")}
 
 
 def feasible(row: dict, constraints) -> tuple[bool, str]:
     """(feasible, why not) of a scored row."""
     if "reason" in row:
         return False, row["reason"]
-    for c in constraints:
-        if c == "all_reachable" and row.get("unreachable", 0):
-            return False, f"{row['unreachable']} task pose(s) unreachable"
-        if c == "takt_met" and row.get("takt_met") is False:
-            return False, "the cycle misses its takt"
+    for c in constraints:  # what was not measured is never feasible
+        if c == "all_reachable":
+            if row.get("unreachable") is None:
+                return False, "reach not measured"
+            if row["unreachable"]:
+                return False, f"{row['unreachable']} task pose(s) unreachable"
+        if c == "takt_met":
+            if row.get("takt_met") is None:
+                return False, "no takt to meet (the cell states no cycle.takt) or no cycle time"
+            if not row["takt_met"]:
+                return False, "the cycle misses its takt"
+        if c == "collision_free":
+            if row.get("collision_free") is None:
+                return False, "collisions not checked"
+            if not row["collision_free"]:
+                return False, "bodies touch over the cycle"
+        if c == "safety_distances":
+            if row.get("safety_ok") is None:
+                return False, "safety distances not checked"
+            if not row["safety_ok"]:
+                return False, "a light curtain or mat is closer than its ISO 13855 distance"
     return True, ""
 
 
