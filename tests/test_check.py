@@ -272,6 +272,9 @@ def test_the_ci_job_of_the_docs_passes_on_the_example_cells_and_fails_on_the_inv
                      "shared_robots/ur5_pallet.yaml": True}
     bad = run("check", CELLS / "invalid", "--format", "github", "--jobs", "2")
     assert bad.exit_code == 1 and bad.stdout.count("::error file=") >= 20
+    sarif = json.loads(run("check", CELLS / "invalid", "--format", "sarif", "--jobs", "2").stdout)
+    sarif_schema().validate(sarif)  # every kind of problem of the invalid cells, against OASIS's schema
+    assert len(sarif["runs"][0]["results"]) >= 20
 
 
 def test_plan_reach_circles_of_the_top_view():
