@@ -280,3 +280,54 @@ def test_motion_bounds_of_a_link_seen_from_another_hold():
         assert moved <= bound + 1e-12
         worst = max(worst, moved / bound if bound else 0.0)
     assert worst > 0.3  # the bounds are not vacuous
+
+
+TWO_LINK_URDF = """<robot name="two">
+  <link name="base"/>
+  <link name="arm">
+    <collision><origin xyz="0.5 0 0"/><geometry><mesh filename="bar.stl" scale="{scale}"/></geometry></collision>
+  </link>
+  <link name="tip"/>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="arm"/><axis xyz="0 0 1"/>
+    <limit lower="-3" upper="3" velocity="1" effort="1"/></joint>
+  <joint name="j2" type="fixed"><parent link="arm"/><child link="tip"/><origin xyz="1 0 0"/></joint>
+</robot>"""
+
+
+@pytest.mark.parametrize("scale, skipped", [("1 1 1", False), ("1 2 1", True)])
+def test_which_geometry_each_body_is_checked_with_and_nothing_skipped_silently(run, tmp_path, scale, skipped):
+    """A URDF link whose mesh can be used is listed as that mesh; one whose mesh has a non-uniform scale (not
+    supported) is a located CP316 warning saying what is checked instead (skeleton capsules), never silence."""
+    import json
+
+    import trimesh
+
+    trimesh.creation.box((0.8, 0.1, 0.1)).export(tmp_path / "bar.stl")
+    (tmp_path / "two.urdf").write_text(TWO_LINK_URDF.format(scale=scale))
+    cell = tmp_path / "cell.yaml"
+    cell.write_text("""robots:
+  - name: r
+    kinematics:
+      urdf: {file: two.urdf, base_link: base, tip_link: tip}
+    max_tcp_speed: 1000 mm/s
+    home: [0]
+    program:
+      - move: {joints: [30]}
+obstacles:
+  - {name: box, kind: box, size: [100, 100, 100], pose: {xyz: [0, 2000, 0]}}
+cycle: {units: 1}
+""")
+    r = run("simulate", cell, "--json")
+    d = json.loads(r.stdout)
+    (geo,) = [g for g in d["geometry"] if g["body"] == "r/arm"]
+    found = [f for f in d["findings"] if f["code"] == "CP316"]
+    if skipped:
+        assert "skeleton" in geo["source"] and d["geometry_skipped"][0]["element"] == "r/arm"
+        assert "non-uniform scale" in found[0]["message"] and "skeleton capsules instead" in found[0]["message"]
+        assert found[0]["severity"] == "warning" and found[0]["line"] == 2
+    else:
+        assert geo["source"] == "URDF collision mesh bar.stl (1 convex piece)"
+        assert d["geometry_skipped"] == [] and found == []
+    assert r.exit_code == 0  # a warning, the cycle is still certified with what is there
+    text = run("simulate", cell).output
+    assert "collision geometry:" in text and "r/arm" in text

@@ -83,6 +83,12 @@ def cell_report_pdf(path_name: str, sha256: str, version: str, date: str | None,
                         f"{c.lower_bound * 1e3:.1f}"] for c in col.clearance[:10]])
         if col.series:
             rep.figure(clearance_figure(safety, name), 170)
+        if col.geometry:
+            from .safety import geometry_rows
+
+            rep.para("The collision geometry of the moving bodies (the certified distances hold for these shapes):",
+                     keep_with_next=True)
+            rep.table([["bodies", "geometry"]] + geometry_rows(col.geometry))
         rows = [["zone / device", "rule", "measured", "limit", "verdict"]]
         for z in safety.zones:
             rows.append([z.zone, z.rule, f"{len(z.entries)} entries, {z.max_speed * 1e3:.0f} mm/s",

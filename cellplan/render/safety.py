@@ -39,7 +39,21 @@ def safety_json(rep) -> dict:
         "separation": [{"zone": z, "robot": r, "max_mm": _mm(s, 1), "time_s": _r(t)} for z, r, s, t, _ in rep.separation],
         "pairs_checked": col.pairs,
         "distance_evaluations": col.evaluations,
+        "geometry": [{"body": b, "source": src} for b, src in col.geometry],
+        "geometry_skipped": [{"element": e, "reason": why} for e, why in col.skipped],
     }
+
+
+def geometry_rows(geometry) -> list[list[str]]:
+    """[bodies, geometry] rows: consecutive bodies of one robot with the same geometry on one row."""
+    rows: list = []
+    for body, src in geometry:
+        owner, _, name = body.rpartition("/")
+        if rows and rows[-1][0] == owner and rows[-1][2] == src:
+            rows[-1][1].append(name)
+        else:
+            rows.append([owner, [name], src])
+    return [[f"{o}/{', '.join(n)}" if o else ", ".join(n), src] for o, n, src in rows]
 
 
 def safety_text(rep) -> list[str]:
@@ -64,6 +78,9 @@ def safety_text(rep) -> list[str]:
         lines.append(table(["body", "and", "min mm", "at s", "proven ≥ mm"],
                            [[c.a, c.b, f"{c.min_distance * 1e3:.1f}", "" if c.time is None else f"{c.time:.3f}",
                              f"{c.lower_bound * 1e3:.1f}"] for c in col.clearance[:8]], "llrrr"))
+    if col.geometry:
+        lines.append("collision geometry:")
+        lines.append(table(["bodies", "geometry"], geometry_rows(col.geometry), "ll"))
     if col.allowed:
         lines.append(f"allowed contacts: {len(col.allowed)} pair(s) (" + "; ".join(
             sorted({why for _, _, why in col.allowed})) + ")")

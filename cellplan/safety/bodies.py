@@ -76,6 +76,7 @@ class Body:
     link: int | None = None  # robot bodies: the link frame index
     owner: str | None = None  # robot bodies: the robot; environment: the element name
     skeleton: bool = False  # capsules along the kinematic skeleton (no URDF mesh, no `links` shapes)
+    source: str = ""  # which geometry this is, for people (docs/collision.md: never skipped silently)
 
     radius: float = 0.0  # ρ: a sphere about the body frame's origin holds every piece
 
@@ -108,8 +109,9 @@ def convex_piece(verts, faces, local) -> Piece:
     return Piece(fcl.Convex(verts, len(faces), flat), local, float(np.linalg.norm(verts, axis=1).max()))
 
 
-def shape_pieces(shape: S.Shape, H) -> list[Piece]:
-    """The convex pieces of a cell shape placed by ``H`` (4, 4) in its owner's frame; none when a mesh cannot load."""
+def shape_pieces(shape: S.Shape, H, skipped: list | None = None, label: str = "") -> list[Piece]:
+    """The convex pieces of a cell shape placed by ``H`` (4, 4) in its owner's frame; none when a mesh cannot load
+    (then ``(label, why)`` goes to ``skipped``)."""
     import fcl
 
     local = H @ F.pose_matrix(shape.pose)
@@ -125,8 +127,15 @@ def shape_pieces(shape: S.Shape, H) -> list[Piece]:
     try:
         return [convex_piece(v, f, local)
                 for v, f in _hull(shape.file, shape.scale * (1e-3 if shape.mesh_units == "mm" else 1.0))]
-    except (ValueError, OSError):
+    except (ValueError, OSError) as exc:
+        if skipped is not None:
+            skipped.append((label, f"mesh {shape.file}: {exc}; that shape is not checked"))
         return []
+
+
+def _describe(shapes, pieces) -> str:
+    kinds = ", ".join(sorted({s.kind for s in shapes}))
+    return f"{kinds} ({len(pieces)} convex piece{'s' if len(pieces) != 1 else ''})"
 
 
 def capsule_between(a, b, radius: float, H=None) -> Piece | None:
@@ -158,6 +167,8 @@ class RobotBodies:
     rho: np.ndarray  # (n + 1,)
     tool_local: np.ndarray  # TCP in the last link frame (4, 4)
     adjacent: set = field(default_factory=set)  # pairs of body indices never checked against each other
+    skipped: list = field(default_factory=list)  # (body, why): geometry that could not be used
+    unmodelled: list = field(default_factory=list)  # (body, what): parts of the robot without geometry
 
     def frames(self, q) -> np.ndarray:
         """World link frames (N, n + 1, 4, 4) for joint values ``q`` (N, dof)."""
@@ -170,7 +181,8 @@ class RobotBodies:
         ps = shape_pieces(shape, self.tool_local)
         if not ps:
             return None
-        return Body(f"{self.name}/part {label}", "part", ps, len(self.kin.chain.types), self.name)
+        return Body(f"{self.name}/part {label}", "part", ps, len(self.kin.chain.types), self.name,
+                    source="the part's `shape`: " + _describe([shape], ps))
 
     def coefficients(self, body: Body, after: int = 0) -> np.ndarray:
         """[C1] (n,) coefficients of ``body``'s motion bound L = c @ V over the moving joints' variations V;
@@ -212,7 +224,12 @@ def robot_bodies(cell: S.Cell, robot: S.Robot) -> RobotBodies:
         if k is not None and 0 <= k <= n and lg.shapes:
             given[k] = lg.shapes
     urdf_done = False
+    source: dict = {}
+    skipped: list = []
+    urdf_skipped: list = []
     if robot.kinematics is not None and robot.kinematics.urdf is not None and not given:
+        import os
+
         from ..model import urdf as U
 
         u = robot.kinematics.urdf
@@ -223,12 +240,20 @@ def robot_bodies(cell: S.Cell, robot: S.Robot) -> RobotBodies:
             k, off = offsets[g.link]
             local = off @ g.origin
             names[k] = g.link
-            pieces = _urdf_pieces(g, local)
+            pieces, why = _urdf_pieces(g, local)
+            if why:
+                urdf_skipped.append((f"{robot.name}/{g.link}", why))
             per_link[k] += pieces
+            if pieces:
+                what = f"mesh {os.path.basename(g.file)}" if g.kind == "mesh" else g.kind
+                source.setdefault(k, []).append(f"{what} ({len(pieces)} convex piece{'s' if len(pieces) > 1 else ''})")
             urdf_done = urdf_done or bool(pieces)
+    then = "that geometry is not checked" if urdf_done else "the links are checked as skeleton capsules instead"
+    skipped += [(what, f"{why}; {then}") for what, why in urdf_skipped]
     for k in range(n + 1):
         if k in given:
-            per_link[k] = [p for s in given[k] for p in shape_pieces(s, np.eye(4))]
+            per_link[k] = [p for s in given[k] for p in shape_pieces(s, np.eye(4), skipped, f"{robot.name}/link{k}")]
+            source[k] = ["`links` shapes: " + _describe(given[k], per_link[k])]
         elif not urdf_done:  # along the joint axis (a DH `d`), then across to the next joint (`a`)
             nxt = ch.fixed[k][:3, 3]
             mid = np.array([0.0, 0.0, nxt[2]])
@@ -236,19 +261,27 @@ def robot_bodies(cell: S.Cell, robot: S.Robot) -> RobotBodies:
                 p = capsule_between(a, b, cell.collision.link_radius)
                 if p is not None:
                     per_link[k].append(p)
+            source[k] = [f"capsules on the kinematic skeleton, {cell.collision.link_radius * 1e3:.0f} mm (an "
+                         "approximation, not an enclosure: give `links:` shapes or a URDF)"]
     flange = ch.fixed[n]
     gripper = cell.gripper(robot.tool.gripper) if robot.tool.gripper in {g.name for g in cell.grippers} else None
-    bodies = [Body(f"{robot.name}/{names[k]}", "link", ps, k, robot.name, skeleton=k not in given and not urdf_done)
+    bodies = [Body(f"{robot.name}/{names[k]}", "link", ps, k, robot.name, skeleton=k not in given and not urdf_done,
+                   source=("URDF collision " if urdf_done and k not in given else "") + "; ".join(source.get(k, [])))
               for k, ps in enumerate(per_link) if ps]
+    unmodelled = [(f"{robot.name}/{names[k]}", "no collision geometry in the URDF: not checked")
+                  for k, ps in enumerate(per_link) if not ps and urdf_done and k not in given]
     if gripper is not None and gripper.shapes:
-        ps = [p for s in gripper.shapes for p in shape_pieces(s, flange)]
+        ps = [p for s in gripper.shapes for p in shape_pieces(s, flange, skipped, f"{robot.name}/{gripper.name}")]
         if ps:
-            bodies.append(Body(f"{robot.name}/{gripper.name}", "gripper", ps, n, robot.name))
+            bodies.append(Body(f"{robot.name}/{gripper.name}", "gripper", ps, n, robot.name,
+                               source="the gripper's `shapes`: " + _describe(gripper.shapes, ps)))
+    elif gripper is not None:
+        unmodelled.append((f"{robot.name}/{gripper.name}", "the gripper has no `shapes`: not checked"))
     rho = np.zeros(n + 1)
     for b in bodies:
         rho[b.link] = max(rho[b.link], b.radius)
     coeff = KL.axis_radii(ch, rho)
-    rb = RobotBodies(robot.name, kin, bodies, coeff, rho, flange @ kin.tool)
+    rb = RobotBodies(robot.name, kin, bodies, coeff, rho, flange @ kin.tool, skipped=skipped, unmodelled=unmodelled)
     # adjacent links (consecutive bodies along the chain) and the gripper with the last link are never checked
     links = [i for i, b in enumerate(bodies) if b.kind == "link"]
     for a, b in zip(links, links[1:]):
@@ -261,34 +294,36 @@ def robot_bodies(cell: S.Cell, robot: S.Robot) -> RobotBodies:
     return rb
 
 
-def _urdf_pieces(g, local) -> list[Piece]:
+def _urdf_pieces(g, local) -> tuple[list[Piece], str | None]:
+    """(pieces, why none) of one URDF <collision> element."""
     import fcl
 
     if g.kind == "mesh":
         if g.file is None:
-            return []
+            return [], "a <mesh> without a file it can read"
         s = g.scale or (1.0,)
         scale = float(s[0]) if len(s) == 1 or (len(set(s)) == 1) else None
         if scale is None:
-            return []
+            return [], f"mesh {g.file}: a non-uniform scale {tuple(s)} (not supported)"
         try:
-            return [convex_piece(v, f, local) for v, f in _hull(g.file, scale)]
-        except (ValueError, OSError):
-            return []
+            return [convex_piece(v, f, local) for v, f in _hull(g.file, scale)], None
+        except (ValueError, OSError) as exc:
+            return [], f"mesh {g.file}: {exc}"
     if g.kind == "box":
-        return [Piece(fcl.Box(*g.size), local, float(np.linalg.norm(g.size)) / 2)]
+        return [Piece(fcl.Box(*g.size), local, float(np.linalg.norm(g.size)) / 2)], None
     if g.kind == "cylinder":
         r, L = g.size
-        return [Piece(fcl.Cylinder(r, L), local, math.hypot(r, L / 2))]
-    return [Piece(fcl.Sphere(g.size[0]), local, g.size[0])]
+        return [Piece(fcl.Cylinder(r, L), local, math.hypot(r, L / 2))], None
+    return [Piece(fcl.Sphere(g.size[0]), local, g.size[0])], None
 
 
 # --------------------------------------------------------------------------- #
 # the environment
 
 
-def environment(cell: S.Cell) -> list[Body]:
-    """The fixed bodies of ``cell`` in the world frame (their pieces placed once)."""
+def environment(cell: S.Cell, skipped: list | None = None) -> list[Body]:
+    """The fixed bodies of ``cell`` in the world frame (their pieces placed once); ``skipped`` gets
+    (element, why) of the shapes that could not be used."""
     import fcl
 
     table = F.frame_table(cell)
@@ -296,7 +331,7 @@ def environment(cell: S.Cell) -> list[Body]:
     for o in cell.obstacles:
         H = F.world_pose(cell, o.pose, table)
         base = S.Shape.model_construct(**{**o.__dict__, "pose": S.Pose()})
-        ps = shape_pieces(base, H)
+        ps = shape_pieces(base, H, skipped, o.name)
         if ps:
             out.append(Body(o.name, "obstacle", ps, owner=o.name))
     t = cell.collision.fence_thickness
@@ -331,7 +366,7 @@ def environment(cell: S.Cell) -> list[Body]:
             out.append(Body(c.name, "conveyor", ps, owner=c.name))
     for f in cell.feeders:
         H = F.world_pose(cell, f.pose, table)
-        ps = [p for s in f.shapes for p in shape_pieces(s, H)]
+        ps = [p for s in f.shapes for p in shape_pieces(s, H, skipped, f.name)]
         if f.table is not None:
             r = f.table.radius * 1.25
             ps.append(Piece(fcl.Cylinder(r, TABLE_THICKNESS), H @ tf.trans((0, 0, -TABLE_THICKNESS / 2)),

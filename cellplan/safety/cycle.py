@@ -64,6 +64,8 @@ class CollisionReport:
     tolerance: float = 1e-4
     clearance_required: float = 0.0
     series: dict = field(default_factory=dict)  # (a, b) -> (times s, distances m) of the closest pairs
+    geometry: list = field(default_factory=list)  # (body, which geometry) of every moving body, or why it has none
+    skipped: list = field(default_factory=list)  # (body or element, why): geometry that could not be used
 
     @property
     def certified(self) -> bool:
@@ -147,7 +149,11 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
                 if pb is not None and not any(i.body.name == pb.name for i in items):
                     items.append(_Item(pb, name, (t.name, t.part)))
     n_moving = len(items)
-    for b in environment(cell) + zone_bodies(cell, "forbidden") + device_bodies(cell):
+    for rb in rbs.values():
+        rep.skipped += rb.skipped
+        rep.geometry += [(b.name, b.source) for b in rb.bodies] + rb.unmodelled
+    rep.geometry += [(it.body.name, it.body.source) for it in items if it.body.kind == "part"]
+    for b in environment(cell, rep.skipped) + zone_bodies(cell, "forbidden") + device_bodies(cell):
         it = _Item(b, None)
         it.centre = [p.local[:3, 3].copy() for p in b.pieces]
         for p in b.pieces:

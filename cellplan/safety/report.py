@@ -190,6 +190,10 @@ def _findings(cell: S.Cell, rep: SafetyReport) -> list:
         how = "" if c.certified else " (could not be decided: counted as a contact)"
         out.append(Finding("error", "CP310", f"{c.a} touches {c.b} at {c.time:.3f} s{how}", None,
                            c.a.split("/")[0], ("obstacle", c.b)))
+    for what, why in col.skipped:
+        robot = what.split("/")[0] if "/" in what else None
+        out.append(Finding("warning", "CP316", f"{what}: collision geometry skipped: {why}", None, robot,
+                           None if robot else ("obstacle", what)))
     for c in col.zone_entries:
         out.append(Finding("error", "CP311", f"{c.a} enters the forbidden zone `{c.b}` at {c.time:.3f} s", None,
                            c.a.split("/")[0], ("zone", c.b)))
