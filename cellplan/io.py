@@ -105,6 +105,17 @@ def read_bytes(path: str | os.PathLike, limit: int, what: str = "file") -> bytes
 MAX_TABLE_BYTES = 256 * 1024 * 1024  # a CSV input (poses, measurements) may be this large
 
 
+def file_sha256(path: str | os.PathLike) -> str:
+    """The SHA-256 (hex) of the file at ``path``, read in 1 MiB chunks."""
+    import hashlib
+
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for chunk in iter(lambda: fh.read(1 << 20), b""):
+            h.update(chunk)
+    return h.hexdigest()
+
+
 def csv_delimiter(head: str) -> str:
     """``;`` or tab when the header uses them more than commas (European spreadsheets), else ``,``."""
     return ";" if head.count(";") > head.count(",") else ("\t" if "\t" in head else ",")

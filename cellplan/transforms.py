@@ -180,6 +180,11 @@ def rotation_between(R1, R2) -> np.ndarray:
     return 2.0 * np.arcsin(np.clip(d / (2.0 * np.sqrt(2.0)), 0.0, 1.0))
 
 
+def wrap_angle(a) -> np.ndarray:
+    """Angles ``a`` (rad, any shape) wrapped to [-π, π)."""
+    return (np.asarray(a) + np.pi) % (2 * np.pi) - np.pi
+
+
 def rotation_z_to(axis) -> np.ndarray:
     """A rotation matrix (3x3) whose z column is the unit vector ``axis``."""
     a = np.asarray(axis, dtype=float)

@@ -105,7 +105,7 @@ def test_the_disk_cache_keeps_decompositions_between_runs(tmp_path, cache_dir, m
     l_mesh().export(path)
     bodies.use_store(cache.mesh_pieces)
     try:
-        first = bodies._hull(str(path), 1e-3)
+        first = bodies._covering(str(path), 1e-3)
         assert any(p.name.startswith("mesh-pieces-") for p in cache_dir.iterdir())
         bodies._HULLS.clear()  # a new run: nothing in the process
 
@@ -113,7 +113,7 @@ def test_the_disk_cache_keeps_decompositions_between_runs(tmp_path, cache_dir, m
             raise AssertionError("decomposed again instead of read from the cache")
 
         monkeypatch.setattr(convex, "covering_pieces", fail)
-        again = bodies._hull(str(path), 1e-3)
+        again = bodies._covering(str(path), 1e-3)
         assert len(again) == len(first) and all(np.allclose(a[0], b[0]) for a, b in zip(first, again))
         assert np.abs(again[0][0]).max() < 0.2  # scaled to metres
     finally:

@@ -164,18 +164,13 @@ def _durations(update: dict | None = None) -> dict:
 
 
 def _write_report(path, report_to, date, findings, kept):
-    import hashlib
-
+    """The cell report of ``path`` at ``report_to`` (its folder made by `check` before the run)."""
     from .. import __version__
-    from ..io import write_atomic
+    from ..io import file_sha256, write_atomic
     from ..render.pdf_cell import cell_report_pdf
 
-    with open(path, "rb") as fh:
-        sha = hashlib.sha256(fh.read()).hexdigest()
-    folder = os.path.dirname(report_to)
-    if folder:
-        os.makedirs(folder, exist_ok=True)
-    write_atomic(report_to, cell_report_pdf(os.path.basename(path), sha, __version__, date, findings, kept))
+    write_atomic(report_to, cell_report_pdf(os.path.basename(path), file_sha256(path), __version__, date, findings,
+                                            kept))
 
 
 def report_paths(files, paths, report: str) -> list:
@@ -232,11 +227,10 @@ def check(paths, fmt, only, skip, jobs, strict, report_file, date):
     jobs = jobs or os.cpu_count() or 1
     work = [(f, only_s, skip_s, r, date) for f, r in zip(files, reports)]
     if jobs > 1 and len(files) > 1:
-        from concurrent.futures import ProcessPoolExecutor
+        from concurrent.futures import ProcessPoolExecutor, as_completed
 
         took = _durations()
         order = sorted(range(len(work)), key=lambda i: -took.get(os.path.abspath(files[i]), float("inf")))
-        from concurrent.futures import as_completed
 
         show = progress(True)
         got = {}

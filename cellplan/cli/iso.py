@@ -185,9 +185,10 @@ def iso9283_evaluate(measurements, commands_file, spec_file, pdf_file, template,
         label = f"load {cond[0]:g} %, velocity {cond[1]:g} %"
         results.append((label, cond, evaluate(m.only(cond), commands, spec)))
     if pdf_file:
+        from ..io import file_sha256
         from ..render.pdf_iso9283 import iso9283_pdf
 
-        inputs = [(os.path.basename(p), _sha256(p)) for p in (measurements, commands_file, spec_file, tracker_frame,
+        inputs = [(os.path.basename(p), file_sha256(p)) for p in (measurements, commands_file, spec_file, tracker_frame,
                                                                 registration) if p]
         info = {"cell": spec.get("cell"), "robot": spec.get("robot") or (plan or {}).get("robot"),
                 "serial": spec.get("serial_number"), "date": date or spec.get("date"),
@@ -219,16 +220,6 @@ def iso9283_evaluate(measurements, commands_file, spec_file, pdf_file, template,
                 click.echo(f"== {label}")
             click.echo(iso_text(iso_json(res)))
     return EXIT_OK if out["all_conditions_pass"] else EXIT_PROBLEMS
-
-
-def _sha256(path: str) -> str:
-    import hashlib
-
-    h = hashlib.sha256()
-    with open(path, "rb") as fh:
-        for chunk in iter(lambda: fh.read(1 << 20), b""):
-            h.update(chunk)
-    return h.hexdigest()
 
 
 def _registration(path: str):

@@ -10,6 +10,8 @@ import math
 
 import numpy as np
 
+from ..transforms import wrap_angle
+
 MIN_SAMPLES = {"AP": 1, "RP": 2, "AD": 1, "RD": 2, "stabilization": 2, "drift": 4, "vAP": 2, "RT": 2}
 
 
@@ -119,8 +121,3 @@ def path_characteristics(points: dict, commands: dict | None) -> dict:
     if commands:
         out["AT"] = max(position_accuracy(v, commands[k])["AP"] for k, v in points.items() if k in commands)
     return out
-
-
-def wrap_angle(a):
-    """Angles wrapped to [-π, π)."""
-    return (np.asarray(a) + np.pi) % (2 * np.pi) - np.pi

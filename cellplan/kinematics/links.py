@@ -66,6 +66,18 @@ def joint_variation_to_moving(chain: Chain, V) -> np.ndarray:
     return np.abs(chain.coupling) @ V if chain.coupling is not None else V
 
 
+def _segments(chain: Chain) -> np.ndarray:
+    """(n,) bounds of |o_{i+1} - o_i| for i = 0..n-1: |F_i's translation| plus, when joint i + 1 is prismatic, its
+    largest |value| (unbounded when the joints are coupled)."""
+    n = len(chain.types)
+    seg = np.linalg.norm(chain.fixed[:n, :3, 3], axis=1)
+    for i, kind in enumerate(chain.types):
+        if kind == PRISMATIC:
+            seg[i] += (max(abs(chain.lower[i] + chain.offsets[i]), abs(chain.upper[i] + chain.offsets[i]))
+                       if chain.coupling is None else np.inf)
+    return seg
+
+
 def axis_radii(chain: Chain, rho) -> np.ndarray:
     """[C1] Configuration-independent bounds of how far link k's geometry lies from joint j's axis.
 
@@ -85,24 +97,14 @@ def axis_radii(chain: Chain, rho) -> np.ndarray:
     """
     n = len(chain.types)
     rho = np.asarray(rho, dtype=float)
-    step = np.linalg.norm(chain.fixed[1:n + 1, :3, 3], axis=1)[:n]  # |F_i t| for i = 1..n (o_i -> o_{i+1})
-    travel = np.zeros(n)
-    lo = chain.lower if chain.coupling is None else None
-    for i, kind in enumerate(chain.types):
-        if kind == PRISMATIC:
-            if lo is not None:
-                travel[i] = max(abs(chain.lower[i] + chain.offsets[i]), abs(chain.upper[i] + chain.offsets[i]))
-            else:
-                travel[i] = np.inf
+    seg = _segments(chain)
     c = np.zeros((n + 1, n))
     for k in range(1, n + 1):
         for j in range(1, k + 1):  # moving joint j (1-based) sits at the origin of P_j
             if chain.types[j - 1] == PRISMATIC:
                 c[k, j - 1] = 1.0
                 continue
-            # o_j .. o_k: F_j .. F_{k-1} translations and the prismatic travels of joints j+1 .. k
-            r = sum(step[i - 1] + travel[i] for i in range(j, k)) + rho[k]
-            c[k, j - 1] = r
+            c[k, j - 1] = sum(seg[i] for i in range(j, k)) + rho[k]  # o_j .. o_k
     return c
 
 
@@ -111,18 +113,13 @@ def reverse_axis_radii(chain: Chain, m: int, radius: float) -> np.ndarray:
     joints after it: (n,) r'_j = ρ_m + Σ_{i=m}^{j-1} |o_{i+1} - o_i| for revolute j > m, 1 for prismatic ones,
     0 for j ≤ m — the coefficients of link m's motion seen from a later link (a self pair's bound)."""
     n = len(chain.types)
-    step = np.linalg.norm(chain.fixed[:n, :3, 3], axis=1)  # |F_i t| for i = 0..n-1 (o_i -> o_{i+1})
-    travel = np.zeros(n)
-    for i, kind in enumerate(chain.types):
-        if kind == PRISMATIC:
-            travel[i] = (max(abs(chain.lower[i] + chain.offsets[i]), abs(chain.upper[i] + chain.offsets[i]))
-                         if chain.coupling is None else np.inf)
+    seg = _segments(chain)
     c = np.zeros(n)
     for j in range(m + 1, n + 1):  # 1-based joint j, at the origin of P_j
         if chain.types[j - 1] == PRISMATIC:
             c[j - 1] = 1.0
         else:
-            c[j - 1] = radius + sum(step[i] + travel[i] for i in range(m, j))
+            c[j - 1] = radius + sum(seg[i] for i in range(m, j))  # o_m .. o_j
     return c
 
 

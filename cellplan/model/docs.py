@@ -10,7 +10,7 @@ import sys
 import typing
 from pathlib import Path
 
-from pydantic import BaseModel
+from pydantic import BaseModel, Discriminator
 from pydantic_core import PydanticUndefined
 
 from .. import units as U
@@ -30,7 +30,7 @@ def _type_name(tp) -> str:
             if isinstance(meta, Dim):
                 return f"{meta.dimension.replace('_', ' ')} ({U.BASE_DEFAULTS[meta.dimension]})"
         base = args[0]
-        if any(type(m).__name__ == "Discriminator" for m in args[1:]):  # a tagged union: its members
+        if any(isinstance(m, Discriminator) for m in args[1:]):  # a tagged union: its members
             return _type_name(base)
         if base == tuple[float, float, float]:
             return "direction (x, -z, [x, y, z])"

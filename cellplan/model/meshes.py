@@ -61,10 +61,9 @@ def load(path: str):
 
 def sha256(path: str) -> str:
     """The SHA-256 of the mesh file at ``path`` (the key of what is derived from it); ValueError as :func:`load`."""
-    import hashlib
+    from ..io import file_sha256
 
     problem = precheck(path)
     if problem:
         raise ValueError(problem)
-    with open(path, "rb") as fh:
-        return hashlib.sha256(fh.read()).hexdigest()
+    return file_sha256(path)

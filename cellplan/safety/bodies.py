@@ -84,7 +84,7 @@ class Body:
         self.radius = max((p.radius for p in self.pieces), default=0.0)
 
 
-def _hull(path: str, scale: float) -> list:
+def _covering(path: str, scale: float) -> list:
     """The covering convex pieces ([C3]) of the mesh file at ``path``, scaled: [(vertices (N, 3), triangles)]."""
     key = (path, scale)
     if key not in _HULLS:
@@ -126,16 +126,19 @@ def shape_pieces(shape: S.Shape, H, skipped: list | None = None, label: str = ""
         return [Piece(fcl.Capsule(shape.radius, shape.length), local, shape.radius + shape.length / 2)]
     try:
         return [convex_piece(v, f, local)
-                for v, f in _hull(shape.file, shape.scale * (1e-3 if shape.mesh_units == "mm" else 1.0))]
+                for v, f in _covering(shape.file, shape.scale * (1e-3 if shape.mesh_units == "mm" else 1.0))]
     except (ValueError, OSError) as exc:
         if skipped is not None:
             skipped.append((label, f"mesh {shape.file}: {exc}; that shape is not checked"))
         return []
 
 
+def _pieces(n: int) -> str:
+    return f"{n} convex piece{'s' if n != 1 else ''}"
+
+
 def _describe(shapes, pieces) -> str:
-    kinds = ", ".join(sorted({s.kind for s in shapes}))
-    return f"{kinds} ({len(pieces)} convex piece{'s' if len(pieces) != 1 else ''})"
+    return f"{', '.join(sorted({s.kind for s in shapes}))} ({_pieces(len(pieces))})"
 
 
 def capsule_between(a, b, radius: float, H=None) -> Piece | None:
@@ -178,7 +181,7 @@ class RobotBodies:
         """The held part as a body on the last link (its frame at the TCP), or None without a shape."""
         if shape is None:
             return None
-        ps = shape_pieces(shape, self.tool_local)
+        ps = shape_pieces(shape, self.tool_local, self.skipped, f"{self.name}/part {label}")
         if not ps:
             return None
         return Body(f"{self.name}/part {label}", "part", ps, len(self.kin.chain.types), self.name,
@@ -246,7 +249,7 @@ def robot_bodies(cell: S.Cell, robot: S.Robot) -> RobotBodies:
             per_link[k] += pieces
             if pieces:
                 what = f"mesh {os.path.basename(g.file)}" if g.kind == "mesh" else g.kind
-                source.setdefault(k, []).append(f"{what} ({len(pieces)} convex piece{'s' if len(pieces) > 1 else ''})")
+                source.setdefault(k, []).append(f"{what} ({_pieces(len(pieces))})")
             urdf_done = urdf_done or bool(pieces)
     then = "that geometry is not checked" if urdf_done else "the links are checked as skeleton capsules instead"
     skipped += [(what, f"{why}; {then}") for what, why in urdf_skipped]
@@ -306,7 +309,7 @@ def _urdf_pieces(g, local) -> tuple[list[Piece], str | None]:
         if scale is None:
             return [], f"mesh {g.file}: a non-uniform scale {tuple(s)} (not supported)"
         try:
-            return [convex_piece(v, f, local) for v, f in _hull(g.file, scale)], None
+            return [convex_piece(v, f, local) for v, f in _covering(g.file, scale)], None
         except (ValueError, OSError) as exc:
             return [], f"mesh {g.file}: {exc}"
     if g.kind == "box":

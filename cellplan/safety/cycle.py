@@ -150,7 +150,7 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
                     items.append(_Item(pb, name, (t.name, t.part)))
     n_moving = len(items)
     for rb in rbs.values():
-        rep.skipped += rb.skipped
+        rep.skipped += [s for s in rb.skipped if s not in rep.skipped]  # a part held by several tasks: once
         rep.geometry += [(b.name, b.source) for b in rb.bodies] + rb.unmodelled
     rep.geometry += [(it.body.name, it.body.source) for it in items if it.body.kind == "part"]
     for b in environment(cell, rep.skipped) + zone_bodies(cell, "forbidden") + device_bodies(cell):

@@ -72,7 +72,7 @@ def branch_of(chain: K.Chain, q) -> str:
     q = np.asarray(q, dtype=float)
     res = ik.solve(chain, K.fk(chain, q)[None], reference=q)[0]
     for s in res.solutions:
-        d = np.where(chain.revolute, np.angle(np.exp(1j * (s.joints - q))), s.joints - q)
+        d = np.where(chain.revolute, tf.wrap_angle(s.joints - q), s.joints - q)
         if s.branch and float(np.max(np.abs(d))) < 1e-6:
             return s.branch
     return ""

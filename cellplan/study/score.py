@@ -9,6 +9,17 @@ import math
 VERSION = 2  # of the scoring: part of every cached result's key (2: IK branch kept, clearance and safety metrics)
 
 
+# constraint: (the row value it is decided on, failed when, why when not measured, why when failed)
+DECIDES = {
+    "all_reachable": ("unreachable", lambda v: v > 0, "reach not measured", "{} task pose(s) unreachable"),
+    "takt_met": ("takt_met", lambda v: not v, "no takt to meet (the cell states no cycle.takt) or no cycle time",
+                 "the cycle misses its takt"),
+    "collision_free": ("collision_free", lambda v: not v, "collisions not checked", "bodies touch over the cycle"),
+    "safety_distances": ("safety_ok", lambda v: not v, "safety distances not checked",
+                         "a light curtain or mat is closer than its ISO 13855 distance"),
+}
+
+
 def variant_key(cell_text: str, metrics) -> str:
     """The cache key of a variant: what its score depends on."""
     from .. import __version__
@@ -94,7 +105,7 @@ def _metrics(cell, metrics) -> dict:
         out["cycle_time"] = res.cycle_time
         out["takt_met"] = res.takt_met
     return {k: (None if isinstance(v, float) and not math.isfinite(v) else v) for k, v in out.items()
-            if k in metrics or k in ("unreachable", "takt_met", "collision_free", "safety_ok")}
+            if k in metrics or k in {key for key, *_ in DECIDES.values()}}
 
 
 def feasible(row: dict, constraints) -> tuple[bool, str]:
@@ -102,26 +113,12 @@ def feasible(row: dict, constraints) -> tuple[bool, str]:
     if "reason" in row:
         return False, row["reason"]
     for c in constraints:  # what was not measured is never feasible
-        if c == "all_reachable":
-            if row.get("unreachable") is None:
-                return False, "reach not measured"
-            if row["unreachable"]:
-                return False, f"{row['unreachable']} task pose(s) unreachable"
-        if c == "takt_met":
-            if row.get("takt_met") is None:
-                return False, "no takt to meet (the cell states no cycle.takt) or no cycle time"
-            if not row["takt_met"]:
-                return False, "the cycle misses its takt"
-        if c == "collision_free":
-            if row.get("collision_free") is None:
-                return False, "collisions not checked"
-            if not row["collision_free"]:
-                return False, "bodies touch over the cycle"
-        if c == "safety_distances":
-            if row.get("safety_ok") is None:
-                return False, "safety distances not checked"
-            if not row["safety_ok"]:
-                return False, "a light curtain or mat is closer than its ISO 13855 distance"
+        key, fails, unmeasured, failed = DECIDES[c]
+        value = row.get(key)
+        if value is None:
+            return False, unmeasured
+        if fails(value):
+            return False, failed.format(value)
     return True, ""
 
 
