@@ -22,6 +22,9 @@ def load_checked(path: str | os.PathLike) -> LoadResult:
     if result.cell is None or result.errors or result.document is None:
         return result
     rep = Report(result.document)
+    from .joints import check_joint_lists
+
+    check_joint_lists(result.cell, rep)
     if any(lc.protects for lc in result.cell.safety.light_curtains):
         from ..safety.checks import check_light_curtains  # numpy and the kinematics: only when needed
 

@@ -151,7 +151,11 @@ def _simulate(cell, add, at, req, rsev, req_loc, locate, series=0, progress=None
             continue
         loc = locate_finding(f, locate)[1:]
         add(E if f.severity == "error" else W, f.code, f.message, loc)
-    if req.takt is not None and res.cycle_time is not None and res.cycle_time > req.takt + 1e-9:
+    if req.takt is not None and (res.cycle_time is None or not res.does_work):
+        add(rsev("takt"), "CP403", "`requirements.takt` is not judged: "
+            + ("the cycle does no work (CP305)" if res.cycle_time is not None else "the simulation gives no cycle time "
+               "(fewer than two units finished)") + "; what was not measured is not a pass", req_loc("takt"))
+    elif req.takt is not None and res.cycle_time > req.takt + 1e-9:
         add(rsev("takt"), "CP403", f"cycle time {res.cycle_time:.3f} s is over `requirements.takt` {req.takt:.3f} s "
             f"(bottleneck: {res.bottleneck})", req_loc("takt"))
     for c in rep.collision.clearance:

@@ -39,6 +39,18 @@ def _quiet_stdout() -> None:
         pass
 
 
+MEMORY_OPTIONS = (("resolution", "a coarser --resolution"), ("samples", "fewer --samples"),
+                  ("units", "fewer --units"), ("sample", "a longer --sample period"))
+
+
+def _memory_hint() -> str:
+    """What to try after running out of memory: only options the running command has."""
+    ctx = click.get_current_context(silent=True)
+    have = {p.name for p in ctx.command.params} if ctx is not None else set()
+    tries = [text for name, text in MEMORY_OPTIONS if name in have]
+    return "try " + (", ".join(tries) + " or " if tries else "") + "a smaller input"
+
+
 def command(fn):
     """Map cellplan errors to messages and exit codes; anything else is a bug: exit 3, one line."""
 
@@ -60,7 +72,7 @@ def command(fn):
             click.echo(f"cellplan: cannot write the output: {exc.strerror}", err=True)
             sys.exit(2)
         except MemoryError:
-            click.echo("cellplan: out of memory; try a coarser --resolution or a smaller input", err=True)
+            click.echo(f"cellplan: out of memory; {_memory_hint()}", err=True)
             sys.exit(2)
         except Exception as exc:  # noqa: BLE001 - never show a traceback to a user
             if os.environ.get("CELLPLAN_DEBUG"):

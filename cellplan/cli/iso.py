@@ -206,7 +206,8 @@ def iso9283_evaluate(measurements, commands_file, spec_file, pdf_file, template,
                                            _template(template), corners))
     out = iso_json(results[0][2])
     out["conditions"] = [dict(iso_json(res), load_pct=c[0], velocity_pct=c[1]) for _, c, res in results]
-    out["all_conditions_pass"] = all(res["verdict"].passed for _, _, res in results)
+    out["all_conditions_pass"] = all(res["verdict"].passed for _, _, res in results)  # False when nothing judged
+    out["judged"] = sum(res["verdict"].stated for _, _, res in results)
     out["virtual"] = bool(m.virtual)
     out["assumptions"] = list(m.virtual)
     if as_json:
@@ -219,7 +220,8 @@ def iso9283_evaluate(measurements, commands_file, spec_file, pdf_file, template,
             if len(results) > 1:
                 click.echo(f"== {label}")
             click.echo(iso_text(iso_json(res)))
-    return EXIT_OK if out["all_conditions_pass"] else EXIT_PROBLEMS
+    # without a spec nothing is judged: the values are the result (exit 0), but nothing "passes"
+    return EXIT_OK if out["all_conditions_pass"] or not out["judged"] else EXIT_PROBLEMS
 
 
 def _registration(path: str):

@@ -99,8 +99,8 @@ class IsoVerdict:
 
     @property
     def passed(self) -> bool:
-        """Every stated characteristic passed."""
-        return all(c.passed for c in self.checks)
+        """Something was judged and every stated characteristic passed (nothing stated is not a pass)."""
+        return bool(self.checks) and all(c.passed for c in self.checks)
 
     def count(self, status: Status) -> int:
         """Number of checks with ``status``."""

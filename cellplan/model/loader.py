@@ -233,6 +233,7 @@ def _context(doc: yamlio.Document) -> dict:
     return {
         "units": U.defaults_for(units["length"], units["angle"]),
         "base_dir": os.path.dirname(os.path.abspath(doc.path)),
+        "follow_links": isinstance(info, dict) and info.get("follow_links") is True,
     }
 
 

@@ -35,8 +35,8 @@ def precheck(path: str) -> str | None:
             head = fh.read(84)
         n = struct.unpack("<I", head[80:84])[0]
         if not head[:5].lower().startswith(b"solid") or 84 + 50 * n == st.st_size:
-            if n > MAX_TRIANGLES:
-                return f"{n:,} triangles is over the {MAX_TRIANGLES:,} limit"
+            if n > MAX_TRIANGLES:  # the count is bytes of the file: never quoted (the file may be anything)
+                return f"its binary STL header declares more triangles than the {MAX_TRIANGLES:,} limit"
     return None
 
 
@@ -50,12 +50,13 @@ def load(path: str):
     try:
         mesh = trimesh.load(path, force="mesh")
     except Exception as exc:  # noqa: BLE001 - trimesh raises many kinds
-        raise ValueError(f"{type(exc).__name__}: {exc}") from None
+        # the reader's message may quote the file's content: only its kind is said
+        raise ValueError(f"it does not read as a mesh ({type(exc).__name__} from the mesh reader)") from None
     faces = len(getattr(mesh, "faces", ()))
     if mesh is None or faces == 0:
         raise ValueError("no triangles in the file")
     if faces > MAX_TRIANGLES:
-        raise ValueError(f"{faces:,} triangles is over the {MAX_TRIANGLES:,} limit")
+        raise ValueError(f"it has more triangles than the {MAX_TRIANGLES:,} limit")
     return mesh
 
 

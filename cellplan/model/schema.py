@@ -27,6 +27,7 @@ from .types import (
     Ratio,
     RawQuantity,
     Speed,
+    SpeedRatio,
     Temperature,
     Time,
     Torque,
@@ -77,10 +78,11 @@ class JointBase(Model):
     def _velocity_si(cls, v, info: ValidationInfo):
         if v is None:
             return v
-        out = convert_raw(v, "speed" if info.data.get("type") == "T" else "angular_speed", info)
+        dim = "speed" if info.data.get("type") == "T" else "angular_speed"
+        out = convert_raw(v, dim, info)
         if out <= 0:
             raise ValueError("joint velocity must be positive")
-        return out
+        return _at_least_motion(v, out, dim)
 
     @field_validator("acceleration", "jerk", mode="after")
     @classmethod
@@ -92,7 +94,18 @@ class JointBase(Model):
         out = convert_raw(v, dim, info)
         if out <= 0:
             raise ValueError(f"joint {info.field_name} must be positive")
-        return out
+        return _at_least_motion(v, out, dim) if info.field_name == "acceleration" else out
+
+
+def _at_least_motion(raw, v: float, dim: str) -> float:
+    """``v`` (SI) unless below the physical minimum of types.MIN_MOTION (a unit slip or a broken value)."""
+    from .types import MIN_MOTION
+
+    lo, k, unit = MIN_MOTION[dim]
+    if v < lo:
+        raise ValueError(f"{raw!r} is {v * k:.3g} {unit}: below the physical minimum of {lo * k:g} {unit} (nothing "
+                         "moves that slowly); check the unit")
+    return v
 
 
 class VectorJoint(JointBase):
@@ -201,7 +214,7 @@ class ProgramMove(Model):
     to: Name | None = Field(None, description="a target, feeder, FEEDER.PICK or CONVEYOR.STOP frame")
     joints: tuple[RawQuantity, ...] | None = Field(None, description="joint values (deg for R, mm for T)")
     motion: Literal["ptp", "linear"] = Field("ptp", description="joint-space or straight-line move")
-    speed: Ratio = Field(1.0, gt=0, le=1, description="percent of the robot's speed limits (100)")
+    speed: SpeedRatio = Field(1.0, gt=0, le=1, description="percent of the robot's speed limits (100)")
     tcp_speed: Speed | None = Field(None, gt=0, description="TCP speed of a linear move (default max_tcp_speed)")
     offset: Length = Field(0.0, description="stop this far back along the tool axis (-z of the TCP): an approach point")
 
@@ -246,7 +259,7 @@ class Robot(Model):
     home: tuple[RawQuantity, ...] | None = Field(
         None, description="home joint values (deg for R, mm for T): where the cycle starts and ends; its arm "
         "configuration (IK branch) is kept from pose to pose (docs/simulate.md)")
-    speed_override: Ratio = Field(1.0, gt=0, le=1, description="speed override of every move, percent (100)")
+    speed_override: SpeedRatio = Field(1.0, gt=0, le=1, description="speed override of every move, percent (100)")
     program: tuple[Instruction, ...] = Field((), description="an explicit program run once per unit (instead of "
                                              "the robot's tasks): move, grip, release, dwell, wait, set")
     tool: Tool = Field(Tool(), description="the tool on the flange and its TCP")
@@ -502,7 +515,7 @@ class Task(Model):
     duration: Time | None = Field(None, ge=0, description="task duration, if known")
     connection: Name | None = Field(None, description="the product connection this task makes")
     motion: Literal["ptp", "linear"] = Field("ptp", description="the long moves (to the pick and place approach)")
-    speed: Ratio = Field(1.0, gt=0, le=1, description="speed of the moves, percent of the robot's limits (100)")
+    speed: SpeedRatio = Field(1.0, gt=0, le=1, description="speed of the moves, percent of the robot's limits (100)")
     tcp_speed: Speed | None = Field(None, gt=0, description="TCP speed of the linear moves (default max_tcp_speed)")
     blend: Length = Field(0.0, ge=0, description="fly-by radius at the approach points (0: stop there)")
     dwell: Time = Field(0.0, ge=0, description="a pause at the end of the task")

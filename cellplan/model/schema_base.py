@@ -59,6 +59,8 @@ class CellInfo(Model):
     units: Units = Field(Units(), description="default units of bare numbers in this file")
     world: World = Field(World(), description="the world frame (ISO 9787: z against gravity)")
     checks: Checks = Field(Checks(), description="thresholds of the analysis commands")
+    follow_links: bool = Field(False, description="read files this cell names (meshes, URDFs, specs) through "
+                               "symbolic links that lead out of the cell file's folder (default: refused, CP010)")
 
 
 # --------------------------------------------------------------------------- #

@@ -35,8 +35,21 @@ class Dim:
 MAX_LENGTH = 1000.0  # m: a length beyond this in a cell file is a unit slip or a broken value
 
 
-def quantity(dimension: str, description: str = ""):
-    """An ``Annotated[float]`` that reads a number or ``"<number> <unit>"`` as SI."""
+# Below these, a positive value is no motion a robot or a conveyor makes (a unit slip or a broken value): the
+# simulation would need years of samples. SI, with the unit the message shows.
+MIN_MOTION = {"speed": (1e-4, 1e3, "mm/s"), "acceleration": (1e-3, 1e3, "mm/s^2"),
+              "angular_speed": (math.radians(0.01), math.degrees(1), "deg/s"),
+              "angular_acceleration": (math.radians(0.01), math.degrees(1), "deg/s^2")}
+MIN_SPEED_RATIO = 1e-3  # 0.1 %
+
+
+def quantity(dimension: str, description: str = "", minimum: tuple | None = None):
+    """An ``Annotated[float]`` that reads a number or ``"<number> <unit>"`` as SI.
+
+    ``minimum``: (smallest positive SI value, factor to the shown unit, shown unit) below which a positive
+    value is refused (default :data:`MIN_MOTION` of the dimension).
+    """
+    minimum = minimum or MIN_MOTION.get(dimension)
 
     def convert(value: Any, info: ValidationInfo) -> float:
         try:
@@ -47,6 +60,10 @@ def quantity(dimension: str, description: str = ""):
             raise ValueError(f"{value!r} is not a finite {dimension.replace('_', ' ')}")
         if dimension == "length" and abs(v) > MAX_LENGTH:
             raise ValueError(f"{value!r} is {abs(v):.3g} m: no cell is larger than {MAX_LENGTH:g} m; check the unit")
+        if minimum is not None and 0 < v < minimum[0]:
+            lo, k, unit = minimum
+            raise ValueError(f"{value!r} is {v * k:.3g} {unit}: below the physical minimum of {lo * k:g} {unit} "
+                             "(nothing moves that slowly); check the unit")
         return v
 
     unit = U.BASE_DEFAULTS[dimension]
@@ -76,6 +93,8 @@ Inertia = quantity("inertia")
 Power = quantity("power")
 Temperature = quantity("temperature")
 Ratio = quantity("ratio", "a fraction: a number in percent (70) or a string such as \"70 %\"")
+SpeedRatio = quantity("ratio", "a fraction of the speed limits: a number in percent (70) or a string such as "
+                      "\"70 %\" (at least 0.1 %)", (MIN_SPEED_RATIO, 100.0, "%"))
 Rate = quantity("rate", "a rate: parts per minute (a number) or a string such as \"12 1/min\"")
 
 # A value whose dimension depends on a sibling field (e.g. a joint limit is an
@@ -155,7 +174,20 @@ def _resolve_path(value: Any, info: ValidationInfo) -> str:
     path = os.path.expanduser(value)
     if not os.path.isabs(path):
         path = os.path.normpath(os.path.join(base, path))
+    if not ctx.get("follow_links") and _inside(path, base) and not _inside(os.path.realpath(path),
+                                                                         os.path.realpath(base)):
+        raise ValueError(f"{value!r} is a symbolic link that leads out of the cell file's folder; cellplan does not "
+                         "follow it (a link committed beside a cell could make it read any file); name the file "
+                         "itself, or set `cell.follow_links: true`")
     return path
+
+
+def _inside(path: str, folder: str) -> bool:
+    folder = os.path.abspath(folder)
+    try:
+        return os.path.commonpath([os.path.abspath(path), folder]) == folder
+    except ValueError:  # different drives
+        return False
 
 
 FilePath = Annotated[

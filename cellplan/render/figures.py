@@ -206,7 +206,8 @@ def cluster_figure(res: dict, commands: dict | None):
     # one legend below the panels: none covers a repeatability circle
     h, labels = axes[0][0].get_legend_handles_labels()
     labels = [("RP circle" if lab.startswith("RP ") else lab) for lab in labels]
-    fig.legend(h, labels, loc="lower center", ncol=len(labels), fontsize=7, frameon=False)
+    if labels:  # no pose: no legend
+        fig.legend(h, labels, loc="lower center", ncol=len(labels), fontsize=7, frameon=False)
     fig.suptitle("attained positions around their barycentre, RP circle", fontsize=9)
     fig.tight_layout(rect=(0, 0.06, 1, 1))
     return fig
@@ -252,7 +253,8 @@ def stabilization_figure(stab: dict):
             ref = p[-max(1, len(p) // 10):].mean(axis=0)
             d = np.linalg.norm(p - ref, axis=1) * 1e3
             ax.plot(t, d, lw=0.8, label=name if k == 0 else None)
-        ax.axvline(r["time"], lw=0.5, ls=":", color="grey")
+        if r.get("time") is not None:  # not computable from too few samples: no line
+            ax.axvline(r["time"], lw=0.5, ls=":", color="grey")
     if band is not None:
         ax.axhline(band * 1e3, color="r", lw=0.8, ls="--", label=f"band {band * 1e3:g} mm")
     ax.set_xlabel("time after the attained-pose signal (s)")
@@ -274,7 +276,10 @@ def drift_figure(d: dict):
         ax.plot(t / 3600, (p[:, k] - p0[k]) * 1e3, lw=0.6, label=axis)
     ax.set_xlabel("time (h)")
     ax.set_ylabel("position − start (mm)")
-    ax.set_title(f"drift at P4: |ΔAP| {d['dAP'] * 1e3:.4f} mm, ΔRP {d['dRP'] * 1e3:.4f} mm")
+    def mm(v):
+        return "not computable" if v is None else f"{v * 1e3:.4f} mm"
+
+    ax.set_title(f"drift at P4: |ΔAP| {mm(d.get('dAP'))}, ΔRP {mm(d.get('dRP'))}")
     ax.grid(True, lw=0.3)
     ax.legend(fontsize=7)
     fig.tight_layout()

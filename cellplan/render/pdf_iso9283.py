@@ -107,10 +107,13 @@ def iso9283_pdf(results: list, info: dict, commands: dict | None, plan: dict | N
             rows.append([name, r["cycles"], fmt_value(r.get("AP"), MM), fmt_value(r.get("APx"), MM), fmt_value(r.get("APy"), MM),
                          fmt_value(r.get("APz"), MM), fmt_value(r.get("RP"), MM), fmt_value(r.get("APa"), DEG), fmt_value(r.get("APb"), DEG),
                          fmt_value(r.get("APc"), DEG), fmt_value(r.get("RPa"), DEG), fmt_value(r.get("RPb"), DEG), fmt_value(r.get("RPc"), DEG)])
-        rep.table(rows)
-        rep.para("AP, RP in mm; orientation in degrees.", rep.small)
-        rep.figure(F.cluster_figure(res, commands), 170)
-        rep.figure(F.error_bar_figure(res), 150)
+        if res["poses"]:
+            rep.table(rows)
+            rep.para("AP, RP in mm; orientation in degrees.", rep.small)
+            rep.figure(F.cluster_figure(res, commands), 170)
+            rep.figure(F.error_bar_figure(res), 150)
+        else:
+            rep.para("<b>Not measured</b>: the data has no pose test rows (test `pose`).")
         if "distance" in res:
             d = res["distance"]
             rep.heading("Distance accuracy and repeatability (" + CLAUSES["distance"] + ")", 2)

@@ -20,6 +20,16 @@ def _loc(where, f):
     return (where or {}).get(id(f), (None, None, None))
 
 
+def cycle_time_reason(res) -> str | None:
+    """Why the cycle has no cycle time or units per hour (None when it has them)."""
+    if res.cycle_time is None:
+        why = "no unit finished" if not res.units_done else "fewer than two units finished"
+        return why + (" (the cell stopped: see the findings)" if res.units_done < res.units else "")
+    if not res.does_work:
+        return "the cycle does no work (CP305)"
+    return None
+
+
 def sim_json(res, where=None, safety=None) -> dict:
     """The JSON of a :class:`cellplan.sim.simulate.SimResult` (docs/json.md); ``where``: finding → (file, line, col);
     ``safety``: a safety.report.SafetyReport (collisions, zones, distances, scenarios)."""
@@ -27,6 +37,9 @@ def sim_json(res, where=None, safety=None) -> dict:
     slack = res.slack()
     out = {
         "cycle_time_s": _r(res.cycle_time),
+        "cycle_time_reason": cycle_time_reason(res),
+        "units_simulated": res.units,
+        "units_finished": res.units_done,
         "steady_state": res.steady,
         "first_unit_s": _r(res.first_unit),
         "units_per_hour": _r(res.units_per_hour, 3),
@@ -59,12 +72,15 @@ def sim_text(res, cell_name: str = "", where=None, safety=None) -> str:
     lines = []
     ct = j["cycle_time_s"]
     head = f"cell {cell_name}: " if cell_name else ""
+    uph = j["units_per_hour"]
     lines.append(head + (f"cycle time {ct:.3f} s ({'steady state' if res.steady else 'not yet steady: mean of the last half'}"
-                         f", {j['units_per_hour']:.1f} units/h)" if ct is not None else "no unit finished"))
+                         + (f", {uph:.1f} units/h)" if uph is not None else ": the cycle does no work)")
+                         if ct is not None else "no cycle time: " + j["cycle_time_reason"]))
     if j["first_unit_s"] is not None:
-        lines.append(f"first unit after {j['first_unit_s']:.3f} s; {res.units} units simulated")
+        lines.append(f"first unit after {j['first_unit_s']:.3f} s; {res.units_done} of {res.units} units finished")
     if res.takt is not None:
-        lines.append(f"takt {res.takt:.3f} s: " + ("MET" if res.takt_met else f"MISSED by {ct - res.takt:.3f} s"))
+        lines.append(f"takt {res.takt:.3f} s: " + ("MET" if res.takt_met else "not judged" if res.takt_met is None
+                                                   else f"MISSED by {ct - res.takt:.3f} s"))
     rows = [[n, f"{u['busy_s']:.2f}", f"{u['waiting_s']:.2f}", f"{u['idle_s']:.2f}", f"{u['utilisation'] * 100:.0f} %"]
             for n, u in j["robots"].items()]
     lines.append(table(["robot", "busy s", "waiting s", "idle s", "utilisation"], rows, "lrrrr"))

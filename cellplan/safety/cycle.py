@@ -316,6 +316,8 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
             outs = _discrete(len(sel), place_s, distance_s, times, eps, active_s)
         else:
             breaks = sorted({t for n in robots for t in tracks[n].breaks()} | {0.0})
+            if len(breaks) < 2:  # nothing moves (a cycle that does no work): the placement at 0 s is the cycle
+                breaks = [0.0, 0.0]
             key_fn = (lambda a, b, rs=tuple(robots): tuple(_interval_key(tracks[r], a, b, holds, tool) for r in rs))
             ev: list = []
             outs = _advance_dedup(len(sel), place_s, distance_s, bound_s, breaks, eps, active_s, key_fn, ev)

@@ -68,12 +68,23 @@ class SimResult:
         return out
 
     @property
+    def units_done(self) -> int:
+        return len(self.unit_times)
+
+    @property
+    def does_work(self) -> bool:
+        """Some robot moves, and the steady state takes time: a cycle of zero seconds makes no units."""
+        return self.cycle_time is not None and self.cycle_time > 1e-9 and any(
+            s.move is not None and s.duration > 0 for steps in self.programs.values() for s in steps)
+
+    @property
     def units_per_hour(self) -> float | None:
-        return 3600.0 / self.cycle_time if self.cycle_time else None
+        return 3600.0 / self.cycle_time if self.does_work else None
 
     @property
     def takt_met(self) -> bool | None:
-        if self.takt is None or self.cycle_time is None:
+        """None: not judged (no takt, no unit finished, or a cycle that does no work)."""
+        if self.takt is None or self.cycle_time is None or not self.does_work:
             return None
         return self.cycle_time <= self.takt + 1e-9
 
@@ -157,9 +168,13 @@ def _simulate(cell: S.Cell, n_units: int, profile: str, progress, slow=None, pau
         programs[r.name], builders[r.name] = steps, b
     progress(0.85, "timeline")
     tl = schedule(programs, stations(cell), n_units)
-    for s in tl.stuck:
+    tasks = {t.name for t in cell.tasks}
+    for s in tl.stuck:  # "ROBOT: TASK / STEP (unit N)"
+        robot, _, rest = s.partition(": ")
+        task = rest.split(" / ")[0]
         findings.append(Finding("error", "CP303", f"the cell stops: {s} waits for something that never happens "
-                                "(a deadlock of `after`, a table or a feeder)", s.split(":")[1].split("/")[0].strip()))
+                                "(a deadlock of `after`, a signal, a table or a feeder)",
+                                task if task in tasks else None, robot))
     units_done = sorted(u for u in tl.unit_end if all(u in {s.unit for s in p} for p in programs.values() if p))
     ends = [tl.unit_end[u] for u in units_done]
     cycle, steady = steady_cycle(ends)
@@ -185,6 +200,15 @@ def _simulate(cell: S.Cell, n_units: int, profile: str, progress, slow=None, pau
     res = SimResult(n_units, [(u, tl.unit_start[u], tl.unit_end[u]) for u in units_done], cycle, steady,
                     ends[0] if ends else None, takt, tl.entries, use, crit, bottleneck, findings, builders, programs,
                     makespan, tl.latency)
+    if res.cycle_time is not None and not res.does_work:
+        moving = any(s.move is not None and s.duration > 0 for p in programs.values() for s in p)
+        why = ("its steady state takes 0 s: after the first unit every step is a move to where the robot already is"
+               if moving else "no robot moves")
+        findings.append(Finding("warning", "CP305", f"the cycle does no work: {why}; no cycle time or takt is judged",
+                                None, next((n for n, p in programs.items() if p), None)))
+        if takt is not None:
+            findings.append(Finding("error", "CP304", f"the takt of {takt:.2f} s cannot be judged: the cycle does no "
+                                    "work (CP305)", None))
     if res.takt_met is False:
         findings.append(Finding("error", "CP304", f"cycle time {cycle:.2f} s misses the takt of {takt:.2f} s "
                                 f"(bottleneck: {bottleneck})", None))

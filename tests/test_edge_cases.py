@@ -1,0 +1,275 @@
+"""Simulation edge cases a fuzzer reached (issue: early stops, short `home`, zero-length cycles, tiny speeds,
+leaked bytes): each a regression test of what used to crash or pass wrongly."""
+
+from __future__ import annotations
+
+import json
+import struct
+
+import pytest
+
+from .conftest import CELLS
+
+ISO = CELLS / "iso9283"
+
+CELL = """cell: {name: edge}
+robots:
+  - name: a
+    model: ur5e
+    home: HOME
+    tool: {gripper: jaw}
+    program:
+PROGRAM
+grippers:
+  - {name: jaw, kind: two_finger_parallel, stroke: 20, close_time: 0.3 s, open_time: 0.2 s}
+targets:
+  - {name: t1, xyz: [400, 200, 300], rpy: [180, 0, 0]}
+  - {name: far, xyz: [4000, 200, 300], rpy: [180, 0, 0]}
+obstacles:
+  - {name: post, kind: box, size: [100, 100, 100], pose: {xyz: [-600, -600, 0]}}
+SAFETY"""
+HOME = "[0, -90, 90, -90, -90, 0]"
+SAFETY = """safety:
+  floor_mats:
+    - {name: mat, polygon: [[800, -2300], [2200, -2300], [2200, -200], [800, -200]], response_time: 0.05 s,
+       protects: a}
+  light_curtains:
+    - {name: lc, posts: [[-1500, -1500], [-1500, 1500]], height: 1800, resolution: 30, response_time: 0.02 s,
+       protects: a}
+"""
+
+
+def cell(tmp_path, program, home=HOME, safety=SAFETY, extra="", name="c.yaml"):
+    text = CELL.replace("HOME", home).replace("PROGRAM", "\n".join(f"      - {s}" for s in program))
+    p = tmp_path / name
+    p.write_text(text.replace("SAFETY", safety) + extra)
+    return p
+
+
+def strict(text):
+    def bad(c):
+        raise ValueError(f"non-finite {c} in JSON")
+
+    return json.loads(text, parse_constant=bad)
+
+
+def line_of(path, needle):
+    return next(i for i, l in enumerate(path.read_text().splitlines(), 1) if needle in l)
+
+
+# --------------------------------------------------------------------------- #
+# early stops
+
+
+@pytest.mark.parametrize("mode", ["certified", "off"])
+@pytest.mark.parametrize("stop", ["deadlock", "unreachable"])
+def test_an_early_stop_gives_a_complete_report(run, tmp_path, stop, mode):
+    """A deadlock or an unreachable pose beside an obstacle, a mat and a curtain: exit 1 in text and JSON (the
+    JSON strict, no infinities), the stop located at the robot, the reason for the missing cycle time said."""
+    prog = (["move: {to: t1}", "set: a", "wait: a", "wait: b", "set: b"] if stop == "deadlock"
+            else ["move: {to: t1}", "move: {to: far}"])
+    p = cell(tmp_path, prog)
+    code = "CP303" if stop == "deadlock" else "CP301"
+    r = run("simulate", p, "--json", "--collision", mode, "--units", "3")
+    assert r.exit_code == 1, r.output
+    d = strict(r.stdout)
+    f = next(f for f in d["findings"] if f["code"] == code)
+    assert f["line"] == line_of(p, "name: a") and f["robot"] == "a"
+    if stop == "deadlock":
+        assert d["cycle_time_s"] is None and d["units_per_hour"] is None
+        assert "stopped" in d["cycle_time_reason"] and d["units_finished"] < d["units_simulated"]
+    assert {s["device"] for s in d["safety_distances"]} == {"mat", "lc"}
+    r = run("simulate", p, "--collision", mode, "--units", "3")
+    assert r.exit_code == 1 and "internal error" not in r.output, r.output
+    assert f"error[{code}]" in r.output
+    if stop == "deadlock":
+        assert "no cycle time: fewer than two units finished (the cell stopped" in r.output
+    r = run("check", p, "--format", "json", "--skip", "reach")
+    assert r.exit_code == 1 and code in r.output
+
+
+# --------------------------------------------------------------------------- #
+# per-joint lists
+
+
+@pytest.mark.parametrize("home,n", [("[90, -90]", 2), ("[]", 0), ("[0, -90, 90, -90, -90, 0, 5]", 7)])
+def test_home_needs_one_value_per_joint(run, tmp_path, home, n):
+    p = cell(tmp_path, ["move: {to: t1}"], home=home)
+    r = run("validate", p)
+    assert r.exit_code == 1
+    assert f"{p}:{line_of(p, 'home:')}:" in r.output and "error[CP010]" in r.output
+    assert f"has 6 joints; `home` gives {n} value" in r.output
+    assert run("simulate", p).exit_code == 2  # refused as bad input, never an internal error
+
+
+def test_program_joints_need_one_value_per_joint(run, tmp_path):
+    p = cell(tmp_path, ["move: {joints: [0, -90, 90]}"])
+    r = run("validate", p)
+    assert r.exit_code == 1 and "program line 1's `joints` gives 3 values" in r.output
+
+
+def test_radians_in_a_degree_home_is_a_located_warning(run, tmp_path):
+    p = cell(tmp_path, ["move: {to: t1}"], home="[0, -1.571, 1.571, -1.571, -1.571, 0]")
+    r = run("validate", p)
+    assert r.exit_code == 0 and "warning[CP110]" in r.output and "radians in a degree file" in r.output
+    assert f"{p}:{line_of(p, 'home:')}:" in r.output
+    assert "CP110" not in run("validate", cell(tmp_path, ["move: {to: t1}"], name="d.yaml")).output
+
+
+# --------------------------------------------------------------------------- #
+# a cycle that does no work
+
+
+def test_a_cycle_of_zero_seconds_is_not_a_pass(run, tmp_path):
+    """Moving to the joints the robot already holds: 0 s per unit. A located warning, no units per hour, the takt
+    not judged (exit 1 with a takt), and `check` with `requirements.takt` fails (not measured is not a pass)."""
+    p = cell(tmp_path, [f"move: {{joints: {HOME}}}"], safety="")
+    r = run("simulate", p, "--json", "--units", "4")
+    assert r.exit_code == 0, r.output
+    d = strict(r.stdout)
+    assert d["cycle_time_s"] == 0.0 and d["units_per_hour"] is None and d["takt_met"] is None
+    assert "does no work" in d["cycle_time_reason"]
+    f = next(f for f in d["findings"] if f["code"] == "CP305")
+    assert f["severity"] == "warning" and f["line"] == line_of(p, "name: a")
+    assert "the cycle does no work" in run("simulate", p, "--units", "4").output
+    p2 = cell(tmp_path, [f"move: {{joints: {HOME}}}"], safety="", extra="cycle: {takt: 5 s}\n", name="t.yaml")
+    r = run("simulate", p2, "--json", "--units", "4")
+    assert r.exit_code == 1 and strict(r.stdout)["takt_met"] is None and "CP304" in r.stdout
+    p3 = cell(tmp_path, [f"move: {{joints: {HOME}}}"], safety="", extra="requirements: {takt: 5 s}\n", name="r.yaml")
+    r = run("check", p3, "--format", "json")
+    assert r.exit_code == 1 and "CP403" in r.output and "not judged" in r.output
+
+
+def test_a_cycle_that_moves_has_units_per_hour(run, tmp_path):
+    d = strict(run("simulate", cell(tmp_path, ["move: {to: t1}", f"move: {{joints: {HOME}}}"], safety=""),
+                   "--json", "--units", "3", "--collision", "off").stdout)
+    assert d["cycle_time_s"] > 0 and d["units_per_hour"] == pytest.approx(3600 / d["cycle_time_s"], rel=1e-3)
+    assert d["cycle_time_reason"] is None and not any(f["code"] == "CP305" for f in d["findings"])
+
+
+# --------------------------------------------------------------------------- #
+# tiny speeds
+
+
+@pytest.mark.parametrize("move,what", [("tcp_speed: 1e-12", "0.1 mm/s"), ("tcp_speed: 1e-6", "0.1 mm/s"),
+                                       ("speed: 1e-9 %", "0.1 %")])
+def test_speeds_below_a_physical_minimum_are_located_errors(run, tmp_path, move, what):
+    p = cell(tmp_path, ["move: {to: t1}", f"move: {{to: t1, motion: linear, {move}, offset: 50}}"])
+    r = run("validate", p)
+    assert r.exit_code == 1 and "error[CP010]" in r.output and f"physical minimum of {what}" in r.output
+    assert f"{p}:{line_of(p, 'offset: 50')}:" in r.output
+    r = run("simulate", p)
+    assert r.exit_code == 2 and "out of memory" not in r.output
+
+
+def test_joint_speeds_below_a_physical_minimum(run, tmp_path):
+    p = tmp_path / "j.yaml"
+    p.write_text("robots:\n  - name: a\n    kinematics:\n      vector:\n        joints:\n"
+                 "          - {type: T, e: x, limits: [0, 1000], velocity: 1e-9, acceleration: 1000}\n"
+                 "          - {type: R, e: z, limits: [-90, 90], velocity: 90, acceleration: 1e-9}\n")
+    r = run("validate", p)
+    assert r.exit_code == 1 and r.output.count("error[CP010]") == 2
+    assert "0.1 mm/s" in r.output and "0.01 deg/s^2" in r.output
+
+
+def test_out_of_memory_names_only_options_the_command_has(run, tmp_path, monkeypatch):
+    import cellplan.safety.report as report
+
+    def boom(*a, **k):
+        raise MemoryError
+
+    monkeypatch.setattr(report, "analyse", boom)
+    r = run("simulate", cell(tmp_path, ["move: {to: t1}"], safety=""))
+    assert r.exit_code == 2 and "out of memory" in r.output
+    assert "--resolution" not in r.output and "--units" in r.output
+
+
+# --------------------------------------------------------------------------- #
+# ISO reports with any number of rows
+
+
+HEAD = "test,pose,cycle,t_s,x_mm,y_mm,z_mm,a_deg,b_deg,c_deg\n"
+
+
+def _rows(test, n):
+    rows = [l for l in (ISO / "measurements.csv").read_text().splitlines() if l.startswith(test + ",")]
+    return "\n".join(rows[:n]) + "\n"
+
+
+@pytest.mark.parametrize("test,n", [("drift", 1), ("drift", 3), ("stabilization", 1), ("stabilization", 2),
+                                    ("distance", 1), ("pose", 1)])
+def test_iso_reports_render_with_any_number_of_rows(run, tmp_path, test, n):
+    m = tmp_path / "m.csv"
+    m.write_text(HEAD + _rows(test, n))
+    pdf = tmp_path / "r.pdf"
+    r = run("iso9283", "evaluate", m, "--commands", ISO / "plan.json", "--spec", ISO / "spec.yaml", "--pdf", pdf)
+    assert r.exit_code == 1, r.output  # stated characteristics not measured: never a pass
+    assert pdf.read_bytes().startswith(b"%PDF")
+    r = run("iso9283", "evaluate", m, "--pdf", pdf)
+    assert r.exit_code == 0 and "internal error" not in r.output
+
+
+def test_nothing_judged_is_never_all_conditions_pass(run, tmp_path):
+    m = tmp_path / "m.csv"
+    m.write_text(HEAD + _rows("drift", 1))
+    r = run("iso9283", "evaluate", m, "--json")
+    d = json.loads(r.stdout)
+    assert r.exit_code == 0  # values only: nothing was asked
+    assert d["all_conditions_pass"] is False and d["verdict"]["pass"] is False and d["judged"] == 0
+    r = run("iso9283", "evaluate", ISO / "measurements.csv", "--commands", ISO / "plan.json", "--spec",
+            ISO / "spec.yaml", "--json")
+    assert json.loads(r.stdout)["judged"] > 0
+
+
+# --------------------------------------------------------------------------- #
+# files
+
+
+def _secret(tmp_path):
+    """A file that is not a mesh, whose bytes 80-83 read as a large binary STL triangle count."""
+    s = tmp_path / "outside" / "credentials"
+    s.parent.mkdir()
+    s.write_bytes(b"k" * 80 + struct.pack("<I", 708_473_721) + b"SECRET-TOKEN " * 10)
+    return s
+
+
+def _mesh_cell(folder, extra=""):
+    folder.mkdir(exist_ok=True)
+    p = folder / "c.yaml"
+    p.write_text(f"cell: {{name: links{extra}}}\nrobots:\n  - {{name: a, model: ur5e}}\n"
+                 "obstacles:\n  - {name: wall, kind: mesh, file: wall.stl, mesh_units: mm}\n")
+    return p
+
+
+def test_a_mesh_link_out_of_the_cell_folder_is_not_followed(run, tmp_path):
+    secret = _secret(tmp_path)
+    p = _mesh_cell(tmp_path / "cell")
+    (tmp_path / "cell" / "wall.stl").symlink_to(secret)
+    for args in (("validate", p), ("check", p), ("simulate", p)):
+        r = run(*args)
+        assert r.exit_code in (1, 2) and "symbolic link that leads out of the cell file's folder" in r.output, args
+        assert "708" not in r.output and "SECRET" not in r.output
+
+
+def test_a_size_error_never_quotes_the_files_bytes(run, tmp_path):
+    secret = _secret(tmp_path)
+    p = _mesh_cell(tmp_path / "cell", ", follow_links: true")
+    (tmp_path / "cell" / "wall.stl").symlink_to(secret)
+    r = run("validate", p)
+    assert r.exit_code == 1 and "CP107" in r.output and "more triangles than the 2,000,000 limit" in r.output
+    assert "708" not in r.output.replace(",", "") and "SECRET" not in r.output
+    (tmp_path / "cell" / "wall.stl").unlink()
+    (tmp_path / "cell" / "wall.stl").write_text("solid x\nfacet normal SECRET-TOKEN 0 0\nendsolid\n")
+    r = run("validate", p)
+    assert r.exit_code == 1 and "CP107" in r.output and "SECRET" not in r.output
+
+
+def test_a_link_inside_the_cell_folder_is_followed(run, tmp_path):
+    p = _mesh_cell(tmp_path / "cell")
+    real = tmp_path / "cell" / "meshes" / "w.stl"
+    real.parent.mkdir()
+    real.write_text("solid w\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 100 0 0\nvertex 0 100 0\n"
+                    "endloop\nendfacet\nendsolid w\n")
+    (tmp_path / "cell" / "wall.stl").symlink_to(real)
+    r = run("validate", p)
+    assert "symbolic link" not in r.output and "CP107" not in r.output, r.output
