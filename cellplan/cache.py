@@ -5,15 +5,21 @@ Where: ``$CELLPLAN_CACHE_DIR``, else ``$XDG_CACHE_HOME/cellplan``, else
 the system's temporary directory (with a note, never a new tree under ``/``).
 
 An entry is a header line and the payload: the header holds the entry's kind,
-its full key and the SHA-256 of the payload, so an entry that was planted,
-truncated or corrupted is detected and rebuilt, never trusted. The decoder
-also checks shapes and ranges. Writing is atomic; a read-only cache folder
-only costs time.
+its full key, the SHA-256 of the payload and an HMAC-SHA256 of all three under a
+secret kept outside the cache folder (``$CELLPLAN_CACHE_KEY``, else the file
+``cache-key`` in ``$XDG_CONFIG_HOME/cellplan`` or ``~/.config/cellplan``, made on
+first use, mode 0600). Anyone who can write the cache folder but not read the
+secret cannot plant an entry (a checksum they compute themselves proves nothing);
+an entry that was planted, truncated or corrupted is rebuilt, never trusted. The
+decoders also check shapes, ranges and sizes, and what can be derived is checked
+against its source (mesh pieces must still cover the mesh). Writing is atomic; a
+read-only cache folder only costs time.
 """
 
 from __future__ import annotations
 
 import hashlib
+import hmac
 import json
 import os
 import tempfile
@@ -21,7 +27,7 @@ from pathlib import Path
 from typing import Callable, TypeVar
 
 T = TypeVar("T")
-MAGIC = b"cellplan-cache 1\n"
+MAGIC = b"cellplan-cache 2\n"
 MAX_ENTRY = 512 * 1024 * 1024  # bytes on disk; a larger entry is not read
 
 
@@ -40,6 +46,56 @@ def cache_dir() -> tuple[Path, str | None]:
     tmp = Path(tempfile.gettempdir()) / f"cellplan-cache-{uid}"
     return tmp, (f"HOME is {'unset' if not home else repr(home) + ', not a folder'}: caching in {tmp} "
                  "(set CELLPLAN_CACHE_DIR to choose)")
+
+
+_SECRET: bytes | None = None
+
+
+def _key_file() -> Path | None:
+    xdg = os.environ.get("XDG_CONFIG_HOME")
+    if xdg and os.path.isabs(xdg):
+        return Path(xdg) / "cellplan" / "cache-key"
+    home = os.environ.get("HOME", "")
+    if home and os.path.isabs(home) and os.path.isdir(home):
+        return Path(home) / ".config" / "cellplan" / "cache-key"
+    return None
+
+
+def _secret() -> bytes:
+    """The key that signs cache entries: ``$CELLPLAN_CACHE_KEY`` (e.g. a CI secret), else the key file (made on
+    first use), else one for this process and its workers (entries then last for the run only)."""
+    global _SECRET
+    env = os.environ.get("CELLPLAN_CACHE_KEY")
+    if env:
+        return hashlib.sha256(env.encode()).digest()
+    if _SECRET is not None:
+        return _SECRET
+    path, folder = _key_file(), cache_dir()[0].resolve()
+    if path is not None and folder not in path.resolve().parents:  # never beside the entries it signs
+        try:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            try:
+                fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600)
+                with os.fdopen(fd, "wb") as fh:
+                    fh.write(os.urandom(32).hex().encode())
+            except FileExistsError:
+                pass
+            st = path.lstat()
+            import stat
+
+            if stat.S_ISREG(st.st_mode) and not st.st_mode & 0o077 and 0 < st.st_size <= 4096:
+                _SECRET = hashlib.sha256(path.read_bytes()).digest()
+                return _SECRET
+        except OSError:
+            pass
+    _SECRET = os.urandom(32)
+    os.environ["CELLPLAN_CACHE_KEY"] = _SECRET.hex()  # the worker processes of this run sign alike
+    return _SECRET
+
+
+def _signature(kind: str, key: str, payload: bytes) -> str:
+    msg = json.dumps([kind, key, len(payload)]).encode() + b"\n" + payload
+    return hmac.new(_secret(), msg, hashlib.sha256).hexdigest()
 
 
 def _entry(kind: str, key: str) -> Path:
@@ -67,7 +123,9 @@ def read_entry(kind: str, key: str) -> bytes | None:
         return None
     payload = data[end + 1:]
     if (not isinstance(head, dict) or head.get("kind") != kind or head.get("key") != key
-            or head.get("size") != len(payload) or head.get("sha256") != hashlib.sha256(payload).hexdigest()):
+            or head.get("size") != len(payload) or head.get("sha256") != hashlib.sha256(payload).hexdigest()
+            or not isinstance(head.get("hmac"), str)
+            or not hmac.compare_digest(head["hmac"], _signature(kind, key, payload))):
         return None
     return payload
 
@@ -77,8 +135,8 @@ def write_entry(kind: str, key: str, payload: bytes) -> bool:
     from .io import write_atomic
     from .errors import OutputError
 
-    head = json.dumps({"kind": kind, "key": key, "size": len(payload),
-                       "sha256": hashlib.sha256(payload).hexdigest()}, sort_keys=True).encode()
+    head = json.dumps({"kind": kind, "key": key, "size": len(payload), "sha256": hashlib.sha256(payload).hexdigest(),
+                       "hmac": _signature(kind, key, payload)}, sort_keys=True).encode()
     path = _entry(kind, key)
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
@@ -118,9 +176,10 @@ def cached_workspace(chain, settings, progress=None, use_cache: bool = True):
                          lambda ws: ws.to_bytes(), lambda data: W.Workspace.from_bytes(data, settings, bound), use_cache)
 
 
-def mesh_pieces(key: str, build):
-    """The covering convex pieces of a mesh ([C3]) stored under ``key`` (method and the file's SHA-256), or
-    built and stored: the store that :func:`cellplan.safety.bodies.use_store` takes."""
+def mesh_pieces(key: str, build, verify=lambda pieces: pieces):
+    """The covering convex pieces of a mesh ([C3]) stored under ``key`` (method and the file's SHA-256) when
+    ``verify`` accepts them (every mesh vertex inside them: safety.bodies), or built and stored: the store that
+    :func:`cellplan.safety.bodies.use_store` takes."""
     from .safety import convex
 
-    return load_or_build("mesh-pieces", key, build, convex.to_bytes, convex.from_bytes)[0]
+    return load_or_build("mesh-pieces", key, build, convex.to_bytes, lambda d: verify(convex.from_bytes(d)))[0]

@@ -23,6 +23,17 @@ class Severity(str, Enum):
     INFO = "info"
 
 
+def visible(text: str, keep: str = "\n\t") -> str:
+    """``text`` with control, format (bidi overrides, zero-width) and unassigned characters written as ``\\uXXXX``:
+    what a file says cannot reorder or hide the text of a message, break an XML report or a CI log."""
+    import unicodedata
+
+    if text.isprintable():
+        return text
+    return "".join(c if c in keep or c == " " or unicodedata.category(c)[0] not in "CZ" or c.isprintable()
+                   else f"\\u{ord(c):04x}" for c in text)
+
+
 @dataclass(frozen=True)
 class Finding:
     """One located message about a cell file.
@@ -39,6 +50,12 @@ class Finding:
     column: int | None = None
     key: str = ""
     hint: str = ""
+
+    def __post_init__(self):  # every output format gets messages without control or bidi characters
+        for name in ("message", "path", "key", "hint"):
+            v = getattr(self, name)
+            if isinstance(v, str) and not v.isprintable():
+                object.__setattr__(self, name, visible(v, "\n" if name in ("message", "hint") else ""))
 
     def location(self) -> str:
         loc = self.path or "<input>"

@@ -16,6 +16,8 @@ UR10_URDF = ROBOTS / "example-robot-data/robots/ur_description/urdf/ur10_robot.u
 
 def pytest_configure(config):
     os.environ.setdefault("NO_COLOR", "1")
+    # cache entries are signed (cellplan/cache.py): a fixed test key, never the user's key file
+    os.environ.setdefault("CELLPLAN_CACHE_KEY", "cellplan test suite")
 
 
 @pytest.fixture(autouse=True)

@@ -1,7 +1,7 @@
 """The layering of ARCHITECTURE.md, enforced: imports only point down, no private names across modules.
 
 Layers (a module may import its own layer and the ones below):
-  foundation  errors, units, io, yamlio, transforms (no cellplan imports above them)
+  foundation  errors, codes, units, io, yamlio, transforms (no cellplan imports above them)
   model       the file format only
   analysis    kinematics, reach, assembly, iso, safety, sim, check
   render      formatting only
@@ -17,7 +17,7 @@ from pathlib import Path
 import pytest
 
 PKG = Path(__file__).resolve().parents[1] / "cellplan"
-FOUNDATION = {"errors", "units", "io", "yamlio", "transforms", "__init__"}
+FOUNDATION = {"errors", "codes", "units", "io", "yamlio", "transforms", "__init__"}
 ANALYSES = {"kinematics", "reach", "assembly", "iso", "safety", "sim", "check"}
 
 

@@ -228,8 +228,10 @@ def test_config_file_and_ignore_comments(run, tmp_path):
     lines[k] += "  # cellplan: ignore[CP310]"
     bad.write_text("\n".join(lines) + "\n")
     assert codes(run, bad) == (0, [])
+    # a prefix that names no code selects nothing silently no more: a usage error naming the file
     (tmp_path / "cellplan.toml").write_text('select = ["CP9"]\n')
-    assert codes(run, bad) == (0, [])
+    r = run("check", bad)
+    assert r.exit_code == 2 and "cellplan.toml" in r.output and "'CP9' is not a code" in r.output
 
 
 def test_requirement_boundary_margin(run, tmp_path):

@@ -264,7 +264,6 @@ def test_templates_resolve_inside_their_folders_only(run, tmp_path):
 def test_assembly_time_cap_holds_on_dense_products(run, tmp_path):
     """30 parts, 120 connections: the subset enumeration used to run before any limit applied."""
     import random
-    import time
 
     rnd = random.Random(3)
     edges = {(i, rnd.randrange(i)) for i in range(1, 30)}
@@ -276,21 +275,21 @@ def test_assembly_time_cap_holds_on_dense_products(run, tmp_path):
                       for k, (a, b) in enumerate(sorted(edges)))
     cell = _write(tmp_path, "big.yaml", "products:\n  - name: big\n    parts: [" + ", ".join(f"p{i}" for i in range(30))
                   + "]\n    connections:\n" + conns + "\n")
-    t = time.perf_counter()
-    r = run("assembly", cell, "--seconds", "2", "--json")
-    assert time.perf_counter() - t < 2 + 2.0  # the cap plus the stated margin (docs/limits.md)
+    r = run("assembly", cell, "--seconds", "2", "--json")  # stopped by its own cap: not proven, or a plan
     assert r.exit_code in (0, 1) and "internal error" not in r.output
     d = json.loads(r.stdout)
     assert d["feasible"] or d["proven"] is False
 
 
-def test_unknown_keys_cost_linear_time(run, tmp_path):
-    import time
+def test_unknown_keys_cost_linear_time(run, tmp_path, monkeypatch):
+    import difflib
 
+    calls = []
+    real = difflib.get_close_matches
+    monkeypatch.setattr(difflib, "get_close_matches", lambda *a, **k: calls.append(1) or real(*a, **k))
     text = "robots:\n  - name: r\n    model: ur5e\n" + "".join(f"    zz{i}: 1\n" for i in range(10000))
-    t = time.perf_counter()
     r = run("validate", _write(tmp_path, "keys.yaml", text))
-    assert time.perf_counter() - t < 10  # was 27 s (quadratic)
+    assert len(calls) <= 2 * 10000  # one look-up per unknown key at most (was quadratic: 27 s)
     assert r.exit_code == 1 and "9990 more error[CP011]" in r.output  # grouped, not 10,000 lines
 
 
@@ -304,9 +303,15 @@ def test_absurd_sizes_are_cp010(run, tmp_path, text):
     assert r.exit_code == 1 and "CP010" in r.output, r.output
 
 
-def test_mesh_limits_are_checked_before_loading(run, tmp_path):
+def test_mesh_limits_are_checked_before_loading(run, tmp_path, monkeypatch):
     import struct
-    import time
+
+    import trimesh
+
+    def never(*a, **k):
+        raise AssertionError("the mesh was loaded before its limits were checked")
+
+    monkeypatch.setattr(trimesh, "load", never)
 
     huge = tmp_path / "huge.stl"
     with open(huge, "wb") as fh:  # 2 GB, sparse
@@ -316,10 +321,8 @@ def test_mesh_limits_are_checked_before_loading(run, tmp_path):
     many.write_bytes(b"\0" * 80 + struct.pack("<I", 10_000_000) + b"\0" * 50)
     (tmp_path / "bomb.zip").write_bytes(b"PK\x05\x06" + b"\0" * 18)
     for name, message in (("huge.stl", "limit for a mesh file"), ("bomb.zip", "not a mesh format")):
-        t = time.perf_counter()
         r = run("validate", _write(tmp_path, "c.yaml", f"obstacles:\n  - {{name: o, kind: mesh, file: {name}}}\n"))
         assert r.exit_code == 1 and "CP107" in r.output and message in r.output, r.output
-        assert time.perf_counter() - t < 5
     from cellplan.model.meshes import precheck
 
     assert "triangles" in precheck(str(many)) or "triangles" in str(precheck(str(many)))

@@ -43,8 +43,10 @@ def test_new_files_get_the_umask(tmp_path):
 
 
 def test_validate_takes_folders_and_refuses_an_empty_file(run, tmp_path):
-    r = run("validate", CELLS)
-    assert r.exit_code in (0, 1) and "gantry_palletizing.yaml" in r.output and "invalid/tabs.yaml" in r.output
+    r = run("validate", CELLS)  # the files `check cells/` takes: less what cells/.cellplanignore names
+    assert r.exit_code == 0 and "gantry_palletizing.yaml" in r.output and "invalid/tabs.yaml" not in r.output
+    r = run("validate", CELLS / "invalid")
+    assert r.exit_code in (1, 2) and "invalid/tabs.yaml" in r.output
     empty = tmp_path / "empty.yaml"
     empty.write_text("")
     r = run("validate", empty)
@@ -59,15 +61,24 @@ def test_did_you_mean_for_robots_and_fk_limits(run):
 
 
 def test_select_and_ignore_codes(run):
-    bad = CELLS / "invalid" / "many_errors.yaml"
+    bad = CELLS / "invalid" / "product_errors.yaml"  # CP102, CP105 (unusable) and CP122
     every = run("validate", "--format", "json", bad)
     codes = {f["code"] for f in json.loads(every.stdout)["files"][0]["findings"]}
     assert len(codes) >= 2
-    one = sorted(codes)[0]
+    from cellplan.codes import UNWAIVABLE
+
+    every = json.loads(every.stdout)["files"][0]["findings"]
+    kept = {f["code"] for f in every if f["severity"] == "error" and f["code"] in UNWAIVABLE}
+    waivable = sorted(codes - kept)
+    assert waivable and kept  # the example has both kinds
+    one = waivable[0]
     sel = run("validate", "--format", "json", "--select", one, bad)
-    assert {f["code"] for f in json.loads(sel.stdout)["files"][0]["findings"]} == {one}
+    assert {f["code"] for f in json.loads(sel.stdout)["files"][0]["findings"]} == {one} | kept
     ign = run("validate", "--format", "json", "--ignore", one, bad)
     assert one not in {f["code"] for f in json.loads(ign.stdout)["files"][0]["findings"]}
+    # errors that make the file unusable are never selected or ignored away (docs/ci.md)
+    ign = run("validate", "--format", "json", "--ignore", ",".join(sorted(codes)), bad)
+    assert {f["code"] for f in json.loads(ign.stdout)["files"][0]["findings"]} == kept
 
 
 def test_progress_on_stderr_when_not_a_terminal(tmp_path):

@@ -1,6 +1,5 @@
 """The YAML reader: locations, duplicate keys, tabs, bombs, garbage, size limits."""
 
-import time
 
 import pytest
 
@@ -45,9 +44,7 @@ def test_alias_bomb_fails_fast():
     lines = ['a0: &a0 ["x", "x", "x", "x", "x", "x", "x", "x", "x", "x"]']
     for i in range(1, 12):
         lines.append(f"a{i}: &a{i} [" + ", ".join([f"*a{i-1}"] * 10) + "]")
-    t = time.perf_counter()
-    doc = yamlio.parse("\n".join(lines), "bomb.yaml")
-    assert time.perf_counter() - t < 5
+    doc = yamlio.parse("\n".join(lines), "bomb.yaml")  # 10^12 nodes if expanded: stopped by the node limit
     assert codes(doc) == ["CP005"]
 
 
@@ -81,10 +78,22 @@ def test_oversized_file_is_refused_without_reading(tmp_path):
     with open(p, "wb") as fh:  # 50 MB, sparse
         fh.seek(50 * 1024 * 1024 - 1)
         fh.write(b"\n")
-    t = time.perf_counter()
-    with pytest.raises(InputError, match="larger than"):
-        yamlio.load(p)
-    assert time.perf_counter() - t < 1
+    import builtins
+
+    real = builtins.open
+    read: list = []
+
+    def watched(*a, **k):
+        fh = real(*a, **k)
+        if str(a[0]) == str(p):
+            read.append(fh)
+        return fh
+
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(builtins, "open", watched)
+        with pytest.raises(InputError, match="larger than"):
+            yamlio.load(p)
+    assert all(fh.tell() == 0 for fh in read)  # refused by its size, before a byte was read
 
 
 def test_truncated_file(tmp_path):

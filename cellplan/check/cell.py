@@ -33,6 +33,11 @@ def check_cell(path: str | os.PathLike, only=None, skip=(), keep: dict | None = 
     res = load_checked(path)
     out = list(res.findings)
     if res.cell is None or any(f.severity is E for f in out):
+        errors = sorted({f.code for f in out if f.severity is E})
+        for stage in want:  # a stage that did not run is never a silent pass (waived errors or not)
+            if stage != "validate":
+                out.append(Finding(E, "CP409", f"stage `{stage}` did not run: the file has errors "
+                                   f"({', '.join(errors)}); nothing it checks is a pass", path))
         return out
     cell, doc = res.cell, res.document
     keep["cell"] = cell

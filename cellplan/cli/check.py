@@ -8,7 +8,7 @@ import re
 
 import click
 
-from ..errors import EXIT_INPUT, EXIT_OK, EXIT_PROBLEMS, OutputError, UsageError
+from ..errors import EXIT_INPUT, EXIT_INTERNAL, EXIT_OK, EXIT_PROBLEMS, OutputError, UsageError
 from . import cli
 from .common import command, progress
 
@@ -43,8 +43,9 @@ def cell_files(paths) -> list[str]:
     return out
 
 
-def config(start: str) -> dict:
-    """The `[tool.cellplan]` table of the nearest pyproject.toml, or the nearest cellplan.toml, from ``start`` up."""
+def config(start: str) -> tuple[dict, str | None]:
+    """(the `[tool.cellplan]` table of the nearest pyproject.toml, or the nearest cellplan.toml, from ``start`` up;
+    the file it came from). A file that is not TOML, or whose table is not a table, is a usage error naming it."""
     import tomllib
 
     d = os.path.abspath(start if os.path.isdir(start) else os.path.dirname(start) or ".")
@@ -55,25 +56,50 @@ def config(start: str) -> dict:
                 try:
                     with open(f, "rb") as fh:
                         doc = tomllib.load(fh)
-                except (OSError, tomllib.TOMLDecodeError) as exc:
+                except (OSError, tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
                     raise UsageError(f"{f}: not TOML ({exc})") from None
+                except RecursionError:
+                    raise UsageError(f"{f}: not TOML (nested too deeply)") from None
                 if table is None:
-                    return doc
-                got = doc.get(table[0], {}).get(table[1])
+                    return doc, f
+                tool = doc.get(table[0])
+                got = tool.get(table[1]) if isinstance(tool, dict) else None
+                if tool is not None and not isinstance(tool, dict):
+                    raise UsageError(f"{f}: `[tool]` must be a table")
                 if got is not None:
-                    return got
+                    if not isinstance(got, dict):
+                        raise UsageError(f"{f}: `[tool.cellplan]` must be a table (select = [...], ignore = [...])")
+                    return got, f
         parent = os.path.dirname(d)
         if parent == d:
-            return {}
+            return {}, None
         d = parent
+
+
+def check_codes(values, where: str) -> list[str]:
+    """``values`` as a list of code prefixes; a usage error naming ``where`` for anything that is not a non-empty
+    prefix of a known code (a prefix that matches nothing would silently select or waive nothing, or everything)."""
+    from ..codes import known_prefix
+
+    if not (isinstance(values, list) and all(isinstance(x, str) for x in values)):
+        raise UsageError(f"{where} must be a list of code prefixes (\"CP3\", \"CP411\")")
+    bad = [x for x in values if not known_prefix(x.strip())]
+    if bad:
+        raise UsageError(f"{where}: {', '.join(repr(x) for x in bad)} "
+                         f"{'is not a code or a code prefix' if len(bad) == 1 else 'are not codes or code prefixes'} of cellplan "
+                         "(CP followed by digits, e.g. \"CP3\", \"CP411\"; docs/cell-format.md lists them)")
+    return [x.strip() for x in values]
 
 
 IGNORE = re.compile(r"#\s*cellplan:\s*ignore\[([A-Z0-9, ]+)\]")
 
 
-def filtered(path: str, findings: list, select=None, ignore=()) -> list:
-    """Findings less those the configuration leaves out (code prefixes) and those a `# cellplan: ignore[CODE]`
-    comment on their line waives."""
+def filtered(path: str, findings: list, select=None, ignore=()) -> tuple[list, int, int]:
+    """(findings less those the configuration leaves out (code prefixes) and those a `# cellplan: ignore[CODE]`
+    comment on their line waives, how many the configuration left out, how many comments waived). An error that
+    makes the file unusable (codes.UNWAIVABLE) is never left out."""
+    from ..codes import waivable
+
     try:
         with open(path, encoding="utf-8", errors="replace") as fh:
             lines = fh.read().splitlines()
@@ -84,16 +110,17 @@ def filtered(path: str, findings: list, select=None, ignore=()) -> list:
         m = IGNORE.search(text)
         if m:
             waived[n] = {c.strip() for c in m.group(1).split(",") if c.strip()}
-    out = []
+    out, by_config, by_comment = [], 0, 0
     for f in findings:
-        if select and not any(f.code.startswith(c) for c in select):
-            continue
-        if any(f.code.startswith(c) for c in ignore):
-            continue
-        if f.line is not None and any(f.code.startswith(c) for c in waived.get(f.line, ())):
-            continue
-        out.append(f)
-    return out
+        if not waivable(f.code, f.severity.value):
+            out.append(f)
+        elif (select and not any(f.code.startswith(c) for c in select)) or any(f.code.startswith(c) for c in ignore):
+            by_config += 1
+        elif f.line is not None and any(f.code.startswith(c) for c in waived.get(f.line, ())):
+            by_comment += 1
+        else:
+            out.append(f)
+    return out, by_config, by_comment
 
 
 def _stages(text):
@@ -216,7 +243,16 @@ def check(paths, fmt, only, skip, jobs, strict, report_file, date):
     if not files:
         click.echo("cellplan: no cell files found (*.yaml) in " + ", ".join(paths), err=True)
         return EXIT_INPUT
+    for f in files:  # a configuration that is not TOML or names no code: before the run, not after it
+        configured(f)
     reports = report_paths(files, paths, report_file) if report_file else [None] * len(files)
+    if report_file and len(reports) > 1 or (report_file and reports[0] != report_file):
+        root = os.path.realpath(report_file)
+        for r in reports:  # a link committed in the report tree never sends a report out of it
+            real = os.path.realpath(r)
+            if os.path.commonpath([real, root]) != root:
+                raise OutputError(f"--report: {r} leads out of {report_file} through a symbolic link; cellplan does "
+                                  "not write through it (remove the link)")
     for folder in sorted({os.path.dirname(os.path.abspath(r)) for r in reports if r}):
         try:  # before an hour of checking: where the reports go must be a folder we can write
             os.makedirs(folder, exist_ok=True)
@@ -243,20 +279,28 @@ def check(paths, fmt, only, skip, jobs, strict, report_file, date):
         _durations({os.path.abspath(p): t for p, _, _, t in done})
     else:
         done = [_timed(w, progress(True)) for w in work]
-    results = [(p, _apply(p, fs)) for p, fs, _, _ in done]
-    _emit(results, fmt, strict)
+    applied = [(p, _apply(p, fs)) for p, fs, _, _ in done]
+    results = [(p, a[0]) for p, a in applied]
+    meta = {"suppressed_by_configuration": sum(a[1] for _, a in applied),
+            "suppressed_by_comments": sum(a[2] for _, a in applied),
+            "configuration_files": sorted({a[3] for _, a in applied if a[3]})}
+    _emit(results, fmt, strict, meta)
+    if any(f.code == "CP000" for _, fs, _, _ in done for f in fs):
+        return EXIT_INTERNAL  # a bug (docs/ci.md: CI tells it from bad input)
     if any(bad for _, _, bad, _ in done):
         return EXIT_INPUT
     return EXIT_OK if all(R.file_ok(f, strict) for _, f in results) else EXIT_PROBLEMS
 
 
-def _emit(results, fmt, strict):
+def _emit(results, fmt, strict, meta=None):
     from .. import __version__
     from ..render import findings as R
     from ..render.text import use_colour
 
     if fmt == "text":
-        click.echo(R.as_text(results, strict, use_colour()))
+        click.echo(R.as_text(results, strict, use_colour(), meta))
+    elif fmt == "json":
+        click.echo(R.as_json(results, strict, meta))
     elif fmt == "sarif":
         click.echo(R.as_sarif(results, strict, "cellplan", __version__))
     elif fmt == "junit":
@@ -265,10 +309,20 @@ def _emit(results, fmt, strict):
         click.echo(R.FORMATS[fmt](results, strict))
 
 
-def _apply(path, findings):
-    cfg = config(path)
+def configured(path):
+    """(select, ignore, the configuration file) that apply to the cell file ``path``; a usage error for a
+    configuration that is not TOML or names no code."""
+    cfg, where = config(path)
     sel, ign = cfg.get("select"), cfg.get("ignore")
-    for key, v in (("select", sel), ("ignore", ign)):
-        if v is not None and not (isinstance(v, list) and all(isinstance(x, str) for x in v)):
-            raise UsageError(f"[tool.cellplan] `{key}` must be a list of code prefixes (\"CP3\", \"CP411\")")
-    return filtered(path, findings, sel, ign or ())
+    if sel is not None:
+        sel = check_codes(sel, f"{where}: `select`")
+    if ign is not None:
+        ign = check_codes(ign, f"{where}: `ignore`")
+    return sel, ign, where
+
+
+def _apply(path, findings):
+    """(the findings configuration and comments leave, how many they suppressed, the configuration file used)."""
+    sel, ign, where = configured(path)
+    kept, by_config, by_comment = filtered(path, findings, sel, ign or ())
+    return kept, by_config, by_comment, where if (sel is not None or ign is not None) else None

@@ -7,22 +7,9 @@ import os
 
 import click
 
-from ..errors import EXIT_INPUT, EXIT_OK, EXIT_PROBLEMS
+from ..errors import EXIT_INPUT, EXIT_INTERNAL, EXIT_OK, EXIT_PROBLEMS
 from . import cli
 from .common import command
-
-
-def _cell_files(paths) -> list[str]:
-    """Files as given; folders become their ``*.yaml`` / ``*.yml`` files, recursively, sorted."""
-    out = []
-    for p in paths:
-        if os.path.isdir(p):
-            for root, dirs, files in os.walk(p):
-                dirs.sort()
-                out += [os.path.join(root, f) for f in sorted(files) if f.endswith((".yaml", ".yml"))]
-        else:
-            out.append(p)
-    return out
 
 
 @cli.command()
@@ -43,15 +30,19 @@ def validate(files, fmt, strict, select, ignore):
     from ..render import findings as R
     from ..render.text import use_colour
 
-    sel = [c.strip() for c in select.split(",") if c.strip()] if select else None
-    ign = [c.strip() for c in ignore.split(",") if c.strip()] if ignore else []
+    from ..codes import waivable
+    from .check import cell_files, check_codes
 
-    def keep(f):
-        return (sel is None or any(f.code.startswith(c) for c in sel)) and not any(f.code.startswith(c) for c in ign)
+    sel = check_codes(select.split(","), "--select") if select else None
+    ign = check_codes(ignore.split(","), "--ignore") if ignore else []
+
+    def keep(f):  # an error that makes the file unusable is never left out
+        return not waivable(f.code, f.severity.value) or (
+            (sel is None or any(f.code.startswith(c) for c in sel)) and not any(f.code.startswith(c) for c in ign))
 
     results = []
     unreadable = False
-    for path in _cell_files(files):
+    for path in cell_files(files):  # folders: as `check` selects them (.cellplanignore)
         try:
             res = load_checked(path)
             results.append((path, [f for f in res.findings if keep(f)]))
@@ -73,6 +64,8 @@ def validate(files, fmt, strict, select, ignore):
         click.echo(R.as_text(results, strict, use_colour()))
     else:
         click.echo(R.FORMATS[fmt](results, strict))
+    if any(f.code == "CP000" for _, fs in results for f in fs):
+        return EXIT_INTERNAL  # a bug: exit 3, never mistaken for bad input
     if unreadable:
         return EXIT_INPUT
     return EXIT_OK if all(R.file_ok(f, strict) for _, f in results) else EXIT_PROBLEMS

@@ -35,7 +35,9 @@ def _type_name(tp) -> str:
         if base == tuple[float, float, float]:
             return "direction (x, -z, [x, y, z])"
         if base is str:
-            return "file path"
+            from pydantic import AfterValidator
+
+            return "text" if any(isinstance(m, AfterValidator) for m in args[1:]) else "file path"
         if typing.get_origin(base) is typing.Union or isinstance(base, type(int | str)):
             return "number or \"number unit\" (deg for R, mm for T)"
         return _type_name(base)

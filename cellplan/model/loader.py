@@ -248,7 +248,7 @@ def find_template(ref: str, base_dir: str) -> Path | None:
     import stat
 
     if "/" in ref or os.sep in ref or ref.endswith((".yaml", ".yml")):
-        if not ref.endswith((".yaml", ".yml")):
+        if not ref.endswith((".yaml", ".yml")) or len(ref) > 4096:
             return None
         p = Path(ref)
         if not p.is_absolute():
@@ -257,12 +257,15 @@ def find_template(ref: str, base_dir: str) -> Path | None:
             return p if stat.S_ISREG(p.stat().st_mode) else None
         except OSError:
             return None
-    if not re.fullmatch(r"[A-Za-z0-9][A-Za-z0-9_.-]*", ref):
-        return None
+    if len(ref) > 200 or not re.fullmatch(r"[A-Za-z0-9][A-Za-z0-9_.-]*", ref):
+        return None  # no template has such a name (and the file system would refuse it)
     for d in TEMPLATE_DIRS:
         p = d / f"{ref}.yaml"
-        if p.is_file():
-            return p
+        try:
+            if p.is_file():
+                return p
+        except OSError:
+            return None
     return None
 
 

@@ -14,6 +14,7 @@ import struct
 
 MAX_MESH_BYTES = 100 * 1024 * 1024
 MAX_TRIANGLES = 2_000_000
+MAX_COORDINATE = 1e6  # in the file's units: 1 km in mm, beyond any cell in m
 SUFFIXES = ("stl", "obj", "ply", "off", "glb", "gltf", "dae")
 
 
@@ -47,8 +48,12 @@ def load(path: str):
         raise ValueError(problem)
     import trimesh  # heavy: only when a cell has meshes
 
+    import warnings
+
     try:
-        mesh = trimesh.load(path, force="mesh")
+        with warnings.catch_warnings():  # a broken file's numbers warn in numpy: the message below says it
+            warnings.simplefilter("ignore")
+            mesh = trimesh.load(path, force="mesh")
     except Exception as exc:  # noqa: BLE001 - trimesh raises many kinds
         # the reader's message may quote the file's content: only its kind is said
         raise ValueError(f"it does not read as a mesh ({type(exc).__name__} from the mesh reader)") from None
@@ -57,6 +62,16 @@ def load(path: str):
         raise ValueError("no triangles in the file")
     if faces > MAX_TRIANGLES:
         raise ValueError(f"it has more triangles than the {MAX_TRIANGLES:,} limit")
+    import numpy as np
+
+    v = np.asarray(mesh.vertices, dtype=float)
+    if not np.isfinite(v).all():
+        raise ValueError("it has coordinates that are not finite numbers")
+    if np.abs(v).max() > MAX_COORDINATE:
+        raise ValueError(f"it has coordinates beyond {MAX_COORDINATE:g} of its units: not a part of a cell "
+                         "(check `mesh_units` and `scale`)")
+    if not float(np.asarray(mesh.area_faces).max(initial=0.0)) > 0.0:
+        raise ValueError("every triangle has zero area (collinear or repeated vertices): there is no surface")
     return mesh
 
 

@@ -14,10 +14,14 @@ from .. import yamlio
 from ..errors import Finding, Severity
 
 
+def _list(data, key) -> list:
+    """``data[key]`` when it is a list (a scalar where a list belongs is reported by the schema), else []."""
+    items = data.get(key) if isinstance(data, dict) else None
+    return items if isinstance(items, list) else []
+
+
 def _names(data, section) -> list[str]:
-    items = data.get(section)
-    if not isinstance(items, list):
-        return []
+    items = _list(data, section)
     return [str(x["name"]) for x in items if isinstance(x, dict) and isinstance(x.get("name"), (str, int))]
 
 
@@ -27,9 +31,8 @@ def raw_reference_findings(doc: yamlio.Document) -> list[Finding]:
     robots = _names(data, "robots")
     grippers = _names(data, "grippers")
     feeders = _names(data, "feeders")
-    conveyors = data.get("conveyors") if isinstance(data.get("conveyors"), list) else []
-    stops = [f"{c.get('name')}.{s.get('name')}" for c in conveyors if isinstance(c, dict)
-             for s in (c.get("stops") or []) if isinstance(s, dict)]
+    stops = [f"{c.get('name')}.{s.get('name')}" for c in _list(data, "conveyors") if isinstance(c, dict)
+             for s in _list(c, "stops") if isinstance(s, dict)]
     targets = _names(data, "targets")
     frames = robots + feeders + _names(data, "conveyors") + stops + targets + _names(data, "obstacles") + ["world"]
     out: list[Finding] = []
@@ -43,18 +46,18 @@ def raw_reference_findings(doc: yamlio.Document) -> list[Finding]:
                            yamlio.dotted(loc), f"did you mean `{close[0]}`?" if close else
                            f"known {what}s: " + ", ".join(sorted(set(known))[:12])))
 
-    for i, t in enumerate(data.get("tasks") or []):
+    for i, t in enumerate(_list(data, "tasks")):
         if not isinstance(t, dict):
             continue
         check(t.get("robot"), robots, "robot", ("tasks", i, "robot"))
         check(t.get("from"), feeders + stops, "feeder or conveyor stop", ("tasks", i, "from"))
         check(t.get("to"), frames, "frame", ("tasks", i, "to"))
         check(t.get("gripper"), grippers, "gripper", ("tasks", i, "gripper"))
-    for i, t in enumerate(data.get("targets") or []):
+    for i, t in enumerate(_list(data, "targets")):
         if isinstance(t, dict):
             check(t.get("robot"), robots, "robot", ("targets", i, "robot"))
             check(t.get("relative_to"), frames, "frame", ("targets", i, "relative_to"))
-    for i, r in enumerate(data.get("robots") or []):
+    for i, r in enumerate(_list(data, "robots")):
         if isinstance(r, dict) and isinstance(r.get("tool"), dict):
             check(r["tool"].get("gripper"), grippers, "gripper", ("robots", i, "tool", "gripper"))
     return out

@@ -1,8 +1,8 @@
 """The base of the cell format's models: the frozen SI model class, units, the world, poses and shapes."""
 
-from typing import Literal
+from typing import Annotated, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import AfterValidator, BaseModel, ConfigDict, Field, model_validator
 
 from .types import (
     Angle,
@@ -10,12 +10,19 @@ from .types import (
     Length,
 )
 
-Name = str
-Vec3 = tuple[Length, Length, Length]
-Vec2 = tuple[Length, Length]
+def _name(value: str) -> str:
+    """A name is text a person reads in reports and CI logs: no control, bidi-override or zero-width characters."""
+    import unicodedata
+
+    bad = sorted({f"U+{ord(c):04X}" for c in value if not c.isprintable() and (c != " ")
+                  and unicodedata.category(c)[0] in "CZ"})
+    if bad:
+        raise ValueError(f"a name may not hold control, bidi or invisible characters ({', '.join(bad)}); use "
+                         "letters, digits, spaces and punctuation")
+    return value
 
 
-Name = str
+Name = Annotated[str, AfterValidator(_name)]
 Vec3 = tuple[Length, Length, Length]
 Vec2 = tuple[Length, Length]
 
@@ -54,7 +61,7 @@ class Checks(Model):
 
 
 class CellInfo(Model):
-    name: str = Field("cell", description="name of the cell, used in reports")
+    name: Name = Field("cell", description="name of the cell, used in reports")
     description: str = Field("", description="free text, shown in reports")
     units: Units = Field(Units(), description="default units of bare numbers in this file")
     world: World = Field(World(), description="the world frame (ISO 9787: z against gravity)")

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator
@@ -35,8 +36,8 @@ class Search(_M):
     method: Literal["grid", "random", "lhs", "optimize"] = Field(
         "grid", description="full grid, seeded random, Latin hypercube, or scipy's differential evolution on the "
         "first objective (numeric ranges, values kept on their steps)")
-    samples: int = Field(0, ge=0, le=1_000_000, description="variants drawn (random, lhs), or the evaluation "
-                         "budget (optimize)")
+    samples: int = Field(0, ge=0, le=100_000, description="variants drawn (random, lhs), or the evaluation "
+                         "budget (optimize); at most 100,000")
     seed: int = Field(0, description="seed of random and lhs")
 
 
@@ -89,9 +90,12 @@ def load_study(path: str) -> tuple[Study, str]:
         found = []
         for e in exc.errors(include_url=False):
             line, col = doc.locate(loc0 + tuple(e["loc"]))
-            found.append(Finding(Severity.ERROR, "CP401", f"{'.'.join(map(str, e['loc'])) or 'study'}: {e['msg']}",
+            found.append(Finding(Severity.ERROR, "CP420", f"{'.'.join(map(str, e['loc'])) or 'study'}: {e['msg']}",
                                  path, line, col, yamlio.dotted(loc0 + tuple(e["loc"]))))
         raise InputError(f"{path}: {len(found)} problem(s) in the study", found) from None
+    found = _vary_problems(study, doc, loc0, path)
+    if found:
+        raise InputError(f"{path}: {len(found)} problem(s) in the study", found)
     for o in study.objectives:
         name = o.minimize or o.maximize
         if (o.minimize is None) == (o.maximize is None) or name not in METRICS:
@@ -105,3 +109,54 @@ def load_study(path: str) -> tuple[Study, str]:
             study = study.model_copy(update={"metrics": study.metrics + (CONSTRAINT_METRIC[c],)})
     cell = os.path.join(os.path.dirname(os.path.abspath(path)), study.cell)
     return study, cell
+
+
+MAX_VARIANTS = 100_000  # a study's variants, checked before any is generated (docs/limits.md)
+
+
+def _vary_problems(study: Study, doc, loc0: tuple, path: str) -> list:
+    """Located CP420 findings for `vary` entries that give no values, and for a grid whose variants (the product
+    of the value counts, computed before any is generated) exceed :data:`MAX_VARIANTS`."""
+    import math
+
+    from .. import yamlio
+    from ..errors import Finding, Severity
+
+    found, counts = [], []
+    for p, spec in study.vary.items():
+        loc = loc0 + ("vary", p)
+        try:
+            counts.append(len(axis_values(spec)))
+        except (ValueError, TypeError) as exc:
+            line, col = doc.locate(loc)
+            found.append(Finding(Severity.ERROR, "CP420", f"vary.{p}: {exc}", path, line, col, yamlio.dotted(loc),
+                                 "a list of values, or {from, to, step} with finite from <= to and step > 0"))
+    total = math.prod(counts) if counts and not found else 0
+    if study.search.method == "grid" and total > MAX_VARIANTS:
+        line, col = doc.locate(loc0 + ("vary",))
+        found.append(Finding(Severity.ERROR, "CP420", f"the grid has {total:,} variants: more than "
+                             f"{MAX_VARIANTS:,}", path, line, col, yamlio.dotted(loc0 + ("vary",)),
+                             "use `search: {method: random, samples: N}` or `lhs`, or coarser steps"))
+    return found
+
+
+def axis_values(spec) -> tuple:
+    """The values of a ``vary`` entry: a list as given, or ``{from, to, step}`` (both ends included)."""
+    if isinstance(spec, list):
+        if not spec:
+            raise ValueError("a list of values is empty")
+        if len(spec) > 100_000:
+            raise ValueError(f"the list has {len(spec):,} values: more than 100,000")
+        return tuple(spec)
+    if isinstance(spec, dict) and {"from", "to", "step"} <= set(spec):
+        try:
+            a, b, s = (float(spec[k]) for k in ("from", "to", "step"))
+        except (TypeError, ValueError):
+            raise ValueError("from, to and step must be numbers") from None
+        if not all(math.isfinite(v) for v in (a, b, s)) or s <= 0 or b < a:
+            raise ValueError("a range needs finite from <= to and a positive step")
+        n = int(math.floor((b - a) / s + 1e-9)) + 1
+        if n > 100_000:
+            raise ValueError(f"the range has {n} values: more than 100,000")
+        return tuple(round(a + k * s, 9) for k in range(n))
+    raise ValueError("a varied path takes a list of values or {from, to, step}")

@@ -6,7 +6,7 @@ import json
 import os
 from xml.sax.saxutils import escape, quoteattr
 
-from ..errors import Severity
+from ..errors import Severity, visible
 from .text import paint
 
 
@@ -18,7 +18,8 @@ def file_ok(findings, strict: bool) -> bool:
     return not any(f.severity in bad for f in findings)
 
 
-def as_text(results, strict: bool, colour: bool = False) -> str:
+def as_text(results, strict: bool, colour: bool = False, meta: dict | None = None) -> str:
+    """``meta`` (check): what configuration and comments suppressed, and the configuration files that applied."""
     lines = []
     colours = {Severity.ERROR: "red", Severity.WARNING: "yellow", Severity.INFO: "blue"}
     n_err = n_warn = 0
@@ -46,13 +47,17 @@ def as_text(results, strict: bool, colour: bool = False) -> str:
     if bad:
         summary += f"; {bad} file(s) failed" + (" (--strict: warnings fail)" if strict and n_warn else "")
     lines.append(paint(summary, "red" if bad else "green", colour))
+    if meta and (meta["suppressed_by_configuration"] or meta["suppressed_by_comments"] or meta["configuration_files"]):
+        lines.append(f"suppressed: {meta['suppressed_by_configuration']} by configuration"
+                     + (f" ({', '.join(meta['configuration_files'])})" if meta["configuration_files"] else "")
+                     + f", {meta['suppressed_by_comments']} by `# cellplan: ignore[...]` comments")
     return "\n".join(lines)
 
 
-def as_json(results, strict: bool) -> str:
+def as_json(results, strict: bool, meta: dict | None = None) -> str:
     files = [{"path": path, "ok": file_ok(findings, strict), "findings": [f.as_dict() for f in findings]}
              for path, findings in results]
-    return json.dumps({"files": files}, indent=2)
+    return json.dumps({"files": files, **(meta or {})}, indent=2)
 
 
 def as_junit(results, strict: bool, command: str = "validate") -> str:
@@ -62,7 +67,7 @@ def as_junit(results, strict: bool, command: str = "validate") -> str:
            f'<testsuites name="cellplan {command}" tests="{len(results)}" failures="{failures}">',
            f'  <testsuite name="cellplan {command}" tests="{len(results)}" failures="{failures}" errors="0">']
     for path, findings in results:
-        out.append(f'    <testcase classname="cellplan.{command}" name={quoteattr(path)}>')
+        out.append(f'    <testcase classname="cellplan.{command}" name={quoteattr(visible(path))}>')
         if not file_ok(findings, strict):
             bad = [f for f in findings if f.severity is Severity.ERROR or (strict and f.severity is Severity.WARNING)]
             msg = f"{len(bad)} problem(s)"

@@ -8,7 +8,14 @@ from __future__ import annotations
 
 import io
 import math
-from xml.sax.saxutils import escape
+from xml.sax.saxutils import escape as _xml_escape
+
+
+def escape(text) -> str:
+    """Text for a PDF paragraph: XML-escaped, control and bidi characters written as \\uXXXX (errors.visible)."""
+    from ..errors import visible
+
+    return _xml_escape(visible(str(text)))
 
 
 MM = 1e3

@@ -3,9 +3,8 @@ layout. Reproducible: no timestamps (the date only when given), page X of Y, hea
 
 from __future__ import annotations
 
-from xml.sax.saxutils import escape
 
-from .pdf import Report
+from .pdf import Report, escape
 
 
 def cell_report_pdf(path_name: str, sha256: str, version: str, date: str | None, findings: list, kept: dict,

@@ -8,9 +8,8 @@ every input file, the test conditions given, and marks whatever was not measured
 from __future__ import annotations
 
 import math
-from xml.sax.saxutils import escape
 
-from .pdf import DEG, MM, Report, fmt_value, fmt_vector
+from .pdf import DEG, MM, Report, fmt_value, fmt_vector, escape
 
 EDITION = "ISO 9283:1998"
 CLAUSES = {"pose": "ISO 9283:1998, 7.2", "distance": "7.4", "stabilization": "7.5, 7.6", "drift": "7.7",

@@ -29,12 +29,13 @@ BELT_DEPTH = 0.05  # m under the conveyor path
 BELT_WIDTH = 0.3  # m when a conveyor has no `width`
 TABLE_THICKNESS = 0.03  # m: a rotating table's disc, under its frame
 _HULLS: dict = {}
-_STORE = None  # (digest, build) -> pieces: the caller's store of decompositions between runs (the CLI: cache.py)
+_STORE = None  # (digest, build, verify) -> pieces: the caller's store of decompositions between runs (cache.py)
 
 
 def use_store(store) -> None:
-    """Keep mesh decompositions between runs: ``store(key, build)`` returns the pieces stored under ``key``
-    (the mesh file's SHA-256 and the method) or builds and stores them; None: this process only."""
+    """Keep mesh decompositions between runs: ``store(key, build, verify)`` returns the pieces stored under ``key``
+    (the mesh file's SHA-256 and the method) when ``verify`` accepts them, or builds and stores them; None: this
+    process only."""
     global _STORE
     _STORE = store
 
@@ -96,7 +97,14 @@ def _covering(path: str, scale: float) -> list:
         def build():
             return convex.covering_pieces(meshes.load(path))
 
-        unit = _STORE(f"{convex.METHOD}:{digest}", build) if _STORE is not None else build()
+        def verify(pieces):  # a stored entry is trusted only when it still covers the mesh (else: rebuilt)
+            m = meshes.load(path)
+            tol = 1e-6 * max(1.0, float(np.abs(np.asarray(m.vertices)).max()))
+            if not convex.covers(pieces, np.asarray(m.vertices), tol):
+                raise ValueError("the stored pieces do not cover the mesh")
+            return pieces
+
+        unit = _STORE(f"{convex.METHOD}:{digest}", build, verify) if _STORE is not None else build()
         _HULLS[key] = [(v * scale, f) for v, f in unit]
     return _HULLS[key]
 

@@ -68,7 +68,12 @@ def covering_pieces(mesh) -> list[tuple[np.ndarray, np.ndarray]]:
     """
     import trimesh
 
-    hull = mesh.convex_hull
+    try:
+        hull = mesh.convex_hull
+    except Exception as exc:  # noqa: BLE001 - Qhull on degenerate points: the caller says what is not checked
+        raise ValueError(f"its convex hull cannot be built ({type(exc).__name__})") from None
+    if len(hull.faces) < 4:
+        raise ValueError("its convex hull is degenerate")
     single = [(np.asarray(hull.vertices, float), np.asarray(hull.faces, int))]
     if not mesh.is_watertight or len(mesh.faces) < 8 or hull.volume <= 0:
         return single
@@ -98,11 +103,47 @@ def to_bytes(pieces) -> bytes:
     return buf.getvalue()
 
 
-def from_bytes(data: bytes, bound: float = 1e6) -> list[tuple[np.ndarray, np.ndarray]]:
-    """Pieces back from :func:`to_bytes`; ValueError unless every array has its shape, finite vertices within
-    ``bound`` and triangles that index them."""
-    import io
+MAX_PAYLOAD = 256 * 1024 * 1024  # bytes the arrays of a stored entry may expand to (a planted archive may declare GBs)
 
+
+def covers(pieces, vertices: np.ndarray, tol: float) -> bool:
+    """Whether every point of ``vertices`` (N, 3) lies in at least one of the convex ``pieces`` (within ``tol``,
+    the mesh's units) and the pieces' bounding box is the points' own: what :func:`covering_pieces` promises of a
+    mesh's vertices, checked on a stored entry before it is trusted (a planted entry cannot shrink a body)."""
+    V = np.asarray(vertices, float)
+    inside = np.zeros(len(V), bool)
+    lo, hi = np.full(3, np.inf), np.full(3, -np.inf)
+    for v, f in pieces:
+        v = np.asarray(v, float)
+        lo, hi = np.minimum(lo, v.min(axis=0)), np.maximum(hi, v.max(axis=0))
+        a, b, c = v[f[:, 0]], v[f[:, 1]], v[f[:, 2]]
+        n = np.cross(b - a, c - a)
+        norm = np.linalg.norm(n, axis=1)
+        keep = norm > 1e-12 * max(1.0, float(np.abs(v).max()) ** 2)
+        n, a = n[keep] / norm[keep, None], a[keep]
+        d = np.einsum("ij,ij->i", n, a)
+        centre = v.mean(axis=0)
+        flip = n @ centre > d  # outward normals whatever the triangles' winding
+        n[flip], d[flip] = -n[flip], -d[flip]
+        rest = ~inside
+        if rest.any():
+            inside[rest] = np.all(V[rest] @ n.T <= d + tol, axis=1)
+    box_ok = np.allclose(lo, V.min(axis=0), atol=tol) and np.allclose(hi, V.max(axis=0), atol=tol)
+    return bool(inside.all() and box_ok)
+
+
+def from_bytes(data: bytes, bound: float = 1e6) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Pieces back from :func:`to_bytes`; ValueError unless the arrays expand to at most :data:`MAX_PAYLOAD`,
+    every array has its shape, finite vertices within ``bound`` and triangles that index them."""
+    import io
+    import zipfile
+
+    try:
+        with zipfile.ZipFile(io.BytesIO(data)) as zf:
+            if sum(i.file_size for i in zf.infolist()) > MAX_PAYLOAD:
+                raise ValueError("entry larger than its limit")
+    except zipfile.BadZipFile:
+        raise ValueError("not an archive") from None
     with np.load(io.BytesIO(data), allow_pickle=False) as z:
         n = int(z["n"])
         if not 1 <= n <= MAX_SLABS:

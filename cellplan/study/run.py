@@ -118,13 +118,7 @@ def run(study, cell_path: str, n_jobs: int = 1, scheduler: str | None = None, us
         progress(done / max(len(todo), 1), f"variants {done}/{len(todo)}")
 
     if scheduler:
-        from dask.distributed import Client, as_completed
-
-        with Client(scheduler) as client:
-            futures = {client.submit(score, jobs[i], pure=False): (i, key) for i, key in todo}
-            for fut in as_completed(futures):
-                i, key = futures[fut]
-                store(i, key, fut.result())
+        _on_cluster(scheduler, todo, jobs, store)
     elif n_jobs > 1 and len(todo) > 1:
         from concurrent.futures import ProcessPoolExecutor
 
@@ -139,6 +133,38 @@ def run(study, cell_path: str, n_jobs: int = 1, scheduler: str | None = None, us
         ok, why = feasible(row, study.constraints)
         out.append({**v, **{m: row.get(m) for m in study.metrics}, "feasible": ok, "reason": why or None})
     return out
+
+
+CONNECT_TIMEOUT = 10.0  # s: an unreachable scheduler is a one-line error well within 15 s
+
+
+def _on_cluster(scheduler: str, todo, jobs, store) -> None:
+    """Score ``todo`` on the Dask scheduler at ``scheduler``; a scheduler that cannot be reached, or a cluster
+    that fails under the run, is one InputError (exit 2) naming the address, never a traceback."""
+    from ..errors import InputError
+
+    try:
+        from dask.distributed import Client, as_completed
+    except ImportError:
+        raise InputError("--scheduler needs dask.distributed: pip install 'cellplan[cluster]'") from None
+    try:
+        client = Client(scheduler, timeout=CONNECT_TIMEOUT)
+    except (OSError, TimeoutError, ValueError, TypeError) as exc:
+        why = " ".join(str(exc).split())[:160] or type(exc).__name__
+        raise InputError(f"cannot reach the Dask scheduler at {scheduler} ({why}); check the address and that "
+                         "the scheduler runs (or leave out --scheduler to run here)") from None
+    except Exception as exc:  # noqa: BLE001 - dask raises its own kinds for a bad address
+        raise InputError(f"cannot reach the Dask scheduler at {scheduler} ({type(exc).__name__}: "
+                         f"{' '.join(str(exc).split())[:160]})") from None
+    with client:
+        try:
+            futures = {client.submit(score, jobs[i], pure=False): (i, key) for i, key in todo}
+            for fut in as_completed(futures):
+                i, key = futures[fut]
+                store(i, key, fut.result())
+        except (OSError, TimeoutError) as exc:
+            raise InputError(f"the Dask cluster at {scheduler} failed during the run ({type(exc).__name__}: "
+                             f"{' '.join(str(exc).split())[:160]})") from None
 
 
 def best_rows(study, rows: list[dict]) -> list[int]:

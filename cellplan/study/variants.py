@@ -15,6 +15,8 @@ import math
 import re
 from dataclasses import dataclass
 
+from ..model.study import axis_values  # noqa: F401 - the values of a `vary` entry (the file format's rule)
+
 import numpy as np
 
 _TOKEN = re.compile(r"([^.\[\]]+)|\[(\d+)\]")
@@ -79,23 +81,6 @@ class Axis:
     @property
     def numeric(self) -> bool:
         return all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in self.values)
-
-
-def axis_values(spec) -> tuple:
-    """The values of a ``vary`` entry: a list as given, or ``{from, to, step}`` (both ends included)."""
-    if isinstance(spec, list):
-        if not spec:
-            raise ValueError("a list of values is empty")
-        return tuple(spec)
-    if isinstance(spec, dict) and {"from", "to", "step"} <= set(spec):
-        a, b, s = (float(spec[k]) for k in ("from", "to", "step"))
-        if not all(math.isfinite(v) for v in (a, b, s)) or s <= 0 or b < a:
-            raise ValueError("a range needs finite from <= to and a positive step")
-        n = int(math.floor((b - a) / s + 1e-9)) + 1
-        if n > 100_000:
-            raise ValueError(f"the range has {n} values: more than 100,000")
-        return tuple(round(a + k * s, 9) for k in range(n))
-    raise ValueError("a varied path takes a list of values or {from, to, step}")
 
 
 def variants(axes: list[Axis], method: str = "grid", samples: int = 0, seed: int = 0) -> list[dict]:
