@@ -8,6 +8,7 @@ import json
 import random
 import re
 
+import numpy as np
 import pytest
 
 from .conftest import CELLS
@@ -201,3 +202,112 @@ def test_simulate_survives_motion_mutations(run, motion_mutants):
         if n % 6 == 0:  # certified on a sample
             _simulated_well(run("simulate", p, "--json", "--units", "3"), p)
     assert stops >= 1  # the campaign reaches early stops
+
+
+# --------------------------------------------------------------------------- #
+# hostile inputs around the cell (the second campaign's classes): configuration, study ranges, names, degenerate
+# meshes, planted cache entries. Seeded; no internal error, and nothing outside the cell changes a verdict.
+
+HOSTILE = 24
+
+
+def _cell(tmp, name="c.yaml", extra=""):
+    p = tmp / name
+    p.write_text("robots:\n  - {name: a, model: scara}\ntargets:\n  - {name: t, robot: a, xyz: [0, 450, 200], "
+                 "rpy: [180, 0, 0]}\n" + extra)
+    return p
+
+
+def test_hostile_configuration(run, tmp_path):
+    rng = random.Random(SEED + 2)
+    pool = ['"X"', '""', '"CP"', '"CP3"', '"cp3"', '"CP9999"', "5", '"CP31"', '" CP4"', '"CP0"', "[]", '"CP41 "']
+    for k in range(HOSTILE):
+        d = tmp_path / f"c{k}"
+        d.mkdir()
+        cell = _cell(d)
+        key = rng.choice(["select", "ignore"])
+        vals = ", ".join(rng.choice(pool) for _ in range(rng.randint(0, 3)))
+        body = rng.choice([f"{key} = [{vals}]\n", f"{key} = {rng.choice(pool)}\n", "[[x]]\n" * 3, "a = [" * 300])
+        name = rng.choice(["cellplan.toml", "pyproject.toml"])
+        (d / name).write_text(("[tool.cellplan]\n" if name == "pyproject.toml" and "=" in body[:20] else "") + body)
+        r = run("check", cell, "--only", "validate")
+        assert r.exit_code in (0, 1, 2), (body, r.output)
+        assert "internal error" not in r.output and "CP000" not in r.output, (body, r.output)
+        if r.exit_code == 2:
+            assert len(r.output.strip().splitlines()) == 1 and name in r.output, (body, r.output)
+
+
+def test_hostile_study_ranges(run, tmp_path):
+    rng = random.Random(SEED + 3)
+    vals = ["0", "10", "-10", "5", "0", "-1", ".nan", ".inf", "a", "1e-9", "1e12", "[]", "null"]
+    for k in range(HOSTILE):
+        spec = rng.choice([f"{{from: {rng.choice(vals)}, to: {rng.choice(vals)}, step: {rng.choice(vals)}}}",
+                           "[" + ", ".join(rng.choice(vals) for _ in range(rng.randint(0, 3))) + "]",
+                           rng.choice(vals)])
+        s = tmp_path / f"s{k}.yaml"
+        s.write_text(f"study:\n  cell: {CELLS / 'reach_verdicts.yaml'}\n  vary:\n    targets[0].xyz[0]: {spec}\n"
+                     "  metrics: [reachable]\n")
+        r = run("sweep", s, "--json", "--no-cache")
+        assert r.exit_code in (0, 1, 2), (spec, r.output)
+        assert "internal error" not in r.output, (spec, r.output)
+        if r.exit_code == 2 and "CP420" in r.output:
+            assert f"{s}:4:" in r.output, (spec, r.output)  # located at the range
+
+
+def test_hostile_names(run, tmp_path):
+    rng = random.Random(SEED + 4)
+    chars = ["\x00", "\x01", "\x1b", "\x7f", "\u200b", "\u200e", "\u202a", "\u202e", "\u2066", "\ufeff", "é", "日", " "]
+    for k in range(HOSTILE):
+        c = rng.choice(chars)
+        if c == "\x00":
+            continue
+        p = _cell(tmp_path, f"n{k}.yaml").read_text().replace("name: a,", f'name: "a\\u{ord(c):04x}b",')
+        (tmp_path / f"n{k}.yaml").write_text(p.replace("robot: a,", f'robot: "a\\u{ord(c):04x}b",'))
+        for fmt in ("text", "junit", "github", "json"):
+            r = run("validate", tmp_path / f"n{k}.yaml", "--format", fmt)
+            assert "internal error" not in r.output
+            bad = c not in ("é", "日", " ")
+            assert (r.exit_code == 1) == bad and ("U+" in r.output) == bad, (repr(c), fmt, r.output)
+            assert not bad or c not in r.output, (repr(c), fmt)
+
+
+def test_hostile_meshes(run, tmp_path):
+    import trimesh
+
+    rng = np.random.default_rng(SEED + 5)
+    for k in range(HOSTILE):
+        n = int(rng.integers(1, 6))
+        kind = k % 4
+        v = rng.normal(size=(3 * n, 3))
+        if kind == 0:
+            v[:] = v[0]  # every vertex the same
+        elif kind == 1:
+            v = np.outer(rng.normal(size=3 * n), rng.normal(size=3))  # collinear
+        elif kind == 2:
+            v *= 10.0 ** rng.integers(20, 300)  # far beyond any cell
+        f = np.arange(3 * n).reshape(n, 3)
+        trimesh.Trimesh(v, f, process=False).export(tmp_path / f"m{k}.stl")
+        cell = _cell(tmp_path, f"m{k}.yaml", f"obstacles:\n  - {{name: w, kind: mesh, file: m{k}.stl}}\n")
+        r = run("validate", cell)
+        assert "internal error" not in r.output and "CP000" not in r.output, r.output
+        if kind < 3:
+            assert r.exit_code == 1 and "CP107" in r.output, (kind, r.output)
+        r = run("check", cell, "--skip", "simulate")
+        assert r.exit_code in (0, 1) and "CP000" not in r.output, r.output
+
+
+def test_planted_cache_bytes_change_no_verdict(run, tmp_path, cache_dir):
+    """Random bytes over every entry of a warm cache: the same findings as the clean run."""
+    rng = random.Random(SEED + 6)
+    cell = CELLS / "scara_flashlight.yaml"
+    args = ("check", cell, "--format", "json", "--jobs", "1")
+    clean = run(*args)
+    entries = sorted(cache_dir.rglob("*.bin"))
+    for round_ in range(3):
+        for e in entries:
+            data = bytearray(e.read_bytes())
+            for _ in range(rng.randint(1, 8)):
+                data[rng.randrange(len(data))] = rng.randrange(256)
+            e.write_bytes(bytes(data))
+        again = run(*args)
+        assert again.exit_code == clean.exit_code and json.loads(again.stdout) == json.loads(clean.stdout)

@@ -147,6 +147,10 @@ def axis_values(spec) -> tuple:
             raise ValueError("a list of values is empty")
         if len(spec) > 100_000:
             raise ValueError(f"the list has {len(spec):,} values: more than 100,000")
+        bad = [v for v in spec if v is None or isinstance(v, (list, dict))
+               or (isinstance(v, float) and not math.isfinite(v))]
+        if bad:
+            raise ValueError(f"{bad[0]!r} is not a value a cell file takes here (a finite number, a name)")
         return tuple(spec)
     if isinstance(spec, dict) and {"from", "to", "step"} <= set(spec):
         try:

@@ -104,6 +104,15 @@ def as_github(results, strict: bool) -> str:
     return "\n".join(out)
 
 
+def _rule(code: str) -> dict:
+    """A SARIF rule: the code, its meaning (codes.CODES) and default level."""
+    from ..codes import CODES
+
+    severity, meaning = CODES.get(code, ("error", code))
+    level = {"error": "error", "warning": "warning", "info": "note"}.get(severity.split(" / ")[0], "warning")
+    return {"id": code, "shortDescription": {"text": meaning}, "defaultConfiguration": {"level": level}}
+
+
 def as_sarif(results, strict: bool, tool: str = "cellplan", version: str = "") -> str:
     """SARIF 2.1.0: one run, a rule per code, a result per finding with its file, line and column."""
     level = {Severity.ERROR: "error", Severity.WARNING: "warning", Severity.INFO: "note"}
@@ -124,7 +133,7 @@ def as_sarif(results, strict: bool, tool: str = "cellplan", version: str = "") -
     doc = {"$schema": "https://json.schemastore.org/sarif-2.1.0.json", "version": "2.1.0",
            "runs": [{"tool": {"driver": {"name": tool, "version": version or "0",
                                          "informationUri": "https://github.com/cellplan/cellplan",
-                                         "rules": [{"id": c, "shortDescription": {"text": c}} for c in codes]}},
+                                         "rules": [_rule(c) for c in codes]}},
                      "results": res}]}
     return json.dumps(doc, indent=2)
 
