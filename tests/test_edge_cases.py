@@ -273,3 +273,22 @@ def test_a_link_inside_the_cell_folder_is_followed(run, tmp_path):
     (tmp_path / "cell" / "wall.stl").symlink_to(real)
     r = run("validate", p)
     assert "symbolic link" not in r.output and "CP107" not in r.output, r.output
+
+
+# --------------------------------------------------------------------------- #
+# safety figures do not depend on unrelated flags
+
+
+def test_iso13855_distances_are_the_same_with_collision_off(run):
+    """The two-arm cell's curtain protects a zone: its required distance (T = the curtain's response time plus
+    the zone robots' stopping time) is the same whether the motion is certified or not checked at all."""
+    got = {}
+    for mode in ("off", "certified"):
+        d = strict(run("simulate", CELLS / "dual_arm_conveyor.yaml", "--json", "--units", "2", "--collision",
+                       mode).stdout)
+        got[mode] = {(s["device"], s["required_mm"], s["stopping_time_s"]) for s in d["safety_distances"]}
+    assert got["off"] == got["certified"] and got["off"]
+    # T = 20 ms response + 300 ms stop (the slower of the zone's robots, cells/dual_arm_conveyor.yaml); d = 14 mm:
+    # C = 8 (d - 14) = 0; S = 2000 T = 640 mm > 500 mm, so ISO 13855 takes K = 1600 mm/s: S = 1600 T = 512 mm
+    (_, required, T), = got["off"]
+    assert T == pytest.approx(0.32) and required == pytest.approx(512.0)

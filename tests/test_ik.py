@@ -146,9 +146,14 @@ def test_reasons_distance_and_orientation():
     far = np.eye(4)
     far[:3, 3] = (2.0, 0.0, 0.1)
     c = rr.check(far)[0]
-    assert c.verdict == "unreachable" and "mm from the shoulder, reach (to the TCP) is" in c.reason
+    assert c.verdict == "unreachable" and "2001 mm from the shoulder, beyond the arm's proven reach of 1150 mm" \
+        in c.reason
     lo, hi = rr.reach_range
     assert 0.85 < hi < 1.0  # 850 mm to the wrist plus the wrist offsets
+    # the proven bound by hand (UR's DH): the shoulder is joint 2's origin, then a2 + a3 + d4 + d5 + d6, every link
+    # stretched out in a line; a bound, so never below what the arm reaches
+    assert rr.proven_reach == pytest.approx(0.425 + 0.3922 + 0.1333 + 0.0997 + 0.0996, abs=1e-9)
+    assert rr.proven_reach >= hi
     scara = template("scara")
     tilted = K.fk(scara, [0.3, 0.4, 0.1, 0.0])
     from cellplan import transforms as tf
@@ -206,3 +211,61 @@ def test_panda_seven_axes_numerically():
     T = K.fk(ch, random_q(ch, 20))
     res = ik.solve(ch, T)
     assert sum(bool(r.solutions) for r in res) >= 19
+
+
+@needs_shared
+def test_joint_margin_only_when_no_clear_solution_exists():
+    """A pose of the 7-axis Panda that a configuration 10° clear of every limit reaches, handed to the verdict with
+    only a solution 1° from a limit (as a search may return): the clear-solution search finds one clear of every
+    limit (checked by FK and by its margins), the verdict is ok; a joint whose whole range is within the margin
+    has no clear solution, and the verdict stays joint_margin."""
+    from cellplan.kinematics.urdf import chain_from_urdf
+    from cellplan.model.urdf import root_link
+
+    path = str(ROBOTS / "example-robot-data/robots/panda_description/urdf/panda.urdf")
+    ch = chain_from_urdf(path, root_link(path), "panda_link8")
+    rr = RobotReach(K.RobotKinematics("panda", ch))
+    assert not rr.exhaustive
+    q_clear = (ch.lower + ch.upper) / 2 + np.radians([20, 10, -15, 0, 25, 0, 10])
+    q_clear = np.clip(q_clear, ch.lower + np.radians(10), ch.upper - np.radians(10))
+    T = K.fk(ch, q_clear)
+    near = q_clear.copy()
+    near[6] = ch.upper[6] - np.radians(1)  # not a solution of T: only what the verdict is handed
+    res = [ik.IKResult(T, solutions=[ik.Solution(near, 0.0, 0.0, "numeric", True)])]
+    rr._clear_search(res)
+    assert len(res[0].solutions) == 2
+    found = res[0].solutions[1].joints
+    np.testing.assert_allclose(K.fk(ch, found), T, atol=1e-6)
+    assert np.min(np.minimum(found - ch.lower, ch.upper - found)) >= math.radians(5) - 1e-9
+    (c,) = rr._verdicts(["p"], T[None], res)
+    assert c.verdict == "ok" and c.joint_margin >= math.radians(5) - 1e-9
+    # a joint with 8° of range cannot be 5° from both limits: no clear solution, joint_margin stands
+    tight = replace(ch, lower=ch.lower.copy(), upper=ch.upper.copy())
+    lo, hi = tight.lower.copy(), tight.upper.copy()
+    lo[6], hi[6] = q_clear[6] - math.radians(4), q_clear[6] + math.radians(4)
+    tight = replace(ch, lower=lo, upper=hi)
+    rt = RobotReach(K.RobotKinematics("panda", tight))
+    res = [ik.IKResult(T, solutions=[ik.Solution(q_clear, 0.0, 0.0, "numeric", True)])]
+    rt._clear_search(res)
+    assert len(res[0].solutions) == 1 and rt._verdicts(["p"], T[None], res)[0].verdict == "joint_margin"
+
+
+def test_a_pose_beyond_every_stroke_is_unreachable_and_ik_never_says_reachable_without_a_solution(run, tmp_path):
+    """A gantry (numeric IK, no shoulder) asked for a point 15.6 m from its base, whose strokes and links add up
+    to 8.75 m: unreachable by that bound, not a failed search; `ik` says reachable only with a solution."""
+    cell = tmp_path / "g.yaml"
+    cell.write_text("robots:\n  - {name: g, model: cartesian}\n")
+    import json
+
+    r = run("ik", cell, "--pose", "9000,9000,9000,180,0,0", "--json")
+    res = json.loads(r.stdout)["results"][0]
+    assert r.exit_code == 1 and res["verdict"] == "unreachable" and res["reachable"] is False
+    assert "beyond the robot's proven reach of 8750 mm" in res["reason"]
+    ch = template("cartesian")  # templates/robots/cartesian.yaml: 2000 mm column, strokes 3000 + 2000 + 1500 mm,
+    assert ch.reach_bound() == pytest.approx(2.0 + 3.0 + 2.0 + 1.5 + 0.15 + 0.1)  # 150 mm to the c axis, 100 to the end
+    # a search_failed pose (numeric search that found nothing, no bound deciding): never "reachable"
+    from cellplan.render.reach import ik_json
+    from cellplan.reach.verdicts import PoseCheck, Verdict
+
+    c = PoseCheck("p", np.eye(4), Verdict.SEARCH_FAILED, "no solution found")
+    assert ik_json("g", ch, [c])["results"][0]["reachable"] is False

@@ -92,4 +92,5 @@ def ik(cell_file, robot, pose_vals, poses_file, all_turns, as_json):
         emit_json(R.ik_json(r.name, rr.chain, checks, variants))
     else:
         click.echo(R.ik_text(r.name, rr.chain, checks, use_colour(), variants))
-    return EXIT_OK if all(c.verdict not in ERROR_VERDICTS for c in checks) else EXIT_PROBLEMS
+    # docs/reach-and-workspace.md: exit 0 when every pose has a solution (a search that found none is not one)
+    return EXIT_OK if all(c.solutions and c.verdict not in ERROR_VERDICTS for c in checks) else EXIT_PROBLEMS

@@ -147,10 +147,19 @@ def axis_values(spec) -> tuple:
             raise ValueError("a list of values is empty")
         if len(spec) > 100_000:
             raise ValueError(f"the list has {len(spec):,} values: more than 100,000")
-        bad = [v for v in spec if v is None or isinstance(v, (list, dict))
-               or (isinstance(v, float) and not math.isfinite(v))]
+        def finite(v):
+            if isinstance(v, float):
+                return math.isfinite(v)
+            if isinstance(v, (list, tuple)):
+                return all(finite(x) for x in v)
+            if isinstance(v, dict):
+                return all(finite(x) for x in v.values())
+            return True
+
+        bad = [v for v in spec if not finite(v)]
         if bad:
-            raise ValueError(f"{bad[0]!r} is not a value a cell file takes here (a finite number, a name)")
+            raise ValueError(f"{bad[0]!r} is not finite: a varied value must be a finite number, a name or a list "
+                             "of them")
         return tuple(spec)
     if isinstance(spec, dict) and {"from", "to", "step"} <= set(spec):
         try:

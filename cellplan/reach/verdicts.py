@@ -14,6 +14,7 @@ from functools import cached_property
 import numpy as np
 
 from .. import transforms as tf
+from .bounds import clear_solutions, proven_reach
 from ..kinematics import chain as K
 from ..kinematics import ik
 
@@ -133,6 +134,11 @@ class RobotReach:
         d = np.linalg.norm(H[:, :3, 3] - self.shoulder, axis=1)
         return float(d.min()), float(d.max())
 
+    @cached_property
+    def proven_reach(self) -> float:
+        """A proven upper bound (m) of the TCP's distance from the shoulder (inf without one): reach.bounds."""
+        return proven_reach(self.chain, self.shoulder)
+
     # -- solving ------------------------------------------------------------ #
 
     def to_base(self, T_world) -> np.ndarray:
@@ -177,6 +183,7 @@ class RobotReach:
                                                             "numeric", True) for x in inside[:1])
                 else:
                     results[i].unlimited = sols
+        self._clear_search(results)
         out: list[PoseCheck | None] = [None] * N
         good = [i for i, r in enumerate(results) if r.solutions]
         for i, c in zip(good, self._verdicts([names[i] for i in good], T_world[good], [results[i] for i in good])):
@@ -191,11 +198,12 @@ class RobotReach:
 
     def _beyond_reach(self, T_world) -> np.ndarray:
         """Targets farther from the shoulder than the arm can reach (plus a margin): no IK needed."""
+        p = self.to_base(T_world)[:, :3, 3]
+        far = np.linalg.norm(p, axis=1) > self.chain.reach_bound() + 1e-6  # from the base origin, any robot
         if self.shoulder is None:
-            return np.zeros(len(T_world), bool)
-        lo, hi = self.reach_range
-        d = np.linalg.norm(self.to_base(T_world)[:, :3, 3] - self.shoulder, axis=1)
-        return d > hi * 1.02 + 0.005
+            return far
+        d = np.linalg.norm(p - self.shoulder, axis=1)
+        return far | (d > self.proven_reach + 1e-6)  # proven: no joint values reach so far (sampling proves nothing)
 
     def _relaxed(self, results: list[ik.IKResult], tols: list[float]):
         """Targets with an orientation tolerance: accept the best in-limit pose within it."""
@@ -232,6 +240,20 @@ class RobotReach:
         cond = np.where(s[..., -1] > 1e-12, s[..., 0] / np.maximum(s[..., -1], 1e-300), np.inf)
         return w, cond
 
+    def _clear_search(self, results) -> None:
+        """For each target whose every solution found lies within the joint margin of a limit, a solution clear
+        of every limit when a search finds one (reach.bounds.clear_solutions); an analytic solver's set is
+        complete already."""
+        ch, lim = self.chain, self._margin_limits()
+        need = [i for i, r in enumerate(results) if r.solutions and not self.exhaustive
+                and all(np.min(np.minimum(s.joints - ch.lower, ch.upper - s.joints) / lim) < 1.0 for s in r.solutions)]
+        if need:
+            found = clear_solutions(ch, np.array([results[i].target for i in need]), lim,
+                                    self.th.position_tolerance, self.th.orientation_tolerance)
+            for i, sol in zip(need, found):
+                if sol is not None:
+                    results[i].solutions.append(sol)
+
     def _verdicts(self, names, T, results) -> list[PoseCheck]:
         if not results:
             return []
@@ -244,6 +266,7 @@ class RobotReach:
         mmin = M[np.arange(len(Q)), jmin]
         W_, C_ = self.conditioning(Q)
         score = np.minimum(rel[np.arange(len(Q)), jmin], 1.0) + np.minimum(W_ / max(self.th.min_manipulability, 1e-12), 1.0)
+        score = score + 10.0 * (rel[np.arange(len(Q)), jmin] >= 1.0)  # a solution clear of every limit first
         out = []
         start = 0
         for i, res in enumerate(results):
@@ -317,8 +340,8 @@ class RobotReach:
                     why = self._distance_reason(self.to_base(T[i]))
                     generic = why.startswith("position outside the workspace")
                     fields[i].update(verdict=Verdict.SEARCH_FAILED, reason=(
-                        f"no solution found by the numeric search ({self._starts()} starts) for a pose within the "
-                        "reach bound" + (": the search, not necessarily the pose, failed" if generic else f" ({why})")))
+                        f"no solution found by the numeric search ({self._starts()} starts) for a pose no bound "
+                        "rules out" + (": the search, not necessarily the pose, failed" if generic else f" ({why})")))
         return [PoseCheck(**f) for f in fields]
 
     def _unlimited(self, T_world) -> list[list[ik.Solution]]:
@@ -390,6 +413,11 @@ class RobotReach:
 
     def _distance_reason(self, T) -> str:
         p = T[:3, 3]
+        bound = self.chain.reach_bound()
+        beyond_shoulder = self.shoulder is not None and float(np.linalg.norm(p - self.shoulder)) > self.proven_reach
+        if float(np.linalg.norm(p)) > bound + 1e-6 and not beyond_shoulder:
+            return (f"{np.linalg.norm(p) * 1e3:.0f} mm from the base, beyond the robot's proven reach of "
+                    f"{bound * 1e3:.0f} mm (every link and stroke at its longest)")
         S = self._screws
         if self.shoulder is None and self.chain.dof >= 2 and S.revolute[0]:
             w, r = S.omega[0], S.point[0]
@@ -406,8 +434,12 @@ class RobotReach:
         if self.shoulder is not None:
             d = float(np.linalg.norm(p - self.shoulder))
             lo, hi = self.reach_range
+            if d > self.proven_reach + 1e-6:
+                return (f"{d * 1e3:.0f} mm from the shoulder, beyond the arm's proven reach of "
+                        f"{self.proven_reach * 1e3:.0f} mm (every link stretched out in a line)")
             if d > hi:
-                return f"{d * 1e3:.0f} mm from the shoulder, reach (to the TCP) is {hi * 1e3:.0f} mm"
+                return (f"{d * 1e3:.0f} mm from the shoulder; the sampled arm configurations reach at most "
+                        f"{hi * 1e3:.0f} mm (every link stretched out: {self.proven_reach * 1e3:.0f} mm)")
             if d < lo:
                 return f"{d * 1e3:.0f} mm from the shoulder, the arm reaches no closer than {lo * 1e3:.0f} mm"
         return "position outside the workspace within the joint limits"

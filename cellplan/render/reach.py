@@ -45,7 +45,7 @@ def ik_json(robot: str, chain, checks, variants=None) -> dict:
                              "turn_variants": s.turn_variants})
         xyz, rpy = pose_xyz_rpy(c.target)
         results.append({"name": c.name, "target": {"xyz_mm": [_r(v) for v in xyz], "rpy_deg": [_r(v) for v in rpy]},
-                        "reachable": c.verdict not in ("unreachable", "orientation"), "verdict": str(c.verdict),
+                        "reachable": bool(c.solutions), "verdict": str(c.verdict),  # never without a solution
                         "solutions": sols, "reason": c.reason or None})
     return {"robot": robot, "frame": "world", "point": "tcp", "joint_units": joint_units(chain), "results": results}
 

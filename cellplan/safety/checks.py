@@ -75,7 +75,28 @@ def check_light_curtains(cell: S.Cell, rep: Report) -> None:
             continue  # an unknown name: reported by the model's checks
         S_min = iso13855_distance(lc.response_time + stopping, lc.resolution, lc.approach_speed)
         if dist < S_min - 1e-9:
-            rep.add(E, "CP120", f"light curtain `{lc.name}` is {max(dist, 0) * 1e3:.0f} mm from the hazard "
-                    f"`{lc.protects}`; ISO 13855 needs S = {S_min * 1e3:.0f} mm "
+            where = (f"is {dist * 1e3:.0f} mm from the hazard `{lc.protects}`" if dist >= 0 else
+                     f"lies {-dist * 1e3:.0f} mm inside the hazard `{lc.protects}`"
+                     + (" (within the robot's reach circle)" if lc.protects in robots else ""))
+            hint = "move the curtain out, or use a faster stop or finer resolution"
+            if lc.protects in robots and zones:
+                hint += "; `protects: <zone>` measures from the edge of the zone the robot works in, not its reach"
+            elif lc.protects in robots:
+                hint += ("; a curtain guarding only part of the reach: give the robot's working area as a zone and "
+                         "`protects: <zone>`")
+            rep.add(E, "CP120", f"light curtain `{lc.name}` {where}; ISO 13855 needs S = {S_min * 1e3:.0f} mm "
                     f"(T = {(lc.response_time + stopping) * 1e3:.0f} ms, d = {lc.resolution * 1e3:.0f} mm)",
-                    loc + ("posts",), "move the curtain out, or use a faster stop or finer resolution")
+                    loc + ("posts",), hint)
+
+
+def protected_robots(cell: S.Cell, device) -> list:
+    """The robots a light curtain or mat protects: the robot it names, or the robots of the zone it names (all
+    robots when the zone lists none). The same in every mode of every command (ISO 13855's T needs their
+    stopping times whether or not the motion was checked)."""
+    robots = {r.name: r for r in cell.robots}
+    if device.protects in robots:
+        return [robots[device.protects]]
+    zone = next((z for z in cell.safety.zones if z.name == device.protects), None)
+    if zone is None:
+        return []
+    return [r for r in cell.robots if not zone.robots or r.name in zone.robots]

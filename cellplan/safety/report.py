@@ -12,6 +12,7 @@ from ..model import schema as S
 from ..sim.program import Finding
 from ..sim.simulate import simulate
 from ..sim.track import robot_tracks
+from .checks import protected_robots
 from .cycle import CollisionReport, certify_cycle
 from .iso13855 import iso13855_device_distance, separation_distance
 from .zones import PERIOD, zone_report
@@ -95,7 +96,6 @@ def analyse(cell: S.Cell, units=None, profile: str = "trapezoid", mode: str = "c
 
 
 def _distances(cell: S.Cell, col: CollisionReport) -> list:
-    robots = {r.name: r for r in cell.robots}
     out = []
     ed, Z = cell.safety.iso13855_edition, cell.safety.supplementary_distance
     for dev in list(cell.safety.light_curtains) + list(cell.safety.floor_mats):
@@ -108,9 +108,9 @@ def _distances(cell: S.Cell, col: CollisionReport) -> list:
             got = max(edges, key=lambda e: e[0]) if edges else None
         else:
             got = col.distance_to(dev.name)
-        robot = robots.get(got[2]) if got else robots.get(dev.protects)
-        stop_t = robot.stopping.time if robot is not None and robot.stopping.time is not None else 0.0
-        stop_d = robot.stopping.distance if robot is not None and robot.stopping.distance is not None else 0.0
+        guarded = protected_robots(cell, dev)  # found the same way in every mode: T does not depend on --collision
+        stop_t = max((r.stopping.time or 0.0 for r in guarded), default=0.0)
+        stop_d = max((r.stopping.distance or 0.0 for r in guarded), default=0.0)
         T = dev.response_time + stop_t
         if isinstance(dev, S.FloorMat):
             kind, req = "mat", iso13855_device_distance("mat", T, edition=ed, Z=Z)
@@ -118,7 +118,8 @@ def _distances(cell: S.Cell, col: CollisionReport) -> list:
             kind = dev.kind
             req = iso13855_device_distance(kind, T, dev.resolution, dev.bottom, dev.approach_speed, ed, Z)
         actual = None if got is None else max(got[0] - stop_d, 0.0)
-        out.append(DeviceDistance(dev.name, kind, got[2] if got else None, got[1] if got else None, req, actual, T))
+        robot = got[2] if got else (guarded[0].name if len(guarded) == 1 else None)
+        out.append(DeviceDistance(dev.name, kind, robot, got[1] if got else None, req, actual, T))
     return out
 
 
