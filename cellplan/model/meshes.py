@@ -71,7 +71,10 @@ def load(path: str):
         raise ValueError(f"it has coordinates beyond {MAX_COORDINATE:g} of its units: not a part of a cell "
                          "(check `mesh_units` and `scale`)")
     size = float(np.ptp(v, axis=0).max()) if len(v) else 0.0
-    if not float(np.asarray(mesh.area_faces).max(initial=0.0)) > 1e-7 * size * size or size == 0.0:
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        area = float(np.asarray(mesh.area_faces).max(initial=0.0))
+    if not area > 1e-7 * size * size or size == 0.0:
         raise ValueError("every triangle has (next to) zero area (collinear or repeated vertices): there is no "
                          "surface")
     return mesh
