@@ -292,3 +292,26 @@ def test_iso13855_distances_are_the_same_with_collision_off(run):
     # C = 8 (d - 14) = 0; S = 2000 T = 640 mm > 500 mm, so ISO 13855 takes K = 1600 mm/s: S = 1600 T = 512 mm
     (_, required, T), = got["off"]
     assert T == pytest.approx(0.32) and required == pytest.approx(512.0)
+
+
+# --------------------------------------------------------------------------- #
+# no PASS over something unchecked
+
+
+def test_a_shapeless_gripper_and_skeleton_arms_qualify_the_verdict(run, tmp_path):
+    """The two-arm example: its right gripper has no shapes and both UR arms are skeleton capsules. No contact is
+    found, but `certified` is false, `certified_except` names them, each robot and the gripper get a located
+    CP316, and the cell report says "PASS, except: ..." instead of an unqualified PASS."""
+    import pypdf
+
+    cell = CELLS / "dual_arm_conveyor.yaml"
+    d = strict(run("simulate", cell, "--json", "--units", "2").stdout)
+    assert d["collisions"] == [] and d["certified"] is False
+    assert "right/jaw" in d["certified_except"] and "left/link2" in d["certified_except"]
+    cp316 = {f["line"] for f in d["findings"] if f["code"] == "CP316"}
+    assert line_of(cell, "name: jaw") in cp316 and line_of(cell, "name: left") in cp316
+    pdf = tmp_path / "r.pdf"
+    assert run("check", cell, "--report", pdf).exit_code == 0  # warnings: the check still passes
+    text = " ".join(p.extract_text() for p in pypdf.PdfReader(pdf).pages).replace("\n", " ")
+    assert "PASS, except: " in text and "right/jaw" in text
+    assert "certification does not cover" in text or "not covered by the certified" in text

@@ -113,4 +113,5 @@ def test_every_starter_cell_passes_check(run, tmp_path, template):
     r = run("check", out, "--format", "json")
     assert r.exit_code == 0, r.output
     found = json.loads(r.stdout)["files"][0]["findings"]
-    assert not [f for f in found if f["severity"] in ("error", "warning")]
+    # the only warnings: what the certified check does not cover (the template arms' skeleton capsules: CP316)
+    assert not [f for f in found if f["severity"] == "error" or (f["severity"] == "warning" and f["code"] != "CP316")]

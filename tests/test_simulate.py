@@ -231,7 +231,11 @@ def test_every_example_cell_simulates(run, name):
     assert d["cycle_time_s"] > 0 and d["timeline"]
     # the timing holds and every motion is certified collision-free, every safety distance kept
     assert not [f for f in d["findings"] if f["severity"] == "error"], d["findings"]
-    assert r.exit_code == 0 and d["certified"] and d["collisions"] == [], r.output
+    # certified on the geometry checked; the bodies it does not enclose (skeleton capsules of template arms, a
+    # gripper without shapes) are named, and then the cell is not called certified (CP316 warnings)
+    assert r.exit_code == 0 and d["collisions"] == [] and d["certified"] == (not d["certified_except"]), r.output
+    warned = {b for f in d["findings"] if f["code"] == "CP316" for b in f["message"].split(":")[0].split(", ")}
+    assert warned == set(d["certified_except"])
     r = run("simulate", CELLS / name, "--json", "--units", "5", "--collision", "off")
     assert r.exit_code == 0 and json.loads(r.stdout)["collisions"] == []
 

@@ -59,7 +59,7 @@ def locator(cell: S.Cell, doc, path: str):
     return locate
 
 
-SECTIONS = {"zone": ("safety.zones",), "device": ("safety.light_curtains", "safety.floor_mats"),
+SECTIONS = {"zone": ("safety.zones",), "device": ("safety.light_curtains", "safety.floor_mats"), "gripper": ("grippers",),
             "obstacle": ("obstacles", "safety.fences", "conveyors", "feeders", "robots")}
 
 

@@ -17,13 +17,22 @@ def cell_report_pdf(path_name: str, sha256: str, version: str, date: str | None,
     rep = Report(f"Cell report: {name}", {}, template)
     errors = [f for f in findings if f.severity is Severity.ERROR]
     warnings = [f for f in findings if f.severity is Severity.WARNING]
+    safety = kept.get("safety")
+    # never an unqualified PASS over something the check did not cover (docs/collision.md)
+    uncovered = safety.collision.certified_except if safety is not None else []
+    stages = [f for f in findings if f.code == "CP409"]
+    verdict = (f"FAIL: {len(errors)} error(s)" if errors else
+               "PASS, except: " + ", ".join(uncovered) + " (not covered by the certified check, CP316)" if uncovered
+               else "PASS")
     rep.title_block([("Cell", name), ("Cell file", path_name), ("Revision", f"SHA-256 {sha256}"),
                      ("Checked by", f"cellplan {version} (cellplan check: validate, reach, assembly, simulate "
                                     "with certified collisions, requirements)"),
-                     ("Date", date), ("Result", "PASS" if not errors else f"FAIL: {len(errors)} error(s)")
+                     ("Date", date), ("Result", verdict)
                      ])
     rep.heading("Summary", 2)
-    rep.para(f"<b>{'PASS' if not errors else 'FAIL'}</b>: {len(errors)} error(s), {len(warnings)} warning(s).")
+    rep.para(f"<b>{escape(verdict.split(':')[0])}</b>: {len(errors)} error(s), {len(warnings)} warning(s)."
+             + (f" Not covered by the certified collision check: {escape(', '.join(uncovered))}." if uncovered else "")
+             + (f" {len(stages)} stage(s) did not run (CP409)." if stages else ""))
     if kept.get("requirements"):
         rows = [["requirement", "asked", "got", "result"]]
         hl = {}
@@ -31,7 +40,7 @@ def cell_report_pdf(path_name: str, sha256: str, version: str, date: str | None,
             rows.append([what, asked, got, "pass" if ok else "FAIL"])
             hl[i] = "#c7e9c0" if ok else "#fcbba1"
         rep.table(rows, highlight=hl)
-    sim, safety = kept.get("sim"), kept.get("safety")
+    sim = kept.get("sim")
     if sim is not None and cell is not None:
         from .safety import clearance_figure, layout_figure
         from .simulate import gantt_figure
@@ -73,6 +82,10 @@ def cell_report_pdf(path_name: str, sha256: str, version: str, date: str | None,
         if col.certified:
             rep.para(f"Every motion of the cycle is certified collision-free ({col.pairs} pairs, conservative "
                      "advancement, docs/collision.md).")
+        elif col.free:
+            rep.para(f"No contact found ({col.pairs} pairs, conservative advancement, docs/collision.md), but "
+                     f"<b>the certification does not cover</b> {escape(', '.join(col.certified_except))}: their "
+                     "geometry is an approximation that need not enclose the real body, or there is none (CP316).")
         else:
             rep.para(f"<b>{len(col.collisions)} pair(s) touch</b> ({col.mode} check): the first contact of each.")
             rep.table([["time s", "body", "touches"]] + [[f"{c.time:.3f}", c.a, c.b] for c in col.collisions])

@@ -19,6 +19,7 @@ def safety_json(rep) -> dict:
     return {
         "collision_mode": col.mode,
         "certified": col.certified,
+        "certified_except": col.certified_except,
         "collisions": [{"time_s": _r(c.time), "a": c.a, "b": c.b,
                         "point_mm": None if c.point is None else [_mm(v) for v in c.point],
                         "distance_mm": _mm(c.distance), "decided": c.certified} for c in col.collisions],
@@ -66,6 +67,10 @@ def safety_text(rep) -> list[str]:
     elif col.certified:
         lines.append(f"collisions: none; every motion certified ({col.pairs} pairs, {col.evaluations} distance "
                      f"evaluations, ε = {col.tolerance * 1e3:.2f} mm)")
+    elif col.free:
+        lines.append(f"collisions: none found ({col.pairs} pairs, {col.evaluations} distance evaluations, ε = "
+                     f"{col.tolerance * 1e3:.2f} mm); certified except for {', '.join(col.certified_except)} "
+                     "(geometry that does not enclose the real body, or none: CP316)")
     else:
         what = "certified check" if col.mode == "certified" else "sampled check (not a proof)"
         lines.append(f"collisions ({what}): {len(col.collisions)} pair(s) touch")

@@ -66,11 +66,23 @@ class CollisionReport:
     series: dict = field(default_factory=dict)  # (a, b) -> (times s, distances m) of the closest pairs
     geometry: list = field(default_factory=list)  # (body, which geometry) of every moving body, or why it has none
     skipped: list = field(default_factory=list)  # (body or element, why): geometry that could not be used
+    unenclosed: list = field(default_factory=list)  # (body, why): moving bodies the proof does not cover
 
     @property
     def certified(self) -> bool:
-        """Every motion certified free of contacts and forbidden-zone entries."""
+        """Every motion certified free of contacts and forbidden-zone entries, on geometry that encloses every
+        moving body (a skeleton approximation, a gripper without shapes, geometry skipped: not certified)."""
+        return self.free and not self.certified_except
+
+    @property
+    def free(self) -> bool:
+        """No contact and no forbidden-zone entry found by the certified check (on the geometry it had)."""
         return self.mode == "certified" and not self.collisions and not self.zone_entries
+
+    @property
+    def certified_except(self) -> list[str]:
+        """The bodies and elements the certification does not cover (empty: the proof covers the whole cell)."""
+        return sorted({b for b, _ in self.unenclosed} | {e for e, _ in self.skipped})
 
     def distance_to(self, device: str):
         """(proven nearest distance m, body, robot) of the robots' bodies to a light curtain or mat, or None."""
@@ -152,6 +164,11 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
     for rb in rbs.values():
         rep.skipped += [s for s in rb.skipped if s not in rep.skipped]  # a part held by several tasks: once
         rep.geometry += [(b.name, b.source) for b in rb.bodies] + rb.unmodelled
+        # what the proof does not cover: a body checked as an approximation or not at all
+        rep.unenclosed += [(b.name, "checked as capsules on the kinematic skeleton, an approximation that need not "
+                            "enclose the real arm") for b in rb.bodies if b.skeleton]
+        grippers = {g.name for g in cell.grippers}  # a URDF link without geometry is a frame (tool0), not a body
+        rep.unenclosed += [(what, why) for what, why in rb.unmodelled if what.partition("/")[2] in grippers]
     rep.geometry += [(it.body.name, it.body.source) for it in items if it.body.kind == "part"]
     for b in environment(cell, rep.skipped) + zone_bodies(cell, "forbidden") + device_bodies(cell):
         it = _Item(b, None)

@@ -195,6 +195,16 @@ def _findings(cell: S.Cell, rep: SafetyReport) -> list:
         robot = what.split("/")[0] if "/" in what else None
         out.append(Finding("warning", "CP316", f"{what}: collision geometry skipped: {why}", None, robot,
                            None if robot else ("obstacle", what)))
+    skipped = {w for w, _ in col.skipped}
+    grouped: dict = {}  # one finding per robot and reason: never a certified PASS over a body the proof skips
+    for what, why in col.unenclosed:
+        if what not in skipped:
+            grouped.setdefault((what.split("/")[0], why), []).append(what)
+    for (robot, why), bodies in grouped.items():
+        body = bodies[0].partition("/")[2]
+        out.append(Finding("warning", "CP316", f"{', '.join(bodies)}: {why}; the certification does not cover "
+                           f"{'it' if len(bodies) == 1 else 'them'}", None, robot,
+                           ("gripper", body) if len(bodies) == 1 and _is_gripper(cell, body) else None))
     for c in col.zone_entries:
         out.append(Finding("error", "CP311", f"{c.a} enters the forbidden zone `{c.b}` at {c.time:.3f} s", None,
                            c.a.split("/")[0], ("zone", c.b)))
@@ -217,3 +227,7 @@ def _findings(cell: S.Cell, rep: SafetyReport) -> list:
                                f"{d.required * 1e3:.0f} mm (T = {d.T * 1e3:.0f} ms)", None, d.robot,
                                ("device", d.device)))
     return out
+
+
+def _is_gripper(cell: S.Cell, name: str) -> bool:
+    return any(g.name == name for g in cell.grippers)

@@ -89,7 +89,7 @@ def _metrics(cell, metrics) -> dict:
 
         res, rep = analyse(cell, units=10)  # the certified collision check and the safety distances
         col = rep.collision
-        out["collision_free"] = not col.collisions and col.certified
+        out["collision_free"] = col.free  # no contact on the geometry checked (bodies it does not enclose: CP316)
         out["min_clearance"] = 0.0 if col.collisions else (min(c.lower_bound for c in col.clearance) * 1e3
                                                             if col.clearance else None)
         got = [d for d in rep.distances if d.actual is not None]
