@@ -50,6 +50,7 @@ class Finding:
     column: int | None = None
     key: str = ""
     hint: str = ""
+    related: tuple = ()  # ((path, line, column, message), ...): other places the finding concerns
 
     def __post_init__(self):  # every output format gets messages without control or bidi characters
         for name in ("message", "path", "key", "hint"):
@@ -71,6 +72,8 @@ class Finding:
             msg += f" (at `{self.key}`)"
         if self.hint:
             msg += f"; {self.hint}"
+        for path, line, col, what in self.related:
+            msg += f" [{what} at {path}:{line}:{col}]" if line is not None else f" [{what}]"
         return msg
 
     def as_dict(self) -> dict:
@@ -81,6 +84,8 @@ class Finding:
             "line": self.line,
             "column": self.column,
             "key": self.key,
+            "related": [{"path": p, "line": line, "column": col, "message": what}
+                        for p, line, col, what in self.related],
         }
 
 

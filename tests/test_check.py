@@ -35,12 +35,18 @@ def codes(run, *args):
                          if fd["severity"] != "info"]
 
 
-def test_a_fixture_moved_into_collision_fails_at_the_obstacle_line(run, tmp_path):
+def test_a_fixture_moved_into_collision_fails_at_the_step_with_the_obstacle_related(run, tmp_path):
     ok = write(tmp_path, "ok.yaml", arm_cell(FAR + "\n" + POST, -30, 30))
     assert codes(run, ok) == (0, [])
     bad = write(tmp_path, "bad.yaml", arm_cell(FAR + "\n" + HIT, -30, 30))
     rc, found = codes(run, bad)
-    assert rc == 1 and ("CP310", "error", line_of(bad, "name: post")) in found
+    assert rc == 1 and ("CP310", "error", line_of(bad, "move: {joints: [30]}")) in found
+    d = json.loads(run("check", bad, "--format", "json").stdout)
+    (f,) = [f for f in d["files"][0]["findings"] if f["code"] == "CP310"]
+    post = line_of(bad, "name: post")
+    col = bad.read_text().splitlines()[post - 1].index("name: post") + 1
+    assert f["related"] == [{"path": str(bad), "line": post, "column": col, "message": "obstacle `post`"}]
+    assert "during step 1" in f["message"]
 
 
 def test_requirement_clearance(run, tmp_path):
@@ -133,12 +139,14 @@ def test_folder_with_one_bad_cell_and_ignore_file_and_formats(run, tmp_path):
     write(d, "notes.yaml", "just: notes\n")
     (d / ".cellplanignore").write_text("# not cells\nnotes.yaml\n")
     r = run("check", d, "--jobs", "2")
-    assert r.exit_code == 1 and f"{bad}:{line_of(bad, 'name: post')}:" in r.output
+    step, post = line_of(bad, "move: {joints: [30]}"), line_of(bad, "name: post")
+    # at the program step that made the move, the obstacle named with its line
+    assert r.exit_code == 1 and f"{bad}:{step}:" in r.output and f"obstacle `post` at {bad}:{post}:" in r.output
     assert "2 file(s) checked: 1 error(s)" in r.output and "1 file(s) failed" in r.output
     assert not any("good.yaml" in ln and "error" in ln for ln in r.output.splitlines())
     assert "notes.yaml" not in r.output
     gh = run("check", d, "--format", "github").stdout
-    assert f"::error file={bad},line={line_of(bad, 'name: post')}" in gh
+    assert f"::error file={bad},line={step}" in gh and f"obstacle `post` at {bad}:{post}" in gh
     junit = ET.fromstring(run("check", d, "--format", "junit").stdout)
     assert junit.get("tests") == "2" and junit.get("failures") == "1"
     from junitparser import Failure, JUnitXml  # an independent reader of the format (what CI dashboards parse)
@@ -148,14 +156,15 @@ def test_folder_with_one_bad_cell_and_ignore_file_and_formats(run, tmp_path):
     assert suites[0].name == "cellplan check" and suites[0].tests == 2 and suites[0].failures == 1
     assert set(cases) == {str(bad), str(d / "good.yaml")} and cases[str(d / "good.yaml")].is_passed
     (fail,) = cases[str(bad)].result
-    assert isinstance(fail, Failure) and f"{bad}:{line_of(bad, 'name: post')}:" in fail.text and "CP310" in fail.text
+    assert isinstance(fail, Failure) and f"{bad}:{step}:" in fail.text and "CP310" in fail.text
     sarif = json.loads(run("check", d, "--format", "sarif").stdout)
     assert sarif["version"] == "2.1.0"
     res = [x for x in sarif["runs"][0]["results"] if x["level"] != "note"]
     assert {x["ruleId"] for x in res} == {"CP310"} and all(x["level"] == "error" for x in res)
     region = res[0]["locations"][0]["physicalLocation"]
-    assert region["artifactLocation"]["uri"].endswith("bad.yaml") and region["region"]["startLine"] == line_of(
-        bad, "name: post")
+    assert region["artifactLocation"]["uri"].endswith("bad.yaml") and region["region"]["startLine"] == step
+    (related,) = res[0]["relatedLocations"]  # the obstacle it met
+    assert related["physicalLocation"]["region"]["startLine"] == post and "post" in related["message"]["text"]
     assert {x["id"] for x in sarif["runs"][0]["tool"]["driver"]["rules"]} == {x["ruleId"] for x in
                                                                                sarif["runs"][0]["results"]}
     sarif_schema().validate(sarif)

@@ -74,7 +74,8 @@ def test_an_early_stop_gives_a_complete_report(run, tmp_path, stop, mode):
     assert r.exit_code == 1, r.output
     d = strict(r.stdout)
     f = next(f for f in d["findings"] if f["code"] == code)
-    assert f["line"] == line_of(p, "name: a") and f["robot"] == "a"
+    # a deadlock at the instruction that waits forever; an unreachable pose at its robot
+    assert f["line"] == line_of(p, "wait: b" if stop == "deadlock" else "name: a") and f["robot"] == "a"
     if stop == "deadlock":
         assert d["cycle_time_s"] is None and d["units_per_hour"] is None
         assert "stopped" in d["cycle_time_reason"] and d["units_finished"] < d["units_simulated"]

@@ -62,7 +62,8 @@ def test_planted_mesh_pieces_cannot_hide_a_collision(run, tmp_path):
 
     bad = _mesh_cell(tmp_path)
     rc, found = fresh(bad)
-    assert rc == 1 and ("CP310", "error", line_of(bad, "name: post")) in found
+    step = line_of(bad, "move: {joints: [30]}")  # the contact is located at the move, the post related
+    assert rc == 1 and ("CP310", "error", step) in found
     key = _pieces_key(tmp_path)
     assert cache.read_entry("mesh-pieces", key) is not None  # the first run stored its pieces
     tet = (np.array([[1e4, 0, 0], [1e4 + 1, 0, 0], [1e4, 1, 0], [1e4, 0, 1]]), np.array([[0, 2, 1], [0, 1, 3],
@@ -79,7 +80,7 @@ def test_planted_mesh_pieces_cannot_hide_a_collision(run, tmp_path):
     assert cache.write_entry("mesh-pieces", key, payload)
     assert cache.read_entry("mesh-pieces", key) == payload
     rc, found = fresh(bad)
-    assert rc == 1 and ("CP310", "error", line_of(bad, "name: post")) in found
+    assert rc == 1 and ("CP310", "error", step) in found
     assert cache.read_entry("mesh-pieces", key) != payload  # rebuilt and stored again
 
 

@@ -46,6 +46,13 @@ def locator(cell: S.Cell, doc, path: str):
     list (``obstacles``) or a dotted one (``safety.zones``)."""
 
     def locate(section: str, name: str | None):
+        if section == "program":  # name: (robot, instruction index)
+            robot, k = name
+            i = next((i for i, r in enumerate(cell.robots) if r.name == robot), None)
+            if i is None or not doc or not 0 <= k < len(cell.robots[i].program):
+                return str(path), None, None
+            line, col = doc.locate(("robots", i, "program", k))
+            return str(path), line, col
         parts = tuple(section.split("."))
         items = cell
         for p in parts:
@@ -63,9 +70,52 @@ SECTIONS = {"zone": ("safety.zones",), "device": ("safety.light_curtains", "safe
             "obstacle": ("obstacles", "safety.fences", "conveyors", "feeders", "robots")}
 
 
+def _step_location(f, locate):
+    """Where the step of a finding in motion is written: the program instruction, or the task."""
+    import re
+
+    m = re.match(r"step (\d+)\b", f.step or "")
+    if m and f.task is None and f.robot:
+        loc = locate("program", (f.robot, int(m.group(1)) - 1))
+        if loc[1] is not None:
+            return loc
+    if f.task:
+        loc = locate("tasks", f.task)
+        if loc[1] is not None:
+            return loc
+    return None
+
+
+def _element_location(f, locate):
+    kind, name = f.element
+    for section in SECTIONS.get(kind, ()):
+        loc = locate(section, name.split("/")[0])
+        if loc[1] is not None:
+            return loc
+    return None
+
+
+def related_locations(f, locate) -> tuple:
+    """((path, line, column, message), ...): for a finding in motion located at its step, the element it met
+    (the obstacle, the zone), as SARIF ``relatedLocations`` and JSON ``related``."""
+    if getattr(f, "step", None) is None or f.element is None or _step_location(f, locate) is None:
+        return ()
+    loc = _element_location(f, locate)
+    if loc is None:
+        return ()
+    kind, name = f.element
+    return ((loc[0], loc[1], loc[2], f"{kind} `{name}`"),)
+
+
 def locate_finding(f, locate):
-    """(path, line, column) of what a simulation finding (sim.program.Finding) is about: its element (obstacle,
-    zone, device: ``ROBOT/BODY`` names the robot), else its task, else its robot; ``locate`` from :func:`locator`."""
+    """(path, line, column) of what a simulation finding (sim.program.Finding) is about: for one in motion the
+    step that made the move (its program instruction or its task; the element it met is a related location),
+    else its element (obstacle, zone, device: ``ROBOT/BODY`` names the robot), else its task, else its robot;
+    ``locate`` from :func:`locator`."""
+    if getattr(f, "step", None) is not None:
+        loc = _step_location(f, locate)
+        if loc is not None:
+            return loc
     if f.element is not None:
         kind, name = f.element
         for section in SECTIONS.get(kind, ()):

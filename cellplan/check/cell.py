@@ -50,8 +50,8 @@ def check_cell(path: str | os.PathLike, only=None, skip=(), keep: dict | None = 
     def at(section: str, name: str | None):
         return locate(section, name)[1:]
 
-    def add(sev, code, msg, loc=(None, None), key="", hint=""):
-        out.append(Finding(sev, code, msg, path, loc[0], loc[1], key, hint))
+    def add(sev, code, msg, loc=(None, None), key="", hint="", related=()):
+        out.append(Finding(sev, code, msg, path, loc[0], loc[1], key, hint, related))
 
     req = cell.requirements
 
@@ -148,14 +148,15 @@ def _best_sequence(pl) -> str:
 def _simulate(cell, add, at, req, rsev, req_loc, locate, series=0, progress=None):
     from ..safety.report import analyse
 
-    from . import locate_finding
+    from . import locate_finding, related_locations
 
     res, rep = analyse(cell, series=series, progress=progress)
     for f in list(res.findings) + list(rep.findings):
         if f.severity == "info":
             continue
         loc = locate_finding(f, locate)[1:]
-        add(E if f.severity == "error" else W, f.code, f.message, loc)
+        msg = f.message + (f" (during {f.task + ', ' if f.task else ''}{f.step})" if getattr(f, "step", None) else "")
+        add(E if f.severity == "error" else W, f.code, msg, loc, related=related_locations(f, locate))
     if req.takt is not None and (res.cycle_time is None or not res.does_work):
         add(rsev("takt"), "CP403", "`requirements.takt` is not judged: "
             + ("the cycle does no work (CP305)" if res.cycle_time is not None else "the simulation gives no cycle time "

@@ -116,8 +116,9 @@ def filtered(path: str, findings: list, select=None, ignore=()) -> tuple[list, i
             out.append(f)
         elif (select and not any(f.code.startswith(c) for c in select)) or any(f.code.startswith(c) for c in ignore):
             by_config += 1
-        elif f.line is not None and any(f.code.startswith(c) for c in waived.get(f.line, ())):
-            by_comment += 1
+        elif any(f.code.startswith(c) for line in [f.line] + [r[1] for r in f.related if r[0] == path]
+                 if line is not None for c in waived.get(line, ())):
+            by_comment += 1  # on the finding's line, or on a related one (the obstacle a move ran into)
         else:
             out.append(f)
     return out, by_config, by_comment

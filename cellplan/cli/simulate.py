@@ -51,7 +51,7 @@ def simulate(cell_file, units, profile, gantt_file, traj_file, sample, collision
     for f in (gantt_file, layout_file, clear_file):
         if f:
             check_suffix(f)
-    from ..check import locate_finding, require_located
+    from ..check import locate_finding, related_locations, require_located
 
     period = _period(sample)
     cell, locate = require_located(cell_file)
@@ -63,6 +63,7 @@ def simulate(cell_file, units, profile, gantt_file, traj_file, sample, collision
     res, safety = analyse(cell, units, profile, collision, period, progress(True), 5 if clear_file else 0)
     res.findings.extend(safety.findings)
     where = {id(f): locate_finding(f, locate) for f in res.findings}
+    where.update({("related", id(f)): related_locations(f, locate) for f in res.findings})
     if gantt_file:
         write_atomic(gantt_file, save(R.gantt_figure(res, cell.cell.name or ""), gantt_file))
     if layout_file:

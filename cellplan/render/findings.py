@@ -99,7 +99,8 @@ def as_github(results, strict: bool) -> str:
             if f.column is not None:
                 props.append(f"col={f.column}")
             props.append(f"title={_gh_escape(f.code, True)}")
-            msg = f.message + (f"; {f.hint}" if f.hint else "")
+            msg = f.message + (f"; {f.hint}" if f.hint else "") + "".join(
+                f" [{what} at {p}:{line}]" for p, line, _, what in f.related if line is not None)
             out.append(f"::{level[f.severity]} {','.join(props)}::{_gh_escape(msg)}")
     return "\n".join(out)
 
@@ -128,8 +129,15 @@ def as_sarif(results, strict: bool, tool: str = "cellplan", version: str = "") -
             loc = {"physicalLocation": {"artifactLocation": {"uri": path.replace(os.sep, "/")}}}
             if region:
                 loc["physicalLocation"]["region"] = region
-            res.append({"ruleId": f.code, "level": level[f.severity],
-                        "message": {"text": f.message + (f"; {f.hint}" if f.hint else "")}, "locations": [loc]})
+            item = {"ruleId": f.code, "level": level[f.severity],
+                    "message": {"text": f.message + (f"; {f.hint}" if f.hint else "")}, "locations": [loc]}
+            related = [{"id": n, "message": {"text": what},
+                        "physicalLocation": {"artifactLocation": {"uri": p.replace(os.sep, "/")},
+                                             "region": {"startLine": line, "startColumn": col or 1}}}
+                       for n, (p, line, col, what) in enumerate(f.related) if line is not None]
+            if related:
+                item["relatedLocations"] = related
+            res.append(item)
     doc = {"$schema": "https://json.schemastore.org/sarif-2.1.0.json", "version": "2.1.0",
            "runs": [{"tool": {"driver": {"name": tool, "version": version or "0",
                                          "informationUri": "https://github.com/cellplan/cellplan",

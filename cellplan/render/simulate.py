@@ -30,6 +30,11 @@ def cycle_time_reason(res) -> str | None:
     return None
 
 
+def _related(where, f) -> list:
+    rel = (where or {}).get(("related", id(f)), ())
+    return [{"path": p, "line": line, "column": col, "message": what} for p, line, col, what in rel]
+
+
 def sim_json(res, where=None, safety=None) -> dict:
     """The JSON of a :class:`cellplan.sim.simulate.SimResult` (docs/json.md); ``where``: finding → (file, line, col);
     ``safety``: a safety.report.SafetyReport (collisions, zones, distances, scenarios)."""
@@ -58,7 +63,8 @@ def sim_json(res, where=None, safety=None) -> dict:
                            "start_s": _r(e.start), "end_s": _r(e.end)} for e in res.critical_path],
         "latency": {name: _r(t) for name, t in res.latency.items()},
         "findings": [{"severity": f.severity, "code": f.code, "message": f.message, "task": f.task, "robot": f.robot,
-                      "line": _loc(where, f)[1], "column": _loc(where, f)[2]} for f in res.findings],
+                      "step": f.step, "line": _loc(where, f)[1], "column": _loc(where, f)[2],
+                      "related": _related(where, f)} for f in res.findings],
     }
     if safety is not None:
         from .safety import safety_json
@@ -108,7 +114,9 @@ def sim_text(res, cell_name: str = "", where=None, safety=None) -> str:
         if f.severity != "info":
             path, line, col = _loc(where, f)
             loc = f"{path}:{line}:{col}: " if path and line else ""
-            lines.append(f"{loc}{f.severity}[{f.code}]: {f.message}")
+            during = f" (during {f.task + ', ' if f.task else ''}{f.step})" if f.step else ""
+            rel = "".join(f" [{r['message']} at {r['path']}:{r['line']}:{r['column']}]" for r in _related(where, f))
+            lines.append(f"{loc}{f.severity}[{f.code}]: {f.message}{during}{rel}")
     return "\n".join(lines)
 
 

@@ -85,7 +85,7 @@ def analyse(cell: S.Cell, units=None, profile: str = "trapezoid", mode: str = "c
     progress(0.8, "presence scenarios")
     rep.scenarios = [_scenario(cell, sc, res, units, profile, slow) for sc in cell.scenarios]
     rep.separation = _separation(cell, res)
-    rep.findings = _findings(cell, rep)
+    rep.findings = _findings(cell, rep, res)
     from ..sim.simulate import sample_trajectories
 
     for t, robot, q, p in sample_trajectories(res, 0.02):
@@ -184,13 +184,29 @@ def _separation(cell: S.Cell, res) -> list:
     return out
 
 
-def _findings(cell: S.Cell, rep: SafetyReport) -> list:
+def _at_step(res, robot: str, t: float | None) -> dict:
+    """task and step of the robot's timeline entry that runs at ``t`` (the move that made a contact), as the
+    keyword arguments of a Finding; the moving body's robot is the lane."""
+    if res is None or t is None:
+        return {}
+    best = None
+    for e in res.entries:
+        if e.lane == robot and e.kind != "wait" and e.start - 1e-9 <= t <= e.end + 1e-9:
+            if best is None or (e.end - e.start) > 0 and (best.end - best.start) == 0:
+                best = e
+    if best is None:
+        return {}
+    return {"task": best.task if best.task != "program" else None, "step": best.step}
+
+
+def _findings(cell: S.Cell, rep: SafetyReport, res=None) -> list:
     out = []
     col = rep.collision
     for c in col.collisions:
         how = "" if c.certified else " (could not be decided: counted as a contact)"
-        out.append(Finding("error", "CP310", f"{c.a} touches {c.b} at {c.time:.3f} s{how}", None,
-                           c.a.split("/")[0], ("obstacle", c.b)))
+        robot = c.a.split("/")[0]
+        out.append(Finding("error", "CP310", f"{c.a} touches {c.b} at {c.time:.3f} s{how}", robot=robot,
+                           element=("obstacle", c.b), **_at_step(res, robot, c.time)))
     for what, why in col.skipped:
         robot = what.split("/")[0] if "/" in what else None
         out.append(Finding("warning", "CP316", f"{what}: collision geometry skipped: {why}", None, robot,
@@ -206,12 +222,14 @@ def _findings(cell: S.Cell, rep: SafetyReport) -> list:
                            f"{'it' if len(bodies) == 1 else 'them'}", None, robot,
                            ("gripper", body) if len(bodies) == 1 and _is_gripper(cell, body) else None))
     for c in col.zone_entries:
-        out.append(Finding("error", "CP311", f"{c.a} enters the forbidden zone `{c.b}` at {c.time:.3f} s", None,
-                           c.a.split("/")[0], ("zone", c.b)))
+        robot = c.a.split("/")[0]
+        out.append(Finding("error", "CP311", f"{c.a} enters the forbidden zone `{c.b}` at {c.time:.3f} s",
+                           robot=robot, element=("zone", c.b), **_at_step(res, robot, c.time)))
     for c in col.below_clearance:
         out.append(Finding("warning", "CP312", f"{c.a} and {c.b} come within {c.min_distance * 1e3:.1f} mm "
                            f"(at {c.time:.3f} s); `collision.clearance` asks for "
-                           f"{col.clearance_required * 1e3:.0f} mm", None, c.a.split("/")[0], ("obstacle", c.b)))
+                           f"{col.clearance_required * 1e3:.0f} mm", robot=c.a.split("/")[0],
+                           element=("obstacle", c.b), **_at_step(res, c.a.split("/")[0], c.time)))
     for z in rep.zones:
         if z.rule == "reduced_speed" and z.verdict == "fail":
             out.append(Finding("error", "CP313", f"zone `{z.zone}`: {z.max_speed * 1e3:.0f} mm/s inside, the limit "

@@ -56,6 +56,7 @@ class Finding:
     task: str | None = None
     robot: str | None = None
     element: tuple | None = None  # (kind, name) of the cell element it is about: obstacle, zone, device
+    step: str | None = None  # the step that made the move (its timeline label), when it happens in motion
 
 
 class ProgramBuilder:
@@ -289,7 +290,7 @@ def program_steps(b: ProgramBuilder, units: int) -> list[Step]:
     pending: Gate | None = None  # a wait's gate goes on the next step (the robot waits where it stands)
     for u in range(units):
         for k, ins in enumerate(robot.program):
-            label = f"line {k + 1}"
+            label = f"step {k + 1}"  # the instruction's index; findings carry its file line
             if ins.move is not None:
                 mv_def = ins.move
                 if mv_def.joints is not None:

@@ -171,10 +171,10 @@ def _simulate(cell: S.Cell, n_units: int, profile: str, progress, slow=None, pau
     tasks = {t.name for t in cell.tasks}
     for s in tl.stuck:  # "ROBOT: TASK / STEP (unit N)"
         robot, _, rest = s.partition(": ")
-        task = rest.split(" / ")[0]
+        task, _, step = rest.partition(" / ")
         findings.append(Finding("error", "CP303", f"the cell stops: {s} waits for something that never happens "
                                 "(a deadlock of `after`, a signal, a table or a feeder)",
-                                task if task in tasks else None, robot))
+                                task if task in tasks else None, robot, step=step.rsplit(" (unit", 1)[0] or None))
     units_done = sorted(u for u in tl.unit_end if all(u in {s.unit for s in p} for p in programs.values() if p))
     ends = [tl.unit_end[u] for u in units_done]
     cycle, steady = steady_cycle(ends)
