@@ -316,3 +316,21 @@ def test_a_shapeless_gripper_and_skeleton_arms_qualify_the_verdict(run, tmp_path
     text = " ".join(p.extract_text() for p in pypdf.PdfReader(pdf).pages).replace("\n", " ")
     assert "PASS, except: " in text and "right/jaw" in text
     assert "certification does not cover" in text or "not covered by the certified" in text
+
+
+def test_a_missed_takt_is_located_at_the_takt(run):
+    cell = CELLS / "invalid" / "takt_missed.yaml"
+    d = strict(run("simulate", cell, "--json", "--units", "4", "--collision", "off").stdout)
+    (f,) = [f for f in d["findings"] if f["code"] == "CP304"]
+    assert f["line"] == line_of(cell, "takt: 3 s")
+
+
+def test_iso9283_report_says_when_conditions_are_not_stated(run, tmp_path):
+    import pypdf
+
+    spec = tmp_path / "spec.yaml"
+    spec.write_text("RP_mm: 0.1\n")  # no temperature, no warm-up
+    pdf = tmp_path / "r.pdf"
+    run("iso9283", "evaluate", ISO / "measurements.csv", "--spec", spec, "--pdf", pdf)
+    text = pypdf.PdfReader(pdf).pages[0].extract_text()
+    assert "Temperature" in text and "Warm-up" in text and text.count("not stated") >= 2

@@ -46,6 +46,9 @@ def locator(cell: S.Cell, doc, path: str):
     list (``obstacles``) or a dotted one (``safety.zones``)."""
 
     def locate(section: str, name: str | None):
+        if section == "key":  # name: the key's path, e.g. ("cycle", "takt")
+            line, col = doc.locate_key(tuple(name)) if doc else (None, None)
+            return str(path), line, col
         if section == "program":  # name: (robot, instruction index)
             robot, k = name
             i = next((i for i, r in enumerate(cell.robots) if r.name == robot), None)
@@ -88,6 +91,9 @@ def _step_location(f, locate):
 
 def _element_location(f, locate):
     kind, name = f.element
+    if kind == "key":
+        loc = locate("key", name)
+        return loc if loc[1] is not None else None
     for section in SECTIONS.get(kind, ()):
         loc = locate(section, name.split("/")[0])
         if loc[1] is not None:
@@ -117,11 +123,9 @@ def locate_finding(f, locate):
         if loc is not None:
             return loc
     if f.element is not None:
-        kind, name = f.element
-        for section in SECTIONS.get(kind, ()):
-            loc = locate(section, name.split("/")[0])
-            if loc[1] is not None:
-                return loc
+        loc = _element_location(f, locate)
+        if loc is not None:
+            return loc
     for section, name in (("tasks", f.task), ("robots", f.robot)):
         if name:
             loc = locate(section, name)

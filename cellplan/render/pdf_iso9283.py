@@ -26,8 +26,10 @@ def iso9283_pdf(results: list, info: dict, commands: dict | None, plan: dict | N
     fields = [("Cell", info.get("cell")), ("Robot", info.get("robot")), ("Serial number", info.get("serial")),
               ("Test date", info.get("date")), ("Tester", info.get("tester")), ("Witness", info.get("witness")),
               ("Instrument", info.get("instrument")), ("Conditions", info.get("conditions"))]
-    fields += [(k, v) for k, v in (("Temperature", info.get("temperature")), ("Warm-up", info.get("warm_up")),
-                                   ("Measuring frame", info.get("frame"))) if v]
+    # ISO 9283 clause 6: the test conditions are stated, or the report says they were not
+    fields += [(k, v or "not stated") for k, v in (("Temperature", info.get("temperature")),
+                                                   ("Warm-up", info.get("warm_up")))]
+    fields += [("Measuring frame", info["frame"])] if info.get("frame") else []
     if info.get("virtual"):
         fields = [("Test", "VIRTUAL TEST: simulated, not measured (cellplan iso9283 simulate)")] + fields
         fields += [("Model assumption", a) for a in info["virtual"]]

@@ -208,10 +208,10 @@ def _simulate(cell: S.Cell, n_units: int, profile: str, progress, slow=None, pau
                                 None, next((n for n, p in programs.items() if p), None)))
         if takt is not None:
             findings.append(Finding("error", "CP304", f"the takt of {takt:.2f} s cannot be judged: the cycle does no "
-                                    "work (CP305)", None))
+                                    "work (CP305)", element=("key", ("cycle", "takt"))))
     if res.takt_met is False:
         findings.append(Finding("error", "CP304", f"cycle time {cycle:.2f} s misses the takt of {takt:.2f} s "
-                                f"(bottleneck: {bottleneck})", None))
+                                f"(bottleneck: {bottleneck})", element=("key", ("cycle", "takt"))))
     progress(1.0, "done")
     return res
 
