@@ -19,7 +19,7 @@ def cell_report_pdf(path_name: str, sha256: str, version: str, date: str | None,
     warnings = [f for f in findings if f.severity is Severity.WARNING]
     safety = kept.get("safety")
     # never an unqualified PASS over something the check did not cover (docs/collision.md)
-    uncovered = safety.collision.certified_except if safety is not None else []
+    uncovered = _grouped(safety.collision.certified_except) if safety is not None else []
     stages = [f for f in findings if f.code == "CP409"]
     verdict = (f"FAIL: {len(errors)} error(s)" if errors else
                "PASS, except: " + ", ".join(uncovered) + " (not covered by the certified check, CP316)" if uncovered
@@ -121,3 +121,23 @@ def cell_report_pdf(path_name: str, sha256: str, version: str, date: str | None,
     else:
         rep.para("None.")
     return rep.build()
+
+
+def _grouped(names: list) -> list:
+    """Bodies per owner, for people: ``left/link1`` .. ``left/link6`` → ``left (link1–link6)``."""
+    by: dict = {}
+    for n in names:
+        owner, _, body = n.partition("/")
+        by.setdefault(owner, []).append(body)
+    import re
+
+    out = []
+    for owner, bodies in by.items():
+        links = sorted((b for b in bodies if re.fullmatch(r"link\d+", b)), key=lambda b: int(b[4:]))
+        others = [b for b in bodies if b not in links]
+        if len(links) > 2:
+            out.append(f"{owner} links {links[0][4:]}–{links[-1][4:]}")
+        else:
+            others = links + others
+        out += [f"{owner}/{b}" if b else owner for b in others]
+    return out
