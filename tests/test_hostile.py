@@ -210,6 +210,12 @@ def test_waived_schema_errors_fail_the_check_and_say_why(run, tmp_path):
     assert rc == 1 and {c[0] for c in found} == {"CP010", "CP409"}
     r = run("validate", f, "--ignore", "CP010")
     assert r.exit_code == 1 and "CP010" in r.output
+    # the summary names the stages run and those that did not, with why
+    d = json.loads(run("check", f, "--format", "json").stdout)
+    sim = next(s for s in d["stages"] if s["stage"] == "simulate")
+    assert sim["ran"] == 0 and sim["not_run"] == [{"reason": "the file has errors", "files": 1}]
+    assert next(s for s in d["stages"] if s["stage"] == "validate")["ran"] == 1
+    assert "not run: reach: the file has errors (1)" in run("check", f).output
 
 
 # --------------------------------------------------------------------------- #
@@ -271,7 +277,7 @@ def test_an_internal_error_exits_3(run, tmp_path, monkeypatch):
     monkeypatch.setattr(CC, "check_cell", lambda *a, **k: bug(None), raising=False)
     import cellplan.cli.check as K
 
-    monkeypatch.setattr(K, "_timed", lambda w, show=None: (w[0], K._one(w)[1], True, 0.0))
+    monkeypatch.setattr(K, "_timed", lambda w, show=None: (w[0], K._one(w)[1], True, [], 0.0))
     r = run("check", f, "--jobs", "1")
     assert r.exit_code == 3 and "CP000" in r.output
 

@@ -1,9 +1,11 @@
 """Cell checks that need analyses, on top of the model's static checks.
 
-Today: a file's static findings plus the ISO 13855 light-curtain distances
-(safety, against each robot's reach). `cellplan validate` and every command
-that loads a cell go through :func:`load_checked`; `cellplan check` will add
-reach, simulation and requirements here.
+:func:`load_checked`: a file's static findings plus the checks that need an
+analysis (per-joint lists against the robot's joints, check/joints.py; the ISO
+13855 light-curtain distances against each robot's reach). `cellplan validate`
+and every command that loads a cell go through it; `cellplan check` runs the
+stages on top (check/cell.py). :func:`locator` and :func:`locate_finding` put a
+finding at its file line: the step that made a move, the element it met.
 """
 
 from __future__ import annotations

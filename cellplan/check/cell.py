@@ -16,26 +16,31 @@ E, W = Severity.ERROR, Severity.WARNING
 
 
 def check_cell(path: str | os.PathLike, only=None, skip=(), keep: dict | None = None, workspace=None,
-               progress=None) -> list[Finding]:
+               progress=None, stages: list | None = None) -> list[Finding]:
     """Every finding of the cell at ``path``: the stages of :data:`STAGES` in ``only`` (default all) less ``skip``.
 
     ``keep``: a dict that receives what the stages computed (cell, reach checks, assembly verdicts, the
     simulation and its safety report, the requirement rows), for the cell report. ``workspace``: chain ->
     workspace model (the CLI's cached builder), for `requirements.boundary_margin`. ``progress``:
-    (fraction, text) callback told which stage runs.
+    (fraction, text) callback told which stage runs. ``stages``: a list that receives (stage, None) for each
+    stage that ran and (stage, why) for each that did not (the summary names both).
     """
+    stages = [] if stages is None else stages
     wants = keep is not None  # the report: also the clearance series
     keep = {} if keep is None else keep
     from . import load_checked
 
     path = str(path)
     want = [s for s in STAGES if (only is None or s in only) and s not in skip]
+    stages += [(s, "left out by --only/--skip") for s in STAGES if s not in want]
     res = load_checked(path)
     out = list(res.findings)
+    stages.append(("validate", None))
     if res.cell is None or any(f.severity is E for f in out):
         errors = sorted({f.code for f in out if f.severity is E})
         for stage in want:  # a stage that did not run is never a silent pass (waived errors or not)
             if stage != "validate":
+                stages.append((stage, "the file has errors"))
                 out.append(Finding(E, "CP409", f"stage `{stage}` did not run: the file has errors "
                                    f"({', '.join(errors)}); nothing it checks is a pass", path))
         return out
@@ -64,12 +69,17 @@ def check_cell(path: str | os.PathLike, only=None, skip=(), keep: dict | None = 
         loc = doc.locate_key(("requirements", *names))
         return loc if loc != (None, None) or len(names) == 1 else doc.locate_key(("requirements", names[0]))
 
+    moves = bool(cell.tasks or any(r.program for r in cell.robots))
+    for stage, why in (("reach", None), ("assembly", None if cell.products else "no products"),
+                       ("simulate", None if moves else "no tasks or robot programs"), ("requirements", None)):
+        if stage in want:
+            stages.append((stage, why))
     try:
         if "reach" in want:
             keep["reach"] = _reach(cell, add, at, req, rsev, req_loc, workspace)
         if "assembly" in want and cell.products:
             keep["assembly"] = _assembly(cell, add, at, req, rsev, req_loc)
-        if "simulate" in want and (cell.tasks or any(r.program for r in cell.robots)):
+        if "simulate" in want and moves:
             keep["sim"], keep["safety"] = _simulate(cell, add, at, req, rsev, req_loc, locate, 5 if wants else 0,
                                                     progress)
             if wants:

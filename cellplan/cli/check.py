@@ -151,19 +151,21 @@ def _one(args, show=None):
     keep_mesh_pieces()  # in each worker process too
     try:
         kept = {} if report_to else None
+        stages: list = []
         findings = check_cell(path, only, skip, kept, _workspace,
-                              None if show is None else (lambda f, t: show(f, f"{os.path.basename(path)}: {t}")))
+                              None if show is None else (lambda f, t: show(f, f"{os.path.basename(path)}: {t}")),
+                              stages)
         if report_to:
             _write_report(path, report_to, date, findings, kept)
-        return path, findings, False
+        return path, findings, False, stages
     except CellplanError as exc:
         found = getattr(exc, "findings", None) or [Finding(Severity.ERROR, "CP002", str(exc).split(": ", 1)[-1], path)]
-        return path, list(found), True
+        return path, list(found), True, []
     except Exception as exc:  # noqa: BLE001 - one bad file must not cost the results of the others
         if os.environ.get("CELLPLAN_DEBUG"):
             raise
         return path, [Finding(Severity.ERROR, "CP000", f"internal error checking this file ({type(exc).__name__}: "
-                              f"{exc}); this is a bug, please report it", path)], True
+                              f"{exc}); this is a bug, please report it", path)], True, []
 
 
 def _timed(args, show=None):
@@ -277,18 +279,19 @@ def check(paths, fmt, only, skip, jobs, strict, report_file, date):
                 got[futures[fut]] = fut.result()
                 show(n / len(work), f"check: {n}/{len(work)} files")
         done = [got[i] for i in range(len(work))]
-        _durations({os.path.abspath(p): t for p, _, _, t in done})
+        _durations({os.path.abspath(p): t for p, _, _, _, t in done})
     else:
         done = [_timed(w, progress(True)) for w in work]
-    applied = [(p, _apply(p, fs)) for p, fs, _, _ in done]
+    applied = [(p, _apply(p, fs)) for p, fs, _, _, _ in done]
     results = [(p, a[0]) for p, a in applied]
     meta = {"suppressed_by_configuration": sum(a[1] for _, a in applied),
             "suppressed_by_comments": sum(a[2] for _, a in applied),
-            "configuration_files": sorted({a[3] for _, a in applied if a[3]})}
+            "configuration_files": sorted({a[3] for _, a in applied if a[3]}),
+            "stages": _stage_summary([st for _, _, _, st, _ in done])}
     _emit(results, fmt, strict, meta)
-    if any(f.code == "CP000" for _, fs, _, _ in done for f in fs):
+    if any(f.code == "CP000" for _, fs, _, _, _ in done for f in fs):
         return EXIT_INTERNAL  # a bug (docs/ci.md: CI tells it from bad input)
-    if any(bad for _, _, bad, _ in done):
+    if any(bad for _, _, bad, _, _ in done):
         return EXIT_INPUT
     return EXIT_OK if all(R.file_ok(f, strict) for _, f in results) else EXIT_PROBLEMS
 
@@ -327,3 +330,17 @@ def _apply(path, findings):
     sel, ign, where = configured(path)
     kept, by_config, by_comment = filtered(path, findings, sel, ign or ())
     return kept, by_config, by_comment, where if (sel is not None or ign is not None) else None
+
+
+def _stage_summary(per_file: list) -> list[dict]:
+    """Per stage: how many files it ran on, and for the others why it did not run (the summary names both)."""
+    out = []
+    for stage in STAGES:
+        ran = sum(1 for st in per_file if (stage, None) in st)
+        why: dict = {}
+        for st in per_file:
+            for s, reason in st:
+                if s == stage and reason:
+                    why[reason] = why.get(reason, 0) + 1
+        out.append({"stage": stage, "ran": ran, "not_run": [{"reason": r, "files": n} for r, n in sorted(why.items())]})
+    return out

@@ -191,7 +191,15 @@ def progress(enabled: bool = True, every: float = 3.0):
     if not enabled:
         return None
     tty = sys.stderr.isatty()
-    state = {"last": -1, "t": time.monotonic()}
+    state = {"last": -1, "t": time.monotonic(), "start": time.monotonic()}
+
+    def eta(fraction) -> str:
+        """An estimate of the time left from the pace so far (none before 5 %)."""
+        spent = time.monotonic() - state["start"]
+        if fraction < 0.05 or fraction >= 1 or spent < 1:
+            return ""
+        left = spent * (1 - fraction) / fraction
+        return f" (about {left:.0f} s left)" if left < 120 else f" (about {left / 60:.0f} min left)"
 
     def cb(fraction, text):
         pct = int(fraction * 100)
@@ -200,7 +208,7 @@ def progress(enabled: bool = True, every: float = 3.0):
         state["last"] = pct
         if tty:
             bar = "#" * (pct // 4)
-            sys.stderr.write(f"\r{text:<22} [{bar:<25}] {pct:3d}%")
+            sys.stderr.write(f"\r{text:<22} [{bar:<25}] {pct:3d}%{eta(fraction):<24}")
             if pct >= 100:
                 sys.stderr.write("\n")
         else:
@@ -208,7 +216,7 @@ def progress(enabled: bool = True, every: float = 3.0):
             if now - state["t"] < every:
                 return
             state["t"] = now
-            sys.stderr.write(f"cellplan: {text} {pct}%\n")
+            sys.stderr.write(f"cellplan: {text} {pct}%{eta(fraction)}\n")
         sys.stderr.flush()
 
     return cb

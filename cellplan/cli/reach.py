@@ -87,12 +87,12 @@ def reach(cell_file, robot, use_ws, resolution, as_json):
 
     def tell(fraction, text):  # a fresh progress line per robot
         if fraction == 0.0:
-            bars["cb"] = progress(not as_json)
+            bars["cb"] = progress(True)  # stderr: also with --json (stdout holds the JSON)
         if bars.get("cb"):
             bars["cb"](fraction, text)
 
     def model(chain):
-        return workspace_model(chain, W.Settings(resolution=resolution), not as_json)[0]
+        return workspace_model(chain, W.Settings(resolution=resolution), True)[0]
 
     out = [(name, rr.chain, checks) for name, rr, checks, _ in
            cell_reach(cell, robot, model if use_ws else None, progress=tell)]

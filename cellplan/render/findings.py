@@ -47,6 +47,10 @@ def as_text(results, strict: bool, colour: bool = False, meta: dict | None = Non
     if bad:
         summary += f"; {bad} file(s) failed" + (" (--strict: warnings fail)" if strict and n_warn else "")
     lines.append(paint(summary, "red" if bad else "green", colour))
+    if meta and meta.get("stages"):
+        ran = ", ".join(f"{s['stage']} ({s['ran']})" for s in meta["stages"] if s["ran"])
+        not_run = "; ".join(f"{s['stage']}: {n['reason']} ({n['files']})" for s in meta["stages"] for n in s["not_run"])
+        lines.append(f"stages run (files): {ran or 'none'}" + (f"; not run: {not_run}" if not_run else ""))
     if meta and (meta["suppressed_by_configuration"] or meta["suppressed_by_comments"] or meta["configuration_files"]):
         lines.append(f"suppressed: {meta['suppressed_by_configuration']} by configuration"
                      + (f" ({', '.join(meta['configuration_files'])})" if meta["configuration_files"] else "")

@@ -1,4 +1,4 @@
-"""Simulation of the cycle (next issues): motions, the multi-robot timeline, certified collision checking.
-
-Empty today; it will build on kinematics and reach, and hand typed results to render.
+"""Simulation of the cycle: motions (sim.motion, sim.moves), programs from tasks (sim.program), the multi-robot
+timeline (sim.timeline) and the cycle (sim.simulate); the certified collision and safety checks run on it
+(cellplan.safety). Builds on kinematics and reach, hands typed results to render.
 """
