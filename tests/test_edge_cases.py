@@ -74,8 +74,8 @@ def test_an_early_stop_gives_a_complete_report(run, tmp_path, stop, mode):
     assert r.exit_code == 1, r.output
     d = strict(r.stdout)
     f = next(f for f in d["findings"] if f["code"] == code)
-    # a deadlock at the instruction that waits forever; an unreachable pose at its robot
-    assert f["line"] == line_of(p, "wait: b" if stop == "deadlock" else "name: a") and f["robot"] == "a"
+    # a deadlock at the instruction that waits forever; an unreachable pose at the move to it
+    assert f["line"] == line_of(p, "wait: b" if stop == "deadlock" else "move: {to: far}") and f["robot"] == "a"
     if stop == "deadlock":
         assert d["cycle_time_s"] is None and d["units_per_hour"] is None
         assert "stopped" in d["cycle_time_reason"] and d["units_finished"] < d["units_simulated"]
@@ -334,3 +334,75 @@ def test_iso9283_report_says_when_conditions_are_not_stated(run, tmp_path):
     run("iso9283", "evaluate", ISO / "measurements.csv", "--spec", spec, "--pdf", pdf)
     text = pypdf.PdfReader(pdf).pages[0].extract_text()
     assert "Temperature" in text and "Warm-up" in text and text.count("not stated") >= 2
+
+
+# --------------------------------------------------------------------------- #
+# a program robot is checked as its tasks twin is
+
+TWIN = """robots:
+  - name: arm
+    model: ur10e
+    payload: 12.5 kg
+    home: [0, -90, 90, -90, -90, 0]
+    tool: {gripper: g}
+ROBOT
+grippers:
+  - {name: g, kind: two_finger_parallel, stroke: 50, mass: 5 kg, payload: 10 kg}
+feeders:
+  - {name: infeed, kind: fixture_table, part: blank, picks: [{name: pick, xyz: [PICK_X, 0, 200], rpy: [180, 0, 0]}]}
+targets:
+  - {name: drop, xyz: [0, 700, 200], rpy: [180, 0, 0]}
+products:
+  - name: p
+    parts:
+      - {name: blank, mass: MASS}
+TASKS"""
+PROGRAM = """    program:
+      - move: {to: infeed.pick, offset: 100}
+      - move: {to: infeed.pick}
+      - grip: true
+      - move: {to: infeed.pick, offset: 100}
+      - move: {to: drop}
+      - release: true"""
+TASK = "tasks:\n  - {name: load, robot: arm, part: blank, from: infeed, pick: pick, to: drop, approach: 100}\n"
+
+
+def _twins(tmp_path, mass, pick_x=700):
+    prog = tmp_path / "program.yaml"
+    prog.write_text(TWIN.replace("ROBOT", PROGRAM).replace("TASKS", "").replace("MASS", mass)
+                    .replace("PICK_X", str(pick_x)))
+    task = tmp_path / "tasks.yaml"
+    task.write_text(TWIN.replace("ROBOT\n", "").replace("TASKS", TASK).replace("MASS", mass)
+                    .replace("PICK_X", str(pick_x)))
+    return prog, task
+
+
+def test_a_program_and_its_tasks_twin_get_the_same_payload_findings(run, tmp_path):
+    """A 24 kg part in a 10 kg gripper (5 kg) on a 12.5 kg arm: both versions give the two CP112 (gripper payload;
+    part and gripper over the arm's), the program's at its `grip` line."""
+    prog, task = _twins(tmp_path, "24 kg")
+    got = {}
+    for p in (prog, task):
+        d = json.loads(run("validate", p, "--format", "json").stdout)
+        got[p] = sorted((f["code"], f["message"].split("kg")[0].split()[-1]) for f in d["files"][0]["findings"]
+                        if f["severity"] == "error")
+    assert [c for c, _ in got[prog]] == [c for c, _ in got[task]] == ["CP112", "CP112"]
+    d = json.loads(run("validate", prog, "--format", "json").stdout)
+    assert {f["line"] for f in d["files"][0]["findings"] if f["code"] == "CP112"} == {line_of(prog, "grip: true")}
+    assert run("validate", _twins(tmp_path, "2 kg")[0]).exit_code == 0
+
+
+def test_reach_checks_every_pose_a_program_moves_to(run, tmp_path):
+    """The pick 3 m away: the program's approach and pick are each an unreachable pose at their instruction's
+    line, as the task's pick and approach are at the task's line."""
+    prog, task = _twins(tmp_path, "2 kg", pick_x=3000)
+    moves = {i for i, l in enumerate(prog.read_text().splitlines(), 1) if "to: infeed.pick" in l}
+    assert len(moves) == 3  # approach, pick, retreat
+    for p, where in ((prog, moves), (task, {line_of(task, "name: load")})):
+        d = json.loads(run("check", p, "--format", "json", "--skip", "simulate").stdout)
+        bad = [f for f in d["files"][0]["findings"] if f["code"] == "CP410"]
+        assert len(bad) >= 2 and all("unreachable" in f["message"] for f in bad)
+        assert {f["line"] for f in bad} == where, bad
+    r = run("reach", prog, "--no-workspace", "--json")
+    names = {t["name"] for t in json.loads(r.stdout)["robots"][0]["targets"]}
+    assert {"program step 1: infeed.pick offset 100 mm", "program step 2: infeed.pick", "drop"} <= names

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import math
 import os
+import re
 
 from ..errors import CellplanError, Finding, Severity
 
@@ -108,7 +109,9 @@ def _reach(cell, add, at, req, rsev, req_loc, workspace=None):
                 "is not checked", at("robots", name))
         kept.append((name, checks))
         for c in checks:
-            loc = at("tasks", c.task) if c.task else at("targets", c.name)
+            step = re.match(r"program step (\d+):", c.name)
+            loc = (at("tasks", c.task) if c.task else at("program", (name, int(step.group(1)) - 1)) if step
+                   else at("targets", c.name))
             if loc == (None, None):
                 loc = at("robots", name)
             if c.severity == "error":
@@ -165,7 +168,8 @@ def _simulate(cell, add, at, req, rsev, req_loc, locate, series=0, progress=None
         if f.severity == "info":
             continue
         loc = locate_finding(f, locate)[1:]
-        msg = f.message + (f" (during {f.task + ', ' if f.task else ''}{f.step})" if getattr(f, "step", None) else "")
+        msg = f.message + (f" (during {f.task + ', ' if f.task else ''}{f.step})"
+                           if getattr(f, "step", None) and f.step not in f.message else "")
         add(E if f.severity == "error" else W, f.code, msg, loc, related=related_locations(f, locate))
     if req.takt is not None and (res.cycle_time is None or not res.does_work):
         add(rsev("takt"), "CP403", "`requirements.takt` is not judged: "

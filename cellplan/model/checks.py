@@ -15,6 +15,7 @@ from .. import yamlio
 from . import frames as F
 from . import schema as S
 from .checks_products import check_products
+from .checks_programs import check_program_payloads
 
 E, W, I = Severity.ERROR, Severity.WARNING, Severity.INFO
 
@@ -55,6 +56,7 @@ def check_cell(cell: S.Cell, doc: yamlio.Document) -> list[Finding]:
     check_products(cell, rep)
     _targets(cell, rep)
     _tasks(cell, rep)
+    check_program_payloads(cell, rep)
     _shapes(cell, rep)
     return rep.findings
 

@@ -9,7 +9,9 @@
   slot of a pallet);
 * approach and retreat points: the pick and place poses moved by the task's
   offset along the TCP's own axes (a bare distance goes back along the tool
-  axis, -z of the TCP).
+  axis, -z of the TCP);
+* a program's moves to frames: every pose a `move: {to: ...}` goes to (every
+  pick of a feeder it names), moved back by its `offset`.
 """
 
 from __future__ import annotations
@@ -111,6 +113,23 @@ def task_poses(cell: S.Cell, robot: str | None = None) -> list[TaskPose]:
                 for word, M in (("approach", tp.approach), ("retreat", tp.retreat)):
                     if M is not None:
                         out.append(TaskPose(task.robot, f"{base}:{word}", H @ M, task.name))
+    names = {(p.robot, p.name) for p in out}
+    for r in cell.robots:  # a program's moves: every pose it moves to, as a task's are (offsets, every pick)
+        if r.name not in robots:
+            continue
+        for k, ins in enumerate(r.program):
+            mv = ins.move
+            if mv is None or mv.to is None:
+                continue
+            off = _offset_matrix(mv.offset) if mv.offset else None
+            if off is None and (r.name, mv.to) in names:
+                continue  # a target already checked for this robot
+            for label, H in _frame_poses(cell, mv.to, table):
+                name = f"program step {k + 1}: {mv.to}" + (f"[{label}]" if label and "." not in mv.to else "") + (
+                    f" offset {mv.offset * 1e3:g} mm" if off is not None else "")
+                if (r.name, name) not in names:
+                    names.add((r.name, name))
+                    out.append(TaskPose(r.name, name, H if off is None else H @ off, None))
     return out
 
 

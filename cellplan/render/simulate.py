@@ -114,7 +114,7 @@ def sim_text(res, cell_name: str = "", where=None, safety=None) -> str:
         if f.severity != "info":
             path, line, col = _loc(where, f)
             loc = f"{path}:{line}:{col}: " if path and line else ""
-            during = f" (during {f.task + ', ' if f.task else ''}{f.step})" if f.step else ""
+            during = f" (during {f.task + ', ' if f.task else ''}{f.step})" if f.step and f.step not in f.message else ""
             rel = "".join(f" [{r['message']} at {r['path']}:{r['line']}:{r['column']}]" for r in _related(where, f))
             lines.append(f"{loc}{f.severity}[{f.code}]: {f.message}{during}{rel}")
     return "\n".join(lines)

@@ -109,8 +109,11 @@ class ProgramBuilder:
             self._cache[key] = nearest_solution(self.chain, self.base_inv @ H_world, q_ref)
         q = self._cache[key]
         if q is None:
-            self.findings.append(Finding("error", "CP301", f"task `{task}`: the {what} pose is not reachable "
-                                         "(see `cellplan reach`)", task, self.robot.name))
+            program = task == "program"  # a program's step: located at its instruction
+            self.findings.append(Finding("error", "CP301", (f"{what}: the pose is not reachable" if program else
+                                                            f"task `{task}`: the {what} pose is not reachable")
+                                         + " (see `cellplan reach`)", None if program else task, self.robot.name,
+                                         step=what.split(" (")[0] if program else None))
         return q
 
     def ptp(self, q0, q1, scale):
