@@ -112,9 +112,9 @@ def test_program_joints_need_one_value_per_joint(run, tmp_path):
 def test_radians_in_a_degree_home_is_a_located_warning(run, tmp_path):
     p = cell(tmp_path, ["move: {to: t1}"], home="[0, -1.571, 1.571, -1.571, -1.571, 0]")
     r = run("validate", p)
-    assert r.exit_code == 0 and "warning[CP110]" in r.output and "radians in a degree file" in r.output
+    assert r.exit_code == 0 and "warning[CP133]" in r.output and "radians in a degree file" in r.output
     assert f"{p}:{line_of(p, 'home:')}:" in r.output
-    assert "CP110" not in run("validate", cell(tmp_path, ["move: {to: t1}"], name="d.yaml")).output
+    assert "CP133" not in run("validate", cell(tmp_path, ["move: {to: t1}"], name="d.yaml")).output
 
 
 # --------------------------------------------------------------------------- #
@@ -406,3 +406,20 @@ def test_reach_checks_every_pose_a_program_moves_to(run, tmp_path):
     r = run("reach", prog, "--no-workspace", "--json")
     names = {t["name"] for t in json.loads(r.stdout)["robots"][0]["targets"]}
     assert {"program step 1: infeed.pick offset 100 mm", "program step 2: infeed.pick", "drop"} <= names
+
+
+def test_unit_slips_in_poses_are_located_warnings(run, tmp_path):
+    """rpy [3.1416, 0, 0] in a degree file (the tool would point up: 3.14°) and one target written in metres among
+    targets in mm: located warnings with the fix; the same file with degrees and mm has neither."""
+    p = tmp_path / "slip.yaml"
+    body = ("robots:\n  - {name: a, model: ur5e}\ntargets:\n  - {name: t1, robot: a, xyz: [400, 200, 300], rpy: RPY}\n"
+            "  - {name: t2, robot: a, xyz: XYZ, rpy: [180, 0, 0]}\n"
+            "  - {name: t3, robot: a, xyz: [400, -200, 300], rpy: [180, 0, 0]}\n")
+    p.write_text(body.replace("RPY", "[3.1416, 0, 0]").replace("XYZ", "[0.4, 0.2, 0.3]"))
+    r = run("validate", p)
+    assert r.exit_code == 0
+    assert f"{p}:4:" in r.output and "warning[CP133]" in r.output and "3.1416 rad = 180.0°" in r.output
+    assert f"{p}:5:" in r.output and "warning[CP129]" in r.output and "were metres meant" in r.output
+    p.write_text(body.replace("RPY", "[180, 0, 0]").replace("XYZ", "[400, 0, 300]"))
+    r = run("validate", p)
+    assert "CP133" not in r.output and "CP129" not in r.output

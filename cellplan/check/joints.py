@@ -34,7 +34,7 @@ def joint_kinds(cell: S.Cell, robot: S.Robot) -> tuple[str, ...] | None:
 
 
 def check_joint_lists(cell: S.Cell, rep) -> None:
-    """CP010 for a per-joint list whose length is not the robot's joint count; CP110 for joint values that are
+    """CP010 for a per-joint list whose length is not the robot's joint count; CP133 for joint values that are
     all within ±2π in a degree file (radians written where degrees are read)."""
     from .. import units as U
 
@@ -68,7 +68,7 @@ def check_joint_lists(cell: S.Cell, rep) -> None:
             rev = [v for v, k in zip(vals, kinds) if k == "R" and isinstance(v, (int, float))]
             if len(rev) >= 2 and all(abs(v) <= 2 * math.pi + 1e-6 for v in rev) \
                     and any(abs(v) > 0.5 and abs(v - round(v)) > 1e-6 for v in rev):
-                rep.add(W, "CP110", f"robot `{r.name}`: {what} {list(rev)} are all within ±2π and not whole: "
+                rep.add(W, "CP133", f"robot `{r.name}`: {what} {list(rev)} are all within ±2π and not whole: "
                         "radians in a degree file?", loc,
                         "write degrees (e.g. 90 for 1.571), or give units ('1.571 rad') or set cell.units.angle: rad")
 
