@@ -423,3 +423,14 @@ def test_unit_slips_in_poses_are_located_warnings(run, tmp_path):
     p.write_text(body.replace("RPY", "[180, 0, 0]").replace("XYZ", "[400, 0, 300]"))
     r = run("validate", p)
     assert "CP133" not in r.output and "CP129" not in r.output
+
+
+def test_the_assembly_schedule_names_the_cells_robots(run):
+    """The two-arm cell's tasks name `left` and `right`: the schedule's robots carry those names (text and JSON);
+    more robots than the cell names are R2, R3 ..."""
+    r = run("assembly", CELLS / "dual_arm_conveyor.yaml", "--json")
+    tasks = json.loads(r.stdout)["schedule"]["tasks"]
+    assert {t["robot_name"] for t in tasks} <= {"left", "right"} and all(isinstance(t["robot"], int) for t in tasks)
+    text = run("assembly", CELLS / "scara_flashlight.yaml", "--robots", "2").output
+    rows = [l.split() for l in text.splitlines() if l[:1].isdigit() and "{" in l]
+    assert {r[1] for r in rows} == {"scara", "R2"} and "R1" not in text

@@ -52,8 +52,10 @@ def assembly(cell_file, product, robots, best_k, export_fmt, plot_kind, graph_ki
         if product not in names:
             raise UsageError(f"no product `{product}`; products: {', '.join(names) or 'none'}")
         prod = cell.products[names.index(product)]
+    # the cell's robots that do its tasks, in the order the tasks name them: the schedule's robots by name
+    task_robots = list(dict.fromkeys(t.robot for t in cell.tasks if t.product in (None, prod.name)))
     if robots is None:
-        robots = max(1, len({t.robot for t in cell.tasks if t.product in (None, prod.name)}))
+        robots = max(1, len(task_robots))
     derived = None
     if derive_free:
         from ..assembly.shapes import derive_product_free_directions
@@ -90,7 +92,7 @@ def assembly(cell_file, product, robots, best_k, export_fmt, plot_kind, graph_ki
     if output == "-":
         return EXIT_OK  # the export or figure went to stdout: nothing else may
     if as_json:
-        emit_json(RA.plan_json(pl, robots))
+        emit_json(RA.plan_json(pl, robots, task_robots))
     else:
-        click.echo(RA.plan_text(pl))
+        click.echo(RA.plan_text(pl, task_robots))
     return EXIT_OK

@@ -18,7 +18,12 @@ def _task(p, a, b):
 LIST_LIMIT = 5000  # graphs larger than this are counted, not listed, in JSON
 
 
-def plan_json(pl, robots: int) -> dict:
+def _robot_name(k: int, names) -> str:
+    """The cell's name of schedule robot ``k`` (0-based), else R1, R2 ... when the cell names fewer."""
+    return names[k] if names and k < len(names) else f"R{k + 1}"
+
+
+def plan_json(pl, robots: int, robot_names=None) -> dict:
     p = pl.problem
     out = {
         "product": p.name,
@@ -63,7 +68,8 @@ def plan_json(pl, robots: int) -> dict:
         out["schedule"] = {"robots": s.robots, "makespan_s": s.makespan, "makespan_one_robot_s": s.single_robot,
                            "gain_s": s.gain,
                            "tasks": [{"task": t.index + 1, "parts": [_parts(p, t.joins[0]), _parts(p, t.joins[1])],
-                                      "robot": t.robot + 1, "start_s": t.start, "end_s": t.end} for t in s.tasks],
+                                      "robot": t.robot + 1, "robot_name": _robot_name(t.robot, robot_names),
+                                      "start_s": t.start, "end_s": t.end} for t in s.tasks],
                            "simultaneous": _simultaneous(s)}
     return out
 
@@ -81,7 +87,7 @@ def _set(p, m):
     return "{" + ", ".join(_parts(p, m)) + "}"
 
 
-def plan_text(pl) -> str:
+def plan_text(pl, robot_names=None) -> str:
     p = pl.problem
     c = pl.counts
     lines = [f"product {p.name}: {p.n} parts, {len(p.conns)} connections ({pl.method})"]
@@ -137,7 +143,8 @@ def plan_text(pl) -> str:
         span = max(s.makespan, 1e-9)
         for i, (a, b), r, st, en in s.tasks:
             bar = " " * int(round(st / span * 30)) + "#" * max(1, int(round((en - st) / span * 30)))
-            rows.append([i + 1, f"R{r + 1}", fmt(st, 2), fmt(en, 2), f"{_set(p, a)} + {_set(p, b)}", bar])
+            rows.append([i + 1, _robot_name(r, robot_names), fmt(st, 2), fmt(en, 2), f"{_set(p, a)} + {_set(p, b)}",
+                         bar])
         lines.append(table(["task", "robot", "start s", "end s", "joins", "gantt"], rows, "llrrll"))
         sim = _simultaneous(s)
         if sim:
