@@ -6,6 +6,7 @@ from __future__ import annotations
 import json
 import struct
 
+import numpy as np
 import pytest
 
 from .conftest import CELLS
@@ -434,3 +435,21 @@ def test_the_assembly_schedule_names_the_cells_robots(run):
     text = run("assembly", CELLS / "scara_flashlight.yaml", "--robots", "2").output
     rows = [l.split() for l in text.splitlines() if l[:1].isdigit() and "{" in l]
     assert {r[1] for r in rows} == {"scara", "R2"} and "R1" not in text
+
+
+def test_a_cached_workspace_model_gives_the_numbers_a_fresh_one_does(tmp_path, monkeypatch):
+    """boundary_distance differed by up to half a tenth of a voxel (2 mm at 40 mm) between a freshly built model and
+    the same model read back from the cache: same inputs, same numbers."""
+    from cellplan import cache
+    from cellplan.kinematics import robot_chain
+    from cellplan.model import parse_cell
+    from cellplan.reach import workspace as W
+
+    monkeypatch.setenv("CELLPLAN_CACHE_DIR", str(tmp_path / "c"))
+    chain = robot_chain(parse_cell("robots:\n  - {name: r, model: ur5e}\n").cell.robots[0])
+    s = W.Settings(resolution=0.04, samples=50_000)
+    fresh, hit = cache.cached_workspace(chain, s)
+    again, hit2 = cache.cached_workspace(chain, s)
+    assert not hit and hit2
+    pts = np.random.default_rng(3).uniform(-0.8, 0.8, (3000, 3))
+    assert np.array_equal(fresh.boundary_distance(pts), again.boundary_distance(pts))

@@ -204,7 +204,9 @@ class Workspace:
 
         inside = ndimage.distance_transform_edt(self.reachable)
         outside = ndimage.distance_transform_edt(~self.reachable)
-        return ((inside - 0.5) * (inside > 0) - (outside - 0.5) * (outside > 0)).astype(np.float32)
+        field = (inside - 0.5) * (inside > 0) - (outside - 0.5) * (outside > 0)
+        # in tenths of a voxel, as the cache stores it: a fresh model and a cached one give the same numbers
+        return _quantised(field).astype(np.float32) / 10.0
 
     def boundary_mesh(self, dexterous: bool = False):
         """The boundary as a trimesh.Trimesh (marching cubes over the voxel grid)."""
@@ -234,7 +236,7 @@ class Workspace:
             self._edt = self._distance_field()
         if self._edt is not None:
             # tenths of a voxel, clipped: compact and exact enough for margins
-            extra["edt"] = np.clip(np.rint(self._edt * 10), -32000, 32000).astype(np.int16)
+            extra["edt"] = _quantised(self._edt)
         np.savez_compressed(buf, origin=self.origin, resolution=self.resolution, reachable=self.reachable,
                             dexterity=self.dexterity, symmetric=self.symmetric, planar=self.planar,
                             max_reach=self.max_reach, max_distance=self.max_distance,
@@ -411,3 +413,8 @@ def cache_key(chain: K.Chain, settings: Settings) -> str:
         h.update(chain.coupling_offset.tobytes())
     h.update(repr(asdict(settings)).encode())
     return h.hexdigest()[:24]
+
+
+def _quantised(field) -> np.ndarray:
+    """A distance field (voxels) in tenths of a voxel, int16, clipped: how it is stored and used."""
+    return np.clip(np.rint(np.asarray(field, dtype=np.float64) * 10), -32000, 32000).astype(np.int16)
