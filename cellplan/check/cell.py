@@ -33,7 +33,7 @@ def check_cell(path: str | os.PathLike, only=None, skip=(), keep: dict | None = 
 
     path = str(path)
     want = [s for s in STAGES if (only is None or s in only) and s not in skip]
-    stages += [(s, "left out by --only/--skip") for s in STAGES if s not in want]
+    stages += [(s, "left out by --only/--skip") for s in STAGES if s not in want and s != "validate"]  # it always runs
     res = load_checked(path)
     out = list(res.findings)
     stages.append(("validate", None))

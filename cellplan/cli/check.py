@@ -246,8 +246,8 @@ def check(paths, fmt, only, skip, jobs, strict, report_file, date):
     if not files:
         click.echo("cellplan: no cell files found (*.yaml) in " + ", ".join(paths), err=True)
         return EXIT_INPUT
-    for f in files:  # a configuration that is not TOML or names no code: before the run, not after it
-        configured(f)
+    # a configuration that is not TOML or names no code: an error before the run, not after it (read once per file)
+    settings = {f: configured(f) for f in files}
     reports = report_paths(files, paths, report_file) if report_file else [None] * len(files)
     if report_file and len(reports) > 1 or (report_file and reports[0] != report_file):
         root = os.path.realpath(report_file)
@@ -282,7 +282,7 @@ def check(paths, fmt, only, skip, jobs, strict, report_file, date):
         _durations({os.path.abspath(p): t for p, _, _, _, t in done})
     else:
         done = [_timed(w, progress(True)) for w in work]
-    applied = [(p, _apply(p, fs)) for p, fs, _, _, _ in done]
+    applied = [(p, _apply(p, fs, settings[p])) for p, fs, _, _, _ in done]
     results = [(p, a[0]) for p, a in applied]
     meta = {"suppressed_by_configuration": sum(a[1] for _, a in applied),
             "suppressed_by_comments": sum(a[2] for _, a in applied),
@@ -325,9 +325,10 @@ def configured(path):
     return sel, ign, where
 
 
-def _apply(path, findings):
-    """(the findings configuration and comments leave, how many they suppressed, the configuration file used)."""
-    sel, ign, where = configured(path)
+def _apply(path, findings, settings):
+    """(the findings configuration and comments leave, how many they suppressed, the configuration file used);
+    ``settings``: :func:`configured` of ``path``."""
+    sel, ign, where = settings
     kept, by_config, by_comment = filtered(path, findings, sel, ign or ())
     return kept, by_config, by_comment, where if (sel is not None or ign is not None) else None
 

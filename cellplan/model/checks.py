@@ -15,7 +15,7 @@ from .. import yamlio
 from . import frames as F
 from . import schema as S
 from .checks_products import check_products
-from .checks_programs import check_program_payloads
+from .checks_programs import check_program_payloads, part_mass
 from .checks_units import check_unit_slips
 
 E, W, I = Severity.ERROR, Severity.WARNING, Severity.INFO
@@ -465,7 +465,7 @@ def _tasks(cell: S.Cell, rep: Report):
         if gname is None and t.robot in robots:
             gname = cell.robot(t.robot).tool.gripper
         if t.part is not None and gname in grippers:
-            mass = _part_mass(cell, t.part)
+            mass = part_mass(cell, t.part)
             g = grippers[gname]
             if mass is not None and g.payload is not None and mass > g.payload:
                 rep.add(E, "CP112", f"part `{t.part}` ({mass:.3g} kg) exceeds the payload of gripper `{g.name}` "
@@ -494,14 +494,6 @@ def _pick_ref(rep, feeder: S.Feeder, pick, loc):
         names = [p.name for p in feeder.picks if p.name]
         if pick not in names:
             rep.unknown("pick pose", pick, names, loc)
-
-
-def _part_mass(cell: S.Cell, name: str):
-    for p in cell.products:
-        for part in p.parts:
-            if isinstance(part, S.Part) and part.name == name:
-                return part.mass
-    return None
 
 
 def _iter_shapes(cell: S.Cell):

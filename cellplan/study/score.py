@@ -14,7 +14,9 @@ DECIDES = {
     "all_reachable": ("unreachable", lambda v: v > 0, "reach not measured", "{} task pose(s) unreachable"),
     "takt_met": ("takt_met", lambda v: not v, "no takt to meet (the cell states no cycle.takt) or no cycle time",
                  "the cycle misses its takt"),
-    "collision_free": ("collision_free", lambda v: not v, "collisions not checked", "bodies touch over the cycle"),
+    "collision_free": ("collision_free", lambda v: not v,
+                       "collisions not certified (not checked, or bodies without enclosing geometry: CP316)",
+                       "bodies touch over the cycle"),
     "safety_distances": ("safety_ok", lambda v: not v, "safety distances not checked",
                          "a light curtain or mat is closer than its ISO 13855 distance"),
 }
@@ -89,7 +91,8 @@ def _metrics(cell, metrics) -> dict:
 
         res, rep = analyse(cell, units=10)  # the certified collision check and the safety distances
         col = rep.collision
-        out["collision_free"] = col.free  # no contact on the geometry checked (bodies it does not enclose: CP316)
+        # proven only on geometry that encloses every moving body: with bodies it does not cover, not measured
+        out["collision_free"] = col.free if not col.certified_except else None
         out["min_clearance"] = 0.0 if col.collisions else (min(c.lower_bound for c in col.clearance) * 1e3
                                                             if col.clearance else None)
         got = [d for d in rep.distances if d.actual is not None]
