@@ -84,7 +84,7 @@ def cell_report_pdf(path_name: str, sha256: str, version: str, date: str | None,
                      "advancement, docs/collision.md).")
         elif col.free:
             rep.para(f"No contact found ({col.pairs} pairs, conservative advancement, docs/collision.md), but "
-                     f"<b>the certification does not cover</b> {escape(', '.join(col.certified_except))}: their "
+                     f"<b>the certification does not cover</b> {escape(', '.join(uncovered))}: their "
                      "geometry is an approximation that need not enclose the real body, or there is none (CP316).")
         else:
             rep.para(f"<b>{len(col.collisions)} pair(s) touch</b> ({col.mode} check): the first contact of each.")
