@@ -3,7 +3,8 @@
 Layers (a module may import its own layer and the ones below):
   foundation  errors, codes, units, io, yamlio, transforms (no cellplan imports above them)
   model       the file format only
-  analysis    kinematics, reach, assembly, iso, safety, sim, check
+  analysis    kinematics, reach, assembly, iso, safety, sim (in that order inside: see ANALYSIS_ORDER)
+  run         run (one cell run: motion plan → simulate → safety), check (the stages of `cellplan check`)
   render      formatting only
   cli         parse, call, render, exit code
 cache.py sits beside the foundation but may call an analysis to build what it stores.
@@ -18,7 +19,10 @@ import pytest
 
 PKG = Path(__file__).resolve().parents[1] / "cellplan"
 FOUNDATION = {"errors", "codes", "units", "io", "yamlio", "transforms", "__init__"}
-ANALYSES = {"kinematics", "reach", "assembly", "iso", "safety", "sim", "check"}
+ANALYSES = {"kinematics", "reach", "assembly", "iso", "safety", "sim"}
+RUN = {"run", "check"}
+# inside the analyses an import points to a lower rank only: kinematics → reach → sim → safety → iso
+ANALYSIS_ORDER = {"kinematics": 0, "reach": 1, "assembly": 1, "sim": 2, "safety": 3, "iso": 4}
 
 
 def layer(top: str) -> str:
@@ -30,6 +34,8 @@ def layer(top: str) -> str:
         return "model"
     if top in ANALYSES:
         return "analysis"
+    if top in RUN:
+        return "run"
     return top  # study (runs analyses on pools and clusters, with the cache), render, cli
 
 
@@ -38,9 +44,10 @@ ALLOWED = {
     "model": {"foundation", "model"},
     "analysis": {"foundation", "model", "analysis"},
     "cache": {"foundation", "cache", "analysis"},
-    "study": {"foundation", "model", "analysis", "cache", "study"},
-    "render": {"foundation", "model", "analysis", "render"},
-    "cli": {"foundation", "model", "analysis", "cache", "study", "render", "cli"},
+    "run": {"foundation", "model", "analysis", "run"},
+    "study": {"foundation", "model", "analysis", "run", "cache", "study"},
+    "render": {"foundation", "model", "analysis", "run", "render"},
+    "cli": {"foundation", "model", "analysis", "run", "cache", "study", "render", "cli"},
 }
 
 
@@ -92,6 +99,47 @@ def test_imports_point_down_the_layers():
             if other not in ALLOWED[own]:
                 wrong.append(f"{path.relative_to(PKG.parent)}:{line}: {own} imports {'.'.join(target)} ({other})")
     assert not wrong, "wrong-way imports:\n" + "\n".join(wrong)
+
+
+def test_analyses_import_in_their_order():
+    """kinematics knows no reach, the simulation no safety check, the safety checks no ISO test: each analysis
+    imports only those below it (ANALYSIS_ORDER), so the one way through stays one way."""
+    assert set(ANALYSIS_ORDER) == ANALYSES
+    wrong = []
+    for path, parts in modules():
+        if parts[0] not in ANALYSES:
+            continue
+        for line, target, _ in imports(path, parts):
+            other = top_of(target)
+            if other in ANALYSES and other != parts[0] and ANALYSIS_ORDER[other] >= ANALYSIS_ORDER[parts[0]]:
+                wrong.append(f"{path.relative_to(PKG.parent)}:{line}: {parts[0]} imports {'.'.join(target)}")
+    assert not wrong, "\n".join(wrong)
+
+
+FILE_IO = {"open", "read_text", "write_text", "read_bytes", "write_bytes", "unlink", "remove", "mkdir", "makedirs",
+           "replace", "rename", "rmtree"}
+
+
+def test_no_file_io_in_analyses_or_the_run():
+    """Analyses and the cell run are pure: no file is opened, written or removed there (model reads the files,
+    render and cli write them). `str.replace` is told apart by its receiver: a path method is called on a name
+    ending in `path`/`p`, `os`, or `shutil`."""
+    wrong = []
+    for path, parts in modules():
+        if parts[0] not in ANALYSES | {"run"}:
+            continue
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            if not isinstance(node, ast.Call):
+                continue
+            f = node.func
+            if isinstance(f, ast.Name) and f.id == "open":
+                wrong.append(f"{path.relative_to(PKG.parent)}:{node.lineno}: open()")
+            elif isinstance(f, ast.Attribute) and f.attr in FILE_IO and f.attr not in ("replace", "remove"):
+                wrong.append(f"{path.relative_to(PKG.parent)}:{node.lineno}: .{f.attr}()")
+            elif (isinstance(f, ast.Attribute) and f.attr in ("replace", "remove", "rename") and
+                  isinstance(f.value, ast.Name) and f.value.id in ("os", "shutil")):
+                wrong.append(f"{path.relative_to(PKG.parent)}:{node.lineno}: {f.value.id}.{f.attr}()")
+    assert not wrong, "file I/O in a pure package:\n" + "\n".join(wrong)
 
 
 def test_no_private_names_across_modules():
@@ -147,7 +195,7 @@ def test_the_model_loads_no_analysis(module):
 
     code = (f"import sys, {module}\n"
             "bad = [m for m in sys.modules if m.split('.')[:2] in (['cellplan', x] for x in "
-            f"{sorted(ANALYSES)!r}) or m.startswith('cellplan.render') or m.startswith('cellplan.cli')]\n"
+            f"{sorted(ANALYSES | RUN)!r}) or m.startswith('cellplan.render') or m.startswith('cellplan.cli')]\n"
             "print(','.join(bad))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.strip()
     assert out == ""

@@ -175,12 +175,12 @@ def test_joint_speeds_below_a_physical_minimum(run, tmp_path):
 
 
 def test_out_of_memory_names_only_options_the_command_has(run, tmp_path, monkeypatch):
-    import cellplan.safety.report as report
+    import cellplan.run as run_pkg
 
     def boom(*a, **k):
         raise MemoryError
 
-    monkeypatch.setattr(report, "analyse", boom)
+    monkeypatch.setattr(run_pkg, "run_cell", boom)
     r = run("simulate", cell(tmp_path, ["move: {to: t1}"], safety=""))
     assert r.exit_code == 2 and "out of memory" in r.output
     assert "--resolution" not in r.output and "--units" in r.output

@@ -10,7 +10,13 @@ import pytest
 
 from cellplan.model import parse_cell
 from cellplan.safety.iso13855 import iso13855_device_distance, separation_distance
-from cellplan.safety.report import analyse
+from cellplan.run import RunOptions, run_cell
+
+
+def analyse(cell, mode="certified"):
+    """The cell run's cycle and safety report (cellplan.run), as the commands get them."""
+    run = run_cell(cell, RunOptions(collision=mode))
+    return run.sim, run.safety
 
 from .test_collision import arm_cell, ptp_time_of
 
@@ -118,7 +124,8 @@ def test_presence_scenario_cycle_time():
         "      - move: {joints: [30]}", "      - move: {joints: [30]}\n      - move: {joints: [-30]}").replace(
         "cycle: {units: 1}", "cycle: {units: 8}")
     res, rep = analyse(cell_of(text), mode="off")
-    (name, ct, lost), = rep.scenarios
+    (sc,) = rep.scenarios
+    name, ct, lost = sc.name, sc.cycle_time, sc.lost
     assert name == "loading" and lost == pytest.approx(3.7)
     assert ct == pytest.approx(res.cycle_time + 3.7 / 2, abs=1e-6)
 

@@ -10,44 +10,105 @@ import math
 import os
 import re
 
+from dataclasses import dataclass, field
+
 from ..errors import CellplanError, Finding, Severity
+from ..run import CellRun
 
 STAGES = ("validate", "reach", "assembly", "simulate", "requirements")
 E, W = Severity.ERROR, Severity.WARNING
 
 
-def check_cell(path: str | os.PathLike, only=None, skip=(), keep: dict | None = None, workspace=None,
-               progress=None, stages: list | None = None) -> list[Finding]:
+@dataclass(frozen=True)
+class StageRun:
+    """A stage of `check` and why it did not run (None: it ran)."""
+
+    stage: str
+    skipped: str | None = None
+
+
+@dataclass(frozen=True)
+class RobotPoses:
+    """The reach verdicts of one robot's poses (reach.verdicts.PoseCheck)."""
+
+    robot: str
+    checks: list
+
+
+@dataclass(frozen=True)
+class ProductPlan:
+    """A product's assembly verdict: feasible, and the best sequence (or why not)."""
+
+    product: str
+    feasible: bool
+    text: str
+
+
+@dataclass(frozen=True)
+class RequirementRow:
+    """One judged requirement of the cell report: what it asks, what the run gave, and whether that passes."""
+
+    requirement: str
+    asked: str
+    got: str
+    passed: bool
+
+
+@dataclass
+class CellCheck:
+    """What `check` found and computed for one cell file: its findings, the stages run, and each stage's result
+    (the cell report reads these)."""
+
+    path: str
+    findings: list[Finding] = field(default_factory=list)
+    stages: list[StageRun] = field(default_factory=list)
+    cell: object = None  # model.schema.Cell, None when the file does not load
+    reach: list[RobotPoses] = field(default_factory=list)
+    assembly: list[ProductPlan] = field(default_factory=list)
+    run: CellRun | None = None  # the cell run: motion plan, cycle, safety
+    plan_reach: dict | None = None  # robot -> (x, y, radius) m for the layout figure
+    requirements: list[RequirementRow] = field(default_factory=list)
+
+    @property
+    def sim(self):
+        """The simulated cycle (sim.simulate.SimResult), or None."""
+        return self.run.sim if self.run is not None else None
+
+    @property
+    def safety(self):
+        """The safety report (safety.report.SafetyReport), or None."""
+        return self.run.safety if self.run is not None else None
+
+
+def check_cell(path: str | os.PathLike, only=None, skip=(), workspace=None, progress=None,
+               series: int = 0) -> CellCheck:
     """Every finding of the cell at ``path``: the stages of :data:`STAGES` in ``only`` (default all) less ``skip``.
 
-    ``keep``: a dict that receives what the stages computed (cell, reach checks, assembly verdicts, the
-    simulation and its safety report, the requirement rows), for the cell report. ``workspace``: chain ->
-    workspace model (the CLI's cached builder), for `requirements.boundary_margin`. ``progress``:
-    (fraction, text) callback told which stage runs. ``stages``: a list that receives (stage, None) for each
-    stage that ran and (stage, why) for each that did not (the summary names both).
+    ``workspace``: chain -> workspace model (the CLI's cached builder), for `requirements.boundary_margin`.
+    ``progress``: (fraction, text) callback told which stage runs. ``series``: closest pairs to sample over the
+    cycle (the cell report's clearance figure). The stages that ran and those that did not (and why) are in the
+    result's ``stages``.
     """
-    stages = [] if stages is None else stages
-    wants = keep is not None  # the report: also the clearance series
-    keep = {} if keep is None else keep
     from . import load_checked
 
     path = str(path)
+    got = CellCheck(path)
+    out, stages = got.findings, got.stages
     want = [s for s in STAGES if (only is None or s in only) and s not in skip]
-    stages += [(s, "left out by --only/--skip") for s in STAGES if s not in want and s != "validate"]  # it always runs
+    stages += [StageRun(s, "left out by --only/--skip") for s in STAGES if s not in want and s != "validate"]
     res = load_checked(path)
-    out = list(res.findings)
-    stages.append(("validate", None))
+    out += list(res.findings)
+    stages.append(StageRun("validate"))
     if res.cell is None or any(f.severity is E for f in out):
         errors = sorted({f.code for f in out if f.severity is E})
         for stage in want:  # a stage that did not run is never a silent pass (waived errors or not)
             if stage != "validate":
-                stages.append((stage, "the file has errors"))
+                stages.append(StageRun(stage, "the file has errors"))
                 out.append(Finding(E, "CP409", f"stage `{stage}` did not run: the file has errors "
                                    f"({', '.join(errors)}); nothing it checks is a pass", path))
-        return out
+        return got
     cell, doc = res.cell, res.document
-    keep["cell"] = cell
-    keep["requirements"] = []  # (requirement, asked, got, passed)
+    got.cell = cell
 
     from . import locator
 
@@ -74,25 +135,24 @@ def check_cell(path: str | os.PathLike, only=None, skip=(), keep: dict | None = 
     for stage, why in (("reach", None), ("assembly", None if cell.products else "no products"),
                        ("simulate", None if moves else "no tasks or robot programs"), ("requirements", None)):
         if stage in want:
-            stages.append((stage, why))
+            stages.append(StageRun(stage, why))
     try:
         if "reach" in want:
-            keep["reach"] = _reach(cell, add, at, req, rsev, req_loc, workspace)
+            got.reach = _reach(cell, add, at, req, rsev, req_loc, workspace)
         if "assembly" in want and cell.products:
-            keep["assembly"] = _assembly(cell, add, at, req, rsev, req_loc)
+            got.assembly = _assembly(cell, add, at, req, rsev, req_loc)
         if "simulate" in want and moves:
-            keep["sim"], keep["safety"] = _simulate(cell, add, at, req, rsev, req_loc, locate, 5 if wants else 0,
-                                                    progress)
-            if wants:
+            got.run = _simulate(cell, add, at, req, rsev, req_loc, locate, series, progress)
+            if series:
                 from ..reach.verdicts import plan_reach
 
-                keep["plan_reach"] = plan_reach(cell)
-            _requirement_rows(cell, keep)
+                got.plan_reach = plan_reach(cell)
+            got.requirements += _requirement_rows(cell, got.run)
         if "requirements" in want and req.iso9283:
-            _iso9283(cell, add, req, rsev, req_loc, workspace, keep)
+            got.requirements += _iso9283(cell, add, req, rsev, req_loc, workspace)
     except CellplanError as exc:
         add(E, "CP400", f"the check could not finish: {exc}")
-    return out
+    return got
 
 
 def _reach(cell, add, at, req, rsev, req_loc, workspace=None):
@@ -107,7 +167,7 @@ def _reach(cell, add, at, req, rsev, req_loc, workspace=None):
             ws = None
             add(W, "CP407", f"{name}: a planar robot's workspace has no volume; `requirements.boundary_margin` "
                 "is not checked", at("robots", name))
-        kept.append((name, checks))
+        kept.append(RobotPoses(name, checks))
         for c in checks:
             step = re.match(r"program step (\d+):", c.name)
             loc = (at("tasks", c.task) if c.task else at("program", (name, int(step.group(1)) - 1)) if step
@@ -143,11 +203,11 @@ def _assembly(cell, add, at, req, rsev, req_loc):
     for p in cell.products:
         try:
             pl = plan(problem_from_product(p, cell), 1, 1)
-            kept.append((p.name, True, _best_sequence(pl)))
+            kept.append(ProductPlan(p.name, True, _best_sequence(pl)))
         except Infeasible as exc:
             sev = rsev("assembly") if req.assembly == "feasible" else W
             add(sev, "CP406", f"product `{p.name}`: {exc}", at("products", p.name))
-            kept.append((p.name, False, str(exc)))
+            kept.append(ProductPlan(p.name, False, str(exc)))
     return kept
 
 
@@ -159,12 +219,13 @@ def _best_sequence(pl) -> str:
 
 
 def _simulate(cell, add, at, req, rsev, req_loc, locate, series=0, progress=None):
-    from ..safety.report import analyse
+    from ..run import RunOptions, run_cell
 
     from . import locate_finding, related_locations
 
-    res, rep = analyse(cell, series=series, progress=progress)
-    for f in list(res.findings) + list(rep.findings):
+    run = run_cell(cell, RunOptions(series=series), progress)
+    res, rep = run.sim, run.safety
+    for f in run.findings:
         if f.severity == "info":
             continue
         loc = locate_finding(f, locate)[1:]
@@ -200,8 +261,7 @@ def _simulate(cell, add, at, req, rsev, req_loc, locate, series=0, progress=None
                 add(rsev("safety_margin"), "CP405", f"`{d.device}` is {d.actual * 1e3:.0f} mm from the hazard: "
                     f"{(d.actual - d.required) * 1e3:.0f} mm beyond ISO 13855's {d.required * 1e3:.0f} mm, "
                     f"`requirements.safety_margin` asks {req.safety_margin * 1e3:.0f} mm", at(sec, d.device))
-
-    return res, rep
+    return run
 
 
 def clearance_class(cell, a: str, b: str) -> str:
@@ -222,28 +282,30 @@ def clearance_asked(req, cls: str) -> float | None:
     return getattr(c, cls)
 
 
-def _requirement_rows(cell, keep):
-    """(requirement, asked, got, passed) for the cell report."""
-    req, res, rep = cell.requirements, keep["sim"], keep["safety"]
-    rows = keep["requirements"]
+def _requirement_rows(cell, run) -> list[RequirementRow]:
+    """The judged requirements of the cell run, for the cell report."""
+    req, res, rep = cell.requirements, run.sim, run.safety
+    rows = []
     if req.takt is not None and res.cycle_time is not None:
-        rows.append(("takt", f"≤ {req.takt:.3f} s", f"{res.cycle_time:.3f} s", res.cycle_time <= req.takt + 1e-9))
+        rows.append(RequirementRow("takt", f"≤ {req.takt:.3f} s", f"{res.cycle_time:.3f} s",
+                                   res.cycle_time <= req.takt + 1e-9))
     for cls in ("environment", "robot", "self"):
         asked = clearance_asked(req, cls)
         got = [c for c in rep.collision.clearance if clearance_class(cell, c.a, c.b) == cls]
         if asked is None or not got:
             continue
         m, lb = min(c.min_distance for c in got), min(c.lower_bound for c in got)
-        rows.append((f"clearance ({cls})", f"≥ {asked * 1e3:.0f} mm", f"{m * 1e3:.1f} mm (proven ≥ {lb * 1e3:.1f})",
-                     lb >= asked))
+        rows.append(RequirementRow(f"clearance ({cls})", f"≥ {asked * 1e3:.0f} mm",
+                                   f"{m * 1e3:.1f} mm (proven ≥ {lb * 1e3:.1f})", lb >= asked))
     if req.safety_margin is not None:
         for d in rep.distances:
             if d.actual is not None:
-                rows.append((f"safety margin ({d.device})", f"≥ {(d.required + req.safety_margin) * 1e3:.0f} mm",
-                             f"{d.actual * 1e3:.0f} mm", d.actual >= d.required + req.safety_margin))
+                rows.append(RequirementRow(f"safety margin ({d.device})", f"≥ {(d.required + req.safety_margin) * 1e3:.0f} mm",
+                                           f"{d.actual * 1e3:.0f} mm", d.actual >= d.required + req.safety_margin))
+    return rows
 
 
-def _iso9283(cell, add, req, rsev, req_loc, workspace, keep):
+def _iso9283(cell, add, req, rsev, req_loc, workspace) -> list[RequirementRow]:
     """The virtual ISO 9283 test of the requirement's robot against its spec (docs/iso9283.md)."""
     import numpy as np
 
@@ -263,13 +325,13 @@ def _iso9283(cell, add, req, rsev, req_loc, workspace, keep):
     if name not in names:
         add(E, "CP408", "`requirements.iso9283`: name the robot in `requirements.iso9283_robot` (robots: "
             f"{', '.join(names)})", loc)
-        return
+        return []
     doc = load_yaml(req.iso9283)
     spec = doc.data if isinstance(doc.data, dict) and not doc.findings else None
     if spec is None or check_spec(spec):
         add(E, "CP408", f"`requirements.iso9283`: {req.iso9283} is not a valid spec (see `iso9283 evaluate --spec`)",
             loc)
-        return
+        return []
     r = cell.robot(name)
     kin = robot_kinematics(r, cell)
     centroid = (lambda: workspace(kin.tcp_chain).centroid(dexterous=True)) if workspace is not None else None
@@ -279,8 +341,8 @@ def _iso9283(cell, add, req, rsev, req_loc, workspace, keep):
     m = parse_measurements(measurements_csv(vt), "<virtual test>")
     commands = {k: (tuple(v), tuple(plan.rpy)) for k, v in plan.points.items()}
     v = evaluate(m, commands, spec)["verdict"]
-    keep["requirements"].append((f"ISO 9283 virtual test ({name})", f"{v.stated} stated characteristics",
-                                 f"{v.count(Status.PASS)} pass", v.passed))
+    row = RequirementRow(f"ISO 9283 virtual test ({name})", f"{v.stated} stated characteristics",
+                         f"{v.count(Status.PASS)} pass", v.passed)
     for c in v.checks:
         if c.status is Status.FAIL:
             add(rsev("iso9283"), "CP408", f"virtual ISO 9283 test of {name}: {c.characteristic} = {c.value:.4f} "
@@ -288,3 +350,4 @@ def _iso9283(cell, add, req, rsev, req_loc, workspace, keep):
         elif not c.passed:
             add(W, "CP408", f"virtual ISO 9283 test of {name}: {c.characteristic} {c.status.value} (the virtual test "
                 "does not give it: not a pass)", loc)
+    return [row]

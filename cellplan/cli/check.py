@@ -150,14 +150,12 @@ def _one(args, show=None):
 
     keep_mesh_pieces()  # in each worker process too
     try:
-        kept = {} if report_to else None
-        stages: list = []
-        findings = check_cell(path, only, skip, kept, _workspace,
-                              None if show is None else (lambda f, t: show(f, f"{os.path.basename(path)}: {t}")),
-                              stages)
+        got = check_cell(path, only, skip, _workspace,
+                         None if show is None else (lambda f, t: show(f, f"{os.path.basename(path)}: {t}")),
+                         5 if report_to else 0)
         if report_to:
-            _write_report(path, report_to, date, findings, kept)
-        return path, findings, False, stages
+            _write_report(path, report_to, date, got)
+        return path, got.findings, False, [(s.stage, s.skipped) for s in got.stages]
     except CellplanError as exc:
         found = getattr(exc, "findings", None) or [Finding(Severity.ERROR, "CP002", str(exc).split(": ", 1)[-1], path)]
         return path, list(found), True, []
@@ -193,14 +191,13 @@ def _durations(update: dict | None = None) -> dict:
     return old
 
 
-def _write_report(path, report_to, date, findings, kept):
+def _write_report(path, report_to, date, got):
     """The cell report of ``path`` at ``report_to`` (its folder made by `check` before the run)."""
     from .. import __version__
     from ..io import file_sha256, write_atomic
     from ..render.pdf_cell import cell_report_pdf
 
-    write_atomic(report_to, cell_report_pdf(os.path.basename(path), file_sha256(path), __version__, date, findings,
-                                            kept))
+    write_atomic(report_to, cell_report_pdf(os.path.basename(path), file_sha256(path), __version__, date, got))
 
 
 def report_paths(files, paths, report: str) -> list:

@@ -57,10 +57,11 @@ def simulate(cell_file, units, profile, gantt_file, traj_file, sample, collision
     cell, locate = require_located(cell_file)
     if not cell.tasks and not any(r.program for r in cell.robots):
         raise UsageError(f"{cell_file}: the cell has no tasks or robot programs to simulate")
-    from ..safety.report import analyse
+    from ..run import RunOptions, run_cell
 
     keep_mesh_pieces()
-    res, safety = analyse(cell, units, profile, collision, period, progress(True), 5 if clear_file else 0)
+    run = run_cell(cell, RunOptions(units, profile, collision, period, 5 if clear_file else 0), progress(True))
+    res, safety = run.sim, run.safety
     res.findings.extend(safety.findings)
     where = {id(f): locate_finding(f, locate) for f in res.findings}
     where.update({("related", id(f)): related_locations(f, locate) for f in res.findings})

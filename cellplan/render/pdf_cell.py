@@ -7,17 +7,18 @@ from __future__ import annotations
 from .pdf import Report, escape
 
 
-def cell_report_pdf(path_name: str, sha256: str, version: str, date: str | None, findings: list, kept: dict,
+def cell_report_pdf(path_name: str, sha256: str, version: str, date: str | None, got,
                     template: dict | None = None) -> bytes:
-    """The report of one checked cell: ``findings`` (errors.Finding) and ``kept`` (what check_cell computed)."""
+    """The report of one checked cell: ``got`` (check.cell.CellCheck: its findings and what each stage computed)."""
     from ..errors import Severity
 
-    cell = kept.get("cell")
+    findings = got.findings
+    cell = got.cell
     name = (cell.cell.name if cell is not None else "") or path_name
     rep = Report(f"Cell report: {name}", {}, template)
     errors = [f for f in findings if f.severity is Severity.ERROR]
     warnings = [f for f in findings if f.severity is Severity.WARNING]
-    safety = kept.get("safety")
+    safety = got.safety
     # never an unqualified PASS over something the check did not cover (docs/collision.md)
     uncovered = _grouped(safety.collision.certified_except) if safety is not None else []
     stages = [f for f in findings if f.code == "CP409"]
@@ -33,14 +34,14 @@ def cell_report_pdf(path_name: str, sha256: str, version: str, date: str | None,
     rep.para(f"<b>{escape(verdict.split(':')[0])}</b>: {len(errors)} error(s), {len(warnings)} warning(s)."
              + (f" Not covered by the certified collision check: {escape(', '.join(uncovered))}." if uncovered else "")
              + (f" {len(stages)} stage(s) did not run (CP409)." if stages else ""))
-    if kept.get("requirements"):
+    if got.requirements:
         rows = [["requirement", "asked", "got", "result"]]
         hl = {}
-        for i, (what, asked, got, ok) in enumerate(kept["requirements"], 1):
-            rows.append([what, asked, got, "pass" if ok else "FAIL"])
-            hl[i] = "#c7e9c0" if ok else "#fcbba1"
+        for i, r in enumerate(got.requirements, 1):
+            rows.append([r.requirement, r.asked, r.got, "pass" if r.passed else "FAIL"])
+            hl[i] = "#c7e9c0" if r.passed else "#fcbba1"
         rep.table(rows, highlight=hl)
-    sim = kept.get("sim")
+    sim = got.sim
     if sim is not None and cell is not None:
         from .safety import clearance_figure, layout_figure
         from .simulate import gantt_figure
@@ -49,22 +50,22 @@ def cell_report_pdf(path_name: str, sha256: str, version: str, date: str | None,
         rep.para("Top view of the cell: zones, fences, light curtains with their ISO 13855 distance (dashed), the "
                  "robots' bases with their reach (dotted: the farthest the TCP gets from the first axis), the TCP "
                  "paths of the simulated cycle; x marks contacts.", keep_with_next=True)
-        rep.figure(layout_figure(cell, sim, safety, kept.get("plan_reach")), 150)
-    if kept.get("reach"):
+        rep.figure(layout_figure(cell, sim, safety, got.plan_reach), 150)
+    if got.reach:
         rep.page_break()
         rep.heading("Reach", 2)
         rows = [["robot", "pose", "verdict", "reason"]]
         hl = {}
-        for robot, checks in kept["reach"]:
-            for c in checks:
-                rows.append([robot, c.name, c.verdict, c.reason])
+        for rp in got.reach:
+            for c in rp.checks:
+                rows.append([rp.robot, c.name, c.verdict, c.reason])
                 if c.severity != "ok":
                     hl[len(rows) - 1] = "#fcbba1" if c.severity == "error" else "#fdd0a2"
         rep.table(rows, highlight=hl)
-    if kept.get("assembly"):
+    if got.assembly:
         rep.heading("Assembly", 2)
-        rep.table([["product", "feasible", "plan"]] + [[p, "yes" if ok else "NO", txt] for p, ok, txt in
-                                                       kept["assembly"]])
+        rep.table([["product", "feasible", "plan"]] + [[p.product, "yes" if p.feasible else "NO", p.text]
+                                                       for p in got.assembly])
     if sim is not None:
         rep.page_break()
         rep.heading("Cycle", 2)
@@ -75,7 +76,8 @@ def cell_report_pdf(path_name: str, sha256: str, version: str, date: str | None,
         rep.figure(gantt_figure(sim, name), 170)
         if safety.scenarios:
             rep.table([["presence scenario", "cycle time", "lost per stop"]] +
-                      [[n, "—" if c is None else f"{c:.3f} s", f"{lost:.2f} s"] for n, c, lost in safety.scenarios])
+                      [[sc.name, "—" if sc.cycle_time is None else f"{sc.cycle_time:.3f} s", f"{sc.lost:.2f} s"]
+                       for sc in safety.scenarios])
         col = safety.collision
         rep.page_break()
         rep.heading("Collisions and clearance", 2)

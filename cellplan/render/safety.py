@@ -36,8 +36,10 @@ def safety_json(rep) -> dict:
         "safety_distances": [{"device": d.device, "kind": d.kind, "robot": d.robot, "body": d.body,
                               "required_mm": _mm(d.required, 1), "actual_mm": _mm(d.actual, 1),
                               "stopping_time_s": _r(d.T), "verdict": d.verdict} for d in rep.distances],
-        "scenarios": [{"name": n, "cycle_time_s": _r(ct), "lost_per_stop_s": _r(lost)} for n, ct, lost in rep.scenarios],
-        "separation": [{"zone": z, "robot": r, "max_mm": _mm(s, 1), "time_s": _r(t)} for z, r, s, t, _ in rep.separation],
+        "scenarios": [{"name": sc.name, "cycle_time_s": _r(sc.cycle_time), "lost_per_stop_s": _r(sc.lost)}
+                      for sc in rep.scenarios],
+        "separation": [{"zone": s.zone, "robot": s.robot, "max_mm": _mm(s.max_distance, 1), "time_s": _r(s.time)}
+                       for s in rep.separation],
         "pairs_checked": col.pairs,
         "distance_evaluations": col.evaluations,
         "geometry": [{"body": b, "source": src} for b, src in col.geometry],
@@ -102,12 +104,12 @@ def safety_text(rep) -> list[str]:
                            [[d.device, d.kind, f"{d.required * 1e3:.0f}",
                              "" if d.actual is None else f"{d.actual * 1e3:.0f}", d.verdict] for d in rep.distances],
                            "llrrl"))
-    for n, ct, lost in rep.scenarios:
-        lines.append(f"scenario {n}: cycle time {ct:.3f} s ({lost:.2f} s lost per stop)" if ct is not None else
-                     f"scenario {n}: no cycle time (too few units)")
-    for z, r, s, t, _ in rep.separation:
-        lines.append(f"separation (ISO/TS 15066) in {z}: a person keeps at least {s * 1e3:.0f} mm from {r} "
-                     f"(largest at {t:.2f} s)")
+    for sc in rep.scenarios:
+        lines.append(f"scenario {sc.name}: cycle time {sc.cycle_time:.3f} s ({sc.lost:.2f} s lost per stop)"
+                     if sc.cycle_time is not None else f"scenario {sc.name}: no cycle time (too few units)")
+    for s in rep.separation:
+        lines.append(f"separation (ISO/TS 15066) in {s.zone}: a person keeps at least {s.max_distance * 1e3:.0f} mm "
+                     f"from {s.robot} (largest at {s.time:.2f} s)")
     return lines
 
 

@@ -9,15 +9,13 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..model import schema as S
+from ..sim.plan import Pause
 from ..sim.program import Finding
-from ..sim.simulate import simulate
 from ..sim.track import robot_tracks
 from .checks import protected_robots
 from .cycle import CollisionReport, certify_cycle
 from .iso13855 import iso13855_device_distance, separation_distance
-from .zones import PERIOD, zone_report
-
-SLOW_ROUNDS = 4
+from .zones import PERIOD, ZoneResult
 
 
 @dataclass(frozen=True)
@@ -40,62 +38,125 @@ class DeviceDistance:
         return "pass" if self.actual >= self.required - 1e-9 else "fail"
 
 
+@dataclass(frozen=True)
+class ScenarioTime:
+    """A presence scenario's cycle time (s; None when too few units finished) and the seconds it costs the
+    protected robots per occurrence."""
+
+    name: str
+    cycle_time: float | None
+    lost: float
+
+
+@dataclass(frozen=True)
+class Separation:
+    """ISO/TS 15066 [S2] separation distance S_p of one robot in one collaborative zone: its largest value (m),
+    when (s), and the samples (t s, S_p m) along the cycle."""
+
+    zone: str
+    robot: str
+    max_distance: float
+    time: float
+    samples: tuple[tuple[float, float], ...]
+
+
 @dataclass
 class SafetyReport:
-    """Everything :func:`analyse` found about the safety of a simulated cycle."""
+    """Everything the safety checks found about a simulated cycle (cellplan.run assembles it)."""
 
     collision: CollisionReport
-    zones: list = field(default_factory=list)  # safety.zones.ZoneResult
-    distances: list = field(default_factory=list)  # DeviceDistance
-    scenarios: list = field(default_factory=list)  # (name, cycle time s or None, lost s per occurrence)
-    separation: list = field(default_factory=list)  # (zone, robot, max S_p m, time s, samples [(t, S_p)])
-    slowed: dict = field(default_factory=dict)  # robot -> {move key: factor}
-    findings: list = field(default_factory=list)  # sim.program.Finding
-    swept: dict = field(default_factory=dict)  # robot -> (N, 3) TCP positions every 20 ms, m (the layout figure)
+    zones: list[ZoneResult] = field(default_factory=list)
+    distances: list[DeviceDistance] = field(default_factory=list)
+    scenarios: list[ScenarioTime] = field(default_factory=list)
+    separation: list[Separation] = field(default_factory=list)
+    slowed: dict[str, dict[tuple, float]] = field(default_factory=dict)  # robot -> {move key: factor}
+    findings: list[Finding] = field(default_factory=list)
+    swept: dict[str, np.ndarray] = field(default_factory=dict)  # robot -> (N, 3) TCP every 20 ms, m (layout figure)
 
 
-def analyse(cell: S.Cell, units=None, profile: str = "trapezoid", mode: str = "certified", sample: float = 0.01,
-            progress=None, series: int = 0):
-    """Simulate ``cell`` and check its safety. Returns (SimResult, SafetyReport).
+def slow_downs(zones: list[ZoneResult]) -> dict[str, dict[tuple, float]]:
+    """The speed factor each move too fast inside a reduced-speed zone needs (the limit over the speed it reached,
+    less 0.5 %): robot → {move key: factor}; empty when every zone is kept."""
+    out: dict = {}
+    for z in zones:
+        for robot, moves in z.fast_moves.items():
+            for key, v in moves.items():
+                f = min(z.limit / v * 0.995, 1.0)
+                out.setdefault(robot, {})[key] = min(out.get(robot, {}).get(key, 1.0), f)
+    return out
+
+
+def assess(cell: S.Cell, res, zones: list[ZoneResult], mode: str = "certified", sample: float = 0.01,
+           series: int = 0, slowed: dict | None = None,
+           scenarios: list[ScenarioTime] | None = None) -> SafetyReport:
+    """The safety of the simulated cycle ``res`` whose reduced-speed and monitored ``zones`` are known: the
+    certified collision and forbidden-zone check (``mode``), ISO 13855 distances, ISO/TS 15066 separation,
+    the findings, and the swept TCP paths.
 
     ``series``: sample the distance of that many closest pairs over the cycle (the clearance figure).
-    Reduced-speed zones slow the moves that were too fast inside them (by the ratio of the
-    limit to the speed reached, up to four rounds), so the cycle time includes the slow-down.
+    ``slowed``: the slow-downs the zones forced (robot → {move key: factor}); ``scenarios``: the presence
+    scenarios' cycle times (both computed by the cell run, cellplan.run).
     """
-    progress = progress or (lambda f, t: None)
-    slow: dict = {}
-    res = simulate(cell, units, profile, None, slow)
-    zones = []
-    for _ in range(SLOW_ROUNDS):
-        zones = zone_report(cell, res, robot_tracks(res))
-        changed = False
-        for z in zones:
-            for robot, moves in z.fast_moves.items():
-                for key, v in moves.items():
-                    f = slow.setdefault(robot, {}).get(key, 1.0) * min(z.limit / v * 0.995, 1.0)
-                    slow[robot][key] = f
-                    changed = True
-        if not changed:
-            break
-        res = simulate(cell, units, profile, None, slow)
-    progress(0.3, "collision check")
     col = certify_cycle(cell, res, mode, sample, series)
-    rep = SafetyReport(col, zones, slowed=slow)
+    rep = SafetyReport(col, list(zones), slowed=dict(slowed or {}), scenarios=list(scenarios or []))
     rep.distances = _distances(cell, col)
-    progress(0.8, "presence scenarios")
-    rep.scenarios = [_scenario(cell, sc, res, units, profile, slow) for sc in cell.scenarios]
     rep.separation = _separation(cell, res)
     rep.findings = _findings(cell, rep, res)
-    from ..sim.simulate import sample_trajectories
-
-    for t, robot, q, p in sample_trajectories(res, 0.02):
-        rep.swept.setdefault(robot, []).append(p)
-    rep.swept = {k: np.asarray(v) for k, v in rep.swept.items()}
-    progress(1.0, "done")
-    return res, rep
+    rep.swept = swept_paths(res)
+    return rep
 
 
-def _distances(cell: S.Cell, col: CollisionReport) -> list:
+def swept_paths(res, period: float = 0.02) -> dict[str, np.ndarray]:
+    """Robot → (N, 3) TCP positions (m) every ``period`` s along each distinct move of the cycle and at its end
+    (the swept path of the layout figure; a move repeated in every unit is sampled once)."""
+    out = {}
+    for name, steps in res.programs.items():
+        kin = res.builders[name].kin
+        seen, pts = set(), []
+        for st in steps:
+            mv = st.move
+            if mv is None or id(mv) in seen:
+                continue
+            seen.add(id(mv))
+            t = np.append(np.arange(0.0, mv.duration, period), mv.duration) if mv.duration > 0 else np.zeros(1)
+            q, _ = mv.at(t)
+            pts.append(kin.tcp(q)[:, :3, 3])
+        if pts:
+            out[name] = np.concatenate(pts)
+    return out
+
+
+def scenario_pauses(cell: S.Cell, sc, units: int | None) -> tuple[int, dict[str, dict[int, Pause]], float]:
+    """(units to run, robot → {unit: Pause}, seconds lost per occurrence) of presence scenario ``sc``: the
+    protected robots stop (or slow down) once every `every` units for the interruption, their stopping time and
+    the restart delay."""
+    dev = next((d for d in list(cell.safety.light_curtains) + list(cell.safety.floor_mats) if d.name == sc.device),
+               None)
+    names = list(sc.robots) or ([dev.protects] if dev is not None and dev.protects in {r.name for r in cell.robots}
+                                else [r.name for r in cell.robots])
+    n = min(max(units or cell.cycle.units or 20, 3 * sc.every + 1), 50)
+    pauses, lost = {}, {}
+    for name in names:
+        r = cell.robot(name)
+        if sc.response == "protective_stop":
+            secs = sc.duration + (r.stopping.time or 0.0) + sc.restart_delay
+        else:
+            secs = sc.duration * (1.0 - sc.speed) + sc.restart_delay
+        lost[name] = secs
+        why = f"{sc.name}: {sc.response.replace('_', ' ')}"
+        pauses[name] = {u: Pause(secs, why) for u in range(0, n, sc.every)}
+    return n, pauses, max(lost.values(), default=0.0)
+
+
+def scenario_time(sc, res, lost: float) -> ScenarioTime:
+    """The scenario's cycle time from its simulation ``res``: the mean interval over whole periods of `every`."""
+    ends = [e for _, _, e in res.unit_times]
+    m = (len(ends) - 1) // sc.every * sc.every
+    ct = (ends[-1] - ends[-1 - m]) / m if m > 0 else None
+    return ScenarioTime(sc.name, ct, lost)
+
+
+def _distances(cell: S.Cell, col: CollisionReport) -> list[DeviceDistance]:
     out = []
     ed, Z = cell.safety.iso13855_edition, cell.safety.supplementary_distance
     for dev in list(cell.safety.light_curtains) + list(cell.safety.floor_mats):
@@ -123,32 +184,7 @@ def _distances(cell: S.Cell, col: CollisionReport) -> list:
     return out
 
 
-def _scenario(cell: S.Cell, sc, res, units, profile, slow):
-    """(name, cycle time, seconds lost per occurrence): the protected robots stop (or slow down) once every
-    `every` units for the interruption, their stopping time and the restart delay."""
-    dev = next((d for d in list(cell.safety.light_curtains) + list(cell.safety.floor_mats) if d.name == sc.device),
-               None)
-    names = list(sc.robots) or ([dev.protects] if dev is not None and dev.protects in {r.name for r in cell.robots}
-                                else [r.name for r in cell.robots])
-    n = min(max(units or cell.cycle.units or 20, 3 * sc.every + 1), 50)
-    pauses = {}
-    lost = {}
-    for name in names:
-        r = cell.robot(name)
-        if sc.response == "protective_stop":
-            secs = sc.duration + (r.stopping.time or 0.0) + sc.restart_delay
-        else:
-            secs = sc.duration * (1.0 - sc.speed) + sc.restart_delay
-        lost[name] = secs
-        pauses[name] = {u: (secs, f"{sc.name}: {sc.response.replace('_', ' ')}") for u in range(0, n, sc.every)}
-    r2 = simulate(cell, n, profile, None, slow, pauses)
-    ends = [e for _, _, e in r2.unit_times]
-    m = (len(ends) - 1) // sc.every * sc.every
-    ct = (ends[-1] - ends[-1 - m]) / m if m > 0 else None
-    return sc.name, ct, max(lost.values(), default=0.0)
-
-
-def _separation(cell: S.Cell, res) -> list:
+def _separation(cell: S.Cell, res) -> list[Separation]:
     """ISO/TS 15066 [S2] per collaborative zone and robot: S_p along the cycle from the TCP speed."""
     out = []
     tracks = None
@@ -180,7 +216,7 @@ def _separation(cell: S.Cell, res) -> list:
                 samples = [(0.0, separation_distance(0.0, r.stopping.reaction, T_s, S_s, 0.0,
                                                      cell.safety.sensor_uncertainty, cell.safety.robot_uncertainty))]
             t_max, s_max = max(samples, key=lambda x: x[1])
-            out.append((z.name, name, s_max, t_max, samples))
+            out.append(Separation(z.name, name, s_max, t_max, tuple(samples)))
     return out
 
 

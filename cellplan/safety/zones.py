@@ -59,11 +59,15 @@ def _inside_runs(t, inside):
     return out
 
 
-def zone_report(cell: S.Cell, res, tracks: dict) -> list[ZoneResult]:
-    """Reduced-speed and monitored zones of ``cell`` over the simulated cycle ``res`` (tracks: sim.track)."""
+def zone_report(cell: S.Cell, res, tracks: dict, memo: dict | None = None) -> list[ZoneResult]:
+    """Reduced-speed and monitored zones of ``cell`` over the simulated cycle ``res`` (tracks: sim.track).
+
+    ``memo``: a dict kept across calls of one cell run: a move met before (the same move in another unit, or
+    in another slow-down round at the same speed) is not sampled again."""
     zones = [z for z in cell.safety.zones if z.rule in ("reduced_speed", "monitored")]
     if not zones:
         return []
+    memo = {} if memo is None else memo
     shapes = {k.name: k for k in keep_outs_of_zones(cell, [z.name for z in zones])}
     out = []
     rbs = {n: robot_bodies(cell, cell.robot(n)) for n in tracks}
@@ -73,43 +77,25 @@ def zone_report(cell: S.Cell, res, tracks: dict) -> list[ZoneResult]:
         for name, tr in tracks.items():
             if z.robots and name not in z.robots:
                 continue
-            rb = rbs[name]
-            kin = rb.kin
             times, inside_any, bodies_in = [], [], []
             for seg in tr.segments:
-                ts = np.arange(seg.start, seg.end + 1e-12, PERIOD)
-                if len(ts) == 0:
+                key = getattr(seg.move, "key", None)
+                ident = ((key, getattr(seg.move, "slowed_for_zone", 1.0)) if key is not None else id(seg.move))
+                mk = (z.name, name, ident, round(seg.end - seg.start, 9))
+                if mk not in memo:
+                    memo[mk] = _move_in_zone(z, ko, rbs[name], seg.move, seg.end - seg.start)
+                rel, inside, v, who = memo[mk]
+                if len(rel) == 0:
                     continue
-                q, qd = seg.move.at(ts - seg.start)
-                if z.applies_to == "tcp":
-                    p = kin.tcp(q)[:, :3, 3]
-                    inside = ko.contains(p)
-                    v = np.linalg.norm(np.einsum("nij,nj->ni", kin.jacobian(q)[:, :3, :], qd), axis=1)
-                    who = np.where(inside, "TCP", "")
-                else:
-                    P = rb.frames(q)
-                    qdm = np.abs(np.stack([joint_variation_to_moving(kin.chain, x) for x in np.abs(qd)]))
-                    inside = np.zeros(len(ts), bool)
-                    v = np.zeros(len(ts))
-                    who = np.full(len(ts), "", dtype=object)
-                    for b in rb.bodies:
-                        c = P[:, b.link, :3, 3]
-                        hit = ko.contains(c, margin=b.radius)
-                        if hit.any():
-                            vb = qdm @ rb.coefficients(b)
-                            v = np.where(hit & (vb > v), vb, v)
-                            who = np.where(hit & (who == ""), b.name, who)
-                            inside |= hit
+                ts = seg.start + rel
                 if inside.any():
                     vin = np.where(inside, v, 0.0)
                     k = int(np.argmax(vin))
                     if vin[k] > zr.max_speed:
                         zr.max_speed, zr.max_at = float(vin[k]), (name, float(ts[k]))
-                    if z.rule == "reduced_speed" and vin[k] > z.speed * (1 + 1e-6):
-                        key = getattr(seg.move, "key", None)
-                        if key is not None:
-                            worst = zr.fast_moves.setdefault(name, {})
-                            worst[key] = max(worst.get(key, 0.0), float(vin[k]))
+                    if z.rule == "reduced_speed" and vin[k] > z.speed * (1 + 1e-6) and key is not None:
+                        worst = zr.fast_moves.setdefault(name, {})
+                        worst[key] = max(worst.get(key, 0.0), float(vin[k]))
                 times.append(ts)
                 inside_any.append(inside)
                 bodies_in.append(who)
@@ -125,3 +111,33 @@ def zone_report(cell: S.Cell, res, tracks: dict) -> list[ZoneResult]:
         zr.entries.sort(key=lambda e: (e[2], e[0]))
         out.append(zr)
     return out
+
+
+def _move_in_zone(z, ko: KeepOut, rb, move, duration: float):
+    """(sample times from the move's start, inside?, speed m/s, which body) of one move against zone ``z``,
+    every :data:`PERIOD`."""
+    rel = np.arange(0.0, duration + 1e-12, PERIOD)
+    if len(rel) == 0:
+        return rel, np.zeros(0, bool), np.zeros(0), np.zeros(0, dtype=object)
+    kin = rb.kin
+    q, qd = move.at(rel)
+    if z.applies_to == "tcp":
+        p = kin.tcp(q)[:, :3, 3]
+        inside = ko.contains(p)
+        v = np.linalg.norm(np.einsum("nij,nj->ni", kin.jacobian(q)[:, :3, :], qd), axis=1)
+        who = np.where(inside, "TCP", "").astype(object)
+        return rel, inside, v, who
+    P = rb.frames(q)
+    qdm = np.abs(np.stack([joint_variation_to_moving(kin.chain, x) for x in np.abs(qd)]))
+    inside = np.zeros(len(rel), bool)
+    v = np.zeros(len(rel))
+    who = np.full(len(rel), "", dtype=object)
+    for b in rb.bodies:
+        c = P[:, b.link, :3, 3]
+        hit = ko.contains(c, margin=b.radius)
+        if hit.any():
+            vb = qdm @ rb.coefficients(b)
+            v = np.where(hit & (vb > v), vb, v)
+            who = np.where(hit & (who == ""), b.name, who)
+            inside |= hit
+    return rel, inside, v, who

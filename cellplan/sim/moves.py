@@ -78,22 +78,25 @@ def branch_of(chain: K.Chain, q) -> str:
     return ""
 
 
-def nearest_solution(chain: K.Chain, T_base, q_ref) -> np.ndarray | None:
+def nearest_solution(chain: K.Chain, T_base, q_ref, result=None, here: str | None = None) -> np.ndarray | None:
     """The in-limit IK solution of the flange-chain target ``T_base`` (4, 4) closest to ``q_ref`` (largest
     joint change, i.e. the PTP time at equal speeds), on the arm configuration (analytic IK branch) ``q_ref``
     is on when that branch reaches the target: the robot keeps its configuration — shoulder, elbow, wrist —
     from pose to pose, as a controller's configuration data does, instead of swinging over its back
-    for a few degrees less. Another branch only when the target is out of reach on this one."""
-    res = ik.solve(chain, np.asarray(T_base)[None], reference=q_ref)[0]
+    for a few degrees less. Another branch only when the target is out of reach on this one.
+
+    ``result``: the target's ik.IKResult when already solved (a motion plan solves its poses batched);
+    ``here``: the branch of ``q_ref`` when already known."""
+    res = result if result is not None else ik.solve(chain, np.asarray(T_base)[None], reference=q_ref)[0]
     if not res.solutions:
         return None
-    here = branch_of(chain, q_ref)
+    here = branch_of(chain, q_ref) if here is None else here
     same = [s for s in res.solutions if here and s.branch == here]
     best = None
     for s in same or res.solutions:
         for q in ik.turn_variants(chain, s.joints) if s.turn_variants <= 64 else [s.joints]:
-            d = float(np.max(np.abs(q - q_ref)))
-            if best is None or d < best[0]:
+            d = (float(np.max(np.abs(q - q_ref))), float(np.linalg.norm(q - q_ref)))  # ties: the nearer overall
+            if best is None or d[0] < best[0][0] - 1e-12 or (abs(d[0] - best[0][0]) <= 1e-12 and d[1] < best[0][1]):
                 best = (d, q)
     return best[1]
 
@@ -157,6 +160,10 @@ class LinearMove(Move):
         g = np.stack([np.interp(s, self.s, dqds[:, j]) for j in range(self.q.shape[1])], axis=-1)
         return q, g * sd[:, None]
 
+    def retimed(self, lim: Limits, tcp_speed: float | None, scale: float) -> LinearMove:
+        """The same path (the same IK samples) at another speed ``scale``: a slow-down re-times, never re-solves."""
+        return _timed_line(self.s, self.q, lim, tcp_speed, scale, list(self.problems))
+
 
 def _slerp(R0, R1, u):
     """Rotations from R0 to R1 at fractions u (m,): (m, 3, 3)."""
@@ -219,7 +226,13 @@ def linear_move(chain: K.Chain, q0, T0, T1, lim: Limits, tcp_speed: float | None
         if np.min(w) < min_manipulability:
             k = int(np.argmin(w)) * max(1, m // 50)
             problems.append((float(u[min(k, m - 1)]), f"near a singularity (manipulability {np.min(w):.1e})"))
-    s = u * L
+    return _timed_line(u * L, qs, lim, tcp_speed, scale, problems)
+
+
+def _timed_line(s, qs, lim: Limits, tcp_speed, scale, problems) -> LinearMove:
+    """The linear move over IK samples ``qs`` at path lengths ``s``: the trapezoid in path length under the TCP
+    limits, slowed uniformly where a joint would exceed its speed limit."""
+    L, m = float(s[-1]), len(s)
     v = min(tcp_speed or lim.tcp_speed, lim.tcp_speed) * scale
     a = lim.tcp_acceleration
     slowed = 1.0

@@ -17,7 +17,7 @@ from .. import transforms as tf
 from ..kinematics.robot import robot_kinematics
 from ..model import schema as S
 from ..reach.taskposes import task_pose_sets
-from .moves import joint_move, linear_move, nearest_solution, robot_limits
+from .moves import branch_of, joint_move, linear_move, nearest_solution, robot_limits
 
 @dataclass(frozen=True)
 class Gate:
@@ -82,9 +82,56 @@ class ProgramBuilder:
             self.findings.append(Finding("info", "CP132", f"robot `{robot.name}` states no joint `jerk`: its moves "
                                          "use trapezoids (--profile jerk_limited needs a jerk for every joint)", None,
                                          robot.name))
+        self._static = list(self.findings)  # the robot's own findings: reported by every simulation
         self._cache: dict = {}
+        self._ik: dict = {}  # target bytes -> IKResult (every solution; solved batched by presolve)
+        self._branch: dict = {}  # joint bytes -> analytic IK branch label
+        self.poses_solved = 0
         self.home = self._home()
-        self.slow: dict = {}  # move key -> speed factor a reduced-speed zone asks for
+        self.speed: dict = {}  # move key -> speed factor a reduced-speed zone asks for (sim.plan.SpeedPlan)
+        self._reported: set = set()
+
+    def begin(self, speed: dict | None = None):
+        """Start a simulation with this builder: its findings anew, the moves of ``speed`` (move key → factor)
+        slowed down. Solved poses and built moves are kept (a move with another factor is built anew)."""
+        self.findings = list(self._static)
+        self.speed = dict(speed or {})
+        self._reported = set()
+
+    def presolve(self, targets_world) -> None:
+        """Solve every pose of ``targets_world`` ((4, 4) each, world frame) not solved yet in one batched IK call."""
+        todo, seen = [], set()
+        for H in targets_world:
+            Hb = self.base_inv @ np.asarray(H, dtype=float)
+            k = Hb.tobytes()
+            if k not in self._ik and k not in seen:
+                seen.add(k)
+                todo.append(Hb)
+        if todo:
+            from ..kinematics import ik
+
+            for Hb, res in zip(todo, ik.solve(self.chain, np.asarray(todo))):
+                self._ik[Hb.tobytes()] = res
+            self.poses_solved += len(todo)
+
+    def _solutions(self, H_base):
+        k = H_base.tobytes()
+        if k not in self._ik:
+            self.presolve([self.kin.base @ H_base])
+        return self._ik[k]
+
+    def tcp_at(self, q) -> np.ndarray:
+        """The world TCP pose (4, 4) at joints ``q`` (n,), computed once per joint values."""
+        k = ("tcp", np.asarray(q, dtype=float).tobytes())
+        if k not in self._cache:
+            self._cache[k] = self.kin.tcp(q)
+        return self._cache[k]
+
+    def _branch_of(self, q) -> str:
+        k = np.asarray(q, dtype=float).tobytes()
+        if k not in self._branch:
+            self._branch[k] = branch_of(self.chain, q)
+        return self._branch[k]
 
     def _jerk(self):
         kin = self.robot.kinematics
@@ -106,7 +153,8 @@ class ProgramBuilder:
     def solve(self, H_world, q_ref, task: str, what: str) -> np.ndarray | None:
         key = ("ik", np.asarray(H_world).tobytes(), np.asarray(q_ref).tobytes())
         if key not in self._cache:
-            self._cache[key] = nearest_solution(self.chain, self.base_inv @ H_world, q_ref)
+            Hb = self.base_inv @ np.asarray(H_world, dtype=float)
+            self._cache[key] = nearest_solution(self.chain, Hb, q_ref, self._solutions(Hb), self._branch_of(q_ref))
         q = self._cache[key]
         if q is None:
             program = task == "program"  # a program's step: located at its instruction
@@ -118,27 +166,34 @@ class ProgramBuilder:
 
     def ptp(self, q0, q1, scale):
         key = ("ptp", q0.tobytes(), q1.tobytes(), scale)
-        if key not in self._cache:
-            f = self.slow.get(key, 1.0)  # a reduced-speed zone's slow-down (sim.simulate.simulate's `slow`)
+        f = self.speed.get(key, 1.0)  # a reduced-speed zone's slow-down (sim.plan.SpeedPlan)
+        if (key, f) not in self._cache:
             mv = joint_move(q0, q1, self.lim, scale * self.robot.speed_override * f, self.profile)
             mv.key, mv.slowed_for_zone = key, f
-            self._cache[key] = mv
-        return self._cache[key]
+            self._cache[(key, f)] = mv
+        return self._cache[(key, f)]
 
     def linear(self, q0, T0w, T1w, task: S.Task, what: str):
         key = ("lin", q0.tobytes(), T0w.tobytes(), T1w.tobytes(), task.speed, task.tcp_speed)
-        if key not in self._cache:
-            f = self.slow.get(key, 1.0)
-            mv = linear_move(self.chain, q0, self.base_inv @ T0w, self.base_inv @ T1w, self.lim, task.tcp_speed,
-                             task.speed * self.robot.speed_override * f,
-                             self.cell.cell.checks.reach.min_manipulability)
+        f = self.speed.get(key, 1.0)
+        if (key, f) not in self._cache:
+            base = self._cache.get((key, 1.0))
+            if base is not None and f != 1.0:  # the same path, re-timed: no IK again
+                mv = base.retimed(self.lim, task.tcp_speed, task.speed * self.robot.speed_override * f)
+            else:
+                mv = linear_move(self.chain, q0, self.base_inv @ T0w, self.base_inv @ T1w, self.lim, task.tcp_speed,
+                                 task.speed * self.robot.speed_override * f,
+                                 self.cell.cell.checks.reach.min_manipulability)
             mv.key, mv.slowed_for_zone = key, f
+            self._cache[(key, f)] = mv
+        mv = self._cache[(key, f)]
+        if (key, what) not in self._reported:  # once per simulation and step, as the move is first used
+            self._reported.add((key, what))
             for frac, msg in mv.problems:
                 self.findings.append(Finding("error" if "no joint solution" in msg else "warning", "CP302",
                                              f"task `{task.name}`, {what}: {msg} at {frac * 100:.0f} % of the way",
                                              task.name, self.robot.name))
-            self._cache[key] = mv
-        return self._cache[key]
+        return mv
 
     def sphere_time(self, move, radius: float, at_end: bool) -> float:
         """How long ``move`` keeps its TCP within ``radius`` (m) of its end (or start) point, in s."""
@@ -184,6 +239,11 @@ class ProgramBuilder:
         q = self.home if q_start is None else q_start
         out: list[Step] = []
         poses = {t.name: task_pose_sets(self.cell, t) for t in tasks}
+        wanted = []  # every pose of the tasks, solved in one batched call (the motion plan)
+        for tp in poses.values():
+            for _, H in list(tp.picks) + list(tp.places):
+                wanted += [H] + [H @ off for off in (tp.approach, tp.retreat) if off is not None]
+        self.presolve(wanted)
         first = None
         for u in range(units):
             for task in tasks:
@@ -241,7 +301,7 @@ class ProgramBuilder:
             gate = Gate("source" if side == "pick" else "place", gate_name, u)
             long_kind = task.motion
             if long_kind == "linear":
-                T_now = self.kin.tcp(q, "world")
+                T_now = self.tcp_at(q)
                 mv = self.linear(q, T_now, target_first, task, f"move to the {side}")
             else:
                 mv = self.ptp(q, q_a, task.speed)
@@ -291,6 +351,22 @@ def program_steps(b: ProgramBuilder, units: int) -> list[Step]:
     q = b.home
     out: list[Step] = []
     pending: Gate | None = None  # a wait's gate goes on the next step (the robot waits where it stands)
+    picks = {f: feeder_poses(cell, feeders[f], table=table) for f in {i.move.to for i in robot.program
+                                                                       if i.move is not None and i.move.to in feeders}}
+
+    def target(mv_def, u):
+        """The world pose a move to a frame goes to in unit ``u`` (a feeder's picks in turn), moved by its offset."""
+        if mv_def.to in feeders:
+            H = picks[mv_def.to][u % len(picks[mv_def.to])][1]
+        else:
+            H = F.resolve(cell, mv_def.to, table)
+        if mv_def.offset:
+            H = H @ np.array([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, -mv_def.offset], [0, 0, 0, 1.0]])
+        return H
+
+    cycle = max([len(p) for p in picks.values()] + [1])  # the targets repeat after this many units
+    b.presolve([target(i.move, u) for u in range(min(units, cycle)) for i in robot.program
+                if i.move is not None and i.move.joints is None])
     for u in range(units):
         for k, ins in enumerate(robot.program):
             label = f"step {k + 1}"  # the instruction's index; findings carry its file line
@@ -299,15 +375,9 @@ def program_steps(b: ProgramBuilder, units: int) -> list[Step]:
                 if mv_def.joints is not None:
                     q1 = np.array([U.parse_quantity(v, "angle" if kind == "R" else "length", defaults)
                                    for v, kind in zip(mv_def.joints, b.chain.kinds)], dtype=float)
-                    H = b.kin.tcp(q1)
+                    H = b.tcp_at(q1)
                 else:
-                    if mv_def.to in feeders:
-                        picks = feeder_poses(cell, feeders[mv_def.to], table=table)
-                        H = picks[u % len(picks)][1]
-                    else:
-                        H = F.resolve(cell, mv_def.to, table)
-                    if mv_def.offset:
-                        H = H @ np.array([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, -mv_def.offset], [0, 0, 0, 1.0]])
+                    H = target(mv_def, u)
                     q1 = b.solve(H, q if q is not None else np.zeros(b.chain.dof), name, f"{label} ({mv_def.to})")
                     if q1 is None:
                         return out
@@ -316,7 +386,7 @@ def program_steps(b: ProgramBuilder, units: int) -> list[Step]:
                 if mv_def.motion == "linear":
                     task = S.Task.model_construct(name=f"{name} {label}", robot=robot.name, speed=mv_def.speed,
                                                   tcp_speed=mv_def.tcp_speed)
-                    mv = b.linear(q, b.kin.tcp(q), H, task, "the move")
+                    mv = b.linear(q, b.tcp_at(q), H, task, "the move")
                 else:
                     mv = b.ptp(q, q1, mv_def.speed)
                 out.append(Step(robot.name, name, u, 0, f"{label}: move to {mv_def.to or 'joints'}", mv_def.motion,

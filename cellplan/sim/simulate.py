@@ -12,7 +12,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..model import schema as S
-from .program import Finding, ProgramBuilder, program_steps
+from .plan import MotionPlan, Pause, SpeedPlan
+from .program import Finding, program_steps
 from .timeline import Entry, schedule, stations
 
 DEFAULT_UNITS = 20
@@ -115,7 +116,8 @@ def steady_cycle(ends: list[float], max_period: int = 12, max_drain: int = 3) ->
 
 
 def simulate(cell: S.Cell, units: int | None = None, profile: str = "trapezoid", progress=None,
-             slow: dict | None = None, pauses: dict | None = None) -> SimResult:
+             speed: SpeedPlan | None = None, pauses: dict[str, dict[int, Pause]] | None = None,
+             plan: MotionPlan | None = None) -> SimResult:
     """Simulate the cycle of a cell.
 
     Parameters
@@ -128,11 +130,13 @@ def simulate(cell: S.Cell, units: int | None = None, profile: str = "trapezoid",
     profile : {"trapezoid", "jerk_limited"}
         PTP profiles: [P1] trapezoids, or ruckig's jerk-limited ones.
     progress : callable(fraction, text), optional
-    slow : dict, optional
-        Robot -> {move key: speed factor}: moves slowed down for reduced-speed zones (safety.zones).
+    speed : SpeedPlan, optional
+        Moves slowed down for reduced-speed zones (the cell run's slow-down rounds, cellplan.run).
     pauses : dict, optional
-        Robot -> {unit (0-based): (seconds, reason)}: a stop before the robot's first step of that unit
-        (presence scenarios, safety.scenarios).
+        Robot -> {unit (0-based): Pause}: a stop before the robot's first step of that unit (presence
+        scenarios, cellplan.run).
+    plan : MotionPlan, optional
+        The cell run's motion plan (poses solved once, moves built once); default a new one for ``cell``.
 
     Returns
     -------
@@ -140,24 +144,28 @@ def simulate(cell: S.Cell, units: int | None = None, profile: str = "trapezoid",
         Timeline entries (s), per-unit times, the steady-state cycle time (s), per-robot use, the
         critical path, the bottleneck and findings.
     """
+    plan = plan if plan is not None else MotionPlan(cell, profile)
+    if plan.profile != profile:
+        raise ValueError(f"the motion plan was built for {plan.profile} profiles, not {profile}")
+    speed = speed if speed is not None else SpeedPlan()
     if units is None and cell.cycle.units is None:
-        res = _simulate(cell, DEFAULT_UNITS, profile, progress, slow, pauses)
-        return res if res.steady else _simulate(cell, MAX_UNITS, profile, progress, slow, pauses)
-    return _simulate(cell, units or cell.cycle.units, profile, progress, slow, pauses)
+        res = _simulate(cell, DEFAULT_UNITS, plan, progress, speed, pauses)
+        return res if res.steady else _simulate(cell, MAX_UNITS, plan, progress, speed, pauses)
+    return _simulate(cell, units or cell.cycle.units, plan, progress, speed, pauses)
 
 
 MAX_UNITS = 50
 
 
-def _simulate(cell: S.Cell, n_units: int, profile: str, progress, slow=None, pauses=None) -> SimResult:
+def _simulate(cell: S.Cell, n_units: int, plan: MotionPlan, progress, speed: SpeedPlan, pauses=None) -> SimResult:
     progress = progress or (lambda f, t: None)
     findings: list[Finding] = []
     programs, builders = {}, {}
-    robots = [r for r in cell.robots if r.program or any(t.robot == r.name for t in cell.tasks)]
+    robots = plan.robots
     for i, r in enumerate(robots):
         progress(i / max(len(robots), 1) * 0.8, f"programs: {r.name}")
-        b = ProgramBuilder(cell, r, profile)
-        b.slow = dict((slow or {}).get(r.name, {}))
+        b = plan.builder(r.name)
+        b.begin(speed.factors.get(r.name))
         if r.program:
             steps = program_steps(b, n_units)
         else:
@@ -224,8 +232,8 @@ def _with_pauses(steps: list, pauses: dict) -> list:
     for st in steps:
         if st.unit in pauses and st.unit not in seen:
             seen.add(st.unit)
-            secs, why = pauses[st.unit]
-            out.append(Step(st.robot, why, st.unit, 0, why, "dwell", float(secs)))
+            p = pauses[st.unit]
+            out.append(Step(st.robot, p.reason, st.unit, 0, p.reason, "dwell", float(p.seconds)))
         out.append(st)
     return out
 

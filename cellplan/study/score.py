@@ -86,10 +86,16 @@ def _metrics(cell, metrics) -> dict:
         out["worst_joint_margin"] = min(margins) if margins else None
         out["worst_manipulability"] = min(manips) if manips else None
         out["boundary_margin"] = min(bounds) if bounds else None
-    if {"min_clearance", "safety_margin"} & set(metrics):
-        from ..safety.report import analyse
+    safety = bool({"min_clearance", "safety_margin"} & set(metrics))
+    res = None
+    if safety or "cycle_time" in metrics or "takt_met" in metrics:
+        from ..run import RunOptions, run_cell
 
-        res, rep = analyse(cell, units=10)  # the certified collision check and the safety distances
+        # the cell run `check` makes: the same cycle time (slow-downs included), collisions only when scored
+        run = run_cell(cell, RunOptions(units=10, collision="certified" if safety else "off"))
+        res = run.sim
+    if safety:
+        rep = run.safety
         col = rep.collision
         # proven only on geometry that encloses every moving body: with bodies it does not cover, not measured
         out["collision_free"] = col.free if not col.certified_except else None
@@ -98,12 +104,6 @@ def _metrics(cell, metrics) -> dict:
         got = [d for d in rep.distances if d.actual is not None]
         out["safety_ok"] = len(got) == len(rep.distances) and all(d.actual >= d.required for d in got)
         out["safety_margin"] = min((d.actual - d.required) * 1e3 for d in got) if got else None
-    elif "cycle_time" in metrics or "takt_met" in metrics:
-        from ..sim.simulate import simulate
-
-        res = simulate(cell, units=10)
-    else:
-        res = None
     if res is not None:
         out["cycle_time"] = res.cycle_time
         out["takt_met"] = res.takt_met

@@ -1,0 +1,65 @@
+"""What a simulation run is given besides the cell: the motion plan (every robot's poses solved once), the speed
+plan (moves slowed down for reduced-speed zones) and the pauses (presence scenarios).
+
+The motion plan is built once per cell run and read by every simulation of it: the slow-down rounds and the
+presence scenarios re-time moves, they never re-solve a pose. Its poses are solved in one batched IK call
+per robot ([K5]); each step's joint solution is then picked by the branch rule of docs/simulate.md.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from ..model import schema as S
+
+
+@dataclass(frozen=True)
+class Pause:
+    """A stop of ``seconds`` before a robot's first step of a unit, and why (a presence scenario)."""
+
+    seconds: float
+    reason: str
+
+
+@dataclass(frozen=True)
+class SpeedPlan:
+    """Speed factors of single moves: robot → {move key: factor in (0, 1]}. A move not named runs at its
+    programmed speed. The keys are the moves' ``key`` (sim.program.ProgramBuilder)."""
+
+    factors: dict[str, dict[tuple, float]] = field(default_factory=dict)
+
+    def factor(self, robot: str, key) -> float:
+        """The factor of the move ``key`` of ``robot`` (1 when not slowed)."""
+        return self.factors.get(robot, {}).get(key, 1.0)
+
+    def slowed(self, changes: dict[str, dict[tuple, float]]) -> SpeedPlan:
+        """A new plan with the factors of ``changes`` multiplied in."""
+        out = {r: dict(m) for r, m in self.factors.items()}
+        for robot, moves in changes.items():
+            for key, f in moves.items():
+                out.setdefault(robot, {})[key] = out.get(robot, {}).get(key, 1.0) * f
+        return SpeedPlan(out)
+
+    def __bool__(self) -> bool:
+        return any(self.factors.values())
+
+
+class MotionPlan:
+    """Every robot's program builder for one cell and PTP profile: the solved poses (IK once per pose, batched)
+    and the moves built so far, shared by every simulation of the cell run."""
+
+    def __init__(self, cell: S.Cell, profile: str = "trapezoid"):
+        from .program import ProgramBuilder
+
+        self.cell, self.profile = cell, profile
+        self.robots = [r for r in cell.robots if r.program or any(t.robot == r.name for t in cell.tasks)]
+        self.builders = {r.name: ProgramBuilder(cell, r, profile) for r in self.robots}
+
+    def builder(self, robot: str):
+        """The :class:`sim.program.ProgramBuilder` of ``robot``."""
+        return self.builders[robot]
+
+    @property
+    def solved(self) -> int:
+        """How many distinct poses were solved (IK calls made, batched)."""
+        return sum(b.poses_solved for b in self.builders.values())
