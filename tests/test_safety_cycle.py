@@ -6,6 +6,8 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
 import pytest
 
 from cellplan.model import parse_cell
@@ -151,3 +153,58 @@ def test_cli_collision_is_located_at_the_obstacle_and_figures(run, tmp_path):
     r = run("simulate", f, "--json")
     d = json.loads(r.stdout)
     assert r.exit_code == 0 and d["certified"] is True and d["collisions"] == []
+
+
+def test_thin_reduced_speed_zone_crossed_fast_is_found():
+    # the tip crosses a 1 mm slab (y 0..1 mm) at about 10 m/s: 0.1 ms inside, between two 2 ms samples; the interval
+    # bound finds the entry, so the move is slowed down to the 250 mm/s the zone allows
+    cell = cell_of(zone_cell("reduced_speed", "[[900, 0, -100], [1100, 1, 100]]"))
+    _, rep = analyse(cell, mode="off")
+    z = rep.zones[0]
+    assert z.entries and z.max_speed > 0.2
+    assert z.verdict == "pass" and z.max_speed <= 0.25 * (1 + 1e-6)
+    assert any(f.code == "CP314" for f in rep.findings)
+
+
+def test_thin_monitored_zone_entry_time():
+    cell = cell_of(zone_cell("monitored", "[[900, 0, -100], [1100, 1, 100]]"))
+    _, rep = analyse(cell, mode="off")
+    (robot, body, a, b), = rep.zones[0].entries
+    assert robot == "arm" and body == "TCP"
+    assert a == pytest.approx(ptp_time_of(0.0, -30, 30), abs=1e-4)  # found between the samples
+
+
+def test_forbidden_zone_entered_by_the_tcp_beyond_the_shapes():
+    # the TCP sits 200 mm beyond the tip sphere (end at 1200 mm, the sphere at 1000 mm); the zone (x 1150..1250,
+    # y ≥ 300 mm) is met by the TCP at sin θ = 0.25 and never by the sphere
+    text = zone_cell("forbidden", "[[1150, 300, -100], [1250, 600, 100]]").replace("end: [1000, 0, 0]",
+                                                                                  "end: [1200, 0, 0]")
+    for mode in ("certified", "off"):
+        _, rep = analyse(cell_of(text), mode=mode)
+        assert not rep.collision.zone_entries  # the shapes never enter
+        (f,) = [f for f in rep.findings if f.code == "CP311"]
+        assert "TCP" in f.message and f.element == ("zone", "z")
+        t = float(f.message.split(" at ")[1].split(" s")[0])
+        assert t == pytest.approx(ptp_time_of(math.degrees(math.asin(0.25)), -30, 30), abs=2.5e-3)
+        assert rep.zones[0].verdict == "fail"
+
+
+def test_zone_distance_by_hand_and_against_the_point_test():
+    from cellplan.safety.keepout import KeepOut
+
+    box = KeepOut("b", "zone", np.eye(4), "box", (0.1, 0.2, 0.3))
+    d = box.distance([[0.0, 0.0, 0.0], [0.4, 0.0, 0.0], [0.4, 0.6, 0.0], [0.1, 0.2, 0.3]])
+    assert d == pytest.approx([0.0, 0.3, 0.5, 0.0])  # inside; 0.3 off a face; (0.3, 0.4) off an edge: 0.5
+    prism = KeepOut("p", "zone", np.eye(4), "prism", ([(0, 0), (1, 0), (0, 1)], (0.0, 0.5)))
+    assert prism.distance([[1.0, 1.0, 0.2], [0.2, 0.2, 0.9], [-0.3, -0.4, 0.25]]) == pytest.approx(
+        [math.sqrt(0.5), 0.4, 0.5])
+    rng = np.random.default_rng(3)
+    pts = rng.uniform(-1.5, 1.5, (2000, 3))
+    for ko in (box, prism, KeepOut("c", "zone", np.eye(4), "cylinder", (0.3, 0.2)),
+               KeepOut("s", "zone", np.eye(4), "sphere", (0.4,)), KeepOut("k", "zone", np.eye(4), "capsule", (0.2, 0.3))):
+        d = ko.distance(pts)
+        assert np.array_equal(d <= 0, ko.contains(pts))
+        # a point d away cannot reach the body by moving less than d: every neighbour within d/2 is still outside
+        step = rng.normal(size=pts.shape)
+        step *= (d / 2 / np.linalg.norm(step, axis=1))[:, None]
+        assert not ko.contains(pts + step)[d > 1e-9].any()

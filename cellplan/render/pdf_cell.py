@@ -105,10 +105,9 @@ def cell_report_pdf(path_name: str, sha256: str, version: str, date: str | None,
             rep.table([["bodies", "geometry"]] + geometry_rows(col.geometry))
         rows = [["zone / device", "rule", "measured", "limit", "verdict"]]
         for z in safety.zones:
-            rows.append([z.zone, z.rule, f"{len(z.entries)} entries, {z.max_speed * 1e3:.0f} mm/s",
+            rows.append([z.zone, z.rule, f"{len(z.entries)} entries" + (f", {z.max_speed * 1e3:.0f} mm/s"
+                                                                          if z.rule != "forbidden" else ""),
                          f"{z.limit * 1e3:.0f} mm/s" if z.limit else "—", z.verdict])
-        for c in col.zone_entries:
-            rows.append([c.b, "forbidden", f"entered at {c.time:.3f} s", "—", "fail"])
         for d in safety.distances:
             rows.append([d.device, f"ISO 13855 ({d.kind})", "—" if d.actual is None else f"{d.actual * 1e3:.0f} mm",
                          f"{d.required * 1e3:.0f} mm", d.verdict])

@@ -29,10 +29,7 @@ def safety_json(rep) -> dict:
         "zones": [{"zone": z.zone, "rule": z.rule, "entries": len(z.entries),
                    "entry_list": [{"robot": r, "body": b, "start_s": _r(s), "end_s": _r(e)} for r, b, s, e in z.entries],
                    "max_speed_mm_s": _mm(z.max_speed, 1), "limit_mm_s": _mm(z.limit, 1), "verdict": z.verdict}
-                  for z in rep.zones] +
-                 [{"zone": c.b, "rule": "forbidden", "entries": 1,
-                   "entry_list": [{"robot": c.a.split("/")[0], "body": c.a, "start_s": _r(c.time), "end_s": None}],
-                   "max_speed_mm_s": None, "limit_mm_s": None, "verdict": "fail"} for c in col.zone_entries],
+                  for z in rep.zones],
         "safety_distances": [{"device": d.device, "kind": d.kind, "robot": d.robot, "body": d.body,
                               "required_mm": _mm(d.required, 1), "actual_mm": _mm(d.actual, 1),
                               "stopping_time_s": _r(d.T), "verdict": d.verdict} for d in rep.distances],
@@ -95,8 +92,6 @@ def safety_text(rep) -> list[str]:
     for z in rep.zones:
         lim = f"{z.limit * 1e3:.0f}" if z.limit else ""
         rows.append([z.zone, z.rule, len(z.entries), f"{z.max_speed * 1e3:.0f}", lim, z.verdict])
-    for c in col.zone_entries:
-        rows.append([c.b, "forbidden", f"at {c.time:.3f} s", "", "", "fail"])
     if rows:
         lines.append(table(["zone", "rule", "entries", "max mm/s", "limit mm/s", "verdict"], rows, "llrrrl"))
     if rep.distances:

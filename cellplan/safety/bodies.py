@@ -195,6 +195,14 @@ class RobotBodies:
         return Body(f"{self.name}/part {label}", "part", ps, len(self.kin.chain.types), self.name,
                     source="the part's `shape`: " + _describe([shape], ps))
 
+    def tcp_coefficients(self) -> np.ndarray:
+        """[C1] (n,) coefficients of the TCP point's motion bound L = c @ V: the link lengths from each revolute
+        joint's axis out to the TCP (1 for a prismatic joint)."""
+        n = len(self.kin.chain.types)
+        rho = np.zeros(n + 1)
+        rho[n] = float(np.linalg.norm(self.tool_local[:3, 3]))
+        return KL.axis_radii(self.kin.chain, rho)[n]
+
     def coefficients(self, body: Body, after: int = 0) -> np.ndarray:
         """[C1] (n,) coefficients of ``body``'s motion bound L = c @ V over the moving joints' variations V;
         with ``after`` = m, its motion relative to link m (the joints after m only: a self pair)."""

@@ -46,6 +46,34 @@ class KeepOut:
         return inside & (p[:, 2] >= z0 - margin) & (p[:, 2] <= z1 + margin)
 
 
+    def distance(self, points) -> np.ndarray:
+        """(N,) the Euclidean distance (m) of points (N, 3), world frame, to the body: 0 inside (exact for every
+        shape: a box's, a cylinder's or a prism's nearest point, a sphere's or a capsule's axis distance)."""
+        p = tf.apply(self.inv, np.atleast_2d(np.asarray(points, dtype=float)))
+        if self.shape == "box":
+            return np.linalg.norm(np.maximum(np.abs(p) - np.asarray(self.size), 0.0), axis=1)
+        if self.shape == "cylinder":
+            r, h = self.size
+            return np.hypot(np.maximum(np.hypot(p[:, 0], p[:, 1]) - r, 0.0), np.maximum(np.abs(p[:, 2]) - h, 0.0))
+        if self.shape == "sphere":
+            return np.maximum(np.linalg.norm(p, axis=1) - self.size[0], 0.0)
+        if self.shape == "capsule":
+            r, h = self.size
+            z = np.clip(p[:, 2], -h, h)
+            return np.maximum(np.linalg.norm(p - np.stack([0 * z, 0 * z, z], axis=1), axis=1) - r, 0.0)
+        poly, (z0, z1) = self.size  # prism: the polygon's distance in plan, the z range's in height
+        poly = np.asarray(poly, dtype=float)
+        xy = p[:, :2]
+        dxy = np.full(len(p), np.inf)
+        for a, b in zip(poly, np.roll(poly, -1, axis=0)):
+            ab = b - a
+            u = np.clip(((xy - a) @ ab) / max(float(ab @ ab), 1e-300), 0.0, 1.0)
+            dxy = np.minimum(dxy, np.linalg.norm(xy - (a + u[:, None] * ab), axis=1))
+        dxy = np.where(_in_polygon(xy, poly), 0.0, dxy)
+        dz = np.maximum(np.maximum(z0 - p[:, 2], p[:, 2] - z1), 0.0)
+        return np.hypot(dxy, dz)
+
+
 def _in_polygon(xy, poly) -> np.ndarray:
     """Even-odd rule, vectorised over points (N, 2)."""
     x, y = xy[:, 0], xy[:, 1]

@@ -4,7 +4,7 @@ separation distances and the cycle time of each presence scenario (docs/collisio
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -98,7 +98,13 @@ def assess(cell: S.Cell, res, zones: list[ZoneResult], mode: str = "certified", 
     scenarios' cycle times (both computed by the cell run, cellplan.run).
     """
     col = certify_cycle(cell, res, mode, sample, series)
-    rep = SafetyReport(col, list(zones), slowed=dict(slowed or {}), scenarios=list(scenarios or []))
+    zones = [replace(z, entries=list(z.entries)) for z in zones]
+    for z in zones:  # a forbidden zone: the TCP's entries (zones) and the bodies' (the collision check) in one
+        if z.rule == "forbidden":
+            z.shapes_checked = mode != "off"
+            z.entries += [(c.a.split("/")[0], c.a, c.time, c.time) for c in col.zone_entries if c.b == z.zone]
+            z.entries.sort(key=lambda e: (e[2], e[0]))
+    rep = SafetyReport(col, zones, slowed=dict(slowed or {}), scenarios=list(scenarios or []))
     rep.distances = _distances(cell, col)
     rep.separation = _separation(cell, res)
     rep.findings = _findings(cell, rep, res)
@@ -261,6 +267,18 @@ def _findings(cell: S.Cell, rep: SafetyReport, res=None) -> list:
         robot = c.a.split("/")[0]
         out.append(Finding("error", "CP311", f"{c.a} enters the forbidden zone `{c.b}` at {c.time:.3f} s",
                            robot=robot, element=("zone", c.b), **_at_step(res, robot, c.time)))
+    bodies_in = {(c.a.split("/")[0], c.b) for c in col.zone_entries}
+    for z in rep.zones:  # the TCP point (beyond the gripper's shapes), when no body of that robot entered
+        if z.rule != "forbidden":
+            continue
+        first: dict = {}
+        for robot, body, t0, _ in z.entries:
+            if body.startswith("TCP") and (robot, z.zone) not in bodies_in and robot not in first:
+                first[robot] = (t0, body)
+        for robot, (t0, body) in first.items():
+            how = " (could not be decided: counted as an entry)" if "undecided" in body else ""
+            out.append(Finding("error", "CP311", f"the TCP of {robot} enters the forbidden zone `{z.zone}` at "
+                               f"{t0:.3f} s{how}", robot=robot, element=("zone", z.zone), **_at_step(res, robot, t0)))
     for c in col.below_clearance:
         out.append(Finding("warning", "CP312", f"{c.a} and {c.b} come within {c.min_distance * 1e3:.1f} mm "
                            f"(at {c.time:.3f} s); `collision.clearance` asks for "

@@ -38,6 +38,25 @@ def move_variation(move, ta: float, tb: float, vlim=None) -> np.ndarray:
     return np.where(np.isfinite(v), v, np.inf) * (tb - ta)
 
 
+def sample_variations(move, t, q, vlim=None) -> np.ndarray:
+    """[C1] Bounds of each joint's total variation between consecutive samples of ``move``: (m - 1, n) for
+    sample times ``t`` (m,) from its start with joints ``q`` (m, n) there — the vectorised
+    :func:`move_variation`: exact |Δq| for trapezoid PTP moves, the variation along the IK samples passed for
+    linear moves, the speed limits × Δt otherwise."""
+    t = np.asarray(t, dtype=float)
+    if len(t) < 2:
+        return np.zeros((0, len(move.q0)))
+    if isinstance(move, JointMove) and move.profile is not None:
+        return np.abs(np.diff(q, axis=0))
+    if isinstance(move, LinearMove):
+        cum = np.vstack([np.zeros((1, move.q.shape[1])), np.cumsum(np.abs(np.diff(move.q, axis=0)), axis=0)])
+        s, _ = move.path.at(np.clip(t, 0.0, move.duration))
+        cv = np.stack([np.interp(s, move.s, cum[:, j]) for j in range(cum.shape[1])], axis=-1)
+        return np.abs(np.diff(cv, axis=0))
+    v = np.asarray(vlim, dtype=float) if vlim is not None else np.full(len(move.q0), np.inf)
+    return np.where(np.isfinite(v), v, np.inf)[None, :] * np.diff(t)[:, None]
+
+
 @dataclass
 class Segment:
     start: float
