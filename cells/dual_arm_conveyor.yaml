@@ -47,6 +47,9 @@ grippers:
     open_time: 0.1 s
     close_time: 0.1 s
     tcp: {xyz: [0, 0, 160]}
+    shapes:  # the body and the open fingers, to the TCP
+      - {kind: cylinder, radius: 40, length: 110, pose: {xyz: [0, 0, 55]}}
+      - {kind: box, size: [70, 20, 50], pose: {xyz: [0, 0, 135]}}
 
 conveyors:
   - name: belt
