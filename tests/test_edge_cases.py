@@ -301,12 +301,17 @@ def test_iso13855_distances_are_the_same_with_collision_off(run):
 
 
 def test_a_shapeless_gripper_and_skeleton_arms_qualify_the_verdict(run, tmp_path):
-    """The two-arm example: its right gripper has no shapes and both UR arms are skeleton capsules. No contact is
-    found, but `certified` is false, `certified_except` names them, each robot and the gripper get a located
-    CP316, and the cell report says "PASS, except: ..." instead of an unqualified PASS."""
+    """The two-arm example with its right gripper's shapes taken away: the gripper has none and both UR arms are
+    skeleton capsules. No contact is found, but `certified` is false, `certified_except` names them, each robot
+    and the gripper get a located CP316, and the cell report says "PASS, except: ..." instead of an unqualified
+    PASS."""
     import pypdf
 
-    cell = CELLS / "dual_arm_conveyor.yaml"
+    text = (CELLS / "dual_arm_conveyor.yaml").read_text()
+    start = text.index("    shapes:  # the body and the open fingers")
+    end = text.index("\n\n", start)
+    cell = tmp_path / "dual_arm_conveyor.yaml"
+    cell.write_text(text[:start] + text[end + 1:])
     d = strict(run("simulate", cell, "--json", "--units", "2").stdout)
     assert d["collisions"] == [] and d["certified"] is False
     assert "right/jaw" in d["certified_except"] and "left/link2" in d["certified_except"]

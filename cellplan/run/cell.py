@@ -84,6 +84,7 @@ def run_cell(cell: S.Cell, options: RunOptions | None = None, progress=None) -> 
         scenarios.append(scenario_time(sc, simulate(cell, n, opt.profile, None, speed, pauses, plan), lost))
         sims += 1
     progress(0.4, "collision check" if opt.collision != "off" else "safety distances")
-    safety = assess(cell, res, zones, opt.collision, opt.sample, opt.series, speed.factors, scenarios)
+    safety = assess(cell, res, zones, opt.collision, opt.sample, opt.series, speed.factors, scenarios,
+                    lambda f: progress(0.4 + 0.55 * f, "collision check"))
     progress(1.0, "done")
     return CellRun(cell, opt, plan, speed, res, zones, scenarios, safety, rounds, sims)

@@ -156,7 +156,8 @@ def _matches(name: str, pattern: str) -> bool:
     return name == pattern or name.startswith(pattern + "/")
 
 
-def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.01, series: int = 0) -> CollisionReport:
+def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.01, series: int = 0,
+                  progress=None) -> CollisionReport:
     """Check every pair of bodies over the simulated cycle ``res`` (a sim.simulate.SimResult).
 
     Parameters
@@ -168,6 +169,8 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
         Sample period (s) of ``mode="discrete"``.
     series : int
         Also sample the distance of the ``series`` closest pairs every 20 ms (for the clearance figure).
+    progress : callable(fraction), optional
+        Told the fraction of the check done, after every interval between steps.
 
     Returns
     -------
@@ -361,9 +364,9 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
     cross = [k for k, (i, j) in enumerate(pairs) if items[j].robot not in (None, items[i].robot)]
     if cross:
         groups.append((cross, sorted({items[i].robot for k in cross for i in pairs[k]})))
-    for sel, robots in groups:
-        if not sel:
-            continue
+    groups = [g for g in groups if g[0]]
+    for g, (sel, robots) in enumerate(groups):
+        tick = (lambda k, n, g=g: progress((g + k / max(n, 1)) / len(groups))) if progress else None
         place_s, distance_s, bound_s, active_s = runner(sel, robots)
         if mode == "discrete":
             end = max(max(tracks[n].breaks(), default=0.0) for n in robots)
@@ -375,7 +378,7 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
                 breaks = [0.0, 0.0]
             key_fn = (lambda a, b, rs=tuple(robots): tuple(_interval_key(tracks[r], a, b, holds, tool) for r in rs))
             ev: list = []
-            outs = _advance_dedup(len(sel), place_s, distance_s, bound_s, breaks, eps, active_s, key_fn, ev)
+            outs = _advance_dedup(len(sel), place_s, distance_s, bound_s, breaks, eps, active_s, key_fn, ev, tick)
             rep.evaluations += sum(ev)
         for k, o in zip(sel, outs):
             outcomes[k] = o
@@ -430,13 +433,15 @@ def _interval_key(tr, a, b, holds, tool):
     return (tuple(act), pose, held, at, round(b - a, 9))
 
 
-def _advance_dedup(n, place, distance, bound, breaks, eps, active, key_fn, ev):
+def _advance_dedup(n, place, distance, bound, breaks, eps, active, key_fn, ev, tick=None):
     """[C2] over consecutive intervals, each distinct one once: repeated intervals reuse its outcome, shifted."""
     from dataclasses import replace
 
     total = [PairOutcome() for _ in range(n)]
     cache: dict = {}
-    for a, b in zip(breaks[:-1], breaks[1:]):
+    for k, (a, b) in enumerate(zip(breaks[:-1], breaks[1:])):
+        if tick is not None:
+            tick(k, len(breaks) - 1)
         key = key_fn(a, b)
         if key is not None and key in cache:
             a_ref, outs = cache[key]

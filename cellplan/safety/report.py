@@ -88,16 +88,17 @@ def slow_downs(zones: list[ZoneResult]) -> dict[str, dict[tuple, float]]:
 
 def assess(cell: S.Cell, res, zones: list[ZoneResult], mode: str = "certified", sample: float = 0.01,
            series: int = 0, slowed: dict | None = None,
-           scenarios: list[ScenarioTime] | None = None) -> SafetyReport:
+           scenarios: list[ScenarioTime] | None = None, progress=None) -> SafetyReport:
     """The safety of the simulated cycle ``res`` whose reduced-speed and monitored ``zones`` are known: the
     certified collision and forbidden-zone check (``mode``), ISO 13855 distances, ISO/TS 15066 separation,
     the findings, and the swept TCP paths.
 
     ``series``: sample the distance of that many closest pairs over the cycle (the clearance figure).
     ``slowed``: the slow-downs the zones forced (robot → {move key: factor}); ``scenarios``: the presence
-    scenarios' cycle times (both computed by the cell run, cellplan.run).
+    scenarios' cycle times (both computed by the cell run, cellplan.run). ``progress``: callable(fraction) told
+    how far the collision check is.
     """
-    col = certify_cycle(cell, res, mode, sample, series)
+    col = certify_cycle(cell, res, mode, sample, series, progress)
     zones = [replace(z, entries=list(z.entries)) for z in zones]
     for z in zones:  # a forbidden zone: the TCP's entries (zones) and the bodies' (the collision check) in one
         if z.rule == "forbidden":
