@@ -31,6 +31,8 @@ grippers:
         - {xyz: [100, -75, 0], diameter: 60}
         - {xyz: [-100, 75, 0], diameter: 60}
         - {xyz: [100, 75, 0], diameter: 60}
+    shapes:  # the frame with its four cups, down to the TCP
+      - {kind: box, size: [280, 220, 120], pose: {xyz: [0, 0, 60]}}
 
 conveyors:
   - name: infeed
@@ -71,7 +73,7 @@ safety:
   # the mat lies outside the gate: ISO 13855 asks S = 1600·T + 1200 mm = 1920 mm from what the gantry reaches
   # to the mat's outer edge (T = 50 ms mat + the gantry's stopping time)
   floor_mats:
-    - {name: pallet_mat, polygon: [[800, -2300], [2200, -2300], [2200, -200], [800, -200]], response_time: 0.05 s,
+    - {name: pallet_mat, polygon: [[800, -2400], [2200, -2400], [2200, -200], [800, -200]], response_time: 0.05 s,
        protects: gantry}
   zones:
     - {name: pallet_exchange, rule: reduced_speed, box: [[800, 0, 0], [2200, 1200, 1500]], speed: 250 mm/s}

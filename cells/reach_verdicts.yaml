@@ -8,7 +8,8 @@ robots:
   - {name: scara, model: scara, tool: {gripper: finger}}
 
 grippers:
-  - {name: finger, kind: two_finger_parallel, stroke: 20, tcp: {xyz: [0, 0, 90]}}
+  - {name: finger, kind: two_finger_parallel, stroke: 20, tcp: {xyz: [0, 0, 90]},
+     shapes: [{kind: cylinder, radius: 25, length: 90, pose: {xyz: [0, 0, 45]}}]}
 
 feeders:
   - name: nest

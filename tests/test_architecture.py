@@ -230,3 +230,14 @@ def test_public_functions_of_the_analyses_are_documented():
 
             visit(tree.body)
     assert not missing, "\n".join(missing)
+
+
+def test_the_wheel_lists_every_package():
+    """pyproject.toml names the packages the wheel ships: every folder of cellplan/ with an __init__.py is one (a
+    package left out installs from a checkout and breaks only in a user's wheel install)."""
+    import tomllib
+
+    listed = set(tomllib.loads((PKG.parent / "pyproject.toml").read_text())["tool"]["setuptools"]["packages"])
+    found = {"cellplan"} | {"cellplan." + ".".join(p.parent.relative_to(PKG).parts) for p in PKG.rglob("__init__.py")
+                            if p.parent != PKG}
+    assert found - listed == set(), f"packages missing from pyproject.toml: {sorted(found - listed)}"

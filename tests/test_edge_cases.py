@@ -300,11 +300,10 @@ def test_iso13855_distances_are_the_same_with_collision_off(run):
 # no PASS over something unchecked
 
 
-def test_a_shapeless_gripper_and_skeleton_arms_qualify_the_verdict(run, tmp_path):
-    """The two-arm example with its right gripper's shapes taken away: the gripper has none and both UR arms are
-    skeleton capsules. No contact is found, but `certified` is false, `certified_except` names them, each robot
-    and the gripper get a located CP316, and the cell report says "PASS, except: ..." instead of an unqualified
-    PASS."""
+def test_a_shapeless_gripper_qualifies_the_verdict(run, tmp_path):
+    """The two-arm example with its right gripper's shapes taken away: no contact is found, but `certified` is
+    false, `certified_except` names the gripper (the UR arms are enclosed by their templates' capsules), the
+    gripper gets a located CP316, and the cell report says "PASS, except: ..." instead of an unqualified PASS."""
     import pypdf
 
     text = (CELLS / "dual_arm_conveyor.yaml").read_text()
@@ -314,14 +313,28 @@ def test_a_shapeless_gripper_and_skeleton_arms_qualify_the_verdict(run, tmp_path
     cell.write_text(text[:start] + text[end + 1:])
     d = strict(run("simulate", cell, "--json", "--units", "2").stdout)
     assert d["collisions"] == [] and d["certified"] is False
-    assert "right/jaw" in d["certified_except"] and "left/link2" in d["certified_except"]
+    assert d["certified_except"] == ["right/jaw"]
     cp316 = {f["line"] for f in d["findings"] if f["code"] == "CP316"}
-    assert line_of(cell, "name: jaw") in cp316 and line_of(cell, "name: left") in cp316
+    assert cp316 == {line_of(cell, "name: jaw")}
     pdf = tmp_path / "r.pdf"
     assert run("check", cell, "--report", pdf).exit_code == 0  # warnings: the check still passes
     text = " ".join(p.extract_text() for p in pypdf.PdfReader(pdf).pages).replace("\n", " ")
     assert "PASS, except: " in text and "right/jaw" in text
     assert "certification does not cover" in text or "not covered by the certified" in text
+
+
+def test_skeleton_arms_qualify_the_verdict(run, tmp_path):
+    """A robot whose geometry is not known (the IRB 120 template says so) is checked as skeleton capsules: each
+    link is named in `certified_except`, one CP316 at the robot, never an unqualified pass."""
+    cell = tmp_path / "irb.yaml"
+    cell.write_text("robots:\n  - name: irb\n    model: irb120\n    home: [0, 0, 0, 0, 30, 0]\n    program:\n"
+                    "      - move: {joints: [30, 0, 0, 0, 30, 0]}\n      - move: {joints: [0, 0, 0, 0, 30, 0]}\n"
+                    "obstacles:\n  - {name: far, kind: box, size: [10, 10, 10], pose: {xyz: [0, 0, -3000]}}\n"
+                    "cycle: {units: 2}\n")
+    d = strict(run("simulate", cell, "--json").stdout)
+    assert d["collisions"] == [] and d["certified"] is False
+    assert "irb/link2" in d["certified_except"]
+    assert {f["line"] for f in d["findings"] if f["code"] == "CP316"} == {line_of(cell, "name: irb")}
 
 
 def test_a_missed_takt_is_located_at_the_takt(run):

@@ -27,6 +27,9 @@ grippers:
     mass: 0.4 kg
     tcp: {xyz: [0, 0, 120]}
     vacuum: {source: venturi, cups: [{xyz: [0, 0, 0], diameter: 40}]}
+    shapes:  # the venturi body and the cup's stem, to the TCP
+      - {kind: cylinder, radius: 30, length: 100, pose: {xyz: [0, 0, 50]}}
+      - {kind: cylinder, radius: 20, length: 20, pose: {xyz: [0, 0, 110]}}
 
 feeders:
   - name: tray

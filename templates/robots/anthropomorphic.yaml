@@ -20,3 +20,13 @@ robot:
         - {name: a6, type: R, e: x, b: [0, 0, 0],    limits: [-350, 350], velocity: 615, acceleration: 2460}
       end: [80, 0, 0]
       flange: {rpy: [0, 90, 0]}   # mechanical interface z toward the tool (ISO 9787)
+# generic collision geometry: begin
+  # Collision geometry: the model's definition (a generic structure: no maker's arm to enclose),
+  # 60 mm capsules along each link (tools/generic_geometry.py).
+  links:
+    - {link: 1, shapes: [{kind: capsule, radius: 60, length: 400, pose: {xyz: [0, 0, 200], rpy: [0, 0, 0]}}, {kind: capsule, radius: 60, length: 25, pose: {xyz: [12.5, 0, 400], rpy: [0, 90, 0]}}]}
+    - {link: 2, shapes: [{kind: capsule, radius: 60, length: 455, pose: {xyz: [0, -227.5, 0], rpy: [90, 0, 0]}}]}
+    - {link: 3, shapes: [{kind: capsule, radius: 60, length: 35, pose: {xyz: [0, -17.5, 0], rpy: [90, 0, 0]}}]}
+    - {link: 4, shapes: [{kind: capsule, radius: 60, length: 420, pose: {xyz: [0, 0, 210], rpy: [0, 0, 0]}}]}
+    - {link: 6, shapes: [{kind: capsule, radius: 60, length: 80, pose: {xyz: [0, 0, 40], rpy: [0, 0, 0]}}]}
+# generic collision geometry: end

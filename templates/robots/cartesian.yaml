@@ -17,3 +17,11 @@ robot:
         - {name: c, type: R, e: -z, b: [0, 0, -150], limits: [-180, 180], velocity: 180, acceleration: 720}
       end: [0, 0, -100]
       flange: {rpy: [180, 0, 0]}   # mechanical interface z toward the tool (ISO 9787)
+# generic collision geometry: begin
+  # Collision geometry: the model's definition (a generic structure: no maker's arm to enclose),
+  # 60 mm capsules along each link (tools/generic_geometry.py).
+  links:
+    - {link: 0, shapes: [{kind: capsule, radius: 60, length: 2000, pose: {xyz: [0, 0, 1000], rpy: [0, 0, 0]}}]}
+    - {link: 3, shapes: [{kind: capsule, radius: 60, length: 150, pose: {xyz: [0, 0, 75], rpy: [0, 0, 0]}}]}
+    - {link: 4, shapes: [{kind: capsule, radius: 60, length: 100, pose: {xyz: [0, 0, 50], rpy: [0, 0, 0]}}]}
+# generic collision geometry: end

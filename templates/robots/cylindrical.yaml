@@ -16,3 +16,11 @@ robot:
         - {name: radial, type: T, e: x, b: [300, 0, 0], limits: [0, 600],    velocity: 1000, acceleration: 4000}
       end: [100, 0, 0]
       flange: {rpy: [0, 90, 0]}   # mechanical interface z toward the tool (ISO 9787)
+# generic collision geometry: begin
+  # Collision geometry: the model's definition (a generic structure: no maker's arm to enclose),
+  # 60 mm capsules along each link (tools/generic_geometry.py).
+  links:
+    - {link: 0, shapes: [{kind: capsule, radius: 60, length: 300, pose: {xyz: [0, 0, 150], rpy: [0, 0, 0]}}]}
+    - {link: 2, shapes: [{kind: capsule, radius: 60, length: 300, pose: {xyz: [150, 0, 0], rpy: [0, 90, 0]}}]}
+    - {link: 3, shapes: [{kind: capsule, radius: 60, length: 100, pose: {xyz: [0, 0, 50], rpy: [0, 0, 0]}}]}
+# generic collision geometry: end

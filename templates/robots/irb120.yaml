@@ -6,6 +6,9 @@
 # all-zero pose is ABB's calibration pose: flange at x = 374 mm, z = 630 mm,
 # tool0 z pointing along base x. Joint senses follow ABB's (axis 2 and 3
 # positive forward/down, about base y at zero).
+# Collision geometry: generic. ABB's meshes of the IRB 120 were not at hand, so a cell with this
+# template is checked with capsules on the kinematic skeleton (`collision.link_radius`), which need
+# not enclose the real arm: `check` says so (CP316) and the cell report's verdict is qualified.
 units: {length: mm, angle: deg}
 robot:
   manufacturer: ABB

@@ -16,3 +16,11 @@ robot:
         - {name: telescope, type: T, e: x, b: [500, 0, 0],   limits: [0, 700],    velocity: 700, acceleration: 2800}
       end: [150, 0, 0]
       flange: {rpy: [0, 90, 0]}   # mechanical interface z toward the tool (ISO 9787)
+# generic collision geometry: begin
+  # Collision geometry: the model's definition (a generic structure: no maker's arm to enclose),
+  # 60 mm capsules along each link (tools/generic_geometry.py).
+  links:
+    - {link: 0, shapes: [{kind: capsule, radius: 60, length: 700, pose: {xyz: [0, 0, 350], rpy: [0, 0, 0]}}]}
+    - {link: 2, shapes: [{kind: capsule, radius: 60, length: 500, pose: {xyz: [250, 0, 0], rpy: [0, 90, 0]}}]}
+    - {link: 3, shapes: [{kind: capsule, radius: 60, length: 150, pose: {xyz: [0, 0, 75], rpy: [0, 0, 0]}}]}
+# generic collision geometry: end

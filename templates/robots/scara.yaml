@@ -18,3 +18,12 @@ robot:
         - {name: j4, type: R, e: -z, b: [0, 0, 0],   limits: [-360, 360], velocity: 2000, acceleration: 8000}
       end: [0, 0, -40]
       flange: {rpy: [180, 0, 0]}   # mechanical interface z toward the tool (ISO 9787)
+# generic collision geometry: begin
+  # Collision geometry: the model's definition (a generic structure: no maker's arm to enclose),
+  # 60 mm capsules along each link (tools/generic_geometry.py).
+  links:
+    - {link: 0, shapes: [{kind: capsule, radius: 60, length: 400, pose: {xyz: [0, 0, 200], rpy: [0, 0, 0]}}]}
+    - {link: 1, shapes: [{kind: capsule, radius: 60, length: 325, pose: {xyz: [0, 162.5, 0], rpy: [-90, 0, 0]}}]}
+    - {link: 2, shapes: [{kind: capsule, radius: 60, length: 275, pose: {xyz: [0, 137.5, 0], rpy: [-90, 0, 0]}}]}
+    - {link: 4, shapes: [{kind: capsule, radius: 60, length: 40, pose: {xyz: [0, 0, 20], rpy: [0, 0, 0]}}]}
+# generic collision geometry: end
