@@ -128,3 +128,44 @@ cycle: {{units: 2}}
     cell = parse_cell(text).cell
     col = run_cell(cell, RunOptions()).safety.collision
     assert any(c.b == "box" for c in col.collisions), col.clearance[:3]
+
+
+def joint_axes(model: str, q) -> list:
+    """(origin, axis) of each joint in the base frame, by hand from default_kinematics.yaml."""
+    kin = yaml.safe_load((UR / "config" / model / "default_kinematics.yaml").read_text())["kinematics"]
+    H = pose(rpy=(0, 0, math.pi)) @ pose(rpy=(0, 0, math.pi))
+    out, frames = [], []
+    for k, name in enumerate(JOINTS):
+        j = kin[name]
+        H = H @ pose((j["x"], j["y"], j["z"]), (j["roll"], j["pitch"], j["yaw"]))
+        out.append((H[:3, 3].copy(), H[:3, 2].copy()))
+        H = H @ pose(rpy=(0, 0, q[k]))
+        frames.append(H.copy())
+    return out, frames
+
+
+@pytest.mark.parametrize("model", ["ur5", "ur5e", "ur10", "ur10e"])
+def test_template_masses_give_urs_gravity_torques(model):
+    """The templates' link masses and centres of mass (UR's physical_parameters.yaml) in the dynamic model
+    (pinocchio, built from the template) give the gravity torques worked here by hand from UR's own numbers:
+    G_j = -Σ_k m_k g · (z_j × (c_k - o_j)), c_k UR's cog placed by the hand FK."""
+    from cellplan.kinematics.dynamics import LinkInertia, chain_dynamics
+    from cellplan.kinematics.robot import robot_kinematics
+    from cellplan.model import parse_cell
+
+    cell = parse_cell(f"robots:\n  - name: r\n    model: {model}\n").cell
+    robot = cell.robots[0]
+    links = {li.link: LinkInertia(li.mass, np.asarray(li.com)) for li in robot.links if li.mass}
+    assert sorted(links) == [1, 2, 3, 4, 5, 6]
+    dyn = chain_dynamics(robot_kinematics(robot, cell).chain, links)
+    ip = yaml.safe_load((UR / "config" / model / "physical_parameters.yaml").read_text())["inertia_parameters"]
+    g = np.array([0, 0, -9.81])
+    rng = np.random.default_rng(11)
+    for _ in range(5):
+        q = rng.uniform(-math.pi, math.pi, 6)
+        axes, frames = joint_axes(model, q)
+        cs = [frames[k] @ np.array([*(ip["center_of_mass"][f"{n}_cog"][a] for a in "xyz"), 1.0])
+              for k, n in enumerate(JOINTS)]
+        ms = [ip[f"{n}_mass"] for n in JOINTS]
+        G = [-sum(m * g @ np.cross(z, c[:3] - o) for m, c in zip(ms[j:], cs[j:])) for j, (o, z) in enumerate(axes)]
+        assert dyn.gravity(q) == pytest.approx(G, rel=1e-5, abs=1e-4)  # the template rounds to 0.01 mm

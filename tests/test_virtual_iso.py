@@ -96,8 +96,12 @@ def test_bad_input(run, plan, tmp_path):
     out = tmp_path / "v.csv"
     assert run("iso9283", "simulate", CELL, "--robot", "left", "--velocity", "200%", "-o", out).exit_code == 2
     assert run("iso9283", "simulate", CELL, "--robot", "left", "--noise", "1 m", "-o", out).exit_code == 2
-    # the UR5e template publishes no link masses here: a located, explained refusal, not a traceback
-    r = run("iso9283", "simulate", CELL, "--robot", "right", "--plan", plan, "-o", out)
+    # a robot whose `links:` give no masses (here: the left UR10e's replaced by massless ones): a located,
+    # explained refusal, not a traceback
+    massless = tmp_path / "massless.yaml"
+    massless.write_text(CELL.read_text().replace("    serial_number: UR10E-20265501\n",
+                                                 "    serial_number: UR10E-20265501\n    links: [{link: 2, mass: 0 kg}]\n"))
+    r = run("iso9283", "simulate", massless, "--robot", "left", "--plan", plan, "-o", out)
     assert r.exit_code == 2 and "mass" in r.output and "Traceback" not in r.output
     bad = tmp_path / "plan.json"
     bad.write_text("{}")

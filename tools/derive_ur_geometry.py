@@ -200,7 +200,10 @@ def _axes(v):
 
 def yaml_lines(model: str, keep: dict) -> tuple[list[str], list[str]]:
     """The template's `links:` block and a line per link on the margin over the mesh."""
-    lines = [BEGIN, "  # Collision capsules enclosing Universal Robots' collision meshes (Universal_Robots_ROS2_Description,",
+    lines = [BEGIN, "  # Link masses and centres of mass: UR's physical_parameters.yaml (its cogs are in the URDF link",
+             "  # frames; here in cellplan's P_k). UR publishes no inertia tensors: each link is taken as a solid",
+             "  # 50 mm sphere about its centre of mass (docs/iso9283.md). The base mass does not enter the dynamics.",
+             "  # Collision capsules enclosing Universal Robots' collision meshes (Universal_Robots_ROS2_Description,",
              "  # BSD-3-Clause; the licence as shipped with it: templates/robots/LICENSE-UR), in cellplan's",
              "  # link frames; derived and checked by tools/derive_ur_geometry.py and tests/test_ur_geometry.py.",
              "  links:"]
@@ -238,10 +241,29 @@ def masses(text: str) -> dict:
     return out
 
 
+def link_masses(model: str) -> dict:
+    """link k -> ", mass: ... kg, com: [x, y, z]" (mm, frame P_k) from UR's physical_parameters.yaml: the masses as
+    given, each centre of mass (given in its URDF link frame, ur_macro.xacro's <inertial><origin>) taken into P_k
+    by the same constant transform as the meshes."""
+    from cellplan.kinematics.links import link_frames
+
+    ip = yaml.safe_load((UR / "config" / model / "physical_parameters.yaml").read_text())["inertia_parameters"]
+    q = np.zeros(6)
+    P = link_frames(template_chain(model), q)[0]
+    U = urdf_link_frames(model, q)
+    B = T(rpy=(0, 0, np.pi))
+    out = {}
+    for k, name in enumerate(NAMES, 1):
+        c = ip["center_of_mass"][f"{name}_cog"]
+        p = (np.linalg.inv(P[k]) @ B @ U[k] @ np.array([c["x"], c["y"], c["z"], 1.0]))[:3] * 1e3
+        out[k] = f", mass: {ip[name + '_mass']:g} kg, com: [{_n(p[0], 2)}, {_n(p[1], 2)}, {_n(p[2], 2)}]"
+    return out
+
+
 def rewrite(model: str, check: bool) -> list[str]:
     path = ROOT / "templates" / "robots" / f"{model}.yaml"
     text = path.read_text()
-    lines, report = yaml_lines(model, masses(text))
+    lines, report = yaml_lines(model, link_masses(model))
     if check:
         return report
     old = text.splitlines()

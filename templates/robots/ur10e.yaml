@@ -23,22 +23,19 @@ robot:
         - {name: wrist_1,       type: R, d: 174.15, a: 0,       alpha: 90,  limits: [-360, 360], velocity: 180}
         - {name: wrist_2,       type: R, d: 119.85, a: 0,       alpha: -90, limits: [-360, 360], velocity: 180}
         - {name: wrist_3,       type: R, d: 116.55, a: 0,       alpha: 0,   limits: [-360, 360], velocity: 180}
-  # Link masses: Universal Robots, physical_parameters.yaml of Universal_Robots_ROS2_Description
-  # (ur10e, commit 2221ec0f). Centres of mass: UR's values turned into cellplan's link frames P_k
-  # (the frame of joint k after its motion; x along the link from joint k): shoulder and wrists as
-  # given, the upper arm at 380 mm and the forearm at 240 mm from their proximal joints (UR's
-  # "model.x"), with UR's z offsets. UR publishes no inertia tensors: each link is taken as a solid
-  # 50 mm sphere about its centre of mass (docs/iso9283.md). The base mass does not enter the dynamics.
 # derived collision geometry: begin
+  # Link masses and centres of mass: UR's physical_parameters.yaml (its cogs are in the URDF link
+  # frames; here in cellplan's P_k). UR publishes no inertia tensors: each link is taken as a solid
+  # 50 mm sphere about its centre of mass (docs/iso9283.md). The base mass does not enter the dynamics.
   # Collision capsules enclosing Universal Robots' collision meshes (Universal_Robots_ROS2_Description,
   # BSD-3-Clause; the licence as shipped with it: templates/robots/LICENSE-UR), in cellplan's
   # link frames; derived and checked by tools/derive_ur_geometry.py and tests/test_ur_geometry.py.
   links:
     - {link: 0, shapes: [{kind: capsule, radius: 95.7, length: 40.9, pose: {xyz: [-0.05, 0, 20.41], rpy: [0, 0, 0]}}]}
-    - {link: 1, mass: 7.369 kg, com: [21.0, 0, 153.7], shapes: [{kind: capsule, radius: 114.3, length: 5.2, pose: {xyz: [-0.01, -9.11, 178.11], rpy: [0, 0, 0]}}]}
-    - {link: 2, mass: 13.051 kg, com: [-380.0, 0, 158.0], shapes: [{kind: capsule, radius: 115.5, length: 574.7, pose: {xyz: [-286.15, 0.11, 170.58], rpy: [-0.02, -92.274, 0]}}]}
-    - {link: 3, mass: 3.989 kg, com: [-240.0, 0, 68.0], shapes: [{kind: capsule, radius: 80.5, length: 566.5, pose: {xyz: [-282.09, 0, 43.61], rpy: [0, 90, 0]}}]}
-    - {link: 4, mass: 2.1 kg, com: [0, -7.0, 156.2], shapes: [{kind: capsule, radius: 73.8, length: 19.4, pose: {xyz: [0, -8.99, 163.61], rpy: [-90, 0, 0]}}]}
-    - {link: 5, mass: 1.98 kg, com: [0, -7.0, 101.8], shapes: [{kind: capsule, radius: 67.8, length: 21.9, pose: {xyz: [0.01, 8.97, 116.37], rpy: [-90, 0, 0]}}]}
-    - {link: 6, mass: 0.615 kg, com: [0, 0, 90.6], shapes: [{kind: capsule, radius: 51.3, length: 10.9, pose: {xyz: [-0.13, 2.98, 91.55], rpy: [84.526, 176.881, 0]}}]}
+    - {link: 1, mass: 7.369 kg, com: [21, -27, 180.7], shapes: [{kind: capsule, radius: 114.3, length: 5.2, pose: {xyz: [-0.01, -9.11, 178.11], rpy: [0, 0, 0]}}]}
+    - {link: 2, mass: 13.051 kg, com: [-232.7, 0, 158], shapes: [{kind: capsule, radius: 115.5, length: 574.7, pose: {xyz: [-286.15, 0.11, 170.58], rpy: [-0.02, -92.274, 0]}}]}
+    - {link: 3, mass: 3.989 kg, com: [-331.55, 0, 68], shapes: [{kind: capsule, radius: 80.5, length: 566.5, pose: {xyz: [-282.09, 0, 43.61], rpy: [0, 90, 0]}}]}
+    - {link: 4, mass: 2.1 kg, com: [0, -18, 181.15], shapes: [{kind: capsule, radius: 73.8, length: 19.4, pose: {xyz: [0, -8.99, 163.61], rpy: [-90, 0, 0]}}]}
+    - {link: 5, mass: 1.98 kg, com: [0, 18, 112.85], shapes: [{kind: capsule, radius: 67.8, length: 21.9, pose: {xyz: [0.01, 8.97, 116.37], rpy: [-90, 0, 0]}}]}
+    - {link: 6, mass: 0.615 kg, com: [0, 0, 90.55], shapes: [{kind: capsule, radius: 51.3, length: 10.9, pose: {xyz: [-0.13, 2.98, 91.55], rpy: [84.526, 176.881, 0]}}]}
 # derived collision geometry: end
