@@ -208,3 +208,15 @@ def test_zone_distance_by_hand_and_against_the_point_test():
         step = rng.normal(size=pts.shape)
         step *= (d / 2 / np.linalg.norm(step, axis=1))[:, None]
         assert not ko.contains(pts + step)[d > 1e-9].any()
+
+
+@pytest.mark.parametrize("kind, kw", [("curtain", {"d": 0.014}), ("curtain", {"d": 0.030}), ("curtain", {"d": 0.05}),
+                                      ("curtain", {"d": 0.014, "T": 0.02}), ("multi_beam", {}), ("mat", {}),
+                                      ("parallel", {"height": 0.5}), ("single_beam", {})])
+def test_iso13855_terms_rebuild_s(kind, kw):
+    """The terms a report states (K, C, the floor) give back S: S = max(K·T + C, floor)."""
+    from cellplan.safety.iso13855 import iso13855_terms
+
+    T = kw.pop("T", 0.2)
+    K, C, floor = iso13855_terms(kind, T, **kw)
+    assert max(K * T + C, floor or 0.0) == pytest.approx(iso13855_device_distance(kind, T, **kw))

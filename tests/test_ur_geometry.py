@@ -169,3 +169,23 @@ def test_template_masses_give_urs_gravity_torques(model):
         ms = [ip[f"{n}_mass"] for n in JOINTS]
         G = [-sum(m * g @ np.cross(z, c[:3] - o) for m, c in zip(ms[j:], cs[j:])) for j, (o, z) in enumerate(axes)]
         assert dyn.gravity(q) == pytest.approx(G, rel=1e-5, abs=1e-4)  # the template rounds to 0.01 mm
+
+
+def test_cell_report_states_the_iso13855_inputs_and_the_input_hashes(run, tmp_path):
+    """The signable report: every device's ISO 13855 terms, and the SHA-256 of the cell file and of each robot
+    template (hashed here with hashlib, not by the code under test)."""
+    import hashlib
+
+    import pypdf
+
+    from .conftest import CELLS, ROOT
+
+    pdf = tmp_path / "r.pdf"
+    assert run("check", CELLS / "dual_arm_conveyor.yaml", "--report", pdf).exit_code == 0
+    text = " ".join(p.extract_text() for p in pypdf.PdfReader(pdf).pages).replace("\n", " ")
+    assert "ISO 13855 inputs" in text and "320 (20 + 300)" in text and "1600" in text  # T = 20 ms + 300 ms, K
+    for f in (CELLS / "dual_arm_conveyor.yaml", ROOT / "templates" / "robots" / "ur10e.yaml",
+              ROOT / "templates" / "robots" / "ur5e.yaml"):
+        assert hashlib.sha256(f.read_bytes()).hexdigest() in text.replace(" ", ""), f.name
+    assert "Assumptions" in text and "CP130" in text and "What is not simulated" in text
+    assert "PASS" in text and "PASS, except" not in text  # every moving body enclosed: an unqualified PASS

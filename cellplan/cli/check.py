@@ -197,7 +197,18 @@ def _write_report(path, report_to, date, got):
     from ..io import file_sha256, write_atomic
     from ..render.pdf_cell import cell_report_pdf
 
-    write_atomic(report_to, cell_report_pdf(os.path.basename(path), file_sha256(path), __version__, date, got))
+    inputs = None
+    if got.cell is not None:
+        from ..model.inputs import cell_inputs
+
+        inputs = []
+        for what, f in cell_inputs(got.cell, path):
+            try:
+                inputs.append((what, os.path.basename(f), file_sha256(f)))
+            except OSError:
+                inputs.append((what, os.path.basename(f), "not readable"))
+    write_atomic(report_to, cell_report_pdf(os.path.basename(path), file_sha256(path), __version__, date, got,
+                                            inputs=inputs))
 
 
 def report_paths(files, paths, report: str) -> list:

@@ -7,9 +7,23 @@ from __future__ import annotations
 from .pdf import Report, escape
 
 
+NOT_MODELLED = (
+    "Cycle (docs/simulate.md, What is not simulated): controller look-ahead and the exact blend curve; bus and PLC "
+    "latencies beyond the stated ones; the conveyor's queue limit; the direction a table turns; dynamics and payload "
+    "effects on the speed limits; machines that process a part (a feeder's rate stands in); signals from equipment; "
+    "interference zones between robots. The cycle time is a schedule of the stated limits.",
+    "Collisions (docs/collision.md, What is not modelled): parts lying in feeders or on conveyors (only the held part); "
+    "the blended path of a fly-by (both moves superposed); gates as openings; reach-over of curtains; concavities of "
+    "a mesh finer than its slabs (conservative). The guarantee holds for the geometry listed below.",
+    "Zones (docs/collision.md): entries are decided over intervals; the largest speed while inside is taken at 2 ms "
+    "samples and at the points the decision adds.",
+)
+
+
 def cell_report_pdf(path_name: str, sha256: str, version: str, date: str | None, got,
-                    template: dict | None = None) -> bytes:
-    """The report of one checked cell: ``got`` (check.cell.CellCheck: its findings and what each stage computed)."""
+                    template: dict | None = None, inputs: list | None = None) -> bytes:
+    """The report of one checked cell: ``got`` (check.cell.CellCheck: its findings and what each stage computed);
+    ``inputs``: (what, file name, SHA-256) of every file the result rests on (model.inputs)."""
     from ..errors import Severity
 
     findings = got.findings
@@ -114,6 +128,33 @@ def cell_report_pdf(path_name: str, sha256: str, version: str, date: str | None,
         if len(rows) > 1:
             rep.heading("Safety", 2)
             rep.table(rows)
+    if safety is not None and safety.distances:
+        rep.heading("ISO 13855 inputs", 2)
+        rep.para("S = K·T + C (ISO 13855:2010; the 2024 edition: S = K·T + D_DS + Z), T = the device's response time "
+                 "+ the protected robots' stopping time; the actual distance is the proven nearest approach of the "
+                 "swept volume less the robots' stopping distance.", keep_with_next=True)
+        rows = [["device", "kind", "edition", "K mm/s", "T ms (response + stop)", "C / D_DS mm", "d mm", "Z mm",
+                 "stop dist. mm", "S mm", "actual mm", "verdict"]]
+        for d in safety.distances:
+            rows.append([d.device, d.kind, d.edition, f"{d.K * 1e3:.0f}",
+                         f"{d.T * 1e3:.0f} ({d.response_time * 1e3:.0f} + {d.stopping_time * 1e3:.0f})",
+                         f"{d.C * 1e3:.0f}", "—" if d.resolution is None else f"{d.resolution * 1e3:.0f}",
+                         f"{d.Z * 1e3:.0f}", f"{d.stopping_distance * 1e3:.0f}",
+                         f"{d.required * 1e3:.0f}" + (f" (floor {d.floor * 1e3:.0f})" if d.floor else ""),
+                         "—" if d.actual is None else f"{d.actual * 1e3:.0f}", d.verdict])
+        rep.table(rows)
+    rep.heading("Assumptions", 2)
+    infos = [f for f in findings if f.severity is Severity.INFO]
+    if infos:
+        rep.para("Stated by the check (info findings): defaults the result rests on.", keep_with_next=True)
+        rep.table([["line", "code", "assumption"]] +
+                  [["—" if f.line is None else str(f.line), f.code, f.message] for f in infos])
+    for text in NOT_MODELLED:
+        rep.para(escape(text))
+    if inputs:
+        rep.heading("Inputs", 2)
+        rep.para(f"Every file the result rests on, by SHA-256 (cellplan {escape(version)}).", keep_with_next=True)
+        rep.table([["what", "file", "SHA-256"]] + [[what, name, sha] for what, name, sha in inputs])
     rep.heading("Findings", 2)
     shown = [f for f in findings if f.severity is not Severity.INFO]
     if shown:

@@ -87,6 +87,31 @@ def iso13855_device_distance(kind: str, T: float, d: float | None = None, height
     return (v * T + C) / 1e3 + extra
 
 
+def iso13855_terms(kind: str, T: float, d: float | None = None, height: float | None = None,
+                   K: float | None = None) -> tuple[float, float, float | None]:
+    """[S1] The terms of :func:`iso13855_device_distance` as the standard chooses them: (K m/s, C or D_DS m, the
+    floor S was raised to in m or None), so that S = max(K·T + C, floor) (+ Z in the 2024 edition). A report
+    states these beside S."""
+    if kind == "curtain":
+        d_mm = (d or 0.0) * 1e3
+        if K is not None:
+            return K, (max(8.0 * (d_mm - 14.0), 0.0) if d_mm <= 40 else 850.0) / 1e3, None
+        if d_mm > 40:
+            return 1.6, 0.85, None
+        C = max(8.0 * (d_mm - 14.0), 0.0)
+        if 2000.0 * T + C <= 500.0:
+            return 2.0, C / 1e3, (0.1 if 2000.0 * T + C < 100.0 else None)
+        return 1.6, C / 1e3, (0.5 if 1600.0 * T + C < 500.0 else None)
+    v = 1.6 if K is None else K
+    if kind == "multi_beam":
+        return v, 0.85, None
+    if kind in ("single_beam", "mat"):
+        return v, 1.2, None
+    if kind == "parallel":
+        return v, max(1200.0 - 0.4 * (height or 0.0) * 1e3, 850.0) / 1e3, None
+    raise ValueError(f"device kind {kind!r}: use one of {', '.join(DEVICE_KINDS)}")
+
+
 def separation_distance(v_robot: float, T_r: float, T_s: float, S_s: float, C: float = 0.0, Z_d: float = 0.0,
                         Z_r: float = 0.0, v_human: float | None = None) -> float:
     """[S2] ISO/TS 15066 protective separation distance S_p (m) with constant speeds (method.md §12).

@@ -14,7 +14,7 @@ from ..sim.program import Finding
 from ..sim.track import robot_tracks
 from .checks import protected_robots
 from .cycle import CollisionReport, certify_cycle
-from .iso13855 import iso13855_device_distance, separation_distance
+from .iso13855 import iso13855_device_distance, iso13855_terms, separation_distance
 from .zones import PERIOD, ZoneResult
 
 
@@ -29,6 +29,15 @@ class DeviceDistance:
     required: float  # m: ISO 13855 S
     actual: float | None  # m: nearest approach over the cycle (proven), less the stopping distance
     T: float  # s: response + stopping time
+    response_time: float = 0.0  # s: the device's
+    stopping_time: float = 0.0  # s: the protected robots' (the largest)
+    stopping_distance: float = 0.0  # m: the protected robots' (taken off the nearest approach)
+    K: float = 0.0  # m/s: approach speed the standard chose
+    C: float = 0.0  # m: intrusion distance C (2010) or D_DS (2024)
+    floor: float | None = None  # m: the minimum S was raised to, if any
+    edition: str = "2010"
+    Z: float = 0.0  # m: supplementary distance (2024 edition)
+    resolution: float | None = None  # m: curtain detection capability d
 
     @property
     def verdict(self) -> str:
@@ -182,12 +191,16 @@ def _distances(cell: S.Cell, col: CollisionReport) -> list[DeviceDistance]:
         T = dev.response_time + stop_t
         if isinstance(dev, S.FloorMat):
             kind, req = "mat", iso13855_device_distance("mat", T, edition=ed, Z=Z)
+            K, C, floor = iso13855_terms("mat", T)
+            d = None
         else:
-            kind = dev.kind
+            kind, d = dev.kind, dev.resolution
             req = iso13855_device_distance(kind, T, dev.resolution, dev.bottom, dev.approach_speed, ed, Z)
+            K, C, floor = iso13855_terms(kind, T, dev.resolution, dev.bottom, dev.approach_speed)
         actual = None if got is None else max(got[0] - stop_d, 0.0)
         robot = got[2] if got else (guarded[0].name if len(guarded) == 1 else None)
-        out.append(DeviceDistance(dev.name, kind, robot, got[1] if got else None, req, actual, T))
+        out.append(DeviceDistance(dev.name, kind, robot, got[1] if got else None, req, actual, T, dev.response_time,
+                                  stop_t, stop_d, K, C, floor, ed, Z if ed == "2024" else 0.0, d))
     return out
 
 
