@@ -113,7 +113,9 @@ def test_curtain_distance_against_the_swept_volume(stop_mm, verdict):
     _, rep = analyse(cell_of(text))
     (d,) = rep.distances
     assert d.required == pytest.approx(0.240)
-    assert 0.290 - stop_mm / 1e3 - 0.011 <= d.actual <= 0.290 - stop_mm / 1e3 + 1e-6
+    # a proven lower bound of the nearest approach, within 1 % (+ 0.05 mm) of the true 289.5 mm (290 mm to the
+    # curtain's plane, less half the 1 mm sheet it is modelled as)
+    assert 0.2895 * 0.99 - 5e-5 <= d.actual + stop_mm / 1e3 <= 0.2895 + 1e-6
     assert d.verdict == verdict and d.body == "arm/link1"
     assert any(f.code == "CP315" for f in rep.findings) == (verdict == "fail")
 

@@ -24,6 +24,11 @@ def default_tolerance(best: float) -> float:
     return 5e-5 + 1e-2 * min(best, 0.1) + 5e-2 * max(best - 0.1, 0.0)
 
 
+def tight_tolerance(best: float) -> float:
+    """The tolerance of a figure a verdict compares with a requirement (an ISO 13855 distance): 0.05 mm + 1 %."""
+    return 5e-5 + 1e-2 * best
+
+
 @dataclass
 class PairOutcome:
     """What conservative advancement found for one pair over the intervals it was given."""
@@ -39,7 +44,7 @@ class PairOutcome:
 
 
 def advance(n_pairs: int, place, distance, bound, breaks, eps: float, clearance_tol=None, evaluations=None,
-            active=None):
+            active=None, tight=None):
     """Certify ``n_pairs`` pairs over the intervals between consecutive ``breaks``.
 
     Parameters
@@ -63,6 +68,8 @@ def advance(n_pairs: int, place, distance, bound, breaks, eps: float, clearance_
     active : callable(a, b) -> ndarray of bool, shape (n_pairs,), optional
         Which pairs exist over the interval [a, b] between two breaks (a held part only
         between its grip and release; default all).
+    tight : array_like of bool, shape (n_pairs,), optional
+        Pairs whose minimum is refined to :func:`tight_tolerance` (a safety distance a verdict rests on).
 
     Returns
     -------
@@ -123,7 +130,9 @@ def advance(n_pairs: int, place, distance, bound, breaks, eps: float, clearance_
             lower = (da + db - L) / 2
             best = np.array([out[i].min_distance for i in idx])
             free = lower > 0
-            done = free & (lower >= best - np.array([tol(x) for x in best]))
+            tols = np.array([tight_tolerance(x) if tight is not None and tight[i] else tol(x)
+                             for i, x in zip(idx, best)])
+            done = free & (lower >= best - tols)
             for i, lo in zip(idx[done], lower[done]):
                 out[i].lower_bound = min(out[i].lower_bound, lo)
             rest = ~done

@@ -378,7 +378,9 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
                 breaks = [0.0, 0.0]
             key_fn = (lambda a, b, rs=tuple(robots): tuple(_interval_key(tracks[r], a, b, holds, tool) for r in rs))
             ev: list = []
-            outs = _advance_dedup(len(sel), place_s, distance_s, bound_s, breaks, eps, active_s, key_fn, ev, tick)
+            tight = np.array([items[pairs[k][1]].body.kind == "device" for k in sel])  # ISO 13855: within 1 %
+            outs = _advance_dedup(len(sel), place_s, distance_s, bound_s, breaks, eps, active_s, key_fn, ev, tick,
+                                  tight)
             rep.evaluations += sum(ev)
         for k, o in zip(sel, outs):
             outcomes[k] = o
@@ -433,7 +435,7 @@ def _interval_key(tr, a, b, holds, tool):
     return (tuple(act), pose, held, at, round(b - a, 9))
 
 
-def _advance_dedup(n, place, distance, bound, breaks, eps, active, key_fn, ev, tick=None):
+def _advance_dedup(n, place, distance, bound, breaks, eps, active, key_fn, ev, tick=None, tight=None):
     """[C2] over consecutive intervals, each distinct one once: repeated intervals reuse its outcome, shifted."""
     from dataclasses import replace
 
@@ -449,7 +451,7 @@ def _advance_dedup(n, place, distance, bound, breaks, eps, active, key_fn, ev, t
             outs = [replace(o, contact_time=None if o.contact_time is None else o.contact_time + shift,
                             min_time=None if o.min_time is None else o.min_time + shift) for o in outs]
         else:
-            outs = advance(n, place, distance, bound, [a, b], eps, evaluations=ev, active=active)
+            outs = advance(n, place, distance, bound, [a, b], eps, evaluations=ev, active=active, tight=tight)
             if key is not None:
                 cache[key] = (a, outs)
         for t, o in zip(total, outs):
