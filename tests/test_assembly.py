@@ -317,7 +317,7 @@ def test_precedence_and_blocking_change_the_plan():
 def test_infeasible_product_exits_1_and_says_why(run):
     r = run("assembly", CELLS / "invalid_product.yaml", "--json")
     assert r.exit_code == 1
-    data = json.loads(r.output)
+    data = json.loads(r.stdout)
     assert data["feasible"] is False
     assert set(data["explanation"]["subassembly"]) == {"cap", "pin", "base"}
     reasons = " ".join(x for s in data["explanation"]["splits"] for x in s["blocked_by"])
@@ -329,7 +329,7 @@ def test_infeasible_product_exits_1_and_says_why(run):
 def test_cli_json_keys_and_exports(run, tmp_path):
     r = run("assembly", CELLS / "scara_flashlight.yaml", "--robots", "2", "--best", "2", "--json")
     assert r.exit_code == 0, r.output
-    d = json.loads(r.output)
+    d = json.loads(r.stdout)
     for key in ("product", "parts", "connections", "subassemblies", "hyperarcs", "states", "states_on_paths",
                 "directed_edges", "best", "schedule", "counts"):
         assert key in d, key
@@ -421,7 +421,7 @@ def test_cli_derives_free_directions_from_shapes(run, tmp_path):
         "      - {parts: [pin, plate], kind: cylindrical, free: ['+z']}\n")
     r = run("assembly", cell, "--derive-free", "--json")
     assert r.exit_code == 0, r.output
-    d = json.loads(r.output)
+    d = json.loads(r.stdout)
     free = {c["name"]: c["free"] for c in d["connections"]}
     assert [0.0, 0.0, -1.0] not in free["c1"] and len(free["c1"]) == 5  # the plate lies on the base
     assert [-1.0, 0.0, 0.0] not in free["c2"] and [1.0, 0.0, 0.0] in free["c2"]  # the stop sits at +x

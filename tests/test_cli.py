@@ -19,7 +19,7 @@ DUAL = CELLS / "dual_arm_conveyor.yaml"
 def test_fk_json_matches_the_scara_closed_form(run):
     r = run("fk", SCARA, "--joints", "10,20,50,30", "--json")
     assert r.exit_code == 0, r.output
-    data = json.loads(r.output)
+    data = json.loads(r.stdout)
     assert set(data) >= {"robot", "joints", "tcp_world", "tcp_base", "flange_world"}
     # template: l1 = 400, l2 = 325, l3 = 275, end b_4 = (0, 0, -40); gripper TCP 90 mm down the tool z (-z world)
     t1, t12 = np.radians(10), np.radians(30)

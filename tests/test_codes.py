@@ -38,6 +38,6 @@ def test_sarif_rules_carry_their_meaning(run, tmp_path):
     import json
 
     r = run("check", ROOT / "cells" / "invalid" / "payload_exceeded.yaml", "--format", "sarif")
-    rules = json.loads(r.output)["runs"][0]["tool"]["driver"]["rules"]
+    rules = json.loads(r.stdout)["runs"][0]["tool"]["driver"]["rules"]
     assert rules and all(rule["shortDescription"]["text"] != rule["id"] for rule in rules)
     assert any("payload" in rule["shortDescription"]["text"] for rule in rules)

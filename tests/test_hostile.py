@@ -339,7 +339,7 @@ def test_every_format_escapes_what_its_syntax_forbids(run, tmp_path):
         if fmt == "junit":
             xml.dom.minidom.parseString(r.output)
     r = run("check", f, "--format", "sarif")
-    assert "\x01" not in r.output and "\u202e" not in r.output and json.loads(r.output)["runs"]
+    assert "\x01" not in r.output and "\u202e" not in r.output and json.loads(r.stdout)["runs"]
 
 
 def test_report_folder_never_writes_through_a_link_out_of_it(run, tmp_path):

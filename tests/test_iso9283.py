@@ -79,7 +79,7 @@ def test_plan_geometry(run, tmp_path):
     r = run("iso9283", "plan", CELLS / "dual_arm_conveyor.yaml", "--robot", "left", "--centre", "-600,-100,1000",
             "--json", "--csv", tmp_path / "seq.csv")
     assert r.exit_code == 0, r.output
-    plan = json.loads(r.output)
+    plan = json.loads(r.stdout)
     a = plan["edge_mm"]
     c = np.array(plan["centre_mm"])
     assert a > 300
@@ -117,7 +117,7 @@ def test_evaluate_example_data_with_pdf(run, tmp_path):
             ISO / "spec.yaml", "--json"]
     r = run(*args, "--pdf", pdf)
     assert r.exit_code == 0, r.output
-    d = json.loads(r.output)
+    d = json.loads(r.stdout)
     assert set(d["poses"]) == {"P1", "P2", "P3", "P4", "P5"}
     for p in d["poses"].values():
         # the generator's barycentre offset is (0.05, -0.02, 0.03) mm: |offset| = 0.0616 mm
@@ -156,7 +156,7 @@ def test_without_commands_accuracy_is_not_measured(run, tmp_path):
     pdf = tmp_path / "r.pdf"
     r = run("iso9283", "evaluate", ISO / "measurements.csv", "--json", "--pdf", pdf)
     assert r.exit_code == 0
-    d = json.loads(r.output)
+    d = json.loads(r.stdout)
     assert d["accuracy_measured"] is False and d["poses"]["P1"]["AP_mm"] is None and d["poses"]["P1"]["RP_mm"] > 0
     import pypdf
 
@@ -202,7 +202,7 @@ def test_semicolons_and_decimal_commas(run, tmp_path):
     plan = json.loads((ISO / "plan.json").read_text())
     text = iso_synth.make(plan, seed=3, drift_hours=0.1, decimal_comma=True)
     r = run("iso9283", "evaluate", _csv(tmp_path, text), "--commands", ISO / "plan.json", "--json")
-    d = json.loads(r.output)
+    d = json.loads(r.stdout)
     assert d["poses"]["P3"]["APx_mm"] == pytest.approx(0.05, abs=0.006)
     assert any("drift" in w for w in d["warnings"])  # 0.1 h of drift, not 8 h
 
@@ -242,7 +242,7 @@ def test_multidirectional_and_path_characteristics(run, tmp_path):
     cmds = _csv(tmp_path, "pose,x_mm,y_mm,z_mm\nP1,100,0,0\nA,0,10,0\nB,0,20,0\n", "cmd.csv")
     r = run("iso9283", "evaluate", data, "--commands", cmds, "--json")
     assert r.exit_code == 0, r.output
-    d = json.loads(r.output)
+    d = json.loads(r.stdout)
     assert d["multidirectional"]["P1"]["vAP_mm"] == pytest.approx(0.04, abs=1e-9)
     assert d["multidirectional"]["P1"]["directions"] == 2
     assert d["path"]["AT_mm"] == pytest.approx(0.05, abs=1e-9)

@@ -14,7 +14,7 @@ from .conftest import CELLS
 def test_every_verdict_on_the_verdict_cell(run):
     r = run("reach", CELLS / "reach_verdicts.yaml", "--json", "--resolution", "20mm")
     assert r.exit_code == 1, r.output  # unreachable poses are errors
-    (robot,) = json.loads(r.output)["robots"]
+    (robot,) = json.loads(r.stdout)["robots"]
     got = {t["name"]: t for t in robot["targets"]}
     for name, t in got.items():
         if name.startswith("swap:"):
@@ -62,7 +62,7 @@ def test_targets_are_in_world_units():
 def test_ik_cli_pose_and_csv(run, tmp_path):
     r = run("ik", CELLS / "dual_arm_conveyor.yaml", "--robot", "left", "--pose", "-600,-300,900,180,0,0", "--json")
     assert r.exit_code == 0
-    res = json.loads(r.output)["results"][0]
+    res = json.loads(r.stdout)["results"][0]
     assert res["reachable"] and len(res["solutions"]) == 8
     assert all(s["position_error_mm"] < 1e-6 and s["orientation_error_deg"] < 1e-6 for s in res["solutions"])
     csv = tmp_path / "poses.csv"
@@ -70,7 +70,7 @@ def test_ik_cli_pose_and_csv(run, tmp_path):
                    "near;-600;-300;900;180;0;0\nfar;-600;-1500,5;900;180;0;0\n")
     r = run("ik", CELLS / "dual_arm_conveyor.yaml", "--robot", "left", "--poses", csv, "--json")
     assert r.exit_code == 1
-    near, far = json.loads(r.output)["results"]
+    near, far = json.loads(r.stdout)["results"]
     assert near["reachable"] and not far["reachable"]
     assert "mm from the shoulder" in far["reason"]
     bad = tmp_path / "bad.csv"

@@ -70,7 +70,7 @@ def twins(tmp_path, mass="1 kg", bar=True):
 
 def findings(run, path):
     r = run("check", path, "--format", "json")
-    return r.exit_code, json.loads(r.output)["files"][0]["findings"]
+    return r.exit_code, json.loads(r.stdout)["files"][0]["findings"]
 
 
 def test_payload_is_checked_for_both(run, tmp_path):
@@ -118,3 +118,29 @@ def test_same_cycle(tmp_path):
 
     times = [run_cell(load_cell(p).cell, RunOptions(collision="off")).sim.cycle_time for p in twins(tmp_path)]
     assert times[0] == pytest.approx(times[1], abs=1e-6)
+
+
+def test_reach_judges_the_joints_the_cycle_moves_to(tmp_path):
+    """Each pose reach judges is judged at the joints the simulation moves to there: for every move of the
+    simulated program, the reach check of the pose its end joints reach (by forward kinematics) reports those
+    joints, its margin is theirs, and it says so (`planned`)."""
+    from cellplan.check.cell import check_cell
+    from cellplan.kinematics.robot import robot_kinematics
+
+    for path in twins(tmp_path, bar=False):
+        got = check_cell(path)
+        (rp,) = got.reach
+        kin = robot_kinematics(got.cell.robots[0], got.cell)
+        matched = 0
+        for st in got.sim.programs["arm"]:
+            if st.move is None or st.unit != 0:
+                continue
+            H = kin.tcp(st.move.q1)
+            c = next((c for c in rp.checks if np.allclose(c.target, H, atol=1e-6)), None)
+            if c is None:
+                continue  # a move to joint values, not a task pose
+            assert c.planned and np.allclose(c.joints, st.move.q1, atol=1e-9), (path.name, c.name)
+            lo, hi = kin.tcp_chain.lower, kin.tcp_chain.upper
+            assert c.joint_margin == pytest.approx(np.min(np.minimum(st.move.q1 - lo, hi - st.move.q1)))
+            matched += 1
+        assert matched >= 4, path.name

@@ -53,7 +53,7 @@ def test_invalid_cells_produce_their_codes(path, run):
         return
     r = run("validate", "--format", "json", path)
     assert r.exit_code == 1, r.output
-    data = json.loads(r.output)
+    data = json.loads(r.stdout)
     (entry,) = data["files"]
     assert entry["ok"] is False
     got = {f["code"] for f in entry["findings"] if f["severity"] == "error"}
@@ -192,7 +192,7 @@ def test_schema_is_draft_2020_12_and_accepts_the_examples(run):
 
     r = run("schema")
     assert r.exit_code == 0
-    schema = json.loads(r.output)
+    schema = json.loads(r.stdout)
     assert schema["$schema"] == "https://json-schema.org/draft/2020-12/schema"
     jsonschema.Draft202012Validator.check_schema(schema)
     v = jsonschema.Draft202012Validator(schema)

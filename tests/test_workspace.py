@@ -134,7 +134,7 @@ def test_workspace_cli_json_and_plot(run, tmp_path):
     r = run("workspace", CELLS / "scara_flashlight.yaml", "--resolution", "20mm", "--samples", "200000",
             "--plot", png, "--json")
     assert r.exit_code == 0, r.output
-    data = json.loads(r.output)
+    data = json.loads(r.stdout)
     assert data["structure"] == "scara" and data["reachable_volume_m3"] > 0
     assert data["max_reach_mm"] == pytest.approx(600, abs=20)
     assert {a["name"] for a in data["axes"]} == {"j1", "j2", "j3", "j4"}

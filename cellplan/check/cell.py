@@ -137,12 +137,17 @@ def check_cell(path: str | os.PathLike, only=None, skip=(), workspace=None, prog
         if stage in want:
             stages.append(StageRun(stage, why))
     try:
+        run = None
+        if "simulate" in want and moves:  # first: reach judges the poses at the joints the run moves to
+            from ..run import RunOptions, run_cell
+
+            run = run_cell(cell, RunOptions(series=series), progress)
         if "reach" in want:
-            got.reach = _reach(cell, add, at, req, rsev, req_loc, workspace)
+            got.reach = _reach(cell, add, at, req, rsev, req_loc, workspace, run)
         if "assembly" in want and cell.products:
             got.assembly = _assembly(cell, add, at, req, rsev, req_loc)
-        if "simulate" in want and moves:
-            got.run = _simulate(cell, add, at, req, rsev, req_loc, locate, series, progress)
+        if run is not None:
+            got.run = _simulate(cell, add, at, req, rsev, req_loc, locate, run)
             if series:
                 from ..reach.verdicts import plan_reach
 
@@ -155,12 +160,14 @@ def check_cell(path: str | os.PathLike, only=None, skip=(), workspace=None, prog
     return got
 
 
-def _reach(cell, add, at, req, rsev, req_loc, workspace=None):
+def _reach(cell, add, at, req, rsev, req_loc, workspace=None, run=None):
     from ..reach.verdicts import cell_reach
+    from ..sim.program import pose_key
 
     kept = []
     wanted = workspace if req.boundary_margin is not None else None
-    for name, _, checks, ws in cell_reach(cell, workspace=wanted):
+    planned = run.plan.planned() if run is not None else None
+    for name, _, checks, ws in cell_reach(cell, workspace=wanted, planned=planned, key=pose_key):
         if not checks:
             continue
         if ws is not None and ws.planar:
@@ -218,12 +225,9 @@ def _best_sequence(pl) -> str:
     return f"feasible: best sequence of {len(steps)} tasks, cost {cost:g} ({pl.method}; `cellplan assembly` details it)"
 
 
-def _simulate(cell, add, at, req, rsev, req_loc, locate, series=0, progress=None):
-    from ..run import RunOptions, run_cell
-
+def _simulate(cell, add, at, req, rsev, req_loc, locate, run):
     from . import locate_finding, related_locations
 
-    run = run_cell(cell, RunOptions(series=series), progress)
     res, rep = run.sim, run.safety
     for f in run.findings:
         if f.severity == "info":

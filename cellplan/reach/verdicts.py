@@ -76,6 +76,7 @@ class PoseCheck:
     branch: str = ""
     boundary_distance: float | None = None  # m, to the reachable workspace boundary (if a model is given)
     task: str | None = None
+    planned: bool = False  # ``joints`` are the motion plan's: the solution the simulation moves to
 
     @property
     def ok(self) -> bool:
@@ -506,12 +507,34 @@ def configuration_changes(checks: list[PoseCheck], reach: "RobotReach | None" = 
     return out, flagged
 
 
-def cell_reach(cell, robot: str | None = None, workspace=None, branches: bool = True, progress=None) -> list:
+def with_planned(checks: list, reach: RobotReach, planned: dict, key) -> list:
+    """``checks`` with each pose the motion plan moves to judged at the plan's joints (``planned``: key(pose) ->
+    joints; ``key``: sim.program.pose_key): the joints, margin and conditioning reported are those simulated."""
+    out = []
+    for c in checks:
+        q = planned.get(key(c.target)) if c.solutions else None
+        if q is None:
+            out.append(c)
+            continue
+        m, j, _ = reach.margins(q)
+        w, cond = reach.conditioning(q)
+        same = next((s for s in c.solutions if np.max(np.abs(np.where(reach.chain.revolute,
+                                                                    (s.joints - q + np.pi) % (2 * np.pi) - np.pi,
+                                                                    s.joints - q))) < 1e-6), None)
+        out.append(replace(c, joints=np.asarray(q, float).copy(), joint_margin=m, joint_margin_joint=j,
+                           manipulability=float(w), condition=float(cond), planned=True,
+                           branch=same.branch if same is not None else c.branch))
+    return out
+
+
+def cell_reach(cell, robot: str | None = None, workspace=None, branches: bool = True, progress=None,
+               planned: dict | None = None, key=None) -> list:
     """Every robot's task poses of ``cell`` checked: [(robot name, RobotReach, [PoseCheck], workspace or None)].
 
     ``robot`` limits it to one robot; ``workspace`` (chain -> model) gives the boundary distances (a planar
     model is returned but not used); ``branches`` applies :func:`configuration_changes`; ``progress``
-    (fraction, text) is told before and after each robot's poses.
+    (fraction, text) is told before and after each robot's poses. ``planned`` (robot -> {key(pose): joints},
+    sim.plan.MotionPlan.planned) and ``key`` judge the poses a program moves to at the joints it moves to.
     """
     from ..kinematics.robot import robot_kinematics
     from .taskposes import task_poses
@@ -531,6 +554,8 @@ def cell_reach(cell, robot: str | None = None, workspace=None, branches: bool = 
                           tasks=[p.task for p in poses]) if poses else []
         if branches:
             checks, _ = configuration_changes(checks, rr)
+        if planned and r.name in planned and key is not None:
+            checks = with_planned(checks, rr, planned[r.name], key)
         if progress and poses:
             progress(1.0, f"reach {r.name}: {len(poses)} poses")
         out.append((r.name, rr, checks, ws))

@@ -10,6 +10,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+import numpy as np
+
 from ..model import schema as S
 
 
@@ -58,6 +60,11 @@ class MotionPlan:
     def builder(self, robot: str):
         """The :class:`sim.program.ProgramBuilder` of ``robot``."""
         return self.builders[robot]
+
+    def planned(self) -> dict[str, dict[bytes, np.ndarray]]:
+        """Robot -> {sim.program.pose_key(world TCP pose): the joints its program moves to at that pose}: the
+        solutions the simulation used (reach reports these, so its margins are the simulated pose's)."""
+        return {name: dict(b.chosen) for name, b in self.builders.items()}
 
     @property
     def solved(self) -> int:

@@ -59,6 +59,11 @@ class Finding:
     step: str | None = None  # the step that made the move (its timeline label), when it happens in motion
 
 
+def pose_key(H) -> bytes:
+    """A world pose (4, 4) as a key that survives the rounding of different ways to compute it (1e-9)."""
+    return (np.round(np.asarray(H, dtype=float), 9) + 0.0).tobytes()
+
+
 class ProgramBuilder:
     """Builds the steps of one robot's tasks for every unit, reusing identical moves."""
 
@@ -87,6 +92,7 @@ class ProgramBuilder:
         self._ik: dict = {}  # target bytes -> IKResult (every solution; solved batched by presolve)
         self._branch: dict = {}  # joint bytes -> analytic IK branch label
         self.poses_solved = 0
+        self.chosen: dict = {}  # pose_key(world TCP pose) -> the joints the program moves to there (first use)
         self.home = self._home()
         self.speed: dict = {}  # move key -> speed factor a reduced-speed zone asks for (sim.plan.SpeedPlan)
         self._reported: set = set()
@@ -156,6 +162,8 @@ class ProgramBuilder:
             Hb = self.base_inv @ np.asarray(H_world, dtype=float)
             self._cache[key] = nearest_solution(self.chain, Hb, q_ref, self._solutions(Hb), self._branch_of(q_ref))
         q = self._cache[key]
+        if q is not None:
+            self.chosen.setdefault(pose_key(H_world), q)
         if q is None:
             program = task == "program"  # a program's step: located at its instruction
             self.findings.append(Finding("error", "CP301", (f"{what}: the pose is not reachable" if program else
