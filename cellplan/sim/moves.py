@@ -7,6 +7,7 @@ duration and gives (q, q̇) at any time from its analytic profile.
 from __future__ import annotations
 
 import math
+from abc import ABC, abstractmethod
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -101,15 +102,32 @@ def nearest_solution(chain: K.Chain, T_base, q_ref, result=None, here: str | Non
     return best[1]
 
 
-class Move:
-    """A motion step: ``duration`` (s) and ``at(t)`` → (q, q̇), (m, n) each."""
+class Move(ABC):
+    """What every motion step is (the protocol the timeline, the zones and the certified collision check read):
+    its ``duration`` (s), end joints ``q0``/``q1``, ``at(t)`` → (q, q̇), and a [C1] bound of each joint's
+    total variation over any interval (``variation``) and between consecutive samples (``sample_variations``).
+    A new motion type is one subclass; without its own bound it cannot be made (the certification never
+    falls back to a looser one unnoticed). ``key`` is the builder's cache key (moves with one key are one
+    move; a reduced-speed zone slows it by ``slowed_for_zone``)."""
 
     duration: float
     q0: np.ndarray
     q1: np.ndarray
+    key = None
+    slowed_for_zone = 1.0
 
-    def at(self, t):  # pragma: no cover - interface
-        raise NotImplementedError
+    @abstractmethod
+    def at(self, t):
+        """(q, q̇) at times ``t`` (m,) from the move's start: two (m, n) arrays."""
+
+    @abstractmethod
+    def variation(self, ta: float, tb: float) -> np.ndarray:
+        """[C1] V_j: a bound (n,) of each joint's total variation over [ta, tb] (times from the start, clipped)."""
+
+    @abstractmethod
+    def sample_variations(self, t, q) -> np.ndarray:
+        """[C1] bounds (m - 1, n) of each joint's variation between consecutive samples at times ``t`` (m,) with
+        joints ``q`` (m, n) there."""
 
 
 @dataclass
@@ -121,18 +139,42 @@ class JointMove(Move):
     duration: float
     profile: PTP | None = None
     sampler: object = None
+    vmax: np.ndarray | None = None  # the joint speeds it keeps under (ruckig's profile): its variation bound
 
     def at(self, t):
         if self.profile is not None:
             return self.profile.at(t)
         return self.sampler(t)
 
+    def variation(self, ta: float, tb: float) -> np.ndarray:
+        """Trapezoids: each joint is monotone, so |q(tb) - q(ta)| exactly; ruckig's profile: vmax·Δt."""
+        ta, tb = max(ta, 0.0), min(tb, self.duration)
+        if tb <= ta:
+            return np.zeros(len(self.q0))
+        if self.profile is not None:
+            q, _ = self.at(np.array([ta, tb]))
+            return np.abs(q[1] - q[0])
+        return self._vmax() * (tb - ta)
+
+    def sample_variations(self, t, q) -> np.ndarray:
+        t = np.asarray(t, dtype=float)
+        if len(t) < 2:
+            return np.zeros((0, len(self.q0)))
+        if self.profile is not None:
+            return np.abs(np.diff(q, axis=0))
+        return self._vmax()[None, :] * np.diff(t)[:, None]
+
+    def _vmax(self) -> np.ndarray:
+        v = np.full(len(self.q0), np.inf) if self.vmax is None else np.asarray(self.vmax, dtype=float)
+        return np.where(np.isfinite(v), v, np.inf)
+
 
 def joint_move(q0, q1, lim: Limits, scale: float = 1.0, profile: str = "trapezoid") -> JointMove:
     """A synchronised PTP move at ``scale`` of the speed limits."""
     if profile == "jerk_limited" and lim.jerk is not None and np.any(np.abs(np.asarray(q1) - q0) > 0):
         T, sampler = ptp_jerk_limited(q0, q1, lim.velocity, lim.acceleration, lim.jerk, scale)
-        return JointMove(np.asarray(q0, float), np.asarray(q1, float), T, None, sampler)
+        return JointMove(np.asarray(q0, float), np.asarray(q1, float), T, None, sampler,
+                         np.asarray(lim.velocity, float) * scale)
     p = ptp(q0, q1, lim.velocity, lim.acceleration, scale)
     return JointMove(p.q0, p.q1, p.duration, p)
 
@@ -159,6 +201,27 @@ class LinearMove(Move):
             self.__dict__["_dqds"] = dqds
         g = np.stack([np.interp(s, self.s, dqds[:, j]) for j in range(self.q.shape[1])], axis=-1)
         return q, g * sd[:, None]
+
+    def variation(self, ta: float, tb: float) -> np.ndarray:
+        """Piecewise linear in the path length between the IK samples: the exact total variation over the samples
+        passed."""
+        ta, tb = max(ta, 0.0), min(tb, self.duration)
+        if tb <= ta:
+            return np.zeros(len(self.q0))
+        s, _ = self.path.at(np.array([ta, tb]))
+        qa, _ = self.at(np.array([ta, tb]))
+        inner = (self.s > s[0]) & (self.s < s[1])
+        pts = np.vstack([qa[:1], self.q[inner], qa[1:]])
+        return np.abs(np.diff(pts, axis=0)).sum(axis=0)
+
+    def sample_variations(self, t, q) -> np.ndarray:
+        t = np.asarray(t, dtype=float)
+        if len(t) < 2:
+            return np.zeros((0, self.q.shape[1]))
+        cum = np.vstack([np.zeros((1, self.q.shape[1])), np.cumsum(np.abs(np.diff(self.q, axis=0)), axis=0)])
+        s, _ = self.path.at(np.clip(t, 0.0, self.duration))
+        cv = np.stack([np.interp(s, self.s, cum[:, j]) for j in range(cum.shape[1])], axis=-1)
+        return np.abs(np.diff(cv, axis=0))
 
     def retimed(self, lim: Limits, tcp_speed: float | None, scale: float) -> LinearMove:
         """The same path (the same IK samples) at another speed ``scale``: a slow-down re-times, never re-solves."""

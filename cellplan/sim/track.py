@@ -12,49 +12,18 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .moves import JointMove, LinearMove
 
 
 def move_variation(move, ta: float, tb: float, vlim=None) -> np.ndarray:
-    """[C1] V_j: a bound of each joint's total variation over [ta, tb] of ``move`` (times from its start), (n,).
-
-    Trapezoid PTP moves are monotone per joint (|q(tb) - q(ta)|, exact); linear moves are
-    piecewise linear in the path length between their IK samples (the exact total variation
-    over the samples passed); other profiles (ruckig's): the joint speed limits ``vlim`` × Δt.
-    """
-    ta, tb = max(ta, 0.0), min(tb, move.duration)
-    if tb <= ta:
-        return np.zeros(len(move.q0))
-    if isinstance(move, JointMove) and move.profile is not None:
-        q, _ = move.at(np.array([ta, tb]))
-        return np.abs(q[1] - q[0])
-    if isinstance(move, LinearMove):
-        s, _ = move.path.at(np.array([ta, tb]))
-        qa, _ = move.at(np.array([ta, tb]))
-        inner = (move.s > s[0]) & (move.s < s[1])
-        pts = np.vstack([qa[:1], move.q[inner], qa[1:]])
-        return np.abs(np.diff(pts, axis=0)).sum(axis=0)
-    v = np.asarray(vlim, dtype=float) if vlim is not None else np.full(len(move.q0), np.inf)
-    return np.where(np.isfinite(v), v, np.inf) * (tb - ta)
+    """[C1] V_j: a bound of each joint's total variation over [ta, tb] of ``move`` (times from its start), (n,):
+    the move's own bound (sim.moves.Move.variation; ``vlim`` is not used: every move type states its bound)."""
+    return move.variation(ta, tb)
 
 
 def sample_variations(move, t, q, vlim=None) -> np.ndarray:
-    """[C1] Bounds of each joint's total variation between consecutive samples of ``move``: (m - 1, n) for
-    sample times ``t`` (m,) from its start with joints ``q`` (m, n) there — the vectorised
-    :func:`move_variation`: exact |Δq| for trapezoid PTP moves, the variation along the IK samples passed for
-    linear moves, the speed limits × Δt otherwise."""
-    t = np.asarray(t, dtype=float)
-    if len(t) < 2:
-        return np.zeros((0, len(move.q0)))
-    if isinstance(move, JointMove) and move.profile is not None:
-        return np.abs(np.diff(q, axis=0))
-    if isinstance(move, LinearMove):
-        cum = np.vstack([np.zeros((1, move.q.shape[1])), np.cumsum(np.abs(np.diff(move.q, axis=0)), axis=0)])
-        s, _ = move.path.at(np.clip(t, 0.0, move.duration))
-        cv = np.stack([np.interp(s, move.s, cum[:, j]) for j in range(cum.shape[1])], axis=-1)
-        return np.abs(np.diff(cv, axis=0))
-    v = np.asarray(vlim, dtype=float) if vlim is not None else np.full(len(move.q0), np.inf)
-    return np.where(np.isfinite(v), v, np.inf)[None, :] * np.diff(t)[:, None]
+    """[C1] Bounds (m - 1, n) of each joint's total variation between consecutive samples of ``move`` at times
+    ``t`` (m,) from its start with joints ``q`` (m, n) there: the move's own (sim.moves.Move.sample_variations)."""
+    return move.sample_variations(t, q)
 
 
 @dataclass

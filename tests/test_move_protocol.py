@@ -1,0 +1,69 @@
+"""The Move protocol (#21): every motion type states its own [C1] variation bound, and the bound holds.
+
+References: the total variation of each joint measured on a fine sampling of the move (a lower estimate of the
+true variation, so a bound below it is wrong), for trapezoid PTP, ruckig's jerk-limited PTP and linear moves."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from cellplan.sim.moves import Limits, Move, joint_move
+
+
+def measured_variation(move, ta, tb, n=4001):
+    q, _ = move.at(np.linspace(ta, tb, n))
+    return np.abs(np.diff(q, axis=0)).sum(axis=0)
+
+
+LIM = Limits(np.full(3, 2.0), np.full(3, 8.0), np.full(3, 80.0), 1.0, 4.0)
+
+
+@pytest.mark.parametrize("profile", ["trapezoid", "jerk_limited"])
+def test_ptp_variation_bounds_the_motion(profile):
+    mv = joint_move(np.array([0.0, 1.0, -0.5]), np.array([1.5, -0.2, 0.5]), LIM, 0.8, profile)
+    rng = np.random.default_rng(5)
+    for _ in range(20):
+        ta, tb = np.sort(rng.uniform(-0.1, mv.duration + 0.1, 2))
+        V = mv.variation(ta, tb)
+        assert np.all(V >= measured_variation(mv, max(ta, 0), min(tb, mv.duration)) - 1e-9)
+    t = np.linspace(0, mv.duration, 57)
+    q, _ = mv.at(t)
+    W = mv.sample_variations(t, q)
+    assert W.shape == (56, 3)
+    for k in range(56):
+        assert np.all(W[k] >= measured_variation(mv, t[k], t[k + 1], 201) - 1e-9)
+
+
+def test_linear_variation_bounds_the_motion():
+    from cellplan.model import parse_cell
+    from cellplan.kinematics.robot import robot_kinematics
+    from cellplan.sim.moves import linear_move, robot_limits
+
+    cell = parse_cell("robots:\n  - name: r\n    model: ur5e\n").cell
+    kin = robot_kinematics(cell.robots[0], cell)
+    ch = kin.tcp_chain
+    q0 = np.radians([10, -100, 80, -70, -90, 20])
+    from cellplan.kinematics import chain as K
+
+    T0 = K.fk(ch, q0)
+    T1 = T0.copy()
+    T1[:3, 3] += [0.15, -0.1, 0.05]
+    mv = linear_move(ch, q0, T0, T1, robot_limits(ch, 0.5))
+    t = np.linspace(0, mv.duration, 40)
+    q, _ = mv.at(t)
+    W = mv.sample_variations(t, q)
+    for k in range(39):
+        assert np.all(W[k] >= measured_variation(mv, t[k], t[k + 1], 301) - 1e-9)
+        assert np.allclose(W[k], mv.variation(t[k], t[k + 1]), atol=1e-12)
+
+
+def test_a_move_type_without_its_bound_cannot_be_made():
+    class Sloppy(Move):
+        duration, q0, q1 = 1.0, np.zeros(1), np.ones(1)
+
+        def at(self, t):
+            return np.zeros((len(t), 1)), np.zeros((len(t), 1))
+
+    with pytest.raises(TypeError):
+        Sloppy()
