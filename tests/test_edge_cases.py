@@ -471,3 +471,24 @@ def test_a_cached_workspace_model_gives_the_numbers_a_fresh_one_does(tmp_path, m
     assert not hit and hit2
     pts = np.random.default_rng(3).uniform(-0.8, 0.8, (3000, 3))
     assert np.array_equal(fresh.boundary_distance(pts), again.boundary_distance(pts))
+
+
+def test_gantt_shows_a_steady_window_and_a_period_table(run, tmp_path):
+    """#24 readable timelines: 20 units of the two-arm cell are drawn as two steady-state units (two cycle times
+    wide, two thirds into the run) unless --window asks otherwise; the cell report has the per-step table."""
+    from cellplan.model import load_cell
+    from cellplan.render.simulate import gantt_figure, period_rows
+    from cellplan.run import RunOptions, run_cell
+
+    res = run_cell(load_cell(CELLS / "dual_arm_conveyor.yaml").cell, RunOptions(collision="off")).sim
+    lo, hi = gantt_figure(res).axes[0].get_xlim()
+    assert hi - lo == pytest.approx(2 * res.cycle_time, rel=1e-6) and 0 < lo and hi < res.makespan
+    lo, hi = gantt_figure(res, window=None).axes[0].get_xlim()
+    assert lo == 0 and hi == pytest.approx(res.makespan)
+    rows = period_rows(res)
+    assert rows and {r[0] for r in rows} == {"left", "right", "table"} and any("table" in r[4] for r in rows)
+    g = tmp_path / "g.png"
+    assert run("simulate", CELLS / "dual_arm_conveyor.yaml", "--collision", "off", "--gantt", g,
+               "--window", "10:20").exit_code == 0 and g.stat().st_size > 0
+    assert run("simulate", CELLS / "dual_arm_conveyor.yaml", "--collision", "off", "--gantt", g,
+               "--window", "20:10").exit_code == 2

@@ -21,12 +21,27 @@ def _period(text: str) -> float:
     return v
 
 
+def _window(text: str):
+    """--window: "steady", "all" (None) or START:END in s."""
+    if text in ("steady", "all"):
+        return "steady" if text == "steady" else None
+    try:
+        a, b = (float(x) for x in text.split(":"))
+    except ValueError:
+        raise UsageError(f"--window {text}: give START:END in s (e.g. 40:60), steady or all") from None
+    if not (0 <= a < b) or b > 1e7:
+        raise UsageError(f"--window {text}: START must be ≥ 0 and below END")
+    return a, b
+
+
 @cli.command()
 @click.argument("cell_file", metavar="CELL", type=click.Path(dir_okay=False))
 @click.option("--units", type=click.IntRange(1, 50), default=None, help="Units to simulate (default: cycle.units, else 20).")
 @click.option("--profile", type=click.Choice(["trapezoid", "jerk_limited"]), default="trapezoid", show_default=True,
               help="PTP profiles: trapezoids, or ruckig's jerk-limited time-optimal profiles (needs joint `jerk`).")
 @click.option("--gantt", "gantt_file", type=click.Path(dir_okay=False), help="Write the Gantt chart (.png, .svg, .pdf).")
+@click.option("--window", "window", default="steady", show_default=True, metavar="START:END|steady|all",
+              help="Time window of the Gantt chart in s: steady = the last two finished units, all = the whole run.")
 @click.option("--trajectory", "traj_file", type=click.Path(dir_okay=False),
               help="Write the sampled joint trajectories (CSV; - for stdout).")
 @click.option("--sample", default="4ms", show_default=True, help="Sample period of --trajectory and of "
@@ -40,7 +55,8 @@ def _period(text: str) -> float:
               help="Write the distance over time of the five closest pairs.")
 @click.option("--json", "as_json", is_flag=True, help="Print JSON.")
 @command
-def simulate(cell_file, units, profile, gantt_file, traj_file, sample, collision, layout_file, clear_file, as_json):
+def simulate(cell_file, units, profile, gantt_file, window, traj_file, sample, collision, layout_file, clear_file,
+             as_json):
     """Simulate the cycle: every robot's moves, waits for parts and equipment, cycle time and takt; collisions,
     zones, safety distances and presence scenarios."""
     from ..io import write_atomic
@@ -54,6 +70,7 @@ def simulate(cell_file, units, profile, gantt_file, traj_file, sample, collision
     from ..check import locate_finding, related_locations, require_located
 
     period = _period(sample)
+    span = _window(window)
     cell, locate = require_located(cell_file)
     if not cell.tasks and not any(r.program for r in cell.robots):
         raise UsageError(f"{cell_file}: the cell has no tasks or robot programs to simulate")
@@ -66,7 +83,7 @@ def simulate(cell_file, units, profile, gantt_file, traj_file, sample, collision
     where = {id(f): locate_finding(f, locate) for f in res.findings}
     where.update({("related", id(f)): related_locations(f, locate) for f in res.findings})
     if gantt_file:
-        write_atomic(gantt_file, save(R.gantt_figure(res, cell.cell.name or ""), gantt_file))
+        write_atomic(gantt_file, save(R.gantt_figure(res, cell.cell.name or "", span), gantt_file))
     if layout_file:
         from ..reach.verdicts import plan_reach
 

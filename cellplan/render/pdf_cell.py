@@ -88,6 +88,13 @@ def cell_report_pdf(path_name: str, sha256: str, version: str, date: str | None,
                  f"simulated" + (f"; takt {sim.takt:.3f} s: {'met' if sim.takt_met else 'MISSED'}" if sim.takt else "")
                  + (f"; bottleneck {escape(sim.bottleneck)}" if sim.bottleneck else "") + ".", keep_with_next=True)
         rep.figure(gantt_figure(sim, name), 170)
+        from .simulate import period_rows
+
+        rows = period_rows(sim)
+        if rows:
+            rep.para("The steps of the chart's last unit (steady state): start, duration and the wait before each "
+                     "step with its reason.", keep_with_next=True)
+            rep.table([["lane", "step", "start s", "duration s", "wait before s"]] + rows)
         if safety.scenarios:
             rep.table([["presence scenario", "cycle time", "lost per stop"]] +
                       [[sc.name, "—" if sc.cycle_time is None else f"{sc.cycle_time:.3f} s", f"{sc.lost:.2f} s"]

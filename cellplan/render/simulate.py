@@ -133,38 +133,84 @@ def trajectory_csv(rows, chains: dict) -> str:
     return buf.getvalue()
 
 
-def gantt_figure(res, title: str = ""):
-    """One lane per robot and piece of equipment, steps coloured by kind, waits hatched with their reason,
-    the critical path outlined, time in s."""
+def steady_window(res, units: int = 2) -> tuple[float, float] | None:
+    """(start, end) s of ``units`` finished units two thirds into the run (the steady state a person reads the
+    chart for: past the start-up, before the line drains and robots fall idle), or None when the run has too
+    few units (the whole run is shown)."""
+    ends = [e for _, _, e in res.unit_times]
+    if len(ends) <= units + 1:
+        return None
+    k = min(max(units, (2 * len(ends)) // 3), len(ends) - 1)
+    return float(ends[k - units]), float(ends[k])
+
+
+def gantt_figure(res, title: str = "", window: tuple[float, float] | None | str = "steady"):
+    """One lane per robot and piece of equipment, steps coloured by kind and labelled where they fit, waits hatched
+    with their reason, the critical path outlined, time in s.
+
+    ``window``: (start, end) s; "steady" (default) the last two finished units (:func:`steady_window`); None the
+    whole run."""
     from .figures import mpl
 
     plt = mpl()
+    if window == "steady":
+        window = steady_window(res)
+    lo, hi = window if window is not None else (0.0, max(res.makespan, 1e-9))
+    span = max(hi - lo, 1e-9)
     lanes = list(res.robots) + sorted({e.lane for e in res.entries if e.lane not in res.robots})
     crit = {e.id for e in res.critical_path}
     fig, ax = plt.subplots(figsize=(12, 1.8 + 0.7 * len(lanes)))
     for e in res.entries:
-        y = lanes.index(e.lane)
-        w = e.end - e.start
-        if w <= 0:
+        a, b = max(e.start, lo), min(e.end, hi)
+        if b - a <= 0:
             continue
-        ax.barh(y, w, left=e.start, height=0.6, color=KIND_COLOURS.get(e.kind, "#cccccc"),
-                hatch="//" if e.kind == "wait" else None, edgecolor="#d62728" if e.id in crit else "white",
-                linewidth=1.4 if e.id in crit else 0.3)
-        if e.kind == "wait" and w > 0.03 * max(res.makespan, 1e-9) and e.waits_for:
-            ax.text(e.start + w / 2, y, e.waits_for, ha="center", va="center", fontsize=6)
+        y = lanes.index(e.lane)
+        w = b - a
+        ax.barh(y, w, left=a, height=0.6, color=KIND_COLOURS.get(e.kind, "#cccccc"),
+                hatch="//" if e.kind == "wait" else None, edgecolor="white", linewidth=0.3)
+        if e.id in crit:  # an outline above the bar: it never hides the bar's colour
+            ax.plot([a, b], [y - 0.36, y - 0.36], color="#d62728", lw=1.6, solid_capstyle="butt")
+        label = e.waits_for if e.kind == "wait" else e.step.split(": ", 1)[-1]
+        if label and w > 0.06 * span:
+            ax.text(a + w / 2, y, label, ha="center", va="center", fontsize=6, clip_on=True)
+    ax.set_xlim(lo, hi)
     ax.set_yticks(range(len(lanes)), lanes)
     ax.invert_yaxis()
     ax.set_xlabel("time (s)")
+    from matplotlib.lines import Line2D
     from matplotlib.patches import Patch
 
     handles = [Patch(facecolor=c, label=k, hatch="//" if k == "wait" else None) for k, c in KIND_COLOURS.items()]
-    handles.append(Patch(facecolor="white", edgecolor="#d62728", label="critical path"))
+    handles.append(Line2D([0], [0], color="#d62728", lw=1.6, label="critical path"))
     fig.legend(handles=handles, fontsize=7, ncol=len(handles), loc="lower center", frameon=False)
     ct = f"cycle time {res.cycle_time:.2f} s" if res.cycle_time else ""
-    ax.set_title((title + ": " if title else "") + ct, fontsize=10)
+    shown = ""
+    if window is not None:
+        inside = [u for u, _, e in res.unit_times if lo + 1e-9 < e <= hi + 1e-9]  # units finished in the window
+        shown = (f" — units {inside[0] + 1}–{inside[-1] + 1} of {len(res.unit_times)} finish here "
+                 f"({lo:.1f}–{hi:.1f} s)" if inside else f" — {lo:.1f}–{hi:.1f} s")
+    ax.set_title((title + ": " if title else "") + ct + shown, fontsize=10)
     ax.grid(True, axis="x", lw=0.3)
     fig.tight_layout(rect=(0, 0.12, 1, 1))
     return fig
+
+
+def period_rows(res, window: tuple[float, float] | None = None) -> list[list[str]]:
+    """A row per step of one steady-state unit (the last one of the Gantt chart's window): lane, step, start s,
+    duration s, and the wait before it with its reason — the table beside the Gantt chart."""
+    if not res.unit_times:
+        return []
+    w = steady_window(res)
+    u = next((u for u, _, e in res.unit_times if w is not None and abs(e - w[1]) < 1e-9), res.unit_times[-1][0])
+    rows = []
+    for e in sorted((e for e in res.entries if e.unit == u), key=lambda e: (e.lane, e.start, e.id)):
+        if e.kind == "wait":
+            continue
+        wait = next((w for w in res.entries if w.kind == "wait" and w.lane == e.lane and abs(w.end - e.start) < 1e-9
+                     and w.end - w.start > 1e-9), None)
+        rows.append([e.lane, e.step, f"{e.start:.3f}", f"{e.end - e.start:.3f}",
+                     f"{wait.end - wait.start:.3f} ({wait.waits_for})" if wait is not None else ""])
+    return rows
 
 
 def layout_figure(cell, res, safety, reach=None):
