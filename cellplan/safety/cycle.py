@@ -437,8 +437,6 @@ def _interval_key(tr, a, b, holds, tool):
 
 def _advance_dedup(n, place, distance, bound, breaks, eps, active, key_fn, ev, tick=None, tight=None):
     """[C2] over consecutive intervals, each distinct one once: repeated intervals reuse its outcome, shifted."""
-    from dataclasses import replace
-
     total = [PairOutcome() for _ in range(n)]
     cache: dict = {}
     for k, (a, b) in enumerate(zip(breaks[:-1], breaks[1:])):
@@ -448,8 +446,7 @@ def _advance_dedup(n, place, distance, bound, breaks, eps, active, key_fn, ev, t
         if key is not None and key in cache:
             a_ref, outs = cache[key]
             shift = a - a_ref
-            outs = [replace(o, contact_time=None if o.contact_time is None else o.contact_time + shift,
-                            min_time=None if o.min_time is None else o.min_time + shift) for o in outs]
+            outs = [_shifted(o, shift) for o in outs]
         else:
             outs = advance(n, place, distance, bound, [a, b], eps, evaluations=ev, active=active, tight=tight)
             if key is not None:
@@ -463,6 +460,18 @@ def _advance_dedup(n, place, distance, bound, breaks, eps, active, key_fn, ev, t
             if o.contact_time is None and o.min_time is not None:
                 t.lower_bound = min(t.lower_bound, o.lower_bound)
     return total
+
+
+def _shifted(o: PairOutcome, shift: float) -> PairOutcome:
+    """A copy of a repeated interval's outcome with its times moved by ``shift`` s (a plain copy: this runs for
+    every pair of every repeated interval)."""
+    c = PairOutcome.__new__(PairOutcome)
+    c.__dict__.update(o.__dict__)
+    if o.contact_time is not None:
+        c.contact_time = o.contact_time + shift
+    if o.min_time is not None:
+        c.min_time = o.min_time + shift
+    return c
 
 
 def _moving_V(rb, V):

@@ -48,7 +48,10 @@ class PTP:
 
     def at(self, t) -> tuple[np.ndarray, np.ndarray]:
         """(q, q̇) at times ``t`` (m,) in s: two (m, n) arrays ([P1] closed forms)."""
-        t = np.clip(np.atleast_1d(np.asarray(t, dtype=float)), 0.0, self.duration)[:, None]
+        t = np.atleast_1d(np.asarray(t, dtype=float))
+        if t.shape == (1,):  # one time (the collision check's case): the same closed forms without broadcasting
+            return self._at1(min(max(float(t[0]), 0.0), self.duration))
+        t = np.clip(t, 0.0, self.duration)[:, None]
         T = self.duration
         sgn = np.sign(self.q1 - self.q0)
         a = self.accel * sgn
@@ -58,6 +61,18 @@ class PTP:
         qd = np.where(t <= tc, a * t, np.where(t <= T - tc, a * tc, -a * (t - T)))
         moving = self.q1 != self.q0
         return np.where(moving, q, self.q0), np.where(moving, qd, 0.0)
+
+    def _at1(self, t: float):
+        c = self.__dict__.get("_c")
+        if c is None:  # per joint: signed acceleration, and which joints move
+            c = (self.accel * np.sign(self.q1 - self.q0), self.q1 != self.q0)
+            self.__dict__["_c"] = c
+        a, moving = c
+        T, tc, q0, q1 = self.duration, self.tc, self.q0, self.q1
+        first, mid = t <= tc, t <= T - tc
+        q = np.where(first, q0 + a * (t * t / 2), np.where(mid, q0 + a * tc * (t - tc / 2), q1 - a * ((t - T) ** 2 / 2)))
+        qd = np.where(first, a * t, np.where(mid, a * tc, -a * (t - T)))
+        return np.where(moving, q, q0)[None], np.where(moving, qd, 0.0)[None]
 
     @property
     def peak_velocity(self) -> np.ndarray:
@@ -237,15 +252,23 @@ class PathProfile:
 
     @property
     def duration(self) -> float:
-        return float(trapezoid_time(self.length, self.v, self.a)) if self.length > 0 else 0.0
+        return self._times()[0]
+
+    def _times(self) -> tuple[float, float]:
+        """(duration, acceleration time), computed once."""
+        c = self.__dict__.get("_times_c")
+        if c is None:
+            T = float(trapezoid_time(self.length, self.v, self.a)) if self.length > 0 else 0.0
+            c = (T, float(blend_time(self.length, T, self.a)) if T > 0 else 0.0)
+            object.__setattr__(self, "_times_c", c)
+        return c
 
     def at(self, t):
         """(s, ṡ) at times ``t`` (m,)."""
-        T = self.duration
+        T, tc = self._times()
         t = np.clip(np.atleast_1d(np.asarray(t, dtype=float)), 0.0, T)
         if T == 0:
             return np.zeros_like(t), np.zeros_like(t)
-        tc = float(blend_time(self.length, T, self.a))
         a = self.a
         s = np.where(t <= tc, a * t * t / 2, np.where(t <= T - tc, a * tc * (t - tc / 2), self.length - a * (t - T) ** 2 / 2))
         sd = np.where(t <= tc, a * t, np.where(t <= T - tc, a * tc, -a * (t - T)))
