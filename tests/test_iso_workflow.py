@@ -175,6 +175,11 @@ def test_iso9946_report_and_figures_for_a_new_user(run, tmp_path):
     flat = " ".join(first.split())
     assert "to the TCP (vac)" in flat and "mechanical interface (flange)" in flat
     assert "Mechanical structure" in first and len(pages[0].images) >= 1  # the structure drawing on page 1
+    import hashlib  # traceability: the cell file and the robot's template by their SHA-256 (hashed here)
+
+    text = " ".join(p.extract_text() for p in pages).replace("\n", "").replace(" ", "")
+    for f in (CELLS / "dual_arm_conveyor.yaml", CELLS.parent / "templates" / "robots" / "ur10e.yaml"):
+        assert hashlib.sha256(f.read_bytes()).hexdigest() in text, f.name
     # a gantry's links are drawn along its axes: no diagonal between its first two axes
     from cellplan.check import require_checked
     from cellplan.iso.iso9946 import schematic

@@ -43,6 +43,10 @@ def poses(plan_file):
 def test_simulate_then_evaluate_round_trip(run, plan, tmp_path):
     out = tmp_path / "virtual.csv"
     r = run("iso9283", "simulate", CELL, "--robot", "left", "--plan", plan, "--seed", "3", "-o", out)
+    import hashlib  # the file names the cell and the template it was simulated from, by SHA-256
+
+    head = out.read_text().split("test,pose", 1)[0]
+    assert f"SHA-256 {hashlib.sha256(CELL.read_bytes()).hexdigest()}" in head and "ur10e.yaml SHA-256" in head
     assert r.exit_code == 0, r.output
     again = tmp_path / "again.csv"
     assert run("iso9283", "simulate", CELL, "--robot", "left", "--plan", plan, "--seed", "3", "-o", again).exit_code == 0
@@ -61,7 +65,7 @@ def test_simulate_then_evaluate_round_trip(run, plan, tmp_path):
     from pypdf import PdfReader
 
     text = "".join(p.extract_text() for p in PdfReader(str(pdf)).pages)
-    assert "VIRTUAL TEST" in text and "Model assumption" in text
+    assert "VIRTUAL TEST" in text and "Model assumption" in text and "Simulated from" in text
     # measured data stays measured
     r = run("iso9283", "evaluate", CELLS / "iso9283/measurements.csv", "--commands", CELLS / "iso9283/plan.json",
             "--json")

@@ -197,16 +197,9 @@ def _write_report(path, report_to, date, got):
     from ..io import file_sha256, write_atomic
     from ..render.pdf_cell import cell_report_pdf
 
-    inputs = None
-    if got.cell is not None:
-        from ..model.inputs import cell_inputs
+    from .common import input_hashes
 
-        inputs = []
-        for what, f in cell_inputs(got.cell, path):
-            try:
-                inputs.append((what, os.path.basename(f), file_sha256(f)))
-            except OSError:
-                inputs.append((what, os.path.basename(f), "not readable"))
+    inputs = input_hashes(got.cell, path) if got.cell is not None else None
     write_atomic(report_to, cell_report_pdf(os.path.basename(path), file_sha256(path), __version__, date, got,
                                             inputs=inputs))
 

@@ -251,3 +251,21 @@ def read_yaml_mapping(path: str, what: str):
     if not isinstance(doc.data, dict):
         raise InputError(f"{path}:1:1: {what} must be a mapping of keys to values")
     return doc
+
+
+def input_hashes(cell, cell_file: str) -> list[tuple[str, str, str]]:
+    """(what, file name, SHA-256) of every file the results on ``cell`` rest on (model.inputs.cell_inputs), for
+    the reports a person signs."""
+    import os
+
+    from ..io import file_sha256
+    from ..model.inputs import cell_inputs
+
+    out = []
+    for what, f in cell_inputs(cell, cell_file):
+        try:
+            out.append((what, os.path.basename(f), file_sha256(f)))
+        except OSError:
+            out.append((what, os.path.basename(f), "not readable"))
+    return out
+

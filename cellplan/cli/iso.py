@@ -279,7 +279,10 @@ def report_iso9946(cell_file, robot, output, template, date, resolution):
     r = pick_robot(cell, robot)
     ws, _ = workspace_model(robot_kinematics(r, cell).tcp_chain, W.Settings(resolution=resolution))
     ch = characteristics(cell, r, ws)
-    write_atomic(output, iso9946_pdf(ch, date, _template(template)))
+    from .. import __version__
+    from .common import input_hashes
+
+    write_atomic(output, iso9946_pdf(ch, date, _template(template), input_hashes(cell, cell_file), __version__))
     if output != "-":
         click.echo(f"{output}: ISO 9946 characteristics of {r.name} ({len(ch.info['items'])} items)")
     return EXIT_OK

@@ -99,6 +99,10 @@ def iso9283_simulate(cell_file, robot, plan_file, centre, rpy, controller, veloc
             vt.saturated += one.saturated
             vt.notes += [n for n in one.notes if n not in vt.notes]
     tick(1.0, f"{vt.steps} control steps")
+    from .common import input_hashes
+
+    # the report of this file names the cell and the templates it was simulated from (`# input:` lines)
+    vt.notes += [f"input: {what}: {name} SHA-256 {sha}" for what, name, sha in input_hashes(cell, cell_file)]
     write_atomic(output, measurements_csv(vt))
     return EXIT_OK
 

@@ -176,8 +176,10 @@ def fmt_vector(v):
 # ISO 9946
 
 
-def iso9946_pdf(ch, date: str | None, template: dict | None) -> bytes:
-    """The ISO 9946 report of a :class:`cellplan.iso.iso9946.Characteristics`."""
+def iso9946_pdf(ch, date: str | None, template: dict | None, inputs: list | None = None,
+                version: str | None = None) -> bytes:
+    """The ISO 9946 report of a :class:`cellplan.iso.iso9946.Characteristics`; ``inputs``: (what, file name,
+    SHA-256) of the files it was computed from, stated in the title block with the tool's ``version``."""
     from . import figures as F
 
     info = dict(ch.info, date=date)
@@ -205,4 +207,8 @@ def iso9946_pdf(ch, date: str | None, template: dict | None) -> bytes:
     rep.figure(figures["workspace"], 170)
     rep.heading("Axes", 2)
     rep.table(info["axes"])
+    if inputs:
+        rep.heading("Inputs", 2)
+        rep.para(f"Computed by cellplan {escape(version or '')} from these files (SHA-256):", keep_with_next=True)
+        rep.table([["what", "file", "SHA-256"]] + [[what, name, sha] for what, name, sha in inputs])
     return rep.build()

@@ -32,7 +32,8 @@ def iso9283_pdf(results: list, info: dict, commands: dict | None, plan: dict | N
     fields += [("Measuring frame", info["frame"])] if info.get("frame") else []
     if info.get("virtual"):
         fields = [("Test", "VIRTUAL TEST: simulated, not measured (cellplan iso9283 simulate)")] + fields
-        fields += [("Model assumption", a) for a in info["virtual"]]
+        fields += [("Model assumption", a) for a in info["virtual"] if not a.startswith("input: ")]
+        fields += [("Simulated from", a.removeprefix("input: ")) for a in info["virtual"] if a.startswith("input: ")]
     fields += [
               ("Standard", f"{EDITION} (clauses cited per characteristic)"),
               ("Evaluated by", f"cellplan {info.get('version', '')}"),
