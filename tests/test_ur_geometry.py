@@ -54,18 +54,14 @@ def mesh_frames(model: str, q) -> list:
 
 
 def inside_capsules(points, pieces, H) -> np.ndarray:
-    """(N,) points (world, m) within any of the capsule or cylinder ``pieces`` of a body whose frame is at ``H``."""
+    """(N,) points (world, m) within any of the capsule ``pieces`` of a body whose frame is at ``H`` (4, 4)."""
     import fcl
 
     ok = np.zeros(len(points), bool)
     for p in pieces:
-        assert isinstance(p.geom, (fcl.Capsule, fcl.Cylinder))
+        assert isinstance(p.geom, fcl.Capsule)
         r, L = p.geom.radius, p.geom.lz
         M = H @ p.local
-        if isinstance(p.geom, fcl.Cylinder):  # |axial| ≤ L/2 and radial ≤ r, in the cylinder's frame
-            loc = (points - M[:3, 3]) @ M[:3, :3]
-            ok |= (np.abs(loc[:, 2]) <= L / 2 + 1e-9) & (np.hypot(loc[:, 0], loc[:, 1]) <= r + 1e-9)
-            continue
         a, b = M[:3, 3] - M[:3, 2] * L / 2, M[:3, 3] + M[:3, 2] * L / 2
         ab = b - a
         t = np.clip(((points - a) @ ab) / max(ab @ ab, 1e-300), 0, 1) if L > 0 else np.zeros(len(points))

@@ -148,7 +148,7 @@ def refit(v: np.ndarray, centre, rpy_deg, length: float) -> float:
 PER_CAPSULE = 0.05  # a capsule more must save this fraction of the volume (each one costs the check time)
 
 
-def capsules_of(mesh, cylinders: bool = True):
+def capsules_of(mesh):
     """Capsules (centre mm, rpy deg, radius mm, length mm, hull vertices) whose union holds the mesh's solid: the
     slab decomposition of [C3] (1 to 6 parallel slabs across the longest axis; each slab's hull holds the solid
     within it) whose capsules have the least volume, one capsule per slab hull."""
@@ -164,61 +164,31 @@ def capsules_of(mesh, cylinders: bool = True):
         hulls = [mesh.convex_hull] if n == 1 else convex._slabs(mesh, u, n)
         if not hulls:
             continue
-        caps = _capsules([np.asarray(h.vertices, float) for h in hulls], cylinders)
-        vol = sum(_volume(k, R, L) for k, _, _, R, L, _ in caps) * (1 + PER_CAPSULE * (n - 1))
+        caps = _capsules([np.asarray(h.vertices, float) for h in hulls])
+        vol = sum(np.pi * R * R * L + 4 / 3 * np.pi * R ** 3 for _, _, R, L, _ in caps) * (1 + PER_CAPSULE * (n - 1))
         if best is None or vol < best[0]:
             best = (vol, caps)
     return best[1]
 
 
-def _volume(kind: str, R: float, L: float) -> float:
-    return np.pi * R * R * L + (4 / 3 * np.pi * R ** 3 if kind == "capsule" else 0.0)
-
-
-def fit_cylinder(v: np.ndarray, u: np.ndarray):
-    """The cylinder with axis direction ``u`` through the points' radial centre holding ``v``: (a, b, radius)."""
-    a, b, _ = fit_capsule(v, u)  # the same radial centre
-    c = (a + b) / 2
-    t = (v - c) @ u
-    R = float(np.linalg.norm((v - c) - np.outer(t, u), axis=1).max())
-    return c + t.min() * u, c + t.max() * u, R
-
-
-def refit_cylinder(v: np.ndarray, centre, rpy_deg) -> tuple[float, float]:
-    """(radius, length) a cylinder (centre, rpy in degrees) needs to hold ``v``."""
-    from cellplan import transforms as tf
-
-    p = (v - centre) @ tf.rpy_to_matrix(np.radians(rpy_deg))
-    return float(np.hypot(p[:, 0], p[:, 1]).max()), float(2 * np.abs(p[:, 2]).max())
-
-
-def _capsules(pieces, cylinders: bool = True):
-    """Per convex piece the capsule or cylinder (whichever is smaller, about one of four axes) that holds its
-    hull's vertices: (kind, centre mm, rpy deg, radius mm, length mm, vertices). A cylinder fits a flat base or a
-    joint housing without a capsule's hemispherical ends bulging a radius beyond them."""
+def _capsules(pieces):
     out = []
     for hv in pieces:
         best = None
         for u in _axes(hv):
-            for kind, fit in (("capsule", fit_capsule), ("cylinder", fit_cylinder))[:2 if cylinders else 1]:
-                a, b, R = fit(hv, u)
-                vol = _volume(kind, R, float(np.linalg.norm(b - a)))
-                if best is None or vol < best[0]:
-                    best = (vol, kind, a, b, R, u)
-        _, kind, a, b, R, u = best
+            a, b, R = fit_capsule(hv, u)
+            vol = np.pi * R * R * np.linalg.norm(b - a) + 4 / 3 * np.pi * R ** 3
+            if best is None or vol < best[0]:
+                best = (vol, a, b, R, u)
+        _, a, b, R, u = best
         L = float(np.linalg.norm(b - a))
         uu = u if L > 0 else np.array([0, 0, 1.0])
         rpy = np.round(np.degrees([-np.arcsin(np.clip(uu[1], -1, 1)), np.arctan2(uu[0], uu[2]), 0.0]), 3)
         centre = np.round((a + b) / 2 * 1e3, 2) / 1e3
-        if kind == "capsule":
-            L = np.ceil(L * 1e4) / 1e4  # 0.1 mm up
-            R = refit(hv, centre, rpy, L) + MARGIN
-        else:
-            R, L = refit_cylinder(hv, centre, rpy)
-            R, L = R + MARGIN, L + 2 * MARGIN
-            L = np.ceil(L * 1e4) / 1e4
+        L = np.ceil(L * 1e4) / 1e4  # 0.1 mm up
+        R = refit(hv, centre, rpy, L) + MARGIN
         R = np.ceil(R * 1e4) / 1e4
-        out.append((kind, centre * 1e3, rpy, R * 1e3, L * 1e3, hv))
+        out.append((centre * 1e3, rpy, R * 1e3, L * 1e3, hv))
     return out
 
 
@@ -233,23 +203,21 @@ def yaml_lines(model: str, keep: dict) -> tuple[list[str], list[str]]:
     lines = [BEGIN, "  # Link masses and centres of mass: UR's physical_parameters.yaml (its cogs are in the URDF link",
              "  # frames; here in cellplan's P_k). UR publishes no inertia tensors: each link is taken as a solid",
              "  # 50 mm sphere about its centre of mass (docs/iso9283.md). The base mass does not enter the dynamics.",
-             "  # Collision capsules (a cylinder for the base) enclosing Universal Robots' collision meshes (Universal_Robots_ROS2_Description,",
+             "  # Collision capsules enclosing Universal Robots' collision meshes (Universal_Robots_ROS2_Description,",
              "  # BSD-3-Clause; the licence as shipped with it: templates/robots/LICENSE-UR), in cellplan's",
              "  # link frames; derived and checked by tools/derive_ur_geometry.py and tests/test_ur_geometry.py.",
              "  links:"]
     report = []
     for k, mesh in enumerate(link_meshes(model)):
-        caps = capsules_of(mesh, cylinders=k == 0)  # a cylinder for the flat base; capsules on the moving links
-        shapes = ", ".join(f"{{kind: {kind}, radius: {R:.1f}, length: {L:.1f}, pose: {{xyz: "
+        caps = capsules_of(mesh)
+        shapes = ", ".join(f"{{kind: capsule, radius: {R:.1f}, length: {L:.1f}, pose: {{xyz: "
                            f"[{_n(c[0], 2)}, {_n(c[1], 2)}, {_n(c[2], 2)}], rpy: [{_n(r[0], 3)}, {_n(r[1], 3)}, "
-                           f"{_n(r[2], 3)}]}}}}" for kind, c, r, R, L, _ in caps)
+                           f"{_n(r[2], 3)}]}}}}" for c, r, R, L, _ in caps)
         extra = keep.get(k, "")
         lines.append(f"    - {{link: {k}{extra}, shapes: [{shapes}]}}")
-        vol = sum(_volume(kind, R * 1e-3, L * 1e-3) for kind, _, _, R, L, _ in caps)
-        kinds = ", ".join(f"{sum(1 for c in caps if c[0] == k)} {k}(s)" for k in ("capsule", "cylinder")
-                          if any(c[0] == k for c in caps))
-        report.append(f"{model} link {k} ({FILES[k]}): {kinds}, mesh volume "
-                      f"{mesh.volume * 1e6:.0f} cm³, shapes {vol * 1e6:.0f} cm³ (at most; they overlap)")
+        vol = sum(np.pi * (R * 1e-3) ** 2 * L * 1e-3 + 4 / 3 * np.pi * (R * 1e-3) ** 3 for _, _, R, L, _ in caps)
+        report.append(f"{model} link {k} ({FILES[k]}): {len(caps)} capsule(s), mesh volume "
+                      f"{mesh.volume * 1e6:.0f} cm³, capsules {vol * 1e6:.0f} cm³ (at most; they overlap)")
     lines.append(END)
     return lines, report
 

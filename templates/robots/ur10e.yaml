@@ -27,11 +27,11 @@ robot:
   # Link masses and centres of mass: UR's physical_parameters.yaml (its cogs are in the URDF link
   # frames; here in cellplan's P_k). UR publishes no inertia tensors: each link is taken as a solid
   # 50 mm sphere about its centre of mass (docs/iso9283.md). The base mass does not enter the dynamics.
-  # Collision capsules (a cylinder for the base) enclosing Universal Robots' collision meshes (Universal_Robots_ROS2_Description,
+  # Collision capsules enclosing Universal Robots' collision meshes (Universal_Robots_ROS2_Description,
   # BSD-3-Clause; the licence as shipped with it: templates/robots/LICENSE-UR), in cellplan's
   # link frames; derived and checked by tools/derive_ur_geometry.py and tests/test_ur_geometry.py.
   links:
-    - {link: 0, shapes: [{kind: cylinder, radius: 95.7, length: 100.4, pose: {xyz: [-0.05, 0, 49.65], rpy: [0, 0, 0]}}]}
+    - {link: 0, shapes: [{kind: capsule, radius: 95.7, length: 40.9, pose: {xyz: [-0.05, 0, 20.41], rpy: [0, 0, 0]}}]}
     - {link: 1, mass: 7.369 kg, com: [21, -27, 180.7], shapes: [{kind: capsule, radius: 114.3, length: 5.2, pose: {xyz: [-0.01, -9.11, 178.11], rpy: [0, 0, 0]}}]}
     - {link: 2, mass: 13.051 kg, com: [-232.7, 0, 158], shapes: [{kind: capsule, radius: 115.5, length: 574.7, pose: {xyz: [-286.15, 0.11, 170.58], rpy: [-0.02, -92.274, 0]}}]}
     - {link: 3, mass: 3.989 kg, com: [-331.55, 0, 68], shapes: [{kind: capsule, radius: 80.5, length: 566.5, pose: {xyz: [-282.09, 0, 43.61], rpy: [0, 90, 0]}}]}

@@ -27,11 +27,11 @@ robot:
   # Link masses and centres of mass: UR's physical_parameters.yaml (its cogs are in the URDF link
   # frames; here in cellplan's P_k). UR publishes no inertia tensors: each link is taken as a solid
   # 50 mm sphere about its centre of mass (docs/iso9283.md). The base mass does not enter the dynamics.
-  # Collision capsules (a cylinder for the base) enclosing Universal Robots' collision meshes (Universal_Robots_ROS2_Description,
+  # Collision capsules enclosing Universal Robots' collision meshes (Universal_Robots_ROS2_Description,
   # BSD-3-Clause; the licence as shipped with it: templates/robots/LICENSE-UR), in cellplan's
   # link frames; derived and checked by tools/derive_ur_geometry.py and tests/test_ur_geometry.py.
   links:
-    - {link: 0, shapes: [{kind: cylinder, radius: 76.1, length: 100.2, pose: {xyz: [-0.01, 0.01, 49.55], rpy: [0, 0, 0]}}]}
+    - {link: 0, shapes: [{kind: capsule, radius: 76.1, length: 50.7, pose: {xyz: [-0.01, 0.01, 25.32], rpy: [0, 0, 0]}}]}
     - {link: 1, mass: 3.761 kg, com: [0, -1.93, 136.89], shapes: [{kind: capsule, radius: 89.4, length: 3.1, pose: {xyz: [0, -7.15, 160.49], rpy: [0, 0, 0]}}]}
     - {link: 2, mass: 8.058 kg, com: [-212.5, 0, 113.36], shapes: [{kind: capsule, radius: 95.1, length: 410.5, pose: {xyz: [-219.34, 0, 135.03], rpy: [0, 90, 0]}}]}
     - {link: 3, mass: 2.846 kg, com: [-242.2, 0, 26.5], shapes: [{kind: capsule, radius: 73.0, length: 386.8, pose: {xyz: [-198.82, -0.54, 12.83], rpy: [0.117, -94.167, 0]}}]}
