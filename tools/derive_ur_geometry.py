@@ -63,9 +63,6 @@ def collision_origins(model: str) -> list[np.ndarray]:
             T((0, 0, vis["wrist_2"]["visual_offset"])), T((0, 0, vis["wrist_3"]["visual_offset"]), (h, 0, 0))]
 
 
-BASE_TO_URDF = None  # cellplan's base frame -> UR's base_link: Rz(π) (the controller's base is `base`, not base_link)
-
-
 def link_meshes(model: str):
     """Per link k = 0..6: the collision mesh (trimesh) with its vertices in cellplan's link frame P_k (m)."""
     import trimesh
@@ -226,19 +223,6 @@ def _n(x: float, digits: int) -> str:
     """A number as written in the template: no "-0", no trailing zeros."""
     v = round(float(x), digits) + 0.0
     return f"{v:.{digits}f}".rstrip("0").rstrip(".") if v != 0 else "0"
-
-
-def masses(text: str) -> dict:
-    """link -> ", mass: ..., com: [...]" of a template's existing `links:` entries."""
-    out = {}
-    for line in text.splitlines():
-        s = line.strip()
-        if s.startswith("- {link:") and "mass:" in s:
-            k = int(s.split("link:")[1].split(",")[0])
-            body = s[s.index(",") + 1:].rstrip("}").strip()
-            body = body.split(", shapes:")[0]
-            out[k] = ", " + body
-    return out
 
 
 def link_masses(model: str) -> dict:

@@ -7,7 +7,7 @@ again. What each stage reads and gives is a typed field of :class:`CellRun`.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 from ..model import schema as S
 from ..safety.report import SafetyReport, ScenarioTime, assess, scenario_pauses, scenario_time, slow_downs
@@ -47,7 +47,6 @@ class CellRun:
     safety: SafetyReport
     slow_rounds: int = 0  # how many re-timings the zones asked for
     simulations: int = 1  # simulations run (the cycle, its re-timings, one per scenario)
-    notes: list[str] = field(default_factory=list)
 
     @property
     def findings(self) -> list[Finding]:

@@ -76,7 +76,7 @@ def zone_report(cell: S.Cell, res, tracks: dict, memo: dict | None = None) -> li
                 ident = ((key, getattr(seg.move, "slowed_for_zone", 1.0)) if key is not None else id(seg.move))
                 mk = (z.name, name, ident, round(seg.end - seg.start, 9))
                 if mk not in memo:
-                    memo[mk] = _move_in_zone(z, ko, rbs[name], seg.move, seg.end - seg.start, tr.vlim)
+                    memo[mk] = _move_in_zone(z, ko, rbs[name], seg.move, seg.end - seg.start)
                 rel, inside, v, who = memo[mk]
                 if len(rel) == 0:
                     continue
@@ -143,7 +143,7 @@ def _watch(z, ko, rb, q, qd):
     return ds, inside, v, who
 
 
-def _move_in_zone(z, ko: KeepOut, rb, move, duration: float, vlim=None):
+def _move_in_zone(z, ko: KeepOut, rb, move, duration: float):
     """(sample times from the move's start, inside?, speed m/s, which body) of one move against zone ``z``:
     every :data:`PERIOD` and at its end, and wherever the samples do not prove the gap between them free.
 
@@ -153,7 +153,6 @@ def _move_in_zone(z, ko: KeepOut, rb, move, duration: float, vlim=None):
     until the bound decides it, a midpoint is inside (an entry found) or it is shorter than
     :data:`REFINE_MIN` (counted as an entry: undecided is never free). docs/collision.md states the proof."""
     from ..kinematics.links import joint_variation_to_moving as moving
-    from ..sim.track import move_variation, sample_variations
 
     rel = np.arange(0.0, duration + 1e-12, PERIOD)
     if len(rel) == 0:
@@ -163,23 +162,23 @@ def _move_in_zone(z, ko: KeepOut, rb, move, duration: float, vlim=None):
     q, qd = move.at(rel)
     ds, inside, v, who = _watch(z, ko, rb, q, qd)
     chain = rb.kin.chain
-    V = sample_variations(move, rel, q, vlim)
+    V = move.sample_variations(rel, q)
     Vm = V @ np.abs(chain.coupling).T if chain.coupling is not None else V
     extra: dict = {}  # time -> forced (an undecided gap counted as an entry)
-    for (name, _, _, c), d in zip(_groups(z, rb), ds):
+    for g, ((name, _, _, c), d) in enumerate(zip(_groups(z, rb), ds)):
         L = Vm @ c
         open_ = (d[:-1] > 0) & (d[1:] > 0) & (d[:-1] + d[1:] <= L)
         stack = [(rel[i], rel[i + 1], d[i], d[i + 1]) for i in np.flatnonzero(open_)]
         while stack:
             a, b, da, db = stack.pop()
-            if da + db > float(c @ moving(chain, move_variation(move, a, b, vlim))):
+            if da + db > float(c @ moving(chain, move.variation(a, b))):
                 continue  # proven: no entry in (a, b)
             t = 0.5 * (a + b)
             if b - a < REFINE_MIN:
                 extra[t] = name
                 continue
             qm, qdm = move.at(np.array([t]))
-            dm = _watch(z, ko, rb, qm, qdm)[0][[g[0] for g in _groups(z, rb)].index(name)][0]
+            dm = _watch(z, ko, rb, qm, qdm)[0][g][0]
             if dm <= 0.0:
                 extra.setdefault(t, None)  # an entry between the samples: found
                 continue

@@ -30,10 +30,6 @@ class SpeedPlan:
 
     factors: dict[str, dict[tuple, float]] = field(default_factory=dict)
 
-    def factor(self, robot: str, key) -> float:
-        """The factor of the move ``key`` of ``robot`` (1 when not slowed)."""
-        return self.factors.get(robot, {}).get(key, 1.0)
-
     def slowed(self, changes: dict[str, dict[tuple, float]]) -> SpeedPlan:
         """A new plan with the factors of ``changes`` multiplied in."""
         out = {r: dict(m) for r, m in self.factors.items()}
@@ -41,9 +37,6 @@ class SpeedPlan:
             for key, f in moves.items():
                 out.setdefault(robot, {})[key] = out.get(robot, {}).get(key, 1.0) * f
         return SpeedPlan(out)
-
-    def __bool__(self) -> bool:
-        return any(self.factors.values())
 
 
 class MotionPlan:

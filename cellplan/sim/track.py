@@ -14,18 +14,6 @@ import numpy as np
 
 
 
-def move_variation(move, ta: float, tb: float, vlim=None) -> np.ndarray:
-    """[C1] V_j: a bound of each joint's total variation over [ta, tb] of ``move`` (times from its start), (n,):
-    the move's own bound (sim.moves.Move.variation; ``vlim`` is not used: every move type states its bound)."""
-    return move.variation(ta, tb)
-
-
-def sample_variations(move, t, q, vlim=None) -> np.ndarray:
-    """[C1] Bounds (m - 1, n) of each joint's total variation between consecutive samples of ``move`` at times
-    ``t`` (m,) from its start with joints ``q`` (m, n) there: the move's own (sim.moves.Move.sample_variations)."""
-    return move.sample_variations(t, q)
-
-
 @dataclass
 class Segment:
     start: float
@@ -88,7 +76,7 @@ class Track:
                 break
             if s.end < a:
                 continue
-            V = V + move_variation(s.move, a - s.start, b - s.start, self.vlim)
+            V = V + s.move.variation(a - s.start, b - s.start)  # [C1]: each move's own bound
         for t, gap in self.jumps:
             if a <= t <= b:
                 V = V + gap
