@@ -1,5 +1,5 @@
-"""#23: the certified collision check of the two-arm example with the UR templates' enclosing capsules (derived from
-UR's collision meshes) against the old skeleton capsules (60 mm on the DH skeleton, an approximation), in one
+"""#23: the certified collision check of the two-arm example with the UR templates' enclosing geometry (UR's own
+collision meshes, covered by convex pieces) against the old skeleton capsules (60 mm on the DH skeleton, an approximation), in one
 process on the same simulated cycle: the ratio of their CPU times, and each one's pair and distance counts.
 
     python bench/ur_geometry.py
@@ -48,7 +48,7 @@ def main():
         d = Path(d)
         skel = text.replace("model: ur10e", f"model: {skeleton_template('ur10e', d)}").replace(
             "model: ur5e", f"model: {skeleton_template('ur5e', d)}")
-        cells = {"enclosing capsules (UR meshes)": parse_cell(text, str(src)).cell,
+        cells = {"UR collision meshes": parse_cell(text, str(src)).cell,
                  "skeleton capsules (60 mm)": parse_cell(skel, str(src)).cell}
         res = simulate(cells["skeleton capsules (60 mm)"], 20)
         times = {}

@@ -104,14 +104,15 @@ def test_init_writes_a_valid_cell_to_start_from(run, tmp_path):
     assert "did you mean `ur5e`" in run("init", "--robot", "ur5").output or "ur5" in listed
 
 
-@pytest.mark.parametrize("template", ["cartesian", "cylindrical", "polar", "scara", "ur10e"])
+@pytest.mark.parametrize("template", ["cartesian", "cylindrical", "polar", "scara", "ur10e", "ur5", "ur10"])
 def test_every_starter_cell_passes_check(run, tmp_path, template):
     """`cellplan init --robot T` for structures the arm layout does not suit (a gantry, cylindrical, polar):
-    the fixture and the drop where the template reaches, the fence around it — `cellplan check` passes."""
+    the fixture and the drop where the template reaches, the fence around it — `cellplan check` passes, with
+    nothing the certification leaves out (the starter's gripper has shapes; the CB3 arms' base and upper arm,
+    13.5 and 19 mm apart on the way to the pick, are not a contact)."""
     out = tmp_path / f"{template}.yaml"
     assert run("init", "--robot", template, "-o", out).exit_code == 0
     r = run("check", out, "--format", "json")
     assert r.exit_code == 0, r.output
     found = json.loads(r.stdout)["files"][0]["findings"]
-    # the only warnings: what the certified check does not cover (the template arms' skeleton capsules: CP316)
-    assert not [f for f in found if f["severity"] == "error" or (f["severity"] == "warning" and f["code"] != "CP316")]
+    assert not [f for f in found if f["severity"] in ("error", "warning")], found

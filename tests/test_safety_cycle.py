@@ -222,3 +222,29 @@ def test_iso13855_terms_rebuild_s(kind, kw):
     T = kw.pop("T", 0.2)
     K, C, floor = iso13855_terms(kind, T, **kw)
     assert max(K * T + C, floor or 0.0) == pytest.approx(iso13855_device_distance(kind, T, **kw))
+
+
+def test_speed_peak_between_samples_inside_a_reduced_speed_zone_is_found():
+    # a triangular PTP of 2.646° (hand-worked [P1]: T = 2·sqrt(dq/a) = 42 ms) peaks at ω = a·T/2 = 2.199 rad/s, i.e.
+    # 2.199 m/s at the 1 m tip, at t = 21 ms: between the 2 ms samples (20 and 22 ms, both 2.094 m/s). The zone holds the
+    # whole swing and allows 2.15 m/s: the samples alone would pass it.
+    from cellplan.safety.zones import zone_report
+    from cellplan.sim.simulate import simulate
+    from cellplan.sim.track import robot_tracks
+
+    a = math.radians(6000.0)
+    peak = a * 0.021 * 1.0
+    text = zone_cell("reduced_speed", "[[900, -100, -100], [1100, 100, 100]]", ", speed: 2150").replace(
+        "home: [-1.323]", "home: [-1.323]")
+    cell = cell_of(text.replace("[-30]", "[-1.323]").replace("[30]", "[1.323]"))
+    res = simulate(cell)
+    (z,) = zone_report(cell, res, robot_tracks(res))
+    assert peak - 1e-6 <= z.max_speed <= peak + 2.15e-3 + 1e-6  # a proven bound, within 0.1 % of the limit
+    assert z.verdict == "fail" and z.fast_moves
+    run = run_cell(cell, RunOptions(collision="off"))
+    assert any(f.code == "CP314" for f in run.safety.findings) and run.safety.zones[0].verdict == "pass"
+    # the slowed move, sampled every 10 µs (finite differences of the joint angle × the 1 m radius)
+    (seg,) = [s for s in robot_tracks(run.sim)["arm"].segments if s.end - s.start > 0]
+    t = np.arange(0.0, seg.end - seg.start, 1e-5)
+    q, _ = seg.move.at(t)
+    assert np.max(np.abs(np.diff(q[:, 0])) / 1e-5) <= 2.15 * (1 + 1e-6)

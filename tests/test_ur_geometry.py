@@ -2,8 +2,9 @@
 
 Independent reference: the meshes of ../shared/data/robots/ur_description_ros2 placed by forward kinematics written
 here by hand from UR's default_kinematics.yaml and ur_macro.xacro's collision origins (not by cellplan's chains),
-at random configurations; every vertex, and points sampled inside each solid, must lie inside the capsules the
-template gives that link, placed where cellplan's collision check places them (safety.bodies)."""
+at random configurations; every vertex, and points sampled inside each solid, must lie inside the convex pieces
+the template's geometry gives that link (UR's meshes, shipped unchanged and covered by [C3] pieces), placed where
+cellplan's collision check places them (safety.bodies); inside a piece is decided by scipy's hull."""
 
 from __future__ import annotations
 
@@ -53,25 +54,22 @@ def mesh_frames(model: str, q) -> list:
     return out
 
 
-def inside_capsules(points, pieces, H) -> np.ndarray:
-    """(N,) points (world, m) within any of the capsule ``pieces`` of a body whose frame is at ``H`` (4, 4)."""
-    import fcl
+def inside_pieces(points, pieces, H) -> np.ndarray:
+    """(N,) points (world, m) within any of the convex ``pieces`` of a body whose frame is at ``H`` (4, 4)."""
+    from scipy.spatial import ConvexHull
 
     ok = np.zeros(len(points), bool)
     for p in pieces:
-        assert isinstance(p.geom, fcl.Capsule)
-        r, L = p.geom.radius, p.geom.lz
+        assert p.hull is not None, "a UR template's link piece is a convex piece of UR's mesh"
         M = H @ p.local
-        a, b = M[:3, 3] - M[:3, 2] * L / 2, M[:3, 3] + M[:3, 2] * L / 2
-        ab = b - a
-        t = np.clip(((points - a) @ ab) / max(ab @ ab, 1e-300), 0, 1) if L > 0 else np.zeros(len(points))
-        d = np.linalg.norm(points - (a + t[:, None] * ab), axis=1)
-        ok |= d <= r + 1e-9
+        local = (points - M[:3, 3]) @ M[:3, :3]  # into the piece's frame
+        eq = ConvexHull(p.hull).equations  # n·x + d <= 0 inside
+        ok |= np.all(local @ eq[:, :3].T + eq[:, 3] <= 1e-9, axis=1)
     return ok
 
 
 @pytest.mark.parametrize("model", ["ur5", "ur5e", "ur10", "ur10e"])
-def test_template_capsules_hold_the_makers_meshes(model):
+def test_template_geometry_holds_the_makers_meshes(model):
     import trimesh
 
     from cellplan.model import parse_cell
@@ -84,6 +82,12 @@ def test_template_capsules_hold_the_makers_meshes(model):
     for b in rb.bodies:
         by_link.setdefault(b.link, []).extend(b.pieces)
     assert sorted(by_link) == list(range(7))
+    from .conftest import ROOT
+
+    for f in FILES:  # the shipped meshes are UR's, unchanged (BSD-3: the licence beside them)
+        shipped = ROOT / "templates" / "robots" / "meshes" / model / f"{f}.stl"
+        assert shipped.read_bytes() == (UR / "meshes" / model / "collision" / f"{f}.stl").read_bytes()
+    assert (ROOT / "templates" / "robots" / "LICENSE-UR").is_file()
     meshes = [trimesh.load(UR / "meshes" / model / "collision" / f"{f}.stl") for f in FILES]
     rng = np.random.default_rng(7)
     solid = []
@@ -96,7 +100,7 @@ def test_template_capsules_hold_the_makers_meshes(model):
         frames = rb.frames(q)[0]
         for k, (m, H) in enumerate(zip(meshes, mesh_frames(model, q))):
             pts = np.vstack([m.vertices, solid[k]]) @ H[:3, :3].T + H[:3, 3]
-            held = inside_capsules(pts, by_link[k], frames[k])
+            held = inside_pieces(pts, by_link[k], frames[k])
             assert held.all(), f"{model} link {k}: {int((~held).sum())} of {len(pts)} points outside at q={q}"
 
 

@@ -5,13 +5,16 @@ Source: Universal_Robots_ROS2_Description (BSD-3-Clause, see templates/robots/LI
 them (collision origins, shoulder and elbow offsets from config/<model>/physical_parameters.yaml, the wrists'
 visual offsets from config/<model>/visual_parameters.yaml), the joints from config/<model>/default_kinematics.yaml.
 
-How: each mesh is taken into cellplan's link frame P_k (the URDF link frame, found by forward kinematics by hand
+How: each mesh is placed in cellplan's link frame P_k (the URDF link frame, found by forward kinematics by hand
 from default_kinematics.yaml, and the constant transform inv(P_k(q)) · Rz(π) · U_k(q), checked constant over random
-configurations); it is cut into convex pieces that provably contain its solid (cellplan.safety.convex, [C3]);
-each piece gets the smallest capsule about its principal axis that holds all its hull's vertices (a capsule is
-convex, so it holds the piece, so the union holds the mesh); the radius gets 0.5 mm and is rounded up, and the
-capsule is re-fitted to the rounded axis before it is written. The templates' `links:` get the shapes between
-the lines `# derived collision geometry: begin` and `# ... end` (masses and centres of mass kept).
+configurations). The meshes themselves ship with the templates (templates/robots/meshes/<model>/, unchanged
+copies) and the templates' `links:` place them with that transform as each shape's pose: the collision check
+covers each mesh with the convex pieces of [C3] (cellplan.safety.convex: the hulls of slabs of its surface,
+which contain its solid; a convex mesh is its own hull), so the bodies enclose UR's collision meshes with no
+margin beyond the hulls' (capsules about the pieces were tried first: their round ends bulged up to a radius
+out, enough to make the CB3 base and upper arm "touch" 13.5 and 19 mm apart). The templates' `links:` get the
+shapes between the lines `# derived collision geometry: begin` and `# ... end` (with UR's masses and centres
+of mass).
 
     python tools/derive_ur_geometry.py            # rewrite templates/robots/ur*.yaml
     python tools/derive_ur_geometry.py --check    # only print the margins
@@ -110,111 +113,48 @@ def frames_are_constant(model: str, n: int = 25) -> float:
     return worst
 
 
-def fit_capsule(v: np.ndarray, u: np.ndarray):
-    """The smallest capsule with axis direction ``u`` holding points ``v`` (N, 3): (a, b, radius)."""
-    c = v.mean(axis=0)
-    t = (v - c) @ u
-    radial = np.linalg.norm((v - c) - np.outer(t, u), axis=1)
-    # the axis through the radial centre: the middle of the points' extent across u
-    w = v - np.outer(t, u)
-    e1 = np.cross(u, [1.0, 0, 0] if abs(u[0]) < 0.9 else [0, 1.0, 0])
-    e1 /= np.linalg.norm(e1)
-    e2 = np.cross(u, e1)
-    c = c + e1 * 0.5 * ((w @ e1).max() + (w @ e1).min() - 2 * c @ e1) + e2 * 0.5 * (
-        (w @ e2).max() + (w @ e2).min() - 2 * c @ e2)
-    t = (v - c) @ u
-    radial = np.linalg.norm((v - c) - np.outer(t, u), axis=1)
-    R = float(radial.max())
-    s = np.sqrt(np.maximum(R * R - radial * radial, 0.0))
-    t0, t1 = float(np.min(t + s)), float(np.max(t - s))
-    if t1 < t0:
-        t0 = t1 = 0.5 * (t0 + t1)
-    return c + t0 * u, c + t1 * u, R
-
-
-def refit(v: np.ndarray, centre, rpy_deg, length: float) -> float:
-    """The radius a capsule (centre, rpy in degrees, length) needs to hold ``v``."""
+def mesh_pose(model: str, k: int) -> tuple[np.ndarray, np.ndarray]:
+    """(xyz mm, rpy deg) of link k's collision mesh in cellplan's link frame P_k."""
     from cellplan import transforms as tf
+    from cellplan.kinematics.links import link_frames
 
-    R = tf.rpy_to_matrix(np.radians(rpy_deg))
-    p = (v - centre) @ R  # in the capsule's frame
-    z = np.clip(p[:, 2], -length / 2, length / 2)
-    return float(np.max(np.linalg.norm(p - np.stack([0 * z, 0 * z, z], axis=1), axis=1)))
-
-
-PER_CAPSULE = 0.05  # a capsule more must save this fraction of the volume (each one costs the check time)
-
-
-def capsules_of(mesh):
-    """Capsules (centre mm, rpy deg, radius mm, length mm, hull vertices) whose union holds the mesh's solid: the
-    slab decomposition of [C3] (1 to 6 parallel slabs across the longest axis; each slab's hull holds the solid
-    within it) whose capsules have the least volume, one capsule per slab hull."""
-    import trimesh
-
-    from cellplan.safety import convex
-
-    T_, extents = trimesh.bounds.oriented_bounds(mesh)
-    u = np.linalg.inv(T_)[:3, int(np.argmax(extents))]
-    u = u * (1.0 if u[np.argmax(np.abs(u))] > 0 else -1.0)
-    best = None
-    for n in range(1, 7):
-        hulls = [mesh.convex_hull] if n == 1 else convex._slabs(mesh, u, n)
-        if not hulls:
-            continue
-        caps = _capsules([np.asarray(h.vertices, float) for h in hulls])
-        vol = sum(np.pi * R * R * L + 4 / 3 * np.pi * R ** 3 for _, _, R, L, _ in caps) * (1 + PER_CAPSULE * (n - 1))
-        if best is None or vol < best[0]:
-            best = (vol, caps)
-    return best[1]
-
-
-def _capsules(pieces):
-    out = []
-    for hv in pieces:
-        best = None
-        for u in _axes(hv):
-            a, b, R = fit_capsule(hv, u)
-            vol = np.pi * R * R * np.linalg.norm(b - a) + 4 / 3 * np.pi * R ** 3
-            if best is None or vol < best[0]:
-                best = (vol, a, b, R, u)
-        _, a, b, R, u = best
-        L = float(np.linalg.norm(b - a))
-        uu = u if L > 0 else np.array([0, 0, 1.0])
-        rpy = np.round(np.degrees([-np.arcsin(np.clip(uu[1], -1, 1)), np.arctan2(uu[0], uu[2]), 0.0]), 3)
-        centre = np.round((a + b) / 2 * 1e3, 2) / 1e3
-        L = np.ceil(L * 1e4) / 1e4  # 0.1 mm up
-        R = refit(hv, centre, rpy, L) + MARGIN
-        R = np.ceil(R * 1e4) / 1e4
-        out.append((centre * 1e3, rpy, R * 1e3, L * 1e3, hv))
-    return out
-
-
-def _axes(v):
-    c = v - v.mean(axis=0)
-    w, vec = np.linalg.eigh(c.T @ c)
-    return [vec[:, 2], np.array([1.0, 0, 0]), np.array([0, 1.0, 0]), np.array([0, 0, 1.0])]
+    q = np.zeros(6)
+    P = link_frames(template_chain(model), q)[0]
+    X = np.linalg.inv(P[k]) @ T(rpy=(0, 0, np.pi)) @ urdf_link_frames(model, q)[k] @ collision_origins(model)[k]
+    xyz, rpy = tf.matrix_to_pose(X)
+    return np.asarray(xyz) * 1e3, np.degrees(rpy)
 
 
 def yaml_lines(model: str, keep: dict) -> tuple[list[str], list[str]]:
-    """The template's `links:` block and a line per link on the margin over the mesh."""
+    """The template's `links:` block (the meshes copied to templates/robots/meshes/<model>/) and a line per link on
+    the convex pieces' volume over the mesh's."""
+    import shutil
+
+    import trimesh
+
+    from cellplan.safety.convex import covering_pieces
+
     lines = [BEGIN, "  # Link masses and centres of mass: UR's physical_parameters.yaml (its cogs are in the URDF link",
              "  # frames; here in cellplan's P_k). UR publishes no inertia tensors: each link is taken as a solid",
              "  # 50 mm sphere about its centre of mass (docs/iso9283.md). The base mass does not enter the dynamics.",
-             "  # Collision capsules enclosing Universal Robots' collision meshes (Universal_Robots_ROS2_Description,",
-             "  # BSD-3-Clause; the licence as shipped with it: templates/robots/LICENSE-UR), in cellplan's",
-             "  # link frames; derived and checked by tools/derive_ur_geometry.py and tests/test_ur_geometry.py.",
+             "  # Collision geometry: Universal Robots' own collision meshes (Universal_Robots_ROS2_Description,",
+             "  # BSD-3-Clause; the licence as shipped with it: templates/robots/LICENSE-UR), unchanged copies in",
+             f"  # meshes/{model}/, placed in cellplan's link frames; derived and checked by tools/derive_ur_geometry.py",
+             "  # and tests/test_ur_geometry.py. The collision check covers each with convex pieces that contain it.",
              "  links:"]
     report = []
+    dest = ROOT / "templates" / "robots" / "meshes" / model
+    dest.mkdir(parents=True, exist_ok=True)
     for k, mesh in enumerate(link_meshes(model)):
-        caps = capsules_of(mesh)
-        shapes = ", ".join(f"{{kind: capsule, radius: {R:.1f}, length: {L:.1f}, pose: {{xyz: "
-                           f"[{_n(c[0], 2)}, {_n(c[1], 2)}, {_n(c[2], 2)}], rpy: [{_n(r[0], 3)}, {_n(r[1], 3)}, "
-                           f"{_n(r[2], 3)}]}}}}" for c, r, R, L, _ in caps)
-        extra = keep.get(k, "")
-        lines.append(f"    - {{link: {k}{extra}, shapes: [{shapes}]}}")
-        vol = sum(np.pi * (R * 1e-3) ** 2 * L * 1e-3 + 4 / 3 * np.pi * (R * 1e-3) ** 3 for _, _, R, L, _ in caps)
-        report.append(f"{model} link {k} ({FILES[k]}): {len(caps)} capsule(s), mesh volume "
-                      f"{mesh.volume * 1e6:.0f} cm³, capsules {vol * 1e6:.0f} cm³ (at most; they overlap)")
+        shutil.copyfile(UR / "meshes" / model / "collision" / f"{FILES[k]}.stl", dest / f"{FILES[k]}.stl")
+        xyz, rpy = mesh_pose(model, k)
+        shape = (f"{{kind: mesh, file: meshes/{model}/{FILES[k]}.stl, mesh_units: m, pose: {{xyz: [{_n(xyz[0], 4)}, "
+                 f"{_n(xyz[1], 4)}, {_n(xyz[2], 4)}], rpy: [{_n(rpy[0], 6)}, {_n(rpy[1], 6)}, {_n(rpy[2], 6)}]}}}}")
+        lines.append(f"    - {{link: {k}{keep.get(k, '')}, shapes: [{shape}]}}")
+        pieces = covering_pieces(mesh)
+        vol = sum(trimesh.Trimesh(v, f).convex_hull.volume for v, f in pieces)
+        report.append(f"{model} link {k} ({FILES[k]}): {len(pieces)} convex piece(s), mesh volume "
+                      f"{mesh.volume * 1e6:.0f} cm³, pieces {vol * 1e6:.0f} cm³ ({vol / mesh.volume:.2f}x)")
     lines.append(END)
     return lines, report
 

@@ -30,6 +30,9 @@ grippers:
     close_time: 0.1 s
     open_time: 0.1 s
     tcp: {{xyz: [0, 0, 160]}}          # the TCP in the flange frame
+    shapes:                            # its body and open fingers, to the TCP (what the collision check sees)
+      - {{kind: cylinder, radius: 40, length: 110, pose: {{xyz: [0, 0, 55]}}}}
+      - {{kind: box, size: [70, 20, 50], pose: {{xyz: [0, 0, 135]}}}}
 
 feeders:
   - name: fixture                      # where the part is picked

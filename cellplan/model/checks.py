@@ -190,8 +190,13 @@ def _metres_in_mm(cell: S.Cell, rep: Report):
 def _programs(cell: S.Cell, rep: Report):
     """CP102: every frame a program moves to exists; every `wait` is a signal some program sets, or a station."""
     table = F.frame_table(cell)
-    signals = {ins.set for r in cell.robots for ins in r.program if ins.set}
+    program_sets = {ins.set for r in cell.robots for ins in r.program if ins.set}
+    signals = program_sets | {f.process.done for f in cell.feeders if f.process is not None and f.process.done}
     stations = {f"{c.name}.{s.name}" for c in cell.conveyors for s in c.stops} | {f.name for f in cell.feeders}
+    for i, f in enumerate(cell.feeders):  # a machine started by a signal nothing sets would never run
+        if f.process is not None and f.process.start_on and f.process.start_on not in program_sets:
+            rep.unknown("signal", f.process.start_on, program_sets,
+                        ("feeders", i, "process", "start_on"))
     for i, r in enumerate(cell.robots):
         for k, ins in enumerate(r.program):
             loc = ("robots", i, "program", k)
@@ -375,7 +380,12 @@ def _feeders(cell: S.Cell, rep: Report):
         if f.table is not None and f.table.work_position > f.table.positions:
             rep.add(E, "CP116", f"work position {f.table.work_position} of a {f.table.positions}-position table",
                     loc + ("table", "work_position"))
-        if f.kind in ("fixture_table", "vibratory_bowl", "magazine") and not f.picks:
+        if f.kind == "machine" and f.process is None:
+            rep.add(E, "CP116", f"machine `{f.name}` needs a `process:` section (at least `time`)", loc + ("kind",))
+        if f.process is not None and f.kind != "machine":
+            rep.add(E, "CP116", f"`process` is for `kind: machine`; `{f.name}` is a {f.kind.replace('_', ' ')}",
+                    loc + ("process",))
+        if f.kind in ("fixture_table", "vibratory_bowl", "magazine", "machine") and not f.picks:
             rep.add(W, "CP116", f"{f.kind.replace('_', ' ')} `{f.name}` has no `picks:`; the pick pose is "
                     "its own frame", loc + ("kind",))
         if f.kind in ("vibratory_bowl", "magazine") and f.rate is None:
@@ -523,9 +533,24 @@ def _shapes(cell: S.Cell, rep: Report):
             rep.add(E, "CP106", f"mesh file not found: {s.file}", loc + ("file",),
                     "paths are relative to the file that names them")
             continue
-        err = mesh_problem(s.file)
+        err = mesh_problem(s.file) if not _shipped(s.file) else _precheck(s.file)
         if err:
             rep.add(E, "CP107", f"mesh {os.path.basename(s.file)} cannot be used: {err}", loc + ("file",))
+
+
+def _shipped(path: str) -> bool:
+    """Whether ``path`` is one of cellplan's own template meshes (UR's, tested by tests/test_ur_geometry.py): validate
+    checks only their size and header, so that it starts without loading a mesh library; `check` loads them."""
+    from .loader import templates_root
+
+    root = os.path.realpath(templates_root())
+    return os.path.realpath(path).startswith(root + os.sep)
+
+
+def _precheck(path: str) -> str | None:
+    from . import meshes
+
+    return meshes.precheck(path)
 
 
 def mesh_problem(path: str) -> str | None:

@@ -8,7 +8,7 @@ from .schema_base import Model, Name, Pose, Shape, Vec2, Vec3
 from .types import Angle, FilePath, Length, Rate, Ratio, Speed, Time
 
 
-FeederKind = Literal["fixture_table", "pallet", "rotating_table", "vibratory_bowl", "magazine"]
+FeederKind = Literal["fixture_table", "pallet", "rotating_table", "vibratory_bowl", "magazine", "machine"]
 
 
 class Latency(Model):
@@ -46,6 +46,29 @@ class RotatingTable(Model):
     pick: Pose = Field(Pose(), description="pick pose at position 1, in the table frame")
 
 
+class Door(Model):
+    """A machine's door, interlocked: it opens before a robot reaches in and closes before the process runs."""
+
+    open_time: Time = Field(..., ge=0, description="time to open")
+    close_time: Time = Field(..., ge=0, description="time to close")
+
+
+class Process(Model):
+    """What a machine does with each part put into it (kind machine; docs/simulate.md, method.md §15)."""
+
+    time: Time = Field(..., gt=0, description="process (cycle) time of one part")
+    spread: Time = Field(0.0, ge=0, description="studies: the process time varies by up to this either way")
+    capacity: int = Field(1, ge=1, description="parts it holds (each processed on its own)")
+    load_time: Time = Field(0.0, ge=0, description="the machine's own time after a part is put in, before the "
+                            "process (clamping)")
+    unload_time: Time = Field(0.0, ge=0, description="after the process, before the part may be picked (unclamping)")
+    door: Door | None = Field(None, description="an interlocked door")
+    start_on: Name | None = Field(None, description="a signal (a program's `set`) that must also be set, once per "
+                                  "part, before the process starts")
+    done: Name | None = Field(None, description="a signal the machine sets when a part's process has ended (a "
+                              "program may `wait` for it)")
+
+
 class Feeder(Model):
     name: Name = Field(..., description="unique name, also a frame name")
     kind: FeederKind = Field(..., description="feeder principle (method.md §8)")
@@ -59,6 +82,7 @@ class Feeder(Model):
     capacity: int | None = Field(None, ge=1, description="parts it holds")
     reload_time: Time | None = Field(None, ge=0, description="time to refill it")
     tubes: int | None = Field(None, ge=1, description="magazine: number of tubes")
+    process: Process | None = Field(None, description="kind machine: what it does with each part put into it")
     shapes: tuple[Shape, ...] = Field((), description="collision shapes in the feeder frame")
     latency: Latency = Field(Latency(), description="signal latency of a part ready / the table in position")
 

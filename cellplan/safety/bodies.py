@@ -48,6 +48,7 @@ class Piece:
     local: np.ndarray
     gr: float  # m: the piece lies within this distance of its own origin
     obj: object = None
+    hull: np.ndarray | None = None  # (N, 3) m: a convex piece's vertices in its own frame
 
     def __post_init__(self):
         import fcl
@@ -114,7 +115,8 @@ def convex_piece(verts, faces, local) -> Piece:
     import fcl
 
     flat = np.hstack([np.full((len(faces), 1), 3), faces]).ravel()
-    return Piece(fcl.Convex(verts, len(faces), flat), local, float(np.linalg.norm(verts, axis=1).max()))
+    return Piece(fcl.Convex(verts, len(faces), flat), local, float(np.linalg.norm(verts, axis=1).max()),
+                 hull=np.asarray(verts, float))
 
 
 def shape_pieces(shape: S.Shape, H, skipped: list | None = None, label: str = "") -> list[Piece]:

@@ -26,7 +26,7 @@ import numpy as np
 
 MAX_SLABS = 8
 TOLERANCE = 1.05  # accept n slabs when their hull volume is within this factor of the best n
-METHOD = "slabs-1"  # bump when the decomposition changes (cache keys)
+METHOD = "slabs-2"  # bump when the decomposition changes (cache keys)
 
 
 def _slabs(mesh, u: np.ndarray, n: int) -> list | None:
@@ -77,6 +77,8 @@ def covering_pieces(mesh) -> list[tuple[np.ndarray, np.ndarray]]:
     single = [(np.asarray(hull.vertices, float), np.asarray(hull.faces, int))]
     if not mesh.is_watertight or len(mesh.faces) < 8 or hull.volume <= 0:
         return single
+    if hull.volume <= abs(float(mesh.volume)) * (1 + 1e-9):
+        return single  # the mesh is convex: its own hull
     T, extents = trimesh.bounds.oriented_bounds(mesh)
     u = np.linalg.inv(T)[:3, int(np.argmax(extents))]
     u = u * (1.0 if u[np.argmax(np.abs(u))] > 0 else -1.0)  # one sign: the same pieces every run

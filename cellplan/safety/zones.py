@@ -3,8 +3,8 @@
 Every move is sampled every :data:`PERIOD`: the TCP's exact speed |J_v(q) q̇| when the
 zone applies to the TCP; with `applies_to: robot`, every body whose bounding sphere
 reaches into the zone, with the speed bound Σ_j c_{k,j}|q̇_j| of [C1] (any point of the
-body). Forbidden zones are certified with the collisions (safety.cycle).
-"""
+body). Entries and, for reduced-speed zones, the speed between the samples are decided over
+intervals (method.md §14). Forbidden zones are certified with the collisions (safety.cycle)."""
 
 from __future__ import annotations
 
@@ -28,7 +28,7 @@ class ZoneResult:
     rule: str  # reduced_speed | monitored | forbidden
     limit: float | None  # m/s (reduced_speed)
     entries: list = field(default_factory=list)  # (robot, body, start s, end s)
-    max_speed: float = 0.0  # m/s while inside
+    max_speed: float = 0.0  # m/s while inside (over a reduced-speed limit: a proven upper bound)
     max_at: tuple | None = None  # (robot, t s)
     fast_moves: dict = field(default_factory=dict)  # robot -> {move key: worst speed m/s}
     shapes_checked: bool = True  # forbidden: the bodies' shapes were checked too (the collision check ran)
@@ -77,18 +77,22 @@ def zone_report(cell: S.Cell, res, tracks: dict, memo: dict | None = None) -> li
                 mk = (z.name, name, ident, round(seg.end - seg.start, 9))
                 if mk not in memo:
                     memo[mk] = _move_in_zone(z, ko, rbs[name], seg.move, seg.end - seg.start)
-                rel, inside, v, who = memo[mk]
+                rel, inside, v, who, peaks = memo[mk]
                 if len(rel) == 0:
                     continue
                 ts = seg.start + rel
-                if inside.any():
+                if inside.any() or peaks:
                     vin = np.where(inside, v, 0.0)
                     k = int(np.argmax(vin))
-                    if vin[k] > zr.max_speed:
-                        zr.max_speed, zr.max_at = float(vin[k]), (name, float(ts[k]))
-                    if z.rule == "reduced_speed" and vin[k] > z.speed * (1 + 1e-6) and key is not None:
+                    top, at = float(vin[k]), float(ts[k])
+                    for t, vp, _ in peaks:  # the speed bound between samples (reduced-speed zones)
+                        if vp > top:
+                            top, at = vp, seg.start + t
+                    if top > zr.max_speed:
+                        zr.max_speed, zr.max_at = top, (name, at)
+                    if z.rule == "reduced_speed" and top > z.speed * (1 + 1e-6) and key is not None:
                         worst = zr.fast_moves.setdefault(name, {})
-                        worst[key] = max(worst.get(key, 0.0), float(vin[k]))
+                        worst[key] = max(worst.get(key, 0.0), top)
                 times.append(ts)
                 inside_any.append(inside)
                 bodies_in.append(who)
@@ -156,7 +160,7 @@ def _move_in_zone(z, ko: KeepOut, rb, move, duration: float):
 
     rel = np.arange(0.0, duration + 1e-12, PERIOD)
     if len(rel) == 0:
-        return rel, np.zeros(0, bool), np.zeros(0), np.zeros(0, dtype=object)
+        return rel, np.zeros(0, bool), np.zeros(0), np.zeros(0, dtype=object), []
     if duration - rel[-1] > 1e-9:
         rel = np.append(rel, duration)
     q, qd = move.at(rel)
@@ -164,6 +168,7 @@ def _move_in_zone(z, ko: KeepOut, rb, move, duration: float):
     chain = rb.kin.chain
     V = move.sample_variations(rel, q)
     Vm = V @ np.abs(chain.coupling).T if chain.coupling is not None else V
+    pre = (q, qd, ds, v)  # the samples' state, for the speed bound below while no sample is added
     extra: dict = {}  # time -> forced (an undecided gap counted as an entry)
     for g, ((name, _, _, c), d) in enumerate(zip(_groups(z, rb), ds)):
         L = Vm @ c
@@ -190,8 +195,115 @@ def _move_in_zone(z, ko: KeepOut, rb, move, duration: float):
         for k, t in enumerate(te):
             if extra[t] is not None and not ie[k]:  # undecided: counted as inside
                 ie[k], we[k] = True, f"{extra[t]} (undecided)"
+        pre = None
         rel = np.concatenate([rel, te])
         inside, v, who = np.concatenate([inside, ie]), np.concatenate([v, ve]), np.concatenate([who, we])
         order = np.argsort(rel, kind="stable")
         rel, inside, v, who = rel[order], inside[order], v[order], who[order]
-    return rel, inside, v, who
+    peaks = []
+    if z.rule == "reduced_speed" and inside.any() and not np.any(v[inside] > z.speed * (1 + 1e-6)):
+        # (too fast at a sample already: the move is slowed down, or fails, on the samples' speed)
+        peaks = _speed_between_samples(z, ko, rb, move, rel, float(z.speed), pre)
+    return rel, inside, v, who, peaks
+
+
+MAX_SPEED_EVALUATIONS = 20000  # midpoints per move; what is still undecided then counts as too fast
+SPEED_TOL = 1e-3  # of the limit: a proven speed bound above the limit this close to its ends' speeds is the speed
+
+
+def _speed_between_samples(z, ko, rb, move, rel, limit: float, pre=None) -> list:
+    """(time s, speed m/s, who) that the samples ``rel`` of a move entering reduced-speed zone ``z`` miss: exact
+    speeds at bisection points inside the zone, and proven bounds where the speed may exceed ``limit``.
+
+    method.md §14 (speed inside): over [a, b] the TCP's velocity changes at most A·(b − a) with
+    A = Σ_j r_j Q̈_j + W_X·Σ_j r_j Q̇_j + 2·U_X·Σ_j Q̇_j (W_X = Σ_j X_j, U_X = Σ_j r_j X_j; X, Q̇, Q̈ the move's
+    bounds of |dq/dt|, |q̇|, |q̈|, Move.rate_bounds), so |v(t)| ≤ (|v(a)| + |v(b)| + A·(b − a))/2; a body's
+    [C1] speed Σ_j c_j|q̇_j| is bounded joint by joint the same way with Q̈_j. Only intervals in which a
+    watched point may be inside count (the entry bound). An interval whose bound exceeds the limit is bisected
+    until the bound is under it, or within :data:`SPEED_TOL` of the limit of its ends' speeds (the bound is then
+    taken as the speed: over the limit, the move is slowed down or fails), or shorter than
+    :data:`REFINE_MIN`. docs/collision.md states the proof."""
+    from ..kinematics.links import joint_variation_to_moving as moving
+
+    chain = rb.kin.chain
+    groups = _groups(z, rb)
+    C = np.array([g[3] for g in groups])  # (G, n)
+    X, Qd, _ = (moving(chain, np.asarray(b, dtype=float)) for b in move.rate_bounds())
+    tcp = groups[0][1] is None
+    A0 = float(X.sum() * (C[0] @ Qd) + 2.0 * (C[0] @ X) * Qd.sum())  # the terms of A without Q̈
+    cap = C @ Qd  # (G,) no point of a group ever moves faster than this
+    M = np.abs(chain.coupling) if chain.coupling is not None else None
+
+    def qdd(ta, tb):
+        Q = move.accel_bounds(ta, tb)
+        return Q @ M.T if M is not None else Q
+
+    def state(ts, given=None):
+        if given is not None:
+            q, qd, ds, v = given
+        else:
+            q, qd = move.at(ts)
+            ds, ins, v, who = _watch(z, ko, rb, q, qd)
+        qdm = np.abs(qd) @ np.abs(chain.coupling).T if chain.coupling is not None else np.abs(qd)
+        if given is not None:
+            return np.stack(ds, axis=1), (v if tcp else None), qdm, q
+        return np.stack(ds, axis=1), (v if tcp else None), qdm, ins, v, who
+
+    def bounds(ta, tb, Da, Db, Sa, Sb, Qa, Qb, L):
+        """(bound, bound at h = 0, group) per interval: arrays (k,)."""
+        h = tb - ta
+        Qdd = qdd(ta, tb)  # (k, n)
+        may = (Da <= 0) | (Db <= 0) | (Da + Db <= L)  # (k, G): the group may be inside
+        if tcp:
+            b0 = 0.5 * (Sa + Sb)
+            b = np.minimum(b0 + 0.5 * (Qdd @ C[0] + A0) * h, cap[0])
+            return np.where(may[:, 0], b, -1.0), np.where(may[:, 0], b0, -1.0), np.zeros(len(h), int)
+        q0 = np.minimum(Qd, 0.5 * (Qa + Qb))
+        qb = np.minimum(Qd, q0 + 0.5 * Qdd * h[:, None])
+        B = np.where(may, qb @ C.T, -1.0)  # (k, G)
+        B0 = np.where(may, q0 @ C.T, -1.0)
+        g = np.argmax(B, axis=1)
+        k = np.arange(len(h))
+        return B[k, g], B0[k, g], g
+
+    if pre is None:
+        q_s, qd_s = move.at(rel)
+        ds, _, v_s, _ = _watch(z, ko, rb, q_s, qd_s)
+        pre = (q_s, qd_s, ds, v_s)
+    D, S, Q, q_s = state(rel, pre)
+    V = move.sample_variations(rel, q_s)
+    L = (V @ np.abs(chain.coupling).T if chain.coupling is not None else V) @ C.T
+    a, b = rel[:-1], rel[1:]
+    Sa, Sb = (S[:-1], S[1:]) if tcp else (None, None)
+    B, B0, g = bounds(a, b, D[:-1], D[1:], Sa, Sb, Q[:-1], Q[1:], L)
+    over = limit * (1 + 1e-6)
+    todo = [(a[i], b[i], D[i], D[i + 1], S[i] if tcp else 0.0, S[i + 1] if tcp else 0.0, Q[i], Q[i + 1],
+             float(B[i]), groups[int(g[i])][0]) for i in np.flatnonzero(B > over)]
+    out = []
+    budget = MAX_SPEED_EVALUATIONS
+    while todo:
+        if len(todo) > budget:  # undecided within the budget: each interval's bound is its speed (never a pass)
+            out += [(0.5 * (w[0] + w[1]), w[8], f"{w[9]} (speed bound)") for w in todo]
+            break
+        budget -= len(todo)
+        mids = np.array([0.5 * (w[0] + w[1]) for w in todo])
+        Dm, Sm, Qm, ins, v, who = state(mids)
+        nxt = []
+        for k, (ta, tb, Da, Db, sa, sb, qa, qb, _, _) in enumerate(todo):
+            tm = float(mids[k])
+            if ins[k]:
+                out.append((tm, float(v[k]), str(who[k])))
+            sm = float(Sm[k]) if tcp else 0.0
+            for c in ((ta, tm, Da, Dm[k], sa, sm, qa, Qm[k]), (tm, tb, Dm[k], Db, sm, sb, Qm[k], qb)):
+                Lc = (C @ moving(chain, move.variation(c[0], c[1])))[None]
+                bc, b0, gc = bounds(np.array([c[0]]), np.array([c[1]]), c[2][None], c[3][None], np.array([c[4]]),
+                                    np.array([c[5]]), c[6][None], c[7][None], Lc)
+                if bc[0] <= over:
+                    continue  # proven under the limit (or never inside) on this half
+                who_c = groups[int(gc[0])][0]
+                if not bc[0] - b0[0] > SPEED_TOL * limit or c[1] - c[0] < REFINE_MIN:  # (NaN: taken as is)
+                    out.append((0.5 * (c[0] + c[1]), float(bc[0]), f"{who_c} (speed bound)"))
+                    continue
+                nxt.append(c + (float(bc[0]), who_c))
+        todo = nxt
+    return out

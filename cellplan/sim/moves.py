@@ -129,6 +129,16 @@ class Move(ABC):
         """[C1] bounds (m - 1, n) of each joint's variation between consecutive samples at times ``t`` (m,) with
         joints ``q`` (m, n) there."""
 
+    @abstractmethod
+    def rate_bounds(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(X, Q̇, Q̈): bounds (n,) over the whole move of |dq/dt| (the joints' true rate of change), of the
+        |q̇| that ``at`` reports, and of |q̈| (the Lipschitz constant of that q̇): what the zones' speed bound
+        between samples needs (method.md §14)."""
+
+    def accel_bounds(self, ta, tb) -> np.ndarray:
+        """Bounds (k, n) of |q̈| over each interval [ta, tb] (arrays (k,)); by default the whole move's."""
+        return np.broadcast_to(self.rate_bounds()[2], (len(np.atleast_1d(ta)), len(self.q0)))
+
 
 @dataclass
 class JointMove(Move):
@@ -140,6 +150,7 @@ class JointMove(Move):
     profile: PTP | None = None
     sampler: object = None
     vmax: np.ndarray | None = None  # the joint speeds it keeps under (ruckig's profile): its variation bound
+    amax: np.ndarray | None = None  # the joint accelerations it keeps under (ruckig's profile)
 
     def at(self, t):
         if self.profile is not None:
@@ -164,6 +175,26 @@ class JointMove(Move):
             return np.abs(np.diff(q, axis=0))
         return self._vmax()[None, :] * np.diff(t)[:, None]
 
+    def rate_bounds(self):
+        """Trapezoids: each joint's peak speed a·t_c and its acceleration; ruckig's profile: the speed and
+        acceleration limits it was given."""
+        if self.profile is not None:
+            moving = self.profile.q1 != self.profile.q0
+            qd = np.where(moving, self.profile.peak_velocity, 0.0)
+            return qd, qd, np.where(moving, self.profile.accel, 0.0)
+        qd = self._vmax()
+        amax = np.full(len(self.q0), np.inf) if self.amax is None else np.asarray(self.amax, dtype=float)
+        return qd, qd, amax
+
+    def accel_bounds(self, ta, tb) -> np.ndarray:
+        """Trapezoids: a joint accelerates only in its first and last t_c; elsewhere q̈ = 0."""
+        if self.profile is None:
+            return super().accel_bounds(ta, tb)
+        p = self.profile
+        ta, tb = np.atleast_1d(np.asarray(ta, float))[:, None], np.atleast_1d(np.asarray(tb, float))[:, None]
+        ramps = (ta < p.tc[None, :]) | (tb > p.duration - p.tc[None, :])
+        return np.where(ramps & (p.q1 != p.q0)[None, :], p.accel[None, :], 0.0)
+
     def _vmax(self) -> np.ndarray:
         v = np.full(len(self.q0), np.inf) if self.vmax is None else np.asarray(self.vmax, dtype=float)
         return np.where(np.isfinite(v), v, np.inf)
@@ -174,7 +205,7 @@ def joint_move(q0, q1, lim: Limits, scale: float = 1.0, profile: str = "trapezoi
     if profile == "jerk_limited" and lim.jerk is not None and np.any(np.abs(np.asarray(q1) - q0) > 0):
         T, sampler = ptp_jerk_limited(q0, q1, lim.velocity, lim.acceleration, lim.jerk, scale)
         return JointMove(np.asarray(q0, float), np.asarray(q1, float), T, None, sampler,
-                         np.asarray(lim.velocity, float) * scale)
+                         np.asarray(lim.velocity, float) * scale, np.asarray(lim.acceleration, float))
     p = ptp(q0, q1, lim.velocity, lim.acceleration, scale)
     return JointMove(p.q0, p.q1, p.duration, p)
 
@@ -222,6 +253,23 @@ class LinearMove(Move):
         s, _ = self.path.at(np.clip(t, 0.0, self.duration))
         cv = np.stack([np.interp(s, self.s, cum[:, j]) for j in range(cum.shape[1])], axis=-1)
         return np.abs(np.diff(cv, axis=0))
+
+    def rate_bounds(self):
+        """q(t) = q(s(t)) is piecewise linear in s between the IK samples (slopes: the chords) and ``at`` reports
+        q̇ = g(s)·ṡ with g the interpolated gradient, so |dq/dt| ≤ max|chord|·ṡ_max, |q̇| ≤ max|g|·ṡ_max and
+        |q̈| ≤ max|g'|·ṡ_max² + max|g|·s̈_max (g' the slopes of g's interpolation)."""
+        n = self.q.shape[1]
+        if len(self.s) < 2 or self.duration <= 0:
+            return np.zeros(n), np.zeros(n), np.zeros(n)
+        ds = np.diff(self.s)
+        ok = ds > 0
+        chord = np.max(np.abs(np.diff(self.q, axis=0)[ok] / ds[ok, None]), axis=0, initial=0.0)
+        g = np.gradient(self.q, self.s, axis=0)
+        gmax = np.max(np.abs(g), axis=0)
+        gslope = np.max(np.abs(np.diff(g, axis=0)[ok] / ds[ok, None]), axis=0, initial=0.0)
+        T, tc = self.path._times()
+        sd = self.path.a * tc  # the cruise (peak) path speed
+        return chord * sd, gmax * sd, gslope * sd * sd + gmax * self.path.a
 
     def retimed(self, lim: Limits, tcp_speed: float | None, scale: float) -> LinearMove:
         """The same path (the same IK samples) at another speed ``scale``: a slow-down re-times, never re-solves."""

@@ -176,7 +176,16 @@ class ProgramBuilder:
         key = ("ptp", q0.tobytes(), q1.tobytes(), scale)
         f = self.speed.get(key, 1.0)  # a reduced-speed zone's slow-down (sim.plan.SpeedPlan)
         if (key, f) not in self._cache:
-            mv = joint_move(q0, q1, self.lim, scale * self.robot.speed_override * f, self.profile)
+            s = scale * self.robot.speed_override
+            lim = self.lim
+            if f != 1.0:  # f of the speed it reached: a move that never reaches its speed limits slows down too
+                if (key, 1.0) not in self._cache:
+                    base = joint_move(q0, q1, lim, s, self.profile)
+                    base.key = key
+                    self._cache[(key, 1.0)] = base
+                reached = float(np.max(self._cache[(key, 1.0)].rate_bounds()[1] / (lim.velocity * s), initial=0.0))
+                s *= min(reached, 1.0) if reached > 0 else 1.0
+            mv = joint_move(q0, q1, lim, s * f, self.profile)
             mv.key, mv.slowed_for_zone = key, f
             self._cache[(key, f)] = mv
         return self._cache[(key, f)]

@@ -14,7 +14,7 @@ import numpy as np
 from ..model import schema as S
 from .plan import MotionPlan, Pause, SpeedPlan
 from .program import Finding, program_steps
-from .timeline import Entry, schedule, stations
+from .timeline import EQUIPMENT_KINDS, Entry, schedule, stations
 
 DEFAULT_UNITS = 20
 
@@ -243,7 +243,7 @@ def _critical_path(entries: list[Entry], ends: list[float]) -> list[Entry]:
     if not ends:
         return []
     by_id = {e.id: e for e in entries}
-    last = max((e for e in entries if e.kind not in ("index", "reload")), key=lambda e: (e.end, e.id))
+    last = max((e for e in entries if e.kind not in EQUIPMENT_KINDS), key=lambda e: (e.end, e.id))
     path = [last]
     seen = {last.id}
     while path[-1].pred is not None and path[-1].pred not in seen:

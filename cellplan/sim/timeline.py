@@ -10,6 +10,11 @@ Stations decide when a step may start:
 * a rotating table indexes once every robot working on it has finished the current
   position (`index_time`); a part placed on it at one position is picked where the table
   brings it, so many indexes later;
+* a machine (a feeder of kind `machine`) processes each part put into it: its door closes,
+  it loads, runs its process, unloads and opens its door (each that it has), the process also
+  waiting for its `start_on` signal; a pick from it waits for that end, a put into it for a
+  free place (the part `capacity` units before taken out); it sets its `done` signal at the
+  end of the process (method.md §15);
 * `after`: a task waits until the named tasks of the same unit are done.
 A robot waits at the approach point for its station. The schedule is computed by a
 fixed-point iteration: every step starts as early as its robot and its gate allow.
@@ -26,6 +31,9 @@ from ..model import schema as S
 from .program import Step
 
 
+EQUIPMENT_KINDS = ("index", "reload", "process", "machine")  # entries on an equipment lane
+
+
 @dataclass(frozen=True)
 class Entry:
     """One bar of the timeline: a robot step, a wait (with its reason) or an equipment action."""
@@ -34,7 +42,7 @@ class Entry:
     lane: str  # robot or equipment name
     task: str
     step: str
-    kind: str  # ptp | linear | grip | release | dwell | wait | index | reload
+    kind: str  # ptp | linear | grip | release | dwell | wait | index | reload | process | machine
     unit: int
     start: float
     end: float
@@ -52,6 +60,8 @@ class Stations:
     tables: dict = field(default_factory=dict)  # table -> (index_time, place offset in indexes)
     table_of: dict = field(default_factory=dict)  # a `to` / `from` name -> the table it is on
     latency: dict = field(default_factory=dict)  # station name -> sensor + scan latency (s)
+    machines: dict = field(default_factory=dict)  # machine -> its schema Process
+    done_signals: dict = field(default_factory=dict)  # a machine's `done` signal -> the machine
 
 
 def stations(cell: S.Cell) -> Stations:
@@ -66,7 +76,11 @@ def stations(cell: S.Cell) -> Stations:
     table = F.frame_table(cell)
     for f in cell.feeders:
         st.latency[f.name] = f.latency.total
-        if f.table is not None:
+        if f.kind == "machine" and f.process is not None:
+            st.machines[f.name] = f.process
+            if f.process.done:
+                st.done_signals[f.process.done] = f.name
+        elif f.table is not None:
             st.tables[f.name] = [f.table.index_time, None]
             st.table_of[f.name] = f.name
         else:
@@ -136,7 +150,45 @@ def schedule(programs: dict[str, list[Step]], st: Stations, units: int) -> Timel
     feeder_count: dict = {}  # (feeder, kind) -> instances seen, for rate and capacity
     feeder_done: dict = {}  # (feeder, kind, k) -> (end, entry id) of instance k's completion
     counts: dict = {}  # (robot, step index) -> k for feeder instances
-    signal_done: dict = {}  # (signal, unit) -> (time, entry id) a program set it
+    signal_done: dict = {}  # (signal, unit) -> (time, entry id) a program (or a machine) set it
+    machine_in: dict = {}  # (machine, unit) -> (time, entry id) the part was put in
+    machine_out: dict = {}  # (machine, unit) -> (time, entry id) the part was taken out
+    machine_ready: dict = {}  # (machine, unit) -> (time, entry id) the part may be taken out
+
+    def process_end(name, u):
+        """(time, entry id) machine ``name`` has part ``u`` ready to take out, its entries made once; None while
+        not yet known (the part not yet put in, its `start_on` signal not yet set)."""
+        if (name, u) in machine_ready:
+            return machine_ready[(name, u)]
+        if (name, u) not in machine_in:
+            return None
+        pr = st.machines[name]
+        t, pid = machine_in[(name, u)]
+        door = pr.door
+        phases = [("close door", door.close_time if door else 0.0), ("load", pr.load_time)]
+        for label, dur in phases:
+            if dur > 0:
+                e = Entry(len(entries), name, "", label, "machine", u, t, t + dur, None, pid)
+                entries.append(e)
+                t, pid = e.end, e.id
+        if pr.start_on:
+            if (pr.start_on, u) not in signal_done:
+                return None
+            ts, spid = signal_done[(pr.start_on, u)]
+            if ts > t:
+                t, pid = ts, spid
+        e = Entry(len(entries), name, "", "process", "process", u, t, t + pr.time, None, pid)
+        entries.append(e)
+        t, pid = e.end, e.id
+        if pr.done:
+            signal_done[(pr.done, u)] = (t, pid)
+        for label, dur in (("unload", pr.unload_time), ("open door", door.open_time if door else 0.0)):
+            if dur > 0:
+                e = Entry(len(entries), name, "", label, "machine", u, t, t + dur, None, pid)
+                entries.append(e)
+                t, pid = e.end, e.id
+        machine_ready[(name, u)] = (t, pid)
+        return machine_ready[(name, u)]
 
     def table_ready(tname, cycle):
         """(time, entry id) when the table stands at ``cycle`` (None: not yet known)."""
@@ -163,6 +215,8 @@ def schedule(programs: dict[str, list[Step]], st: Stations, units: int) -> Timel
         if g is None:
             return (0.0, None, None)
         if g.kind == "signal":
+            if (g.name, g.unit) not in signal_done and g.name in st.done_signals:
+                process_end(st.done_signals[g.name], g.unit)
             if (g.name, g.unit) not in signal_done:
                 return None
             t, pid = signal_done[(g.name, g.unit)]
@@ -186,6 +240,17 @@ def schedule(programs: dict[str, list[Step]], st: Stations, units: int) -> Timel
         if g.kind == "source" and g.name in st.interval:
             travel, period = st.interval[g.name]
             return (travel + g.unit * period, None, f"part at {g.name}")
+        if g.name in st.machines:
+            if g.kind == "source":  # a part out: its process has ended
+                pe = process_end(g.name, g.unit)
+                return None if pe is None else (pe[0], pe[1], f"{g.name} process")
+            cap = st.machines[g.name].capacity  # a part in: a free place
+            if g.unit < cap:
+                return (0.0, None, None)
+            if (g.name, g.unit - cap) not in machine_out:
+                return None
+            t, pid = machine_out[(g.name, g.unit - cap)]
+            return (t, pid, f"{g.name} full")
         if g.name in st.feeders:
             rate, cap, reload = st.feeders[g.name]
             key = (g.name, g.kind)
@@ -241,6 +306,8 @@ def schedule(programs: dict[str, list[Step]], st: Stations, units: int) -> Timel
                 blend_from[r] = e.end - s.overlap
                 if s.done is not None and s.done.kind == "signal":
                     signal_done[(s.done.name, s.done.unit)] = (e.end, e.id)
+                elif s.done is not None and s.done.name in st.machines:
+                    (machine_in if s.done.kind == "place" else machine_out)[(s.done.name, s.done.unit)] = (e.end, e.id)
                 elif s.done is not None:
                     op_done[(r, k)] = (e.end, e.id)
                     if s.done.name in st.feeders:
@@ -256,7 +323,7 @@ def schedule(programs: dict[str, list[Step]], st: Stations, units: int) -> Timel
     unit_end: dict = {}
     unit_start: dict = {}
     for e in entries:
-        if e.kind in ("index", "reload"):
+        if e.kind in EQUIPMENT_KINDS:
             continue
         unit_end[e.unit] = max(unit_end.get(e.unit, 0.0), e.end)
         unit_start[e.unit] = min(unit_start.get(e.unit, math.inf), e.start)

@@ -27,15 +27,16 @@ robot:
   # Link masses and centres of mass: UR's physical_parameters.yaml (its cogs are in the URDF link
   # frames; here in cellplan's P_k). UR publishes no inertia tensors: each link is taken as a solid
   # 50 mm sphere about its centre of mass (docs/iso9283.md). The base mass does not enter the dynamics.
-  # Collision capsules enclosing Universal Robots' collision meshes (Universal_Robots_ROS2_Description,
-  # BSD-3-Clause; the licence as shipped with it: templates/robots/LICENSE-UR), in cellplan's
-  # link frames; derived and checked by tools/derive_ur_geometry.py and tests/test_ur_geometry.py.
+  # Collision geometry: Universal Robots' own collision meshes (Universal_Robots_ROS2_Description,
+  # BSD-3-Clause; the licence as shipped with it: templates/robots/LICENSE-UR), unchanged copies in
+  # meshes/ur10e/, placed in cellplan's link frames; derived and checked by tools/derive_ur_geometry.py
+  # and tests/test_ur_geometry.py. The collision check covers each with convex pieces that contain it.
   links:
-    - {link: 0, shapes: [{kind: capsule, radius: 95.7, length: 40.9, pose: {xyz: [-0.05, 0, 20.41], rpy: [0, 0, 0]}}]}
-    - {link: 1, mass: 7.369 kg, com: [21, -27, 180.7], shapes: [{kind: capsule, radius: 114.3, length: 5.2, pose: {xyz: [-0.01, -9.11, 178.11], rpy: [0, 0, 0]}}]}
-    - {link: 2, mass: 13.051 kg, com: [-232.7, 0, 158], shapes: [{kind: capsule, radius: 115.5, length: 574.7, pose: {xyz: [-286.15, 0.11, 170.58], rpy: [-0.02, -92.274, 0]}}]}
-    - {link: 3, mass: 3.989 kg, com: [-331.55, 0, 68], shapes: [{kind: capsule, radius: 80.5, length: 566.5, pose: {xyz: [-282.09, 0, 43.61], rpy: [0, 90, 0]}}]}
-    - {link: 4, mass: 2.1 kg, com: [0, -18, 181.15], shapes: [{kind: capsule, radius: 73.8, length: 19.4, pose: {xyz: [0, -8.99, 163.61], rpy: [-90, 0, 0]}}]}
-    - {link: 5, mass: 1.98 kg, com: [0, 18, 112.85], shapes: [{kind: capsule, radius: 67.8, length: 21.9, pose: {xyz: [0.01, 8.97, 116.37], rpy: [-90, 0, 0]}}]}
-    - {link: 6, mass: 0.615 kg, com: [0, 0, 90.55], shapes: [{kind: capsule, radius: 51.3, length: 10.9, pose: {xyz: [-0.13, 2.98, 91.55], rpy: [84.526, 176.881, 0]}}]}
+    - {link: 0, shapes: [{kind: mesh, file: meshes/ur10e/base.stl, mesh_units: m, pose: {xyz: [0, 0, 0], rpy: [0, 0, 180]}}]}
+    - {link: 1, mass: 7.369 kg, com: [21, -27, 180.7], shapes: [{kind: mesh, file: meshes/ur10e/shoulder.stl, mesh_units: m, pose: {xyz: [0, 0, 180.7], rpy: [0, 0, 180]}}]}
+    - {link: 2, mass: 13.051 kg, com: [-232.7, 0, 158], shapes: [{kind: mesh, file: meshes/ur10e/upperarm.stl, mesh_units: m, pose: {xyz: [0, 0, 176.2], rpy: [90, 0, -90]}}]}
+    - {link: 3, mass: 3.989 kg, com: [-331.55, 0, 68], shapes: [{kind: mesh, file: meshes/ur10e/forearm.stl, mesh_units: m, pose: {xyz: [0, 0, 39.3], rpy: [90, 0, -90]}}]}
+    - {link: 4, mass: 2.1 kg, com: [0, -18, 181.15], shapes: [{kind: mesh, file: meshes/ur10e/wrist1.stl, mesh_units: m, pose: {xyz: [0, 0, 39.15], rpy: [90, 0, 0]}}]}
+    - {link: 5, mass: 1.98 kg, com: [0, 18, 112.85], shapes: [{kind: mesh, file: meshes/ur10e/wrist2.stl, mesh_units: m, pose: {xyz: [0, 0, -0.15], rpy: [0, 0, 0]}}]}
+    - {link: 6, mass: 0.615 kg, com: [0, 0, 90.55], shapes: [{kind: mesh, file: meshes/ur10e/wrist3.stl, mesh_units: m, pose: {xyz: [0, 0, -0.25], rpy: [90, 0, 0]}}]}
 # derived collision geometry: end
