@@ -277,12 +277,11 @@ def test_the_ci_job_of_the_docs_passes_on_the_example_cells_and_fails_on_the_inv
     good = run("check", CELLS, "--format", "github", "--jobs", "2")
     assert good.exit_code == 0, good.output
     assert "::error" not in good.stdout
-    # the only warnings: bodies the certified check does not cover (template arms as skeleton capsules: CP316)
-    assert all("title=CP316" in l for l in good.stdout.splitlines() if l.startswith("::warning"))
+    assert not [l for l in good.stdout.splitlines() if l.startswith("::warning")]  # nothing the proof leaves out
     files = {f["path"].replace(str(CELLS) + "/", ""): f["ok"] for f in json.loads(run("check", CELLS, "--format", "json",
                                                                                     "--jobs", "2").stdout)["files"]}
     assert files == {"dual_arm_conveyor.yaml": True, "gantry_palletizing.yaml": True, "scara_flashlight.yaml": True,
-                     "shared_robots/ur5_pallet.yaml": True}
+                     "shared_robots/ur5_pallet.yaml": True, "machine_tending.yaml": True}
     bad = run("check", CELLS / "invalid", "--format", "github", "--jobs", "2")
     assert bad.exit_code == 1 and bad.stdout.count("::error file=") >= 20
     sarif = json.loads(run("check", CELLS / "invalid", "--format", "sarif", "--jobs", "2").stdout)

@@ -248,3 +248,34 @@ def test_speed_peak_between_samples_inside_a_reduced_speed_zone_is_found():
     t = np.arange(0.0, seg.end - seg.start, 1e-5)
     q, _ = seg.move.at(t)
     assert np.max(np.abs(np.diff(q[:, 0])) / 1e-5) <= 2.15 * (1 + 1e-6)
+
+
+def test_forbidden_zone_entered_by_the_tool_line_of_a_shapeless_gripper():
+    # a gripper without shapes, its TCP 200 mm along the flange's z: the line from the flange (z = 0) to the TCP
+    # (z = 200 mm) crosses the zone (z 50..150 mm, y ≥ 300 mm) at sin θ = 0.3, where neither the TCP, the flange nor
+    # the tip sphere ever is
+    text = zone_cell("forbidden", "[[900, 300, 50], [1100, 600, 150]]").replace(
+        "    home:", "    tool: {gripper: g}\n    home:") + (
+        "grippers:\n  - {name: g, kind: two_finger_parallel, payload: 1 kg, mass: 0.5 kg, stroke: 10, "
+        "tcp: {xyz: [0, 0, 200]}}\n")
+    for mode in ("certified", "off"):
+        _, rep = analyse(cell_of(text), mode=mode)
+        (f,) = [f for f in rep.findings if f.code == "CP311"]
+        assert "tool line" in f.message, f.message
+        t = float(f.message.split(" at ")[1].split(" s")[0])
+        assert t == pytest.approx(ptp_time_of(math.degrees(math.asin(0.3)), -30, 30), abs=2.5e-3)
+    # the same cell with the zone moved 60 mm above the TCP's height: no entry
+    _, rep = analyse(cell_of(text.replace("[[900, 300, 50], [1100, 600, 150]]", "[[900, 300, 260], [1100, 600, 300]]")))
+    assert not [f for f in rep.findings if f.code == "CP311"]
+
+
+def test_segment_distance_by_hand():
+    from cellplan.safety.keepout import KeepOut
+
+    box = KeepOut("b", "zone", np.eye(4), "box", (0.1, 0.1, 0.1))
+    d = box.segment_distance([[0.3, -1, 0], [0.3, 0.3, 0.3], [0, 0, -1]], [[0.3, 1, 0], [0.5, 0.5, 0.5], [0, 0, 1]])
+    # a line 0.2 m off a face; the nearest end (0.2, 0.2, 0.2) off a corner: √3·0.2; a segment through the box: 0
+    assert d == pytest.approx([0.2, math.sqrt(3) * 0.2, 0.0], abs=1e-8)
+    prism = KeepOut("p", "zone", np.eye(4), "prism", ([(0, 0), (1, 0), (1, 1), (0, 1)], (0.0, 1.0)))
+    d = prism.segment_distance([[2, 0.5, 0.5], [0.5, 0.5, 2]], [[3, 0.5, 0.5], [0.5, 0.5, 0.5]])
+    assert d[0] == pytest.approx(1.0, abs=1e-3) and d[0] <= 1.0 and d[1] == 0.0

@@ -57,7 +57,6 @@ class Process(Model):
     """What a machine does with each part put into it (kind machine; docs/simulate.md, method.md §15)."""
 
     time: Time = Field(..., gt=0, description="process (cycle) time of one part")
-    spread: Time = Field(0.0, ge=0, description="studies: the process time varies by up to this either way")
     capacity: int = Field(1, ge=1, description="parts it holds (each processed on its own)")
     load_time: Time = Field(0.0, ge=0, description="the machine's own time after a part is put in, before the "
                             "process (clamping)")

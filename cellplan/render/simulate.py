@@ -9,7 +9,8 @@ import math
 from .text import table
 
 KIND_COLOURS = {"ptp": "#4292c6", "linear": "#9ecae1", "grip": "#41ab5d", "release": "#a1d99b", "dwell": "#bdbdbd",
-                "wait": "#fdae6b", "index": "#807dba", "reload": "#e7969c"}
+                "wait": "#fdae6b", "index": "#807dba", "reload": "#e7969c",
+                "process": "#8c6d31", "machine": "#e7cb94"}
 
 
 def _r(x, nd=6):

@@ -182,6 +182,7 @@ class RobotBodies:
     adjacent: set = field(default_factory=set)  # pairs of body indices never checked against each other
     skipped: list = field(default_factory=list)  # (body, why): geometry that could not be used
     unmodelled: list = field(default_factory=list)  # (body, what): parts of the robot without geometry
+    flange_local: np.ndarray | None = None  # the flange in the last link frame (4, 4)
 
     def frames(self, q) -> np.ndarray:
         """World link frames (N, n + 1, 4, 4) for joint values ``q`` (N, dof)."""
@@ -203,6 +204,15 @@ class RobotBodies:
         n = len(self.kin.chain.types)
         rho = np.zeros(n + 1)
         rho[n] = float(np.linalg.norm(self.tool_local[:3, 3]))
+        return KL.axis_radii(self.kin.chain, rho)[n]
+
+    def line_coefficients(self) -> np.ndarray:
+        """[C1] (n,) coefficients of any point of the tool's line from the flange to the TCP (each within the farther
+        end's distance of the last link frame's origin)."""
+        n = len(self.kin.chain.types)
+        f = self.flange_local if self.flange_local is not None else np.eye(4)
+        rho = np.zeros(n + 1)
+        rho[n] = max(float(np.linalg.norm(self.tool_local[:3, 3])), float(np.linalg.norm(f[:3, 3])))
         return KL.axis_radii(self.kin.chain, rho)[n]
 
     def coefficients(self, body: Body, after: int = 0) -> np.ndarray:
@@ -302,7 +312,8 @@ def robot_bodies(cell: S.Cell, robot: S.Robot) -> RobotBodies:
     for b in bodies:
         rho[b.link] = max(rho[b.link], b.radius)
     coeff = KL.axis_radii(ch, rho)
-    rb = RobotBodies(robot.name, kin, bodies, coeff, rho, flange @ kin.tool, skipped=skipped, unmodelled=unmodelled)
+    rb = RobotBodies(robot.name, kin, bodies, coeff, rho, flange @ kin.tool, skipped=skipped, unmodelled=unmodelled,
+                     flange_local=np.asarray(flange, float))
     # adjacent links (consecutive bodies along the chain) and the gripper with the last link are never checked
     links = [i for i, b in enumerate(bodies) if b.kind == "link"]
     for a, b in zip(links, links[1:]):

@@ -17,6 +17,9 @@ from ..model import frames as F
 from ..model import schema as S
 
 
+SEGMENT_STEP = 0.002  # m: points along a segment against a prism zone
+
+
 @dataclass(frozen=True)
 class KeepOut:
     """One body to stay out of: its name, kind ("obstacle" or "zone") and a point test."""
@@ -45,6 +48,28 @@ class KeepOut:
         inside = _in_polygon(p[:, :2], np.asarray(poly))
         return inside & (p[:, 2] >= z0 - margin) & (p[:, 2] <= z1 + margin)
 
+
+    def segment_distance(self, a, b) -> np.ndarray:
+        """(N,) a lower bound (m) of the distance of segments a_i–b_i ((N, 3) each, world frame) to the body, 0 when a
+        segment enters it. Convex shapes: the distance along a segment is convex in its parameter, so a ternary
+        search brackets its minimum; the bound is the bracket's value less the segment's length times its width
+        (1-Lipschitz), within 1e-9 m. A prism (maybe not convex): points every SEGMENT_STEP, less half the step."""
+        a, b = np.atleast_2d(np.asarray(a, float)), np.atleast_2d(np.asarray(b, float))
+        L = np.linalg.norm(b - a, axis=1)
+        if self.shape == "prism":
+            n = int(np.ceil(float(L.max(initial=0.0)) / SEGMENT_STEP)) + 1
+            t = np.linspace(0.0, 1.0, max(n, 2))
+            d = np.stack([self.distance(a + x * (b - a)) for x in t], axis=1)
+            return np.maximum(d.min(axis=1) - 0.5 * L / (len(t) - 1), 0.0)
+        lo, hi = np.zeros(len(a)), np.ones(len(a))
+        for _ in range(60):
+            m1, m2 = lo + (hi - lo) / 3, hi - (hi - lo) / 3
+            f1 = self.distance(a + m1[:, None] * (b - a))
+            f2 = self.distance(a + m2[:, None] * (b - a))
+            lo, hi = np.where(f1 <= f2, lo, m1), np.where(f1 <= f2, m2, hi)
+        t = 0.5 * (lo + hi)
+        d = np.minimum.reduce([self.distance(a + t[:, None] * (b - a)), self.distance(a), self.distance(b)])
+        return np.maximum(d - L * (hi - lo), 0.0)
 
     def distance(self, points) -> np.ndarray:
         """(N,) the Euclidean distance (m) of points (N, 3), world frame, to the body: 0 inside (exact for every

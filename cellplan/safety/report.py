@@ -287,11 +287,12 @@ def _findings(cell: S.Cell, rep: SafetyReport, res=None) -> list:
             continue
         first: dict = {}
         for robot, body, t0, _ in z.entries:
-            if body.startswith("TCP") and (robot, z.zone) not in bodies_in and robot not in first:
+            if body.startswith(("TCP", "tool line")) and (robot, z.zone) not in bodies_in and robot not in first:
                 first[robot] = (t0, body)
         for robot, (t0, body) in first.items():
             how = " (could not be decided: counted as an entry)" if "undecided" in body else ""
-            out.append(Finding("error", "CP311", f"the TCP of {robot} enters the forbidden zone `{z.zone}` at "
+            what = "the TCP" if body.startswith("TCP") else "the tool line (flange to TCP, a gripper without shapes)"
+            out.append(Finding("error", "CP311", f"{what} of {robot} enters the forbidden zone `{z.zone}` at "
                                f"{t0:.3f} s{how}", robot=robot, element=("zone", z.zone), **_at_step(res, robot, t0)))
     for c in col.below_clearance:
         out.append(Finding("warning", "CP312", f"{c.a} and {c.b} come within {c.min_distance * 1e3:.1f} mm "

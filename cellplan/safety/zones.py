@@ -114,9 +114,15 @@ REFINE_MIN = 1e-6  # s: a gap between samples no bound decides below this is cou
 
 
 def _groups(z, rb):
-    """(name, link or None for the TCP, margin m, [C1] coefficients (n,)) of what zone ``z`` watches."""
+    """(name, link (None: the TCP, "line": the tool line), margin m, [C1] coefficients (n,)) of what zone ``z`` watches: a
+    forbidden zone the TCP point and, for a gripper without shapes, the tool's line from the flange to the TCP
+    (RobotBodies.line_coefficients bound every point of it)."""
     if z.applies_to == "tcp" or z.rule == "forbidden":
-        return [("TCP", None, 0.0, rb.tcp_coefficients())]
+        out = [("TCP", None, 0.0, rb.tcp_coefficients())]
+        if (z.rule == "forbidden" and not any(b.kind == "gripper" for b in rb.bodies)
+                and float(np.linalg.norm(rb.tool_local[:3, 3])) > 0):
+            out.append(("tool line", "line", 0.0, rb.line_coefficients()))
+        return out
     return [(b.name, b.link, b.radius, rb.coefficients(b)) for b in rb.bodies]
 
 
@@ -127,11 +133,18 @@ def _watch(z, ko, rb, q, qd):
     groups = _groups(z, rb)
     m = len(q)
     if groups[0][1] is None:
-        p = kin.tcp(q)[:, :3, 3]
-        d = ko.distance(p)
+        T = kin.tcp(q)
+        d = ko.distance(T[:, :3, 3])
         inside = d <= 0.0
         v = np.linalg.norm(np.einsum("nij,nj->ni", kin.jacobian(q)[:, :3, :], qd), axis=1)
-        return [d], inside, v, np.where(inside, "TCP", "").astype(object)
+        who = np.where(inside, "TCP", "").astype(object)
+        if len(groups) == 1:
+            return [d], inside, v, who
+        flange = (T @ np.linalg.inv(rb.tool_local) @ rb.flange_local)[:, :3, 3]
+        dl = ko.segment_distance(flange, T[:, :3, 3])
+        line = dl <= 0.0
+        who = np.where(line & ~inside, "tool line", who)
+        return [d, dl], inside | line, v, who
     P = rb.frames(q)
     qdm = np.abs(np.stack([joint_variation_to_moving(kin.chain, x) for x in np.abs(qd)]))
     inside, v, who, ds = np.zeros(m, bool), np.zeros(m), np.full(m, "", dtype=object), []
