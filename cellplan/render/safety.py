@@ -118,15 +118,7 @@ def layout_figure(cell, res, rep, reach=None):
 
     plt = mpl()
     fig, ax = plt.subplots(figsize=(8, 8))
-    zc = {"forbidden": "#d62728", "reduced_speed": "#ff7f0e", "monitored": "#1f77b4"}
-    for z in cell.safety.zones:
-        if z.box is not None:
-            (x0, y0, _), (x1, y1, _) = z.box
-            ax.add_patch(Rectangle((x0 * 1e3, y0 * 1e3), (x1 - x0) * 1e3, (y1 - y0) * 1e3, alpha=0.15,
-                                   color=zc[z.rule], label=f"zone {z.name} ({z.rule})"))
-        else:
-            ax.add_patch(Polygon([(x * 1e3, y * 1e3) for x, y in z.polygon], alpha=0.15, color=zc[z.rule],
-                                 label=f"zone {z.name} ({z.rule})"))
+    labels: list = []
     for o in cell.obstacles:
         x, y = o.pose.xyz[0] * 1e3, o.pose.xyz[1] * 1e3
         if o.kind == "box":
@@ -134,14 +126,32 @@ def layout_figure(cell, res, rep, reach=None):
             ax.add_patch(Rectangle((x - sx / 2, y - sy / 2), sx, sy, color="#7f7f7f", alpha=0.5))
         elif o.radius:
             ax.add_patch(Circle((x, y), o.radius * 1e3, color="#7f7f7f", alpha=0.5))
-        ax.annotate(o.name, (x, y), fontsize=6, ha="center", xytext=(0, 6), textcoords="offset points")
+        labels.append(_label(ax, o.name, (x, y)))
     for c in cell.conveyors:
         x0, y0 = c.pose.xyz[0], c.pose.xyz[1]  # the path in the conveyor frame (its yaw ignored in this sketch)
         ax.plot([(x0 + p[0]) * 1e3 for p in c.path], [(y0 + p[1]) * 1e3 for p in c.path], color="#bcbd22",
                 lw=max((c.width or 0.3) * 40, 2), alpha=0.5, solid_capstyle="butt")
-        ax.annotate(c.name, ((x0 + c.path[0][0]) * 1e3, (y0 + c.path[0][1]) * 1e3), fontsize=6)
+        labels.append(_label(ax, c.name, ((x0 + c.path[0][0]) * 1e3, (y0 + c.path[0][1]) * 1e3), "#8c8c00"))
+    zc = {"forbidden": "#d62728", "reduced_speed": "#ff7f0e", "monitored": "#1f77b4"}
+    for z in cell.safety.zones:  # above the obstacles and equipment, with their edges: none hidden by another fill
+        hatch = "xx" if z.rule == "forbidden" else None
+        kw = {"alpha": 0.18, "fc": zc[z.rule], "ec": zc[z.rule], "lw": 1.2, "hatch": hatch, "zorder": 3,
+              "label": f"zone {z.name} ({z.rule})"}
+        if z.box is not None:
+            (x0, y0, _), (x1, y1, _) = z.box
+            ax.add_patch(Rectangle((x0 * 1e3, y0 * 1e3), (x1 - x0) * 1e3, (y1 - y0) * 1e3, **kw))
+        else:
+            ax.add_patch(Polygon([(x * 1e3, y * 1e3) for x, y in z.polygon], **kw))
+        labels.append(_label(ax, z.name, _zone_xy(z), zc[z.rule]))
+    labels += _feeders(ax, cell)
     for fe in cell.safety.fences:
         ax.plot([p[0] * 1e3 for p in fe.path], [p[1] * 1e3 for p in fe.path], color="k", lw=2)
+        for g in fe.gates:
+            a, b = _along(fe.path, g.at), _along(fe.path, g.at + g.width)
+            ax.plot([a[0] * 1e3, b[0] * 1e3], [a[1] * 1e3, b[1] * 1e3], color="#e6550d", lw=4, solid_capstyle="butt",
+                    zorder=4)
+            labels.append(_label(ax, f"gate {g.name}" + (" (interlocked)" if g.interlocked else ""),
+                                 ((a[0] + b[0]) * 500, (a[1] + b[1]) * 500), "#e6550d"))
     req = {d.device: d for d in rep.distances}
     for lc in cell.safety.light_curtains:
         (x0, y0), (x1, y1) = lc.posts
@@ -154,19 +164,19 @@ def layout_figure(cell, res, rep, reach=None):
                 S = d.required * sgn
                 ax.plot([(x0 + nx * S) * 1e3, (x1 + nx * S) * 1e3], [(y0 + ny * S) * 1e3, (y1 + ny * S) * 1e3],
                         color="#9467bd", ls="--", lw=0.8)
-            ax.annotate(f"{lc.name}: S = {d.required * 1e3:.0f} mm ({d.verdict})", ((x0 + x1) * 500, (y0 + y1) * 500),
-                        fontsize=7, color="#9467bd", xytext=(0, 6), textcoords="offset points", ha="center",
-                        bbox={"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none", "alpha": 0.8})
+            labels.append(_label(ax, f"{lc.name}: S = {d.required * 1e3:.0f} mm ({d.verdict})",
+                                 ((x0 + x1) * 500, (y0 + y1) * 500), "#9467bd", 7))
     for m in cell.safety.floor_mats:
         ax.add_patch(Polygon([(x * 1e3, y * 1e3) for x, y in m.polygon], fill=False, hatch="..", color="#8c564b"))
     colours = ["#2ca02c", "#e377c2", "#17becf", "#bcbd22"]
-    for i, (name, pts) in enumerate(sorted(rep.swept.items())):
-        ax.plot(pts[:, 0] * 1e3, pts[:, 1] * 1e3, ".", ms=1.5, color=colours[i % 4], label=f"{name}: TCP path")
+    colour_of = {r.name: colours[i % 4] for i, r in enumerate(cell.robots)}  # a robot's path in its base's colour
+    for name, pts in sorted(rep.swept.items()):
+        ax.plot(pts[:, 0] * 1e3, pts[:, 1] * 1e3, ".", ms=1.5, color=colour_of.get(name, "#7f7f7f"),
+                label=f"{name}: TCP path")
     for i, r in enumerate(cell.robots):
         x, y = r.base.xyz[0] * 1e3, r.base.xyz[1] * 1e3
         ax.plot([x], [y], "s", color=colours[i % 4], ms=8)
-        ax.annotate(r.name, (x, y), fontsize=8, xytext=(6, -12), textcoords="offset points", color=colours[i % 4],
-                    fontweight="bold")
+        labels.append(_label(ax, r.name, (x, y), colours[i % 4], 8, bold=True))
         if reach and r.name in reach:
             cx, cy, rad = reach[r.name]
             ax.add_patch(Circle((cx * 1e3, cy * 1e3), rad * 1e3, fill=False, ls=":", lw=1, color=colours[i % 4],
@@ -182,7 +192,95 @@ def layout_figure(cell, res, rep, reach=None):
     ax.legend(fontsize=7, loc="upper right")
     ax.set_title((cell.cell.name or "") + ": layout (top view); x: contacts", fontsize=10)
     fig.tight_layout()
+    declutter(fig, labels)
     return fig
+
+
+def _label(ax, text, xy, colour="#333333", size=6, bold=False):
+    """A label just above ``xy`` (mm) on a white box (declutter moves it where it overlaps another)."""
+    return ax.annotate(text, xy, fontsize=size, ha="center", va="bottom", xytext=(0, 5), textcoords="offset points",
+                       color=colour, fontweight="bold" if bold else "normal", zorder=6,
+                       bbox={"boxstyle": "round,pad=0.1", "fc": "white", "ec": "none", "alpha": 0.75})
+
+
+OFFSETS = [(0, 5), (0, -14), (0, 16), (0, -25), (0, 27), (0, -36), (0, 38), (0, -47), (0, 49), (0, -58), (0, 60)]
+
+
+def declutter(fig, labels) -> None:
+    """Move each label (in order) to the first offset of :data:`OFFSETS`, and then sideways, at which its box
+    overlaps no label placed before it."""
+    fig.canvas.draw()
+    r = fig.canvas.get_renderer()
+    placed = []
+    for t in labels:
+        for dx in (0, 40, -40, 80, -80):
+            for ox, oy in OFFSETS:
+                t.xyann = (ox + dx, oy)
+                bb = t.get_window_extent(r).expanded(1.02, 1.05)
+                if not any(bb.overlaps(p) for p in placed):
+                    break
+            else:
+                continue
+            break
+        placed.append(t.get_window_extent(r))
+
+
+def label_boxes(fig) -> list:
+    """The window boxes of every label of the figure's axes (for tests: none may overlap)."""
+    fig.canvas.draw()
+    r = fig.canvas.get_renderer()
+    return [(t.get_text(), t.get_window_extent(r)) for ax in fig.axes for t in ax.texts]
+
+
+def _zone_xy(z) -> tuple[float, float]:
+    if z.box is not None:
+        (x0, y0, _), (x1, y1, _) = z.box
+        return (x0 + x1) * 500, max(y0, y1) * 1e3
+    xs, ys = [p[0] for p in z.polygon], [p[1] for p in z.polygon]
+    return (min(xs) + max(xs)) * 500, max(ys) * 1e3
+
+
+def _along(path, s: float):
+    """The point (m) at distance ``s`` along the polyline ``path`` (clamped to its ends)."""
+    for a, b in zip(path, path[1:]):
+        L = math.hypot(b[0] - a[0], b[1] - a[1])
+        if s <= L or (a, b) == (path[-2], path[-1]):
+            u = min(max(s / L, 0.0), 1.0) if L > 0 else 0.0
+            return a[0] + u * (b[0] - a[0]), a[1] + u * (b[1] - a[1])
+        s -= L
+    return path[-1]
+
+
+def _feeders(ax, cell) -> list:
+    """Every feeder (machines, pallets, tables, bowls, magazines): its pick poses (x), the rectangle round them
+    and its shapes' boxes, and a label with its kind."""
+    import numpy as np
+    from matplotlib.patches import Rectangle
+
+    from ..model import frames as F
+
+    table = F.frame_table(cell)
+    out = []
+    for f in cell.feeders:
+        H = F.resolve(cell, f.name, table)
+        pts = [(H @ F.pose_matrix(p))[:2, 3] for p in f.picks] or [H[:2, 3]]
+        if f.pallet is not None:
+            P = f.pallet
+            first = F.pose_matrix(P.first)[:3, 3]
+            pts = [(H @ np.append(first + [c * P.pitch[1], r * P.pitch[0], 0.0], 1.0))[:2]
+                   for r in range(P.rows) for c in range(P.columns)]
+        for sh in f.shapes:
+            if sh.kind == "box":
+                c = (H @ F.pose_matrix(sh.pose))[:2, 3]
+                ax.add_patch(Rectangle(((c[0] - sh.size[0] / 2) * 1e3, (c[1] - sh.size[1] / 2) * 1e3), sh.size[0] * 1e3,
+                                       sh.size[1] * 1e3, fc="#c6dbef", ec="#3182bd", alpha=0.6, zorder=2))
+        P = np.array(pts) * 1e3
+        ax.plot(P[:, 0], P[:, 1], "x", color="#3182bd", ms=4, zorder=4)
+        lo, hi = P.min(axis=0) - 40, P.max(axis=0) + 40
+        ax.add_patch(Rectangle(lo, *(hi - lo), fill=False, ec="#3182bd", lw=1, ls="-" if f.kind == "machine" else "--",
+                               zorder=4))
+        out.append(_label(ax, f"{f.name} ({f.kind.replace('_', ' ')})", ((lo[0] + hi[0]) / 2, hi[1]), "#3182bd"))
+    return out
 
 
 def clearance_figure(rep, title: str = ""):

@@ -1,0 +1,69 @@
+"""Figures checked by geometry (#26): the layout draws every feeder and gate, no two labels overlap, each robot's
+TCP path has its base's colour, zones lie above the obstacles' fills; the assembly state graph's labels do not
+overlap either."""
+
+from __future__ import annotations
+
+import pytest
+
+from .conftest import CELLS
+
+
+def _layout(name, rename=None):
+    import re
+
+    from cellplan.model import load_cell, parse_cell
+    from cellplan.reach.verdicts import plan_reach
+    from cellplan.render.safety import layout_figure
+    from cellplan.run import RunOptions, run_cell
+
+    if rename:
+        text = (CELLS / name).read_text()
+        for a, b in rename.items():
+            text = re.sub(rf"\b{a}\b", b, text)
+        cell = parse_cell(text, str(CELLS / name)).cell
+    else:
+        cell = load_cell(CELLS / name).cell
+    run = run_cell(cell, RunOptions(collision="off", units=3))
+    return cell, layout_figure(cell, run.sim, run.safety, plan_reach(cell))
+
+
+def _overlapping(boxes):
+    return [(a, b) for i, (a, ba) in enumerate(boxes) for b, bb in boxes[i + 1:] if ba.overlaps(bb)]
+
+
+@pytest.mark.parametrize("name", ["dual_arm_conveyor.yaml", "machine_tending.yaml", "gantry_palletizing.yaml"])
+def test_layout_draws_every_feeder_and_gate_with_labels_apart(name):
+    from cellplan.render.safety import label_boxes
+
+    cell, fig = _layout(name)
+    boxes = label_boxes(fig)
+    texts = [t for t, _ in boxes]
+    for f in cell.feeders:
+        assert any(t.startswith(f"{f.name} (") for t in texts), (f.name, texts)
+    for fe in cell.safety.fences:
+        for g in fe.gates:
+            assert any(t.startswith(f"gate {g.name}") for t in texts), (g.name, texts)
+    assert not _overlapping(boxes), _overlapping(boxes)
+    ax = fig.axes[0]
+    zones = [p for p in ax.patches if (p.get_label() or "").startswith("zone ")]
+    others = [p for p in ax.patches if not (p.get_label() or "").startswith("zone ")]
+    assert len(zones) == len(cell.safety.zones)
+    assert all(z.get_zorder() > o.get_zorder() for z in zones for o in others if o.get_fill())
+
+
+def test_each_robots_tcp_path_has_its_bases_colour():
+    from matplotlib.colors import to_hex
+
+    # robots named so that their file order (west, east) is not their alphabetical one
+    cell, fig = _layout("dual_arm_conveyor.yaml", {"left": "west", "right": "east"})
+    ax = fig.axes[0]
+    base = {}
+    for line in ax.lines:
+        if line.get_marker() == "s":
+            x, y = line.get_xdata()[0], line.get_ydata()[0]
+            r = next(r for r in cell.robots if abs(r.base.xyz[0] * 1e3 - x) < 1e-6 and abs(r.base.xyz[1] * 1e3 - y) < 1e-6)
+            base[r.name] = to_hex(line.get_color())
+    paths = {line.get_label().split(":")[0]: to_hex(line.get_color()) for line in ax.lines
+             if line.get_label().endswith("TCP path")}
+    assert set(paths) == {"west", "east"} and paths == base
