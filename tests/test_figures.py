@@ -67,3 +67,32 @@ def test_each_robots_tcp_path_has_its_bases_colour():
     paths = {line.get_label().split(":")[0]: to_hex(line.get_color()) for line in ax.lines
              if line.get_label().endswith("TCP path")}
     assert set(paths) == {"west", "east"} and paths == base
+
+
+def _chain_product(n: int) -> str:
+    names = [f"part{k}" for k in range(n)]
+    parts = "\n".join(f"      - {{name: {p}, mass: 0.1 kg}}" for p in names)
+    conns = "\n".join(f"      - {{name: c{k}, parts: [{a}, {b}], kind: plane, free: ['+z']}}"
+                      for k, (a, b) in enumerate(zip(names, names[1:])))
+    return f"products:\n  - name: stack\n    parts:\n{parts}\n    connections:\n{conns}\n"
+
+
+@pytest.mark.parametrize("n, which", [(7, "directed"), (8, "directed"), (6, "andor")])
+def test_assembly_graph_labels_do_not_overlap(n, which):
+    # a chain of n parts has 2^(n-1) assembly states (64, 128): the levels of many states are laid out by their
+    # labels' widths
+    from cellplan import assembly as A
+    from cellplan.model import parse_cell
+    from cellplan.render.assembly import figure, graph
+    from cellplan.render.safety import label_boxes
+
+    cell = parse_cell(_chain_product(n)).cell
+    pl = A.plan(A.problem_from_product(cell.products[0], cell, 0.5, 0.0, 0.0, None), robots=1, best=1,
+                anytime_seconds=5)
+    G = graph(pl, which)
+    if which == "directed":
+        assert G.number_of_nodes() == 2 ** (n - 1)
+    fig = figure(G, which)
+    boxes = [(t, b) for t, b in label_boxes(fig) if t]
+    assert len(boxes) >= sum(1 for _, d in G.nodes(data=True) if d.get("kind") != "hyperarc")
+    assert not _overlapping(boxes), _overlapping(boxes)[:3]

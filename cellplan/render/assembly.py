@@ -277,47 +277,84 @@ def figure(G, which: str):
     import matplotlib.pyplot as plt
     import networkx as nx
 
+    if which != "connections":
+        return _level_figure(G, which, plt, nx)
     fig, ax = plt.subplots(figsize=(11, 7))
     if which == "connections":
         pos = nx.spring_layout(G, seed=1)
         nx.draw_networkx(G, pos, ax=ax, node_color="#9ecae1", node_size=1200, font_size=9)
         nx.draw_networkx_edge_labels(G, pos, nx.get_edge_attributes(G, "label"), ax=ax, font_size=7)
-    else:
-        key = "blocks" if which == "directed" else "size"
-        layers = {}
-        for n, d in G.nodes(data=True):
-            layers.setdefault(d.get(key, 0), []).append(n)
-        pos = {}
-        for lvl, (k, ns) in enumerate(sorted(layers.items(), reverse=(which == "andor"))):
-            for i, n in enumerate(sorted(ns)):
-                pos[n] = ((i + 1) / (len(ns) + 1), -lvl)
-        from matplotlib.patches import Patch
+    ax.set_title(G.graph.get("name", which))
+    ax.axis("off")
+    fig.tight_layout()
+    return fig
 
-        best_edges = [(u, v) for u, v, d in G.edges(data=True)
-                      if d.get("best") or (G.nodes[u].get("best") and G.nodes[v].get("best"))]
-        other = [e for e in G.edges if e not in set(best_edges)]
-        nx.draw_networkx_edges(G, pos, edgelist=other, ax=ax, arrows=G.is_directed(), arrowsize=8, width=0.6,
-                               alpha=0.5, node_size=900)
-        nx.draw_networkx_edges(G, pos, edgelist=best_edges, ax=ax, arrows=G.is_directed(), arrowsize=10, width=2.2,
-                               edge_color="#d62728", node_size=900)
-        junctions = [n for n in G.nodes if G.nodes[n].get("kind") == "hyperarc"]
-        nx.draw_networkx_nodes(G, pos, nodelist=junctions, ax=ax, node_color="#fd8d3c", node_size=30, node_shape="s")
-        for n in G.nodes:  # labels inside their node boxes
-            d = G.nodes[n]
-            if d.get("kind") == "hyperarc":
-                continue
-            fc = "#fcbba1" if d.get("dead") else ("#fee0d2" if d.get("best") else "#deebf7")
-            ax.text(*pos[n], d.get("label", n), ha="center", va="center", fontsize=6, zorder=3,
-                    bbox=dict(boxstyle="round,pad=0.3", fc=fc, ec="#d62728" if d.get("best") else "#6baed6"))
-        handles = [Patch(fc="#deebf7", ec="#6baed6", label="assembly state" if which == "directed" else "subassembly")]
-        if which == "directed":
-            handles += [Patch(fc="#fcbba1", ec="#6baed6", label="dead end: can be built, never completed"),
-                        Patch(fc="white", ec="#d62728", label="best sequence")]
-        else:
-            handles += [Patch(fc="#fd8d3c", label="AND junction: one split (a task), its edges lead to both halves"),
-                        Patch(fc="#fee0d2", ec="#d62728", label="best assembly tree")]
-        ax.legend(handles=handles, loc="lower center", bbox_to_anchor=(0.5, -0.08), ncol=len(handles), fontsize=7,
-                  frameon=False)
+
+CHAR_IN = 0.052  # inches a label character takes at 6 pt (with margin); NODE_GAP between neighbours
+NODE_GAP = 0.25
+MAX_WIDTH_IN = 80.0  # beyond this a level's labels are numbered (the key lists them)
+
+
+def _level_figure(G, which: str, plt, nx):
+    """The directed graph of states or the AND/OR graph, one row per level (blocks, or parts in a subassembly),
+    each row's labels laid side by side by their width so that none overlaps; the figure is as wide as its widest
+    row (a graph too wide for that numbers its nodes and lists them below)."""
+    from matplotlib.patches import Patch
+
+    key = "blocks" if which == "directed" else "size"
+    layers: dict = {}
+    for n, d in G.nodes(data=True):
+        layers.setdefault(d.get(key, 0), []).append(n)
+    rows = [sorted(ns) for _, ns in sorted(layers.items(), reverse=(which == "andor"))]
+    text = {n: str(G.nodes[n].get("label", n)) for n in G.nodes if G.nodes[n].get("kind") != "hyperarc"}
+
+    def width(n):
+        return (len(text[n]) * CHAR_IN + 0.2) if n in text else 0.15
+
+    widest = max((sum(width(n) + NODE_GAP for n in row) for row in rows), default=1.0)
+    numbered = widest > MAX_WIDTH_IN
+    if numbered:  # short ids, listed in the key
+        ids = {n: f"S{i + 1}" for i, n in enumerate(sorted(text))}
+        key_lines = [f"{ids[n]}: {text[n]}" for n in sorted(text, key=lambda m: int(ids[m][1:]))]
+        text = dict(ids)
+        widest = max(sum(width(n) + NODE_GAP for n in row) for row in rows)
+    W = max(11.0, widest + 1.0)
+    H = max(7.0, 0.75 * len(rows) + 2.0)
+    fig, ax = plt.subplots(figsize=(W, H))
+    pos = {}
+    for lvl, row in enumerate(rows):
+        total = sum(width(n) + NODE_GAP for n in row) - NODE_GAP
+        x = (W - total) / 2
+        for n in row:
+            pos[n] = (x + width(n) / 2, -lvl)
+            x += width(n) + NODE_GAP
+    best_edges = [(u, v) for u, v, d in G.edges(data=True)
+                  if d.get("best") or (G.nodes[u].get("best") and G.nodes[v].get("best"))]
+    other = [e for e in G.edges if e not in set(best_edges)]
+    nx.draw_networkx_edges(G, pos, edgelist=other, ax=ax, arrows=G.is_directed(), arrowsize=8, width=0.6,
+                           alpha=0.5, node_size=900)
+    nx.draw_networkx_edges(G, pos, edgelist=best_edges, ax=ax, arrows=G.is_directed(), arrowsize=10, width=2.2,
+                           edge_color="#d62728", node_size=900)
+    junctions = [n for n in G.nodes if G.nodes[n].get("kind") == "hyperarc"]
+    nx.draw_networkx_nodes(G, pos, nodelist=junctions, ax=ax, node_color="#fd8d3c", node_size=30, node_shape="s")
+    for n in text:  # labels inside their node boxes
+        d = G.nodes[n]
+        fc = "#fcbba1" if d.get("dead") else ("#fee0d2" if d.get("best") else "#deebf7")
+        ax.text(*pos[n], text[n], ha="center", va="center", fontsize=6, zorder=3,
+                bbox=dict(boxstyle="round,pad=0.3", fc=fc, ec="#d62728" if d.get("best") else "#6baed6"))
+    ax.set_xlim(0, W)
+    ax.set_ylim(-len(rows) + 0.5, 0.5)
+    handles = [Patch(fc="#deebf7", ec="#6baed6", label="assembly state" if which == "directed" else "subassembly")]
+    if which == "directed":
+        handles += [Patch(fc="#fcbba1", ec="#6baed6", label="dead end: can be built, never completed"),
+                    Patch(fc="white", ec="#d62728", label="best sequence")]
+    else:
+        handles += [Patch(fc="#fd8d3c", label="AND junction: one split (a task), its edges lead to both halves"),
+                    Patch(fc="#fee0d2", ec="#d62728", label="best assembly tree")]
+    ax.legend(handles=handles, loc="lower center", bbox_to_anchor=(0.5, -0.08), ncol=len(handles), fontsize=7,
+              frameon=False)
+    if numbered:
+        fig.text(0.01, 0.0, "; ".join(key_lines), fontsize=5, wrap=True, va="bottom")
     ax.set_title(G.graph.get("name", which))
     ax.axis("off")
     fig.tight_layout()
