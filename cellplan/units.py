@@ -144,3 +144,10 @@ def parse_quantity(value, dimension: str, defaults: dict[str, str] | None = None
 def _example(dimension: str) -> str:
     unit = BASE_DEFAULTS.get(dimension, "")
     return f"12.5 {unit}".strip()
+
+
+def joint_values(values, kinds, length: str = "mm", angle: str = "deg") -> list[float]:
+    """Joint values as a cell file writes them (``kinds``: "R" angle, "T" length, per joint; bare numbers in the
+    file's ``length`` and ``angle`` units) in rad and m."""
+    d = defaults_for(length, angle)
+    return [parse_quantity(v, "angle" if k == "R" else "length", d) for v, k in zip(values, kinds)]

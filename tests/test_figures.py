@@ -96,3 +96,27 @@ def test_assembly_graph_labels_do_not_overlap(n, which):
     boxes = [(t, b) for t, b in label_boxes(fig) if t]
     assert len(boxes) >= sum(1 for _, d in G.nodes(data=True) if d.get("kind") != "hyperarc")
     assert not _overlapping(boxes), _overlapping(boxes)[:3]
+
+
+def test_iso9946_report_states_the_drawn_pose_and_no_rated_load_speeds(run, tmp_path):
+    # the structure drawing is at the robot's `home` (the cell's values, not zero joints), printed so that its text
+    # stays at least 6.5 pt (it was 3 pt); the axes table keeps the speed limits (no load) apart from the rated-load speeds the
+    # template does not state
+    import pypdf
+
+    from cellplan.check import require_checked
+    from cellplan.iso.iso9946 import schematic
+    from cellplan.kinematics import robot_kinematics
+    from cellplan.render.figures import structure_figure
+
+    pdf = tmp_path / "r.pdf"
+    assert run("report", "iso9946", CELLS / "dual_arm_conveyor.yaml", "--robot", "right", "-o", pdf).exit_code == 0
+    text = " ".join(p.extract_text() for p in pypdf.PdfReader(pdf).pages).replace("\n", " ")
+    assert "home pose: 90°, -90°, 90°, -90°, -90°, 0°" in text  # the right arm's home in the cell file
+    assert "at rated load" in text and "not stated" in text and "(rated load)" not in text.replace("at rated load", "")
+    cell = require_checked(CELLS / "dual_arm_conveyor.yaml")
+    chain = robot_kinematics(cell.robots[1], cell).chain
+    fig = structure_figure(schematic(chain), "right")
+    scale = (115 / 25.4) / fig.get_size_inches()[0]  # the report prints it 115 mm wide
+    sizes = [t.get_fontsize() for ax in fig.axes for t in ax.texts + [ax.title, ax.xaxis.label, ax.yaxis.label]]
+    assert min(sizes) * scale >= 6.5, min(sizes) * scale

@@ -50,13 +50,19 @@ class Schematic:
     pose: str  # which pose is drawn
 
 
-def schematic(chain) -> Schematic:
-    """The chain at its drawing pose: rotational joints at 0, translational ones at mid-stroke."""
-    q = np.where(chain.revolute, 0.0, np.where(np.isfinite(chain.lower + chain.upper),
-                                               0.5 * (chain.lower + chain.upper), 0.0))
+def schematic(chain, home=None) -> Schematic:
+    """The chain at its drawing pose: ``home`` (joint values, rad / m) when the robot has one, else rotational joints
+    at 0 and translational ones at mid-stroke; ``pose`` says which, with the joint values."""
+    if home is not None and len(home) == chain.dof:
+        q = np.asarray(home, dtype=float)
+        what = "home pose"
+    else:
+        q = np.where(chain.revolute, 0.0, np.where(np.isfinite(chain.lower + chain.upper),
+                                                   0.5 * (chain.lower + chain.upper), 0.0))
+        what = "joints at 0" if not (~chain.revolute).any() else "R joints at 0, T joints mid-stroke"
     H, frames = K.fk(chain, q, frames=True)
-    pose = "home pose" if not (~chain.revolute).any() else "R joints at 0, T joints mid-stroke"
-    return Schematic(frames, H, tuple(chain.types), pose)
+    values = ", ".join(f"{np.degrees(x):.0f}°" if r else f"{x * 1e3:.0f} mm" for x, r in zip(q, chain.revolute))
+    return Schematic(frames, H, tuple(chain.types), f"{what}: {values}")
 
 
 @dataclass(frozen=True)
@@ -106,7 +112,9 @@ def characteristics(cell, robot, ws) -> Characteristics:
         ("Programming methods", ", ".join(robot.programming)),
         ("Manufacturer", robot.manufacturer),
     ]
-    axes = [["axis", "type", "range", "max velocity (rated load)", "resolution"]]
+    # ISO 9946 asks for each axis's speed at rated load; models state their speed limits (no load), so both columns
+    axes = [["axis", "type", "range", "max velocity (speed limit, no load)", "max velocity at rated load",
+             "resolution"]]
     for j in range(chain.dof):
         r = chain.revolute[j]
         lo, hi = chain.lower[j], chain.upper[j]
@@ -114,11 +122,16 @@ def characteristics(cell, robot, ws) -> Characteristics:
             if np.isfinite(lo) else "unlimited"
         v = chain.velocity[j]
         vel = "not given" if not np.isfinite(v) else (f"{math.degrees(v):g} °/s" if r else f"{v * 1e3:g} mm/s")
-        axes.append([f"{j + 1} ({chain.names[j]})", "R" if r else "T", rng, vel, res[j]])
+        axes.append([f"{j + 1} ({chain.names[j]})", "R" if r else "T", rng, vel, "not stated", res[j]])
     info = {"cell": cell.cell.name, "robot": robot.name, "model": robot.model or "given in the cell file",
             "manufacturer": robot.manufacturer,
             "serial": robot.serial_number, "structure": structure, "dof": chain.dof, "items": items, "axes": axes,
             "workspace_text": (f"Reachable (light) and dexterous (dark) workspace of the TCP, voxels {voxel * 1e3:g} mm, "
                                f"top view and side view through the base axis; maximum reach {ws.max_reach * 1e3:.0f} mm; "
                                f"c_w marked; task points of the cell in orange.")}
-    return Characteristics(info, ws, c_w, np.array(pts) if pts else None, schematic(kin.chain))
+    home = None
+    if robot.home is not None and len(robot.home) == kin.chain.dof:
+        from ..units import joint_values
+
+        home = joint_values(robot.home, kin.chain.kinds, cell.cell.units.length, cell.cell.units.angle)
+    return Characteristics(info, ws, c_w, np.array(pts) if pts else None, schematic(kin.chain, home))

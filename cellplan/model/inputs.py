@@ -33,6 +33,11 @@ def cell_inputs(cell: S.Cell, path: str) -> list[tuple[str, str]]:
                         if g.role == "collision" and g.kind == "mesh" and g.file]
             except Exception:  # noqa: BLE001 - a URDF that does not load has been reported by validate
                 pass
+    for r in cell.robots:  # the robots' link meshes first, named by robot and link (two templates share file names)
+        for li in r.links:
+            for shape in li.shapes:
+                if shape.kind == "mesh" and shape.file:
+                    out.append((f"collision mesh (robot {r.name}, link {li.link})", str(shape.file)))
     for shape in _shapes(cell):
         if shape.kind == "mesh" and shape.file:
             out.append(("mesh", str(shape.file)))

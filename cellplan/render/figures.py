@@ -315,7 +315,7 @@ def structure_figure(schem, name: str):
             path.append(a + np.dot(b - a, w) * w)
         path.append(b)
     path = np.array(path)
-    fig, axes = plt.subplots(1, 2, figsize=(10, 4.8))
+    fig, axes = plt.subplots(1, 2, figsize=(5.5, 2.9))  # printed 115 mm wide: its 8 pt text stays 6.5 pt
     side = "along the arm"
     for ax, (i, j, lab) in zip(axes, ((0, 2, (f"distance from the base axis, {side}", "z")),
                                      (0, 1, ("along the arm", "across the arm")))):
@@ -344,9 +344,9 @@ def structure_figure(schem, name: str):
                     continue
                 ax.annotate("", (origin[i] + v[i], origin[j] + v[j]), (origin[i], origin[j]),
                             arrowprops=dict(arrowstyle="->", color=colour, lw=1.0))
-                ax.annotate(f"{axis_name}", (origin[i] + v[i], origin[j] + v[j]), fontsize=7, color=colour)
+                ax.annotate(f"{axis_name}", (origin[i] + v[i], origin[j] + v[j]), fontsize=8, color=colour)
             ax.annotate(tag, (origin[i], origin[j]), textcoords="offset points",
-                        xytext=(-10, 8) if tag == "base" else (10, 22), fontsize=7, color=colour)
+                        xytext=(-10, 8) if tag == "base" else (10, 22), fontsize=8, color=colour)
         ax.set_xlabel(f"{lab[0]} (mm)")
         ax.set_ylabel(f"{lab[1]} (mm)")
         ax.set_aspect("equal")
@@ -355,8 +355,8 @@ def structure_figure(schem, name: str):
         ax.set_xlim(pts[:, i].min() - 0.2 * span, pts[:, i].min() + 1.2 * span)
         ax.set_ylim(pts[:, j].min() - 0.2 * span, pts[:, j].min() + 1.2 * span)
     pose = schem.pose
-    axes[0].set_title(f"side view ({pose})", fontsize=9)
-    axes[1].set_title(f"top view ({pose})", fontsize=9)
-    fig.suptitle(f"{name}: joints (○ rotational, □ translational; arrows: joint axes)", fontsize=9)
+    axes[0].set_title("side view", fontsize=9)
+    axes[1].set_title("top view", fontsize=9)
+    fig.suptitle(f"{name} at the {pose} (○ rotational, □ translational joints; arrows: joint axes)", fontsize=9)
     fig.tight_layout()
     return fig

@@ -196,12 +196,12 @@ def iso9946_pdf(ch, date: str | None, template: dict | None, inputs: list | None
     rows = [["item", "value"]] + [[k, v if v not in (None, "", []) else "not given"] for k, v in info["items"]]
     rep.table(rows, widths=None)
     rep.heading("Mechanical structure", 2)
-    rep.para(f"Structure: <b>{escape(str(info.get('structure')))}</b>. Joints drawn with rotational joints at zero and "
-             "translational joints at mid-stroke, "
+    rep.para(f"Structure: <b>{escape(str(info.get('structure')))}</b>. Joints drawn at the "
+             f"{escape(ch.schematic.pose)}, "
              "base frame (x, y, z at the base) and mechanical interface frame at the flange; each joint is marked "
              "with its type (R rotational, T translational) and number: the robot has "
              f"{info.get('dof')} degrees of freedom.", keep_with_next=True)
-    rep.figure(figures["structure"], 100)
+    rep.figure(figures["structure"], 115)
     rep.heading("Workspace", 2)
     rep.para(escape(info.get("workspace_text", "")))
     rep.figure(figures["workspace"], 170)

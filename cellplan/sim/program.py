@@ -152,9 +152,8 @@ class ProgramBuilder:
             return None
         from .. import units as U
 
-        d = U.defaults_for(self.cell.cell.units.length, self.cell.cell.units.angle)
-        vals = [U.parse_quantity(v, "angle" if k == "R" else "length", d) for v, k in zip(h, self.chain.kinds)]
-        return np.array(vals, dtype=float)
+        u = self.cell.cell.units
+        return np.array(U.joint_values(h, self.chain.kinds, u.length, u.angle), dtype=float)
 
     def solve(self, H_world, q_ref, task: str, what: str) -> np.ndarray | None:
         key = ("ik", np.asarray(H_world).tobytes(), np.asarray(q_ref).tobytes())
