@@ -81,13 +81,13 @@ def plan(p: Problem, robots: int = 1, best: int = 1, exact_limit: int = 2_000_00
     notes = []
     lower = None
     try:
-        path = path_order(p) if p.n > 30 and not (p.blocking or p.precedence) else None
+        path = path_order(p) if p.n > 30 and not (p.blocking or p.precedence or p.gravity) else None
         if path is not None:
             d = chain_exact(p, path)
             method = "exact (chain, vectorised)"
             cost, tree = d.cost, d.tree
             counts.update(subassemblies=d.subassemblies, hyperarcs=d.hyperarcs, trees=d.trees)
-        elif not p.constrained and p.n <= 14 and len(p.conns) > 2 * p.n:
+        elif not p.constrained and p.gravity is None and p.n <= 14 and len(p.conns) > 2 * p.n:
             d = dense_exact(p)
             method = "exact (vectorised)"
             cost, tree = d.cost, d.tree
@@ -132,6 +132,18 @@ def plan(p: Problem, robots: int = 1, best: int = 1, exact_limit: int = 2_000_00
     if not seqs:
         seq = tree.tasks()
         seqs, source = [(sequence_cost(p, seq), seq)], "an order of the best tree"
+    if p.gravity is not None and seqs:  # the best sequence still passes through an unstable state: say which
+        state = [1 << i for i in range(p.n)]
+        for a, b in seqs[0][1]:
+            state = [x for x in state if x not in (a, b)] + [a | b]
+            for B in state:
+                if not p.stable(B):
+                    notes.append(f"no sequence keeps every state stable under gravity: {{{', '.join(p.names(B))}}} "
+                                 f"does not hold {', '.join(p.unsupported(B))}")
+                    break
+            else:
+                continue
+            break
     sched = None
     if robots >= 1:
         if g is not None and counts.get("trees", 0) and counts["trees"] <= tree_limit:

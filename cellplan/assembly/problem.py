@@ -12,6 +12,7 @@ from ..errors import TooLarge
 DEFAULT_COSTS = {"plane": 1.0, "cylindrical": 2.0, "prismatic": 2.0, "snap": 3.0, "press_fit": 4.0,
                  "screw": 5.0, "weld": 6.0}
 STABILITY_WEIGHT = 0.5
+FASTENED = ("screw", "snap", "press_fit", "weld")  # connections that hold their parts in every direction once made
 SECONDS_PER_COST = 1.0  # task duration from its cost when no duration is given
 
 
@@ -41,6 +42,7 @@ class Problem:
     robot_change: float = 0.0
     task_gripper: dict = field(default_factory=dict)  # connection index -> gripper name
     task_robot: dict = field(default_factory=dict)  # connection index -> robot name
+    gravity: tuple | None = None  # unit vector: subassemblies must hold their parts against it
 
     def __post_init__(self):
         n = len(self.parts)
@@ -84,6 +86,10 @@ class Problem:
         self.conn_bits = [(1 << c.a, 1 << c.b) for c in self.conns]
         self.constrained_bits = [(1 << c.a, 1 << c.b) for c in self.conns if c.free is not None]
         self.in_cache: dict[int, tuple[float, float]] = {}
+        self.stable_cache: dict[int, bool] = {}
+        # an unstable state costs more than any sequence of stable ones
+        self.unstable_cost = 10.0 * (1.0 + sum(c.cost for c in self.conns)
+                                     + self.stability_weight * sum(c.dof for c in self.conns))
 
     # -- basic set functions ------------------------------------------------ #
 
@@ -126,8 +132,57 @@ class Problem:
         return v
 
     def penalty(self, S: int) -> float:
-        """[A2] Stability penalty of subassembly S: the weight times its residual degrees of freedom (0 for parts)."""
-        return self.stability_weight * self._inside_sums(S)[1]
+        """[A2] Stability penalty of subassembly S: the weight times its residual degrees of freedom (0 for parts);
+        with ``gravity``, plus :attr:`unstable_cost` when S does not hold its parts against it."""
+        base = self.stability_weight * self._inside_sums(S)[1]
+        return base + (self.unstable_cost if self.gravity is not None and not self.stable(S) else 0.0)
+
+    def held(self, p: int, q: int, S: int) -> bool:
+        """Whether part ``p`` is held against gravity by part ``q`` (bit indices) through a connection inside S: a
+        fastening (screw, snap, press fit, weld), or a contact whose free directions for p leaving q have none
+        with a component along gravity (an unstated `free` is no support)."""
+        g = np.asarray(self.gravity, dtype=float)
+        for c in self.conns:
+            if {c.a, c.b} != {p, q} or not (S >> c.a) & 1 or not (S >> c.b) & 1:
+                continue
+            if c.kind in FASTENED:
+                return True
+            if c.free is None:
+                continue
+            sign = 1.0 if c.a == p else -1.0  # p = b leaves a along -d
+            if all(sign * float(np.dot(d, g)) <= 1e-9 for d in c.free):
+                return True
+        return False
+
+    def _supported_from(self, root: int, S: int) -> set:
+        """The parts of S held up, directly or through others, by part ``root`` standing on a fixture."""
+        members = [i for i in range(self.n) if (S >> i) & 1]
+        up, frontier = {root}, [root]
+        while frontier:
+            q = frontier.pop()
+            for p in members:
+                if p not in up and (self.adj[q] >> p) & 1 and self.held(p, q, S):
+                    up.add(p)
+                    frontier.append(p)
+        return up
+
+    def stable(self, S: int) -> bool:
+        """Whether subassembly S holds together under ``gravity``, standing on one of its parts (a fixture under
+        it): from some part, every other part is reached through parts that hold it (cached)."""
+        if self.gravity is None or S & (S - 1) == 0:
+            return True
+        v = self.stable_cache.get(S)
+        if v is None:
+            count = bin(S).count("1")
+            v = any(len(self._supported_from(r, S)) == count for r in range(self.n) if (S >> r) & 1)
+            self.stable_cache[S] = v
+        return v
+
+    def unsupported(self, S: int) -> list[str]:
+        """Names of the parts of S that no choice of standing part supports (for messages): the fewest over roots."""
+        members = [i for i in range(self.n) if (S >> i) & 1]
+        best = min((self._supported_from(r, S) for r in members), key=lambda up: len(members) - len(up))
+        return [self.parts[i] for i in members if i not in best]
 
     def task_cost(self, S1: int, S2: int) -> float:
         """[A2] Cost of the task joining S1 and S2: the summed costs of the connections it makes."""
@@ -292,5 +347,9 @@ def problem_from_product(product, cell=None, stability_weight: float = STABILITY
                         g = None
                 if g is not None:
                     tg[k] = g
+    gravity = None
+    if getattr(product, "gravity", None) is not None:
+        g = np.asarray(product.gravity, dtype=float)
+        gravity = tuple(g / np.linalg.norm(g))
     return Problem(product.name, names, conns, blocking, precedence, stability_weight, gripper_change, robot_change,
-                   tg, tr)
+                   tg, tr, gravity)

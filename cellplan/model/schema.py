@@ -467,6 +467,9 @@ class Product(Model):
     connections: tuple[Connection, ...] = Field((), description="the graph of connections (method.md §9)")
     blocking: tuple[Blocking, ...] = Field((), description="extra geometric blocking between parts")
     precedence: tuple[Precedence, ...] = Field((), description="connections that must be made before others")
+    gravity: Direction | None = Field(None, description="the direction of gravity in the product's frame (e.g. -z): "
+                                      "every state of the best sequence is then one whose parts are supported "
+                                      "(docs/assembly.md, stability)")
 
     @property
     def part_names(self) -> tuple[str, ...]:
