@@ -116,3 +116,17 @@ def test_every_starter_cell_passes_check(run, tmp_path, template):
     assert r.exit_code == 0, r.output
     found = json.loads(r.stdout)["files"][0]["findings"]
     assert not [f for f in found if f["severity"] in ("error", "warning")], found
+
+
+def test_validate_reads_a_cell_from_standard_input(tmp_path):
+    from click.testing import CliRunner
+
+    from cellplan.cli import cli
+
+    good = (CELLS / "scara_flashlight.yaml").read_text()
+    r = CliRunner().invoke(cli, ["validate", "-"], input=good)
+    assert r.exit_code == 0, r.output
+    r = CliRunner().invoke(cli, ["validate", "-"], input="robots:\n  - {name: a, model: ur5e, speed: 2}\n")
+    assert r.exit_code == 1 and "<stdin>:2:" in r.output and "CP011" in r.output
+    r = CliRunner().invoke(cli, ["validate", "-"], input="x" * (4 * 1024 * 1024 + 10))
+    assert r.exit_code == 2 and "limit" in r.output

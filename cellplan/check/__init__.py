@@ -20,7 +20,11 @@ from ..model.checks import Report
 
 def load_checked(path: str | os.PathLike) -> LoadResult:
     """:func:`cellplan.model.load_cell` plus the checks that need analyses (when the file has no errors)."""
-    result = load_cell(path)
+    return checked(load_cell(path))
+
+
+def checked(result: LoadResult) -> LoadResult:
+    """The checks that need analyses added to a loaded (or parsed) cell's findings, when it has no errors."""
     if result.cell is None or result.errors or result.document is None:
         return result
     rep = Report(result.document)

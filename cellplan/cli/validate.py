@@ -21,9 +21,11 @@ from .common import command
 @click.option("--ignore", help="Leave out these codes (comma-separated prefixes).")
 @command
 def validate(files, fmt, strict, select, ignore):
-    """Check cell files (or folders of them): syntax, schema, references, geometry files.
+    """Check cell files (or folders of them; - reads a cell from standard input): syntax, schema, references,
+    geometry files.
 
-    Prints every problem of every file as FILE:LINE:COL: message.
+    Prints every problem of every file as FILE:LINE:COL: message (<stdin> for standard input, whose relative
+    paths resolve from the current folder).
     """
     from ..check import load_checked
     from ..errors import CellplanError, Finding, Severity
@@ -44,7 +46,8 @@ def validate(files, fmt, strict, select, ignore):
     unreadable = False
     for path in cell_files(files):  # folders: as `check` selects them (.cellplanignore)
         try:
-            res = load_checked(path)
+            res = _stdin() if path == "-" else load_checked(path)
+            path = "<stdin>" if path == "-" else path
             results.append((path, [f for f in res.findings if keep(f)]))
         except CellplanError as exc:
             unreadable = True
@@ -84,3 +87,18 @@ def schema(output):
         write_atomic(output, text + "\n")
     else:
         click.echo(text)
+
+
+def _stdin():
+    """The cell on standard input, read with the cell files' size limit (yamlio.MAX_BYTES), checked."""
+    import sys
+
+    from .. import yamlio
+    from ..check import checked
+    from ..errors import InputError
+    from ..model import loader
+
+    raw = sys.stdin.buffer.read(yamlio.MAX_BYTES + 1)
+    if len(raw) > yamlio.MAX_BYTES:
+        raise InputError(f"<stdin>:1:1: larger than the {yamlio.MAX_BYTES / 1e6:.0f} MB limit for a cell file")
+    return checked(loader.parse_cell(yamlio.decode(raw, "<stdin>"), "<stdin>"))
