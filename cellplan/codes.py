@@ -132,6 +132,8 @@ CODES: dict[str, tuple[str, str]] = {
               '(simulate) a light curtain or mat nearer to what the robot reaches over the cycle than ISO 13855 allows'),
     'CP316': ('warning',
               '(simulate) collision geometry that could not be used (a mesh that does not load, a non-uniform URDF mesh scale), and what is checked instead; a moving body the certified check does not cover (skeleton capsules, a gripper without shapes): `certified` is false and the cell report says "PASS, except: ..."'),
+    'CP317': ('error',
+              '(simulate) two robots inside an interference zone at once (the exclusion could not be kept: the zone is entered by a motion the request did not cover)'),
     'CP400': ('error',
               '(check) a stage could not finish (the message says why)'),
     'CP401': ('error / warning',

@@ -36,6 +36,7 @@ class Document:
     values: dict = field(default_factory=dict)  # path tuple -> (line, col) of the value
     keys: dict = field(default_factory=dict)  # path tuple -> (line, col) of the key
     findings: list = field(default_factory=list)
+    spans: dict = field(default_factory=dict)  # path tuple -> (start, end, node id): a scalar's characters
 
     def locate(self, loc: tuple) -> tuple[int | None, int | None]:
         """Line and column of the deepest known prefix of ``loc``."""
@@ -160,6 +161,8 @@ class _Builder:
             return self.build_mapping(node, path, depth)
         if isinstance(node, yaml.SequenceNode):
             return [self.build(child, path + (i,), depth + 1) for i, child in enumerate(node.value)]
+        # where the scalar is written (the first place: an alias's anchor is shared, see spans' users)
+        self.doc.spans.setdefault(path, (node.start_mark.index, node.end_mark.index, id(node)))
         return self.build_scalar(node)
 
     def build_scalar(self, node):

@@ -95,6 +95,9 @@ safety:
       protects: table_zone
   zones:
     - {name: table_zone, rule: monitored, box: [[-450, 450, 700], [450, 1200, 1800]]}
+    # the arms share the table: one of them below its approach height at a time (the other waits above it)
+    - {name: table_share, rule: interference, robots: [left, right], applies_to: tcp,
+       box: [[-450, 450, 780], [450, 1350, 900]]}
     - {name: operator, rule: forbidden, box: [[-500, 1350, 0], [500, 1800, 2000]]}
 
 products:

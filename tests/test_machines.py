@@ -113,3 +113,29 @@ def test_a_machine_without_process_and_a_start_signal_nothing_sets_are_located_e
     text = cell_text("{time: 3 s}").replace(", process: {time: 3 s}", "")
     res = parse_cell(text)
     assert [e.code for e in res.errors] == ["CP116"] and "process" in res.errors[0].message
+
+
+def test_a_machine_waits_for_its_start_signal_and_sets_its_done_signal():
+    # a PLC stand-in (a second robot's program) gives `go` 5 s into each of its units and waits for `cut`, which the
+    # mill sets at the end of each process: the process starts at max(part in + load, go), and the program's wait
+    # ends at the process end
+    text = cell_text("{time: 3 s, start_on: go, done: cut}").replace("robots:\n", """robots:
+  - name: plc
+    base: {xyz: [0, -3000, 0]}
+    kinematics: {vector: {joints: [{name: j1, type: R, e: z, limits: [-180, 180]}], end: [100, 0, 0]}}
+    home: [0]
+    program:
+      - dwell: 5 s
+      - set: go
+      - wait: cut
+      - dwell: 0.1 s
+""", 1)
+    res = sim(text)
+    tl = res.entries
+    for u in range(3):
+        proc = next(e for e in tl if e.lane == "mill" and e.kind == "process" and e.unit == u)
+        put = next(e for e in tl if e.task == "load" and e.unit == u and e.step == "place retreat")
+        go = next(e for e in tl if e.lane == "plc" and e.unit == u and "set go" in e.step)
+        assert proc.start == pytest.approx(max(put.end, go.end), abs=1e-9)
+        wait = next(e for e in tl if e.lane == "plc" and e.unit == u and e.kind == "wait" and "cut" in (e.waits_for or ""))
+        assert wait.end == pytest.approx(proc.end, abs=1e-9)

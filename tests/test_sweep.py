@@ -59,6 +59,14 @@ def test_grid_finds_the_only_base_that_reaches_both_targets(run, study, tmp_path
     assert [d["rows"][i]["robots.g.base.xyz[0]"] for i in d["best"]] == [500]
     best = (tmp_path / "best.yaml").read_text()
     assert run("validate", tmp_path / "best.yaml").exit_code == 0 and "500" in best
+    # reviewable: the original file with the one varied value changed (comments, order and flow style kept)
+    import difflib
+
+    original = (tmp_path / "cell.yaml").read_text()
+    diff = [l for l in difflib.unified_diff(original.splitlines(), best.splitlines()[1:], lineterm="", n=0)
+            if l.startswith(("+", "-")) and not l.startswith(("+++", "---"))]
+    assert diff == ["-    base: {xyz: [0, 0, 0]}", "+    base: {xyz: [500, 0, 0]}"], diff
+    assert best.splitlines()[0].startswith("# the best variant")  # and a note line on top
     # the infeasible rows say why
     assert all(r["reason"] == "1 task pose(s) unreachable" for r in d["rows"] if not r["feasible"])
 

@@ -424,6 +424,9 @@ def _safety(cell: S.Cell, rep: Report):
         for k, r in enumerate(z.robots):
             if r not in robots:
                 rep.unknown("robot", r, robots, loc + ("robots", k))
+        if z.rule == "interference" and len(set(z.robots)) < 2:
+            rep.add(E, "CP104", f"interference zone `{z.name}` needs the robots that share it (`robots: [a, b]`, at "
+                    "least two)", loc + ("robots",) if z.robots else loc + ("rule",))
         if z.rule == "reduced_speed" and z.speed > 0.25 + 1e-12:
             rep.add(W, "CP119", f"zone `{z.name}` allows {z.speed * 1e3:.0f} mm/s; ISO 10218-1 reduced speed is "
                     "at most 250 mm/s", loc + ("speed",))
@@ -469,6 +472,12 @@ def _tasks(cell: S.Cell, rep: Report):
             rep.unknown("place (target, feeder or conveyor stop)", t.to, places, loc + ("to",))
         if t.to is None and t.place is None and t.source is not None:
             rep.add(W, "CP124", f"task `{t.name}` has no `to` or `place`", loc + ("name",))
+        if t.via:
+            frames = F.frame_table(cell)
+            for k, v in enumerate(t.via):
+                for key, name in (("to", v.to), ("relative_to", v.relative_to)):
+                    if name is not None and name != "world" and name not in frames:
+                        rep.unknown("frame", name, list(frames), loc + ("via", k, key))
         gname = t.gripper
         if gname is not None and gname not in grippers:
             rep.unknown("gripper", gname, list(grippers), loc + ("gripper",))

@@ -390,14 +390,17 @@ class FloorMat(Model):
 
 class Zone(Model):
     name: Name = Field(..., description="zone name")
-    rule: Literal["forbidden", "reduced_speed", "monitored"] = Field(
-        ..., description="forbidden: robots never enter; reduced_speed: TCP at most `speed` inside; monitored: report entries")
+    rule: Literal["forbidden", "reduced_speed", "monitored", "interference"] = Field(
+        ..., description="forbidden: robots never enter; reduced_speed: TCP at most `speed` inside; monitored: report "
+        "entries; interference: one of its `robots` inside at a time (the others wait before the motion that may "
+        "enter)")
     box: tuple[Vec3, Vec3] | None = Field(None, description="[[xmin, ymin, zmin], [xmax, ymax, zmax]]")
     polygon: tuple[Vec2, ...] | None = Field(None, min_length=3, description="floor polygon of a prism")
     z: Vec2 | None = Field(None, description="prism: [zmin, zmax] (default [0, 2500 mm])")
     speed: Speed = Field(0.25, gt=0, description="reduced_speed: TCP speed limit (default 250 mm/s)")
-    applies_to: Literal["tcp", "robot"] = Field("tcp", description="reduced_speed: the TCP inside, or any point of "
-                                                "the robot, gripper or part inside")
+    applies_to: Literal["tcp", "robot"] | None = Field(
+        None, description="reduced_speed and interference: the TCP inside, or any point of the robot, gripper or part "
+        "inside (default: tcp; interference zones: robot)")
     collaborative: bool = Field(False, description="speed and separation monitoring (ISO/TS 15066): report the "
                                 "protective separation distance along the cycle")
     robots: tuple[Name, ...] = Field((), description="robots the rule applies to (default all)")
@@ -408,6 +411,11 @@ class Zone(Model):
         if (self.box is None) == (self.polygon is None):
             raise ValueError("a zone needs exactly one of `box` or `polygon`")
         return self
+
+    @property
+    def watches(self) -> str:
+        """What enters the zone: "tcp" or "robot" (its default by rule)."""
+        return self.applies_to or ("robot" if self.rule == "interference" else "tcp")
 
 
 class Safety(Model):
@@ -501,6 +509,14 @@ class Offset(Model):
     direction: Direction = Field("-z", description="in the TCP frame (default -z: back along the tool axis)")
 
 
+class Via(Pose):
+    """A point a task's robot passes between the pick and the place: a named frame (`to`: a target, feeder, ...;
+    the pose then is relative to it) or a pose."""
+
+    to: Name | None = Field(None, description="a target or other frame to pass (xyz/rpy: an offset in it)")
+    motion: Literal["ptp", "linear"] | None = Field(None, description="the move to it (default the task's `motion`)")
+
+
 class Task(Model):
     """One pick-and-place operation of a robot."""
 
@@ -524,6 +540,16 @@ class Task(Model):
     dwell: Time = Field(0.0, ge=0, description="a pause at the end of the task")
     after: tuple[Name, ...] = Field((), description="tasks (of the same unit) that must be done before this one starts")
     repeat: int = Field(1, ge=1, le=10000, description="how many times per unit (e.g. every slot of a pallet)")
+    via: tuple[Via, ...] = Field((), description="points passed between the pick retreat and the place approach, "
+                                 "in order (a target name or a pose each)")
+
+    @field_validator("via", mode="before")
+    @classmethod
+    def _via_names(cls, v):
+        """A bare name is a frame to pass: `via: [over_fence]` means `via: [{to: over_fence}]`."""
+        if isinstance(v, (list, tuple)):
+            return tuple({"to": x} if isinstance(x, str) else x for x in v)
+        return v
 
 
 class Cycle(Model):

@@ -17,7 +17,7 @@
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -113,6 +113,8 @@ def task_poses(cell: S.Cell, robot: str | None = None) -> list[TaskPose]:
                 for word, M in (("approach", tp.approach), ("retreat", tp.retreat)):
                     if M is not None:
                         out.append(TaskPose(task.robot, f"{base}:{word}", H @ M, task.name))
+        for label, H in tp.vias:
+            out.append(TaskPose(task.robot, f"{task.name}:{label}", H, task.name))
     names = {(p.robot, p.name) for p in out}
     for r in cell.robots:  # a program's moves: every pose it moves to, as a task's are (offsets, every pick)
         if r.name not in robots:
@@ -142,6 +144,7 @@ class TaskPoses:
     places: list
     approach: np.ndarray | None
     retreat: np.ndarray | None
+    vias: list = field(default_factory=list)  # [(label, (4, 4) world pose)] passed between pick and place
 
 
 def task_pose_sets(cell: S.Cell, task: S.Task, table=None) -> TaskPoses:
@@ -159,4 +162,9 @@ def task_pose_sets(cell: S.Cell, task: S.Task, table=None) -> TaskPoses:
         places = [("", F.resolve(cell, rel, table) @ F.pose_matrix(task.place))]
     elif task.to is not None:
         places = _frame_poses(cell, task.to, table)
-    return TaskPoses(picks, places, _offset_matrix(task.approach), _offset_matrix(task.retreat))
+    vias = []
+    for k, v in enumerate(task.via):
+        frame = v.to or v.relative_to
+        H = F.resolve(cell, frame, table) if frame not in (None, "world") else np.eye(4)
+        vias.append((f"via {k + 1}" + (f" {v.to}" if v.to else ""), H @ F.pose_matrix(v)))
+    return TaskPoses(picks, places, _offset_matrix(task.approach), _offset_matrix(task.retreat), vias)

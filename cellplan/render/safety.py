@@ -132,7 +132,7 @@ def layout_figure(cell, res, rep, reach=None):
         ax.plot([(x0 + p[0]) * 1e3 for p in c.path], [(y0 + p[1]) * 1e3 for p in c.path], color="#bcbd22",
                 lw=max((c.width or 0.3) * 40, 2), alpha=0.5, solid_capstyle="butt")
         labels.append(_label(ax, c.name, ((x0 + c.path[0][0]) * 1e3, (y0 + c.path[0][1]) * 1e3), "#8c8c00"))
-    zc = {"forbidden": "#d62728", "reduced_speed": "#ff7f0e", "monitored": "#1f77b4"}
+    zc = {"forbidden": "#d62728", "reduced_speed": "#ff7f0e", "monitored": "#1f77b4", "interference": "#9467bd"}
     for z in cell.safety.zones:  # above the obstacles and equipment, with their edges: none hidden by another fill
         hatch = "xx" if z.rule == "forbidden" else None
         kw = {"alpha": 0.18, "fc": zc[z.rule], "ec": zc[z.rule], "lw": 1.2, "hatch": hatch, "zorder": 3,

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 from ..model import schema as S
 from ..safety.report import SafetyReport, ScenarioTime, assess, scenario_pauses, scenario_time, slow_downs
-from ..safety.zones import ZoneResult, zone_report
+from ..safety.zones import ZoneResult, interference_plan, zone_report
 from ..sim.plan import MotionPlan, SpeedPlan
 from ..sim.program import Finding
 from ..sim.simulate import SimResult, simulate
@@ -76,11 +76,17 @@ def run_cell(cell: S.Cell, options: RunOptions | None = None, progress=None) -> 
         res = simulate(cell, opt.units, opt.profile, None, speed, None, plan)
         zones = zone_report(cell, res, robot_tracks(res), memo)
         sims += 1
+    inter = interference_plan(cell, res, robot_tracks(res), memo)
+    if inter is not None:  # one robot at a time in each interference zone: the same moves, scheduled again
+        progress(0.25, "interference zones")
+        res = simulate(cell, opt.units, opt.profile, None, speed, None, plan, inter)
+        zones = zone_report(cell, res, robot_tracks(res), memo)
+        sims += 1
     scenarios = []
     for sc in cell.scenarios:
         progress(0.3, f"presence scenario {sc.name}")
         n, pauses, lost = scenario_pauses(cell, sc, opt.units)
-        scenarios.append(scenario_time(sc, simulate(cell, n, opt.profile, None, speed, pauses, plan), lost))
+        scenarios.append(scenario_time(sc, simulate(cell, n, opt.profile, None, speed, pauses, plan, inter), lost))
         sims += 1
     progress(0.4, "collision check" if opt.collision != "off" else "safety distances")
     safety = assess(cell, res, zones, opt.collision, opt.sample, opt.series, speed.factors, scenarios,

@@ -303,6 +303,11 @@ def _findings(cell: S.Cell, rep: SafetyReport, res=None) -> list:
         if z.rule == "reduced_speed" and z.verdict == "fail":
             out.append(Finding("error", "CP313", f"zone `{z.zone}`: {z.max_speed * 1e3:.0f} mm/s inside, the limit "
                                f"is {z.limit * 1e3:.0f} mm/s (after slowing down)", None, None, ("zone", z.zone)))
+        if z.rule == "interference" and z.overlaps:
+            (ra, a0, a1), (rb, b0, b1) = z.overlaps[0]
+            out.append(Finding("error", "CP317", f"interference zone `{z.zone}`: {ra} ({a0:.3f}-{a1:.3f} s) and {rb} "
+                               f"({b0:.3f}-{b1:.3f} s) are inside at once", None, rb, ("zone", z.zone),
+                               **_at_step(res, rb, b0)))
     for robot, moves in rep.slowed.items():
         worst = min(moves.values())
         out.append(Finding("info", "CP314", f"{len(moves)} move(s) of {robot} slowed down for reduced-speed zones "

@@ -41,7 +41,22 @@ class ZoneResult:
             return "fail" if self.max_speed > self.limit * (1 + 1e-6) else "pass"
         if self.rule == "forbidden":
             return "fail" if self.entries else "pass" if self.shapes_checked else "not measured"
+        if self.rule == "interference":
+            return "fail" if self.overlaps else "pass"
         return "info"
+
+    @property
+    def overlaps(self) -> list[tuple]:
+        """Interference zones: pairs of entries of two robots at once ((robot, start, end) each)."""
+        out = []
+        es = sorted(self.entries, key=lambda e: e[2])
+        for i, a in enumerate(es):
+            for b in es[i + 1:]:
+                if b[2] >= a[3] - 1e-9:
+                    break
+                if b[0] != a[0]:
+                    out.append(((a[0], a[2], a[3]), (b[0], b[2], b[3])))
+        return out
 
 
 def _inside_runs(t, inside):
@@ -117,7 +132,7 @@ def _groups(z, rb):
     """(name, link (None: the TCP, "line": the tool line), margin m, [C1] coefficients (n,)) of what zone ``z`` watches: a
     forbidden zone the TCP point and, for a gripper without shapes, the tool's line from the flange to the TCP
     (RobotBodies.line_coefficients bound every point of it)."""
-    if z.applies_to == "tcp" or z.rule == "forbidden":
+    if z.watches == "tcp" or z.rule == "forbidden":
         out = [("TCP", None, 0.0, rb.tcp_coefficients())]
         if (z.rule == "forbidden" and not any(b.kind == "gripper" for b in rb.bodies)
                 and float(np.linalg.norm(rb.tool_local[:3, 3])) > 0):
@@ -320,3 +335,34 @@ def _speed_between_samples(z, ko, rb, move, rel, limit: float, pre=None) -> list
                 nxt.append(c + (float(bc[0]), who_c))
         todo = nxt
     return out
+
+
+def interference_plan(cell: S.Cell, res, tracks: dict, memo: dict | None = None):
+    """The moves of a simulated cycle that may enter each interference zone (decided over intervals like every
+    zone: an undecided gap counts as inside), as a sim.plan.InterferencePlan; None without interference zones."""
+    from ..sim.plan import InterferencePlan
+
+    zones = [z for z in cell.safety.zones if z.rule == "interference"]
+    if not zones:
+        return None
+    memo = {} if memo is None else memo
+    shapes = {k.name: k for k in keep_outs_of_zones(cell, [z.name for z in zones])}
+    robots, inside, ends = {}, {}, {}
+    for z in zones:
+        robots[z.name] = tuple(r for r in z.robots if r in tracks)
+        for name in robots[z.name]:
+            rb = robot_bodies(cell, cell.robot(name))
+            ins, end = set(), set()
+            for seg in tracks[name].segments:
+                key = getattr(seg.move, "key", None)
+                ident = ((key, getattr(seg.move, "slowed_for_zone", 1.0)) if key is not None else id(seg.move))
+                mk = (z.name, name, ident, round(seg.end - seg.start, 9))
+                if mk not in memo:
+                    memo[mk] = _move_in_zone(z, shapes[z.name], rb, seg.move, seg.end - seg.start)
+                inside_s = memo[mk][1]
+                if inside_s.any():
+                    ins.add(id(seg.move))
+                    if inside_s[-1]:
+                        end.add(id(seg.move))
+            inside[(z.name, name)], ends[(z.name, name)] = frozenset(ins), frozenset(end)
+    return InterferencePlan(robots, inside, ends)

@@ -24,6 +24,18 @@ class Pause:
 
 
 @dataclass(frozen=True)
+class InterferencePlan:
+    """Interference zones (method.md §15) and the moves that may enter each (decided by the cell run's zone check
+    over intervals): zone → its robots; (zone, robot) → ids of the moves that may be inside, and of those that end
+    inside (a grip or dwell after them is inside too). Move ids are the motion plan's own moves, shared by every
+    simulation of a run."""
+
+    robots: dict[str, tuple[str, ...]] = field(default_factory=dict)
+    inside: dict[tuple[str, str], frozenset] = field(default_factory=dict)
+    end_inside: dict[tuple[str, str], frozenset] = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
 class SpeedPlan:
     """Speed factors of single moves: robot → {move key: factor in (0, 1]}. A move not named runs at its
     programmed speed. The keys are the moves' ``key`` (sim.program.ProgramBuilder)."""

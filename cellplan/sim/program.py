@@ -259,6 +259,7 @@ class ProgramBuilder:
         for tp in poses.values():
             for _, H in list(tp.picks) + list(tp.places):
                 wanted += [H] + [H @ off for off in (tp.approach, tp.retreat) if off is not None]
+            wanted += [H for _, H in tp.vias]
         self.presolve(wanted)
         first = None
         for u in range(units):
@@ -270,7 +271,7 @@ class ProgramBuilder:
                     i = u * task.repeat + r
                     _, pick = tp.picks[i % len(tp.picks)]
                     _, place = tp.places[i % len(tp.places)]
-                    res = self._task_steps(task, u, r, pick, place, tp.approach, tp.retreat, q)
+                    res = self._task_steps(task, u, r, pick, place, tp.approach, tp.retreat, q, tp.vias)
                     if res is None:
                         return out, first
                     steps, q_end, q_first = res
@@ -291,7 +292,7 @@ class ProgramBuilder:
                     q = q_end
         return out, first
 
-    def _task_steps(self, task, u, r, pick, place, approach, retreat, q):
+    def _task_steps(self, task, u, r, pick, place, approach, retreat, q, vias=()):
         cell = self.cell
         grip = cell.gripper(task.gripper or self.robot.tool.gripper) if (task.gripper or self.robot.tool.gripper) \
             else None
@@ -299,6 +300,18 @@ class ProgramBuilder:
         out = []
         q_first = None
         for side in ("pick", "place"):
+            if side == "place" and vias:  # the via points, in order, between the pick retreat and the place
+                for k, (label, Hv) in enumerate(vias):
+                    qv = self.solve(Hv, q, task.name, label)
+                    if qv is None:
+                        return None
+                    if (task.via[k].motion or task.motion) == "linear":
+                        mv = self.linear(q, self.tcp_at(q), Hv, task, f"move to {label}")
+                    else:
+                        mv = self.ptp(q, qv, task.speed)
+                    out.append(Step(self.robot.name, task.name, u, r, label, "linear" if
+                                    (task.via[k].motion or task.motion) == "linear" else "ptp", mv.duration, mv))
+                    q = mv.q1
             H = pts[side]
             H_app = H @ approach if approach is not None else None
             H_ret = H @ retreat if retreat is not None else None

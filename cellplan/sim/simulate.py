@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..model import schema as S
-from .plan import MotionPlan, Pause, SpeedPlan
+from .plan import InterferencePlan, MotionPlan, Pause, SpeedPlan
 from .program import Finding, program_steps
 from .timeline import EQUIPMENT_KINDS, Entry, schedule, stations
 
@@ -117,7 +117,7 @@ def steady_cycle(ends: list[float], max_period: int = 12, max_drain: int = 3) ->
 
 def simulate(cell: S.Cell, units: int | None = None, profile: str = "trapezoid", progress=None,
              speed: SpeedPlan | None = None, pauses: dict[str, dict[int, Pause]] | None = None,
-             plan: MotionPlan | None = None) -> SimResult:
+             plan: MotionPlan | None = None, interference: InterferencePlan | None = None) -> SimResult:
     """Simulate the cycle of a cell.
 
     Parameters
@@ -137,6 +137,9 @@ def simulate(cell: S.Cell, units: int | None = None, profile: str = "trapezoid",
         scenarios, cellplan.run).
     plan : MotionPlan, optional
         The cell run's motion plan (poses solved once, moves built once); default a new one for ``cell``.
+    interference : InterferencePlan, optional
+        Interference zones and the moves of ``plan`` that may enter them (the cell run decides them): one robot
+        inside at a time. Without it interference zones are not enforced (only cellplan.run knows the geometry).
 
     Returns
     -------
@@ -149,15 +152,16 @@ def simulate(cell: S.Cell, units: int | None = None, profile: str = "trapezoid",
         raise ValueError(f"the motion plan was built for {plan.profile} profiles, not {profile}")
     speed = speed if speed is not None else SpeedPlan()
     if units is None and cell.cycle.units is None:
-        res = _simulate(cell, DEFAULT_UNITS, plan, progress, speed, pauses)
-        return res if res.steady else _simulate(cell, MAX_UNITS, plan, progress, speed, pauses)
-    return _simulate(cell, units or cell.cycle.units, plan, progress, speed, pauses)
+        res = _simulate(cell, DEFAULT_UNITS, plan, progress, speed, pauses, interference)
+        return res if res.steady else _simulate(cell, MAX_UNITS, plan, progress, speed, pauses, interference)
+    return _simulate(cell, units or cell.cycle.units, plan, progress, speed, pauses, interference)
 
 
 MAX_UNITS = 50
 
 
-def _simulate(cell: S.Cell, n_units: int, plan: MotionPlan, progress, speed: SpeedPlan, pauses=None) -> SimResult:
+def _simulate(cell: S.Cell, n_units: int, plan: MotionPlan, progress, speed: SpeedPlan, pauses=None,
+              interference: InterferencePlan | None = None) -> SimResult:
     progress = progress or (lambda f, t: None)
     findings: list[Finding] = []
     programs, builders = {}, {}
@@ -175,13 +179,13 @@ def _simulate(cell: S.Cell, n_units: int, plan: MotionPlan, progress, speed: Spe
             steps = _with_pauses(steps, pauses[r.name])
         programs[r.name], builders[r.name] = steps, b
     progress(0.85, "timeline")
-    tl = schedule(programs, stations(cell), n_units)
+    tl = schedule(programs, stations(cell), n_units, holds(programs, interference))
     tasks = {t.name for t in cell.tasks}
     for s in tl.stuck:  # "ROBOT: TASK / STEP (unit N)"
         robot, _, rest = s.partition(": ")
         task, _, step = rest.partition(" / ")
         findings.append(Finding("error", "CP303", f"the cell stops: {s} waits for something that never happens "
-                                "(a deadlock of `after`, a signal, a table or a feeder)",
+                                "(a deadlock of `after`, a signal, a table, a feeder or an interference zone)",
                                 task if task in tasks else None, robot, step=step.rsplit(" (unit", 1)[0] or None))
     units_done = sorted(u for u in tl.unit_end if all(u in {s.unit for s in p} for p in programs.values() if p))
     ends = [tl.unit_end[u] for u in units_done]
@@ -222,6 +226,35 @@ def _simulate(cell: S.Cell, n_units: int, plan: MotionPlan, progress, speed: Spe
                                 f"(bottleneck: {bottleneck})", element=("key", ("cycle", "takt"))))
     progress(1.0, "done")
     return res
+
+
+def holds(programs: dict, interference: InterferencePlan | None) -> dict:
+    """Robot → {step index: (zones acquired before it, zones released after it)}: a robot requests an interference
+    zone before the first step that may be inside and releases it after the last one of that run of steps, or after
+    a move that may be inside but ends outside (a step without a move is inside when the move before it ends
+    inside)."""
+    out: dict = {}
+    if interference is None:
+        return out
+    for zone, robots in interference.robots.items():
+        for r in robots:
+            steps = programs.get(r, [])
+            inside = interference.inside.get((zone, r), frozenset())
+            ends = interference.end_inside.get((zone, r), frozenset())
+            flags, end_in, last_end = [], [], False
+            for st in steps:
+                if st.move is not None and st.duration > 0:
+                    flags.append(id(st.move) in inside)
+                    last_end = id(st.move) in ends
+                else:
+                    flags.append(last_end)
+                end_in.append(last_end)
+            for k, f in enumerate(flags):  # a run ends with a step that leaves the zone (it ends outside)
+                if f and (k == 0 or not flags[k - 1] or not end_in[k - 1]):
+                    out.setdefault(r, {}).setdefault(k, ([], []))[0].append(zone)
+                if f and (k == len(flags) - 1 or not flags[k + 1] or not end_in[k]):
+                    out.setdefault(r, {}).setdefault(k, ([], []))[1].append(zone)
+    return out
 
 
 def _with_pauses(steps: list, pauses: dict) -> list:

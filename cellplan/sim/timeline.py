@@ -119,8 +119,23 @@ class Timeline:
     latency: dict  # robot -> seconds of its waits that were signal latency
 
 
-def schedule(programs: dict[str, list[Step]], st: Stations, units: int) -> Timeline:
-    """Schedule every robot's steps (``programs``: robot → steps in order) against the stations."""
+def schedule(programs: dict[str, list[Step]], st: Stations, units: int, holds: dict | None = None) -> Timeline:
+    """Schedule every robot's steps (``programs``: robot → steps in order) against the stations; ``holds``:
+    robot → {step index: (interference zones requested before it, zones released after it)} (sim.simulate.holds).
+
+    An interference zone is granted first come, first served (ties by robot order): a request is granted at the
+    time the zone is free once no other robot of the zone can still ask earlier (its schedule has reached that
+    time, or it is done); when no robot can move on otherwise, the earliest pending request is granted."""
+    holds = holds or {}
+    zone_robots: dict = {}
+    for r, by_step in holds.items():
+        for acq, rel in by_step.values():
+            for z in acq:
+                zone_robots.setdefault(z, set()).add(r)
+    holder: dict = {}  # zone -> robot holding it now
+    released: dict = {}  # zone -> (time, entry id) it was last released
+    pending: dict = {}  # robot -> time it asks for the zones of its current step
+    order = {r: i for i, r in enumerate(programs)}
     entries: list[Entry] = []
     free = {r: 0.0 for r in programs}
     blend_from = {r: 0.0 for r in programs}  # the previous move may be left this early (fly-by)
@@ -276,8 +291,35 @@ def schedule(programs: dict[str, list[Step]], st: Stations, units: int) -> Timel
             return (t, pred, why)
         return (0.0, None, None)
 
+    def zone_gate(r, zones, t_req, force):
+        """(time, entry id, reason) the zones may be entered from ``t_req`` on, or None while not decided."""
+        t, pid, why = t_req, None, None
+        for z in zones:
+            if holder.get(z) not in (None, r):
+                return None  # held: wait for its release
+            if z in released and released[z][0] > t:
+                t, pid = released[z]
+                why = f"interference zone {z}"
+        if not force:
+            for z in zones:
+                for o in zone_robots.get(z, ()):
+                    if o == r or ptr[o] >= len(programs[o]):
+                        continue
+                    asks = pending.get(o, free[o])  # when o asked, or the earliest it could still ask
+                    if asks < t_req - 1e-12 or (abs(asks - t_req) <= 1e-12 and order[o] < order[r]):
+                        return None  # o asked (or may ask) first
+        return (t, pid, why)
+
     progress = True
-    while progress:
+    forced: set = set()
+    while True:
+        if not progress:
+            if not pending:
+                break
+            r_first = min(pending, key=lambda x: (pending[x], order[x]))
+            if r_first in forced:
+                break  # even granted first it cannot go on (the zone is held): a deadlock, left as stuck
+            forced.add(r_first)  # nobody can move on otherwise: the earliest request goes first
         progress = False
         for r, steps in programs.items():
             while ptr[r] < len(steps):
@@ -291,6 +333,18 @@ def schedule(programs: dict[str, list[Step]], st: Stations, units: int) -> Timel
                 if lat and why:
                     t_gate += lat
                     why += f" (+{lat * 1e3:.0f} ms signal)"
+                acq = holds.get(r, {}).get(k, ((), ()))[0]
+                if acq:
+                    zg = zone_gate(r, acq, max(t_gate, free[r]), r in forced)
+                    if zg is None:
+                        pending[r] = max(t_gate, free[r])
+                        break
+                    pending.pop(r, None)
+                    forced.discard(r)
+                    if zg[0] > max(t_gate, free[r]) + 1e-12:
+                        t_gate, gpred, why = zg
+                    for z in acq:
+                        holder[z] = r
                 start, pred = free[r], last[r]
                 if t_gate <= blend_from[r] + 1e-12:
                     start = blend_from[r]  # fly-by: the robot never stops at the point
@@ -316,6 +370,10 @@ def schedule(programs: dict[str, list[Step]], st: Stations, units: int) -> Timel
                             feeder_done[(s.done.name, s.done.kind, n)] = (e.end, e.id)
                 if task_last.get((s.task, s.unit)) == (r, k):
                     done_time[(s.task, s.unit)] = (e.end, e.id)
+                for z in holds.get(r, {}).get(k, ((), ()))[1]:
+                    if holder.get(z) == r:
+                        holder[z] = None
+                        released[z] = (e.end, e.id)
                 ptr[r] += 1
                 progress = True
     stuck = [f"{r}: {programs[r][ptr[r]].task} / {programs[r][ptr[r]].step} (unit {programs[r][ptr[r]].unit + 1})"

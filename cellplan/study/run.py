@@ -176,12 +176,56 @@ def best_rows(study, rows: list[dict]) -> list[int]:
 
 
 def best_cell_text(study, cell_path: str, row: dict) -> str:
-    """The cell file of a row's variant (YAML), for `--best`."""
-    from ..yamlio import load
+    """The cell file of a row's variant, for `--best`: the original text with only the varied (and linked) values
+    replaced where they are written, so comments, order and flow style stay and a diff shows just those values;
+    a whole new YAML document only when a value is not a plain scalar of the file (an alias, a merge key)."""
+    from ..yamlio import load, read_text
 
-    data = apply(load(cell_path).data, {p: row[p] for p in study.vary}, study.linked)
-    return "# the best variant of a cellplan sweep: " + ", ".join(f"{p} = {row[p]}" for p in study.vary) + "\n" + \
-        yaml.safe_dump(data, sort_keys=False)
+    doc = load(cell_path)
+    data = apply(doc.data, {p: row[p] for p in study.vary}, study.linked)
+    head = "# the best variant of a cellplan sweep: " + ", ".join(f"{p} = {row[p]}" for p in study.vary) + "\n"
+    patched = _patched(read_text(cell_path), doc, data)
+    return head + (patched if patched is not None else yaml.safe_dump(data, sort_keys=False))
+
+
+def _patched(text: str, doc, data) -> str | None:
+    """``text`` with each scalar whose value differs in ``data`` rewritten in place; None when one cannot be."""
+    uses: dict = {}
+    for path, (_, _, node) in doc.spans.items():
+        uses[node] = uses.get(node, 0) + 1
+    edits = []
+    for path, (a, b, node) in doc.spans.items():
+        new = _value_at(data, path)
+        old = _value_at(doc.data, path)
+        if new is _MISSING or new == old and type(new) is type(old):
+            continue
+        if uses[node] > 1 or isinstance(new, (dict, list)):
+            return None  # an aliased scalar or a changed structure: not a one-place edit
+        edits.append((a, b, _scalar(new)))
+    for a, b, rep in sorted(edits, reverse=True):
+        text = text[:a] + rep + text[b:]
+    return text
+
+
+_MISSING = object()
+
+
+def _value_at(data, path):
+    node = data
+    for key in path:
+        try:
+            node = node[key]
+        except (KeyError, IndexError, TypeError):
+            return _MISSING
+    return node
+
+
+def _scalar(value) -> str:
+    """A scalar as YAML writes it in flow style (a number plain, a whole number without ".0", a string quoted only
+    when it must be)."""
+    if isinstance(value, float) and value.is_integer() and abs(value) < 1e15:
+        value = int(value)
+    return yaml.safe_dump(value, default_flow_style=True, width=10 ** 6).strip().removesuffix("...").strip()
 
 
 def table_parquet(rows: list[dict]) -> bytes:

@@ -1,0 +1,109 @@
+"""Interference zones (#24; method.md §15): one robot inside at a time, first come first served.
+
+Two one-joint arms (the swinging arm of test_collision, radius 1 m) each swing their tip into a shared box, dwell
+there 1 s and swing back. Alone each unit takes 2·T + 1 s (T the [P1] time of the 60° swing, by hand); sharing the
+zone the second waits until the first has swung out, so one unit of both takes 2·(2·T + 1) s."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from cellplan.model import parse_cell
+from cellplan.run import RunOptions, run_cell
+from cellplan.sim.motion import trapezoid_time
+
+from .test_collision import A_DEG, V_DEG
+
+ARM = """  - name: {name}
+    base: {{xyz: [{x}, 0, {z}]}}
+    kinematics:
+      vector:
+        joints: [{{name: j1, type: R, e: z, limits: [-360, 360], velocity: {v}, acceleration: {a}}}]
+        end: [1000, 0, 0]
+    links: [{{link: 1, shapes: [{{kind: sphere, radius: 10, pose: {{xyz: [1000, 0, 0]}}}}]}}]
+    home: [{q0}]
+    program:
+      - move: {{joints: [{q1}]}}
+      - dwell: 1 s
+      - move: {{joints: [{q0}]}}
+"""
+
+
+def cell(rule="interference", units=1):
+    robots = ARM.format(name="a", x=0, z=0, q0=-60, q1=0, v=V_DEG, a=A_DEG) + ARM.format(
+        name="b", x=2000, z=300, q0=240, q1=180, v=V_DEG, a=A_DEG)
+    zone = (f"safety:\n  zones:\n    - {{name: shared, rule: {rule}, box: [[900, -100, -100], [1100, 100, 400]]"
+            + (", robots: [a, b], applies_to: tcp" if rule == "interference" else "") + "}\n")
+    text = f"robots:\n{robots}obstacles:\n  - {{name: far, kind: box, size: [10, 10, 10], pose: {{xyz: [0, 0, -3000]}}}}\n" \
+           f"{zone}cycle: {{units: {units}}}\n"
+    res = parse_cell(text)
+    assert not res.errors, res.errors
+    return res.cell
+
+
+def swing() -> float:
+    return float(trapezoid_time(math.radians(60), math.radians(V_DEG), math.radians(A_DEG)))
+
+
+def test_the_second_robot_waits_until_the_first_has_left():
+    T = swing()
+    free = run_cell(cell("monitored"), RunOptions(collision="off"))
+    assert free.sim.makespan == pytest.approx(2 * T + 1, abs=1e-6)  # both at once without the rule
+    run = run_cell(cell(), RunOptions(collision="off"))
+    assert run.sim.makespan == pytest.approx(2 * (2 * T + 1), abs=1e-6)
+    waits = [e for e in run.sim.entries if e.kind == "wait" and e.lane == "b"]
+    assert waits and waits[0].end == pytest.approx(2 * T + 1, abs=1e-6) and "interference zone shared" in waits[0].waits_for
+    (z,) = [z for z in run.zones if z.zone == "shared"]
+    assert z.verdict == "pass" and {e[0] for e in z.entries} == {"a", "b"} and not z.overlaps
+    a = [e for e in z.entries if e[0] == "a"]
+    b = [e for e in z.entries if e[0] == "b"]
+    assert max(e[3] for e in a) <= min(e[2] for e in b)  # the entries never overlap
+    assert not [f for f in run.safety.findings if f.code == "CP317"]
+
+
+def test_the_robots_bodies_by_default_hold_the_zone_conservatively():
+    # without `applies_to: tcp` every body counts, judged by its bounding sphere about the link frame (a 1.01 m
+    # sphere about the axis here: always near the zone), so a holds the zone through all its units, then b
+    text_run = run_cell(_with(cell(units=2), applies_to=None), RunOptions(collision="off"))
+    (z,) = [z for z in text_run.zones if z.zone == "shared"]
+    assert not z.overlaps and [e[0] for e in z.entries] == ["a", "b"]
+
+
+def _with(c, **kw):
+    zones = tuple(z.model_copy(update=kw) if z.rule == "interference" else z for z in c.safety.zones)
+    return c.model_copy(update={"safety": c.safety.model_copy(update={"zones": zones})})
+
+
+def test_several_units_alternate_and_the_cycle_is_the_serialised_one():
+    T = swing()
+    run = run_cell(cell(units=4), RunOptions(collision="off"))
+    (z,) = [z for z in run.zones if z.zone == "shared"]
+    assert not z.overlaps and len(z.entries) == 8
+    assert run.sim.cycle_time == pytest.approx(2 * (2 * T + 1), abs=1e-6)
+
+
+def test_an_interference_zone_needs_two_robots():
+    text = "robots:\n  - {name: a, model: ur5e}\nsafety:\n  zones:\n    - {name: z, rule: interference, " \
+           "box: [[0, 0, 0], [1, 1, 1]], robots: [a]}\n"
+    res = parse_cell(text)
+    assert [e.code for e in res.errors] == ["CP104"] and "at least two" in res.errors[0].message
+
+
+def test_a_deadlock_through_the_zone_is_a_located_error():
+    # a waits inside the zone for a signal b sets only after its own turn in the zone: each waits for the other
+    c = cell()
+    robots = []
+    for r in c.robots:
+        prog = list(r.program)
+        if r.name == "a":
+            prog[1] = prog[1].model_copy(update={"dwell": None, "wait": "go"})
+        else:
+            prog.append(prog[1].model_copy(update={"dwell": None, "set": "go"}))
+        robots.append(r.model_copy(update={"program": tuple(prog)}))
+    c = c.model_copy(update={"robots": tuple(robots)})
+    run = run_cell(c, RunOptions(collision="off"))
+    stuck = [f for f in run.sim.findings if f.code == "CP303"]
+    assert {f.robot for f in stuck} == {"a", "b"}
+    assert any("interference zone" in f.message for f in stuck)
