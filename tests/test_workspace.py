@@ -143,3 +143,32 @@ def test_workspace_cli_json_and_plot(run, tmp_path):
     r = run("workspace", CELLS / "scara_flashlight.yaml", "--resolution", "20mm", "--samples", "200000", "--plot", svg)
     assert r.exit_code == 0 and "reachable volume" in r.output and svg.read_text().startswith("<?xml")
     assert run("workspace", CELLS / "scara_flashlight.yaml", "--resolution", "fine").exit_code == 2
+
+
+def test_workspace_in_the_cell_leaves_out_the_floor_and_the_pedestal():
+    # the right UR5e of the two-arm example stands on an 800 mm pedestal: nothing below the floor (world z < 0) and
+    # nothing inside its pedestal is reachable; everything else the model reached stays (voxel centres placed by
+    # hand with the base's transform)
+    import numpy as np
+
+    from cellplan.check import require_checked
+    from cellplan.kinematics.robot import robot_kinematics
+    from cellplan.reach import workspace as W
+    from cellplan.reach import workspace_build as B
+
+    from .conftest import CELLS
+
+    cell = require_checked(CELLS / "dual_arm_conveyor.yaml")
+    r = cell.robot("right")
+    kin = robot_kinematics(r, cell)
+    raw = B.build(kin.tcp_chain, W.Settings(resolution=0.04, samples=60_000))
+    ws, notes = W.in_cell(raw, cell, kin.base)
+    centres = raw.origin + np.argwhere(raw.reachable) * raw.resolution
+    world = centres @ kin.base[:3, :3].T + kin.base[:3, 3]
+    ped = next(o for o in cell.obstacles if o.name == "pedestal_right")
+    c, half = np.asarray(ped.pose.xyz), np.asarray(ped.size) / 2
+    out = (world[:, 2] < 0) | np.all(np.abs(world - c) <= half, axis=1)
+    assert out.any() and len(notes) == 2
+    assert not ws.is_reachable(centres[out]).any()
+    assert ws.is_reachable(centres[~out]).all()
+    assert ws.volume < raw.volume

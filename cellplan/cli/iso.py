@@ -76,7 +76,7 @@ def make_plan(cell, r, centre, rpy):
 
     def centroid():
         ws, _ = workspace_model(kin.tcp_chain, W.Settings(resolution=0.02))
-        return ws.centroid(dexterous=True)
+        return W.in_cell(ws, cell, kin.base)[0].centroid(dexterous=True)  # not under the floor or the pedestal
 
     return plan_test(kin, [math.radians(v) for v in rpy], centre_world,
                      [p.pose[:3, 3] for p in task_poses(cell, r.name)], centroid,
@@ -277,8 +277,9 @@ def report_iso9946(cell_file, robot, output, template, date, resolution):
 
     cell = load(cell_file)
     r = pick_robot(cell, robot)
-    ws, _ = workspace_model(robot_kinematics(r, cell).tcp_chain, W.Settings(resolution=resolution))
-    ch = characteristics(cell, r, ws)
+    kin = robot_kinematics(r, cell)
+    ws, _ = workspace_model(kin.tcp_chain, W.Settings(resolution=resolution))
+    ch = characteristics(cell, r, W.in_cell(ws, cell, kin.base)[0])
     from .. import __version__
     from .common import input_hashes
 

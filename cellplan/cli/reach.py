@@ -49,6 +49,7 @@ def workspace(cell_file, robot, resolution, cone, samples, plot_file, mesh_file,
                           cone_half_angle=None if cone is None else math.radians(cone))
     chain = kin.tcp_chain
     ws, cached = workspace_model(chain, settings, True, use_cache=not no_cache)
+    ws, removed = W.in_cell(ws, cell, kin.base)  # the floor and the pedestal are not reachable
     pts = [tf.apply(np.linalg.inv(kin.base), tp.pose[:3, 3]) for tp in task_poses(cell, r.name)]
     pts = np.array(pts) if pts else None
     summary = W.summarize(r.name, chain, ws, pts, cached)
@@ -56,10 +57,11 @@ def workspace(cell_file, robot, resolution, cone, samples, plot_file, mesh_file,
         write_atomic(plot_file, save(RW.figure(summary, ws, pts), plot_file))
     if mesh_file:
         write_atomic(mesh_file, ws.boundary_mesh().export(file_type=mesh_file.rsplit(".", 1)[-1].lower()))
+    d = dict(RW.summary_json(summary), removed_in_cell=removed)
     if as_json:
-        emit_json(RW.summary_json(summary))
+        emit_json(d)
     else:
-        click.echo(RW.text(RW.summary_json(summary)))
+        click.echo(RW.text(d) + "".join(f"\nnot reachable in the cell: {n}" for n in removed))
     return EXIT_OK
 
 

@@ -361,6 +361,44 @@ def workspace_centre(ws: Workspace, task_points_base=None) -> tuple[np.ndarray, 
     return ws.centroid(dexterous=True), "centroid of the dexterous workspace"
 
 
+def in_cell(ws: Workspace, cell, base) -> tuple[Workspace, list[str]]:
+    """The workspace of a robot standing in ``cell`` at ``base`` ((4, 4), world): the model less the voxels below
+    the floor (world z = 0) and inside what the robot stands on (a box obstacle whose footprint holds the base and
+    whose top is at most 5 mm below it: a pedestal); with what was taken out, for people. Planar models as they
+    are."""
+    import dataclasses
+
+    if ws.planar or not ws.reachable.any():
+        return ws, []
+    from .. import transforms as tf
+    from ..model import frames as F
+
+    idx = np.argwhere(ws.reachable)
+    world = tf.apply(np.asarray(base, float), ws.origin + idx * ws.resolution)
+    keep = world[:, 2] >= 0.0
+    notes = [f"below the floor (world z = 0): {int((~keep).sum())} voxels"] if (~keep).any() else []
+    bx, by, bz = np.asarray(base, float)[:3, 3]
+    for o in cell.obstacles:
+        if o.kind != "box":
+            continue
+        H = F.world_pose(cell, o.pose, F.frame_table(cell))
+        half = np.asarray(o.size, float) / 2
+        local = tf.apply(np.linalg.inv(H), np.array([[bx, by, bz - 0.005]]))[0]
+        if not (np.all(np.abs(local[:2]) <= half[:2] + 1e-9) and abs(local[2] - half[2]) <= 0.005 + 1e-9):
+            continue  # not under the base
+        inside = np.all(np.abs(tf.apply(np.linalg.inv(H), world)) <= half + 1e-9, axis=1)
+        if (inside & keep).any():
+            notes.append(f"inside `{o.name}`, which the robot stands on: {int((inside & keep).sum())} voxels")
+        keep &= ~inside
+    if keep.all():
+        return ws, notes
+    reach = ws.reachable.copy()
+    gone = idx[~keep]
+    reach[gone[:, 0], gone[:, 1], gone[:, 2]] = False
+    dex = np.where(reach, ws.dexterity, 0.0).astype(ws.dexterity.dtype)
+    return dataclasses.replace(ws, reachable=reach, dexterity=dex, _edt=None), notes
+
+
 @dataclass(frozen=True)
 class WorkspaceSummary:
     """What `cellplan workspace` reports about a model (SI units, base frame)."""
