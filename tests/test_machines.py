@@ -139,3 +139,24 @@ def test_a_machine_waits_for_its_start_signal_and_sets_its_done_signal():
         assert proc.start == pytest.approx(max(put.end, go.end), abs=1e-9)
         wait = next(e for e in tl if e.lane == "plc" and e.unit == u and e.kind == "wait" and "cut" in (e.waits_for or ""))
         assert wait.end == pytest.approx(proc.end, abs=1e-9)
+
+
+def test_a_conveyor_stops_part_present_signal():
+    # a belt at 250 mm/s with a part every 1000 mm, its stop 500 mm along: part u arrives at 2 + 4u s (hand-worked);
+    # a program waiting for the stop's signal starts when it arrives
+    text = """
+robots:
+  - name: plc
+    kinematics: {vector: {joints: [{name: j1, type: R, e: z, limits: [-180, 180]}], end: [100, 0, 0]}}
+    home: [0]
+    program:
+      - wait: present
+      - dwell: 0.5 s
+conveyors:
+  - {name: belt, kind: belt, path: [[0, 0, 0], [2000, 0, 0]], speed: 250 mm/s, spacing: 1000,
+     stops: [{name: s, at: 500, signal: present}]}
+cycle: {units: 3}
+"""
+    res = sim(text)
+    waits = sorted((e.unit, e.end) for e in res.entries if e.kind == "wait" and e.lane == "plc")
+    assert [w for _, w in waits] == pytest.approx([2.0, 6.0, 10.0], abs=1e-9)

@@ -191,7 +191,8 @@ def _programs(cell: S.Cell, rep: Report):
     """CP102: every frame a program moves to exists; every `wait` is a signal some program sets, or a station."""
     table = F.frame_table(cell)
     program_sets = {ins.set for r in cell.robots for ins in r.program if ins.set}
-    signals = program_sets | {f.process.done for f in cell.feeders if f.process is not None and f.process.done}
+    signals = program_sets | {f.process.done for f in cell.feeders if f.process is not None and f.process.done} | {
+        s.signal for c in cell.conveyors for s in c.stops if s.signal}
     stations = {f"{c.name}.{s.name}" for c in cell.conveyors for s in c.stops} | {f.name for f in cell.feeders}
     for i, f in enumerate(cell.feeders):  # a machine started by a signal nothing sets would never run
         if f.process is not None and f.process.start_on and f.process.start_on not in program_sets:

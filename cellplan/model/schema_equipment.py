@@ -93,6 +93,8 @@ class ConveyorStop(Model):
     name: Name = Field(..., description="stop name; the frame CONVEYOR.NAME")
     at: Length | None = Field(None, ge=0, description="distance along the path from its start")
     pose: Pose | None = Field(None, description="the pick/place pose at the stop, in the conveyor frame")
+    signal: Name | None = Field(None, description="a signal the stop sets when each part arrives (its part-present "
+                                "sensor; a program may `wait` for it)")
 
 
 class Conveyor(Model):

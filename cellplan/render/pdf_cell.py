@@ -11,7 +11,7 @@ NOT_MODELLED = (
     "Cycle (docs/simulate.md, What is not simulated): controller look-ahead and the exact blend curve; bus and PLC "
     "latencies beyond the stated ones; the conveyor's queue limit; the direction a table turns; dynamics and payload "
     "effects on the speed limits; for machines a door shared by several parts, process times varying from part to "
-    "part, tool changes and breakdowns; signals from conveyors. The cycle time is a schedule of the stated limits.",
+    "part, tool changes and breakdowns. The cycle time is a schedule of the stated limits.",
     "Collisions (docs/collision.md, What is not modelled): parts lying in feeders or on conveyors (only the held part); "
     "the blended path of a fly-by (both moves superposed); gates as openings; reach-over of curtains; concavities of "
     "a mesh finer than its slabs (conservative). The guarantee holds for the geometry listed below.",

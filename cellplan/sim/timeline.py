@@ -14,7 +14,7 @@ Stations decide when a step may start:
   it loads, runs its process, unloads and opens its door (each that it has), the process also
   waiting for its `start_on` signal; a pick from it waits for that end, a put into it for a
   free place (the part `capacity` units before taken out); it sets its `done` signal at the
-  end of the process (method.md §15);
+  end of the process (method.md §15); a conveyor stop with a `signal` sets it as each part arrives;
 * `after`: a task waits until the named tasks of the same unit are done.
 A robot waits at the approach point for its station. The schedule is computed by a
 fixed-point iteration: every step starts as early as its robot and its gate allow.
@@ -62,6 +62,7 @@ class Stations:
     latency: dict = field(default_factory=dict)  # station name -> sensor + scan latency (s)
     machines: dict = field(default_factory=dict)  # machine -> its schema Process
     done_signals: dict = field(default_factory=dict)  # a machine's `done` signal -> the machine
+    stop_signals: dict = field(default_factory=dict)  # a conveyor stop's part-present signal -> the stop
 
 
 def stations(cell: S.Cell) -> Stations:
@@ -73,6 +74,8 @@ def stations(cell: S.Cell) -> Stations:
             travel = (s.at or 0.0) / c.speed if period > 0 else 0.0
             st.interval[f"{c.name}.{s.name}"] = (travel, period)
             st.latency[f"{c.name}.{s.name}"] = c.latency.total
+            if s.signal:
+                st.stop_signals[s.signal] = f"{c.name}.{s.name}"
     table = F.frame_table(cell)
     for f in cell.feeders:
         st.latency[f.name] = f.latency.total
@@ -232,6 +235,9 @@ def schedule(programs: dict[str, list[Step]], st: Stations, units: int, holds: d
         if g.kind == "signal":
             if (g.name, g.unit) not in signal_done and g.name in st.done_signals:
                 process_end(st.done_signals[g.name], g.unit)
+            if (g.name, g.unit) not in signal_done and g.name in st.stop_signals:  # part u arrives there
+                travel, period = st.interval[st.stop_signals[g.name]]
+                signal_done[(g.name, g.unit)] = (travel + g.unit * period, None)
             if (g.name, g.unit) not in signal_done:
                 return None
             t, pid = signal_done[(g.name, g.unit)]
