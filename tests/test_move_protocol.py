@@ -56,6 +56,10 @@ def test_linear_variation_bounds_the_motion():
     for k in range(39):
         assert np.all(W[k] >= measured_variation(mv, t[k], t[k + 1], 301) - 1e-9)
         assert np.allclose(W[k], mv.variation(t[k], t[k + 1]), atol=1e-12)
+    rng = np.random.default_rng(5)  # the batched variations over random intervals: the single ones
+    ta = rng.uniform(-0.05, mv.duration, 40)
+    tb = ta + rng.uniform(0, 0.2, 40)
+    assert np.allclose(mv.variations(ta, tb), [mv.variation(a, b) for a, b in zip(ta, tb)], atol=1e-12)
 
 
 def test_a_move_type_without_its_bound_cannot_be_made():
@@ -67,3 +71,19 @@ def test_a_move_type_without_its_bound_cannot_be_made():
 
     with pytest.raises(TypeError):
         Sloppy()
+
+
+def test_batched_variations_equal_the_single_ones():
+    # Move.variations (all intervals at once) against Move.variation one by one, for a PTP and a linear move
+    import numpy as np
+
+    from cellplan.sim.moves import Limits, joint_move
+
+    lim = Limits(np.array([1.0, 2.0]), np.array([3.0, 5.0]), None, 1.0, 2.0)
+    mv = joint_move(np.zeros(2), np.array([1.0, -0.5]), lim)
+    rng = np.random.default_rng(3)
+    ta = rng.uniform(-0.1, mv.duration, 50)
+    tb = ta + rng.uniform(0, 0.3, 50)
+    batch = mv.variations(ta, tb)
+    single = np.array([mv.variation(a, b) for a, b in zip(ta, tb)])
+    assert np.allclose(batch, single, atol=1e-12)

@@ -88,3 +88,24 @@ def sha256(path: str) -> str:
     if problem:
         raise ValueError(problem)
     return file_sha256(path)
+
+
+def vertices(path: str):
+    """The vertices (N, 3) of the mesh at ``path``, float: a binary STL read directly (numpy, no mesh library: what
+    checking a stored decomposition against its mesh needs), any other file through :func:`load`."""
+    import numpy as np
+
+    problem = precheck(path)
+    if problem:
+        raise ValueError(problem)
+    if path.lower().endswith(".stl"):
+        with open(path, "rb") as fh:
+            raw = fh.read()
+        if len(raw) >= 84:
+            n = int(np.frombuffer(raw[80:84], "<u4")[0])
+            if 0 < n <= MAX_TRIANGLES and len(raw) == 84 + 50 * n:  # binary: 12 float32 and 2 bytes per triangle
+                rec = np.frombuffer(raw[84:], dtype=np.dtype([("n", "<f4", 3), ("v", "<f4", (3, 3)), ("a", "<u2")]))
+                v = rec["v"].reshape(-1, 3).astype(float)
+                if np.isfinite(v).all():
+                    return v
+    return np.asarray(load(path).vertices, dtype=float)

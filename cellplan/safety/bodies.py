@@ -99,9 +99,9 @@ def _covering(path: str, scale: float) -> list:
             return convex.covering_pieces(meshes.load(path))
 
         def verify(pieces):  # a stored entry is trusted only when it still covers the mesh (else: rebuilt)
-            m = meshes.load(path)
-            tol = 1e-6 * max(1.0, float(np.abs(np.asarray(m.vertices)).max()))
-            if not convex.covers(pieces, np.asarray(m.vertices), tol):
+            v = meshes.vertices(path)  # a binary STL without the mesh library
+            tol = 1e-6 * max(1.0, float(np.abs(v).max()))
+            if not convex.covers(pieces, v, tol):
                 raise ValueError("the stored pieces do not cover the mesh")
             return pieces
 

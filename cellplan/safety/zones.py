@@ -305,36 +305,43 @@ def _speed_between_samples(z, ko, rb, move, rel, limit: float, pre=None) -> list
     Sa, Sb = (S[:-1], S[1:]) if tcp else (None, None)
     B, B0, g = bounds(a, b, D[:-1], D[1:], Sa, Sb, Q[:-1], Q[1:], L)
     over = limit * (1 + 1e-6)
-    todo = [(a[i], b[i], D[i], D[i + 1], S[i] if tcp else 0.0, S[i + 1] if tcp else 0.0, Q[i], Q[i + 1],
-             float(B[i]), groups[int(g[i])][0]) for i in np.flatnonzero(B > over)]
+    sel = np.flatnonzero(B > over)
+    # the intervals still open, as arrays: ends, distances (k, G), speeds (k,), joint speeds (k, n), bound, group
+    todo = (a[sel], b[sel], D[:-1][sel], D[1:][sel], (Sa[sel], Sb[sel]) if tcp else (None, None), Q[:-1][sel],
+            Q[1:][sel], B[sel], g[sel])
     out = []
     budget = MAX_SPEED_EVALUATIONS
-    while todo:
-        if len(todo) > budget:  # undecided within the budget: each interval's bound is its speed (never a pass)
-            out += [(0.5 * (w[0] + w[1]), w[8], f"{w[9]} (speed bound)") for w in todo]
+    while len(todo[0]):
+        ta, tb, Da, Db, (sa, sb), qa, qb, Bt, gt = todo
+        if len(ta) > budget:  # undecided within the budget: each interval's bound is its speed (never a pass)
+            out += [(0.5 * (x + y), float(bb), f"{groups[int(gg)][0]} (speed bound)")
+                    for x, y, bb, gg in zip(ta, tb, Bt, gt)]
             break
-        budget -= len(todo)
-        mids = np.array([0.5 * (w[0] + w[1]) for w in todo])
-        Dm, Sm, Qm, ins, v, who = state(mids)
-        nxt = []
-        for k, (ta, tb, Da, Db, sa, sb, qa, qb, _, _) in enumerate(todo):
-            tm = float(mids[k])
-            if ins[k]:
-                out.append((tm, float(v[k]), str(who[k])))
-            sm = float(Sm[k]) if tcp else 0.0
-            for c in ((ta, tm, Da, Dm[k], sa, sm, qa, Qm[k]), (tm, tb, Dm[k], Db, sm, sb, Qm[k], qb)):
-                Lc = (C @ moving(chain, move.variation(c[0], c[1])))[None]
-                bc, b0, gc = bounds(np.array([c[0]]), np.array([c[1]]), c[2][None], c[3][None], np.array([c[4]]),
-                                    np.array([c[5]]), c[6][None], c[7][None], Lc)
-                if bc[0] <= over:
-                    continue  # proven under the limit (or never inside) on this half
-                who_c = groups[int(gc[0])][0]
-                if not bc[0] - b0[0] > SPEED_TOL * limit or c[1] - c[0] < REFINE_MIN:  # (NaN: taken as is)
-                    out.append((0.5 * (c[0] + c[1]), float(bc[0]), f"{who_c} (speed bound)"))
-                    continue
-                nxt.append(c + (float(bc[0]), who_c))
-        todo = nxt
+        budget -= len(ta)
+        tm = 0.5 * (ta + tb)
+        Dm, Sm, Qm, ins, v, who = state(tm)
+        out += [(float(t), float(x), str(w)) for t, x, w in zip(tm[ins], v[ins], who[ins])]  # exact, inside
+        # both halves of every interval at once
+        ca, cb = np.concatenate([ta, tm]), np.concatenate([tm, tb])
+        cDa, cDb = np.concatenate([Da, Dm]), np.concatenate([Dm, Db])
+        cQa, cQb = np.concatenate([qa, Qm]), np.concatenate([Qm, qb])
+        cSa, cSb = (np.concatenate([sa, Sm]), np.concatenate([Sm, sb])) if tcp else (None, None)
+        Lc = _variations(move, chain, ca, cb) @ C.T
+        bc, b0, gc = bounds(ca, cb, cDa, cDb, cSa, cSb, cQa, cQb, Lc)
+        open_ = bc > over  # else proven under the limit (or never inside) on that half
+        done = open_ & (~(bc - b0 > SPEED_TOL * limit) | (cb - ca < REFINE_MIN))  # (a NaN bound: taken as is)
+        out += [(0.5 * (x + y), float(bb), f"{groups[int(gg)][0]} (speed bound)")
+                for x, y, bb, gg in zip(ca[done], cb[done], bc[done], gc[done])]
+        k = open_ & ~done
+        todo = (ca[k], cb[k], cDa[k], cDb[k], (cSa[k], cSb[k]) if tcp else (None, None), cQa[k], cQb[k], bc[k],
+                gc[k])
     return out
+
+
+def _variations(move, chain, ta, tb) -> np.ndarray:
+    """[C1] (k, n) bounds of the moving joints' variation over intervals [ta, tb] (Move.variations)."""
+    V = move.variations(ta, tb)
+    return V @ np.abs(chain.coupling).T if chain.coupling is not None else V
 
 
 def interference_plan(cell: S.Cell, res, tracks: dict, memo: dict | None = None):

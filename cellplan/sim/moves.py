@@ -135,6 +135,10 @@ class Move(ABC):
         |q̇| that ``at`` reports, and of |q̈| (the Lipschitz constant of that q̇): what the zones' speed bound
         between samples needs (method.md §14)."""
 
+    def variations(self, ta, tb) -> np.ndarray:
+        """[C1] (k, n): :meth:`variation` over each interval [ta_i, tb_i] (arrays (k,)); moves may do it at once."""
+        return np.array([self.variation(float(x), float(y)) for x, y in zip(ta, tb)]).reshape(len(ta), len(self.q0))
+
     def accel_bounds(self, ta, tb) -> np.ndarray:
         """Bounds (k, n) of |q̈| over each interval [ta, tb] (arrays (k,)); by default the whole move's."""
         return np.broadcast_to(self.rate_bounds()[2], (len(np.atleast_1d(ta)), len(self.q0)))
@@ -174,6 +178,14 @@ class JointMove(Move):
         if self.profile is not None:
             return np.abs(np.diff(q, axis=0))
         return self._vmax()[None, :] * np.diff(t)[:, None]
+
+    def variations(self, ta, tb) -> np.ndarray:
+        """Trapezoids: each joint is monotone, so |q(tb) - q(ta)| for all intervals in one evaluation."""
+        if self.profile is None:
+            return super().variations(ta, tb)
+        ta, tb = np.asarray(ta, float), np.asarray(tb, float)
+        q, _ = self.at(np.concatenate([ta, tb]))
+        return np.where((tb > ta)[:, None], np.abs(q[len(ta):] - q[:len(ta)]), 0.0)
 
     def rate_bounds(self):
         """Trapezoids: each joint's peak speed a·t_c and its acceleration; ruckig's profile: the speed and
@@ -244,6 +256,25 @@ class LinearMove(Move):
         inner = (self.s > s[0]) & (self.s < s[1])
         pts = np.vstack([qa[:1], self.q[inner], qa[1:]])
         return np.abs(np.diff(pts, axis=0)).sum(axis=0)
+
+    def variations(self, ta, tb) -> np.ndarray:
+        """The exact total variation along the IK samples between the path lengths of ta and tb (the cumulative
+        variation is monotone in the path length), all intervals at once."""
+        cum = self._cum()
+        ta = np.clip(np.asarray(ta, float), 0.0, self.duration)
+        tb = np.clip(np.asarray(tb, float), 0.0, self.duration)
+        sa, _ = self.path.at(ta)
+        sb, _ = self.path.at(tb)
+        ca = np.stack([np.interp(sa, self.s, cum[:, j]) for j in range(cum.shape[1])], axis=-1)
+        cb = np.stack([np.interp(sb, self.s, cum[:, j]) for j in range(cum.shape[1])], axis=-1)
+        return np.where((tb > ta)[:, None], np.abs(cb - ca), 0.0)
+
+    def _cum(self) -> np.ndarray:
+        c = self.__dict__.get("_cumvar")
+        if c is None:
+            c = np.vstack([np.zeros((1, self.q.shape[1])), np.cumsum(np.abs(np.diff(self.q, axis=0)), axis=0)])
+            self.__dict__["_cumvar"] = c
+        return c
 
     def sample_variations(self, t, q) -> np.ndarray:
         t = np.asarray(t, dtype=float)
