@@ -63,12 +63,19 @@ def test_the_second_robot_waits_until_the_first_has_left():
     assert not [f for f in run.safety.findings if f.code == "CP317"]
 
 
-def test_the_robots_bodies_by_default_hold_the_zone_conservatively():
-    # without `applies_to: tcp` every body counts, judged by its bounding sphere about the link frame (a 1.01 m
-    # sphere about the axis here: always near the zone), so a holds the zone through all its units, then b
-    text_run = run_cell(_with(cell(units=2), applies_to=None), RunOptions(collision="off"))
-    (z,) = [z for z in text_run.zones if z.zone == "shared"]
-    assert not z.overlaps and [e[0] for e in z.entries] == ["a", "b"]
+def test_the_robots_bodies_by_default_are_watched_by_their_pieces():
+    # without `applies_to: tcp` every body counts, by a sphere round each of its pieces: the arms' 10 mm tip spheres
+    # enter with the same moves as their TCPs, so the schedule is the TCP one (a sphere round the link frame, 1.01 m
+    # about the axis, would have let a hold the zone through all its units)
+    bodies = run_cell(_with(cell(units=2), applies_to=None), RunOptions(collision="off"))
+    tcp = run_cell(cell(units=2), RunOptions(collision="off"))
+    (z,) = [z for z in bodies.zones if z.zone == "shared"]
+    (zt,) = [z2 for z2 in tcp.zones if z2.zone == "shared"]
+    assert not z.overlaps
+    assert [e[0] for e in sorted(z.entries, key=lambda e: e[2])] == [e[0] for e in sorted(zt.entries,
+                                                                                        key=lambda e: e[2])]
+    assert [e[0] for e in sorted(zt.entries, key=lambda e: e[2])] == ["a", "b", "a", "b"]
+    assert bodies.sim.makespan == pytest.approx(tcp.sim.makespan, abs=1e-6)
 
 
 def _with(c, **kw):
@@ -107,3 +114,19 @@ def test_a_deadlock_through_the_zone_is_a_located_error():
     stuck = [f for f in run.sim.findings if f.code == "CP303"]
     assert {f.robot for f in stuck} == {"a", "b"}
     assert any("interference zone" in f.message for f in stuck)
+
+
+def test_a_robot_waits_for_its_station_before_it_enters_the_zone():
+    # the two-arm example with its table zone watching the arms' bodies: the right arm's gripper is in the zone at its
+    # approach point above the table, where it waits for the table to index; it waits for that before it enters
+    # (holding the zone while waiting for the part the other arm brings would be a deadlock)
+    from cellplan.model import load_cell
+
+    from .conftest import CELLS
+
+    c = _with(load_cell(CELLS / "dual_arm_conveyor.yaml").cell, applies_to=None)
+    run = run_cell(c, RunOptions(collision="off", units=6))
+    assert not [f for f in run.sim.findings if f.code == "CP303"]
+    assert any("before entering table_share" in (e.waits_for or "") for e in run.sim.entries if e.kind == "wait")
+    (z,) = [z for z in run.zones if z.zone == "table_share"]
+    assert not z.overlaps and {e[0] for e in z.entries} == {"left", "right"}

@@ -1,7 +1,7 @@
 """Reduced-speed and monitored zones over the simulated cycle (ISO 10218-1/-2; docs/collision.md).
 
 Every move is sampled every :data:`PERIOD`: the TCP's exact speed |J_v(q) q̇| when the
-zone applies to the TCP; with `applies_to: robot`, every body whose bounding sphere
+zone applies to the TCP; with `applies_to: robot`, every body one of whose pieces' spheres
 reaches into the zone, with the speed bound Σ_j c_{k,j}|q̇_j| of [C1] (any point of the
 body). Entries and, for reduced-speed zones, the speed between the samples are decided over
 intervals (method.md §14). Forbidden zones are certified with the collisions (safety.cycle)."""
@@ -138,7 +138,26 @@ def _groups(z, rb):
                 and float(np.linalg.norm(rb.tool_local[:3, 3])) > 0):
             out.append(("tool line", "line", 0.0, rb.line_coefficients()))
         return out
-    return [(b.name, b.link, b.radius, rb.coefficients(b)) for b in rb.bodies]
+    out = []
+    for b in rb.bodies:  # every body by the spheres round its pieces (tighter than one round its link frame)
+        c = rb.coefficients(b)
+        out += [(b.name, (b.link, centre), r, c) for centre, r in (_piece_sphere(p) for p in b.pieces)]
+    return out
+
+
+def _piece_sphere(p) -> tuple[np.ndarray, float]:
+    """(centre (3,) in the body frame, radius m) of a sphere holding the piece: about its hull's box centre for a
+    convex piece, about its own origin (its bound) for a primitive; computed once per piece."""
+    got = p.__dict__.get("_sphere")
+    if got is None:
+        if p.hull is not None and len(p.hull):
+            v = p.hull @ p.local[:3, :3].T + p.local[:3, 3]
+            centre = 0.5 * (v.min(axis=0) + v.max(axis=0))
+            got = (centre, float(np.linalg.norm(v - centre, axis=1).max()))
+        else:
+            got = (p.local[:3, 3].copy(), float(p.gr))
+        p.__dict__["_sphere"] = got
+    return got
 
 
 def _watch(z, ko, rb, q, qd):
@@ -163,8 +182,8 @@ def _watch(z, ko, rb, q, qd):
     P = rb.frames(q)
     qdm = np.abs(np.stack([joint_variation_to_moving(kin.chain, x) for x in np.abs(qd)]))
     inside, v, who, ds = np.zeros(m, bool), np.zeros(m), np.full(m, "", dtype=object), []
-    for name, link, margin, c in groups:
-        d = np.maximum(ko.distance(P[:, link, :3, 3]) - margin, 0.0)
+    for name, (link, centre), margin, c in groups:
+        d = np.maximum(ko.distance(P[:, link, :3, :3] @ centre + P[:, link, :3, 3]) - margin, 0.0)
         ds.append(d)
         hit = d <= 0.0
         if hit.any():

@@ -341,6 +341,16 @@ def schedule(programs: dict[str, list[Step]], st: Stations, units: int, holds: d
                     why += f" (+{lat * 1e3:.0f} ms signal)"
                 acq = holds.get(r, {}).get(k, ((), ()))[0]
                 if acq:
+                    # the stations the robot will wait for inside the zone: it waits for them before it enters
+                    # (a PLC lets a robot into a shared area only when its part is there), else it would hold
+                    # the zone while it waits
+                    inner = _inside_gates(holds.get(r, {}), steps, k, acq)
+                    later = [gate_time(r, j, steps[j]) for j in inner]
+                    if any(x is None for x in later):
+                        break
+                    for x in later:
+                        if x[0] > t_gate + 1e-12:
+                            t_gate, gpred, why = x[0], x[1], f"{x[2]} (before entering {', '.join(acq)})"
                     zg = zone_gate(r, acq, max(t_gate, free[r]), r in forced)
                     if zg is None:
                         pending[r] = max(t_gate, free[r])
@@ -392,6 +402,17 @@ def schedule(programs: dict[str, list[Step]], st: Stations, units: int, holds: d
         unit_end[e.unit] = max(unit_end.get(e.unit, 0.0), e.end)
         unit_start[e.unit] = min(unit_start.get(e.unit, math.inf), e.start)
     return Timeline(sorted(entries, key=lambda x: (x.start, x.lane, x.id)), unit_end, unit_start, stuck, lat_total)
+
+
+def _inside_gates(by_step: dict, steps, k: int, zones) -> list[int]:
+    """Indices of the gated steps after step ``k`` up to the release of ``zones`` (the hold that starts at k)."""
+    out = []
+    for j in range(k + 1, len(steps)):
+        if steps[j].gate is not None and steps[j].gate.kind in ("source", "place"):
+            out.append(j)
+        if any(z in by_step.get(j, ((), ()))[1] for z in zones):
+            break
+    return out
 
 
 def _gate_step(steps, k, r, counts):
