@@ -119,7 +119,7 @@ def test_a_machine_waits_for_its_start_signal_and_sets_its_done_signal():
     # a PLC stand-in (a second robot's program) gives `go` 5 s into each of its units and waits for `cut`, which the
     # mill sets at the end of each process: the process starts at max(part in + load, go), and the program's wait
     # ends at the process end
-    text = cell_text("{time: 3 s, start_on: go, done: cut}").replace("robots:\n", """robots:
+    text = cell_text("{time: 3 s, load_time: 0.5 s, start_on: go, done: cut}").replace("robots:\n", """robots:
   - name: plc
     base: {xyz: [0, -3000, 0]}
     kinematics: {vector: {joints: [{name: j1, type: R, e: z, limits: [-180, 180]}], end: [100, 0, 0]}}
@@ -136,7 +136,9 @@ def test_a_machine_waits_for_its_start_signal_and_sets_its_done_signal():
         proc = next(e for e in tl if e.lane == "mill" and e.kind == "process" and e.unit == u)
         put = next(e for e in tl if e.task == "load" and e.unit == u and e.step == "place retreat")
         go = next(e for e in tl if e.lane == "plc" and e.unit == u and "set go" in e.step)
-        assert proc.start == pytest.approx(max(put.end, go.end), abs=1e-9)
+        assert proc.start == pytest.approx(max(put.end + 0.5, go.end), abs=1e-9)
+        mill = [e.step for e in tl if e.lane == "mill" and e.unit == u]
+        assert sorted(mill) == ["load", "process"]  # each once, however often the schedule asked
         wait = next(e for e in tl if e.lane == "plc" and e.unit == u and e.kind == "wait" and "cut" in (e.waits_for or ""))
         assert wait.end == pytest.approx(proc.end, abs=1e-9)
 

@@ -178,20 +178,22 @@ def schedule(programs: dict[str, list[Step]], st: Stations, units: int, holds: d
         not yet known (the part not yet put in, its `start_on` signal not yet set)."""
         if (name, u) in machine_ready:
             return machine_ready[(name, u)]
-        if (name, u) not in machine_in:
-            return None
         pr = st.machines[name]
-        t, pid = machine_in[(name, u)]
+        if (name, u) not in machine_in or (pr.start_on and (pr.start_on, u) not in signal_done):
+            return None  # (decided before any entry is made: a later call must not make them twice)
         door = pr.door
-        phases = [("close door", door.close_time if door else 0.0), ("load", pr.load_time)]
-        for label, dur in phases:
-            if dur > 0:
-                e = Entry(len(entries), name, "", label, "machine", u, t, t + dur, None, pid)
-                entries.append(e)
-                t, pid = e.end, e.id
+
+        def phases(t, pid, *steps):  # the machine's own steps, one after the other on its lane
+            for label, dur in steps:
+                if dur > 0:
+                    e = Entry(len(entries), name, "", label, "machine", u, t, t + dur, None, pid)
+                    entries.append(e)
+                    t, pid = e.end, e.id
+            return t, pid
+
+        t, pid = phases(*machine_in[(name, u)], ("close door", door.close_time if door else 0.0),
+                        ("load", pr.load_time))
         if pr.start_on:
-            if (pr.start_on, u) not in signal_done:
-                return None
             ts, spid = signal_done[(pr.start_on, u)]
             if ts > t:
                 t, pid = ts, spid
@@ -200,12 +202,8 @@ def schedule(programs: dict[str, list[Step]], st: Stations, units: int, holds: d
         t, pid = e.end, e.id
         if pr.done:
             signal_done[(pr.done, u)] = (t, pid)
-        for label, dur in (("unload", pr.unload_time), ("open door", door.open_time if door else 0.0)):
-            if dur > 0:
-                e = Entry(len(entries), name, "", label, "machine", u, t, t + dur, None, pid)
-                entries.append(e)
-                t, pid = e.end, e.id
-        machine_ready[(name, u)] = (t, pid)
+        machine_ready[(name, u)] = phases(t, pid, ("unload", pr.unload_time),
+                                          ("open door", door.open_time if door else 0.0))
         return machine_ready[(name, u)]
 
     def table_ready(tname, cycle):
