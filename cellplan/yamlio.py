@@ -57,14 +57,14 @@ class Document:
         return self.locate(loc)
 
 
-def value_at(data, path: tuple):
-    """The value at a path of keys and indices into parsed data, or None."""
+def value_at(data, path: tuple, default=None):
+    """The value at a path of keys and indices into parsed data, or ``default`` where there is none."""
     node = data
     for part in path:
         try:
             node = node[part]
         except (KeyError, IndexError, TypeError):
-            return None
+            return default
     return node
 
 

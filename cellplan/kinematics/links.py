@@ -61,9 +61,10 @@ def link_frames(chain: Chain, q) -> np.ndarray:
 
 
 def joint_variation_to_moving(chain: Chain, V) -> np.ndarray:
-    """Bound of the moving joints' variation (n,) from the independent joints' variation ``V`` (dof,)."""
+    """Bound of the moving joints' variation (..., n) from the independent joints' variation ``V`` (..., dof) (one
+    vector or one per row; the same for nonnegative joint speeds)."""
     V = np.asarray(V, dtype=float)
-    return np.abs(chain.coupling) @ V if chain.coupling is not None else V
+    return V @ np.abs(chain.coupling).T if chain.coupling is not None else V
 
 
 def _segments(chain: Chain) -> np.ndarray:

@@ -536,6 +536,8 @@ def _iter_shapes(cell: S.Cell):
 
 
 def _shapes(cell: S.Cell, rep: Report):
+    from . import meshes
+
     for loc, s in _iter_shapes(cell):
         if s.kind != "mesh":
             continue
@@ -543,7 +545,7 @@ def _shapes(cell: S.Cell, rep: Report):
             rep.add(E, "CP106", f"mesh file not found: {s.file}", loc + ("file",),
                     "paths are relative to the file that names them")
             continue
-        err = mesh_problem(s.file) if not _shipped(s.file) else _precheck(s.file)
+        err = meshes.precheck(s.file) if _shipped(s.file) else mesh_problem(s.file)
         if err:
             rep.add(E, "CP107", f"mesh {os.path.basename(s.file)} cannot be used: {err}", loc + ("file",))
 
@@ -555,12 +557,6 @@ def _shipped(path: str) -> bool:
 
     root = os.path.realpath(templates_root())
     return os.path.realpath(path).startswith(root + os.sep)
-
-
-def _precheck(path: str) -> str | None:
-    from . import meshes
-
-    return meshes.precheck(path)
 
 
 def mesh_problem(path: str) -> str | None:

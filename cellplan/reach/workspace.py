@@ -378,10 +378,11 @@ def in_cell(ws: Workspace, cell, base) -> tuple[Workspace, list[str]]:
     keep = world[:, 2] >= 0.0
     notes = [f"below the floor (world z = 0): {int((~keep).sum())} voxels"] if (~keep).any() else []
     bx, by, bz = np.asarray(base, float)[:3, 3]
+    table = F.frame_table(cell)
     for o in cell.obstacles:
         if o.kind != "box":
             continue
-        H = F.world_pose(cell, o.pose, F.frame_table(cell))
+        H = F.world_pose(cell, o.pose, table)
         half = np.asarray(o.size, float) / 2
         local = tf.apply(np.linalg.inv(H), np.array([[bx, by, bz - 0.005]]))[0]
         if not (np.all(np.abs(local[:2]) <= half[:2] + 1e-9) and abs(local[2] - half[2]) <= 0.005 + 1e-9):

@@ -279,11 +279,10 @@ def figure(G, which: str):
 
     if which != "connections":
         return _level_figure(G, which, plt, nx)
-    fig, ax = plt.subplots(figsize=(11, 7))
-    if which == "connections":
-        pos = nx.spring_layout(G, seed=1)
-        nx.draw_networkx(G, pos, ax=ax, node_color="#9ecae1", node_size=1200, font_size=9)
-        nx.draw_networkx_edge_labels(G, pos, nx.get_edge_attributes(G, "label"), ax=ax, font_size=7)
+    fig, ax = plt.subplots(figsize=(11, 7))  # the graph of connections
+    pos = nx.spring_layout(G, seed=1)
+    nx.draw_networkx(G, pos, ax=ax, node_color="#9ecae1", node_size=1200, font_size=9)
+    nx.draw_networkx_edge_labels(G, pos, nx.get_edge_attributes(G, "label"), ax=ax, font_size=7)
     ax.set_title(G.graph.get("name", which))
     ax.axis("off")
     fig.tight_layout()

@@ -258,17 +258,13 @@ def _feeders(ax, cell) -> list:
     from matplotlib.patches import Rectangle
 
     from ..model import frames as F
+    from ..reach.taskposes import feeder_poses
 
     table = F.frame_table(cell)
     out = []
     for f in cell.feeders:
         H = F.resolve(cell, f.name, table)
-        pts = [(H @ F.pose_matrix(p))[:2, 3] for p in f.picks] or [H[:2, 3]]
-        if f.pallet is not None:
-            P = f.pallet
-            first = F.pose_matrix(P.first)[:3, 3]
-            pts = [(H @ np.append(first + [c * P.pitch[1], r * P.pitch[0], 0.0], 1.0))[:2]
-                   for r in range(P.rows) for c in range(P.columns)]
+        pts = [T[:2, 3] for _, T in feeder_poses(cell, f, None, table)]  # every pick (a pallet's slots)
         for sh in f.shapes:
             if sh.kind == "box":
                 c = (H @ F.pose_matrix(sh.pose))[:2, 3]

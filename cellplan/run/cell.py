@@ -64,7 +64,8 @@ def run_cell(cell: S.Cell, options: RunOptions | None = None, progress=None) -> 
     progress(0.0, "motion plan and cycle")
     res = simulate(cell, opt.units, opt.profile, None, speed, None, plan)
     memo: dict = {}  # zone samples of moves met before (the same move in another unit or round)
-    zones = zone_report(cell, res, robot_tracks(res), memo)
+    tracks = robot_tracks(res)
+    zones = zone_report(cell, res, tracks, memo)
     rounds, sims = 0, 1
     while rounds < SLOW_ROUNDS:
         changes = slow_downs(zones)
@@ -74,9 +75,10 @@ def run_cell(cell: S.Cell, options: RunOptions | None = None, progress=None) -> 
         progress(0.1 + 0.05 * rounds, f"slowing down for reduced-speed zones (round {rounds})")
         speed = speed.slowed(changes)
         res = simulate(cell, opt.units, opt.profile, None, speed, None, plan)
-        zones = zone_report(cell, res, robot_tracks(res), memo)
+        tracks = robot_tracks(res)
+        zones = zone_report(cell, res, tracks, memo)
         sims += 1
-    inter = interference_plan(cell, res, robot_tracks(res), memo)
+    inter = interference_plan(cell, tracks, memo)
     if inter is not None:  # one robot at a time in each interference zone: the same moves, scheduled again
         progress(0.25, "interference zones")
         res = simulate(cell, opt.units, opt.profile, None, speed, None, plan, inter)

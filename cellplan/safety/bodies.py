@@ -201,18 +201,20 @@ class RobotBodies:
     def tcp_coefficients(self) -> np.ndarray:
         """[C1] (n,) coefficients of the TCP point's motion bound L = c @ V: the link lengths from each revolute
         joint's axis out to the TCP (1 for a prismatic joint)."""
-        n = len(self.kin.chain.types)
-        rho = np.zeros(n + 1)
-        rho[n] = float(np.linalg.norm(self.tool_local[:3, 3]))
-        return KL.axis_radii(self.kin.chain, rho)[n]
+        return self._last_link_coefficients(float(np.linalg.norm(self.tool_local[:3, 3])))
 
     def line_coefficients(self) -> np.ndarray:
         """[C1] (n,) coefficients of any point of the tool's line from the flange to the TCP (each within the farther
         end's distance of the last link frame's origin)."""
-        n = len(self.kin.chain.types)
         f = self.flange_local if self.flange_local is not None else np.eye(4)
+        return self._last_link_coefficients(max(float(np.linalg.norm(self.tool_local[:3, 3])),
+                                                float(np.linalg.norm(f[:3, 3]))))
+
+    def _last_link_coefficients(self, radius: float) -> np.ndarray:
+        """[C1] (n,) coefficients of any point within ``radius`` of the last link frame's origin."""
+        n = len(self.kin.chain.types)
         rho = np.zeros(n + 1)
-        rho[n] = max(float(np.linalg.norm(self.tool_local[:3, 3])), float(np.linalg.norm(f[:3, 3])))
+        rho[n] = radius
         return KL.axis_radii(self.kin.chain, rho)[n]
 
     def coefficients(self, body: Body, after: int = 0) -> np.ndarray:

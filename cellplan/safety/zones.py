@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..kinematics.links import joint_variation_to_moving
+from ..kinematics.links import joint_variation_to_moving as moving
 from ..model import schema as S
 from .bodies import robot_bodies
 from .keepout import KeepOut, keep_outs_of_zones
@@ -88,11 +88,7 @@ def zone_report(cell: S.Cell, res, tracks: dict, memo: dict | None = None) -> li
             times, inside_any, bodies_in = [], [], []
             for seg in tr.segments:
                 key = getattr(seg.move, "key", None)
-                ident = ((key, getattr(seg.move, "slowed_for_zone", 1.0)) if key is not None else id(seg.move))
-                mk = (z.name, name, ident, round(seg.end - seg.start, 9))
-                if mk not in memo:
-                    memo[mk] = _move_in_zone(z, ko, rbs[name], seg.move, seg.end - seg.start)
-                rel, inside, v, who, peaks = memo[mk]
+                rel, inside, v, who, peaks = _move_in_zone_memo(memo, z, ko, rbs[name], name, seg)
                 if len(rel) == 0:
                     continue
                 ts = seg.start + rel
@@ -180,7 +176,7 @@ def _watch(z, ko, rb, q, qd):
         who = np.where(line & ~inside, "tool line", who)
         return [d, dl], inside | line, v, who
     P = rb.frames(q)
-    qdm = np.abs(np.stack([joint_variation_to_moving(kin.chain, x) for x in np.abs(qd)]))
+    qdm = moving(kin.chain, np.abs(qd))
     inside, v, who, ds = np.zeros(m, bool), np.zeros(m), np.full(m, "", dtype=object), []
     for name, (link, centre), margin, c in groups:
         d = np.maximum(ko.distance(P[:, link, :3, :3] @ centre + P[:, link, :3, 3]) - margin, 0.0)
@@ -194,6 +190,17 @@ def _watch(z, ko, rb, q, qd):
     return ds, inside, v, who
 
 
+def _move_in_zone_memo(memo: dict, z, ko: KeepOut, rb, robot: str, seg):
+    """:func:`_move_in_zone` of a track segment, once per move of a cell run (``memo``: the same move in another
+    unit, slow-down round or scheduling pass is not sampled again)."""
+    key = getattr(seg.move, "key", None)
+    ident = ((key, getattr(seg.move, "slowed_for_zone", 1.0)) if key is not None else id(seg.move))
+    mk = (z.name, robot, ident, round(seg.end - seg.start, 9))
+    if mk not in memo:
+        memo[mk] = _move_in_zone(z, ko, rb, seg.move, seg.end - seg.start)
+    return memo[mk]
+
+
 def _move_in_zone(z, ko: KeepOut, rb, move, duration: float):
     """(sample times from the move's start, inside?, speed m/s, which body) of one move against zone ``z``:
     every :data:`PERIOD` and at its end, and wherever the samples do not prove the gap between them free.
@@ -203,8 +210,6 @@ def _move_in_zone(z, ko: KeepOut, rb, move, duration: float):
     in between when d_i + d_{i+1} > L. A gap that fails this is bisected (exact distances at the midpoints)
     until the bound decides it, a midpoint is inside (an entry found) or it is shorter than
     :data:`REFINE_MIN` (counted as an entry: undecided is never free). docs/collision.md states the proof."""
-    from ..kinematics.links import joint_variation_to_moving as moving
-
     rel = np.arange(0.0, duration + 1e-12, PERIOD)
     if len(rel) == 0:
         return rel, np.zeros(0, bool), np.zeros(0), np.zeros(0, dtype=object), []
@@ -213,8 +218,7 @@ def _move_in_zone(z, ko: KeepOut, rb, move, duration: float):
     q, qd = move.at(rel)
     ds, inside, v, who = _watch(z, ko, rb, q, qd)
     chain = rb.kin.chain
-    V = move.sample_variations(rel, q)
-    Vm = V @ np.abs(chain.coupling).T if chain.coupling is not None else V
+    Vm = moving(chain, move.sample_variations(rel, q))
     pre = (q, qd, ds, v)  # the samples' state, for the speed bound below while no sample is added
     extra: dict = {}  # time -> forced (an undecided gap counted as an entry)
     for g, ((name, _, _, c), d) in enumerate(zip(_groups(z, rb), ds)):
@@ -270,8 +274,6 @@ def _speed_between_samples(z, ko, rb, move, rel, limit: float, pre=None) -> list
     until the bound is under it, or within :data:`SPEED_TOL` of the limit of its ends' speeds (the bound is then
     taken as the speed: over the limit, the move is slowed down or fails), or shorter than
     :data:`REFINE_MIN`. docs/collision.md states the proof."""
-    from ..kinematics.links import joint_variation_to_moving as moving
-
     chain = rb.kin.chain
     groups = _groups(z, rb)
     C = np.array([g[3] for g in groups])  # (G, n)
@@ -279,27 +281,17 @@ def _speed_between_samples(z, ko, rb, move, rel, limit: float, pre=None) -> list
     tcp = groups[0][1] is None
     A0 = float(X.sum() * (C[0] @ Qd) + 2.0 * (C[0] @ X) * Qd.sum())  # the terms of A without Q̈
     cap = C @ Qd  # (G,) no point of a group ever moves faster than this
-    M = np.abs(chain.coupling) if chain.coupling is not None else None
 
-    def qdd(ta, tb):
-        Q = move.accel_bounds(ta, tb)
-        return Q @ M.T if M is not None else Q
-
-    def state(ts, given=None):
-        if given is not None:
-            q, qd, ds, v = given
-        else:
-            q, qd = move.at(ts)
-            ds, ins, v, who = _watch(z, ko, rb, q, qd)
-        qdm = np.abs(qd) @ np.abs(chain.coupling).T if chain.coupling is not None else np.abs(qd)
-        if given is not None:
-            return np.stack(ds, axis=1), (v if tcp else None), qdm, q
-        return np.stack(ds, axis=1), (v if tcp else None), qdm, ins, v, who
+    def state(ts):
+        """At the times ``ts``: distances (k, G), TCP speeds (or None), joint speeds (k, n), inside?, speed, who."""
+        q, qd = move.at(ts)
+        ds, ins, v, who = _watch(z, ko, rb, q, qd)
+        return np.stack(ds, axis=1), (v if tcp else None), moving(chain, np.abs(qd)), ins, v, who
 
     def bounds(ta, tb, Da, Db, Sa, Sb, Qa, Qb, L):
         """(bound, bound at h = 0, group) per interval: arrays (k,)."""
         h = tb - ta
-        Qdd = qdd(ta, tb)  # (k, n)
+        Qdd = moving(chain, move.accel_bounds(ta, tb))  # (k, n)
         may = (Da <= 0) | (Db <= 0) | (Da + Db <= L)  # (k, G): the group may be inside
         if tcp:
             b0 = 0.5 * (Sa + Sb)
@@ -317,9 +309,9 @@ def _speed_between_samples(z, ko, rb, move, rel, limit: float, pre=None) -> list
         q_s, qd_s = move.at(rel)
         ds, _, v_s, _ = _watch(z, ko, rb, q_s, qd_s)
         pre = (q_s, qd_s, ds, v_s)
-    D, S, Q, q_s = state(rel, pre)
-    V = move.sample_variations(rel, q_s)
-    L = (V @ np.abs(chain.coupling).T if chain.coupling is not None else V) @ C.T
+    q_s, qd_s, ds, v_s = pre
+    D, S, Q = np.stack(ds, axis=1), (v_s if tcp else None), moving(chain, np.abs(qd_s))
+    L = moving(chain, move.sample_variations(rel, q_s)) @ C.T
     a, b = rel[:-1], rel[1:]
     Sa, Sb = (S[:-1], S[1:]) if tcp else (None, None)
     B, B0, g = bounds(a, b, D[:-1], D[1:], Sa, Sb, Q[:-1], Q[1:], L)
@@ -345,7 +337,7 @@ def _speed_between_samples(z, ko, rb, move, rel, limit: float, pre=None) -> list
         cDa, cDb = np.concatenate([Da, Dm]), np.concatenate([Dm, Db])
         cQa, cQb = np.concatenate([qa, Qm]), np.concatenate([Qm, qb])
         cSa, cSb = (np.concatenate([sa, Sm]), np.concatenate([Sm, sb])) if tcp else (None, None)
-        Lc = _variations(move, chain, ca, cb) @ C.T
+        Lc = moving(chain, move.variations(ca, cb)) @ C.T
         bc, b0, gc = bounds(ca, cb, cDa, cDb, cSa, cSb, cQa, cQb, Lc)
         open_ = bc > over  # else proven under the limit (or never inside) on that half
         done = open_ & (~(bc - b0 > SPEED_TOL * limit) | (cb - ca < REFINE_MIN))  # (a NaN bound: taken as is)
@@ -357,14 +349,8 @@ def _speed_between_samples(z, ko, rb, move, rel, limit: float, pre=None) -> list
     return out
 
 
-def _variations(move, chain, ta, tb) -> np.ndarray:
-    """[C1] (k, n) bounds of the moving joints' variation over intervals [ta, tb] (Move.variations)."""
-    V = move.variations(ta, tb)
-    return V @ np.abs(chain.coupling).T if chain.coupling is not None else V
-
-
-def interference_plan(cell: S.Cell, res, tracks: dict, memo: dict | None = None):
-    """The moves of a simulated cycle that may enter each interference zone (decided over intervals like every
+def interference_plan(cell: S.Cell, tracks: dict, memo: dict | None = None):
+    """The moves of a simulated cycle (its ``tracks``, sim.track.robot_tracks) that may enter each interference zone (decided over intervals like every
     zone: an undecided gap counts as inside), as a sim.plan.InterferencePlan; None without interference zones."""
     from ..sim.plan import InterferencePlan
 
@@ -380,12 +366,7 @@ def interference_plan(cell: S.Cell, res, tracks: dict, memo: dict | None = None)
             rb = robot_bodies(cell, cell.robot(name))
             ins, end = set(), set()
             for seg in tracks[name].segments:
-                key = getattr(seg.move, "key", None)
-                ident = ((key, getattr(seg.move, "slowed_for_zone", 1.0)) if key is not None else id(seg.move))
-                mk = (z.name, name, ident, round(seg.end - seg.start, 9))
-                if mk not in memo:
-                    memo[mk] = _move_in_zone(z, shapes[z.name], rb, seg.move, seg.end - seg.start)
-                inside_s = memo[mk][1]
+                inside_s = _move_in_zone_memo(memo, z, shapes[z.name], rb, name, seg)[1]
                 if inside_s.any():
                     ins.add(id(seg.move))
                     if inside_s[-1]:

@@ -280,7 +280,7 @@ class LinearMove(Move):
         t = np.asarray(t, dtype=float)
         if len(t) < 2:
             return np.zeros((0, self.q.shape[1]))
-        cum = np.vstack([np.zeros((1, self.q.shape[1])), np.cumsum(np.abs(np.diff(self.q, axis=0)), axis=0)])
+        cum = self._cum()
         s, _ = self.path.at(np.clip(t, 0.0, self.duration))
         cv = np.stack([np.interp(s, self.s, cum[:, j]) for j in range(cum.shape[1])], axis=-1)
         return np.abs(np.diff(cv, axis=0))

@@ -305,12 +305,12 @@ class ProgramBuilder:
                     qv = self.solve(Hv, q, task.name, label)
                     if qv is None:
                         return None
-                    if (task.via[k].motion or task.motion) == "linear":
+                    kind = task.via[k].motion or task.motion
+                    if kind == "linear":
                         mv = self.linear(q, self.tcp_at(q), Hv, task, f"move to {label}")
                     else:
                         mv = self.ptp(q, qv, task.speed)
-                    out.append(Step(self.robot.name, task.name, u, r, label, "linear" if
-                                    (task.via[k].motion or task.motion) == "linear" else "ptp", mv.duration, mv))
+                    out.append(Step(self.robot.name, task.name, u, r, label, kind, mv.duration, mv))
                     q = mv.q1
             H = pts[side]
             H_app = H @ approach if approach is not None else None

@@ -179,12 +179,13 @@ def best_cell_text(study, cell_path: str, row: dict) -> str:
     """The cell file of a row's variant, for `--best`: the original text with only the varied (and linked) values
     replaced where they are written, so comments, order and flow style stay and a diff shows just those values;
     a whole new YAML document only when a value is not a plain scalar of the file (an alias, a merge key)."""
-    from ..yamlio import load, read_text
+    from ..yamlio import parse, read_text
 
-    doc = load(cell_path)
+    text = read_text(cell_path)
+    doc = parse(text, str(cell_path))
     data = apply(doc.data, {p: row[p] for p in study.vary}, study.linked)
     head = "# the best variant of a cellplan sweep: " + ", ".join(f"{p} = {row[p]}" for p in study.vary) + "\n"
-    patched = _patched(read_text(cell_path), doc, data)
+    patched = _patched(text, doc, data)
     return head + (patched if patched is not None else yaml.safe_dump(data, sort_keys=False))
 
 
@@ -193,10 +194,12 @@ def _patched(text: str, doc, data) -> str | None:
     uses: dict = {}
     for path, (_, _, node) in doc.spans.items():
         uses[node] = uses.get(node, 0) + 1
+    from ..yamlio import value_at
+
     edits = []
     for path, (a, b, node) in doc.spans.items():
-        new = _value_at(data, path)
-        old = _value_at(doc.data, path)
+        new = value_at(data, path, _MISSING)
+        old = value_at(doc.data, path, _MISSING)
         if new is _MISSING or new == old and type(new) is type(old):
             continue
         if uses[node] > 1 or isinstance(new, (dict, list)):
@@ -208,16 +211,6 @@ def _patched(text: str, doc, data) -> str | None:
 
 
 _MISSING = object()
-
-
-def _value_at(data, path):
-    node = data
-    for key in path:
-        try:
-            node = node[key]
-        except (KeyError, IndexError, TypeError):
-            return _MISSING
-    return node
 
 
 def _scalar(value) -> str:
