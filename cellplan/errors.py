@@ -36,10 +36,16 @@ def visible(text: str, keep: str = "\n\t") -> str:
 
 @dataclass(frozen=True)
 class Finding:
-    """One located message about a cell file.
+    """One message about a cell file: the one finding type of every stage (loading, checks, the cell run).
 
     ``code`` is stable (documented in docs/cell-format.md); ``key`` is the
     dotted path of the offending value (``robots[0].kinematics.vector``).
+    A finding of an analysis names what it is about instead of a file line:
+    ``element`` (kind, name) of the cell element (obstacle, zone, device,
+    gripper, or ``("key", path)``), and for anything that happens in motion
+    the ``robot``, ``task`` and ``step``; :func:`cellplan.model.locate.located`
+    turns that into ``path``/``line``/``column`` (the step that made the move)
+    and ``related`` (the element it met).
     """
 
     severity: Severity
@@ -51,8 +57,14 @@ class Finding:
     key: str = ""
     hint: str = ""
     related: tuple = ()  # ((path, line, column, message), ...): other places the finding concerns
+    robot: str | None = None  # the robot it is about
+    task: str | None = None  # the task whose step made the move (None: a program's step, or not in motion)
+    step: str | None = None  # the step that made the move (its timeline label), when it happens in motion
+    element: tuple | None = None  # (kind, name) of the cell element it is about: obstacle, zone, device, key
 
     def __post_init__(self):  # every output format gets messages without control or bidi characters
+        if not isinstance(self.severity, Severity):
+            object.__setattr__(self, "severity", Severity(self.severity))
         for name in ("message", "path", "key", "hint"):
             v = getattr(self, name)
             if isinstance(v, str) and not v.isprintable():
@@ -86,6 +98,9 @@ class Finding:
             "key": self.key,
             "related": [{"path": p, "line": line, "column": col, "message": what}
                         for p, line, col, what in self.related],
+            "robot": self.robot,
+            "task": self.task,
+            "step": self.step,
         }
 
 

@@ -110,15 +110,15 @@ def check_cell(path: str | os.PathLike, only=None, skip=(), workspace=None, prog
     cell, doc = res.cell, res.document
     got.cell = cell
 
-    from . import locator
+    from ..model.locate import locator
 
     locate = locator(cell, doc, path)
 
     def at(section: str, name: str | None):
         return locate(section, name)[1:]
 
-    def add(sev, code, msg, loc=(None, None), key="", hint="", related=()):
-        out.append(Finding(sev, code, msg, path, loc[0], loc[1], key, hint, related))
+    def add(sev, code, msg, loc=(None, None), key="", hint="", related=(), **about):
+        out.append(Finding(sev, code, msg, path, loc[0], loc[1], key, hint, related, **about))
 
     req = cell.requirements
 
@@ -226,16 +226,17 @@ def _best_sequence(pl) -> str:
 
 
 def _simulate(cell, add, at, req, rsev, req_loc, locate, run):
-    from . import locate_finding, related_locations
+    from ..model.locate import located
 
     res, rep = run.sim, run.safety
     for f in run.findings:
         if f.severity == "info":
             continue
-        loc = locate_finding(f, locate)[1:]
+        f = located(f, locate)
         msg = f.message + (f" (during {f.task + ', ' if f.task else ''}{f.step})"
-                           if getattr(f, "step", None) and f.step not in f.message else "")
-        add(E if f.severity == "error" else W, f.code, msg, loc, related=related_locations(f, locate))
+                           if f.step and f.step not in f.message else "")
+        add(f.severity, f.code, msg, (f.line, f.column), related=f.related, robot=f.robot, task=f.task, step=f.step,
+            element=f.element)
     if req.takt is not None and (res.cycle_time is None or not res.does_work):
         add(rsev("takt"), "CP403", "`requirements.takt` is not judged: "
             + ("the cycle does no work (CP305)" if res.cycle_time is not None else "the simulation gives no cycle time "

@@ -67,7 +67,8 @@ def simulate(cell_file, units, profile, gantt_file, window, traj_file, sample, c
     for f in (gantt_file, layout_file, clear_file):
         if f:
             check_suffix(f)
-    from ..check import locate_finding, related_locations, require_located
+    from ..check import require_located
+    from ..model.locate import located
 
     period = _period(sample)
     span = _window(window)
@@ -79,9 +80,7 @@ def simulate(cell_file, units, profile, gantt_file, window, traj_file, sample, c
     keep_mesh_pieces()
     run = run_cell(cell, RunOptions(units, profile, collision, period, 5 if clear_file else 0), progress(True))
     res, safety = run.sim, run.safety
-    res.findings.extend(safety.findings)
-    where = {id(f): locate_finding(f, locate) for f in res.findings}
-    where.update({("related", id(f)): related_locations(f, locate) for f in res.findings})
+    res.findings[:] = [located(f, locate) for f in res.findings + list(safety.findings)]
     if gantt_file:
         write_atomic(gantt_file, save(R.gantt_figure(res, cell.cell.name or "", span), gantt_file))
     if layout_file:
@@ -94,9 +93,9 @@ def simulate(cell_file, units, profile, gantt_file, window, traj_file, sample, c
         rows = sample_trajectories(res, period)
         write_atomic(traj_file, R.trajectory_csv(rows, {n: b.chain for n, b in res.builders.items()}))
     if as_json:
-        emit_json(R.sim_json(res, where, safety))
+        emit_json(R.sim_json(res, safety))
     else:
-        click.echo(R.sim_text(res, cell.cell.name or "", where, safety))
+        click.echo(R.sim_text(res, cell.cell.name or "", safety))
     bad = any(f.severity == "error" for f in res.findings)
     return EXIT_PROBLEMS if bad else EXIT_OK
 

@@ -17,10 +17,6 @@ def _r(x, nd=6):
     return None if x is None else round(float(x), nd)
 
 
-def _loc(where, f):
-    return (where or {}).get(id(f), (None, None, None))
-
-
 def cycle_time_reason(res) -> str | None:
     """Why the cycle has no cycle time or units per hour (None when it has them)."""
     if res.cycle_time is None:
@@ -31,14 +27,13 @@ def cycle_time_reason(res) -> str | None:
     return None
 
 
-def _related(where, f) -> list:
-    rel = (where or {}).get(("related", id(f)), ())
-    return [{"path": p, "line": line, "column": col, "message": what} for p, line, col, what in rel]
+def _related(f) -> list:
+    return [{"path": p, "line": line, "column": col, "message": what} for p, line, col, what in f.related]
 
 
-def sim_json(res, where=None, safety=None) -> dict:
-    """The JSON of a :class:`cellplan.sim.simulate.SimResult` (docs/json.md); ``where``: finding → (file, line, col);
-    ``safety``: a safety.report.SafetyReport (collisions, zones, distances, scenarios)."""
+def sim_json(res, safety=None) -> dict:
+    """The JSON of a :class:`cellplan.sim.simulate.SimResult` (docs/json.md), its findings located
+    (model.locate.located); ``safety``: a safety.report.SafetyReport (collisions, zones, distances, scenarios)."""
     crit = {e.id for e in res.critical_path}
     slack = res.slack()
     out = {
@@ -63,9 +58,9 @@ def sim_json(res, where=None, safety=None) -> dict:
         "critical_path": [{"robot": e.lane, "task": e.task or None, "step": e.step, "kind": e.kind, "unit": e.unit + 1,
                            "start_s": _r(e.start), "end_s": _r(e.end)} for e in res.critical_path],
         "latency": {name: _r(t) for name, t in res.latency.items()},
-        "findings": [{"severity": f.severity, "code": f.code, "message": f.message, "task": f.task, "robot": f.robot,
-                      "step": f.step, "line": _loc(where, f)[1], "column": _loc(where, f)[2],
-                      "related": _related(where, f)} for f in res.findings],
+        "findings": [{"severity": f.severity.value, "code": f.code, "message": f.message, "task": f.task,
+                      "robot": f.robot, "step": f.step, "line": f.line, "column": f.column,
+                      "related": _related(f)} for f in res.findings],
     }
     if safety is not None:
         from .safety import safety_json
@@ -74,8 +69,8 @@ def sim_json(res, where=None, safety=None) -> dict:
     return out
 
 
-def sim_text(res, cell_name: str = "", where=None, safety=None) -> str:
-    j = sim_json(res, where)
+def sim_text(res, cell_name: str = "", safety=None) -> str:
+    j = sim_json(res)
     lines = []
     ct = j["cycle_time_s"]
     head = f"cell {cell_name}: " if cell_name else ""
@@ -113,11 +108,10 @@ def sim_text(res, cell_name: str = "", where=None, safety=None) -> str:
         lines += safety_text(safety)
     for f in res.findings:
         if f.severity != "info":
-            path, line, col = _loc(where, f)
-            loc = f"{path}:{line}:{col}: " if path and line else ""
+            loc = f"{f.path}:{f.line}:{f.column}: " if f.path and f.line else ""
             during = f" (during {f.task + ', ' if f.task else ''}{f.step})" if f.step and f.step not in f.message else ""
-            rel = "".join(f" [{r['message']} at {r['path']}:{r['line']}:{r['column']}]" for r in _related(where, f))
-            lines.append(f"{loc}{f.severity}[{f.code}]: {f.message}{during}{rel}")
+            rel = "".join(f" [{r['message']} at {r['path']}:{r['line']}:{r['column']}]" for r in _related(f))
+            lines.append(f"{loc}{f.severity.value}[{f.code}]: {f.message}{during}{rel}")
     return "\n".join(lines)
 
 

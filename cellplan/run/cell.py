@@ -13,7 +13,7 @@ from ..model import schema as S
 from ..safety.report import SafetyReport, ScenarioTime, assess, scenario_pauses, scenario_time, slow_downs
 from ..safety.zones import ZoneResult, interference_plan, zone_report
 from ..sim.plan import MotionPlan, SpeedPlan
-from ..sim.program import Finding
+from ..errors import Finding
 from ..sim.simulate import SimResult, simulate
 from ..sim.track import robot_tracks
 

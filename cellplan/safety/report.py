@@ -10,7 +10,7 @@ import numpy as np
 
 from ..model import schema as S
 from ..sim.plan import Pause
-from ..sim.program import Finding
+from ..errors import Finding
 from ..sim.track import robot_tracks
 from .checks import protected_robots
 from .cycle import CollisionReport, certify_cycle
@@ -265,8 +265,8 @@ def _findings(cell: S.Cell, rep: SafetyReport, res=None) -> list:
                            element=("obstacle", c.b), **_at_step(res, robot, c.time)))
     for what, why in col.skipped:
         robot = what.split("/")[0] if "/" in what else None
-        out.append(Finding("warning", "CP316", f"{what}: collision geometry skipped: {why}", None, robot,
-                           None if robot else ("obstacle", what)))
+        out.append(Finding("warning", "CP316", f"{what}: collision geometry skipped: {why}", robot=robot,
+                           element=None if robot else ("obstacle", what)))
     skipped = {w for w, _ in col.skipped}
     grouped: dict = {}  # one finding per robot and reason: never a certified PASS over a body the proof skips
     for what, why in col.unenclosed:
@@ -275,8 +275,8 @@ def _findings(cell: S.Cell, rep: SafetyReport, res=None) -> list:
     for (robot, why), bodies in grouped.items():
         body = bodies[0].partition("/")[2]
         out.append(Finding("warning", "CP316", f"{', '.join(bodies)}: {why}; the certification does not cover "
-                           f"{'it' if len(bodies) == 1 else 'them'}", None, robot,
-                           ("gripper", body) if len(bodies) == 1 and _is_gripper(cell, body) else None))
+                           f"{'it' if len(bodies) == 1 else 'them'}", robot=robot,
+                           element=("gripper", body) if len(bodies) == 1 and _is_gripper(cell, body) else None))
     for c in col.zone_entries:
         robot = c.a.split("/")[0]
         out.append(Finding("error", "CP311", f"{c.a} enters the forbidden zone `{c.b}` at {c.time:.3f} s",
@@ -302,22 +302,22 @@ def _findings(cell: S.Cell, rep: SafetyReport, res=None) -> list:
     for z in rep.zones:
         if z.rule == "reduced_speed" and z.verdict == "fail":
             out.append(Finding("error", "CP313", f"zone `{z.zone}`: {z.max_speed * 1e3:.0f} mm/s inside, the limit "
-                               f"is {z.limit * 1e3:.0f} mm/s (after slowing down)", None, None, ("zone", z.zone)))
+                               f"is {z.limit * 1e3:.0f} mm/s (after slowing down)", element=("zone", z.zone)))
         if z.rule == "interference" and z.overlaps:
             (ra, a0, a1), (rb, b0, b1) = z.overlaps[0]
             out.append(Finding("error", "CP317", f"interference zone `{z.zone}`: {ra} ({a0:.3f}-{a1:.3f} s) and {rb} "
-                               f"({b0:.3f}-{b1:.3f} s) are inside at once", None, rb, ("zone", z.zone),
+                               f"({b0:.3f}-{b1:.3f} s) are inside at once", robot=rb, element=("zone", z.zone),
                                **_at_step(res, rb, b0)))
     for robot, moves in rep.slowed.items():
         worst = min(moves.values())
         out.append(Finding("info", "CP314", f"{len(moves)} move(s) of {robot} slowed down for reduced-speed zones "
-                           f"(to {worst * 100:.0f} % at most)", None, robot))
+                           f"(to {worst * 100:.0f} % at most)", robot=robot))
     for d in rep.distances:
         if d.verdict == "fail":
             out.append(Finding("error", "CP315", f"`{d.device}` is {d.actual * 1e3:.0f} mm from the nearest point "
                                f"{d.body} reaches (less its stopping distance); ISO 13855 ({d.kind}) needs "
-                               f"{d.required * 1e3:.0f} mm (T = {d.T * 1e3:.0f} ms)", None, d.robot,
-                               ("device", d.device)))
+                               f"{d.required * 1e3:.0f} mm (T = {d.T * 1e3:.0f} ms)", robot=d.robot,
+                               element=("device", d.device)))
     return out
 
 

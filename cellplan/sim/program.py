@@ -14,6 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import transforms as tf
+from ..errors import Finding
 from ..kinematics.robot import robot_kinematics
 from ..model import schema as S
 from ..reach.taskposes import task_pose_sets
@@ -46,19 +47,6 @@ class Step:
     note: str = ""
 
 
-@dataclass(frozen=True)
-class Finding:
-    """A problem met while building the program, about a task of the cell file."""
-
-    severity: str  # error | warning | info
-    code: str
-    message: str
-    task: str | None = None
-    robot: str | None = None
-    element: tuple | None = None  # (kind, name) of the cell element it is about: obstacle, zone, device
-    step: str | None = None  # the step that made the move (its timeline label), when it happens in motion
-
-
 def pose_key(H) -> bytes:
     """A world pose (4, 4) as a key that survives the rounding of different ways to compute it (1e-9)."""
     return (np.round(np.asarray(H, dtype=float), 9) + 0.0).tobytes()
@@ -78,15 +66,15 @@ class ProgramBuilder:
         no_a = [j + 1 for j in range(self.chain.dof) if not np.isfinite(self.chain.acceleration[j])]
         if no_v:
             self.findings.append(Finding("info", "CP130", f"robot `{robot.name}`: joints {', '.join(map(str, no_v))} "
-                                         "state no speed limit; the simulation uses 90°/s (500 mm/s)", None, robot.name))
+                                         "state no speed limit; the simulation uses 90°/s (500 mm/s)", robot=robot.name))
         if no_a:
             self.findings.append(Finding("info", "CP130", f"robot `{robot.name}`: joints {', '.join(map(str, no_a))} "
                                          "state no acceleration limit; the simulation reaches their top speed in "
-                                         "0.25 s (docs/simulate.md)", None, robot.name))
+                                         "0.25 s (docs/simulate.md)", robot=robot.name))
         if profile == "jerk_limited" and self.lim.jerk is None:
             self.findings.append(Finding("info", "CP132", f"robot `{robot.name}` states no joint `jerk`: its moves "
-                                         "use trapezoids (--profile jerk_limited needs a jerk for every joint)", None,
-                                         robot.name))
+                                         "use trapezoids (--profile jerk_limited needs a jerk for every joint)",
+                                         robot=robot.name))
         self._static = list(self.findings)  # the robot's own findings: reported by every simulation
         self._cache: dict = {}
         self._ik: dict = {}  # target bytes -> IKResult (every solution; solved batched by presolve)
@@ -167,7 +155,8 @@ class ProgramBuilder:
             program = task == "program"  # a program's step: located at its instruction
             self.findings.append(Finding("error", "CP301", (f"{what}: the pose is not reachable" if program else
                                                             f"task `{task}`: the {what} pose is not reachable")
-                                         + " (see `cellplan reach`)", None if program else task, self.robot.name,
+                                         + " (see `cellplan reach`)", robot=self.robot.name,
+                                         task=None if program else task,
                                          step=what.split(" (")[0] if program else None))
         return q
 
@@ -208,7 +197,7 @@ class ProgramBuilder:
             for frac, msg in mv.problems:
                 self.findings.append(Finding("error" if "no joint solution" in msg else "warning", "CP302",
                                              f"task `{task.name}`, {what}: {msg} at {frac * 100:.0f} % of the way",
-                                             task.name, self.robot.name))
+                                             robot=self.robot.name, task=task.name))
         return mv
 
     def sphere_time(self, move, radius: float, at_end: bool) -> float:

@@ -13,7 +13,8 @@ import numpy as np
 
 from ..model import schema as S
 from .plan import InterferencePlan, MotionPlan, Pause, SpeedPlan
-from .program import Finding, program_steps
+from ..errors import Finding
+from .program import program_steps
 from .timeline import EQUIPMENT_KINDS, Entry, schedule, stations
 
 DEFAULT_UNITS = 20
@@ -186,7 +187,8 @@ def _simulate(cell: S.Cell, n_units: int, plan: MotionPlan, progress, speed: Spe
         task, _, step = rest.partition(" / ")
         findings.append(Finding("error", "CP303", f"the cell stops: {s} waits for something that never happens "
                                 "(a deadlock of `after`, a signal, a table, a feeder or an interference zone)",
-                                task if task in tasks else None, robot, step=step.rsplit(" (unit", 1)[0] or None))
+                                robot=robot, task=task if task in tasks else None,
+                                step=step.rsplit(" (unit", 1)[0] or None))
     units_done = sorted(u for u in tl.unit_end if all(u in {s.unit for s in p} for p in programs.values() if p))
     ends = [tl.unit_end[u] for u in units_done]
     cycle, steady = steady_cycle(ends)
@@ -217,7 +219,7 @@ def _simulate(cell: S.Cell, n_units: int, plan: MotionPlan, progress, speed: Spe
         why = ("its steady state takes 0 s: after the first unit every step is a move to where the robot already is"
                if moving else "no robot moves")
         findings.append(Finding("warning", "CP305", f"the cycle does no work: {why}; no cycle time or takt is judged",
-                                None, next((n for n, p in programs.items() if p), None)))
+                                robot=next((n for n, p in programs.items() if p), None)))
         if takt is not None:
             findings.append(Finding("error", "CP304", f"the takt of {takt:.2f} s cannot be judged: the cycle does no "
                                     "work (CP305)", element=("key", ("cycle", "takt"))))
