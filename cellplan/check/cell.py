@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import math
 import os
-import re
 
 from dataclasses import dataclass, field
 
@@ -167,6 +166,9 @@ def _reach(cell, add, at, req, rsev, req_loc, workspace=None, run=None):
     kept = []
     wanted = workspace if req.boundary_margin is not None else None
     planned = run.plan.planned() if run is not None else None
+    from ..reach.taskposes import task_poses
+
+    written = {(p.robot, p.name): p.at for p in task_poses(cell)}  # where the step moving there is written
     for name, _, checks, ws in cell_reach(cell, workspace=wanted, planned=planned, key=pose_key):
         if not checks:
             continue
@@ -176,9 +178,8 @@ def _reach(cell, add, at, req, rsev, req_loc, workspace=None, run=None):
                 "is not checked", at("robots", name))
         kept.append(RobotPoses(name, checks))
         for c in checks:
-            step = re.match(r"program step (\d+):", c.name)
-            loc = (at("tasks", c.task) if c.task else at("program", (name, int(step.group(1)) - 1)) if step
-                   else at("targets", c.name))
+            w = written.get((name, c.name))
+            loc = at("tasks", c.task) if c.task else at("path", w) if w else at("targets", c.name)
             if loc == (None, None):
                 loc = at("robots", name)
             if c.severity == "error":

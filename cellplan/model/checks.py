@@ -15,7 +15,7 @@ from .. import yamlio
 from . import frames as F
 from . import schema as S
 from .checks_products import check_products
-from .checks_programs import check_program_payloads, part_mass
+from .checks_programs import check_payloads
 from .checks_units import check_unit_slips
 
 E, W, I = Severity.ERROR, Severity.WARNING, Severity.INFO
@@ -57,7 +57,7 @@ def check_cell(cell: S.Cell, doc: yamlio.Document) -> list[Finding]:
     check_products(cell, rep)
     _targets(cell, rep)
     _tasks(cell, rep)
-    check_program_payloads(cell, rep)
+    check_payloads(cell, rep)
     check_unit_slips(cell, rep)
     _shapes(cell, rep)
     return rep.findings
@@ -479,22 +479,8 @@ def _tasks(cell: S.Cell, rep: Report):
                 for key, name in (("to", v.to), ("relative_to", v.relative_to)):
                     if name is not None and name != "world" and name not in frames:
                         rep.unknown("frame", name, list(frames), loc + ("via", k, key))
-        gname = t.gripper
-        if gname is not None and gname not in grippers:
-            rep.unknown("gripper", gname, list(grippers), loc + ("gripper",))
-        if gname is None and t.robot in robots:
-            gname = cell.robot(t.robot).tool.gripper
-        if t.part is not None and gname in grippers:
-            mass = part_mass(cell, t.part)
-            g = grippers[gname]
-            if mass is not None and g.payload is not None and mass > g.payload:
-                rep.add(E, "CP112", f"part `{t.part}` ({mass:.3g} kg) exceeds the payload of gripper `{g.name}` "
-                        f"({g.payload:.3g} kg)", loc + ("part",))
-            if mass is not None and t.robot in robots:
-                r = cell.robot(t.robot)
-                if r.payload is not None and mass + g.mass > r.payload:
-                    rep.add(E, "CP112", f"part and gripper weigh {mass + g.mass:.3g} kg, more than the "
-                            f"{r.payload:.3g} kg payload of `{r.name}`", loc + ("part",))
+        if t.gripper is not None and t.gripper not in grippers:
+            rep.unknown("gripper", t.gripper, list(grippers), loc + ("gripper",))
         if t.connection is not None:
             conns = [p.connection_name(k) for p in cell.products for k in range(len(p.connections))]
             if t.connection not in conns:

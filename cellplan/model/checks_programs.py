@@ -1,11 +1,12 @@
-"""What a robot program holds: the part a `grip` takes where the program stands (a feeder's or a conveyor's
-part), checked against the payloads as a task's part is (CP112), so that a `program:` robot is held to what
-its `tasks:` twin is."""
+"""What a robot holds, checked against the payloads (CP112) on the one representation of what robots do
+(model.steps): a part a task's grip or a program's `grip` takes (the part of the feeder or the conveyor
+whose frame the program's last move went to), so a `program:` robot is held to what its `tasks:` twin is."""
 
 from __future__ import annotations
 
 from ..errors import Severity
 from . import schema as S
+from .steps import grips
 
 
 def part_mass(cell: S.Cell, name: str) -> float | None:
@@ -17,37 +18,24 @@ def part_mass(cell: S.Cell, name: str) -> float | None:
     return None
 
 
-def held_parts(cell: S.Cell, robot: S.Robot) -> list[tuple[int, str]]:
-    """(instruction index of the `grip`, part) for each part a program grips: the part of the feeder or the
-    conveyor whose frame (FEEDER, FEEDER.PICK, CONVEYOR.STOP) the last move went to."""
-    sources = {f.name: f.part for f in cell.feeders} | {c.name: c.part for c in cell.conveyors}
-    here, out = None, []
-    for k, ins in enumerate(robot.program):
-        if ins.move is not None:
-            here = sources.get(ins.move.to.split(".")[0]) if ins.move.to else None
-        elif ins.grip and here is not None:
-            out.append((k, here))
-    return out
-
-
-def check_program_payloads(cell: S.Cell, rep) -> None:
-    """CP112 for a part a program grips that is heavier than its gripper's payload, or that with the gripper
-    weighs more than the robot's payload (as for tasks)."""
+def check_payloads(cell: S.Cell, rep) -> None:
+    """CP112 for a part a grip takes that is heavier than its gripper's payload, or that with the gripper weighs
+    more than the robot's payload: once per task or program line and part, at the task's `part` or the `grip`."""
     grippers = {g.name: g for g in cell.grippers}
-    for i, r in enumerate(cell.robots):
-        g = grippers.get(r.tool.gripper) if r.tool.gripper else None
-        if g is None or not r.program:
+    robots = {r.name: r for r in cell.robots}
+    seen = set()
+    for x in grips(cell):
+        g = grippers.get(x.gripper) if x.gripper else None
+        mass = part_mass(cell, x.part)
+        if g is None or mass is None or (x.at, x.part) in seen:
             continue
-        seen = set()
-        for k, part in held_parts(cell, r):
-            mass = part_mass(cell, part)
-            if mass is None or part in seen:
-                continue
-            seen.add(part)
-            loc = ("robots", i, "program", k, "grip")
-            if g.payload is not None and mass > g.payload:
-                rep.add(Severity.ERROR, "CP112", f"program line {k + 1} grips part `{part}` ({mass:.3g} kg), more "
-                        f"than the payload of gripper `{g.name}` ({g.payload:.3g} kg)", loc)
-            if r.payload is not None and mass + g.mass > r.payload:
-                rep.add(Severity.ERROR, "CP112", f"program line {k + 1}: part `{part}` and gripper `{g.name}` weigh "
-                        f"{mass + g.mass:.3g} kg, more than the {r.payload:.3g} kg payload of `{r.name}`", loc)
+        seen.add((x.at, x.part))
+        loc = x.at + (("part",) if x.task is not None else ("grip",))
+        who = x.owner if x.task is not None else f"program line {x.at[-1] + 1}"
+        if g.payload is not None and mass > g.payload:
+            rep.add(Severity.ERROR, "CP112", f"{who} grips part `{x.part}` ({mass:.3g} kg), more than the payload "
+                    f"of gripper `{g.name}` ({g.payload:.3g} kg)", loc)
+        r = robots.get(x.robot)
+        if r is not None and r.payload is not None and mass + g.mass > r.payload:
+            rep.add(Severity.ERROR, "CP112", f"{who}: part `{x.part}` and gripper `{g.name}` weigh "
+                    f"{mass + g.mass:.3g} kg, more than the {r.payload:.3g} kg payload of `{r.name}`", loc)

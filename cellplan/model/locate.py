@@ -23,6 +23,9 @@ def locator(cell: S.Cell, doc, path: str):
         if section == "key":  # name: the key's path, e.g. ("cycle", "takt")
             line, col = doc.locate_key(tuple(name)) if doc else (None, None)
             return str(path), line, col
+        if section == "path":  # name: a key path, e.g. ("robots", 0, "program", 3) (model.steps.Instruction.at)
+            line, col = doc.locate(tuple(name)) if doc and name else (None, None)
+            return str(path), line, col
         if section == "program":  # name: (robot, instruction index)
             robot, k = name
             i = next((i for i, r in enumerate(cell.robots) if r.name == robot), None)

@@ -12,12 +12,15 @@
   axis, -z of the TCP);
 * a program's moves to frames: every pose a `move: {to: ...}` goes to (every
   pick of a feeder it names), moved back by its `offset`.
+
+Tasks and programs are read through one representation (model.steps): every pose
+a move of either goes to is listed the same way (:func:`target_poses`).
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -34,6 +37,7 @@ class TaskPose:
     pose: np.ndarray  # 4x4, world frame
     task: str | None = None
     tolerance: float | None = None  # rad, accepted orientation error
+    at: tuple = ()  # where the step that moves there is written (model.steps.Instruction.at)
 
 
 def _pallet_slots(f: S.Feeder):
@@ -78,13 +82,6 @@ def feeder_poses(cell: S.Cell, f: S.Feeder, pick=None, table=None):
     return out
 
 
-def _frame_poses(cell, name, table):
-    feeders = {f.name: f for f in cell.feeders}
-    if name in feeders:
-        return feeder_poses(cell, feeders[name], table=table)
-    return [("", F.resolve(cell, name, table))]
-
-
 def _offset_matrix(offset) -> np.ndarray | None:
     if offset is None:
         return None
@@ -93,8 +90,27 @@ def _offset_matrix(offset) -> np.ndarray | None:
     return tf.trans(np.asarray(offset.direction) * offset.distance)
 
 
+def target_poses(cell: S.Cell, target, table=None) -> list:
+    """[(label, (4, 4) world pose)] a move to ``target`` (a model.steps.Target) goes to: every pick of a feeder
+    (one when the target names it), else the frame, or the target's pose relative to its frame; moved by its
+    offset."""
+    table = table if table is not None else F.frame_table(cell)
+    if target.pose is not None:
+        base = F.resolve(cell, target.frame, table) if target.frame not in (None, "world") else np.eye(4)
+        poses = [("", base @ F.pose_matrix(target.pose))]
+    else:
+        feeders = {f.name: f for f in cell.feeders}
+        poses = (feeder_poses(cell, feeders[target.frame], target.pick, table) if target.frame in feeders
+                 else [("", F.resolve(cell, target.frame, table))])
+    off = _offset_matrix(target.offset)
+    return poses if off is None else [(label, H @ off) for label, H in poses]
+
+
 def task_poses(cell: S.Cell, robot: str | None = None) -> list[TaskPose]:
-    """Every TCP pose of the cell, for one robot or all."""
+    """Every TCP pose of the cell, for one robot or all: its targets, and every pose a step of a task or a
+    program moves to (model.steps: the one representation of what robots do; every pick and slot, offsets)."""
+    from ..model.steps import program_instructions, task_instructions
+
     table = F.frame_table(cell)
     robots = [r.name for r in cell.robots if robot is None or r.name == robot]
     out: list[TaskPose] = []
@@ -102,69 +118,19 @@ def task_poses(cell: S.Cell, robot: str | None = None) -> list[TaskPose]:
         for r in robots:
             if t.robot in (None, r):
                 out.append(TaskPose(r, t.name, F.world_pose(cell, t.pose, table), None, t.tolerance))
-    for task in cell.tasks:
-        if task.robot not in robots:
-            continue
-        tp = task_pose_sets(cell, task, table)
-        for kind, poses in (("pick", tp.picks), ("place", tp.places)):
-            for label, H in poses:
-                base = f"{task.name}:{kind}" + (f"[{label}]" if label and len(poses) > 1 else "")
-                out.append(TaskPose(task.robot, base, H, task.name))
-                for word, M in (("approach", tp.approach), ("retreat", tp.retreat)):
-                    if M is not None:
-                        out.append(TaskPose(task.robot, f"{base}:{word}", H @ M, task.name))
-        for label, H in tp.vias:
-            out.append(TaskPose(task.robot, f"{task.name}:{label}", H, task.name))
     names = {(p.robot, p.name) for p in out}
-    for r in cell.robots:  # a program's moves: every pose it moves to, as a task's are (offsets, every pick)
-        if r.name not in robots:
+    steps = [x for i, t in enumerate(cell.tasks) if t.robot in robots for x in task_instructions(cell, t, i)]
+    steps += [x for r in cell.robots if r.name in robots for x in program_instructions(cell, r)]
+    for x in steps:
+        tg = x.target
+        if x.kind != "move" or tg is None or x.repeat[1] != 0:
             continue
-        for k, ins in enumerate(r.program):
-            mv = ins.move
-            if mv is None or mv.to is None:
-                continue
-            off = _offset_matrix(mv.offset) if mv.offset else None
-            if off is None and (r.name, mv.to) in names:
-                continue  # a target already checked for this robot
-            for label, H in _frame_poses(cell, mv.to, table):
-                name = f"program step {k + 1}: {mv.to}" + (f"[{label}]" if label and "." not in mv.to else "") + (
-                    f" offset {mv.offset * 1e3:g} mm" if off is not None else "")
-                if (r.name, name) not in names:
-                    names.add((r.name, name))
-                    out.append(TaskPose(r.name, name, H if off is None else H @ off, None))
+        if x.task is None and tg.offset is None and (x.robot, tg.frame) in names:
+            continue  # a program's move to a target already checked for this robot
+        poses = target_poses(cell, tg, table)
+        for label, H in poses:
+            name = tg.name + (f"[{label}]" if label and len(poses) > 1 else "") + tg.suffix
+            if (x.robot, name) not in names:
+                names.add((x.robot, name))
+                out.append(TaskPose(x.robot, name, H, x.task, at=x.at))
     return out
-
-
-@dataclass(frozen=True)
-class TaskPoses:
-    """The poses of one task: picks and places as [(label, (4, 4) world pose, m)], approach and retreat offsets
-    as (4, 4) transforms in the TCP frame (None when the task has none)."""
-
-    picks: list
-    places: list
-    approach: np.ndarray | None
-    retreat: np.ndarray | None
-    vias: list = field(default_factory=list)  # [(label, (4, 4) world pose)] passed between pick and place
-
-
-def task_pose_sets(cell: S.Cell, task: S.Task, table=None) -> TaskPoses:
-    """Every pick and place pose of ``task`` (every slot of a pallet), with its approach and retreat offsets."""
-    table = table if table is not None else F.frame_table(cell)
-    feeders = {f.name: f for f in cell.feeders}
-    picks = []
-    if task.source in feeders:
-        picks = feeder_poses(cell, feeders[task.source], task.pick, table)
-    elif task.source is not None:
-        picks = [("", F.resolve(cell, task.source, table))]
-    places = []
-    if task.place is not None:
-        rel = task.place.relative_to or task.to
-        places = [("", F.resolve(cell, rel, table) @ F.pose_matrix(task.place))]
-    elif task.to is not None:
-        places = _frame_poses(cell, task.to, table)
-    vias = []
-    for k, v in enumerate(task.via):
-        frame = v.to or v.relative_to
-        H = F.resolve(cell, frame, table) if frame not in (None, "world") else np.eye(4)
-        vias.append((f"via {k + 1}" + (f" {v.to}" if v.to else ""), H @ F.pose_matrix(v)))
-    return TaskPoses(picks, places, _offset_matrix(task.approach), _offset_matrix(task.retreat), vias)

@@ -15,17 +15,13 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..kinematics.links import joint_variation_to_moving
-from ..model import frames as F
 from ..model import schema as S
+from ..model.steps import robot_instructions
 from ..sim.track import robot_tracks
 from .advance import PairOutcome, advance
-from ..model.checks_programs import held_parts
 from .bodies import device_bodies, environment, robot_bodies, zone_bodies
 
 FAR = 0.2  # m: pairs whose bounding spheres are this far apart use the sphere distance (a lower bound)
-TOOL_STEPS = ("pick approach", "grip", "pick retreat", "place approach", "release", "place retreat")
-
-
 @dataclass(frozen=True)
 class Contact:
     """The first contact of a pair: time (s), the two bodies, the point (m, world) and the distance (≤ ε, m)."""
@@ -101,55 +97,19 @@ class _Item:
 
     body: object
     robot: str | None  # None: fixed
-    part_of: tuple | None = None  # (task, part) for a held part
+    part_of: tuple | None = None  # (task or "program", part) for a held part
     centre: np.ndarray | None = None  # fixed bodies: piece sphere centres (world)
 
 
-def _part_shape(cell: S.Cell, task: S.Task | None, part: str | None = None):
-    """The `shape` of the part a task (or, with ``task`` None, a program's grip of ``part``) holds."""
-    part = task.part if task is not None else part
+def _part_shape(cell: S.Cell, part: str, product: str | None = None):
+    """The `shape` of product part ``part`` (of ``product``, or of any)."""
     for p in cell.products:
-        if task is not None and task.product not in (None, p.name):
+        if product not in (None, p.name):
             continue
         for item in p.parts:
             if not isinstance(item, str) and item.name == part and item.shape is not None:
                 return item.shape
     return None
-
-
-def _program_tool_steps(cell: S.Cell, robot: S.Robot) -> dict:
-    """Instruction index → the station names a program's tool may touch during it (as a task's approach, grip
-    and retreat steps): a move onto a station's frame (no offset), the grip or release there, and the move
-    that leaves it."""
-    out: dict = {}
-    at = None  # the station the tool is at: the frame of the last move without an offset
-    for k, ins in enumerate(robot.program):
-        if ins.move is not None:
-            if at:
-                out[k] = at  # leaving it
-            at = _station_names(cell, ins.move.to) if ins.move.to and not ins.move.offset else None
-            if at:
-                out[k] = out.get(k, set()) | at
-        elif (ins.grip or ins.release) and at:
-            out[k] = at
-    return out
-
-
-def _program_index(step: str) -> int | None:
-    """The instruction index of a program step's label ("step 4: grip" → 3)."""
-    head = step.split(":", 1)[0]
-    return int(head[5:]) - 1 if head.startswith("step ") and head[5:].isdigit() else None
-
-
-def _station_names(cell: S.Cell, name: str | None) -> set:
-    if not name:
-        return set()
-    out = {name.split(".")[0]}
-    try:
-        out |= set(F.ancestry(cell, name))
-    except Exception:  # noqa: BLE001 - an unknown frame has been reported by validate
-        pass
-    return out
 
 
 def _matches(name: str, pattern: str) -> bool:
@@ -185,16 +145,11 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
     items: list[_Item] = []
     for name, rb in rbs.items():
         items += [_Item(b, name) for b in rb.bodies]
-        for t in cell.tasks:
-            if t.robot == name and t.part:
-                pb = rb.part_body(_part_shape(cell, t), t.part)
+        for x in robot_instructions(cell, cell.robot(name)):  # what its grips hold: tasks and programs alike
+            if x.kind == "grip" and x.part:
+                pb = rb.part_body(_part_shape(cell, x.part, x.product), x.part)
                 if pb is not None and not any(i.body.name == pb.name for i in items):
-                    items.append(_Item(pb, name, (t.name, t.part)))
-        robot = cell.robot(name)
-        for _, part in held_parts(cell, robot) if robot.program else ():  # a program's grips hold parts too
-            pb = rb.part_body(_part_shape(cell, None, part), part)
-            if pb is not None and not any(i.body.name == pb.name for i in items):
-                items.append(_Item(pb, name, ("program", part)))
+                    items.append(_Item(pb, name, (x.task or "program", x.part)))
     n_moving = len(items)
     for rb in rbs.values():
         rep.skipped += [s for s in rb.skipped if s not in rep.skipped]  # a part held by several tasks: once
@@ -221,22 +176,14 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
     tool: dict = {n: [] for n in tracks}  # robot -> [(start, end, exempt names)]
     for name, tr in tracks.items():
         grip_at = None
-        robot = cell.robot(name)
-        grips = dict(held_parts(cell, robot)) if robot.program else {}
-        stations = _program_tool_steps(cell, robot) if robot.program else {}
-        for a, b, st in tr.events:
-            task = next((t for t in cell.tasks if t.name == st.task), None)
-            k = _program_index(st.step) if st.task == "program" else None
+        for a, b, st in tr.events:  # the steps say what they hold and touch (model.steps)
             if st.kind == "grip":
-                grip_at = (a, task.part if task is not None else grips.get(k))
+                grip_at = (a, st.part)
             elif st.kind == "release" and grip_at is not None:
                 holds[name].append((grip_at[0], b, grip_at[1]))
                 grip_at = None
-            if task is not None and st.step in TOOL_STEPS:
-                side = task.source if st.step.startswith(("pick", "grip")) else task.to
-                tool[name].append((a, b, _station_names(cell, side)))
-            elif k is not None and k in stations:
-                tool[name].append((a, b, stations[k]))
+            if st.touches:
+                tool[name].append((a, b, set(st.touches)))
     pairs = []
     for i in range(n_moving):
         for j in range(i + 1, len(items)):

@@ -1,10 +1,6 @@
-"""Robot programs from the cell's tasks: each pick-and-place task expands into its steps.
-
-A task instance: PTP (or linear, by `motion`) to the pick approach, [wait for the part],
-linear to the pick, grip (`close_time`), linear retreat, PTP to the place approach,
-[wait for the place], linear to the place, release (`open_time`), linear retreat,
-`dwell`. Without an approach offset the robot moves straight to the pose. The next
-task starts where this one ends. Moves between the same joint values are built once.
+"""The steps robots run, built from what they do (model.steps: a program's lines and its tasks' macro
+expansion, one representation): each move's pose solved on the IK branch of the pose before, the moves
+built once and reused, the waits for stations and signals, the fly-by blends of tasks.
 """
 
 from __future__ import annotations
@@ -17,7 +13,6 @@ from .. import transforms as tf
 from ..errors import Finding
 from ..kinematics.robot import robot_kinematics
 from ..model import schema as S
-from ..reach.taskposes import task_pose_sets
 from .moves import branch_of, joint_move, linear_move, nearest_solution, robot_limits
 
 @dataclass(frozen=True)
@@ -45,6 +40,9 @@ class Step:
     done: Gate | None = None  # the station's work this step completes (the part taken or placed)
     overlap: float = 0.0  # s: the next step may start this early when it need not wait (a fly-by, `blend`)
     note: str = ""
+    part: str | None = None  # a grip's part (held until the next release): a collision body
+    touches: frozenset = frozenset()  # the stations the tool may touch during the step
+    at: tuple = ()  # where the instruction is written (its task or program line's key path)
 
 
 def pose_key(H) -> bytes:
@@ -80,7 +78,7 @@ class ProgramBuilder:
         self._ik: dict = {}  # target bytes -> IKResult (every solution; solved batched by presolve)
         self._branch: dict = {}  # joint bytes -> analytic IK branch label
         self.poses_solved = 0
-        self.chosen: dict = {}  # pose_key(world TCP pose) -> the joints the program moves to there (first use)
+        self.chosen: dict = {}  # pose_key(world TCP pose) -> the joints the robot's move there ends at (first use)
         self.home = self._home()
         self.speed: dict = {}  # move key -> speed factor a reduced-speed zone asks for (sim.plan.SpeedPlan)
         self._reported: set = set()
@@ -149,8 +147,6 @@ class ProgramBuilder:
             Hb = self.base_inv @ np.asarray(H_world, dtype=float)
             self._cache[key] = nearest_solution(self.chain, Hb, q_ref, self._solutions(Hb), self._branch_of(q_ref))
         q = self._cache[key]
-        if q is not None:
-            self.chosen.setdefault(pose_key(H_world), q)
         if q is None:
             program = task == "program"  # a program's step: located at its instruction
             self.findings.append(Finding("error", "CP301", (f"{what}: the pose is not reachable" if program else
@@ -178,26 +174,28 @@ class ProgramBuilder:
             self._cache[(key, f)] = mv
         return self._cache[(key, f)]
 
-    def linear(self, q0, T0w, T1w, task: S.Task, what: str):
-        key = ("lin", q0.tobytes(), T0w.tobytes(), T1w.tobytes(), task.speed, task.tcp_speed)
+    def linear(self, q0, T0w, T1w, x):
+        """The linear move of instruction ``x`` (a model.steps.Instruction) from ``T0w`` to ``T1w``, starting at
+        joints ``q0``."""
+        key = ("lin", q0.tobytes(), T0w.tobytes(), T1w.tobytes(), x.speed, x.tcp_speed)
         f = self.speed.get(key, 1.0)
         if (key, f) not in self._cache:
             base = self._cache.get((key, 1.0))
             if base is not None and f != 1.0:  # the same path, re-timed: no IK again
-                mv = base.retimed(self.lim, task.tcp_speed, task.speed * self.robot.speed_override * f)
+                mv = base.retimed(self.lim, x.tcp_speed, x.speed * self.robot.speed_override * f)
             else:
-                mv = linear_move(self.chain, q0, self.base_inv @ T0w, self.base_inv @ T1w, self.lim, task.tcp_speed,
-                                 task.speed * self.robot.speed_override * f,
+                mv = linear_move(self.chain, q0, self.base_inv @ T0w, self.base_inv @ T1w, self.lim, x.tcp_speed,
+                                 x.speed * self.robot.speed_override * f,
                                  self.cell.cell.checks.reach.min_manipulability)
             mv.key, mv.slowed_for_zone = key, f
             self._cache[(key, f)] = mv
         mv = self._cache[(key, f)]
-        if (key, what) not in self._reported:  # once per simulation and step, as the move is first used
-            self._reported.add((key, what))
+        if (key, x.label) not in self._reported:  # once per simulation and step, as the move is first used
+            self._reported.add((key, x.label))
             for frac, msg in mv.problems:
                 self.findings.append(Finding("error" if "no joint solution" in msg else "warning", "CP302",
-                                             f"task `{task.name}`, {what}: {msg} at {frac * 100:.0f} % of the way",
-                                             robot=self.robot.name, task=task.name))
+                                             f"{x.owner}, {x.move_what}: {msg} at {frac * 100:.0f} % of the way",
+                                             robot=self.robot.name, task=x.task, step=x.label))
         return mv
 
     def sphere_time(self, move, radius: float, at_end: bool) -> float:
@@ -239,192 +237,82 @@ class ProgramBuilder:
                 out[i] = replace(a, overlap=ov)
         return out
 
-    def steps(self, tasks: list[S.Task], units: int, q_start=None) -> tuple[list[Step], np.ndarray | None]:
-        """Every step of ``tasks`` (in order) for units 0..units-1; the joints the program starts from."""
-        q = self.home if q_start is None else q_start
-        out: list[Step] = []
-        poses = {t.name: task_pose_sets(self.cell, t) for t in tasks}
-        wanted = []  # every pose of the tasks, solved in one batched call (the motion plan)
-        for tp in poses.values():
-            for _, H in list(tp.picks) + list(tp.places):
-                wanted += [H] + [H @ off for off in (tp.approach, tp.retreat) if off is not None]
-            wanted += [H for _, H in tp.vias]
-        self.presolve(wanted)
-        first = None
-        for u in range(units):
-            for task in tasks:
-                tp = poses[task.name]
-                if not tp.picks or not tp.places:
-                    continue
-                for r in range(task.repeat):
-                    i = u * task.repeat + r
-                    _, pick = tp.picks[i % len(tp.picks)]
-                    _, place = tp.places[i % len(tp.places)]
-                    res = self._task_steps(task, u, r, pick, place, tp.approach, tp.retreat, q, tp.vias)
-                    if res is None:
-                        return out, first
-                    steps, q_end, q_first = res
-                    if first is None:
-                        first = q_first
-                    key = ("blend", i % len(tp.picks), i % len(tp.places), task.name,
-                           q.tobytes() if q is not None else b"")
-                    if task.blend > 0:
-                        if key not in self._cache:
-                            self._cache[key] = [x.overlap for x in self.blended(steps, task.blend)]
-                        from dataclasses import replace
+    def run(self, instructions, units: int, q_start=None) -> tuple[list[Step], np.ndarray | None]:
+        """Every step of ``instructions`` (model.steps, one unit's) for units 0..units-1, and the joints the robot
+        starts from when it has no `home` (its first pose). A move to a feeder takes its picks in turn (a task
+        repeated N times per unit takes pick u·N + k); a pose no solution reaches ends the steps there (CP301)."""
+        from .. import units as U
+        from ..model import frames as F
+        from ..reach.taskposes import target_poses
 
-                        steps = [replace(x, overlap=o) for x, o in zip(steps, self._cache[key])]
-                    if out and task.blend > 0 and out[-1].move is not None and steps and steps[0].move is not None:
-                        prev = self.blended([out[-1], steps[0]], task.blend)[0]
-                        out[-1] = prev
-                    out += steps
-                    q = q_end
+        table = F.frame_table(self.cell)
+        poses = {k: target_poses(self.cell, x.target, table) for k, x in enumerate(instructions)
+                 if x.kind == "move" and x.target is not None}
+        self.presolve([H for lst in poses.values() for _, H in lst])  # the motion plan: one batched IK call
+        defaults = U.defaults_for(self.cell.cell.units.length, self.cell.cell.units.angle)
+        q = self.home if q_start is None else q_start
+        here = None  # the commanded world TCP pose where the robot stands
+        out: list[Step] = []
+        first = None
+        group: list[Step] = []  # the steps of one task instance (blended together)
+        blend = 0.0
+        for u in range(units):
+            for k, x in enumerate(instructions):
+                if x.opens:
+                    out += self._blend(out, group, blend)
+                    group, blend = [], x.blend
+                gate = Gate(x.gate[0], x.gate[1], u) if x.gate else None
+                done = Gate(x.done[0], x.done[1], u) if x.done else None
+                task = x.task if x.task is not None else "program"
+                r = x.repeat[1]
+                if x.kind == "move":
+                    if x.joints is not None:
+                        q1 = np.array([U.parse_quantity(v, "angle" if kind == "R" else "length", defaults)
+                                       for v, kind in zip(x.joints, self.chain.kinds)], dtype=float)
+                        H = self.tcp_at(q1)
+                    else:
+                        lst = poses[k]
+                        H = lst[(u * x.repeat[0] + r) % len(lst)][1]
+                        q1 = self.solve(H, q if q is not None else np.zeros(self.chain.dof), task, x.solve_what)
+                        if q1 is None:
+                            out += self._blend(out, group, blend)
+                            return out, first
+                    if q is None:  # no home: the robot starts at its first pose
+                        q = first = q1
+                    mv = (self.linear(q, here if here is not None else self.tcp_at(q), H, x)
+                          if x.motion == "linear" else self.ptp(q, q1, x.speed))
+                    if x.joints is None:
+                        self.chosen.setdefault(pose_key(H), mv.q1)
+                    group.append(Step(self.robot.name, task, u, r, x.label, x.motion, mv.duration, mv, gate, done,
+                                      touches=x.touches, at=x.at))
+                    q, here = mv.q1, H
+                else:
+                    kind = x.kind if x.kind in ("grip", "release") else "dwell"
+                    group.append(Step(self.robot.name, task, u, r, x.label, kind, float(x.duration), gate=gate,
+                                      done=done, part=x.part, touches=x.touches, at=x.at))
+        out += self._blend(out, group, blend)
         return out, first
 
-    def _task_steps(self, task, u, r, pick, place, approach, retreat, q, vias=()):
-        cell = self.cell
-        grip = cell.gripper(task.gripper or self.robot.tool.gripper) if (task.gripper or self.robot.tool.gripper) \
-            else None
-        pts = {"pick": pick, "place": place}
-        out = []
-        q_first = None
-        for side in ("pick", "place"):
-            if side == "place" and vias:  # the via points, in order, between the pick retreat and the place
-                for k, (label, Hv) in enumerate(vias):
-                    qv = self.solve(Hv, q, task.name, label)
-                    if qv is None:
-                        return None
-                    kind = task.via[k].motion or task.motion
-                    if kind == "linear":
-                        mv = self.linear(q, self.tcp_at(q), Hv, task, f"move to {label}")
-                    else:
-                        mv = self.ptp(q, qv, task.speed)
-                    out.append(Step(self.robot.name, task.name, u, r, label, kind, mv.duration, mv))
-                    q = mv.q1
-            H = pts[side]
-            H_app = H @ approach if approach is not None else None
-            H_ret = H @ retreat if retreat is not None else None
-            ref = q if q is not None else np.zeros(self.chain.dof)
-            target_first = H_app if H_app is not None else H
-            q_a = self.solve(target_first, ref, task.name, f"{side} approach" if H_app is not None else side)
-            if q_a is None:
-                return None
-            q_p = self.solve(H, q_a, task.name, side) if H_app is not None else q_a
-            if q_p is None:
-                return None
-            if q is None:
-                q = q_a  # no home: the program starts at the first pose
-                q_first = q_a
-            gate_name = (task.source if side == "pick" else task.to) or ""
-            gate = Gate("source" if side == "pick" else "place", gate_name, u)
-            long_kind = task.motion
-            if long_kind == "linear":
-                T_now = self.tcp_at(q)
-                mv = self.linear(q, T_now, target_first, task, f"move to the {side}")
-            else:
-                mv = self.ptp(q, q_a, task.speed)
-            first_gate = Gate("after", ",".join(task.after), u) if side == "pick" and task.after and r == 0 else None
-            out.append(Step(self.robot.name, task.name, u, r, f"to {side}" + (" approach" if H_app is not None else ""),
-                            long_kind, mv.duration, mv, gate=first_gate))
-            q = mv.q1
-            if H_app is not None:
-                mv = self.linear(q, H_app, H, task, f"approach to the {side}")
-                out.append(Step(self.robot.name, task.name, u, r, f"{side} approach", "linear", mv.duration, mv,
-                                gate=gate))
-                q = mv.q1
-                gate = None
-            t_act = (grip.close_time if side == "pick" else grip.open_time) if grip is not None else 0.0
-            station = Gate("source" if side == "pick" else "place", gate_name, u)
-            out.append(Step(self.robot.name, task.name, u, r, "grip" if side == "pick" else "release",
-                            "grip" if side == "pick" else "release", float(t_act), gate=gate,
-                            done=None if H_ret is not None else station))
-            if H_ret is not None:
-                mv = self.linear(q, H, H_ret, task, f"retreat from the {side}")
-                out.append(Step(self.robot.name, task.name, u, r, f"{side} retreat", "linear", mv.duration, mv,
-                                done=station))
-                q = mv.q1
-        if task.dwell > 0:
-            out.append(Step(self.robot.name, task.name, u, r, "dwell", "dwell", float(task.dwell)))
-        return out, q, q_first
+    def _blend(self, out: list[Step], steps: list[Step], radius: float) -> list[Step]:
+        """A task instance's ``steps`` with their fly-by overlaps (``radius`` > 0), the last step of ``out`` blended
+        into the first of them; cached by the moves and their durations."""
+        if radius <= 0 or not steps:
+            return steps
+        from dataclasses import replace
+
+        key = ("blend", radius, tuple((x.move.key, x.duration) if x.move is not None else (x.kind, x.duration)
+                                      for x in steps))
+        if key not in self._cache:
+            self._cache[key] = [x.overlap for x in self.blended(steps, radius)]
+        steps = [replace(x, overlap=o) for x, o in zip(steps, self._cache[key])]
+        if out and out[-1].move is not None and steps[0].move is not None:
+            out[-1] = self.blended([out[-1], steps[0]], radius)[0]
+        return steps
 
 
-def program_steps(b: ProgramBuilder, units: int) -> list[Step]:
-    """The steps of the robot's explicit `program`, run once per unit.
+def robot_steps(b: ProgramBuilder, units: int) -> list[Step]:
+    """The steps of what ``b``'s robot does (its program, else its tasks: model.steps.robot_instructions) for
+    ``units`` units."""
+    from ..model.steps import robot_instructions
 
-    ``move`` goes to a frame (a FEEDER moves to its pick pose of that unit, cyclically) or to
-    joint values, PTP or linear; ``grip``/``release`` take the gripper's times; ``wait`` waits
-    for a signal another program ``set``s in the same unit, or for a station (a conveyor
-    stop's part, a feeder's part, a rotating table in position); ``set`` raises a signal.
-    """
-    from .. import units as U
-    from ..model import frames as F
-    from ..reach.taskposes import feeder_poses
-
-    cell, robot = b.cell, b.robot
-    grip = cell.gripper(robot.tool.gripper) if robot.tool.gripper else None
-    feeders = {f.name: f for f in cell.feeders}
-    table = F.frame_table(cell)
-    defaults = U.defaults_for(cell.cell.units.length, cell.cell.units.angle)
-    name = "program"
-    q = b.home
-    out: list[Step] = []
-    pending: Gate | None = None  # a wait's gate goes on the next step (the robot waits where it stands)
-    picks = {f: feeder_poses(cell, feeders[f], table=table) for f in {i.move.to for i in robot.program
-                                                                       if i.move is not None and i.move.to in feeders}}
-
-    def target(mv_def, u):
-        """The world pose a move to a frame goes to in unit ``u`` (a feeder's picks in turn), moved by its offset."""
-        if mv_def.to in feeders:
-            H = picks[mv_def.to][u % len(picks[mv_def.to])][1]
-        else:
-            H = F.resolve(cell, mv_def.to, table)
-        if mv_def.offset:
-            H = H @ np.array([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, -mv_def.offset], [0, 0, 0, 1.0]])
-        return H
-
-    cycle = max([len(p) for p in picks.values()] + [1])  # the targets repeat after this many units
-    b.presolve([target(i.move, u) for u in range(min(units, cycle)) for i in robot.program
-                if i.move is not None and i.move.joints is None])
-    for u in range(units):
-        for k, ins in enumerate(robot.program):
-            label = f"step {k + 1}"  # the instruction's index; findings carry its file line
-            if ins.move is not None:
-                mv_def = ins.move
-                if mv_def.joints is not None:
-                    q1 = np.array([U.parse_quantity(v, "angle" if kind == "R" else "length", defaults)
-                                   for v, kind in zip(mv_def.joints, b.chain.kinds)], dtype=float)
-                    H = b.tcp_at(q1)
-                else:
-                    H = target(mv_def, u)
-                    q1 = b.solve(H, q if q is not None else np.zeros(b.chain.dof), name, f"{label} ({mv_def.to})")
-                    if q1 is None:
-                        return out
-                if q is None:
-                    q = q1
-                if mv_def.motion == "linear":
-                    task = S.Task.model_construct(name=f"{name} {label}", robot=robot.name, speed=mv_def.speed,
-                                                  tcp_speed=mv_def.tcp_speed)
-                    mv = b.linear(q, b.tcp_at(q), H, task, "the move")
-                else:
-                    mv = b.ptp(q, q1, mv_def.speed)
-                out.append(Step(robot.name, name, u, 0, f"{label}: move to {mv_def.to or 'joints'}", mv_def.motion,
-                                mv.duration, mv, gate=pending))
-                q = mv.q1
-            elif ins.grip or ins.release:
-                kind = "grip" if ins.grip else "release"
-                t = (grip.close_time if ins.grip else grip.open_time) if grip is not None else 0.0
-                out.append(Step(robot.name, name, u, 0, f"{label}: {kind}", kind, float(t), gate=pending))
-            elif ins.dwell is not None:
-                out.append(Step(robot.name, name, u, 0, f"{label}: dwell", "dwell", float(ins.dwell), gate=pending))
-            elif ins.wait is not None:
-                is_station = ins.wait in feeders or any(ins.wait == f"{c.name}.{s.name}" for c in cell.conveyors
-                                                       for s in c.stops)
-                gate = Gate("source" if is_station else "signal", ins.wait, u)
-                out.append(Step(robot.name, name, u, 0, f"{label}: wait {ins.wait}", "dwell", 0.0, gate=gate,
-                                done=gate if is_station else None))
-                continue
-            elif ins.set is not None:
-                out.append(Step(robot.name, name, u, 0, f"{label}: set {ins.set}", "dwell", 0.0,
-                                done=Gate("signal", ins.set, u), gate=pending))
-            pending = None
-    return out
+    return b.run(robot_instructions(b.cell, b.robot), units)[0]

@@ -14,7 +14,7 @@ import numpy as np
 from ..model import schema as S
 from .plan import InterferencePlan, MotionPlan, Pause, SpeedPlan
 from ..errors import Finding
-from .program import program_steps
+from .program import robot_steps
 from .timeline import EQUIPMENT_KINDS, Entry, schedule, stations
 
 DEFAULT_UNITS = 20
@@ -171,10 +171,7 @@ def _simulate(cell: S.Cell, n_units: int, plan: MotionPlan, progress, speed: Spe
         progress(i / max(len(robots), 1) * 0.8, f"programs: {r.name}")
         b = plan.builder(r.name)
         b.begin(speed.factors.get(r.name))
-        if r.program:
-            steps = program_steps(b, n_units)
-        else:
-            steps, _ = b.steps([t for t in cell.tasks if t.robot == r.name], n_units)
+        steps = robot_steps(b, n_units)
         findings += b.findings
         if pauses and pauses.get(r.name):
             steps = _with_pauses(steps, pauses[r.name])
