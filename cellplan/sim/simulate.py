@@ -14,7 +14,7 @@ import numpy as np
 from ..model import schema as S
 from .plan import InterferencePlan, MotionPlan, Pause, SpeedPlan
 from ..errors import Finding
-from .program import robot_steps
+from .program import ProgramBuilder, Step, robot_steps
 from .timeline import EQUIPMENT_KINDS, Entry, schedule, stations
 
 DEFAULT_UNITS = 20
@@ -25,7 +25,7 @@ class RobotUse:
     busy: float  # s: moving, gripping, dwelling
     waiting: float  # s: waiting for a station or another task
     idle: float  # s: before its first and after its last step
-    waits: tuple  # ((reason, seconds), ...) largest first
+    waits: tuple[tuple[str, float], ...]  # (reason, seconds), largest first
 
     @property
     def utilisation(self) -> float:
@@ -38,20 +38,20 @@ class SimResult:
     """The simulated cycle (SI units)."""
 
     units: int
-    unit_times: list  # (unit, start s, end s)
+    unit_times: list[tuple[int, float, float]]  # unit, start s, end s
     cycle_time: float | None  # s, steady state
     steady: bool  # the intervals between finished units repeat
     first_unit: float | None
     takt: float | None
     entries: list[Entry]
-    robots: dict  # name -> RobotUse
+    robots: dict[str, RobotUse]  # by robot name
     critical_path: list[Entry]
     bottleneck: str | None
     findings: list[Finding]
-    builders: dict = field(default_factory=dict)  # robot -> ProgramBuilder (for trajectories)
-    programs: dict = field(default_factory=dict)
+    builders: dict[str, ProgramBuilder] = field(default_factory=dict)  # by robot (for trajectories)
+    programs: dict[str, list[Step]] = field(default_factory=dict)  # every robot's steps
     makespan: float = 0.0
-    latency: dict = field(default_factory=dict)  # robot -> seconds of its waits that were signal latency
+    latency: dict[str, float] = field(default_factory=dict)  # s of each robot's waits that were signal latency
 
     def slack(self) -> dict:
         """Entry id -> free slack (s): how much a step could be late without delaying its robot's next step
