@@ -130,3 +130,18 @@ def test_validate_reads_a_cell_from_standard_input(tmp_path):
     assert r.exit_code == 1 and "<stdin>:2:" in r.output and "CP011" in r.output
     r = CliRunner().invoke(cli, ["validate", "-"], input="x" * (4 * 1024 * 1024 + 10))
     assert r.exit_code == 2 and "limit" in r.output
+
+
+def test_large_json_is_compact_and_the_same_document(monkeypatch, capsys):
+    """A document over the limit is written compact (json's C encoder), one under it indented: the same object."""
+    import json
+
+    from cellplan.cli import common
+
+    doc = {"results": [{"name": f"p{i}", "joints": [1.5, -2.25]} for i in range(50)]}
+    common.emit_json(doc)
+    small = capsys.readouterr().out
+    monkeypatch.setattr(common, "JSON_INDENT_LIMIT", 100)
+    common.emit_json(doc)
+    big = capsys.readouterr().out
+    assert "\n  " in small and "\n" not in big.strip() and json.loads(small) == json.loads(big) == doc

@@ -86,9 +86,15 @@ def command(fn):
     return wrapper
 
 
+JSON_INDENT_LIMIT = 1_000_000  # characters: larger documents are written compact (for programs, not people)
+
+
 def emit_json(obj) -> None:
-    """JSON on stdout; never NaN or Infinity (a non-finite number is a bug, caught as exit 3)."""
-    click.echo(json.dumps(obj, indent=2, allow_nan=False))
+    """JSON on stdout; never NaN or Infinity (a non-finite number is a bug, caught as exit 3). Indented for
+    people; a document over JSON_INDENT_LIMIT characters compact (json's C encoder: 10,000 IK results in a
+    fraction of a second, where the indenting encoder takes seconds), the same bytes for the same input."""
+    text = json.dumps(obj, allow_nan=False, separators=(",", ":"))
+    click.echo(text if len(text) > JSON_INDENT_LIMIT else json.dumps(obj, indent=2, allow_nan=False))
 
 
 # --------------------------------------------------------------------------- #

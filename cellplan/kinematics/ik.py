@@ -62,6 +62,9 @@ def pose_error(H, T, position_only: bool = False):
     return np.concatenate([dp, rv], axis=-1)
 
 
+STALL = 12  # iterations without a 0.1 % gain after which a start of the numeric solve is given up
+
+
 def numeric_solve(chain: K.Chain, T, seeds: int = 24, iterations: int = 200, tol: float = 1e-10,
                   weights=(1.0, 1.0, 1.0, 0.3, 0.3, 0.3), rng_seed: int = 0, q_seed=None, first_only: bool = False):
     """Damped least squares with joint limits from ``seeds`` deterministic starts per target.
@@ -89,8 +92,9 @@ def numeric_solve(chain: K.Chain, T, seeds: int = 24, iterations: int = 200, tol
     J_all = K.jacobian_from_frames(chain, H, frames)
     e = pose_error(H, TT) * Wt
     err = np.linalg.norm(e, axis=1)
+    slow = np.zeros(N * seeds, dtype=np.int16)  # consecutive iterations that gained < 0.1 % (or failed at full damping)
     for _ in range(iterations):
-        active = err > tol
+        active = (err > tol) & (slow < STALL)
         if first_only:
             active &= np.repeat(~(err.reshape(N, seeds) <= tol).any(axis=1), seeds)
         if not active.any():
@@ -112,7 +116,9 @@ def numeric_solve(chain: K.Chain, T, seeds: int = 24, iterations: int = 200, tol
         e_new = pose_error(H_new, TT[idx]) * Wt
         err_new = np.linalg.norm(e_new, axis=1)
         better = err_new < err[idx]
-        sel = idx[better]
+        gain = better & (err_new < err[idx] * (1.0 - 1e-3))
+        slow[idx] = np.where(gain, 0, slow[idx] + 1)  # a start stuck in a local minimum stops (it cannot converge
+        sel = idx[better]  # within the iterations left at that rate)
         q[sel], e[sel], err[sel] = q_new[better], e_new[better], err_new[better]
         J_all[sel] = K.jacobian_from_frames(chain, H_new[better], fr_new[better])
         lam[sel] = np.maximum(lam[sel] * 0.3, 1e-6)

@@ -47,7 +47,7 @@ def clear_solutions(chain: K.Chain, T, margins, position_tol: float, orientation
     if np.any(lower >= upper):
         return [None] * len(T)
     inner = replace(chain, lower=lower, upper=upper)
-    q, _ = ik.numeric_solve(inner, T, seeds=24)
+    q, _ = ik.numeric_solve(inner, T, seeds=24, first_only=True)  # one clear solution is enough
     M = q.shape[1]
     dp, dR = ik.pose_errors(chain, q.reshape(-1, chain.dof), np.repeat(T, M, axis=0))
     ok = ((dp <= position_tol) & (dR <= orientation_tol)).reshape(-1, M) & inner.within_limits(q)
