@@ -8,6 +8,8 @@ import re
 
 import pytest
 
+from cellplan.safety.advance import figure_tolerance
+
 from cellplan.model import parse_cell
 from cellplan.model.urdf import chain_links
 from cellplan.safety.cycle import certify_cycle
@@ -99,8 +101,22 @@ def test_tangent_pass_minimum_clearance_is_the_closed_form():
     c = next(c for c in rep.clearance if c.b == "post")
     assert c.min_distance == pytest.approx(0.005, abs=1e-4)
     assert c.lower_bound <= 0.005 + 1e-9  # proven: never closer than the lower bound
-    assert c.lower_bound > 0.005 - 2e-4
+    assert c.lower_bound > 0.005 - figure_tolerance(0.005)  # a report row: within its stated tolerance
     assert c.time == pytest.approx(ptp_time_of(0.0, -30, 30), abs=2e-3)
+
+
+@pytest.mark.parametrize("asked_mm", [4.95, 5.05])
+def test_a_judged_clearance_is_decided_at_the_clearance(asked_mm):
+    """The same tangent pass (5 mm by the closed form) judged against `collision.clearance` just under and just
+    over it: proven at least the clearance (no CP312), or a sample below it (CP312), whatever the tolerance of
+    the figure (0.5 mm + 5 % would allow either)."""
+    post = "  - {name: post, kind: cylinder, radius: 20, length: 500, pose: {xyz: [1035, 0, 0]}}"
+    rep, _ = run(arm_cell(post, -30, 30, extra=f"collision: {{clearance: {asked_mm}}}"))
+    c = next(c for c in rep.clearance if c.b == "post")
+    if asked_mm < 5:
+        assert c.lower_bound >= asked_mm * 1e-3 and not [x for x in rep.below_clearance if x.b == "post"]
+    else:
+        assert c.min_distance < asked_mm * 1e-3 and [x for x in rep.below_clearance if x.b == "post"]
 
 
 def test_clearance_requirement_is_a_warning_below_it():

@@ -7,6 +7,8 @@ import json
 
 import pytest
 
+from cellplan.safety.advance import figure_tolerance
+
 from .conftest import CELLS
 
 # a 3-axis gantry (each axis 0..1000 mm) on a base moved along x: target `far` (world x 1500) needs base x >= 500,
@@ -155,7 +157,8 @@ study:
     assert rows[1015]["min_clearance"] == 0.0 and not rows[1015]["feasible"]
     assert "touch" in rows[1015]["reason"]
     for x, want in ((1035, 5.0), (1055, 25.0)):
-        assert rows[x]["feasible"] and want * 0.98 - 0.05 <= rows[x]["min_clearance"] <= want + 1e-6
+        # the proven lower bound of the closest pair: within its stated tolerance (docs/collision.md)
+        assert rows[x]["feasible"] and want - figure_tolerance(want * 1e-3) * 1e3 <= rows[x]["min_clearance"] <= want + 1e-6
     assert [d["rows"][i]["obstacles.post.pose.xyz[0]"] for i in d["best"]] == [1055]
 
 

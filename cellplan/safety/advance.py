@@ -43,8 +43,20 @@ class PairOutcome:
     lower_bound: float = np.inf  # m: a proven lower bound of the distance over every certified interval
 
 
+def figure_tolerance(best: float) -> float:
+    """The tolerance of a minimum clearance a report lists: 0.5 mm + 5 % (a pair a verdict compares with a
+    clearance is decided at that clearance, whatever its tolerance: advance's ``need``)."""
+    return 5e-4 + 0.05 * best
+
+
+def coarse_tolerance(best: float) -> float:
+    """The tolerance of a pair's minimum that no verdict and no report row rests on: 1 mm + 25 % (its interval,
+    lower bound to closest sample, is still stated; the closest pairs are refined to :func:`default_tolerance`)."""
+    return 1e-3 + 0.25 * best
+
+
 def advance(n_pairs: int, place, distance, bound, breaks, eps: float, clearance_tol=None, evaluations=None,
-            active=None, tight=None):
+            active=None, tight=None, need=None):
     """Certify ``n_pairs`` pairs over the intervals between consecutive ``breaks``.
 
     Parameters
@@ -70,6 +82,9 @@ def advance(n_pairs: int, place, distance, bound, breaks, eps: float, clearance_
         between its grip and release; default all).
     tight : array_like of bool, shape (n_pairs,), optional
         Pairs whose minimum is refined to :func:`tight_tolerance` (a safety distance a verdict rests on).
+    need : array_like, shape (n_pairs,), optional
+        A clearance (m) each pair is judged against (0: none): an interval is not done until its lower bound
+        is at least that, or a sample is below it (the verdict is then decided whatever the tolerance).
 
     Returns
     -------
@@ -133,6 +148,9 @@ def advance(n_pairs: int, place, distance, bound, breaks, eps: float, clearance_
             tols = np.array([tight_tolerance(x) if tight is not None and tight[i] else tol(x)
                              for i, x in zip(idx, best)])
             done = free & (lower >= best - tols)
+            if need is not None:
+                h = np.asarray(need, dtype=float)[idx]
+                done &= (lower >= h) | (best < h)
             for i, lo in zip(idx[done], lower[done]):
                 out[i].lower_bound = min(out[i].lower_bound, lo)
             rest = ~done

@@ -18,7 +18,7 @@ from ..kinematics.links import joint_variation_to_moving
 from ..model import schema as S
 from ..model.steps import robot_instructions
 from ..sim.track import robot_tracks
-from .advance import PairOutcome, advance
+from .advance import PairOutcome, advance, coarse_tolerance, figure_tolerance
 from .bodies import device_bodies, environment, robot_bodies, zone_bodies
 
 FAR = 0.2  # m: pairs whose bounding spheres are this far apart use the sphere distance (a lower bound)
@@ -99,6 +99,7 @@ class _Item:
     robot: str | None  # None: fixed
     part_of: tuple | None = None  # (task or "program", part) for a held part
     centre: np.ndarray | None = None  # fixed bodies: piece sphere centres (world)
+    pending: np.ndarray | None = None  # the link frame (4, 4) its pieces are to be placed at (_place_all)
 
 
 def _part_shape(cell: S.Cell, part: str, product: str | None = None):
@@ -306,12 +307,16 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
         return place_s, distance_s, bound_s, active_s
 
     outcomes = [PairOutcome() for _ in pairs]
+    need = _judged_clearances(cell, items, pairs)
     groups = [([k for k, (i, j) in enumerate(pairs) if items[j].robot in (None, items[i].robot)
                 and items[i].robot == n], [n]) for n in tracks]
     cross = [k for k, (i, j) in enumerate(pairs) if items[j].robot not in (None, items[i].robot)]
     if cross:
         groups.append((cross, sorted({items[i].robot for k in cross for i in pairs[k]})))
     groups = [g for g in groups if g[0]]
+    tight = np.array([items[j].body.kind == "device" for _, j in pairs])  # ISO 13855 figures: within 1 %
+    kinds = [items[j].body.kind for _, j in pairs]
+    refine = []  # (group robots, breaks, key function) per group, for the second pass
     for g, (sel, robots) in enumerate(groups):
         tick = (lambda k, n, g=g: progress((g + k / max(n, 1)) / len(groups))) if progress else None
         place_s, distance_s, bound_s, active_s = runner(sel, robots)
@@ -325,12 +330,25 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
                 breaks = [0.0, 0.0]
             key_fn = (lambda a, b, rs=tuple(robots): tuple(_interval_key(tracks[r], a, b, holds, tool) for r in rs))
             ev: list = []
-            tight = np.array([items[pairs[k][1]].body.kind == "device" for k in sel])  # ISO 13855: within 1 %
+            # first pass: every pair certified with its verdicts decided (contact, the clearances it is judged
+            # against, a safety distance to 1 %) and its minimum to coarse_tolerance
             outs = _advance_dedup(len(sel), place_s, distance_s, bound_s, breaks, eps, active_s, key_fn, ev, tick,
-                                  tight)
+                                  tight[sel], coarse_tolerance, need[sel])
             rep.evaluations += sum(ev)
+            refine.append((sel, robots, breaks, key_fn))
         for k, o in zip(sel, outs):
             outcomes[k] = o
+    close = set(_closest_candidates(kinds, outcomes)) if refine else set()
+    for sel, robots, breaks, key_fn in refine:  # second pass: the pairs that may be among the report's rows
+        sub = [k for k in sel if k in close]
+        if sub:
+            place_r, distance_r, bound_r, active_r = runner(sub, robots)
+            ev = []
+            fine = _advance_dedup(len(sub), place_r, distance_r, bound_r, breaks, eps, active_r, key_fn, ev, None,
+                                  tight[sub], figure_tolerance, need[sub])
+            rep.evaluations += sum(ev)
+            for k, o in zip(sub, fine):
+                outcomes[k] = o
     for (a, b) in sorted(exempt_pairs):
         rep.allowed.append((a, b, "gripper or part at its pick or place station"))
     for (i, j), o in zip(pairs, outcomes):
@@ -382,7 +400,40 @@ def _interval_key(tr, a, b, holds, tool):
     return (tuple(act), pose, held, at, round(b - a, 9))
 
 
-def _advance_dedup(n, place, distance, bound, breaks, eps, active, key_fn, ev, tick=None, tight=None):
+REPORTED = 10  # the closest pairs a report lists (their minimum refined to figure_tolerance)
+
+
+def _judged_clearances(cell: S.Cell, items, pairs) -> np.ndarray:
+    """Per pair, the largest clearance (m) a verdict compares its minimum with: `collision.clearance` (CP312) and
+    `requirements.clearance` of its class (self, robot, environment; CP404); 0 for zones and devices."""
+    req = cell.requirements.clearance
+    out = np.zeros(len(pairs))
+    for k, (i, j) in enumerate(pairs):
+        A, B = items[i], items[j]
+        if B.body.kind in ("zone", "device"):
+            continue
+        cls = "environment" if B.robot is None else "self" if A.robot == B.robot else "robot"
+        asked = req if req is None or isinstance(req, float) else getattr(req, cls)
+        out[k] = max(cell.collision.clearance, asked or 0.0)
+    return out
+
+
+def _closest_candidates(kinds, outs) -> list[int]:
+    """The pairs (indices) whose true minimum may be among the REPORTED smallest (their lower bound is below the
+    REPORTED-th smallest sampled minimum) and is not yet known to figure_tolerance; zones, devices and pairs in
+    contact left out."""
+    cand = [k for k, (kind, o) in enumerate(zip(kinds, outs)) if kind not in ("zone", "device")
+            and o.contact_time is None and np.isfinite(o.min_distance)]
+    if not cand:
+        return []
+    mins = sorted(outs[k].min_distance for k in cand)
+    cut = mins[min(REPORTED, len(mins)) - 1]
+    return [k for k in cand if outs[k].lower_bound < cut and
+            outs[k].lower_bound < outs[k].min_distance - figure_tolerance(outs[k].min_distance)]
+
+
+def _advance_dedup(n, place, distance, bound, breaks, eps, active, key_fn, ev, tick=None, tight=None,
+                   clearance_tol=None, need=None):
     """[C2] over consecutive intervals, each distinct one once: repeated intervals reuse its outcome, shifted."""
     total = [PairOutcome() for _ in range(n)]
     cache: dict = {}
@@ -395,7 +446,8 @@ def _advance_dedup(n, place, distance, bound, breaks, eps, active, key_fn, ev, t
             shift = a - a_ref
             outs = [_shifted(o, shift) for o in outs]
         else:
-            outs = advance(n, place, distance, bound, [a, b], eps, evaluations=ev, active=active, tight=tight)
+            outs = advance(n, place, distance, bound, [a, b], eps, clearance_tol, evaluations=ev, active=active,
+                           tight=tight, need=need)
             if key is not None:
                 cache[key] = (a, outs)
         for t, o in zip(total, outs):
@@ -426,15 +478,23 @@ def _moving_V(rb, V):
 
 
 def _place_all(items, rbs, tracks, t, held_now):
+    """The link frames of every robot of ``tracks`` at ``t`` (into ``held_now``); each moving body's pieces are
+    placed there when a distance first needs them (:func:`_placed`): most pairs are decided by their spheres."""
     frames = {n: rbs[n].frames(tr.q(t))[0] for n, tr in tracks.items()}
     held_now.clear()
     held_now.update(frames)
     for it in items:
-        if it.robot not in frames:
-            continue
-        H = frames[it.robot][it.body.link]
+        if it.robot in frames:
+            it.pending = frames[it.robot][it.body.link]
+
+
+def _placed(it) -> None:
+    """Put a body's pieces at the frame :func:`_place_all` gave it (once per placement)."""
+    H = it.pending
+    if H is not None:
         for p in it.body.pieces:
             p.place(H)
+        it.pending = None
 
 
 def _distance(A, B, rbs, frames):
@@ -458,6 +518,8 @@ def _exact(A, B):
     contact point (unsigned distances: fcl's signed distance can loop forever on coincident spheres)."""
     import fcl
 
+    _placed(A)
+    _placed(B)
     best = (np.inf, None, None)
     req = fcl.DistanceRequest(enable_nearest_points=True)
     for pa in A.body.pieces:

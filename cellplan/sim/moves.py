@@ -222,6 +222,26 @@ def joint_move(q0, q1, lim: Limits, scale: float = 1.0, profile: str = "trapezoi
     return JointMove(p.q0, p.q1, p.duration, p)
 
 
+def _segment(x, xp):
+    """For points ``x`` (m,) on increasing knots ``xp`` (k,): the segment index i (m,) and weight w (m,) with
+    x = xp[i] + w (xp[i+1] - xp[i]), clamped to the ends (np.interp's convention), for all columns at once."""
+    x = np.asarray(x, dtype=float)
+    if len(xp) < 2:
+        return np.zeros(len(x), int), np.zeros(len(x))
+    i = np.clip(np.searchsorted(xp, x, side="right") - 1, 0, len(xp) - 2)
+    dx = xp[i + 1] - xp[i]
+    w = np.clip(np.where(dx > 0, (x - xp[i]) / np.where(dx > 0, dx, 1.0), 1.0), 0.0, 1.0)
+    return i, w
+
+
+def _lerp(x, xp, fp) -> np.ndarray:
+    """np.interp of every column of ``fp`` (k, n) at ``x`` (m,): (m, n)."""
+    if len(xp) < 2:
+        return np.repeat(fp[:1], len(np.atleast_1d(x)), axis=0)
+    i, w = _segment(x, xp)
+    return fp[i] + w[:, None] * (fp[i + 1] - fp[i])
+
+
 @dataclass
 class LinearMove(Move):
     """A straight TCP line (orientation by slerp), a trapezoid in path length, IK samples on one branch."""
@@ -237,12 +257,13 @@ class LinearMove(Move):
 
     def at(self, t):
         s, sd = self.path.at(t)
-        q = np.stack([np.interp(s, self.s, self.q[:, j]) for j in range(self.q.shape[1])], axis=-1)
         dqds = self.__dict__.get("_dqds")
         if dqds is None:
             dqds = np.gradient(self.q, self.s, axis=0) if len(self.s) > 1 else np.zeros_like(self.q)
             self.__dict__["_dqds"] = dqds
-        g = np.stack([np.interp(s, self.s, dqds[:, j]) for j in range(self.q.shape[1])], axis=-1)
+        i, w = _segment(s, self.s)
+        q = self.q[i] + w[:, None] * (self.q[i + 1] - self.q[i]) if len(self.s) > 1 else np.repeat(self.q, len(s), 0)
+        g = dqds[i] + w[:, None] * (dqds[i + 1] - dqds[i]) if len(self.s) > 1 else np.zeros_like(q)
         return q, g * sd[:, None]
 
     def variation(self, ta: float, tb: float) -> np.ndarray:
@@ -265,8 +286,7 @@ class LinearMove(Move):
         tb = np.clip(np.asarray(tb, float), 0.0, self.duration)
         sa, _ = self.path.at(ta)
         sb, _ = self.path.at(tb)
-        ca = np.stack([np.interp(sa, self.s, cum[:, j]) for j in range(cum.shape[1])], axis=-1)
-        cb = np.stack([np.interp(sb, self.s, cum[:, j]) for j in range(cum.shape[1])], axis=-1)
+        ca, cb = _lerp(sa, self.s, cum), _lerp(sb, self.s, cum)
         return np.where((tb > ta)[:, None], np.abs(cb - ca), 0.0)
 
     def _cum(self) -> np.ndarray:
@@ -282,8 +302,7 @@ class LinearMove(Move):
             return np.zeros((0, self.q.shape[1]))
         cum = self._cum()
         s, _ = self.path.at(np.clip(t, 0.0, self.duration))
-        cv = np.stack([np.interp(s, self.s, cum[:, j]) for j in range(cum.shape[1])], axis=-1)
-        return np.abs(np.diff(cv, axis=0))
+        return np.abs(np.diff(_lerp(s, self.s, cum), axis=0))
 
     def rate_bounds(self):
         """q(t) = q(s(t)) is piecewise linear in s between the IK samples (slopes: the chords) and ``at`` reports
