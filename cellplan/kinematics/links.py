@@ -7,6 +7,8 @@ to the next joint's origin, P_k · F_k (the last link to the flange, P_n · F_n)
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from .chain import PRISMATIC, Chain
@@ -29,14 +31,14 @@ def link_frames_moving(chain: Chain, qm) -> np.ndarray:
         P = np.eye(4)
         out[0, 0] = P
         for i, kind in enumerate(chain.types):
-            M = np.eye(4)
-            v = qm[0, i]
+            P = P @ chain.fixed[i]  # then the joint's motion about (along) its z axis, applied to P's columns
+            v = float(qm[0, i])
             if kind == PRISMATIC:
-                M[2, 3] = v
+                P[:3, 3] += v * P[:3, 2]
             else:
-                c, s = np.cos(v), np.sin(v)
-                M[0, 0], M[0, 1], M[1, 0], M[1, 1] = c, -s, s, c
-            P = P @ chain.fixed[i] @ M
+                c, s = math.cos(v), math.sin(v)
+                x, y = P[:3, 0].copy(), P[:3, 1].copy()
+                P[:3, 0], P[:3, 1] = c * x + s * y, c * y - s * x
             out[0, i + 1] = P
         return out
     out = np.empty((N, n + 1, 4, 4))

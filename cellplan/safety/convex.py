@@ -112,7 +112,7 @@ def covers(pieces, vertices: np.ndarray, tol: float) -> bool:
     """Whether every point of ``vertices`` (N, 3) lies in at least one of the convex ``pieces`` (within ``tol``,
     the mesh's units) and the pieces' bounding box is the points' own: what :func:`covering_pieces` promises of a
     mesh's vertices, checked on a stored entry before it is trusted (a planted entry cannot shrink a body)."""
-    V = np.asarray(vertices, float)
+    V = np.unique(np.asarray(vertices, float).reshape(-1, 3), axis=0)  # an STL repeats each vertex ~6 times
     inside = np.zeros(len(V), bool)
     lo, hi = np.full(3, np.inf), np.full(3, -np.inf)
     for v, f in pieces:

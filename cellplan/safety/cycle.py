@@ -338,6 +338,8 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
             refine.append((sel, robots, breaks, key_fn))
         for k, o in zip(sel, outs):
             outcomes[k] = o
+    self_pair = [items[i].robot == items[j].robot for i, j in pairs]  # one robot's own links: their minima are
+    kinds = [kd if not sp else "self" for kd, sp in zip(kinds, self_pair)]  # its design (a verdict: need)
     close = set(_closest_candidates(kinds, outcomes)) if refine else set()
     for sel, robots, breaks, key_fn in refine:  # second pass: the pairs that may be among the report's rows
         sub = [k for k in sel if k in close]
@@ -420,9 +422,9 @@ def _judged_clearances(cell: S.Cell, items, pairs) -> np.ndarray:
 
 def _closest_candidates(kinds, outs) -> list[int]:
     """The pairs (indices) whose true minimum may be among the REPORTED smallest (their lower bound is below the
-    REPORTED-th smallest sampled minimum) and is not yet known to figure_tolerance; zones, devices and pairs in
-    contact left out."""
-    cand = [k for k, (kind, o) in enumerate(zip(kinds, outs)) if kind not in ("zone", "device")
+    REPORTED-th smallest sampled minimum) and is not yet known to figure_tolerance; zones, devices, one robot's
+    own pairs ("self": certified, their minimum a fact of the robot's design) and pairs in contact left out."""
+    cand = [k for k, (kind, o) in enumerate(zip(kinds, outs)) if kind not in ("zone", "device", "self")
             and o.contact_time is None and np.isfinite(o.min_distance)]
     if not cand:
         return []

@@ -62,6 +62,21 @@ class PTP:
         moving = self.q1 != self.q0
         return np.where(moving, q, self.q0), np.where(moving, qd, 0.0)
 
+    def position(self, t: float) -> np.ndarray:
+        """q (n,) at one time ``t`` (s, clipped to the move): the [P1] closed forms joint by joint in plain floats
+        (the collision check's bounds and placements ask this tens of thousands of times)."""
+        c = self.__dict__.get("_pc")
+        if c is None:
+            a = self.accel * np.sign(self.q1 - self.q0)
+            c = [(float(x0), float(aj), float(tj), float(x1), bool(x1 != x0))
+                 for x0, aj, tj, x1 in zip(self.q0, a, self.tc, self.q1)]
+            self.__dict__["_pc"] = c
+        T = self.duration
+        t = min(max(float(t), 0.0), T)
+        return np.array([x0 if not mv else x0 + aj * t * t / 2 if t <= tj else
+                         x0 + aj * tj * (t - tj / 2) if t <= T - tj else x1 - aj * (t - T) * (t - T) / 2
+                         for x0, aj, tj, x1, mv in c])
+
     def _at1(self, t: float):
         c = self.__dict__.get("_c")
         if c is None:  # per joint: signed acceleration, and which joints move

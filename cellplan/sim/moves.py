@@ -135,6 +135,10 @@ class Move(ABC):
         |q̇| that ``at`` reports, and of |q̈| (the Lipschitz constant of that q̇): what the zones' speed bound
         between samples needs (method.md §14)."""
 
+    def position(self, t: float) -> np.ndarray:
+        """q (n,) at one time ``t`` from the move's start (moves may do it faster than :meth:`at`)."""
+        return self.at(np.array([float(t)]))[0][0]
+
     def variations(self, ta, tb) -> np.ndarray:
         """[C1] (k, n): :meth:`variation` over each interval [ta_i, tb_i] (arrays (k,)); moves may do it at once."""
         return np.array([self.variation(float(x), float(y)) for x, y in zip(ta, tb)]).reshape(len(ta), len(self.q0))
@@ -167,9 +171,13 @@ class JointMove(Move):
         if tb <= ta:
             return np.zeros(len(self.q0))
         if self.profile is not None:
-            q, _ = self.at(np.array([ta, tb]))
-            return np.abs(q[1] - q[0])
+            return np.abs(self.profile.position(tb) - self.profile.position(ta))
         return self._vmax() * (tb - ta)
+
+    def position(self, t: float) -> np.ndarray:
+        if self.profile is not None:
+            return self.profile.position(t)
+        return self.sampler(np.array([float(t)]))[0][0]
 
     def sample_variations(self, t, q) -> np.ndarray:
         t = np.asarray(t, dtype=float)

@@ -55,9 +55,9 @@ class Track:
         if not act:
             k = bisect.bisect_right(self.starts, t)
             return self.segments[k - 1].move.q1 if k > 0 else self.q_start
-        q = act[0].move.at(np.array([t - act[0].start]))[0][0]
+        q = act[0].move.position(t - act[0].start)
         for s in act[1:]:
-            q = q + s.move.at(np.array([t - s.start]))[0][0] - s.move.q0
+            q = q + s.move.position(t - s.start) - s.move.q0
         return q
 
     def qd(self, t: float) -> np.ndarray:
