@@ -5,7 +5,8 @@ its URDF from ../shared/data/robots): `reach --no-workspace` of 262 poses, `ik -
     python bench/reach.py [--keep DIR]
 
 Poses: seeded; FK of joint values inside the limits (reachable by construction), and points uniformly
-in a box 2.4 m wide (many beyond the arm's 1.19 m reach bound).
+in a box 2.4 m wide (many beyond the arm's 1.19 m reach bound). `ik` runs on a half-random set and on an
+all-reachable one (the random poses that no bound rules out cost the full numeric search each).
 """
 
 from __future__ import annotations
@@ -42,15 +43,16 @@ def cpu(args) -> tuple[float, subprocess.CompletedProcess]:
     return after.ru_utime - before.ru_utime + after.ru_stime - before.ru_stime, p
 
 
-def poses(n: int, seed: int) -> np.ndarray:
-    """(n, 6): x, y, z (mm), roll, pitch, yaw (deg): half FK of in-limit joints, half random points."""
+def poses(n: int, seed: int, reachable: float = 0.5) -> np.ndarray:
+    """(n, 6): x, y, z (mm), roll, pitch, yaw (deg): a fraction ``reachable`` FK of in-limit joints, the rest
+    random points and orientations."""
     from cellplan import transforms as tf
     from cellplan.kinematics import chain as K
     from cellplan.kinematics.urdf import chain_from_urdf
 
     ch = chain_from_urdf(URDF, "panda_link0", "panda_link8")
     rng = np.random.default_rng(seed)
-    k = n // 2
+    k = int(n * reachable)
     q = rng.uniform(ch.lower, ch.upper, (k, ch.dof))
     H = K.fk(ch, q)
     out = [np.r_[h[:3, 3] * 1e3, np.degrees(tf.matrix_to_rpy(h[:3, :3]))] for h in H]
@@ -78,7 +80,15 @@ def main():
     words = Counter(c["verdict"] for r in json.loads(p.stdout)["robots"] for c in r["targets"]) if p.stdout else {}
     print(f"reach --no-workspace, 262 poses: {t:.2f} s CPU (exit {p.returncode}); verdicts {dict(words)}")
     t, p = cpu(["ik", cell, "--poses", csv, "--json"])
-    print(f"ik --poses, 10,000 poses: {t:.2f} s CPU (exit {p.returncode}, {len(p.stdout) / 1e6:.1f} MB of JSON)")
+    print(f"ik --poses, 10,000 poses (half random): {t:.2f} s CPU (exit {p.returncode}, "
+          f"{len(p.stdout) / 1e6:.1f} MB of JSON)")
+    R = poses(10000, 3, reachable=1.0)
+    csv = d / "reachable.csv"
+    csv.write_text("name,x_mm,y_mm,z_mm,roll_deg,pitch_deg,yaw_deg\n" + "".join(
+        f"p{i + 1}," + ",".join(f"{v:.4f}" for v in p) + "\n" for i, p in enumerate(R)))
+    t, p = cpu(["ik", cell, "--poses", csv, "--json"])
+    n_ok = sum(r["reachable"] for r in json.loads(p.stdout)["results"]) if p.stdout else 0
+    print(f"ik --poses, 10,000 reachable poses: {t:.2f} s CPU (exit {p.returncode}, {n_ok:,} reached)")
 
 
 if __name__ == "__main__":
