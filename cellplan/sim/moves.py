@@ -79,7 +79,8 @@ def branch_of(chain: K.Chain, q) -> str:
     return ""
 
 
-def nearest_solution(chain: K.Chain, T_base, q_ref, result=None, here: str | None = None) -> np.ndarray | None:
+def nearest_solution(chain: K.Chain, T_base, q_ref, result=None, here: str | None = None,
+                     branches: dict | None = None) -> np.ndarray | None:
     """The in-limit IK solution of the flange-chain target ``T_base`` (4, 4) closest to ``q_ref`` (largest
     joint change, i.e. the PTP time at equal speeds), on the arm configuration (analytic IK branch) ``q_ref``
     is on when that branch reaches the target: the robot keeps its configuration — shoulder, elbow, wrist —
@@ -87,7 +88,8 @@ def nearest_solution(chain: K.Chain, T_base, q_ref, result=None, here: str | Non
     for a few degrees less. Another branch only when the target is out of reach on this one.
 
     ``result``: the target's ik.IKResult when already solved (a motion plan solves its poses batched);
-    ``here``: the branch of ``q_ref`` when already known."""
+    ``here``: the branch of ``q_ref`` when already known; ``branches`` (joint bytes -> branch label) is told the
+    branch of the solution returned (its whole turns are on the branch of the solution they turn)."""
     res = result if result is not None else ik.solve(chain, np.asarray(T_base)[None], reference=q_ref)[0]
     if not res.solutions:
         return None
@@ -98,7 +100,9 @@ def nearest_solution(chain: K.Chain, T_base, q_ref, result=None, here: str | Non
         for q in ik.turn_variants(chain, s.joints) if s.turn_variants <= 64 else [s.joints]:
             d = (float(np.max(np.abs(q - q_ref))), float(np.linalg.norm(q - q_ref)))  # ties: the nearer overall
             if best is None or d[0] < best[0][0] - 1e-12 or (abs(d[0] - best[0][0]) <= 1e-12 and d[1] < best[0][1]):
-                best = (d, q)
+                best = (d, q, s.branch)
+    if branches is not None and best[2]:
+        branches[np.asarray(best[1], dtype=float).tobytes()] = best[2]
     return best[1]
 
 

@@ -145,7 +145,8 @@ class ProgramBuilder:
         key = ("ik", np.asarray(H_world).tobytes(), np.asarray(q_ref).tobytes())
         if key not in self._cache:
             Hb = self.base_inv @ np.asarray(H_world, dtype=float)
-            self._cache[key] = nearest_solution(self.chain, Hb, q_ref, self._solutions(Hb), self._branch_of(q_ref))
+            self._cache[key] = nearest_solution(self.chain, Hb, q_ref, self._solutions(Hb), self._branch_of(q_ref),
+                                                self._branch)
         q = self._cache[key]
         if q is None:
             program = task == "program"  # a program's step: located at its instruction
