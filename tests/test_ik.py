@@ -146,13 +146,19 @@ def test_reasons_distance_and_orientation():
     far = np.eye(4)
     far[:3, 3] = (2.0, 0.0, 0.1)
     c = rr.check(far)[0]
-    assert c.verdict == "unreachable" and "2001 mm from the shoulder, beyond the arm's proven reach of 1150 mm" \
+    assert c.verdict == "unreachable" and "2001 mm from the shoulder, beyond the arm's proven reach of 1029 mm" \
         in c.reason
     lo, hi = rr.reach_range
     assert 0.85 < hi < 1.0  # 850 mm to the wrist plus the wrist offsets
     # the proven bound by hand (UR's DH): the shoulder is joint 2's origin, then a2 + a3 + d4 + d5 + d6, every link
     # stretched out in a line; a bound, so never below what the arm reaches
-    assert rr.proven_reach == pytest.approx(0.425 + 0.3922 + 0.1333 + 0.0997 + 0.0996, abs=1e-9)
+    from cellplan.reach.bounds import proven_reach
+
+    assert proven_reach(ch, rr.shoulder) == pytest.approx(0.425 + 0.3922 + 0.1333 + 0.0997 + 0.0996, abs=1e-9)
+    # tighter, by hand: joint 5's axis point is at most sqrt((a2 + a3)^2 + d4^2) from the shoulder (a2, a3 in one
+    # plane, d4 across it), then d5 + d6; the branch and bound proves no more than 2 mm above that
+    hand = math.hypot(0.425 + 0.3922, 0.1333) + 0.0997 + 0.0996
+    assert hand - 1e-9 <= rr.proven_reach <= hand + 2e-3
     assert rr.proven_reach >= hi
     scara = template("scara")
     tilted = K.fk(scara, [0.3, 0.4, 0.1, 0.0])

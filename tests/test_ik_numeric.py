@@ -99,3 +99,25 @@ def test_a_failed_search_is_not_called_unreachable(numeric_only, monkeypatch):
     T_far[0, 0, 3] += 5.0
     far = rr.check(T_far)
     assert far[0].verdict == Verdict.UNREACHABLE and "reach" in far[0].reason  # beyond the reach bound: evidence
+
+
+@needs_shared
+def test_the_panda_reach_bound_uses_its_joint_limits():
+    """The Panda's elbow (joint 4: -176° to -4°) never straightens, so the stretched arm (986 mm from the shoulder)
+    is no bound to judge by: the proven bound within the limits lies between what 200,000 seeded FK samples reach
+    and the stretched length, and a pose between it and the stretched length is unreachable (evidence), not a
+    failed search."""
+    from cellplan.kinematics.robot import RobotKinematics
+    from cellplan.reach.bounds import proven_reach
+    from cellplan.reach.verdicts import RobotReach, Verdict
+
+    chain = _chain(PANDA, "panda_link8")
+    rr = RobotReach(RobotKinematics("panda", chain))
+    q = np.random.default_rng(0).uniform(chain.lower, chain.upper, (200_000, chain.dof))
+    sampled = float(np.linalg.norm(K.fk(chain, q)[:, :3, 3] - rr.shoulder, axis=1).max())
+    stretched = proven_reach(chain, rr.shoulder)
+    assert sampled <= rr.proven_reach < stretched - 0.05
+    T = np.eye(4)
+    T[:3, 3] = rr.shoulder + np.array([1.0, 0.0, 0.0]) * (rr.proven_reach + stretched) / 2
+    c = rr.check(T[None])[0]
+    assert c.verdict == Verdict.UNREACHABLE and "beyond the arm's proven reach" in c.reason

@@ -36,6 +36,104 @@ def proven_reach(chain: K.Chain, shoulder: np.ndarray | None) -> float:
     return total if math.isfinite(total) else math.inf
 
 
+def limited_reach(chain: K.Chain, shoulder: np.ndarray | None, tol: float = 5e-4, max_dims: int = 3,
+                  max_evaluations: int = 200_000) -> float:
+    """A proven upper bound (m) of the TCP's distance from ``shoulder`` within the joint limits, at most the
+    stretched bound of :func:`proven_reach` (inf without a shoulder).
+
+    Split at joint k: with o_k the point of joint k's axis (the origin of its frame), |p - s| ≤ |o_k - s| +
+    |p - o_k|, and |p - o_k| is at most the lengths of the links after it (plus later prismatic travels).
+    |o_k - s| depends on the joints before k only; its largest value within the limits is bounded by branch
+    and bound over their box: moving joint j alone moves o_k by at most R_j |Δq_j| (R_j the link lengths
+    from j to k; 1 for a prismatic joint), so over a box with centre c and half-widths h, |o_k - s| ≤
+    |o_k(c) - s| + Σ R_j h_j. Joints 1 and 2 are left out when their axes meet at s (turning about an axis
+    through s keeps every distance to s). Boxes are split until every bound is within ``tol`` of the best
+    centre (or the evaluations run out: the largest bound so far, still proven). The smallest result over the
+    splits with at most ``max_dims`` joints before them is the bound: joint limits make it tighter than the
+    stretched arm (the Panda's elbow never straightens)."""
+    stretched = proven_reach(chain, shoulder)
+    if not math.isfinite(stretched):
+        return stretched
+    s = np.asarray(shoulder, dtype=float)
+    n = chain.dof
+    lo, hi = chain.sampling_limits()
+    rev = np.array([t == K.REVOLUTE for t in chain.types])
+    hi = np.where(rev & (hi - lo > 2 * math.pi), lo + 2 * math.pi, hi)
+    lengths = np.linalg.norm(chain.fixed[:, :3, 3], axis=1)  # |t_0| .. |t_n|
+    travel = np.where(rev, 0.0, np.maximum(np.abs(lo + chain.offsets), np.abs(hi + chain.offsets)))
+    skip = {0}
+    S = ik.screws(chain)
+    if n > 1 and rev[1]:
+        cr = np.cross(S.omega[0], S.omega[1])
+        if np.linalg.norm(cr) > 1e-9 and abs(float(cr @ (S.point[1] - S.point[0]))) / np.linalg.norm(cr) < 1e-9:
+            p, _ = ik.closest_point(S.point[0], S.omega[0], S.point[1], S.omega[1])
+            if float(np.linalg.norm(p - s)) < 1e-9:
+                skip.add(1)  # axes 1 and 2 meet at the shoulder
+    base = np.clip(np.zeros(n), lo, hi)
+    best_bound = stretched
+    for k in range(1, n):
+        dims = np.array([j for j in range(k) if j not in skip], dtype=int)
+        if len(dims) > max_dims:
+            break
+        rest = float(lengths[k + 1:].sum() + travel[k:].sum())
+        R = np.array([lengths[j + 1:k + 1].sum() + travel[j + 1:k].sum() if rev[j] else 1.0 for j in dims])
+        got = _largest_distance(chain, s, k, dims, R, base, lo, hi, tol, max_evaluations)
+        best_bound = min(best_bound, got + rest)
+    return best_bound
+
+
+_REACH: dict = {}  # chain and shoulder bytes -> limited_reach (a template's chain recurs across cells and variants)
+
+
+def cached_reach(chain: K.Chain, shoulder: np.ndarray | None) -> float:
+    """:func:`limited_reach`, computed once per chain and shoulder in a process."""
+    if shoulder is None:
+        return math.inf
+    key = (chain.fixed.tobytes(), tuple(chain.types), chain.lower.tobytes(), chain.upper.tobytes(),
+           chain.offsets.tobytes(), np.asarray(shoulder, float).tobytes())
+    if key not in _REACH:
+        if len(_REACH) > 256:
+            _REACH.clear()
+        _REACH[key] = limited_reach(chain, shoulder)
+    return _REACH[key]
+
+
+def _largest_distance(chain, s, k, dims, R, base, lo, hi, tol, budget) -> float:
+    """A proven bound of max |o_k(q) - s| over the box of ``dims`` (the other joints do not move o_k, or not
+    its distance to s): the branch and bound of :func:`limited_reach`."""
+    def dist(c):
+        Q = np.repeat(base[None], len(c), axis=0)
+        if len(dims):
+            Q[:, dims] = c
+        _, fr = K.fk(chain, Q, frames=True)
+        return np.linalg.norm(fr[:, k, 1, :] - s, axis=1)
+
+    if not len(dims):
+        return float(dist(np.zeros((1, 0)))[0])
+    L, U = lo[dims][None].copy(), hi[dims][None].copy()
+    best, settled, used = -math.inf, -math.inf, 0
+    while True:
+        f = dist((L + U) / 2)
+        used += len(f)
+        best = max(best, float(f.max()))
+        ub = f + ((U - L) / 2 * R).sum(axis=1)
+        keep = ub > best + tol
+        if (~keep).any():
+            settled = max(settled, float(ub[~keep].max()))
+        if not keep.any():
+            return max(settled, best)
+        if used + 2 * int(keep.sum()) > budget:
+            return max(settled, float(ub[keep].max()))
+        L, U = L[keep], U[keep]
+        j = np.argmax((U - L) * R, axis=1)
+        rows = np.arange(len(L))
+        mid = (L[rows, j] + U[rows, j]) / 2
+        L2, U2 = L.copy(), U.copy()
+        U[rows, j] = mid
+        L2[rows, j] = mid
+        L, U = np.concatenate([L, L2]), np.concatenate([U, U2])
+
+
 def clear_solutions(chain: K.Chain, T, margins, position_tol: float, orientation_tol: float) -> list:
     """Per target (N, 4, 4) in the base frame, an ik.Solution at least ``margins`` (dof,) from every limit, or
     None: a numeric search within the limits shrunk by the margins, so that whatever it finds is clear of them

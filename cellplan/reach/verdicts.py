@@ -14,7 +14,7 @@ from functools import cached_property
 import numpy as np
 
 from .. import transforms as tf
-from .bounds import clear_solutions, proven_reach
+from .bounds import cached_reach, clear_solutions
 from ..kinematics import chain as K
 from ..kinematics import ik
 
@@ -137,8 +137,9 @@ class RobotReach:
 
     @cached_property
     def proven_reach(self) -> float:
-        """A proven upper bound (m) of the TCP's distance from the shoulder (inf without one): reach.bounds."""
-        return proven_reach(self.chain, self.shoulder)
+        """A proven upper bound (m) of the TCP's distance from the shoulder within the joint limits (inf without
+        one): reach.bounds.limited_reach, once per chain in a process."""
+        return cached_reach(self.chain, self.shoulder)
 
     # -- solving ------------------------------------------------------------ #
 
@@ -437,10 +438,10 @@ class RobotReach:
             lo, hi = self.reach_range
             if d > self.proven_reach + 1e-6:
                 return (f"{d * 1e3:.0f} mm from the shoulder, beyond the arm's proven reach of "
-                        f"{self.proven_reach * 1e3:.0f} mm (every link stretched out in a line)")
+                        f"{self.proven_reach * 1e3:.0f} mm within its joint limits")
             if d > hi:
                 return (f"{d * 1e3:.0f} mm from the shoulder; the sampled arm configurations reach at most "
-                        f"{hi * 1e3:.0f} mm (every link stretched out: {self.proven_reach * 1e3:.0f} mm)")
+                        f"{hi * 1e3:.0f} mm (proven bound within the joint limits: {self.proven_reach * 1e3:.0f} mm)")
             if d < lo:
                 return f"{d * 1e3:.0f} mm from the shoulder, the arm reaches no closer than {lo * 1e3:.0f} mm"
         return "position outside the workspace within the joint limits"
