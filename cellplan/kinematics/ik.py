@@ -204,7 +204,22 @@ def turn_variants(chain: K.Chain, q) -> list[np.ndarray]:
 
 def count_variants(chain, q) -> int:
     """len(turn_variants(chain, q)) without listing them: the product of each joint's in-limit variants."""
-    return math.prod(len(_joint_variants(chain, j, q[j])) for j in range(chain.dof))
+    return int(variant_counts(chain, np.asarray(q, dtype=float)[None])[0])
+
+
+def variant_counts(chain, q) -> np.ndarray:
+    """:func:`count_variants` of every solution of ``q`` (..., n) at once: (...,) ints (the same 2π turns,
+    -3..3, as :func:`_joint_variants`)."""
+    q = np.asarray(q, dtype=float)
+    out = np.ones(q.shape[:-1], dtype=np.int64)
+    ks = 2 * np.pi * np.arange(-3, 4)
+    for j, kind in enumerate(chain.kinds):
+        lo, hi = chain.lower[j], chain.upper[j]
+        if kind != "R" or not (np.isfinite(lo) and np.isfinite(hi)):
+            continue
+        v = q[..., j, None] + ks
+        out *= np.maximum(((v >= lo - 1e-9) & (v <= hi + 1e-9)).sum(axis=-1), 1)
+    return out
 
 
 @dataclass
@@ -339,6 +354,7 @@ def solve(chain: K.Chain, T, position_tol: float = POSITION_TOL, orientation_tol
     b = solve_arrays(chain, T, position_tol, orientation_tol, position_only, seeds)
     ref = np.zeros(chain.dof) if reference is None else np.asarray(reference, dtype=float)
     results = []
+    counts = variant_counts(chain, b.q)  # (N, K): every candidate's in-limit 2π variants, at once
     for i in range(T.shape[0]):
         res = IKResult(T[i], method=b.method)
         seen: list[np.ndarray] = []
@@ -352,7 +368,7 @@ def solve(chain: K.Chain, T, position_tol: float = POSITION_TOL, orientation_tol
             sol = Solution(b.q[i, k].copy(), float(b.position_error[i, k]), float(b.orientation_error[i, k]),
                            b.branches[k], bool(b.inside[i, k]))
             if sol.within_limits:
-                sol.turn_variants = count_variants(chain, sol.joints)
+                sol.turn_variants = int(counts[i, k])
                 res.solutions.append(sol)
             else:
                 res.rejected.append(sol)
