@@ -80,7 +80,7 @@ def simulate(cell_file, units, profile, gantt_file, window, traj_file, sample, c
     keep_mesh_pieces()
     run = run_cell(cell, RunOptions(units, profile, collision, period, 5 if clear_file else 0), progress(True))
     res, safety = run.sim, run.safety
-    res.findings[:] = [located(f, locate) for f in res.findings + list(safety.findings)]
+    findings = [located(f, locate) for f in run.findings]  # the cycle's, then the safety checks'
     if gantt_file:
         write_atomic(gantt_file, save(R.gantt_figure(res, cell.cell.name or "", span), gantt_file))
     if layout_file:
@@ -93,9 +93,9 @@ def simulate(cell_file, units, profile, gantt_file, window, traj_file, sample, c
         rows = sample_trajectories(res, period)
         write_atomic(traj_file, R.trajectory_csv(rows, {n: b.chain for n, b in res.builders.items()}))
     if as_json:
-        emit_json(R.sim_json(res, safety))
+        emit_json(R.sim_json(res, safety, findings))
     else:
-        click.echo(R.sim_text(res, cell.cell.name or "", safety))
-    bad = any(f.severity == "error" for f in res.findings)
+        click.echo(R.sim_text(res, cell.cell.name or "", safety, findings))
+    bad = any(f.severity == "error" for f in findings)
     return EXIT_PROBLEMS if bad else EXIT_OK
 

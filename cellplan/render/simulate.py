@@ -31,9 +31,11 @@ def _related(f) -> list:
     return [{"path": p, "line": line, "column": col, "message": what} for p, line, col, what in f.related]
 
 
-def sim_json(res, safety=None) -> dict:
-    """The JSON of a :class:`cellplan.sim.simulate.SimResult` (docs/json.md), its findings located
-    (model.locate.located); ``safety``: a safety.report.SafetyReport (collisions, zones, distances, scenarios)."""
+def sim_json(res, safety=None, findings=None) -> dict:
+    """The JSON of a :class:`cellplan.sim.simulate.SimResult` (docs/json.md); ``safety``: a safety.report.SafetyReport
+    (collisions, zones, distances, scenarios); ``findings``: the run's findings, located (model.locate.located;
+    default the simulation's own)."""
+    findings = res.findings if findings is None else findings
     crit = {e.id for e in res.critical_path}
     slack = res.slack()
     out = {
@@ -60,7 +62,7 @@ def sim_json(res, safety=None) -> dict:
         "latency": {name: _r(t) for name, t in res.latency.items()},
         "findings": [{"severity": f.severity.value, "code": f.code, "message": f.message, "task": f.task,
                       "robot": f.robot, "step": f.step, "line": f.line, "column": f.column,
-                      "related": _related(f)} for f in res.findings],
+                      "related": _related(f)} for f in findings],
     }
     if safety is not None:
         from .safety import safety_json
@@ -69,7 +71,8 @@ def sim_json(res, safety=None) -> dict:
     return out
 
 
-def sim_text(res, cell_name: str = "", safety=None) -> str:
+def sim_text(res, cell_name: str = "", safety=None, findings=None) -> str:
+    findings = res.findings if findings is None else findings
     j = sim_json(res)
     lines = []
     ct = j["cycle_time_s"]
@@ -106,7 +109,7 @@ def sim_text(res, cell_name: str = "", safety=None) -> str:
         from .safety import safety_text
 
         lines += safety_text(safety)
-    for f in res.findings:
+    for f in findings:
         if f.severity != "info":
             loc = f"{f.path}:{f.line}:{f.column}: " if f.path and f.line else ""
             during = f" (during {f.task + ', ' if f.task else ''}{f.step})" if f.step and f.step not in f.message else ""
