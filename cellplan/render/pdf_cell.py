@@ -113,6 +113,10 @@ def cell_report_pdf(path_name: str, sha256: str, version: str, date: str | None,
             rep.para(f"<b>{len(col.collisions)} pair(s) touch</b> ({col.mode} check): the first contact of each.")
             rep.table([["time s", "body", "touches"]] + [[f"{c.time:.3f}", c.a, c.b] for c in col.collisions])
         if col.clearance:
+            rep.para("The closest pairs: the true minimum of each lies between its closest sample (min) and its "
+                     "proven lower bound. Pairs of a robot with other bodies are refined to 0.5 mm + 5 %, a "
+                     "robot's own links to 1 mm + 25 %; a clearance a requirement judges is decided at that "
+                     "clearance, a safety distance to 1 % (docs/collision.md).")
             rep.table([["body", "and", "min mm", "at s", "proven ≥ mm"]] +
                       [[c.a, c.b, f"{c.min_distance * 1e3:.1f}", "—" if c.time is None else f"{c.time:.3f}",
                         f"{c.lower_bound * 1e3:.1f}"] for c in col.clearance[:10]])
