@@ -78,6 +78,16 @@ class Finding:
                 loc += f":{self.column}"
         return loc
 
+    def during(self) -> str:
+        """" (during TASK, STEP)" for a finding in motion whose message does not name its step, else ""."""
+        if not self.step or self.step in self.message:
+            return ""
+        return f" (during {self.task + ', ' if self.task else ''}{self.step})"
+
+    def related_json(self) -> list[dict]:
+        """The other places the finding concerns, as JSON objects (path, line, column, message)."""
+        return [{"path": p, "line": line, "column": col, "message": what} for p, line, col, what in self.related]
+
     def text(self) -> str:
         msg = f"{self.location()}: {self.severity.value}[{self.code}]: {self.message}"
         if self.key:
@@ -96,8 +106,7 @@ class Finding:
             "line": self.line,
             "column": self.column,
             "key": self.key,
-            "related": [{"path": p, "line": line, "column": col, "message": what}
-                        for p, line, col, what in self.related],
+            "related": self.related_json(),
             "robot": self.robot,
             "task": self.task,
             "step": self.step,

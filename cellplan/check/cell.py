@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 
 from ..errors import CellplanError, Finding, Severity
 from ..run import CellRun
+from ..safety.cycle import clearance_asked, clearance_class
 
 STAGES = ("validate", "reach", "assembly", "simulate", "requirements")
 E, W = Severity.ERROR, Severity.WARNING
@@ -234,10 +235,8 @@ def _simulate(cell, add, at, req, rsev, req_loc, locate, run):
         if f.severity == "info":
             continue
         f = located(f, locate)
-        msg = f.message + (f" (during {f.task + ', ' if f.task else ''}{f.step})"
-                           if f.step and f.step not in f.message else "")
-        add(f.severity, f.code, msg, (f.line, f.column), related=f.related, robot=f.robot, task=f.task, step=f.step,
-            element=f.element)
+        add(f.severity, f.code, f.message + f.during(), (f.line, f.column), related=f.related, robot=f.robot,
+            task=f.task, step=f.step, element=f.element)
     if req.takt is not None and (res.cycle_time is None or not res.does_work):
         add(rsev("takt"), "CP403", "`requirements.takt` is not judged: "
             + ("the cycle does no work (CP305)" if res.cycle_time is not None else "the simulation gives no cycle time "
@@ -268,24 +267,6 @@ def _simulate(cell, add, at, req, rsev, req_loc, locate, run):
                     f"{(d.actual - d.required) * 1e3:.0f} mm beyond ISO 13855's {d.required * 1e3:.0f} mm, "
                     f"`requirements.safety_margin` asks {req.safety_margin * 1e3:.0f} mm", at(sec, d.device))
     return run
-
-
-def clearance_class(cell, a: str, b: str) -> str:
-    """The class of a checked pair for `requirements.clearance`: self (one robot's bodies), robot (two robots'),
-    environment (a robot's body against a fixed one)."""
-    robots = {r.name for r in cell.robots}
-    owner = [n.split("/", 1)[0] if "/" in n and n.split("/", 1)[0] in robots else None for n in (a, b)]
-    if owner[0] and owner[1]:
-        return "self" if owner[0] == owner[1] else "robot"
-    return "environment"
-
-
-def clearance_asked(req, cls: str) -> float | None:
-    """The clearance (m) ``requirements.clearance`` asks of pairs of class ``cls``; None: not gated."""
-    c = req.clearance
-    if c is None or isinstance(c, float):
-        return c
-    return getattr(c, cls)
 
 
 def _requirement_rows(cell, run) -> list[RequirementRow]:

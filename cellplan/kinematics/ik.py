@@ -202,14 +202,9 @@ def turn_variants(chain: K.Chain, q) -> list[np.ndarray]:
     return [np.array(c) for c in itertools.product(*(_joint_variants(chain, j, q[j]) for j in range(chain.dof)))]
 
 
-def count_variants(chain, q) -> int:
-    """len(turn_variants(chain, q)) without listing them: the product of each joint's in-limit variants."""
-    return int(variant_counts(chain, np.asarray(q, dtype=float)[None])[0])
-
-
 def variant_counts(chain, q) -> np.ndarray:
-    """:func:`count_variants` of every solution of ``q`` (..., n) at once: (...,) ints (the same 2π turns,
-    -3..3, as :func:`_joint_variants`)."""
+    """len(turn_variants(chain, q_i)) of every solution of ``q`` (..., n) at once, without listing them: (...,)
+    ints, the product of each joint's in-limit 2π variants (the same turns, -3..3, as :func:`_joint_variants`)."""
     q = np.asarray(q, dtype=float)
     out = np.ones(q.shape[:-1], dtype=np.int64)
     ks = 2 * np.pi * np.arange(-3, 4)

@@ -79,7 +79,7 @@ def _element_location(f, locate):
 def related_locations(f, locate) -> tuple:
     """((path, line, column, message), ...): for a finding in motion located at its step, the element it met
     (the obstacle, the zone), as SARIF ``relatedLocations`` and JSON ``related``."""
-    if getattr(f, "step", None) is None or f.element is None or _step_location(f, locate) is None:
+    if f.step is None or f.element is None or _step_location(f, locate) is None:
         return ()
     loc = _element_location(f, locate)
     if loc is None:
@@ -93,7 +93,7 @@ def locate_finding(f, locate):
     step that made the move (its program instruction or its task; the element it met is a related location),
     else its element (obstacle, zone, device: ``ROBOT/BODY`` names the robot), else its task, else its robot;
     ``locate`` from :func:`locator`."""
-    if getattr(f, "step", None) is not None:
+    if f.step is not None:
         loc = _step_location(f, locate)
         if loc is not None:
             return loc

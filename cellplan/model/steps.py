@@ -84,7 +84,7 @@ def station_names(cell: S.Cell, name: str | None) -> frozenset:
     return frozenset(out)
 
 
-def _gripper_name(cell: S.Cell, robot: S.Robot | None, task: S.Task | None = None) -> str | None:
+def _gripper_name(robot: S.Robot | None, task: S.Task | None = None) -> str | None:
     if task is not None and task.gripper:
         return task.gripper
     return robot.tool.gripper if robot is not None else None
@@ -99,7 +99,7 @@ def task_instructions(cell: S.Cell, task: S.Task, index: int | None = None) -> l
     """The expansion of ``task`` (every repetition of one unit); ``index``: its position in `tasks`."""
     i = index if index is not None else next((k for k, t in enumerate(cell.tasks) if t is task), 0)
     robot = next((r for r in cell.robots if r.name == task.robot), None)
-    gname = _gripper_name(cell, robot, task)
+    gname = _gripper_name(robot, task)
     close, open_ = _times(cell, gname)
     at = ("tasks", i)
     n = task.name
@@ -116,11 +116,14 @@ def task_instructions(cell: S.Cell, task: S.Task, index: int | None = None) -> l
         for side in ("pick", "place"):
             target, station = sides[side]
             grip = side == "pick"
+
+            def hand(**where):  # the grip at the pick, the release at the place
+                return Instruction(kind="grip" if grip else "release", label="grip" if grip else "release",
+                                   duration=close if grip else open_, gripper=gname, part=task.part if grip else None,
+                                   product=task.product if grip else None, **where, **c)
+
             if target is None:  # a task without a source or a place: its grip or release alone (for the payload
-                out.append(Instruction(kind="grip" if grip else "release", label="grip" if grip else "release",
-                                       duration=close if grip else open_, gripper=gname,  # checks); the robot
-                                       part=task.part if grip else None, product=task.product if grip else None,
-                                       **c))  # does not run it (robot_instructions)
+                out.append(hand())  # checks); the robot does not run it (robot_instructions)
                 continue
             if side == "place":
                 for k, v in enumerate(task.via):
@@ -147,10 +150,7 @@ def task_instructions(cell: S.Cell, task: S.Task, index: int | None = None) -> l
                                        gate=gate, touches=touch, solve_what=side,
                                        move_what=f"approach to the {side}", **c))
                 gate = None
-            out.append(Instruction(kind="grip" if grip else "release", label="grip" if grip else "release",
-                                   duration=close if grip else open_, gripper=gname, gate=gate,
-                                   done=None if ret else (gate_kind, station or ""), touches=touch,
-                                   part=task.part if grip else None, product=task.product if grip else None, **c))
+            out.append(hand(gate=gate, done=None if ret else (gate_kind, station or ""), touches=touch))
             if ret is not None:
                 out.append(Instruction(kind="move", label=f"{side} retreat", motion="linear", target=ret,
                                        done=(gate_kind, station or ""), touches=touch,
@@ -168,7 +168,7 @@ def runs(task: S.Task) -> bool:
 def program_instructions(cell: S.Cell, robot: S.Robot) -> list[Instruction]:
     """The robot's `program:` lines as instructions (one unit)."""
     ri = next((k for k, r in enumerate(cell.robots) if r is robot), 0)
-    gname = _gripper_name(cell, robot)
+    gname = _gripper_name(robot)
     close, open_ = _times(cell, gname)
     feeders = {f.name for f in cell.feeders}
     stops = {f"{c.name}.{s.name}" for c in cell.conveyors for s in c.stops}
@@ -215,12 +215,9 @@ def robot_instructions(cell: S.Cell, robot: S.Robot) -> list[Instruction]:
             for x in task_instructions(cell, t, i)]
 
 
-def grips(cell: S.Cell, robot: S.Robot | None = None) -> list[Instruction]:
-    """Every grip of a part (of one robot, or of all), from programs and tasks alike."""
-    out = []
-    for r in cell.robots:
-        if robot is None or r is robot:
-            out += [x for x in program_instructions(cell, r) if x.kind == "grip" and x.part]
-    out += [x for i, t in enumerate(cell.tasks) if robot is None or t.robot == robot.name
-            for x in task_instructions(cell, t, i) if x.kind == "grip" and x.part and x.repeat[1] == 0]
+def grips(cell: S.Cell) -> list[Instruction]:
+    """Every grip of a part in the cell, from programs and tasks alike (a task's first repetition)."""
+    out = [x for r in cell.robots for x in program_instructions(cell, r) if x.kind == "grip" and x.part]
+    out += [x for i, t in enumerate(cell.tasks) for x in task_instructions(cell, t, i)
+            if x.kind == "grip" and x.part and x.repeat[1] == 0]
     return out

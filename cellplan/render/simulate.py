@@ -27,10 +27,6 @@ def cycle_time_reason(res) -> str | None:
     return None
 
 
-def _related(f) -> list:
-    return [{"path": p, "line": line, "column": col, "message": what} for p, line, col, what in f.related]
-
-
 def sim_json(res, safety=None, findings=None) -> dict:
     """The JSON of a :class:`cellplan.sim.simulate.SimResult` (docs/json.md); ``safety``: a safety.report.SafetyReport
     (collisions, zones, distances, scenarios); ``findings``: the run's findings, located (model.locate.located;
@@ -62,7 +58,7 @@ def sim_json(res, safety=None, findings=None) -> dict:
         "latency": {name: _r(t) for name, t in res.latency.items()},
         "findings": [{"severity": f.severity.value, "code": f.code, "message": f.message, "task": f.task,
                       "robot": f.robot, "step": f.step, "line": f.line, "column": f.column,
-                      "related": _related(f)} for f in findings],
+                      "related": f.related_json()} for f in findings],
     }
     if safety is not None:
         from .safety import safety_json
@@ -112,9 +108,8 @@ def sim_text(res, cell_name: str = "", safety=None, findings=None) -> str:
     for f in findings:
         if f.severity != "info":
             loc = f"{f.path}:{f.line}:{f.column}: " if f.path and f.line else ""
-            during = f" (during {f.task + ', ' if f.task else ''}{f.step})" if f.step and f.step not in f.message else ""
-            rel = "".join(f" [{r['message']} at {r['path']}:{r['line']}:{r['column']}]" for r in _related(f))
-            lines.append(f"{loc}{f.severity.value}[{f.code}]: {f.message}{during}{rel}")
+            rel = "".join(f" [{what} at {p}:{line}:{col}]" for p, line, col, what in f.related)
+            lines.append(f"{loc}{f.severity.value}[{f.code}]: {f.message}{f.during()}{rel}")
     return "\n".join(lines)
 
 

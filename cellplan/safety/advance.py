@@ -51,7 +51,7 @@ def figure_tolerance(best: float) -> float:
 
 def coarse_tolerance(best: float) -> float:
     """The tolerance of a pair's minimum that no verdict and no report row rests on: 1 mm + 25 % (its interval,
-    lower bound to closest sample, is still stated; the closest pairs are refined to :func:`default_tolerance`)."""
+    lower bound to closest sample, is still stated; the closest pairs are refined to :func:`figure_tolerance`)."""
     return 1e-3 + 0.25 * best
 
 

@@ -315,8 +315,7 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
         groups.append((cross, sorted({items[i].robot for k in cross for i in pairs[k]})))
     groups = [g for g in groups if g[0]]
     tight = np.array([items[j].body.kind == "device" for _, j in pairs])  # ISO 13855 figures: within 1 %
-    kinds = [items[j].body.kind for _, j in pairs]
-    refine = []  # (group robots, breaks, key function) per group, for the second pass
+    refine = []  # (pairs, robots, breaks, key function) per group, for the second pass
     for g, (sel, robots) in enumerate(groups):
         tick = (lambda k, n, g=g: progress((g + k / max(n, 1)) / len(groups))) if progress else None
         place_s, distance_s, bound_s, active_s = runner(sel, robots)
@@ -338,8 +337,8 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
             refine.append((sel, robots, breaks, key_fn))
         for k, o in zip(sel, outs):
             outcomes[k] = o
-    self_pair = [items[i].robot == items[j].robot for i, j in pairs]  # one robot's own links: their minima are
-    kinds = [kd if not sp else "self" for kd, sp in zip(kinds, self_pair)]  # its design (a verdict: need)
+    # one robot's own links ("self"): their minima are its design (a verdict on them: need)
+    kinds = ["self" if items[i].robot == items[j].robot else items[j].body.kind for i, j in pairs]
     close = set(_closest_candidates(kinds, outcomes)) if refine else set()
     for sel, robots, breaks, key_fn in refine:  # second pass: the pairs that may be among the report's rows
         sub = [k for k in sel if k in close]
@@ -405,18 +404,33 @@ def _interval_key(tr, a, b, holds, tool):
 REPORTED = 10  # the closest pairs a report lists (their minimum refined to figure_tolerance)
 
 
+def clearance_class(cell, a: str, b: str) -> str:
+    """The class of a checked pair for `requirements.clearance`: self (one robot's bodies), robot (two robots'),
+    environment (a robot's body against a fixed one)."""
+    robots = {r.name for r in cell.robots}
+    owner = [n.split("/", 1)[0] if "/" in n and n.split("/", 1)[0] in robots else None for n in (a, b)]
+    if owner[0] and owner[1]:
+        return "self" if owner[0] == owner[1] else "robot"
+    return "environment"
+
+
+def clearance_asked(req, cls: str) -> float | None:
+    """The clearance (m) ``requirements.clearance`` asks of pairs of class ``cls``; None: not gated."""
+    c = req.clearance
+    if c is None or isinstance(c, float):
+        return c
+    return getattr(c, cls)
+
+
 def _judged_clearances(cell: S.Cell, items, pairs) -> np.ndarray:
     """Per pair, the largest clearance (m) a verdict compares its minimum with: `collision.clearance` (CP312) and
-    `requirements.clearance` of its class (self, robot, environment; CP404); 0 for zones and devices."""
-    req = cell.requirements.clearance
+    `requirements.clearance` of its class (:func:`clearance_class`; CP404); 0 for zones and devices."""
     out = np.zeros(len(pairs))
     for k, (i, j) in enumerate(pairs):
         A, B = items[i], items[j]
-        if B.body.kind in ("zone", "device"):
-            continue
-        cls = "environment" if B.robot is None else "self" if A.robot == B.robot else "robot"
-        asked = req if req is None or isinstance(req, float) else getattr(req, cls)
-        out[k] = max(cell.collision.clearance, asked or 0.0)
+        if B.body.kind not in ("zone", "device"):
+            asked = clearance_asked(cell.requirements, clearance_class(cell, A.body.name, B.body.name))
+            out[k] = max(cell.collision.clearance, asked or 0.0)
     return out
 
 

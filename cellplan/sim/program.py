@@ -42,7 +42,6 @@ class Step:
     note: str = ""
     part: str | None = None  # a grip's part (held until the next release): a collision body
     touches: frozenset = frozenset()  # the stations the tool may touch during the step
-    at: tuple = ()  # where the instruction is written (its task or program line's key path)
 
 
 def pose_key(H) -> bytes:
@@ -238,10 +237,10 @@ class ProgramBuilder:
                 out[i] = replace(a, overlap=ov)
         return out
 
-    def run(self, instructions, units: int, q_start=None) -> tuple[list[Step], np.ndarray | None]:
-        """Every step of ``instructions`` (model.steps, one unit's) for units 0..units-1, and the joints the robot
-        starts from when it has no `home` (its first pose). A move to a feeder takes its picks in turn (a task
-        repeated N times per unit takes pick u·N + k); a pose no solution reaches ends the steps there (CP301)."""
+    def run(self, instructions, units: int) -> list[Step]:
+        """Every step of ``instructions`` (model.steps, one unit's) for units 0..units-1, from `home` (without
+        one, from the first pose). A move to a feeder takes its picks in turn (a task repeated N times per unit
+        takes pick u·N + k); a pose no solution reaches ends the steps there (CP301)."""
         from .. import units as U
         from ..model import frames as F
         from ..reach.taskposes import target_poses
@@ -251,10 +250,9 @@ class ProgramBuilder:
                  if x.kind == "move" and x.target is not None}
         self.presolve([H for lst in poses.values() for _, H in lst])  # the motion plan: one batched IK call
         defaults = U.defaults_for(self.cell.cell.units.length, self.cell.cell.units.angle)
-        q = self.home if q_start is None else q_start
+        q = self.home
         here = None  # the commanded world TCP pose where the robot stands
         out: list[Step] = []
-        first = None
         group: list[Step] = []  # the steps of one task instance (blended together)
         blend = 0.0
         for u in range(units):
@@ -276,23 +274,21 @@ class ProgramBuilder:
                         H = lst[(u * x.repeat[0] + r) % len(lst)][1]
                         q1 = self.solve(H, q if q is not None else np.zeros(self.chain.dof), task, x.solve_what)
                         if q1 is None:
-                            out += self._blend(out, group, blend)
-                            return out, first
+                            return out + self._blend(out, group, blend)
                     if q is None:  # no home: the robot starts at its first pose
-                        q = first = q1
+                        q = q1
                     mv = (self.linear(q, here if here is not None else self.tcp_at(q), H, x)
                           if x.motion == "linear" else self.ptp(q, q1, x.speed))
                     if x.joints is None:
                         self.chosen.setdefault(pose_key(H), mv.q1)
                     group.append(Step(self.robot.name, task, u, r, x.label, x.motion, mv.duration, mv, gate, done,
-                                      touches=x.touches, at=x.at))
+                                      touches=x.touches))
                     q, here = mv.q1, H
                 else:
                     kind = x.kind if x.kind in ("grip", "release") else "dwell"
                     group.append(Step(self.robot.name, task, u, r, x.label, kind, float(x.duration), gate=gate,
-                                      done=done, part=x.part, touches=x.touches, at=x.at))
-        out += self._blend(out, group, blend)
-        return out, first
+                                      done=done, part=x.part, touches=x.touches))
+        return out + self._blend(out, group, blend)
 
     def _blend(self, out: list[Step], steps: list[Step], radius: float) -> list[Step]:
         """A task instance's ``steps`` with their fly-by overlaps (``radius`` > 0), the last step of ``out`` blended
@@ -316,4 +312,4 @@ def robot_steps(b: ProgramBuilder, units: int) -> list[Step]:
     ``units`` units."""
     from ..model.steps import robot_instructions
 
-    return b.run(robot_instructions(b.cell, b.robot), units)[0]
+    return b.run(robot_instructions(b.cell, b.robot), units)
