@@ -121,3 +121,89 @@ def test_the_panda_reach_bound_uses_its_joint_limits():
     T[:3, 3] = rr.shoulder + np.array([1.0, 0.0, 0.0]) * (rr.proven_reach + stretched) / 2
     c = rr.check(T[None])[0]
     assert c.verdict == Verdict.UNREACHABLE and "beyond the arm's proven reach" in c.reason
+
+
+# --------------------------------------------------------------------------- #
+# the structure-of-arrays damped least squares (cellplan.kinematics.dls) and the seed table
+
+
+def test_batched_cholesky_solves_like_lapack():
+    from cellplan.kinematics import dls
+
+    rng = np.random.default_rng(7)
+    J = rng.normal(size=(500, 6, 7))
+    A = J @ np.swapaxes(J, 1, 2) + 1e-6 * np.eye(6)  # symmetric positive definite, some badly conditioned
+    b = rng.normal(size=(500, 6))
+    x = np.array(dls.spd_solve([[A[:, i, j] for j in range(6)] for i in range(6)], list(b.T))).T
+    ref = np.linalg.solve(A, b[..., None])[..., 0]  # numpy's LAPACK, the outside reference
+    assert np.allclose(x, ref, rtol=1e-8, atol=1e-10)
+
+
+@needs_shared
+def test_soa_error_and_jacobian_match_finite_differences_of_fk():
+    from cellplan.kinematics import dls
+
+    chain = _chain(PANDA, "panda_link8")
+    rng = np.random.default_rng(11)
+    q = chain.lower + (chain.upper - chain.lower) * rng.random((20, chain.dof))
+    T = K.fk(chain, chain.lower + (chain.upper - chain.lower) * rng.random((20, chain.dof)))
+    TR, Tp = np.ascontiguousarray(T[:, :3, :3].transpose(1, 2, 0)), np.ascontiguousarray(T[:, :3, 3].T)
+    e, norm, J = dls.evaluate(chain, q.T.copy(), TR, Tp, np.ones(6))
+    H = K.fk(chain, q)
+    assert np.allclose(e[:3].T, T[:, :3, 3] - H[:, :3, 3], atol=1e-12)  # position part by hand
+    for i in range(20):  # the rotation part: the rotation vector of T·Hᵀ (scipy's, an outside reference)
+        from scipy.spatial.transform import Rotation
+
+        rv = Rotation.from_matrix(T[i, :3, :3] @ H[i, :3, :3].T).as_rotvec()
+        assert np.allclose(e[3:, i], rv, atol=1e-9)
+    assert np.allclose(norm, np.linalg.norm(e, axis=0))
+    h = 1e-6  # the Jacobian: position columns are d(flange position)/dq, rotation columns the joint axes
+    for j in range(chain.dof):
+        dq = np.zeros(chain.dof)
+        dq[j] = h
+        Hp, Hm = K.fk(chain, q + dq), K.fk(chain, q - dq)
+        assert np.allclose(J[:3, j].T, (Hp[:, :3, 3] - Hm[:, :3, 3]) / (2 * h), atol=1e-7)
+        dR = np.einsum("nij,nkj->nik", Hp[:, :3, :3], Hm[:, :3, :3])  # R(q+h) R(q-h)ᵀ ≈ exp(2h [ω]×)
+        w = np.stack([dR[:, 2, 1] - dR[:, 1, 2], dR[:, 0, 2] - dR[:, 2, 0], dR[:, 1, 0] - dR[:, 0, 1]], 1) / (4 * h)
+        assert np.allclose(J[3:, j].T, w, atol=1e-7)
+
+
+def test_rotation_error_near_a_half_turn_is_the_rotation_vector():
+    from scipy.spatial.transform import Rotation
+
+    from cellplan.kinematics import dls
+
+    rv = np.array([[0.0, 0.0, np.pi - 1e-5], [np.pi - 1e-4, 0, 0], [0.3, -0.2, 0.1], [1e-10, 0, 0]])
+    R = Rotation.from_rotvec(rv).as_matrix()
+    got = np.array(dls.rotation_error([[R[:, i, j] for j in range(3)] for i in range(3)])).T
+    assert np.allclose(got, rv, atol=1e-9)
+
+
+@needs_shared
+def test_seed_table_starts_at_the_table_pose_nearest_the_target():
+    chain = _chain(PANDA, "panda_link8")
+    w = (1, 1, 1, 0.3, 0.3, 0.3)
+    probe = ik.table_starts(chain, K.fk(chain, np.zeros((1, chain.dof)) + chain.lower / 2), 1, w)  # builds it
+    Q, _ = next(v for k, v in ik._TABLES.items() if k[0] == chain.fixed.tobytes() and k[-1] == w[3] / math.sqrt(2))
+    assert probe.shape == (1, 1, chain.dof)
+    pick = Q[[5, 900, 4000]]
+    T = K.fk(chain, pick)  # a table entry's own pose: that entry is the nearest, at distance zero
+    assert np.array_equal(ik.table_starts(chain, T, 1, w)[:, 0], pick)
+    S = ik.table_starts(chain, T, 4, w)  # the k nearest, nearest first: poses no farther than any other entry
+    d = [np.linalg.norm(K.fk(chain, S[:, k])[:, :3, 3] - T[:, :3, 3], axis=1) for k in range(4)]
+    assert np.all(d[0] == 0) and np.all(np.array(d[1:]) > 0)
+
+
+@needs_shared
+def test_numeric_solve_finished_starts_keep_their_values(numeric_only):
+    """The working set drops finished starts: what they return is what they converged to (FK-checked), and a
+    start given a solution already is returned unchanged."""
+    chain = _chain(PANDA, "panda_link8")
+    q, T = _fk_made(chain, 40, seed=5)
+    starts = q[:, None, :].copy()
+    out, err = ik.numeric_solve(chain, T, seeds=6, starts=starts, iterations=60)
+    assert out.shape == (40, 7, chain.dof) and np.array_equal(out[:, 0], q)  # converged at the start
+    H = K.fk(chain, out.reshape(-1, chain.dof)).reshape(40, 7, 4, 4)
+    ok = err <= 1e-10
+    assert ok.mean() > 0.3
+    assert np.all(np.linalg.norm(H[..., :3, 3] - T[:, None, :3, 3], axis=-1)[ok] < 1e-9)

@@ -304,12 +304,16 @@ def _sincos(q):
     return (1.0 - t2) * inv, 2.0 * t * inv
 
 
-def _fk_chunk(chain: Chain, qv: np.ndarray, fixed: list, out: np.ndarray, jf: np.ndarray | None):
+def fk_lists(chain: Chain, qT: np.ndarray, frames: bool = False):
+    """[K2] Structure-of-arrays forward kinematics of moving-joint values ``qT`` (n, M) (coupled, offsets
+    added: what :func:`_as_batch` returns, transposed): R, a 3x3 nested list, and p, a 3-list, of (M,)
+    arrays or floats (entries the chain keeps constant); with ``frames`` also per moving joint its axis z
+    and a point o on it (3-lists each, base frame), else two empty lists."""
+    fixed = chain._fixed_lists
     F0 = fixed[0]
     R = [[F0[i][j] for j in range(3)] for i in range(3)]
     p = [F0[i][3] for i in range(3)]
     zs, os_ = [], []
-    qT = np.ascontiguousarray(qv.T)
     rev = [t == REVOLUTE for t in chain.types]
     cos, sin = _sincos(qT[rev]) if any(rev) else (None, None)
     idx = np.cumsum(rev) - 1
@@ -318,7 +322,7 @@ def _fk_chunk(chain: Chain, qv: np.ndarray, fixed: list, out: np.ndarray, jf: np
     for i, jtype in enumerate(chain.types):
         if i:
             R, p = _fixed(R, p, fixed[i])
-        if jf is not None:
+        if frames:
             zs.append([R[r][2] for r in range(3)])
             os_.append(list(p))
         if jtype == REVOLUTE:
@@ -330,6 +334,11 @@ def _fk_chunk(chain: Chain, qv: np.ndarray, fixed: list, out: np.ndarray, jf: np
             v = qT[i]
             p = [_lin([(1.0, p[r]), (1.0, _prod(R[r][2], v))]) for r in range(3)]
     R, p = _fixed(R, p, fixed[-1])
+    return R, p, zs, os_
+
+
+def _fk_chunk(chain: Chain, qv: np.ndarray, out: np.ndarray, jf: np.ndarray | None):
+    R, p, zs, os_ = fk_lists(chain, np.ascontiguousarray(qv.T), jf is not None)
     planar = np.empty((4, 4, qv.shape[0]))  # contiguous rows, then one transposing copy
     for r in range(3):
         for c in range(3):
@@ -368,14 +377,13 @@ def fk(chain: Chain, q, frames: bool = False):
     chunk, skipping the zero entries of the constant transforms.
     """
     qv, single = _as_batch(chain, q)
-    fixed = chain._fixed_lists
     n = qv.shape[0]
     H = np.empty((n, 4, 4))
     jf = np.empty((n, len(chain.types), 2, 3)) if frames else None
     size = -(-n // max(1, round(n / CHUNK)))  # equal chunks of about CHUNK poses
     for a in range(0, n, size):
         b = a + size
-        _fk_chunk(chain, qv[a:b], fixed, H[a:b], None if jf is None else jf[a:b])
+        _fk_chunk(chain, qv[a:b], H[a:b], None if jf is None else jf[a:b])
     if single:
         H = H[0]
         jf = jf[0] if frames else None

@@ -29,6 +29,8 @@ import numpy as np
 
 from .. import transforms as tf
 from . import chain as K
+from . import dls
+from .dls import STALL  # noqa: F401 (public API)
 from .ik_analytic import AnalyticSolver, analytic_solver, closest_point, screws  # noqa: F401 (public API)
 
 POSITION_TOL = 1e-5  # m: a solution is exact when FK is this close to the target...
@@ -39,39 +41,15 @@ ORIENTATION_TOL = math.radians(0.01)  # rad: ...and turned by at most this
 # numerical solver
 
 
-def pose_error(H, T, position_only: bool = False):
-    """Twist-like error (N, 6) from poses H to targets T: position difference and rotation vector."""
-    dp = T[..., :3, 3] - H[..., :3, 3]
-    Rerr = T[..., :3, :3] @ np.swapaxes(H[..., :3, :3], -1, -2)
-    angle = np.arccos(np.clip((np.trace(Rerr, axis1=-2, axis2=-1) - 1) / 2, -1, 1))
-    axis = np.stack([Rerr[..., 2, 1] - Rerr[..., 1, 2], Rerr[..., 0, 2] - Rerr[..., 2, 0],
-                     Rerr[..., 1, 0] - Rerr[..., 0, 1]], axis=-1)
-    s = np.sin(angle)
-    scale = np.where(s > 1e-9, angle / np.where(s > 1e-9, 2 * s, 1.0), 0.5)
-    rv = axis * scale[..., None]
-    # near 180° the antisymmetric part vanishes; use the symmetric part
-    near_pi = angle > np.pi - 1e-3
-    if np.any(near_pi):
-        B = (Rerr[near_pi] + np.eye(3)) / 2
-        k = np.argmax(np.diagonal(B, axis1=-2, axis2=-1), axis=-1)
-        col = B[np.arange(len(k)), :, k]
-        col /= np.linalg.norm(col, axis=-1, keepdims=True)
-        rv[near_pi] = col * angle[near_pi][:, None]
-    if position_only:
-        rv = rv * 0.0
-    return np.concatenate([dp, rv], axis=-1)
-
-
-STALL = 12  # iterations without a 0.1 % gain after which a start of the numeric solve is given up
-
-
 def numeric_solve(chain: K.Chain, T, seeds: int = 24, iterations: int = 200, tol: float = 1e-10,
-                  weights=(1.0, 1.0, 1.0, 0.3, 0.3, 0.3), rng_seed: int = 0, q_seed=None, first_only: bool = False):
+                  weights=(1.0, 1.0, 1.0, 0.3, 0.3, 0.3), rng_seed: int = 0, q_seed=None, first_only: bool = False,
+                  starts=None):
     """Damped least squares with joint limits from ``seeds`` deterministic starts per target.
 
-    T: (N, 4, 4) flange targets in the base frame. Returns q (N, seeds, n) and the
-    final weighted error norm (N, seeds). With ``first_only`` a target's starts stop as
-    soon as one of them converged (the fastest first solution).
+    T: (N, 4, 4) flange targets in the base frame; ``starts`` (N, s, n), optional: each target's own
+    starts, tried before the ``seeds`` common ones. Returns q (N, s + seeds, n) and the final weighted
+    error norm (N, s + seeds). With ``first_only`` a target's starts stop as soon as one of them
+    converged (the fastest first solution).
     """
     T = np.asarray(T, dtype=float)
     N, n = T.shape[0], chain.dof
@@ -81,49 +59,14 @@ def numeric_solve(chain: K.Chain, T, seeds: int = 24, iterations: int = 200, tol
     if rng_seed > 0:  # later stages: half the starts near the limits, where the first ones fail most
         u[seeds // 2:] = rng.beta(0.3, 0.3, (seeds - seeds // 2, n))
     q0 = lo + (hi - lo) * u
-    q0[0] = np.clip(0.0, lo, hi)
+    if seeds:
+        q0[0] = np.clip(0.0, lo, hi)
     if q_seed is not None:
         q0[1] = np.clip(q_seed, lo, hi)
-    q = np.broadcast_to(q0, (N, seeds, n)).reshape(N * seeds, n).copy()
-    TT = np.repeat(T, seeds, axis=0)
-    Wt = np.asarray(weights, dtype=float)
-    lam = np.full(N * seeds, 1e-2)
-    H, frames = K.fk(chain, q, frames=True)
-    J_all = K.jacobian_from_frames(chain, H, frames)
-    e = pose_error(H, TT) * Wt
-    err = np.linalg.norm(e, axis=1)
-    slow = np.zeros(N * seeds, dtype=np.int16)  # consecutive iterations that gained < 0.1 % (or failed at full damping)
-    for _ in range(iterations):
-        active = (err > tol) & (slow < STALL)
-        if first_only:
-            active &= np.repeat(~(err.reshape(N, seeds) <= tol).any(axis=1), seeds)
-        if not active.any():
-            break
-        idx = np.nonzero(active)[0]
-        J = J_all[idx] * Wt[None, :, None]
-        JJt = J @ np.swapaxes(J, 1, 2) + (lam[idx] ** 2)[:, None, None] * np.eye(6)
-        dq = np.einsum("nji,nj->ni", J, np.linalg.solve(JJt, e[idx][..., None])[..., 0])
-        # a joint at its limit that the step pushes further is held there: the step is solved again without it
-        qi = q[idx]
-        held = ((qi <= lo + 1e-9) & (dq < 0)) | ((qi >= hi - 1e-9) & (dq > 0))
-        rows = held.any(axis=1)
-        if rows.any():
-            Jh = J[rows] * ~held[rows][:, None, :]
-            JJh = Jh @ np.swapaxes(Jh, 1, 2) + (lam[idx[rows]] ** 2)[:, None, None] * np.eye(6)
-            dq[rows] = np.einsum("nji,nj->ni", Jh, np.linalg.solve(JJh, e[idx[rows]][..., None])[..., 0])
-        q_new = np.clip(qi + dq, lo, hi)
-        H_new, fr_new = K.fk(chain, q_new, frames=True)
-        e_new = pose_error(H_new, TT[idx]) * Wt
-        err_new = np.linalg.norm(e_new, axis=1)
-        better = err_new < err[idx]
-        gain = better & (err_new < err[idx] * (1.0 - 1e-3))
-        slow[idx] = np.where(gain, 0, slow[idx] + 1)  # a start stuck in a local minimum stops (it cannot converge
-        sel = idx[better]  # within the iterations left at that rate)
-        q[sel], e[sel], err[sel] = q_new[better], e_new[better], err_new[better]
-        J_all[sel] = K.jacobian_from_frames(chain, H_new[better], fr_new[better])
-        lam[sel] = np.maximum(lam[sel] * 0.3, 1e-6)
-        lam[idx[~better]] = np.minimum(lam[idx[~better]] * 4.0, 1e3)
-    return q.reshape(N, seeds, n), err.reshape(N, seeds)
+    q0 = np.broadcast_to(q0, (N, seeds, n))
+    if starts is not None:
+        q0 = np.concatenate([np.clip(np.asarray(starts, dtype=float), lo, hi), q0], axis=1)
+    return dls.solve(chain, T, np.ascontiguousarray(q0), iterations, tol, weights, first_only)
 
 
 # --------------------------------------------------------------------------- #
@@ -242,12 +185,44 @@ class Batch:
 
 STAGES = ((4, 40), (16, 120), (64, 200))  # (starts, iterations): every target, then only the unsolved ones
 KEEP = 4  # candidate columns a numeric solve returns per target (the best distinct ones)
+TABLE = 8192  # joint vectors of a chain's seed table (their FK poses, searched by nearest pose)
+_TABLES: dict = {}
+
+
+def table_starts(chain: K.Chain, T, k: int, weights) -> np.ndarray:
+    """Per target (N, 4, 4) the ``k`` joint vectors of the chain's seed table whose flange poses are nearest
+    to it: (N, k, n). The table: :data:`TABLE` seeded uniform joint vectors within the limits and their FK
+    poses, built once per chain (and weighting) in a process; nearest by position (m) and the rotation
+    matrices' difference weighted like the solver's error (‖R1 - R2‖_F = 2√2 sin(θ/2) ≈ √2 θ), so a
+    start begins close to a solution where the table holds one and the iterations needed fall several-fold."""
+    from scipy.spatial import cKDTree
+
+    if k < 1:
+        return np.zeros((len(T), 0, chain.dof))
+    w = float(weights[3]) / math.sqrt(2.0)
+    key = (chain.fixed.tobytes(), tuple(chain.types), chain.lower.tobytes(), chain.upper.tobytes(),
+           chain.offsets.tobytes(), None if chain.coupling is None else chain.coupling.tobytes(), w)
+    if key not in _TABLES:
+        if len(_TABLES) > 64:
+            _TABLES.clear()
+        lo, hi = chain.sampling_limits()
+        Q = lo + (hi - lo) * np.random.default_rng(9283).random((TABLE, chain.dof))
+        _TABLES[key] = Q, cKDTree(_pose_features(K.fk(chain, Q), w))
+    Q, tree = _TABLES[key]
+    _, idx = tree.query(_pose_features(np.asarray(T, dtype=float), w), k=k)
+    return Q[np.asarray(idx).reshape(len(T), k)]
+
+
+def _pose_features(H, w: float) -> np.ndarray:
+    """(N, 12): position (m) and w times the rotation matrix's entries."""
+    return np.concatenate([H[:, :3, 3], w * H[:, :3, :3].reshape(-1, 9)], axis=1)
 
 
 def staged_numeric(chain: K.Chain, T, weights, position_tol: float, orientation_tol: float, stages=STAGES,
                    keep: int = KEEP, first_only: bool = False) -> tuple[np.ndarray, int]:
-    """[K5] Damped least squares in stages: a few seeded starts for every target, more only for those still
-    unsolved (seeded, so the same target gives the same solutions).
+    """[K5] Damped least squares in stages: a few starts for every target (the nearest poses of the chain's
+    seed table, :func:`table_starts`, and the zero pose), more only for those still unsolved (seeded, so the same target gives
+    the same solutions).
 
     Returns (q (N, keep, n): per target its best candidates, the exact in-limit ones first, from different
     starts (different branches of a redundant arm where the starts find them); the number of starts tried
@@ -263,8 +238,9 @@ def staged_numeric(chain: K.Chain, T, weights, position_tol: float, orientation_
         if not len(todo):
             break
         tried += seeds
-        q, _ = numeric_solve(chain, T[todo], seeds=seeds, iterations=iters, weights=weights, rng_seed=stage,
-                             tol=1e-9, first_only=first_only)
+        starts = table_starts(chain, T[todo], seeds - 1, weights) if stage == 0 else None  # and the zero pose
+        q, _ = numeric_solve(chain, T[todo], seeds=1 if stage == 0 else seeds, iterations=iters, weights=weights,
+                             rng_seed=stage, tol=1e-9, first_only=first_only, starts=starts)
         q = wrap_into_limits(chain, q)
         M = q.shape[1]
         dp, dR = pose_errors(chain, q.reshape(-1, n), np.repeat(T[todo], M, axis=0))
@@ -348,20 +324,22 @@ def solve(chain: K.Chain, T, position_tol: float = POSITION_TOL, orientation_tol
         T = T[None]
     b = solve_arrays(chain, T, position_tol, orientation_tol, position_only, seeds)
     ref = np.zeros(chain.dof) if reference is None else np.asarray(reference, dtype=float)
+    N, Kc = b.exact.shape
+    order = np.argsort(np.linalg.norm(b.q - ref, axis=2), axis=1, kind="stable")  # nearest the reference first
+    q = np.take_along_axis(b.q, order[..., None], axis=1)
+    dp, dR, exact, inside = (np.take_along_axis(a, order, axis=1) for a in (b.position_error, b.orientation_error,
+                                                                            b.exact, b.inside))
+    counts = np.take_along_axis(variant_counts(chain, b.q), order, axis=1)  # every candidate's 2π variants
+    same = np.max(np.abs(_angle_diff(chain, q[:, :, None, :], q[:, None, :, :])), axis=-1) < 1e-6  # (N, K, K)
+    kept = np.zeros((N, Kc), dtype=bool)  # an exact candidate not equal to a nearer one kept already
+    for k in range(Kc):
+        kept[:, k] = exact[:, k] & ~(same[:, k, :k] & kept[:, :k]).any(axis=1)
+    branches = [b.branches[k] for k in range(Kc)]
     results = []
-    counts = variant_counts(chain, b.q)  # (N, K): every candidate's in-limit 2π variants, at once
-    for i in range(T.shape[0]):
+    for i in range(N):
         res = IKResult(T[i], method=b.method)
-        seen: list[np.ndarray] = []
-        order = np.argsort(np.linalg.norm(b.q[i] - ref, axis=1))
-        for k in order:
-            if not b.exact[i, k]:
-                continue
-            if any(np.max(np.abs(_angle_diff(chain, b.q[i, k], s))) < 1e-6 for s in seen):
-                continue
-            seen.append(b.q[i, k])
-            sol = Solution(b.q[i, k].copy(), float(b.position_error[i, k]), float(b.orientation_error[i, k]),
-                           b.branches[k], bool(b.inside[i, k]))
+        for k in np.nonzero(kept[i])[0]:
+            sol = Solution(q[i, k].copy(), float(dp[i, k]), float(dR[i, k]), branches[order[i, k]], bool(inside[i, k]))
             if sol.within_limits:
                 sol.turn_variants = int(counts[i, k])
                 res.solutions.append(sol)
@@ -377,10 +355,9 @@ def solve(chain: K.Chain, T, position_tol: float = POSITION_TOL, orientation_tol
 
 
 def _angle_diff(chain, a, b):
+    """a - b (..., n), revolute differences wrapped into [-π, π)."""
     d = a - b
-    rev = chain.revolute
-    d[rev] = np.mod(d[rev] + np.pi, 2 * np.pi) - np.pi
-    return d
+    return np.where(chain.revolute, np.mod(d + np.pi, 2 * np.pi) - np.pi, d)
 
 
 def _numeric_retry(chain, T, batch: Batch, position_tol, orientation_tol, seeds):

@@ -140,12 +140,14 @@ def clear_solutions(chain: K.Chain, T, margins, position_tol: float, orientation
     (a redundant arm's self-motion, a wrist turned the other way). None for all when a joint's range is no wider
     than twice its margin (no clear solution exists)."""
     T = np.asarray(T, dtype=float)
-    lower = np.where(np.isfinite(chain.lower), chain.lower + margins, chain.lower)
-    upper = np.where(np.isfinite(chain.upper), chain.upper - margins, chain.upper)
+    inset = np.asarray(margins, dtype=float) * (1 + 1e-6)  # a solution on the inner limit is clear, not at 4.99999°
+    lower = np.where(np.isfinite(chain.lower), chain.lower + inset, chain.lower)
+    upper = np.where(np.isfinite(chain.upper), chain.upper - inset, chain.upper)
     if np.any(lower >= upper):
         return [None] * len(T)
     inner = replace(chain, lower=lower, upper=upper)
-    q, _ = ik.numeric_solve(inner, T, seeds=24, first_only=True)  # one clear solution is enough
+    weights = (1.0, 1.0, 1.0, 0.3, 0.3, 0.3)  # one clear solution is enough: the nearest clear table poses first
+    q, _ = ik.numeric_solve(inner, T, seeds=20, first_only=True, starts=ik.table_starts(inner, T, 4, weights))
     M = q.shape[1]
     dp, dR = ik.pose_errors(chain, q.reshape(-1, chain.dof), np.repeat(T, M, axis=0))
     ok = ((dp <= position_tol) & (dR <= orientation_tol)).reshape(-1, M) & inner.within_limits(q)

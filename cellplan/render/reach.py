@@ -33,21 +33,32 @@ def joints_json(chain, q) -> list[dict]:
 
 
 def ik_json(robot: str, chain, checks, variants=None) -> dict:
-    """JSON of IK checks; ``variants[i][k]``: the 2π variants of solution k of check i (``--all-turns``)."""
-    results = []
+    """JSON of IK checks; ``variants[i][k]``: the 2π variants of solution k of check i (``--all-turns``).
+
+    Joint values of all solutions are converted in one array operation (10,000 poses in well under a
+    second); the numbers are those of :func:`joints_json` (Python's correctly rounded ``round``)."""
+    import numpy as np
+
+    units = joint_units(chain)
+    rows = [(s, q) for i, c in enumerate(checks) for k, s in enumerate(c.solutions)
+            for q in (variants[i][k] if variants is not None else [s.joints])]
+    scale = np.array([math.degrees(1.0) if r else 1e3 for r in chain.revolute])
+    values = (np.array([q for _, q in rows], dtype=float).reshape(len(rows), len(scale)) * scale).tolist()
+    sols = [{"joints": [{"value": round(v, 6), "unit": u} for v, u in zip(vals, units)], "branch": s.branch,
+             "position_error_mm": _r(s.position_error * 1e3, 9),
+             "orientation_error_deg": _r(math.degrees(s.orientation_error), 9),
+             "turn_variants": s.turn_variants} for (s, _), vals in zip(rows, values)]
+    results, start = [], 0
+    xyz, rpy = tf.matrix_to_pose(np.array([c.target for c in checks]).reshape(-1, 4, 4))
+    xyz, rpy = (xyz * 1e3).tolist(), np.degrees(rpy).tolist()  # as pose_xyz_rpy, all targets at once
     for i, c in enumerate(checks):
-        sols = []
-        for k, s in enumerate(c.solutions):
-            for q in (variants[i][k] if variants is not None else [s.joints]):
-                sols.append({"joints": joints_json(chain, q), "branch": s.branch,
-                             "position_error_mm": _r(s.position_error * 1e3, 9),
-                             "orientation_error_deg": _r(math.degrees(s.orientation_error), 9),
-                             "turn_variants": s.turn_variants})
-        xyz, rpy = pose_xyz_rpy(c.target)
-        results.append({"name": c.name, "target": {"xyz_mm": [_r(v) for v in xyz], "rpy_deg": [_r(v) for v in rpy]},
+        n = sum(len(variants[i][k]) for k in range(len(c.solutions))) if variants is not None else len(c.solutions)
+        results.append({"name": c.name, "target": {"xyz_mm": [_r(v) for v in xyz[i]],
+                                                   "rpy_deg": [_r(v) for v in rpy[i]]},
                         "reachable": bool(c.solutions), "verdict": str(c.verdict),  # never without a solution
-                        "solutions": sols, "reason": c.reason or None})
-    return {"robot": robot, "frame": "world", "point": "tcp", "joint_units": joint_units(chain), "results": results}
+                        "solutions": sols[start:start + n], "reason": c.reason or None})
+        start += n
+    return {"robot": robot, "frame": "world", "point": "tcp", "joint_units": units, "results": results}
 
 
 def ik_text(robot: str, chain, checks, colour: bool = False, variants=None) -> str:
