@@ -105,6 +105,34 @@ def test_tangent_pass_minimum_clearance_is_the_closed_form():
     assert c.time == pytest.approx(ptp_time_of(0.0, -30, 30), abs=2e-3)
 
 
+def test_a_far_interval_is_refined_to_the_pairs_minimum_not_its_own(monkeypatch):
+    """The tangent pass (5 mm by the closed form), then two moves that swing the tip far from the post: the
+    tolerance is of the pair's minimum over the cycle, so the far intervals stop once their lower bound is
+    within it of the 5 mm already sampled (fewer evaluations than refining each to its own minimum), and the
+    figure still brackets the closed form within its tolerance."""
+    import cellplan.safety.cycle as cyc
+
+    post = "  - {name: post, kind: cylinder, radius: 20, length: 500, pose: {xyz: [1035, 0, 0]}}"
+    text = arm_cell(post, -30, 30).replace("      - move: {joints: [30]}",
+                                           "      - move: {joints: [30]}\n      - move: {joints: [150]}\n"
+                                           "      - move: {joints: [100]}")
+    rep, _ = run(text)
+    c = next(c for c in rep.clearance if c.b == "post")
+    assert c.lower_bound <= 0.005 + 1e-9 <= c.min_distance + 2e-9
+    assert c.min_distance - c.lower_bound <= figure_tolerance(c.min_distance)
+    real = cyc.advance
+
+    def own_minimum(*a, **k):  # each interval refined to its own minimum, as before the floor
+        k["floor"] = None
+        return real(*a, **k)
+
+    monkeypatch.setattr(cyc, "advance", own_minimum)
+    rep_own, _ = run(text)
+    c_own = next(c for c in rep_own.clearance if c.b == "post")
+    assert c_own.min_distance == pytest.approx(0.005, abs=1e-4)
+    assert rep.evaluations < rep_own.evaluations, (rep.evaluations, rep_own.evaluations)
+
+
 @pytest.mark.parametrize("asked_mm", [4.95, 5.05])
 def test_a_judged_clearance_is_decided_at_the_clearance(asked_mm):
     """The same tangent pass (5 mm by the closed form) judged against `collision.clearance` just under and just

@@ -56,7 +56,7 @@ def coarse_tolerance(best: float) -> float:
 
 
 def advance(n_pairs: int, place, distance, bound, breaks, eps: float, clearance_tol=None, evaluations=None,
-            active=None, tight=None, need=None):
+            active=None, tight=None, need=None, floor=None):
     """Certify ``n_pairs`` pairs over the intervals between consecutive ``breaks``.
 
     Parameters
@@ -85,6 +85,11 @@ def advance(n_pairs: int, place, distance, bound, breaks, eps: float, clearance_
     need : array_like, shape (n_pairs,), optional
         A clearance (m) each pair is judged against (0: none): an interval is not done until its lower bound
         is at least that, or a sample is below it (the verdict is then decided whatever the tolerance).
+    floor : array_like, shape (n_pairs,), optional
+        The smallest distance (m) of each pair sampled already over other intervals (default: none). The
+        tolerance is of the pair's minimum over all its intervals, so an interval whose lower bound is within
+        the tolerance of that smallest sample is done, however far above it its own minimum lies (its lower
+        bound x - tol(x) grows with x: what holds for the floor then holds for the final minimum).
 
     Returns
     -------
@@ -144,6 +149,8 @@ def advance(n_pairs: int, place, distance, bound, breaks, eps: float, clearance_
             L = np.asarray(bound(a, b), dtype=float)[idx]
             lower = (da + db - L) / 2
             best = np.array([out[i].min_distance for i in idx])
+            if floor is not None:
+                best = np.minimum(best, np.asarray(floor, dtype=float)[idx])
             free = lower > 0
             tols = np.array([tight_tolerance(x) if tight is not None and tight[i] else tol(x)
                              for i, x in zip(idx, best)])

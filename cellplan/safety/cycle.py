@@ -463,7 +463,7 @@ def _advance_dedup(n, place, distance, bound, breaks, eps, active, key_fn, ev, t
             outs = [_shifted(o, shift) for o in outs]
         else:
             outs = advance(n, place, distance, bound, [a, b], eps, clearance_tol, evaluations=ev, active=active,
-                           tight=tight, need=need)
+                           tight=tight, need=need, floor=np.array([t.min_distance for t in total]))
             if key is not None:
                 cache[key] = (a, outs)
         for t, o in zip(total, outs):
