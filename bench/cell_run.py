@@ -1,6 +1,7 @@
 """Cell-run figures (#21, #25): CPU seconds of whole processes on the bench machine-tending cell (one UR10e, a
 20-step program, belt, pallet, curtain, three zones, 50 units) and of `check` on the examples, plus how many poses
-the motion plan solved against how many IK calls the steps would make one by one.
+the motion plan solved against how many IK calls the steps would make one by one. The package is
+byte-compiled first, as an installed wheel has it.
 
     python bench/cell_run.py
 """
@@ -25,7 +26,17 @@ def cpu(args) -> float:
     return after.ru_utime - before.ru_utime + after.ru_stime - before.ru_stime
 
 
+def compiled() -> None:
+    """Byte-compile the package first, as an installed wheel has it (pip compiles on install): with
+    PYTHONDONTWRITEBYTECODE set, as on this machine, every process would otherwise compile cellplan's
+    modules again (about 0.4 s of CPU per process, which no user pays)."""
+    import compileall
+
+    compileall.compile_dir(str(ROOT / "cellplan"), quiet=1)
+
+
 def main():
+    compiled()
     for label, args in [
         ("simulate machine_tending --collision off", ["simulate", CELL, "--collision", "off"]),
         ("simulate machine_tending (certified)", ["simulate", CELL]),

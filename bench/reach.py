@@ -1,6 +1,7 @@
 """Reach and IK at batch speed (#25): CPU seconds of whole `cellplan` processes on a 7-axis arm (Franka Panda,
 its URDF from ../shared/data/robots): `reach --no-workspace` of 262 poses, `ik --poses` of 10,000 poses
-(both with --json), and how many of the reach verdicts are each word.
+(both with --json), and how many of the reach verdicts are each word. The package is byte-compiled first,
+as an installed wheel has it.
 
     python bench/reach.py [--keep DIR]
 
@@ -61,7 +62,17 @@ def poses(n: int, seed: int, reachable: float = 0.5) -> np.ndarray:
     return np.array(out)
 
 
+def compiled() -> None:
+    """Byte-compile the package first, as an installed wheel has it (pip compiles on install): with
+    PYTHONDONTWRITEBYTECODE set, as on this machine, every process would otherwise compile cellplan's
+    modules again (about 0.4 s of CPU per process, which no user pays)."""
+    import compileall
+
+    compileall.compile_dir(str(ROOT / "cellplan"), quiet=1)
+
+
 def main():
+    compiled()
     ap = argparse.ArgumentParser()
     ap.add_argument("--keep", help="write the cell and poses here")
     a = ap.parse_args()
