@@ -294,7 +294,7 @@ def test_plan_reach_circles_of_the_top_view():
     first joint is not a vertical revolute one has none; the two-arm example's UR10e reaches 1,300 mm to its
     flange (Universal Robots' figure) plus the 150 mm vacuum gripper, so no less than 1.45 m."""
     from cellplan.model import load_cell, parse_cell
-    from cellplan.reach.verdicts import plan_reach
+    from cellplan.reach.cells import plan_reach
 
     cell = parse_cell(arm_cell(FAR, -30, 30)).cell
     x, y, r = plan_reach(cell)["arm"]

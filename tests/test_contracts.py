@@ -72,7 +72,8 @@ def _check(name, task, branches):
 
 
 def test_configuration_changes():
-    from cellplan.reach.verdicts import Verdict, configuration_changes
+    from cellplan.reach.verdicts import Verdict
+    from cellplan.reach.cells import configuration_changes
 
     checks = [_check("a1", "A", ["up", "down"]), _check("a2", "A", ["down"]),  # common branch: down
               _check("b1", "B", ["up"]), _check("b2", "B", ["down"]),          # none in common

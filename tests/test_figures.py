@@ -13,7 +13,7 @@ def _layout(name, rename=None):
     import re
 
     from cellplan.model import load_cell, parse_cell
-    from cellplan.reach.verdicts import plan_reach
+    from cellplan.reach.cells import plan_reach
     from cellplan.render.safety import layout_figure
     from cellplan.run import RunOptions, run_cell
 

@@ -149,7 +149,7 @@ def check_cell(path: str | os.PathLike, only=None, skip=(), workspace=None, prog
         if run is not None:
             got.run = _simulate(cell, add, at, req, rsev, req_loc, locate, run)
             if series:
-                from ..reach.verdicts import plan_reach
+                from ..reach.cells import plan_reach
 
                 got.plan_reach = plan_reach(cell)
             got.requirements += _requirement_rows(cell, got.run)
@@ -161,7 +161,7 @@ def check_cell(path: str | os.PathLike, only=None, skip=(), workspace=None, prog
 
 
 def _reach(cell, add, at, req, rsev, req_loc, workspace=None, run=None):
-    from ..reach.verdicts import cell_reach
+    from ..reach.cells import cell_reach
     from ..sim.program import pose_key
 
     kept = []

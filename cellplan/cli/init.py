@@ -74,7 +74,8 @@ def _fmt(v) -> str:
 
 def _reaches(text: str) -> bool:
     from ..model import parse_cell
-    from ..reach.verdicts import Verdict, cell_reach
+    from ..reach.verdicts import Verdict
+    from ..reach.cells import cell_reach
 
     res = parse_cell(text)
     if res.errors:
@@ -91,7 +92,7 @@ def _fitted(robot: str, home: str) -> dict:
     from .. import transforms as tf
     from ..kinematics.robot import robot_kinematics
     from ..model import parse_cell
-    from ..reach.verdicts import starter_poses
+    from ..reach.cells import starter_poses
 
     cell = parse_cell(CELL.format(robot=robot, home=home, **DEFAULT)).cell
     (pick, drop), box = starter_poses(robot_kinematics(cell.robots[0], cell))

@@ -77,7 +77,7 @@ def workspace(cell_file, robot, resolution, cone, samples, plot_file, mesh_file,
 def reach(cell_file, robot, use_ws, resolution, as_json):
     """Check every task pose of the cell: reachable, oriented, away from limits and singularities."""
     from ..reach import workspace as W
-    from ..reach.verdicts import cell_reach
+    from ..reach.cells import cell_reach
     from ..render import reach as R
     from ..render.text import use_colour
     from .common import progress

@@ -84,7 +84,7 @@ def simulate(cell_file, units, profile, gantt_file, window, traj_file, sample, c
     if gantt_file:
         write_atomic(gantt_file, save(R.gantt_figure(res, cell.cell.name or "", span), gantt_file))
     if layout_file:
-        from ..reach.verdicts import plan_reach
+        from ..reach.cells import plan_reach
 
         write_atomic(layout_file, save(R.layout_figure(cell, res, safety, plan_reach(cell)), layout_file))
     if clear_file:

@@ -205,7 +205,10 @@ class RobotReach:
         if self.shoulder is None:
             return far
         d = np.linalg.norm(p - self.shoulder, axis=1)
-        return far | (d > self.proven_reach + 1e-6)  # proven: no joint values reach so far (sampling proves nothing)
+        maybe = d > self.reach_range[1]  # a sampled configuration reaches farther: no bound can rule it out
+        if not maybe.any():  # (the proven bound, a branch and bound, is computed only when it may decide)
+            return far
+        return far | (maybe & (d > self.proven_reach + 1e-6))  # proven: no joint values reach so far
 
     def _relaxed(self, results: list[ik.IKResult], tols: list[float]):
         """Targets with an orientation tolerance: accept the best in-limit pose within it."""
@@ -416,7 +419,8 @@ class RobotReach:
     def _distance_reason(self, T) -> str:
         p = T[:3, 3]
         bound = self.chain.reach_bound()
-        beyond_shoulder = self.shoulder is not None and float(np.linalg.norm(p - self.shoulder)) > self.proven_reach
+        beyond_shoulder = (self.shoulder is not None and float(np.linalg.norm(p - self.shoulder)) > self.reach_range[1]
+                           and float(np.linalg.norm(p - self.shoulder)) > self.proven_reach)  # sampled <= proven
         if float(np.linalg.norm(p)) > bound + 1e-6 and not beyond_shoulder:
             return (f"{np.linalg.norm(p) * 1e3:.0f} mm from the base, beyond the robot's proven reach of "
                     f"{bound * 1e3:.0f} mm (every link and stroke at its longest)")
@@ -436,7 +440,7 @@ class RobotReach:
         if self.shoulder is not None:
             d = float(np.linalg.norm(p - self.shoulder))
             lo, hi = self.reach_range
-            if d > self.proven_reach + 1e-6:
+            if d > hi and d > self.proven_reach + 1e-6:
                 return (f"{d * 1e3:.0f} mm from the shoulder, beyond the arm's proven reach of "
                         f"{self.proven_reach * 1e3:.0f} mm within its joint limits")
             if d > hi:
@@ -463,138 +467,3 @@ def _q_text(chain, j, value, unit: bool = True) -> str:
     if chain.revolute[j]:
         return f"{math.degrees(value):.1f}°" if unit else f"{math.degrees(value):.1f}"
     return f"{value * 1e3:.1f} mm" if unit else f"{value * 1e3:.1f}"
-
-
-def configuration_changes(checks: list[PoseCheck], reach: "RobotReach | None" = None
-                          ) -> tuple[list[PoseCheck], list[str]]:
-    """(checks, flagged): checks whose task needs a branch change get the verdict configuration_change.
-
-    A task's poses need a branch change when no IK branch is common to all of them.
-    Where a common branch exists, every pose of the task is given its best solution
-    on that branch (margins and conditioning recomputed with ``reach``). Returns new
-    checks (the inputs are not changed) and the names of the flagged ones.
-    """
-    by_task: dict[str, list[int]] = {}
-    for i, c in enumerate(checks):
-        if c.task and c.solutions:
-            by_task.setdefault(c.task, []).append(i)
-    out = list(checks)
-    flagged = []
-    for task, idx in by_task.items():
-        items = [checks[i] for i in idx]
-        branch_sets = [{s.branch for s in c.solutions if s.branch} for c in items]
-        if any(not b for b in branch_sets) or len(items) < 2:
-            continue
-        common = set.intersection(*branch_sets)
-        if common:
-            for i, c in zip(idx, items):
-                if c.branch in common:
-                    continue
-                s = [s for s in c.solutions if s.branch in common][0]
-                new = dict(joints=s.joints, branch=s.branch, position_error=s.position_error,
-                           orientation_error=s.orientation_error)
-                if reach is not None:
-                    m, j, _ = reach.margins(s.joints)
-                    w, cond = reach.conditioning(s.joints)
-                    new.update(joint_margin=m, joint_margin_joint=j, manipulability=float(w), condition=float(cond))
-                out[i] = replace(c, **new)
-            continue
-        reason = (f"task `{task}` needs different arm configurations: "
-                  + ", ".join(f"{x.name}: {'/'.join(sorted({s.branch for s in x.solutions}))}" for x in items))
-        for i, c in zip(idx, items):
-            if c.verdict == Verdict.OK:
-                out[i] = replace(c, verdict=Verdict.CONFIGURATION_CHANGE, reason=reason)
-            flagged.append(c.name)
-    return out, flagged
-
-
-def with_planned(checks: list, reach: RobotReach, planned: dict, key) -> list:
-    """``checks`` with each pose the motion plan moves to judged at the plan's joints (``planned``: key(pose) ->
-    joints; ``key``: sim.program.pose_key): the joints, margin and conditioning reported are those simulated."""
-    out = []
-    for c in checks:
-        q = planned.get(key(c.target)) if c.solutions else None
-        if q is None:
-            out.append(c)
-            continue
-        m, j, _ = reach.margins(q)
-        w, cond = reach.conditioning(q)
-        same = next((s for s in c.solutions if np.max(np.abs(np.where(reach.chain.revolute,
-                                                                    (s.joints - q + np.pi) % (2 * np.pi) - np.pi,
-                                                                    s.joints - q))) < 1e-6), None)
-        out.append(replace(c, joints=np.asarray(q, float).copy(), joint_margin=m, joint_margin_joint=j,
-                           manipulability=float(w), condition=float(cond), planned=True,
-                           branch=same.branch if same is not None else c.branch))
-    return out
-
-
-def cell_reach(cell, robot: str | None = None, workspace=None, branches: bool = True, progress=None,
-               planned: dict | None = None, key=None) -> list:
-    """Every robot's task poses of ``cell`` checked: [(robot name, RobotReach, [PoseCheck], workspace or None)].
-
-    ``robot`` limits it to one robot; ``workspace`` (chain -> model) gives the boundary distances (a planar
-    model is returned but not used); ``branches`` applies :func:`configuration_changes`; ``progress``
-    (fraction, text) is told before and after each robot's poses. ``planned`` (robot -> {key(pose): joints},
-    sim.plan.MotionPlan.planned) and ``key`` judge the poses a program moves to at the joints it moves to.
-    """
-    from ..kinematics.robot import robot_kinematics
-    from .taskposes import task_poses
-
-    th = Thresholds.from_cell(cell)
-    out = []
-    for r in cell.robots:
-        if robot is not None and r.name != robot:
-            continue
-        poses = task_poses(cell, r.name)
-        rr = RobotReach(robot_kinematics(r, cell), th)
-        ws = workspace(rr.chain) if workspace is not None and poses else None
-        if progress and poses:
-            progress(0.0, f"reach {r.name}: {len(poses)} poses")
-        checks = rr.check(np.array([p.pose for p in poses]), [p.name for p in poses], [p.tolerance for p in poses],
-                          workspace=None if ws is None or ws.planar else ws,
-                          tasks=[p.task for p in poses]) if poses else []
-        if branches:
-            checks, _ = configuration_changes(checks, rr)
-        if planned and r.name in planned and key is not None:
-            checks = with_planned(checks, rr, planned[r.name], key)
-        if progress and poses:
-            progress(1.0, f"reach {r.name}: {len(poses)} poses")
-        out.append((r.name, rr, checks, ws))
-    return out
-
-
-def plan_reach(cell) -> dict:
-    """Per robot whose first joint turns about the world's vertical: (x, y, r) in m — the point of that axis
-    and the largest distance from it the TCP reaches (the reach circle of a top view); other robots left out."""
-    from ..kinematics.robot import robot_kinematics
-
-    out = {}
-    for r in cell.robots:
-        rr = RobotReach(robot_kinematics(r, cell))
-        S = rr._screws
-        if rr.chain.dof < 1 or not S.revolute[0]:
-            continue
-        R, t = rr.kin.base[:3, :3], rr.kin.base[:3, 3]
-        w = R @ S.omega[0]
-        if abs(abs(w[2]) - 1.0) > 1e-6:
-            continue
-        c = R @ S.point[0] + t
-        out[r.name] = (float(c[0]), float(c[1]), rr.axial_ranges[0][1])
-    return out
-
-
-def starter_poses(kin, fractions=(0.35, 0.65), samples: int = 2000) -> tuple[list, np.ndarray]:
-    """Where a robot surely reaches, for a starter cell: the world TCP poses (4, 4) at ``fractions`` of every
-    joint's range (rounded to whole degrees and millimetres, so a structure with fewer than six axes gets its
-    orientation exactly), and the (2, 2) xy bounding box (m) of the TCP over ``samples`` seeded random joint values."""
-    ch = kin.chain
-    lo = np.where(np.isfinite(ch.lower), ch.lower, -np.pi)
-    hi = np.where(np.isfinite(ch.upper), ch.upper, np.pi)
-    poses = []
-    for f in fractions:
-        q = lo + f * (hi - lo)
-        q = np.where(ch.revolute, np.radians(np.round(np.degrees(q))), np.round(q * 1e3) / 1e3)
-        H = kin.tcp(q, "world")
-        poses.append(H[0] if H.ndim == 3 else H)
-    P = kin.tcp(np.random.default_rng(0).uniform(lo, hi, (samples, len(lo))), "world")[:, :3, 3]
-    return poses, np.array([P[:, :2].min(axis=0), P[:, :2].max(axis=0)])

@@ -110,7 +110,7 @@ def safety_text(rep) -> list[str]:
 
 def layout_figure(cell, res, rep, reach=None):
     """Top view: obstacles, fences, zones, light curtains and mats with their ISO 13855 distance bands, robot
-    bases with their reach circles (``reach``: robot -> (x, y, r) m, reach.verdicts.plan_reach) and the TCP
+    bases with their reach circles (``reach``: robot -> (x, y, r) m, reach.cells.plan_reach) and the TCP
     paths swept over the cycle; mm."""
     from matplotlib.patches import Circle, Polygon, Rectangle
 

@@ -53,7 +53,7 @@ def score(job: tuple) -> dict:
 
 
 def _metrics(cell, metrics) -> dict:
-    from ..reach.verdicts import cell_reach
+    from ..reach.cells import cell_reach
 
     out: dict = {}
     reach_metrics = {"reachable", "unreachable", "worst_joint_margin", "worst_manipulability", "boundary_margin"}
