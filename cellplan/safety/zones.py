@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..kinematics import chain as K
 from ..kinematics.links import joint_variation_to_moving as moving
 from ..model import schema as S
 from .bodies import robot_bodies
@@ -78,7 +79,7 @@ def zone_report(cell: S.Cell, res, tracks: dict, memo: dict | None = None) -> li
     memo = {} if memo is None else memo
     shapes = {k.name: k for k in keep_outs_of_zones(cell, [z.name for z in zones])}
     out = []
-    rbs = {n: robot_bodies(cell, cell.robot(n)) for n in tracks}
+    rbs = {n: _bodies(cell, memo, n) for n in tracks}
     for z in zones:
         zr = ZoneResult(z.name, z.rule, z.speed if z.rule == "reduced_speed" else None)
         ko: KeepOut = shapes[z.name]
@@ -119,6 +120,14 @@ def zone_report(cell: S.Cell, res, tracks: dict, memo: dict | None = None) -> li
         zr.entries.sort(key=lambda e: (e[2], e[0]))
         out.append(zr)
     return out
+
+
+def _bodies(cell: S.Cell, memo: dict, robot: str):
+    """The robot's collision bodies, built once per cell run (``memo``), not once per slow-down round."""
+    got = memo.setdefault("robot bodies", {})
+    if robot not in got:
+        got[robot] = robot_bodies(cell, cell.robot(robot))
+    return got[robot]
 
 
 REFINE_MIN = 1e-6  # s: a gap between samples no bound decides below this is counted as an entry
@@ -163,10 +172,12 @@ def _watch(z, ko, rb, q, qd):
     groups = _groups(z, rb)
     m = len(q)
     if groups[0][1] is None:
-        T = kin.tcp(q)
+        H, frames = K.fk(kin.chain, q, frames=True)  # one evaluation for the TCP and its Jacobian
+        T = kin.base @ H @ kin.tool
         d = ko.distance(T[:, :3, 3])
         inside = d <= 0.0
-        v = np.linalg.norm(np.einsum("nij,nj->ni", kin.jacobian(q)[:, :3, :], qd), axis=1)
+        J = K.jacobian_from_frames(kin.chain, H @ kin.tool, frames)  # [K4] base frame: the speed's norm is the same
+        v = np.linalg.norm(np.einsum("nij,nj->ni", J[:, :3, :], qd), axis=1)
         who = np.where(inside, "TCP", "").astype(object)
         if len(groups) == 1:
             return [d], inside, v, who
@@ -363,7 +374,7 @@ def interference_plan(cell: S.Cell, tracks: dict, memo: dict | None = None):
     for z in zones:
         robots[z.name] = tuple(r for r in z.robots if r in tracks)
         for name in robots[z.name]:
-            rb = robot_bodies(cell, cell.robot(name))
+            rb = _bodies(cell, memo, name)
             ins, end = set(), set()
             for seg in tracks[name].segments:
                 inside_s = _move_in_zone_memo(memo, z, shapes[z.name], rb, name, seg)[1]
