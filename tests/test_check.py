@@ -359,3 +359,13 @@ def test_report_headings_stay_with_their_figures(run, tmp_path):
     for heading in ("Plan view", "Cycle"):
         (page,) = [p for p in pages if heading + "\n" in p.extract_text() or p.extract_text().startswith(heading)]
         assert len(page.images) >= 1, heading
+
+
+@pytest.mark.parametrize("command", ["validate", "check"])
+def test_json_flag_is_the_json_format(run, tmp_path, command):
+    """`--json` everywhere: validate and check take it as the same as `--format json` (same bytes, same exit)."""
+    f = write(tmp_path, "post.yaml", arm_cell(POST, -30, 30, extra="collision: {clearance: 10}"))
+    a = run(command, f, "--json", *(["--jobs", "1"] if command == "check" else []))
+    b = run(command, f, "--format", "json", *(["--jobs", "1"] if command == "check" else []))
+    assert a.stdout == b.stdout and a.exit_code == b.exit_code
+    assert json.loads(a.stdout)["files"][0]["path"].endswith("post.yaml")

@@ -229,6 +229,7 @@ def report_paths(files, paths, report: str) -> list:
 @click.argument("paths", nargs=-1, required=True, type=click.Path())
 @click.option("--format", "fmt", type=click.Choice(["text", "json", "junit", "github", "sarif"]), default="text",
               show_default=True, help="Output format (github: workflow annotations; sarif: code scanning).")
+@click.option("--json", "fmt", flag_value="json", help="Print JSON (the same as --format json).")
 @click.option("--only", help="Only these stages (comma-separated: validate, reach, assembly, simulate, requirements).")
 @click.option("--skip", help="Leave out these stages.")
 @click.option("--jobs", type=click.IntRange(1, 256), default=None, help="Files checked in parallel (default: the cores).")

@@ -16,6 +16,7 @@ from .common import command
 @click.argument("files", nargs=-1, required=True, type=click.Path())
 @click.option("--format", "fmt", type=click.Choice(["text", "json", "junit", "github"]), default="text",
               show_default=True, help="Output format.")
+@click.option("--json", "fmt", flag_value="json", help="Print JSON (the same as --format json).")
 @click.option("--strict", is_flag=True, help="Warnings fail too.")
 @click.option("--select", help="Only these codes (comma-separated prefixes, e.g. CP1,CP205).")
 @click.option("--ignore", help="Leave out these codes (comma-separated prefixes).")
