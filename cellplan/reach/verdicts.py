@@ -444,8 +444,9 @@ class RobotReach:
                 return (f"{d * 1e3:.0f} mm from the shoulder, beyond the arm's proven reach of "
                         f"{self.proven_reach * 1e3:.0f} mm within its joint limits")
             if d > hi:
-                return (f"{d * 1e3:.0f} mm from the shoulder; the sampled arm configurations reach at most "
-                        f"{hi * 1e3:.0f} mm (proven bound within the joint limits: {self.proven_reach * 1e3:.0f} mm)")
+                nd = next((k for k in range(4) if f"{d * 1e3:.{k}f}" != f"{hi * 1e3:.{k}f}"), 3)  # never "858 > 858"
+                return (f"{d * 1e3:.{nd}f} mm from the shoulder; the sampled arm configurations reach at most "
+                        f"{hi * 1e3:.{nd}f} mm (proven bound within the joint limits: {self.proven_reach * 1e3:.0f} mm)")
             if d < lo:
                 return f"{d * 1e3:.0f} mm from the shoulder, the arm reaches no closer than {lo * 1e3:.0f} mm"
         return "position outside the workspace within the joint limits"
