@@ -6,6 +6,7 @@ from __future__ import annotations
 import math
 import re
 
+import numpy as np
 import pytest
 
 from cellplan.safety.advance import figure_tolerance
@@ -375,3 +376,80 @@ cycle: {units: 1}
     assert r.exit_code == 0  # a warning, the cycle is still certified with what is there
     text = run("simulate", cell).output
     assert "collision geometry:" in text and "r/arm" in text
+
+
+def _capsule_box_cases(n, seed):
+    from scipy.spatial.transform import Rotation
+
+    rng = np.random.default_rng(seed)
+    h = rng.uniform(0.05, 0.5, (n, 3))
+    c = rng.uniform(-1, 1, (n, 3))
+    R = Rotation.random(n, random_state=seed).as_matrix()
+    L, r = rng.uniform(0, 0.8, n), rng.uniform(0.005, 0.1, n)
+    return h, c, R, L, r
+
+
+def test_closed_forms_agree_with_fcl_where_fcl_is_exact_and_with_brute_force():
+    """The tests' reference (tests/closed_forms.py): segment-segment equals fcl's capsule-capsule (a closed form
+    in fcl too); segment-box is never above a dense sampling of the segment (an upper bound of the minimum) and
+    within its resolution of it."""
+    import fcl
+
+    from .closed_forms import segment_box, segment_segment
+
+    h, c, R, L, r = _capsule_box_cases(400, 3)
+    p, q = c - R[:, :, 2] * (L / 2)[:, None], c + R[:, :, 2] * (L / 2)[:, None]
+    d, pa, pb = segment_box(p, q, np.zeros(len(p)), h)
+    t = np.linspace(0, 1, 4001)
+    pts = p[:, None, :] + t[None, :, None] * (q - p)[:, None, :]
+    brute = np.sqrt((np.maximum(np.abs(pts) - h[:, None, :], 0) ** 2).sum(2)).min(1)
+    assert np.all(d <= brute + 1e-12) and np.all(brute - d < 1e-6)
+    sep = d > 1e-9
+    assert np.allclose(np.linalg.norm(pb - pa, axis=1)[sep], d[sep])  # the closest points are that far apart
+    c2 = np.roll(c, 1, axis=0) * 0.8
+    R2 = np.roll(R, 7, axis=0)
+    p2, q2 = c2 - R2[:, :, 2] * 0.1, c2 + R2[:, :, 2] * 0.1
+    r2 = np.roll(r, 3)
+    d2, _, _ = segment_segment(p, q, r, p2, q2, r2)
+    req = fcl.DistanceRequest(enable_nearest_points=True)
+    for i in range(400):
+        a = fcl.CollisionObject(fcl.Capsule(r[i], L[i]), fcl.Transform(R[i], c[i]))
+        b = fcl.CollisionObject(fcl.Capsule(r2[i], 0.2), fcl.Transform(R2[i], c2[i]))
+        got = fcl.distance(a, b, req, fcl.DistanceResult())
+        assert got == pytest.approx(d2[i], abs=1e-9) if d2[i] > 1e-9 else got <= 1e-9
+
+
+def test_a_capsule_is_checked_on_its_core_exactly_where_fcl_alone_is_long():
+    """python-fcl's capsule-box distance (GJK on the round capsule) runs up to ~0.1 mm above the true one, which
+    would make a certified lower bound too high; the pieces give fcl the capsule's core segment and grow it by
+    the radius: the body distance equals the closed form (tests/closed_forms.py) to 1e-9 m."""
+    import fcl
+
+    from cellplan.safety import cycle as C
+    from cellplan.safety.bodies import Body, Piece
+
+    from .closed_forms import segment_box
+
+    h, c, R, L, r = _capsule_box_cases(600, 11)
+    p, q = c - R[:, :, 2] * (L / 2)[:, None], c + R[:, :, 2] * (L / 2)[:, None]
+    exact, _, _ = segment_box(p, q, r, h)
+    req = fcl.DistanceRequest(enable_nearest_points=True)
+    raw, ours = [], []
+    for i in range(600):
+        Hc = np.eye(4)
+        Hc[:3, :3], Hc[:3, 3] = R[i], c[i]
+        cap = C._Item(Body("cap", "link", [Piece(fcl.Capsule(r[i], L[i]), Hc, r[i] + L[i] / 2)]), None)
+        box = C._Item(Body("box", "obstacle", [Piece(fcl.Box(*(2 * h[i])), np.eye(4), float(np.linalg.norm(h[i])))]),
+                      None)
+        d, pa, pb = C._exact(cap, box)
+        ours.append(d)
+        a = fcl.CollisionObject(fcl.Capsule(r[i], L[i]), fcl.Transform(R[i], c[i]))
+        b = fcl.CollisionObject(fcl.Box(*(2 * h[i])), fcl.Transform(np.eye(3), np.zeros(3)))
+        raw.append(fcl.distance(a, b, req, fcl.DistanceResult()))
+        if exact[i] > 1e-9:
+            assert np.linalg.norm(pb - pa) == pytest.approx(d, abs=1e-7)  # the surface points, that far apart
+    ours, raw = np.array(ours), np.array(raw)
+    sep = exact > 1e-9
+    assert np.all(np.abs(ours[sep] - exact[sep]) < 1e-9)
+    assert np.all(ours[~sep] == 0.0)
+    assert (raw[sep] - exact[sep]).max() > 1e-5  # fcl alone: long (the case the core segment is for)

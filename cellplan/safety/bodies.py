@@ -40,6 +40,9 @@ def use_store(store) -> None:
     _STORE = store
 
 
+CORE = 1e-12  # m: the radius of a capsule's core segment in fcl
+
+
 @dataclass
 class Piece:
     """One convex piece: an fcl geometry placed by ``local`` (4, 4) in its body's frame."""
@@ -50,10 +53,19 @@ class Piece:
     obj: object = None
     hull: np.ndarray | None = None  # (N, 3) m: a convex piece's vertices in its own frame
 
+    inflate: float = 0.0  # m: the piece is its fcl object grown by this (a capsule: its core segment)
+
     def __post_init__(self):
         import fcl
 
-        self.obj = fcl.CollisionObject(self.geom, fcl.Transform(self.local[:3, :3], self.local[:3, 3]))
+        geom = self.geom
+        if isinstance(geom, fcl.Capsule) and geom.radius > CORE:
+            # [C1] a capsule is its axis segment grown by its radius, and so is its distance to anything: fcl's
+            # GJK on the round capsule stops up to 0.09 mm long (tests/test_collision.py), on the segment it is
+            # exact, and the samples of the certified check must never exceed the true distance
+            self.inflate = float(geom.radius) - CORE
+            geom = fcl.Capsule(CORE, geom.lz)
+        self.obj = fcl.CollisionObject(geom, fcl.Transform(self.local[:3, :3], self.local[:3, 3]))
 
     @property
     def radius(self) -> float:

@@ -531,7 +531,8 @@ def _distance(A, B, rbs, frames):
 
 def _exact(A, B):
     """fcl distance of two bodies (min over their pieces) and the closest points; when they overlap, 0 and a
-    contact point (unsigned distances: fcl's signed distance can loop forever on coincident spheres)."""
+    contact point (unsigned distances: fcl's signed distance can loop forever on coincident spheres). A
+    capsule is given to fcl as its core segment and grown here (safety.bodies.Piece.inflate: exact)."""
     import fcl
 
     _placed(A)
@@ -547,7 +548,17 @@ def _exact(A, B):
                 fcl.collide(pa.obj, pb.obj, fcl.CollisionRequest(num_max_contacts=1, enable_contact=True), c)
                 p = np.array(c.contacts[0].pos) if c.contacts else None
                 return 0.0, p, p
-            if d < best[0]:
+            grow = pa.inflate + pb.inflate  # a capsule's core segment: its surface lies `inflate` out
+            if grow:
+                p1, p2 = np.array(r.nearest_points[0]), np.array(r.nearest_points[1])
+                u = (p2 - p1) / d
+                p1, p2, d = p1 + pa.inflate * u, p2 - pb.inflate * u, d - grow
+                if d <= 0:
+                    p = (p1 + p2) / 2
+                    return 0.0, p, p
+                if d < best[0]:
+                    best = (d, p1, p2)
+            elif d < best[0]:
                 best = (d, np.array(r.nearest_points[0]), np.array(r.nearest_points[1]))
     return best
 
