@@ -207,3 +207,24 @@ def test_numeric_solve_finished_starts_keep_their_values(numeric_only):
     ok = err <= 1e-10
     assert ok.mean() > 0.3
     assert np.all(np.linalg.norm(H[..., :3, 3] - T[:, None, :3, 3], axis=-1)[ok] < 1e-9)
+
+
+@needs_shared
+def test_many_poses_report_progress_chunk_by_chunk_with_the_same_verdicts():
+    """Over CHUNK targets, check() reports its fraction after each chunk (ik --poses shows it on stderr) and every
+    target's verdict, joints and reason are those of one batch of all of them."""
+    from cellplan.kinematics import RobotKinematics
+    from cellplan.reach import verdicts as V
+
+    chain = _chain(UR5, "tool0")
+    _, T = _fk_made(chain, V.CHUNK * 2 + 500, seed=8)
+    T[::7, 0, 3] += 2.0  # some beyond reach
+    rr = V.RobotReach(RobotKinematics("ur5", chain))
+    seen = []
+    chunked = rr.check(T, progress=seen.append)
+    whole = rr.check(T)
+    n = len(T)
+    assert seen == [V.CHUNK / n, 2 * V.CHUNK / n, 1.0]
+    assert [(c.name, c.verdict, c.reason) for c in chunked] == [(c.name, c.verdict, c.reason) for c in whole]
+    assert all(np.array_equal(a.joints, b.joints) for a, b in zip(chunked, whole) if a.joints is not None)
+    assert sum(c.verdict == V.Verdict.UNREACHABLE for c in whole) >= n // 7

@@ -8,7 +8,7 @@ import click
 
 from ..errors import EXIT_OK, EXIT_PROBLEMS, UsageError
 from . import cli
-from .common import Numbers, command, emit_json, load, pick_robot
+from .common import Numbers, command, emit_json, load, pick_robot, progress
 
 
 @cli.command()
@@ -86,7 +86,8 @@ def ik(cell_file, robot, pose_vals, poses_file, all_turns, as_json):
 
         names, T = read_poses_csv(poses_file)
     rr = RobotReach(kin, Thresholds.from_cell(cell))
-    checks = rr.check(T, names)
+    bar = progress(True) if len(T) > 2000 else None  # stderr, also with --json
+    checks = rr.check(T, names, progress=(lambda f: bar(f, f"ik {r.name}: {len(T):,} poses")) if bar else None)
     variants = ([[turn_variants(rr.chain, s.joints) for s in c.solutions] for c in checks] if all_turns else None)
     if as_json:
         emit_json(R.ik_json(r.name, rr.chain, checks, variants))

@@ -93,6 +93,9 @@ class PoseCheck:
         return "ok"
 
 
+CHUNK = 2000  # targets solved at once when progress is reported (the batch stays large; a report every ~2 s)
+
+
 class RobotReach:
     """IK and explanations for one robot (its TCP chain, placed in the world)."""
 
@@ -152,19 +155,27 @@ class RobotReach:
         return ik.solve(self.chain, self.to_base(T_world), self.th.position_tolerance,
                         self.th.orientation_tolerance, reference=reference)
 
-    def check(self, T_world, names=None, tolerances=None, reference=None, workspace=None, tasks=None
-              ) -> list[PoseCheck]:
+    def check(self, T_world, names=None, tolerances=None, reference=None, workspace=None, tasks=None,
+              progress=None) -> list[PoseCheck]:
         """Verdicts for TCP targets (N, 4, 4) in the world frame (every step batched over the targets).
 
         ``tolerances``: per target an orientation tolerance (rad) or None; ``tasks``: per
         target the task it belongs to (for :func:`configuration_changes`); ``workspace``:
-        a model whose boundary distance is reported.
+        a model whose boundary distance is reported; ``progress(fraction)``: told after each
+        :data:`CHUNK` targets (solved a chunk at a time then; each target's verdict is its own).
         """
         T_world = np.asarray(T_world, dtype=float).reshape(-1, 4, 4)
         N = T_world.shape[0]
         names = names or [f"pose{i + 1}" for i in range(N)]
         tolerances = tolerances or [None] * N
         tasks = tasks or [None] * N
+        if progress is not None and N > CHUNK:
+            out: list[PoseCheck] = []
+            for a in range(0, N, CHUNK):
+                b = min(a + CHUNK, N)
+                out += self.check(T_world[a:b], names[a:b], tolerances[a:b], reference, workspace, tasks[a:b])
+                progress(b / N)
+            return out
         far = self._beyond_reach(T_world)
         near = np.nonzero(~far)[0]
         results: list = [None] * N
