@@ -390,12 +390,12 @@ def _capsule_box_cases(n, seed):
 
 
 def test_closed_forms_agree_with_fcl_where_fcl_is_exact_and_with_brute_force():
-    """The tests' reference (tests/closed_forms.py): segment-segment equals fcl's capsule-capsule (a closed form
+    """The closed forms (safety.primitives): segment-segment equals fcl's capsule-capsule (a closed form
     in fcl too); segment-box is never above a dense sampling of the segment (an upper bound of the minimum) and
     within its resolution of it."""
     import fcl
 
-    from .closed_forms import segment_box, segment_segment
+    from cellplan.safety.primitives import segment_box, segment_segment
 
     h, c, R, L, r = _capsule_box_cases(400, 3)
     p, q = c - R[:, :, 2] * (L / 2)[:, None], c + R[:, :, 2] * (L / 2)[:, None]
@@ -422,13 +422,13 @@ def test_closed_forms_agree_with_fcl_where_fcl_is_exact_and_with_brute_force():
 def test_a_capsule_is_checked_on_its_core_exactly_where_fcl_alone_is_long():
     """python-fcl's capsule-box distance (GJK on the round capsule) runs up to ~0.1 mm above the true one, which
     would make a certified lower bound too high; the pieces give fcl the capsule's core segment and grow it by
-    the radius: the body distance equals the closed form (tests/closed_forms.py) to 1e-9 m."""
+    the radius: the body distance equals the closed form (safety.primitives) to 1e-9 m."""
     import fcl
 
     from cellplan.safety import cycle as C
     from cellplan.safety.bodies import Body, Piece
 
-    from .closed_forms import segment_box
+    from cellplan.safety.primitives import segment_box
 
     h, c, R, L, r = _capsule_box_cases(600, 11)
     p, q = c - R[:, :, 2] * (L / 2)[:, None], c + R[:, :, 2] * (L / 2)[:, None]
@@ -453,3 +453,19 @@ def test_a_capsule_is_checked_on_its_core_exactly_where_fcl_alone_is_long():
     assert np.all(np.abs(ours[sep] - exact[sep]) < 1e-9)
     assert np.all(ours[~sep] == 0.0)
     assert (raw[sep] - exact[sep]).max() > 1e-5  # fcl alone: long (the case the core segment is for)
+
+
+def test_sampled_check_closed_forms_equal_fcl_at_every_sample(monkeypatch):
+    """The sampled check evaluates sphere-box pairs by their closed form over all sample times at once: the same
+    minima and times as fcl time by time (fcl's sphere-box is exact), and the by-hand minimum of the swing past a
+    box face: 1035 mm - 1000 mm - 10 mm = 25 mm at 0° (a sample falls within a few mm of it)."""
+    from cellplan.safety import sampled as SP
+
+    box = "  - {name: slab, kind: box, size: [20, 500, 500], pose: {xyz: [1045, 0, 0]}}"
+    rep, _ = run(arm_cell(box, -30, 30), "discrete", 0.01)
+    c = next(c for c in rep.clearance if c.b == "slab")
+    assert 0.025 - 1e-9 <= c.min_distance < 0.028
+    monkeypatch.setattr(SP, "closed_form", lambda a, b: False)  # fcl at every time
+    rep_f, _ = run(arm_cell(box, -30, 30), "discrete", 0.01)
+    c_f = next(c for c in rep_f.clearance if c.b == "slab")
+    assert c.min_distance == pytest.approx(c_f.min_distance, abs=1e-9) and c.time == c_f.time

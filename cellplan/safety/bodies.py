@@ -54,11 +54,18 @@ class Piece:
     hull: np.ndarray | None = None  # (N, 3) m: a convex piece's vertices in its own frame
 
     inflate: float = 0.0  # m: the piece is its fcl object grown by this (a capsule: its core segment)
+    prim: tuple | None = None  # ("segment", half-length, radius) or ("box", half-extents): safety.primitives
 
     def __post_init__(self):
         import fcl
 
         geom = self.geom
+        if isinstance(geom, fcl.Sphere):
+            self.prim = ("segment", 0.0, float(geom.radius))
+        elif isinstance(geom, fcl.Capsule):
+            self.prim = ("segment", float(geom.lz) / 2, float(geom.radius))
+        elif isinstance(geom, fcl.Box):
+            self.prim = ("box", np.asarray(geom.side, dtype=float) / 2)
         if isinstance(geom, fcl.Capsule) and geom.radius > CORE:
             # [C1] a capsule is its axis segment grown by its radius, and so is its distance to anything: fcl's
             # GJK on the round capsule stops up to 0.09 mm long (tests/test_collision.py), on the segment it is
@@ -74,10 +81,37 @@ class Piece:
 
     def place(self, H) -> None:
         """Put the piece where its body frame is: ``H`` (4, 4) in the world, m."""
-        M = H @ self.local
+        self.place_world(H @ self.local)
+
+    def place_world(self, M) -> None:
+        """Put the piece at ``M`` (4, 4), world, m: its own frame, not its body's."""
         import fcl
 
         self.obj.setTransform(fcl.Transform(M[:3, :3], M[:3, 3]))
+
+
+def piece_distance(pa: Piece, pb: Piece, req) -> tuple:
+    """fcl's distance of two placed pieces (``req``: an fcl.DistanceRequest with nearest points) and the closest
+    points (world), a capsule's core grown by its radius (:attr:`Piece.inflate`); when they overlap, 0 and a
+    contact point twice (unsigned distances: fcl's signed distance can loop forever on coincident spheres)."""
+    import fcl
+
+    r = fcl.DistanceResult()
+    d = fcl.distance(pa.obj, pb.obj, req, r)
+    if d <= 0:
+        c = fcl.CollisionResult()
+        fcl.collide(pa.obj, pb.obj, fcl.CollisionRequest(num_max_contacts=1, enable_contact=True), c)
+        p = np.array(c.contacts[0].pos) if c.contacts else None
+        return 0.0, p, p
+    p1, p2 = np.array(r.nearest_points[0]), np.array(r.nearest_points[1])
+    grow = pa.inflate + pb.inflate  # a capsule's core segment: its surface lies `inflate` out
+    if grow:
+        u = (p2 - p1) / d
+        p1, p2, d = p1 + pa.inflate * u, p2 - pb.inflate * u, d - grow
+        if d <= 0:
+            p = (p1 + p2) / 2
+            return 0.0, p, p
+    return d, p1, p2
 
 
 @dataclass

@@ -19,7 +19,8 @@ from ..model import schema as S
 from ..model.steps import robot_instructions
 from ..sim.track import robot_tracks
 from .advance import PairOutcome, advance, coarse_tolerance, figure_tolerance
-from .bodies import device_bodies, environment, robot_bodies, zone_bodies
+from .bodies import device_bodies, environment, piece_distance, robot_bodies, zone_bodies
+from .sampled import body_distances, robot_frames, sampled
 
 FAR = 0.2  # m: pairs whose bounding spheres are this far apart use the sphere distance (a lower bound)
 @dataclass(frozen=True)
@@ -241,17 +242,17 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
 
     def active(a, b):
         m = (a + b) / 2
+        held = {n: {p for s, e, p in hs if s <= m <= e} for n, hs in holds.items()}  # once per robot, not per pair
+        touching = {n: set().union(*(names for s, e, names in ts if s <= m <= e)) for n, ts in tool.items()}
         on = np.ones(len(pairs), bool)
         for k, (i, j) in enumerate(pairs):
             for it in (items[i], items[j]):
-                if it.part_of is not None and not any(s <= m <= e and p == it.part_of[1]
-                                                      for s, e, p in holds[it.robot]):
+                if it.part_of is not None and it.part_of[1] not in held[it.robot]:
                     on[k] = False
             A, B = items[i], items[j]
-            if B.robot is None and A.body.kind in ("gripper", "part") and on[k]:
-                if any(s <= m <= e and B.body.owner in names for s, e, names in tool[A.robot]):
-                    on[k] = False
-                    exempt_pairs.add((A.body.name, B.body.name))
+            if B.robot is None and A.body.kind in ("gripper", "part") and on[k] and B.body.owner in touching[A.robot]:
+                on[k] = False
+                exempt_pairs.add((A.body.name, B.body.name))
         return on
 
     def distance(k):
@@ -321,8 +322,8 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
         place_s, distance_s, bound_s, active_s = runner(sel, robots)
         if mode == "discrete":
             end = max(max(tracks[n].breaks(), default=0.0) for n in robots)
-            times = list(np.arange(0.0, end + sample / 2, sample))
-            outs = _discrete(len(sel), place_s, distance_s, times, eps, active_s)
+            times = np.arange(0.0, end + sample / 2, sample)
+            outs = sampled(items, pairs, sel, robot_frames(rbs, tracks, robots, times), times, eps, active_s, FAR)
         else:
             breaks = sorted({t for n in robots for t in tracks[n].breaks()} | {0.0})
             if len(breaks) < 2:  # nothing moves (a cycle that does no work): the placement at 0 s is the cycle
@@ -377,12 +378,9 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
         want = [(c.a, c.b) for c in sorted(rep.clearance, key=lambda c: c.min_distance)[:series]]
         end = max((max(tr.breaks(), default=0.0) for tr in tracks.values()), default=0.0)
         ts = np.arange(0.0, end + 1e-9, 0.02)
-        ds = {k: np.empty(len(ts)) for k in want}
-        for n, t in enumerate(ts):
-            _place_all(items, rbs, tracks, float(t), held_now)
-            for k in want:
-                ds[k][n] = max(_exact(*by_name[k])[0], 0.0)
-        rep.series = {k: (ts, ds[k]) for k in want}
+        frames = robot_frames(rbs, tracks, list(tracks), ts)
+        rep.series = {k: (ts, np.maximum(body_distances(*by_name[k], frames, np.arange(len(ts)), None)[0], 0.0))
+                      for k in want}
     rep.collisions.sort(key=lambda c: (c.time, c.a, c.b))
     rep.zone_entries.sort(key=lambda c: (c.time, c.a, c.b))
     rep.clearance.sort(key=lambda c: (c.min_distance, c.a, c.b))
@@ -530,9 +528,8 @@ def _distance(A, B, rbs, frames):
 
 
 def _exact(A, B):
-    """fcl distance of two bodies (min over their pieces) and the closest points; when they overlap, 0 and a
-    contact point (unsigned distances: fcl's signed distance can loop forever on coincident spheres). A
-    capsule is given to fcl as its core segment and grown here (safety.bodies.Piece.inflate: exact)."""
+    """fcl distance of two bodies (min over their pieces, safety.bodies.piece_distance) and the closest points;
+    when they overlap, 0 and a contact point."""
     import fcl
 
     _placed(A)
@@ -541,46 +538,9 @@ def _exact(A, B):
     req = fcl.DistanceRequest(enable_nearest_points=True)
     for pa in A.body.pieces:
         for pb in B.body.pieces:
-            r = fcl.DistanceResult()
-            d = fcl.distance(pa.obj, pb.obj, req, r)
-            if d <= 0:
-                c = fcl.CollisionResult()
-                fcl.collide(pa.obj, pb.obj, fcl.CollisionRequest(num_max_contacts=1, enable_contact=True), c)
-                p = np.array(c.contacts[0].pos) if c.contacts else None
-                return 0.0, p, p
-            grow = pa.inflate + pb.inflate  # a capsule's core segment: its surface lies `inflate` out
-            if grow:
-                p1, p2 = np.array(r.nearest_points[0]), np.array(r.nearest_points[1])
-                u = (p2 - p1) / d
-                p1, p2, d = p1 + pa.inflate * u, p2 - pb.inflate * u, d - grow
-                if d <= 0:
-                    p = (p1 + p2) / 2
-                    return 0.0, p, p
-                if d < best[0]:
-                    best = (d, p1, p2)
-            elif d < best[0]:
-                best = (d, np.array(r.nearest_points[0]), np.array(r.nearest_points[1]))
+            got = piece_distance(pa, pb, req)
+            if got[0] <= 0:
+                return got
+            if got[0] < best[0]:
+                best = got
     return best
-
-
-def _discrete(n_pairs, place, distance, times, eps, active):
-    """Sampled check (for comparison only): a contact when a sample's distance is at most ε."""
-    from .advance import PairOutcome
-
-    out = [PairOutcome() for _ in range(n_pairs)]
-    for a, b in zip(times, list(times[1:]) + [times[-1]]):
-        on = active(a, b) if b > a else np.ones(n_pairs, bool)
-        place(a)
-        for k in np.flatnonzero(on):
-            o = out[k]
-            if o.contact_time is not None:
-                continue
-            d, pa, pb = distance(k)
-            d = max(d, 0.0)
-            if d < o.min_distance:
-                o.min_distance, o.min_time, o.min_points = d, a, (pa, pb)
-            if d <= eps:
-                o.contact_time, o.contact_distance, o.contact_points = a, d, (pa, pb)
-    for o in out:
-        o.lower_bound = o.min_distance
-    return out

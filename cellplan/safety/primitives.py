@@ -1,4 +1,4 @@
-"""Closed-form distances of spheres, capsules and boxes, many pairs at once: the tests' exact reference.
+"""[C5] Closed-form distances of spheres, capsules and boxes, many pairs at once (method.md §11).
 
 Spheres and capsules are segments with a radius (a sphere's segment has length zero); boxes are centred
 at their frame's origin with half-extents h. Two kinds of pair have closed forms that need no iteration:
@@ -11,8 +11,12 @@ at their frame's origin with half-extents h. Two kinds of pair have closed forms
   its minimum is at one of those parameters, an end, or a piece's stationary point: all of them are
   evaluated and the smallest kept (exact, no tolerance).
 
-They are the reference the collision tests hold fcl to (python-fcl's capsule-box distance, by GJK, runs up
-to 0.09 mm long; cellplan asks fcl for a capsule's core segment instead: safety.bodies). Every function takes
+The sampled check and the clearance series (safety.sampled) evaluate a pair at thousands of times at once
+with them (fcl's call costs ~4 us a pair, a numpy batch ~150 us whatever its length plus 0.2 us a pair
+segment-segment and 3.5 us segment-box: they pay from a few hundred pairs on, which a conservative
+advancement's samples never have); box-box, cylinders and hulls are fcl's. The tests hold them to fcl where
+fcl is exact and to dense sampling (python-fcl's capsule-box distance, by GJK, runs up to 0.09 mm long:
+safety.bodies gives fcl a capsule's core segment instead). Every function takes
 arrays of M pairs and returns distances (M,) in m (0 or less: the pieces overlap) and the closest
 points (M, 3) of both pieces, in the frame the inputs are given in.
 """
@@ -80,3 +84,29 @@ def segment_box(p, q, r, h):
     u = gap / np.where(dist > EPS, dist, 1.0)[:, None]
     return dist - r, on_axis + r[:, None] * u, on_box
 
+
+
+def closed_form(pa, pb) -> bool:
+    """Whether two pieces (safety.bodies.Piece) have a closed form here: spheres, capsules, boxes, not box-box."""
+    return pa.prim is not None and pb.prim is not None and not (pa.prim[0] == "box" and pb.prim[0] == "box")
+
+
+def _segment(prim, W):
+    """Ends (M, 3) twice and radii (M,) of a sphere or capsule placed at W (M, 4, 4)."""
+    c, z = W[:, :3, 3], W[:, :3, 2]
+    return c - prim[1] * z, c + prim[1] * z, np.full(len(W), prim[2])
+
+
+def placed_distances(pa, pb, WA, WB):
+    """Distances (M,) and closest points (M, 3) twice (world) of pieces ``pa``, ``pb`` (:func:`closed_form`)
+    placed at WA, WB (M, 4, 4) each: one pair at M placements."""
+    if pa.prim[0] == "box":
+        d, b, a = placed_distances(pb, pa, WB, WA)
+        return d, a, b
+    p, q, r = _segment(pa.prim, WA)
+    if pb.prim[0] == "segment":
+        return segment_segment(p, q, r, *_segment(pb.prim, WB))
+    R, t = WB[:, :3, :3], WB[:, :3, 3]
+    inv = lambda x: np.einsum("mji,mj->mi", R, x - t)  # noqa: E731 - Rᵀ (x - t): into the box frame
+    d, on_seg, on_box = segment_box(inv(p), inv(q), r, np.broadcast_to(pb.prim[1], (len(WA), 3)))
+    return d, np.einsum("mij,mj->mi", R, on_seg) + t, np.einsum("mij,mj->mi", R, on_box) + t
