@@ -1,7 +1,8 @@
 """The certified collision check against a sampled one, same process, same simulated cycle (#25):
 
 * CPU seconds of `safety.cycle.certify_cycle` certified and with 10 ms samples (`mode="discrete"`, what
-  sampled checkers do; it misses thin obstacles) on the example cells, and their ratio (target: ≤ 2);
+  sampled checkers do; it misses thin obstacles; each pair at all its samples at once, closed forms for
+  spheres, capsules and boxes: safety/sampled.py) on the example cells, and their ratio (target: ≤ 2);
 * distance queries per second: the certified check's (its distance evaluations over its CPU time, the
   sphere-decided ones included) against fcl's own loop (fcl.distance over the same cell's piece pairs,
   placed, in a plain Python loop).
