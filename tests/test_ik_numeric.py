@@ -210,21 +210,20 @@ def test_numeric_solve_finished_starts_keep_their_values(numeric_only):
 
 
 @needs_shared
-def test_many_poses_report_progress_chunk_by_chunk_with_the_same_verdicts():
-    """Over CHUNK targets, check() reports its fraction after each chunk (ik --poses shows it on stderr) and every
-    target's verdict, joints and reason are those of one batch of all of them."""
+def test_progress_is_told_as_the_stages_end_and_changes_no_verdict(numeric_only):
+    """check() tells its fraction as the numeric solver's stages and the later searches end (ik --poses shows it
+    on stderr), rising to 1, and every verdict, joint vector and reason is that of a run without progress."""
     from cellplan.kinematics import RobotKinematics
     from cellplan.reach import verdicts as V
 
-    chain = _chain(UR5, "tool0")
-    _, T = _fk_made(chain, V.CHUNK * 2 + 500, seed=8)
+    chain = _chain(PANDA, "panda_link8")
+    _, T = _fk_made(chain, 300, seed=8)
     T[::7, 0, 3] += 2.0  # some beyond reach
-    rr = V.RobotReach(RobotKinematics("ur5", chain))
+    T[1::9, :3, :3] = T[1::9, :3, :3] @ np.diag([1.0, -1.0, -1.0])  # some turned half a turn
+    rr = V.RobotReach(RobotKinematics("panda", chain))
     seen = []
-    chunked = rr.check(T, progress=seen.append)
-    whole = rr.check(T)
-    n = len(T)
-    assert seen == [V.CHUNK / n, 2 * V.CHUNK / n, 1.0]
-    assert [(c.name, c.verdict, c.reason) for c in chunked] == [(c.name, c.verdict, c.reason) for c in whole]
-    assert all(np.array_equal(a.joints, b.joints) for a, b in zip(chunked, whole) if a.joints is not None)
-    assert sum(c.verdict == V.Verdict.UNREACHABLE for c in whole) >= n // 7
+    told = rr.check(T, progress=seen.append)
+    plain = rr.check(T)
+    assert seen == sorted(seen) and seen[-1] == 1.0 and len(seen) >= 4 and set(seen) <= set(V.PHASES) | {1.0}
+    assert [(c.name, c.verdict, c.reason) for c in told] == [(c.name, c.verdict, c.reason) for c in plain]
+    assert all(np.array_equal(a.joints, b.joints) for a, b in zip(told, plain) if a.joints is not None)

@@ -86,7 +86,7 @@ def ik(cell_file, robot, pose_vals, poses_file, all_turns, as_json):
 
         names, T = read_poses_csv(poses_file)
     rr = RobotReach(kin, Thresholds.from_cell(cell))
-    bar = progress(True) if len(T) > 2000 else None  # stderr, also with --json
+    bar = progress(True) if len(T) > 1000 else None  # stderr, also with --json (one batch: told as stages end)
     checks = rr.check(T, names, progress=(lambda f: bar(f, f"ik {r.name}: {len(T):,} poses")) if bar else None)
     variants = ([[turn_variants(rr.chain, s.joints) for s in c.solutions] for c in checks] if all_turns else None)
     if as_json:

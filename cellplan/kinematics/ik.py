@@ -219,14 +219,15 @@ def _pose_features(H, w: float) -> np.ndarray:
 
 
 def staged_numeric(chain: K.Chain, T, weights, position_tol: float, orientation_tol: float, stages=STAGES,
-                   keep: int = KEEP, first_only: bool = False) -> tuple[np.ndarray, int]:
+                   keep: int = KEEP, first_only: bool = False, progress=None) -> tuple[np.ndarray, int]:
     """[K5] Damped least squares in stages: a few starts for every target (the nearest poses of the chain's
     seed table, :func:`table_starts`, and the zero pose), more only for those still unsolved (seeded, so the same target gives
     the same solutions).
 
     Returns (q (N, keep, n): per target its best candidates, the exact in-limit ones first, from different
     starts (different branches of a redundant arm where the starts find them); the number of starts tried
-    for the hardest target). ``first_only`` stops a target's starts at its first solution.
+    for the hardest target). ``first_only`` stops a target's starts at its first solution; ``progress(k)`` is
+    told as stage k ends.
     """
     T = np.asarray(T, dtype=float)
     N, n = T.shape[0], chain.dof
@@ -255,12 +256,14 @@ def staged_numeric(chain: K.Chain, T, weights, position_tol: float, orientation_
         out[todo] = np.take_along_axis(cand, order[..., None], axis=1)
         score[todo] = np.take_along_axis(csc, order, axis=1)
         todo = todo[~(score[todo, 0] < 1.0)]
+        if progress is not None:
+            progress(stage)
     return out, tried
 
 
 def solve_arrays(chain: K.Chain, T, position_tol: float = POSITION_TOL, orientation_tol: float = ORIENTATION_TOL,
                  position_only: bool = False, seeds: int = 24, retry: bool = True, iterations: int = 200,
-                 first_only: bool = False, stages=None) -> Batch:
+                 first_only: bool = False, stages=None, progress=None) -> Batch:
     """Vectorised core of :func:`solve`: all candidates of flange targets ``T`` ((N, 4, 4), base frame).
 
     Numeric chains: :func:`staged_numeric` over ``stages`` (default :data:`STAGES`; a caller that only
@@ -279,7 +282,7 @@ def solve_arrays(chain: K.Chain, T, position_tol: float = POSITION_TOL, orientat
     else:
         weights = (1, 1, 1, 0, 0, 0) if position_only else (1, 1, 1, 0.3, 0.3, 0.3)
         q, _ = staged_numeric(chain, T, weights, position_tol, orientation_tol, stages or STAGES,
-                              first_only=first_only)
+                              first_only=first_only, progress=progress)
         branches = [""] * q.shape[1]
         method = "numeric"
     q = wrap_into_limits(chain, q)
@@ -296,7 +299,7 @@ def solve_arrays(chain: K.Chain, T, position_tol: float = POSITION_TOL, orientat
 
 
 def solve(chain: K.Chain, T, position_tol: float = POSITION_TOL, orientation_tol: float = ORIENTATION_TOL,
-          position_only: bool = False, seeds: int = 24, reference=None) -> list[IKResult]:
+          position_only: bool = False, seeds: int = 24, reference=None, progress=None) -> list[IKResult]:
     """[K5] Every distinct IK solution of flange targets.
 
     Parameters
@@ -312,6 +315,8 @@ def solve(chain: K.Chain, T, position_tol: float = POSITION_TOL, orientation_tol
         Starts of the numeric solver.
     reference : array_like, shape (n,), optional
         Solutions are sorted by their distance to it (default: zero).
+    progress : callable(k), optional
+        Told as the numeric solver's stage k ends (analytic solvers: never).
 
     Returns
     -------
@@ -322,7 +327,7 @@ def solve(chain: K.Chain, T, position_tol: float = POSITION_TOL, orientation_tol
     T = np.asarray(T, dtype=float)
     if T.ndim == 2:
         T = T[None]
-    b = solve_arrays(chain, T, position_tol, orientation_tol, position_only, seeds)
+    b = solve_arrays(chain, T, position_tol, orientation_tol, position_only, seeds, progress=progress)
     ref = np.zeros(chain.dof) if reference is None else np.asarray(reference, dtype=float)
     N, Kc = b.exact.shape
     order = np.argsort(np.linalg.norm(b.q - ref, axis=2), axis=1, kind="stable")  # nearest the reference first

@@ -93,7 +93,7 @@ class PoseCheck:
         return "ok"
 
 
-CHUNK = 2000  # targets solved at once when progress is reported (the batch stays large; a report every ~2 s)
+PHASES = (0.3, 0.45, 0.55, 0.75, 0.9)  # progress after the solver's stages, the search without limits, clear
 
 
 class RobotReach:
@@ -150,10 +150,11 @@ class RobotReach:
         """World poses (N, 4, 4) in the robot's base frame."""
         return self.base_inv @ np.asarray(T_world, dtype=float)
 
-    def solve(self, T_world, reference=None) -> list[ik.IKResult]:
-        """IK of TCP targets (N, 4, 4) in the world frame: every solution, sorted by distance to ``reference``."""
+    def solve(self, T_world, reference=None, progress=None) -> list[ik.IKResult]:
+        """IK of TCP targets (N, 4, 4) in the world frame: every solution, sorted by distance to ``reference``
+        (``progress(k)``: told as the numeric solver's stage k ends)."""
         return ik.solve(self.chain, self.to_base(T_world), self.th.position_tolerance,
-                        self.th.orientation_tolerance, reference=reference)
+                        self.th.orientation_tolerance, reference=reference, progress=progress)
 
     def check(self, T_world, names=None, tolerances=None, reference=None, workspace=None, tasks=None,
               progress=None) -> list[PoseCheck]:
@@ -161,25 +162,21 @@ class RobotReach:
 
         ``tolerances``: per target an orientation tolerance (rad) or None; ``tasks``: per
         target the task it belongs to (for :func:`configuration_changes`); ``workspace``:
-        a model whose boundary distance is reported; ``progress(fraction)``: told after each
-        :data:`CHUNK` targets (solved a chunk at a time then; each target's verdict is its own).
+        a model whose boundary distance is reported; ``progress(fraction)``: told as the stages
+        end (the numeric solver's three, the searches without limits and clear of them, the verdicts),
+        at fractions of the whole that the stages' usual shares give (:data:`PHASES`).
         """
         T_world = np.asarray(T_world, dtype=float).reshape(-1, 4, 4)
         N = T_world.shape[0]
         names = names or [f"pose{i + 1}" for i in range(N)]
         tolerances = tolerances or [None] * N
         tasks = tasks or [None] * N
-        if progress is not None and N > CHUNK:
-            out: list[PoseCheck] = []
-            for a in range(0, N, CHUNK):
-                b = min(a + CHUNK, N)
-                out += self.check(T_world[a:b], names[a:b], tolerances[a:b], reference, workspace, tasks[a:b])
-                progress(b / N)
-            return out
+        tell = progress or (lambda fraction: None)
         far = self._beyond_reach(T_world)
         near = np.nonzero(~far)[0]
         results: list = [None] * N
-        for i, r in zip(near, self.solve(T_world[near], reference) if len(near) else []):
+        for i, r in zip(near, self.solve(T_world[near], reference, lambda k: tell(PHASES[min(k, 2)]))
+                        if len(near) else []):
             results[i] = r
         for i in np.nonzero(far)[0]:
             results[i] = ik.IKResult(self.to_base(T_world[i]), method="reach bound")
@@ -196,7 +193,9 @@ class RobotReach:
                                                             "numeric", True) for x in inside[:1])
                 else:
                     results[i].unlimited = sols
+        tell(PHASES[3])
         self._clear_search(results)
+        tell(PHASES[4])
         out: list[PoseCheck | None] = [None] * N
         good = [i for i, r in enumerate(results) if r.solutions]
         for i, c in zip(good, self._verdicts([names[i] for i in good], T_world[good], [results[i] for i in good])):
@@ -206,6 +205,7 @@ class RobotReach:
             out[i] = c
         d = (workspace.boundary_distance(self.to_base(T_world)[:, :3, 3]) if workspace is not None
              else [None] * N)
+        tell(1.0)
         return [replace(c, task=t, boundary_distance=None if di is None else float(di))
                 for c, t, di in zip(out, tasks, d)]
 
