@@ -469,3 +469,31 @@ def test_sampled_check_closed_forms_equal_fcl_at_every_sample(monkeypatch):
     rep_f, _ = run(arm_cell(box, -30, 30), "discrete", 0.01)
     c_f = next(c for c in rep_f.clearance if c.b == "slab")
     assert c.min_distance == pytest.approx(c_f.min_distance, abs=1e-9) and c.time == c_f.time
+
+
+SLIDE = """
+robots:
+  - name: slide
+    kinematics:
+      vector:
+        joints: [{name: x, type: T, e: x, limits: [-500, 500], velocity: 1000, acceleration: 4000}]
+        end: [0, 0, 0]
+    links: [{link: 1, shapes: [{kind: capsule, radius: 10, length: 1000}]}]
+    home: [-400]
+    program:
+      - move: {joints: [400]}
+obstacles:
+  - {name: block, kind: box, size: [20, 20, 20], pose: {xyz: [0, 800, 0]}}
+cycle: {units: 1}
+"""
+
+
+def test_a_reported_figure_is_refined_on_exact_distances_not_sphere_bounds():
+    """A 1 m capsule slides along x past a 20 mm block 800 mm to its side: the clearance is 800 - 10 - 10 = 780 mm
+    all along (by hand). Their bounding spheres stay over 200 mm apart, so the first pass samples the sphere
+    distance (~270 mm, a lower bound); the report's row is refined on exact distances, so its proven lower bound
+    is within the row's tolerance of 780 mm (it was ~260 mm)."""
+    rep, _ = run(SLIDE)
+    c = next(c for c in rep.clearance if c.b == "block")
+    assert c.min_distance == pytest.approx(0.780, abs=1e-9)
+    assert 0.780 - figure_tolerance(0.780) <= c.lower_bound <= 0.780 + 1e-9

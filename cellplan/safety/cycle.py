@@ -276,8 +276,9 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
             if it.robot is not None:
                 C[it.robot][k] += rbs[it.robot].coefficients(it.body)
 
-    def runner(sel, robots):
-        """place, distance, bound and active for the pairs ``sel`` (global indices) moved by ``robots``."""
+    def runner(sel, robots, far=FAR):
+        """place, distance, bound and active for the pairs ``sel`` (global indices) moved by ``robots`` (``far``:
+        beyond it a pair is measured by its bounding spheres)."""
         sel = np.asarray(sel, int)
         Cs = {n: C[n][sel] for n in robots}
         sub = {n: tracks[n] for n in robots}
@@ -291,7 +292,7 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
 
         def distance_s(k):
             i, j = pairs[sel[k]]
-            return _distance(items[i], items[j], rbs, held_now)
+            return _distance(items[i], items[j], rbs, held_now, far)
 
         def bound_s(a, b):
             Vs = {n: _moving_V(rbs[n], tracks[n].variation(a, b)) for n in robots}
@@ -344,7 +345,7 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
     for sel, robots, breaks, key_fn in refine:  # second pass: the pairs that may be among the report's rows
         sub = [k for k in sel if k in close]
         if sub:
-            place_r, distance_r, bound_r, active_r = runner(sub, robots)
+            place_r, distance_r, bound_r, active_r = runner(sub, robots, np.inf)  # exact samples: a figure's own
             ev = []
             fine = _advance_dedup(len(sub), place_r, distance_r, bound_r, breaks, eps, active_r, key_fn, ev, None,
                                   tight[sub], figure_tolerance, need[sub])
@@ -511,9 +512,9 @@ def _placed(it) -> None:
         it.pending = None
 
 
-def _distance(A, B, rbs, frames):
-    """Distance of two bodies at the current placement: exact (fcl) when their spheres are near (and to a safety
-    device, always), else a lower bound."""
+def _distance(A, B, rbs, frames, far=FAR):
+    """Distance of two bodies at the current placement: exact (fcl) when their spheres are within ``far`` (and to
+    a safety device, always), else the spheres' distance, a lower bound."""
     if B.body.kind == "device":
         return _exact(A, B)
     ca = frames[A.robot][A.body.link][:3, 3]
@@ -522,7 +523,7 @@ def _distance(A, B, rbs, frames):
         lb = float(np.linalg.norm(ca - frames[B.robot][B.body.link][:3, 3])) - ra - B.body.radius
     else:
         lb = min(float(np.linalg.norm(ca - c)) - ra - p.gr for c, p in zip(B.centre, B.body.pieces))
-    if lb > FAR:
+    if lb > far:
         return lb, None, None
     return _exact(A, B)
 
