@@ -497,3 +497,24 @@ def test_a_reported_figure_is_refined_on_exact_distances_not_sphere_bounds():
     c = next(c for c in rep.clearance if c.b == "block")
     assert c.min_distance == pytest.approx(0.780, abs=1e-9)
     assert 0.780 - figure_tolerance(0.780) <= c.lower_bound <= 0.780 + 1e-9
+
+
+def test_a_held_parts_clearance_series_is_blank_while_it_is_not_held():
+    """The clearance figure's series: a held part's distances only while it is in the gripper (NaN before the
+    grip, after the release); while held, the series never reads below the certified minimum."""
+    res = parse_cell(GANTRY_TASK.format(part="rod").replace("height: 850", "height: 300"))  # the rod clears it
+    assert not res.errors, res.errors
+    cell = res.cell
+    sim = simulate(cell)
+    rep = certify_cycle(cell, sim, "certified", series=40)
+    key = next(k for k in rep.series if k[0].endswith("part rod") or k[1].endswith("part rod"))
+    t, d = rep.series[key]
+    grips = [e for e in sim.entries if e.kind == "grip"]
+    releases = [e for e in sim.entries if e.kind == "release"]
+    assert grips and releases
+    before = t < grips[0].start - 1e-9
+    assert before.any() and np.isnan(d[before]).all()
+    held = (t > grips[0].end + 1e-9) & (t < releases[0].start - 1e-9)
+    assert held.any() and np.isfinite(d[held]).all()
+    c = next(c for c in rep.clearance if (c.a, c.b) == key)
+    assert np.nanmin(d) >= c.lower_bound - 1e-9  # no sample below what the certified check proved

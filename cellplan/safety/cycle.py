@@ -380,8 +380,16 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
         end = max((max(tr.breaks(), default=0.0) for tr in tracks.values()), default=0.0)
         ts = np.arange(0.0, end + 1e-9, 0.02)
         frames = robot_frames(rbs, tracks, list(tracks), ts)
-        rep.series = {k: (ts, np.maximum(body_distances(*by_name[k], frames, np.arange(len(ts)), None)[0], 0.0))
-                      for k in want}
+
+        def held(it):  # the times a held part is in the gripper (else it is nowhere to plot: NaN)
+            if it.part_of is None:
+                return np.ones(len(ts), bool)
+            return np.any([(ts >= a) & (ts <= b) for a, b, p in holds[it.robot] if p == it.part_of[1]]
+                          + [np.zeros(len(ts), bool)], axis=0)
+
+        rep.series = {k: (ts, np.where(held(by_name[k][0]) & held(by_name[k][1]),
+                                       np.maximum(body_distances(*by_name[k], frames, np.arange(len(ts)), None)[0],
+                                                  0.0), np.nan)) for k in want}
     rep.collisions.sort(key=lambda c: (c.time, c.a, c.b))
     rep.zone_entries.sort(key=lambda c: (c.time, c.a, c.b))
     rep.clearance.sort(key=lambda c: (c.min_distance, c.a, c.b))
