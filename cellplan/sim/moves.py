@@ -71,6 +71,8 @@ def branch_of(chain: K.Chain, q) -> str:
     """The label of the analytic IK branch that joint values ``q`` (n,) lie on; "" when the chain has no
     labelled branches (numeric IK) or none of them reproduces ``q``."""
     q = np.asarray(q, dtype=float)
+    if ik.analytic_solver(chain) is None:  # numeric IK labels no branches: no solve needed to say so
+        return ""
     res = ik.solve(chain, K.fk(chain, q)[None], reference=q)[0]
     for s in res.solutions:
         d = np.where(chain.revolute, tf.wrap_angle(s.joints - q), s.joints - q)
