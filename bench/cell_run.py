@@ -8,31 +8,14 @@ byte-compiled first, as an installed wheel has it.
 
 from __future__ import annotations
 
-import resource
-import subprocess
 import sys
 from pathlib import Path
+
+from processes import cli_cpu, compiled
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 CELL = ROOT / "bench" / "cells" / "machine_tending.yaml"
-
-
-def cpu(args) -> float:
-    """CPU seconds (user + system) of one whole `cellplan` process."""
-    before = resource.getrusage(resource.RUSAGE_CHILDREN)
-    subprocess.run([sys.executable, "-m", "cellplan.cli", *map(str, args)], capture_output=True, check=False)
-    after = resource.getrusage(resource.RUSAGE_CHILDREN)
-    return after.ru_utime - before.ru_utime + after.ru_stime - before.ru_stime
-
-
-def compiled() -> None:
-    """Byte-compile the package first, as an installed wheel has it (pip compiles on install): with
-    PYTHONDONTWRITEBYTECODE set, as on this machine, every process would otherwise compile cellplan's
-    modules again (about 0.4 s of CPU per process, which no user pays)."""
-    import compileall
-
-    compileall.compile_dir(str(ROOT / "cellplan"), quiet=1)
 
 
 def main():
@@ -43,8 +26,8 @@ def main():
         ("check cells/dual_arm_conveyor.yaml", ["check", ROOT / "cells" / "dual_arm_conveyor.yaml"]),
         ("check cells/ --jobs 1", ["check", ROOT / "cells", "--jobs", "1"]),
     ]:
-        cpu(args)  # warm the disk cache (workspace models, convex pieces)
-        print(f"{label}: {min(cpu(args) for _ in range(2)):.2f} s CPU (best of 2)")
+        cli_cpu(args)  # warm the disk cache (workspace models, convex pieces)
+        print(f"{label}: {min(cli_cpu(args)[0] for _ in range(2)):.2f} s CPU (best of 2)")
 
     from cellplan.model import load_cell
     from cellplan.run import RunOptions, run_cell

@@ -14,14 +14,13 @@ from __future__ import annotations
 
 import argparse
 import json
-import resource
-import subprocess
 import sys
 import tempfile
 from collections import Counter
 from pathlib import Path
 
 import numpy as np
+from processes import cli_cpu, compiled
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
@@ -35,13 +34,6 @@ robots:
 targets:
 {targets}
 """
-
-
-def cpu(args) -> tuple[float, subprocess.CompletedProcess]:
-    before = resource.getrusage(resource.RUSAGE_CHILDREN)
-    p = subprocess.run([sys.executable, "-m", "cellplan.cli", *map(str, args)], capture_output=True, text=True)
-    after = resource.getrusage(resource.RUSAGE_CHILDREN)
-    return after.ru_utime - before.ru_utime + after.ru_stime - before.ru_stime, p
 
 
 def poses(n: int, seed: int, reachable: float = 0.5) -> np.ndarray:
@@ -62,15 +54,6 @@ def poses(n: int, seed: int, reachable: float = 0.5) -> np.ndarray:
     return np.array(out)
 
 
-def compiled() -> None:
-    """Byte-compile the package first, as an installed wheel has it (pip compiles on install): with
-    PYTHONDONTWRITEBYTECODE set, as on this machine, every process would otherwise compile cellplan's
-    modules again (about 0.4 s of CPU per process, which no user pays)."""
-    import compileall
-
-    compileall.compile_dir(str(ROOT / "cellplan"), quiet=1)
-
-
 def main():
     compiled()
     ap = argparse.ArgumentParser()
@@ -87,17 +70,17 @@ def main():
     csv = d / "poses.csv"
     csv.write_text("name,x_mm,y_mm,z_mm,roll_deg,pitch_deg,yaw_deg\n" + "".join(
         f"p{i + 1}," + ",".join(f"{v:.4f}" for v in p) + "\n" for i, p in enumerate(Q)))
-    t, p = cpu(["reach", cell, "--no-workspace", "--json"])
+    t, p = cli_cpu(["reach", cell, "--no-workspace", "--json"])
     words = Counter(c["verdict"] for r in json.loads(p.stdout)["robots"] for c in r["targets"]) if p.stdout else {}
     print(f"reach --no-workspace, 262 poses: {t:.2f} s CPU (exit {p.returncode}); verdicts {dict(words)}")
-    t, p = cpu(["ik", cell, "--poses", csv, "--json"])
+    t, p = cli_cpu(["ik", cell, "--poses", csv, "--json"])
     print(f"ik --poses, 10,000 poses (half random): {t:.2f} s CPU (exit {p.returncode}, "
           f"{len(p.stdout) / 1e6:.1f} MB of JSON)")
     R = poses(10000, 3, reachable=1.0)
     csv = d / "reachable.csv"
     csv.write_text("name,x_mm,y_mm,z_mm,roll_deg,pitch_deg,yaw_deg\n" + "".join(
         f"p{i + 1}," + ",".join(f"{v:.4f}" for v in p) + "\n" for i, p in enumerate(R)))
-    t, p = cpu(["ik", cell, "--poses", csv, "--json"])
+    t, p = cli_cpu(["ik", cell, "--poses", csv, "--json"])
     n_ok = sum(r["reachable"] for r in json.loads(p.stdout)["results"]) if p.stdout else 0
     print(f"ik --poses, 10,000 reachable poses: {t:.2f} s CPU (exit {p.returncode}, {n_ok:,} reached)")
 
