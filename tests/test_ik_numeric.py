@@ -184,7 +184,7 @@ def test_seed_table_starts_at_the_table_pose_nearest_the_target():
     chain = _chain(PANDA, "panda_link8")
     w = (1, 1, 1, 0.3, 0.3, 0.3)
     probe = ik.table_starts(chain, K.fk(chain, np.zeros((1, chain.dof)) + chain.lower / 2), 1, w)  # builds it
-    Q, _ = next(v for k, v in ik._TABLES.items() if k[0] == chain.fixed.tobytes() and k[-1] == w[3] / math.sqrt(2))
+    Q, _ = next(v for k, v in ik._TABLES.items() if k == (chain.geometry_key, w[3] / math.sqrt(2)))
     assert probe.shape == (1, 1, chain.dof)
     pick = Q[[5, 900, 4000]]
     T = K.fk(chain, pick)  # a table entry's own pose: that entry is the nearest, at distance zero

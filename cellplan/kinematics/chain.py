@@ -95,6 +95,18 @@ class Chain:
                 total += float(moving[k]) + abs(float(self.offsets[k]))
         return total
 
+    @property
+    def geometry_key(self) -> bytes:
+        """Bytes that differ whenever the chain's motion or limits differ (its constant transforms, offsets,
+        limits, joint types, coupling): the key of what is computed once per chain (a seed table, a reach
+        bound, a workspace model's cache name)."""
+        parts = [np.ascontiguousarray(a, dtype=float).tobytes() for a in (self.fixed, self.offsets, self.lower,
+                                                                           self.upper)]
+        parts.append("".join(self.types).encode())
+        if self.coupling is not None:
+            parts += [self.coupling.tobytes(), self.coupling_offset.tobytes()]
+        return b"".join(parts)
+
     def sampling_limits(self) -> tuple[np.ndarray, np.ndarray]:
         """(lower, upper), (dof,) each, with unlimited joints taken as ±π: the range samplers draw from."""
         lo = np.where(np.isfinite(self.lower), self.lower, -np.pi)

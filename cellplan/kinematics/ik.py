@@ -35,6 +35,7 @@ from .ik_analytic import AnalyticSolver, analytic_solver, closest_point, screws 
 
 POSITION_TOL = 1e-5  # m: a solution is exact when FK is this close to the target...
 ORIENTATION_TOL = math.radians(0.01)  # rad: ...and turned by at most this
+WEIGHTS = (1.0, 1.0, 1.0, 0.3, 0.3, 0.3)  # the numeric solver's error: position (m), then rotation at 0.3 m/rad
 
 
 # --------------------------------------------------------------------------- #
@@ -42,7 +43,7 @@ ORIENTATION_TOL = math.radians(0.01)  # rad: ...and turned by at most this
 
 
 def numeric_solve(chain: K.Chain, T, seeds: int = 24, iterations: int = 200, tol: float = 1e-10,
-                  weights=(1.0, 1.0, 1.0, 0.3, 0.3, 0.3), rng_seed: int = 0, q_seed=None, first_only: bool = False,
+                  weights=WEIGHTS, rng_seed: int = 0, q_seed=None, first_only: bool = False,
                   starts=None):
     """Damped least squares with joint limits from ``seeds`` deterministic starts per target.
 
@@ -200,8 +201,7 @@ def table_starts(chain: K.Chain, T, k: int, weights) -> np.ndarray:
     if k < 1:
         return np.zeros((len(T), 0, chain.dof))
     w = float(weights[3]) / math.sqrt(2.0)
-    key = (chain.fixed.tobytes(), tuple(chain.types), chain.lower.tobytes(), chain.upper.tobytes(),
-           chain.offsets.tobytes(), None if chain.coupling is None else chain.coupling.tobytes(), w)
+    key = (chain.geometry_key, w)
     if key not in _TABLES:
         if len(_TABLES) > 64:
             _TABLES.clear()
@@ -280,7 +280,7 @@ def solve_arrays(chain: K.Chain, T, position_tol: float = POSITION_TOL, orientat
         branches = list(solver.branches)
         method = solver.kind
     else:
-        weights = (1, 1, 1, 0, 0, 0) if position_only else (1, 1, 1, 0.3, 0.3, 0.3)
+        weights = (1, 1, 1, 0, 0, 0) if position_only else WEIGHTS
         q, _ = staged_numeric(chain, T, weights, position_tol, orientation_tol, stages or STAGES,
                               first_only=first_only, progress=progress)
         branches = [""] * q.shape[1]

@@ -89,8 +89,7 @@ def cached_reach(chain: K.Chain, shoulder: np.ndarray | None) -> float:
     """:func:`limited_reach`, computed once per chain and shoulder in a process."""
     if shoulder is None:
         return math.inf
-    key = (chain.fixed.tobytes(), tuple(chain.types), chain.lower.tobytes(), chain.upper.tobytes(),
-           chain.offsets.tobytes(), np.asarray(shoulder, float).tobytes())
+    key = (chain.geometry_key, np.asarray(shoulder, float).tobytes())
     if key not in _REACH:
         if len(_REACH) > 256:
             _REACH.clear()
@@ -146,8 +145,8 @@ def clear_solutions(chain: K.Chain, T, margins, position_tol: float, orientation
     if np.any(lower >= upper):
         return [None] * len(T)
     inner = replace(chain, lower=lower, upper=upper)
-    weights = (1.0, 1.0, 1.0, 0.3, 0.3, 0.3)  # one clear solution is enough: the nearest clear table poses first
-    q, _ = ik.numeric_solve(inner, T, seeds=20, first_only=True, starts=ik.table_starts(inner, T, 4, weights))
+    q, _ = ik.numeric_solve(inner, T, seeds=20, first_only=True,  # one clear solution is enough: the nearest
+                            starts=ik.table_starts(inner, T, 4, ik.WEIGHTS))  # clear table poses first
     M = q.shape[1]
     dp, dR = ik.pose_errors(chain, q.reshape(-1, chain.dof), np.repeat(T, M, axis=0))
     ok = ((dp <= position_tol) & (dR <= orientation_tol)).reshape(-1, M) & inner.within_limits(q)

@@ -215,11 +215,17 @@ class RobotReach:
         far = np.linalg.norm(p, axis=1) > self.chain.reach_bound() + 1e-6  # from the base origin, any robot
         if self.shoulder is None:
             return far
-        d = np.linalg.norm(p - self.shoulder, axis=1)
-        maybe = d > self.reach_range[1]  # a sampled configuration reaches farther: no bound can rule it out
-        if not maybe.any():  # (the proven bound, a branch and bound, is computed only when it may decide)
-            return far
-        return far | (maybe & (d > self.proven_reach + 1e-6))  # proven: no joint values reach so far
+        return far | self._beyond_proven(np.linalg.norm(p - self.shoulder, axis=1))
+
+    def _beyond_proven(self, d, slack: float = 1e-6) -> np.ndarray:
+        """Which distances ``d`` (m) from the shoulder lie beyond the proven reach (plus ``slack``): no joint
+        values reach so far. The bound (a branch and bound) is computed only when some ``d`` lies beyond the
+        sampled reach: below it a sampled configuration reaches farther, so no bound can rule it out."""
+        d = np.asarray(d, dtype=float)
+        maybe = d > self.reach_range[1]
+        if not maybe.any():
+            return maybe
+        return maybe & (d > self.proven_reach + slack)
 
     def _relaxed(self, results: list[ik.IKResult], tols: list[float]):
         """Targets with an orientation tolerance: accept the best in-limit pose within it."""
@@ -430,8 +436,8 @@ class RobotReach:
     def _distance_reason(self, T) -> str:
         p = T[:3, 3]
         bound = self.chain.reach_bound()
-        beyond_shoulder = (self.shoulder is not None and float(np.linalg.norm(p - self.shoulder)) > self.reach_range[1]
-                           and float(np.linalg.norm(p - self.shoulder)) > self.proven_reach)  # sampled <= proven
+        beyond_shoulder = self.shoulder is not None and bool(self._beyond_proven(np.linalg.norm(p - self.shoulder),
+                                                                                 0.0))
         if float(np.linalg.norm(p)) > bound + 1e-6 and not beyond_shoulder:
             return (f"{np.linalg.norm(p) * 1e3:.0f} mm from the base, beyond the robot's proven reach of "
                     f"{bound * 1e3:.0f} mm (every link and stroke at its longest)")
@@ -451,7 +457,7 @@ class RobotReach:
         if self.shoulder is not None:
             d = float(np.linalg.norm(p - self.shoulder))
             lo, hi = self.reach_range
-            if d > hi and d > self.proven_reach + 1e-6:
+            if self._beyond_proven(d):
                 return (f"{d * 1e3:.0f} mm from the shoulder, beyond the arm's proven reach of "
                         f"{self.proven_reach * 1e3:.0f} mm within its joint limits")
             if d > hi:

@@ -444,12 +444,7 @@ def cache_key(chain: K.Chain, settings: Settings) -> str:
     """The name of a model in :mod:`cellplan.cache`: a hash of the TCP chain, the settings and the format."""
     h = hashlib.sha256()
     h.update(str(CACHE_VERSION).encode())
-    for arr in (chain.fixed, chain.offsets, chain.lower, chain.upper):
-        h.update(np.ascontiguousarray(arr, dtype=float).tobytes())
-    h.update("".join(chain.types).encode())
-    if chain.coupling is not None:
-        h.update(chain.coupling.tobytes())
-        h.update(chain.coupling_offset.tobytes())
+    h.update(chain.geometry_key)  # the same bytes as before it was one property: cached names unchanged
     h.update(repr(asdict(settings)).encode())
     return h.hexdigest()[:24]
 
