@@ -237,9 +237,6 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
     held_now: dict = {}
     exempt_pairs: set = set()
 
-    def place(t):
-        _place_all(items, rbs, tracks, t, held_now)
-
     def active(a, b):
         m = (a + b) / 2
         held = {n: {p for s, e, p in hs if s <= m <= e} for n, hs in holds.items()}  # once per robot, not per pair
@@ -254,10 +251,6 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
                 on[k] = False
                 exempt_pairs.add((A.body.name, B.body.name))
         return on
-
-    def distance(k):
-        i, j = pairs[k]
-        return _distance(items[i], items[j], rbs, held_now)
 
     # [C1] per robot a matrix: L (n_pairs,) = Σ_robots C_r @ V_r; a self pair: both bodies' motions relative to a
     # link between them, the smallest over those links (rows of `alt`)
