@@ -87,6 +87,28 @@ def _set(p, m):
     return "{" + ", ".join(_parts(p, m)) + "}"
 
 
+def count_text(v: int) -> str:
+    """A count as text: exact with thousands separators below 10^15, else in scientific notation with five
+    significant digits and its number of digits, computed in integers (a float overflows beyond 10^308 and
+    ``str`` of an int refuses more than 4,300 digits)."""
+    v = int(v)
+    if v < 10 ** 15:
+        return f"{v:,}"
+    d = int(v.bit_length() * 0.30102999566398120)  # log10(2): the digit count, exact after the two corrections
+    while 10 ** d <= v:
+        d += 1
+    while 10 ** (d - 1) > v:
+        d -= 1
+    unit = 10 ** (d - 5)
+    q, r = divmod(v, unit)  # the five leading digits, rounded half up
+    if 2 * r >= unit:
+        q += 1
+    exp = d - 1
+    if q == 100_000:
+        q, exp = 10_000, exp + 1
+    return f"{q // 10_000}.{q % 10_000:04d}e+{exp} ({d} digits)"
+
+
 def plan_text(pl, robot_names=None) -> str:
     p = pl.problem
     c = pl.counts
@@ -97,7 +119,7 @@ def plan_text(pl, robot_names=None) -> str:
                        ("directed_edges", "directed-graph edges"), ("sequences", "assembly sequences"),
                        ("trees", "assembly trees")):
         v = c.get(key)
-        rows.append([label, "—" if v is None else (f"{v:,}" if v < 10 ** 15 else f"{v:.4e} ({len(str(v))} digits)")])
+        rows.append([label, "—" if v is None else count_text(v)])
     lines.append(table(["count", "value"], rows, "lr"))
     if c.get("source"):
         lines.append(f"  ({c['source']} where not enumerated)")
