@@ -83,15 +83,19 @@ class SafetyReport:
     swept: dict[str, np.ndarray] = field(default_factory=dict)  # robot -> (N, 3) TCP every 20 ms, m (layout figure)
 
 
-def slow_downs(zones: list[ZoneResult]) -> dict[str, dict[tuple, float]]:
-    """The speed factor each move too fast inside a reduced-speed zone needs (the limit over the speed it reached,
-    less 0.5 %): robot → {move key: factor}; empty when every zone is kept."""
+def slow_downs(zones: list[ZoneResult]) -> dict:
+    """The re-timing each move too fast inside a reduced-speed zone needs (method.md §16): robot → {move key:
+    sim.retime.SpeedCap}, the rate at which the watched point keeps the limit (less 0.5 %) wherever it was inside;
+    empty when every zone is kept. The move keeps its path and its speed outside the zone."""
+    from ..sim.retime import SpeedCap
+
     out: dict = {}
     for z in zones:
-        for robot, moves in z.fast_moves.items():
-            for key, v in moves.items():
-                f = min(z.limit / v * 0.995, 1.0)
-                out.setdefault(robot, {})[key] = min(out.get(robot, {}).get(key, 1.0), f)
+        for robot, moves in z.caps.items():
+            for key, pts in moves.items():
+                cap = SpeedCap(tuple(sorted(pts.items())))
+                mine = out.setdefault(robot, {})
+                mine[key] = cap.merged(mine.get(key))
     return out
 
 

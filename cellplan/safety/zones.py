@@ -32,6 +32,7 @@ class ZoneResult:
     max_speed: float = 0.0  # m/s while inside (over a reduced-speed limit: a proven upper bound)
     max_at: tuple | None = None  # (robot, t s)
     fast_moves: dict = field(default_factory=dict)  # robot -> {move key: worst speed m/s}
+    caps: dict = field(default_factory=dict)  # robot -> {move key: {original time s: rate cap}} (method.md §16)
     shapes_checked: bool = True  # forbidden: the bodies' shapes were checked too (the collision check ran)
 
     @property
@@ -105,6 +106,8 @@ def zone_report(cell: S.Cell, res, tracks: dict, memo: dict | None = None) -> li
                     if z.rule == "reduced_speed" and top > z.speed * (1 + 1e-6) and key is not None:
                         worst = zr.fast_moves.setdefault(name, {})
                         worst[key] = max(worst.get(key, 0.0), top)
+                        _cap_points(zr.caps.setdefault(name, {}).setdefault(key, {}), seg.move, rel, inside, v,
+                                    peaks, float(z.speed))
                 times.append(ts)
                 inside_any.append(inside)
                 bodies_in.append(who)
@@ -120,6 +123,28 @@ def zone_report(cell: S.Cell, res, tracks: dict, memo: dict | None = None) -> li
         zr.entries.sort(key=lambda e: (e[2], e[0]))
         out.append(zr)
     return out
+
+
+CAP_MARGIN = 0.995  # a re-timed move crosses at this share of the zone's limit
+
+
+def _cap_points(out: dict, move, rel, inside, v, peaks, limit: float) -> None:
+    """Into ``out`` ({original time s: rate cap}): the rate at which the watched point keeps ``limit`` at each
+    sample inside the zone and each speed peak between samples (method.md §16). A re-timed move's samples are
+    mapped back to its base's time and speed (the caps are of the base move: the same in every round)."""
+    ts = np.concatenate([np.asarray(rel, float)[inside], np.array([p[0] for p in peaks], dtype=float)])
+    vs = np.concatenate([np.asarray(v, float)[inside], np.array([p[1] for p in peaks], dtype=float)])
+    if not len(ts):
+        return
+    if hasattr(move, "s_of"):
+        s, sig = move.s_of(ts)
+    else:
+        s, sig = ts, np.ones(len(ts))
+    w = vs / np.maximum(sig, 1e-9)  # the speed the base move has there
+    cap = np.minimum(1.0, CAP_MARGIN * limit / np.maximum(w, 1e-12))
+    for x, c in zip(s, cap):
+        k = round(float(x), 6)
+        out[k] = min(out.get(k, 1.0), float(c))
 
 
 def _bodies(cell: S.Cell, memo: dict, robot: str):
@@ -288,10 +313,7 @@ def _speed_between_samples(z, ko, rb, move, rel, limit: float, pre=None) -> list
     chain = rb.kin.chain
     groups = _groups(z, rb)
     C = np.array([g[3] for g in groups])  # (G, n)
-    X, Qd, _ = (moving(chain, np.asarray(b, dtype=float)) for b in move.rate_bounds())
     tcp = groups[0][1] is None
-    A0 = float(X.sum() * (C[0] @ Qd) + 2.0 * (C[0] @ X) * Qd.sum())  # the terms of A without Q̈
-    cap = C @ Qd  # (G,) no point of a group ever moves faster than this
 
     def state(ts):
         """At the times ``ts``: distances (k, G), TCP speeds (or None), joint speeds (k, n), inside?, speed, who."""
@@ -303,10 +325,13 @@ def _speed_between_samples(z, ko, rb, move, rel, limit: float, pre=None) -> list
         """(bound, bound at h = 0, group) per interval: arrays (k,)."""
         h = tb - ta
         Qdd = moving(chain, move.accel_bounds(ta, tb))  # (k, n)
+        X, Qd = (moving(chain, np.asarray(x, dtype=float)) for x in move.speed_bounds(ta, tb))  # (k, n) each
+        cap = Qd @ C.T  # (k, G): no point of a group moves faster than this over the interval
         may = (Da <= 0) | (Db <= 0) | (Da + Db <= L)  # (k, G): the group may be inside
         if tcp:
+            A0 = X.sum(axis=1) * (Qd @ C[0]) + 2.0 * (X @ C[0]) * Qd.sum(axis=1)  # the terms of A without Q̈
             b0 = 0.5 * (Sa + Sb)
-            b = np.minimum(b0 + 0.5 * (Qdd @ C[0] + A0) * h, cap[0])
+            b = np.minimum(b0 + 0.5 * (Qdd @ C[0] + A0) * h, cap[:, 0])
             return np.where(may[:, 0], b, -1.0), np.where(may[:, 0], b0, -1.0), np.zeros(len(h), int)
         q0 = np.minimum(Qd, 0.5 * (Qa + Qb))
         qb = np.minimum(Qd, q0 + 0.5 * Qdd * h[:, None])

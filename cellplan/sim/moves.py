@@ -153,6 +153,13 @@ class Move(ABC):
         """Bounds (k, n) of |q̈| over each interval [ta, tb] (arrays (k,)); by default the whole move's."""
         return np.broadcast_to(self.rate_bounds()[2], (len(np.atleast_1d(ta)), len(self.q0)))
 
+    def speed_bounds(self, ta, tb) -> tuple[np.ndarray, np.ndarray]:
+        """(X, Q̇) of :meth:`rate_bounds` over each interval [ta, tb] (arrays (k,)): two (k, n); by default the
+        whole move's."""
+        X, Qd, _ = self.rate_bounds()
+        k = (len(np.atleast_1d(ta)), len(self.q0))
+        return np.broadcast_to(X, k), np.broadcast_to(Qd, k)
+
 
 @dataclass
 class JointMove(Move):
@@ -334,10 +341,6 @@ class LinearMove(Move):
         T, tc = self.path._times()
         sd = self.path.a * tc  # the cruise (peak) path speed
         return chord * sd, gmax * sd, gslope * sd * sd + gmax * self.path.a
-
-    def retimed(self, lim: Limits, tcp_speed: float | None, scale: float) -> LinearMove:
-        """The same path (the same IK samples) at another speed ``scale``: a slow-down re-times, never re-solves."""
-        return _timed_line(self.s, self.q, lim, tcp_speed, scale, list(self.problems))
 
 
 def _slerp(R0, R1, u):

@@ -37,18 +37,26 @@ class InterferencePlan:
 
 @dataclass(frozen=True)
 class SpeedPlan:
-    """Speed factors of single moves: robot → {move key: factor in (0, 1]}. A move not named runs at its
-    programmed speed. The keys are the moves' ``key`` (sim.program.ProgramBuilder)."""
+    """The moves re-timed for reduced-speed zones (method.md §16): robot → {move key: sim.retime.SpeedCap}. A move
+    not named runs at its programmed speed; a named one keeps its path and is slowed only where its caps say (the
+    stretch inside a zone, with the slowing down before it and the speeding up after). The keys are the moves'
+    ``key`` (sim.program.ProgramBuilder)."""
 
-    factors: dict[str, dict[tuple, float]] = field(default_factory=dict)
+    caps: dict = field(default_factory=dict)
 
-    def slowed(self, changes: dict[str, dict[tuple, float]]) -> SpeedPlan:
-        """A new plan with the factors of ``changes`` multiplied in."""
-        out = {r: dict(m) for r, m in self.factors.items()}
+    def slowed(self, changes: dict) -> SpeedPlan:
+        """A new plan with the caps of ``changes`` (robot → {move key: SpeedCap}) merged in (the smaller cap)."""
+        out = {r: dict(m) for r, m in self.caps.items()}
         for robot, moves in changes.items():
-            for key, f in moves.items():
-                out.setdefault(robot, {})[key] = out.get(robot, {}).get(key, 1.0) * f
+            for key, cap in moves.items():
+                mine = out.setdefault(robot, {})
+                mine[key] = cap.merged(mine.get(key))
         return SpeedPlan(out)
+
+    @property
+    def factors(self) -> dict:
+        """Robot → {move key: the lowest rate its caps ask for} (the CP314 summary)."""
+        return {r: {k: c.lowest for k, c in m.items()} for r, m in self.caps.items()}
 
 
 class MotionPlan:

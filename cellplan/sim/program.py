@@ -14,6 +14,7 @@ from ..errors import Finding
 from ..kinematics.robot import robot_kinematics
 from ..model import schema as S
 from .moves import branch_of, joint_move, linear_move, nearest_solution, robot_limits
+from .retime import joint_coordinates, path_coordinates, retime
 
 @dataclass(frozen=True)
 class Gate:
@@ -79,12 +80,13 @@ class ProgramBuilder:
         self.poses_solved = 0
         self.chosen: dict = {}  # pose_key(world TCP pose) -> the joints the robot's move there ends at (first use)
         self.home = self._home()
-        self.speed: dict = {}  # move key -> speed factor a reduced-speed zone asks for (sim.plan.SpeedPlan)
+        self.speed: dict = {}  # move key -> the caps a reduced-speed zone asks for (sim.plan.SpeedPlan)
         self._reported: set = set()
 
     def begin(self, speed: dict | None = None):
-        """Start a simulation with this builder: its findings anew, the moves of ``speed`` (move key → factor)
-        slowed down. Solved poses and built moves are kept (a move with another factor is built anew)."""
+        """Start a simulation with this builder: its findings anew, the moves of ``speed`` (move key →
+        sim.retime.SpeedCap) re-timed along their paths. Solved poses and built moves are kept (a move with other
+        caps is re-timed anew, never re-solved)."""
         self.findings = list(self._static)
         self.speed = dict(speed or {})
         self._reported = set()
@@ -158,38 +160,35 @@ class ProgramBuilder:
 
     def ptp(self, q0, q1, scale):
         key = ("ptp", q0.tobytes(), q1.tobytes(), scale)
-        f = self.speed.get(key, 1.0)  # a reduced-speed zone's slow-down (sim.plan.SpeedPlan)
-        if (key, f) not in self._cache:
-            s = scale * self.robot.speed_override
-            lim = self.lim
-            if f != 1.0:  # f of the speed it reached: a move that never reaches its speed limits slows down too
-                if (key, 1.0) not in self._cache:
-                    base = joint_move(q0, q1, lim, s, self.profile)
-                    base.key = key
-                    self._cache[(key, 1.0)] = base
-                reached = float(np.max(self._cache[(key, 1.0)].rate_bounds()[1] / (lim.velocity * s), initial=0.0))
-                s *= min(reached, 1.0) if reached > 0 else 1.0
-            mv = joint_move(q0, q1, lim, s * f, self.profile)
-            mv.key, mv.slowed_for_zone = key, f
-            self._cache[(key, f)] = mv
-        return self._cache[(key, f)]
+        if (key, None) not in self._cache:
+            base = joint_move(q0, q1, self.lim, scale * self.robot.speed_override, self.profile)
+            base.key = key
+            self._cache[(key, None)] = base
+        return self._capped(key, joint_coordinates, self.lim.acceleration)
+
+    def _capped(self, key, coordinates, limits):
+        """The move of ``key`` re-timed under its reduced-speed caps (sim.plan.SpeedPlan), built once per caps."""
+        cap = self.speed.get(key)
+        if cap is None:
+            return self._cache[(key, None)]
+        ck = (key, cap.digest)
+        if ck not in self._cache:
+            base = self._cache[(key, None)]
+            mv = retime(base, cap, coordinates(base), limits)
+            mv.key = key
+            self._cache[ck] = mv
+        return self._cache[ck]
 
     def linear(self, q0, T0w, T1w, x):
         """The linear move of instruction ``x`` (a model.steps.Instruction) from ``T0w`` to ``T1w``, starting at
         joints ``q0``."""
         key = ("lin", q0.tobytes(), T0w.tobytes(), T1w.tobytes(), x.speed, x.tcp_speed)
-        f = self.speed.get(key, 1.0)
-        if (key, f) not in self._cache:
-            base = self._cache.get((key, 1.0))
-            if base is not None and f != 1.0:  # the same path, re-timed: no IK again
-                mv = base.retimed(self.lim, x.tcp_speed, x.speed * self.robot.speed_override * f)
-            else:
-                mv = linear_move(self.chain, q0, self.base_inv @ T0w, self.base_inv @ T1w, self.lim, x.tcp_speed,
-                                 x.speed * self.robot.speed_override * f,
-                                 self.cell.cell.checks.reach.min_manipulability)
-            mv.key, mv.slowed_for_zone = key, f
-            self._cache[(key, f)] = mv
-        mv = self._cache[(key, f)]
+        if (key, None) not in self._cache:
+            base = linear_move(self.chain, q0, self.base_inv @ T0w, self.base_inv @ T1w, self.lim, x.tcp_speed,
+                               x.speed * self.robot.speed_override, self.cell.cell.checks.reach.min_manipulability)
+            base.key = key
+            self._cache[(key, None)] = base
+        mv = self._capped(key, path_coordinates, np.array([self.lim.tcp_acceleration]))
         if (key, x.label) not in self._reported:  # once per simulation and step, as the move is first used
             self._reported.add((key, x.label))
             for frac, msg in mv.problems:

@@ -170,7 +170,7 @@ def _simulate(cell: S.Cell, n_units: int, plan: MotionPlan, progress, speed: Spe
     for i, r in enumerate(robots):
         progress(i / max(len(robots), 1) * 0.8, f"programs: {r.name}")
         b = plan.builder(r.name)
-        b.begin(speed.factors.get(r.name))
+        b.begin(speed.caps.get(r.name))
         steps = robot_steps(b, n_units)
         findings += b.findings
         if pauses and pauses.get(r.name):
