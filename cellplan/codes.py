@@ -158,6 +158,8 @@ CODES: dict[str, tuple[str, str]] = {
               '(check) a task pose unreachable, out of orientation or needing another arm configuration (reach)'),
     'CP411': ('warning',
               '(check) a task pose near a joint limit or a singularity (reach)'),
+    'CP412': ('warning',
+              '(workspace, ISO 9946 report) a robot whose workspace lies wholly below the floor or inside what it stands on: 0 m³ in the cell'),
     'CP420': ('error',
               '(study files) an unknown key, metric or constraint, a value of the wrong kind'),
 }

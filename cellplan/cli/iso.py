@@ -76,7 +76,7 @@ def make_plan(cell, r, centre, rpy):
 
     def centroid():
         ws, _ = workspace_model(kin.tcp_chain, W.Settings(resolution=0.02))
-        return W.in_cell(ws, cell, kin.base)[0].centroid(dexterous=True)  # not under the floor or the pedestal
+        return W.in_cell(ws, cell, kin.base, kin.tcp_chain)[0].centroid(dexterous=True)  # not under the floor or the pedestal
 
     return plan_test(kin, [math.radians(v) for v in rpy], centre_world,
                      [p.pose[:3, 3] for p in task_poses(cell, r.name)], centroid,
@@ -279,7 +279,11 @@ def report_iso9946(cell_file, robot, output, template, date, resolution):
     r = pick_robot(cell, robot)
     kin = robot_kinematics(r, cell)
     ws, _ = workspace_model(kin.tcp_chain, W.Settings(resolution=resolution))
-    ch = characteristics(cell, r, W.in_cell(ws, cell, kin.base)[0])
+    ws, removed = W.in_cell(ws, cell, kin.base, kin.tcp_chain)
+    ch = characteristics(cell, r, ws)
+    why = W.outside_cell(ws, removed)
+    if why:  # the report says 0 m³; stderr says why (CP412, as `cellplan workspace` does)
+        click.echo(f"cellplan: warning[CP412]: robot `{r.name}`: {why}", err=True)
     from .. import __version__
     from .common import input_hashes
 

@@ -42,14 +42,17 @@ def workspace(cell_file, robot, resolution, cone, samples, plot_file, mesh_file,
         check_suffix(plot_file)
     if mesh_file and mesh_file.rsplit(".", 1)[-1].lower() not in ("stl", "ply", "obj"):
         raise UsageError(f"--mesh {mesh_file}: give a .stl, .ply or .obj file")
-    cell = load(cell_file)
+    from ..check import require_located
+
+    cell, locate = require_located(cell_file)
     r = pick_robot(cell, robot)
     kin = robot_kinematics(r, cell)
     settings = W.Settings(resolution=resolution, samples=samples,
                           cone_half_angle=None if cone is None else math.radians(cone))
     chain = kin.tcp_chain
     ws, cached = workspace_model(chain, settings, True, use_cache=not no_cache)
-    ws, removed = W.in_cell(ws, cell, kin.base)  # the floor and the pedestal are not reachable
+    ws, removed = W.in_cell(ws, cell, kin.base, chain)  # the floor and the pedestal are not reachable
+    findings = _outside_cell(cell, r, locate, W.outside_cell(ws, removed))
     pts = [tf.apply(np.linalg.inv(kin.base), tp.pose[:3, 3]) for tp in task_poses(cell, r.name)]
     pts = np.array(pts) if pts else None
     summary = W.summarize(r.name, chain, ws, pts, cached)
@@ -57,12 +60,29 @@ def workspace(cell_file, robot, resolution, cone, samples, plot_file, mesh_file,
         write_atomic(plot_file, save(RW.figure(summary, ws, pts), plot_file))
     if mesh_file:
         write_atomic(mesh_file, ws.boundary_mesh().export(file_type=mesh_file.rsplit(".", 1)[-1].lower()))
-    d = dict(RW.summary_json(summary), removed_in_cell=removed)
+    d = dict(RW.summary_json(summary), removed_in_cell=removed, findings=[f.as_dict() for f in findings])
     if as_json:
         emit_json(d)
     else:
-        click.echo(RW.text(d) + "".join(f"\nnot reachable in the cell: {n}" for n in removed))
+        click.echo(RW.text(d) + "".join(f"\nnot reachable in the cell: {n}" for n in removed)
+                   + "".join(f"\n{f.text()}" for f in findings))
     return EXIT_OK
+
+
+def _outside_cell(cell, r, locate, why: str | None) -> list:
+    """The CP412 warning of a robot whose workspace the cell leaves empty (reach.workspace.outside_cell), at its
+    `base` (else its name)."""
+    if why is None:
+        return []
+    from ..errors import Finding, Severity
+
+    i = next(i for i, x in enumerate(cell.robots) if x is r)
+    path, line, col = locate("path", ("robots", i, "base"))
+    if line is None:
+        path, line, col = locate("robots", r.name)
+    return [Finding(Severity.WARNING, "CP412", f"robot `{r.name}`: {why}", path, line, col,
+                    hint="raise the robot's `base`, or move it off what it stands on",
+                    robot=r.name)]
 
 
 @cli.command()

@@ -97,6 +97,7 @@ class Workspace:
     max_distance: float = 0.0  # m, largest TCP distance from the base origin seen
     natural_orientation: bool = False  # dexterity not computed: the structure fixes the tool direction
     _edt: np.ndarray | None = field(default=None, repr=False)
+    cut: np.ndarray | None = field(default=None, repr=False)  # bool grid: voxels the cell took out (:func:`in_cell`)
 
     # -- numbers --------------------------------------------------------------- #
 
@@ -107,12 +108,13 @@ class Workspace:
 
     @property
     def volume(self) -> float:
-        """Reachable volume (m³), unbiased: voxels counted, boundary voxels as half (:func:`unbiased_measure`)."""
-        return unbiased_measure(self.reachable) * self.voxel_volume
+        """Reachable volume (m³), unbiased: voxels counted, boundary voxels as half (:func:`unbiased_measure`);
+        never negative."""
+        return unbiased_measure(self.reachable, self.cut) * self.voxel_volume
 
     def dexterous_volume(self, threshold: float = 1.0) -> float:
         """Volume (m³) of the voxels reaching at least ``threshold`` of the orientation set (1.0: all of it)."""
-        return unbiased_measure(self.dexterity >= threshold - 1e-9) * self.voxel_volume
+        return unbiased_measure(self.dexterity >= threshold - 1e-9, self.cut) * self.voxel_volume
 
     @property
     def working_area(self) -> float | None:
@@ -330,23 +332,41 @@ def planar_axis(chain: K.Chain):
 
 
 
-def unbiased_measure(mask) -> float:
+def unbiased_measure(mask, exact=None) -> float:
     """Cells of a bool grid (2-D or 3-D) counted so that the voxel size does not bias the measure: the
-    count minus half the boundary faces.
+    count minus half the boundary faces; never below 0.
 
     A cell is marked when a sample of the region falls in it, so the marked cells cover the
     region dilated by one cell: the count exceeds the true measure by the boundary length
     (area) times the cell's mean half-width, (2/π)·res in 2-D ((3/4)·res in 3-D). The staircase
     boundary of the marked cells has (4/π) (3/2 in 3-D) times the true boundary's length
     (area), on average over orientations; both together make the bias exactly half the number
-    of boundary faces, which is subtracted.
+    of boundary faces, which is subtracted. ``exact`` (a bool grid of the same shape): cells taken
+    out by a test of their centres (the floor, a pedestal: :func:`in_cell`); a face against one is
+    no sampled boundary (a centre test is unbiased) and is not subtracted. A set one cell thin has
+    more faces than cells: the estimate would be negative, and the measure is 0 instead.
     """
     m = np.asarray(mask, dtype=bool)
     if not m.any():
         return 0.0
     padded = np.pad(m, 1)
-    faces = sum(int(np.count_nonzero(np.diff(padded, axis=k))) for k in range(m.ndim))
-    return float(m.sum()) - faces / 2.0
+    cut = np.pad(np.asarray(exact, dtype=bool), 1) if exact is not None else None
+    faces = 0
+    for k in range(m.ndim):
+        a, b = _shifted(padded, k)
+        face = a != b
+        if cut is not None:
+            ca, cb = _shifted(cut, k)
+            face &= ~((a & cb) | (b & ca))  # the other side was taken out by its centre
+        faces += int(np.count_nonzero(face))
+    return max(0.0, float(m.sum()) - faces / 2.0)
+
+
+def _shifted(grid, axis: int):
+    """(grid[..., :-1, ...], grid[..., 1:, ...]) along ``axis``: the two cells of every face across it."""
+    lo, hi = [slice(None)] * grid.ndim, [slice(None)] * grid.ndim
+    lo[axis], hi[axis] = slice(None, -1), slice(1, None)
+    return grid[tuple(lo)], grid[tuple(hi)]  # views: no copy of a large grid
 
 
 def workspace_centre(ws: Workspace, task_points_base=None) -> tuple[np.ndarray, str]:
@@ -361,11 +381,15 @@ def workspace_centre(ws: Workspace, task_points_base=None) -> tuple[np.ndarray, 
     return ws.centroid(dexterous=True), "centroid of the dexterous workspace"
 
 
-def in_cell(ws: Workspace, cell, base) -> tuple[Workspace, list[str]]:
+def in_cell(ws: Workspace, cell, base, chain: K.Chain | None = None) -> tuple[Workspace, list[str]]:
     """The workspace of a robot standing in ``cell`` at ``base`` ((4, 4), world): the model less the voxels below
     the floor (world z = 0) and inside what the robot stands on (a box obstacle whose footprint holds the base and
     whose top is at most 5 mm below it: a pedestal); with what was taken out, for people. Planar models as they
-    are."""
+    are. A voxel is kept by its centre; the voxels taken out are the model's ``cut`` (their faces are no sampled
+    boundary: :func:`unbiased_measure`). With ``chain`` (the model's TCP chain), when what is left lies within
+    one voxel of the floor, the TCP's highest point decides: at or below the floor (:data:`ON_FLOOR`), nothing
+    is left (a voxel straddling the floor is marked by TCP positions under it). :func:`outside_cell` tells
+    a model with nothing left."""
     import dataclasses
 
     if ws.planar or not ws.reachable.any():
@@ -376,7 +400,13 @@ def in_cell(ws: Workspace, cell, base) -> tuple[Workspace, list[str]]:
     idx = np.argwhere(ws.reachable)
     world = tf.apply(np.asarray(base, float), ws.origin + idx * ws.resolution)
     keep = world[:, 2] >= 0.0
-    notes = [f"below the floor (world z = 0): {int((~keep).sum())} voxels"] if (~keep).any() else []
+    below = int((~keep).sum())
+    if keep.any() and below and chain is not None and world[keep, 2].max() < ws.resolution:
+        top = highest(chain, np.asarray(base, float)[2, :3]) + float(np.asarray(base, float)[2, 3])
+        if top <= ON_FLOOR:
+            keep[:] = False
+            below = len(keep)
+    notes = [f"below the floor (world z = 0): {below} voxels"] if below else []
     bx, by, bz = np.asarray(base, float)[:3, 3]
     table = F.frame_table(cell)
     for o in cell.obstacles:
@@ -396,8 +426,46 @@ def in_cell(ws: Workspace, cell, base) -> tuple[Workspace, list[str]]:
     reach = ws.reachable.copy()
     gone = idx[~keep]
     reach[gone[:, 0], gone[:, 1], gone[:, 2]] = False
+    cut = np.zeros_like(ws.reachable) if ws.cut is None else ws.cut.copy()
+    cut[gone[:, 0], gone[:, 1], gone[:, 2]] = True
     dex = np.where(reach, ws.dexterity, 0.0).astype(ws.dexterity.dtype)
-    return dataclasses.replace(ws, reachable=reach, dexterity=dex, _edt=None), notes
+    return dataclasses.replace(ws, reachable=reach, dexterity=dex, _edt=None, cut=cut), notes
+
+
+ON_FLOOR = 1e-6  # m: a TCP that rises at most this far above the floor reaches nothing above it
+
+
+def outside_cell(ws: Workspace, notes: list[str]) -> str | None:
+    """Why nothing of a model is left in the cell (:func:`in_cell`'s result and notes), for a warning; None when
+    something is (or the model is planar, or was empty before)."""
+    if ws.planar or ws.reachable.any() or ws.cut is None:
+        return None
+    where = " and ".join(n.split(":")[0] for n in notes)
+    return f"its workspace lies wholly {where}: nothing in the cell is reachable (0 m³)"
+
+
+def highest(chain: K.Chain, direction, samples: int = 4096, starts: int = 8, seed: int = 0) -> float:
+    """The largest ``direction`` · p (m) of the TCP position p (base frame) within the joint limits: the best
+    of ``samples`` seeded joint vectors, the ``starts`` best of them climbed to a local maximum (L-BFGS-B
+    within the limits, the gradient from the Jacobian). A found maximum: at most the true one, and equal
+    to it where a limit or a stationary point decides (a prismatic stroke, an arm pointing up)."""
+    from scipy.optimize import minimize
+
+    d = np.asarray(direction, dtype=float)
+    lo, hi = chain.sampling_limits()
+    q = np.random.default_rng(seed).uniform(lo, hi, (samples, chain.dof))
+    q = np.vstack([q, lo, hi, (lo + hi) / 2])
+    h = K.fk(chain, q)[:, :3, 3] @ d
+    best = float(h.max())
+
+    def f(x):
+        return -float(K.fk(chain, x)[:3, 3] @ d), -(d @ K.jacobian(chain, x)[:3])
+
+    for k in np.argsort(h)[-starts:]:
+        res = minimize(f, q[k], jac=True, method="L-BFGS-B", bounds=list(zip(lo, hi)))
+        x = np.clip(res.x, lo, hi)
+        best = max(best, float(K.fk(chain, x)[:3, 3] @ d))
+    return best
 
 
 @dataclass(frozen=True)
