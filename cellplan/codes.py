@@ -15,7 +15,7 @@ CODES: dict[str, tuple[str, str]] = {
     'CP001': ('error',
               'YAML syntax error, more than one document, bad merge key'),
     'CP002': ('error',
-              'not a text file (NUL byte) or not UTF-8; unreadable (exit 2)'),
+              'not a text file (NUL byte) or not UTF-8; unreadable; a symbolic link out of a checked folder (not read) (exit 2)'),
     'CP003': ('error',
               'file larger than the 4 MB limit (exit 2)'),
     'CP004': ('error',

@@ -8,6 +8,7 @@ bug in cellplan).
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 from enum import Enum
 
@@ -32,6 +33,24 @@ def visible(text: str, keep: str = "\n\t") -> str:
         return text
     return "".join(c if c in keep or c == " " or unicodedata.category(c)[0] not in "CZ" or c.isprintable()
                    else f"\\u{ord(c):04x}" for c in text)
+
+
+QUOTE_LIMIT = 40  # characters of a quoted value a finding's message keeps (docs/limits.md)
+_QUOTED = re.compile(r"(?<!\w)'([^'\n]*)'(?!\w)|(?<!\w)\"([^\"\n]*)\"(?!\w)|`([^`]*)`")  # every pair, short too
+
+
+def bounded(text: str) -> str:
+    """``text`` with every quoted stretch ('...', "...", `...`) longer than :data:`QUOTE_LIMIT` characters cut to
+    that many and an ellipsis: a value a file gives (a name, a string where a number goes) is quoted, never
+    copied whole into a message. An apostrophe inside a word is no quote."""
+    if len(text) <= QUOTE_LIMIT:
+        return text
+
+    def cut(m):
+        q, inner = m.group(0)[0], m.group(0)[1:-1]
+        return m.group(0) if len(inner) <= QUOTE_LIMIT else f"{q}{inner[:QUOTE_LIMIT]}…{q}"
+
+    return _QUOTED.sub(cut, text)
 
 
 @dataclass(frozen=True)
@@ -69,6 +88,8 @@ class Finding:
             v = getattr(self, name)
             if isinstance(v, str) and not v.isprintable():
                 object.__setattr__(self, name, visible(v, "\n" if name in ("message", "hint") else ""))
+        if isinstance(self.message, str) and len(self.message) > QUOTE_LIMIT:
+            object.__setattr__(self, "message", bounded(self.message))
 
     def location(self) -> str:
         loc = self.path or "<input>"

@@ -304,3 +304,39 @@ def parse(text: str, path: str = "<input>", max_nodes: int = MAX_NODES) -> Docum
 def load(path: str | os.PathLike, max_bytes: int = MAX_BYTES) -> Document:
     """Read and parse one YAML file (see :func:`parse`)."""
     return parse(read_text(path, max_bytes), str(path))
+
+
+def comments(text: str) -> list[tuple[int, int, str]]:
+    """Every YAML comment of ``text``: (line, column, the comment from its ``#`` to the end of the line), 1-based.
+
+    A ``#`` is a comment where YAML reads one: at the start of a line or after a blank, and outside every scalar
+    (a quoted name, a block scalar's lines; a block scalar's header line may end in a comment). The scalars come
+    from PyYAML's scanner; from a syntax error on, nothing is known to be a comment."""
+    lines = re.split(r"\r\n|[\r\n\x85\u2028\u2029]", text)  # YAML's line breaks: the lines its marks count
+    marks = [(n, m.start()) for n, line in enumerate(lines) for m in re.finditer(r"(?:^|(?<=[ \t]))#", line)]
+    if not marks:
+        return []
+    spans, stop = [], None
+    try:
+        for tok in yaml.scan(text, Loader=_Fast):
+            if isinstance(tok, yaml.ScalarToken):
+                a, b = tok.start_mark, tok.end_mark
+                start = (a.line + 1, 0) if tok.style in ("|", ">") else (a.line, a.column)
+                spans.append((start, (b.line, b.column)))
+    except yaml.MarkedYAMLError as exc:  # from where the broken construct starts
+        stop = min(((m.line, m.column) for m in (exc.context_mark, exc.problem_mark) if m), default=(0, 0))
+    except yaml.YAMLError:
+        stop = (0, 0)
+    import bisect
+
+    starts = [s for s, _ in spans]
+    out, seen = [], set()
+    for n, col in marks:
+        if n in seen or (stop is not None and (n, col) >= stop):
+            continue
+        k = bisect.bisect_right(starts, (n, col)) - 1
+        if k >= 0 and (n, col) < spans[k][1]:
+            continue  # inside a scalar
+        seen.add(n)
+        out.append((n + 1, col + 1, lines[n][col:]))
+    return out

@@ -21,25 +21,57 @@ def _ignored(path: str, root: str, patterns) -> bool:
                for p in patterns)
 
 
-def cell_files(paths) -> list[str]:
+IGNORE_FILE_LIMIT = 1_000_000  # bytes of a .cellplanignore (docs/limits.md)
+
+
+def _inside(path: str, real_root: str) -> bool:
+    real = os.path.realpath(path)
+    try:
+        return os.path.commonpath([real, real_root]) == real_root
+    except ValueError:  # another drive
+        return False
+
+
+def cell_files(paths, refused: dict | None = None) -> list[str]:
     """Files as given; folders become their ``*.yaml`` files, recursively, sorted, less what the folder's
-    ``.cellplanignore`` names (one glob per line, relative to the folder; # comments)."""
+    ``.cellplanignore`` names (one glob per line, relative to the folder; # comments). A file of the walk that is a
+    symbolic link leading out of its folder is not read: it is left out, and ``refused`` (when given) maps it to
+    the one finding that names it (docs/limits.md). A `.cellplanignore` that leads out of its folder, is not
+    UTF-8 or is over 1 MB is an :class:`InputError` located in it."""
+    from ..errors import Finding, InputError, Severity
+
     out = []
     for p in paths:
         if not os.path.isdir(p):
             out.append(p)
             continue
+        real_root = os.path.realpath(p)
         patterns = []
         ign = os.path.join(p, ".cellplanignore")
         if os.path.isfile(ign):
-            with open(ign, encoding="utf-8") as fh:
-                patterns = [ln.strip() for ln in fh if ln.strip() and not ln.lstrip().startswith("#")]
+            if not _inside(ign, real_root):
+                raise InputError(f"{ign}: a symbolic link that leads out of the folder {p}; cellplan does not read it "
+                                 "(commit the file itself)")
+            from ..yamlio import read_text
+
+            try:
+                text = read_text(ign, IGNORE_FILE_LIMIT, ".cellplanignore")
+            except InputError as exc:  # one located line (it is no cell file: no findings of its own)
+                raise InputError(str(exc)) from None
+            patterns = [ln.strip() for ln in text.splitlines() if ln.strip() and not ln.lstrip().startswith("#")]
         for root, dirs, files in os.walk(p):
             dirs.sort()
             for f in sorted(files):
                 full = os.path.join(root, f)
-                if f.endswith((".yaml", ".yml")) and not _ignored(full, p, patterns):
+                if not f.endswith((".yaml", ".yml")) or _ignored(full, p, patterns):
+                    continue
+                if _inside(full, real_root):
                     out.append(full)
+                elif refused is not None:
+                    refused[full] = Finding(
+                        Severity.ERROR, "CP002", f"a symbolic link that leads out of the folder {p}; cellplan does "
+                        "not read it (a link committed in a checked folder could make it print any file the runner "
+                        "can read)", full, hint="commit the cell file itself, or name it on the command line")
     return out
 
 
@@ -97,19 +129,23 @@ IGNORE = re.compile(r"#\s*cellplan:\s*ignore\[([A-Z0-9, ]+)\]")
 def filtered(path: str, findings: list, select=None, ignore=()) -> tuple[list, int, int]:
     """(findings less those the configuration leaves out (code prefixes) and those a `# cellplan: ignore[CODE]`
     comment on their line waives, how many the configuration left out, how many comments waived). An error that
-    makes the file unusable (codes.UNWAIVABLE) is never left out."""
+    makes the file unusable (codes.UNWAIVABLE) is never left out. Waivers come from YAML comments only: the same
+    text inside a quoted name or a block scalar waives nothing (docs/ci.md)."""
     from ..codes import waivable
+    from ..errors import CellplanError
 
-    try:
-        with open(path, encoding="utf-8", errors="replace") as fh:
-            lines = fh.read().splitlines()
-    except OSError:
-        lines = []
     waived = {}
-    for n, text in enumerate(lines, 1):
-        m = IGNORE.search(text)
-        if m:
-            waived[n] = {c.strip() for c in m.group(1).split(",") if c.strip()}
+    if any(waivable(f.code, f.severity.value) for f in findings):
+        from .. import yamlio
+
+        try:
+            text = yamlio.read_text(path)  # decoded as the loader decodes it (the lines of its findings)
+        except CellplanError:
+            text = ""
+        for n, _, comment in yamlio.comments(text) if IGNORE.search(text) else ():
+            m = IGNORE.search(comment)
+            if m:
+                waived[n] = {c.strip() for c in m.group(1).split(",") if c.strip()}
     out, by_config, by_comment = [], 0, 0
     for f in findings:
         if not waivable(f.code, f.severity.value):
@@ -244,7 +280,12 @@ def check(paths, fmt, only, skip, jobs, strict, report_file, date):
     from ..render import findings as R
 
     only_s, skip_s = _stages(only), _stages(skip) or []
-    files = cell_files(paths)
+    files = cell_files(paths, refused := {})  # links out of a checked folder: not read, one finding each
+    if not files and refused:
+        _emit([(p, [f]) for p, f in refused.items()], fmt, strict, {
+            "suppressed_by_configuration": 0, "suppressed_by_comments": 0, "configuration_files": [],
+            "stages": _stage_summary([])})
+        return EXIT_INPUT
     if not files:
         click.echo("cellplan: no cell files found (*.yaml) in " + ", ".join(paths), err=True)
         return EXIT_INPUT
@@ -285,6 +326,7 @@ def check(paths, fmt, only, skip, jobs, strict, report_file, date):
     else:
         done = [_timed(w, progress(True)) for w in work]
     applied = [(p, _apply(p, fs, settings[p])) for p, fs, _, _, _ in done]
+    applied += [(p, ([f], 0, 0, None)) for p, f in refused.items()]  # never opened, not even for its comments
     results = [(p, a[0]) for p, a in applied]
     meta = {"suppressed_by_configuration": sum(a[1] for _, a in applied),
             "suppressed_by_comments": sum(a[2] for _, a in applied),
@@ -293,7 +335,7 @@ def check(paths, fmt, only, skip, jobs, strict, report_file, date):
     _emit(results, fmt, strict, meta)
     if any(f.code == "CP000" for _, fs, _, _, _ in done for f in fs):
         return EXIT_INTERNAL  # a bug (docs/ci.md: CI tells it from bad input)
-    if any(bad for _, _, bad, _, _ in done):
+    if refused or any(bad for _, _, bad, _, _ in done):
         return EXIT_INPUT
     return EXIT_OK if all(R.file_ok(f, strict) for _, f in results) else EXIT_PROBLEMS
 

@@ -45,7 +45,8 @@ def validate(files, fmt, strict, select, ignore):
 
     results = []
     unreadable = False
-    for path in cell_files(files):  # folders: as `check` selects them (.cellplanignore)
+    refused: dict = {}  # links out of a checked folder: not read, one finding each
+    for path in cell_files(files, refused):  # folders: as `check` selects them (.cellplanignore)
         try:
             res = _stdin() if path == "-" else load_checked(path)
             path = "<stdin>" if path == "-" else path
@@ -61,6 +62,8 @@ def validate(files, fmt, strict, select, ignore):
             unreadable = True
             results.append((path, [Finding(Severity.ERROR, "CP000", f"internal error reading this file "
                                            f"({type(exc).__name__}: {exc}); this is a bug, please report it", path)]))
+    results += [(p, [f]) for p, f in refused.items()]
+    unreadable = unreadable or bool(refused)
     if not results:
         click.echo("cellplan: no cell files found (*.yaml) in " + ", ".join(files), err=True)
         return EXIT_INPUT

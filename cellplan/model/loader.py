@@ -129,6 +129,17 @@ def _describe(value) -> str:
     return repr(value)
 
 
+def _kind(value) -> str:
+    """What a value is, without a character of it: for a file that holds no cell (a credentials file, a key)."""
+    if isinstance(value, str):
+        return f"a string of {len(value)} characters"
+    if isinstance(value, bool):
+        return "a boolean"
+    if isinstance(value, (int, float)):
+        return "a number"
+    return _describe(value) if isinstance(value, (dict, list)) or value is None else f"a {type(value).__name__}"
+
+
 def _schema_findings(exc: ValidationError, doc: yamlio.Document, root_model) -> list[Finding]:
     data = doc.data
     raw = exc.errors(include_url=False)
@@ -372,7 +383,7 @@ def _validate(doc: yamlio.Document) -> LoadResult:
         return LoadResult(doc.path, None, findings, doc)
     if not isinstance(doc.data, dict):
         findings.append(Finding(Severity.ERROR, "CP010",
-                                f"a cell file is a mapping of sections (cell, robots, ...), got {_describe(doc.data)}",
+                                f"a cell file is a mapping of sections (cell, robots, ...), got {_kind(doc.data)}",
                                 doc.path, 1, 1, "", "start with e.g. `robots:`"))
         return LoadResult(doc.path, None, findings, doc)
     ctx = _context(doc)
