@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import time
 from dataclasses import dataclass
 
 from ..errors import TooLarge
@@ -63,6 +64,8 @@ def build_and_or(p: Problem, limit: int = 2_000_000, deadline: float | None = No
         S = stack.pop()
         if S in arcs or S & (S - 1) == 0:
             continue
+        if deadline is not None and time.perf_counter() > deadline:
+            raise TooLarge("stopped by the time limit while building the AND/OR graph")
         if path is not None:
             lst = list(path_splits(p, path, S))
         else:

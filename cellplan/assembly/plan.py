@@ -76,6 +76,18 @@ def plan(p: Problem, robots: int = 1, best: int = 1, exact_limit: int = 2_000_00
     counts: dict = {}
     t_start = time.perf_counter()
     exact_deadline = t_start + 0.5 * anytime_seconds  # the exact phase gets half of the time cap
+    deadline = t_start + anytime_seconds  # the state graph and the best sequences what is left of it
+    try:
+        return _plan(p, robots, best, exact_limit, state_limit, anytime_seconds, tree_limit, t_start, exact_deadline,
+                     deadline)
+    finally:
+        p.deadline = None  # the stability test reads the clock only while the planner does
+
+
+def _plan(p, robots, best, exact_limit, state_limit, anytime_seconds, tree_limit, t_start, exact_deadline,
+          deadline) -> Plan:
+    counts: dict = {}
+    p.deadline = exact_deadline
     closed = closed_form_counts(p)
     g = sg = None
     notes = []
@@ -115,15 +127,21 @@ def plan(p: Problem, robots: int = 1, best: int = 1, exact_limit: int = 2_000_00
             time.perf_counter() - t0 >= left else ""
         notes.append(f"beyond the exact limit ({exc}): greedy search and {restarts - 1} randomised restarts"
                      f"{cut}; lower bound {lower:g}")
+    p.deadline = None
     seqs, source = [], "exact"
     if g is not None and (closed is None or closed["states"] <= state_limit):
+        p.deadline = deadline
         try:
-            sg = build_states(g, state_limit)
+            sg = build_states(g, state_limit, deadline)
             counts.update(states=len(sg.states), states_on_paths=len(sg.on_paths), directed_edges=sg.edge_count,
                           sequences=sg.sequences())
-            seqs = best_sequences(sg, best)
+            seqs = best_sequences(sg, best, deadline)
         except TooLarge as exc:
-            notes.append(f"state graph not enumerated ({exc})")
+            if sg is not None:  # enumerated, but the best sequences ran out of time
+                notes.append(f"best sequences not searched ({exc})")
+            else:
+                notes.append(f"state graph not enumerated ({exc})")
+        p.deadline = None
     if closed is not None:
         for k, v in closed.items():
             if k != "source":

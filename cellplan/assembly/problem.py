@@ -87,6 +87,7 @@ class Problem:
         self.constrained_bits = [(1 << c.a, 1 << c.b) for c in self.conns if c.free is not None]
         self.in_cache: dict[int, tuple[float, float]] = {}
         self.stable_cache: dict[int, bool] = {}
+        self.deadline: float | None = None  # set by the planner: stable() past it raises TooLarge
         # an unstable state costs more than any sequence of stable ones
         self.unstable_cost = 10.0 * (1.0 + sum(c.cost for c in self.conns)
                                      + self.stability_weight * sum(c.dof for c in self.conns))
@@ -154,35 +155,72 @@ class Problem:
                 return True
         return False
 
+    @property
+    def holds(self) -> list[int]:
+        """Per part q, the bit mask of the parts q holds (:meth:`held` of p by q): whether q holds p depends only on
+        the connections between them, all inside any S holding both, so it is computed once per problem."""
+        if "_holds" not in self.__dict__:
+            out = [0] * self.n
+            for p in range(self.n):
+                f = self.adj[p]
+                while f:
+                    low = f & -f
+                    f ^= low
+                    q = low.bit_length() - 1
+                    if self.held(p, q, (1 << p) | low):
+                        out[q] |= 1 << p
+            self.__dict__["_holds"] = out
+        return self.__dict__["_holds"]
+
+    def _closure(self, start: int, allowed: int) -> int:
+        """Bit mask of the parts of ``allowed`` held up, directly or through others, by the parts of ``start``."""
+        holds = self.holds
+        up = frontier = start
+        while frontier:
+            nb = 0
+            while frontier:
+                low = frontier & -frontier
+                frontier ^= low
+                nb |= holds[low.bit_length() - 1]
+            frontier = nb & allowed & ~up
+            up |= frontier
+        return up
+
     def _supported_from(self, root: int, S: int) -> set:
         """The parts of S held up, directly or through others, by part ``root`` standing on a fixture."""
-        members = [i for i in range(self.n) if (S >> i) & 1]
-        up, frontier = {root}, [root]
-        while frontier:
-            q = frontier.pop()
-            for p in members:
-                if p not in up and (self.adj[q] >> p) & 1 and self.held(p, q, S):
-                    up.add(p)
-                    frontier.append(p)
-        return up
+        up = self._closure(1 << root, S)
+        return {i for i in range(self.n) if (up >> i) & 1}
 
     def stable(self, S: int) -> bool:
         """Whether subassembly S holds together under ``gravity``, standing on one of its parts (a fixture under
-        it): from some part, every other part is reached through parts that hold it (cached)."""
+        it): from some part, every other part is reached through parts that hold it (cached).
+
+        One candidate is enough (a "mother vertex" search, linear in S): searches from the lowest part not yet
+        reached, each over the parts not yet reached, leave the reached parts closed under "holds"; a part that
+        holds up all of S would therefore have made the last search's start reached unless it was reached by that
+        search itself, so the last start holds up all of S when any part does. With a :attr:`deadline`
+        (time.perf_counter() value) a computation past it raises :class:`TooLarge`: the planners that call this
+        for every subassembly they meet keep their time limit."""
         if self.gravity is None or S & (S - 1) == 0:
             return True
         v = self.stable_cache.get(S)
         if v is None:
-            count = bin(S).count("1")
-            v = any(len(self._supported_from(r, S)) == count for r in range(self.n) if (S >> r) & 1)
+            if self.deadline is not None and time.perf_counter() > self.deadline:
+                raise TooLarge("stopped by the time limit while testing stability under gravity")
+            seen, last, left = 0, 0, S
+            while left:
+                last = left & -left
+                seen |= self._closure(last, left)
+                left = S & ~seen
+            v = self._closure(last, S) == S
             self.stable_cache[S] = v
         return v
 
     def unsupported(self, S: int) -> list[str]:
         """Names of the parts of S that no choice of standing part supports (for messages): the fewest over roots."""
         members = [i for i in range(self.n) if (S >> i) & 1]
-        best = min((self._supported_from(r, S) for r in members), key=lambda up: len(members) - len(up))
-        return [self.parts[i] for i in members if i not in best]
+        best = max((self._closure(1 << r, S) for r in members), key=lambda up: bin(up).count("1"))
+        return [self.parts[i] for i in members if not (best >> i) & 1]
 
     def task_cost(self, S1: int, S2: int) -> float:
         """[A2] Cost of the task joining S1 and S2: the summed costs of the connections it makes."""

@@ -69,19 +69,23 @@ def anytime_tree(p: Problem, seconds: float = 10.0, seed: int = 0, restarts_max:
     best = (math.inf, None)
     deadline = time.perf_counter() + seconds
     restarts = 0
-    while restarts == 0 or (restarts < restarts_max and time.perf_counter() < deadline):
-        restarts += 1
-        greedy = restarts == 1
-        try:
-            t = _greedy_split(p, p.full, rng, greedy, deadline)
-        except TooLarge:  # the time cap: keep the best tree found so far
-            break
-        if t is not None:
-            c = tree_cost(p, t)
-            if c < best[0]:
-                best = (c, t)
-            if c <= lower + 1e-12:
+    kept, p.deadline = p.deadline, deadline  # the stability test under gravity reads the same clock
+    try:
+        while restarts == 0 or (restarts < restarts_max and time.perf_counter() < deadline):
+            restarts += 1
+            greedy = restarts == 1
+            try:
+                t = _greedy_split(p, p.full, rng, greedy, deadline)
+                c = None if t is None else tree_cost(p, t)
+            except TooLarge:  # the time cap: keep the best tree found so far
                 break
+            if t is not None:
+                if c < best[0]:
+                    best = (c, t)
+                if c <= lower + 1e-12:
+                    break
+    finally:
+        p.deadline = kept
     if best[1] is None:
         raise Infeasible(f"no feasible assembly of `{p.name}` found within the {seconds:.1f} s search (the product "
                          "may still be feasible: a longer --seconds may find one)", {})
@@ -95,6 +99,8 @@ def _greedy_split(p: Problem, S: int, rng, greedy: bool, deadline: float, budget
     if time.perf_counter() > deadline:
         raise TooLarge("time cap")
     for k, (T, R) in enumerate(p.splits(S, deadline)):
+        if time.perf_counter() > deadline:
+            raise TooLarge("time cap")
         # prefer splits leaving stable halves (low penalty), balanced for parallel work
         score = p.penalty(T) + p.penalty(R) + p.task_cost(T, R)
         cands.append((score + (0 if greedy else rng.random() * 2.0), T, R))

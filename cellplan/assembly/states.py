@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import heapq
 import itertools
+import time
 from dataclasses import dataclass
 
 from ..errors import TooLarge
@@ -51,13 +52,14 @@ class StateGraph:
         return count.get(start, 0)
 
 
-def build_states(g: AndOr, limit: int = 200_000) -> StateGraph:
+def build_states(g: AndOr, limit: int = 200_000, deadline: float | None = None) -> StateGraph:
     """The directed graph of assembly states, built from the separate parts by feasible joins.
 
     A join of blocks A and B of a state is feasible when a connection joins them and A can
     leave B (the disassembly view of the AND/OR graph's splits). States whose blocks are all
     subassemblies of the AND/OR graph and that lead to the full product are on complete
-    sequences; the others are dead ends. TooLarge past ``limit`` states.
+    sequences; the others are dead ends. TooLarge past ``limit`` states or past ``deadline`` (a
+    time.perf_counter() value, read for every state).
     """
     p = g.problem
     final = tuple(sorted(1 << i for i in range(p.n)))
@@ -67,6 +69,8 @@ def build_states(g: AndOr, limit: int = 200_000) -> StateGraph:
     queue = [final]
     while queue:
         s = queue.pop()
+        if deadline is not None and time.perf_counter() > deadline:
+            raise TooLarge(f"stopped by the time limit after {len(seen):,} states")
         for i, A in enumerate(s):
             nA = p.neighbours(A)
             for B in s[i + 1:]:
@@ -103,11 +107,11 @@ def state_penalty(p: Problem, s) -> float:
     return sum(p.penalty(B) for B in s)
 
 
-def best_sequences(sg: StateGraph, k: int = 1) -> list[tuple[float, list]]:
+def best_sequences(sg: StateGraph, k: int = 1, deadline: float | None = None) -> list[tuple[float, list]]:
     """The k cheapest complete sequences, exact: [(cost, [(S1, S2) in assembly order])].
 
     Cost = task costs + the stability penalty of every intermediate state +
-    gripper and robot changes between consecutive tasks.
+    gripper and robot changes between consecutive tasks. TooLarge past ``deadline``.
     """
     p = sg.problem
     final = tuple(sorted(1 << i for i in range(p.n)))
@@ -125,6 +129,8 @@ def best_sequences(sg: StateGraph, k: int = 1) -> list[tuple[float, list]]:
     done: dict = {}
     results = []
     while heap and len(results) < k:
+        if deadline is not None and time.perf_counter() > deadline:
+            raise TooLarge("stopped by the time limit while searching them")
         cost, _, s, g_last, r_last, path = heapq.heappop(heap)
         key = (s, g_last, r_last)
         done[key] = done.get(key, 0) + 1
