@@ -79,13 +79,14 @@ def test_an_early_stop_gives_a_complete_report(run, tmp_path, stop, mode):
     assert f["line"] == line_of(p, "wait: b" if stop == "deadlock" else "move: {to: far}") and f["robot"] == "a"
     if stop == "deadlock":
         assert d["cycle_time_s"] is None and d["units_per_hour"] is None
-        assert "stopped" in d["cycle_time_reason"] and d["units_finished"] < d["units_simulated"]
+        assert "the cell stops at unit 1" in d["cycle_time_reason"] and "signal `b`" in d["cycle_time_reason"]
+        assert d["units_finished"] < d["units_simulated"]
     assert {s["device"] for s in d["safety_distances"]} == {"mat", "lc"}
     r = run("simulate", p, "--collision", mode, "--units", "3")
     assert r.exit_code == 1 and "internal error" not in r.output, r.output
     assert f"error[{code}]" in r.output
     if stop == "deadlock":
-        assert "no cycle time: fewer than two units finished (the cell stopped" in r.output
+        assert "no cycle time: the cell stops at unit 1 (a, program / step 4: wait b" in r.output
     r = run("check", p, "--format", "json", "--skip", "reach")
     assert r.exit_code == 1 and code in r.output
 

@@ -14,17 +14,13 @@ KIND_COLOURS = {"ptp": "#4292c6", "linear": "#9ecae1", "grip": "#41ab5d", "relea
 
 
 def _r(x, nd=6):
-    return None if x is None else round(float(x), nd)
+    """Rounded for JSON; None for None and for a value that is not finite (JSON has no NaN or Infinity)."""
+    return None if x is None or not math.isfinite(x) else round(float(x), nd)
 
 
 def cycle_time_reason(res) -> str | None:
-    """Why the cycle has no cycle time or units per hour (None when it has them)."""
-    if res.cycle_time is None:
-        why = "no unit finished" if not res.units_done else "fewer than two units finished"
-        return why + (" (the cell stopped: see the findings)" if res.units_done < res.units else "")
-    if not res.does_work:
-        return "the cycle does no work (CP305)"
-    return None
+    """Why the cycle has no cycle time or units per hour (None when it has them): SimResult.cycle_time_reason."""
+    return res.cycle_time_reason
 
 
 def sim_json(res, safety=None, findings=None) -> dict:
@@ -80,7 +76,7 @@ def sim_text(res, cell_name: str = "", safety=None, findings=None) -> str:
     if j["first_unit_s"] is not None:
         lines.append(f"first unit after {j['first_unit_s']:.3f} s; {res.units_done} of {res.units} units finished")
     if res.takt is not None:
-        lines.append(f"takt {res.takt:.3f} s: " + ("MET" if res.takt_met else "not judged" if res.takt_met is None
+        lines.append(f"takt {res.takt:.3f} s: " + ("MET" if res.takt_met else f"not judged ({j['cycle_time_reason']})" if res.takt_met is None
                                                    else f"MISSED by {ct - res.takt:.3f} s"))
     rows = [[n, f"{u['busy_s']:.2f}", f"{u['waiting_s']:.2f}", f"{u['idle_s']:.2f}", f"{u['utilisation'] * 100:.0f} %"]
             for n, u in j["robots"].items()]

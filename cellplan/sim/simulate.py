@@ -52,6 +52,20 @@ class SimResult:
     programs: dict[str, list[Step]] = field(default_factory=dict)  # every robot's steps
     makespan: float = 0.0
     latency: dict[str, float] = field(default_factory=dict)  # s of each robot's waits that were signal latency
+    stopped: str | None = None  # why the run stopped before its last unit (then there is no cycle time)
+    window_units: int = 0  # finished units within the span where every robot still had units to do
+
+    @property
+    def cycle_time_reason(self) -> str | None:
+        """Why there is no cycle time (None when there is one and the cycle does work)."""
+        if self.stopped is not None:
+            return self.stopped
+        if self.cycle_time is None:
+            return ("no unit finished" if not self.unit_times else
+                    "fewer than two units finished while every robot still had units to do")
+        if not self.does_work:
+            return "the cycle does no work (CP305)"
+        return None
 
     def slack(self) -> dict:
         """Entry id -> free slack (s): how much a step could be late without delaying its robot's next step
@@ -89,6 +103,65 @@ class SimResult:
         if self.takt is None or self.cycle_time is None or not self.does_work:
             return None
         return self.cycle_time <= self.takt + 1e-9
+
+
+def finished_units(programs: dict, tl, n_units: int, builders: dict) -> tuple[list[int], str | None]:
+    """(the units whose every step ran, in order; why the run stopped or None). A unit is finished when the last
+    of its steps has run on every robot (method.md §16); a run stops when a robot is stuck (CP303) or its steps end
+    before its last unit (a pose it cannot reach, CP301)."""
+    last: dict = {}  # robot -> {unit: index of its last step of that unit}
+    for r, steps in programs.items():
+        for k, st in enumerate(steps):
+            last.setdefault(r, {})[st.unit] = k
+    units = sorted({u for m in last.values() for u in m})
+    done = [u for u in units if all(u in m and m[u] < tl.executed.get(r, 0) for r, m in last.items())
+            and u in tl.unit_end]
+    if tl.stuck:
+        s = tl.stuck[0]
+        return done, (f"the cell stops at unit {s.unit + 1} ({s.robot}, {s.task} / {s.step}: waits for "
+                      f"{s.waits_for})")
+    for r, steps in programs.items():
+        have = max((st.unit for st in steps), default=-1)
+        full = steps and have == n_units - 1 and not any(f.code == "CP301" for f in builders[r].findings)
+        if not full:
+            per = sum(1 for st in steps if st.unit == 0)
+            whole = have > 0 and sum(1 for st in steps if st.unit == have) == per  # it stopped at a unit's start
+            return done, f"the cell stops at unit {have + 2 if whole else max(have, 0) + 1} ({r}: a pose it cannot reach, CP301)"
+    return done, None
+
+
+def cell_cycle(programs: dict, tl, units_done: list[int]) -> tuple[float | None, bool, int]:
+    """(cycle time s, steady?, units in the window) of the whole cell (method.md §16): each robot's period over
+    its own finished units that end while every robot still has units to do (the first robot to end its last step
+    closes the window), and the cell's the longest of them. A robot that ran ahead and finished early so never
+    leaves the rest of the run to the other robot alone; robots in step (a pipeline) have one period. When a
+    robot has fewer than two units in the window (a short run) the cell's unit ends over the whole run give it,
+    not steady."""
+    done = set(units_done)
+    finish: dict = {}
+    ends: dict = {}  # robot -> {unit: end of its last step of that unit}
+    for e in tl.entries:
+        if e.lane in programs and e.kind != "wait":
+            finish[e.lane] = max(finish.get(e.lane, 0.0), e.end)
+            if e.unit in done:
+                m = ends.setdefault(e.lane, {})
+                m[e.unit] = max(m.get(e.unit, 0.0), e.end)
+    busy = [r for r, p in programs.items() if p and r in finish]
+    close = min(finish[r] for r in busy) if len(busy) > 1 else math.inf
+    periods, steady, window = [], True, 0
+    for r in busy:
+        mine = [t for u, t in sorted(ends.get(r, {}).items()) if t <= close + 1e-9]
+        window = max(window, len(mine))
+        c, st = steady_cycle(mine)
+        if c is None:
+            break
+        periods.append(c)
+        steady &= st
+    else:
+        if periods:
+            return max(periods), steady, window
+    c, _ = steady_cycle([tl.unit_end[u] for u in units_done])
+    return c, False, len(units_done)
 
 
 def steady_cycle(ends: list[float], max_period: int = 12, max_drain: int = 3) -> tuple[float | None, bool]:
@@ -154,7 +227,8 @@ def simulate(cell: S.Cell, units: int | None = None, profile: str = "trapezoid",
     speed = speed if speed is not None else SpeedPlan()
     if units is None and cell.cycle.units is None:
         res = _simulate(cell, DEFAULT_UNITS, plan, progress, speed, pauses, interference)
-        return res if res.steady else _simulate(cell, MAX_UNITS, plan, progress, speed, pauses, interference)
+        return (res if res.steady or res.stopped is not None else
+                _simulate(cell, MAX_UNITS, plan, progress, speed, pauses, interference))
     return _simulate(cell, units or cell.cycle.units, plan, progress, speed, pauses, interference)
 
 
@@ -179,16 +253,13 @@ def _simulate(cell: S.Cell, n_units: int, plan: MotionPlan, progress, speed: Spe
     progress(0.85, "timeline")
     tl = schedule(programs, stations(cell), n_units, holds(programs, interference))
     tasks = {t.name for t in cell.tasks}
-    for s in tl.stuck:  # "ROBOT: TASK / STEP (unit N)"
-        robot, _, rest = s.partition(": ")
-        task, _, step = rest.partition(" / ")
-        findings.append(Finding("error", "CP303", f"the cell stops: {s} waits for something that never happens "
-                                "(a deadlock of `after`, a signal, a table, a feeder or an interference zone)",
-                                robot=robot, task=task if task in tasks else None,
-                                step=step.rsplit(" (unit", 1)[0] or None))
-    units_done = sorted(u for u in tl.unit_end if all(u in {s.unit for s in p} for p in programs.values() if p))
+    for s in tl.stuck:
+        findings.append(Finding("error", "CP303", f"the cell stops: {s.robot}: {s.task} / {s.step} (unit {s.unit + 1}) "
+                                f"waits for {s.waits_for}, which never happens", robot=s.robot,
+                                task=s.task if s.task in tasks else None, step=s.step or None))
+    units_done, stopped = finished_units(programs, tl, n_units, builders)
     ends = [tl.unit_end[u] for u in units_done]
-    cycle, steady = steady_cycle(ends)
+    cycle, steady, window = cell_cycle(programs, tl, units_done) if stopped is None else (None, False, 0)
     makespan = max((e.end for e in tl.entries), default=0.0)
     use = {}
     for name in programs:
@@ -210,7 +281,7 @@ def _simulate(cell: S.Cell, n_units: int, plan: MotionPlan, progress, speed: Spe
     takt = cell.cycle.takt
     res = SimResult(n_units, [(u, tl.unit_start[u], tl.unit_end[u]) for u in units_done], cycle, steady,
                     ends[0] if ends else None, takt, tl.entries, use, crit, bottleneck, findings, builders, programs,
-                    makespan, tl.latency)
+                    makespan, tl.latency, stopped, window)
     if res.cycle_time is not None and not res.does_work:
         moving = any(s.move is not None and s.duration > 0 for p in programs.values() for s in p)
         why = ("its steady state takes 0 s: after the first unit every step is a move to where the robot already is"
@@ -220,6 +291,10 @@ def _simulate(cell: S.Cell, n_units: int, plan: MotionPlan, progress, speed: Spe
         if takt is not None:
             findings.append(Finding("error", "CP304", f"the takt of {takt:.2f} s cannot be judged: the cycle does no "
                                     "work (CP305)", element=("key", ("cycle", "takt"))))
+    if takt is not None and res.cycle_time is None:
+        findings.append(Finding("error", "CP304", f"the takt of {takt:.2f} s is not judged: no cycle time "
+                                f"({res.cycle_time_reason}); what was not measured is not a pass",
+                                element=("key", ("cycle", "takt"))))
     if res.takt_met is False:
         findings.append(Finding("error", "CP304", f"cycle time {cycle:.2f} s misses the takt of {takt:.2f} s "
                                 f"(bottleneck: {bottleneck})", element=("key", ("cycle", "takt"))))

@@ -118,8 +118,20 @@ class Timeline:
     entries: list[Entry]
     unit_end: dict  # unit -> end time (s)
     unit_start: dict
-    stuck: list[str]
+    stuck: list[Stuck]
     latency: dict  # robot -> seconds of its waits that were signal latency
+    executed: dict = field(default_factory=dict)  # robot -> how many of its steps ran (all of them unless stuck)
+
+
+@dataclass(frozen=True)
+class Stuck:
+    """A robot whose next step never starts: the step, its unit (0-based) and what it waits for."""
+
+    robot: str
+    task: str
+    step: str
+    unit: int
+    waits_for: str
 
 
 def schedule(programs: dict[str, list[Step]], st: Stations, units: int, holds: dict | None = None) -> Timeline:
@@ -390,8 +402,19 @@ def schedule(programs: dict[str, list[Step]], st: Stations, units: int, holds: d
                         released[z] = (e.end, e.id)
                 ptr[r] += 1
                 progress = True
-    stuck = [f"{r}: {programs[r][ptr[r]].task} / {programs[r][ptr[r]].step} (unit {programs[r][ptr[r]].unit + 1})"
-             for r in programs if ptr[r] < len(programs[r])]
+    stuck = []
+    for r in programs:
+        if ptr[r] >= len(programs[r]):
+            continue
+        s = programs[r][ptr[r]]
+        acq = holds.get(r, {}).get(ptr[r], ((), ()))[0]
+        if r in pending and acq:
+            held = [(z, holder.get(z)) for z in acq if holder.get(z) not in (None, r)]
+            why = ("; ".join(f"interference zone `{z}`, held by {h}" for z, h in held) if held else
+                   "interference zone " + ", ".join(f"`{z}`" for z in acq) + " (another robot asked first)")
+        else:
+            why = _gate_text(s, st, acq)
+        stuck.append(Stuck(r, s.task, s.step, s.unit, why))
     unit_end: dict = {}
     unit_start: dict = {}
     for e in entries:
@@ -399,7 +422,24 @@ def schedule(programs: dict[str, list[Step]], st: Stations, units: int, holds: d
             continue
         unit_end[e.unit] = max(unit_end.get(e.unit, 0.0), e.end)
         unit_start[e.unit] = min(unit_start.get(e.unit, math.inf), e.start)
-    return Timeline(sorted(entries, key=lambda x: (x.start, x.lane, x.id)), unit_end, unit_start, stuck, lat_total)
+    return Timeline(sorted(entries, key=lambda x: (x.start, x.lane, x.id)), unit_end, unit_start, stuck, lat_total,
+                    dict(ptr))
+
+
+def _gate_text(s: Step, st: Stations, zones) -> str:
+    """What step ``s`` waits for at its gate, in words (a stuck step's reason)."""
+    g = s.gate
+    where = f" (before entering {', '.join(zones)})" if zones else ""
+    if g is None:
+        return "the stations it meets inside " + ", ".join(zones) if zones else "nothing it can be given"
+    unit = f" of unit {g.unit + 1}"
+    if g.kind == "signal":
+        return f"signal `{g.name}`{unit}, which is never set{where}"
+    if g.kind == "after":
+        return f"task `{g.name}`{unit} to finish{where}"
+    if g.name in st.machines:
+        return (f"`{g.name}` to finish part {g.unit + 1}" if g.kind == "source" else f"a free place in `{g.name}`") + where
+    return (f"a part at `{g.name}`" if g.kind == "source" else f"a free place at `{g.name}`") + unit + where
 
 
 def _inside_gates(by_step: dict, steps, k: int, zones) -> list[int]:
