@@ -111,6 +111,11 @@ def zone_report(cell: S.Cell, res, tracks: dict, memo: dict | None = None) -> li
                 times.append(ts)
                 inside_any.append(inside)
                 bodies_in.append(who)
+            for a, b, q in _standstills(tr, float(getattr(res, "makespan", 0.0))):  # where it stands still
+                _, ins, _, who = _watch(z, ko, rbs[name], q[None], np.zeros((1, len(q))))
+                times.append(np.array([a, b]))
+                inside_any.append(np.repeat(ins, 2))
+                bodies_in.append(np.repeat(who, 2))
             if times:
                 t_all = np.concatenate(times)
                 ins = np.concatenate(inside_any)
@@ -145,6 +150,19 @@ def _cap_points(out: dict, move, rel, inside, v, peaks, limit: float) -> None:
     for x, c in zip(s, cap):
         k = round(float(x), 6)
         out[k] = min(out.get(k, 1.0), float(c))
+
+
+def _standstills(tr, end: float) -> list[tuple[float, float, np.ndarray]]:
+    """(start s, end s, q) of the spans a track stands still: before its first move, between moves, after its
+    last (to ``end``): a robot standing in a zone is in it (#36 W3), not only while it moves."""
+    out, t, q = [], 0.0, np.asarray(tr.q_start, dtype=float)
+    for seg in tr.segments:
+        if seg.start > t + 1e-9:
+            out.append((t, seg.start, q))
+        t, q = max(t, seg.end), np.asarray(seg.move.q1, dtype=float)
+    if end > t + 1e-9 or not tr.segments:
+        out.append((t, max(end, t), q))
+    return out
 
 
 def _bodies(cell: S.Cell, memo: dict, robot: str):
@@ -395,11 +413,14 @@ def interference_plan(cell: S.Cell, tracks: dict, memo: dict | None = None):
         return None
     memo = {} if memo is None else memo
     shapes = {k.name: k for k in keep_outs_of_zones(cell, [z.name for z in zones])}
-    robots, inside, ends = {}, {}, {}
+    robots, inside, ends, start = {}, {}, {}, set()
     for z in zones:
-        robots[z.name] = tuple(r for r in z.robots if r in tracks)
+        robots[z.name] = tuple(dict.fromkeys(r for r in z.robots if r in tracks))
         for name in robots[z.name]:
             rb = _bodies(cell, memo, name)
+            q0 = np.asarray(tracks[name].q_start, dtype=float)[None]
+            if _watch(z, shapes[z.name], rb, q0, np.zeros_like(q0))[1][0]:
+                start.add((z.name, name))  # it stands in the zone from the start: it holds it before it moves
             ins, end = set(), set()
             for seg in tracks[name].segments:
                 inside_s = _move_in_zone_memo(memo, z, shapes[z.name], rb, name, seg)[1]
@@ -408,4 +429,4 @@ def interference_plan(cell: S.Cell, tracks: dict, memo: dict | None = None):
                     if inside_s[-1]:
                         end.add(id(seg.move))
             inside[(z.name, name)], ends[(z.name, name)] = frozenset(ins), frozenset(end)
-    return InterferencePlan(robots, inside, ends)
+    return InterferencePlan(robots, inside, ends, frozenset(start))

@@ -33,6 +33,7 @@ class InterferencePlan:
     robots: dict[str, tuple[str, ...]] = field(default_factory=dict)
     inside: dict[tuple[str, str], frozenset] = field(default_factory=dict)
     end_inside: dict[tuple[str, str], frozenset] = field(default_factory=dict)
+    start_inside: frozenset = frozenset()  # (zone, robot) pairs whose robot stands in the zone before it moves
 
 
 @dataclass(frozen=True)

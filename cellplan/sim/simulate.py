@@ -251,7 +251,12 @@ def _simulate(cell: S.Cell, n_units: int, plan: MotionPlan, progress, speed: Spe
             steps = _with_pauses(steps, pauses[r.name])
         programs[r.name], builders[r.name] = steps, b
     progress(0.85, "timeline")
-    tl = schedule(programs, stations(cell), n_units, holds(programs, interference))
+    first: dict = {}  # zone -> the robot that stands in it from the start (the first of them): it holds it
+    order = [x.name for x in robots]
+    for z, r in sorted(interference.start_inside if interference is not None else (),
+                       key=lambda zr: (zr[0], order.index(zr[1]) if zr[1] in order else len(order))):
+        first.setdefault(z, r)
+    tl = schedule(programs, stations(cell), n_units, holds(programs, interference), first)
     tasks = {t.name for t in cell.tasks}
     for s in tl.stuck:
         findings.append(Finding("error", "CP303", f"the cell stops: {s.robot}: {s.task} / {s.step} (unit {s.unit + 1}) "
@@ -315,7 +320,8 @@ def holds(programs: dict, interference: InterferencePlan | None) -> dict:
             steps = programs.get(r, [])
             inside = interference.inside.get((zone, r), frozenset())
             ends = interference.end_inside.get((zone, r), frozenset())
-            flags, end_in, last_end = [], [], False
+            flags, end_in = [], []
+            last_end = (zone, r) in interference.start_inside  # it stands in the zone before it moves
             for st in steps:
                 if st.move is not None and st.duration > 0:
                     flags.append(id(st.move) in inside)

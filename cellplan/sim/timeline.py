@@ -134,9 +134,11 @@ class Stuck:
     waits_for: str
 
 
-def schedule(programs: dict[str, list[Step]], st: Stations, units: int, holds: dict | None = None) -> Timeline:
+def schedule(programs: dict[str, list[Step]], st: Stations, units: int, holds: dict | None = None,
+             held: dict | None = None) -> Timeline:
     """Schedule every robot's steps (``programs``: robot → steps in order) against the stations; ``holds``:
-    robot → {step index: (interference zones requested before it, zones released after it)} (sim.simulate.holds).
+    robot → {step index: (interference zones requested before it, zones released after it)} (sim.simulate.holds);
+    ``held``: zone → the robot that holds it from the start (it stands in it before it moves).
 
     An interference zone is granted first come, first served (ties by robot order): a request is granted at the
     time the zone is free once no other robot of the zone can still ask earlier (its schedule has reached that
@@ -147,7 +149,7 @@ def schedule(programs: dict[str, list[Step]], st: Stations, units: int, holds: d
         for acq, rel in by_step.values():
             for z in acq:
                 zone_robots.setdefault(z, set()).add(r)
-    holder: dict = {}  # zone -> robot holding it now
+    holder: dict = dict(held or {})  # zone -> robot holding it now (from the start: the robot standing in it)
     released: dict = {}  # zone -> (time, entry id) it was last released
     pending: dict = {}  # robot -> time it asks for the zones of its current step
     order = {r: i for i, r in enumerate(programs)}
@@ -310,6 +312,8 @@ def schedule(programs: dict[str, list[Step]], st: Stations, units: int, holds: d
     def zone_gate(r, zones, t_req, force):
         """(time, entry id, reason) the zones may be entered from ``t_req`` on, or None while not decided."""
         t, pid, why = t_req, None, None
+        if all(holder.get(z) == r for z in zones):
+            return (t, pid, why)  # it holds them already (it stood in them from the start)
         for z in zones:
             if holder.get(z) not in (None, r):
                 return None  # held: wait for its release
