@@ -148,14 +148,15 @@ def test_folder_with_one_bad_cell_and_ignore_file_and_formats(run, tmp_path):
     gh = run("check", d, "--format", "github").stdout
     assert f"::error file={bad},line={step}" in gh and f"obstacle `post` at {bad}:{post}" in gh
     junit = ET.fromstring(run("check", d, "--format", "junit").stdout)
-    assert junit.get("tests") == "2" and junit.get("failures") == "1"
+    assert junit.get("tests") == "10" and junit.get("failures") == "1"  # a test case per stage of each file
     from junitparser import Failure, JUnitXml  # an independent reader of the format (what CI dashboards parse)
 
     suites = list(JUnitXml.fromstring(run("check", d, "--format", "junit").stdout.encode()))
-    cases = {c.name: c for s in suites for c in s}
-    assert suites[0].name == "cellplan check" and suites[0].tests == 2 and suites[0].failures == 1
-    assert set(cases) == {str(bad), str(d / "good.yaml")} and cases[str(d / "good.yaml")].is_passed
-    (fail,) = cases[str(bad)].result
+    cases = {(c.classname, c.name): c for s in suites for c in s}
+    assert suites[0].name == "cellplan check" and suites[0].tests == 10 and suites[0].failures == 1
+    assert {n for _, n in cases} == {str(bad), str(d / "good.yaml")}
+    assert all(c.is_passed or c.is_skipped for (_, n), c in cases.items() if n != str(bad))
+    (fail,) = cases[("cellplan.check.simulate", str(bad))].result
     assert isinstance(fail, Failure) and f"{bad}:{step}:" in fail.text and "CP310" in fail.text
     sarif = json.loads(run("check", d, "--format", "sarif").stdout)
     assert sarif["version"] == "2.1.0"

@@ -52,6 +52,16 @@ class RequirementRow:
     asked: str
     got: str
     passed: bool
+    value: float | None = None  # what the run gave, SI (``unit``); None when not computed (``reason``)
+    limit: float | None = None  # what the requirement asks, SI
+    unit: str = ""  # s, m or count
+    bound: float | None = None  # clearance: the proven lower bound the verdict rests on, m
+    reason: str | None = None  # why ``value`` is None
+
+    @property
+    def verdict(self) -> str:
+        """pass, fail, or not judged (nothing computed to judge: not a pass either)."""
+        return "not judged" if self.value is None else "pass" if self.passed else "fail"
 
 
 @dataclass
@@ -68,6 +78,7 @@ class CellCheck:
     run: CellRun | None = None  # the cell run: motion plan, cycle, safety
     plan_reach: dict | None = None  # robot -> (x, y, radius) m for the layout figure
     requirements: list[RequirementRow] = field(default_factory=list)
+    finding_stages: list[str] = field(default_factory=list)  # the stage running when each finding was found
 
     @property
     def sim(self):
@@ -98,6 +109,8 @@ def check_cell(path: str | os.PathLike, only=None, skip=(), workspace=None, prog
     stages += [StageRun(s, "left out by --only/--skip") for s in STAGES if s not in want and s != "validate"]
     res = load_checked(path)
     out += list(res.findings)
+    now = ["validate"]  # the stage running: every finding is tagged with it (JUnit: a test case per stage)
+    got.finding_stages += [now[0]] * len(out)
     stages.append(StageRun("validate"))
     if res.cell is None or any(f.severity is E for f in out):
         errors = sorted({f.code for f in out if f.severity is E})
@@ -106,6 +119,7 @@ def check_cell(path: str | os.PathLike, only=None, skip=(), workspace=None, prog
                 stages.append(StageRun(stage, "the file has errors"))
                 out.append(Finding(E, "CP409", f"stage `{stage}` did not run: the file has errors "
                                    f"({', '.join(errors)}); nothing it checks is a pass", path))
+                got.finding_stages.append(stage)
         return got
     cell, doc = res.cell, res.document
     got.cell = cell
@@ -119,6 +133,7 @@ def check_cell(path: str | os.PathLike, only=None, skip=(), workspace=None, prog
 
     def add(sev, code, msg, loc=(None, None), key="", hint="", related=(), **about):
         out.append(Finding(sev, code, msg, path, loc[0], loc[1], key, hint, related, **about))
+        got.finding_stages.append(now[0])
 
     req = cell.requirements
 
@@ -141,12 +156,16 @@ def check_cell(path: str | os.PathLike, only=None, skip=(), workspace=None, prog
         if "simulate" in want and moves:  # first: reach judges the poses at the joints the run moves to
             from ..run import RunOptions, run_cell
 
+            now[0] = "simulate"
             run = run_cell(cell, RunOptions(series=series), progress)
         if "reach" in want:
+            now[0] = "reach"
             got.reach = _reach(cell, add, at, req, rsev, req_loc, workspace, run)
         if "assembly" in want and cell.products:
+            now[0] = "assembly"
             got.assembly = _assembly(cell, add, at, req, rsev, req_loc)
         if run is not None:
+            now[0] = "simulate"
             got.run = _simulate(cell, add, at, req, rsev, req_loc, locate, run)
             if series:
                 from ..reach.cells import plan_reach
@@ -154,6 +173,7 @@ def check_cell(path: str | os.PathLike, only=None, skip=(), workspace=None, prog
                 got.plan_reach = plan_reach(cell)
             got.requirements += _requirement_rows(cell, got.run)
         if "requirements" in want and req.iso9283:
+            now[0] = "requirements"
             got.requirements += _iso9283(cell, add, req, rsev, req_loc, workspace)
     except CellplanError as exc:
         add(E, "CP400", f"the check could not finish: {exc}")
@@ -273,22 +293,28 @@ def _requirement_rows(cell, run) -> list[RequirementRow]:
     """The judged requirements of the cell run, for the cell report."""
     req, res, rep = cell.requirements, run.sim, run.safety
     rows = []
-    if req.takt is not None and res.cycle_time is not None:
+    if req.takt is not None and res.cycle_time is not None and res.does_work:
         rows.append(RequirementRow("takt", f"≤ {req.takt:.3f} s", f"{res.cycle_time:.3f} s",
-                                   res.cycle_time <= req.takt + 1e-9))
+                                   res.cycle_time <= req.takt + 1e-9, res.cycle_time, req.takt, "s"))
+    elif req.takt is not None:  # CP403: what was not measured is not a pass
+        why = res.cycle_time_reason or "no cycle time"
+        rows.append(RequirementRow("takt", f"≤ {req.takt:.3f} s", f"not judged: {why}", False, None, req.takt, "s",
+                                   reason=why))
     for cls in ("environment", "robot", "self"):
         asked = clearance_asked(req, cls)
-        got = [c for c in rep.collision.clearance if clearance_class(cell, c.a, c.b) == cls]
+        got = [c for c in rep.collision.clearance if clearance_class(cell, c.a, c.b) == cls
+               and math.isfinite(c.min_distance)]  # a pair never measured (never both in the cell) has no figure
         if asked is None or not got:
             continue
         m, lb = min(c.min_distance for c in got), min(c.lower_bound for c in got)
         rows.append(RequirementRow(f"clearance ({cls})", f"≥ {asked * 1e3:.0f} mm",
-                                   f"{m * 1e3:.1f} mm (proven ≥ {lb * 1e3:.1f})", lb >= asked))
+                                   f"{m * 1e3:.1f} mm (proven ≥ {lb * 1e3:.1f})", lb >= asked, m, asked, "m", lb))
     if req.safety_margin is not None:
         for d in rep.distances:
             if d.actual is not None:
-                rows.append(RequirementRow(f"safety margin ({d.device})", f"≥ {(d.required + req.safety_margin) * 1e3:.0f} mm",
-                                           f"{d.actual * 1e3:.0f} mm", d.actual >= d.required + req.safety_margin))
+                need = d.required + req.safety_margin
+                rows.append(RequirementRow(f"safety margin ({d.device})", f"≥ {need * 1e3:.0f} mm",
+                                           f"{d.actual * 1e3:.0f} mm", d.actual >= need, d.actual, need, "m"))
     return rows
 
 
@@ -329,7 +355,7 @@ def _iso9283(cell, add, req, rsev, req_loc, workspace) -> list[RequirementRow]:
     commands = {k: (tuple(v), tuple(plan.rpy)) for k, v in plan.points.items()}
     v = evaluate(m, commands, spec)["verdict"]
     row = RequirementRow(f"ISO 9283 virtual test ({name})", f"{v.stated} stated characteristics",
-                         f"{v.count(Status.PASS)} pass", v.passed)
+                         f"{v.count(Status.PASS)} pass", v.passed, v.count(Status.PASS), v.stated, "count")
     for c in v.checks:
         if c.status is Status.FAIL:
             add(rsev("iso9283"), "CP408", f"virtual ISO 9283 test of {name}: {c.characteristic} = {c.value:.4f} "

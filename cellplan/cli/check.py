@@ -190,23 +190,39 @@ def _one(args, show=None):
                          None if show is None else (lambda f, t: show(f, f"{os.path.basename(path)}: {t}")),
                          5 if report_to else 0)
         if report_to:
-            _write_report(path, report_to, date, got)
-        return path, got.findings, False, [(s.stage, s.skipped) for s in got.stages]
+            try:
+                _write_report(path, report_to, date, got)
+            except Exception as exc:  # noqa: BLE001 - a report that fails must not hide the check's findings
+                if isinstance(exc, CellplanError) or os.environ.get("CELLPLAN_DEBUG"):
+                    raise
+                got.findings.append(Finding(Severity.ERROR, "CP000", f"internal error writing the report {report_to} "
+                                            f"({type(exc).__name__}: {exc}); this is a bug, please report it (the "
+                                            "findings above stand)", path))
+        return path, got.findings, False, [(s.stage, s.skipped) for s in got.stages], _extra(got)
     except CellplanError as exc:
         found = getattr(exc, "findings", None) or [Finding(Severity.ERROR, "CP002", str(exc).split(": ", 1)[-1], path)]
-        return path, list(found), True, []
+        return path, list(found), True, [], _extra(None, len(list(found)))
     except Exception as exc:  # noqa: BLE001 - one bad file must not cost the results of the others
         if os.environ.get("CELLPLAN_DEBUG"):
             raise
         return path, [Finding(Severity.ERROR, "CP000", f"internal error checking this file ({type(exc).__name__}: "
-                              f"{exc}); this is a bug, please report it", path)], True, []
+                              f"{exc}); this is a bug, please report it", path)], True, [], _extra(None, 1)
+
+
+def _extra(got, n: int = 0):
+    """(the stage of each finding, the file's figures: render.check_json) of a file's check (None: it did not load,
+    its ``n`` findings are validation's)."""
+    from ..render.check_json import check_figures
+
+    return (list(got.finding_stages) if got is not None else ["validate"] * n), check_figures(got)
 
 
 def _timed(args, show=None):
     import time
 
     t = time.perf_counter()
-    return (*_one(args, show), time.perf_counter() - t)
+    *got, extra = _one(args, show)
+    return (*got, time.perf_counter() - t, extra)
 
 
 def _durations(update: dict | None = None) -> dict:
@@ -322,9 +338,10 @@ def check(paths, fmt, only, skip, jobs, strict, report_file, date):
                 got[futures[fut]] = fut.result()
                 show(n / len(work), f"check: {n}/{len(work)} files")
         done = [got[i] for i in range(len(work))]
-        _durations({os.path.abspath(p): t for p, _, _, _, t in done})
+        _durations({os.path.abspath(d[0]): d[4] for d in done})
     else:
         done = [_timed(w, progress(True)) for w in work]
+    extras, done = [d[5] for d in done], [d[:5] for d in done]  # (the stage of each finding, figures) per file
     applied = [(p, _apply(p, fs, settings[p])) for p, fs, _, _, _ in done]
     applied += [(p, ([f], 0, 0, None)) for p, f in refused.items()]  # never opened, not even for its comments
     results = [(p, a[0]) for p, a in applied]
@@ -332,7 +349,11 @@ def check(paths, fmt, only, skip, jobs, strict, report_file, date):
             "suppressed_by_comments": sum(a[2] for _, a in applied),
             "configuration_files": sorted({a[3] for _, a in applied if a[3]}),
             "stages": _stage_summary([st for _, _, _, st, _ in done])}
-    _emit(results, fmt, strict, meta)
+    per = []  # per file: (its stages, the stage of each finding left after filtering, its figures)
+    for (_, fs, _, st, _), (tags, fig), (_, kept) in zip(done, extras, results):
+        tag = {id(f): s for f, s in zip(fs, tags)}
+        per.append((st, [tag.get(id(f), "validate") for f in kept], fig))
+    _emit(results, fmt, strict, meta, per)
     if any(f.code == "CP000" for _, fs, _, _, _ in done for f in fs):
         return EXIT_INTERNAL  # a bug (docs/ci.md: CI tells it from bad input)
     if refused or any(bad for _, _, bad, _, _ in done):
@@ -340,19 +361,24 @@ def check(paths, fmt, only, skip, jobs, strict, report_file, date):
     return EXIT_OK if all(R.file_ok(f, strict) for _, f in results) else EXIT_PROBLEMS
 
 
-def _emit(results, fmt, strict, meta=None):
+def _emit(results, fmt, strict, meta=None, per=None):
+    """``per``: per file of ``results``, (its stages, the stage of each finding, its figures); a file past its end
+    (not read) has only validation's findings and no figures."""
     from .. import __version__
     from ..render import findings as R
+    from ..render.check_json import check_figures
     from ..render.text import use_colour
 
+    per = list(per or [])
+    per += [([], ["validate"] * len(fs), check_figures(None)) for _, fs in results[len(per):]]
     if fmt == "text":
         click.echo(R.as_text(results, strict, use_colour(), meta))
     elif fmt == "json":
-        click.echo(R.as_json(results, strict, meta))
+        click.echo(R.as_json(results, strict, meta, [fig for _, _, fig in per]))
     elif fmt == "sarif":
         click.echo(R.as_sarif(results, strict, "cellplan", __version__))
     elif fmt == "junit":
-        click.echo(R.as_junit(results, strict, "check"))
+        click.echo(R.as_junit(results, strict, "check", per))
     else:
         click.echo(R.FORMATS[fmt](results, strict))
 

@@ -58,25 +58,55 @@ def as_text(results, strict: bool, colour: bool = False, meta: dict | None = Non
     return "\n".join(lines)
 
 
-def as_json(results, strict: bool, meta: dict | None = None) -> str:
+def as_json(results, strict: bool, meta: dict | None = None, figures: list | None = None) -> str:
+    """``figures`` (check): per file of ``results``, its figures (render.check_json.check_figures)."""
     files = [{"path": path, "ok": file_ok(findings, strict), "findings": [f.as_dict() for f in findings]}
              for path, findings in results]
-    return json.dumps({"files": files, **(meta or {})}, indent=2)
+    for entry, fig in zip(files, figures or ()):
+        entry["figures"] = fig
+    return json.dumps({"files": files, **(meta or {})}, indent=2, allow_nan=False)
 
 
-def as_junit(results, strict: bool, command: str = "validate") -> str:
-    """JUnit XML: one test case per file (``cellplan COMMAND``), a failure holding its problems."""
-    failures = sum(not file_ok(f, strict) for _, f in results)
+def as_junit(results, strict: bool, command: str = "validate", stages: list | None = None) -> str:
+    """JUnit XML: one test case per file (``cellplan COMMAND``), a failure holding its problems. With ``stages``
+    (check; per file of ``results``: (the stages run and why not, as (stage, reason or None); the stage of each
+    finding; the file's figures)), one test case per stage of each file (classname ``cellplan.check.STAGE``):
+    a failure holding the stage's problems, skipped with its reason when it did not run, its figures as
+    properties (render.check_json.stage_properties)."""
+    cases = []  # (classname, name, findings, skipped reason, properties)
+    for k, (path, findings) in enumerate(results):
+        got = stages[k] if stages is not None else None
+        if got is None:
+            cases.append((f"cellplan.{command}", path, findings, None, []))
+            continue
+        runs, of, fig = got
+        from .check_json import stage_properties
+
+        props = stage_properties(fig) if fig is not None else {}
+        order = {s: n for n, s in enumerate(("validate", "reach", "assembly", "simulate", "requirements"))}
+        runs = sorted(dict(runs).items(), key=lambda r: order.get(r[0], len(order))) or [("validate", None)]
+        for stage, why in runs:
+            mine = [f for f, s in zip(findings, of) if s == stage or (stage == "validate" and s not in dict(runs))]
+            cases.append((f"cellplan.{command}.{stage}", path, mine, why, props.get(stage, [])))
+    failures = sum(not file_ok(f, strict) for _, _, f, _, _ in cases)
+    skipped = sum(why is not None and file_ok(f, strict) for _, _, f, why, _ in cases)
     out = ['<?xml version="1.0" encoding="UTF-8"?>',
-           f'<testsuites name="cellplan {command}" tests="{len(results)}" failures="{failures}">',
-           f'  <testsuite name="cellplan {command}" tests="{len(results)}" failures="{failures}" errors="0">']
-    for path, findings in results:
-        out.append(f'    <testcase classname="cellplan.{command}" name={quoteattr(visible(path))}>')
+           f'<testsuites name="cellplan {command}" tests="{len(cases)}" failures="{failures}">',
+           f'  <testsuite name="cellplan {command}" tests="{len(cases)}" failures="{failures}" errors="0"'
+           + (f' skipped="{skipped}">' if stages is not None else ">")]
+    for classname, path, findings, why, props in cases:
+        out.append(f'    <testcase classname={quoteattr(visible(classname))} name={quoteattr(visible(path))}>')
+        if props:
+            out.append("      <properties>")
+            out += [f"        <property name={quoteattr(visible(n))} value={quoteattr(visible(v))}/>" for n, v in props]
+            out.append("      </properties>")
         if not file_ok(findings, strict):
             bad = [f for f in findings if f.severity is Severity.ERROR or (strict and f.severity is Severity.WARNING)]
             msg = f"{len(bad)} problem(s)"
             body = "\n".join(f.text() for f in bad)
             out.append(f"      <failure message={quoteattr(msg)} type=\"{command}\">{escape(body)}</failure>")
+        elif why is not None:
+            out.append(f"      <skipped message={quoteattr(visible(why))}/>")
         others = [f.text() for f in findings if file_ok([f], strict)]
         if others:
             out.append(f"      <system-out>{escape(chr(10).join(others))}</system-out>")

@@ -19,7 +19,8 @@ def joint_units(chain) -> list[str]:
 
 
 def _r(x, nd=6):
-    return None if x is None else round(float(x), nd)
+    """Rounded for JSON; None for None and for a value that is not finite (JSON has no NaN or Infinity)."""
+    return None if x is None or not math.isfinite(x) else round(float(x), nd)
 
 
 def pose_xyz_rpy(T) -> tuple[list[float], list[float]]:

@@ -6,11 +6,16 @@ import math
 
 
 def _r(x, nd=6):
-    return None if x is None else round(float(x), nd)
+    """Rounded for JSON; None for None and for a value that is not finite (JSON has no NaN or Infinity)."""
+    return None if x is None or not math.isfinite(x) else round(float(x), nd)
 
 
 def _mm(x, nd=3):
-    return None if x is None else round(float(x) * 1e3, nd)
+    return None if x is None or not math.isfinite(x) else round(float(x) * 1e3, nd)
+
+
+NEVER_MEASURED = ("never measured: the two bodies are never in the cell at the same time (a held part is checked "
+                  "only while it is in the gripper)")
 
 
 def safety_json(rep) -> dict:
@@ -24,7 +29,9 @@ def safety_json(rep) -> dict:
                         "point_mm": None if c.point is None else [_mm(v) for v in c.point],
                         "distance_mm": _mm(c.distance), "decided": c.certified} for c in col.collisions],
         "clearance": [{"a": c.a, "b": c.b, "min_mm": _mm(c.min_distance), "time_s": _r(c.time),
-                       "lower_bound_mm": _mm(c.lower_bound)} for c in col.clearance],
+                       "lower_bound_mm": _mm(c.lower_bound),
+                       "min_reason": None if math.isfinite(c.min_distance) else NEVER_MEASURED}
+                      for c in col.clearance],
         "allowed_contacts": [{"a": a, "b": b, "rule": why} for a, b, why in col.allowed],
         "zones": [{"zone": z.zone, "rule": z.rule, "entries": len(z.entries),
                    "entry_list": [{"robot": r, "body": b, "start_s": _r(s), "end_s": _r(e)} for r, b, s, e in z.entries],
@@ -81,7 +88,8 @@ def safety_text(rep) -> list[str]:
         lines.append("closest pairs:")
         lines.append(table(["body", "and", "min mm", "at s", "proven ≥ mm"],
                            [[c.a, c.b, f"{c.min_distance * 1e3:.1f}", "" if c.time is None else f"{c.time:.3f}",
-                             f"{c.lower_bound * 1e3:.1f}"] for c in col.clearance[:8]], "llrrr"))
+                             f"{c.lower_bound * 1e3:.1f}"] if math.isfinite(c.min_distance) else
+                            [c.a, c.b, "never measured", "", ""] for c in col.clearance[:8]], "llrrr"))
     if col.geometry:
         lines.append("collision geometry:")
         lines.append(table(["bodies", "geometry"], geometry_rows(col.geometry), "ll"))
