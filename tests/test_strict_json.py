@@ -95,6 +95,18 @@ def test_renderers_turn_non_finite_numbers_into_null():
     assert fig["clearance"]["robot"]["reason"].startswith("never measured")
 
 
+def test_iso9283_json_of_a_characteristic_not_computed_is_null():
+    from cellplan.render.iso9283 import iso_json
+
+    check = SimpleNamespace(characteristic="RP", family="pose", pose="P1", value=math.nan, limit=0.05, unit="mm",
+                            status="not computable", passed=False, note="")
+    res = {"poses": {}, "accuracy_measured": True, "warnings": [],
+           "verdict": SimpleNamespace(passed=False, stated=1, checks=[check])}
+    out = iso_json(res)
+    json.dumps(out, allow_nan=False)
+    assert out["verdict"]["checks"][0]["value"] is None
+
+
 def _example_runs():
     """Every command with --json on the example cells (the gantry's check and simulate left out: a minute each)."""
     shared = [C / "shared_robots/ur5_pallet.yaml"] if ROBOTS.is_dir() else []  # its URDF is in ../shared

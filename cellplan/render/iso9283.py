@@ -42,7 +42,8 @@ def iso_json(res: dict) -> dict:
     v = res["verdict"]
     out["verdict"] = {"pass": v.passed, "stated": v.stated,
                       "checks": [{"characteristic": c.characteristic, "family": c.family, "pose": c.pose or None,
-                                  "value": None if c.value is None else round(c.value, 9), "limit": c.limit,
+                                  "value": None if c.value is None or not math.isfinite(c.value) else round(c.value, 9),
+                                  "limit": c.limit,
                                   "unit": c.unit, "status": str(c.status), "pass": c.passed, "note": c.note or None}
                                  for c in v.checks]}
     return out
