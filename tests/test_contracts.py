@@ -82,7 +82,7 @@ def test_configuration_changes():
     assert out[0].branch == "down" and out[0].joints.tolist() == [1.0, 1.0] and checks[0].branch == "up"
     assert out[1].verdict == Verdict.OK
     assert [c.verdict for c in out[2:4]] == [Verdict.CONFIGURATION_CHANGE] * 2 and flagged == ["b1", "b2"]
-    assert "b1: up" in out[2].reason and "b2: down" in out[2].reason
+    assert "`b1`: up" in out[2].reason and "`b2`: down" in out[2].reason
     assert out[4] is checks[4]
 
 

@@ -48,13 +48,46 @@ def configuration_changes(checks: list[PoseCheck], reach: "RobotReach | None" = 
                     new.update(joint_margin=m, joint_margin_joint=j, manipulability=float(w), condition=float(cond))
                 out[i] = replace(c, **new)
             continue
-        reason = (f"task `{task}` needs different arm configurations: "
-                  + ", ".join(f"{x.name}: {'/'.join(sorted({s.branch for s in x.solutions}))}" for x in items))
-        for i, c in zip(idx, items):
+        runs = _runs(branch_sets)
+        for k, (i, c) in enumerate(zip(idx, items)):
             if c.verdict == Verdict.OK:
-                out[i] = replace(c, verdict=Verdict.CONFIGURATION_CHANGE, reason=reason)
+                out[i] = replace(c, verdict=Verdict.CONFIGURATION_CHANGE,
+                                 reason=_change_reason(task, [x.name for x in items], runs, k))
             flagged.append(c.name)
     return out, flagged
+
+
+def _runs(branch_sets: list) -> list:
+    """The poses of a task (in order) cut into the fewest runs that each keep one arm configuration:
+    [(first index, last index, the branches common to the run)], greedily (a run goes on while a branch is
+    common to it, which no other cut can beat). Neighbouring runs have no branch in common."""
+    runs, start, common = [], 0, set(branch_sets[0])
+    for k in range(1, len(branch_sets)):
+        if common & branch_sets[k]:
+            common &= branch_sets[k]
+        else:
+            runs.append((start, k - 1, common))
+            start, common = k, set(branch_sets[k])
+    return runs + [(start, len(branch_sets) - 1, common)]
+
+
+def _change_reason(task: str, names: list, runs: list, k: int) -> str:
+    """The reason of pose ``k`` of a task that changes arm configuration: the change next to the pose's run
+    (the one after it, else the one before), by its two branches and the poses either side, and how many
+    changes the task has. Not every pose's branch set: with 150 poses that made each reason 14,000
+    characters (`cellplan ik` lists a pose's solutions and their branches)."""
+    n = next(r for r, (a, b, _) in enumerate(runs) if a <= k <= b)
+    m = min(n, len(runs) - 2)
+
+    def side(a, b, branches):
+        poses = f"`{names[a]}`" if a == b else f"`{names[a]}` … `{names[b]}` ({b - a + 1} poses)"
+        more = f" (or {len(branches) - 1} more)" if len(branches) > 1 else ""
+        return f"{poses}: {'/'.join(sorted(branches)[:1])}{more}"
+
+    text = f"task `{task}` needs different arm configurations: {side(*runs[m])}, {side(*runs[m + 1])}"
+    if len(runs) > 2:
+        text += f" (change {m + 1} of {len(runs) - 1} in its {len(names)} poses)"
+    return text
 
 
 def with_planned(checks: list, reach: RobotReach, planned: dict, key) -> list:

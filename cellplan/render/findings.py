@@ -7,10 +7,11 @@ import os
 from xml.sax.saxutils import escape, quoteattr
 
 from ..errors import Severity, visible
-from .text import paint
+from .text import clip, paint
 
 
 GROUP_AFTER = 10  # text output: after this many findings of one code in a file, the rest are counted
+TEXT_CHARS = 1000  # text output: a finding's line at most (docs/limits.md); --format json has the message whole
 
 
 def file_ok(findings, strict: bool) -> bool:
@@ -30,7 +31,7 @@ def as_text(results, strict: bool, colour: bool = False, meta: dict | None = Non
             n = shown.get(f.code, 0)
             if n < GROUP_AFTER:
                 shown[f.code] = n + 1
-                lines.append(paint(f.text(), colours[f.severity], colour))
+                lines.append(paint(clip(f.text(), TEXT_CHARS), colours[f.severity], colour))
             else:
                 hidden.setdefault(f.code, []).append(f)
         for code, rest in hidden.items():

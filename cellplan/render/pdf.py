@@ -8,19 +8,115 @@ from __future__ import annotations
 
 import io
 import math
+import re
 from xml.sax.saxutils import escape as _xml_escape
 
 
-def escape(text) -> str:
-    """Text for a PDF paragraph: XML-escaped, control and bidi characters written as \\uXXXX (errors.visible)."""
+def escape(text, limit: int | None = None) -> str:
+    """Text for a PDF paragraph: XML-escaped, control and bidi characters written as \\uXXXX (errors.visible);
+    at most ``limit`` characters (default :data:`PARAGRAPH_CHARS`, :func:`cellplan.render.text.clip`)."""
     from ..errors import visible
+    from .text import clip
 
-    return _xml_escape(visible(str(text)))
+    return _xml_escape(clip(visible(str(text)), PARAGRAPH_CHARS if limit is None else limit))
 
 
 MM = 1e3
 DEG = 180 / math.pi
 MAX_FIGURE_HEIGHT_MM = 200
+CELL_CHARS = 400  # a table cell shows at most this many characters (docs/limits.md); the JSON holds the rest
+PARAGRAPH_CHARS = 2000  # a paragraph's piece of text (a name, a list of bodies)
+TITLE_CHARS = 150  # the report's title (the cell's name): heading, page footer, PDF metadata
+_PAD = 6.0  # pt: reportlab's cell padding on each side
+_EDGE = 2 * _PAD + 1.0  # pt: a column's width beyond its text: the padding and 1 pt (its lines are broken 0.5 pt short)
+_NUMBER = re.compile(r"[-+\u2212]?\d+(?:[.,:]\d+)*")
+_ATOMS = re.compile(r"[-+\u2212]?\d+(?:[.,:]\d+)*|[^\W\d_]+|\S", re.UNICODE)
+
+
+def _width(text: str, font: str, size: float) -> float:
+    from reportlab.pdfbase.pdfmetrics import stringWidth
+
+    return stringWidth(text, font, size)
+
+
+def pieces(word: str, width: float, font: str, size: float) -> list[str]:
+    """``word`` (no spaces) in pieces no wider than ``width`` (pt), each a line of a table cell: broken between
+    a number and what follows it, between letters and punctuation, and inside a run of letters only when the
+    run alone is wider than the line; a number (digits with their sign, decimal point, thousands commas) is
+    never split unless it alone is wider than the line."""
+    if _width(word, font, size) <= width:
+        return [word]
+    out, cur, w = [], "", 0.0
+    for atom in _ATOMS.findall(word):
+        aw = _width(atom, font, size)
+        if w + aw <= width:
+            cur, w = cur + atom, w + aw
+            continue
+        if cur:
+            out.append(cur)
+            cur, w = "", 0.0
+        if aw <= width:
+            cur, w = atom, aw
+            continue
+        for ch in atom:  # wider than a line by itself
+            cw = _width(ch, font, size)
+            if w + cw > width and cur:
+                out.append(cur)
+                cur, w = "", 0.0
+            cur, w = cur + ch, w + cw
+    return out + ([cur] if cur else [])
+
+
+def cell_markup(text, width: float, font: str, size: float, limit: int | None = CELL_CHARS) -> str:
+    """A table cell's paragraph markup: the text cut to ``limit`` characters (:func:`cellplan.render.text.clip`;
+    None: as it is), visible, XML-escaped, each word wider than ``width`` (pt) broken into lines by
+    :func:`pieces`."""
+    from ..errors import visible
+    from .text import clip
+
+    text = visible(str(text))
+    words = (clip(text, limit) if limit is not None else text).split()
+    return " ".join("<br/>".join(_xml_escape(p) for p in pieces(w, width, font, size)) for w in words)
+
+
+def column_widths(rows: list, avail: float, font: str, size: float) -> list[float]:
+    """Column widths (pt) of a table of texts that fill ``avail``: each column at least as wide as its widest
+    number (never split) and, up to 62 % of the page (a SHA-256), its longest word; what is left goes to the columns whose
+    text is longer, in proportion."""
+    n = max(len(r) for r in rows)
+    need, word, full = [0.0] * n, [0.0] * n, [0.0] * n
+    for row in rows:
+        for j, text in enumerate(row):
+            t = str(text)
+            for w in t.split():
+                ww = _width(w, font, size)
+                word[j] = max(word[j], ww)
+                if ww > need[j]:
+                    need[j] = max([need[j]] + [_width(x, font, size) for x in _NUMBER.findall(w)])
+            full[j] = max(full[j], _width(t, font, size))
+    need = [x + _EDGE for x in need]
+    low = [max(a, min(b + _EDGE, 0.62 * avail)) for a, b in zip(need, word)]
+    high = [max(a, min(b + _EDGE, avail)) for a, b in zip(low, full)]
+    if sum(high) <= avail:
+        return [h + (avail - sum(high)) * h / sum(high) for h in high]
+    if sum(low) <= avail:
+        spare = (avail - sum(low)) / sum(h - lo for h, lo in zip(high, low))
+        return [lo + (h - lo) * spare for h, lo in zip(high, low)]
+    if sum(need) <= avail:  # the columns of the longest words share what the others leave: their words are
+        out, left = list(low), set(range(n))  # broken (pieces), numbers are not
+        while left:
+            share = (avail - sum(out[j] for j in range(n) if j not in left)) / len(left)
+            small = {j for j in left if low[j] <= share}
+            if not small:
+                for j in left:
+                    out[j] = share
+                break
+            left -= small
+        if all(o >= a for o, a in zip(out, need)):
+            return out
+        f = (avail - sum(need)) / (sum(low) - sum(need))
+        return [a + (b - a) * f for a, b in zip(need, low)]
+    return [avail / n] * n
 
 
 def _rl():
@@ -44,13 +140,16 @@ class Report:
 
     def __init__(self, title: str, header: dict, template: dict | None = None):
         self.rl = _rl()
-        self.title = title
+        from .text import clip
+
+        self.title = clip(title, TITLE_CHARS)
         self.header = header
         self.template = template or {}
         self.story = []
         st = self.rl["styles"]
         self.h1, self.h2, self.body = st["Heading1"], st["Heading2"], st["BodyText"]
         self.small = st["BodyText"].clone("small", fontSize=8, leading=10)
+        self.width = self.rl["A4"][0] - 36 * self.rl["mm"] - 2 * _PAD  # the frame (18 mm margins) less its padding
 
     def para(self, text, style=None, keep_with_next: bool = False):
         """A paragraph; ``keep_with_next``: on the page of what follows (a figure's caption)."""
@@ -64,9 +163,20 @@ class Report:
         self.story.append(self.rl["Paragraph"](text, style))
 
     def table(self, rows, widths=None, highlight=None):
+        """A table of texts split across pages (the header row repeated; a row taller than a page split
+        inside it), each cell at most :data:`CELL_CHARS` characters, long words broken (numbers kept whole);
+        ``widths`` in mm, else fitted to the texts (:func:`column_widths`)."""
         R = self.rl
-        t = R["Table"]([[R["Paragraph"](escape(str(c)), self.small) for c in row] for row in rows],
-                       colWidths=widths, repeatRows=1)
+        font, size = self.small.fontName, self.small.fontSize
+        rows = [["" if c is None else str(c) for c in row] for row in rows]
+        from ..errors import visible
+        from .text import clip
+
+        shown = [[clip(visible(c), CELL_CHARS) for c in row] for row in rows]
+        pts = ([w * R["mm"] for w in widths] if widths else column_widths(shown, self.width, font, size))
+        t = R["Table"]([[R["Paragraph"](cell_markup(c, w - 2 * _PAD - 0.5, font, size, None), self.small)
+                         for c, w in zip(row, pts)] for row in shown],
+                       colWidths=pts, repeatRows=1, splitInRow=1)
         style = [("GRID", (0, 0), (-1, -1), 0.4, R["colors"].grey),
                  ("BACKGROUND", (0, 0), (-1, 0), R["colors"].HexColor("#deebf7")),
                  ("VALIGN", (0, 0), (-1, -1), "TOP")]
@@ -111,7 +221,9 @@ class Report:
         if company:
             self.para(f"<b>{escape(str(company))}</b>")
         self.heading(escape(self.title))
-        rows = [[k, R["Paragraph"](escape(str(v)), self.small) if v not in (None, "") else "—"] for k, v in fields]
+        value_width = 115 * R["mm"] - 2 * _PAD - 0.5
+        rows = [[k, R["Paragraph"](cell_markup(v, value_width, self.small.fontName, self.small.fontSize),
+                                   self.small) if v not in (None, "") else "—"] for k, v in fields]
         rows += [["Tester signature", ""], ["Witness signature", ""], ["Date of signature", ""]]
         t = R["Table"](rows, colWidths=[55 * R["mm"], 115 * R["mm"]], rowHeights=[None] * len(fields) + [10 * R["mm"]] * 3)
         t.setStyle(R["TableStyle"]([("GRID", (0, 0), (-1, -1), 0.4, R["colors"].grey),

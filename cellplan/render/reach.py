@@ -6,7 +6,9 @@ import math
 
 
 from .. import transforms as tf
-from .text import fmt, paint, table
+from .text import clip, fmt, paint, table
+
+REASON_CHARS = 400  # a reason in the text table (docs/limits.md); --json has it whole
 
 
 def joint_values(chain, q) -> list[float]:
@@ -120,7 +122,8 @@ def reach_text(robots, colour: bool = False) -> str:
                      else f"{c.joint_margin * 1e3:.1f} mm j{j + 1}")
             w = "" if c.manipulability is None else f"{c.manipulability:.2e}"
             b = "" if c.boundary_distance is None else f"{c.boundary_distance * 1e3:.0f}"
-            rows.append([c.name, paint(str(c.verdict), colours[c.severity], colour), m, w, b, c.reason])
+            rows.append([clip(c.name, 120), paint(str(c.verdict), colours[c.severity], colour), m, w, b,
+                         clip(c.reason, REASON_CHARS)])
         lines.append(_indent(table(["pose", "verdict", "joint margin", "manipulability", "to boundary mm", "reason"],
                                    rows, "lllrrl")))
     n = sum(len(c) for _, _, c in robots)

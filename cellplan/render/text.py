@@ -50,3 +50,33 @@ def fmt(x: float, digits: int = 3) -> str:
     if abs(x) < 0.5 * 10 ** (-digits):
         x = 0.0
     return f"{x:.{digits}f}"
+
+
+def clip(text: str, limit: int) -> str:
+    """``text`` of at most about ``limit`` characters: its start and its end (a name's last part tells it from
+    its neighbours) around how many characters are not shown, cut at spaces near the cuts or else where no
+    number is split (never between two digits). A reason of 14,000 characters made a report unreadable; the
+    JSON output keeps every character."""
+    text = str(text)
+    if len(text) <= limit:
+        return text
+    import re
+
+    numbers = [m.span() for m in re.finditer(r"[-+\u2212]?\d+(?:[.,:]\d+)*", text)]
+
+    def at(i: int, lo: int, hi: int, before: bool) -> int:
+        """A cut near ``i`` (between lo and hi): at a space, else outside every number."""
+        sp = text.rfind(" ", lo, hi) if before else text.find(" ", lo, hi)
+        if sp >= 0:
+            return sp if before else sp + 1
+        for a, b in numbers:
+            if a < i < b and b - a < limit // 4:  # inside a number (one longer than that is cut all the same)
+                return a if before else b
+        return i
+
+    h = int(limit * 0.7)
+    head = at(h, int(h * 0.8), h + 1, True)
+    t = len(text) - (limit - h)
+    tail = max(at(t, t, t + (limit - h) // 5, False), head)
+    return (f"{text[:head].rstrip()} … [{tail - head:,} characters not shown: the JSON output has them all] … "
+            f"{text[tail:].lstrip()}")
