@@ -345,12 +345,33 @@ def _apply_templates(cell: S.Cell, doc: yamlio.Document, ctx: dict, findings: li
             robots.append(robot)
             continue
         update = {k: getattr(robot, k) for k in robot.model_fields_set}
+        findings.extend(_template_links(template, update, robot, i, doc))
         robots.append(template.model_copy(update=update))
         changed = True
     if not changed:
         return cell
     merged = tuple(_as_robot(r) for r in robots)
     return cell.model_copy(update={"robots": merged})
+
+
+def _template_links(template, update: dict, robot, i: int, doc) -> list[Finding]:
+    """The template's link shapes only with the template's kinematics: else ``update`` takes its links without
+    shapes (skeleton capsules) and a CP316 at the cell's `kinematics` says which parameters differ."""
+    from .template_geometry import fitted_links
+
+    links, diff = fitted_links(template, update)
+    if links is None:
+        return []
+    update["links"] = links
+    line, col = doc.locate(("robots", i, "kinematics"))
+    return [Finding(Severity.WARNING, "CP316",
+                    f"robot `{robot.name}`: its kinematics differ from the template `{robot.model}`'s ("
+                    + "; ".join(diff[:6]) + (f"; {len(diff) - 6} more" if len(diff) > 6 else "")
+                    + "): the template's link meshes fit only its own kinematics and are not used; the links are "
+                    "checked as capsules on the kinematic skeleton, which the certified check does not cover",
+                    doc.path, line, col, f"robots[{i}].kinematics",
+                    "give these links' geometry under `links:` (shapes that enclose them), or keep the template's "
+                    "kinematics", robot=robot.name)]
 
 
 def _as_robot(r) -> S.Robot:
