@@ -208,28 +208,46 @@ def retime(move: Move, cap: SpeedCap, coordinates, limits) -> Move:
         rhs = U0[:, None, :] - L0[:, :, None]
         pair = np.where((coef > 1e-12) & np.isfinite(rhs), rhs / np.where(coef > 1e-12, coef, 1.0), np.inf)
     xs = np.maximum(np.minimum(xmax, pair.reshape(n + 1, -1).min(axis=1)), X_MIN)
-    # backward: the largest x at knot i from which knot i+1's set is reached decelerating as hard as allowed
-    hi = np.empty(n + 1)
-    hi[n] = xs[n]
+    capped = np.flatnonzero(xs < 1.0 - 1e-12)
+    if not len(capped):
+        return move
+    first, last = int(capped[0]), int(capped[-1])
     fin = np.isfinite(L0)
-    for i in range(n - 1, -1, -1):
-        c = 1.0 + 2.0 * ds[i] * L1[i]
-        r = hi[i + 1] - 2.0 * ds[i] * np.where(fin[i], L0[i], 0.0)
-        ok = fin[i] & (c > 1e-12)
-        lim = np.min(r[ok] / c[ok]) if ok.any() else np.inf
-        hi[i] = max(min(xs[i], lim), X_MIN)
+    # backward: the largest x at knot i from which knot i+1's set is reached decelerating as hard as allowed
+    # (x ≤ (hi[i+1] − 2Δ·L0_k)/(1 + 2Δ·L1_k) for every row k); σ = 1 wherever no cap is near (the base is feasible)
+    C = 1.0 + 2.0 * ds[:, None] * L1[:-1]
+    R = -2.0 * ds[:, None] * np.where(fin[:-1], L0[:-1], 0.0)
+    use = fin[:-1] & (C > 1e-12)
+    hi = np.minimum(xs, 1.0).tolist()
+    RC = [list(zip(r[k].tolist(), c[k].tolist())) for r, c, k in zip(R, C, use)]  # (plain floats: small rows)
+    for i in range(last - 1, -1, -1):
+        h1 = hi[i + 1]
+        lim = min(((h1 + r) / c for r, c in RC[i]), default=math.inf)
+        h = max(min(hi[i], lim), X_MIN)
+        if i < first and h >= hi[i]:
+            break  # back to the base's own rate: nothing before it is touched
+        hi[i] = h
     # forward: the largest acceleration that stays under the backward bound
-    x = np.empty(n + 1)
-    u = np.empty(n)
-    x[0] = min(1.0, hi[0])
-    for i in range(n):
-        lo_u = np.max(np.where(fin[i], L0[i] + L1[i] * x[i], -np.inf))
-        up_u = np.min(np.where(fin[i], U0[i] + L1[i] * x[i], np.inf))
-        ui = min(up_u, (hi[i + 1] - x[i]) / (2.0 * ds[i]))
-        ui = max(ui, lo_u) if np.isfinite(lo_u) else ui
-        xn = min(max(x[i] + 2.0 * ds[i] * ui, X_MIN), hi[i + 1], 1.0)
-        u[i] = (xn - x[i]) / (2.0 * ds[i])
-        x[i + 1] = xn
+    hi_a = np.asarray(hi)
+    x = np.ones(n + 1)
+    u = np.zeros(n)
+    below = np.flatnonzero(hi_a < 1.0 - 1e-12)
+    start = max((int(below[0]) if len(below) else first) - 1, 0)
+    x[: start + 1] = hi_a[: start + 1]
+    rows = [list(zip(a[k].tolist(), b[k].tolist(), c[k].tolist())) for a, b, c, k in zip(L0, U0, L1, fin)]
+    xi = float(x[start])
+    for i in range(start, n):
+        lo_u, up_u = -math.inf, math.inf
+        for l0, u0, l1 in rows[i]:
+            lo_u = max(lo_u, l0 + l1 * xi)
+            up_u = min(up_u, u0 + l1 * xi)
+        d2 = 2.0 * float(ds[i])
+        ui = max(min(up_u, (hi[i + 1] - xi) / d2), lo_u)
+        xn = min(max(xi + d2 * ui, X_MIN), hi[i + 1], 1.0)
+        u[i] = (xn - xi) / d2
+        x[i + 1] = xi = xn
+        if i > last and xn >= 1.0:
+            break  # back at the base's own rate: σ = 1 to the end
     sigma = np.sqrt(x)
     dtau = 2.0 * ds / (sigma[:-1] + sigma[1:])
     tau = np.concatenate([[0.0], np.cumsum(dtau)])

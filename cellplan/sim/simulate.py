@@ -83,6 +83,18 @@ class SimResult:
                 out[a.id] = 0.0 if a.id in crit or b is None or b.kind != "wait" else b.end - b.start
         return out
 
+    def slowed(self) -> list[tuple[str, str, str, int, float, float, float]]:
+        """(robot, task, step, unit, start s, end s, lowest rate) of each stretch a reduced-speed zone re-timed
+        (sim.retime: the step's move runs slower than its own profile there; method.md §16)."""
+        out = []
+        for name, steps in self.programs.items():
+            ents = [e for e in self.entries if e.lane == name and e.kind != "wait"]
+            for s, e in zip(steps, ents):
+                spans = getattr(s.move, "slowed_spans", None)
+                for a, b, rate in (spans() if spans is not None else ()):
+                    out.append((name, s.task, s.step, s.unit, e.start + a, e.start + b, rate))
+        return sorted(out, key=lambda x: (x[4], x[0]))
+
     @property
     def units_done(self) -> int:
         return len(self.unit_times)
