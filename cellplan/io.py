@@ -149,38 +149,59 @@ def read_text_table(path: str, what: str) -> str:
     return read_text(path, MAX_TABLE_BYTES, what)
 
 
+MAX_POSES = 50_000  # rows of an `ik --poses` file (docs/limits.md): about 1.3 GB and 20 s CPU for a 6-axis arm
+MAX_POSES_BYTES = 8 * 1024 * 1024  # its size: 160 bytes a row at the row limit (a row in mm and deg is ~45)
+
+
 def read_poses_csv(path: str):
-    """(names, (N, 4, 4) world poses) from a CSV with name,x_mm,y_mm,z_mm,roll_deg,pitch_deg,yaw_deg."""
+    """(names, (N, 4, 4) world poses) from a CSV with name,x_mm,y_mm,z_mm,roll_deg,pitch_deg,yaw_deg: at most
+    :data:`MAX_POSES` rows in at most :data:`MAX_POSES_BYTES` (else :class:`InputError`, exit 2, before any IK),
+    parsed row by row so that memory follows the rows read, never the file's size."""
+    import csv
+    import io
     import math
 
     import numpy as np
 
     from .transforms import pose_to_matrix
+    from .yamlio import read_text
 
-    header, rows, error = csv_rows(read_text_table(path, "poses file"))
+    text = read_text(path, min(MAX_POSES_BYTES, MAX_TABLE_BYTES), "poses file")
     need = ["name", "x_mm", "y_mm", "z_mm", "roll_deg", "pitch_deg", "yaw_deg"]
-    if not header:
+    if not text.strip():
         raise InputError(f"{path}:1:1: empty file; expected a header " + ",".join(need))
-    missing = [h for h in need if h not in header]
-    if missing:
-        raise InputError(f"{path}:1:1: missing column(s) {', '.join(missing)}; the header must name " + ",".join(need))
-    idx = [header.index(h) for h in need]
-    names, poses, errors = [], [], []
-    if error:
-        errors.append(f"{path}:{error[0]}:1: {error[1]}")
-    for n, row in rows:
-        if not any(c.strip() for c in row):
-            continue
-        try:
-            cells = [row[i].strip() for i in idx]
-            vals = [float(c.replace(",", ".")) for c in cells[1:]]
-            if not all(math.isfinite(v) and abs(v) < 1e6 for v in vals):
-                raise ValueError("not finite")
-        except (IndexError, ValueError):
-            errors.append(f"{path}:{n}:1: row {n} needs a name and six finite numbers (mm, deg)")
-            continue
-        names.append(cells[0] or f"row{n}")
-        poses.append(pose_to_matrix([v * 1e-3 for v in vals[:3]], [math.radians(v) for v in vals[3:]]))
+    csv.field_size_limit(1 << 20)
+    reader = csv.reader(io.StringIO(text, newline=None), delimiter=csv_delimiter(text.split("\n", 1)[0]))
+    names, poses, errors, idx, rows = [], [], [], None, 0
+    try:
+        for raw in reader:
+            n = reader.line_num
+            if idx is None:
+                header = [h.strip().lower() for h in raw]
+                missing = [h for h in need if h not in header]
+                if missing:
+                    raise InputError(f"{path}:1:1: missing column(s) {', '.join(missing)}; the header must name "
+                                     + ",".join(need))
+                idx = [header.index(h) for h in need]
+                continue
+            if not any(c.strip() for c in raw):
+                continue
+            rows += 1
+            if rows > MAX_POSES:
+                raise InputError(f"{path}:{n}:1: more than {MAX_POSES:,} poses; `ik --poses` takes at most "
+                                 f"{MAX_POSES:,} (docs/limits.md): split the file and run ik on each part")
+            try:
+                cells = [raw[i].strip() for i in idx]
+                vals = [float(c.replace(",", ".")) for c in cells[1:]]
+                if not all(math.isfinite(v) and abs(v) < 1e6 for v in vals):
+                    raise ValueError("not finite")
+            except (IndexError, ValueError):
+                errors.append(f"{path}:{n}:1: row {n} needs a name and six finite numbers (mm, deg)")
+                continue
+            names.append(cells[0] or f"row{n}")
+            poses.append(pose_to_matrix([v * 1e-3 for v in vals[:3]], [math.radians(v) for v in vals[3:]]))
+    except csv.Error as exc:
+        errors.append(f"{path}:{reader.line_num}:1: not a CSV row ({exc}); check for a stray quote")
     if errors:
         raise InputError(f"{path}: {len(errors)} bad row(s):\n  " + "\n  ".join(errors[:20])
                          + (f"\n  ... and {len(errors) - 20} more" if len(errors) > 20 else ""))

@@ -47,6 +47,8 @@ def _memory_hint() -> str:
     """What to try after running out of memory: only options the running command has."""
     ctx = click.get_current_context(silent=True)
     have = {p.name for p in ctx.command.params} if ctx is not None else set()
+    if ctx is not None and ctx.params.get("use_ws") is False:  # `reach --no-workspace` builds no voxel grid
+        have.discard("resolution")
     tries = [text for name, text in MEMORY_OPTIONS if name in have]
     return "try " + (", ".join(tries) + " or " if tries else "") + "a smaller input"
 

@@ -15,7 +15,7 @@ from .. import yamlio
 from . import frames as F
 from . import schema as S
 from .checks_products import check_products
-from .checks_programs import check_payloads
+from .checks_programs import check_payloads, check_program_lines
 from .checks_units import check_unit_slips
 
 E, W, I = Severity.ERROR, Severity.WARNING, Severity.INFO
@@ -58,6 +58,7 @@ def check_cell(cell: S.Cell, doc: yamlio.Document) -> list[Finding]:
     _targets(cell, rep)
     _tasks(cell, rep)
     check_payloads(cell, rep)
+    check_program_lines(cell, rep)
     check_unit_slips(cell, rep)
     _shapes(cell, rep)
     return rep.findings

@@ -39,3 +39,21 @@ def check_payloads(cell: S.Cell, rep) -> None:
         if r is not None and r.payload is not None and mass + g.mass > r.payload:
             rep.add(Severity.ERROR, "CP112", f"{who}: part `{x.part}` and gripper `{g.name}` weigh "
                     f"{mass + g.mass:.3g} kg, more than the {r.payload:.3g} kg payload of `{r.name}`", loc)
+
+
+def check_program_lines(cell: S.Cell, rep) -> None:
+    """CP010 for a program line `grip: false` or `release: false` (it neither closes nor opens the gripper: no
+    instruction, where a reader expects one), and for a program left with no instruction at all by them (the robot
+    would never move: `simulate` stopped with no finding to say why)."""
+    for i, r in enumerate(cell.robots):
+        empty = [k for k, ins in enumerate(r.program) if ins.grip is False or ins.release is False]
+        for k in empty:
+            key = "grip" if r.program[k].grip is False else "release"
+            rep.add(Severity.ERROR, "CP010", f"robot `{r.name}`, program line {k + 1}: `{key}: false` is no "
+                    "instruction (it neither closes nor opens the gripper)", ("robots", i, "program", k, key),
+                    "write `grip: true` to close the gripper, `release: true` to open it, or remove the line")
+        if r.program and len(empty) == len(r.program):
+            rep.add(Severity.ERROR, "CP010", f"robot `{r.name}`: the program has no move and no other instruction: "
+                    "the robot would never leave its home", ("robots", i, "program"),
+                    "give the program its moves (`move: {to: TARGET}` or `move: {joints: [...]}`) and grips",
+                    key_loc=True)

@@ -425,10 +425,8 @@ class RobotReach:
         S = self._screws
         w, r = S.omega[0], S.point[0]
         ch = self.chain
-        lo, hi = ch.sampling_limits()
-        q = sample_joints(ch, 40000)
-        corners = np.array(np.meshgrid(*[np.linspace(lo[j], hi[j], 5) for j in range(ch.dof)])).reshape(ch.dof, -1).T
-        p = K.fk(ch, np.concatenate([q, corners]))[:, :3, 3] - r
+        q = sample_joints(ch, 40000)  # and the grid of each joint range's ends, quarters and middle
+        p = K.fk(ch, np.concatenate([q, range_grid(ch, 5)]))[:, :3, 3] - r
         axial = p @ w
         radial = np.linalg.norm(p - np.outer(axial, w), axis=1)
         return (float(radial.min()), float(radial.max())), (float(axial.min()), float(axial.max()))
@@ -473,6 +471,23 @@ def sample_joints(chain: K.Chain, n: int, seed: int = 0) -> np.ndarray:
     """(n, dof) joint values drawn uniformly within the limits (unlimited joints over ±π), seeded."""
     lo, hi = chain.sampling_limits()
     return lo + (hi - lo) * np.random.default_rng(seed).random((n, chain.dof))
+
+
+MAX_GRID = 5 ** 8  # joint-range grid points one evaluation takes (bounded memory: 11 joints made 5^11, 4.3 GB)
+
+
+def range_grid(chain: K.Chain, levels: int) -> np.ndarray:
+    """(m, dof) joint values on the grid of ``levels`` evenly spaced values per joint range (unlimited joints over
+    ±π): every grid point while there are at most :data:`MAX_GRID`, else :data:`MAX_GRID` of them drawn at random
+    (seeded), so memory stays bounded whatever the joint count."""
+    lo, hi = chain.sampling_limits()
+    values = np.linspace(lo, hi, levels)  # (levels, dof)
+    n = chain.dof
+    if levels ** n <= MAX_GRID:
+        idx = np.stack(np.unravel_index(np.arange(levels ** n), (levels,) * n), axis=1)
+    else:
+        idx = np.random.default_rng(5).integers(0, levels, (MAX_GRID, n))
+    return values[idx, np.arange(n)]
 
 
 def horizontal_reach(chain: K.Chain, samples: int = 4000) -> float:
