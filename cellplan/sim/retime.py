@@ -219,10 +219,10 @@ def retime(move: Move, cap: SpeedCap, coordinates, limits) -> Move:
     R = -2.0 * ds[:, None] * np.where(fin[:-1], L0[:-1], 0.0)
     use = fin[:-1] & (C > 1e-12)
     hi = np.minimum(xs, 1.0).tolist()
-    RC = [list(zip(r[k].tolist(), c[k].tolist())) for r, c, k in zip(R, C, use)]  # (plain floats: small rows)
-    for i in range(last - 1, -1, -1):
+    for i in range(last - 1, -1, -1):  # (plain floats: the rows are small)
         h1 = hi[i + 1]
-        lim = min(((h1 + r) / c for r, c in RC[i]), default=math.inf)
+        k = use[i]
+        lim = min(((h1 + r) / c for r, c in zip(R[i][k].tolist(), C[i][k].tolist())), default=math.inf)
         h = max(min(hi[i], lim), X_MIN)
         if i < first and h >= hi[i]:
             break  # back to the base's own rate: nothing before it is touched
@@ -234,11 +234,11 @@ def retime(move: Move, cap: SpeedCap, coordinates, limits) -> Move:
     below = np.flatnonzero(hi_a < 1.0 - 1e-12)
     start = max((int(below[0]) if len(below) else first) - 1, 0)
     x[: start + 1] = hi_a[: start + 1]
-    rows = [list(zip(a[k].tolist(), b[k].tolist(), c[k].tolist())) for a, b, c, k in zip(L0, U0, L1, fin)]
     xi = float(x[start])
     for i in range(start, n):
         lo_u, up_u = -math.inf, math.inf
-        for l0, u0, l1 in rows[i]:
+        k = fin[i]
+        for l0, u0, l1 in zip(L0[i][k].tolist(), U0[i][k].tolist(), L1[i][k].tolist()):
             lo_u = max(lo_u, l0 + l1 * xi)
             up_u = min(up_u, u0 + l1 * xi)
         d2 = 2.0 * float(ds[i])
