@@ -196,3 +196,24 @@ def test_findings_text_is_bounded_and_json_whole():
     text = as_text([("cell.yaml", [f])], False)
     assert max(len(line) for line in text.splitlines()) <= TEXT_CHARS + 100 and "characters not shown" in text
     assert json.loads(as_json([("cell.yaml", [f])], False))["files"][0]["findings"][0]["message"] == message
+
+
+def test_a_long_title_keeps_its_numbers_whole_and_the_footer_one_line():
+    """The cell's name is the report's title: the heading breaks it between its digit groups, the page footer
+    holds a shortened one (it ran into "page 1 of N")."""
+    import io
+
+    from pypdf import PdfReader
+
+    from cellplan.render.pdf import Report
+    from cellplan.render.text import shorten
+
+    rep = Report("Cell report: " + NAME, {})
+    rep.title_block([("Cell", NAME), ("Result", "PASS")])
+    (page,) = PdfReader(io.BytesIO(rep.build())).pages
+    lines = page.extract_text().splitlines()
+    footer = next(line for line in lines if "page 1 of 1" in line)
+    assert len(footer) < 120 and "…" in footer
+    groups = re.findall(r"(?<=_)\d+|\d+(?=_)", "\n".join(lines))
+    assert len(groups) > 50 and set(groups) <= {"1234567890"} | {"1234567890"[:k] for k in range(1, 10)}
+    assert shorten("cell_1234567890_1234567890", 20) == "cell_1234567890_…" and shorten("ok", 20) == "ok"

@@ -220,7 +220,8 @@ class Report:
             self.story.append(R["Image"](io.BytesIO(data), width=40 * R["mm"], height=40 * R["mm"] * ih / iw))
         if company:
             self.para(f"<b>{escape(str(company))}</b>")
-        self.heading(escape(self.title))
+        h1 = self.h1
+        self.heading(cell_markup(self.title, self.width - 2, h1.fontName, h1.fontSize, None))  # no digit split
         value_width = 115 * R["mm"] - 2 * _PAD - 0.5
         rows = [[k, R["Paragraph"](cell_markup(v, value_width, self.small.fontName, self.small.fontSize),
                                    self.small) if v not in (None, "") else "—"] for k, v in fields]
@@ -235,6 +236,7 @@ class Report:
         R = self.rl
         buf = io.BytesIO()
         footer = self.template.get("footer", "cellplan")
+        from .text import shorten
         title = self.title
 
         from copy import deepcopy
@@ -244,7 +246,7 @@ class Report:
         def on_page(canvas, doc):
             canvas.saveState()
             canvas.setFont("Helvetica", 8)
-            canvas.drawString(15 * R["mm"], 10 * R["mm"], f"{title} — {footer}")
+            canvas.drawString(15 * R["mm"], 10 * R["mm"], f"{shorten(title, 70)} — {shorten(footer, 40)}")
             of = f" of {pages['total']}" if pages["total"] else ""
             canvas.drawRightString(195 * R["mm"], 10 * R["mm"], f"page {doc.page}{of}")
             canvas.restoreState()

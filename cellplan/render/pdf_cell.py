@@ -30,6 +30,9 @@ def cell_report_pdf(path_name: str, sha256: str, version: str, date: str | None,
     cell = got.cell
     name = (cell.cell.name if cell is not None else "") or path_name
     rep = Report(f"Cell report: {name}", {}, template)
+    from .text import shorten
+
+    short = shorten(name, 60)  # in the figures' titles: a long name made them wide and their plots tiny
     errors = [f for f in findings if f.severity is Severity.ERROR]
     warnings = [f for f in findings if f.severity is Severity.WARNING]
     safety = got.safety
@@ -87,7 +90,7 @@ def cell_report_pdf(path_name: str, sha256: str, version: str, date: str | None,
         rep.para(f"Cycle time {ct} ({'steady state' if sim.steady else 'not yet steady'}), {sim.units} units "
                  f"simulated" + (f"; takt {sim.takt:.3f} s: {'met' if sim.takt_met else 'MISSED'}" if sim.takt else "")
                  + (f"; bottleneck {escape(sim.bottleneck)}" if sim.bottleneck else "") + ".", keep_with_next=True)
-        rep.figure(gantt_figure(sim, name), 170)
+        rep.figure(gantt_figure(sim, short), 170)
         from .simulate import period_rows
 
         rows = period_rows(sim)
@@ -121,7 +124,7 @@ def cell_report_pdf(path_name: str, sha256: str, version: str, date: str | None,
                       [[c.a, c.b, f"{c.min_distance * 1e3:.1f}", "—" if c.time is None else f"{c.time:.3f}",
                         f"{c.lower_bound * 1e3:.1f}"] for c in col.clearance[:10]])
         if col.series:
-            rep.figure(clearance_figure(safety, name), 170)
+            rep.figure(clearance_figure(safety, short), 170)
         if col.geometry:
             from .safety import geometry_rows
 

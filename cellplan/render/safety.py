@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import math
 
+from .text import shorten
+
 
 def _r(x, nd=6):
     """Rounded for JSON; None for None and for a value that is not finite (JSON has no NaN or Infinity)."""
@@ -198,7 +200,7 @@ def layout_figure(cell, res, rep, reach=None):
     ax.set_ylabel("y (mm)")
     ax.grid(True, lw=0.3)
     ax.legend(fontsize=7, loc="upper right")
-    ax.set_title((cell.cell.name or "") + ": layout (top view); x: contacts", fontsize=10)
+    ax.set_title(shorten(cell.cell.name or "", 60) + ": layout (top view); x: contacts", fontsize=10)
     fig.tight_layout()
     declutter(fig, labels)
     return fig

@@ -80,3 +80,18 @@ def clip(text: str, limit: int) -> str:
     tail = max(at(t, t, t + (limit - h) // 5, False), head)
     return (f"{text[:head].rstrip()} … [{tail - head:,} characters not shown: the JSON output has them all] … "
             f"{text[tail:].lstrip()}")
+
+
+def shorten(text: str, limit: int) -> str:
+    """``text`` of at most ``limit`` characters for a single line (a page footer, a figure's title): cut with an
+    ellipsis, before a number rather than inside it."""
+    text = str(text)
+    if len(text) <= limit:
+        return text
+    cut = limit - 1
+    start = cut
+    while start > 0 and text[start - 1].isdigit() and text[start].isdigit():
+        start -= 1
+    if start > limit // 2:
+        cut = start
+    return text[:cut] + "…"
