@@ -217,3 +217,24 @@ def test_a_long_title_keeps_its_numbers_whole_and_the_footer_one_line():
     groups = re.findall(r"(?<=_)\d+|\d+(?=_)", "\n".join(lines))
     assert len(groups) > 50 and set(groups) <= {"1234567890"} | {"1234567890"[:k] for k in range(1, 10)}
     assert shorten("cell_1234567890_1234567890", 20) == "cell_1234567890_…" and shorten("ok", 20) == "ok"
+
+
+def test_thirteen_columns_of_numbers_keep_every_number_and_header_whole():
+    """The ISO 9283 pose table (13 columns): with 6 pt padding its words do not fit, so the cells get 2 pt and
+    every header word and number stays on one line (equal widths split "-0.0213" between its digits)."""
+    import io
+
+    from pypdf import PdfReader
+
+    from cellplan.render.pdf import Report
+
+    head = ["pose", "cycles", "AP", "APx", "APy", "APz", "RP", "RPa", "RPb", "RPc", "RPa", "RPb", "RPc"]
+    body = [[f"P{i}", "30", "0.0635", "0.0509", "-0.0213", "0.0315", "0.0278", "0.0095", "-0.0046", "0.0015",
+             "0.0053", "0.0052", "0.0053"] for i in range(1, 6)]
+    rep = Report("ISO 9283", {})
+    rep.table([head] + body)
+    text = PdfReader(io.BytesIO(rep.build())).pages[0].extract_text()
+    lines = text.splitlines()
+    assert any(line.split()[:2] == ["pose", "cycles"] for line in lines)
+    for i in range(1, 6):
+        assert any(line.split()[:5] == [f"P{i}", "30", "0.0635", "0.0509", "-0.0213"] for line in lines), text

@@ -27,8 +27,7 @@ MAX_FIGURE_HEIGHT_MM = 200
 CELL_CHARS = 400  # a table cell shows at most this many characters (docs/limits.md); the JSON holds the rest
 PARAGRAPH_CHARS = 2000  # a paragraph's piece of text (a name, a list of bodies)
 TITLE_CHARS = 150  # the report's title (the cell's name): heading, page footer, PDF metadata
-_PAD = 6.0  # pt: reportlab's cell padding on each side
-_EDGE = 2 * _PAD + 1.0  # pt: a column's width beyond its text: the padding and 1 pt (its lines are broken 0.5 pt short)
+_PAD = 6.0  # pt: reportlab's cell padding on each side (a table too narrow for its words: 2 pt)
 _NUMBER = re.compile(r"[-+\u2212]?\d+(?:[.,:]\d+)*")
 _ATOMS = re.compile(r"[-+\u2212]?\d+(?:[.,:]\d+)*|[^\W\d_]+|\S", re.UNICODE)
 
@@ -79,10 +78,13 @@ def cell_markup(text, width: float, font: str, size: float, limit: int | None = 
     return " ".join("<br/>".join(_xml_escape(p) for p in pieces(w, width, font, size)) for w in words)
 
 
-def column_widths(rows: list, avail: float, font: str, size: float) -> list[float]:
-    """Column widths (pt) of a table of texts that fill ``avail``: each column at least as wide as its widest
-    number (never split) and, up to 62 % of the page (a SHA-256), its longest word; what is left goes to the columns whose
-    text is longer, in proportion."""
+def column_widths(rows: list, avail: float, font: str, size: float, pad: float = _PAD) -> tuple[list[float], bool]:
+    """(widths in pt filling ``avail``, whether every word fits) of a table of texts with ``pad`` pt of padding
+    on each side of a cell: each column at least as wide as its widest number (never split) and, up to 62 % of
+    the page (a SHA-256), its longest word; what is left goes to the columns whose text is longer, in
+    proportion. When the words do not fit, the columns of the longest words share what the others leave
+    (max-min fair, never below a column's widest number): their words are broken (:func:`pieces`)."""
+    edge = 2 * pad + 1.0  # and 1 pt: a cell's lines are broken 0.5 pt short of its width
     n = max(len(r) for r in rows)
     need, word, full = [0.0] * n, [0.0] * n, [0.0] * n
     for row in rows:
@@ -94,29 +96,22 @@ def column_widths(rows: list, avail: float, font: str, size: float) -> list[floa
                 if ww > need[j]:
                     need[j] = max([need[j]] + [_width(x, font, size) for x in _NUMBER.findall(w)])
             full[j] = max(full[j], _width(t, font, size))
-    need = [x + _EDGE for x in need]
-    low = [max(a, min(b + _EDGE, 0.62 * avail)) for a, b in zip(need, word)]
-    high = [max(a, min(b + _EDGE, avail)) for a, b in zip(low, full)]
+    need = [x + edge for x in need]
+    low = [max(a, min(b + edge, 0.62 * avail)) for a, b in zip(need, word)]
+    high = [max(a, min(b + edge, avail)) for a, b in zip(low, full)]
     if sum(high) <= avail:
-        return [h + (avail - sum(high)) * h / sum(high) for h in high]
+        return [h + (avail - sum(high)) * h / sum(high) for h in high], True
     if sum(low) <= avail:
         spare = (avail - sum(low)) / sum(h - lo for h, lo in zip(high, low))
-        return [lo + (h - lo) * spare for h, lo in zip(high, low)]
-    if sum(need) <= avail:  # the columns of the longest words share what the others leave: their words are
-        out, left = list(low), set(range(n))  # broken (pieces), numbers are not
-        while left:
-            share = (avail - sum(out[j] for j in range(n) if j not in left)) / len(left)
-            small = {j for j in left if low[j] <= share}
-            if not small:
-                for j in left:
-                    out[j] = share
-                break
-            left -= small
-        if all(o >= a for o, a in zip(out, need)):
-            return out
-        f = (avail - sum(need)) / (sum(low) - sum(need))
-        return [a + (b - a) * f for a, b in zip(need, low)]
-    return [avail / n] * n
+        return [lo + (h - lo) * spare for h, lo in zip(high, low)], True
+    if sum(need) > avail:
+        return [avail / n] * n, False
+    a, b = 0.0, max(low)  # the share s with sum(clamp(s, need, low)) = avail, by bisection
+    for _ in range(60):
+        s_ = (a + b) / 2
+        a, b = (s_, b) if sum(min(max(s_, x), y) for x, y in zip(need, low)) < avail else (a, s_)
+    out = [min(max(b, x), y) for x, y in zip(need, low)]
+    return [w * avail / sum(out) for w in out], False
 
 
 def _rl():
@@ -173,13 +168,21 @@ class Report:
         from .text import clip
 
         shown = [[clip(visible(c), CELL_CHARS) for c in row] for row in rows]
-        pts = ([w * R["mm"] for w in widths] if widths else column_widths(shown, self.width, font, size))
-        t = R["Table"]([[R["Paragraph"](cell_markup(c, w - 2 * _PAD - 0.5, font, size, None), self.small)
+        pad = _PAD
+        if widths:
+            pts = [w * R["mm"] for w in widths]
+        else:
+            pts, fits = column_widths(shown, self.width, font, size, pad)
+            if not fits:  # many columns: less padding before any word is broken
+                pad = 2.0
+                pts, _ = column_widths(shown, self.width, font, size, pad)
+        t = R["Table"]([[R["Paragraph"](cell_markup(c, w - 2 * pad - 0.5, font, size, None), self.small)
                          for c, w in zip(row, pts)] for row in shown],
                        colWidths=pts, repeatRows=1, splitInRow=1)
         style = [("GRID", (0, 0), (-1, -1), 0.4, R["colors"].grey),
                  ("BACKGROUND", (0, 0), (-1, 0), R["colors"].HexColor("#deebf7")),
-                 ("VALIGN", (0, 0), (-1, -1), "TOP")]
+                 ("VALIGN", (0, 0), (-1, -1), "TOP"),
+                 ("LEFTPADDING", (0, 0), (-1, -1), pad), ("RIGHTPADDING", (0, 0), (-1, -1), pad)]
         for r, colour in (highlight or {}).items():
             style.append(("BACKGROUND", (0, r), (-1, r), R["colors"].HexColor(colour)))
         t.setStyle(R["TableStyle"](style))
@@ -237,7 +240,11 @@ class Report:
         buf = io.BytesIO()
         footer = self.template.get("footer", "cellplan")
         from .text import shorten
+
         title = self.title
+        line = f"{shorten(title, 70)} — {footer}"  # one line left of "page X of Y" (150 mm)
+        while len(line) > 20 and _width(line, "Helvetica", 8) > 150 * R["mm"]:
+            line = shorten(line, len(line) - 4)
 
         from copy import deepcopy
 
@@ -246,7 +253,7 @@ class Report:
         def on_page(canvas, doc):
             canvas.saveState()
             canvas.setFont("Helvetica", 8)
-            canvas.drawString(15 * R["mm"], 10 * R["mm"], f"{shorten(title, 70)} — {shorten(footer, 40)}")
+            canvas.drawString(15 * R["mm"], 10 * R["mm"], line)
             of = f" of {pages['total']}" if pages["total"] else ""
             canvas.drawRightString(195 * R["mm"], 10 * R["mm"], f"page {doc.page}{of}")
             canvas.restoreState()
