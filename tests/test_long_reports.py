@@ -199,17 +199,18 @@ def test_findings_text_is_bounded_and_json_whole():
 
 
 def test_a_long_title_keeps_its_numbers_whole_and_the_footer_one_line():
-    """The cell's name is the report's title: the heading breaks it between its digit groups, the page footer
-    holds a shortened one (it ran into "page 1 of N")."""
+    """The cell's name is the report's title: the heading (and a paragraph naming it) breaks it between its digit
+    groups, the page footer holds a shortened one (it ran into "page 1 of N")."""
     import io
 
     from pypdf import PdfReader
 
-    from cellplan.render.pdf import Report
+    from cellplan.render.pdf import Report, escape
     from cellplan.render.text import shorten
 
     rep = Report("Cell report: " + NAME, {})
     rep.title_block([("Cell", NAME), ("Result", "PASS")])
+    rep.para(f"<b>PASS</b>: bottleneck {escape(NAME[:1500])}.")
     (page,) = PdfReader(io.BytesIO(rep.build())).pages
     lines = page.extract_text().splitlines()
     footer = next(line for line in lines if "page 1 of 1" in line)

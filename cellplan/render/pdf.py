@@ -78,6 +78,23 @@ def cell_markup(text, width: float, font: str, size: float, limit: int | None = 
     return " ".join("<br/>".join(_xml_escape(p) for p in pieces(w, width, font, size)) for w in words)
 
 
+def wrap_markup(markup: str, width: float, font: str, size: float) -> str:
+    """Paragraph markup with each word wider than a line (``width`` pt; the callers leave 12 % for bold)
+    broken into lines by :func:`pieces` (reportlab would split it anywhere, a number between two digits); tags
+    and entities kept whole."""
+    from xml.sax.saxutils import unescape
+
+    parts = re.split(r"(<[^>]*>)", markup)
+    for k in range(0, len(parts), 2):  # the text between tags
+        words = parts[k].split(" ")
+        for i, w in enumerate(words):
+            raw = unescape(w)
+            if raw and _width(raw, font, size) > width:
+                words[i] = "<br/>".join(_xml_escape(p) for p in pieces(raw, width, font, size))
+        parts[k] = " ".join(words)
+    return "".join(parts)
+
+
 def column_widths(rows: list, avail: float, font: str, size: float, pad: float = _PAD) -> tuple[list[float], bool]:
     """(widths in pt filling ``avail``, whether every word fits) of a table of texts with ``pad`` pt of padding
     on each side of a cell: each column at least as wide as its widest number (never split) and, up to 62 % of
@@ -151,11 +168,13 @@ class Report:
         style = style or self.body
         if keep_with_next:
             style = style.clone(f"{style.name}-keep", keepWithNext=1)
-        self.story.append(self.rl["Paragraph"](text, style))
+        self.story.append(self.rl["Paragraph"](wrap_markup(text, self.width * 0.88, style.fontName, style.fontSize),
+                                               style))
 
     def heading(self, text, level=1):
         style = (self.h1 if level == 1 else self.h2).clone(f"keep{level}", keepWithNext=1)
-        self.story.append(self.rl["Paragraph"](text, style))
+        self.story.append(self.rl["Paragraph"](wrap_markup(text, self.width * 0.88, style.fontName, style.fontSize),
+                                               style))
 
     def table(self, rows, widths=None, highlight=None):
         """A table of texts split across pages (the header row repeated; a row taller than a page split
