@@ -151,6 +151,7 @@ def schedule(programs: dict[str, list[Step]], st: Stations, units: int, holds: d
                 zone_robots.setdefault(z, set()).add(r)
     holder: dict = dict(held or {})  # zone -> robot holding it now (from the start: the robot standing in it)
     released: dict = {}  # zone -> (time, entry id) it was last released
+    released_by: dict = {}  # zone -> the robot that released it last
     pending: dict = {}  # robot -> time it asks for the zones of its current step
     order = {r: i for i, r in enumerate(programs)}
     entries: list[Entry] = []
@@ -319,7 +320,7 @@ def schedule(programs: dict[str, list[Step]], st: Stations, units: int, holds: d
                 return None  # held: wait for its release
             if z in released and released[z][0] > t:
                 t, pid = released[z]
-                why = f"interference zone {z}"
+                why = f"interference zone {z} (held by {released_by.get(z, 'another robot')})"
         if not force:
             for z in zones:
                 for o in zone_robots.get(z, ()):
@@ -404,6 +405,7 @@ def schedule(programs: dict[str, list[Step]], st: Stations, units: int, holds: d
                     if holder.get(z) == r:
                         holder[z] = None
                         released[z] = (e.end, e.id)
+                        released_by[z] = r
                 ptr[r] += 1
                 progress = True
     stuck = []
