@@ -277,7 +277,7 @@ def test_an_internal_error_exits_3(run, tmp_path, monkeypatch):
     monkeypatch.setattr(CC, "check_cell", lambda *a, **k: bug(None), raising=False)
     import cellplan.cli.check as K
 
-    monkeypatch.setattr(K, "_timed", lambda w, show=None: (w[0], K._one(w)[1], True, [], 0.0))
+    monkeypatch.setattr(K, "_timed", lambda w, show=None: (w[0], K._one(w)[1], True, [], 0.0, K._one(w)[4]))
     r = run("check", f, "--jobs", "1")
     assert r.exit_code == 3 and "CP000" in r.output
 

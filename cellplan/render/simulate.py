@@ -53,7 +53,8 @@ def sim_json(res, safety=None, findings=None) -> dict:
                            "start_s": _r(e.start), "end_s": _r(e.end)} for e in res.critical_path],
         "latency": {name: _r(t) for name, t in res.latency.items()},
         "slowed": [{"robot": r, "task": t if t != "program" else None, "step": st, "unit": u + 1, "start_s": _r(a),
-                    "end_s": _r(b), "rate": _r(k, 4)} for r, t, st, u, a, b, k in res.slowed()],
+                    "end_s": _r(b), "rate": _r(k, 4)}
+                   for r, t, st, u, a, b, k in (res.slowed() if hasattr(res, "slowed") else ())],
         "findings": [{"severity": f.severity.value, "code": f.code, "message": f.message, "task": f.task,
                       "robot": f.robot, "step": f.step, "line": f.line, "column": f.column,
                       "related": f.related_json()} for f in findings],
