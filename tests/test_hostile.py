@@ -122,8 +122,9 @@ def test_a_planted_study_result_cannot_make_a_layout_feasible(run, tmp_path):
     the cell cannot reach stays infeasible."""
     from cellplan import cache
     from cellplan.model.study import load_study
+    from cellplan.model.study import load_base
     from cellplan.study.run import jobs_of
-    from cellplan.study.score import variant_key
+    from cellplan.study.score import VariantKeys
 
     study = tmp_path / "s.yaml"
     study.write_text(f"study:\n  cell: {CELLS / 'reach_verdicts.yaml'}\n  vary:\n    targets[1].xyz[1]: [900]\n"
@@ -133,10 +134,11 @@ def test_a_planted_study_result_cannot_make_a_layout_feasible(run, tmp_path):
     rows = json.loads(r.stdout)["rows"]
     assert rows[0]["feasible"] is False
     s, cell = load_study(str(study))
-    _, _, jobs = jobs_of(s, cell)
-    key = variant_key(jobs[0][0], jobs[0][2])
+    _, vs, jobs = jobs_of(s, cell)
+    key = VariantKeys(load_base(cell), cell, s.metrics).key(jobs[0][0], vs[0])
     row = json.dumps({"reachable": 1.0, "unreachable": 0}, sort_keys=True).encode()
     path = cache._entry("variant", key)
+    assert path.exists()  # the entry the first run wrote: the planted one takes its place
     head = json.dumps({"kind": "variant", "key": key, "size": len(row), "sha256": hashlib.sha256(row).hexdigest()},
                       sort_keys=True).encode()
     path.write_bytes(cache.MAGIC + head + b"\n" + row)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import re
 from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator
@@ -38,7 +39,7 @@ class Search(_M):
         "first objective (numeric ranges, values kept on their steps)")
     samples: int = Field(0, ge=0, le=100_000, description="variants drawn (random, lhs), or the evaluation "
                          "budget (optimize); at most 100,000")
-    seed: int = Field(0, description="seed of random and lhs")
+    seed: int = Field(0, ge=0, le=2 ** 32 - 1, description="seed of random, lhs and optimize: 0 to 2^32 - 1")
 
 
 class Objective(_M):
@@ -93,7 +94,14 @@ def load_study(path: str) -> tuple[Study, str]:
             found.append(Finding(Severity.ERROR, "CP420", f"{'.'.join(map(str, e['loc'])) or 'study'}: {e['msg']}",
                                  path, line, col, yamlio.dotted(loc0 + tuple(e["loc"]))))
         raise InputError(f"{path}: {len(found)} problem(s) in the study", found) from None
-    found = _vary_problems(study, doc, loc0, path)
+    found = _vary_problems(study, doc, loc0, path) + _search_problems(study, doc, loc0, path)
+    cell = os.path.join(os.path.dirname(os.path.abspath(path)), study.cell)
+    if not os.path.lexists(cell):
+        line, col = doc.locate(loc0 + ("cell",))
+        found.append(Finding(Severity.ERROR, "CP420", f"cell: no file {cell}", path, line, col,
+                             yamlio.dotted(loc0 + ("cell",)), "the base cell's path is relative to the study file"))
+    if not found and study.search.method == "optimize":  # optimize makes its variants as it goes: check the paths now
+        found = _path_problems(study, load_base(cell), doc, loc0, path)
     if found:
         raise InputError(f"{path}: {len(found)} problem(s) in the study", found)
     for o in study.objectives:
@@ -107,8 +115,110 @@ def load_study(path: str) -> tuple[Study, str]:
     for c in study.constraints:
         if CONSTRAINT_METRIC[c] not in study.metrics:
             study = study.model_copy(update={"metrics": study.metrics + (CONSTRAINT_METRIC[c],)})
-    cell = os.path.join(os.path.dirname(os.path.abspath(path)), study.cell)
     return study, cell
+
+
+def load_base(cell_path: str):
+    """The base cell's YAML data (a mapping); a located InputError (exit 2) for a file that does not parse, is empty
+    (CP007) or is not a mapping (CP010)."""
+    from .. import yamlio
+    from ..errors import Finding, InputError, Severity
+
+    doc = yamlio.load(cell_path)
+    if doc.findings:
+        raise InputError(f"{cell_path}: the base cell has errors; run `cellplan validate {cell_path}`", doc.findings)
+    if doc.data is None or doc.data == {}:
+        raise InputError(f"{cell_path}: the base cell is empty", [Finding(
+            Severity.ERROR, "CP007", "the file holds no cell (it is empty)", cell_path, 1, 1, "",
+            "a study varies a cell: name a cell file with `robots:` (cellplan init writes one)")])
+    if not isinstance(doc.data, dict):
+        raise InputError(f"{cell_path}: the base cell is not a cell", [Finding(
+            Severity.ERROR, "CP010", f"a cell file is a mapping of sections (cell, robots, ...), got a "
+            f"{type(doc.data).__name__}", cell_path, 1, 1, "", "start with e.g. `robots:`")])
+    return doc.data
+
+
+def _search_problems(study: Study, doc, loc0: tuple, path: str) -> list:
+    """Located CP420 findings for a search that cannot run: random or lhs without `samples`, optimize without an
+    objective."""
+    from .. import yamlio
+    from ..errors import Finding, Severity
+
+    s, found = study.search, []
+    raw = doc.data.get("study", doc.data) if isinstance(doc.data, dict) else {}
+    given = isinstance(raw, dict) and isinstance(raw.get("search"), dict) and "samples" in raw["search"]
+    if s.method in ("random", "lhs") and s.samples < 1:
+        loc = loc0 + (("search", "samples") if given else ("search",))
+        line, col = doc.locate(loc)
+        found.append(Finding(Severity.ERROR, "CP420", f"search `{s.method}` draws `samples` variants: "
+                             f"{s.samples} given", path, line, col, yamlio.dotted(loc),
+                             "give `samples: N` with 1 <= N <= 100,000"))
+    if s.method == "optimize" and not study.objectives:
+        line, col = doc.locate(loc0 + ("search",))
+        found.append(Finding(Severity.ERROR, "CP420", "search `optimize` needs an objective to optimise", path, line,
+                             col, yamlio.dotted(loc0 + ("search",)), "add `objectives: [{maximize: METRIC}]`"))
+    return found
+
+
+def _path_problems(study: Study, data: dict, doc, loc0: tuple, path: str) -> list:
+    """Located CP420 findings for each varied or linked path the base cell does not have."""
+    from .. import yamlio
+    from ..errors import Finding, Severity
+
+    found = []
+    for section, paths in (("vary", list(study.vary)), ("linked", list(study.linked))):
+        for p in paths:
+            try:
+                get_path(data, p)
+            except (KeyError, ValueError) as exc:
+                loc = loc0 + (section, p)
+                line, col = doc.locate(loc)
+                why = exc.args[0] if exc.args else str(exc)
+                found.append(Finding(Severity.ERROR, "CP420", f"{section}.{p}: the base cell has no such value "
+                                     f"({why})", path, line, col, yamlio.dotted(loc),
+                                     "a path names a value the cell file has: sections and keys by name, list items "
+                                     "by index (`xyz[0]`) or by name (`robots.left`)"))
+    return found
+
+
+_TOKEN = re.compile(r"([^.\[\]]+)|\[(\d+)\]")
+
+
+def parse_path(path: str) -> list:
+    """``robots.left.base.xyz[0]`` -> ["robots", "left", "base", "xyz", 0]."""
+    out = []
+    for name, index in _TOKEN.findall(path):
+        out.append(int(index) if index else name)
+    if not out:
+        raise ValueError(f"empty path `{path}`")
+    return out
+
+
+def path_step(node, key, path):
+    """(container, key) of one step of ``path`` into ``node``: a KeyError naming what is missing."""
+    if isinstance(node, dict):
+        if key not in node:
+            raise KeyError(f"`{path}`: no key `{key}`")
+        return node, key
+    if isinstance(node, list):
+        if isinstance(key, int):
+            if key >= len(node):
+                raise KeyError(f"`{path}`: index {key} is beyond the list's {len(node)} items")
+            return node, key
+        for i, item in enumerate(node):
+            if isinstance(item, dict) and item.get("name") == key:
+                return node, i
+        raise KeyError(f"`{path}`: no item named `{key}`")
+    raise KeyError(f"`{path}`: `{key}` is inside a value, not a section")
+
+
+def get_path(data, path: str):
+    """The value at ``path`` of the cell's raw YAML data."""
+    node = data
+    for key in parse_path(path):
+        parent, k = path_step(node, key, path)
+        node = parent[k]
+    return node
 
 
 MAX_VARIANTS = 100_000  # a study's variants, checked before any is generated (docs/limits.md)
@@ -164,11 +274,14 @@ def axis_values(spec) -> tuple:
     if isinstance(spec, dict) and {"from", "to", "step"} <= set(spec):
         try:
             a, b, s = (float(spec[k]) for k in ("from", "to", "step"))
-        except (TypeError, ValueError):
+        except (TypeError, ValueError, OverflowError):
             raise ValueError("from, to and step must be numbers") from None
         if not all(math.isfinite(v) for v in (a, b, s)) or s <= 0 or b < a:
             raise ValueError("a range needs finite from <= to and a positive step")
-        n = int(math.floor((b - a) / s + 1e-9)) + 1
+        count = (b - a) / s  # inf for a span beyond the largest float (from -1e308 to 1e308): never made an int
+        if not math.isfinite(count):
+            raise ValueError("the range has more than 10^308 values: more than 100,000")
+        n = int(math.floor(count + 1e-9)) + 1
         if n > 100_000:
             raise ValueError(f"the range has {n} values: more than 100,000")
         return tuple(round(a + k * s, 9) for k in range(n))

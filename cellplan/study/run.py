@@ -13,25 +13,21 @@ import os
 import yaml
 
 from .. import cache
-from .score import feasible, pareto, score, variant_key
+from .score import VariantKeys, feasible, pareto, score
 from .variants import Axis, apply, axis_values, variants
 
 
 def jobs_of(study, cell_path: str) -> tuple[list[Axis], list[dict], list[tuple]]:
     """(axes, variants, jobs): the study's variants and, per variant, the job its score needs."""
-    from ..yamlio import load
+    from ..model.study import load_base
 
-    doc = load(cell_path)
-    if doc.findings or not isinstance(doc.data, dict):
-        from ..errors import InputError
-
-        raise InputError(f"{cell_path}: the base cell has errors; run `cellplan validate {cell_path}`", doc.findings)
+    base = load_base(cell_path)
     axes = [Axis(p, axis_values(v)) for p, v in study.vary.items()]
     vs = variants(axes, study.search.method, study.search.samples, study.search.seed)
     jobs = []
     for v in vs:
         try:
-            data = apply(doc.data, v, study.linked)
+            data = apply(base, v, study.linked)
             text = yaml.safe_dump(data, sort_keys=False)
         except (KeyError, TypeError, ValueError) as exc:
             text = f"# cellplan: this variant cannot be made: {exc}\n"
@@ -39,9 +35,10 @@ def jobs_of(study, cell_path: str) -> tuple[list[Axis], list[dict], list[tuple]]
     return axes, vs, jobs
 
 
-def scored(job: tuple, use_cache: bool) -> dict:
-    """The score of one job, from the variant cache when it holds it (stored there when computed)."""
-    key = variant_key(job[0], job[2])
+def scored(job: tuple, key: str | None, use_cache: bool) -> dict:
+    """The score of one job, from the variant cache when it holds it under ``key`` (stored there when computed;
+    no key: never cached)."""
+    use_cache = use_cache and key is not None
     hit = cache.read_entry("variant", key) if use_cache else None
     if hit is not None:
         return json.loads(hit)
@@ -56,7 +53,7 @@ def optimize(study, cell_path: str, use_cache: bool = True) -> list[dict]:
     steps, lists by index), seeded; at most ``search.samples`` evaluations. Rows of every evaluated variant."""
     from scipy.optimize import differential_evolution
 
-    from ..yamlio import load
+    from ..model.study import load_base
 
     if not study.objectives:
         from ..errors import UsageError
@@ -65,15 +62,20 @@ def optimize(study, cell_path: str, use_cache: bool = True) -> list[dict]:
     obj = study.objectives[0]
     name, sense = (obj.minimize, 1.0) if obj.minimize else (obj.maximize, -1.0)
     axes = [Axis(p, axis_values(v)) for p, v in study.vary.items()]
-    data = load(cell_path).data
+    data = load_base(cell_path)
+    keys = VariantKeys(data, cell_path, study.metrics)
     seen: dict = {}
 
     def evaluate(x):
         v = {a.path: a.values[int(min(max(round(xi), 0), len(a.values) - 1))] for a, xi in zip(axes, x)}
         key = tuple(v.items())
         if key not in seen:
-            text = yaml.safe_dump(apply(data, v, study.linked), sort_keys=False)
-            row = scored((text, cell_path, tuple(study.metrics)), use_cache)
+            try:
+                text = yaml.safe_dump(apply(data, v, study.linked), sort_keys=False)
+            except (KeyError, TypeError, ValueError) as exc:  # as jobs_of: a variant that cannot be made is a row
+                row = {"reason": str(exc)}
+            else:
+                row = scored((text, cell_path, tuple(study.metrics)), keys.key(text, v), use_cache)
             ok, why = feasible(row, study.constraints)
             seen[key] = {**v, **{m: row.get(m) for m in study.metrics}, "feasible": ok, "reason": why or None}
         r = seen[key]
@@ -94,6 +96,9 @@ def run(study, cell_path: str, n_jobs: int = 1, scheduler: str | None = None, us
     if study.search.method == "optimize":
         return optimize(study, cell_path, use_cache)
     axes, vs, jobs = jobs_of(study, cell_path)
+    from ..model.study import load_base
+
+    keys = VariantKeys(load_base(cell_path), cell_path, study.metrics) if use_cache else None
     progress = progress or (lambda f, t: None)
     rows: list = [None] * len(jobs)
     todo = []
@@ -101,8 +106,8 @@ def run(study, cell_path: str, n_jobs: int = 1, scheduler: str | None = None, us
         if job[0].startswith("# cellplan: this variant cannot be made"):
             rows[i] = {"reason": job[0].split(": ", 2)[-1].strip()}
             continue
-        key = variant_key(job[0], job[2])
-        hit = cache.read_entry("variant", key) if use_cache else None
+        key = keys.key(job[0], vs[i]) if keys is not None else None
+        hit = cache.read_entry("variant", key) if key is not None else None
         if hit is not None:
             rows[i] = json.loads(hit)
         else:
@@ -112,7 +117,7 @@ def run(study, cell_path: str, n_jobs: int = 1, scheduler: str | None = None, us
     def store(i, key, row):
         nonlocal done
         rows[i] = row
-        if use_cache:
+        if key is not None:
             cache.write_entry("variant", key, json.dumps(row, sort_keys=True).encode())
         done += 1
         progress(done / max(len(todo), 1), f"variants {done}/{len(todo)}")
@@ -147,6 +152,7 @@ def _on_cluster(scheduler: str, todo, jobs, store) -> None:
         from dask.distributed import Client, as_completed
     except ImportError:
         raise InputError("--scheduler needs dask.distributed: pip install 'cellplan[cluster]'") from None
+    _probe(scheduler)
     try:
         client = Client(scheduler, timeout=CONNECT_TIMEOUT)
     except (OSError, TimeoutError, ValueError, TypeError) as exc:
@@ -165,6 +171,39 @@ def _on_cluster(scheduler: str, todo, jobs, store) -> None:
         except (OSError, TimeoutError) as exc:
             raise InputError(f"the Dask cluster at {scheduler} failed during the run ({type(exc).__name__}: "
                              f"{' '.join(str(exc).split())[:160]})") from None
+
+
+def _probe(scheduler: str) -> None:
+    """Ask the scheduler who it is, bounded by CONNECT_TIMEOUT as a whole: dask's Client times only the TCP
+    connection, then waits for the handshake without a limit (a server that accepts and never answers hung it for
+    good). An InputError (exit 2) when there is no answer in time, or not a scheduler's."""
+    import asyncio
+
+    from distributed.comm import connect
+
+    from ..errors import InputError
+
+    async def ask():  # the connection's own timeout first: an address nothing answers at is "cannot reach"
+        comm = await connect(scheduler, timeout=0.9 * CONNECT_TIMEOUT)
+        try:
+            await comm.write({"op": "identity"})
+            return await comm.read()
+        finally:
+            comm.abort()
+
+    try:
+        answer = asyncio.run(asyncio.wait_for(ask(), CONNECT_TIMEOUT))
+    except asyncio.TimeoutError:
+        raise InputError(f"the Dask scheduler at {scheduler} did not answer within {CONNECT_TIMEOUT:g} s: stopped by "
+                         "its own limit; check that the address is a running Dask scheduler's (or leave out "
+                         "--scheduler to run here)") from None
+    except Exception as exc:  # noqa: BLE001 - an address dask refuses, a refused connection, a reply not dask's
+        why = " ".join(str(exc).split())[:160] or type(exc).__name__
+        raise InputError(f"cannot reach the Dask scheduler at {scheduler} ({why}); check the address and that "
+                         "the scheduler runs (or leave out --scheduler to run here)") from None
+    if not isinstance(answer, dict) or answer.get("type") != "Scheduler":
+        raise InputError(f"cannot reach the Dask scheduler at {scheduler}: what answers there is not a Dask "
+                         "scheduler; check the address (or leave out --scheduler to run here)")
 
 
 def best_rows(study, rows: list[dict]) -> list[int]:

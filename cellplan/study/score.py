@@ -22,12 +22,77 @@ DECIDES = {
 }
 
 
-def variant_key(cell_text: str, metrics) -> str:
-    """The cache key of a variant: what its score depends on."""
+def variant_key(cell_text: str, metrics, files: str = "") -> str:
+    """The cache key of a variant: what its score depends on (``files``: the digest of the files its cell names,
+    :class:`VariantKeys`)."""
     from .. import __version__
 
-    h = hashlib.sha256(f"{VERSION}|{__version__}|{','.join(metrics)}|".encode() + cell_text.encode())
+    h = hashlib.sha256(f"{VERSION}|{__version__}|{','.join(metrics)}|{files}|".encode() + cell_text.encode())
     return h.hexdigest()
+
+
+class VariantKeys:
+    """The cache keys of one study run's variants: the variant's cell text, the metrics and the contents of every
+    file its cell names (:func:`cellplan.model.inputs.cell_inputs`: robot templates, URDFs and their meshes, meshes,
+    each path resolved from the cell's folder), so a changed mesh or template scores the variant again.
+
+    The files are found by loading the variant's cell; variants that differ from the base cell only by numbers
+    where it has numbers name the same files, so that is done once per combination of their other values, and each
+    file is hashed once per run. A variant whose cell does not load has no key (None): it is not cached.
+    """
+
+    def __init__(self, base: dict, cell_path: str, metrics):
+        self.base, self.path, self.metrics = base, cell_path, tuple(metrics)
+        self._digests: dict = {}
+        self._sha: dict = {}
+
+    def key(self, text: str, variant: dict) -> str | None:
+        sig = self._signature(variant)
+        digest = self._digests.get(sig)
+        if digest is None:
+            digest = self._files(text)
+            if digest is None:
+                return None
+            self._digests[sig] = digest
+        return variant_key(text, self.metrics, digest)
+
+    def _signature(self, variant: dict) -> str:
+        from ..model.study import get_path
+
+        def number(v):
+            return isinstance(v, (int, float)) and not isinstance(v, bool)
+
+        keep = []
+        for p, v in variant.items():
+            try:
+                old = get_path(self.base, p)
+            except (KeyError, ValueError):
+                old = None
+            if not (number(v) and number(old)):
+                keep.append((p, repr(v)))
+        return repr(keep)
+
+    def _files(self, text: str) -> str | None:
+        from ..io import file_sha256
+        from ..model import parse_cell
+        from ..model.inputs import cell_inputs
+
+        try:
+            res = parse_cell(text, self.path)
+            if res.cell is None or res.errors:
+                return None
+            files = [f for what, f in cell_inputs(res.cell, self.path) if what != "cell file"]
+        except Exception:  # noqa: BLE001 - a variant that does not load is scored (to its reason), not cached
+            return None
+        parts = []
+        for f in files:
+            if f not in self._sha:
+                try:
+                    self._sha[f] = file_sha256(f)
+                except OSError:
+                    self._sha[f] = "not readable"
+            parts.append(f"{f}\0{self._sha[f]}")
+        return hashlib.sha256("\n".join(parts).encode()).hexdigest()
 
 
 def score(job: tuple) -> dict:
@@ -126,11 +191,60 @@ def feasible(row: dict, constraints) -> tuple[bool, str]:
 
 
 def pareto(rows: list[dict], objectives) -> list[int]:
-    """Indices of the feasible rows on the Pareto front of the objectives ((metric, sense) with sense ±1)."""
-    pts = [(i, [r[m] * s for m, s in objectives]) for i, r in enumerate(rows)
-           if r.get("feasible") and all(r.get(m) is not None for m, _ in objectives)]
-    front = []
-    for i, p in pts:
-        if not any(all(a <= b for a, b in zip(q, p)) and any(a < b for a, b in zip(q, p)) for _, q in pts):
-            front.append(i)
-    return front
+    """Indices of the feasible rows on the Pareto front of the objectives ((metric, sense) with sense ±1), in row
+    order. A row is on the front when no other is at least as good in every objective and better in one.
+
+    O(n log n) for up to three objectives (docs/limits.md): rows with equal values share one point (none dominates
+    another), the points are sorted lexicographically (whatever dominates a point comes before it) and swept: one
+    running minimum for two objectives, a Fenwick tree of prefix minima for three. With four or more each point is
+    compared with the front found so far (dominance is transitive): n times the front's size.
+    """
+    groups: dict[tuple, list[int]] = {}
+    for i, r in enumerate(rows):
+        if r.get("feasible") and all(r.get(m) is not None for m, _ in objectives):
+            groups.setdefault(tuple(r[m] * s for m, s in objectives), []).append(i)
+    # a NaN compares false both ways: never dominated and dominating none (as a pairwise comparison has it)
+    nan = [p for p in groups if any(v != v for v in p)]
+    points = sorted(p for p in groups if not any(v != v for v in p))
+    front = [p for p, ok in zip(points, _undominated(points)) if ok] + nan
+    return sorted(i for p in front for i in groups[p])
+
+
+def _undominated(points: list[tuple]) -> list[bool]:
+    """For distinct points in lexicographic order: whether no earlier point is <= it in every coordinate (an
+    earlier distinct point <= in every coordinate dominates it; a later one never can)."""
+    if not points:
+        return []
+    d = len(points[0])
+    if d <= 1:
+        return [k == 0 for k in range(len(points))]
+    out = []
+    if d == 2:  # an earlier point dominates (x, y) iff its y <= y: the running minimum of y decides
+        low = None
+        for _, y in points:
+            out.append(low is None or y < low)
+            low = y if low is None or y < low else low
+        return out
+    if d == 3:  # an earlier point dominates (x, y, z) iff one with y' <= y has z' <= z: a prefix minimum over y
+        rank = {y: k + 1 for k, y in enumerate(sorted({p[1] for p in points}))}
+        tree: list = [None] * (len(rank) + 1)  # Fenwick tree: the smallest z so far over ranges of y ranks
+        for _, y, z in points:
+            k, low = rank[y], None
+            while k > 0:
+                if tree[k] is not None and (low is None or tree[k] < low):
+                    low = tree[k]
+                k -= k & -k
+            out.append(low is None or z < low)
+            k = rank[y]
+            while k < len(tree):
+                if tree[k] is None or z < tree[k]:
+                    tree[k] = z
+                k += k & -k
+        return out
+    front: list[tuple] = []
+    for p in points:
+        ok = not any(all(a <= b for a, b in zip(q, p)) for q in front)
+        out.append(ok)
+        if ok:
+            front.append(p)
+    return out

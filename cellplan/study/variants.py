@@ -11,51 +11,11 @@ from __future__ import annotations
 
 import copy
 import itertools
-import math
-import re
 from dataclasses import dataclass
 
-from ..model.study import axis_values  # noqa: F401 - the values of a `vary` entry (the file format's rule)
+from ..model.study import axis_values, get_path, parse_path, path_step  # noqa: F401 - the file format's rules
 
 import numpy as np
-
-_TOKEN = re.compile(r"([^.\[\]]+)|\[(\d+)\]")
-
-
-def parse_path(path: str) -> list:
-    """``robots.left.base.xyz[0]`` -> ["robots", "left", "base", "xyz", 0]."""
-    out = []
-    for name, index in _TOKEN.findall(path):
-        out.append(int(index) if index else name)
-    if not out:
-        raise ValueError(f"empty path `{path}`")
-    return out
-
-
-def _step(node, key, path):
-    if isinstance(node, dict):
-        if key not in node:
-            raise KeyError(f"`{path}`: no key `{key}`")
-        return node, key
-    if isinstance(node, list):
-        if isinstance(key, int):
-            if key >= len(node):
-                raise KeyError(f"`{path}`: index {key} is beyond the list's {len(node)} items")
-            return node, key
-        for i, item in enumerate(node):
-            if isinstance(item, dict) and item.get("name") == key:
-                return node, i
-        raise KeyError(f"`{path}`: no item named `{key}`")
-    raise KeyError(f"`{path}`: `{key}` is inside a value, not a section")
-
-
-def get_path(data, path: str):
-    """The value at ``path`` of the cell's raw YAML data."""
-    node = data
-    for key in parse_path(path):
-        parent, k = _step(node, key, path)
-        node = parent[k]
-    return node
 
 
 def set_path(data, path: str, value):
@@ -64,9 +24,9 @@ def set_path(data, path: str, value):
     node = out
     keys = parse_path(path)
     for key in keys[:-1]:
-        parent, k = _step(node, key, path)
+        parent, k = path_step(node, key, path)
         node = parent[k]
-    parent, k = _step(node, keys[-1], path)
+    parent, k = path_step(node, keys[-1], path)
     parent[k] = value
     return out
 
