@@ -335,3 +335,25 @@ def test_a_changed_template_is_scored_again(run, tmp_path, monkeypatch):
     assert r.exit_code == 1 and len(calls) == 2, r.output
     # 500: the far target (500 + 900 < 1500); 550: both (the near one needs x = -30 as before)
     assert [x["reason"] for x in json.loads(r.stdout)["rows"]] == [f"{k} task pose(s) unreachable" for k in (1, 2)]
+
+
+# --------------------------------------------------------------------------- #
+# the heat map of two varied paths whose values are lists (coordinates): it raised TypeError (unhashable list)
+
+
+def test_a_heat_map_over_list_values():
+    import numpy as np
+
+    from cellplan.model.study import Study
+    from cellplan.render.study import study_figure
+
+    study = Study.model_validate({"cell": "c.yaml", "vary": {"t.xyz": [[0, 400, 200], [0, 450, 200]],
+                                                             "t.name": ["a", "b"]}, "metrics": ["reachable"]})
+    rows = [{"t.xyz": xyz, "t.name": name, "reachable": value, "feasible": value > 0.5, "reason": None}
+            for xyz, name, value in [([0, 450, 200], "a", 0.9), ([0, 400, 200], "a", 0.7),
+                                     ([0, 450, 200], "b", 0.2), ([0, 400, 200], "b", 0.8)]]
+    fig = study_figure(study, rows, [0])
+    grid = np.ma.filled(fig.axes[0].images[0].get_array(), np.nan)
+    # columns [0, 400, 200], [0, 450, 200] (ordered as text); rows a, b; infeasible blank
+    assert np.array_equal(grid, [[0.7, 0.9], [0.8, np.nan]], equal_nan=True)
+    assert [t.get_text() for t in fig.axes[0].get_xticklabels()] == ["[0, 400, 200]", "[0, 450, 200]"]

@@ -36,6 +36,15 @@ def _fmt(v):
     return "—" if v is None else str(v)
 
 
+def _hashable(v):
+    """A varied value as a dictionary key (a list of coordinates, a mapping)."""
+    if isinstance(v, (list, tuple)):
+        return tuple(_hashable(x) for x in v)
+    if isinstance(v, dict):
+        return tuple(sorted(((str(k), _hashable(x)) for k, x in v.items()), key=lambda kv: kv[0]))
+    return v
+
+
 def study_figure(study, rows, best):
     """One varied value: each metric over it; two: a heat map of the first metric; with two objectives: the
     Pareto front."""
@@ -61,16 +70,20 @@ def study_figure(study, rows, best):
         ax.legend(fontsize=8)
     elif len(paths) >= 2:
         def order(vals):
-            vals = set(vals)
-            numeric = all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in vals)
-            return sorted(vals) if numeric else sorted(vals, key=str)
+            """(the distinct values in order, their index by _hashable key): lists and mappings are values too."""
+            uniq: dict = {}
+            for v in vals:
+                uniq.setdefault(_hashable(v), v)
+            numeric = all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in uniq.values())
+            keys = sorted(uniq) if numeric else sorted(uniq, key=lambda k: str(uniq[k]))
+            return [uniq[k] for k in keys], {k: i for i, k in enumerate(keys)}
 
-        xs = order(r[paths[0]] for r in rows)
-        ys = order(r[paths[1]] for r in rows)
+        xs, xi = order(r[paths[0]] for r in rows)
+        ys, yi = order(r[paths[1]] for r in rows)
         grid = np.full((len(ys), len(xs)), np.nan)
         for r in rows:
             if r[metric] is not None and r["feasible"]:
-                grid[ys.index(r[paths[1]]), xs.index(r[paths[0]])] = r[metric]
+                grid[yi[_hashable(r[paths[1]])], xi[_hashable(r[paths[0]])]] = r[metric]
         fig, ax = plt.subplots(figsize=(7, 4.5))
         im = ax.imshow(grid, origin="lower", aspect="auto", cmap="viridis")
         ax.set_xticks(range(len(xs)), [str(x) for x in xs], rotation=45, fontsize=7)
