@@ -422,7 +422,9 @@ def test_closed_forms_agree_with_fcl_where_fcl_is_exact_and_with_brute_force():
 def test_a_capsule_is_checked_on_its_core_exactly_where_fcl_alone_is_long():
     """python-fcl's capsule-box distance (GJK on the round capsule) runs up to ~0.1 mm above the true one, which
     would make a certified lower bound too high; the pieces give fcl the capsule's core segment and grow it by
-    the radius: the body distance equals the closed form (safety.primitives) to 1e-9 m."""
+    the radius: the body distance is never above the closed form (safety.primitives) and within the bracket of
+    safety.bounds.gap below it, the two points it returns are at least that far apart."""
+    from cellplan.safety.bounds import gap
     import fcl
 
     from cellplan.safety import cycle as C
@@ -446,11 +448,12 @@ def test_a_capsule_is_checked_on_its_core_exactly_where_fcl_alone_is_long():
         a = fcl.CollisionObject(fcl.Capsule(r[i], L[i]), fcl.Transform(R[i], c[i]))
         b = fcl.CollisionObject(fcl.Box(*(2 * h[i])), fcl.Transform(np.eye(3), np.zeros(3)))
         raw.append(fcl.distance(a, b, req, fcl.DistanceResult()))
-        if exact[i] > 1e-9:
-            assert np.linalg.norm(pb - pa) == pytest.approx(d, abs=1e-7)  # the surface points, that far apart
+        if exact[i] > 1e-9:  # the surface points: an upper bound, within the bracket of the lower one
+            assert exact[i] - 1e-12 <= np.linalg.norm(pb - pa) <= d + gap(exact[i]) + 1e-12
     ours, raw = np.array(ours), np.array(raw)
     sep = exact > 1e-9
-    assert np.all(np.abs(ours[sep] - exact[sep]) < 1e-9)
+    assert np.all(ours[sep] <= exact[sep] + 1e-12)
+    assert np.all(exact[sep] - ours[sep] <= gap(exact[sep]))
     assert np.all(ours[~sep] == 0.0)
     assert (raw[sep] - exact[sep]).max() > 1e-5  # fcl alone: long (the case the core segment is for)
 

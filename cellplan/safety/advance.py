@@ -12,6 +12,7 @@ docs/collision.md.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -19,14 +20,17 @@ import numpy as np
 MIN_DT = 1e-6  # s: an interval this short that still cannot be certified counts as a contact
 
 
-def default_tolerance(best: float) -> float:
-    """How far (m) a reported minimum clearance may lie above the true one: 0.05 mm + 1 % up to 100 mm, 5 % beyond."""
-    return 5e-5 + 1e-2 * min(best, 0.1) + 5e-2 * max(best - 0.1, 0.0)
+def default_tolerance(best):
+    """How far (m) a reported minimum clearance may lie above the true one: 0.05 mm + 1 % up to 100 mm, 5 % beyond
+    (``best``: a float or an array)."""
+    return 5e-5 + 1e-2 * np.minimum(best, 0.1) + 5e-2 * np.maximum(best - 0.1, 0.0)
 
 
-def tight_tolerance(best: float) -> float:
-    """The tolerance of a figure a verdict compares with a requirement (an ISO 13855 distance): 0.05 mm + 1 %."""
-    return 5e-5 + 1e-2 * best
+def tight_tolerance(best, less=0.0):
+    """The tolerance of a figure a verdict compares with a requirement (an ISO 13855 distance): 0.05 mm + 1 % of
+    the figure, which is the distance ``best`` less ``less`` (the robot's stopping distance, taken off the nearest
+    approach; never below 0)."""
+    return 5e-5 + 1e-2 * np.maximum(best - less, 0.0)
 
 
 @dataclass
@@ -37,7 +41,7 @@ class PairOutcome:
     contact_distance: float = np.inf  # m
     contact_points: tuple | None = None  # ((3,), (3,)) m, world
     certified: bool = True  # False when an interval could not be decided (counted as a contact)
-    min_distance: float = np.inf  # m: the smallest sampled distance (within the tolerance of the true minimum)
+    min_distance: float = np.inf  # m: the smallest sampled upper bound: the true minimum is at most this
     min_time: float | None = None
     min_points: tuple | None = None
     lower_bound: float = np.inf  # m: a proven lower bound of the distance over every certified interval
@@ -66,7 +70,8 @@ def advance(n_pairs: int, place, distance, bound, breaks, eps: float, clearance_
         Puts every body where it is at time ``t`` (s).
     distance : callable(i) -> (d, pa, pb)
         Distance (m) of pair i at the current placement, a lower bound of the true one
-        (0 or less when they overlap), and the closest points (3,) each.
+        (0 or less when they overlap), and a point (3,) on each body: their distance is an upper bound of the
+        true one (points None: no upper bound is known, ``d`` stands for both, as a bounding-sphere distance).
     bound : callable(a, b) -> ndarray, shape (n_pairs,)
         [C1] L_A + L_B over [a, b] for every pair (m).
     breaks : array_like, shape (m,)
@@ -80,8 +85,9 @@ def advance(n_pairs: int, place, distance, bound, breaks, eps: float, clearance_
     active : callable(a, b) -> ndarray of bool, shape (n_pairs,), optional
         Which pairs exist over the interval [a, b] between two breaks (a held part only
         between its grip and release; default all).
-    tight : array_like of bool, shape (n_pairs,), optional
-        Pairs whose minimum is refined to :func:`tight_tolerance` (a safety distance a verdict rests on).
+    tight : array_like of float, shape (n_pairs,), optional
+        Pairs whose minimum is refined to :func:`tight_tolerance` (a safety distance a verdict rests on): the
+        distance taken off the minimum before its 1 % (NaN or False: not such a pair; True: 0).
     need : array_like, shape (n_pairs,), optional
         A clearance (m) each pair is judged against (0: none): an interval is not done until its lower bound
         is at least that, or a sample is below it (the verdict is then decided whatever the tolerance).
@@ -100,6 +106,17 @@ def advance(n_pairs: int, place, distance, bound, breaks, eps: float, clearance_
     count = 0
     alive = np.ones(n_pairs, bool)
     seen: dict = {}  # (pair, t) -> closest points of the samples within ε
+    upper = np.full(n_pairs, np.inf)  # the smallest sampled upper bound of each pair (its true minimum is below)
+    if floor is not None:
+        upper = np.minimum(upper, np.asarray(floor, dtype=float))
+    lowest = np.full(n_pairs, np.inf)  # the smallest sampled lower bound of each pair
+    if tight is None:
+        less = np.full(n_pairs, np.nan)
+    else:
+        t_ = np.asarray(tight)
+        less = np.where(t_, 0.0, np.nan) if t_.dtype == bool else np.asarray(t_, dtype=float)
+    is_tight = ~np.isnan(less)
+    less = np.where(is_tight, less, 0.0)
 
     def sample(t, idx):
         nonlocal count
@@ -111,9 +128,17 @@ def advance(n_pairs: int, place, distance, bound, breaks, eps: float, clearance_
             d[n] = max(di, 0.0)
             if d[n] <= eps:
                 seen[(i, t)] = (pa, pb)
+            if pa is None or pb is None:
+                up = d[n]
+            else:
+                z = pb - pa
+                up = max(math.sqrt(float(z @ z)), d[n])
+            if d[n] < lowest[i]:
+                lowest[i] = d[n]
             o = out[i]
-            if d[n] < o.min_distance:
-                o.min_distance, o.min_time, o.min_points = d[n], t, (pa, pb)
+            if up < o.min_distance:
+                o.min_distance, o.min_time, o.min_points = up, t, (pa, pb)
+                upper[i] = min(upper[i], up)
         return d
 
     breaks = np.asarray(breaks, dtype=float)
@@ -148,12 +173,12 @@ def advance(n_pairs: int, place, distance, bound, breaks, eps: float, clearance_
                 continue
             L = np.asarray(bound(a, b), dtype=float)[idx]
             lower = (da + db - L) / 2
-            best = np.array([out[i].min_distance for i in idx])
-            if floor is not None:
-                best = np.minimum(best, np.asarray(floor, dtype=float)[idx])
+            best = upper[idx]
             free = lower > 0
-            tols = np.array([tight_tolerance(x) if tight is not None and tight[i] else tol(x)
-                             for i, x in zip(idx, best)])
+            tols = tol(best)
+            ti = is_tight[idx]
+            if ti.any():
+                tols = np.where(ti, tight_tolerance(best, less[idx]), tols)
             done = free & (lower >= best - tols)
             if need is not None:
                 h = np.asarray(need, dtype=float)[idx]
@@ -185,7 +210,7 @@ def advance(n_pairs: int, place, distance, bound, breaks, eps: float, clearance_
         d_left = d_right_all  # the right end's distances are the next interval's left ones
     if evaluations is not None:
         evaluations.append(count)
-    for o in out:
+    for o, x in zip(out, lowest):
         if o.contact_time is None:
-            o.lower_bound = min(o.lower_bound, o.min_distance)
+            o.lower_bound = min(o.lower_bound, float(x))
     return out

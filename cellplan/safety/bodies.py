@@ -1,7 +1,8 @@
 """The bodies of a cell as convex collision geometry (python-fcl), for the certified collision check.
 
-Every body is a set of convex pieces whose fcl distances are lower bounds of the true
-distance: primitives as they are, meshes by convex pieces that cover them ([C3],
+Every body is a set of convex pieces whose distances (fcl's direction, the pieces' exact
+separation along it: safety.bounds, [C6]) are lower bounds of the true distance: primitives
+as they are, meshes by convex pieces that cover them ([C3],
 safety.convex; made once per file, cached in the process and, when the caller gives a
 store, between runs). Robots: per link the URDF collision meshes, else the
 cell's `links` shapes, else a capsule along the link (`collision.link_radius`); the
@@ -20,6 +21,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .. import transforms as tf
+from . import bounds as _B
 from ..kinematics import links as KL
 from ..kinematics.robot import robot_kinematics
 from ..model import frames as F
@@ -55,6 +57,14 @@ class Piece:
 
     inflate: float = 0.0  # m: the piece is its fcl object grown by this (a capsule: its core segment)
     prim: tuple | None = None  # ("segment", half-length, radius) or ("box", half-extents): safety.primitives
+    # [C6] its exact support (safety.bounds): points (k, 4) homogeneous in its frame, a ball and a disc radius
+    skind: str = ""  # hull | box | segment | cylinder
+    pts: np.ndarray | None = None
+    ball: float = 0.0
+    disc: float = 0.0
+    half: tuple = (0.0, 0.0, 0.0)  # a box's half sides; a segment's or cylinder's half-length as the last
+    M3: np.ndarray | None = None  # (3, 4): where it is placed (world), its frame's rows
+    Ml: list | None = None  # M3 as lists (safety.bounds.extent), made when first needed after a placement
 
     def __post_init__(self):
         import fcl
@@ -62,10 +72,21 @@ class Piece:
         geom = self.geom
         if isinstance(geom, fcl.Sphere):
             self.prim = ("segment", 0.0, float(geom.radius))
+            sup = ("sphere", (geom.radius,))
         elif isinstance(geom, fcl.Capsule):
             self.prim = ("segment", float(geom.lz) / 2, float(geom.radius))
+            sup = ("capsule", (geom.radius, geom.lz))
         elif isinstance(geom, fcl.Box):
             self.prim = ("box", np.asarray(geom.side, dtype=float) / 2)
+            sup = ("box", geom.side)
+        elif isinstance(geom, fcl.Cylinder):
+            sup = ("cylinder", (geom.radius, geom.lz))
+        elif self.hull is not None:
+            sup = ("hull", self.hull)
+        else:
+            raise ValueError(f"a {type(geom).__name__} piece needs its vertices (hull) for its distance bounds")
+        self.skind, self.pts, self.ball, self.disc, self.half = _B.support_data(*sup)
+        self.M3 = np.asarray(self.local, float)[:3]
         if isinstance(geom, fcl.Capsule) and geom.radius > CORE:
             # [C1] a capsule is its axis segment grown by its radius, and so is its distance to anything: fcl's
             # GJK on the round capsule stops up to 0.09 mm long (tests/test_collision.py), on the segment it is
@@ -87,13 +108,18 @@ class Piece:
         """Put the piece at ``M`` (4, 4), world, m: its own frame, not its body's."""
         import fcl
 
+        self.M3, self.Ml = M[:3], None
         self.obj.setTransform(fcl.Transform(M[:3, :3], M[:3, 3]))
 
 
 def piece_distance(pa: Piece, pb: Piece, req) -> tuple:
-    """fcl's distance of two placed pieces (``req``: an fcl.DistanceRequest with nearest points) and the closest
-    points (world), a capsule's core grown by its radius (:attr:`Piece.inflate`); when they overlap, 0 and a
-    contact point twice (unsigned distances: fcl's signed distance can loop forever on coincident spheres)."""
+    """[C6] A proven lower bound (m) of the distance of two placed pieces and a point on each (world) whose
+    distance is an upper bound, the two within safety.bounds.gap (``req``: an fcl.DistanceRequest with nearest
+    points). fcl's closest points, a capsule's core grown by its radius (:attr:`Piece.inflate`), give the
+    direction; the bound is the pieces' exact separation along it (fcl's own number runs long on hulls), refined
+    by GJK on the exact supports when it is not within the gap. When they overlap or cannot be told apart from
+    touching: 0 and a contact point (unsigned distances: fcl's signed distance can loop forever on coincident
+    spheres)."""
     import fcl
 
     r = fcl.DistanceResult()
@@ -103,15 +129,25 @@ def piece_distance(pa: Piece, pb: Piece, req) -> tuple:
         fcl.collide(pa.obj, pb.obj, fcl.CollisionRequest(num_max_contacts=1, enable_contact=True), c)
         p = np.array(c.contacts[0].pos) if c.contacts else None
         return 0.0, p, p
-    p1, p2 = np.array(r.nearest_points[0]), np.array(r.nearest_points[1])
-    grow = pa.inflate + pb.inflate  # a capsule's core segment: its surface lies `inflate` out
-    if grow:
-        u = (p2 - p1) / d
-        p1, p2, d = p1 + pa.inflate * u, p2 - pb.inflate * u, d - grow
-        if d <= 0:
-            p = (p1 + p2) / 2
-            return 0.0, p, p
-    return d, p1, p2
+    p1, p2 = r.nearest_points  # fresh arrays of this result (never changed in place below)
+    zx, zy, zz = (p2 - p1).tolist()
+    g = math.sqrt(zx * zx + zy * zy + zz * zz)
+    if g > 0:
+        ux, uy, uz = zx / g, zy / g, zz / g
+        if pa.inflate:  # a capsule's core segment: its surface lies `inflate` out
+            p1 = p1 + pa.inflate * np.array((ux, uy, uz))
+        if pb.inflate:
+            p2 = p2 - pb.inflate * np.array((ux, uy, uz))
+        up = g - pa.inflate - pb.inflate
+        low = -_B.extent(pb, -ux, -uy, -uz) - _B.extent(pa, ux, uy, uz) if up > 0 else 0.0
+    else:
+        up = low = 0.0
+    if up > 0 and up - low > _B.GAP_ABS + _B.GAP_REL * up:
+        low, up, p1, p2 = _B.refine(pa, pb, p1, p2, low)
+    if up <= 0 or low <= 0:
+        p = (p1 + p2) / 2
+        return 0.0, p, p
+    return min(low, up), p1, p2
 
 
 @dataclass
@@ -484,6 +520,7 @@ def zone_bodies(cell: S.Cell, rule: str) -> list[Body]:
 
 
 DEVICE_HEIGHT = 3.0  # m: devices are walls from the floor up, so the distance to them is horizontal
+DEVICE_THICKNESS = 0.0  # m: a device is its plane (a rectangle): the distance to it is the plane's, not a face's
 
 
 def device_bodies(cell: S.Cell) -> list[Body]:
@@ -500,7 +537,7 @@ def device_bodies(cell: S.Cell) -> list[Body]:
             continue
         H = tf.make_transform(tf.rot_z(math.atan2(y1 - y0, x1 - x0))[:3, :3], ((x0 + x1) / 2, (y0 + y1) / 2,
                                                                                  DEVICE_HEIGHT / 2))
-        out.append(Body(lc.name, "device", [Piece(fcl.Box(L, 1e-3, DEVICE_HEIGHT), H,
+        out.append(Body(lc.name, "device", [Piece(fcl.Box(L, DEVICE_THICKNESS, DEVICE_HEIGHT), H,
                                                   math.hypot(L, DEVICE_HEIGHT) / 2)], owner=lc.name))
     for m in cell.safety.floor_mats:  # ISO 13855 measures a mat's S from its outer edge: one body per edge
         pts = list(m.polygon) + [m.polygon[0]]
@@ -510,6 +547,6 @@ def device_bodies(cell: S.Cell) -> list[Body]:
                 continue
             H = tf.make_transform(tf.rot_z(math.atan2(y1 - y0, x1 - x0))[:3, :3],
                                   ((x0 + x1) / 2, (y0 + y1) / 2, DEVICE_HEIGHT / 2))
-            out.append(Body(f"{m.name}#{k}", "device", [Piece(fcl.Box(L, 1e-3, DEVICE_HEIGHT), H,
+            out.append(Body(f"{m.name}#{k}", "device", [Piece(fcl.Box(L, DEVICE_THICKNESS, DEVICE_HEIGHT), H,
                                                               math.hypot(L, DEVICE_HEIGHT) / 2)], owner=m.name))
     return out

@@ -10,6 +10,7 @@ comparison: it misses what passes between samples).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -20,6 +21,7 @@ from ..model.steps import robot_instructions
 from ..sim.track import robot_tracks
 from .advance import PairOutcome, advance, coarse_tolerance, figure_tolerance
 from .bodies import device_bodies, environment, piece_distance, robot_bodies, zone_bodies
+from .bounds import under_base, upper
 from .sampled import body_distances, robot_frames, sampled
 
 FAR = 0.2  # m: pairs whose bounding spheres are this far apart use the sphere distance (a lower bound)
@@ -100,6 +102,7 @@ class _Item:
     robot: str | None  # None: fixed
     part_of: tuple | None = None  # (task or "program", part) for a held part
     centre: np.ndarray | None = None  # fixed bodies: piece sphere centres (world)
+    spheres: tuple | None = None  # fixed bodies: (centres (N, 3), radii (N,)) as arrays (_distance)
     pending: np.ndarray | None = None  # the link frame (4, 4) its pieces are to be placed at (_place_all)
 
 
@@ -219,7 +222,8 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
     keep = []
     stands_on = {(items[i].robot, items[j].body.name) for i, j in pairs
                  if items[j].robot is None and items[j].body.kind != "device" and items[i].body.link is not None
-                 and items[i].body.link <= 1 and _exact(items[i], items[j])[0] <= eps}
+                 and items[i].body.link <= 1 and under_base(items[j].body.pieces, rbs[items[i].robot].kin.base)
+                 and _exact(items[i], items[j])[0] <= eps}
     for (i, j) in pairs:
         A, B = items[i], items[j]
         if A.robot is not None and A.robot == B.robot and _exact(A, B)[0] <= eps:
@@ -309,7 +313,7 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
     if cross:
         groups.append((cross, sorted({items[i].robot for k in cross for i in pairs[k]})))
     groups = [g for g in groups if g[0]]
-    tight = np.array([items[j].body.kind == "device" for _, j in pairs])  # ISO 13855 figures: within 1 %
+    tight = _device_offsets(cell, items, pairs)  # ISO 13855 figures: within 0.05 mm + 1 % of the actual distance
     refine = []  # (pairs, robots, breaks, key function) per group, for the second pass
     for g, (sel, robots) in enumerate(groups):
         tick = (lambda k, n, g=g: progress((g + k / max(n, 1)) / len(groups))) if progress else None
@@ -365,7 +369,7 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
             d = float(o.min_distance)
             if o.min_time is not None and o.min_points is not None and o.min_points[0] is None:
                 _place_all(items, rbs, tracks, o.min_time, held_now)  # a sphere bound: the exact distance then
-                d = max(float(_exact(A, B)[0]), d)
+                d = max(upper(_exact(A, B)), d)
             rep.clearance.append(Clearance(A.body.name, B.body.name, d, o.min_time, float(o.lower_bound)))
     if series and rep.clearance:
         by_name = {(items[i].body.name, items[j].body.name): (items[i], items[j]) for i, j in pairs}
@@ -387,6 +391,22 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
     rep.zone_entries.sort(key=lambda c: (c.time, c.a, c.b))
     rep.clearance.sort(key=lambda c: (c.min_distance, c.a, c.b))
     return rep
+
+
+def _device_offsets(cell: S.Cell, items, pairs) -> np.ndarray:
+    """Per pair, NaN, or for a pair with a light curtain or mat the stopping distance of the robots it protects
+    (docs/collision.md: ISO 13855's actual distance is the nearest approach less that, and its 1 % is of that)."""
+    from .checks import protected_robots
+
+    devices = {d.name: d for d in list(cell.safety.light_curtains) + list(cell.safety.floor_mats)}
+    out = np.full(len(pairs), np.nan)
+    for k, (_, j) in enumerate(pairs):
+        B = items[j].body
+        if B.kind == "device":
+            dev = devices.get(B.owner)
+            guarded = protected_robots(cell, dev) if dev is not None else []
+            out[k] = max((r.stopping.distance or 0.0 for r in guarded), default=0.0)
+    return out
 
 
 def _interval_key(tr, a, b, holds, tool):
@@ -521,9 +541,18 @@ def _distance(A, B, rbs, frames, far=FAR):
     ca = frames[A.robot][A.body.link][:3, 3]
     ra = A.body.radius
     if B.robot is not None:
-        lb = float(np.linalg.norm(ca - frames[B.robot][B.body.link][:3, 3])) - ra - B.body.radius
+        z = ca - frames[B.robot][B.body.link][:3, 3]
+        lb = math.sqrt(float(z @ z)) - ra - B.body.radius
     else:
-        lb = min(float(np.linalg.norm(ca - c)) - ra - p.gr for c, p in zip(B.centre, B.body.pieces))
+        if B.spheres is None:  # the fixed pieces' sphere centres (N, 3) and radii (N,), once
+            B.spheres = (np.array(B.centre, float).reshape(-1, 3), np.array([p.gr for p in B.body.pieces]))
+        c, r = B.spheres
+        if len(r) == 1:
+            z = c[0] - ca
+            lb = math.sqrt(float(z @ z)) - float(r[0]) - ra
+        else:
+            z = c - ca
+            lb = float(np.min(np.sqrt(np.einsum("ij,ij->i", z, z)) - r)) - ra
     if lb > far:
         return lb, None, None
     return _exact(A, B)
@@ -534,15 +563,25 @@ def _exact(A, B):
     when they overlap, 0 and a contact point."""
     import fcl
 
+    global _REQ
     _placed(A)
     _placed(B)
     best = (np.inf, None, None)
-    req = fcl.DistanceRequest(enable_nearest_points=True)
+    if _REQ is None:
+        _REQ = fcl.DistanceRequest(enable_nearest_points=True)
+    many = len(A.body.pieces) > 1 or len(B.body.pieces) > 1
     for pa in A.body.pieces:
         for pb in B.body.pieces:
-            got = piece_distance(pa, pb, req)
+            if many and best[1] is not None:  # the pieces' spheres already farther apart than the best: skip
+                z = pa.M3[:, 3] - pb.M3[:, 3]
+                if math.sqrt(float(z @ z)) - pa.gr - pb.gr >= best[0]:
+                    continue
+            got = piece_distance(pa, pb, _REQ)
             if got[0] <= 0:
                 return got
             if got[0] < best[0]:
                 best = got
     return best
+
+
+_REQ = None  # the fcl.DistanceRequest of every exact distance (made once)
