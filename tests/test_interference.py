@@ -98,8 +98,10 @@ def test_an_interference_zone_needs_two_robots():
     assert [e.code for e in res.errors] == ["CP104"] and "at least two" in res.errors[0].message
 
 
-def test_a_deadlock_through_the_zone_is_a_located_error():
-    # a waits inside the zone for a signal b sets only after its own turn in the zone: each waits for the other
+def test_a_signal_awaited_inside_the_zone_is_awaited_before_entering():
+    # a would wait inside the zone for a signal b sets only after its own turn in the zone: a deadlock when a holds
+    # the zone while it waits. A controller's interlock (method.md §16) lets a in only when what it waits for inside
+    # is ready, so a waits outside, b runs its turn and sets the signal, then a goes in
     c = cell()
     robots = []
     for r in c.robots:
@@ -111,9 +113,13 @@ def test_a_deadlock_through_the_zone_is_a_located_error():
         robots.append(r.model_copy(update={"program": tuple(prog)}))
     c = c.model_copy(update={"robots": tuple(robots)})
     run = run_cell(c, RunOptions(collision="off"))
-    stuck = [f for f in run.sim.findings if f.code == "CP303"]
-    assert {f.robot for f in stuck} == {"a", "b"}
-    assert any("interference zone" in f.message for f in stuck)
+    assert not [f for f in run.sim.findings if f.code == "CP303"]
+    T = swing()
+    assert run.sim.makespan == pytest.approx(2 * (2 * T) + 1, abs=1e-6)  # b's turn (2T + 1 s), then a's (2T)
+    waits = [e for e in run.sim.entries if e.lane == "a" and e.kind == "wait"]
+    assert waits and "signal go" in waits[0].waits_for and "before entering shared" in waits[0].waits_for
+    (z,) = [z for z in run.zones if z.zone == "shared"]
+    assert not z.overlaps
 
 
 def test_a_robot_waits_for_its_station_before_it_enters_the_zone():

@@ -15,6 +15,7 @@ from .. import yamlio
 from . import frames as F
 from . import schema as S
 from .checks_products import check_products
+from .checks_pallets import check_pallets
 from .checks_programs import check_payloads, check_program_lines
 from .checks_units import check_unit_slips
 
@@ -59,6 +60,7 @@ def check_cell(cell: S.Cell, doc: yamlio.Document) -> list[Finding]:
     _tasks(cell, rep)
     check_payloads(cell, rep)
     check_program_lines(cell, rep)
+    check_pallets(cell, rep)
     check_unit_slips(cell, rep)
     _shapes(cell, rep)
     return rep.findings
@@ -206,6 +208,13 @@ def _programs(cell: S.Cell, rep: Report):
                 rep.unknown("frame", ins.move.to, list(table), loc + ("move", "to"))
             if ins.wait is not None and ins.wait not in signals | stations:
                 rep.unknown("signal or station", ins.wait, signals | stations, loc + ("wait",))
+            if ins.at is not None and ins.at not in stations:
+                rep.unknown("station", ins.at, stations, loc + ("at",))
+    tasks = [t.name for t in cell.tasks]
+    for i, t in enumerate(cell.tasks):  # `after:` names tasks (a typo would never be waited for)
+        for k, name in enumerate(t.after):
+            if name not in tasks:
+                rep.unknown("task", name, tasks, ("tasks", i, "after", k))
         if r.program and any(t.robot == r.name for t in cell.tasks):
             rep.add(I, "CP131", f"robot `{r.name}` has a `program`: `simulate` runs it instead of the robot's tasks "
                     "(`reach` still checks the tasks' poses)", ("robots", i, "program"))

@@ -235,10 +235,14 @@ class Instruction(Model):
     wait: Name | None = Field(None, description="wait for a signal another program `set`s, or for a station: a "
                               "conveyor stop's part, a feeder's part, a rotating table in position")
     set: Name | None = Field(None, description="raise a signal (once per unit)")
+    at: Name | None = Field(None, description="with grip or release: the station (feeder or CONVEYOR.STOP) picked "
+                            "from or put into (default: the one the last move went to)")
 
     @model_validator(mode="after")
     def _exactly_one(self):
         given = [k for k in ("move", "grip", "release", "dwell", "wait", "set") if getattr(self, k) is not None]
+        if self.at is not None and not (self.grip or self.release):
+            raise ValueError("`at` names the station of a grip or a release: use it on a `grip` or `release` line")
         if len(given) != 1:
             raise ValueError("a program line holds exactly one of move, grip, release, dwell, wait, set"
                              + (f" (got {', '.join(given)})" if given else ""))

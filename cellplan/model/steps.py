@@ -175,6 +175,8 @@ def program_instructions(cell: S.Cell, robot: S.Robot) -> list[Instruction]:
     sources = {f.name: f.part for f in cell.feeders} | {c.name: c.part for c in cell.conveyors}
     out: list[Instruction] = []
     here, station = None, frozenset()  # the part where the program stands; the station the tool is at
+    at = None  # the feeder or conveyor stop the last move went to (its pick or place), None elsewhere
+    waited: set = set()  # stations a `wait:` already took a part from (its grip is that pick)
     for k, ins in enumerate(robot.program):
         label = f"step {k + 1}"
         c = dict(robot=robot.name, at=("robots", ri, "program", k))
@@ -184,6 +186,7 @@ def program_instructions(cell: S.Cell, robot: S.Robot) -> list[Instruction]:
             arrive = station_names(cell, mv.to) if mv.to and not mv.offset else frozenset()
             touches = station | arrive  # leaving a station, arriving at one
             station = arrive
+            at = _station_of(mv.to, feeders, stops) if mv.to and not mv.offset else None
             target = None
             if mv.to is not None:
                 off = f" offset {mv.offset * 1e3:g} mm" if mv.offset else ""
@@ -193,18 +196,61 @@ def program_instructions(cell: S.Cell, robot: S.Robot) -> list[Instruction]:
                                    solve_what=f"{label} ({mv.to})", move_what="the move", touches=touches, **c))
         elif ins.grip or ins.release:
             kind = "grip" if ins.grip else "release"
+            # a grip at a station is a pick of it, a release a put into it (docs/simulate.md, part flow): a program
+            # loads a machine, feeds a buffer and takes from it as a task does (a pick a `wait:` took already: none)
+            where = _station_of(ins.at, feeders, stops) if ins.at else at
+            side = None if where is None else "source" if ins.grip else "place"
+            if side == "source" and where in waited:
+                waited.discard(where)
+                side = None
+            flow = (side, where) if side else None
             out.append(Instruction(kind=kind, label=f"{label}: {kind}", duration=close if ins.grip else open_,
-                                   gripper=gname, part=here if ins.grip else None, touches=station, **c))
+                                   gripper=gname, part=here if ins.grip else None, touches=station, gate=flow,
+                                   done=flow, **c))
         elif ins.dwell is not None:
             out.append(Instruction(kind="dwell", label=f"{label}: dwell", duration=float(ins.dwell), **c))
         elif ins.wait is not None:
             is_station = ins.wait in feeders or ins.wait in stops
             gate = ("source" if is_station else "signal", ins.wait)
+            if is_station:
+                waited.add(ins.wait)
             out.append(Instruction(kind="wait", label=f"{label}: wait {ins.wait}", gate=gate,
                                    done=gate if is_station else None, **c))
         elif ins.set is not None:
             out.append(Instruction(kind="set", label=f"{label}: set {ins.set}", done=("signal", ins.set), **c))
+    return _as_tasks_do(out)
+
+
+def _as_tasks_do(out: list[Instruction]) -> list[Instruction]:
+    """A program's picks and puts timed as a task's: the robot waits for the part (or the free place) before the
+    move that brings it to the station, and the station's work is done when the move after the grip (or release)
+    has taken it away (a machine's process starts once the robot has left, method.md §15)."""
+    from dataclasses import replace
+
+    out = list(out)
+    for j, x in enumerate(out):
+        if x.kind not in ("grip", "release") or x.gate is None:
+            continue
+        i = j - 1
+        while i >= 0 and out[i].kind not in ("move",) and out[i].gate is None:
+            i -= 1
+        if i >= 0 and out[i].kind == "move" and out[i].gate is None:
+            out[i], x = replace(out[i], gate=x.gate), replace(x, gate=None)
+        k = j + 1
+        while k < len(out) and out[k].kind != "move":
+            k += 1
+        if k < len(out) and out[k].done is None:
+            out[k], x = replace(out[k], done=x.done), replace(x, done=None)
+        out[j] = x
     return out
+
+
+def _station_of(to: str, feeders: set, stops: set) -> str | None:
+    """The feeder or conveyor stop a move's `to` names (FEEDER, FEEDER.PICK or CONVEYOR.STOP), else None."""
+    if to in stops:
+        return to
+    head = to.split(".")[0]
+    return head if head in feeders else None
 
 
 def robot_instructions(cell: S.Cell, robot: S.Robot) -> list[Instruction]:

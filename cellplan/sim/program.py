@@ -197,6 +197,19 @@ class ProgramBuilder:
                                              robot=self.robot.name, task=x.task, step=x.label))
         return mv
 
+    def _winding(self, mv, x) -> None:
+        """CP306 (once per simulation and step): a revolute joint turning more than half a turn in one move (the
+        arm winds up; the way back turns as far, through what is beside the robot)."""
+        if (mv.key, x.label, "wind") in self._reported:
+            return
+        self._reported.add((mv.key, x.label, "wind"))
+        turn = mv.variation(0.0, mv.duration) if mv.duration > 0 else np.zeros(len(mv.q0))
+        for j in np.flatnonzero(self.chain.revolute & (turn > np.pi + 1e-9)):
+            self.findings.append(Finding("warning", "CP306", f"{x.owner}, {x.move_what}: joint {j + 1} turns "
+                                         f"{np.degrees(turn[j]):.0f}° (more than half a turn: the arm winds up, and "
+                                         "the way back turns as far); add a via point or another home", robot=self.robot.name,
+                                         task=x.task, step=x.label))
+
     def sphere_time(self, move, radius: float, at_end: bool) -> float:
         """How long ``move`` keeps its TCP within ``radius`` (m) of its end (or start) point, in s."""
         T = move.duration
@@ -278,6 +291,7 @@ class ProgramBuilder:
                         q = q1
                     mv = (self.linear(q, here if here is not None else self.tcp_at(q), H, x)
                           if x.motion == "linear" else self.ptp(q, q1, x.speed))
+                    self._winding(mv, x)
                     if x.joints is None:
                         self.chosen.setdefault(pose_key(H), mv.q1)
                     group.append(Step(self.robot.name, task, u, r, x.label, x.motion, mv.duration, mv, gate, done,

@@ -187,6 +187,7 @@ def schedule(programs: dict[str, list[Step]], st: Stations, units: int, holds: d
     machine_in: dict = {}  # (machine, unit) -> (time, entry id) the part was put in
     machine_out: dict = {}  # (machine, unit) -> (time, entry id) the part was taken out
     machine_ready: dict = {}  # (machine, unit) -> (time, entry id) the part may be taken out
+    handover = handovers(programs, st)  # stations robots put into and pick from -> places they have
 
     def process_end(name, u):
         """(time, entry id) machine ``name`` has part ``u`` ready to take out, its entries made once; None while
@@ -220,6 +221,14 @@ def schedule(programs: dict[str, list[Step]], st: Stations, units: int, holds: d
         machine_ready[(name, u)] = phases(t, pid, ("unload", pr.unload_time),
                                           ("open door", door.open_time if door else 0.0))
         return machine_ready[(name, u)]
+
+    def count(r, k, g):
+        """Which instance of station ``g``'s kind of work (its n-th pick, its n-th put) step k of robot r is."""
+        if (r, k) not in counts:
+            key = (g.name, g.kind)
+            counts[(r, k)] = feeder_count.get(key, 0)
+            feeder_count[key] = counts[(r, k)] + 1
+        return counts[(r, k)]
 
     def table_ready(tname, cycle):
         """(time, entry id) when the table stands at ``cycle`` (None: not yet known)."""
@@ -274,28 +283,36 @@ def schedule(programs: dict[str, list[Step]], st: Stations, units: int, holds: d
         if g.kind == "source" and g.name in st.interval:
             travel, period = st.interval[g.name]
             return (travel + g.unit * period, None, f"part at {g.name}")
-        if g.name in st.machines:
+        if g.name in st.machines:  # by part: the n-th put and the n-th pick of the machine (#36 W1)
+            n = count(r, k, g)
             if g.kind == "source":  # a part out: its process has ended
-                pe = process_end(g.name, g.unit)
+                pe = process_end(g.name, n)
                 return None if pe is None else (pe[0], pe[1], f"{g.name} process")
             cap = st.machines[g.name].capacity  # a part in: a free place
-            if g.unit < cap:
+            if n < cap:
                 return (0.0, None, None)
-            if (g.name, g.unit - cap) not in machine_out:
+            if (g.name, n - cap) not in machine_out:
                 return None
-            t, pid = machine_out[(g.name, g.unit - cap)]
+            t, pid = machine_out[(g.name, n - cap)]
             return (t, pid, f"{g.name} full")
         if g.name in st.feeders:
             rate, cap, reload = st.feeders[g.name]
-            key = (g.name, g.kind)
-            if (r, k) not in counts:
-                counts[(r, k)] = feeder_count.get(key, 0)
-                feeder_count[key] = counts[(r, k)] + 1
-            n = counts[(r, k)]
+            n = count(r, k, g)
             t, pred, why = 0.0, None, None
-            if rate and g.kind == "source":
-                t, why = n / rate, f"{g.name} (rate)"
-            if cap and reload and n > 0 and n % cap == 0:
+            if g.name in handover:  # a station robots put into holds only what was put there (method.md §16)
+                if g.kind == "source":
+                    put = feeder_done.get((g.name, "place", n))
+                    if put is None:
+                        return None
+                    t, pred, why = put[0], put[1], f"a part at {g.name} (put by {entries[put[1]].lane} at {put[0]:.3f} s)"
+                elif n >= handover[g.name]:
+                    took = feeder_done.get((g.name, "source", n - handover[g.name]))
+                    if took is None:
+                        return None
+                    t, pred, why = took[0], took[1], f"a free place at {g.name} (taken by {entries[took[1]].lane})"
+            if rate and g.kind == "source" and g.name not in handover and n / rate > t:
+                t, pred, why = n / rate, None, f"{g.name} (rate)"
+            if cap and reload and n > 0 and n % cap == 0 and g.name not in handover:
                 prev = feeder_done.get((g.name, g.kind, n - 1))
                 if prev is None:
                     return None
@@ -392,7 +409,9 @@ def schedule(programs: dict[str, list[Step]], st: Stations, units: int, holds: d
                 if s.done is not None and s.done.kind == "signal":
                     signal_done[(s.done.name, s.done.unit)] = (e.end, e.id)
                 elif s.done is not None and s.done.name in st.machines:
-                    (machine_in if s.done.kind == "place" else machine_out)[(s.done.name, s.done.unit)] = (e.end, e.id)
+                    n = counts.get(_gate_step(steps, k, r, counts))
+                    n = s.done.unit if n is None else n
+                    (machine_in if s.done.kind == "place" else machine_out)[(s.done.name, n)] = (e.end, e.id)
                 elif s.done is not None:
                     op_done[(r, k)] = (e.end, e.id)
                     if s.done.name in st.feeders:
@@ -448,11 +467,26 @@ def _gate_text(s: Step, st: Stations, zones) -> str:
     return (f"a part at `{g.name}`" if g.kind == "source" else f"a free place at `{g.name}`") + unit + where
 
 
+def handovers(programs: dict, st: Stations) -> dict[str, int]:
+    """Stations (feeders that are neither machines nor tables) that a robot puts into and a robot picks from →
+    how many parts they hold (`capacity`, else the pallet's slots, else its pick poses, at least 1). A station no
+    robot puts into is filled by the operator (a source as before); one a robot puts into holds only what was put
+    there, so a pick from it waits for a put (method.md §16)."""
+    puts = {s.done.name for p in programs.values() for s in p if s.done is not None and s.done.kind == "place"}
+    picks = {s.gate.name for p in programs.values() for s in p if s.gate is not None and s.gate.kind == "source"}
+    out = {}
+    for f in st.cell.feeders:
+        if f.name in puts and f.name in picks and f.name in st.feeders:
+            slots = f.pallet.rows * f.pallet.columns * (getattr(f.pallet, "layers", 1) or 1) if f.pallet else 0
+            out[f.name] = int(f.capacity or slots or max(1, len(f.picks)))
+    return out
+
+
 def _inside_gates(by_step: dict, steps, k: int, zones) -> list[int]:
     """Indices of the gated steps after step ``k`` up to the release of ``zones`` (the hold that starts at k)."""
     out = []
     for j in range(k + 1, len(steps)):
-        if steps[j].gate is not None and steps[j].gate.kind in ("source", "place"):
+        if steps[j].gate is not None:  # a part, a free place, a task before it, a signal
             out.append(j)
         if any(z in by_step.get(j, ((), ()))[1] for z in zones):
             break

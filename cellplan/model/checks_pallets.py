@@ -1,0 +1,68 @@
+"""Pallet patterns (#37): the slots of a layer must not overlap by the part's footprint, a layer must be at least
+the part's height above the one below it (layers are filled bottom-up), and a pitch that reads as metres in a mm
+file is named (CP129). Located findings with the fix in the hint."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..errors import Severity
+from . import frames as F
+from . import schema as S
+
+E, W = Severity.ERROR, Severity.WARNING
+
+
+def _extent(shape: S.Shape | None):
+    """The shape's box edges (x, y, z) in its own frame (None: a mesh or no shape)."""
+    if shape is None:
+        return None
+    if shape.kind == "box" and shape.size is not None:
+        return np.asarray(shape.size, dtype=float)
+    if shape.kind == "sphere" and shape.radius:
+        return np.full(3, 2 * shape.radius)
+    if shape.kind == "cylinder" and shape.radius and shape.length:
+        return np.array([2 * shape.radius, 2 * shape.radius, shape.length])
+    if shape.kind == "capsule" and shape.radius and shape.length:
+        return np.array([2 * shape.radius, 2 * shape.radius, shape.length + 2 * shape.radius])
+    return None
+
+
+def _part(cell: S.Cell, name: str | None):
+    for p in cell.products:
+        for part in p.parts:
+            if part.name == name or (p.name == name and len(p.parts) == 1):
+                return part
+    return None
+
+
+def check_pallets(cell: S.Cell, rep) -> None:
+    """CP134 (overlapping slots or layers), CP129 (a pitch in metres) for every pallet feeder."""
+    mm = cell.cell.units.length == "mm"
+    for i, f in enumerate(cell.feeders):
+        p = f.pallet
+        if p is None:
+            continue
+        loc = ("feeders", i, "pallet")
+        pitch = np.abs(np.asarray(p.pitch, dtype=float))
+        if mm and (p.rows > 1 or p.columns > 1) and 0 < float(pitch.max()) < 0.005:
+            rep.add(W, "CP129", f"pallet `{f.name}`: its slot pitch is {pitch.max() * 1e3:.3g} mm: were metres meant?",
+                    loc + ("pitch",), f"write the pitch in mm (e.g. [{pitch[0] * 1e6:g}, {pitch[1] * 1e6:g}])")
+        part = _part(cell, f.part)
+        size = _extent(part.shape if part is not None else None)
+        if size is None:
+            continue
+        R = F.pose_matrix(p.first)[:3, :3] @ F.pose_matrix(part.shape.pose)[:3, :3]
+        ext = np.abs(R) @ size  # the part's box edges along the pallet's x, y, z at its slot
+        rows = [("columns", p.columns, pitch[1], ext[0], "x", 1), ("rows", p.rows, pitch[0], ext[1], "y", 0)]
+        for what, n, d, need, axis, k in rows:
+            if n > 1 and d < need - 1e-6:
+                rep.add(E, "CP134", f"pallet `{f.name}`: its {what} are {d * 1e3:.1f} mm apart along {axis}, but the "
+                        f"part `{part.name}` is {need * 1e3:.1f} mm long there: the parts of a layer overlap",
+                        loc + ("pitch", k), f"a pitch of at least {need * 1e3:.1f} mm")
+        if p.layers > 1 and p.layer_height < ext[2] - 1e-6:
+            how = ("layers are filled bottom-up: a negative `layer_height` puts the lower parts through the upper ones"
+                   if p.layer_height < 0 else f"each layer is {p.layer_height * 1e3:.1f} mm above the one below it")
+            rep.add(E, "CP134", f"pallet `{f.name}`: {p.layers} layers of a part {ext[2] * 1e3:.1f} mm high, and {how}: "
+                    "the layers overlap", loc + ("layer_height",) if "layer_height" in p.model_fields_set else loc
+                    + ("layers",), f"`layer_height: {ext[2] * 1e3:.1f}` at least")

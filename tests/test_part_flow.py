@@ -1,0 +1,231 @@
+"""Parts flow through the cell (#37, method.md §16): a station a robot puts into holds only what was put there, so
+a pick from it waits for a put and a put waits for room; programs pick and put at stations as tasks do.
+
+Two one-joint arms (radius 1 m; test_collision's limits) meet at a buffer table where the tips of both arms
+are (x = 1 m): a loader takes a part from a bin (an operator-filled source) at its home, swings in (T), puts it in
+the buffer and swings back (T); an unloader swings in (T), takes it and swings back (T), then dwells. Every
+figure below is worked by hand from T, the [P1] time of the 60° swing."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from cellplan.model import parse_cell
+from cellplan.run import RunOptions, run_cell
+from cellplan.sim.motion import trapezoid_time
+
+from .test_collision import A_DEG, V_DEG
+
+ARM = """  - name: {name}
+    base: {{xyz: [{x}, 0, {z}]}}
+    kinematics:
+      vector:
+        joints: [{{name: j1, type: R, e: z, limits: [-360, 360], velocity: {v}, acceleration: {a}}}]
+        end: [1000, 0, 0]
+    links: [{{link: 1, shapes: [{{kind: sphere, radius: 10, pose: {{xyz: [1000, 0, 0]}}}}]}}]
+    home: [{q0}]
+    program:
+{program}"""
+
+
+def T() -> float:
+    return float(trapezoid_time(math.radians(60), math.radians(V_DEG), math.radians(A_DEG)))
+
+
+def cell_text(loader_first="", unloader_dwell=0.0, capacity=1, zone=False, units=12):
+    a = ARM.format(name="loader", x=0, z=0, q0=-60, v=V_DEG, a=A_DEG, program=(
+        loader_first +
+        "      - grip: true\n        at: bin\n"
+        "      - move: {joints: [0]}\n"
+        "      - release: true\n        at: buffer\n"
+        "      - move: {joints: [-60]}\n"))
+    b = ARM.format(name="unloader", x=2000, z=300, q0=240, v=V_DEG, a=A_DEG, program=(
+        "      - move: {joints: [180]}\n"
+        "      - grip: true\n        at: buffer\n"
+        "      - move: {joints: [240]}\n"
+        + (f"      - dwell: {unloader_dwell} s\n" if unloader_dwell else "")))
+    z = ("safety:\n  zones:\n    - {name: handover, rule: interference, box: [[900, -100, -100], [1100, 100, 400]], "
+         "robots: [loader, unloader], applies_to: tcp}\n") if zone else ""
+    return (f"robots:\n{a}{b}"
+            "feeders:\n"
+            "  - {name: bin, kind: fixture_table, pose: {xyz: [0, -800, 0]}, picks: [{xyz: [0, 0, 0]}]}\n"
+            f"  - {{name: buffer, kind: fixture_table, capacity: {capacity}, pose: {{xyz: [1000, 0, 0]}}, "
+            "picks: [{xyz: [0, 0, 0]}]}\n"
+            "obstacles:\n  - {name: far, kind: box, size: [10, 10, 10], pose: {xyz: [0, 0, -3000]}}\n"
+            f"{z}cycle: {{units: {units}}}\n")
+
+
+def run_of(text):
+    res = parse_cell(text)
+    assert not res.errors, [f.text() for f in res.errors]
+    return run_cell(res.cell, RunOptions(collision="off"))
+
+
+def step_times(run, robot, step):
+    return [e for e in run.sim.entries if e.lane == robot and e.kind != "wait" and e.step.endswith(step)]
+
+
+def test_no_part_is_picked_before_one_was_put():
+    # the loader dwells 2 s before its first swing: its first put is done when it has swung back, at 2 + 2T. The
+    # unloader waits for it before it swings in (a fixture table was an endless source: it gripped a phantom part
+    # at T) and grips at 2 + 3T
+    run = run_of(cell_text(loader_first="      - dwell: 2 s\n", units=3))
+    t = T()
+    puts = step_times(run, "loader", "release")
+    grips = step_times(run, "unloader", "grip")
+    assert puts[0].end == pytest.approx(2 + t, abs=1e-6)
+    assert grips[0].start == pytest.approx(2 + 3 * t, abs=1e-6)
+    for p, g in zip(puts, grips):
+        assert g.start >= p.end + 2 * t - 1e-9  # never a pick before its put (and the loader has left)
+    w = [e for e in run.sim.entries if e.lane == "unloader" and e.kind == "wait"][0]
+    assert "a part at buffer (put by loader" in w.waits_for
+
+
+@pytest.mark.parametrize("capacity", [1, 2])
+def test_a_slow_unloader_sets_the_cycle_and_the_buffer_holds_its_capacity(capacity):
+    # A put is done when the loader has swung back, a pick when the unloader has (as a task's retreat); each robot
+    # waits for its part or its free place before it swings in. The unloader's loop is 2T + D with D = 1 s > 2T, the
+    # loader's 2T: the unloader waits once, for the first part (done at 2T), so its grip u is at 3T + u·(2T + D) and
+    # the cycle is 2T + D. The loader runs ahead until the buffer is full: its swing in for put u waits for the pick
+    # u − capacity to be done (at that grip + T), so its release u starts at grip(u − capacity) + 2T
+    D = 1.0
+    run = run_of(cell_text(unloader_dwell=D, capacity=capacity))
+    t = T()
+    assert run.sim.cycle_time == pytest.approx(2 * t + D, abs=1e-6)
+    grips = step_times(run, "unloader", "grip")
+    puts = step_times(run, "loader", "release")
+    for u, g in enumerate(grips):
+        assert g.start == pytest.approx(3 * t + u * (2 * t + D), abs=1e-6)
+    for u in range(capacity + 1, len(puts)):
+        assert puts[u].start == pytest.approx(grips[u - capacity].end + 2 * t, abs=1e-6)
+    waits = [e for e in run.sim.entries if e.lane == "loader" and e.kind == "wait"]
+    assert waits and all("a free place at buffer" in e.waits_for for e in waits)
+
+
+def test_a_slow_loader_sets_the_cycle():
+    # the loader dwells 1.5 s each unit: its release u is at 1.5 + T + u·(2T + 1.5), the put done a swing later; the
+    # unloader swings in then and grips 2T after the release
+    run = run_of(cell_text(loader_first="      - dwell: 1.5 s\n"))
+    t = T()
+    assert run.sim.cycle_time == pytest.approx(2 * t + 1.5, abs=1e-6)
+    puts = step_times(run, "loader", "release")
+    grips = step_times(run, "unloader", "grip")
+    for u, (p, g) in enumerate(zip(puts, grips)):
+        assert p.end == pytest.approx(1.5 + t + u * (2 * t + 1.5), abs=1e-6)
+        assert g.start == pytest.approx(p.end + 2 * t, abs=1e-6)
+
+
+@pytest.mark.parametrize("dwell", [0.2, 0.5])
+def test_a_handover_under_an_interference_zone_runs_without_deadlock(dwell):
+    # the zone holds both tips at the buffer: one robot inside at a time, each for its whole swing in and out (2T).
+    # The loader may enter only when the place is free (the unloader took the part before), the unloader only when
+    # the part is there: after the unloader's turn the loader takes its turn (2T) while the unloader dwells, and the
+    # unloader goes again when both are over: cycle 2T + max(2T, D), 4T for D = 0.2 s, 2T + 0.5 s for D = 0.5 s
+    run = run_of(cell_text(unloader_dwell=dwell, zone=True))
+    assert not [f for f in run.sim.findings if f.code == "CP303"]
+    t = T()
+    assert run.sim.cycle_time == pytest.approx(2 * t + max(2 * t, dwell), abs=1e-6)
+    (z,) = [z for z in run.zones if z.zone == "handover"]
+    assert not z.overlaps and z.verdict == "pass"
+
+
+def test_a_typo_in_after_is_a_located_error():
+    text = """
+robots:
+  - {name: r, model: ur5e}
+grippers:
+  - {name: g, kind: two_finger_parallel, payload: 1 kg, mass: 0.5 kg, stroke: 10}
+feeders:
+  - {name: bin, kind: fixture_table, part: p, pose: {xyz: [400, 0, 0]}, picks: [{xyz: [0, 0, 100], rpy: [180, 0, 0]}]}
+targets:
+  - {name: drop, robot: r, xyz: [0, 400, 100], rpy: [180, 0, 0]}
+products:
+  - {name: p, parts: [{name: p, mass: 0.1 kg}]}
+tasks:
+  - {name: unload, robot: r, from: bin, to: drop, part: p}
+  - {name: again, robot: r, from: bin, to: drop, part: p, after: [unlod]}
+"""
+    res = parse_cell(text)
+    bad = [f for f in res.errors if f.code == "CP102"]
+    assert bad and "unknown task `unlod`" in bad[0].message and "did you mean `unload`" in bad[0].hint
+
+
+PROGRAM = """    program:
+      - move: {to: belt.infeed, offset: 150}
+      - move: {to: belt.infeed, motion: linear}
+      - grip: true
+      - move: {to: belt.infeed, offset: 150, motion: linear}
+      - move: {to: mill, offset: 150}
+      - move: {to: mill, motion: linear}
+      - release: true
+      - move: {to: mill, offset: 150, motion: linear}
+      - move: {to: mill, motion: linear}
+      - grip: true
+      - move: {to: mill, offset: 150, motion: linear}
+      - move: {to: outfeed, offset: 150}
+      - move: {to: outfeed, motion: linear}
+      - release: true
+      - move: {to: outfeed, offset: 150, motion: linear}
+"""
+
+
+def test_a_program_loads_a_machine_as_its_task_twin_does():
+    # the machine-tending example's two tasks written as one program: the release into the mill is a put (the mill
+    # runs its 18 s process once the robot has left), the grip from it a pick that waits for the process. Before,
+    # the program's release registered no put: the mill never ran and the loader took the part straight back out.
+    # The reference is the twin: the tasks' cycle, the same moves (the program skips the zero-length move to the
+    # mill's approach point the unload task starts with)
+    from .conftest import CELLS
+
+    text = (CELLS / "machine_tending.yaml").read_text()
+    tasks = run_of(text)
+    prog = text.replace("    stopping: {time: 0.3 s, distance: 250}\n",
+                        "    stopping: {time: 0.3 s, distance: 250}\n" + PROGRAM)
+    prog = prog[:prog.index("tasks:\n")] + prog[prog.index("cycle:\n"):]
+    program = run_of(prog)
+    process = [e for e in program.sim.entries if e.lane == "mill" and e.kind == "process"]
+    assert len(process) >= program.sim.units_done and process[0].end - process[0].start == pytest.approx(18.0)
+    assert program.sim.cycle_time == pytest.approx(tasks.sim.cycle_time, abs=1e-3)
+    assert program.sim.cycle_time > 18.0  # the process is in the cycle
+
+
+def test_a_joint_winding_more_than_half_a_turn_is_named():
+    # one joint from -60° to 240°: 300° in one move (the arm winds up); a 60° swing is no finding
+    text = ARM.format(name="r", x=0, z=0, q0=-60, v=V_DEG, a=A_DEG, program="      - move: {joints: [240]}\n")
+    res = parse_cell("robots:\n" + text + "cycle: {units: 1}\n")
+    assert not res.errors
+    run = run_cell(res.cell, RunOptions(collision="off"))
+    (f,) = [f for f in run.sim.findings if f.code == "CP306"]
+    assert "joint 1 turns 300°" in f.message and f.robot == "r"
+    short = parse_cell("robots:\n" + text.replace("[240]", "[0]") + "cycle: {units: 1}\n").cell
+    assert not [f for f in run_cell(short, RunOptions(collision="off")).sim.findings if f.code == "CP306"]
+
+
+PALLET = """
+robots:
+  - {{name: r, model: ur10e}}
+feeders:
+  - name: pal
+    kind: pallet
+    part: carton
+    pose: {{xyz: [600, 0, 0]}}
+    pallet: {{rows: 2, columns: 4, layers: {layers}, pitch: {pitch}, {height}first: {{xyz: [0, 0, 150], rpy: [180, 0, {yaw}]}}}}
+products:
+  - {{name: carton, parts: [{{name: carton, mass: 1 kg, shape: {{kind: box, size: [200, 150, 100], pose: {{xyz: [0, 0, 50]}}}}}}]}}
+"""
+
+
+@pytest.mark.parametrize("pitch, layers, height, yaw, codes", [
+    ("[160, 210]", 2, "layer_height: 100, ", 0, set()),  # 150 along y, 200 along x: fits (by hand)
+    ("[0.16, 0.21]", 1, "", 0, {"CP129", "CP134"}),  # metres in a mm file: all 8 cartons in one place
+    ("[160, 210]", 3, "", 0, {"CP134"}),  # three layers at one height
+    ("[160, 210]", 2, "layer_height: -100, ", 0, {"CP134"}),  # filled top-down
+    ("[160, 210]", 1, "", 90, {"CP134"}),  # turned 90°: 200 along y over a 160 mm pitch
+    ("[210, 160]", 1, "", 90, set()),  # turned and its pitch swapped: fits
+])
+def test_pallet_patterns_are_checked(pitch, layers, height, yaw, codes):
+    res = parse_cell(PALLET.format(pitch=pitch, layers=layers, height=height, yaw=yaw))
+    got = {f.code for f in res.findings if f.code in ("CP129", "CP134")}
+    assert got == codes, [f.text() for f in res.findings]
