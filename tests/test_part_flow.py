@@ -229,3 +229,20 @@ def test_pallet_patterns_are_checked(pitch, layers, height, yaw, codes):
     res = parse_cell(PALLET.format(pitch=pitch, layers=layers, height=height, yaw=yaw))
     got = {f.code for f in res.findings if f.code in ("CP129", "CP134")}
     assert got == codes, [f.text() for f in res.findings]
+
+
+def test_a_machine_counts_parts_not_units():
+    # two loads per unit into the capacity-1 mill and one unload: the second load waits for a free place that the
+    # unload after it would make: the cell stops (before: 8 parts in, 4 processed, exit 0)
+    from .conftest import CELLS
+
+    load = "".join(PROGRAM.splitlines(keepends=True)[1:9])
+    twice = PROGRAM.replace(load, load + load, 1)
+    text = (CELLS / "machine_tending.yaml").read_text()
+    prog = text.replace("    stopping: {time: 0.3 s, distance: 250}\n",
+                        "    stopping: {time: 0.3 s, distance: 250}\n" + twice)
+    prog = prog[:prog.index("tasks:\n")] + prog[prog.index("cycle:\n"):]
+    run = run_of(prog)
+    stuck = [f for f in run.sim.findings if f.code == "CP303"]
+    assert stuck and "free place in `mill`" in stuck[0].message
+    assert run.sim.cycle_time is None
