@@ -105,6 +105,17 @@ def test_an_optimized_variant_that_cannot_be_made_is_a_row(run, tmp_path):
     assert rows and all(not x["feasible"] and x["reason"] for x in rows), rows
 
 
+def test_optimize_over_list_values(run, tmp_path):
+    """Values that are lists (a whole base position): the optimiser keyed its evaluations by the values and raised
+    TypeError (unhashable list), exit 3. Only [500, 0, 0] reaches both targets (tests/test_sweep.py)."""
+    s = _study(tmp_path, STUDY.replace("robots.g.base.xyz[0]: {from: 0, to: 1000, step: 50}",
+                                       "robots.g.base.xyz: [[0, 0, 0], [500, 0, 0], [1000, 0, 0]]") + OPT)
+    r = run("sweep", s, "--no-cache", "--json")
+    assert r.exit_code == 0, r.output
+    d = json.loads(r.stdout)
+    assert [d["rows"][i]["robots.g.base.xyz"] for i in d["best"]] == [[500, 0, 0]]
+
+
 # --------------------------------------------------------------------------- #
 # H1: a scheduler that accepts the connection and never answers
 

@@ -67,8 +67,9 @@ def optimize(study, cell_path: str, use_cache: bool = True) -> list[dict]:
     seen: dict = {}
 
     def evaluate(x):
-        v = {a.path: a.values[int(min(max(round(xi), 0), len(a.values) - 1))] for a, xi in zip(axes, x)}
-        key = tuple(v.items())
+        at = tuple(int(min(max(round(xi), 0), len(a.values) - 1)) for a, xi in zip(axes, x))
+        v = {a.path: a.values[k] for a, k in zip(axes, at)}
+        key = at  # the values' indices: a value may be a list (coordinates), which cannot be a key
         if key not in seen:
             try:
                 text = yaml.safe_dump(apply(data, v, study.linked), sort_keys=False)
