@@ -246,3 +246,42 @@ def test_a_machine_counts_parts_not_units():
     stuck = [f for f in run.sim.findings if f.code == "CP303"]
     assert stuck and "free place in `mill`" in stuck[0].message
     assert run.sim.cycle_time is None
+
+
+def test_an_interlocked_pallet_by_hand():
+    # a 2 x 2 grid (rows 300 mm apart along y, columns 400 mm along x, the first slot at z = 100 mm), two layers
+    # 200 mm apart, the second turned 90° about the layer's centre (200, 150): by hand the slots of layer 2 are
+    # (350, -50), (350, 350), (50, -50), (50, 350) at z = 300 mm, each turned 90° about z
+    from cellplan.reach.taskposes import feeder_poses
+    import numpy as np
+
+    text = """
+robots:
+  - {name: r, model: ur10e}
+feeders:
+  - name: pal
+    kind: pallet
+    pose: {xyz: [0, 0, 0]}
+    pallet: {rows: 2, columns: 2, layers: 2, pitch: [300, 400], layer_height: 200, rotate: [0, 90],
+             first: {xyz: [0, 0, 100], rpy: [180, 0, 0]}}
+"""
+    res = parse_cell(text)
+    assert not res.errors, [f.text() for f in res.errors]
+    poses = feeder_poses(res.cell, res.cell.feeders[0])
+    assert [name for name, _ in poses] == ["r1c1l1", "r1c2l1", "r2c1l1", "r2c2l1", "r1c1l2", "r1c2l2", "r2c1l2",
+                                           "r2c2l2"]
+    xyz = np.array([H[:3, 3] for _, H in poses]) * 1e3
+    assert np.allclose(xyz[:4], [[0, 0, 100], [400, 0, 100], [0, 300, 100], [400, 300, 100]], atol=1e-9)
+    assert np.allclose(xyz[4:], [[350, -50, 300], [350, 350, 300], [50, -50, 300], [50, 350, 300]], atol=1e-9)
+    R1, R2 = poses[0][1][:3, :3], poses[4][1][:3, :3]
+    assert np.allclose(R2, np.array([[0, -1, 0], [1, 0, 0], [0, 0, 1]]) @ R1, atol=1e-12)  # turned 90° about z
+
+
+def test_a_slot_pattern_is_checked_for_overlaps():
+    base = PALLET.replace("pallet: {{rows: 2, columns: 4, layers: {layers}, pitch: {pitch}, {height}first: "
+                          "{{xyz: [0, 0, 150], rpy: [180, 0, {yaw}]}}}}", "pallet: {{slots: {slots}}}")
+    ok = "[{xyz: [0, 0, 150], rpy: [180, 0, 0]}, {xyz: [210, 0, 150], rpy: [180, 0, 0]}, {xyz: [0, 180, 150], rpy: [180, 0, 90]}]"
+    bad = ok.replace("[0, 180, 150], rpy: [180, 0, 90]", "[0, 120, 150], rpy: [180, 0, 90]")  # 200 along y from 120
+    for slots, codes in ((ok, set()), (bad, {"CP134"})):
+        res = parse_cell(base.format(slots=slots))
+        assert {f.code for f in res.findings if f.code == "CP134"} == codes, [f.text() for f in res.findings]

@@ -307,7 +307,8 @@ def _robots(cell: S.Cell, rep: Report):
         if no_acc:
             rep.add(I, "CP130", f"robot `{r.name}`: joints {', '.join(no_acc)} state no acceleration (the maker "
                     "publishes none); `simulate` reaches their top speed in 0.25 s", base + ("name",),
-                    "give `acceleration` per joint for cycle times you can sign")
+                    "give `acceleration` per joint for cycle times you can sign (a template robot: only what "
+                    "changes, `kinematics: {dh: {joints: [{acceleration: 200}, {}, ...]}}`)")
 
 
 def _urdf(u: S.URDFKinematics, rep: Report, loc):
@@ -501,7 +502,7 @@ def _pick_ref(rep, feeder: S.Feeder, pick, loc):
     if isinstance(pick, int):
         n = len(feeder.picks)
         if feeder.pallet is not None:
-            n = feeder.pallet.rows * feeder.pallet.columns * feeder.pallet.layers
+            n = feeder.pallet.count
         elif feeder.table is not None:
             n = feeder.table.positions
         if not 1 <= pick <= max(n, 1):

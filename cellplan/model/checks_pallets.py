@@ -52,6 +52,12 @@ def check_pallets(cell: S.Cell, rep) -> None:
         size = _extent(part.shape if part is not None else None)
         if size is None:
             continue
+        if p.slots:
+            _pattern_overlaps(rep, f, p, part, size, loc)
+            R = F.pose_matrix(p.slots[0])[:3, :3] @ F.pose_matrix(part.shape.pose)[:3, :3]
+            ext = np.abs(R) @ size
+            _layers(rep, f, p, part, ext, loc)
+            continue
         R = F.pose_matrix(p.first)[:3, :3] @ F.pose_matrix(part.shape.pose)[:3, :3]
         ext = np.abs(R) @ size  # the part's box edges along the pallet's x, y, z at its slot
         rows = [("columns", p.columns, pitch[1], ext[0], "x", 1), ("rows", p.rows, pitch[0], ext[1], "y", 0)]
@@ -60,9 +66,50 @@ def check_pallets(cell: S.Cell, rep) -> None:
                 rep.add(E, "CP134", f"pallet `{f.name}`: its {what} are {d * 1e3:.1f} mm apart along {axis}, but the "
                         f"part `{part.name}` is {need * 1e3:.1f} mm long there: the parts of a layer overlap",
                         loc + ("pitch", k), f"a pitch of at least {need * 1e3:.1f} mm")
-        if p.layers > 1 and p.layer_height < ext[2] - 1e-6:
-            how = ("layers are filled bottom-up: a negative `layer_height` puts the lower parts through the upper ones"
-                   if p.layer_height < 0 else f"each layer is {p.layer_height * 1e3:.1f} mm above the one below it")
-            rep.add(E, "CP134", f"pallet `{f.name}`: {p.layers} layers of a part {ext[2] * 1e3:.1f} mm high, and {how}: "
-                    "the layers overlap", loc + ("layer_height",) if "layer_height" in p.model_fields_set else loc
-                    + ("layers",), f"`layer_height: {ext[2] * 1e3:.1f}` at least")
+        _layers(rep, f, p, part, ext, loc)
+
+
+def _layers(rep, f, p, part, ext, loc) -> None:
+    """CP134 for layers closer than the part's height (or filled top-down)."""
+    if p.layers > 1 and p.layer_height < ext[2] - 1e-6:
+        how = ("layers are filled bottom-up: a negative `layer_height` puts the lower parts through the upper ones"
+               if p.layer_height < 0 else f"each layer is {p.layer_height * 1e3:.1f} mm above the one below it")
+        rep.add(E, "CP134", f"pallet `{f.name}`: {p.layers} layers of a part {ext[2] * 1e3:.1f} mm high, and {how}: "
+                "the layers overlap", loc + ("layer_height",) if "layer_height" in p.model_fields_set else loc
+                + ("layers",), f"`layer_height: {ext[2] * 1e3:.1f}` at least")
+
+
+def _footprint(H, shape, size) -> np.ndarray:
+    """The (k, 2) corners (pallet frame, m) of the convex footprint of the part's box at slot pose ``H``."""
+    B = H @ F.pose_matrix(shape.pose)
+    signs = np.array([[x, y, z] for x in (-0.5, 0.5) for y in (-0.5, 0.5) for z in (-0.5, 0.5)])
+    pts = (B[:3, :3] @ (signs * size).T).T + B[:3, 3]
+    return pts[:, :2]
+
+
+def _apart(a: np.ndarray, b: np.ndarray) -> bool:
+    """Two point sets' convex hulls in the plane do not overlap (by more than 1 µm): a separating axis among the
+    edge normals of both hulls (every pair of points' normal: the sets are small)."""
+    for P in (a, b):
+        for i in range(len(P)):
+            for j in range(i + 1, len(P)):
+                e = P[j] - P[i]
+                n = np.array([-e[1], e[0]])
+                if np.linalg.norm(n) < 1e-12:
+                    continue
+                n = n / np.linalg.norm(n)
+                pa, pb = a @ n, b @ n
+                if pa.max() <= pb.min() + 1e-6 or pb.max() <= pa.min() + 1e-6:
+                    return True
+    return False
+
+
+def _pattern_overlaps(rep, f, p, part, size, loc) -> None:
+    """CP134 for two slots of a `slots` pattern whose parts' footprints overlap."""
+    feet = [_footprint(F.pose_matrix(x), part.shape, size) for x in p.slots]
+    for i in range(len(feet)):
+        for j in range(i + 1, len(feet)):
+            if not _apart(feet[i], feet[j]):
+                rep.add(E, "CP134", f"pallet `{f.name}`: slots {i + 1} and {j + 1} of its pattern overlap by the part "
+                        f"`{part.name}`'s footprint", loc + ("slots", j), "move or turn the slot")
+                return

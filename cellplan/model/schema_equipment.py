@@ -30,12 +30,28 @@ class PickPose(Pose):
 
 class Pallet(Model):
     material: Literal["vacuum_formed", "injection_moulded", "metal"] = Field("injection_moulded", description="pallet kind (method.md §8)")
-    rows: int = Field(..., ge=1, description="slots along the pallet y axis")
-    columns: int = Field(..., ge=1, description="slots along the pallet x axis")
+    rows: int = Field(1, ge=1, description="slots along the pallet y axis")
+    columns: int = Field(1, ge=1, description="slots along the pallet x axis")
     layers: int = Field(1, ge=1, description="layers stacked along z")
-    pitch: Vec2 = Field(..., description="[row pitch along y, column pitch along x] in the pallet frame")
+    pitch: Vec2 = Field((0.0, 0.0), description="[row pitch along y, column pitch along x] in the pallet frame "
+                        "(needed for a grid of more than one slot)")
     layer_height: Length = Field(0.0, description="distance between layers")
     first: Pose = Field(Pose(), description="pick pose of slot (row 1, column 1) in the pallet frame")
+    slots: tuple[Pose, ...] = Field((), description="a pattern instead of the grid: the pick poses of one layer's "
+                                    "slots (position and yaw) in the pallet frame, in the order they are filled")
+    rotate: tuple[Angle, ...] = Field((), description="per layer, bottom-up and cycled: the layer's pattern turned by "
+                                      "this angle about its centre (e.g. [0, 90] interlocks the layers)")
+
+    @model_validator(mode="after")
+    def _grid_or_pattern(self):
+        if not self.slots and self.rows * self.columns > 1 and "pitch" not in self.model_fields_set:
+            raise ValueError("a grid of more than one slot needs `pitch` ([row pitch, column pitch]); or give `slots`")
+        return self
+
+    @property
+    def count(self) -> int:
+        """Slots in all: the pattern's (or the grid's) times the layers."""
+        return (len(self.slots) or self.rows * self.columns) * self.layers
 
 
 class RotatingTable(Model):

@@ -41,13 +41,21 @@ class TaskPose:
 
 
 def _pallet_slots(f: S.Feeder):
+    """(label, pose in the pallet frame) of every slot, layer by layer bottom-up: the grid (or the `slots` pattern)
+    turned by the layer's `rotate` angle about the layer pattern's centre and raised by `layer_height`."""
     p = f.pallet
+    if p.slots:
+        layer = [(f"s{k + 1}", F.pose_matrix(x)) for k, x in enumerate(p.slots)]
+    else:
+        layer = [(f"r{r + 1}c{c + 1}", tf.trans([c * p.pitch[1], r * p.pitch[0], 0.0]) @ F.pose_matrix(p.first))
+                 for r in range(p.rows) for c in range(p.columns)]
+    centre = np.mean([H[:3, 3] for _, H in layer], axis=0) if layer else np.zeros(3)
     out = []
-    for layer in range(p.layers):
-        for r in range(p.rows):
-            for c in range(p.columns):
-                H = tf.trans([c * p.pitch[1], r * p.pitch[0], layer * p.layer_height]) @ F.pose_matrix(p.first)
-                out.append((f"r{r + 1}c{c + 1}" + (f"l{layer + 1}" if p.layers > 1 else ""), H))
+    for k in range(p.layers):
+        turn = p.rotate[k % len(p.rotate)] if p.rotate else 0.0
+        R = tf.trans([centre[0], centre[1], k * p.layer_height]) @ tf.rot_z(turn) @ tf.trans([-centre[0], -centre[1], 0])
+        for label, H in layer:
+            out.append((label + (f"l{k + 1}" if p.layers > 1 else ""), R @ H))
     return out
 
 

@@ -477,7 +477,7 @@ def handovers(programs: dict, st: Stations) -> dict[str, int]:
     out = {}
     for f in st.cell.feeders:
         if f.name in puts and f.name in picks and f.name in st.feeders:
-            slots = f.pallet.rows * f.pallet.columns * (getattr(f.pallet, "layers", 1) or 1) if f.pallet else 0
+            slots = f.pallet.count if f.pallet else 0
             out[f.name] = int(f.capacity or slots or max(1, len(f.picks)))
     return out
 
