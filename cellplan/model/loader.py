@@ -408,8 +408,13 @@ def _validate(doc: yamlio.Document) -> LoadResult:
                                 doc.path, 1, 1, "", "start with e.g. `robots:`"))
         return LoadResult(doc.path, None, findings, doc)
     ctx = _context(doc)
+    from .overrides import merge_overrides
+
+    data = merge_overrides(doc, ctx["base_dir"], findings)
+    if any(f.severity is Severity.ERROR for f in findings):
+        return LoadResult(doc.path, None, findings, doc)
     try:
-        cell = S.Cell.model_validate(doc.data, context=ctx)
+        cell = S.Cell.model_validate(data, context=ctx)
     except ValidationError as exc:
         from .rawchecks import raw_reference_findings
 
