@@ -53,10 +53,13 @@ def _window(text: str):
               help="Write the top view: fences, zones, curtains with their ISO 13855 distances, swept TCP paths.")
 @click.option("--clearance-plot", "clear_file", type=click.Path(dir_okay=False),
               help="Write the distance over time of the five closest pairs.")
+@click.option("--html", "html_file", type=click.Path(dir_okay=False),
+              help="Write the cycle viewer: one offline HTML page with the cell in 3D playing the simulated run "
+              "(page.html#t=SECONDS opens at that time).")
 @click.option("--json", "as_json", is_flag=True, help="Print JSON.")
 @command
 def simulate(cell_file, units, profile, gantt_file, window, traj_file, sample, collision, layout_file, clear_file,
-             as_json):
+             html_file, as_json):
     """Simulate the cycle: every robot's moves, waits for parts and equipment, cycle time and takt; collisions,
     zones, safety distances and presence scenarios."""
     from ..io import write_atomic
@@ -67,6 +70,8 @@ def simulate(cell_file, units, profile, gantt_file, window, traj_file, sample, c
     for f in (gantt_file, layout_file, clear_file):
         if f:
             check_suffix(f)
+    if html_file and not html_file.lower().endswith((".html", ".htm")):
+        raise UsageError(f"--html {html_file}: give a file ending in .html")
     from ..check import require_located
     from ..model.locate import located
 
@@ -78,7 +83,7 @@ def simulate(cell_file, units, profile, gantt_file, window, traj_file, sample, c
     from ..run import RunOptions, run_cell
 
     keep_mesh_pieces()
-    run = run_cell(cell, RunOptions(units, profile, collision, period, 5 if clear_file else 0), progress(True))
+    run = run_cell(cell, RunOptions(units, profile, collision, period, 5 if clear_file or html_file else 0), progress(True))
     res, safety = run.sim, run.safety
     findings = [located(f, locate) for f in run.findings]  # the cycle's, then the safety checks'
     if gantt_file:
@@ -89,6 +94,10 @@ def simulate(cell_file, units, profile, gantt_file, window, traj_file, sample, c
         write_atomic(layout_file, save(R.layout_figure(cell, res, safety, plan_reach(cell)), layout_file))
     if clear_file:
         write_atomic(clear_file, save(R.clearance_figure(safety, cell.cell.name or ""), clear_file))
+    if html_file:
+        from ..render.html import cycle_html
+
+        write_atomic(html_file, cycle_html(run))
     if traj_file:
         rows = sample_trajectories(res, period)
         write_atomic(traj_file, R.trajectory_csv(rows, {n: b.chain for n, b in res.builders.items()}))

@@ -1,0 +1,126 @@
+"""The cycle viewer page (`simulate --html`, render/html.py): self-contained, small, its glTF animation on the
+certificate's tracks. The browser half is tests/test_viewer_browser.py."""
+
+from __future__ import annotations
+
+import base64
+import json
+import re
+import struct
+
+import numpy as np
+import pytest
+
+from .conftest import CELLS
+
+TWO_ARM = CELLS / "dual_arm_conveyor.yaml"
+
+
+@pytest.fixture(scope="module")
+def two_arm():
+    from cellplan.check import require_located
+    from cellplan.render.html import cycle_html
+    from cellplan.run import RunOptions, run_cell
+
+    cell, _ = require_located(str(TWO_ARM))
+    run = run_cell(cell, RunOptions(series=5))
+    return run, cycle_html(run)
+
+
+def read_glb(page: str):
+    """(json, bin) of the page's inlined GLB, parsed by the glTF 2.0 container layout."""
+    b64 = re.search(r'<script id="cellplan-glb" type="application/octet-stream">([^<]*)</script>', page).group(1)
+    raw = base64.b64decode(b64)
+    magic, version, total = struct.unpack("<III", raw[:12])
+    assert (magic, version, total) == (0x46546C67, 2, len(raw))
+    jl, jt = struct.unpack("<II", raw[12:20])
+    assert jt == 0x4E4F534A
+    j = json.loads(raw[20:20 + jl])
+    bl, bt = struct.unpack("<II", raw[20 + jl:28 + jl])
+    assert bt == 0x004E4942
+    return j, raw[28 + jl:28 + jl + bl]
+
+
+def accessor(j, bin_, i):
+    a = j["accessors"][i]
+    v = j["bufferViews"][a["bufferView"]]
+    dt = np.float32 if a["componentType"] == 5126 else np.uint32
+    n = {"SCALAR": 1, "VEC3": 3, "VEC4": 4}[a["type"]]
+    arr = np.frombuffer(bin_, dt, a["count"] * n, v["byteOffset"])
+    return arr.reshape(a["count"], n) if n > 1 else arr
+
+
+def test_the_page_is_self_contained_and_small(two_arm):
+    _, page = two_arm
+    assert not re.search(r"https?://", page), "the page must name no URL"
+    assert len(page.encode()) < 3_000_000
+    data = json.loads(re.search(r'<script id="cellplan-data" type="application/json">(.*?)</script>', page, re.S)
+                      .group(1))
+    assert data["robots"] == ["left", "right"]
+    assert f'data-duration="{data["duration"]:.6f}"' in page
+    assert data["period"][1] - data["period"][0] == pytest.approx(data["cycle_time"])
+
+
+def test_the_animation_follows_the_certificates_tracks(two_arm):
+    """The TCP from the GLB's last link frame (translation, quaternion) and the tool offset equals the TCP of the
+    robot's track at the sampled time by the TCP chain's FK (kin.tcp: another code path than the link frames)."""
+    from cellplan.safety.bodies import robot_bodies
+    from cellplan.sim.track import robot_tracks
+    from scipy.spatial.transform import Rotation
+
+    run, page = two_arm
+    j, bin_ = read_glb(page)
+    tracks = robot_tracks(run.sim)
+    names = {n["name"]: i for i, n in enumerate(j["nodes"])}
+    chans = {(c["target"]["node"], c["target"]["path"]): j["animations"][0]["samplers"][c["sampler"]]
+             for c in j["animations"][0]["channels"]}
+    for robot in ("left", "right"):
+        rb = robot_bodies(run.cell, run.cell.robot(robot))
+        n = len(rb.kin.chain.types)
+        node = names[f"{robot}/frame{n}"]
+        tr = chans[(node, "translation")]
+        ro = chans[(node, "rotation")]
+        times = accessor(j, bin_, tr["input"])
+        T = accessor(j, bin_, tr["output"])
+        Q = accessor(j, bin_, ro["output"])
+        seg = tracks[robot].segments[len(tracks[robot].segments) // 2]
+        picked = [k for k, t in enumerate(times) if seg.start < t < seg.end][:: 5]
+        assert picked
+        for k in picked:
+            H = np.eye(4)
+            H[:3, :3] = Rotation.from_quat(Q[k]).as_matrix()
+            H[:3, 3] = T[k]
+            tcp = (H @ rb.tool_local)[:3, 3]
+            ref = rb.kin.tcp(tracks[robot].q(float(times[k])))[:3, 3]
+            assert np.abs(tcp - ref).max() < 2e-5  # float32 in the file
+
+
+def test_held_parts_show_only_while_held(two_arm):
+    run, page = two_arm
+    j, bin_ = read_glb(page)
+    data = json.loads(re.search(r'<script id="cellplan-data" type="application/json">(.*?)</script>', page, re.S)
+                      .group(1))
+    parts = [i for i, n in enumerate(j["nodes"]) if n.get("extras", {}).get("kind") == "part"]
+    assert parts
+    for c in j["animations"][0]["channels"]:
+        if c["target"]["node"] in parts:
+            s = j["animations"][0]["samplers"][c["sampler"]]
+            assert c["target"]["path"] == "scale" and s["interpolation"] == "STEP"
+            ts, vs = accessor(j, bin_, s["input"]), accessor(j, bin_, s["output"])[:, 0]
+            robot = j["nodes"][c["target"]["node"]]["name"].split("/")[0]
+            holds = data["holds"][robot]["holds"]
+            mid = [(a + b) / 2 for a, b, _ in holds if b is not None]
+            for t in mid:  # STEP: the value of the last key at or before t
+                assert vs[np.searchsorted(ts, t, side="right") - 1] == 1.0
+            gaps = [(b1 + a2) / 2 for (_, b1, _), (a2, _, _) in zip(holds, holds[1:]) if b1 is not None and a2 > b1]
+            for t in gaps:
+                assert vs[np.searchsorted(ts, t, side="right") - 1] == 0.0
+
+
+def test_simulate_html_writes_the_page_and_refuses_another_suffix(run, tmp_path):
+    out = tmp_path / "cycle.html"
+    r = run("simulate", CELLS / "scara_flashlight.yaml", "--html", out, "--collision", "off")
+    assert r.exit_code in (0, 1), r.output
+    assert out.read_text(encoding="utf-8").startswith("<!DOCTYPE html>")
+    r = run("simulate", CELLS / "scara_flashlight.yaml", "--html", tmp_path / "cycle.txt")
+    assert r.exit_code == 2 and "--html" in r.output
