@@ -285,3 +285,34 @@ def test_a_slot_pattern_is_checked_for_overlaps():
     for slots, codes in ((ok, set()), (bad, {"CP134"})):
         res = parse_cell(base.format(slots=slots))
         assert {f.code for f in res.findings if f.code == "CP134"} == codes, [f.text() for f in res.findings]
+
+
+def test_separate_approaches_and_a_via_back_are_expanded():
+    from cellplan.model.steps import task_instructions
+
+    text = """
+robots:
+  - {name: r, model: ur5e, tool: {gripper: g}}
+grippers:
+  - {name: g, kind: two_finger_parallel, payload: 1 kg, mass: 0.5 kg, stroke: 10}
+feeders:
+  - {name: bin, kind: fixture_table, part: p, pose: {xyz: [400, 0, 0]}, picks: [{xyz: [0, 0, 100], rpy: [180, 0, 0]}]}
+targets:
+  - {name: drop, robot: r, xyz: [0, 400, 100], rpy: [180, 0, 0]}
+  - {name: over, robot: r, xyz: [300, 300, 400], rpy: [180, 0, 0]}
+products:
+  - {name: p, parts: [{name: p, mass: 0.1 kg}]}
+tasks:
+  - {name: t, robot: r, from: bin, to: drop, part: p, approach: 80, retreat: 80,
+     place_approach: {distance: 200, direction: "-x"}, pick_retreat: 120, via_back: [over]}
+"""
+    res = parse_cell(text)
+    assert not res.errors, [f.text() for f in res.errors]
+    xs = task_instructions(res.cell, res.cell.tasks[0], 0)
+    moves = {x.label: x.target for x in xs if x.kind == "move"}
+    assert moves["to pick approach"].offset == pytest.approx(0.08)  # the task's approach
+    assert moves["pick retreat"].offset == pytest.approx(0.12)  # its own retreat
+    assert moves["to place approach"].offset.distance == pytest.approx(0.2)  # its own approach, sideways
+    assert tuple(moves["to place approach"].offset.direction) == pytest.approx((-1.0, 0.0, 0.0))
+    assert moves["place retreat"].offset == pytest.approx(0.08)
+    assert [x.label for x in xs][-1] == "via back 1 over" and moves["via back 1 over"].frame == "over"

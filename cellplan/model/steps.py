@@ -135,10 +135,12 @@ def task_instructions(cell: S.Cell, task: S.Task, index: int | None = None) -> l
             gate_kind = "source" if side == "pick" else "place"
             gate = (gate_kind, station or "")
             touch = station_names(cell, station)
-            app = Target(target.frame, target.pick, target.pose, task.approach, target.name, ":approach") \
-                if task.approach is not None else None
-            ret = Target(target.frame, target.pick, target.pose, task.retreat, target.name, ":retreat") \
-                if task.retreat is not None else None
+            a_off = getattr(task, f"{side}_approach") if getattr(task, f"{side}_approach") is not None else task.approach
+            r_off = getattr(task, f"{side}_retreat") if getattr(task, f"{side}_retreat") is not None else task.retreat
+            app = Target(target.frame, target.pick, target.pose, a_off, target.name, ":approach") \
+                if a_off is not None else None
+            ret = Target(target.frame, target.pick, target.pose, r_off, target.name, ":retreat") \
+                if r_off is not None else None
             after = ("after", ",".join(task.after)) if side == "pick" and task.after and r == 0 else None
             out.append(Instruction(kind="move", label=f"to {side}" + (" approach" if app else ""),
                                    motion=task.motion, target=app or target, gate=after, opens=first,
@@ -155,6 +157,11 @@ def task_instructions(cell: S.Cell, task: S.Task, index: int | None = None) -> l
                 out.append(Instruction(kind="move", label=f"{side} retreat", motion="linear", target=ret,
                                        done=(gate_kind, station or ""), touches=touch,
                                        solve_what=f"{side} retreat", move_what=f"retreat from the {side}", **c))
+        for k, v in enumerate(task.via_back):  # on the way back to the next pick
+            label = f"via back {k + 1}" + (f" {v.to}" if v.to else "")
+            out.append(Instruction(kind="move", label=label, motion=v.motion or task.motion,
+                                   target=Target(v.to or v.relative_to, None, v, name=f"{n}:{label}"),
+                                   solve_what=label, move_what=f"move to {label}", **c))
         if task.dwell > 0:
             out.append(Instruction(kind="dwell", label="dwell", duration=float(task.dwell), **c))
     return out

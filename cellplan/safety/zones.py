@@ -153,15 +153,16 @@ def _cap_points(out: dict, move, rel, inside, v, peaks, limit: float) -> None:
 
 
 def _standstills(tr, end: float) -> list[tuple[float, float, np.ndarray]]:
-    """(start s, end s, q) of the spans a track stands still: before its first move, between moves, after its
-    last (to ``end``): a robot standing in a zone is in it (#36 W3), not only while it moves."""
+    """(start s, end s, q) of the spans a track stands still: before its first move and between moves (a robot
+    that never moves: all run long, to ``end``): a robot standing in a zone is in it (#36 W3), not only while it
+    moves. After its last move the run is over for it (the next unit, not simulated, would move it on)."""
     out, t, q = [], 0.0, np.asarray(tr.q_start, dtype=float)
     for seg in tr.segments:
         if seg.start > t + 1e-9:
             out.append((t, seg.start, q))
         t, q = max(t, seg.end), np.asarray(seg.move.q1, dtype=float)
-    if end > t + 1e-9 or not tr.segments:
-        out.append((t, max(end, t), q))
+    if not tr.segments:
+        out.append((0.0, max(end, 0.0), q))
     return out
 
 

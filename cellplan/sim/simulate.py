@@ -7,6 +7,7 @@ is not is stated in docs/simulate.md.
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -18,6 +19,7 @@ from .program import ProgramBuilder, Step, robot_steps
 from .timeline import EQUIPMENT_KINDS, Entry, schedule, stations
 
 DEFAULT_UNITS = 20
+_AT_TIME = re.compile(r" at [0-9.]+ s\)")  # "(put by loader at 85.600 s)": the time of one wait, not its reason
 
 
 @dataclass(frozen=True)
@@ -285,7 +287,8 @@ def _simulate(cell: S.Cell, n_units: int, plan: MotionPlan, progress, speed: Spe
         waits: dict = {}
         for e in mine:
             if e.kind == "wait":
-                waits[e.waits_for] = waits.get(e.waits_for, 0.0) + e.end - e.start
+                why = _AT_TIME.sub(")", e.waits_for) if e.waits_for else e.waits_for  # one reason, whatever the time
+                waits[why] = waits.get(why, 0.0) + e.end - e.start
         waiting = sum(waits.values())
         use[name] = RobotUse(busy, waiting, max(makespan - busy - waiting, 0.0),
                              tuple(sorted(waits.items(), key=lambda kv: -kv[1])))
