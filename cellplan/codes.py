@@ -166,6 +166,8 @@ CODES: dict[str, tuple[str, str]] = {
               '(workspace, ISO 9946 report) a robot whose workspace lies wholly below the floor or inside what it stands on: 0 m³ in the cell'),
     'CP420': ('error',
               '(study files) an unknown key, metric or constraint, a value of the wrong kind'),
+    'CP501': ('warning',
+              '(export) the exported program would run differently from the certified plan: a blend into a wait, grip or dwell (the controller stops there), a UR blend over half a segment or overlapping the next, an ABB zone over half the distance to a neighbour'),
 }
 
 # syntax, schema, units, references, unusable geometry and robots, an internal error, a stage that did not run:

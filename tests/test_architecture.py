@@ -20,7 +20,7 @@ import pytest
 PKG = Path(__file__).resolve().parents[1] / "cellplan"
 FOUNDATION = {"errors", "codes", "units", "io", "yamlio", "transforms", "__init__"}
 ANALYSES = {"kinematics", "reach", "assembly", "iso", "safety", "sim"}
-RUN = {"run", "check"}
+RUN = {"run", "check", "export"}  # export: the run's motion plan as robot programs (pure)
 # inside the analyses an import points to a lower rank only: kinematics → reach → sim → safety → iso
 ANALYSIS_ORDER = {"kinematics": 0, "reach": 1, "assembly": 1, "sim": 2, "safety": 3, "iso": 4}
 
@@ -126,7 +126,7 @@ def test_no_file_io_in_analyses_or_the_run():
     ending in `path`/`p`, `os`, or `shutil`."""
     wrong = []
     for path, parts in modules():
-        if parts[0] not in ANALYSES | {"run"}:
+        if parts[0] not in ANALYSES | {"run", "export"}:
             continue
         for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
             if not isinstance(node, ast.Call):

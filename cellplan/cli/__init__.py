@@ -23,7 +23,7 @@ def cli():
     """
 
 
-from . import assembly, check, init, iso, iso_virtual, kinematics, reach, simulate, sweep, validate  # noqa: E402,F401 - registers the commands
+from . import assembly, check, export, init, iso, iso_virtual, kinematics, reach, simulate, sweep, validate  # noqa: E402,F401 - registers the commands
 
 
 def main():  # console-script entry point

@@ -1,0 +1,261 @@
+"""The neutral motion plan of a cell run (docs/export.md, docs/json.md "export --format plan"): per robot its
+start joints, tool, base and one loop of its cycle as moves, waits and signals, each with the simulated
+times. Every vendor program is a pure translation of it; nothing here re-plans a move.
+
+SI inside: joints in rad / m, poses (4, 4) in m in the robot's base frame, times in s.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..errors import Finding
+
+GRIPPER_OUTPUT = 0  # the digital output a grip sets and a release clears (the default io table, docs/export.md)
+FIRST_OUTPUT = 1  # the first output of the other signals the program sets
+FIRST_INPUT = 0  # the first input the program waits on
+
+
+@dataclass(frozen=True)
+class PlanMove:
+    """One instruction of the exported loop: a move (ptp | linear), a grip or release (a digital output), a dwell,
+    a wait (a digital input) or a set (a digital output)."""
+
+    kind: str  # ptp | linear | grip | release | dwell | wait | set
+    label: str  # the simulation's step label
+    task: str | None  # its task (None: the robot's program)
+    unit: int  # the simulated unit it comes from
+    at: tuple = ()  # the key path of the cell line that made it (model.steps.Instruction.at)
+    q0: np.ndarray | None = None  # joints at the start of a move (rad / m)
+    q: np.ndarray | None = None  # joints at its end (the PTP target; the linear move's end configuration)
+    pose: np.ndarray | None = None  # (4, 4) TCP at the end, in the robot's base frame (m)
+    duration: float = 0.0  # s, as simulated (a move's own time, without the wait before it)
+    start: float = 0.0  # s: when the simulation started it (the first loop)
+    end: float = 0.0
+    lead: int | None = None  # PTP: the joint with the largest change (UR's leading axis)
+    accel: float | None = None  # PTP: the leading joint's acceleration (rad/s², m/s²); linear: the TCP's (m/s²)
+    speed: float | None = None  # PTP: the leading joint's peak speed; linear: the TCP's cruise speed (m/s)
+    trapezoid: bool = True  # the move is one trapezoid (a, v give its time); False: a re-timed or jerk-limited move
+    blend: float = 0.0  # m: the fly-by radius the simulation blended this move's end with (0: a fine point)
+    signal: str | None = None  # wait / set / grip / release: the signal's name
+    port: int | None = None  # its digital input or output number
+    value: bool = True  # the output's value (a release clears the gripper output)
+    branch: str = ""  # the analytic IK branch of ``q`` ("" for numeric IK)
+
+
+@dataclass(frozen=True)
+class RobotPlan:
+    """What one robot runs: its start joints, then ``moves`` in a loop (one or more units of its cycle)."""
+
+    name: str
+    model: str
+    kinds: tuple  # joint kinds, "R" | "T"
+    base_world: np.ndarray  # (4, 4) the robot's base in the world (m)
+    tool: np.ndarray  # (4, 4) the TCP in the flange frame (m)
+    payload: float  # kg: the gripper's own mass (the held part is added by the grip: docs/export.md)
+    cog: tuple  # (3,) m: the tool's centre of gravity in the flange frame
+    start: np.ndarray  # joints the loop starts from (home, or the first target)
+    moves: tuple  # PlanMove ...
+    units: tuple  # the simulated units the loop holds
+    inputs: dict = field(default_factory=dict)  # signal -> input number
+    outputs: dict = field(default_factory=dict)  # signal -> output number
+    loop_time: float = 0.0  # s: the simulated span of the loop's units (first start to last end)
+
+
+def _units_of(steps) -> dict[int, list]:
+    out: dict[int, list] = {}
+    for s in steps:
+        out.setdefault(s.unit, []).append(s)
+    return out
+
+
+def _signature(steps) -> tuple:
+    """What the program of a unit does, to find where the units repeat (joint targets to 1e-9 rad)."""
+    return tuple((s.kind, s.step, None if s.move is None else tuple(np.round(s.move.q1, 9))) for s in steps)
+
+
+def loop_units(steps) -> list[int]:
+    """The units one loop of the program holds: from unit 1 (the first that starts where the one before ended, as
+    every later loop does; unit 0 starts from home), p of them with p the smallest period of the units' moves
+    (unit u + p does what unit u does); unit 0 alone when only it was simulated, every later unit when they never
+    repeat."""
+    by = _units_of(steps)
+    units = sorted(by)[1:] or sorted(by)
+    sig = [_signature(by[u]) for u in units]
+    n = len(units)
+    for p in range(1, n):
+        if all(sig[i] == sig[i + p] for i in range(n - p)):
+            return units[:p]
+    return units
+
+
+def _signal_port(table: dict, name: str, first: int) -> int:
+    if name not in table:
+        table[name] = max([v for v in table.values() if v >= first], default=first - 1) + 1
+    return table[name]
+
+
+def rotvec(R) -> np.ndarray:
+    """The rotation vector (3,) of a rotation matrix (axis times angle, rad; UR's pose orientation)."""
+    R = np.asarray(R, dtype=float)
+    c = max(-1.0, min(1.0, (np.trace(R) - 1.0) / 2.0))
+    ang = math.acos(c)
+    if ang < 1e-12:
+        return np.zeros(3)
+    if ang > math.pi - 1e-6:  # near a half turn: the axis from the symmetric part
+        B = (R + np.eye(3)) / 2.0
+        k = int(np.argmax(np.diag(B)))
+        axis = B[:, k] / math.sqrt(max(B[k, k], 1e-300))
+        w = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
+        if float(np.dot(w, axis)) < 0:
+            axis = -axis
+        return axis / np.linalg.norm(axis) * ang
+    w = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
+    return w / (2.0 * math.sin(ang)) * ang
+
+
+def _ptp_parameters(mv):
+    """(lead, a, v, trapezoid) of a PTP move: the leading joint (largest change) and the acceleration and peak
+    speed its trapezoid has in the simulation. UR's rule (the leading axis on a trapezoid of a and v, the others
+    scaled to its time) then gives the simulated duration: dq = a·tc·(T − tc) and v = a·tc, so
+    dq/v + v/a = T."""
+    dq = np.abs(np.asarray(mv.q1, float) - np.asarray(mv.q0, float))
+    lead = int(np.argmax(dq)) if len(dq) else 0
+    p = getattr(mv, "profile", None)
+    if p is None or not hasattr(p, "tc") or mv.duration <= 0:
+        return lead, None, None, False
+    a = float(p.accel[lead])
+    return lead, a, a * float(p.tc[lead]), True
+
+
+def _linear_parameters(mv):
+    path = getattr(mv, "path", None)
+    if path is None or mv.duration <= 0:
+        return None, None, False
+    T, tc = path._times() if hasattr(path, "_times") else (mv.duration, 0.0)
+    return float(path.a), float(path.a * tc), abs(T - mv.duration) < 1e-9
+
+
+def robot_plan(run, robot: str) -> RobotPlan:
+    """The :class:`RobotPlan` of ``robot`` in the cell run ``run`` (run.cell.CellRun): the steps it simulated,
+    unit 0 onwards until they repeat."""
+    from ..model.steps import robot_instructions
+
+    cell, res = run.cell, run.sim
+    b = res.builders[robot]
+    r = next(x for x in cell.robots if x.name == robot)
+    steps = res.programs.get(robot, [])
+    instr = robot_instructions(cell, r)
+    units = loop_units(steps)
+    entries = [e for e in res.entries if e.lane == robot and e.kind != "wait"]
+    base_inv = np.linalg.inv(b.kin.base)
+    inputs: dict = {}
+    outputs: dict = {}
+    gname = r.tool.gripper
+    if gname:
+        outputs[gname] = GRIPPER_OUTPUT
+    moves = []
+    by = _units_of(steps)
+    k_entry = 0
+    for u in units:
+        for i, s in enumerate(by[u]):
+            x = instr[i] if i < len(instr) else None
+            while k_entry < len(entries) and not (entries[k_entry].unit == s.unit and entries[k_entry].step == s.step):
+                k_entry += 1
+            e = entries[k_entry] if k_entry < len(entries) else None
+            k_entry += 1
+            t0, t1 = (e.start, e.end) if e is not None else (0.0, s.duration)
+            at = x.at if x is not None else ()
+            gate = s.gate
+            if gate is not None:  # a wait for a part, a free place or a signal: a digital input before the step
+                name = gate.name if gate.kind == "signal" else f"{gate.kind}:{gate.name}"
+                moves.append(PlanMove("wait", s.step, s.task, u, at, signal=name,
+                                      port=_signal_port(inputs, name, FIRST_INPUT), start=t0, end=t0))
+            common = dict(label=s.step, task=s.task, unit=u, at=at, duration=float(s.duration), start=t0, end=t1)
+            if s.move is not None:
+                mv = s.move
+                q1 = np.asarray(mv.q1, float)
+                pose = base_inv @ b.tcp_at(q1)
+                blend = float(x.blend) if (x is not None and s.overlap > 0) else 0.0
+                if s.kind == "linear":
+                    a, v, trap = _linear_parameters(mv)
+                    moves.append(PlanMove("linear", q0=np.asarray(mv.q0, float), q=q1, pose=pose, accel=a, speed=v,
+                                          trapezoid=trap, blend=blend, branch=b._branch_of(q1), **common))
+                else:
+                    lead, a, v, trap = _ptp_parameters(mv)
+                    moves.append(PlanMove("ptp", q0=np.asarray(mv.q0, float), q=q1, pose=pose, lead=lead, accel=a,
+                                          speed=v, trapezoid=trap, blend=blend, branch=b._branch_of(q1), **common))
+            elif s.kind in ("grip", "release"):
+                moves.append(PlanMove(s.kind, signal=gname, port=GRIPPER_OUTPUT, value=s.kind == "grip", **common))
+            elif s.duration > 0:
+                moves.append(PlanMove("dwell", **common))
+            done = s.done
+            if done is not None and (done.kind == "signal" or s.kind not in ("grip", "release")):
+                name = done.name if done.kind == "signal" else f"{done.kind}_done:{done.name}"
+                moves.append(PlanMove("set", s.step, s.task, u, at, signal=name,
+                                      port=_signal_port(outputs, name, FIRST_OUTPUT), start=t1, end=t1))
+    start = next((m.q0 for m in moves if m.q0 is not None), b.home if b.home is not None else np.zeros(b.chain.dof))
+    unit_span = [(a, z) for (uu, a, z) in res.unit_times if uu in units]
+    span = [m for m in moves if m.kind not in ("wait", "set")]
+    loop_time = (span[-1].end - span[0].start) if span else 0.0
+    from ..kinematics.robot import tool_matrix
+
+    tool = tool_matrix(r, cell)
+    g = next((g for g in cell.grippers if g.name == gname), None) if gname else None
+    mass = float(g.mass) if g is not None else 0.0
+    cog = tuple(float(c) / 2.0 for c in tool[:3, 3])  # stated by no cell key: half way to the TCP (docs/export.md)
+    del unit_span
+    return RobotPlan(robot, str(r.model or ""), tuple(b.chain.kinds), b.kin.base, tool, mass, cog,
+                     np.asarray(start, float), tuple(moves), tuple(units), inputs, outputs, float(loop_time))
+
+
+def export_plans(run, robot: str | None = None) -> tuple[list[RobotPlan], list[Finding]]:
+    """Every moving robot's :class:`RobotPlan` (or only ``robot``'s)."""
+    names = [n for n in run.sim.programs if robot is None or n == robot]
+    return [robot_plan(run, n) for n in names], []
+
+
+def _num(x, nd=9):
+    return None if x is None else round(float(x), nd)
+
+
+def plan_json(plans: list[RobotPlan], cell_name: str = "") -> dict:
+    """The neutral plan as JSON (docs/json.md, "export --format plan"): mm, degrees, s."""
+
+    def joints(q, kinds):
+        return None if q is None else [_num(math.degrees(v) if k == "R" else v * 1e3) for v, k in zip(q, kinds)]
+
+    def cart(H):
+        if H is None:
+            return None
+        return {"xyz_mm": [_num(v * 1e3) for v in H[:3, 3]], "rotvec_deg": [_num(math.degrees(v)) for v in rotvec(H[:3, :3])]}
+
+    out = []
+    for p in plans:
+        rows = []
+        for m in p.moves:
+            row = {"kind": m.kind, "label": m.label, "task": m.task, "unit": m.unit,
+                   "start_s": _num(m.start), "end_s": _num(m.end), "duration_s": _num(m.duration)}
+            if m.kind in ("ptp", "linear"):
+                lin = m.kind == "linear"
+                row.update({"joints": joints(m.q, p.kinds), "start_joints": joints(m.q0, p.kinds),
+                            "tcp_base": cart(m.pose), "configuration": m.branch or None,
+                            "leading_joint": None if lin else m.lead + 1,
+                            "speed": _num(None if m.speed is None else m.speed * (1e3 if lin or p.kinds[m.lead] == "T"
+                                                                                  else 180 / math.pi)),
+                            "acceleration": _num(None if m.accel is None else m.accel * (1e3 if lin or p.kinds[m.lead] == "T"
+                                                                                         else 180 / math.pi)),
+                            "speed_unit": "mm/s" if lin or p.kinds[m.lead] == "T" else "deg/s",
+                            "one_trapezoid": m.trapezoid, "blend_mm": _num(m.blend * 1e3)})
+            if m.signal is not None:
+                row.update({"signal": m.signal, "port": m.port, "value": m.value})
+            rows.append(row)
+        out.append({"robot": p.name, "model": p.model, "joint_kinds": list(p.kinds),
+                    "start_joints": joints(p.start, p.kinds), "loop_units": list(p.units), "loop_time_s": _num(p.loop_time),
+                    "base_world": cart(p.base_world), "tool_flange": cart(p.tool), "payload_kg": _num(p.payload),
+                    "cog_mm": [_num(c * 1e3) for c in p.cog], "inputs": dict(p.inputs), "outputs": dict(p.outputs),
+                    "moves": rows})
+    return {"cell": cell_name, "units": {"length": "mm", "angle": "deg", "time": "s"}, "robots": out}

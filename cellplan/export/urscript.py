@@ -1,0 +1,72 @@
+"""URScript of a :class:`export.plan.RobotPlan` (docs/export.md): a pure translation.
+
+PTP moves are ``movej`` to joint targets (rad) with the leading joint's a and v (UR's rule: the leading axis on
+a trapezoid of a and v gives the simulated time), or ``t=`` where the simulated move is not one trapezoid;
+linear moves ``movel`` to base-frame poses (m, rotation vector) with the TCP's a and v; a blend is ``r=`` (m);
+grips and releases the gripper's standard digital output, waits loops on standard digital inputs.
+"""
+
+from __future__ import annotations
+
+import re
+
+from .lints import blended_stops, ur_blends
+from .plan import RobotPlan, rotvec
+
+
+def num(x: float) -> str:
+    """A number as URScript reads it: every digit of the double (a round trip gives it back exactly), noise below
+    1e-12 written as 0."""
+    x = float(x)
+    return "0" if abs(x) < 1e-12 else repr(x)
+
+
+def ident(name: str) -> str:
+    """A URScript identifier from a robot name."""
+    s = re.sub(r"[^A-Za-z0-9_]", "_", name)
+    return s if s[:1].isalpha() else f"r_{s}"
+
+
+def _timing(m) -> str:
+    if m.kind == "ptp" and m.trapezoid and m.accel and m.speed:
+        t = f"a={num(m.accel)}, v={num(m.speed)}"
+    elif m.kind == "linear" and m.trapezoid and m.accel and m.speed:
+        t = f"a={num(m.accel)}, v={num(m.speed)}"
+    else:
+        t = f"t={num(m.duration)}"
+    return t + f", r={num(m.blend)}"
+
+
+def urscript(p: RobotPlan, cell_name: str = "") -> tuple[str, list]:
+    """(program text, lint findings) of robot plan ``p``."""
+    fn = f"cellplan_{ident(p.name)}"
+    tool = p.tool
+    tcp = list(tool[:3, 3]) + list(rotvec(tool[:3, :3]))
+    lines = [f"# cellplan export: robot {p.name} ({p.model or 'no model'}) of cell {cell_name or '-'}",
+             f"# one loop = simulated unit(s) {', '.join(map(str, p.units))}, {p.loop_time:.3f} s simulated",
+             "# joints in rad; poses in m and rotation vectors (rad) in the robot's base frame",
+             "# inputs: " + (", ".join(f"DI{v} = {k}" for k, v in p.inputs.items()) or "none"),
+             "# outputs: " + (", ".join(f"DO{v} = {k}" for k, v in p.outputs.items()) or "none"),
+             f"def {fn}():",
+             f"  set_tcp(p[{', '.join(num(v) for v in tcp)}])",
+             f"  set_payload({num(p.payload)}, [{', '.join(num(c) for c in p.cog)}])",
+             f"  movej([{', '.join(num(v) for v in p.start)}], a=1, v=0.5)",
+             "  while (True):"]
+    for m in p.moves:
+        if m.kind == "ptp":
+            lines.append(f"    movej([{', '.join(num(v) for v in m.q)}], {_timing(m)})  # {m.label}")
+        elif m.kind == "linear":
+            pose = list(m.pose[:3, 3]) + list(rotvec(m.pose[:3, :3]))
+            lines.append(f"    movel(p[{', '.join(num(v) for v in pose)}], {_timing(m)})  # {m.label}")
+        elif m.kind in ("grip", "release"):
+            lines.append(f"    set_standard_digital_out({m.port}, {'True' if m.value else 'False'})  # {m.label}")
+            if m.duration > 0:
+                lines.append(f"    sleep({num(m.duration)})")
+        elif m.kind == "dwell":
+            lines.append(f"    sleep({num(m.duration)})  # {m.label}")
+        elif m.kind == "wait":
+            lines += [f"    while (not get_standard_digital_in({m.port})):  # {m.signal}", "      sync()", "    end"]
+        elif m.kind == "set":
+            lines.append(f"    set_standard_digital_out({m.port}, True)  # {m.signal}")
+    lines += ["  end", "end", f"{fn}()", ""]
+    return "\n".join(lines), blended_stops(p) + ur_blends(p)
