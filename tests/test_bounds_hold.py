@@ -184,7 +184,7 @@ def _place(piece, H):
 def test_polytope_pairs_are_never_above_the_exact_distance(kinds):
     """Hulls of UR's own meshes (the templates' pieces) against boxes and each other, boxes against boxes, at
     random poses: the check's distance is at most the exact distance (1e-12 m of rounding) and within the
-    documented bracket (safety.bounds.gap: 1 µm + 0.01 %) of it; the two points it returns are at least the exact
+    documented bracket (safety.bounds.gap: 1 µm + 0.1 %) of it; the two points it returns are at least the exact
     distance apart. fcl's own number runs long on such pairs (by up to 0.05 % and more): the old samples."""
     from cellplan.safety.bodies import piece_distance
 

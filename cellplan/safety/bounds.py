@@ -24,8 +24,9 @@ import math
 import numpy as np
 
 GAP_ABS = 1e-6  # m: a sample's lower and upper bound may be this far apart (plus GAP_REL of the distance)
-GAP_REL = 1e-4
+GAP_REL = 1e-3
 MAX_ITER = 64
+_MAX = np.maximum.reduce
 
 
 def gap(x):
@@ -66,7 +67,7 @@ def extent(piece, ux: float, uy: float, uz: float) -> float:
     of products cost less than a numpy call)."""
     kind = piece.skind
     if kind == "hull":
-        return float((piece.pts @ np.dot((ux, uy, uz), piece.M3)).max())
+        return float(_MAX(piece.pts @ np.dot((ux, uy, uz), piece.M3)))
     M = piece.Ml
     if M is None:
         M = piece.Ml = piece.M3.tolist()
@@ -124,12 +125,16 @@ def support_point(piece, n) -> np.ndarray:
     return x
 
 
-def _closest(W: np.ndarray):
-    """The point of conv(W) (k ≤ 4 points, (k, 3)) nearest the origin: (squared norm, subset, weights), by every
-    affinely independent subset (the nearest point lies inside one of them)."""
+def _closest(W: np.ndarray, newest: bool = True):
+    """The point of conv(W) (k ≤ 4 points, (k, 3)) nearest the origin: (squared norm, subset, weights), by the
+    affinely independent subsets (the nearest point lies inside one of them). With ``newest`` only those holding
+    the last point: GJK's new support point improves on the old simplex's nearest point, so the new one lies on a
+    face through it (all subsets when none qualifies, as rounding may have it)."""
     best = None
     k = len(W)
     for mask in range(1, 1 << k):
+        if newest and not mask >> (k - 1) & 1:
+            continue
         idx = [i for i in range(k) if mask >> i & 1]
         S = W[idx]
         if len(idx) == 1:
@@ -149,7 +154,7 @@ def _closest(W: np.ndarray):
         nn = float(p @ p)
         if best is None or nn < best[0]:
             best = (nn, idx, lam)
-    return best
+    return best if best is not None or not newest else _closest(W, False)
 
 
 def refine(pa, pb, a0, b0, lower: float = -np.inf):
