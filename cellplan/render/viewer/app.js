@@ -196,11 +196,31 @@
     controls.target.copy(centre);
     camera.position.set(centre.x + span * 0.9, centre.y - span * 1.3, centre.z + span * 0.9);
     controls.update();
+    // for tests and scripts: the shown time, and the screen rectangle (CSS px) of the bodies whose names start with
+    // a prefix ("left/": a robot's links, gripper and parts)
+    window.cellplanViewer = {
+      time: function () { return shown; },
+      screenBox: function (prefix) {
+        var b = new THREE.Box3();
+        root.updateMatrixWorld(true);
+        named.forEach(function (o) {
+          if (String(o.userData.name).indexOf(prefix) === 0) b.expandByObject(o);
+        });
+        if (b.isEmpty()) return null;
+        var r = renderer.domElement.getBoundingClientRect(), xs = [], ys = [];
+        for (var i = 0; i < 8; i++) {
+          var v = new THREE.Vector3(i & 1 ? b.max.x : b.min.x, i & 2 ? b.max.y : b.min.y, i & 4 ? b.max.z : b.min.z).project(camera);
+          xs.push(r.left + (v.x + 1) / 2 * r.width); ys.push(r.top + (1 - v.y) / 2 * r.height);
+        }
+        return [Math.min.apply(null, xs), Math.min.apply(null, ys), Math.max.apply(null, xs), Math.max.apply(null, ys)];
+      }
+    };
     var t0 = hashTime();
     resize();
     show(t0 === null ? 0 : t0);
     requestAnimationFrame(function () {
       draw();
+      body.dataset.readyMs = String(Math.round(performance.now()));  // since the navigation started
       body.dataset.ready = "1";
       if (t0 === null) setPlaying(true);
       requestAnimationFrame(tick);
