@@ -57,7 +57,7 @@ CODES: dict[str, tuple[str, str]] = {
     'CP111': ('error',
               'encoder for a joint that does not exist'),
     'CP112': ('error',
-              'payload exceeded (gripper alone, part and gripper, part vs gripper payload)'),
+              'payload exceeded (gripper alone, part and gripper, part vs gripper payload), a load outside the payload diagram or above `max_inertia`'),
     'CP113': ('info',
               'robot without `max_tcp_speed`'),
     'CP115': ('error',

@@ -79,6 +79,7 @@ class CellCheck:
     plan_reach: dict | None = None  # robot -> (x, y, radius) m for the layout figure
     requirements: list[RequirementRow] = field(default_factory=list)
     finding_stages: list[str] = field(default_factory=list)  # the stage running when each finding was found
+    payload: list = field(default_factory=list)  # model.payload.PayloadUse per robot (also of a cell with errors)
 
     @property
     def sim(self):
@@ -109,6 +110,10 @@ def check_cell(path: str | os.PathLike, only=None, skip=(), workspace=None, prog
     stages += [StageRun(s, "left out by --only/--skip") for s in STAGES if s not in want and s != "validate"]
     res = load_checked(path)
     out += list(res.findings)
+    if res.cell is not None:
+        from ..model.payload import payload_use
+
+        got.payload = payload_use(res.cell)
     now = ["validate"]  # the stage running: every finding is tagged with it (JUnit: a test case per stage)
     got.finding_stages += [now[0]] * len(out)
     stages.append(StageRun("validate"))

@@ -59,6 +59,9 @@ def check_cell(cell: S.Cell, doc: yamlio.Document) -> list[Finding]:
     _targets(cell, rep)
     _tasks(cell, rep)
     check_payloads(cell, rep)
+    from .payload import check_payload_diagram
+
+    check_payload_diagram(cell, rep)
     check_program_lines(cell, rep)
     check_pallets(cell, rep)
     check_unit_slips(cell, rep)

@@ -39,6 +39,7 @@ from .types import (
 from .schema_equipment import Latency, PickPose, Pallet, RotatingTable, Feeder, ConveyorStop, Conveyor, FeederKind, ConveyorKind  # noqa: F401 - part of the schema
 from .schema_equipment import AllowedContact, Collision, Control, Drive, Requirements, Scenario  # noqa: F401 - part of the schema
 from .schema_base import Name, Vec2, Vec3, Model, Units, World, ReachChecks, Checks, CellInfo, Pose, Shape  # noqa: F401 - part of the schema
+from .schema_payload import PayloadPoint, Inertia6, com_field, inertia_field, diagram_field  # noqa: F401 - part of the schema
 from .schema_safety import Gate, Fence, LightCurtain, FloorMat, Zone, Safety  # noqa: F401 - part of the schema
 
 
@@ -258,6 +259,7 @@ class Robot(Model):
     base: Pose = Field(Pose(), description="base frame in the world (or relative_to) frame")
     kinematics: Kinematics | None = Field(None, description="the kinematic model (or take it from `model`)")
     payload: Mass | None = Field(None, gt=0, description="rated payload")
+    payload_diagram: tuple[PayloadPoint, ...] = diagram_field()
     max_tcp_speed: Speed | None = Field(None, gt=0, description="maximum TCP speed")
     max_tcp_acceleration: Acceleration | None = Field(
         None, gt=0, description="maximum TCP acceleration of linear moves (default: max_tcp_speed reached in 0.25 s)")
@@ -338,6 +340,8 @@ class Gripper(Model):
     fingers: int | None = Field(None, ge=2, description="multi-finger: number of fingers")
     payload: Mass | None = Field(None, gt=0, description="heaviest part it holds")
     mass: Mass = Field(0.0, ge=0, description="its own mass (counts against the robot payload)")
+    com: Vec3 | None = com_field("flange")
+    inertia: Inertia6 | None = inertia_field()
     stroke: Length | None = Field(None, gt=0, description="finger stroke")
     force: Force | None = Field(None, gt=0, description="grip force")
     open_time: Time = Field(0.0, ge=0, description="time to release")
@@ -365,6 +369,8 @@ RESIDUAL_DOF = {"plane": 3, "cylindrical": 2, "prismatic": 1, "screw": 0, "press
 class Part(Model):
     name: Name = Field(..., description="part name, unique in its product")
     mass: Mass | None = Field(None, ge=0, description="part mass (checked against payloads)")
+    com: Vec3 | None = com_field("part")
+    inertia: Inertia6 | None = inertia_field()
     shape: Shape | None = Field(None, description="shape or mesh, in the part frame")
     pose: Pose = Field(Pose(), description="pose in the product frame")
 

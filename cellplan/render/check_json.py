@@ -108,7 +108,21 @@ def check_figures(got) -> dict:
                "takt_reason": takt_why, "certified": rep.collision.certified if rep.collision.mode != "off" else None,
                "clearance": _clearance(got.cell, rep.collision), "safety_devices": [_device(d) for d in rep.distances]}
     fig["requirements"] = [_requirement(r) for r in got.requirements] if got is not None else []
+    fig["payload"] = [payload_row(u) for u in got.payload] if got is not None else []
     return fig
+
+
+def payload_row(u) -> dict:
+    """A robot's payload in use (model.payload.PayloadUse): its heaviest load against the rated payload and the
+    payload diagram (docs/json.md)."""
+    x = u.load
+    return {"robot": u.robot, "rated_kg": num(u.rated), "gripper": x.gripper if x else None,
+            "part": x.part if x else None, "mass_kg": num(x.mass) if x else 0.0,
+            "percent_of_rated": num(u.fraction, 100.0, 3), "cog_mm": [num(c, 1e3, 3) for c in x.cog] if x else None,
+            "cog_offset_mm": num(x.offset, 1e3, 3) if x else None, "lz_mm": num(x.lz, 1e3, 3) if x else None,
+            "lxy_mm": num(x.lxy, 1e3, 3) if x else None, "inertia_z_kgm2": num(x.inertia_z) if x else None,
+            "max_inertia_kgm2": num(u.max_inertia), "allowed_kg": num(x.allowed) if x else None,
+            "diagram": u.diagram}
 
 
 def _text(v) -> str:
