@@ -111,11 +111,14 @@ def zone_report(cell: S.Cell, res, tracks: dict, memo: dict | None = None) -> li
                 times.append(ts)
                 inside_any.append(inside)
                 bodies_in.append(who)
-            for a, b, q in _standstills(tr, float(getattr(res, "makespan", 0.0))):  # where it stands still
-                _, ins, _, who = _watch(z, ko, rbs[name], q[None], np.zeros((1, len(q))))
-                times.append(np.array([a, b]))
-                inside_any.append(np.repeat(ins, 2))
-                bodies_in.append(np.repeat(who, 2))
+            still = _standstills(tr, float(getattr(res, "makespan", 0.0)))  # where it stands still
+            if still:  # every pose it stands at, once, in one evaluation
+                qs, back = np.unique(np.array([q for _, _, q in still]), axis=0, return_inverse=True)
+                _, ins, _, who = _watch(z, ko, rbs[name], qs, np.zeros_like(qs))
+                back = np.asarray(back).reshape(-1)
+                times.append(np.array([t for a, b, _ in still for t in (a, b)]))
+                inside_any.append(np.repeat(ins[back], 2))
+                bodies_in.append(np.repeat(who[back], 2))
             if times:
                 t_all = np.concatenate(times)
                 ins = np.concatenate(inside_any)
