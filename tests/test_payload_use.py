@@ -120,3 +120,24 @@ def test_check_json_states_the_payload(tmp_path):
     assert row["diagram"] == "within" and row["allowed_kg"] == 11.5
     assert row["inertia_z_kgm2"] == pytest.approx(0.17)
     assert math.isclose(row["lxy_mm"], 71.429, abs_tol=1e-3)
+
+
+def test_the_virtual_iso9283_test_loads_the_rated_payload_gripper_included():
+    """ISO 9283's test load is 100 % of the rated payload: 12.5 kg in all, the 3.2 kg gripper (cog 100 mm out) and
+    9.3 kg at the TCP (200 mm out): one mass of 12.5 kg at (3.2·100 + 9.3·200) / 12.5 = 174.4 mm on the flange axis
+    (it was 12.5 kg at the TCP plus the gripper: 15.7 kg)."""
+    import numpy as np
+
+    from cellplan.iso.virtual_test import iso_load, load_note
+    from cellplan.kinematics.robot import robot_kinematics
+
+    cell = load().cell
+    robot = cell.robots[0]
+    kin = robot_kinematics(robot, cell)
+    flange = kin.chain.fixed[len(kin.chain.types)]
+    x = iso_load(robot, cell, flange, kin.tool, 1.0)
+    assert x.mass == pytest.approx(12.5)
+    np.testing.assert_allclose(x.com, (flange @ [0, 0, 0.1744, 1.0])[:3], atol=1e-12)
+    assert iso_load(robot, cell, flange, kin.tool, 0.1).mass == pytest.approx(3.2)  # the gripper is carried whole
+    assert "gripper 3.2 kg at its centre of gravity" in load_note(robot, cell, 1.0)
+    assert "9.3 kg at the TCP" in load_note(robot, cell, 1.0)

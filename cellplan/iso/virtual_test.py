@@ -51,6 +51,41 @@ def _inertials(robot: S.Robot, n: int) -> dict:
     return out
 
 
+def _gripper(robot: S.Robot, cell: S.Cell):
+    return cell.gripper(robot.tool.gripper) if robot.tool.gripper in {g.name for g in cell.grippers} else None
+
+
+def load_masses(robot: S.Robot, cell: S.Cell, load: float) -> tuple[float, float]:
+    """(the test mass at the TCP, the gripper's mass) kg: ISO 9283's test load is ``load`` x the rated payload, the
+    gripper included (a rated payload is what the flange carries); a gripper heavier than that is carried whole."""
+    grip = _gripper(robot, cell)
+    m_grip = grip.mass if grip is not None else 0.0
+    return max(load * (robot.payload or 0.0) - m_grip, 0.0), m_grip
+
+
+def load_note(robot: S.Robot, cell: S.Cell, load: float) -> str:
+    """How the virtual test loads the robot (a note of its report)."""
+    m_tcp, m_grip = load_masses(robot, cell, load)
+    grip = _gripper(robot, cell)
+    where = ("at its centre of gravity (`com`)" if grip is not None and grip.com is not None
+             else "halfway from the flange to the TCP")
+    return (f"test load {load * 100:g} % of the rated {robot.payload or 0:g} kg, the gripper included: gripper "
+            f"{m_grip:g} kg {where}, {m_tcp:g} kg at the TCP")
+
+
+def iso_load(robot: S.Robot, cell: S.Cell, flange: np.ndarray, tool: np.ndarray, load: float):
+    """The test load as one inertia on the last link (None: none): ``flange`` the last link -> flange transform,
+    ``tool`` flange -> TCP; the gripper at its `com` (else halfway to the TCP), the rest at the TCP, point masses."""
+    m_tcp, m_grip = load_masses(robot, cell, load)
+    if m_tcp + m_grip <= 0:
+        return None
+    grip = _gripper(robot, cell)
+    tool_p, flange_p = (flange @ tool)[:3, 3], flange[:3, 3]
+    grip_p = ((flange @ np.append(np.asarray(grip.com, float), 1.0))[:3] if grip is not None and grip.com is not None
+              else (tool_p + flange_p) / 2)
+    return LinkInertia(m_tcp + m_grip, (m_tcp * tool_p + m_grip * grip_p) / (m_tcp + m_grip))
+
+
 def virtual_test(cell: S.Cell, robot: S.Robot, points: dict, rotation, law: str | None = None, velocity: float = 1.0,
                  load: float = 1.0, seed: int = 0, noise: float = 5e-6, noise_angle: float = 1e-5,
                  rate: float = 100.0, dwell: float = 0.5, cycles: dict | None = None) -> VirtualTest:
@@ -69,7 +104,7 @@ def virtual_test(cell: S.Cell, robot: S.Robot, points: dict, rotation, law: str 
              f"bandwidth {robot.control.bandwidth:g} Hz (critically damped) unless kp/kd are given",
              "rigid links (pinocchio RNEA/ABA), RK4 between control instants, torque held (zero-order hold)",
              "links without an inertia tensor: solid 50 mm spheres about their centres of mass",
-             f"payload {load * 100:g} % of the rated {robot.payload or 0:g} kg at the TCP; gripper mass halfway to it",
+             load_note(robot, cell, load),
              f"instrument noise σ = {noise * 1e3:g} mm per axis, {math.degrees(noise_angle):g}° per angle, "
              f"{rate:g} Hz; seed {seed}",
              "not modelled: joint and link elasticity, backlash, thermal drift (drift: not measured), "
@@ -93,15 +128,7 @@ def virtual_test(cell: S.Cell, robot: S.Robot, points: dict, rotation, law: str 
         links = {k: LinkInertia(m, c, I) for k, (m, c, I) in
                  urdf_inertials(u.file, u.base_link, u.tip_link, u.package_dirs, ch).items() if k >= 1}
         notes.append("link inertials from the URDF's <inertial> elements")
-    grip = cell.gripper(robot.tool.gripper) if robot.tool.gripper in {g.name for g in cell.grippers} else None
-    tool_p = (ch.fixed[n] @ kin.tool)[:3, 3]
-    flange_p = ch.fixed[n][:3, 3]
-    m_load = load * (robot.payload or 0.0)
-    m_grip = grip.mass if grip is not None else 0.0
-    payload = None
-    if m_load + m_grip > 0:
-        com = (m_load * tool_p + m_grip * (tool_p + flange_p) / 2) / (m_load + m_grip)
-        payload = LinkInertia(m_load + m_grip, com)
+    payload = iso_load(robot, cell, ch.fixed[n], kin.tool, load)
     g_base = kin.base[:3, :3].T @ np.array([0.0, 0.0, -9.81])
     drives = {d.joint: d for d in robot.drives}
     arm = np.array([(drives[j].gear_ratio ** 2 * drives[j].motor_inertia) if j in drives else 0.0
