@@ -124,3 +124,11 @@ def test_simulate_html_writes_the_page_and_refuses_another_suffix(run, tmp_path)
     assert out.read_text(encoding="utf-8").startswith("<!DOCTYPE html>")
     r = run("simulate", CELLS / "scara_flashlight.yaml", "--html", tmp_path / "cycle.txt")
     assert r.exit_code == 2 and "--html" in r.output
+
+
+def test_check_report_writes_the_viewer_beside_the_pdf(run, tmp_path):
+    out = tmp_path / "cell.pdf"
+    r = run("check", CELLS / "scara_flashlight.yaml", "--report", out)
+    assert r.exit_code in (0, 1), r.output
+    page = (tmp_path / "cell.html").read_text(encoding="utf-8")
+    assert out.exists() and 'data-duration="' in page and not re.search(r"https?://", page)

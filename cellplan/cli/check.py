@@ -254,6 +254,10 @@ def _write_report(path, report_to, date, got):
     inputs = input_hashes(got.cell, path) if got.cell is not None else None
     write_atomic(report_to, cell_report_pdf(os.path.basename(path), file_sha256(path), __version__, date, got,
                                             inputs=inputs))
+    if got.run is not None:  # the cycle viewer beside the PDF (docs/simulate.md): the same run, played
+        from ..render.html import cycle_html
+
+        write_atomic(os.path.splitext(report_to)[0] + ".html", cycle_html(got.run))
 
 
 def report_paths(files, paths, report: str) -> list:
