@@ -132,3 +132,39 @@ def test_check_report_writes_the_viewer_beside_the_pdf(run, tmp_path):
     assert r.exit_code in (0, 1), r.output
     page = (tmp_path / "cell.html").read_text(encoding="utf-8")
     assert out.exists() and 'data-duration="' in page and not re.search(r"https?://", page)
+
+
+GLTF_VALIDATOR = "gltf-validator@2.0.0-dev.3.10"  # Khronos' glTF validator, from the npm registry
+VALIDATE_JS = """
+const v = require("gltf-validator"); const fs = require("fs");
+v.validateBytes(new Uint8Array(fs.readFileSync(process.argv[2]))).then(r => {
+  console.log(JSON.stringify({errors: r.issues.numErrors, warnings: r.issues.numWarnings,
+    messages: r.issues.messages.filter(m => m.severity <= 1)}));
+}).catch(e => { console.error(String(e)); process.exit(3); });
+"""
+
+
+def test_the_glb_passes_khronos_gltf_validator(two_arm, tmp_path):
+    """The page's GLB (geometry and the animation written by render/html.py) has no error and no warning by the
+    Khronos glTF validator; skipped where there is no Node or the npm registry cannot be reached."""
+    import shutil
+    import subprocess
+
+    if not (shutil.which("node") and shutil.which("npm")):
+        pytest.skip("no Node.js here")
+    work = tmp_path / "gv"
+    work.mkdir()
+    r = subprocess.run(["npm", "install", "--no-audit", "--no-fund", "--silent", "--prefix", str(work), GLTF_VALIDATOR],
+                       capture_output=True, text=True, timeout=300)
+    if r.returncode != 0:
+        pytest.skip(f"cannot install {GLTF_VALIDATOR}: {r.stderr[-300:]}")
+    _, page = two_arm
+    b64 = re.search(r'<script id="cellplan-glb" type="application/octet-stream">([^<]*)</script>', page).group(1)
+    glb = tmp_path / "cell.glb"
+    glb.write_bytes(base64.b64decode(b64))
+    (work / "check.js").write_text(VALIDATE_JS)
+    out = subprocess.run(["node", str(work / "check.js"), str(glb)], capture_output=True, text=True, timeout=120,
+                         cwd=work)
+    assert out.returncode == 0, out.stderr
+    rep = json.loads(out.stdout)
+    assert rep["errors"] == 0 and rep["warnings"] == 0, rep["messages"]
