@@ -141,3 +141,24 @@ def test_the_virtual_iso9283_test_loads_the_rated_payload_gripper_included():
     assert iso_load(robot, cell, flange, kin.tool, 0.1).mass == pytest.approx(3.2)  # the gripper is carried whole
     assert "gripper 3.2 kg at its centre of gravity" in load_note(robot, cell, 1.0)
     assert "9.3 kg at the TCP" in load_note(robot, cell, 1.0)
+
+
+def test_the_cell_report_and_the_iso9946_sheet_state_the_payload(tmp_path):
+    from click.testing import CliRunner
+    from pypdf import PdfReader
+
+    from cellplan.cli import cli
+
+    p = tmp_path / "pal.yaml"
+    p.write_text(CELL.format(extra=DIAGRAM % "10"))
+    want = "11.2 kg of the rated 12.5 kg (90 %): gripper `vac` and part `carton`; centre of gravity 270 mm"
+    pdf = tmp_path / "r.pdf"
+    r = CliRunner().invoke(cli, ["check", str(p), "--report", str(pdf), "--only", "validate"])
+    assert r.exit_code == 1 and pdf.is_file(), r.output  # CP112: outside the diagram
+    text = " ".join(" ".join(pg.extract_text() for pg in PdfReader(str(pdf)).pages).split())
+    assert "Payload" in text and want in text and "OUTSIDE the payload diagram (CP112)" in text
+    from cellplan.iso.iso9946 import payload_in_use  # the sheet's item, without a workspace build
+
+    res = load()
+    assert payload_in_use(res.cell, res.cell.robots[0]) == ("11.2 kg (90 %), centre of gravity 270 mm from the "
+                                                            "flange, no payload diagram")

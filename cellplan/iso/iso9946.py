@@ -106,7 +106,7 @@ def characteristics(cell, robot, ws) -> Characteristics:
          f", {flange_reach * 1e3:.0f} mm to the mechanical interface (flange); horizontal, from the base axis"),
         ("Workspace centre c_w", f"[{', '.join(f'{v * 1e3:.0f}' for v in c_w)}] mm, base frame ({src})"),
         ("Reachable volume", f"{ws.volume:.3f} m³" if not ws.planar else f"working area {ws.working_area:.4f} m²"),
-        ("Load characteristics", load),
+        ("Load characteristics", "; ".join(x for x in (load, "in use here: " + payload_in_use(cell, robot)) if x)),
         ("Maximum TCP speed", q(robot.max_tcp_speed * 1e3 if robot.max_tcp_speed else None, "mm/s")),
         ("Control system", robot.controller),
         ("Programming methods", ", ".join(robot.programming)),
@@ -135,3 +135,11 @@ def characteristics(cell, robot, ws) -> Characteristics:
 
         home = joint_values(robot.home, kin.chain.kinds, cell.cell.units.length, cell.cell.units.angle)
     return Characteristics(info, ws, c_w, np.array(pts) if pts else None, schematic(kin.chain, home))
+
+
+def payload_in_use(cell, robot) -> str:
+    """What the robot carries in this cell against its rated payload (model.payload)."""
+    from ..model.payload import describe_use, payload_use
+
+    use = next((u for u in payload_use(cell) if u.robot == robot.name), None)
+    return describe_use(use, short=True) if use is not None else "—"

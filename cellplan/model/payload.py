@@ -155,6 +155,27 @@ def _describe(x: Load) -> str:
             f"lz {x.lz * 1e3:.0f} mm, lxy {x.lxy * 1e3:.0f} mm)")
 
 
+def describe_use(use: PayloadUse, short: bool = False) -> str:
+    """One line of a robot's payload in use (the cell report; ``short``: the ISO 9946 sheet, without the load's
+    names and inertia)."""
+    x = use.load
+    if x is None:
+        return "nothing carried (no gripper, no part with a mass)"
+    rated = (f" of the rated {use.rated:.3g} kg ({use.fraction * 100:.0f} %)" if use.rated else
+             " (no rated payload stated)")
+    what = (f"gripper `{x.gripper}` and part `{x.part}`" if x.gripper and x.part else
+            f"part `{x.part}`" if x.part else f"gripper `{x.gripper}`")
+    judged = {"no diagram": "not judged: no payload diagram", "within": "within the payload diagram",
+              "outside": "OUTSIDE the payload diagram (CP112)"}[use.diagram]
+    if short:
+        return (f"{x.mass:.3g} kg ({use.fraction * 100:.0f} %)" if use.rated else f"{x.mass:.3g} kg") + (
+            f", centre of gravity {x.offset * 1e3:.0f} mm from the flange, "
+            + {"no diagram": "no payload diagram"}.get(use.diagram, judged.replace(" (CP112)", "")))
+    return (f"{x.mass:.3g} kg{rated}: {what}; centre of gravity {x.offset * 1e3:.0f} mm from the flange (lz "
+            f"{x.lz * 1e3:.0f} mm, lxy {x.lxy * 1e3:.0f} mm), {judged}; moment of inertia about the flange axis "
+            f"{x.inertia_z:.3g} kg m²")
+
+
 def check_payload_diagram(cell: S.Cell, rep) -> None:
     """CP112 for a load outside its robot's payload diagram and for one whose moment of inertia about the flange
     axis exceeds the robot's `max_inertia`: at the grip (or the robot's `tool.gripper`), once per load."""

@@ -58,6 +58,14 @@ def cell_report_pdf(path_name: str, sha256: str, version: str, date: str | None,
             rows.append([r.requirement, r.asked, r.got, "pass" if r.passed else "FAIL"])
             hl[i] = "#c7e9c0" if r.passed else "#fcbba1"
         rep.table(rows, highlight=hl)
+    if got.payload:
+        from ..model.payload import describe_use
+
+        rep.heading("Payload", 2)
+        rep.para("What each robot carries (its heaviest load: gripper and part), its centre of gravity at the flange "
+                 "and the maker's payload diagram (docs/cell-format.md, Payload).", keep_with_next=True)
+        rep.table([["robot", "payload in use"]] + [[u.robot, describe_use(u)] for u in got.payload],
+                  highlight={i: "#fcbba1" for i, u in enumerate(got.payload, 1) if u.diagram == "outside"})
     sim = got.sim
     if sim is not None and cell is not None:
         from .safety import clearance_figure, layout_figure
