@@ -194,7 +194,7 @@
     floor.position.set(centre.x, centre.y, -0.002); floor.userData = {name: "floor"};
     scene.add(floor);
     controls.target.copy(centre);
-    camera.position.set(centre.x + span * 0.9, centre.y - span * 1.3, centre.z + span * 0.9);
+    camera.position.set(centre.x + span * 0.65, centre.y - span * 0.95, centre.z + span * 0.7);
     controls.update();
     // for tests and scripts: the shown time, and the screen rectangle (CSS px) of the bodies whose names start with
     // a prefix ("left/": a robot's links, gripper and parts)
