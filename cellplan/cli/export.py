@@ -10,7 +10,7 @@ from ..errors import EXIT_OK, EXIT_PROBLEMS, UsageError
 from . import cli
 from .common import command, emit_json
 
-SUFFIX = {"urscript": ".script", "plan": ".json"}
+SUFFIX = {"urscript": ".script", "rapid": ".mod", "krl": ".src", "plan": ".json"}
 
 
 def programs(run, fmt: str, robot: str | None = None):
@@ -41,7 +41,7 @@ def programs(run, fmt: str, robot: str | None = None):
 @click.argument("cell_file", metavar="CELL", type=click.Path(dir_okay=False))
 @click.option("--robot", default=None, help="Export only this robot (default: every robot that moves).")
 @click.option("--format", "fmt", type=click.Choice(list(SUFFIX)), required=True,
-              help="urscript (UR) or plan (the neutral JSON motion plan).")
+              help="urscript (UR), rapid (ABB), krl (KUKA) or plan (the neutral JSON motion plan).")
 @click.option("-o", "--output", "out", type=click.Path(), default=None,
               help="A file (one robot, or --format plan) or a folder (one ROBOT.script/.mod/.src per robot); "
                    "default: standard output.")

@@ -10,7 +10,7 @@ from ..errors import Finding
 CODE = "CP501"
 
 
-def _f(p, m, msg: str) -> Finding:
+def finding(p, m, msg: str) -> Finding:
     return Finding("warning", CODE, f"robot `{p.name}`, {m.label}: {msg}", robot=p.name, task=m.task, step=m.label)
 
 
@@ -24,7 +24,7 @@ def blended_stops(p) -> list[Finding]:
             key = (m.label, m.task)
             if key not in seen:
                 seen.add(key)
-                out.append(_f(p, m, f"blended ({m.blend * 1e3:g} mm) into a {ms[i + 1].kind} "
+                out.append(finding(p, m, f"blended ({m.blend * 1e3:g} mm) into a {ms[i + 1].kind} "
                                     f"({ms[i + 1].label}): the controller stops at the point (the simulation blends "
                                     "only when the wait is over); expect up to the blend's saving more cycle time"))
     return out
@@ -52,11 +52,11 @@ def ur_blends(p) -> list[Finding]:
     for k, (m, L, r, r_prev) in enumerate(seg):
         nxt = seg[k + 1][1] if k + 1 < len(seg) else float("inf")
         if r > 0 and (r > L / 2 + 1e-9 or r > nxt / 2 + 1e-9):
-            out.append(_f(p, m, f"the blend radius {r * 1e3:g} mm is more than half a segment "
+            out.append(finding(p, m, f"the blend radius {r * 1e3:g} mm is more than half a segment "
                                 f"({min(L, nxt) * 1e3:.1f} mm): UR shrinks or refuses it; make the blend at most "
                                 f"{min(L, nxt) * 500:.1f} mm"))
         if r_prev + r > L + 1e-9:
-            out.append(_f(p, m, f"the blends at both ends ({r_prev * 1e3:g} + {r * 1e3:g} mm) overlap on this "
+            out.append(finding(p, m, f"the blends at both ends ({r_prev * 1e3:g} + {r * 1e3:g} mm) overlap on this "
                                 f"{L * 1e3:.1f} mm segment: UR stops with 'blend overlap'"))
     return out
 
@@ -68,7 +68,7 @@ def abb_zones(p) -> list[Finding]:
     for k, (m, L, r, _) in enumerate(seg):
         nxt = seg[k + 1][1] if k + 1 < len(seg) else float("inf")
         if r > 0 and r > min(L, nxt) / 2 + 1e-9:
-            out.append(_f(p, m, f"the zone {r * 1e3:g} mm is more than half the distance to a neighbouring point "
+            out.append(finding(p, m, f"the zone {r * 1e3:g} mm is more than half the distance to a neighbouring point "
                                 f"({min(L, nxt) * 1e3:.1f} mm): the controller shrinks it silently, the corner is cut "
                                 "less and the time differs"))
     return out

@@ -44,6 +44,7 @@ class PlanMove:
     port: int | None = None  # its digital input or output number
     value: bool = True  # the output's value (a release clears the gripper output)
     branch: str = ""  # the analytic IK branch of ``q`` ("" for numeric IK)
+    blend_axis: float = 0.0  # PTP with a blend: the leading joint's change left when the TCP enters the blend sphere
 
 
 @dataclass(frozen=True)
@@ -63,6 +64,9 @@ class RobotPlan:
     inputs: dict = field(default_factory=dict)  # signal -> input number
     outputs: dict = field(default_factory=dict)  # signal -> output number
     loop_time: float = 0.0  # s: the simulated span of the loop's units (first start to last end)
+    chain: object = None  # the flange chain (kinematics.chain.Chain): the controllers' configuration data
+    vmax: np.ndarray | None = None  # (n,) the joint speed limits the simulation used (rad/s, m/s)
+    amax: np.ndarray | None = None  # (n,) its joint acceleration limits
 
 
 def _units_of(steps) -> dict[int, list]:
@@ -186,8 +190,13 @@ def robot_plan(run, robot: str) -> RobotPlan:
                                           trapezoid=trap, blend=blend, branch=b._branch_of(q1), **common))
                 else:
                     lead, a, v, trap = _ptp_parameters(mv)
+                    left = 0.0
+                    if blend > 0:  # the leading joint's way left when the TCP enters the blend sphere (KRL's C_PTP)
+                        ts = b.sphere_time(mv, blend, True)
+                        left = abs(float(q1[lead] - mv.position(mv.duration - ts)[lead]))
                     moves.append(PlanMove("ptp", q0=np.asarray(mv.q0, float), q=q1, pose=pose, lead=lead, accel=a,
-                                          speed=v, trapezoid=trap, blend=blend, branch=b._branch_of(q1), **common))
+                                          speed=v, trapezoid=trap, blend=blend, branch=b._branch_of(q1),
+                                          blend_axis=left, **common))
             elif s.kind in ("grip", "release"):
                 moves.append(PlanMove(s.kind, signal=gname, port=GRIPPER_OUTPUT, value=s.kind == "grip", **common))
             elif s.duration > 0:
@@ -209,7 +218,8 @@ def robot_plan(run, robot: str) -> RobotPlan:
     cog = tuple(float(c) / 2.0 for c in tool[:3, 3])  # stated by no cell key: half way to the TCP (docs/export.md)
     del unit_span
     return RobotPlan(robot, str(r.model or ""), tuple(b.chain.kinds), b.kin.base, tool, mass, cog,
-                     np.asarray(start, float), tuple(moves), tuple(units), inputs, outputs, float(loop_time))
+                     np.asarray(start, float), tuple(moves), tuple(units), inputs, outputs, float(loop_time),
+                     b.kin.chain, np.asarray(b.lim.velocity, float), np.asarray(b.lim.acceleration, float))
 
 
 def export_plans(run, robot: str | None = None) -> tuple[list[RobotPlan], list[Finding]]:

@@ -1,0 +1,118 @@
+"""RAPID (ABB) of a :class:`export.plan.RobotPlan` (docs/export.md): a pure translation.
+
+PTP moves are ``MoveAbsJ`` to jointtargets (degrees, the template's axis convention, which for the IRB templates
+is ABB's), linear moves ``MoveL`` to robtargets in the base frame (wobj0: mm, a quaternion, the confdata of the
+simulated joints); both with ``\\T`` the simulated time (RAPID's own speeddata rule has no acceleration to set);
+a fine point is ``fine``, a blend the predefined ``zNN`` of its radius or a declared zonedata; grips, releases,
+waits and station signals digital I/O (``cp_doN`` / ``cp_diN``, declared in the controller's I/O
+configuration).
+"""
+
+from __future__ import annotations
+
+import math
+import re
+
+import numpy as np
+
+from .config import abb_confdata
+from .lints import abb_zones, blended_stops
+from .plan import RobotPlan
+
+ZONES = (0, 1, 5, 10, 15, 20, 30, 40, 50, 60, 80, 100, 150, 200)  # mm: RAPID's predefined zonedata zNN
+EXT = "[9E9,9E9,9E9,9E9,9E9,9E9]"
+
+
+def num(x: float) -> str:
+    """Every digit of the double (the controller stores a num in 32 bits: docs/export.md); noise below 1e-9 as 0."""
+    x = float(x)
+    return "0" if abs(x) < 1e-9 else repr(x)
+
+
+def ident(name: str) -> str:
+    s = re.sub(r"[^A-Za-z0-9_]", "_", name)
+    return (s if s[:1].isalpha() else f"r_{s}")[:32]
+
+
+def quaternion(R) -> list[float]:
+    """[q1, q2, q3, q4] = [w, x, y, z] of a rotation matrix, w ≥ 0 (RAPID's orient)."""
+    R = np.asarray(R, dtype=float)
+    t = np.trace(R)
+    if t > 0:
+        s = math.sqrt(t + 1.0) * 2
+        q = [0.25 * s, (R[2, 1] - R[1, 2]) / s, (R[0, 2] - R[2, 0]) / s, (R[1, 0] - R[0, 1]) / s]
+    else:
+        i = int(np.argmax(np.diag(R)))
+        j, k = (i + 1) % 3, (i + 2) % 3
+        s = math.sqrt(1.0 + R[i, i] - R[j, j] - R[k, k]) * 2
+        v = [0.0, 0.0, 0.0]
+        v[i] = 0.25 * s
+        v[j] = (R[j, i] + R[i, j]) / s
+        v[k] = (R[k, i] + R[i, k]) / s
+        q = [(R[k, j] - R[j, k]) / s] + v
+    q = np.array(q)
+    q = q / np.linalg.norm(q)
+    return list(-q if q[0] < 0 else q)
+
+
+def zone(r: float, declared: dict) -> str:
+    """``fine``, a predefined ``zNN`` or a declared zonedata (the predefined pattern scaled to the radius)."""
+    mm = r * 1e3
+    if mm <= 0:
+        return "fine"
+    for z in ZONES:
+        if abs(mm - z) < 1e-6:
+            return f"z{z}"
+    name = "zcp_" + format(mm, ".3f").rstrip("0").rstrip(".").replace(".", "_")
+    declared[name] = (f"CONST zonedata {name} := [FALSE,{num(mm)},{num(1.5 * mm)},{num(1.5 * mm)},"
+                      f"{num(0.15 * mm)},{num(1.5 * mm)},{num(0.15 * mm)}];")
+    return name
+
+
+def _joints(q, kinds) -> str:
+    vals = [math.degrees(v) if k == "R" else v * 1e3 for v, k in zip(q, kinds)]
+    vals = (vals + [9e9] * 6)[:6]
+    return "[[" + ",".join("9E9" if v == 9e9 else num(v) for v in vals) + "]," + EXT + "]"
+
+
+def rapid(p: RobotPlan, cell_name: str = "") -> tuple[str, list]:
+    """(module text, lint findings) of robot plan ``p``."""
+    mod = f"cellplan_{ident(p.name)}"[:32]
+    tool = p.tool
+    tq = quaternion(tool[:3, :3])
+    decl = [f"  PERS tooldata tcp_cp := [TRUE,[[{','.join(num(v * 1e3) for v in tool[:3, 3])}],"
+            f"[{','.join(num(v) for v in tq)}]],[{num(max(p.payload, 0.001))},"
+            f"[{','.join(num(c * 1e3) for c in p.cog)}],[1,0,0,0],0,0,0]];",
+            f"  CONST jointtarget jstart := {_joints(p.start, p.kinds)};"]
+    zones: dict = {}
+    body = []
+    for k, m in enumerate(p.moves, 1):
+        if m.kind == "ptp":
+            decl.append(f"  CONST jointtarget j{k} := {_joints(m.q, p.kinds)};")
+            body.append(f"      MoveAbsJ j{k}, v1000\\T:={num(m.duration)}, {zone(m.blend, zones)}, tcp_cp;  ! {m.label}")
+        elif m.kind == "linear":
+            cf = abb_confdata(p.chain, m.q)
+            xyz = ",".join(num(v * 1e3) for v in m.pose[:3, 3])
+            decl.append(f"  CONST robtarget p{k} := [[{xyz}],[{','.join(num(v) for v in quaternion(m.pose[:3, :3]))}],"
+                        f"[{','.join(map(str, cf))}],{EXT}];")
+            body.append(f"      MoveL p{k}, v1000\\T:={num(m.duration)}, {zone(m.blend, zones)}, tcp_cp;  ! {m.label}")
+        elif m.kind in ("grip", "release"):
+            body.append(f"      SetDO cp_do{m.port}, {1 if m.value else 0};  ! {m.label}")
+            if m.duration > 0:
+                body.append(f"      WaitTime {num(m.duration)};")
+        elif m.kind == "dwell":
+            body.append(f"      WaitTime {num(m.duration)};  ! {m.label}")
+        elif m.kind == "wait":
+            body.append(f"      WaitDI cp_di{m.port}, 1;  ! {m.signal}")
+        elif m.kind == "set":
+            body.append(f"      SetDO cp_do{m.port}, 1;  ! {m.signal}")
+    head = [f"MODULE {mod}",
+            f"  ! cellplan export: robot {p.name} ({p.model or 'no model'}) of cell {cell_name or '-'}",
+            f"  ! one loop = simulated unit(s) {', '.join(map(str, p.units))}, {p.loop_time:.3f} s simulated",
+            "  ! targets in the robot's base frame (wobj0), mm, degrees, quaternions [w, x, y, z]",
+            "  ! inputs: " + (", ".join(f"cp_di{v} = {k}" for k, v in p.inputs.items()) or "none"),
+            "  ! outputs: " + (", ".join(f"cp_do{v} = {k}" for k, v in p.outputs.items()) or "none")]
+    text = "\n".join(head + decl + ["  " + z for z in zones.values()] +
+                     ["  PROC main()", "    ConfJ\\On;", "    ConfL\\On;", "    MoveAbsJ jstart, v500, fine, tcp_cp;",
+                      "    WHILE TRUE DO"] + body + ["    ENDWHILE", "  ENDPROC", "ENDMODULE", ""])
+    return text, blended_stops(p) + abb_zones(p)

@@ -1,0 +1,284 @@
+"""`cellplan export --format rapid|krl` (issue 39): the exported RAPID and KRL parsed back by lark grammars of the
+subset they emit, the moves rebuilt and compared with the simulation: the same joint targets (1e-6 deg), the same
+move times (RAPID \\T; KRL's leading axis on its $VEL_AXIS/$ACC_AXIS trapezoid), linear targets whose stated
+confdata or Status/Turn pick the simulated joint solution among all of the pose's; confdata, Status and Turn by
+hand."""
+
+from __future__ import annotations
+
+import math
+import os
+
+import numpy as np
+import pytest
+
+lark = pytest.importorskip("lark")
+
+from cellplan import transforms as tf  # noqa: E402
+from cellplan.check import require_located  # noqa: E402
+from cellplan.export.config import abb_confdata, kuka_status_turn  # noqa: E402
+from cellplan.export.krl import krl  # noqa: E402
+from cellplan.export.plan import export_plans  # noqa: E402
+from cellplan.export.rapid import rapid  # noqa: E402
+from cellplan.kinematics import ik  # noqa: E402
+from cellplan.run import RunOptions, run_cell  # noqa: E402
+from cellplan.sim.motion import trapezoid_time  # noqa: E402
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+ARMS = """\
+cell:
+  name: arms
+  units: {length: mm, angle: deg}
+robots:
+  - name: abb
+    model: irb120
+    home: [0, 0, 0, 0, 90, 0]
+    program:
+      - move: {to: a_up}
+      - move: {to: a_down, motion: linear}
+      - wait: go
+      - move: {to: a_up, motion: linear}
+      - move: {joints: [-40, 10, 10, 30, 60, -20]}
+      - set: done_a
+      - dwell: 0.2 s
+  - name: kuka
+    model: kr16
+    base: {xyz: [2000, 0, 0]}
+    home: [0, -90, 90, 0, -60, 0]
+    program:
+      - move: {to: k_up}
+      - move: {to: k_down, motion: linear}
+      - set: go
+      - move: {to: k_up, motion: linear}
+      - move: {joints: [30, -80, 100, -20, -50, 40]}
+targets:
+  - {name: a_up, robot: abb, xyz: [350, 100, 350], rpy: [180, 0, 0]}
+  - {name: a_down, robot: abb, xyz: [350, 100, 200], rpy: [180, 0, 0]}
+  - {name: k_up, robot: kuka, xyz: [3000, -200, 900], rpy: [180, 0, 0]}
+  - {name: k_down, robot: kuka, xyz: [3000, -200, 600], rpy: [180, 0, 0]}
+"""
+
+RAPID = lark.Lark(r"""
+start: "MODULE" NAME decl* "PROC" "main" "(" ")" conf conf absj "WHILE" "TRUE" "DO" stmt* "ENDWHILE" "ENDPROC" "ENDMODULE"
+decl: ("PERS" | "CONST") NAME NAME ":=" value ";"
+?value: NUMBER | "[" value ("," value)* "]" | BOOL
+conf: NAME "\\" "On" ";"
+absj: "MoveAbsJ" NAME "," NAME "," NAME "," NAME ";"
+?stmt: move | setdo | waitdi | waittime
+move: MOVE NAME "," NAME "\\" "T" ":=" NUMBER "," NAME "," NAME ";"
+setdo: "SetDO" NAME "," NUMBER ";"
+waitdi: "WaitDI" NAME "," NUMBER ";"
+waittime: "WaitTime" NUMBER ";"
+MOVE: "MoveAbsJ" | "MoveL"
+BOOL: "TRUE" | "FALSE"
+NAME: /(?!(MoveAbsJ|MoveL|SetDO|WaitDI|WaitTime|WHILE|ENDWHILE|ENDPROC|ENDMODULE|PROC|CONST|PERS|TRUE|FALSE)\b)[A-Za-z_][A-Za-z0-9_]*/
+NUMBER: /-?\d+(\.\d+)?([eE][-+]?\d+)?/
+COMMENT: /![^\n]*/
+%import common.WS
+%ignore WS
+%ignore COMMENT
+""", parser="lalr")
+
+KRL = lark.Lark(r"""
+start: "DEF" NAME "(" ")" assign* ptp "LOOP" stmt* "ENDLOOP" "END"
+?stmt: assign | ptp | lin | wait | waitsec
+assign: var "=" (NUMBER | BOOL | agg | var)
+var: /\$[A-Z_]+/ ("[" INT "]")? ("." NAME)?
+agg: "{" item ("," item)* "}"
+item: NAME NUMBER
+ptp: "PTP" agg APO?
+lin: "LIN" agg APO?
+wait: "WAIT" "FOR" var
+waitsec: "WAIT" "SEC" NUMBER
+APO: "C_PTP" | "C_DIS"
+BOOL: "TRUE" | "FALSE"
+NAME: /(?!(PTP|LIN|WAIT|FOR|SEC|LOOP|ENDLOOP|END|DEF|TRUE|FALSE|C_PTP|C_DIS)\b)[A-Za-z_][A-Za-z0-9_]*/
+NUMBER: /-?\d+(\.\d+)?([eE][-+]?\d+)?/
+INT: /\d+/
+COMMENT: /;[^\n]*/
+%import common.WS
+%ignore WS
+%ignore COMMENT
+""", parser="lalr")
+
+
+def _value(t):
+    if isinstance(t, lark.Tree):
+        return [_value(c) for c in t.children]
+    return float(t) if t.type == "NUMBER" else str(t)
+
+
+def parse_rapid(text):
+    """(declarations {name: value}, moves [(instruction, target name, T, zone)], other statements)."""
+    tree = RAPID.parse(text)
+    decls, moves = {}, []
+    for c in tree.children:
+        if isinstance(c, lark.Tree) and c.data == "decl":
+            decls[str(c.children[1])] = _value(c.children[2])
+        elif isinstance(c, lark.Tree) and c.data == "move":
+            ins, target, _v, T, zone, _tool = c.children
+            moves.append((str(ins), str(target), float(T), str(zone)))
+    return decls, moves
+
+
+def parse_krl(text):
+    """The statements in the loop in order: ("ptp"/"lin", {A1: ...}, apo), ("set", var, value)."""
+    tree = KRL.parse(text)
+    out, inside = [], False
+    for c in tree.children:
+        if not isinstance(c, lark.Tree):
+            continue
+        if c.data in ("ptp", "lin"):
+            agg = {str(i.children[0]): float(i.children[1]) for i in c.children[0].children}
+            out.append((c.data, agg, str(c.children[1]) if len(c.children) > 1 else None))
+        elif c.data == "assign":
+            var = "".join(f"[{x}]" if x.type == "INT" else f".{x}" if x.type == "NAME" else str(x)
+                          for x in c.children[0].children)
+            v = c.children[1]
+            out.append(("set", var, float(v) if isinstance(v, lark.Token) and v.type == "NUMBER" else v))
+    return out
+
+
+@pytest.fixture(scope="module")
+def arms(tmp_path_factory):
+    path = tmp_path_factory.mktemp("arms") / "arms.yaml"
+    path.write_text(ARMS)
+    cell, _ = require_located(str(path))
+    return run_cell(cell, RunOptions(collision="off"))
+
+
+@pytest.fixture(scope="module")
+def two_arm():
+    cell, _ = require_located(os.path.join(ROOT, "cells", "dual_arm_conveyor.yaml"))
+    return run_cell(cell, RunOptions(collision="off"))
+
+
+def _solutions(b, H_base, q_ref):
+    res = ik.solve(b.chain, np.asarray(H_base)[None], reference=q_ref)[0]
+    return [q for s in res.solutions for q in ik.turn_variants(b.chain, s.joints)]
+
+
+def _quat_matrix(q):
+    w, x, y, z = q
+    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                     [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                     [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
+
+
+@pytest.mark.parametrize("which", ["arms", "two_arm"])
+def test_rapid_round_trip(request, which):
+    run = request.getfixturevalue(which)
+    for p in export_plans(run)[0]:
+        text, _ = rapid(p, run.cell.cell.name)
+        decls, moves = parse_rapid(text)
+        b = run.sim.builders[p.name]
+        sim = [s for s in run.sim.programs[p.name] if s.unit in p.units and s.move is not None]
+        assert len(moves) == len(sim)
+        for (ins, target, T, zone), s in zip(moves, sim):
+            assert T == pytest.approx(s.duration, abs=1e-12)
+            assert zone == ("fine" if s.overlap == 0 else "z30")
+            if ins == "MoveAbsJ":
+                np.testing.assert_allclose(decls[target][0], np.degrees(s.move.q1), atol=1e-6)
+            else:
+                (xyz, quat, cf, _ext) = decls[target]
+                H = np.eye(4)
+                H[:3, :3], H[:3, 3] = _quat_matrix(quat), np.array(xyz) / 1e3
+                # among every joint solution of the pose, the ones with the stated confdata: the simulated one
+                picked = [q for q in _solutions(b, H, s.move.q1) if list(abb_confdata(b.kin.chain, q)) == cf]
+                assert any(np.max(np.abs(np.degrees(q - s.move.q1))) < 1e-6 for q in picked), (p.name, s.step)
+                tcp = b.kin.tcp(s.move.q1, "base")
+                np.testing.assert_allclose(H, tcp[0] if tcp.ndim == 3 else tcp, atol=1e-12)
+
+
+@pytest.mark.parametrize("which", ["arms", "two_arm"])
+def test_krl_round_trip(request, which):
+    run = request.getfixturevalue(which)
+    for p in export_plans(run)[0]:
+        text, _ = krl(p, run.cell.cell.name)
+        stmts = parse_krl(text)
+        b = run.sim.builders[p.name]
+        sim = [s for s in run.sim.programs[p.name] if s.unit in p.units and s.move is not None]
+        vel, acc, cp, q = {}, {}, {}, None
+        moves = []
+        for st in stmts:
+            if st[0] == "set":
+                if st[1].startswith("$VEL_AXIS"):
+                    vel[int(st[1][10:-1])] = st[2]
+                elif st[1].startswith("$ACC_AXIS"):
+                    acc[int(st[1][10:-1])] = st[2]
+                elif st[1] in ("$VEL.CP", "$ACC.CP"):
+                    cp[st[1]] = st[2]
+            else:
+                moves.append((st, dict(vel), dict(acc), dict(cp)))
+        start, moves = moves[0], moves[1:]  # the untimed move to where the loop starts
+        q = np.radians([start[0][1][f"A{i + 1}"] for i in range(6)])
+        H = b.kin.tcp(q, "base")
+        H = H[0] if H.ndim == 3 else H
+        assert len(moves) == len(sim)
+        for ((kind, agg, apo), v, a, c), s in zip(moves, sim):
+            if kind == "ptp":
+                q1 = np.radians([agg[f"A{i + 1}"] for i in range(6)])
+                # KUKA's PTP: every axis at its $VEL_AXIS/$ACC_AXIS share of the limits, the slowest sets the time
+                T = max(float(trapezoid_time(abs(q1[i] - q[i]), p.vmax[i] * v[i + 1] / 100, p.amax[i] * a[i + 1] / 100))
+                        for i in range(6))
+                H1 = b.kin.tcp(q1, "base")
+                H1 = H1[0] if H1.ndim == 3 else H1
+                assert apo == ("C_PTP" if s.overlap > 0 else None)
+            else:
+                H1 = np.eye(4)
+                H1[:3, :3] = tf.rpy_to_matrix(np.radians([agg["C"], agg["B"], agg["A"]]))[:3, :3]
+                H1[:3, 3] = np.array([agg["X"], agg["Y"], agg["Z"]]) / 1e3
+                st_tu = (int(agg["S"]), int(agg["T"]))
+                picked = [x for x in _solutions(b, H1, s.move.q1) if kuka_status_turn(b.kin.chain, x) == st_tu]
+                near = [x for x in picked if np.max(np.abs(np.degrees(x - s.move.q1))) < 1e-6]
+                assert near, (p.name, s.step)
+                # Status and Turn name one solution: no other with them (Turn tells whole turns apart within ±180°)
+                assert all(np.max(np.abs(np.degrees(x - s.move.q1))) < 1e-6 or np.any(np.abs(x) > np.pi)
+                           for x in picked)
+                q1 = near[0]
+                L = float(np.linalg.norm(H1[:3, 3] - H[:3, 3]))
+                T = float(trapezoid_time(L, c["$VEL.CP"], c["$ACC.CP"])) if L > 0 else 0.0
+                assert apo == ("C_DIS" if s.overlap > 0 else None)
+            np.testing.assert_allclose(np.degrees(q1), np.degrees(s.move.q1), atol=1e-6)
+            assert T == pytest.approx(s.duration, abs=1e-8), (p.name, s.step)
+            q, H = q1, H1
+
+
+def test_confdata_status_and_turn_by_hand(arms):
+    """IRB 120 (ABB's conventions), joints [100, 10, 20, 200, -30, -100]°: quadrants floor(100/90) = 1,
+    floor(200/90) = 2, floor(-100/90) = -2; the upper arm leans 10° forward and the forearm is near horizontal
+    forward: the wrist centre is in front of axis 1 and of the lower arm, axis 5 negative: cfx = 1. With axis 2 at
+    -90° (the upper arm lies backwards) the wrist centre is behind axis 1: cfx = 4 + 0 + 0 with axis 5 at +30°.
+    KR 16 (KUKA's), A = [0, -90, 90, 0, -30, 0]: upper arm up, forearm forward: Status bit 1 (A3 past the stretched
+    arm) and bit 2 (A5 ≤ 0): S = 6 ('B110', KUKA's usual); Turn: A2 and A5 negative, bits 1 and 4: T = 18. With A3
+    at -5° the forearm leans back past the stretched arm (the 35 mm drop puts it at about +3°): S = 4."""
+    b_abb = arms.sim.builders["abb"].kin.chain
+    b_kuka = arms.sim.builders["kuka"].kin.chain
+    assert abb_confdata(b_abb, np.radians([100, 10, 20, 200, -30, -100])) == (1, 2, -2, 1)
+    assert abb_confdata(b_abb, np.radians([0, -90, 0, 0, 30, 0])) == (0, 0, 0, 4)
+    assert abb_confdata(b_abb, np.radians([0, 0, 0, 0, 90, 0])) == (0, 0, 0, 0)
+    assert kuka_status_turn(b_kuka, np.radians([0, -90, 90, 0, -30, 0])) == (6, 18)
+    assert kuka_status_turn(b_kuka, np.radians([0, -90, -5, 0, -30, 0])) == (4, 22)
+    assert kuka_status_turn(b_kuka, np.radians([0, -90, 90, 0, 30, 0])) == (2, 2)
+
+
+def test_rapid_zones_predefined_or_declared():
+    from cellplan.export.rapid import zone
+
+    declared = {}
+    assert zone(0.0, declared) == "fine" and zone(0.03, declared) == "z30" and not declared
+    assert zone(0.0125, declared) == "zcp_12_5"
+    assert declared["zcp_12_5"] == "CONST zonedata zcp_12_5 := [FALSE,12.5,18.75,18.75,1.875,18.75,1.875];"
+
+
+@pytest.mark.parametrize("name", ["machine_tending", "gantry_palletizing", "scara_flashlight"])
+def test_every_example_exports_parseable_rapid_and_krl(name):
+    """The other examples (a UR10e, a Cartesian gantry, a SCARA): both translations parse; the moves are as many as
+    the loop's simulated moves."""
+    cell, _ = require_located(os.path.join(ROOT, "cells", f"{name}.yaml"))
+    run = run_cell(cell, RunOptions(collision="off"))
+    for p in export_plans(run)[0]:
+        n = sum(1 for s in run.sim.programs[p.name] if s.unit in p.units and s.move is not None)
+        assert len(parse_rapid(rapid(p, name)[0])[1]) == n
+        assert sum(1 for s in parse_krl(krl(p, name)[0]) if s[0] in ("ptp", "lin")) == n + 1  # and the start
