@@ -136,6 +136,45 @@ def steady_window(res, units: int = 2) -> tuple[float, float] | None:
     return float(ends[k - units]), float(ends[k])
 
 
+GANTT_AXES_PT = 12 * 72 * 0.86  # the Gantt chart's axes width in points (12 in figure)
+
+
+def fitted(text: str | None, frac: float, size: float = 6.0) -> str | None:
+    """``text`` as it fits in a bar ``frac`` of the axes wide at ``size`` pt (cut with an ellipsis, at least three
+    characters kept), or None when not even that fits."""
+    if not text:
+        return None
+    n = int(frac * GANTT_AXES_PT / (0.6 * size))
+    if n >= len(text):
+        return text
+    return text[:n - 1] + "…" if n >= 4 else None
+
+
+def task_runs(entries, lo: float, hi: float) -> list:
+    """(lane, task, unit, start, end) of each run of consecutive steps of one lane with the same task and unit,
+    clipped to [lo, hi] (the label under a lane)."""
+    out = []
+    by_lane: dict = {}
+    for e in sorted(entries, key=lambda e: (e.lane, e.start, e.id)):
+        by_lane.setdefault(e.lane, []).append(e)
+    for lane, es in by_lane.items():
+        cur = None
+        for e in es:
+            if e.kind == "wait":
+                continue
+            key = (e.task, e.unit)
+            if cur is not None and cur[0] == key:
+                cur[2] = e.end
+            else:
+                if cur is not None:
+                    out.append(cur)
+                cur = [key, e.start, e.end]
+        if cur is not None:
+            out.append(cur)
+        out[:] = [c if len(c) == 5 else (lane, c[0][0], c[0][1], c[1], c[2]) for c in out]
+    return [(ln, t, u, max(a, lo), min(b, hi)) for ln, t, u, a, b in out if min(b, hi) > max(a, lo)]
+
+
 def gantt_figure(res, title: str = "", window: tuple[float, float] | None | str = "steady"):
     """One lane per robot and piece of equipment, steps coloured by kind and labelled where they fit, waits hatched
     with their reason, the critical path outlined, time in s.
@@ -162,9 +201,26 @@ def gantt_figure(res, title: str = "", window: tuple[float, float] | None | str 
                 hatch="//" if e.kind == "wait" else None, edgecolor="white", linewidth=0.3)
         if e.id in crit:  # an outline above the bar: it never hides the bar's colour
             ax.plot([a, b], [y - 0.36, y - 0.36], color="#d62728", lw=1.6, solid_capstyle="butt")
-        label = e.waits_for if e.kind == "wait" else e.step.split(": ", 1)[-1]
-        if label and w > 0.06 * span:
+        label = fitted(e.waits_for if e.kind == "wait" else e.step.split(": ", 1)[-1], w / span)
+        if label:
             ax.text(a + w / 2, y, label, ha="center", va="center", fontsize=6, clip_on=True)
+    for lane, task, unit, a, b in task_runs(res.entries, lo, hi):  # under each lane: its task and unit
+        text = fitted(f"{task} · u{unit + 1}" if task else f"u{unit + 1}", (b - a) / span, 5.5) or fitted(
+            f"u{unit + 1}", (b - a) / span, 5.5)
+        if text:
+            y = lanes.index(lane)
+            ax.plot([a, b], [y + 0.33, y + 0.33], color="#777777", lw=0.6, solid_capstyle="butt")
+            ax.text((a + b) / 2, y + 0.35, text, ha="center", va="top", fontsize=5.5, color="#333333",
+                    clip_on=True)
+    for u, _, e in res.unit_times:  # unit marks: where each unit finishes
+        if lo < e <= hi:
+            ax.axvline(e, color="#555555", lw=0.5, ls=":", zorder=0)
+            ax.text(e, 1.004, f"u{u + 1}", ha="center", va="bottom", fontsize=6, color="#555555",
+                    transform=ax.get_xaxis_transform())
+    w = steady_window(res)
+    if res.cycle_time and w is not None and lo < w[1] and w[1] - res.cycle_time < hi:
+        ax.axvspan(max(w[1] - res.cycle_time, lo), min(w[1], hi), color="#4292c6", alpha=0.08, zorder=0,
+                   label=f"steady period {res.cycle_time:.2f} s")
     ax.set_xlim(lo, hi)
     ax.set_yticks(range(len(lanes)), lanes)
     ax.invert_yaxis()
@@ -174,14 +230,18 @@ def gantt_figure(res, title: str = "", window: tuple[float, float] | None | str 
 
     handles = [Patch(facecolor=c, label=k, hatch="//" if k == "wait" else None) for k, c in KIND_COLOURS.items()]
     handles.append(Line2D([0], [0], color="#d62728", lw=1.6, label="critical path"))
-    fig.legend(handles=handles, fontsize=7, ncol=len(handles), loc="lower center", frameon=False)
+    if res.cycle_time:
+        handles.append(Patch(facecolor="#4292c6", alpha=0.25, label=f"steady period ({res.cycle_time:.2f} s)"))
+    handles.append(Line2D([0], [0], color="#555555", lw=0.8, ls=":", label="unit finished (uN)"))
+    fig.legend(handles=handles, fontsize=7, ncol=min(len(handles), 8), loc="lower center", frameon=False)
     ct = f"cycle time {res.cycle_time:.2f} s" if res.cycle_time else ""
     shown = ""
     if window is not None:
         inside = [u for u, _, e in res.unit_times if lo + 1e-9 < e <= hi + 1e-9]  # units finished in the window
-        shown = (f" — units {inside[0] + 1}–{inside[-1] + 1} of {len(res.unit_times)} finish here "
+        which = f"units {inside[0] + 1}–{inside[-1] + 1}" if len(inside) > 1 else f"unit {inside[0] + 1}" if inside else ""
+        shown = (f" — {which} of {len(res.unit_times)} finish here "
                  f"({lo:.1f}–{hi:.1f} s)" if inside else f" — {lo:.1f}–{hi:.1f} s")
-    ax.set_title((title + ": " if title else "") + ct + shown, fontsize=10)
+    ax.set_title((title + ": " if title else "") + ct + shown, fontsize=10, pad=12)
     ax.grid(True, axis="x", lw=0.3)
     fig.tight_layout(rect=(0, 0.12, 1, 1))
     return fig

@@ -1,0 +1,59 @@
+"""Figures people read (#40): Gantt labels at every zoom (steps, tasks and units, unit marks, the steady period)."""
+
+from __future__ import annotations
+
+import pytest
+
+from .conftest import CELLS
+
+
+@pytest.fixture(scope="module")
+def two_arm_sim():
+    from cellplan.check import require_located
+    from cellplan.run import RunOptions, run_cell
+
+    cell, _ = require_located(str(CELLS / "dual_arm_conveyor.yaml"))
+    return run_cell(cell, RunOptions(collision="off")).sim
+
+
+def _texts(fig):
+    ax = fig.axes[0]
+    return [t.get_text() for t in ax.texts]
+
+
+def test_a_25_s_gantt_window_labels_steps_tasks_and_units(two_arm_sim):
+    from cellplan.render.simulate import gantt_figure
+
+    res = two_arm_sim
+    texts = _texts(gantt_figure(res, "x", (30.0, 55.0)))
+    finished = [u + 1 for u, _, e in res.unit_times if 30.0 < e <= 55.0]
+    assert finished and all(f"u{u}" in texts for u in finished)  # a mark at every unit finished in the window
+    assert sum(t.startswith("belt_to_table · u") for t in texts) >= 5  # the task and unit under the lane
+    assert sum(t.startswith("table_to_belt · u") for t in texts) >= 5
+    steps = [t for t in texts if t.startswith(("to pick", "to place", "tabl", "index"))]
+    assert len(steps) >= 20  # the steps are labelled (cut to fit), not left blank
+
+
+def test_the_steady_gantt_shades_one_cycle_period(two_arm_sim):
+    from cellplan.render.simulate import gantt_figure
+
+    res = two_arm_sim
+    fig = gantt_figure(res, "x")
+    spans = [p for p in fig.axes[0].patches if p.get_label().startswith("steady period")]
+    assert len(spans) == 1
+    x0 = spans[0].get_x() if hasattr(spans[0], "get_x") else min(v[0] for v in spans[0].get_xy())
+    xs = [v[0] for v in spans[0].get_xy()] if not hasattr(spans[0], "get_width") else [x0, x0 + spans[0].get_width()]
+    assert max(xs) - min(xs) == pytest.approx(res.cycle_time, abs=1e-9)
+
+
+@pytest.mark.parametrize("text", ["to pick approach", "x", "belt_to_table · u12", "12.345"])
+@pytest.mark.parametrize("frac", [0.0, 0.002, 0.01, 0.05, 0.3])
+def test_a_label_fits_its_bar_or_is_left_out(text, frac):
+    from cellplan.render.simulate import GANTT_AXES_PT, fitted
+
+    got = fitted(text, frac)
+    room = frac * GANTT_AXES_PT / 3.6
+    if got is None:
+        assert room < len(text) and room < 4
+    else:
+        assert len(got) <= max(room, 0) and (got == text or (got.endswith("…") and text.startswith(got[:-1])))
