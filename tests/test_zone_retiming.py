@@ -87,9 +87,10 @@ def test_outside_the_zone_the_move_keeps_its_time():
 def test_retime_keeps_the_base_where_nothing_is_capped_and_slows_where_it_is():
     lim = Limits(np.array([2.0]), np.array([8.0]), None, 1.0, 4.0)
     mv = joint_move(np.array([0.0]), np.array([2.0]), lim)
-    assert retime(mv, SpeedCap(()), mv.at, lim.acceleration) is mv
-    assert retime(mv, SpeedCap(((0.5, 1.0),)), mv.at, lim.acceleration) is mv
-    slow = retime(mv, SpeedCap(tuple((s, 0.5) for s in np.arange(0.5, 0.6, 0.002))), mv.at, lim.acceleration)
+    assert retime(mv, SpeedCap.of([], []), mv.at, lim.acceleration) is mv
+    assert retime(mv, SpeedCap.of([0.5], [1.0]), mv.at, lim.acceleration) is mv
+    pts = np.arange(0.5, 0.6, 0.002)
+    slow = retime(mv, SpeedCap.of(pts, np.full(len(pts), 0.5)), mv.at, lim.acceleration)
     assert slow.duration > mv.duration
     # the [C1] protocol: the variation bounds of the re-timed move hold (measured on a fine sampling)
     t = np.linspace(0, slow.duration, 301)

@@ -93,7 +93,7 @@ def slow_downs(zones: list[ZoneResult]) -> dict:
     for z in zones:
         for robot, moves in z.caps.items():
             for key, pts in moves.items():
-                cap = SpeedCap(tuple(sorted(pts.items())))
+                cap = SpeedCap.of(np.concatenate([a for a, _ in pts]), np.concatenate([b for _, b in pts]))
                 mine = out.setdefault(robot, {})
                 mine[key] = cap.merged(mine.get(key))
     return out

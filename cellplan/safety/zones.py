@@ -32,7 +32,7 @@ class ZoneResult:
     max_speed: float = 0.0  # m/s while inside (over a reduced-speed limit: a proven upper bound)
     max_at: tuple | None = None  # (robot, t s)
     fast_moves: dict = field(default_factory=dict)  # robot -> {move key: worst speed m/s}
-    caps: dict = field(default_factory=dict)  # robot -> {move key: {original time s: rate cap}} (method.md §16)
+    caps: dict = field(default_factory=dict)  # robot -> {move key: [(original times s, rate caps)]} (method.md §16)
     shapes_checked: bool = True  # forbidden: the bodies' shapes were checked too (the collision check ran)
 
     @property
@@ -106,7 +106,7 @@ def zone_report(cell: S.Cell, res, tracks: dict, memo: dict | None = None) -> li
                     if z.rule == "reduced_speed" and top > z.speed * (1 + 1e-6) and key is not None:
                         worst = zr.fast_moves.setdefault(name, {})
                         worst[key] = max(worst.get(key, 0.0), top)
-                        _cap_points(zr.caps.setdefault(name, {}).setdefault(key, {}), seg.move, rel, inside, v,
+                        _cap_points(zr.caps.setdefault(name, {}).setdefault(key, []), seg.move, rel, inside, v,
                                     peaks, float(z.speed))
                 times.append(ts)
                 inside_any.append(inside)
@@ -136,10 +136,10 @@ def zone_report(cell: S.Cell, res, tracks: dict, memo: dict | None = None) -> li
 CAP_MARGIN = 0.995  # a re-timed move crosses at this share of the zone's limit
 
 
-def _cap_points(out: dict, move, rel, inside, v, peaks, limit: float) -> None:
-    """Into ``out`` ({original time s: rate cap}): the rate at which the watched point keeps ``limit`` at each
-    sample inside the zone and each speed peak between samples (method.md §16). A re-timed move's samples are
-    mapped back to its base's time and speed (the caps are of the base move: the same in every round)."""
+def _cap_points(out: list, move, rel, inside, v, peaks, limit: float) -> None:
+    """Onto ``out`` (a list of (original times s, rate caps) arrays): the rate at which the watched point keeps
+    ``limit`` at each sample inside the zone and each speed peak between samples (method.md §16). A re-timed move's
+    samples are mapped back to its base's time and speed (the caps are of the base move: the same in every round)."""
     ts = np.concatenate([np.asarray(rel, float)[inside], np.array([p[0] for p in peaks], dtype=float)])
     vs = np.concatenate([np.asarray(v, float)[inside], np.array([p[1] for p in peaks], dtype=float)])
     if not len(ts):
@@ -149,10 +149,7 @@ def _cap_points(out: dict, move, rel, inside, v, peaks, limit: float) -> None:
     else:
         s, sig = ts, np.ones(len(ts))
     w = vs / np.maximum(sig, 1e-9)  # the speed the base move has there
-    cap = np.minimum(1.0, CAP_MARGIN * limit / np.maximum(w, 1e-12))
-    for x, c in zip(s, cap):
-        k = round(float(x), 6)
-        out[k] = min(out.get(k, 1.0), float(c))
+    out.append((s, np.minimum(1.0, CAP_MARGIN * limit / np.maximum(w, 1e-12))))
 
 
 def _standstills(tr, end: float) -> list[tuple[float, float, np.ndarray]]:

@@ -24,36 +24,56 @@ import numpy as np
 
 from .moves import Move
 
-GRID = 0.002  # s of the original move between the re-timing's knots
-REACH = 1.5  # a cap point caps the knots within this many grid steps of it (it stands for the samples around it)
+GRID = 0.005  # s of the original move between the re-timing's knots
+REACH = 1.0  # a cap point caps the knots within this many grid steps of it (it stands for the samples around it)
 X_MIN = 1e-8  # σ² never falls below this (a cap is never zero)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class SpeedCap:
-    """Caps of the rate σ = ds/dτ of one move: ``points`` ((s, cap), …), s in the move's original time (s), cap in
-    (0, 1]: the rate at which the watched point keeps the zone's limit there."""
+    """Caps of the rate σ = ds/dτ of one move: at original times ``s`` (k,) (s, sorted, unique to 1 µs) the caps
+    ``cap`` (k,) in (0, 1]: the rate at which the watched point keeps the zone's limit there."""
 
-    points: tuple[tuple[float, float], ...]
+    s: np.ndarray
+    cap: np.ndarray
+
+    @staticmethod
+    def of(s, cap) -> SpeedCap:
+        """The caps at times ``s`` (any order, repeats allowed: the smallest cap of a time, to 1 µs, is kept)."""
+        s = np.round(np.asarray(s, dtype=float), 6) + 0.0
+        cap = np.minimum(np.asarray(cap, dtype=float), 1.0)
+        if not len(s):
+            return SpeedCap(np.zeros(0), np.zeros(0))
+        order = np.lexsort((cap, s))  # by time, the smallest cap first
+        s, cap = s[order], cap[order]
+        first = np.concatenate([[True], np.diff(s) > 0])
+        return SpeedCap(s[first], cap[first])
+
+    @property
+    def points(self) -> tuple:
+        """((s, cap), …)."""
+        return tuple(zip(self.s.tolist(), self.cap.tolist()))
 
     def merged(self, other: SpeedCap | None) -> SpeedCap:
         """Both caps' points, the smaller cap where they name the same time (to 1 µs)."""
-        best: dict = {}
-        for s, c in self.points + (other.points if other is not None else ()):
-            k = round(float(s), 6)
-            best[k] = min(best.get(k, 1.0), float(c))
-        return SpeedCap(tuple(sorted(best.items())))
+        if other is None:
+            return self
+        return SpeedCap.of(np.concatenate([self.s, other.s]), np.concatenate([self.cap, other.cap]))
 
     @property
     def lowest(self) -> float:
         """The smallest cap (the deepest slow-down asked for)."""
-        return min((c for _, c in self.points), default=1.0)
+        return float(self.cap.min()) if len(self.cap) else 1.0
 
     @property
     def digest(self) -> str:
         """A short key naming these caps (the move caches and the zone memo key re-timed moves by it)."""
-        a = np.asarray(self.points, dtype=float).round(9) + 0.0
-        return hashlib.sha256(a.tobytes()).hexdigest()[:16]
+        d = self.__dict__.get("_digest")
+        if d is None:
+            a = np.stack([self.s, np.round(self.cap, 9) + 0.0]) if len(self.s) else np.zeros((2, 0))
+            d = hashlib.sha256(a.tobytes()).hexdigest()[:16]
+            object.__setattr__(self, "_digest", d)
+        return d
 
 
 class RetimedMove(Move):
@@ -168,17 +188,28 @@ def retime(move: Move, cap: SpeedCap, coordinates, limits) -> Move:
     times ``s`` (k,) (the joints of a PTP move, the path length of a linear one); ``limits`` (m,) their
     acceleration limits. The base's own accelerations are always allowed (σ = 1 is the base move)."""
     T = float(move.duration)
-    if T <= 0 or not cap.points:
+    if T <= 0 or not len(cap.s):
         return move
     n = max(2, int(math.ceil(T / GRID)))
     s = np.linspace(0.0, T, n + 1)
     ds = np.diff(s)
     xmax = np.ones(n + 1)
-    pts = np.asarray(cap.points, dtype=float).reshape(-1, 2)
     h = T / n
-    for sp, c in pts:
-        near = np.abs(s - sp) <= REACH * h
-        xmax[near] = np.minimum(xmax[near], max(float(c), math.sqrt(X_MIN)) ** 2)
+    # every knot within REACH·h of a cap point takes its cap (the points stand for the samples around them)
+    lo = np.searchsorted(cap.s, s - REACH * h, side="left")
+    hi_ = np.searchsorted(cap.s, s + REACH * h, side="right")
+    c2 = np.maximum(cap.cap, math.sqrt(X_MIN)) ** 2
+    if len(c2):
+        st = [c2]  # range minima by a sparse table over the sorted points
+        while 2 ** len(st) <= len(c2):
+            w = 2 ** (len(st) - 1)
+            st.append(np.minimum(st[-1][:-w], st[-1][w:]))
+        has = hi_ > lo
+        j = np.floor(np.log2(np.maximum(hi_ - lo, 1))).astype(int)
+        for lv in np.unique(j[has]):
+            m = has & (j == lv)
+            a_, b_ = lo[m], hi_[m] - 2 ** lv
+            xmax[m] = np.minimum(xmax[m], np.minimum(st[lv][a_], st[lv][b_]))
     if np.all(xmax >= 1.0):
         return move
     # the coordinates' first derivative at the knots and their second from both sides
