@@ -57,3 +57,15 @@ def test_a_label_fits_its_bar_or_is_left_out(text, frac):
         assert room < len(text) and room < 4
     else:
         assert len(got) <= max(room, 0) and (got == text or (got.endswith("…") and text.startswith(got[:-1])))
+
+
+def test_the_layout_names_each_floor_mat_with_its_distance():
+    from cellplan.check import require_located
+    from cellplan.render.simulate import layout_figure
+    from cellplan.run import RunOptions, run_cell
+
+    cell, _ = require_located(str(CELLS / "gantry_palletizing.yaml"))
+    run = run_cell(cell, RunOptions(collision="off"))
+    texts = [t.get_text() for t in layout_figure(cell, run.sim, run.safety).axes[0].texts]
+    d = next(x for x in run.safety.distances if x.device == "pallet_mat")
+    assert f"mat pallet_mat: S = {d.required * 1e3:.0f} mm ({d.verdict})" in texts

@@ -178,6 +178,10 @@ def layout_figure(cell, res, rep, reach=None):
                                  ((x0 + x1) * 500, (y0 + y1) * 500), "#9467bd", 7))
     for m in cell.safety.floor_mats:
         ax.add_patch(Polygon([(x * 1e3, y * 1e3) for x, y in m.polygon], fill=False, hatch="..", color="#8c564b"))
+        d = req.get(m.name)  # named like a curtain, with its ISO 13855 distance where it was computed
+        cx, cy = (sum(p[k] for p in m.polygon) / len(m.polygon) * 1e3 for k in (0, 1))
+        labels.append(_label(ax, f"mat {m.name}" + (f": S = {d.required * 1e3:.0f} mm ({d.verdict})" if d else ""),
+                             (cx, cy), "#8c564b", 7))
     colours = ["#2ca02c", "#e377c2", "#17becf", "#bcbd22"]
     colour_of = {r.name: colours[i % 4] for i, r in enumerate(cell.robots)}  # a robot's path in its base's colour
     for name, pts in sorted(rep.swept.items()):
