@@ -265,3 +265,25 @@ def test_the_plans_of_every_example_follow_the_documented_schema(runs):
     for name, run in runs.items():
         plans, _ = export_plans(run)
         jsonschema.validate(json.loads(json.dumps(plan_json(plans, name))), schema)
+
+
+def test_a_grip_carries_the_part_and_the_export_costs_little(runs):
+    """The two-arm example's left arm grips a 1.2 kg housing with its 1.1 kg vacuum gripper (TCP 150 mm out, its
+    centre of gravity taken half way, 75 mm): 2.3 kg at (1.1 · 75 + 1.2 · 150) / 2.3 = 114.13 mm after the grip,
+    1.1 kg at 75 mm after the release. Translating the plan costs far under the issue's 1 s of CPU."""
+    import time
+
+    from cellplan.cli.export import programs
+
+    run = runs["dual_arm_conveyor"]
+    t = time.process_time()
+    for fmt in ("plan", "urscript", "rapid", "krl"):
+        programs(run, fmt)
+    assert time.process_time() - t < 1.0
+    text, _ = urscript(export_plans(run, "left")[0][0], "")
+    loads = [s[1] for s in parse_urscript(text) if s[0] == "setpayload"]
+    assert loads[0] == [1.1]
+    m = [x for x in export_plans(run, "left")[0][0].moves if x.kind in ("grip", "release")]
+    assert m[0].load[0] == pytest.approx(2.3) and m[0].load[1][2] == pytest.approx((1.1 * 0.075 + 1.2 * 0.15) / 2.3)
+    assert m[1].load[0] == pytest.approx(1.1) and m[1].load[1] == pytest.approx((0.0, 0.0, 0.075))
+    assert "set_payload(2.3, [0, 0, 0.11413043478" in text

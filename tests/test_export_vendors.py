@@ -65,14 +65,15 @@ decl: ("PERS" | "CONST") NAME NAME ":=" value ";"
 ?value: NUMBER | "[" value ("," value)* "]" | BOOL
 conf: NAME "\\" "On" ";"
 absj: "MoveAbsJ" NAME "," NAME "," NAME "," NAME ";"
-?stmt: move | setdo | waitdi | waittime
+?stmt: move | setdo | waitdi | waittime | gripload
+gripload: "GripLoad" NAME ";"
 move: MOVE NAME "," NAME "\\" "T" ":=" NUMBER "," NAME "," NAME ";"
 setdo: "SetDO" NAME "," NUMBER ";"
 waitdi: "WaitDI" NAME "," NUMBER ";"
 waittime: "WaitTime" NUMBER ";"
 MOVE: "MoveAbsJ" | "MoveL"
 BOOL: "TRUE" | "FALSE"
-NAME: /(?!(MoveAbsJ|MoveL|SetDO|WaitDI|WaitTime|WHILE|ENDWHILE|ENDPROC|ENDMODULE|PROC|CONST|PERS|TRUE|FALSE)\b)[A-Za-z_][A-Za-z0-9_]*/
+NAME: /(?!(MoveAbsJ|MoveL|SetDO|WaitDI|WaitTime|GripLoad|WHILE|ENDWHILE|ENDPROC|ENDMODULE|PROC|CONST|PERS|TRUE|FALSE)\b)[A-Za-z_][A-Za-z0-9_]*/
 NUMBER: /-?\d+(\.\d+)?([eE][-+]?\d+)?/
 COMMENT: /![^\n]*/
 %import common.WS

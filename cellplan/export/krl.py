@@ -93,6 +93,9 @@ def krl(p: RobotPlan, cell_name: str = "") -> tuple[str, list]:
                          f", S {s}, T {t}}}{apo} ; {m.label}")
         elif m.kind in ("grip", "release"):
             lines.append(f"    $OUT[{m.port + 1}] = {'TRUE' if m.value else 'FALSE'} ; {m.label}")
+            if m.load is not None:
+                lines += [f"    $LOAD.M = {num(m.load[0])}",
+                          "    $LOAD.CF = {" + ", ".join(f"{k} {num(c * 1e3)}" for k, c in zip("XYZ", m.load[1])) + "}"]
             if m.duration > 0:
                 lines.append(f"    WAIT SEC {num(m.duration)}")
         elif m.kind == "dwell":

@@ -45,6 +45,7 @@ class PlanMove:
     value: bool = True  # the output's value (a release clears the gripper output)
     branch: str = ""  # the analytic IK branch of ``q`` ("" for numeric IK)
     blend_axis: float = 0.0  # PTP with a blend: the leading joint's change left when the TCP enters the blend sphere
+    load: tuple | None = None  # grip / release: (kg, (3,) m centre of gravity in the flange frame) carried after it
 
 
 @dataclass(frozen=True)
@@ -161,6 +162,13 @@ def robot_plan(run, robot: str) -> RobotPlan:
     gname = r.tool.gripper
     if gname:
         outputs[gname] = GRIPPER_OUTPUT
+    from ..kinematics.robot import tool_matrix
+    from ..model.checks_programs import part_mass
+
+    tool = tool_matrix(r, cell)
+    g = next((g for g in cell.grippers if g.name == gname), None) if gname else None
+    mass = float(g.mass) if g is not None else 0.0
+    cog = tuple(float(c) / 2.0 for c in tool[:3, 3])  # stated by no cell key: half way to the TCP (docs/export.md)
     moves = []
     by = _units_of(steps)
     k_entry = 0
@@ -198,7 +206,9 @@ def robot_plan(run, robot: str) -> RobotPlan:
                                           speed=v, trapezoid=trap, blend=blend, branch=b._branch_of(q1),
                                           blend_axis=left, **common))
             elif s.kind in ("grip", "release"):
-                moves.append(PlanMove(s.kind, signal=gname, port=GRIPPER_OUTPUT, value=s.kind == "grip", **common))
+                held = (part_mass(cell, s.part) or 0.0) if s.kind == "grip" and s.part else 0.0
+                moves.append(PlanMove(s.kind, signal=gname, port=GRIPPER_OUTPUT, value=s.kind == "grip",
+                                      load=_load(mass, cog, held, tool), **common))
             elif s.duration > 0:
                 moves.append(PlanMove("dwell", **common))
             done = s.done
@@ -210,16 +220,19 @@ def robot_plan(run, robot: str) -> RobotPlan:
     unit_span = [(a, z) for (uu, a, z) in res.unit_times if uu in units]
     span = [m for m in moves if m.kind not in ("wait", "set")]
     loop_time = (span[-1].end - span[0].start) if span else 0.0
-    from ..kinematics.robot import tool_matrix
-
-    tool = tool_matrix(r, cell)
-    g = next((g for g in cell.grippers if g.name == gname), None) if gname else None
-    mass = float(g.mass) if g is not None else 0.0
-    cog = tuple(float(c) / 2.0 for c in tool[:3, 3])  # stated by no cell key: half way to the TCP (docs/export.md)
     del unit_span
     return RobotPlan(robot, str(r.model or ""), tuple(b.chain.kinds), b.kin.base, tool, mass, cog,
                      np.asarray(start, float), tuple(moves), tuple(units), inputs, outputs, float(loop_time),
                      b.kin.chain, np.asarray(b.lim.velocity, float), np.asarray(b.lim.acceleration, float))
+
+
+def _load(mass: float, cog, held: float, tool) -> tuple:
+    """(kg, centre of gravity (3,) m in the flange frame) of the tool with a held part of ``held`` kg at the TCP."""
+    total = mass + held
+    if total <= 0:
+        return 0.0, tuple(float(c) for c in cog)
+    c = (mass * np.asarray(cog, float) + held * np.asarray(tool[:3, 3], float)) / total
+    return float(total), tuple(float(x) for x in c)
 
 
 def export_plans(run, robot: str | None = None) -> tuple[list[RobotPlan], list[Finding]]:
@@ -262,6 +275,8 @@ def plan_json(plans: list[RobotPlan], cell_name: str = "") -> dict:
                             "one_trapezoid": m.trapezoid, "blend_mm": _num(m.blend * 1e3)})
             if m.signal is not None:
                 row.update({"signal": m.signal, "port": m.port, "value": m.value})
+            if m.load is not None:
+                row.update({"load_kg": _num(m.load[0]), "load_cog_mm": [_num(c * 1e3) for c in m.load[1]]})
             rows.append(row)
         out.append({"robot": p.name, "model": p.model, "joint_kinds": list(p.kinds),
                     "start_joints": joints(p.start, p.kinds), "loop_units": list(p.units), "loop_time_s": _num(p.loop_time),

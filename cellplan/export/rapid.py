@@ -5,7 +5,7 @@ is ABB's), linear moves ``MoveL`` to robtargets in the base frame (wobj0: mm, a 
 simulated joints); both with ``\\T`` the simulated time (RAPID's own speeddata rule has no acceleration to set);
 a fine point is ``fine``, a blend the predefined ``zNN`` of its radius or a declared zonedata; grips, releases,
 waits and station signals digital I/O (``cp_doN`` / ``cp_diN``, declared in the controller's I/O
-configuration).
+configuration); a grip's part is ``GripLoad`` (its loaddata in the tool frame), a release ``GripLoad load0``.
 """
 
 from __future__ import annotations
@@ -98,6 +98,17 @@ def rapid(p: RobotPlan, cell_name: str = "") -> tuple[str, list]:
             body.append(f"      MoveL p{k}, v1000\\T:={num(m.duration)}, {zone(m.blend, zones)}, tcp_cp;  ! {m.label}")
         elif m.kind in ("grip", "release"):
             body.append(f"      SetDO cp_do{m.port}, {1 if m.value else 0};  ! {m.label}")
+            if m.load is not None:  # the part's load on top of the tool's (GripLoad: the part alone)
+                held = m.load[0] - p.payload
+                if held > 1e-9:
+                    c = (np.asarray(m.load[1]) * m.load[0] - np.asarray(p.cog) * p.payload) / held  # flange frame
+                    c = (np.linalg.inv(p.tool) @ np.append(c, 1.0))[:3]  # a payload's cog is in the tool frame
+                    name = f"ld_{k}"
+                    decl.append(f"  PERS loaddata {name} := [{num(held)},[{','.join(num(v * 1e3) for v in c)}],"
+                                "[1,0,0,0],0,0,0];")
+                    body.append(f"      GripLoad {name};")
+                else:
+                    body.append("      GripLoad load0;")
             if m.duration > 0:
                 body.append(f"      WaitTime {num(m.duration)};")
         elif m.kind == "dwell":

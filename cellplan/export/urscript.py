@@ -60,6 +60,8 @@ def urscript(p: RobotPlan, cell_name: str = "") -> tuple[str, list]:
             lines.append(f"    movel(p[{', '.join(num(v) for v in pose)}], {_timing(m)})  # {m.label}")
         elif m.kind in ("grip", "release"):
             lines.append(f"    set_standard_digital_out({m.port}, {'True' if m.value else 'False'})  # {m.label}")
+            if m.load is not None:
+                lines.append(f"    set_payload({num(m.load[0])}, [{', '.join(num(c) for c in m.load[1])}])")
             if m.duration > 0:
                 lines.append(f"    sleep({num(m.duration)})")
         elif m.kind == "dwell":
