@@ -69,3 +69,35 @@ def test_the_layout_names_each_floor_mat_with_its_distance():
     texts = [t.get_text() for t in layout_figure(cell, run.sim, run.safety).axes[0].texts]
     d = next(x for x in run.safety.distances if x.device == "pallet_mat")
     assert f"mat pallet_mat: S = {d.required * 1e3:.0f} mm ({d.verdict})" in texts
+
+
+def _study(vary, metrics):
+    from types import SimpleNamespace
+
+    return SimpleNamespace(vary={p: None for p in vary}, metrics=metrics, objectives=())
+
+
+def test_a_sweep_heat_map_shows_infeasible_variants_hatched_with_their_values():
+    from cellplan.render.study import study_figure
+
+    rows = [{"a": a, "b": b, "cycle_time": 3.0 + a + 0.1 * b, "feasible": not (a == 1 and b == 2), "reason": ""}
+            for a in (0, 1) for b in (1, 2)]
+    fig = study_figure(_study(["a", "b"], ["cycle_time"]), rows, [0], takt=4.0)
+    ax = fig.axes[0]
+    grid = ax.images[0].get_array()
+    assert float(grid[1, 1]) == pytest.approx(4.2)  # the infeasible variant (a=1, b=2) keeps its colour
+    hatched = [p for p in ax.patches if p.get_hatch()]
+    assert len(hatched) == 1 and hatched[0].get_xy() == (0.5, 0.5)
+    assert "4.2" in [t.get_text() for t in ax.texts]
+    bar = fig.axes[1]
+    assert any(list(ln.get_ydata()) == [4.0, 4.0] for ln in bar.lines)  # the takt on the colour bar
+
+
+def test_a_one_value_sweep_draws_the_takt_line_and_infeasible_values():
+    from cellplan.render.study import study_figure
+
+    rows = [{"x": x, "cycle_time": 3.0 + 0.5 * x, "feasible": x < 3, "reason": ""} for x in range(5)]
+    ax = study_figure(_study(["x"], ["cycle_time"]), rows, [0], takt=4.0).axes[0]
+    assert any(list(ln.get_ydata()) == [4.0, 4.0] and "takt" in ln.get_label() for ln in ax.lines)
+    bad = next(ln for ln in ax.lines if ln.get_label().endswith("infeasible"))
+    assert list(bad.get_xdata()) == [3, 4] and list(bad.get_ydata()) == [4.5, 5.0]

@@ -44,9 +44,26 @@ def sweep(study_file, jobs, scheduler, output, best_file, plot_file, no_cache, a
     if best_file and best:
         write_atomic(best_file, best_cell_text(study, cell_path, rows[best[0]]))
     if plot_file:
-        write_atomic(plot_file, save(study_figure(study, rows, best), plot_file))
+        write_atomic(plot_file, save(study_figure(study, rows, best, _base_takt(cell_path, study)), plot_file))
     if as_json:
         emit_json({"variants": len(rows), "feasible": sum(r["feasible"] for r in rows), "best": best, "rows": rows})
     elif output != "-":
         click.echo(study_text(study, rows, best))
     return EXIT_OK if best else EXIT_PROBLEMS
+
+
+def _base_takt(cell_path, study) -> float | None:
+    """The base cell's cycle.takt in s (the takt line of the figure), None when it states none or the study varies
+    it."""
+    from ..model.study import load_base
+    from ..units import UnitError, parse_quantity
+
+    if any(str(p).startswith("cycle.takt") for p in study.vary):
+        return None
+    takt = (load_base(cell_path).get("cycle") or {}).get("takt")
+    if takt is None:
+        return None
+    try:
+        return parse_quantity(takt, "time", {"time": "s"})
+    except (UnitError, TypeError, ValueError):
+        return None

@@ -45,9 +45,10 @@ def _hashable(v):
     return v
 
 
-def study_figure(study, rows, best):
+def study_figure(study, rows, best, takt: float | None = None):
     """One varied value: each metric over it; two: a heat map of the first metric; with two objectives: the
-    Pareto front."""
+    Pareto front. Infeasible variants are shown with their values (hollow markers, hatched cells); ``takt`` (s,
+    the base cell's cycle.takt) is a line where cycle times are drawn."""
     import numpy as np
 
     from .figures import mpl
@@ -81,22 +82,48 @@ def study_figure(study, rows, best):
         xs, xi = order(r[paths[0]] for r in rows)
         ys, yi = order(r[paths[1]] for r in rows)
         grid = np.full((len(ys), len(xs)), np.nan)
+        infeasible = []
         for r in rows:
-            if r[metric] is not None and r["feasible"]:
-                grid[yi[_hashable(r[paths[1]])], xi[_hashable(r[paths[0]])]] = r[metric]
+            i, j = yi[_hashable(r[paths[1]])], xi[_hashable(r[paths[0]])]
+            if isinstance(r[metric], (int, float)) and not isinstance(r[metric], bool):
+                grid[i, j] = r[metric]
+            if not r["feasible"]:
+                infeasible.append((i, j))
         fig, ax = plt.subplots(figsize=(7, 4.5))
         im = ax.imshow(grid, origin="lower", aspect="auto", cmap="viridis")
+        from matplotlib.patches import Rectangle
+
+        for i, j in infeasible:  # hatched over its value (the CSV has it too)
+            ax.add_patch(Rectangle((j - 0.5, i - 0.5), 1, 1, fill=False, hatch="xx", ec="#d62728", lw=0.8,
+                                   label="infeasible" if (i, j) == infeasible[0] else None))
+        if grid.size <= 300:  # the value in each cell
+            for i in range(grid.shape[0]):
+                for j in range(grid.shape[1]):
+                    if np.isfinite(grid[i, j]):
+                        ax.text(j, i, f"{grid[i, j]:.4g}", ha="center", va="center", fontsize=6, color="white",
+                                bbox={"boxstyle": "round,pad=0.1", "fc": "black", "ec": "none", "alpha": 0.35})
         ax.set_xticks(range(len(xs)), [str(x) for x in xs], rotation=45, fontsize=7)
         ax.set_yticks(range(len(ys)), [str(y) for y in ys], fontsize=7)
         ax.set_xlabel(paths[0])
         ax.set_ylabel(paths[1])
-        fig.colorbar(im, ax=ax, label=f"{_label(metric)} (blank: infeasible)")
+        bar = fig.colorbar(im, ax=ax, label=f"{_label(metric)} (hatched: infeasible)")
+        if takt is not None and metric == "cycle_time":
+            bar.ax.axhline(takt, color="#d62728", lw=1.5)
+            bar.ax.text(1.05, takt, "takt", color="#d62728", fontsize=7, va="center", transform=bar.ax.get_yaxis_transform())
+        if infeasible:
+            ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(0, -0.18))
     else:
         fig, ax = plt.subplots(figsize=(7, 4.2))
         xs = [r[paths[0]] for r in rows]
+        X = range(len(xs)) if not study.vary or not all(isinstance(x, (int, float)) for x in xs) else xs
         for m in study.metrics:
-            ax.plot(range(len(xs)) if not study.vary or not all(isinstance(x, (int, float)) for x in xs) else xs,
-                    [r[m] if r[m] is not None else np.nan for r in rows], "o-", label=_label(m))
+            line, = ax.plot(X, [r[m] if r[m] is not None else np.nan for r in rows], "o-", label=_label(m))
+            bad = [(x, r[m]) for x, r in zip(X, rows) if not r["feasible"] and isinstance(r[m], (int, float))]
+            if bad:  # infeasible variants keep their values: hollow, red-edged markers
+                ax.plot(*zip(*bad), "o", mfc="white", mec="#d62728", mew=1.5, ls="none",
+                        label=f"{_label(m)}: infeasible")
+        if takt is not None and "cycle_time" in study.metrics:
+            ax.axhline(takt, color="#d62728", ls="--", lw=1, label=f"takt {takt:.4g} s")
         ax.set_xlabel(paths[0])
         if len(study.metrics) == 1:
             ax.set_ylabel(_label(study.metrics[0]))
