@@ -167,7 +167,8 @@ def test_reasons_distance_and_orientation():
     tilted = tilted @ tf.rot_x(math.radians(23))
     c = RobotReach(K.RobotKinematics("scara", scara)).check(tilted)[0]
     assert c.verdict == "orientation"
-    assert c.reason == "position reachable, orientation off by 23.0°"
+    assert c.reason.startswith("position reachable within the joint limits, but not with this orientation: the "
+                               "smallest orientation error found with the position held is 23.0°")
 
 
 def test_mimic_joint_follows_its_master():

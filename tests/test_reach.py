@@ -26,7 +26,9 @@ def test_every_verdict_on_the_verdict_cell(run):
         assert t["verdict"] == expected, (name, t)
     assert got["unreachable_far"]["reason"] == "900 mm from axis 1, reach is 600 mm"
     assert got["unreachable_high"]["reason"].startswith("outside joint 3 limits")
-    assert got["orientation_tilted"]["reason"] == "position reachable, orientation off by 30.0°"
+    assert got["orientation_tilted"]["reason"].startswith(
+        "position reachable within the joint limits, but not with this orientation: the smallest orientation error "
+        "found with the position held is 30.0°")
     assert got["joint_margin_bottom"]["joint_margin"] == {"value": pytest.approx(2.0, abs=1e-6), "unit": "mm"}  # joint 3
     assert got["singular_stretched"]["manipulability"] < 1e-6
     ok = got["ok_front"]

@@ -346,11 +346,13 @@ class RobotReach:
                     rest.append(i)
             for i, pos in zip(rest, self._position_only(T[rest]) if rest else []):
                 if pos is not None:
-                    q, ori = pos
+                    q, ori, how = pos
                     if self.exhaustive or ori > 10 * self.th.orientation_tolerance + math.radians(1.0):
                         fields[i].update(verdict=Verdict.ORIENTATION, joints=q, orientation_error=ori,
                                          position_error=0.0,
-                                         reason=f"position reachable, orientation off by {math.degrees(ori):.1f}°")
+                                         reason=f"position reachable within the joint limits, but not with this "
+                                         f"orientation: the smallest orientation error found with the position held "
+                                         f"is {math.degrees(ori):.1f}°{how}")
                     else:
                         fields[i].update(verdict=Verdict.SEARCH_FAILED, joints=q, orientation_error=ori,
                                          reason=f"the position is reached with the orientation {math.degrees(ori):.3f}° "
@@ -402,8 +404,22 @@ class RobotReach:
         return f"outside joint {joints} limits ({'; '.join(parts)})"
 
     def _position_only(self, T_world) -> list:
-        """Per target: (joints, smallest orientation error) when the position alone is reachable, else None."""
+        """Per target: (joints, smallest orientation error, how it was found) when the position alone is reachable,
+        else None: the search of reach.orient first, a position-first numeric solve where it finds nothing."""
+        from .orient import smallest_orientation_error
+
         T = self.to_base(T_world)
+        found = smallest_orientation_error(self.chain, T, self.th.position_tolerance, self.th.orientation_tolerance)
+        out = [None if f is None else (f[0], f[1], f" (the tool turned about [{', '.join(f'{x:.2f}' for x in f[2])}]"
+                                       " of its own frame)") for f in found]
+        rest = [i for i, f in enumerate(out) if f is None]
+        if rest:
+            for i, f in zip(rest, self._position_first(T[rest])):
+                out[i] = f
+        return out
+
+    def _position_first(self, T) -> list:
+        """Per base-frame target: (joints, orientation error, "") of a position-first numeric solve, else None."""
         q, _ = ik.numeric_solve(self.chain, T, seeds=16, weights=(1, 1, 1, 0.02, 0.02, 0.02))
         M = q.shape[1]
         dp, dR = ik.pose_errors(self.chain, q.reshape(-1, self.chain.dof), np.repeat(T, M, axis=0))
@@ -416,7 +432,7 @@ class RobotReach:
                 out.append(None)
                 continue
             k = int(np.argmin(np.where(ok, dR[i], np.inf)))
-            out.append((q[i, k].copy(), float(dR[i, k])))
+            out.append((q[i, k].copy(), float(dR[i, k]), ""))
         return out
 
     @cached_property

@@ -1,0 +1,119 @@
+"""The smallest orientation error with the position held (docs/reach-and-workspace.md, "Orientation").
+
+When a pose has no solution, is its position reachable with another orientation of the tool, and how far from
+the one asked? A weighted position-first IK answers with whatever orientation its start converges to (every such
+answer seen was 90°), and misses positions it could reach. This is a search: the target's orientation is turned
+about :data:`AXES` tilt axes (a Fibonacci sphere, in the tool frame) by the angles of :data:`LEVELS`, all at once
+(one batched IK); the first level with a solution within the joint limits brackets the smallest error found, which
+is then bisected on every axis that reached (:data:`BISECTIONS` halvings), and once more on axes scattered about
+the best one. The answer is an upper bound of the
+true smallest error (the error of a solution found), to about (level step) / 2^BISECTIONS, or None when no turned
+orientation reaches the position."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .. import transforms as tf
+from ..kinematics import ik
+
+AXES = 64
+LEVELS = np.radians([1, 2, 5, 10, 15, 20, 30, 45, 60, 90, 120, 150, 180])
+BISECTIONS = 10
+NUMERIC_STAGES = ((4, 60),)  # one short numeric stage per turned pose (a search over many poses)
+
+
+def fibonacci_axes(n: int = AXES) -> np.ndarray:
+    """(n, 3) unit vectors spread evenly over the sphere."""
+    k = np.arange(n) + 0.5
+    z = 1 - 2 * k / n
+    r = np.sqrt(1 - z * z)
+    phi = k * math.pi * (3 - math.sqrt(5))
+    return np.stack([r * np.cos(phi), r * np.sin(phi), z], axis=1)
+
+
+def _turned(T: np.ndarray, axes: np.ndarray, angles: np.ndarray) -> np.ndarray:
+    """(len(axes), 4, 4): ``T`` with its orientation turned about each tool-frame axis by its angle."""
+    out = np.repeat(T[None], len(axes), axis=0)
+    out[:, :3, :3] = T[:3, :3] @ tf.rot_axis(axes, angles)[:, :3, :3]
+    return out
+
+
+def _solve(chain, T, position_tol, orientation_tol):
+    """Per pose of ``T``: (valid?, joints of its first valid solution)."""
+    b = ik.solve_arrays(chain, T, position_tol, orientation_tol, first_only=True, stages=NUMERIC_STAGES,
+                        retry=False)
+    valid = b.valid
+    ok = valid.any(axis=1)
+    k = np.argmax(valid, axis=1)
+    return ok, b.q[np.arange(len(T)), k]
+
+
+def _bisect(chain, Ti, axes, lo, hi, position_tol, orientation_tol, q0):
+    """Per axis: the smallest turn in (lo, hi] found reaching (hi reaches), with its joints, by bisection."""
+    best_q = list(q0)
+    for _ in range(BISECTIONS):
+        mid = (lo + hi) / 2
+        good, qm = _solve(chain, _turned(Ti, axes, mid), position_tol, orientation_tol)
+        for j in np.nonzero(good)[0]:
+            best_q[j] = qm[j]
+        hi, lo = np.where(good, mid, hi), np.where(good, lo, mid)
+    return hi, best_q
+
+
+def _around(axis: np.ndarray, spread: float, n: int, seed: int = 0) -> np.ndarray:
+    """``n`` unit vectors scattered about ``axis`` by about ``spread`` rad (seeded)."""
+    v = axis + np.random.default_rng(seed).normal(scale=spread, size=(n, 3))
+    return v / np.linalg.norm(v, axis=1, keepdims=True)
+
+
+def smallest_orientation_error(chain, T, position_tol: float, orientation_tol: float, axes: int | None = None):
+    """For each TCP target of ``T`` ((N, 4, 4), base frame): (joints, error rad, tilt axis in the tool frame) of
+    the smallest orientation error the search finds with the position held, or None (no turned orientation
+    reaches the position within the joint limits). ``axes``: default :data:`AXES`, x4 for an analytic solver."""
+    T = np.asarray(T, float).reshape(-1, 4, 4)
+    if axes is None:
+        axes = AXES * (4 if ik.analytic_solver(chain) is not None else 1)
+    F = fibonacci_axes(axes)
+    out = []
+    for Ti in T:
+        out.append(_search(chain, Ti, np.concatenate([_principal(Ti), F]), position_tol, orientation_tol))
+    return out
+
+
+def _principal(Ti: np.ndarray) -> np.ndarray:
+    """The tool's own axes and the base frame's, both signs, in the tool frame: the one turn a planar arm or a
+    SCARA can make (about its joints' common axis) is among them, which scattered axes never hit exactly."""
+    E = np.eye(3)
+    return np.concatenate([E, -E, (Ti[:3, :3].T @ E).T, -(Ti[:3, :3].T @ E).T])
+
+
+def _search(chain, Ti, A, position_tol, orientation_tol):
+    """(joints, error rad, axis) of the smallest turn of ``Ti``'s orientation about the tool-frame axes ``A`` (and
+    about axes scattered near the best of them) that reaches, or None."""
+    nA, nL = len(A), len(LEVELS)
+    ok, q = _solve(chain, _turned(Ti, np.tile(A, (nL, 1)), np.repeat(LEVELS, nA)), position_tol, orientation_tol)
+    ok, q = ok.reshape(nL, nA), q.reshape(nL, nA, -1)
+    levels = np.nonzero(ok.any(axis=1))[0]
+    if not len(levels):
+        return None
+    L = int(levels[0])
+    lo = LEVELS[L - 1] if L > 0 else 0.0
+    reach = np.nonzero(ok[L])[0]
+    hi, qs = _bisect(chain, Ti, A[reach], np.full(len(reach), lo), np.full(len(reach), LEVELS[L]),
+                     position_tol, orientation_tol, q[L, reach])
+    j = int(np.argmin(hi))
+    best = (qs[j], float(hi[j]), A[reach[j]])
+    # a second round about the best axis: turns it reaches by, below the best so far
+    near = _around(best[2], 0.25, max((nA - 12) // 4, 16))
+    good, qn = _solve(chain, _turned(Ti, near, np.full(len(near), best[1])), position_tol, orientation_tol)
+    if good.any():
+        sel = np.nonzero(good)[0]
+        hi2, qs2 = _bisect(chain, Ti, near[sel], np.full(len(sel), lo), np.full(len(sel), best[1]),
+                           position_tol, orientation_tol, qn[sel])
+        k = int(np.argmin(hi2))
+        if hi2[k] < best[1]:
+            best = (qs2[k], float(hi2[k]), near[sel[k]])
+    return best[0], best[1], tuple(float(x) for x in best[2])

@@ -1,0 +1,86 @@
+"""Reach with the tool's orientation (#41): a pose whose position is reachable with another orientation says so, with
+the smallest orientation error a search finds with the position held (was "position outside the workspace within the
+joint limits" for a position with 8 solutions at another orientation, and "orientation off by 90.0°" where a smaller
+tilt reaches). References: a planar arm worked by hand; for the UR10e, the returned joints themselves (FK) and a
+60,000-orientation random sample the search must not do worse than."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from cellplan import kinematics as K
+from cellplan import transforms as tf
+from cellplan.kinematics.robot import robot_kinematics
+from cellplan.model import parse_cell
+from cellplan.reach.verdicts import RobotReach, Verdict
+
+PLANAR = """robots:
+  - name: p
+    kinematics:
+      vector:
+        joints:
+          - {type: R, e: z, b: [0, 0, 0], limits: [-180, 180], velocity: 90}
+          - {type: R, e: z, b: [500, 0, 0], limits: [-180, 180], velocity: 90}
+          - {type: R, e: z, b: [500, 0, 0], limits: [-180, 180], velocity: 90}
+        end: [200, 0, 0]
+"""
+
+UR10E = """robots:
+  - name: pal
+    model: ur10e
+    base: {xyz: [0, 0, 300]}
+    tool: {gripper: vac}
+grippers:
+  - {name: vac, kind: vacuum, mass: 3.2 kg, tcp: {xyz: [0, 0, 250]}}
+"""
+
+
+def reach(text):
+    cell = parse_cell(text).cell
+    return RobotReach(robot_kinematics(cell.robots[0], cell))
+
+
+def pose(xyz_mm, rpy_deg):
+    return tf.pose_to_matrix(np.asarray(xyz_mm, float) / 1e3, np.radians(rpy_deg))
+
+
+def angle(Ra, Rb) -> float:
+    return math.acos(max(-1.0, min(1.0, (np.trace(Ra.T @ Rb) - 1) / 2)))
+
+
+def test_planar_arm_by_hand():
+    """Links 500, 500 and a 200 mm tool, the TCP at (1100, 0) pointing back at the base (yaw 180°): the wrist would be
+    1300 mm out, beyond 1000. With the tool at yaw φ the wrist is at |p - 200 u(φ)|, within 1000 mm when
+    1100² + 200² - 2·1100·200·cos φ <= 1000², cos φ >= 0.25/0.44: |φ| <= 55.377°, so the smallest change is
+    180° - 55.377° = 124.623°."""
+    r = reach(PLANAR)
+    c = r.check(pose((1100, 0, 0), (0, 0, 180))[None])[0]
+    assert c.verdict is Verdict.ORIENTATION
+    want = 180 - math.degrees(math.acos(0.25 / 0.44))
+    assert math.degrees(c.orientation_error) == pytest.approx(want, abs=0.05)
+    assert f"{want:.1f}°" in c.reason and "not with this orientation" in c.reason
+
+
+@pytest.mark.parametrize("xyz,ref_deg", [((0, -850, 1500), 61.36), ((0, -950, 1350), 47.81)])
+def test_the_reporters_poses_name_the_orientation_and_the_smallest_error_found(xyz, ref_deg):
+    r = reach(UR10E)
+    T = pose(xyz, (180, 0, 0))
+    c = r.check(T[None])[0]
+    assert c.verdict is Verdict.ORIENTATION, c.reason
+    assert "position reachable within the joint limits, but not with this orientation" in c.reason
+    assert "90.0°" not in c.reason
+    # the joints it names hold the position and turn the tool by the error it states
+    H = r.kin.base @ K.fk(r.chain, c.joints)
+    assert np.linalg.norm(H[:3, 3] - T[:3, 3]) <= r.th.position_tolerance
+    assert angle(H[:3, :3], T[:3, :3]) == pytest.approx(c.orientation_error, abs=2 * r.th.orientation_tolerance)
+    assert r.chain.within_limits(c.joints)
+    # no worse than the best of 60,000 random orientations (seed 0) with the position held: 61.36°, 47.81°
+    assert math.degrees(c.orientation_error) <= ref_deg
+
+
+def test_a_position_no_orientation_reaches_keeps_its_distance_reason():
+    c = reach(UR10E).check(pose((0, -2000, 1350), (180, 0, 0))[None])[0]
+    assert c.verdict is Verdict.UNREACHABLE and "from the shoulder" in c.reason
