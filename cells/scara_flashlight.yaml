@@ -74,7 +74,7 @@ targets:
 
 obstacles:
   - {name: table, kind: box, size: [1200, 900, 40], pose: {xyz: [0, 350, -20]}}
-  - {name: column, kind: cylinder, radius: 80, length: 400, pose: {xyz: [0, 0, 200]}}
+  # (the SCARA's own column is its link 0, a body of the robot: an obstacle drawn round it would be a contact)
 
 safety:
   fences:
