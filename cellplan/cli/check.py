@@ -179,7 +179,8 @@ def _workspace(chain):
 
 
 def _one(args, show=None):
-    path, only, skip, report_to, date = args
+    path, only, skip, report_to, date, *rest = args
+    export_to = rest[0] if rest else None
     from ..check.cell import check_cell
     from ..errors import CellplanError, Finding, Severity
     from .common import keep_mesh_pieces
@@ -189,9 +190,10 @@ def _one(args, show=None):
         got = check_cell(path, only, skip, _workspace,
                          None if show is None else (lambda f, t: show(f, f"{os.path.basename(path)}: {t}")),
                          5 if report_to else 0)
+        exported = _export(got, path, export_to) if export_to else []
         if report_to:
             try:
-                _write_report(path, report_to, date, got)
+                _write_report(path, report_to, date, got, exported)
             except Exception as exc:  # noqa: BLE001 - a report that fails must not hide the check's findings
                 if isinstance(exc, CellplanError) or os.environ.get("CELLPLAN_DEBUG"):
                     raise
@@ -243,15 +245,47 @@ def _durations(update: dict | None = None) -> dict:
     return old
 
 
-def _write_report(path, report_to, date, got):
-    """The cell report of ``path`` at ``report_to`` (its folder made by `check` before the run)."""
+def _export(got, path, folder) -> list:
+    """Write the checked run's robot programs (every format of `cellplan export`) into ``folder``; their (what, file
+    name, SHA-256) for the report's inputs. The export lints join the file's findings."""
+    import hashlib
+
+    from ..io import write_atomic
+    from ..model.locate import located
+    from .export import SUFFIX, programs
+
+    if got.run is None or got.cell is None:
+        return []
+    from ..check import require_located
+
+    _, locate = require_located(path)
+    os.makedirs(folder, exist_ok=True)
+    out, seen = [], set()
+    for fmt, suffix in SUFFIX.items():
+        progs, lint = programs(got.run, fmt)
+        for name, text in progs:
+            fname = f"{name}{suffix}"
+            write_atomic(os.path.join(folder, fname), text)
+            out.append((f"exported program ({fmt})", fname, hashlib.sha256(text.encode("utf-8")).hexdigest()))
+        for f in lint:
+            key = (f.robot, f.step, f.message)
+            if key not in seen:
+                seen.add(key)
+                got.findings.append(located(f, locate))
+                got.finding_stages.append("simulate")  # the stage whose run was exported (JUnit, JSON)
+    return out
+
+
+def _write_report(path, report_to, date, got, exported=()):
+    """The cell report of ``path`` at ``report_to`` (its folder made by `check` before the run); ``exported``: the
+    programs `--export` wrote, (what, file name, SHA-256), listed with the inputs."""
     from .. import __version__
     from ..io import file_sha256, write_atomic
     from ..render.pdf_cell import cell_report_pdf
 
     from .common import input_hashes
 
-    inputs = input_hashes(got.cell, path) if got.cell is not None else None
+    inputs = (input_hashes(got.cell, path) if got.cell is not None else []) + list(exported) or None
     write_atomic(report_to, cell_report_pdf(os.path.basename(path), file_sha256(path), __version__, date, got,
                                             inputs=inputs))
     if got.run is not None:  # the cycle viewer beside the PDF (docs/simulate.md): the same run, played
@@ -293,8 +327,12 @@ def report_paths(files, paths, report: str) -> list:
 @click.option("--report", "report_file", type=click.Path(),
               help="Write the cell report (PDF): a .pdf for one cell file; a folder for several (one report each).")
 @click.option("--date", help="Date on the report (none by default: reproducible PDFs).")
+@click.option("--export", "export_dir", type=click.Path(file_okay=False),
+              help="Also write each cell's robot programs from the certified run (URScript, RAPID, KRL, the plan: "
+                   "docs/export.md) into this folder (a subfolder per cell with several files); --report lists them "
+                   "by SHA-256.")
 @command
-def check(paths, fmt, only, skip, jobs, strict, report_file, date):
+def check(paths, fmt, only, skip, jobs, strict, report_file, date, export_dir):
     """Gate cell files (or folders of them) in CI: validate, reach, assembly, the simulated cycle certified
     collision-free with its safety checks, and the cell's `requirements:`, every finding located in the file."""
     from ..render import findings as R
@@ -327,7 +365,10 @@ def check(paths, fmt, only, skip, jobs, strict, report_file, date):
         if not os.access(folder, os.W_OK):
             raise OutputError(f"--report: the folder {folder} is not writable")
     jobs = jobs or os.cpu_count() or 1
-    work = [(f, only_s, skip_s, r, date) for f, r in zip(files, reports)]
+    exports = ([export_dir] if len(files) == 1 else
+               [os.path.join(export_dir, os.path.splitext(os.path.basename(f))[0]) for f in files]) if export_dir \
+        else [None] * len(files)
+    work = [(f, only_s, skip_s, r, date, e) for f, r, e in zip(files, reports, exports)]
     if jobs > 1 and len(files) > 1:
         from concurrent.futures import ProcessPoolExecutor, as_completed
 
