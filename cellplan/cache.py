@@ -12,8 +12,15 @@ first use, mode 0600). Anyone who can write the cache folder but not read the
 secret cannot plant an entry (a checksum they compute themselves proves nothing);
 an entry that was planted, truncated or corrupted is rebuilt, never trusted. The
 decoders also check shapes, ranges and sizes, and what can be derived is checked
-against its source (mesh pieces must still cover the mesh). Writing is atomic; a
-read-only cache folder only costs time.
+against its source (mesh pieces must still cover every triangle of the mesh). Writing is atomic;
+a read-only cache folder only costs time.
+
+Links: the folder's own path is followed once (whoever can make it a link can write its parent, which
+is the user's), but nothing inside it is: an entry that is a symbolic link (or not a regular file) is a
+miss, never read through, and an entry is written as a temporary file in the folder itself, then
+renamed over the entry's name, which replaces a link there and never writes to its target. The
+fallback folder in the shared temporary directory is used only when it is a folder of this user's
+own (not a link, not writable by others); otherwise nothing is cached.
 """
 
 from __future__ import annotations
@@ -22,6 +29,7 @@ import hashlib
 import hmac
 import json
 import os
+import stat
 import tempfile
 from pathlib import Path
 from typing import Callable, TypeVar
@@ -98,19 +106,81 @@ def _signature(kind: str, key: str, payload: bytes) -> str:
     return hmac.new(_secret(), msg, hashlib.sha256).hexdigest()
 
 
-def _entry(kind: str, key: str) -> Path:
-    folder, _ = cache_dir()
-    return folder / f"{kind}-{hashlib.sha256(key.encode()).hexdigest()[:24]}.bin"
+def _folder(create: bool = False) -> Path | None:
+    """The cache folder to use (made when ``create``), its path's links followed once; None when it must not be
+    used: the fallback in the shared temporary directory that is a link, not a folder, someone else's or
+    writable by others."""
+    folder, note = cache_dir()
+    if note is None:
+        if create:
+            folder.mkdir(parents=True, exist_ok=True)
+    else:  # the fallback: anyone may have made that name first
+        try:
+            if create:
+                folder.mkdir(mode=0o700, exist_ok=True)
+            st = os.lstat(folder)
+        except OSError:
+            return None
+        if (not stat.S_ISDIR(st.st_mode) or st.st_mode & 0o022
+                or (hasattr(os, "getuid") and st.st_uid != os.getuid())):
+            return None
+    return Path(os.path.realpath(folder))
+
+
+def _entry(kind: str, key: str, create: bool = False) -> Path | None:
+    folder = _folder(create)
+    return None if folder is None else folder / f"{kind}-{hashlib.sha256(key.encode()).hexdigest()[:24]}.bin"
+
+
+_NOFOLLOW = getattr(os, "O_NOFOLLOW", 0) | getattr(os, "O_BINARY", 0)
+
+
+def _read_regular(path: Path) -> bytes | None:
+    """The bytes of the regular file at ``path`` of at most :data:`MAX_ENTRY` bytes, never through a link (a link,
+    a FIFO, a device, a folder or a larger file: None)."""
+    try:
+        if not stat.S_ISREG(os.lstat(path).st_mode):  # a link: not followed (also where O_NOFOLLOW is missing)
+            return None
+        fd = os.open(path, os.O_RDONLY | _NOFOLLOW | getattr(os, "O_NONBLOCK", 0))  # a link swapped in since: ELOOP
+    except OSError:
+        return None
+    try:
+        with os.fdopen(fd, "rb") as fh:
+            st = os.fstat(fh.fileno())
+            if not stat.S_ISREG(st.st_mode) or st.st_size > MAX_ENTRY:
+                return None
+            data = fh.read(MAX_ENTRY + 1)
+    except OSError:
+        return None
+    return data if len(data) <= MAX_ENTRY else None
+
+
+def _replace(path: Path, data: bytes) -> None:
+    """Write ``data`` as a temporary file in ``path``'s folder, then rename it over ``path``: a link at ``path`` is
+    replaced itself, its target never written (a dangling link never creates its target)."""
+    tmp = path.parent / f".cellplan-{os.getpid()}-{os.urandom(8).hex()}.tmp"
+    fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL | _NOFOLLOW, 0o666)  # new, never a link; the umask's mode
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(data)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        try:
+            os.unlink(tmp)
+        except OSError:
+            pass
+        raise
 
 
 def read_entry(kind: str, key: str) -> bytes | None:
     """The payload stored for (kind, key), or None when missing, foreign or damaged."""
     path = _entry(kind, key)
-    try:
-        if not path.is_file() or path.stat().st_size > MAX_ENTRY:
-            return None
-        data = path.read_bytes()
-    except OSError:
+    if path is None:
+        return None
+    data = _read_regular(path)
+    if data is None:
         return None
     if not data.startswith(MAGIC):
         return None
@@ -131,17 +201,15 @@ def read_entry(kind: str, key: str) -> bytes | None:
 
 
 def write_entry(kind: str, key: str, payload: bytes) -> bool:
-    """Store a payload; False when the cache folder cannot be written."""
-    from .io import write_atomic
-    from .errors import OutputError
-
+    """Store a payload; False when the cache folder cannot (or must not) be written."""
     head = json.dumps({"kind": kind, "key": key, "size": len(payload), "sha256": hashlib.sha256(payload).hexdigest(),
                        "hmac": _signature(kind, key, payload)}, sort_keys=True).encode()
-    path = _entry(kind, key)
     try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        write_atomic(path, MAGIC + head + b"\n" + payload)
-    except (OSError, OutputError):
+        path = _entry(kind, key, create=True)
+        if path is None:
+            return False
+        _replace(path, MAGIC + head + b"\n" + payload)
+    except OSError:
         return False
     return True
 

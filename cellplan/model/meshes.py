@@ -90,9 +90,9 @@ def sha256(path: str) -> str:
     return file_sha256(path)
 
 
-def vertices(path: str):
-    """The vertices (N, 3) of the mesh at ``path``, float: a binary STL read directly (numpy, no mesh library: what
-    checking a stored decomposition against its mesh needs), any other file through :func:`load`."""
+def _binary_stl(path: str):
+    """The triangles (M, 3, 3) of a binary STL read directly (numpy, no mesh library), or None when ``path`` is not
+    one (limits checked first)."""
     import numpy as np
 
     problem = precheck(path)
@@ -105,7 +105,25 @@ def vertices(path: str):
             n = int(np.frombuffer(raw[80:84], "<u4")[0])
             if 0 < n <= MAX_TRIANGLES and len(raw) == 84 + 50 * n:  # binary: 12 float32 and 2 bytes per triangle
                 rec = np.frombuffer(raw[84:], dtype=np.dtype([("n", "<f4", 3), ("v", "<f4", (3, 3)), ("a", "<u2")]))
-                v = rec["v"].reshape(-1, 3).astype(float)
+                v = rec["v"].astype(float)
                 if np.isfinite(v).all():
                     return v
-    return np.asarray(load(path).vertices, dtype=float)
+    return None
+
+
+def vertices(path: str):
+    """The vertices (N, 3) of the mesh at ``path``, float: a binary STL read directly (numpy, no mesh library), any
+    other file through :func:`load`."""
+    import numpy as np
+
+    t = _binary_stl(path)
+    return t.reshape(-1, 3) if t is not None else np.asarray(load(path).vertices, dtype=float)
+
+
+def triangles(path: str):
+    """The triangles (M, 3, 3) of the mesh at ``path``, float: what checking a stored decomposition against its
+    mesh needs, a binary STL read directly (numpy, no mesh library), any other file through :func:`load`."""
+    import numpy as np
+
+    t = _binary_stl(path)
+    return t if t is not None else np.asarray(load(path).triangles, dtype=float)

@@ -180,10 +180,10 @@ def _covering(path: str, scale: float) -> list:
         def build():
             return convex.covering_pieces(meshes.load(path))
 
-        def verify(pieces):  # a stored entry is trusted only when it still covers the mesh (else: rebuilt)
-            v = meshes.vertices(path)  # a binary STL without the mesh library
-            tol = 1e-6 * max(1.0, float(np.abs(v).max()))
-            if not convex.covers(pieces, v, tol):
+        def verify(pieces):  # a stored entry is trusted only when it still covers every triangle (else: rebuilt)
+            t = meshes.triangles(path)  # a binary STL without the mesh library
+            tol = 1e-6 * max(1.0, float(np.abs(t).max()))
+            if not convex.covers_triangles(pieces, t, tol):
                 raise ValueError("the stored pieces do not cover the mesh")
             return pieces
 
