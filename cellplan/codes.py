@@ -153,7 +153,7 @@ CODES: dict[str, tuple[str, str]] = {
     'CP406': ('error / warning',
               '(check) a product that cannot be assembled (error with `requirements.assembly: feasible`)'),
     'CP407': ('error / warning',
-              '(check) a task pose nearer to the workspace boundary than `requirements.boundary_margin`'),
+              '(check) a task pose that becomes unreachable with its orientation within `requirements.boundary_margin` (without a solution: nearer to the workspace boundary)'),
     'CP408': ('error / warning',
               "(check) the virtual ISO 9283 test misses `requirements.iso9283`'s spec (warnings: characteristics it cannot give, never a pass)"),
     'CP409': ('error',

@@ -84,3 +84,41 @@ def test_the_reporters_poses_name_the_orientation_and_the_smallest_error_found(x
 def test_a_position_no_orientation_reaches_keeps_its_distance_reason():
     c = reach(UR10E).check(pose((0, -2000, 1350), (180, 0, 0))[None])[0]
     assert c.verdict is Verdict.UNREACHABLE and "from the shoulder" in c.reason
+
+
+def test_oriented_margin_of_a_planar_arm_by_hand():
+    """The TCP at (880, 0) with yaw 0: the wrist at (680, 0). With the orientation held the wrist moves as the TCP:
+    along +x it leaves the 1000 mm circle after 320 mm; along ±y after sqrt(1000² - 680²) = 733 mm; along -x it
+    folds through the base and reaches 1680 mm; out of the plane (z, the tool's z) the arm cannot move at all and
+    those directions do not count. The margin: 320 mm along +x (the bisection brackets it from below)."""
+    from cellplan.reach.orient import margin_directions, oriented_margins
+
+    r = reach(PLANAR)
+    T = pose((880, 0, 0), (0, 0, 0))
+    c = r.check(T[None])[0]
+    assert c.ok
+    D = margin_directions(r.chain, r.to_base(T), c.joints)
+    assert sorted(map(tuple, np.round(D, 9) + 0.0)) == [(-1, 0, 0), (0, -1, 0), (0, 1, 0), (1, 0, 0)]
+    m, d = oriented_margins(r.chain, r.to_base(T)[None], [c.joints], r.th.position_tolerance,
+                            r.th.orientation_tolerance)[0]
+    assert 0.319 <= m <= 0.320 and np.allclose(d, (1, 0, 0))
+
+
+def test_boundary_margin_requirement_reads_the_oriented_margin(run, tmp_path):
+    """A UR10e pick retreat 900 mm up with the tool down: 644 mm inside the position-only workspace boundary, but
+    160 mm below where it stops being reachable with the tool down (straight up): boundary_margin 200 mm is CP407
+    (it passed on the position-only distance)."""
+    import json
+
+    text = UR10E + "targets:\n  - {name: retreat, robot: pal, xyz: [0, -850, 900], rpy: [180, 0, 0]}\n"
+    f = tmp_path / "pal.yaml"
+    f.write_text(text + "requirements: {boundary_margin: 200}\n")
+    r = run("check", f, "--only", "validate,reach", "--format", "json")
+    found = [x for x in json.loads(r.output)["files"][0]["findings"] if x["code"] == "CP407"]
+    assert len(found) == 1, r.output
+    msg = found[0]["message"]
+    assert "becomes unreachable with its orientation 160 mm away (moving along [0.00, 0.00, 1.00]" in msg
+    r = run("reach", f, "--json")
+    t = json.loads(r.output)["robots"][0]["targets"][0]
+    assert t["oriented_margin_mm"] == pytest.approx(160.2, abs=1.0) and t["oriented_direction"] == [0, 0, 1]
+    assert t["boundary_distance_mm"] > 600

@@ -221,7 +221,13 @@ def _reach(cell, add, at, req, rsev, req_loc, workspace=None, run=None):
                         and c.manipulability < req.manipulability:
                     add(rsev("manipulability"), "CP402", f"{name}: pose `{c.name}` has manipulability "
                         f"{c.manipulability:.4g} < {req.manipulability:g} (`requirements.manipulability`)", loc)
-            if ws is not None and c.boundary_distance is not None and c.boundary_distance < req.boundary_margin:
+            if ws is not None and c.oriented_margin is not None and c.oriented_margin < req.boundary_margin:
+                d = ", ".join(f"{v:.2f}" for v in c.oriented_direction)
+                add(rsev("boundary_margin"), "CP407", f"{name}: pose `{c.name}` becomes unreachable with its "
+                    f"orientation {c.oriented_margin * 1e3:.0f} mm away (moving along [{d}], base frame); "
+                    f"`requirements.boundary_margin` asks {req.boundary_margin * 1e3:.0f} mm", loc)
+            elif ws is not None and c.oriented_margin is None and c.boundary_distance is not None \
+                    and c.boundary_distance < req.boundary_margin:
                 add(rsev("boundary_margin"), "CP407", f"{name}: pose `{c.name}` is {c.boundary_distance * 1e3:.0f} mm "
                     f"inside the workspace boundary; `requirements.boundary_margin` asks "
                     f"{req.boundary_margin * 1e3:.0f} mm", loc)

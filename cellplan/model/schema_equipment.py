@@ -220,8 +220,9 @@ class Requirements(Model):
         "for every pair, or per class {environment, robot, self}")
     joint_margin: Angle | None = Field(None, ge=0, description="every task pose at least this far from a joint limit")
     manipulability: float | None = Field(None, ge=0, description="every task pose at least this manipulability")
-    boundary_margin: Length | None = Field(None, ge=0, description="every task pose at least this far inside the "
-                                           "robot's reachable workspace (its model at 20 mm)")
+    boundary_margin: Length | None = Field(None, ge=0, description="every task pose movable at least this far, its "
+                                           "orientation held, before it is unreachable (the oriented margin; a pose "
+                                           "without a solution: inside the workspace model at 20 mm)")
     safety_margin: Length | None = Field(None, ge=0, description="every light curtain and mat at least this much "
                                          "beyond its ISO 13855 distance")
     assembly: Literal["feasible"] | None = Field(None, description="feasible: every product can be assembled")

@@ -117,3 +117,63 @@ def _search(chain, Ti, A, position_tol, orientation_tol):
         if hi2[k] < best[1]:
             best = (qs2[k], float(hi2[k]), near[sel[k]])
     return best[0], best[1], tuple(float(x) for x in best[2])
+
+
+# --------------------------------------------------------------------------- #
+# the oriented reach margin
+
+MARGIN_LADDER = np.array([0.002, 0.005, 0.01, 0.02, 0.03, 0.05, 0.075, 0.1, 0.15, 0.2, 0.3, 0.4, 0.5])  # m
+MARGIN_CAP = float(MARGIN_LADDER[-1])  # a margin this large or more is reported as this
+MARGIN_BISECTIONS = 7
+
+
+def margin_directions(chain, T, q) -> np.ndarray:
+    """The directions (base frame, unit) the oriented margin is measured in: the base's ±x, ±y, ±z and the tool's
+    ±z (its approach and retreat), those the TCP can move in with its orientation held at the solution ``q``
+    (the 6-D Jacobian reaches [d; 0] within 10 %: a planar arm's out-of-plane directions do not count)."""
+    from ..kinematics import chain as K
+
+    D = np.concatenate([np.eye(3), -np.eye(3), [T[:3, 2], -T[:3, 2]]])
+    J = K.jacobian(chain, np.asarray(q, float))
+    want = np.concatenate([D, np.zeros_like(D)], axis=1).T  # (6, m)
+    dq, *_ = np.linalg.lstsq(J, want, rcond=None)
+    ok = np.linalg.norm(J @ dq - want, axis=0) < 0.1
+    keep = []
+    for d in D[ok]:
+        if not any(np.allclose(d, k, atol=1e-9) for k in keep):
+            keep.append(d)
+    return np.array(keep).reshape(-1, 3)
+
+
+def oriented_margins(chain, T, Q, position_tol: float, orientation_tol: float) -> list:
+    """Per reachable TCP target of ``T`` ((N, 4, 4), base frame) with its solution ``Q`` ((N, n)): (margin m,
+    direction) — how far the position can move, the orientation held, before it is unreachable within the joint
+    limits, the smallest over :func:`margin_directions` (at most :data:`MARGIN_CAP`); None without a direction."""
+    out = []
+    for Ti, qi in zip(np.asarray(T, float).reshape(-1, 4, 4), Q):
+        D = margin_directions(chain, Ti, qi)
+        if not len(D):
+            out.append(None)
+            continue
+        nD, nL = len(D), len(MARGIN_LADDER)
+        steps = np.repeat(Ti[None], nD * nL, axis=0)
+        steps[:, :3, 3] += np.repeat(MARGIN_LADDER, nD)[:, None] * np.tile(D, (nL, 1))
+        ok, _ = _solve(chain, steps, position_tol, orientation_tol)
+        ok = ok.reshape(nL, nD)
+        fails = ~ok.all(axis=0)
+        first = np.where(fails, np.argmin(ok, axis=0), nL)  # the first level that fails, per direction
+        if not fails.any():
+            out.append((MARGIN_CAP, tuple(float(x) for x in D[0])))
+            continue
+        sel = np.nonzero(fails)[0]
+        lo = np.array([MARGIN_LADDER[k - 1] if k > 0 else 0.0 for k in first[sel]])
+        hi = MARGIN_LADDER[first[sel]].astype(float)
+        for _ in range(MARGIN_BISECTIONS):
+            mid = (lo + hi) / 2
+            P = np.repeat(Ti[None], len(sel), axis=0)
+            P[:, :3, 3] += mid[:, None] * D[sel]
+            good, _ = _solve(chain, P, position_tol, orientation_tol)
+            lo, hi = np.where(good, mid, lo), np.where(good, hi, mid)
+        j = int(np.argmin(lo))
+        out.append((float(lo[j]), tuple(float(x) for x in D[sel[j]])))
+    return out

@@ -75,6 +75,8 @@ class PoseCheck:
     condition: float | None = None
     branch: str = ""
     boundary_distance: float | None = None  # m, to the reachable workspace boundary (if a model is given)
+    oriented_margin: float | None = None  # m the position moves, orientation held, before it is unreachable (orient)
+    oriented_direction: tuple | None = None  # the base-frame direction of that smallest move
     task: str | None = None
     planned: bool = False  # ``joints`` are the motion plan's: the solution the simulation moves to
 
@@ -205,9 +207,24 @@ class RobotReach:
             out[i] = c
         d = (workspace.boundary_distance(self.to_base(T_world)[:, :3, 3]) if workspace is not None
              else [None] * N)
+        om = self._oriented(T_world, out) if workspace is not None else [None] * N
         tell(1.0)
-        return [replace(c, task=t, boundary_distance=None if di is None else float(di))
-                for c, t, di in zip(out, tasks, d)]
+        return [replace(c, task=t, boundary_distance=None if di is None else float(di),
+                        oriented_margin=None if m is None else m[0], oriented_direction=None if m is None else m[1])
+                for c, t, di, m in zip(out, tasks, d, om)]
+
+    def _oriented(self, T_world, checks) -> list:
+        """Per check: the oriented reach margin of reach.orient (None for a pose without a solution)."""
+        from .orient import oriented_margins
+
+        have = [i for i, c in enumerate(checks) if c.solutions and c.joints is not None]
+        out = [None] * len(checks)
+        if have:
+            T = self.to_base(T_world[have])
+            for i, m in zip(have, oriented_margins(self.chain, T, [checks[i].joints for i in have],
+                                                   self.th.position_tolerance, self.th.orientation_tolerance)):
+                out[i] = m
+        return out
 
     def _beyond_reach(self, T_world) -> np.ndarray:
         """Targets farther from the shoulder than the arm can reach (plus a margin): no IK needed."""

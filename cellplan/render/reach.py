@@ -103,6 +103,8 @@ def reach_json(robots) -> dict:
                 "joint_margin": None if m is None else {"value": _r(m), "unit": joint_units(chain)[c.joint_margin_joint]}, "joint_margin_joint": None if c.joint_margin_joint is None else c.joint_margin_joint + 1,
                 "manipulability": _r(c.manipulability, 9), "condition": _r(c.condition, 3) if c.condition not in (None, math.inf) else None,
                 "boundary_distance_mm": None if c.boundary_distance is None else _r(c.boundary_distance * 1e3, 1),
+                "oriented_margin_mm": None if c.oriented_margin is None else _r(c.oriented_margin * 1e3, 1),
+                "oriented_direction": None if c.oriented_direction is None else [_r(v, 3) for v in c.oriented_direction],
             })
         out.append({"name": name, "joint_units": joint_units(chain), "targets": items})
     return {"robots": out}
@@ -122,10 +124,11 @@ def reach_text(robots, colour: bool = False) -> str:
                      else f"{c.joint_margin * 1e3:.1f} mm j{j + 1}")
             w = "" if c.manipulability is None else f"{c.manipulability:.2e}"
             b = "" if c.boundary_distance is None else f"{c.boundary_distance * 1e3:.0f}"
-            rows.append([clip(c.name, 120), paint(str(c.verdict), colours[c.severity], colour), m, w, b,
+            o = "" if c.oriented_margin is None else f"{c.oriented_margin * 1e3:.0f}"
+            rows.append([clip(c.name, 120), paint(str(c.verdict), colours[c.severity], colour), m, w, b, o,
                          clip(c.reason, REASON_CHARS)])
-        lines.append(_indent(table(["pose", "verdict", "joint margin", "manipulability", "to boundary mm", "reason"],
-                                   rows, "lllrrl")))
+        lines.append(_indent(table(["pose", "verdict", "joint margin", "manipulability", "to boundary mm",
+                                    "oriented margin mm", "reason"], rows, "lllrrrl")))
     n = sum(len(c) for _, _, c in robots)
     bad = sum(c.severity == "error" for _, _, cs in robots for c in cs)
     warn = sum(c.severity == "warning" for _, _, cs in robots for c in cs)
