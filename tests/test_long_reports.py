@@ -63,8 +63,8 @@ def test_a_report_of_many_long_reach_rows_renders(run, cell, tmp_path):
     pages = _pages(out)
     text = "\n".join(pages)
     assert "Cell report: many-changes" in text and "Reach" in text and "Findings" in text
-    # the reach table: 152 rows over several pages, its header on each (repeated)
-    heads = [p for p in pages if re.search(r"robot\s+pose\s+verdict\s+reason", p)]
+    # the reach table (the appendix: every pose, the CLI's columns): 152 rows over several pages, its header on each
+    heads = [p for p in pages if re.search(r"robot\s+pose\s+verdict\s+joint\s+margin\s+manipulability", p)]
     assert len(heads) >= 3
     assert text.count("configuration_change") >= 150
     assert "characters not shown: the JSON output has them all" in " ".join(text.split())

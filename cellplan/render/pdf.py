@@ -205,8 +205,8 @@ class Report:
         for r, colour in (highlight or {}).items():
             style.append(("BACKGROUND", (0, r), (-1, r), R["colors"].HexColor(colour)))
         t.setStyle(R["TableStyle"](style))
+        t.spaceAfter = 4 * R["mm"]  # not a Spacer: one that falls past a full page made a blank page
         self.story.append(t)
-        self.story.append(R["Spacer"](1, 4 * R["mm"]))
 
     def figure(self, fig, width_mm=170):
         from ..render.figures import save
@@ -223,8 +223,8 @@ class Report:
         if height_mm > MAX_FIGURE_HEIGHT_MM:  # a tall figure (one pose, say) is shrunk to fit the page
             width_mm, height_mm = width_mm * MAX_FIGURE_HEIGHT_MM / height_mm, MAX_FIGURE_HEIGHT_MM
         img = R["Image"](io.BytesIO(data), width=width_mm * R["mm"], height=height_mm * R["mm"])
+        img.spaceAfter = 3 * R["mm"]
         self.story.append(img)
-        self.story.append(R["Spacer"](1, 3 * R["mm"]))
 
     def page_break(self, need_mm: float = 120):
         """A new page unless ``need_mm`` still fits on this one (no blank pages)."""

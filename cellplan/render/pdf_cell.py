@@ -51,6 +51,10 @@ def cell_report_pdf(path_name: str, sha256: str, version: str, date: str | None,
     rep.para(f"<b>{escape(verdict.split(':')[0])}</b>: {len(errors)} error(s), {len(warnings)} warning(s)."
              + (f" Not covered by the certified collision check: {escape(', '.join(uncovered))}." if uncovered else "")
              + (f" {len(stages)} stage(s) did not run (CP409)." if stages else ""))
+    key = key_figures(got, verdict)
+    if key:
+        rep.heading("Key figures", 2)
+        rep.table([["figure", "value", "against", "result"]] + key)
     if got.requirements:
         rows = [["requirement", "asked", "got", "result"]]
         hl = {}
@@ -79,13 +83,11 @@ def cell_report_pdf(path_name: str, sha256: str, version: str, date: str | None,
     if got.reach:
         rep.page_break()
         rep.heading("Reach", 2)
-        rows = [["robot", "pose", "verdict", "reason"]]
-        hl = {}
-        for rp in got.reach:
-            for c in rp.checks:
-                rows.append([rp.robot, c.name, c.verdict, c.reason])
-                if c.severity != "ok":
-                    hl[len(rows) - 1] = "#fcbba1" if c.severity == "error" else "#fdd0a2"
+        n = sum(len(rp.checks) for rp in got.reach)
+        rep.para(f"{n} task pose(s) judged; by robot and verdict, then the {min(n, WORST)} that matter most (not ok "
+                 "first, then the smallest joint margin). Every pose is in the appendix.", keep_with_next=True)
+        rep.table(reach_summary(got.reach))
+        rows, hl = reach_rows(got, worst_first(got.reach)[:WORST])
         rep.table(rows, highlight=hl)
     if got.assembly:
         rep.heading("Assembly", 2)
@@ -184,7 +186,99 @@ def cell_report_pdf(path_name: str, sha256: str, version: str, date: str | None,
                   [["—" if f.line is None else str(f.line), f.severity.value, f.code, f.message] for f in shown])
     else:
         rep.para("None.")
+    if got.reach:
+        rep.page_break()
+        rep.heading("Appendix: every reach pose", 2)
+        rows, hl = reach_rows(got, [(rp.robot, c) for rp in got.reach for c in rp.checks])
+        rep.table(rows, highlight=hl)
     return rep.build()
+
+
+WORST = 10  # reach poses in the report's Reach section (all of them in its appendix)
+REACH_HEADER = ["robot", "pose", "verdict", "joint margin", "manipulability", "to boundary mm", "reason"]
+
+
+def worst_first(reach) -> list:
+    """(robot, PoseCheck) of every pose, errors and warnings first, then by the smallest joint margin."""
+    rank = {"error": 0, "warning": 1, "ok": 2}
+    out = [(rp.robot, c) for rp in reach for c in rp.checks]
+    return sorted(out, key=lambda rc: (rank.get(rc[1].severity, 0), rc[1].joint_margin
+                                       if rc[1].joint_margin is not None else -1.0))
+
+
+def _revolute(got, robot: str):
+    sim = got.sim
+    if sim is not None and robot in sim.builders:
+        return sim.builders[robot].chain.revolute
+    from ..kinematics.robot import robot_kinematics
+
+    return robot_kinematics(got.cell.robot(robot), got.cell).chain.revolute
+
+
+def reach_rows(got, checks) -> tuple[list, dict]:
+    """The CLI's reach columns (render.reach.reach_text) for (robot, PoseCheck) pairs: rows with the header and
+    the highlight of the rows not ok."""
+    import math
+
+    rows, hl, rev = [REACH_HEADER], {}, {}
+    for robot, c in checks:
+        m = ""
+        if c.joint_margin is not None:
+            j = c.joint_margin_joint
+            if robot not in rev:
+                rev[robot] = _revolute(got, robot)
+            m = (f"{math.degrees(c.joint_margin):.1f}° j{j + 1}" if rev[robot][j]
+                 else f"{c.joint_margin * 1e3:.1f} mm j{j + 1}")
+        w = "" if c.manipulability is None else f"{c.manipulability:.2e}"
+        b = "" if c.boundary_distance is None else f"{c.boundary_distance * 1e3:.0f}"
+        rows.append([robot, c.name, str(c.verdict), m, w, b, c.reason or "—"])
+        if c.severity != "ok":
+            hl[len(rows) - 1] = "#fcbba1" if c.severity == "error" else "#fdd0a2"
+    return rows, hl
+
+
+def reach_summary(reach) -> list:
+    """Per robot: poses, how many of each severity."""
+    rows = [["robot", "poses", "ok", "warning", "error"]]
+    for rp in reach:
+        sev = [c.severity for c in rp.checks]
+        rows.append([rp.robot, str(len(sev)), str(sev.count("ok")), str(sev.count("warning")),
+                     str(sev.count("error"))])
+    return rows
+
+
+def key_figures(got, verdict: str) -> list:
+    """Page 1 of the report: the figures a signer looks for (render.check_json.check_figures): cycle time against
+    takt, the smallest clearance of each class, each safety device's margin, the payload in use, the verdict."""
+    from .check_json import check_figures
+
+    if got is None or got.cell is None:
+        return []
+    f = check_figures(got)
+    rows = []
+    if f["cycle_time_s"] is not None:
+        takt = f["takt_s"]
+        rows.append(["cycle time", f"{f['cycle_time_s']:.3f} s", "—" if takt is None else f"takt {takt:.3f} s",
+                     {True: "met", False: "MISSED", None: "not judged"}[f["takt_met"]] if takt is not None else "—"])
+    elif f["cycle_time_reason"]:
+        rows.append(["cycle time", "—", "", f["cycle_time_reason"]])
+    for cls, c in f["clearance"].items():
+        if c["min_mm"] is not None:
+            rows.append([f"smallest clearance ({cls})", f"{c['min_mm']:.1f} mm",
+                         f"{c['a']} / {c['b']}" + ("" if c["time_s"] is None else f" at {c['time_s']:.3f} s"),
+                         "contact" if c["min_mm"] <= 0 else f"proven ≥ {c['lower_bound_mm']:.1f} mm"])
+    for d in f["safety_devices"]:
+        rows.append([f"safety distance {d['device']}",
+                     "—" if d["actual_mm"] is None else f"{d['actual_mm']:.0f} mm",
+                     f"S = {d['required_mm']:.0f} mm" + ("" if d["margin_mm"] is None else
+                                                         f", margin {d['margin_mm']:+.0f} mm"), d["verdict"]])
+    for u in f["payload"]:
+        if u["percent_of_rated"] is not None:
+            rows.append([f"payload {u['robot']}", f"{u['mass_kg'] or 0:.2f} kg",
+                         "—" if u["rated_kg"] is None else f"{u['percent_of_rated']:.0f} % of {u['rated_kg']:.1f} kg",
+                         u["diagram"] or ""])
+    rows.append(["verdict", verdict.split(":")[0], "", ""])
+    return rows
 
 
 def _grouped(names: list) -> list:
