@@ -283,3 +283,28 @@ def test_every_example_exports_parseable_rapid_and_krl(name):
         n = sum(1 for s in run.sim.programs[p.name] if s.unit in p.units and s.move is not None)
         assert len(parse_rapid(rapid(p, name)[0])[1]) == n
         assert sum(1 for s in parse_krl(krl(p, name)[0]) if s[0] in ("ptp", "lin")) == n + 1  # and the start
+
+
+def test_blends_larger_than_half_the_approach_are_located_lints(tmp_path):
+    """The two-arm example with `blend: 60` on its 80 mm approaches and retreats: 60 mm is more than half of the
+    80 mm segment, so UR (more than half a segment) and ABB (a zone over half the distance to the neighbour) are
+    warned at each task's line; the 30 mm of the example is not (40 mm is half)."""
+    from cellplan.export.lints import abb_zones, ur_blends
+    from cellplan.model.locate import located
+
+    src = open(os.path.join(ROOT, "cells", "dual_arm_conveyor.yaml"), encoding="utf-8").read()
+    path = tmp_path / "wide.yaml"
+    path.write_text(src.replace("blend: 30", "blend: 60"))
+    cell, locate = require_located(str(path))
+    run = run_cell(cell, RunOptions(collision="off"))
+    lines = path.read_text().splitlines()
+    for p in export_plans(run)[0]:
+        ur, abb = ur_blends(p), abb_zones(p)
+        assert ur and abb
+        for f in ur + abb:
+            g = located(f, locate)
+            assert g.code == "CP501" and "name: " in lines[g.line - 1] and g.robot == p.name
+            assert "60 mm" in g.message and "80.0 mm" in g.message
+    cell, _ = require_located(os.path.join(ROOT, "cells", "dual_arm_conveyor.yaml"))
+    for p in export_plans(run_cell(cell, RunOptions(collision="off")))[0]:
+        assert ur_blends(p) == [] and abb_zones(p) == []

@@ -256,6 +256,13 @@ def plan_json(plans: list[RobotPlan], cell_name: str = "") -> dict:
             return None
         return {"xyz_mm": [_num(v * 1e3) for v in H[:3, 3]], "rotvec_deg": [_num(math.degrees(v)) for v in rotvec(H[:3, :3])]}
 
+    from .config import arm_flags
+
+    def arm(chain, q):
+        f = arm_flags(chain, q) if chain is not None else None
+        return None if f is None else {"wrist_behind_axis_1": bool(f[0]), "wrist_behind_lower_arm": bool(f[1]),
+                                       "axis_5_negative": bool(f[2])}
+
     out = []
     for p in plans:
         rows = []
@@ -266,6 +273,7 @@ def plan_json(plans: list[RobotPlan], cell_name: str = "") -> dict:
                 lin = m.kind == "linear"
                 row.update({"joints": joints(m.q, p.kinds), "start_joints": joints(m.q0, p.kinds),
                             "tcp_base": cart(m.pose), "configuration": m.branch or None,
+                            "arm_configuration": arm(p.chain, m.q),
                             "leading_joint": None if lin else m.lead + 1,
                             "speed": _num(None if m.speed is None else m.speed * (1e3 if lin or p.kinds[m.lead] == "T"
                                                                                   else 180 / math.pi)),
