@@ -52,8 +52,21 @@ def cache_dir() -> tuple[Path, str | None]:
         return Path(home) / ".cache" / "cellplan", None
     uid = os.getuid() if hasattr(os, "getuid") else "user"
     tmp = Path(tempfile.gettempdir()) / f"cellplan-cache-{uid}"
-    return tmp, (f"HOME is {'unset' if not home else repr(home) + ', not a folder'}: caching in {tmp} "
-                 "(set CELLPLAN_CACHE_DIR to choose)")
+    why = f"HOME is {'unset' if not home else repr(home) + ', not a folder'}"
+    if os.path.lexists(tmp) and not _own_folder(tmp):
+        return tmp, (f"{why} and {tmp} is a link, not a folder or not this user's own (others could plant entries "
+                     "there): nothing is cached (set CELLPLAN_CACHE_DIR to choose a folder)")
+    return tmp, f"{why}: caching in {tmp} (set CELLPLAN_CACHE_DIR to choose)"
+
+
+def _own_folder(path: Path) -> bool:
+    """Whether ``path`` is a folder (not a link) of this user's, not writable by group or others."""
+    try:
+        st = os.lstat(path)
+    except OSError:
+        return False
+    return (stat.S_ISDIR(st.st_mode) and not st.st_mode & 0o022
+            and (not hasattr(os, "getuid") or st.st_uid == os.getuid()))
 
 
 _SECRET: bytes | None = None
@@ -118,11 +131,9 @@ def _folder(create: bool = False) -> Path | None:
         try:
             if create:
                 folder.mkdir(mode=0o700, exist_ok=True)
-            st = os.lstat(folder)
         except OSError:
             return None
-        if (not stat.S_ISDIR(st.st_mode) or st.st_mode & 0o022
-                or (hasattr(os, "getuid") and st.st_uid != os.getuid())):
+        if not _own_folder(folder):
             return None
     return Path(os.path.realpath(folder))
 
@@ -246,8 +257,8 @@ def cached_workspace(chain, settings, progress=None, use_cache: bool = True):
 
 def mesh_pieces(key: str, build, verify=lambda pieces: pieces):
     """The covering convex pieces of a mesh ([C3]) stored under ``key`` (method and the file's SHA-256) when
-    ``verify`` accepts them (every mesh vertex inside them: safety.bodies), or built and stored: the store that
-    :func:`cellplan.safety.bodies.use_store` takes."""
+    ``verify`` accepts them (every triangle of the mesh inside them: safety.bodies), or built and stored: the
+    store that :func:`cellplan.safety.bodies.use_store` takes."""
     from .safety import convex
 
     return load_or_build("mesh-pieces", key, build, convex.to_bytes, lambda d: verify(convex.from_bytes(d)))[0]

@@ -173,7 +173,7 @@ def test_the_temporary_fallback_folder_must_be_our_own(tmp_path, monkeypatch, pl
     shared.mkdir()
     monkeypatch.setattr(tempfile, "tempdir", str(shared))
     folder, note = cache.cache_dir()
-    assert note and folder.parent == shared
+    assert "caching in" in note and folder.parent == shared
     assert cache.write_entry("probe", "k", b"payload")  # ours, made 0700: used
     assert stat.S_IMODE(folder.lstat().st_mode) == 0o700 and cache.read_entry("probe", "k") == b"payload"
     for p in folder.iterdir():
@@ -189,6 +189,7 @@ def test_the_temporary_fallback_folder_must_be_our_own(tmp_path, monkeypatch, pl
         victim = folder
     assert cache.write_entry("probe", "k", b"payload") is False
     assert list(victim.iterdir()) == [] and cache.read_entry("probe", "k") is None
+    assert "nothing is cached" in cache.cache_dir()[1]  # the note the commands print says so
 
 
 # --------------------------------------------------------------------------- #

@@ -160,7 +160,9 @@ def _hull(points: np.ndarray, options: str | None = None):
 def _planes(v: np.ndarray, tol: float) -> np.ndarray | None:
     """The planes (K, 4) of conv(``v``), n·x + e <= 0 inside, or None when ``v`` spans no volume. Joggled input
     ('QJ': each facet simplicial, no merging of nearly coplanar facets; many times faster on finely tessellated
-    round parts) unless a plane misses its facet's own vertices by more than a thousandth of ``tol``, then exact."""
+    round parts) unless a plane misses its facet's own vertices by more than a thousandth of ``tol``, then exact.
+    The joggled hull lies within the joggle J of conv(v), and a plane's miss at its own vertices is its points'
+    joggle along it: over thousands of facets about J, so what passes lies within about 1.002 ``tol``."""
     h = _hull(v, "QJ")
     if h is not None:
         own = np.einsum("kij,kj->ki", v[h.simplices], h.equations[:, :3]) + h.equations[:, 3:]
