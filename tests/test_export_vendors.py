@@ -308,3 +308,20 @@ def test_blends_larger_than_half_the_approach_are_located_lints(tmp_path):
     cell, _ = require_located(os.path.join(ROOT, "cells", "dual_arm_conveyor.yaml"))
     for p in export_plans(run_cell(cell, RunOptions(collision="off")))[0]:
         assert ur_blends(p) == [] and abb_zones(p) == []
+
+
+def test_a_cycle_that_cannot_run_exports_no_program(tmp_path):
+    """A target 3.5 m from the IRB 120: CP301 located at the program line that moves there, exit 1, and no
+    program (before, the URScript held the loop up to the unreachable move: a program cut short)."""
+    import subprocess
+    import sys
+
+    path = tmp_path / "bad.yaml"
+    path.write_text(ARMS.replace("xyz: [350, 100, 200]", "xyz: [3500, 100, 200]"))
+    line = next(i for i, t in enumerate(ARMS.splitlines(), 1) if "to: a_down" in t)
+    for fmt in ("urscript", "rapid", "krl", "plan"):
+        r = subprocess.run([sys.executable, "-m", "cellplan.cli", "export", str(path), "--format", fmt, "-o",
+                            str(tmp_path / fmt)], capture_output=True, text=True, cwd=ROOT,
+                           env=dict(os.environ, PYTHONPATH=ROOT))
+        assert r.returncode == 1 and not os.path.exists(tmp_path / fmt) and r.stdout == ""
+        assert f"bad.yaml:{line}:" in r.stderr and "CP301" in r.stderr and "Traceback" not in r.stderr

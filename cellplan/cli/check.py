@@ -254,8 +254,8 @@ def _export(got, path, folder) -> list:
     from ..model.locate import located
     from .export import SUFFIX, programs
 
-    if got.run is None or got.cell is None:
-        return []
+    if got.run is None or got.cell is None or any(f.severity == "error" for f in got.findings):
+        return []  # a cell that fails its check has no certified program to write (docs/export.md)
     from ..check import require_located
 
     _, locate = require_located(path)

@@ -65,7 +65,10 @@ def export_cmd(cell_file, robot, fmt, out, as_json):
     run = run_cell(cell, RunOptions(collision="off"))  # the same motion plan as check's certified run
     progs, lint = programs(run, fmt, robot)
     findings = [located(f, locate) for f in [f for f in run.sim.findings if f.severity == "error"] + lint]  # check reports the rest
-    if out is None:
+    bad = any(f.severity == "error" for f in findings)
+    if bad:  # a cycle that does not run to its end (a pose out of reach): no program, never a truncated one
+        progs = []
+    elif out is None:
         click.echo("".join(text for _, text in progs), nl=False)
     elif os.path.isdir(out) or (len(progs) > 1 and not os.path.splitext(out)[1]):
         os.makedirs(out, exist_ok=True)
@@ -83,5 +86,4 @@ def export_cmd(cell_file, robot, fmt, out, as_json):
     elif findings:
         for f in findings:
             click.echo(f.text(), err=True)
-    bad = any(f.severity == "error" for f in findings)
     return EXIT_PROBLEMS if bad else EXIT_OK
