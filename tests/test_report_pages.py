@@ -93,3 +93,35 @@ def test_reach_is_a_summary_and_every_pose_is_in_the_appendix(run, tmp_path):
     assert len(re.findall(r"^scara \S", appendix, re.M)) >= n  # every pose (a long name's row may wrap)
     if shutil.which("pdftoppm"):
         assert blank_pages(out, tmp_path) == []
+
+
+def _no_split_numbers(text: str) -> list:
+    """Lines that are a number's tail (1-4 digits alone) or end in a number's head ('0.' before a line of digits)."""
+    lines = text.splitlines()
+    bad = [ln for ln in lines if re.fullmatch(r"\s*\d{1,4}\s*", ln)]
+    bad += [a + " | " + b for a, b in zip(lines, lines[1:]) if re.search(r"\d\.$", a) and re.match(r"\d", b)]
+    return bad
+
+
+@pytest.mark.skipif(shutil.which("pdftoppm") is None, reason="no pdftoppm (poppler-utils; .ci/run installs it)")
+def test_the_iso9283_reports_start_on_page_one_with_whole_numbers(run, tmp_path):
+    pytest.importorskip("pinocchio")
+    iso = CELLS / "iso9283"
+    real = tmp_path / "real.pdf"
+    assert run("iso9283", "evaluate", iso / "measurements.csv", "--commands", iso / "plan.json", "--spec",
+               iso / "spec.yaml", "--pdf", real).exit_code in (0, 1)
+    plan = tmp_path / "plan.json"
+    r = run("iso9283", "plan", CELLS / "dual_arm_conveyor.yaml", "--robot", "left", "--json")
+    plan.write_text(getattr(r, "stdout", r.output))
+    virtual = tmp_path / "virtual.csv"
+    assert run("iso9283", "simulate", CELLS / "dual_arm_conveyor.yaml", "--robot", "left", "--plan", plan,
+               "-o", virtual).exit_code == 0
+    vpdf = tmp_path / "virtual.pdf"
+    assert run("iso9283", "evaluate", virtual, "--commands", plan, "--pdf", vpdf).exit_code in (0, 1)
+    for pdf in (real, vpdf):
+        d = tmp_path / pdf.stem
+        d.mkdir()
+        assert blank_pages(pdf, d) == [], pdf.name  # the virtual report's title block left page 1 blank
+        pages = _pages(pdf)
+        assert "ISO 9283 performance acceptance test" in pages[0].split("\n", 1)[1]
+        assert _no_split_numbers("\n".join(pages)) == []

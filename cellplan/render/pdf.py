@@ -171,8 +171,10 @@ class Report:
         self.story.append(self.rl["Paragraph"](wrap_markup(text, self.width * 0.88, style.fontName, style.fontSize),
                                                style))
 
-    def heading(self, text, level=1):
-        style = (self.h1 if level == 1 else self.h2).clone(f"keep{level}", keepWithNext=1)
+    def heading(self, text, level=1, keep: bool = True):
+        """A heading kept with what follows (``keep``; the title block's is not: a block taller than what is left
+        of page 1 then starts there instead of leaving it blank)."""
+        style = (self.h1 if level == 1 else self.h2).clone(f"keep{level}{int(keep)}", keepWithNext=int(keep))
         self.story.append(self.rl["Paragraph"](wrap_markup(text, self.width * 0.88, style.fontName, style.fontSize),
                                                style))
 
@@ -243,7 +245,7 @@ class Report:
         if company:
             self.para(f"<b>{escape(str(company))}</b>")
         h1 = self.h1
-        self.heading(cell_markup(self.title, self.width - 2, h1.fontName, h1.fontSize, None))  # no digit split
+        self.heading(cell_markup(self.title, self.width - 2, h1.fontName, h1.fontSize, None), keep=False)  # whole digits
         value_width = 115 * R["mm"] - 2 * _PAD - 0.5
         rows = [[k, R["Paragraph"](cell_markup(v, value_width, self.small.fontName, self.small.fontSize),
                                    self.small) if v not in (None, "") else "—"] for k, v in fields]
