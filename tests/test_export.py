@@ -287,3 +287,19 @@ def test_a_grip_carries_the_part_and_the_export_costs_little(runs):
     assert m[0].load[0] == pytest.approx(2.3) and m[0].load[1][2] == pytest.approx((1.1 * 0.075 + 1.2 * 0.15) / 2.3)
     assert m[1].load[0] == pytest.approx(1.1) and m[1].load[1] == pytest.approx((0.0, 0.0, 0.075))
     assert "set_payload(2.3, [0, 0, 0.11413043478" in text
+
+
+def test_rotation_vectors_are_exact_at_every_angle():
+    """UR's pose orientation (a rotation vector) and back, on seeded random rotations and at and near a half turn
+    (a tool pointing down is one): within 1e-14. The acos of the trace lost half the digits near a half turn
+    (1.5e-8 rad: a URScript pose turned by that much)."""
+    from cellplan.export.plan import rotvec
+
+    rng = np.random.default_rng(39)
+    for i in range(4000):
+        axis = rng.normal(size=3)
+        axis /= np.linalg.norm(axis)
+        ang = (math.pi, math.pi - 1e-9, math.pi - 1e-4, 2.2, 1e-7)[i % 5] if i % 2 else rng.uniform(0, math.pi)
+        R = np.array(tf.rot_axis(axis, ang))[:3, :3]
+        back = pose_of([0, 0, 0, *rotvec(R)])[:3, :3]
+        np.testing.assert_allclose(back, R, atol=1e-14)

@@ -325,3 +325,79 @@ def test_a_cycle_that_cannot_run_exports_no_program(tmp_path):
                            env=dict(os.environ, PYTHONPATH=ROOT))
         assert r.returncode == 1 and not os.path.exists(tmp_path / fmt) and r.stdout == ""
         assert f"bad.yaml:{line}:" in r.stderr and "CP301" in r.stderr and "Traceback" not in r.stderr
+
+
+def _program_from_urscript(text, robot, base_xyz):
+    """A cellplan program (YAML lines) rebuilt from an exported URScript: movej as joint moves, movel as linear
+    moves to targets (world = the robot's base offset + the base-frame pose), the header's inputs and outputs as
+    waits and sets, sleeps as dwells; and the targets; and the start joints (home)."""
+    import re
+
+    from tests.test_export import parse_urscript, pose_of
+
+    ins = dict((int(n), name) for n, name in re.findall(r"DI(\d+) = ([^,\n]+)", text))
+    outs = dict((int(n), name) for n, name in re.findall(r"DO(\d+) = ([^,\n]+)", text))
+    stmts = parse_urscript(text)
+    loop = stmts.index(("loop", [], {}))
+    home = next(s for s in stmts[:loop] if s[0] == "movej")[1]
+    prog, targets = [], []
+    for kind, vals, args in stmts[loop + 1:]:
+        if kind == "movej":
+            prog.append("      - move: {joints: [%s]}" % ", ".join(repr(math.degrees(v)) for v in vals))
+        elif kind == "movel":
+            H = pose_of(vals)
+            rpy = np.degrees(tf.matrix_to_rpy(H[:3, :3]))
+            xyz = H[:3, 3] * 1e3 + np.asarray(base_xyz, float)
+            name = f"{robot}_t{len(targets)}"
+            targets.append("  - {name: %s, robot: %s, xyz: [%s], rpy: [%s]}" % (
+                name, robot, ", ".join(map(repr, map(float, xyz))), ", ".join(map(repr, map(float, rpy)))))
+            prog.append("      - move: {to: %s, motion: linear}" % name)
+        elif kind == "wait":
+            prog.append(f"      - wait: {ins[vals[0]]}")
+        elif kind == "setout":
+            prog.append(f"      - set: {outs[vals[0]]}")
+        elif kind == "sleep":
+            prog.append(f"      - dwell: {vals[0]!r} s")
+    return [math.degrees(v) for v in home], prog, targets
+
+
+def test_the_exported_urscript_simulated_again_gives_the_certified_cycle(arms, tmp_path):
+    """The round trip of the issue: each robot's URScript parsed, its moves rebuilt as a cellplan program (joint
+    targets, linear targets, the waits and signals of its I/O table) and the cell simulated again: the same cycle
+    time (1e-9 s), the same joint targets (1e-6 deg) and PTP times (1e-9 s) and linear targets at the same TCP
+    pose (1e-9 m; their joints, solved again by IK from a pose written to 17 digits, within 1e-5 deg: the IRB 120's
+    wrist at joint 4 ≈ 0 turns 1.8e-6 deg for a 1e-16 change of the orientation)."""
+    from cellplan.export.urscript import urscript
+
+    bases = {"abb": [0.0, 0.0, 0.0], "kuka": [2000.0, 0.0, 0.0]}
+    robots, targets = [], []
+    for p in export_plans(arms)[0]:
+        home, prog, tg = _program_from_urscript(urscript(p, "arms")[0], p.name, bases[p.name])
+        model = {"abb": "irb120", "kuka": "kr16"}[p.name]
+        robots.append(f"  - name: {p.name}\n    model: {model}\n    base: {{xyz: {bases[p.name]}}}\n"
+                      f"    home: [{', '.join(map(repr, home))}]\n    program:\n" + "\n".join(prog))
+        targets += tg
+    text = "cell:\n  name: again\n  units: {length: mm, angle: deg}\nrobots:\n" + "\n".join(robots) + \
+        "\ntargets:\n" + "\n".join(targets) + "\n"
+    path = tmp_path / "again.yaml"
+    path.write_text(text)
+    cell, _ = require_located(str(path))
+    again = run_cell(cell, RunOptions(collision="off"))
+    assert again.sim.cycle_time == pytest.approx(arms.sim.cycle_time, abs=1e-9)
+    for name in ("abb", "kuka"):
+        kin = arms.sim.builders[name].kin
+        old = [s for s in arms.sim.programs[name] if s.move is not None and s.unit >= 1]
+        new = [s for s in again.sim.programs[name] if s.move is not None and s.unit >= 1]
+        n = min(len(old), len(new))
+        assert n >= 10
+        for a, b in zip(old[:n], new[:n]):
+            assert a.kind == b.kind
+            if a.kind == "ptp":  # a joint target: the very values, the very time
+                assert b.duration == pytest.approx(a.duration, abs=1e-9)
+                np.testing.assert_allclose(np.degrees(b.move.q1), np.degrees(a.move.q1), atol=1e-6)
+            else:  # a Cartesian target solved again by the simulation's IK: the same pose, joints to its conditioning
+                np.testing.assert_allclose(kin.tcp(b.move.q1), kin.tcp(a.move.q1), atol=1e-9)
+                np.testing.assert_allclose(np.degrees(b.move.q1), np.degrees(a.move.q1), atol=1e-5)
+                # the joint-speed slow-down of a linear move reads the gradient of its IK samples, which the same
+                # wrist moves by 4e-5 of itself (0.2466 of the TCP speed either way)
+                assert b.duration == pytest.approx(a.duration, rel=1e-4)

@@ -104,22 +104,23 @@ def _signal_port(table: dict, name: str, first: int) -> int:
 
 
 def rotvec(R) -> np.ndarray:
-    """The rotation vector (3,) of a rotation matrix (axis times angle, rad; UR's pose orientation)."""
+    """The rotation vector (3,) of a rotation matrix (axis times angle, rad; UR's pose orientation). The angle is
+    atan2(|w|/2, (tr R - 1)/2), exact to rounding at every angle (acos of the trace loses half the digits near a half
+    turn: 1.5e-8 rad); near a half turn the axis comes from the symmetric part, its sign from w."""
     R = np.asarray(R, dtype=float)
-    c = max(-1.0, min(1.0, (np.trace(R) - 1.0) / 2.0))
-    ang = math.acos(c)
+    w = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
+    s, c = 0.5 * float(np.linalg.norm(w)), (float(np.trace(R)) - 1.0) / 2.0
+    ang = math.atan2(s, c)
     if ang < 1e-12:
         return np.zeros(3)
-    if ang > math.pi - 1e-6:  # near a half turn: the axis from the symmetric part
-        B = (R + np.eye(3)) / 2.0
+    if c < -0.5:  # past 120°: the axis from the symmetric part (w is small near a half turn)
+        B = (R + R.T) / 2.0 - c * np.eye(3)  # (1 - c) a aᵀ
         k = int(np.argmax(np.diag(B)))
         axis = B[:, k] / math.sqrt(max(B[k, k], 1e-300))
-        w = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
         if float(np.dot(w, axis)) < 0:
             axis = -axis
         return axis / np.linalg.norm(axis) * ang
-    w = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
-    return w / (2.0 * math.sin(ang)) * ang
+    return w / (2.0 * s) * ang
 
 
 def _ptp_parameters(mv):
