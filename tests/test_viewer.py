@@ -168,3 +168,39 @@ def test_the_glb_passes_khronos_gltf_validator(two_arm, tmp_path):
     assert out.returncode == 0, out.stderr
     rep = json.loads(out.stdout)
     assert rep["errors"] == 0 and rep["warnings"] == 0, rep["messages"]
+
+
+def test_a_part_put_down_stays_at_the_release_pose_until_it_is_picked(two_arm):
+    """Each put-down copy: shown from a release to the next grip of that part by another robot (or the robot's next
+    release); at the TCP of the release by kin.tcp."""
+    from cellplan.safety.bodies import robot_bodies
+    from cellplan.sim.track import robot_tracks
+
+    run, page = two_arm
+    j, bin_ = read_glb(page)
+    data = json.loads(re.search(r'<script id="cellplan-data" type="application/json">(.*?)</script>', page, re.S)
+                      .group(1))
+    holds = {r: [(a, b, p) for a, b, p in v["holds"]] for r, v in data["holds"].items()}
+    grips = sorted((a, r, p) for r, hs in holds.items() for a, _, p in hs)
+    tracks = robot_tracks(run.sim)
+    anim = j["animations"][0]
+    placed = [i for i, n in enumerate(j["nodes"]) if n.get("extras", {}).get("kind") == "placed"]
+    assert len(placed) >= 10
+    for i in placed:
+        robot = j["nodes"][i]["extras"]["name"].split(", put down by ")[1].split(" ")[0]
+        c = next(c for c in anim["channels"] if c["target"]["node"] == i)
+        s = anim["samplers"][c["sampler"]]
+        ts, vs = accessor(j, bin_, s["input"]), accessor(j, bin_, s["output"])[:, 0]
+        assert list(vs) == [0.0, 1.0, 0.0]
+        b, gone = float(ts[1]), float(ts[2])
+        mine = [h for h in holds[robot] if h[1] is not None]
+        k = next(k for k, h in enumerate(mine) if abs(h[1] - b) < 1e-4)
+        part = mine[k][2]
+        later = [a for a, r, p in grips if p == part and r != robot and a >= mine[k][1]]
+        expect = min(later + [mine[k + 1][1] if k + 1 < len(mine) else data["duration"], data["duration"]])
+        assert gone == pytest.approx(expect, abs=1e-4)
+        parent = next(p for p, n in enumerate(j["nodes"]) if i in n.get("children", []))
+        H = np.array(j["nodes"][parent]["matrix"]).reshape(4, 4).T
+        rb = robot_bodies(run.cell, run.cell.robot(robot))
+        ref = rb.kin.tcp(tracks[robot].q(mine[k][1]))[:3, 3]
+        assert np.abs((H @ rb.tool_local)[:3, 3] - ref).max() < 1e-6

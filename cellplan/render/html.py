@@ -268,6 +268,7 @@ def cell_glb(run) -> tuple[bytes, dict]:
         g.node(mat.name, {"name": f"{mat.name} (floor mat)", "kind": "mat"}, env, g.mesh(m, "mat"))
     tracks = robot_tracks(res)
     robots: dict = {}
+    placed: list = []  # (robot, part, mesh, label, holds, bodies, track) of every part a robot grips
     for name, tr in tracks.items():
         robot = cell.robot(name)
         rb = robot_bodies(cell, robot)
@@ -311,8 +312,9 @@ def cell_glb(run) -> tuple[bytes, dict]:
                 m = trimesh.creation.box(extents=(0.04, 0.04, 0.04)).apply_transform(np.asarray(rb.tool_local))
                 label, key = label + " (no `shape`: not in the collision check)", "placed"
             spans = [(a, b) for a, b, p in holds if p == x.part]
-            n = g.node(label, {"name": label + ", held", "kind": "part"}, link_node(len(rb.kin.chain.types)),
-                       g.mesh(m, key))
+            mesh = g.mesh(m, key)
+            n = g.node(label, {"name": label + ", held", "kind": "part"}, link_node(len(rb.kin.chain.types)), mesh)
+            placed.append((name, x.part, mesh, label, holds, rb, tr))
             ts, vs = [0.0], [0.0]
             for a, b in spans:
                 ts += [a, min(b, end)]
@@ -322,7 +324,32 @@ def cell_glb(run) -> tuple[bytes, dict]:
             tin_p = g.accessor(ts_a.astype(np.float32), "SCALAR", minmax=True)
             g.channel(n, "scale", tin_p, np.repeat(vs_a[:, None], 3, axis=1), "VEC3", "STEP")
         robots[name] = {"samples": int(len(t)), "holds": [[a, None if math.isinf(b) else b, p] for a, b, p in holds]}
+    _placed(g, env, placed, end)
     return g.finish(), {"duration": end, "robots": robots}
+
+
+def _placed(g: Glb, env: int, placed: list, end: float) -> None:
+    """A part a robot put down stays where it was released (the last link's pose then) until another robot grips
+    that part or the robot puts down its next one."""
+    grips = sorted((a, robot, p) for robot, _, _, _, holds, _, _ in placed for a, _, p in holds)
+    for robot, part, mesh, label, holds, rb, tr in placed:
+        mine = [(a, b) for a, b, p in holds if p == part]
+        for k, (_, b) in enumerate(mine):
+            if not math.isfinite(b) or b >= end:
+                continue
+            gone = min([a for a, r, p in grips if p == part and r != robot and a >= b]
+                       + [mine[k + 1][1] if k + 1 < len(mine) else end, end])
+            if gone <= b:
+                continue
+            n_links = len(rb.kin.chain.types)
+            H = rb.frames(tr.q(b)[None])[0, n_links]
+            at = g.node(f"{label} put down at {b:.3f} s", None, env)  # where: a matrix (never animated)
+            g.j["nodes"][at]["matrix"] = [float(v) for v in np.asarray(H, float).T.ravel()]
+            i = g.node(f"{label} (put down)", {"name": f"{label}, put down by {robot} at {b:.3f} s",
+                                               "kind": "placed"}, at, mesh)  # when: its scale
+            ts = np.array([0.0, b, gone], np.float32)
+            tin = g.accessor(ts, "SCALAR", minmax=True)
+            g.channel(i, "scale", tin, np.array([[0, 0, 0], [1, 1, 1], [0, 0, 0]], float), "VEC3", "STEP")
 
 
 def _translate(x, y, z):
