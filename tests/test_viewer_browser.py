@@ -31,9 +31,12 @@ class Browser:
         r_in, self._w = os.pipe()
         self._r, w_out = os.pipe()
 
-        def fds():
-            os.dup2(r_in, 3)
-            os.dup2(w_out, 4)
+        def fds():  # the pipe's ends as fds 3 and 4, inherited (a pipe's fds are close-on-exec, and dup2 of an fd
+            a, b = os.dup(r_in), os.dup(w_out)  # onto itself keeps that: go through fresh numbers first)
+            os.dup2(a, 3)
+            os.dup2(b, 4)
+            os.set_inheritable(3, True)
+            os.set_inheritable(4, True)
 
         self.proc = subprocess.Popen(
             [BROWSER, "--headless", "--no-sandbox", "--remote-debugging-pipe", f"--user-data-dir={profile}",
@@ -87,6 +90,10 @@ class Browser:
             m = self.replies.pop(i)
         assert "error" not in m, (method, m["error"])
         return m["result"]
+
+    def clear_events(self):
+        with self._cv:
+            self.events.clear()
 
     def eval(self, expr):
         r = self.call("Runtime.evaluate", session=True, expression=expr, returnByValue=True)
@@ -162,6 +169,12 @@ def test_the_page_plays_in_a_real_browser(tmp_path):
     a, b = round(a, 3), round(b, 3)
     br = Browser(tmp_path / "profile")
     try:
+        warm = tmp_path / "warm.html"  # the browser's GPU process starts on its first WebGL page: not the page's time
+        warm.write_text("<canvas id=c></canvas><script>var g=document.getElementById('c').getContext('webgl2');"
+                        "g.clearColor(1,0,0,1);g.clear(g.COLOR_BUFFER_BIT);g.finish();"
+                        "document.body.dataset.ready='1'</script>")
+        br.open(warm.as_uri())
+        br.clear_events()  # what follows is the page's
         url = path.as_uri()
         waited = br.open(f"{url}#t={a}")
         ready = float(br.eval("document.body.dataset.readyMs")) / 1e3  # the page's own clock from its navigation

@@ -163,12 +163,17 @@
   }
 
   new C.GLTFLoader().parse(b64(document.getElementById("cellplan-glb").textContent.trim()), "", function (gltf) {
-    var root = gltf.scene;
+    var root = gltf.scene, lambert = {};
     scene.add(root);
     root.traverse(function (o) {
-      if (o.isMesh) {
-        if (o.material.transparent) { o.material.depthWrite = false; o.renderOrder = 2; }
-        o.material.flatShading = true; o.material.needsUpdate = true;
+      if (o.isMesh) {  // Lambert: a cheaper shader than glTF's PBR (software rendering draws it in time)
+        var m = o.material, lm = lambert[m.uuid];
+        if (!lm) {
+          lm = lambert[m.uuid] = new THREE.MeshLambertMaterial({color: m.color, opacity: m.opacity, flatShading: true,
+            transparent: m.transparent, side: m.side, depthWrite: !m.transparent});
+        }
+        o.material = lm;
+        if (lm.transparent) o.renderOrder = 2;
       }
       if (o.userData && o.userData.name) named.push(o);
     });
