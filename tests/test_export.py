@@ -88,6 +88,15 @@ def parse_urscript(text: str) -> list:
     return out
 
 
+def exported_time(s) -> float:
+    """The time a step's move must take on the controller: the simulated one; a move re-timed for a reduced-speed
+    zone (slowed only inside it) runs whole at the lowest rate of its caps: its base move's time over that rate."""
+    mv = s.move
+    if getattr(mv, "cap", None) is not None and getattr(mv, "base", None) is not None and mv.cap.lowest < 1:
+        return mv.base.duration / mv.cap.lowest
+    return s.duration
+
+
 def ur_movej_time(dq, a, v) -> float:
     """UR's rule: the leading axis (largest change) on a trapezoid of a and v (triangle when it cannot reach v)."""
     d = float(np.max(np.abs(dq)))
@@ -153,9 +162,9 @@ def test_urscript_round_trip_gives_the_simulated_joint_targets_and_times(runs, n
                                        err_msg=f"{name} {p.name} {s.step}")
             # 1e-8 s: a triangular leading axis has tc = T/2 - sqrt(T²a - 4|dq|)/2 with T²a - 4|dq| at roundoff,
             # whose square root is ~1e-8 relative (the simulation's own tc, not the export's)
-            assert T == pytest.approx(s.duration, abs=1e-8), (name, p.name, s.step)
+            assert T == pytest.approx(exported_time(s), abs=1e-8), (name, p.name, s.step)
             busy_ur += T
-            busy_sim += s.duration
+            busy_sim += exported_time(s)
             q, H = q1, H1
         sleeps = sum(v[0] for k, v, _ in stmts if k == "sleep")
         timed = sum(s.duration for s in sim if s.move is None)
@@ -303,3 +312,27 @@ def test_rotation_vectors_are_exact_at_every_angle():
         R = np.array(tf.rot_axis(axis, ang))[:3, :3]
         back = pose_of([0, 0, 0, *rotvec(R)])[:3, :3]
         np.testing.assert_allclose(back, R, atol=1e-14)
+
+
+def test_a_zone_slowed_move_runs_whole_at_the_zone_rate(runs):
+    """The SCARA example's reduced-speed zone slows stretches of some moves. A controller cannot slow only inside the
+    zone (UR's t= would spread the simulated time evenly: faster than certified inside the zone), so the export runs
+    the whole move at the lowest rate r of its caps: speed r·v, acceleration r²·a, time T_base / r, never shorter
+    than simulated; one CP501 per step says so."""
+    from cellplan.export.lints import zone_slowed
+
+    run = runs["scara_flashlight"]
+    (p,), _ = export_plans(run)
+    slowed = [s for s in run.sim.programs[p.name] if s.unit in p.units and getattr(s.move, "cap", None) is not None
+              and s.move.cap.lowest < 1]
+    assert slowed
+    moves = [m for m in p.moves if m.kind in ("ptp", "linear")]
+    sim = [s for s in run.sim.programs[p.name] if s.unit in p.units and s.move is not None]
+    for m, s in zip(moves, sim):
+        if s in slowed:
+            r = s.move.cap.lowest
+            assert m.duration == pytest.approx(s.move.base.duration / r) and m.duration >= s.duration - 1e-9
+            assert m.simulated == s.duration
+    found = zone_slowed(p)
+    assert found and len({(f.task, f.step) for f in found}) == len(found)
+    assert all("reduced-speed zone" in f.message for f in found)

@@ -23,6 +23,7 @@ from cellplan.export.rapid import rapid  # noqa: E402
 from cellplan.kinematics import ik  # noqa: E402
 from cellplan.run import RunOptions, run_cell  # noqa: E402
 from cellplan.sim.motion import trapezoid_time  # noqa: E402
+from tests.test_export import exported_time  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -177,7 +178,7 @@ def test_rapid_round_trip(request, which):
         sim = [s for s in run.sim.programs[p.name] if s.unit in p.units and s.move is not None]
         assert len(moves) == len(sim)
         for (ins, target, T, zone), s in zip(moves, sim):
-            assert T == pytest.approx(s.duration, abs=1e-12)
+            assert T == pytest.approx(exported_time(s), abs=1e-12)
             assert zone == ("fine" if s.overlap == 0 else "z30")
             if ins == "MoveAbsJ":
                 np.testing.assert_allclose(decls[target][0], np.degrees(s.move.q1), atol=1e-6)
@@ -242,7 +243,7 @@ def test_krl_round_trip(request, which):
                 T = float(trapezoid_time(L, c["$VEL.CP"], c["$ACC.CP"])) if L > 0 else 0.0
                 assert apo == ("C_DIS" if s.overlap > 0 else None)
             np.testing.assert_allclose(np.degrees(q1), np.degrees(s.move.q1), atol=1e-6)
-            assert T == pytest.approx(s.duration, abs=1e-8), (p.name, s.step)
+            assert T == pytest.approx(exported_time(s), abs=1e-8), (p.name, s.step)
             q, H = q1, H1
 
 

@@ -16,7 +16,7 @@ import re
 
 from .. import transforms as tf
 from .config import kuka_status_turn
-from .lints import blended_stops
+from .lints import common
 from .plan import RobotPlan
 
 APO_DIS_PTP = math.radians(90.0)  # KUKA's machine datum the C_PTP percentage is of (the usual 90°: docs/export.md)
@@ -105,7 +105,7 @@ def krl(p: RobotPlan, cell_name: str = "") -> tuple[str, list]:
         elif m.kind == "set":
             lines.append(f"    $OUT[{m.port + 1}] = TRUE ; {m.signal}")
     lines += ["  ENDLOOP", "END", ""]
-    return "\n".join(lines), blended_stops(p) + advance_stops(p)
+    return "\n".join(lines), common(p) + advance_stops(p)
 
 
 def advance_stops(p: RobotPlan) -> list:

@@ -72,3 +72,23 @@ def abb_zones(p) -> list[Finding]:
                                 f"({min(L, nxt) * 1e3:.1f} mm): the controller shrinks it silently, the corner is cut "
                                 "less and the time differs"))
     return out
+
+
+def zone_slowed(p) -> list[Finding]:
+    """A move the simulation re-timed for a reduced-speed zone (slow only inside it): no controller can, so the
+    export runs the whole move at the lowest rate its caps ask for, longer than simulated."""
+    slow: dict = {}  # (task, step) -> [first move, how many, exported s, simulated s]: one finding per step
+    for m in p.moves:
+        if m.simulated is not None and m.duration > m.simulated + 1e-9:
+            e = slow.setdefault((m.task, m.label), [m, 0, 0.0, 0.0])
+            e[1], e[2], e[3] = e[1] + 1, e[2] + m.duration, e[3] + m.simulated
+    return [finding(p, m, f"re-timed for a reduced-speed zone: a controller cannot slow only inside it, so the "
+                          f"program runs the whole move at the zone's rate ({t:.3f} s instead of the simulated "
+                          f"{t0:.3f} s" + (f" over its {n} moves in the loop" if n > 1 else "") +
+                          "); split the move at the zone's border to keep the certified time")
+            for m, n, t, t0 in slow.values()]
+
+
+def common(p) -> list[Finding]:
+    """The lints of every controller."""
+    return blended_stops(p) + zone_slowed(p)

@@ -38,7 +38,7 @@ class PlanMove:
     lead: int | None = None  # PTP: the joint with the largest change (UR's leading axis)
     accel: float | None = None  # PTP: the leading joint's acceleration (rad/s², m/s²); linear: the TCP's (m/s²)
     speed: float | None = None  # PTP: the leading joint's peak speed; linear: the TCP's cruise speed (m/s)
-    trapezoid: bool = True  # the move is one trapezoid (a, v give its time); False: a re-timed or jerk-limited move
+    trapezoid: bool = True  # the move is one trapezoid (a, v give its time); False: a jerk-limited move
     blend: float = 0.0  # m: the fly-by radius the simulation blended this move's end with (0: a fine point)
     signal: str | None = None  # wait / set / grip / release: the signal's name
     port: int | None = None  # its digital input or output number
@@ -46,6 +46,7 @@ class PlanMove:
     branch: str = ""  # the analytic IK branch of ``q`` ("" for numeric IK)
     blend_axis: float = 0.0  # PTP with a blend: the leading joint's change left when the TCP enters the blend sphere
     load: tuple | None = None  # grip / release: (kg, (3,) m centre of gravity in the flange frame) carried after it
+    simulated: float | None = None  # s: the simulated duration when the export's differs (a zone's re-timing)
 
 
 @dataclass(frozen=True)
@@ -193,12 +194,25 @@ def robot_plan(run, robot: str) -> RobotPlan:
                 q1 = np.asarray(mv.q1, float)
                 pose = base_inv @ b.tcp_at(q1)
                 blend = float(x.blend) if (x is not None and s.overlap > 0) else 0.0
+                # a move re-timed for a reduced-speed zone (sim.retime.RetimedMove): no controller slows only the
+                # stretch inside the zone, so the whole move runs at the lowest rate its caps ask for (its speeds
+                # at most the certified ones everywhere; longer than simulated: docs/export.md)
+                cap, base_mv = getattr(mv, "cap", None), getattr(mv, "base", None)
+                rate = min(1.0, max(float(cap.lowest), 1e-6)) if cap is not None and base_mv is not None else 1.0
+                src = base_mv if rate < 1.0 else mv
+                if rate < 1.0:
+                    common["duration"] = float(src.duration) / rate
+                    common["simulated"] = float(s.duration)
                 if s.kind == "linear":
-                    a, v, trap = _linear_parameters(mv)
+                    a, v, trap = _linear_parameters(src)
+                    if rate < 1.0 and trap:
+                        a, v = a * rate * rate, v * rate
                     moves.append(PlanMove("linear", q0=np.asarray(mv.q0, float), q=q1, pose=pose, accel=a, speed=v,
                                           trapezoid=trap, blend=blend, branch=b._branch_of(q1), **common))
                 else:
-                    lead, a, v, trap = _ptp_parameters(mv)
+                    lead, a, v, trap = _ptp_parameters(src)
+                    if rate < 1.0 and trap:
+                        a, v = a * rate * rate, v * rate
                     left = 0.0
                     if blend > 0:  # the leading joint's way left when the TCP enters the blend sphere (KRL's C_PTP)
                         ts = b.sphere_time(mv, blend, True)
@@ -281,7 +295,8 @@ def plan_json(plans: list[RobotPlan], cell_name: str = "") -> dict:
                             "acceleration": _num(None if m.accel is None else m.accel * (1e3 if lin or p.kinds[m.lead] == "T"
                                                                                          else 180 / math.pi)),
                             "speed_unit": "mm/s" if lin or p.kinds[m.lead] == "T" else "deg/s",
-                            "one_trapezoid": m.trapezoid, "blend_mm": _num(m.blend * 1e3)})
+                            "one_trapezoid": m.trapezoid, "blend_mm": _num(m.blend * 1e3),
+                            "simulated_s": _num(m.simulated)})
             if m.signal is not None:
                 row.update({"signal": m.signal, "port": m.port, "value": m.value})
             if m.load is not None:

@@ -16,7 +16,7 @@ import re
 import numpy as np
 
 from .config import abb_confdata
-from .lints import abb_zones, blended_stops
+from .lints import abb_zones, common
 from .plan import RobotPlan
 
 ZONES = (0, 1, 5, 10, 15, 20, 30, 40, 50, 60, 80, 100, 150, 200)  # mm: RAPID's predefined zonedata zNN
@@ -126,4 +126,4 @@ def rapid(p: RobotPlan, cell_name: str = "") -> tuple[str, list]:
     text = "\n".join(head + decl + ["  " + z for z in zones.values()] +
                      ["  PROC main()", "    ConfJ\\On;", "    ConfL\\On;", "    MoveAbsJ jstart, v500, fine, tcp_cp;",
                       "    WHILE TRUE DO"] + body + ["    ENDWHILE", "  ENDPROC", "ENDMODULE", ""])
-    return text, blended_stops(p) + abb_zones(p)
+    return text, common(p) + abb_zones(p)

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import re
 
-from .lints import blended_stops, ur_blends
+from .lints import common, ur_blends
 from .plan import RobotPlan, rotvec
 
 
@@ -71,4 +71,4 @@ def urscript(p: RobotPlan, cell_name: str = "") -> tuple[str, list]:
         elif m.kind == "set":
             lines.append(f"    set_standard_digital_out({m.port}, True)  # {m.signal}")
     lines += ["  end", "end", f"{fn}()", ""]
-    return "\n".join(lines), blended_stops(p) + ur_blends(p)
+    return "\n".join(lines), common(p) + ur_blends(p)
