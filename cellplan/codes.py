@@ -167,7 +167,7 @@ CODES: dict[str, tuple[str, str]] = {
     'CP420': ('error',
               '(study files) an unknown key, metric or constraint, a value of the wrong kind'),
     'CP501': ('warning',
-              '(export) the exported program would run differently from the certified plan: a blend into a wait, grip or dwell (the controller stops there), a UR blend over half a segment or overlapping the next, an ABB zone over half the distance to a neighbour, a KUKA output right after an approximated move (set by the advance run), a move re-timed for a reduced-speed zone (exported whole at the zone's rate: longer than simulated)'),
+              '(export) the exported program would run differently from the certified plan: a blend into a wait, grip or dwell (the controller stops there), a UR blend over half a segment or overlapping the next, an ABB zone over half the distance to a neighbour, a KUKA output right after an approximated move (set by the advance run), a move re-timed for a reduced-speed zone (exported whole at the rate of the zone: longer than simulated)'),
 }
 
 # syntax, schema, units, references, unusable geometry and robots, an internal error, a stage that did not run:
