@@ -120,7 +120,7 @@ CODES: dict[str, tuple[str, str]] = {
               '(simulate) the cycle time misses `cycle.takt`, or the takt cannot be judged (a cycle that does no work)'),
     'CP305': ('warning',
               '(simulate) the cycle does no work: no robot moves, or the steady state takes 0 s; no cycle time, units per hour or takt is judged'),
-    'CP306': ('warning',
+    'CP306': ('info',
               '(simulate) a move turns a joint by more than half a turn (the arm winds up: a long way round, through what is beside it)'),
     'CP310': ('error',
               '(simulate) two bodies touch (certified check: the first contact of the pair, its time and point; docs/collision.md)'),

@@ -316,3 +316,23 @@ tasks:
     assert tuple(moves["to place approach"].offset.direction) == pytest.approx((-1.0, 0.0, 0.0))
     assert moves["place retreat"].offset == pytest.approx(0.08)
     assert [x.label for x in xs][-1] == "via back 1 over" and moves["via back 1 over"].frame == "over"
+
+
+def test_a_carton_put_through_the_one_below_is_a_contact():
+    # the interlocked palletizer with its layers 100 mm apart for cartons 120 mm high (CP134 says so at validate;
+    # the run is made anyway): each carton of layer 2 is put 20 mm into the one below it, a placed part that is now a
+    # collision body. Layer 2 begins at unit 10 (9 slots a layer), so 12 units give 3 contacts, each between the
+    # carton in the gripper and a placed carton; the example as it is (250 mm) gives none, though every carton of
+    # a layer rests beside the others and every carton but the first layer's rests on one
+    from .conftest import CELLS
+
+    text = (CELLS / "palletizer_interlocked.yaml").read_text()
+    bad = parse_cell(text.replace("layer_height: 250", "layer_height: 100"))
+    assert [f.code for f in bad.errors] == ["CP134"]
+    run = run_cell(bad.cell, RunOptions(units=12))
+    hits = run.safety.collision.collisions
+    assert len(hits) == 3 and all(c.a == "gantry/part carton" and "/placed carton" in c.b for c in hits)
+    good = run_cell(parse_cell(text).cell, RunOptions(units=12))
+    assert not good.safety.collision.collisions
+    placed = [name for name, _ in good.safety.collision.geometry if "/placed carton" in name]
+    assert len(placed) == 12  # every carton put down is a body, none skipped

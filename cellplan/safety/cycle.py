@@ -21,6 +21,7 @@ from ..model.steps import robot_instructions
 from ..sim.track import robot_tracks
 from .advance import PairOutcome, advance, coarse_tolerance, figure_tolerance
 from .bodies import device_bodies, environment, piece_distance, robot_bodies, zone_bodies
+from .placed import placed_parts
 from .bounds import under_base, upper
 from .sampled import body_distances, robot_frames, sampled
 
@@ -104,6 +105,7 @@ class _Item:
     centre: np.ndarray | None = None  # fixed bodies: piece sphere centres (world)
     spheres: tuple | None = None  # fixed bodies: (centres (N, 3), radii (N,)) as arrays (_distance)
     pending: np.ndarray | None = None  # the link frame (4, 4) its pieces are to be placed at (_place_all)
+    placed: object = None  # a placed part (safety.placed.Placed): there only over its window
 
 
 def _part_shape(cell: S.Cell, part: str, product: str | None = None):
@@ -171,6 +173,11 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
         for p in b.pieces:
             p.place(np.eye(4))
         items.append(it)
+    for pl in placed_parts(cell, tracks, rbs, lambda part, product: _part_shape(cell, part, product)):
+        it = _Item(pl.body, None, placed=pl)  # a part where it was put down, until it is picked (method.md §16)
+        it.centre = [p.M3[:, 3].copy() for p in pl.body.pieces]
+        items.append(it)
+        rep.geometry.append((pl.body.name, pl.body.source))
     zones = {z.name: z for z in cell.safety.zones if z.rule == "forbidden"}
     devices = {d.name: d.protects for d in cell.safety.light_curtains + cell.safety.floor_mats}
     robot_names = {r.name for r in cell.robots}
@@ -251,6 +258,10 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
                 if it.part_of is not None and it.part_of[1] not in held[it.robot]:
                     on[k] = False
             A, B = items[i], items[j]
+            pl = B.placed
+            if pl is not None and (not pl.start <= m <= pl.end or A.body.kind == "gripper" and any(
+                    r == A.robot and a <= m <= b for r, a, b in pl.exempt)):
+                on[k] = False  # not put down yet, or taken; or the gripper at its own put or pick
             if B.robot is None and A.body.kind in ("gripper", "part") and on[k] and B.body.owner in touching[A.robot]:
                 on[k] = False
                 exempt_pairs.add((A.body.name, B.body.name))

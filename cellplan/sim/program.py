@@ -200,12 +200,12 @@ class ProgramBuilder:
     def _winding(self, mv, x) -> None:
         """CP306 (once per simulation and step): a revolute joint turning more than half a turn in one move (the
         arm winds up; the way back turns as far, through what is beside the robot)."""
-        if (mv.key, x.label, "wind") in self._reported:
-            return
-        self._reported.add((mv.key, x.label, "wind"))
         turn = mv.variation(0.0, mv.duration) if mv.duration > 0 else np.zeros(len(mv.q0))
         for j in np.flatnonzero(self.chain.revolute & (turn > np.pi + 1e-9)):
-            self.findings.append(Finding("warning", "CP306", f"{x.owner}, {x.move_what}: joint {j + 1} turns "
+            if (x.task, x.label, "wind", int(j)) in self._reported:
+                continue  # once per step and joint (the first unit that winds it)
+            self._reported.add((x.task, x.label, "wind", int(j)))
+            self.findings.append(Finding("info", "CP306", f"{x.owner}, {x.move_what}: joint {j + 1} turns "
                                          f"{np.degrees(turn[j]):.0f}° (more than half a turn: the arm winds up, and "
                                          "the way back turns as far); add a via point or another home", robot=self.robot.name,
                                          task=x.task, step=x.label))
