@@ -204,3 +204,24 @@ def test_a_part_put_down_stays_at_the_release_pose_until_it_is_picked(two_arm):
         rb = robot_bodies(run.cell, run.cell.robot(robot))
         ref = rb.kin.tcp(tracks[robot].q(mine[k][1]))[:3, 3]
         assert np.abs((H @ rb.tool_local)[:3, 3] - ref).max() < 1e-6
+
+
+def test_a_hostile_cell_name_stays_text_in_the_page(run, tmp_path):
+    """A cell name with a script end tag and a URL: the page still names no URL and its data parse back."""
+    text = (CELLS / "scara_flashlight.yaml").read_text(encoding="utf-8")
+    name = 'x</script><script>alert(1)</script> https://example.invalid/a "q"'
+    assert "  name: flashlight-scara\n" in text
+    text = text.replace("  name: flashlight-scara\n", "  name: " + json.dumps(name) + "\n", 1)
+    f = tmp_path / "hostile.yaml"
+    f.write_text(text, encoding="utf-8")
+    out = tmp_path / "p.html"
+    r = run("simulate", f, "--collision", "off", "--html", out)
+    assert r.exit_code in (0, 1), r.output
+    page = out.read_text(encoding="utf-8")
+    assert not re.search(r"https?://", page) and page.count("</script>") == 4  # its own four elements only
+    data = json.loads(re.search(r'<script id="cellplan-data" type="application/json">(.*?)</script>', page, re.S)
+                      .group(1))
+    assert data["cell"] == name
+    from cellplan.render.html import _finite
+
+    assert _finite({"a": [float("inf"), 1.0, float("nan")], "b": (2.0,)}) == {"a": [None, 1.0, None], "b": [2.0]}

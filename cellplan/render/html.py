@@ -406,9 +406,20 @@ def _asset(name: str) -> str:
     return resources.files("cellplan.render").joinpath("viewer", name).read_text(encoding="utf-8")
 
 
+def _finite(obj):
+    """``obj`` with every non-finite number as None (JSON has no NaN or Infinity)."""
+    if isinstance(obj, float):
+        return obj if math.isfinite(obj) else None
+    if isinstance(obj, dict):
+        return {k: _finite(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_finite(v) for v in obj]
+    return obj
+
+
 def _safe_json(obj) -> str:
     """JSON for a <script> element: no '</' (ends the element) and no scheme separator (the page names no URL)."""
-    s = json.dumps(obj, separators=(",", ":"), allow_nan=False, default=lambda x: None)
+    s = json.dumps(_finite(obj), separators=(",", ":"), allow_nan=False, default=lambda x: None)
     return s.replace("</", "<\\/").replace("://", ":\\/\\/").replace("\u2028", "\\u2028").replace("\u2029", "\\u2029")
 
 
@@ -416,7 +427,7 @@ def cycle_html(run) -> str:
     """The viewer page of ``run`` (a run.CellRun) as text."""
     glb, extra = cell_glb(run)
     data = page_data(run, extra)
-    title = (data["cell"] or "cell").replace("&", "&amp;").replace("<", "&lt;")
+    title = (data["cell"] or "cell").replace("&", "&amp;").replace("<", "&lt;").replace("://", "&#58;//")
     return "\n".join([
         "<!DOCTYPE html>", '<html lang="en"><head><meta charset="utf-8">',
         f"<title>{title}: cycle</title>", '<meta name="viewport" content="width=device-width, initial-scale=1">',
