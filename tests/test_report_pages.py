@@ -70,6 +70,7 @@ def test_page_one_has_the_figures_a_signer_looks_for(two_arm_report):
 @pytest.mark.skipif(shutil.which("pdftoppm") is None, reason="no pdftoppm (poppler-utils; .ci/run installs it)")
 def test_no_page_of_the_cell_report_is_blank(two_arm_report, tmp_path):
     assert blank_pages(two_arm_report, tmp_path) == []
+    assert _no_split_numbers("\n".join(_pages(two_arm_report))) == []
 
 
 def test_reach_is_a_summary_and_every_pose_is_in_the_appendix(run, tmp_path):
