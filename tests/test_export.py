@@ -336,3 +336,19 @@ def test_a_zone_slowed_move_runs_whole_at_the_zone_rate(runs):
     found = zone_slowed(p)
     assert found and len({(f.task, f.step) for f in found}) == len(found)
     assert all("reduced-speed zone" in f.message for f in found)
+
+
+def test_the_io_example_of_the_docs_numbers_the_two_arm_programs(tmp_path):
+    """docs/export.md's `io:` example on the two-arm example: the waits on inputs 4 and 5, the gripper on output 2,
+    the pick's done on 8, and the place's done (not in the table) on the first free output from 1: 1."""
+    import re
+
+    doc = open(os.path.join(ROOT, "docs", "export.md"), encoding="utf-8").read()
+    block = re.search(r"```yaml\n(io:.*?)```", doc, re.S).group(1)
+    path = tmp_path / "io.yaml"
+    path.write_text(open(os.path.join(CELLS, "dual_arm_conveyor.yaml"), encoding="utf-8").read() + block)
+    cell, _ = require_located(str(path))
+    (p,), _ = export_plans(run_cell(cell, RunOptions(collision="off")), "left")
+    assert p.inputs == {"source:belt.infeed": 4, "place:table_left": 5}
+    assert p.outputs == {"vac": 2, "source_done:belt.infeed": 8, "place_done:table_left": 1}
+    assert [m.port for m in p.moves if m.kind in ("grip", "release")] == [2, 2]

@@ -402,3 +402,52 @@ def test_the_exported_urscript_simulated_again_gives_the_certified_cycle(arms, t
                 # the joint-speed slow-down of a linear move reads the gradient of its IK samples, which the same
                 # wrist moves by 4e-5 of itself (0.2466 of the TCP speed either way)
                 assert b.duration == pytest.approx(a.duration, rel=1e-4)
+
+
+IO = """io:
+  - robot: abb
+    inputs: {go: 7}
+    outputs: {done_a: 3}
+  - robot: kuka
+    outputs: {go: 12}
+"""
+
+
+def test_the_cell_io_table_numbers_the_signals(tmp_path):
+    """`io:` gives the IRB 120's wait for `go` input 7 and its `done_a` output 3, the KR 16's `go` output 12: the
+    programs use those numbers (RAPID cp_di7/cp_do3, KRL $OUT[13], URScript DI7), the plan lists them."""
+    from cellplan.export.urscript import urscript
+
+    path = tmp_path / "io.yaml"
+    path.write_text(ARMS + IO)
+    cell, _ = require_located(str(path))
+    run = run_cell(cell, RunOptions(collision="off"))
+    plans = {p.name: p for p in export_plans(run)[0]}
+    assert plans["abb"].inputs == {"go": 7} and plans["abb"].outputs == {"done_a": 3}
+    assert plans["kuka"].outputs == {"go": 12}
+    ra = rapid(plans["abb"], "")[0]
+    assert "WaitDI cp_di7, 1;" in ra and "SetDO cp_do3, 1;" in ra
+    assert "$OUT[13] = TRUE" in krl(plans["kuka"], "")[0]
+    assert "get_standard_digital_in(7)" in urscript(plans["abb"], "")[0]
+
+
+def test_the_io_table_is_checked_where_it_is_written(tmp_path):
+    """An `io:` entry for a robot the cell does not have is CP102 at its `robot:` (did you mean); one output number
+    for two signals CP010 at the second; a number past 4095 CP010."""
+    import subprocess
+    import sys
+
+    def validate(text):
+        path = tmp_path / "v.yaml"
+        path.write_text(text)
+        return subprocess.run([sys.executable, "-m", "cellplan.cli", "validate", str(path)], capture_output=True,
+                              text=True, cwd=ROOT, env=dict(os.environ, PYTHONPATH=ROOT))
+
+    text = ARMS + IO.replace("robot: kuka", "robot: kukaa")
+    line = next(i for i, t in enumerate(text.splitlines(), 1) if "robot: kukaa" in t)
+    r = validate(text)
+    assert r.returncode == 1 and f"v.yaml:{line}:" in r.stdout and "CP102" in r.stdout and "kuka" in r.stdout
+    r = validate(ARMS + IO.replace("outputs: {done_a: 3}", "outputs: {done_a: 3, other: 3}"))
+    assert r.returncode == 1 and "CP010" in r.stdout and "output 3 is both `done_a` and `other`" in r.stdout
+    r = validate(ARMS + IO.replace("{go: 7}", "{go: 5000}"))
+    assert r.returncode == 1 and "CP010" in r.stdout and "Traceback" not in r.stdout + r.stderr

@@ -98,9 +98,19 @@ def loop_units(steps) -> list[int]:
     return units
 
 
-def _signal_port(table: dict, name: str, first: int) -> int:
+def _signal_port(table: dict, name: str, first: int, given: dict | None = None) -> int:
+    """The number of signal ``name``: the cell's `io:` one, else the next number from ``first`` that neither the
+    table nor `io:` uses."""
+    given = given or {}
     if name not in table:
-        table[name] = max([v for v in table.values() if v >= first], default=first - 1) + 1
+        if name in given:
+            table[name] = int(given[name])
+        else:
+            used = set(table.values()) | set(given.values())
+            n = first
+            while n in used:
+                n += 1
+            table[name] = n
     return table[name]
 
 
@@ -161,9 +171,11 @@ def robot_plan(run, robot: str) -> RobotPlan:
     base_inv = np.linalg.inv(b.kin.base)
     inputs: dict = {}
     outputs: dict = {}
+    io = next((t for t in cell.io if t.robot == robot), None)
+    given_in, given_out = (dict(io.inputs), dict(io.outputs)) if io is not None else ({}, {})
     gname = r.tool.gripper
     if gname:
-        outputs[gname] = GRIPPER_OUTPUT
+        outputs[gname] = int(given_out.get(gname, GRIPPER_OUTPUT))
     from ..kinematics.robot import tool_matrix
     from ..model.checks_programs import part_mass
 
@@ -187,7 +199,7 @@ def robot_plan(run, robot: str) -> RobotPlan:
             if gate is not None:  # a wait for a part, a free place or a signal: a digital input before the step
                 name = gate.name if gate.kind == "signal" else f"{gate.kind}:{gate.name}"
                 moves.append(PlanMove("wait", s.step, s.task, u, at, signal=name,
-                                      port=_signal_port(inputs, name, FIRST_INPUT), start=t0, end=t0))
+                                      port=_signal_port(inputs, name, FIRST_INPUT, given_in), start=t0, end=t0))
             common = dict(label=s.step, task=s.task, unit=u, at=at, duration=float(s.duration), start=t0, end=t1)
             if s.move is not None:
                 mv = s.move
@@ -222,7 +234,8 @@ def robot_plan(run, robot: str) -> RobotPlan:
                                           blend_axis=left, **common))
             elif s.kind in ("grip", "release"):
                 held = (part_mass(cell, s.part) or 0.0) if s.kind == "grip" and s.part else 0.0
-                moves.append(PlanMove(s.kind, signal=gname, port=GRIPPER_OUTPUT, value=s.kind == "grip",
+                moves.append(PlanMove(s.kind, signal=gname, port=outputs.get(gname, GRIPPER_OUTPUT),
+                                      value=s.kind == "grip",
                                       load=_load(mass, cog, held, tool), **common))
             elif s.duration > 0:
                 moves.append(PlanMove("dwell", **common))
@@ -230,7 +243,8 @@ def robot_plan(run, robot: str) -> RobotPlan:
             if done is not None and (done.kind == "signal" or s.kind not in ("grip", "release")):
                 name = done.name if done.kind == "signal" else f"{done.kind}_done:{done.name}"
                 moves.append(PlanMove("set", s.step, s.task, u, at, signal=name,
-                                      port=_signal_port(outputs, name, FIRST_OUTPUT), start=t1, end=t1))
+                                      port=_signal_port(outputs, name, FIRST_OUTPUT, given_out), start=t1,
+                                      end=t1))
     start = next((m.q0 for m in moves if m.q0 is not None), b.home if b.home is not None else np.zeros(b.chain.dof))
     unit_span = [(a, z) for (uu, a, z) in res.unit_times if uu in units]
     span = [m for m in moves if m.kind not in ("wait", "set")]

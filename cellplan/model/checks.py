@@ -66,7 +66,23 @@ def check_cell(cell: S.Cell, doc: yamlio.Document) -> list[Finding]:
     check_pallets(cell, rep)
     check_unit_slips(cell, rep)
     _shapes(cell, rep)
+    _io(cell, rep)
     return rep.findings
+
+
+def _io(cell: S.Cell, rep: Report) -> None:
+    """`io:` (docs/export.md): a known robot, each number once per robot and direction."""
+    robots = [r.name for r in cell.robots]
+    for i, t in enumerate(cell.io):
+        if t.robot not in robots:
+            rep.unknown("robot", t.robot, robots, ("io", i, "robot"))
+        for side in ("inputs", "outputs"):
+            seen: dict = {}
+            for name, n in getattr(t, side).items():
+                if n in seen:
+                    rep.add(E, "CP010", f"io of `{t.robot}`: {side[:-1]} {n} is both `{seen[n]}` and `{name}`",
+                            ("io", i, side, name), "give each signal its own number")
+                seen.setdefault(n, name)
 
 
 # --------------------------------------------------------------------------- #

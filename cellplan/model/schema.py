@@ -498,6 +498,24 @@ class Cycle(Model):
                               "repeats, at most 50)")
 
 
+class IOTable(Model):
+    """The digital inputs and outputs of one robot's exported program (docs/export.md): each signal's number."""
+
+    robot: Name = Field(description="the robot whose program uses these numbers")
+    inputs: dict[str, int] = Field({}, description="input of each wait: a `wait:` signal, `source:STATION` (a part "
+                                   "is there), `place:STATION` (the place is free)")
+    outputs: dict[str, int] = Field({}, description="output of the gripper (its name), a `set:` signal, "
+                                    "`source_done:STATION`, `place_done:STATION` (the station's work done)")
+
+    @field_validator("inputs", "outputs")
+    @classmethod
+    def _numbers(cls, v: dict) -> dict:
+        bad = sorted(k for k, n in v.items() if not 0 <= n <= 4095)
+        if bad:
+            raise ValueError(f"signal numbers go from 0 to 4095 ({', '.join(bad)})")
+        return v
+
+
 class Cell(Model):
     """A whole cell file. Every section is optional."""
 
@@ -516,6 +534,8 @@ class Cell(Model):
                                  "clearance, allowed contacts")
     scenarios: tuple[Scenario, ...] = Field((), description="presence scenarios: a person interrupts a device")
     requirements: Requirements = Field(Requirements(), description="what `cellplan check` gates the cell on")
+    io: tuple[IOTable, ...] = Field((), description="the digital I/O numbers of the exported robot programs "
+                                    "(docs/export.md; default: the gripper 0, then in the order of use)")
 
     def robot(self, name: str) -> Robot:
         for r in self.robots:
