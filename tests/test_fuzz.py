@@ -129,6 +129,15 @@ obstacles:
 cycle: {takt: 6 s}
 """,
 }
+# (#36) program robots with stations: a handover at a buffer under an interference zone, with the loader standing
+# in the zone at its home, and a program that loads and unloads the machine-tending example's mill
+from .test_part_flow import PROGRAM as _MILL_PROGRAM, cell_text as _handover  # noqa: E402
+
+MOTION_CELLS["handover"] = _handover(zone=True, units=4).replace("q0=-60", "q0=0").replace(
+    "home: [-60]", "home: [0]", 1)
+_mill = (CELLS / "machine_tending.yaml").read_text().replace(
+    "    stopping: {time: 0.3 s, distance: 250}\n", "    stopping: {time: 0.3 s, distance: 250}\n" + _MILL_PROGRAM)
+MOTION_CELLS["mill_program"] = _mill[:_mill.index("tasks:\n")] + _mill[_mill.index("cycle:\n"):]
 MOTION_VALUES = ["0", "1e-9", "-1", "[]", "[0]", "[90, -90]", "nan", "1e12", "ready", "back", "nowhere", "t1", "t2",
                  "handover", "0 s", "1e-6 %", "100 %", "linear", "ptp", "true", "[0, 0, 0, 0, 0, 0, 0]"]
 MOTION_FILES = 60
