@@ -122,21 +122,34 @@
     return m ? parseFloat(m[1]) : null;
   }
 
-  // timeline marks: contacts and the steady period
-  if (data.period) {
-    var ps = el("span", {"class": "period", title: "steady period"}, marks);
-    ps.style.left = (100 * data.period[0] / data.duration) + "%";
-    ps.style.width = (100 * (data.period[1] - data.period[0]) / data.duration) + "%";
+  // timeline marks over the slider's span (the whole run, or one steady period): the period, contacts, seconds
+  function layoutMarks() {
+    var lo = loop[0], span = Math.max(loop[1] - loop[0], 1e-9);
+    function at(t) { return (100 * (t - lo) / span) + "%"; }
+    marks.innerHTML = "";
+    if (data.period) {
+      var ps = el("span", {"class": "period", title: "steady period"}, marks);
+      ps.style.left = at(Math.max(data.period[0], lo));
+      ps.style.width = (100 * (Math.min(data.period[1], loop[1]) - Math.max(data.period[0], lo)) / span) + "%";
+    }
+    data.contacts.forEach(function (c) {
+      if (c.t < lo || c.t > loop[1]) return;
+      var s = el("span", {title: (c.kind === "zone" ? "zone entry " : "contact ") + c.a + " / " + c.b + " at " + fmt(c.t)}, marks);
+      s.style.left = at(c.t);
+      s.addEventListener("click", function () { setPlaying(false); show(c.t); });
+    });
+    var step = [0.1, 0.2, 0.5, 1, 2, 5, 10, 20, 50, 100, 200, 500, 1000].filter(function (x) { return span / x <= 10; })[0] || 1000;
+    for (var t = Math.ceil(lo / step) * step; t <= loop[1] + 1e-9; t += step) {
+      var k = el("i", {"class": "tick", text: String(+t.toFixed(1))}, marks);
+      k.style.left = at(t);
+    }
+    slider.min = String(lo); slider.max = String(loop[1]);
   }
-  data.contacts.forEach(function (c) {
-    var s = el("span", {title: (c.kind === "zone" ? "zone entry " : "contact ") + c.a + " / " + c.b + " at " + fmt(c.t)}, marks);
-    s.style.left = (100 * c.t / data.duration) + "%";
-    s.addEventListener("click", function () { setPlaying(false); show(c.t); });
-  });
+  layoutMarks();
 
   playBtn.addEventListener("click", function () { setPlaying(!playing); });
-  periodBtn.addEventListener("click", function () { loop = data.period.slice(); show(loop[0]); setPlaying(true); });
-  allBtn.addEventListener("click", function () { loop = [0, data.duration]; setPlaying(true); });
+  periodBtn.addEventListener("click", function () { loop = data.period.slice(); layoutMarks(); show(loop[0]); setPlaying(true); });
+  allBtn.addEventListener("click", function () { loop = [0, data.duration]; layoutMarks(); show(shown); setPlaying(true); });
   slider.addEventListener("input", function () { setPlaying(false); show(parseFloat(slider.value)); });
   window.addEventListener("keydown", function (e) { if (e.code === "Space") { setPlaying(!playing); e.preventDefault(); } });
   window.addEventListener("hashchange", function () { var t = hashTime(); if (t !== null) { setPlaying(false); show(t); } });
