@@ -225,3 +225,31 @@ def test_a_hostile_cell_name_stays_text_in_the_page(run, tmp_path):
     from cellplan.render.html import _finite
 
     assert _finite({"a": [float("inf"), 1.0, float("nan")], "b": (2.0,)}) == {"a": [None, 1.0, None], "b": [2.0]}
+
+
+def test_a_contact_is_marked_at_its_hand_worked_time_and_point(tmp_path):
+    """test_check's HIT: a post of radius 20 mm on the 1000 mm circle at 10°, the arm's 10 mm tip swinging -30° ->
+    30°: they touch when the tip's centre is 30 mm from the post's axis, 2 asin(15/1000) before 10°, i.e. after
+    38.28° of the 60° trapezoid."""
+    import math
+
+    from cellplan.check import require_located
+    from cellplan.render.html import cycle_html
+    from cellplan.run import RunOptions, run_cell
+
+    from .test_check import FAR, HIT
+    from .test_collision import A_DEG, V_DEG, arm_cell
+
+    f = tmp_path / "hit.yaml"
+    f.write_text(arm_cell(FAR + "\n" + HIT, -30, 30))
+    cell, _ = require_located(str(f))
+    page = cycle_html(run_cell(cell, RunOptions(series=5)))
+    data = json.loads(re.search(r'<script id="cellplan-data" type="application/json">(.*?)</script>', page, re.S)
+                      .group(1))
+    s = 30 + (10 - math.degrees(2 * math.asin(0.015)))  # degrees moved from -30 when they touch
+    v, a = V_DEG, A_DEG
+    t = math.sqrt(2 * s / a) if s <= v * v / (2 * a) else v / a + (s - v * v / (2 * a)) / v
+    c = next(c for c in data["contacts"] if {c["a"], c["b"]} == {"arm/link1", "post"})
+    assert c["kind"] == "collision" and c["t"] == pytest.approx(t, abs=2e-3)
+    post = np.array([math.cos(math.radians(10)), math.sin(math.radians(10))]) * 1.0
+    assert np.hypot(*(np.array(c["point"][:2]) - post)) < 0.025  # on the post's 20 mm surface, between the two
