@@ -253,3 +253,18 @@ def test_a_contact_is_marked_at_its_hand_worked_time_and_point(tmp_path):
     assert c["kind"] == "collision" and c["t"] == pytest.approx(t, abs=2e-3)
     post = np.array([math.cos(math.radians(10)), math.sin(math.radians(10))]) * 1.0
     assert np.hypot(*(np.array(c["point"][:2]) - post)) < 0.025  # on the post's 20 mm surface, between the two
+
+
+def test_the_vendored_bundle_is_the_one_its_origin_names():
+    """render/viewer/ORIGIN names three.js's npm version and the bundle's SHA-256 (tools/build_viewer.sh writes
+    both); the bundle names no URL and ships with three.js's MIT licence."""
+    import hashlib
+    from importlib import resources
+
+    d = resources.files("cellplan.render").joinpath("viewer")
+    origin = d.joinpath("ORIGIN").read_text(encoding="utf-8")
+    bundle = d.joinpath("three.bundle.js").read_bytes()
+    assert re.search(r"three@\d+\.\d+\.\d+ from the npm registry", origin)
+    assert re.search(r"sha256 of three.bundle.js: ([0-9a-f]{64})", origin).group(1) == hashlib.sha256(bundle).hexdigest()
+    assert not re.search(rb"https?://", bundle)
+    assert "MIT License" in d.joinpath("LICENSE.three").read_text(encoding="utf-8")
