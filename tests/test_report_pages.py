@@ -126,3 +126,16 @@ def test_the_iso9283_reports_start_on_page_one_with_whole_numbers(run, tmp_path)
         pages = _pages(pdf)
         assert "ISO 9283 performance acceptance test" in pages[0].split("\n", 1)[1]
         assert _no_split_numbers("\n".join(pages)) == []
+
+
+@pytest.mark.skipif(shutil.which("pdftoppm") is None, reason="no pdftoppm (poppler-utils; .ci/run installs it)")
+@pytest.mark.parametrize("name", ["scara_flashlight.yaml", "machine_tending.yaml", "reach_verdicts.yaml",
+                                  "shared_robots/ur5_pallet.yaml"])
+def test_example_cell_reports_have_no_blank_page_and_whole_numbers(run, tmp_path, name):
+    out = tmp_path / "cell.pdf"
+    r = run("check", CELLS / name, "--report", out)
+    assert r.exit_code in (0, 1), r.output
+    assert blank_pages(out, tmp_path) == []
+    pages = _pages(out)
+    assert "Key figures" in pages[0]
+    assert _no_split_numbers("\n".join(pages)) == []
