@@ -10,7 +10,7 @@ import sys
 
 import pytest
 
-from .conftest import CELLS, ROOT
+from .conftest import CELLS, ROOT, needs_shared
 
 
 def test_dash_writes_to_stdout(run):
@@ -42,6 +42,7 @@ def test_new_files_get_the_umask(tmp_path):
     assert stat.S_IMODE(os.stat(out).st_mode) == 0o644
 
 
+@needs_shared  # cells/shared_robots/ur5_pallet.yaml reads ../shared/data/robots
 def test_validate_takes_folders_and_refuses_an_empty_file(run, tmp_path):
     r = run("validate", CELLS)  # the files `check cells/` takes: less what cells/.cellplanignore names
     assert r.exit_code == 0 and "gantry_palletizing.yaml" in r.output and "invalid/tabs.yaml" not in r.output
