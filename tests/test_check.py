@@ -282,7 +282,8 @@ def test_the_ci_job_of_the_docs_passes_on_the_example_cells_and_fails_on_the_inv
     files = {f["path"].replace(str(CELLS) + "/", ""): f["ok"] for f in json.loads(run("check", CELLS, "--format", "json",
                                                                                     "--jobs", "2").stdout)["files"]}
     assert files == {"dual_arm_conveyor.yaml": True, "gantry_palletizing.yaml": True, "scara_flashlight.yaml": True,
-                     "shared_robots/ur5_pallet.yaml": True, "machine_tending.yaml": True}
+                     "shared_robots/ur5_pallet.yaml": True, "machine_tending.yaml": True,
+                     "handover_buffer.yaml": True, "palletizer_interlocked.yaml": True}
     bad = run("check", CELLS / "invalid", "--format", "github", "--jobs", "2")
     assert bad.exit_code == 1 and bad.stdout.count("::error file=") >= 20
     sarif = json.loads(run("check", CELLS / "invalid", "--format", "sarif", "--jobs", "2").stdout)
