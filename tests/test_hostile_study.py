@@ -365,6 +365,7 @@ def test_a_heat_map_over_list_values():
                                      ([0, 450, 200], "b", 0.2), ([0, 400, 200], "b", 0.8)]]
     fig = study_figure(study, rows, [0])
     grid = np.ma.filled(fig.axes[0].images[0].get_array(), np.nan)
-    # columns [0, 400, 200], [0, 450, 200] (ordered as text); rows a, b; infeasible blank
-    assert np.array_equal(grid, [[0.7, 0.9], [0.8, np.nan]], equal_nan=True)
+    # columns [0, 400, 200], [0, 450, 200] (ordered as text); rows a, b; an infeasible variant keeps its value (it is
+    # hatched: #40)
+    assert np.array_equal(grid, [[0.7, 0.9], [0.8, 0.2]], equal_nan=True)
     assert [t.get_text() for t in fig.axes[0].get_xticklabels()] == ["[0, 400, 200]", "[0, 450, 200]"]
