@@ -87,7 +87,7 @@ def test_renderers_turn_non_finite_numbers_into_null():
     cell = SimpleNamespace(robots=[SimpleNamespace(name="a"), SimpleNamespace(name="b")],
                            requirements=SimpleNamespace(takt=None))
     got = SimpleNamespace(cell=cell, run=SimpleNamespace(sim=res, safety=rep), sim=res, safety=rep, stages=[],
-                          requirements=[])
+                          requirements=[], payload=[])
     fig = check_figures(got)
     json.dumps(fig, allow_nan=False)
     assert fig["cycle_time_s"] is None and fig["takt_met"] is None and "not judged" in fig["takt_reason"]
