@@ -140,8 +140,11 @@ def _cap_points(out: list, move, rel, inside, v, peaks, limit: float) -> None:
     """Onto ``out`` (a list of (original times s, rate caps) arrays): the rate at which the watched point keeps
     ``limit`` at each sample inside the zone and each speed peak between samples (method.md §16). A re-timed move's
     samples are mapped back to its base's time and speed (the caps are of the base move: the same in every round)."""
-    ts = np.concatenate([np.asarray(rel, float)[inside], np.array([p[0] for p in peaks], dtype=float)])
-    vs = np.concatenate([np.asarray(v, float)[inside], np.array([p[1] for p in peaks], dtype=float)])
+    near = np.asarray(inside, bool).copy()  # with the samples either side of each run inside: the point enters and
+    near[:-1] |= near[1:].copy()  # leaves between them, at a speed between theirs
+    near[1:] |= np.asarray(inside, bool)[:-1]
+    ts = np.concatenate([np.asarray(rel, float)[near], np.array([p[0] for p in peaks], dtype=float)])
+    vs = np.concatenate([np.asarray(v, float)[near], np.array([p[1] for p in peaks], dtype=float)])
     if not len(ts):
         return
     if hasattr(move, "s_of"):
