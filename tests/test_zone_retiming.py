@@ -54,7 +54,14 @@ def test_a_gantry_crossing_a_slab_by_hand():
     assert z.verdict == "pass"
     base_T, extra_hand, lower = 2.5, 0.88125, 0.2 / 0.25 - 0.2
     extra = run.sim.makespan - base_T
-    assert lower < extra and extra == pytest.approx(extra_hand, rel=0.04)  # (crossing at 99.5 % of the limit)
+    # with the re-timing's stated margins: crossing at CAP_MARGIN of the limit, over the slab widened on each side by
+    # one zone sample (PERIOD) and one knot's reach (REACH · GRID) of the base move at 1 m/s
+    from cellplan.safety.zones import CAP_MARGIN, PERIOD
+    from cellplan.sim.retime import GRID, REACH
+
+    vz, L2 = 0.25 * CAP_MARGIN, 0.2 + 2 * (PERIOD + REACH * GRID) * 1.0
+    extra_margins = L2 / vz - L2 / 1.0 + (1.0 - vz) ** 2 / (2.0 * 1.0)
+    assert lower < extra_hand - 1e-6 <= extra <= extra_margins + 1e-6, (extra, extra_hand, extra_margins)
     (st,) = [s for s in run.sim.programs["g"] if s.move is not None]
     mv = st.move
     assert isinstance(mv, RetimedMove)
