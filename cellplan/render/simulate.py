@@ -91,6 +91,14 @@ def sim_text(res, cell_name: str = "", safety=None, findings=None) -> str:
             lines.append(f"  {n} waits for {why}: {t:.2f} s in all")
     if res.bottleneck:
         lines.append(f"bottleneck: {res.bottleneck}")
+    if j["slowed"]:  # where reduced-speed zones re-timed moves (the full list: --json "slowed")
+        by: dict = {}
+        for x in j["slowed"]:
+            by.setdefault((x["robot"], x["task"] or "program", x["step"]), []).append(x)
+        lines.append(f"slowed for reduced-speed zones ({len(j['slowed'])} stretches, only where the zone is):")
+        for (r, t, st), xs in sorted(by.items(), key=lambda kv: min(x["rate"] for x in kv[1]))[:5]:
+            lines.append(f"  {r} {t} / {st}: to {min(x['rate'] for x in xs) * 100:.0f} % of its own speed, "
+                         f"{max(x['end_s'] - x['start_s'] for x in xs):.2f} s at most, in {len(xs)} unit(s)")
     cp = res.critical_path[-12:]
     if cp:
         lines.append("critical path (the last steps before the last unit finished):")
