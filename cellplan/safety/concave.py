@@ -73,16 +73,24 @@ def _part(solid, lo, hi):
 def _hull_volume(v) -> float:
     from scipy.spatial import ConvexHull, QhullError
 
-    try:
-        return float(ConvexHull(v).volume)
-    except (QhullError, ValueError):
-        return 0.0
+    for options in (None, "Qt Qs"):
+        try:
+            return float(ConvexHull(v, qhull_options=options).volume)
+        except (QhullError, ValueError):
+            continue
+    return 0.0
 
 
 def _hull(v):
-    from scipy.spatial import ConvexHull
+    from scipy.spatial import ConvexHull, QhullError
 
-    h = ConvexHull(v)
+    try:
+        h = ConvexHull(v)
+    except QhullError:  # an unlucky initial simplex among many coplanar points: search them all, else joggle
+        try:                # (by about 1e-11 of the size: far inside the enclosure check's 1e-6)
+            h = ConvexHull(v, qhull_options="Qt Qs")
+        except QhullError:
+            h = ConvexHull(v, qhull_options="QJ")
     keep = np.unique(h.simplices)
     index = np.full(len(v), -1)
     index[keep] = np.arange(len(keep))
