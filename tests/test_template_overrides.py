@@ -91,3 +91,14 @@ def test_a_full_table_still_replaces_the_templates():
     """Entries that state `type` are a table of the cell's own (no merge; CP316 when its frames differ)."""
     res = load(kin="    kinematics: {dh: {joints: [{type: R, d: 100}]}}\n")
     assert res.cell is not None and len(joints(res)) == 1
+
+
+@pytest.mark.parametrize("model,kind", [("kr16", "vector"), ("ur5e", "dh")])
+def test_cp130_hints_the_override_of_the_templates_own_table(model, kind):
+    res = load(model=model)
+    hint = next(f.hint for f in res.findings if f.code == "CP130")
+    assert f"`kinematics: {{{kind}: {{joints: [{{acceleration: 200}}, {{}}, ...]}}}}`" in hint
+    entries = ", ".join(["{acceleration: 200}"] + ["{}"] * 5)
+    done = load(model=model, kin=f"    kinematics: {{{kind}: {{joints: [{entries}]}}}}\n")
+    assert not done.errors and "joints 2, 3, 4, 5, 6 state no acceleration" in next(
+        f.message for f in done.findings if f.code == "CP130")

@@ -326,8 +326,9 @@ def _robots(cell: S.Cell, rep: Report):
         if no_acc:
             rep.add(I, "CP130", f"robot `{r.name}`: joints {', '.join(no_acc)} state no acceleration (the maker "
                     "publishes none); `simulate` reaches their top speed in 0.25 s", base + ("name",),
-                    "give `acceleration` per joint for cycle times you can sign (a template robot: only what "
-                    "changes, `kinematics: {dh: {joints: [{acceleration: 200}, {}, ...]}}`)")
+                    "give `acceleration` per joint for cycle times you can sign" + (
+                        f" (only what changes: `kinematics: {{{kin.kind}: {{joints: [{{acceleration: 200}}, {{}}, "
+                        "...]}}`)" if r.model is not None and kin.kind != "urdf" else ""))
 
 
 def _urdf(u: S.URDFKinematics, rep: Report, loc):
