@@ -206,14 +206,17 @@ def program_instructions(cell: S.Cell, robot: S.Robot) -> list[Instruction]:
             # a grip at a station is a pick of it, a release a put into it (docs/simulate.md, part flow): a program
             # loads a machine, feeds a buffer and takes from it as a task does (a pick a `wait:` took already: none)
             where = _station_of(ins.at, feeders, stops) if ins.at else at
+            if ins.at:  # the station named: its part, and the tool there may touch it
+                here = sources.get(ins.at.split(".")[0], here) if ins.grip else here
+                station = station | station_names(cell, ins.at)
             side = None if where is None else "source" if ins.grip else "place"
-            if side == "source" and where in waited:
+            gate = done = (side, where) if side else None
+            if side == "source" and where in waited:  # the `wait:` waited for the part: this grip takes it
                 waited.discard(where)
-                side = None
-            flow = (side, where) if side else None
+                gate = None
             out.append(Instruction(kind=kind, label=f"{label}: {kind}", duration=close if ins.grip else open_,
-                                   gripper=gname, part=here if ins.grip else None, touches=station, gate=flow,
-                                   done=flow, **c))
+                                   gripper=gname, part=here if ins.grip else None, touches=station, gate=gate,
+                                   done=done, **c))
         elif ins.dwell is not None:
             out.append(Instruction(kind="dwell", label=f"{label}: dwell", duration=float(ins.dwell), **c))
         elif ins.wait is not None:
@@ -222,7 +225,7 @@ def program_instructions(cell: S.Cell, robot: S.Robot) -> list[Instruction]:
             if is_station:
                 waited.add(ins.wait)
             out.append(Instruction(kind="wait", label=f"{label}: wait {ins.wait}", gate=gate,
-                                   done=gate if is_station else None, **c))
+                                   done=gate if is_station else None, **c))  # (its done moves to the grip's)
         elif ins.set is not None:
             out.append(Instruction(kind="set", label=f"{label}: set {ins.set}", done=("signal", ins.set), **c))
     return _as_tasks_do(out)
@@ -235,13 +238,18 @@ def _as_tasks_do(out: list[Instruction]) -> list[Instruction]:
     from dataclasses import replace
 
     out = list(out)
+    for j, x in enumerate(out):  # a wait at a station whose grip follows: the pick is done with the grip's
+        if x.kind == "wait" and x.done is not None and x.done[0] == "source":
+            k = next((k for k in range(j + 1, len(out)) if out[k].kind == "grip" and out[k].done == x.done), None)
+            if k is not None:
+                out[j] = replace(x, done=None)
     for j, x in enumerate(out):
-        if x.kind not in ("grip", "release") or x.gate is None:
+        if x.kind not in ("grip", "release") or (x.gate is None and x.done is None):
             continue
         i = j - 1
         while i >= 0 and out[i].kind not in ("move",) and out[i].gate is None:
             i -= 1
-        if i >= 0 and out[i].kind == "move" and out[i].gate is None:
+        if x.gate is not None and i >= 0 and out[i].kind == "move" and out[i].gate is None:
             out[i], x = replace(out[i], gate=x.gate), replace(x, gate=None)
         k = j + 1
         while k < len(out) and out[k].kind != "move":

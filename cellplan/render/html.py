@@ -204,16 +204,6 @@ def _quat(R) -> np.ndarray:
     return q
 
 
-def _part_shape(cell, part: str, product: str | None = None):
-    for p in cell.products:
-        if product not in (None, p.name):
-            continue
-        for item in p.parts:
-            if not isinstance(item, str) and item.name == part and item.shape is not None:
-                return item.shape
-    return None
-
-
 def _holds(track) -> list:
     """(start, end, part) of every grip to its release."""
     out, at = [], None
@@ -303,7 +293,9 @@ def cell_glb(run) -> tuple[bytes, dict]:
             if x.kind != "grip" or not x.part or x.part in seen:
                 continue
             seen.add(x.part)
-            pb = rb.part_body(_part_shape(cell, x.part, x.product), x.part)
+            from ..safety.placed import part_shape
+
+            pb = rb.part_body(part_shape(cell, x.part, x.product), x.part)
             m = _merged([piece_mesh(p) for p in pb.pieces]) if pb is not None else None
             label, key = f"{name}/part {x.part}", "part"
             if m is None:  # a part without a `shape`: a 40 mm marker at the TCP, not collision geometry

@@ -21,7 +21,7 @@ from ..model.steps import robot_instructions
 from ..sim.track import robot_tracks
 from .advance import PairOutcome, advance, coarse_tolerance, figure_tolerance
 from .bodies import device_bodies, environment, piece_distance, robot_bodies, zone_bodies
-from .placed import placed_parts
+from .placed import part_shape, placed_parts, placed_key
 from .bounds import under_base, upper
 from .sampled import body_distances, robot_frames, sampled
 
@@ -108,17 +108,6 @@ class _Item:
     placed: object = None  # a placed part (safety.placed.Placed): there only over its window
 
 
-def _part_shape(cell: S.Cell, part: str, product: str | None = None):
-    """The `shape` of product part ``part`` (of ``product``, or of any)."""
-    for p in cell.products:
-        if product not in (None, p.name):
-            continue
-        for item in p.parts:
-            if not isinstance(item, str) and item.name == part and item.shape is not None:
-                return item.shape
-    return None
-
-
 def _matches(name: str, pattern: str) -> bool:
     return name == pattern or name.startswith(pattern + "/")
 
@@ -154,7 +143,7 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
         items += [_Item(b, name) for b in rb.bodies]
         for x in robot_instructions(cell, cell.robot(name)):  # what its grips hold: tasks and programs alike
             if x.kind == "grip" and x.part:
-                pb = rb.part_body(_part_shape(cell, x.part, x.product), x.part)
+                pb = rb.part_body(part_shape(cell, x.part, x.product), x.part)
                 if pb is not None and not any(i.body.name == pb.name for i in items):
                     items.append(_Item(pb, name, (x.task or "program", x.part)))
     n_moving = len(items)
@@ -173,7 +162,7 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
         for p in b.pieces:
             p.place(np.eye(4))
         items.append(it)
-    for pl in placed_parts(cell, tracks, rbs, lambda part, product: _part_shape(cell, part, product)):
+    for pl in placed_parts(cell, tracks, rbs):
         it = _Item(pl.body, None, placed=pl)  # a part where it was put down, until it is picked (method.md §16)
         it.centre = [p.M3[:, 3].copy() for p in pl.body.pieces]
         items.append(it)
@@ -334,10 +323,12 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
             times = np.arange(0.0, end + sample / 2, sample)
             outs = sampled(items, pairs, sel, robot_frames(rbs, tracks, robots, times), times, eps, active_s, FAR)
         else:
-            breaks = sorted({t for n in robots for t in tracks[n].breaks()} | {0.0})
+            breaks = sorted({t for n in robots for t in tracks[n].breaks()} | {0.0} | {  # and where a part is put
+                t for it in items if it.placed for t in (it.placed.start, it.placed.end) if math.isfinite(t)})
             if len(breaks) < 2:  # nothing moves (a cycle that does no work): the placement at 0 s is the cycle
                 breaks = [0.0, 0.0]
-            key_fn = (lambda a, b, rs=tuple(robots): tuple(_interval_key(tracks[r], a, b, holds, tool) for r in rs))
+            key_fn = (lambda a, b, rs=tuple(robots): tuple(_interval_key(tracks[r], a, b, holds, tool) for r in rs)
+                      + (placed_key(items, a, b, rs),))
             ev: list = []
             # first pass: every pair certified with its verdicts decided (contact, the clearances it is judged
             # against, a safety distance to 1 %) and its minimum to coarse_tolerance

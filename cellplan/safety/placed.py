@@ -42,10 +42,24 @@ def _resting(shape):
     return shape
 
 
-def placed_parts(cell, tracks: dict, rbs: dict, part_shape) -> list[Placed]:
+def part_shape(cell, part: str, product: str | None = None):
+    """The `shape` of product part ``part`` (of ``product``, or of any), or None."""
+    for p in cell.products:
+        if product not in (None, p.name):
+            continue
+        for item in p.parts:
+            if not isinstance(item, str) and item.name == part and item.shape is not None:
+                return item.shape
+    return None
+
+
+def placed_parts(cell, tracks: dict, rbs: dict) -> list[Placed]:
     """Every put of a part with a shape in the simulated cycle (``tracks``: sim.track.robot_tracks; ``rbs``: robot
-    bodies), as :class:`Placed` bodies. ``part_shape(part, product)`` gives a part's `shape` (or None)."""
+    bodies), as :class:`Placed` bodies. A part put on a conveyor or a rotating table rides away with it: no body
+    (not modelled)."""
     from .bodies import Body, shape_pieces
+
+    moving = {c.name for c in cell.conveyors} | {f.name for f in cell.feeders if f.table is not None}
 
     puts: dict = {}  # station -> [(time, robot, part, steps touching it after)]
     picks: dict = {}  # station -> [(grip time, robot, approach start)]
@@ -58,13 +72,13 @@ def placed_parts(cell, tracks: dict, rbs: dict, part_shape) -> list[Placed]:
                 held = (st.part, getattr(st, "product", None))
                 if station is not None:
                     j = k
-                    while j > 0 and station <= (ev[j - 1][2].touches or frozenset()):
+                    while j > 0 and _at(station, ev[j - 1][2]):
                         j -= 1
                     picks.setdefault(station, []).append((a, name, ev[j][0]))
             elif st.kind == "release":
                 if station is not None and held is not None and held[0]:
                     j = k
-                    while j + 1 < len(ev) and station <= (ev[j + 1][2].touches or frozenset()):
+                    while j + 1 < len(ev) and _at(station, ev[j + 1][2]):
                         j += 1
                     puts.setdefault(station, []).append((b, name, held[0], ev[j][1]))
                 held = None
@@ -72,8 +86,8 @@ def placed_parts(cell, tracks: dict, rbs: dict, part_shape) -> list[Placed]:
     for station, ps in puts.items():
         taken = sorted(picks.get(station, []))
         for n, (t, robot, part, left) in enumerate(sorted(ps)):
-            shape = part_shape(part, None)
-            if shape is None:
+            shape = part_shape(cell, part, None)
+            if shape is None or station in moving:
                 continue
             rb = rbs[robot]
             q = tracks[robot].q(t)
@@ -83,8 +97,7 @@ def placed_parts(cell, tracks: dict, rbs: dict, part_shape) -> list[Placed]:
                 continue
             for p in pieces:
                 p.place(H)
-            label = _label(station)
-            body = Body(f"{label}/placed {part} {n + 1}", "placed", pieces, None, f"{label} (placed)",
+            body = Body(f"{station}/placed {part} {n + 1}", "placed", pieces, None, f"{station} (placed)",
                         source="a placed part's `shape`, less 1 mm on every face (resting contact)")
             end, exempt = np.inf, [(robot, t, left)]
             if n < len(taken):
@@ -96,15 +109,22 @@ def placed_parts(cell, tracks: dict, rbs: dict, part_shape) -> list[Placed]:
     return out
 
 
-def _station(st) -> frozenset | None:
-    """The station a grip or release works at, as the names its step touches (the station and the frames it hangs
-    from: the same for a put into it and a pick from it), else None."""
-    return frozenset(st.touches) if st.touches else None
+def _station(st) -> str | None:
+    """The station a grip or release works at: the shortest name among the frames its step touches, up to its
+    first dot (a put into FEEDER and a pick from FEEDER.PICK pair), never `world`; None where it touches none."""
+    names = sorted((x.split(".")[0] for x in (st.touches or ()) if x != "world"), key=lambda x: (len(x), x))
+    return names[0] if names else None
 
 
-def _label(station: frozenset) -> str:
-    """The station's name among the frames it touches (the longest: FEEDER.PICK before FEEDER, never `world`)."""
-    names = sorted((x for x in station if x != "world"), key=lambda x: (-len(x), x))
-    return names[0] if names else "world"
+def _at(station: str, st) -> bool:
+    """Step ``st`` touches ``station``."""
+    return any(x.split(".")[0] == station for x in (st.touches or ()))
 
 
+def placed_key(items, a: float, b: float, robots) -> tuple:
+    """What the placed parts add to the key of an interval [a, b] (safety.cycle: equal keys give equal outcomes):
+    which are there and whether ``robots``' grippers may touch them (no two intervals with other parts lying about
+    share an outcome)."""
+    m = 0.5 * (a + b)
+    return tuple((it.body.name, any(r in robots and x <= m <= y for r, x, y in it.placed.exempt))
+                 for it in items if getattr(it, "placed", None) is not None and it.placed.start <= m <= it.placed.end)

@@ -494,10 +494,15 @@ def _inside_gates(by_step: dict, steps, k: int, zones) -> list[int]:
 
 
 def _gate_step(steps, k, r, counts):
-    """The (robot, index) of the gated step of the station visit that step ``k`` completes."""
+    """The (robot, index) of the gated step of the station visit that step ``k`` completes: the nearest step at or
+    before it gated by the same station and kind of work (a program's move may carry one visit's end and the next
+    visit's gate)."""
+    done = steps[k].done
     j = k
     while j >= 0:
-        if steps[j].gate is not None and steps[j].gate.kind in ("source", "place") and (r, j) in counts:
+        g = steps[j].gate
+        if g is not None and g.kind in ("source", "place") and (r, j) in counts and (
+                done is None or (g.kind, g.name) == (done.kind, done.name)):
             return (r, j)
         j -= 1
     return None
