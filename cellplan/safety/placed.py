@@ -55,11 +55,15 @@ def part_shape(cell, part: str, product: str | None = None):
 
 def placed_parts(cell, tracks: dict, rbs: dict) -> list[Placed]:
     """Every put of a part with a shape in the simulated cycle (``tracks``: sim.track.robot_tracks; ``rbs``: robot
-    bodies), as :class:`Placed` bodies. A part put on a conveyor or a rotating table rides away with it: no body
-    (not modelled)."""
+    bodies), as :class:`Placed` bodies: parts put into a feeder (a pallet, a nest, a buffer, a machine). A part
+    put at a bare target, on a conveyor or a rotating table is no body (where it goes is not modelled)."""
     from .bodies import Body, shape_pieces
 
-    moving = {c.name for c in cell.conveyors} | {f.name for f in cell.feeders if f.table is not None}
+    # only stations keep what is put there (a bare target's part goes where the cell does not say); a conveyor or a
+    # rotating table carries it away. A station holds as many as its places: the put that reuses a place finds it
+    # empty (its part was taken, or the full pallet exchanged)
+    places = {f.name: (f.pallet.count if f.pallet else f.capacity or max(1, len(f.picks)))
+              for f in cell.feeders if f.table is None}
 
     puts: dict = {}  # station -> [(time, robot, part, steps touching it after)]
     picks: dict = {}  # station -> [(grip time, robot, approach start)]
@@ -77,17 +81,20 @@ def placed_parts(cell, tracks: dict, rbs: dict) -> list[Placed]:
                     picks.setdefault(station, []).append((a, name, ev[j][0]))
             elif st.kind == "release":
                 if station is not None and held is not None and held[0]:
-                    j = k
+                    j = i = k
                     while j + 1 < len(ev) and _at(station, ev[j + 1][2]):
                         j += 1
-                    puts.setdefault(station, []).append((b, name, held[0], ev[j][1]))
+                    while i > 0 and _at(station, ev[i - 1][2]):
+                        i -= 1
+                    puts.setdefault(station, []).append((b, name, held[0], ev[j][1], ev[i][0]))
                 held = None
     out = []
     for station, ps in puts.items():
         taken = sorted(picks.get(station, []))
-        for n, (t, robot, part, left) in enumerate(sorted(ps)):
+        ps = sorted(ps)
+        for n, (t, robot, part, left, _) in enumerate(ps):
             shape = part_shape(cell, part, None)
-            if shape is None or station in moving:
+            if shape is None or station not in places:
                 continue
             rb = rbs[robot]
             q = tracks[robot].q(t)
@@ -100,9 +107,11 @@ def placed_parts(cell, tracks: dict, rbs: dict) -> list[Placed]:
             body = Body(f"{station}/placed {part} {n + 1}", "placed", pieces, None, f"{station} (placed)",
                         source="a placed part's `shape`, less 1 mm on every face (resting contact)")
             end, exempt = np.inf, [(robot, t, left)]
+            if n + places[station] < len(ps):  # until the put that reuses its place comes (the feeder's poses cycle)
+                end = ps[n + places[station]][4]
             if n < len(taken):
                 grip, who, came = taken[n]
-                end = grip
+                end = min(end, grip)
                 exempt.append((who, came, grip))
             if end > t:
                 out.append(Placed(body, t, end, exempt))
