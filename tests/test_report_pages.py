@@ -130,7 +130,8 @@ def test_the_iso9283_reports_start_on_page_one_with_whole_numbers(run, tmp_path)
 
 @pytest.mark.skipif(shutil.which("pdftoppm") is None, reason="no pdftoppm (poppler-utils; .ci/run installs it)")
 @pytest.mark.parametrize("name", ["scara_flashlight.yaml", "machine_tending.yaml", "reach_verdicts.yaml",
-                                  "shared_robots/ur5_pallet.yaml"])
+                                  "shared_robots/ur5_pallet.yaml", "gantry_palletizing.yaml", "handover_buffer.yaml",
+                                  "palletizer_interlocked.yaml"])
 def test_example_cell_reports_have_no_blank_page_and_whole_numbers(run, tmp_path, name):
     out = tmp_path / "cell.pdf"
     r = run("check", CELLS / name, "--report", out)
