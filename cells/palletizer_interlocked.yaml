@@ -54,6 +54,7 @@ feeders:
     pose: {xyz: [1500, 600, 150]}
     part: carton
     capacity: 27
+    reload_time: 20 s                # a full pallet is exchanged (its stack leaves with it)
     pallet:
       material: metal
       rows: 3

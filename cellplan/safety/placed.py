@@ -64,6 +64,7 @@ def placed_parts(cell, tracks: dict, rbs: dict) -> list[Placed]:
     # empty (its part was taken, or the full pallet exchanged)
     places = {f.name: (f.pallet.count if f.pallet else f.capacity or max(1, len(f.picks)))
               for f in cell.feeders if f.table is None}
+    exchanged = {f.name: f.capacity for f in cell.feeders if f.capacity and f.reload_time is not None}
 
     puts: dict = {}  # station -> [(time, robot, part, steps touching it after)]
     picks: dict = {}  # station -> [(grip time, robot, approach start)]
@@ -107,7 +108,10 @@ def placed_parts(cell, tracks: dict, rbs: dict) -> list[Placed]:
             body = Body(f"{station}/placed {part} {n + 1}", "placed", pieces, None, f"{station} (placed)",
                         source="a placed part's `shape`, less 1 mm on every face (resting contact)")
             end, exempt = np.inf, [(robot, t, left)]
-            if n + places[station] < len(ps):  # until the put that reuses its place comes (the feeder's poses cycle)
+            C = exchanged.get(station)
+            if C and (n // C + 1) * C < len(ps):  # a full pallet is exchanged once its last part is down: all go
+                end = ps[(n // C + 1) * C - 1][3]
+            elif n + places[station] < len(ps):  # until the put that reuses its place comes (the poses cycle)
                 end = ps[n + places[station]][4]
             if n < len(taken):
                 grip, who, came = taken[n]
