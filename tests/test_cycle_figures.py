@@ -13,20 +13,8 @@ from cellplan.sim.motion import trapezoid_time
 
 from .conftest import CELLS
 from .test_collision import A_DEG, V_DEG
+from .test_hostile_zones import ARM  # a one-joint arm of radius 1 m with a program
 
-ARM = """  - name: {name}
-    base: {{xyz: [{x}, 0, {z}]}}
-    kinematics:
-      vector:
-        joints: [{{name: j1, type: R, e: z, limits: [-360, 360], velocity: {v}, acceleration: {a}}}]
-        end: [1000, 0, 0]
-    links: [{{link: 1, shapes: [{{kind: sphere, radius: 10, pose: {{xyz: [1000, 0, 0]}}}}]}}]
-    home: [{q0}]
-    program:
-      - move: {{joints: [{q1}]}}
-      - dwell: {inside} s
-      - move: {{joints: [{q0}]}}
-{after}"""
 
 
 def swing() -> float:
@@ -34,9 +22,13 @@ def swing() -> float:
 
 
 def two_arms(D: float, units: int = 20) -> str:
-    a = ARM.format(name="a", x=0, z=0, q0=-60, q1=0, v=V_DEG, a=A_DEG, inside=0.5, after="")
-    b = ARM.format(name="b", x=2000, z=300, q0=240, q1=180, v=V_DEG, a=A_DEG, inside=1.0,
-                   after=f"      - dwell: {D} s\n")
+    def prog(q0, q1, inside, after=""):  # swing in, dwell inside, swing back (then `after`)
+        return (f"      - move: {{joints: [{q1}]}}\n      - dwell: {inside} s\n      - move: {{joints: [{q0}]}}\n"
+                + after)
+
+    a = ARM.format(name="a", x=0, z=0, q0=-60, v=V_DEG, a=A_DEG, program=prog(-60, 0, 0.5))
+    b = ARM.format(name="b", x=2000, z=300, q0=240, v=V_DEG, a=A_DEG, program=prog(240, 180, 1.0,
+                                                                                  f"      - dwell: {D} s\n"))
     zone = ("safety:\n  zones:\n    - {name: shared, rule: interference, box: [[900, -100, -100], [1100, 100, 400]], "
             "robots: [a, b], applies_to: tcp}\n")
     return (f"robots:\n{a}{b}obstacles:\n  - {{name: far, kind: box, size: [10, 10, 10], pose: {{xyz: [0, 0, -3000]}}}}\n"

@@ -17,17 +17,8 @@ from cellplan.run import RunOptions, run_cell
 from cellplan.sim.motion import trapezoid_time
 
 from .test_collision import A_DEG, V_DEG
+from .test_hostile_zones import ARM  # a one-joint arm of radius 1 m with a program
 
-ARM = """  - name: {name}
-    base: {{xyz: [{x}, 0, {z}]}}
-    kinematics:
-      vector:
-        joints: [{{name: j1, type: R, e: z, limits: [-360, 360], velocity: {v}, acceleration: {a}}}]
-        end: [1000, 0, 0]
-    links: [{{link: 1, shapes: [{{kind: sphere, radius: 10, pose: {{xyz: [1000, 0, 0]}}}}]}}]
-    home: [{q0}]
-    program:
-{program}"""
 
 
 def T() -> float:
