@@ -114,7 +114,7 @@ class Move(ABC):
     total variation over any interval (``variation``) and between consecutive samples (``sample_variations``).
     A new motion type is one subclass; without its own bound it cannot be made (the certification never
     falls back to a looser one unnoticed). ``key`` is the builder's cache key (moves with one key are one
-    move; a reduced-speed zone slows it by ``slowed_for_zone``)."""
+    move; ``slowed_for_zone`` names its re-timing for a reduced-speed zone, sim.retime: the zones' memo keys on it)."""
 
     duration: float
     q0: np.ndarray

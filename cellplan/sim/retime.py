@@ -49,11 +49,6 @@ class SpeedCap:
         first = np.concatenate([[True], np.diff(s) > 0])
         return SpeedCap(s[first], cap[first])
 
-    @property
-    def points(self) -> tuple:
-        """((s, cap), …)."""
-        return tuple(zip(self.s.tolist(), self.cap.tolist()))
-
     def merged(self, other: SpeedCap | None) -> SpeedCap:
         """Both caps' points, the smaller cap where they name the same time (to 1 µs)."""
         if other is None:

@@ -55,7 +55,6 @@ class SimResult:
     makespan: float = 0.0
     latency: dict[str, float] = field(default_factory=dict)  # s of each robot's waits that were signal latency
     stopped: str | None = None  # why the run stopped before its last unit (then there is no cycle time)
-    window_units: int = 0  # finished units within the span where every robot still had units to do
 
     @property
     def cycle_time_reason(self) -> str | None:
@@ -144,8 +143,8 @@ def finished_units(programs: dict, tl, n_units: int, builders: dict) -> tuple[li
     return done, None
 
 
-def cell_cycle(programs: dict, tl, units_done: list[int]) -> tuple[float | None, bool, int]:
-    """(cycle time s, steady?, units in the window) of the whole cell (method.md §16): each robot's period over
+def cell_cycle(programs: dict, tl, units_done: list[int]) -> tuple[float | None, bool]:
+    """(cycle time s, steady?) of the whole cell (method.md §16): each robot's period over
     its own finished units that end while every robot still has units to do (the first robot to end its last step
     closes the window), and the cell's the longest of them. A robot that ran ahead and finished early so never
     leaves the rest of the run to the other robot alone; robots in step (a pipeline) have one period. When a
@@ -162,10 +161,9 @@ def cell_cycle(programs: dict, tl, units_done: list[int]) -> tuple[float | None,
                 m[e.unit] = max(m.get(e.unit, 0.0), e.end)
     busy = [r for r, p in programs.items() if p and r in finish]
     close = min(finish[r] for r in busy) if len(busy) > 1 else math.inf
-    periods, steady, window = [], True, 0
+    periods, steady = [], True
     for r in busy:
         mine = [t for u, t in sorted(ends.get(r, {}).items()) if t <= close + 1e-9]
-        window = max(window, len(mine))
         c, st = steady_cycle(mine)
         if c is None:
             break
@@ -173,9 +171,9 @@ def cell_cycle(programs: dict, tl, units_done: list[int]) -> tuple[float | None,
         steady &= st
     else:
         if periods:
-            return max(periods), steady, window
+            return max(periods), steady
     c, _ = steady_cycle([tl.unit_end[u] for u in units_done])
-    return c, False, len(units_done)
+    return c, False
 
 
 def steady_cycle(ends: list[float], max_period: int = 12, max_drain: int = 3) -> tuple[float | None, bool]:
@@ -278,7 +276,7 @@ def _simulate(cell: S.Cell, n_units: int, plan: MotionPlan, progress, speed: Spe
                                 task=s.task if s.task in tasks else None, step=s.step or None))
     units_done, stopped = finished_units(programs, tl, n_units, builders)
     ends = [tl.unit_end[u] for u in units_done]
-    cycle, steady, window = cell_cycle(programs, tl, units_done) if stopped is None else (None, False, 0)
+    cycle, steady = cell_cycle(programs, tl, units_done) if stopped is None else (None, False)
     makespan = max((e.end for e in tl.entries), default=0.0)
     use = {}
     for name in programs:
@@ -301,7 +299,7 @@ def _simulate(cell: S.Cell, n_units: int, plan: MotionPlan, progress, speed: Spe
     takt = cell.cycle.takt
     res = SimResult(n_units, [(u, tl.unit_start[u], tl.unit_end[u]) for u in units_done], cycle, steady,
                     ends[0] if ends else None, takt, tl.entries, use, crit, bottleneck, findings, builders, programs,
-                    makespan, tl.latency, stopped, window)
+                    makespan, tl.latency, stopped)
     if res.cycle_time is not None and not res.does_work:
         moving = any(s.move is not None and s.duration > 0 for p in programs.values() for s in p)
         why = ("its steady state takes 0 s: after the first unit every step is a move to where the robot already is"
