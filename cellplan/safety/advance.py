@@ -177,8 +177,9 @@ def advance(n_pairs: int, place, distance, bound, breaks, eps: float, clearance_
             free = lower > 0
             tols = tol(best)
             ti = is_tight[idx]
-            if ti.any():
-                tols = np.where(ti, tight_tolerance(best, less[idx]), tols)
+            if ti.any():  # an approach already proven within the stopping distance has the actual distance 0
+                # whatever its minimum (ISO 13855's figure is max(approach - stopping distance, 0)): not refined
+                tols = np.where(ti & (best > less[idx]), tight_tolerance(best, less[idx]), tols)
             done = free & (lower >= best - tols)
             if need is not None:
                 h = np.asarray(need, dtype=float)[idx]

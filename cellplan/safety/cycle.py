@@ -22,6 +22,7 @@ from ..sim.track import robot_tracks
 from .advance import PairOutcome, advance, coarse_tolerance, figure_tolerance
 from .bodies import device_bodies, environment, piece_distance, robot_bodies, zone_bodies
 from .placed import part_shape, placed_parts, placed_key
+from .refine import closest_candidates, device_candidates
 from .bounds import under_base, upper
 from .sampled import body_distances, robot_frames, sampled
 
@@ -331,16 +332,20 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
                       + (placed_key(items, a, b, rs),))
             ev: list = []
             # first pass: every pair certified with its verdicts decided (contact, the clearances it is judged
-            # against, a safety distance to 1 %) and its minimum to coarse_tolerance
+            # against) and its minimum to coarse_tolerance
             outs = _advance_dedup(len(sel), place_s, distance_s, bound_s, breaks, eps, active_s, key_fn, ev, tick,
-                                  tight[sel], coarse_tolerance, need[sel])
+                                  None, coarse_tolerance, need[sel])
             rep.evaluations += sum(ev)
             refine.append((sel, robots, breaks, key_fn))
         for k, o in zip(sel, outs):
             outcomes[k] = o
     # one robot's own links ("self"): their minima are its design (a verdict on them: need)
     kinds = ["self" if items[i].robot == items[j].robot else items[j].body.kind for i, j in pairs]
-    close = set(_closest_candidates(kinds, outcomes)) if refine else set()
+    close = set(closest_candidates(kinds, outcomes)) if refine else set()
+    if refine:  # the pairs an ISO 13855 figure may rest on, to 0.05 mm + 1 % of it (the first pass: coarse)
+        mats = {d.name for d in cell.safety.floor_mats}
+        dev_names = [items[j].body.name if items[j].body.kind == "device" else None for _, j in pairs]
+        close |= set(device_candidates(dev_names, outcomes, tight, mats))
     for sel, robots, breaks, key_fn in refine:  # second pass: the pairs that may be among the report's rows
         sub = [k for k in sel if k in close]
         if sub:
@@ -423,9 +428,6 @@ def _interval_key(tr, a, b, holds, tool):
     return (tuple(act), pose, held, at, round(b - a, 9))
 
 
-REPORTED = 10  # the closest pairs a report lists (their minimum refined to figure_tolerance)
-
-
 def clearance_class(cell, a: str, b: str) -> str:
     """The class of a checked pair for `requirements.clearance`: self (one robot's bodies), robot (two robots'),
     environment (a robot's body against a fixed one)."""
@@ -454,20 +456,6 @@ def _judged_clearances(cell: S.Cell, items, pairs) -> np.ndarray:
             asked = clearance_asked(cell.requirements, clearance_class(cell, A.body.name, B.body.name))
             out[k] = max(cell.collision.clearance, asked or 0.0)
     return out
-
-
-def _closest_candidates(kinds, outs) -> list[int]:
-    """The pairs (indices) whose true minimum may be among the REPORTED smallest (their lower bound is below the
-    REPORTED-th smallest sampled minimum) and is not yet known to figure_tolerance; zones, devices, one robot's
-    own pairs ("self": certified, their minimum a fact of the robot's design) and pairs in contact left out."""
-    cand = [k for k, (kind, o) in enumerate(zip(kinds, outs)) if kind not in ("zone", "device", "self")
-            and o.contact_time is None and np.isfinite(o.min_distance)]
-    if not cand:
-        return []
-    mins = sorted(outs[k].min_distance for k in cand)
-    cut = mins[min(REPORTED, len(mins)) - 1]
-    return [k for k in cand if outs[k].lower_bound < cut and
-            outs[k].lower_bound < outs[k].min_distance - figure_tolerance(outs[k].min_distance)]
 
 
 def _advance_dedup(n, place, distance, bound, breaks, eps, active, key_fn, ev, tick=None, tight=None,

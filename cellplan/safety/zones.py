@@ -277,7 +277,7 @@ def _move_in_zone(z, ko: KeepOut, rb, move, duration: float):
     ds, inside, v, who = _watch(z, ko, rb, q, qd)
     chain = rb.kin.chain
     Vm = moving(chain, move.sample_variations(rel, q))
-    pre = (q, qd, ds, v)  # the samples' state, for the speed bound below while no sample is added
+    pre = (q, qd, ds, v, Vm)  # the samples' state, for the speed bound below while no sample is added
     extra: dict = {}  # time -> forced (an undecided gap counted as an entry)
     for g, ((name, _, _, c), d) in enumerate(zip(_groups(z, rb), ds)):
         L = Vm @ c
@@ -366,18 +366,21 @@ def _speed_between_samples(z, ko, rb, move, rel, limit: float, pre=None) -> list
     if pre is None:
         q_s, qd_s = move.at(rel)
         ds, _, v_s, _ = _watch(z, ko, rb, q_s, qd_s)
-        pre = (q_s, qd_s, ds, v_s)
-    q_s, qd_s, ds, v_s = pre
+        pre = (q_s, qd_s, ds, v_s, moving(chain, move.sample_variations(rel, q_s)))
+    q_s, qd_s, ds, v_s, Vm = pre
     D, S, Q = np.stack(ds, axis=1), (v_s if tcp else None), moving(chain, np.abs(qd_s))
-    L = moving(chain, move.sample_variations(rel, q_s)) @ C.T
-    a, b = rel[:-1], rel[1:]
-    Sa, Sb = (S[:-1], S[1:]) if tcp else (None, None)
-    B, B0, g = bounds(a, b, D[:-1], D[1:], Sa, Sb, Q[:-1], Q[1:], L)
+    L = Vm @ C.T
+    # only the intervals in which a watched point may be inside are bounded (the rest cannot be over the limit)
+    may = ((D[:-1] <= 0) | (D[1:] <= 0) | (D[:-1] + D[1:] <= L))[:, :1 if tcp else None].any(axis=1)
+    i = np.flatnonzero(may)
+    a, b = rel[:-1][i], rel[1:][i]
+    Sa, Sb = (S[:-1][i], S[1:][i]) if tcp else (None, None)
+    B, B0, g = bounds(a, b, D[:-1][i], D[1:][i], Sa, Sb, Q[:-1][i], Q[1:][i], L[i])
     over = limit * (1 + 1e-6)
     sel = np.flatnonzero(B > over)
     # the intervals still open, as arrays: ends, distances (k, G), speeds (k,), joint speeds (k, n), bound, group
-    todo = (a[sel], b[sel], D[:-1][sel], D[1:][sel], (Sa[sel], Sb[sel]) if tcp else (None, None), Q[:-1][sel],
-            Q[1:][sel], B[sel], g[sel])
+    todo = (a[sel], b[sel], D[:-1][i][sel], D[1:][i][sel], (Sa[sel], Sb[sel]) if tcp else (None, None),
+            Q[:-1][i][sel], Q[1:][i][sel], B[sel], g[sel])
     out = []
     budget = MAX_SPEED_EVALUATIONS
     while len(todo[0]):

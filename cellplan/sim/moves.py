@@ -329,6 +329,15 @@ class LinearMove(Move):
         """q(t) = q(s(t)) is piecewise linear in s between the IK samples (slopes: the chords) and ``at`` reports
         q̇ = g(s)·ṡ with g the interpolated gradient, so |dq/dt| ≤ max|chord|·ṡ_max, |q̇| ≤ max|g|·ṡ_max and
         |q̈| ≤ max|g'|·ṡ_max² + max|g|·s̈_max (g' the slopes of g's interpolation)."""
+        got = self.__dict__.get("_rate_bounds")  # the move never changes: computed once
+        if got is None:
+            got = tuple(np.asarray(x, dtype=float) for x in self._rate_bounds())
+            for x in got:
+                x.flags.writeable = False
+            self.__dict__["_rate_bounds"] = got
+        return got
+
+    def _rate_bounds(self):
         n = self.q.shape[1]
         if len(self.s) < 2 or self.duration <= 0:
             return np.zeros(n), np.zeros(n), np.zeros(n)

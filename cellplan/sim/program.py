@@ -200,7 +200,10 @@ class ProgramBuilder:
     def _winding(self, mv, x) -> None:
         """CP306 (once per simulation and step): a revolute joint turning more than half a turn in one move (the
         arm winds up; the way back turns as far, through what is beside the robot)."""
-        turn = mv.variation(0.0, mv.duration) if mv.duration > 0 else np.zeros(len(mv.q0))
+        turn = mv.__dict__.get("_turn")  # once per move (the moves are shared by every unit and round)
+        if turn is None:
+            turn = mv.variation(0.0, mv.duration) if mv.duration > 0 else np.zeros(len(mv.q0))
+            mv.__dict__["_turn"] = turn
         for j in np.flatnonzero(self.chain.revolute & (turn > np.pi + 1e-9)):
             if (x.task, x.label, "wind", int(j)) in self._reported:
                 continue  # once per step and joint (the first unit that winds it)

@@ -16,6 +16,7 @@ L/v_z − L/v + (v − v_z)²/(a·v) (tests/test_zone_retiming.py works it by ha
 
 from __future__ import annotations
 
+import bisect
 import hashlib
 import math
 from dataclasses import dataclass
@@ -98,15 +99,25 @@ class RetimedMove(Move):
         q, qd = self.base.at(s)
         return q, qd * sd[:, None]
 
+    def _s1(self, t: float) -> float:
+        """:meth:`s_of`'s s at one time, in plain floats (the certified check asks for one time at a time)."""
+        lists = self.__dict__.get("_lists")
+        if lists is None:
+            lists = self.__dict__["_lists"] = (self.tau.tolist(), self.s.tolist(), self.sigma.tolist(), self.u.tolist())
+        tau, s, sig, u = lists
+        t = min(max(float(t), 0.0), self.duration)
+        i = min(max(bisect.bisect_right(tau, t) - 1, 0), len(u) - 1)
+        d = t - tau[i]
+        return min(max(s[i] + sig[i] * d + 0.5 * u[i] * d * d, s[i]), s[i + 1])
+
     def position(self, t: float) -> np.ndarray:
-        return self.base.position(float(self.s_of([t])[0][0]))
+        return self.base.position(self._s1(t))
 
     def variation(self, ta: float, tb: float) -> np.ndarray:
         """The same path: the base's bound between the original times of ``ta`` and ``tb``."""
         if min(tb, self.duration) <= max(ta, 0.0):
             return np.zeros(len(self.q0))
-        sa, sb = self.s_of([ta, tb])[0]
-        return self.base.variation(float(sa), float(sb))
+        return self.base.variation(self._s1(ta), self._s1(tb))
 
     def variations(self, ta, tb) -> np.ndarray:
         ta, tb = np.asarray(ta, float), np.asarray(tb, float)

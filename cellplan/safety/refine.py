@@ -1,0 +1,55 @@
+"""Which pairs the certified check's second pass refines (safety.cycle): the report's closest rows and the
+pairs an ISO 13855 figure rests on. The first pass decides every verdict; its minima are to coarse_tolerance.
+Only the pairs whose minimum can still be one of those figures are advanced again at their own tolerance."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .advance import figure_tolerance
+
+REPORTED = 10  # the closest pairs a report lists (their minimum refined to figure_tolerance)
+
+
+def closest_candidates(kinds, outs) -> list[int]:
+    """The pairs (indices) whose true minimum may be among the REPORTED smallest (their lower bound is below the
+    REPORTED-th smallest sampled minimum) and is not yet known to figure_tolerance; zones, devices, one robot's
+    own pairs ("self": certified, their minimum a fact of the robot's design) and pairs in contact left out."""
+    cand = [k for k, (kind, o) in enumerate(zip(kinds, outs)) if kind not in ("zone", "device", "self")
+            and o.contact_time is None and np.isfinite(o.min_distance)]
+    if not cand:
+        return []
+    mins = sorted(outs[k].min_distance for k in cand)
+    cut = mins[min(REPORTED, len(mins)) - 1]
+    return [k for k in cand if outs[k].lower_bound < cut and
+            outs[k].lower_bound < outs[k].min_distance - figure_tolerance(outs[k].min_distance)]
+
+
+def device_candidates(names: list, outs, less, mats: set) -> list[int]:
+    """The device pairs (indices; ``names[k]`` the device body of pair k, None for other pairs) whose minimum an
+    ISO 13855 actual distance may rest on (safety.report: a curtain's is the nearest approach of any body; a
+    mat's the nearest approach to its farthest edge, edges named ``MAT#k``), less the stopping distance
+    ``less[k]``.
+
+    A body's figure is the smallest lower bound of its pairs: a pair whose lower bound is at least the smallest
+    sampled distance of the body's pairs cannot be it. A mat's edge whose smallest sampled distance is below
+    another edge's proven lower bound is never the farthest. An approach sampled within the stopping distance
+    has the figure 0 whatever its minimum (max(approach - stopping, 0)). The rest is refined."""
+    body: dict = {}
+    for k, n in enumerate(names):
+        if n is not None and outs[k].contact_time is None:
+            body.setdefault(n, []).append(k)
+    upper = {n: min(outs[k].min_distance for k in ks) for n, ks in body.items()}
+    lower = {n: min(outs[k].lower_bound for k in ks) for n, ks in body.items()}
+    far = {}  # mat -> the largest proven lower bound over its edges
+    for n in body:
+        dev = n.split("#")[0]
+        if dev in mats:
+            far[dev] = max(far.get(dev, -np.inf), lower[n])
+    out = []
+    for n, ks in body.items():
+        dev = n.split("#")[0]
+        if dev in mats and upper[n] < far[dev]:
+            continue  # never the farthest edge
+        out += [k for k in ks if outs[k].lower_bound < upper[n] and upper[n] > less[k]]
+    return out

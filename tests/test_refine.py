@@ -1,0 +1,42 @@
+"""The certified check's second pass (safety/refine.py): which pairs an ISO 13855 figure or a report row may
+rest on. Hand-made first-pass outcomes; the rule of safety.report (a curtain: the nearest approach of any body;
+a mat: the nearest approach to its farthest edge; max(approach - stopping distance, 0))."""
+
+from cellplan.safety.advance import PairOutcome
+from cellplan.safety.refine import device_candidates
+
+
+def _o(lower, upper, contact=None):
+    o = PairOutcome()
+    o.lower_bound, o.min_distance, o.contact_time = lower, upper, contact
+    return o
+
+
+def test_a_curtain_pair_proven_farther_than_another_is_not_refined():
+    names = ["lc", "lc", None]
+    outs = [_o(0.50, 0.51), _o(0.60, 0.65), _o(0.1, 0.2)]
+    assert device_candidates(names, outs, [0.0, 0.0, 0.0], set()) == [0]
+
+
+def test_a_pair_that_may_be_the_nearest_is_refined_too():
+    names = ["lc", "lc"]
+    outs = [_o(0.50, 0.56), _o(0.52, 0.55)]  # either may hold the true minimum (0.50 .. 0.55)
+    assert device_candidates(names, outs, [0.0, 0.0], set()) == [0, 1]
+
+
+def test_an_approach_within_the_stopping_distance_is_not_refined():
+    """Sampled at 0.34 m with a 0.40 m stopping distance: the actual distance is 0 whatever the minimum."""
+    outs = [_o(0.30, 0.34)]
+    assert device_candidates(["lc"], outs, [0.40], set()) == []
+    assert device_candidates(["lc"], outs, [0.20], set()) == [0]
+
+
+def test_a_mat_edge_nearer_than_another_edge_is_proven_is_never_the_farthest():
+    names = ["mat#0", "mat#1", "mat#1", "mat#2"]
+    outs = [_o(0.30, 0.35), _o(1.00, 1.20), _o(1.05, 1.10), _o(1.08, 1.15)]
+    # edge 0 (at most 0.35 m) is below edge 1's proven 1.00 m; edges 1 and 2 may both be the farthest
+    assert device_candidates(names, outs, [0.0] * 4, {"mat"}) == [1, 2, 3]
+
+
+def test_a_pair_in_contact_is_not_refined():
+    assert device_candidates(["lc"], [_o(0.0, 0.0, contact=1.5)], [0.0], set()) == []
