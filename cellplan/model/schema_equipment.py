@@ -152,6 +152,9 @@ class Collision(Model):
     clearance: Length = Field(0.0, ge=0, description="pairs closer than this over the cycle are a warning (default 0: "
                               "none)")
     fence_thickness: Length = Field(0.05, gt=0, description="thickness of the fence walls (default 50 mm)")
+    decomposition_tolerance: Ratio = Field(0.10, gt=0, lt=1, description="a closed mesh whose slab hulls hold more "
+                                           "air than this share of their volume is cut into convex pieces, each "
+                                           "holding at most this share of air (default 10; docs/collision.md)")
     allowed_contacts: tuple[AllowedContact, ...] = Field((), description="contacts the cell wants (besides the "
                                                          "gripper and part at their pick and place)")
 
