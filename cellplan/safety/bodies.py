@@ -65,6 +65,7 @@ class Piece:
     half: tuple = (0.0, 0.0, 0.0)  # a box's half sides; a segment's or cylinder's half-length as the last
     M3: np.ndarray | None = None  # (3, 4): where it is placed (world), its frame's rows
     Ml: list | None = None  # M3 as lists (safety.bounds.extent), made when first needed after a placement
+    label: str = ""  # a mesh's piece: what a contact calls it ("convex piece 3 of 12", a slab hull: meshpieces)
 
     def __post_init__(self):
         import fcl
@@ -168,42 +169,42 @@ class Body:
         self.radius = max((p.radius for p in self.pieces), default=0.0)
 
 
-def _covering(path: str, scale: float) -> list:
-    """The covering convex pieces ([C3]) of the mesh file at ``path``, scaled: [(vertices (N, 3), triangles)]."""
-    key = (path, scale)
+def _covering(path: str, scale: float, tolerance: float | None = None) -> list:
+    """The covering convex pieces ([C3]) of the mesh file at ``path``, scaled: [(vertices (N, 3), triangles)] with
+    what each is called (safety.meshpieces: slabs, or a concave mesh cut at ``tolerance``)."""
+    from . import meshpieces as MP
+
+    tolerance = MP.TOLERANCE if tolerance is None else tolerance
+    key = (path, scale, tolerance)
     if key not in _HULLS:
         from ..model import meshes
-        from . import convex
 
         digest = meshes.sha256(path)
 
         def build():
-            return convex.covering_pieces(meshes.load(path))
+            return MP.build(meshes.load(path), tolerance)
 
-        def verify(pieces):  # a stored entry is trusted only when it still covers every triangle (else: rebuilt)
-            t = meshes.triangles(path)  # a binary STL without the mesh library
-            tol = 1e-6 * max(1.0, float(np.abs(t).max()))
-            if not convex.covers_triangles(pieces, t, tol):
-                raise ValueError("the stored pieces do not cover the mesh")
-            return pieces
+        def verify(pieces):  # a stored entry is trusted only when it still contains the mesh (else: rebuilt)
+            return MP.verify(pieces, meshes.triangles(path))  # a binary STL without the mesh library
 
-        unit = _STORE(f"{convex.METHOD}:{digest}", build, verify) if _STORE is not None else build()
-        _HULLS[key] = [(v * scale, f) for v, f in unit]
+        unit = _STORE(MP.cache_key(digest, tolerance), build, verify) if _STORE is not None else build()
+        _HULLS[key] = [(v * scale, f, name) for (v, f), name in zip(unit, MP.labels(unit))]
     return _HULLS[key]
 
 
-def convex_piece(verts, faces, local) -> Piece:
+def convex_piece(verts, faces, local, label: str = "") -> Piece:
     """A convex piece from hull vertices (N, 3) m and triangles (M, 3), placed by ``local`` (4, 4)."""
     import fcl
 
     flat = np.hstack([np.full((len(faces), 1), 3), faces]).ravel()
     return Piece(fcl.Convex(verts, len(faces), flat), local, float(np.linalg.norm(verts, axis=1).max()),
-                 hull=np.asarray(verts, float))
+                 hull=np.asarray(verts, float), label=label)
 
 
-def shape_pieces(shape: S.Shape, H, skipped: list | None = None, label: str = "") -> list[Piece]:
-    """The convex pieces of a cell shape placed by ``H`` (4, 4) in its owner's frame; none when a mesh cannot load
-    (then ``(label, why)`` goes to ``skipped``)."""
+def shape_pieces(shape: S.Shape, H, skipped: list | None = None, label: str = "",
+                 tolerance: float | None = None) -> list[Piece]:
+    """The convex pieces of a cell shape placed by ``H`` (4, 4) in its owner's frame (a mesh's cut at ``tolerance``:
+    `collision.decomposition_tolerance`); none when a mesh cannot load (then ``(label, why)`` goes to ``skipped``)."""
     import fcl
 
     local = H @ F.pose_matrix(shape.pose)
@@ -217,8 +218,8 @@ def shape_pieces(shape: S.Shape, H, skipped: list | None = None, label: str = ""
     if shape.kind == "capsule":
         return [Piece(fcl.Capsule(shape.radius, shape.length), local, shape.radius + shape.length / 2)]
     try:
-        return [convex_piece(v, f, local)
-                for v, f in _covering(shape.file, shape.scale * (1e-3 if shape.mesh_units == "mm" else 1.0))]
+        return [convex_piece(v, f, local, name) for v, f, name in
+                _covering(shape.file, shape.scale * (1e-3 if shape.mesh_units == "mm" else 1.0), tolerance)]
     except (ValueError, OSError) as exc:
         if skipped is not None:
             skipped.append((label, f"mesh {shape.file}: {exc}; that shape is not checked"))
@@ -331,6 +332,7 @@ def robot_bodies(cell: S.Cell, robot: S.Robot) -> RobotBodies:
     kin = robot_kinematics(robot, cell)
     ch = kin.chain
     n = len(ch.types)
+    tol = cell.collision.decomposition_tolerance
     per_link: list[list[Piece]] = [[] for _ in range(n + 1)]
     names = [f"link{k}" for k in range(n + 1)]
     given = {}
@@ -355,7 +357,7 @@ def robot_bodies(cell: S.Cell, robot: S.Robot) -> RobotBodies:
             k, off = offsets[g.link]
             local = off @ g.origin
             names[k] = g.link
-            pieces, why = _urdf_pieces(g, local)
+            pieces, why = _urdf_pieces(g, local, tol)
             if why:
                 urdf_skipped.append((f"{robot.name}/{g.link}", why))
             per_link[k] += pieces
@@ -367,7 +369,8 @@ def robot_bodies(cell: S.Cell, robot: S.Robot) -> RobotBodies:
     skipped += [(what, f"{why}; {then}") for what, why in urdf_skipped]
     for k in range(n + 1):
         if k in given:
-            per_link[k] = [p for s in given[k] for p in shape_pieces(s, np.eye(4), skipped, f"{robot.name}/link{k}")]
+            per_link[k] = [p for s in given[k]
+                           for p in shape_pieces(s, np.eye(4), skipped, f"{robot.name}/link{k}", tol)]
             source[k] = ["`links` shapes: " + _describe(given[k], per_link[k])]
         elif not urdf_done:  # along the joint axis (a DH `d`), then across to the next joint (`a`)
             nxt = ch.fixed[k][:3, 3]
@@ -386,7 +389,7 @@ def robot_bodies(cell: S.Cell, robot: S.Robot) -> RobotBodies:
     unmodelled = [(f"{robot.name}/{names[k]}", "no collision geometry in the URDF: not checked")
                   for k, ps in enumerate(per_link) if not ps and urdf_done and k not in given]
     if gripper is not None and gripper.shapes:
-        ps = [p for s in gripper.shapes for p in shape_pieces(s, flange, skipped, f"{robot.name}/{gripper.name}")]
+        ps = [p for s in gripper.shapes for p in shape_pieces(s, flange, skipped, f"{robot.name}/{gripper.name}", tol)]
         if ps:
             bodies.append(Body(f"{robot.name}/{gripper.name}", "gripper", ps, n, robot.name,
                                source="the gripper's `shapes`: " + _describe(gripper.shapes, ps)))
@@ -410,7 +413,7 @@ def robot_bodies(cell: S.Cell, robot: S.Robot) -> RobotBodies:
     return rb
 
 
-def _urdf_pieces(g, local) -> tuple[list[Piece], str | None]:
+def _urdf_pieces(g, local, tolerance: float | None = None) -> tuple[list[Piece], str | None]:
     """(pieces, why none) of one URDF <collision> element."""
     import fcl
 
@@ -422,7 +425,7 @@ def _urdf_pieces(g, local) -> tuple[list[Piece], str | None]:
         if scale is None:
             return [], f"mesh {g.file}: a non-uniform scale {tuple(s)} (not supported)"
         try:
-            return [convex_piece(v, f, local) for v, f in _covering(g.file, scale)], None
+            return [convex_piece(v, f, local, name) for v, f, name in _covering(g.file, scale, tolerance)], None
         except (ValueError, OSError) as exc:
             return [], f"mesh {g.file}: {exc}"
     if g.kind == "box":
@@ -447,7 +450,7 @@ def environment(cell: S.Cell, skipped: list | None = None) -> list[Body]:
     for o in cell.obstacles:
         H = F.world_pose(cell, o.pose, table)
         base = S.Shape.model_construct(**{**o.__dict__, "pose": S.Pose()})
-        ps = shape_pieces(base, H, skipped, o.name)
+        ps = shape_pieces(base, H, skipped, o.name, cell.collision.decomposition_tolerance)
         if ps:
             out.append(Body(o.name, "obstacle", ps, owner=o.name))
     t = cell.collision.fence_thickness
@@ -482,7 +485,7 @@ def environment(cell: S.Cell, skipped: list | None = None) -> list[Body]:
             out.append(Body(c.name, "conveyor", ps, owner=c.name))
     for f in cell.feeders:
         H = F.world_pose(cell, f.pose, table)
-        ps = [p for s in f.shapes for p in shape_pieces(s, H, skipped, f.name)]
+        ps = [p for s in f.shapes for p in shape_pieces(s, H, skipped, f.name, cell.collision.decomposition_tolerance)]
         if f.table is not None:
             r = f.table.radius * 1.25
             ps.append(Piece(fcl.Cylinder(r, TABLE_THICKNESS), H @ tf.trans((0, 0, -TABLE_THICKNESS / 2)),

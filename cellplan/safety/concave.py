@@ -25,6 +25,7 @@ import numpy as np
 TOLERANCE = 0.02  # a piece's hull may exceed the solid it holds by 2 % of its volume
 MAX_PIECES = 64
 CANDIDATES = 7  # quantile planes per axis tried at a split (with the middle)
+BUILDS = 0  # decompositions made in this process (what the cache saves: tests count it)
 LARGE = 5000  # a part of more vertices is tried at 3 planes per axis, its hulls scored on 2,000 of its vertices
 
 
@@ -42,8 +43,9 @@ class Decomposition:
     """The convex pieces of a mesh, how much growing they needed, and how much air their hulls hold."""
 
     pieces: list  # (vertices (N, 3), triangles (M, 3)) per convex piece
-    grown: int  # vertices added to a piece so that every vertex of the mesh is inside
+    grown: int  # points added to a piece so that the solid within its box is inside (:func:`grow`)
     excess: float  # summed hull volume / the solid's volume - 1
+    boxes: np.ndarray | None = None  # (K, 2, 3): piece k holds the solid within boxes[k] (they tile one box)
 
 
 def _manifold(vertices, faces):
@@ -122,7 +124,10 @@ def _best_split(solid, lo, hi, v, tolerance: float = TOLERANCE):
 
 
 def decompose(vertices, faces, tolerance: float = TOLERANCE, max_pieces: int = MAX_PIECES) -> Decomposition:
-    """Convex pieces whose union contains the closed mesh (``vertices`` (N, 3), ``faces`` (M, 3))."""
+    """Convex pieces whose union contains the closed mesh (``vertices`` (N, 3), ``faces`` (M, 3)), each with the box
+    it holds the solid of (the boxes tile the mesh's bounding box grown by 10^-3 of its size)."""
+    global BUILDS
+    BUILDS += 1
     V = np.asarray(vertices, float)
     solid = _manifold(V, faces)
     size = float(np.ptp(V, axis=0).max())
@@ -135,17 +140,19 @@ def decompose(vertices, faces, tolerance: float = TOLERANCE, max_pieces: int = M
         todo.sort(key=lambda c: -c[0])  # the part whose hull holds the most air first
         excess, lo, hi, (v, vol, part) = todo.pop(0)
         if excess <= tolerance * (excess + vol) or len(done) + len(todo) + 2 > max_pieces:
-            done.append(v)
+            done.append((v, lo, hi))
             continue
         split = _best_split(part, lo, hi, v, tolerance)
-        if split is None:
-            done.append(v)
+        if split is None or any(p is None for _, _, p in split):  # a half without volume: the part is one piece
+            done.append((v, lo, hi))
             continue
-        todo += [(_hull_volume(p[0]) - p[1], a, b, p) for a, b, p in split if p is not None]
-    pieces = [_hull(v) for v in done]
-    grown = _enclose(pieces, V, 1e-6 * size)
+        todo += [(_hull_volume(p[0]) - p[1], a, b, p) for a, b, p in split]
+    pieces = [_hull(v) for v, _, _ in done]
+    boxes = np.array([(a, b) for _, a, b in done], float).reshape(-1, 2, 3)
+    T = V[np.asarray(faces, int)]
+    grown = grow(pieces, boxes, T, 1e-6 * size)
     total = sum(_hull_volume(p[0]) for p in pieces)
-    return Decomposition(pieces, grown, total / max(float(solid.volume()), 1e-300) - 1)
+    return Decomposition(pieces, grown, total / max(float(solid.volume()), 1e-300) - 1, boxes)
 
 
 def _planes(v, f):
@@ -173,18 +180,109 @@ def outside(pieces, P, tol: float = 0.0) -> np.ndarray:
     return out
 
 
-def _enclose(pieces, V, tol) -> int:
-    """Grow the pieces until every vertex of ``V`` is inside one (within ``tol``); the vertices added."""
-    P = np.unique(V, axis=0)
+def _winding(P, T) -> np.ndarray:
+    """The winding number of the closed triangle mesh ``T`` (M, 3, 3) about each point of ``P`` (K, 3): 1 inside,
+    0 outside (the solid angles of the triangles, van Oosterom and Strackee's formula, summed / 4π)."""
+    out = np.zeros(len(P))
+    for i in range(0, len(P), 8):
+        a, b, c = (T[None, :, j, :] - P[i:i + 8, None, :] for j in range(3))
+        la, lb, lc = (np.linalg.norm(x, axis=2) for x in (a, b, c))
+        num = np.einsum("kmi,kmi->km", a, np.cross(b, c))
+        den = la * lb * lc + np.einsum("kmi,kmi->km", a, b) * lc + np.einsum("kmi,kmi->km", a, c) * lb \
+            + np.einsum("kmi,kmi->km", b, c) * la
+        out[i:i + 8] = np.abs(2 * np.arctan2(num, den).sum(axis=1) / (4 * np.pi))
+    return out
+
+
+def box_points(T, lo, hi, tol: float) -> np.ndarray:
+    """The points whose convex hull holds the surface of the triangles ``T`` (M, 3, 3) within the box [lo, hi]: the
+    vertices of each triangle's part in the box (a convex polygon: the triangle's vertices in the box, its edges'
+    crossings of the box's faces, the box's edges' crossings of the triangle), within ``tol``."""
+    lo, hi = np.asarray(lo, float), np.asarray(hi, float)
+    T = T[np.all((T.max(axis=1) >= lo - tol) & (T.min(axis=1) <= hi + tol), axis=1)]
+    if not len(T):
+        return np.empty((0, 3))
+
+    def inside(X, skip=None):
+        k = [a for a in range(3) if a != skip]
+        return np.all((X[:, k] >= lo[k] - tol) & (X[:, k] <= hi[k] + tol), axis=1)
+
+    out = [T.reshape(-1, 3)[inside(T.reshape(-1, 3))]]
+    A, B = T.reshape(-1, 3), np.roll(T, -1, axis=1).reshape(-1, 3)  # every edge of every triangle
+    for ax in range(3):
+        for c in (lo[ax], hi[ax]):
+            da, db = A[:, ax] - c, B[:, ax] - c
+            x = da * db < 0
+            X = A[x] + (da[x] / (da[x] - db[x]))[:, None] * (B[x] - A[x])
+            X[:, ax] = c
+            out.append(X[inside(X, ax)])
+        o1, o2 = [a for a in range(3) if a != ax]  # the 4 box edges along ax, against every triangle
+        p, q, r = T[:, 0], T[:, 1], T[:, 2]
+        det = (q[:, o1] - p[:, o1]) * (r[:, o2] - p[:, o2]) - (r[:, o1] - p[:, o1]) * (q[:, o2] - p[:, o2])
+        ok = np.abs(det) > 1e-12 * max(1.0, float(np.abs(T).max())) ** 2  # edge-on: its points are the faces'
+        for c1 in (lo[o1], hi[o1]):
+            for c2 in (lo[o2], hi[o2]):
+                with np.errstate(divide="ignore", invalid="ignore"):
+                    u = ((c1 - p[:, o1]) * (r[:, o2] - p[:, o2]) - (r[:, o1] - p[:, o1]) * (c2 - p[:, o2])) / det
+                    w = ((q[:, o1] - p[:, o1]) * (c2 - p[:, o2]) - (c1 - p[:, o1]) * (q[:, o2] - p[:, o2])) / det
+                    hit = ok & (u >= -1e-12) & (w >= -1e-12) & (u + w <= 1 + 1e-12)
+                X = p[hit] + u[hit, None] * (q[hit] - p[hit]) + w[hit, None] * (r[hit] - p[hit])
+                X[:, o1], X[:, o2] = c1, c2
+                out.append(X[(X[:, ax] >= lo[ax] - tol) & (X[:, ax] <= hi[ax] + tol)])
+    return np.concatenate(out)
+
+
+def uncovered(pieces, boxes, T, tol: float) -> list:
+    """[(k, points)]: what of the solid of the closed mesh ``T`` (M, 3, 3) within box k of ``boxes`` (K, 2, 3) lies
+    outside piece k (more than ``tol``); empty: the pieces contain the solid, when the boxes tile a box that holds
+    the mesh (checked here too: else [(-1, the mesh's vertices)]).
+
+    Proof: the solid within a box is compact, so it lies in the hull of its boundary: the surface within the box
+    and the solid's cross-sections on the box's faces. A triangle's part in the box is the hull of the points of
+    :func:`box_points`; a cross-section on a face is bounded by the surface (those points) and by the face's edges
+    within the solid, segments between crossings of the surface (those points again) and the box's corners inside
+    the solid (winding number). So the solid within box k lies in piece k iff all these points do (a convex
+    piece holds a set iff it holds the vertices of its hull). Each box is taken shrunk by 2 ``tol`` (what of the
+    solid lies on a face two boxes share may be either's): a sliver thinner than 4 ``tol`` along a face is not
+    proven; ``tol`` is 10^-6 of the mesh's size."""
+    boxes = np.asarray(boxes, float).reshape(-1, 2, 3)
+    lo, hi = boxes[:, 0].min(axis=0), boxes[:, 1].max(axis=0)
+    V = T.reshape(-1, 3)
+    vol = np.prod(boxes[:, 1] - boxes[:, 0], axis=1)
+    over = [(i, j) for i in range(len(boxes)) for j in range(i + 1, len(boxes))
+            if np.all(np.minimum(boxes[i, 1], boxes[j, 1]) - np.maximum(boxes[i, 0], boxes[j, 0]) > tol)]
+    if (len(boxes) != len(pieces) or over or np.any(V < lo - tol) or np.any(V > hi + tol)
+            or abs(vol.sum() - np.prod(hi - lo)) > 1e-9 * np.prod(hi - lo)):
+        return [(-1, V)]
+    out = []
+    for k, (v, f) in enumerate(pieces):
+        b = boxes[k]
+        a, z = b[0] + 2 * tol, b[1] - 2 * tol  # shrunk: what lies on a face it shares is its neighbour's as well
+        a, z = np.where(a < z, a, (b[0] + b[1]) / 2), np.where(a < z, z, (b[0] + b[1]) / 2)
+        c = np.array([(a[0] if i else z[0], a[1] if j else z[1], a[2] if m else z[2])
+                      for i in (0, 1) for j in (0, 1) for m in (0, 1)])
+        c = c[np.all((c >= V.min(axis=0)) & (c <= V.max(axis=0)), axis=1)]  # beyond the mesh's box: outside
+        if len(c):
+            c = c[_winding(c, T) > 0.25]
+        P = np.unique(np.vstack([box_points(T, a, z, tol), c]), axis=0)
+        if len(P):
+            bad = outside([(v, f)], P, tol)[:, 0] > tol
+            if bad.any():
+                out.append((k, P[bad]))
+    return out
+
+
+def grow(pieces, boxes, T, tol: float) -> int:
+    """Grow each piece by what of the solid within its box it misses (:func:`uncovered`) until it misses nothing;
+    the points added."""
     grown = 0
-    for _ in range(20):
-        ex = outside(pieces, P, tol)
-        bad = np.nonzero(ex.min(axis=1) > tol)[0]
-        if not len(bad):
+    for _ in range(4):
+        miss = uncovered(pieces, boxes, T, tol)
+        if not miss:
             return grown
-        near = ex[bad].argmin(axis=1)
-        for k in np.unique(near):
-            v = np.concatenate([pieces[k][0], P[bad[near == k]]])
-            pieces[k] = _hull(v)
-        grown += len(bad)
+        for k, P in miss:
+            if k < 0:
+                raise RuntimeError("the boxes of the pieces do not tile the mesh's bounding box")
+            pieces[k] = _hull(np.concatenate([pieces[k][0], P]))
+            grown += len(P)
     raise RuntimeError("the pieces could not be grown to contain the mesh")

@@ -26,16 +26,20 @@ import numpy as np
 
 MAX_SLABS = 8
 TOLERANCE = 1.05  # accept n slabs when their hull volume is within this factor of the best n
-METHOD = "slabs-2"  # bump when the decomposition changes (cache keys)
+METHOD = "pieces-3"  # bump when the decomposition changes (cache keys): slabs, or a concave mesh's cut pieces (#41)
+KINDS = ("slabs", "exact", "open", "cut")  # safety.meshpieces: what the pieces are (a contact says so)
 
 
 class Pieces(list):
     """A list of convex pieces (vertices (N, 3), triangles (M, 3)) and the axis ``axis`` (3,) of the planes that cut
-    the slabs (None: one piece): what :func:`covers` splits a mesh's triangles by."""
+    the slabs (None: one piece): what :func:`covers` splits a mesh's triangles by. ``kind`` "cut": the pieces of
+    safety.concave, each holding the solid within its box of ``boxes`` (K, 2, 3) (the boxes tile one box)."""
 
-    def __init__(self, pieces=(), axis=None):
+    def __init__(self, pieces=(), axis=None, kind: str = "slabs", boxes=None):
         super().__init__(pieces)
         self.axis = None if axis is None else np.asarray(axis, float)
+        self.kind = kind
+        self.boxes = None if boxes is None else np.asarray(boxes, float).reshape(-1, 2, 3)
 
 
 def _slabs(mesh, u: np.ndarray, n: int) -> list | None:
@@ -113,10 +117,14 @@ def to_bytes(pieces) -> bytes:
         arrays[f"v{i}"], arrays[f"f{i}"] = np.asarray(v, np.float64), np.asarray(f, np.int64)
     if getattr(pieces, "axis", None) is not None:
         arrays["axis"] = np.asarray(pieces.axis, np.float64)
+    if getattr(pieces, "boxes", None) is not None:
+        arrays["boxes"] = np.asarray(pieces.boxes, np.float64)
+    arrays["kind"] = np.array(KINDS.index(getattr(pieces, "kind", "slabs")))
     np.savez(buf, n=np.array(len(pieces)), **arrays)
     return buf.getvalue()
 
 
+MAX_CUT = 64  # pieces of a cut entry (safety.concave.MAX_PIECES)
 MAX_PAYLOAD = 256 * 1024 * 1024  # bytes the arrays of a stored entry may expand to (a planted archive may declare GBs)
 
 
@@ -300,8 +308,12 @@ def from_bytes(data: bytes, bound: float = 1e6) -> list[tuple[np.ndarray, np.nda
         raise ValueError("not an archive") from None
     with np.load(io.BytesIO(data), allow_pickle=False) as z:
         n = int(z["n"])
-        if not 1 <= n <= MAX_SLABS:
+        boxes = z["boxes"] if "boxes" in z.files else None
+        if not 1 <= n <= (MAX_SLABS if boxes is None else MAX_CUT):
             raise ValueError("piece count")
+        if boxes is not None and (boxes.shape != (n, 2, 3) or not np.isfinite(boxes).all()
+                                  or np.abs(boxes).max() > bound or not np.all(boxes[:, 1] > boxes[:, 0])):
+            raise ValueError("piece boxes")
         out = []
         for i in range(n):
             v, f = z[f"v{i}"], z[f"f{i}"]
@@ -313,4 +325,7 @@ def from_bytes(data: bytes, bound: float = 1e6) -> list[tuple[np.ndarray, np.nda
         if axis is not None and (axis.shape != (3,) or not np.isfinite(axis).all()
                                  or not abs(float(np.linalg.norm(axis)) - 1) < 1e-6):
             raise ValueError("slab axis")
-    return Pieces(out, axis)
+        kind = int(z["kind"]) if "kind" in z.files else 0
+        if not 0 <= kind < len(KINDS) or (KINDS[kind] == "cut") != (boxes is not None):
+            raise ValueError("piece kind")
+    return Pieces(out, axis, KINDS[kind], boxes)

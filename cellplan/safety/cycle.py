@@ -21,6 +21,7 @@ from ..model.steps import robot_instructions
 from ..sim.track import robot_tracks
 from .advance import PairOutcome, advance, coarse_tolerance, figure_tolerance
 from .bodies import device_bodies, environment, piece_distance, robot_bodies, zone_bodies
+from .meshpieces import touching
 from .placed import part_shape, placed_parts, placed_key
 from .refine import closest_candidates, device_candidates
 from .bounds import under_base, upper
@@ -38,6 +39,7 @@ class Contact:
     distance: float  # m
     certified: bool = True  # False: an interval that could not be decided (counted as a contact)
     kind: str = "collision"  # collision | zone
+    piece: str = ""  # which piece of a mesh ("convex piece 3 of 12", a slab hull: safety.meshpieces.touching)
 
 
 @dataclass(frozen=True)
@@ -369,8 +371,10 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
         if o.contact_time is not None:
             pt = tuple(((np.asarray(o.contact_points[0]) + o.contact_points[1]) / 2).tolist()) \
                 if o.contact_points and o.contact_points[0] is not None else None
+            _place_all(items, rbs, tracks, o.contact_time, held_now)  # which mesh piece: meshpieces.touching
+            _placed(A), _placed(B)
             c = Contact(round(o.contact_time, 6), A.body.name, B.body.name, pt, float(o.contact_distance),
-                        o.certified, "zone" if B.body.kind == "zone" else "collision")
+                        o.certified, "zone" if B.body.kind == "zone" else "collision", touching(A.body, B.body))
             (rep.zone_entries if c.kind == "zone" else rep.collisions).append(c)
         elif B.body.kind != "zone":
             d = float(o.min_distance)

@@ -265,7 +265,8 @@ def _findings(cell: S.Cell, rep: SafetyReport, res=None) -> list:
     for c in col.collisions:
         how = "" if c.certified else " (could not be decided: counted as a contact)"
         robot = c.a.split("/")[0]
-        out.append(Finding("error", "CP310", f"{c.a} touches {c.b} at {c.time:.3f} s{how}", robot=robot,
+        part = f" ({c.piece})" if getattr(c, "piece", "") else ""  # a mesh's piece or hull (safety.meshpieces)
+        out.append(Finding("error", "CP310", f"{c.a} touches {c.b}{part} at {c.time:.3f} s{how}", robot=robot,
                            element=("obstacle", c.b), **_at_step(res, robot, c.time)))
     for what, why in col.skipped:
         robot = what.split("/")[0] if "/" in what else None

@@ -1,0 +1,112 @@
+"""A mesh file as the convex pieces the certified check measures ([C3], docs/collision.md "Concave meshes"), and
+what a piece is called in a contact (#41).
+
+A closed mesh is first covered by the slab hulls of :mod:`cellplan.safety.convex` (cheap, proven to contain it).
+When their hulls hold more air than ``collision.decomposition_tolerance`` allows (a fraction of their volume that
+is not the mesh's solid; default :data:`TOLERANCE`), they fill a concavity a robot may work in (a machine's door
+opening): the mesh is then cut into convex pieces by :func:`cellplan.safety.concave.decompose` (each piece's hull
+within the tolerance of the solid it holds, up to 64 pieces), and those pieces are checked to contain the solid
+within their boxes (:func:`cellplan.safety.concave.uncovered`) and grown until they do. A mesh that is not closed
+has no solid: its hull, as before. Either way the pieces are kept in the disk cache under the mesh file's SHA-256,
+the method and the tolerance, and a stored entry is trusted only when it still contains the mesh (the slabs:
+every triangle, :func:`cellplan.safety.convex.covers_triangles`; the cut pieces: the solid in every box).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+TOLERANCE = 0.10  # the schema's default of collision.decomposition_tolerance (the UR slab hulls are 0-8 % air)
+
+
+def cache_key(digest: str, tolerance: float) -> str:
+    """The disk cache's key of a mesh file's pieces: the method, the file's SHA-256 and (when not the default) the
+    tolerance."""
+    from . import convex
+
+    tail = "" if abs(tolerance - TOLERANCE) < 1e-12 else f":{tolerance:.9g}"
+    return f"{convex.METHOD}:{digest}{tail}"
+
+
+def _hull_volume(v) -> float:
+    from scipy.spatial import ConvexHull, QhullError
+
+    try:
+        return float(ConvexHull(v).volume)
+    except (QhullError, ValueError):
+        return 0.0
+
+
+def build(mesh, tolerance: float = TOLERANCE):
+    """The covering pieces of ``mesh`` (a trimesh.Trimesh, its own units): a convex.Pieces of kind "slabs" or "cut"
+    (see the module's text)."""
+    from . import concave, convex
+
+    slabs = convex.covering_pieces(mesh)
+    if not mesh.is_watertight:
+        slabs.kind = "open"
+        return slabs
+    solid = abs(float(mesh.volume))
+    total = sum(_hull_volume(v) for v, _ in slabs)
+    if total - solid <= tolerance * total:
+        if total <= solid * (1 + 1e-9) and len(slabs) == 1:
+            slabs.kind = "exact"  # a convex mesh: its own hull
+        return slabs
+    try:
+        d = concave.decompose(mesh.vertices, mesh.faces, tolerance)
+    except (ValueError, RuntimeError):  # not a manifold the booleans take: the slabs, which contain it too
+        return slabs
+    return convex.Pieces(d.pieces, kind="cut", boxes=d.boxes)
+
+
+def verify(pieces, triangles):
+    """``pieces`` when they contain the mesh of ``triangles`` (M, 3, 3), else ValueError (the caller rebuilds)."""
+    from . import concave, convex
+
+    T = np.asarray(triangles, float)
+    tol = 1e-6 * max(1.0, float(np.abs(T).max()))
+    if getattr(pieces, "boxes", None) is not None:
+        if concave.uncovered(list(pieces), pieces.boxes, T, tol):
+            raise ValueError("the stored pieces do not contain the mesh")
+    elif not convex.covers_triangles(pieces, T, tol):
+        raise ValueError("the stored pieces do not cover the mesh")
+    return pieces
+
+
+def labels(pieces) -> list[str]:
+    """What each piece is called in a contact: "convex piece k of n" (the cut of a concave mesh), a slab hull or
+    the mesh's hull (which fill the mesh's concavities: the contact may be with air), or "" (a convex mesh)."""
+    n, kind = len(pieces), getattr(pieces, "kind", "slabs")
+    if kind == "cut":
+        return [f"convex piece {k} of {n}" for k in range(1, n + 1)]
+    if kind == "exact":
+        return [""] * n
+    if kind == "open":
+        return ["its convex hull: the mesh is not closed, the hull fills its openings"] * n
+    if n == 1:
+        return ["its convex hull, which fills the mesh's concavities"]
+    return [f"slab hull {k} of {n}, which fills the mesh's concavities" for k in range(1, n + 1)]
+
+
+def touching(A, B) -> str:
+    """Which labelled pieces of the bodies ``A`` and ``B`` (safety.bodies.Body, placed where they touch) are the
+    nearest pair: "" when neither is labelled, else e.g. "convex piece 3 of 12" (B's) or "ROBOT/LINK: …" (A's)."""
+    import fcl
+
+    from .bodies import piece_distance
+
+    if not any(p.label for p in A.pieces) and not any(p.label for p in B.pieces):
+        return ""
+    req = fcl.DistanceRequest(enable_nearest_points=True)
+    best = None
+    for pa in A.pieces:
+        for pb in B.pieces:
+            d = piece_distance(pa, pb, req)[0]
+            if best is None or d < best[0]:
+                best = (d, pa, pb)
+    if best is None:
+        return ""
+    said = [best[2].label] if best[2].label else []
+    if best[1].label:
+        said.append(f"{A.name}: {best[1].label}")
+    return "; ".join(said)
