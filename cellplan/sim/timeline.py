@@ -485,8 +485,9 @@ def handovers(programs: dict, st: Stations) -> dict[str, int]:
 def _inside_gates(by_step: dict, steps, k: int, zones) -> list[int]:
     """Indices of the gated steps after step ``k`` up to the release of ``zones`` (the hold that starts at k)."""
     out = []
-    if any(z in by_step.get(k, ((), ()))[1] for z in zones):
-        return out  # a move that enters and leaves: released after k itself (the next hold's stations are its own)
+    zones = [z for z in zones if z not in by_step.get(k, ((), ()))[1]]  # a move that enters and leaves: released
+    if not zones:  # after k itself (the next hold's stations are its own)
+        return out
     for j in range(k + 1, len(steps)):
         if steps[j].gate is not None:  # a part, a free place, a task before it, a signal
             out.append(j)
