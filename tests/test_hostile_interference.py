@@ -1,0 +1,39 @@
+"""#36 H2: hostile interference zones. `simulate` took 70-150 s on small fuzz cells with interference zones; what
+reproduces it: a zone face a hair's breadth (1e-9 mm) from a path the TCP or a body moves along, so every 2 ms gap
+of that stretch is within the entry bound and never entered, and was bisected to REFINE_MIN (about 4,000 exact
+evaluations per gap, one at a time). Also found on the way: a move that enters and leaves a zone in one go made
+the robot wait, before it, for the stations of its next stay in the zone (a deadlock, CP303).
+
+The handover cell of tests/test_part_flow.py: two one-joint arms of radius 1 m; the loader swings from the bin
+(-60°) to the buffer (0°) and back, the unloader from 240° to 180° (its tip at the buffer) and back."""
+
+from __future__ import annotations
+
+import pytest
+
+from cellplan.model import parse_cell
+from cellplan.run import RunOptions, run_cell
+
+from .test_part_flow import T, cell_text
+
+
+def _run(text):
+    res = parse_cell(text)
+    assert not res.errors, [f.text() for f in res.errors]
+    return run_cell(res.cell, RunOptions(collision="off"))
+
+
+def test_a_move_through_a_zone_does_not_wait_for_the_next_stay_in_it():
+    # the zone is round the loader's tip at -30° (866, -500 mm): each of its swings enters and leaves it, and the
+    # unloader never enters it. The loader's hold of its swing back ends with that swing; it waited, before it, for
+    # the free place at the buffer of the next unit (the next swing's station), which needs the unloader's pick,
+    # which needs this put, done when the swing back is: the cell stopped (CP303). Nobody else uses the zone, so the
+    # cycle is the zone-free one, 2T + max(2T, D) with D = 0 (hand-worked in tests/test_part_flow.py: the loader's
+    # swing in for put u waits for pick u - 1 to be done, its grip + T)
+    text = cell_text(zone=True, units=3).replace("box: [[900, -100, -100], [1100, 100, 400]]",
+                                                 "box: [[800, -600, -100], [950, -400, 400]]")
+    run = _run(text)
+    assert not [f for f in run.findings if f.code == "CP303"], [f.message for f in run.findings]
+    assert run.sim.cycle_time == pytest.approx(4 * T(), abs=1e-6)
+    (z,) = [z for z in run.zones if z.zone == "handover"]
+    assert {e[0] for e in z.entries} == {"loader"} and z.verdict == "pass"
