@@ -449,6 +449,15 @@ class Via(Pose):
     motion: Literal["ptp", "linear"] | None = Field(None, description="the move to it (default the task's `motion`)")
 
 
+class LegSpeeds(Model):
+    """The TCP speed of each linear leg of a task (each one not given: the task's `tcp_speed`)."""
+
+    pick_approach: Speed | None = Field(None, gt=0, description="the linear move down to the pick")
+    pick_retreat: Speed | None = Field(None, gt=0, description="the linear move away from the pick")
+    place_approach: Speed | None = Field(None, gt=0, description="the linear move down to the place")
+    place_retreat: Speed | None = Field(None, gt=0, description="the linear move away from the place")
+
+
 class Task(Model):
     """One pick-and-place operation of a robot."""
 
@@ -472,6 +481,8 @@ class Task(Model):
     motion: Literal["ptp", "linear"] = Field("ptp", description="the long moves (to the pick and place approach)")
     speed: SpeedRatio = Field(1.0, gt=0, le=1, description="speed of the moves, percent of the robot's limits (100)")
     tcp_speed: Speed | None = Field(None, gt=0, description="TCP speed of the linear moves (default max_tcp_speed)")
+    leg_speed: LegSpeeds = Field(LegSpeeds(), description="TCP speed per linear leg (pick and place approach and "
+                                 "retreat), where it is not `tcp_speed`")
     blend: Length = Field(0.0, ge=0, description="fly-by radius at the approach points (0: stop there)")
     dwell: Time = Field(0.0, ge=0, description="a pause at the end of the task")
     after: tuple[Name, ...] = Field((), description="tasks (of the same unit) that must be done before this one starts")

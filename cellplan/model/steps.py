@@ -147,16 +147,21 @@ def task_instructions(cell: S.Cell, task: S.Task, index: int | None = None) -> l
                                    solve_what=f"{side} approach" if app else side,
                                    move_what=f"move to the {side}", **c))
             first = False
+            legs = task.leg_speed  # a leg's own TCP speed, else the task's
             if app is not None:
+                v = getattr(legs, f"{side}_approach")
                 out.append(Instruction(kind="move", label=f"{side} approach", motion="linear", target=target,
                                        gate=gate, touches=touch, solve_what=side,
-                                       move_what=f"approach to the {side}", **c))
+                                       move_what=f"approach to the {side}",
+                                       **(c if v is None else dict(c, tcp_speed=float(v)))))
                 gate = None
             out.append(hand(gate=gate, done=None if ret else (gate_kind, station or ""), touches=touch))
             if ret is not None:
+                v = getattr(legs, f"{side}_retreat")
                 out.append(Instruction(kind="move", label=f"{side} retreat", motion="linear", target=ret,
                                        done=(gate_kind, station or ""), touches=touch,
-                                       solve_what=f"{side} retreat", move_what=f"retreat from the {side}", **c))
+                                       solve_what=f"{side} retreat", move_what=f"retreat from the {side}",
+                                       **(c if v is None else dict(c, tcp_speed=float(v)))))
         for k, v in enumerate(task.via_back):  # on the way back to the next pick
             label = f"via back {k + 1}" + (f" {v.to}" if v.to else "")
             out.append(Instruction(kind="move", label=label, motion=v.motion or task.motion,
