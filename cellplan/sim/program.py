@@ -50,6 +50,9 @@ def pose_key(H) -> bytes:
     return (np.round(np.asarray(H, dtype=float), 9) + 0.0).tobytes()
 
 
+WIND_MARGIN = np.radians(30.0)  # CP307: a multi-turn joint this close to its limit after winding toward it
+
+
 class ProgramBuilder:
     """Builds the steps of one robot's tasks for every unit, reusing identical moves."""
 
@@ -212,6 +215,17 @@ class ProgramBuilder:
                                          f"{np.degrees(turn[j]):.0f}° (more than half a turn: the arm winds up, and "
                                          "the way back turns as far); add a via point or another home", robot=self.robot.name,
                                          task=x.task, step=x.label))
+        c = self.chain  # CP307: a multi-turn joint wound toward its limit (the next move that way cannot follow)
+        q0, q1 = np.asarray(mv.q0, float), np.asarray(mv.q1, float)
+        for j in np.flatnonzero(c.revolute & (c.upper - c.lower > 2 * np.pi)):
+            for lim, toward in ((c.upper[j], q1[j] > q0[j]), (c.lower[j], q1[j] < q0[j])):
+                if toward and abs(lim - q1[j]) < WIND_MARGIN and (x.task, x.label, "limit", int(j)) not in self._reported:
+                    self._reported.add((x.task, x.label, "limit", int(j)))
+                    self.findings.append(Finding(
+                        "warning", "CP307", f"{x.owner}, {x.move_what}: joint {j + 1} ends at {np.degrees(q1[j]):.0f}°, "
+                        f"{np.degrees(abs(lim - q1[j])):.0f}° from its limit {np.degrees(lim):.0f}° (wound toward it: a "
+                        "next move that way cannot follow); unwind it with a via point, or start from another home",
+                        robot=self.robot.name, task=x.task, step=x.label))
 
     def sphere_time(self, move, radius: float, at_end: bool) -> float:
         """How long ``move`` keeps its TCP within ``radius`` (m) of its end (or start) point, in s."""
