@@ -6,7 +6,8 @@ import hashlib
 import math
 
 
-VERSION = 2  # of the scoring: part of every cached result's key (2: IK branch kept, clearance and safety metrics)
+VERSION = 3  # of the scoring: part of every cached result's key (2: IK branch kept, clearance and safety metrics;
+#              3: boundary_margin is the oriented reach margin, #41)
 
 
 # constraint: (the row value it is decided on, failed when, why when not measured, why when failed)
@@ -144,8 +145,11 @@ def _metrics(cell, metrics) -> dict:
                     margins.append(math.degrees(c.joint_margin) if rr.chain.revolute[j] else c.joint_margin * 1e3)
                 if c.manipulability is not None:
                     manips.append(c.manipulability)
-                if c.boundary_distance is not None:
-                    bounds.append(c.boundary_distance * 1e3)
+                # the margin `requirements.boundary_margin` reads (check/cell.py): how far the pose moves with its
+                # orientation before it is unreachable (reach.orient), else the position-only boundary distance
+                margin = c.oriented_margin if c.oriented_margin is not None else c.boundary_distance
+                if margin is not None:
+                    bounds.append(margin * 1e3)
         out["reachable"] = (n - bad) / n if n else None
         out["unreachable"] = bad
         out["worst_joint_margin"] = min(margins) if margins else None
