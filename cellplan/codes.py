@@ -140,6 +140,8 @@ CODES: dict[str, tuple[str, str]] = {
               '(validate, simulate) collision geometry that could not be used (a mesh that does not load, a non-uniform URDF mesh scale, the link meshes of a template under kinematics the cell changed: they fit only its own), and what is checked instead; a moving body the certified check does not cover (skeleton capsules, a gripper without shapes): `certified` is false and the cell report says "PASS, except: ..."'),
     'CP317': ('error',
               '(simulate) two robots inside an interference zone at once (the exclusion could not be kept: the zone is entered by a motion the request did not cover)'),
+    'CP318': ('warning',
+              '(simulate) a zone check stopped by its own limit: the gaps between samples of a move it did not decide within 20,000 exact evaluations count as inside the zone (docs/limits.md)'),
     'CP400': ('error',
               '(check) a stage could not finish (the message says why)'),
     'CP401': ('error / warning',
