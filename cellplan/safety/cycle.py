@@ -358,6 +358,9 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
             rep.evaluations += sum(ev)
             for k, o in zip(sub, fine):
                 outcomes[k] = o
+    if mode == "certified":  # [C7] every corner path a controller may take inside a blend region
+        from .blends import certify_blends
+        rep.evaluations += certify_blends(cell, res, items, pairs, rbs, tracks, active, outcomes, eps)
     for (a, b) in sorted(exempt_pairs):
         rep.allowed.append((a, b, "gripper or part at its pick or place station"))
     for (i, j), o in zip(pairs, outcomes):

@@ -1,0 +1,106 @@
+"""Blends as certified ([C7], docs/collision.md): every corner path a controller may take inside a blend region,
+on a hand-worked corner of a three-axis gantry (#39)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from cellplan.model import parse_cell
+from cellplan.safety.blends import blend_corners
+from cellplan.safety.cycle import certify_cycle
+from cellplan.sim.simulate import simulate
+from cellplan.sim.track import robot_tracks
+
+# x, y, z joints are the TCP's coordinates (no offsets); 2 m/s² for the joints and the TCP alike. The task picks at
+# (0, 0, 0), retreats 80 mm along -z to R = (0, 0, -80) and flies by R (blend 30 mm) into the PTP move along +x to
+# the place approach (1000, 0, -80). The gripper is a 10 mm sphere at the TCP.
+CELL = """
+cell: {{name: corner}}
+robots:
+  - name: g
+    kinematics:
+      vector:
+        joints:
+          - {{name: x, type: T, e: x, limits: [-5000, 5000], velocity: 1000, acceleration: 2000}}
+          - {{name: y, type: T, e: y, limits: [-5000, 5000], velocity: 1000, acceleration: 2000}}
+          - {{name: z, type: T, e: z, limits: [-5000, 5000], velocity: 1000, acceleration: 2000}}
+    max_tcp_speed: 1000 mm/s
+    max_tcp_acceleration: 2000 mm/s^2
+    home: [0, 0, 80]
+    tool: {{gripper: jaw}}
+grippers:
+  - {{name: jaw, kind: two_finger_parallel, close_time: 0.3 s, open_time: 0.2 s, shapes: [{{kind: sphere, radius: 10}}]}}
+feeders:
+  - {{name: fixture, kind: fixture_table, picks: [{{xyz: [0, 0, 0]}}]}}
+obstacles:
+{obstacles}
+targets:
+  - {{name: drop, xyz: [1000, 0, 0]}}
+tasks:
+  - {{name: move, robot: g, from: fixture, to: drop, approach: 80, retreat: 80, blend: 30}}
+cycle: {{units: 2}}
+"""
+RHO, R = 0.010, 0.030  # m: the gripper sphere, the blend radius
+
+
+def _cell(corner: float):
+    """The cell with a 100 mm box inside the turn at R: x >= c and z >= -80 mm + c (c = ``corner``, m)."""
+    c = corner * 1e3
+    box = f"  - {{name: box, kind: box, size: [100, 100, 100], pose: {{xyz: [{c + 50}, 0, {-80 + c + 50}]}}}}"
+    res = parse_cell(CELL.format(obstacles=box))
+    assert res.ok, [f.text() for f in res.errors]
+    return res.cell
+
+
+def _cut_corner_gap(ov: float, c: float) -> float:
+    """Hand-worked: the simulated fly-by superposes the retreat's last ``ov`` s (decelerating at 2 m/s² into R) and
+    the PTP's first ``ov`` s (accelerating at 2 m/s² along x): at τ into the overlap the TCP is τ² past R along x and
+    (ov − τ)² short of it along z (m). Its smallest distance to the quadrant x ≥ c, z − z_R ≥ c, less the sphere."""
+    tau = np.linspace(0.0, ov, 200001)
+    X, Z = tau ** 2, (ov - tau) ** 2
+    return float(np.min(np.hypot(np.maximum(c - X, 0.0), np.maximum(c - Z, 0.0)))) - RHO
+
+
+def test_the_blend_region_is_the_box_of_the_legs_inside_the_blend_sphere():
+    """Hand-worked: the retreat enters the 30 mm sphere about R at z = -50 mm, the PTP leaves it at x = 30 mm: the
+    region is x in [0, 30] mm, y = 0, z in [-80, -50] mm."""
+    cell = _cell(0.5)
+    sim = simulate(cell)
+    corner = next(c for c in blend_corners(cell, sim, robot_tracks(sim)) if c.steps[0][2].step == "pick retreat")
+    np.testing.assert_allclose(corner.lo, [0.0, 0.0, -0.080], atol=1e-6)
+    np.testing.assert_allclose(corner.hi, [R, 0.0, -0.080 + R], atol=1e-6)
+
+
+def test_a_box_1mm_from_the_cut_corner_is_a_contact_1mm_outside_the_blend_region_is_not():
+    """The simulated cut corner passes 1 mm from the box (hand-worked, above): the timeline's check alone passes it,
+    but a controller's corner path may go anywhere in the region, which reaches into the box: a contact, at the
+    time the retreat enters the blend sphere. The box moved to 1 mm outside the region (its corner 11 mm from
+    the region's far corner (30, -50) mm, along the diagonal) is clear; 1 mm into it is a contact again."""
+    sim0 = simulate(_cell(0.5))
+    ov = next(s.overlap for s in sim0.programs["g"] if s.step == "pick retreat")
+    assert ov > 0.1  # the simulation blends R
+    lo, hi = 0.0, R  # the box corner c at which the cut corner passes 1 mm from the box
+    for _ in range(60):
+        m = (lo + hi) / 2
+        lo, hi = (m, hi) if _cut_corner_gap(ov, m) < 1e-3 else (lo, m)
+    c_near = lo
+    assert _cut_corner_gap(ov, c_near) == pytest.approx(1e-3, abs=1e-7) and c_near < R  # inside the region
+    cell = _cell(c_near)
+    sim = simulate(cell)
+    rep = certify_cycle(cell, sim)
+    hit = [c for c in rep.collisions if c.b == "box"]
+    assert hit and hit[0].a == "g/jaw" and hit[0].certified
+    retreat = next(e for e in sim.entries if e.lane == "g" and e.step == "pick retreat")
+    assert retreat.start < hit[0].time < retreat.end  # the retreat's way into the blend sphere, unit 0
+    outside = R + (RHO + 1e-3) / math.sqrt(2)
+    rep = certify_cycle(_cell(outside), simulate(_cell(outside)))
+    assert rep.collisions == [] and rep.free
+    # the box's own corner is 1 mm from the gripper at the region's far corner: the nearest the robot really comes
+    # on its simulated path is farther (the legs, the cut corner), so the clearance reported is more than 1 mm
+    assert min(c.min_distance for c in rep.clearance if c.b == "box") > 1e-3
+    inside = R + (RHO - 1e-3) / math.sqrt(2)
+    rep = certify_cycle(_cell(inside), simulate(_cell(inside)))
+    assert [c.b for c in rep.collisions] and rep.collisions[0].b == "box"
