@@ -34,6 +34,7 @@ class ZoneResult:
     fast_moves: dict = field(default_factory=dict)  # robot -> {move key: worst speed m/s}
     caps: dict = field(default_factory=dict)  # robot -> {move key: [(original times s, rate caps)]} (method.md §16)
     shapes_checked: bool = True  # forbidden: the bodies' shapes were checked too (the collision check ran)
+    limited: dict = field(default_factory=dict)  # robot -> [(move start s, gaps the limit counted as entries)]
 
     @property
     def verdict(self) -> str:
@@ -90,9 +91,11 @@ def zone_report(cell: S.Cell, res, tracks: dict, memo: dict | None = None) -> li
             times, inside_any, bodies_in = [], [], []
             for seg in tr.segments:
                 key = getattr(seg.move, "key", None)
-                rel, inside, v, who, peaks = _move_in_zone_memo(memo, z, ko, rbs[name], name, seg)
+                rel, inside, v, who, peaks, limited = _move_in_zone_memo(memo, z, ko, rbs[name], name, seg)
                 if len(rel) == 0:
                     continue
+                if limited:  # stopped by MAX_ENTRY_EVALUATIONS: its open gaps are entries (CP318)
+                    zr.limited.setdefault(name, []).append((float(seg.start), limited))
                 ts = seg.start + rel
                 if inside.any() or peaks:
                     vin = np.where(inside, v, 0.0)
@@ -260,17 +263,21 @@ def _move_in_zone_memo(memo: dict, z, ko: KeepOut, rb, robot: str, seg):
 
 
 def _move_in_zone(z, ko: KeepOut, rb, move, duration: float):
-    """(sample times from the move's start, inside?, speed m/s, which body) of one move against zone ``z``:
-    every :data:`PERIOD` and at its end, and wherever the samples do not prove the gap between them free.
+    """(sample times from the move's start, inside?, speed m/s, which body, speed peaks between samples, gaps left
+    undecided by the limit) of one move against zone ``z``: every :data:`PERIOD` and at its end, and wherever the
+    samples do not prove the gap between them free.
 
     [C1]/[C2] for zones: over [t_i, t_{i+1}] a watched point moves at most L = Σ_j c_j V_j (its coefficients
     over the joints' variation bound), so with distances d_i, d_{i+1} to the zone it cannot have entered
-    in between when d_i + d_{i+1} > L. A gap that fails this is bisected (exact distances at the midpoints)
-    until the bound decides it, a midpoint is inside (an entry found) or it is shorter than
-    :data:`REFINE_MIN` (counted as an entry: undecided is never free). docs/collision.md states the proof."""
+    in between when d_i + d_{i+1} > L. A gap that fails this is bisected (exact distances at the midpoints,
+    every open gap of a level in one evaluation) until the bound decides it, a midpoint is inside (an entry
+    found) or it is shorter than :data:`REFINE_MIN` (counted as an entry: undecided is never free); at most
+    :data:`MAX_ENTRY_EVALUATIONS` midpoints per move: the gaps still open then are counted as entries too, and
+    their count is the last item (#36 H2: a path a hair's breadth from a zone face is never entered and never
+    proven free). docs/collision.md states the proof."""
     rel = np.arange(0.0, duration + 1e-12, PERIOD)
     if len(rel) == 0:
-        return rel, np.zeros(0, bool), np.zeros(0), np.zeros(0, dtype=object), []
+        return rel, np.zeros(0, bool), np.zeros(0), np.zeros(0, dtype=object), [], 0
     if duration - rel[-1] > 1e-9:
         rel = np.append(rel, duration)
     q, qd = move.at(rel)
@@ -279,24 +286,35 @@ def _move_in_zone(z, ko: KeepOut, rb, move, duration: float):
     Vm = moving(chain, move.sample_variations(rel, q))
     pre = (q, qd, ds, v, Vm)  # the samples' state, for the speed bound below while no sample is added
     extra: dict = {}  # time -> forced (an undecided gap counted as an entry)
+    budget, limited = MAX_ENTRY_EVALUATIONS, 0
     for g, ((name, _, _, c), d) in enumerate(zip(_groups(z, rb), ds)):
         L = Vm @ c
-        open_ = (d[:-1] > 0) & (d[1:] > 0) & (d[:-1] + d[1:] <= L)
-        stack = [(rel[i], rel[i + 1], d[i], d[i + 1]) for i in np.flatnonzero(open_)]
-        while stack:
-            a, b, da, db = stack.pop()
-            if da + db > float(c @ moving(chain, move.variation(a, b))):
-                continue  # proven: no entry in (a, b)
+        i = np.flatnonzero((d[:-1] > 0) & (d[1:] > 0) & (d[:-1] + d[1:] <= L))
+        a, b, da, db = rel[:-1][i], rel[1:][i], d[:-1][i], d[1:][i]  # the open gaps of this level
+        while len(a):
+            keep = da + db <= moving(chain, move.variations(a, b)) @ c  # else proven: no entry in (a, b)
+            a, b, da, db = a[keep], b[keep], da[keep], db[keep]
             t = 0.5 * (a + b)
-            if b - a < REFINE_MIN:
-                extra[t] = name
-                continue
-            qm, qdm = move.at(np.array([t]))
-            dm = _watch(z, ko, rb, qm, qdm)[0][g][0]
-            if dm <= 0.0:
-                extra.setdefault(t, None)  # an entry between the samples: found
-                continue
-            stack += [(a, t, da, dm), (t, b, dm, db)]
+            short = b - a < REFINE_MIN
+            for x in t[short]:
+                extra[float(x)] = name
+            a, b, da, db, t = a[~short], b[~short], da[~short], db[~short], t[~short]
+            if len(t) > budget:  # the limit: what is still open counts as an entry (never free)
+                limited += len(t)
+                for x in t:
+                    extra[float(x)] = name
+                break
+            budget -= len(t)
+            if not len(t):
+                break
+            qm, qdm = move.at(t)
+            dm = _watch(z, ko, rb, qm, qdm)[0][g]
+            hit = dm <= 0.0
+            for x in t[hit]:
+                extra.setdefault(float(x), None)  # an entry between the samples: found
+            a, b, da, db, t, dm = a[~hit], b[~hit], da[~hit], db[~hit], t[~hit], dm[~hit]
+            a, b, da, db = np.concatenate([a, t]), np.concatenate([t, b]), np.concatenate([da, dm]), \
+                np.concatenate([dm, db])
     if extra:
         te = np.array(sorted(extra))
         qe, qde = move.at(te)
@@ -313,9 +331,10 @@ def _move_in_zone(z, ko: KeepOut, rb, move, duration: float):
     if z.rule == "reduced_speed" and inside.any() and not np.any(v[inside] > z.speed * (1 + 1e-6)):
         # (too fast at a sample already: the move is slowed down, or fails, on the samples' speed)
         peaks = _speed_between_samples(z, ko, rb, move, rel, float(z.speed), pre)
-    return rel, inside, v, who, peaks
+    return rel, inside, v, who, peaks, limited
 
 
+MAX_ENTRY_EVALUATIONS = 20000  # exact midpoints per move and zone; the gaps still open then count as entries
 MAX_SPEED_EVALUATIONS = 20000  # midpoints per move; what is still undecided then counts as too fast
 SPEED_TOL = 1e-3  # of the limit: a proven speed bound above the limit this close to its ends' speeds is the speed
 
