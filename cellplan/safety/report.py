@@ -15,7 +15,7 @@ from ..sim.track import robot_tracks
 from .checks import protected_robots
 from .cycle import CollisionReport, certify_cycle
 from .iso13855 import iso13855_device_distance, iso13855_terms, separation_distance
-from .zones import PERIOD, ZoneResult
+from .zones import MAX_ENTRY_EVALUATIONS, PERIOD, ZoneResult
 
 
 @dataclass(frozen=True)
@@ -313,6 +313,15 @@ def _findings(cell: S.Cell, rep: SafetyReport, res=None) -> list:
             out.append(Finding("error", "CP317", f"interference zone `{z.zone}`: {ra} ({a0:.3f}-{a1:.3f} s) and {rb} "
                                f"({b0:.3f}-{b1:.3f} s) are inside at once", robot=rb, element=("zone", z.zone),
                                **_at_step(res, rb, b0)))
+    for z in rep.zones:  # the entry check's own limit (safety.zones.MAX_ENTRY_EVALUATIONS; #36 H2)
+        for robot, moves in getattr(z, "limited", {}).items():
+            t0 = moves[0][0]
+            out.append(Finding("warning", "CP318", f"zone `{z.zone}`: the entry check stopped by its own limit "
+                               f"({MAX_ENTRY_EVALUATIONS:,} exact evaluations between the samples of a move) on "
+                               f"{len(moves)} move(s) of {robot}, the first at {t0:.3f} s: "
+                               f"{sum(n for _, n in moves):,} gaps it did not decide count as inside (a path that "
+                               "grazes the zone: move the zone or the path off it)", robot=robot,
+                               element=("zone", z.zone), **_at_step(res, robot, t0)))
     for robot, moves in rep.slowed.items():
         worst = min(moves.values())
         out.append(Finding("info", "CP314", f"{len(moves)} move(s) of {robot} slowed down for reduced-speed zones "
