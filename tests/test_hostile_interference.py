@@ -37,3 +37,31 @@ def test_a_move_through_a_zone_does_not_wait_for_the_next_stay_in_it():
     assert run.sim.cycle_time == pytest.approx(4 * T(), abs=1e-6)
     (z,) = [z for z in run.zones if z.zone == "handover"]
     assert {e[0] for e in z.entries} == {"loader"} and z.verdict == "pass"
+
+
+GRAZE = "box: [[900, -100, 1e-9], [1100, 100, 400]]"  # the zone's floor 1e-12 m above the plane the loader's tip swings in
+
+
+@pytest.mark.parametrize("applies", ["tcp", "robot"])
+def test_a_path_that_grazes_a_zone_is_stopped_by_the_checks_own_limit(applies):
+    # the loader's tip (and with `applies_to: robot` the top of its 10 mm sphere, the floor then at 10.000001 mm)
+    # swings under the zone's floor, a hair's breadth from it, over the zone's 200 mm footprint: every 2 ms gap there
+    # is within the entry bound and never entered. Bisected to 1 µs that was about 4,000 exact evaluations per gap,
+    # one at a time (13-20 s for this cell, minutes for a slower arm); now at most MAX_ENTRY_EVALUATIONS per move,
+    # every gap still open then counted as inside (never free), and a located CP318 says the limit stopped it
+    floor = "1e-9" if applies == "tcp" else "10.000001"
+    text = cell_text(zone=True, units=3).replace("box: [[900, -100, -100], [1100, 100, 400]]",
+                                                 GRAZE.replace("1e-9", floor)).replace("applies_to: tcp",
+                                                                                       f"applies_to: {applies}")
+    run = _run(text)
+    (z,) = [z for z in run.zones if z.zone == "handover"]
+    assert set(z.limited) == {"loader"}  # stopped by its own limit (a counter), on the loader's swings only
+    assert all(n > 0 for _, n in z.limited["loader"])
+    (f,) = [f for f in run.findings if f.code == "CP318"]
+    assert f.severity == "warning" and f.robot == "loader" and f.step and f.element == ("zone", "handover")
+    assert "stopped by its own limit" in f.message and "count as inside" in f.message
+    # what the limit left open counts as inside: the loader requests the zone for those swings, so the two arms are
+    # never inside at once, and the cycle keeps the handover's 2T + max(2T, D) (tests/test_part_flow.py)
+    assert any("undecided" in e[1] for e in z.entries if e[0] == "loader")
+    assert z.verdict == "pass" and not [f for f in run.findings if f.code in ("CP303", "CP317")]
+    assert run.sim.cycle_time == pytest.approx(4 * T(), abs=1e-6)
