@@ -150,15 +150,29 @@ def certify_blends(cell, res, items, pairs, rbs, tracks, active, outcomes, eps: 
             evaluations += ev
         hits = list(done[key])
         for other in sorted({items[i].robot for k in cross for i in pairs[k]} - {c.robot}):
-            found, ev = _certify_box(c, [k for k in cross if other in (items[pairs[k][0]].robot,
-                                     items[pairs[k][1]].robot)], items, pairs, rbs, tracks, corners, eps, other)
-            hits += found
-            evaluations += ev
+            sub = [k for k in cross if other in (items[pairs[k][0]].robot, items[pairs[k][1]].robot)]
+            okey = c.key + (tuple(sub), other, _window_key(other, c, tracks, corners))
+            if okey not in done:
+                done[okey], ev = _certify_box(c, sub, items, pairs, rbs, tracks, corners, eps, other)
+                evaluations += ev
+            hits += done[okey]
         for k, d, pts, certified in hits:
             o = outcomes[k]
             if o.contact_time is None or c.start < o.contact_time:
                 o.contact_time, o.contact_distance, o.contact_points, o.certified = c.start, d, pts, certified
     return evaluations
+
+
+def _window_key(robot: str, c: Corner, tracks, corners) -> tuple:
+    """What decides where ``robot`` may be over ``c``'s window: its moves active then (and where in them), else its
+    pose, and its own blend regions that overlap the window (and where). Equal keys: equal sets, shifted in time."""
+    tr = tracks[robot]
+    act = tuple((id(s.move), round(c.start - s.start, 9), round(c.end - s.start, 9)) for s in tr.segments
+                if s.start < c.end and s.end > c.start)
+    pose = () if act else tuple(np.round(tr.q((c.start + c.end) / 2), 12))
+    own = tuple((o.key, round(o.start - c.start, 9)) for o in corners
+                if o.robot == robot and o.start <= c.end and o.end >= c.start)
+    return act, pose, own, round(c.end - c.start, 9)
 
 
 def _other_set(robot: str, t0: float, t1: float, tracks, corners) -> tuple[np.ndarray, np.ndarray, bool]:
