@@ -1,0 +1,46 @@
+"""Placed parts as bodies (#37): the certified check of a 3-layer palletizer with the stack's cartons as
+collision bodies against the same check without them, CPU seconds in one process (best of 3) and their ratio
+(target: at most 1.2).
+
+    python bench/placed.py [CELL]
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+
+def main():
+    from cellplan.model import load_cell
+    from cellplan.run import RunOptions, run_cell
+    from cellplan.safety import cycle
+
+    path = Path(sys.argv[1]) if len(sys.argv) > 1 else ROOT / "cells" / "palletizer_interlocked.yaml"
+    cell = load_cell(path).cell
+    real = cycle.placed_parts
+    out = {}
+    for label, fn in (("with placed parts", real), ("without", lambda *a, **k: [])):
+        cycle.placed_parts = fn
+        try:
+            run_cell(cell, RunOptions())  # warm: caches, convex pieces
+            best, run = 9e9, None
+            for _ in range(3):
+                t = time.process_time()
+                run = run_cell(cell, RunOptions())
+                best = min(best, time.process_time() - t)
+        finally:
+            cycle.placed_parts = real
+        out[label] = best
+        col = run.safety.collision
+        print(f"{path.name} {label}: {best:.2f} s CPU, {col.pairs_checked if hasattr(col, 'pairs_checked') else '?'} "
+              f"pairs, {col.evaluations:,} distance evaluations")
+    print(f"ratio {out['with placed parts'] / out['without']:.2f} (target <= 1.2)")
+
+
+if __name__ == "__main__":
+    main()
