@@ -104,3 +104,32 @@ def test_a_box_1mm_from_the_cut_corner_is_a_contact_1mm_outside_the_blend_region
     inside = R + (RHO - 1e-3) / math.sqrt(2)
     rep = certify_cycle(_cell(inside), simulate(_cell(inside)))
     assert [c.b for c in rep.collisions] and rep.collisions[0].b == "box"
+
+
+def test_another_robot_standing_in_the_blend_region_is_a_contact_beside_it_is_not():
+    """A second gantry stands (a program of one dwell) with a 2 mm sphere at its TCP, beyond the region's far corner
+    F = (30, 0, -50) mm along the diagonal (+x, +z), away from the region: 11 mm from F (the two spheres 1 mm into
+    each other when the gripper is at F) it may be touched by a corner path; 13 mm from F it is 1 mm clear of the
+    whole region. The simulated path passes 27 mm from it (the incoming leg at x = 0) or more."""
+    def cell(gap):
+        g = np.array([R, 0.0, -0.080 + R]) + (RHO + 0.002 + gap) * np.array([1.0, 0.0, 1.0]) / math.sqrt(2)
+        other = ("  - name: h\n    kinematics:\n      vector:\n        joints:\n"
+                 "          - {name: x, type: T, e: x, limits: [-5000, 5000], velocity: 1000, acceleration: 2000}\n"
+                 f"    base: {{xyz: [{g[0] * 1e3}, {g[1] * 1e3}, {g[2] * 1e3}]}}\n    home: [0]\n"
+                 "    tool: {gripper: pin}\n    program:\n      - dwell: 1 s\n")
+        text = CELL.format(obstacles="  - {name: far, kind: box, size: [10, 10, 10], pose: {xyz: [0, 3000, 0]}}")
+        text = text.replace("grippers:\n", other + "grippers:\n  - {name: pin, kind: two_finger_parallel, "
+                            "shapes: [{kind: sphere, radius: 2}]}\n")
+        res = parse_cell(text)
+        assert res.ok, [f.text() for f in res.errors]
+        return res.cell
+
+    near = cell(-1e-3)
+    rep = certify_cycle(near, simulate(near))
+    assert [(c.a, c.b) for c in rep.collisions][:1] == [("g/jaw", "h/pin")] and rep.collisions[0].certified
+    clear = cell(1e-3)
+    rep = certify_cycle(clear, simulate(clear))
+    assert rep.collisions == [] and rep.free
+    gap = min(c.min_distance for c in rep.clearance if {c.a, c.b} == {"g/jaw", "h/pin"})
+    true = R + 13e-3 / math.sqrt(2) - RHO - 0.002  # at x = 0, the incoming leg
+    assert true - 1e-9 <= gap <= true + 5e-4 + 0.05 * true  # a reported row: within its figure tolerance above
