@@ -239,8 +239,11 @@ def _watch(z, ko, rb, q, qd):
     P = rb.frames(q)
     qdm = moving(kin.chain, np.abs(qd))
     inside, v, who, ds = np.zeros(m, bool), np.zeros(m), np.full(m, "", dtype=object), []
-    for name, (link, centre), margin, c in groups:
-        d = np.maximum(ko.distance(P[:, link, :3, :3] @ centre + P[:, link, :3, 3]) - margin, 0.0)
+    # every group's sphere centres in one distance call (a prism's costs a pass over its edges per call)
+    dist = ko.distance(np.concatenate([P[:, link, :3, :3] @ centre + P[:, link, :3, 3]
+                                       for _, (link, centre), _, _ in groups])).reshape(len(groups), m)
+    for (name, _, margin, c), dg in zip(groups, dist):
+        d = np.maximum(dg - margin, 0.0)
         ds.append(d)
         hit = d <= 0.0
         if hit.any():
