@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from typing import Literal
 
-from pydantic import Field, model_validator
+from pydantic import Field, field_validator, model_validator
 
 from .schema_base import Model, Name, Vec2, Vec3, Pose, Shape  # noqa: F401 - the models below use some of them
 from .types import Length, Speed, Time  # noqa: F401
@@ -46,6 +46,9 @@ class FloorMat(Model):
     protects: Name | None = Field(None, description="the robot or zone it guards")
 
 
+MAX_ZONE_VERTICES = 256  # a prism zone's floor polygon (docs/limits.md): every zone check passes over its edges
+
+
 class Zone(Model):
     name: Name = Field(..., description="zone name")
     rule: Literal["forbidden", "reduced_speed", "monitored", "interference"] = Field(
@@ -63,6 +66,14 @@ class Zone(Model):
                                 "protective separation distance along the cycle")
     robots: tuple[Name, ...] = Field((), description="robots the rule applies to (default all)")
     relative_to: Name | None = Field(None, description="frame the zone coordinates are given in")
+
+    @field_validator("polygon", mode="after")
+    @classmethod
+    def _few_vertices(cls, v):
+        if v is not None and len(v) > MAX_ZONE_VERTICES:  # #36 H2: each distance to it is a pass over its edges
+            raise ValueError(f"a zone's polygon has at most {MAX_ZONE_VERTICES} vertices, got {len(v)}: simplify "
+                             "the outline (docs/limits.md)")
+        return v
 
     @model_validator(mode="after")
     def _one_shape(self):
