@@ -65,3 +65,30 @@ def test_a_path_that_grazes_a_zone_is_stopped_by_the_checks_own_limit(applies):
     assert any("undecided" in e[1] for e in z.entries if e[0] == "loader")
     assert z.verdict == "pass" and not [f for f in run.findings if f.code in ("CP303", "CP317")]
     assert run.sim.cycle_time == pytest.approx(4 * T(), abs=1e-6)
+
+
+def test_a_zone_polygon_of_more_vertices_than_the_limit_is_refused_where_it_is_written():
+    # every distance to a prism zone is a pass over its edges: a 60,000-vertex polygon (inside the file limits) made
+    # each zone evaluation 60,000 numpy passes (a 10,000-vertex one on the bodies of the two-arm example: 90 s). The
+    # limit is a count, checked before any work, located at the polygon
+    from cellplan.model.schema_safety import MAX_ZONE_VERTICES
+
+    assert MAX_ZONE_VERTICES == 256  # docs/limits.md states this number
+    square = "[[900, -100], [1100, -100], [1100, 100], [900, 100]]"
+
+    def zone_polygon(n):
+        pts = [[900 + 200 * k / (n - 3), -100] for k in range(n - 2)] + [[1100, 100], [900, 100]]
+        return "[" + ", ".join(f"[{x:.6f}, {y}]" for x, y in pts) + "]"
+
+    for n, ok in ((4, True), (MAX_ZONE_VERTICES, True), (MAX_ZONE_VERTICES + 1, False)):
+        poly = square if n == 4 else zone_polygon(n)
+        text = cell_text(zone=True, units=1).replace("box: [[900, -100, -100], [1100, 100, 400]]",
+                                                     f"polygon: {poly}, z: [-100, 400]")
+        res = parse_cell(text, "c.yaml")
+        if ok:
+            assert not res.errors, [f.text() for f in res.errors]
+            continue
+        (e,) = res.errors
+        assert e.code == "CP010" and f"at most {MAX_ZONE_VERTICES} vertices, got {n}" in e.message
+        line = text.splitlines()[e.line - 1]
+        assert "polygon:" in line and e.line is not None
