@@ -11,6 +11,7 @@ import re
 import pytest
 
 from .test_check import FAR, HIT, write
+from .conftest import CELLS
 from .test_collision import arm_cell
 
 TOKEN = "ghp_" + "Zq7Xk2Vb9" * 4  # what a credentials file holds: it must never reach stdout or stderr
@@ -231,3 +232,41 @@ def test_waivers_come_from_comments_not_scalars():
     assert not _waived(f"a: x{w}\n", 1)  # '#' inside a plain scalar (no space before it)
     assert not _waived(f"a: 1  {w}\n", 2)  # another line
     assert not _waived(f"a: 1  {w}\n", 1, "CP311")  # another code
+
+
+# --------------------------------------------------------------------------- #
+# names in the safety section that point nowhere (#38): each a located CP102 / CP119, never a silent default
+
+def _safety_cell(extra):
+    from cellplan.model import parse_cell
+
+    base = (CELLS / "gantry_palletizing.yaml").read_text()
+    return parse_cell(base + extra)
+
+
+def test_a_floor_mat_protecting_a_typo_is_an_error():
+    # before: validated clean, and ISO 13855 dropped the gantry's stopping time (1,728 mm required became 1,248 mm)
+    from cellplan.model import parse_cell
+
+    text = (CELLS / "gantry_palletizing.yaml").read_text().replace("protects: gantry}", "protects: gantyr}")
+    res = parse_cell(text)
+    (f,) = [f for f in res.errors if f.code == "CP102"]
+    assert "gantyr" in f.message and "did you mean `gantry`" in f.text()
+
+
+def test_a_scenario_naming_no_device_is_an_error():
+    res = _safety_cell("scenarios:\n  - {name: walk_in, device: operatr, every: 5, duration: 4 s, robots: [gantyr]}\n")
+    msgs = [f.text() for f in res.errors if f.code == "CP102"]
+    assert any("operatr" in m for m in msgs) and any("gantyr" in m and "did you mean `gantry`" in m for m in msgs)
+    ok = _safety_cell("scenarios:\n  - {name: walk_in, device: pallet_mat, every: 5, duration: 4 s}\n")
+    assert ok.ok, [f.text() for f in ok.errors]
+    gate = _safety_cell("scenarios:\n  - {name: walk_in, device: pallet_gate, every: 5, duration: 4 s}\n")
+    assert gate.ok, [f.text() for f in gate.errors]
+
+
+def test_a_gate_beyond_its_fence_is_an_error():
+    from cellplan.model import parse_cell
+
+    text = (CELLS / "gantry_palletizing.yaml").read_text().replace("at: 3600, width: 1400", "at: 15000, width: 1400")
+    (f,) = [f for f in parse_cell(text).errors if f.code == "CP119"]
+    assert "15000 mm along fence `perimeter`" in f.message and "11600 mm" in f.message

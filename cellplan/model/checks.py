@@ -16,6 +16,7 @@ from . import frames as F
 from . import schema as S
 from .checks_products import check_products
 from .checks_pallets import check_pallets
+from .checks_safety import check_safety
 from .checks_programs import check_payloads, check_program_lines
 from .checks_units import check_unit_slips
 
@@ -54,7 +55,7 @@ def check_cell(cell: S.Cell, doc: yamlio.Document) -> list[Finding]:
     _grippers(cell, rep)
     _feeders(cell, rep)
     _conveyors(cell, rep)
-    _safety(cell, rep)
+    check_safety(cell, rep)
     check_products(cell, rep)
     _targets(cell, rep)
     _tasks(cell, rep)
@@ -441,34 +442,6 @@ def _conveyors(cell: S.Cell, rep: Report):
                 rep.add(E, "CP118", f"stop `{s.name}` is {s.at * 1e3:.0f} mm along a path of {length * 1e3:.0f} mm",
                         loc + ("stops", k, "at"), "a stop must lie on the path")
         _part_ref(cell, rep, c.part, c.product, loc + ("part",))
-
-
-def _safety(cell: S.Cell, rep: Report):
-    robots = [r.name for r in cell.robots]
-    zones = {z.name: z for z in cell.safety.zones}
-    for i, z in enumerate(cell.safety.zones):
-        loc = ("safety", "zones", i)
-        if z.box is not None and any(lo >= hi for lo, hi in zip(*z.box)):
-            rep.add(E, "CP104", f"zone `{z.name}` box corners are not [min, max]", loc + ("box",),
-                    "give [[xmin, ymin, zmin], [xmax, ymax, zmax]]")
-        if z.z is not None and z.z[0] >= z.z[1]:
-            rep.add(E, "CP104", f"zone `{z.name}` has z range [min, max] reversed", loc + ("z",))
-        for k, r in enumerate(z.robots):
-            if r not in robots:
-                rep.unknown("robot", r, robots, loc + ("robots", k))
-        if z.rule == "interference" and len(set(z.robots)) < 2:
-            rep.add(E, "CP104", f"interference zone `{z.name}` needs the robots that share it (`robots: [a, b]`, at "
-                    "least two)", loc + ("robots",) if z.robots else loc + ("rule",))
-        if z.rule == "reduced_speed" and z.speed > 0.25 + 1e-12:
-            rep.add(W, "CP119", f"zone `{z.name}` allows {z.speed * 1e3:.0f} mm/s; ISO 10218-1 reduced speed is "
-                    "at most 250 mm/s", loc + ("speed",))
-    for i, lc in enumerate(cell.safety.light_curtains):
-        loc = ("safety", "light_curtains", i)
-        if math.dist(*lc.posts) <= 0:
-            rep.add(E, "CP119", f"light curtain `{lc.name}` has both posts at the same point", loc + ("posts",))
-            continue
-        if lc.protects is not None and lc.protects not in robots and lc.protects not in zones:
-            rep.unknown("robot or zone", lc.protects, robots + list(zones), loc + ("protects",))
 
 
 def _targets(cell: S.Cell, rep: Report):
