@@ -270,3 +270,16 @@ def test_a_gate_beyond_its_fence_is_an_error():
     text = (CELLS / "gantry_palletizing.yaml").read_text().replace("at: 3600, width: 1400", "at: 15000, width: 1400")
     (f,) = [f for f in parse_cell(text).errors if f.code == "CP119"]
     assert "15000 mm along fence `perimeter`" in f.message and "11600 mm" in f.message
+
+
+def test_validate_judges_a_multi_beam_curtain_as_check_does():
+    # #38: `validate` was clean at 512 mm (the curtain formula) where `check` demanded 1,362 mm (CP315). By hand,
+    # ISO 13855 multi-beam: S = 1600 mm/s x T + 850 mm, T = 20 ms response + 300 ms (the slower arm's stop)
+    from cellplan.check import checked
+    from cellplan.model import parse_cell
+
+    text = (CELLS / "dual_arm_conveyor.yaml").read_text().replace(
+        "      resolution: 14\n", "      kind: multi_beam\n      resolution: 14\n")
+    (f,) = [f for f in checked(parse_cell(text)).errors if f.code == "CP120"]
+    assert f"S = {1600 * 0.32 + 850:.0f} mm" in f.message and "600 mm from the hazard" in f.message
+    assert checked(parse_cell((CELLS / "dual_arm_conveyor.yaml").read_text())).ok  # as it is: 14 mm, 600 mm

@@ -13,7 +13,7 @@ from ..errors import CellplanError, Severity
 from ..model import frames as F
 from ..model import schema as S
 from ..model.checks import Report
-from .iso13855 import iso13855_distance
+from .iso13855 import iso13855_device_distance
 
 E, W = Severity.ERROR, Severity.WARNING
 
@@ -73,7 +73,11 @@ def check_light_curtains(cell: S.Cell, rep: Report) -> None:
             dist = min(segment_distance(p, *lc.posts) for p in hazard_pts)
         else:
             continue  # an unknown name: reported by the model's checks
-        S_min = iso13855_distance(lc.response_time + stopping, lc.resolution, lc.approach_speed)
+        # the run's and the report's formula (safety.report: the device's kind, height, edition and Z), so that
+        # `validate` and `check` judge one curtain alike (#38: a multi-beam curtain was 512 mm here, 1,362 mm there)
+        S_min = iso13855_device_distance(lc.kind, lc.response_time + stopping, lc.resolution, lc.bottom,
+                                         lc.approach_speed, cell.safety.iso13855_edition,
+                                         cell.safety.supplementary_distance)
         if dist < S_min - 1e-9:
             where = (f"is {dist * 1e3:.0f} mm from the hazard `{lc.protects}`" if dist >= 0 else
                      f"lies {-dist * 1e3:.0f} mm inside the hazard `{lc.protects}`"
