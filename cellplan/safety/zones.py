@@ -240,8 +240,9 @@ def _watch(z, ko, rb, q, qd):
     qdm = moving(kin.chain, np.abs(qd))
     inside, v, who, ds = np.zeros(m, bool), np.zeros(m), np.full(m, "", dtype=object), []
     # every group's sphere centres in one distance call (a prism's costs a pass over its edges per call)
-    dist = ko.distance(np.concatenate([P[:, link, :3, :3] @ centre + P[:, link, :3, 3]
-                                       for _, (link, centre), _, _ in groups])).reshape(len(groups), m)
+    dist = (ko.distance(np.concatenate([P[:, link, :3, :3] @ centre + P[:, link, :3, 3]
+                                        for _, (link, centre), _, _ in groups])).reshape(len(groups), m)
+            if groups and m else np.zeros((len(groups), m)))
     for (name, _, margin, c), dg in zip(groups, dist):
         d = np.maximum(dg - margin, 0.0)
         ds.append(d)
