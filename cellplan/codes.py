@@ -122,7 +122,7 @@ CODES: dict[str, tuple[str, str]] = {
               '(simulate) the cycle does no work: no robot moves, or the steady state takes 0 s; no cycle time, units per hour or takt is judged'),
     'CP306': ('info',
               '(simulate) a move turns a joint by more than half a turn (the arm winds up: a long way round, through what is beside it)'),
-    'CP307': ('warning',
+    'CP307': ('info',
               '(simulate) a move winds a joint that turns more than once to within 30° of its limit (the next move that way cannot follow: the controller stops; unwind with a via point or another home)'),
     'CP310': ('error',
               '(simulate) two bodies touch (certified check: the first contact of the pair, its time and point; docs/collision.md)'),

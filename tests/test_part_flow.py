@@ -200,7 +200,7 @@ def test_a_joint_winding_more_than_half_a_turn_is_named():
     (0, 300, False),  # 60° from its limit
     (359, 340, False),  # away from the limit it stood near
 ])
-def test_a_joint_wound_toward_its_limit_is_a_warning(home, to, found):
+def test_a_joint_wound_toward_its_limit_is_named(home, to, found):
     # a ±360° joint that ends within 30° of its limit after turning toward it: the next move that way cannot follow
     text = ARM.format(name="r", x=0, z=0, q0=home, v=V_DEG, a=A_DEG, program=f"      - move: {{joints: [{to}]}}\n")
     res = parse_cell("robots:\n" + text + "cycle: {units: 1}\n")
@@ -208,7 +208,7 @@ def test_a_joint_wound_toward_its_limit_is_a_warning(home, to, found):
     got = [f for f in run_cell(res.cell, RunOptions(collision="off")).sim.findings if f.code == "CP307"]
     assert bool(got) == found
     if found:
-        assert got[0].severity == "warning" and got[0].robot == "r"
+        assert got[0].severity == "info" and got[0].robot == "r"
         assert f"joint 1 ends at {to}°, {360 - abs(to)}° from its limit" in got[0].message
 
 

@@ -222,7 +222,7 @@ class ProgramBuilder:
                 if toward and abs(lim - q1[j]) < WIND_MARGIN and (x.task, x.label, "limit", int(j)) not in self._reported:
                     self._reported.add((x.task, x.label, "limit", int(j)))
                     self.findings.append(Finding(
-                        "warning", "CP307", f"{x.owner}, {x.move_what}: joint {j + 1} ends at {np.degrees(q1[j]):.0f}°, "
+                        "info", "CP307", f"{x.owner}, {x.move_what}: joint {j + 1} ends at {np.degrees(q1[j]):.0f}°, "
                         f"{np.degrees(abs(lim - q1[j])):.0f}° from its limit {np.degrees(lim):.0f}° (wound toward it: a "
                         "next move that way cannot follow); unwind it with a via point, or start from another home",
                         robot=self.robot.name, task=x.task, step=x.label))
