@@ -9,6 +9,8 @@ The handover cell of tests/test_part_flow.py: two one-joint arms of radius 1 m; 
 
 from __future__ import annotations
 
+import json
+
 import pytest
 
 from cellplan.model import parse_cell
@@ -92,3 +94,19 @@ def test_a_zone_polygon_of_more_vertices_than_the_limit_is_refused_where_it_is_w
         assert e.code == "CP010" and f"at most {MAX_ZONE_VERTICES} vertices, got {n}" in e.message
         line = text.splitlines()[e.line - 1]
         assert "polygon:" in line and e.line is not None
+
+
+def test_the_limit_is_a_located_warning_at_the_command_line(run, tmp_path):
+    # what a user sees: simulate ends (exit 0: a warning), the finding at the loader's program step in the cell file
+    # and the zone named where it is written; --json carries it too
+    text = cell_text(zone=True, units=2).replace("box: [[900, -100, -100], [1100, 100, 400]]", GRAZE)
+    p = tmp_path / "graze.yaml"
+    p.write_text(text)
+    r = run("simulate", p, "--collision", "off")
+    assert r.exit_code == 0, r.output
+    (line,) = [x for x in r.output.splitlines() if "warning[CP318]" in x]
+    where = int(line.split(":")[1])
+    assert line.startswith(f"{p}:") and text.splitlines()[where - 1].strip().startswith("- move:")
+    assert f"zone `handover` at {p}:{1 + text.splitlines().index(next(x for x in text.splitlines() if GRAZE in x))}" in line
+    d = json.loads(run("simulate", p, "--collision", "off", "--json").stdout)
+    assert [f for f in d["findings"] if f["code"] == "CP318" and f["line"] == where]
