@@ -1,8 +1,10 @@
 """Concave meshes kept (#41): convex pieces that contain a closed mesh and keep its openings (safety/concave.py).
-Seconds (wall) to decompose and prove the enclosure (every vertex of the mesh inside a piece) of a machine
-enclosure with a door opening (walls 50 mm, door 700 x 800 mm) and of a machine model of 100,000+ triangles
-(a sphere with a boss and a bore through both), with the piece count and how far the opening's centre lies
-from every piece.
+Seconds (wall and CPU) to decompose and prove the enclosure (the solid within each piece's box inside that piece:
+safety.concave.uncovered) as the collision check does (safety.meshpieces.build, the default
+collision.decomposition_tolerance), and to prove a stored entry again as a cache read does (meshpieces.verify), of a
+machine enclosure with a door opening (walls 50 mm, door 700 x 800 mm) and of a machine model of 100,000+
+triangles (a sphere with a boss and a bore through both), with the piece count and how far the opening's centre
+lies from every piece.
 
     python bench/decompose.py
 """
@@ -41,15 +43,23 @@ def machine():
 
 
 def main() -> None:
-    from cellplan.safety.concave import decompose, outside
+    from scipy.spatial import ConvexHull
+
+    from cellplan.safety import meshpieces
+    from cellplan.safety.concave import outside
 
     for name, (mesh, opening) in (("enclosure", enclosure()), ("machine", machine())):
+        t, c = time.perf_counter(), time.process_time()
+        p = meshpieces.build(mesh)
+        dt, dc = time.perf_counter() - t, time.process_time() - c
         t = time.perf_counter()
-        d = decompose(mesh.vertices, mesh.faces)
-        dt = time.perf_counter() - t
-        gap = float(outside(d.pieces, opening[None]).min())
-        print(f"{name}: {len(mesh.faces)} triangles, {len(d.pieces)} pieces in {dt:.2f} s (grown {d.grown} "
-              f"vertices, hulls {d.excess * 100:.2f} % over the solid), the opening's centre {gap:.1f} mm outside")
+        meshpieces.verify(p, np.asarray(mesh.triangles, float))
+        read = time.perf_counter() - t
+        gap = float(outside(list(p), opening[None]).min())
+        air = sum(ConvexHull(v).volume for v, _ in p) / abs(mesh.volume) - 1
+        print(f"{name}: {len(mesh.faces)} triangles, {len(p)} {p.kind} pieces in {dt:.2f} s ({dc:.2f} s CPU; hulls "
+              f"{air * 100:.1f} % over the solid), a stored entry proven again in {read:.2f} s; the opening's centre "
+              f"{gap:.1f} mm outside every piece")
 
 
 if __name__ == "__main__":

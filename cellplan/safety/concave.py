@@ -1,4 +1,5 @@
-"""Convex pieces of a concave mesh that keep its openings (#41; not yet used by the collision check, see below).
+"""Convex pieces of a concave mesh that keep its openings ([C3], #41; used by the collision check through
+:mod:`cellplan.safety.meshpieces` when a mesh's slab hulls hold more air than `collision.decomposition_tolerance`).
 
 The slab hulls of :mod:`cellplan.safety.convex` contain a closed mesh but fill its concavities: a machine
 enclosure's door opening becomes solid. Here the solid itself is cut: the closed mesh is intersected with boxes
@@ -7,13 +8,10 @@ cut faces included, is its own; the parts tile the solid, so the union of the hu
 planes cut it (unlike the surface hulls of the slabs, whose proof needs parallel planes). A part whose hull exceeds
 its volume by more than ``tolerance`` (a fraction of the hull, default :data:`TOLERANCE`) is split again, at the
 plane of the candidates (its vertices' coordinate quantiles along each axis, and its middle) that leaves the
-smallest summed hull volume, until every part passes or the pieces number :data:`MAX_PIECES`. Finally every
-vertex of the mesh is checked to lie in some piece (within 10^-6 of the mesh's size: the booleans work in single
-precision); a vertex outside is added to the piece nearest to it and that hull rebuilt, until all are inside.
-
-To be wired in (safety/convex.py and safety/bodies.py, being edited by others when this was written): the mesh
-obstacles', feeders' and links' pieces from :func:`decompose` when `collision.decomposition: cut` (tolerance a cell
-setting), cached by the mesh's hash like the slab pieces, and a contact with a piece named "(convex piece k of n)".
+smallest summed hull volume (scored from the part's mesh, :func:`_halves`; only the chosen plane is cut by
+booleans), until every part passes or the pieces number :data:`MAX_PIECES`. Finally each piece is proven to hold
+the solid within its box on the mesh's own double-precision triangles (:func:`uncovered`: the booleans work in
+single precision) and grown by what it misses until it holds it (:func:`grow`), within 10^-6 of the mesh's size.
 """
 
 from __future__ import annotations
@@ -25,6 +23,7 @@ import numpy as np
 TOLERANCE = 0.02  # a piece's hull may exceed the solid it holds by 2 % of its volume
 MAX_PIECES = 64
 CANDIDATES = 7  # quantile planes per axis tried at a split (with the middle)
+SCORE = 2000  # points (of a side's vertices, and of the cut's) whose hull scores a candidate plane (never builds)
 BUILDS = 0  # decompositions made in this process (what the cache saves: tests count it)
 LARGE = 5000  # a part of more vertices is tried at 3 planes per axis, its hulls scored on 2,000 of its vertices
 
@@ -99,12 +98,66 @@ def _hull(v):
     return v[keep], index[h.simplices]
 
 
-def _best_split(solid, lo, hi, v, tolerance: float = TOLERANCE):
+def _halves(mv, mf, total: float, ax: int, c: float) -> list:
+    """[(hull volume, solid volume)] of the part (its closed mesh: vertices ``mv``, triangles ``mf``, volume
+    ``total``) below and above the plane x[ax] = c, without a boolean: each half's hull is that of the vertices on
+    its side and the surface edges' crossings of the plane (the cut face's vertices); the lower half's volume is
+    the divergence theorem's sum over its clipped surface about a point on the plane (the cut face adds nothing)."""
+    T = mv[mf] - np.eye(3)[ax] * c  # the plane at coordinate 0
+    inn = T[:, :, ax] <= 0
+    k = inn.sum(axis=1)
+
+    def vol(a, b, d):
+        return float(np.einsum("ij,ij->i", a, np.cross(b, d)).sum()) / 6
+
+    def rolled(mask, first):  # those triangles, rolled so that the vertex on side `first` comes first
+        t, f = T[mask], inn[mask]
+        idx = (np.argmax(f == first, axis=1)[:, None] + np.arange(3)) % 3
+        return np.take_along_axis(t, idx[:, :, None], axis=1)
+
+    def cut(a, b):
+        return a + (a[:, ax] / (a[:, ax] - b[:, ax]))[:, None] * (b - a)
+
+    sign = 1.0 if vol(T[:, 0], T[:, 1], T[:, 2]) >= 0 else -1.0
+    low = vol(T[k == 3, 0], T[k == 3, 1], T[k == 3, 2])
+    t = rolled(k == 1, True)
+    a1, a2 = cut(t[:, 0], t[:, 1]), cut(t[:, 0], t[:, 2])
+    low += vol(t[:, 0], a1, a2)
+    t = rolled(k == 2, False)
+    b1, b2 = cut(t[:, 0], t[:, 1]), cut(t[:, 0], t[:, 2])
+    low += vol(b1, t[:, 1], t[:, 2]) + vol(b1, t[:, 2], b2)
+    low *= sign
+    # the hulls' points: vertices strictly on a side, on-plane vertices of triangles reaching that side (or lying
+    # in the plane with the solid on that side), and the crossings of edges from one side to the other
+    x = mv[:, ax] - c
+    eps = 1e-6 * max(1.0, float(np.abs(mv).max()))
+    sv = np.where(x < -eps, -1, np.where(x > eps, 1, 0))
+    S = sv[mf]
+    ea, eb = mf.ravel(), np.roll(mf, -1, axis=1).ravel()
+    cr = sv[ea] * sv[eb] < 0
+    A, B = mv[ea[cr]], mv[eb[cr]]
+    X = _sample(A + ((c - A[:, ax]) / (B[:, ax] - A[:, ax]))[:, None] * (B - A), SCORE)
+    flat = np.all(S == 0, axis=1)
+    up_normal = sign * np.cross(T[:, 1] - T[:, 0], T[:, 2] - T[:, 0])[:, ax] > 0
+    out = []
+    for side, w, solid_side in ((-1, low, up_normal), (1, total - low, ~up_normal)):
+        near = np.zeros(len(mv), bool)
+        tri = np.any(S == side, axis=1) | (flat & solid_side)
+        near[mf[tri].ravel()] = True
+        P = np.vstack([_sample(mv[(sv == side) | (near & (sv == 0))], SCORE), X])
+        out.append((_hull_volume(P) if len(P) >= 4 else 0.0, w))
+    return out
+
+
+def _best_split(solid, lo, hi, v, tolerance: float = TOLERANCE, whole: float | None = None):
     """The two halves (lo, hi, part) of the candidate split of the box [lo, hi] holding part vertices ``v`` whose
     halves' hulls are smallest in sum (to 0.1 % of the part's hull; among equals the one with more halves that
-    need no further split: a hollow box peels its walls rather than slicing rings); None when no plane cuts it."""
+    need no further split: a hollow box peels its walls rather than slicing rings); None when no plane cuts it.
+    The candidates are scored from the part's mesh (:func:`_halves`); only the best is cut by booleans."""
     best = None
-    whole = max(_hull_volume(v), 1e-300)
+    whole = max(_hull_volume(v) if whole is None else whole, 1e-300)  # the part's hull volume
+    m = solid.to_mesh()
+    mv, mf, total = np.asarray(m.vert_properties, float)[:, :3], np.asarray(m.tri_verts, int), float(solid.volume())
     for ax in range(3):
         u = np.unique(np.round(v[:, ax], 6))
         k = CANDIDATES if len(v) <= LARGE else 3
@@ -113,14 +166,16 @@ def _best_split(solid, lo, hi, v, tolerance: float = TOLERANCE):
         for c in cands:
             if not max(v[:, ax].min(), lo[ax]) + 1e-9 < c < min(v[:, ax].max(), hi[ax]) - 1e-9:
                 continue
-            h1, h2 = hi.copy(), lo.copy()
-            h1[ax], h2[ax] = c, c
-            a, b = _part(solid, lo, h1), _part(solid, h2, hi)
-            hulls = [(_hull_volume(_sample(p[0])), p[1]) for p in (a, b) if p is not None]
+            hulls = _halves(mv, mf, total, ax, float(c))
             key = (round(sum(h for h, _ in hulls) / whole, 3), -sum(h - w <= tolerance * h for h, w in hulls))
             if best is None or key < best[0]:
-                best = (key, (lo, h1, a), (h2, hi, b))
-    return None if best is None else best[1:]
+                best = (key, ax, float(c))
+    if best is None:
+        return None
+    _, ax, c = best
+    h1, h2 = hi.copy(), lo.copy()
+    h1[ax], h2[ax] = c, c
+    return (lo, h1, _part(solid, lo, h1)), (h2, hi, _part(solid, h2, hi))
 
 
 def decompose(vertices, faces, tolerance: float = TOLERANCE, max_pieces: int = MAX_PIECES) -> Decomposition:
@@ -142,7 +197,7 @@ def decompose(vertices, faces, tolerance: float = TOLERANCE, max_pieces: int = M
         if excess <= tolerance * (excess + vol) or len(done) + len(todo) + 2 > max_pieces:
             done.append((v, lo, hi))
             continue
-        split = _best_split(part, lo, hi, v, tolerance)
+        split = _best_split(part, lo, hi, v, tolerance, excess + vol)
         if split is None or any(p is None for _, _, p in split):  # a half without volume: the part is one piece
             done.append((v, lo, hi))
             continue
@@ -194,12 +249,14 @@ def _winding(P, T) -> np.ndarray:
     return out
 
 
-def box_points(T, lo, hi, tol: float) -> np.ndarray:
+def box_points(T, lo, hi, tol: float, bounds=None) -> np.ndarray:
     """The points whose convex hull holds the surface of the triangles ``T`` (M, 3, 3) within the box [lo, hi]: the
     vertices of each triangle's part in the box (a convex polygon: the triangle's vertices in the box, its edges'
-    crossings of the box's faces, the box's edges' crossings of the triangle), within ``tol``."""
+    crossings of the box's faces, the box's edges' crossings of the triangle), within ``tol``. ``bounds``: the
+    triangles' (min, max) corners, (M, 3) each, when known."""
     lo, hi = np.asarray(lo, float), np.asarray(hi, float)
-    T = T[np.all((T.max(axis=1) >= lo - tol) & (T.min(axis=1) <= hi + tol), axis=1)]
+    tmin, tmax = (T.min(axis=1), T.max(axis=1)) if bounds is None else bounds
+    T = T[np.all((tmax >= lo - tol) & (tmin <= hi + tol), axis=1)]
     if not len(T):
         return np.empty((0, 3))
 
@@ -255,6 +312,7 @@ def uncovered(pieces, boxes, T, tol: float) -> list:
             or abs(vol.sum() - np.prod(hi - lo)) > 1e-9 * np.prod(hi - lo)):
         return [(-1, V)]
     out = []
+    bounds = (T.min(axis=1), T.max(axis=1))
     for k, (v, f) in enumerate(pieces):
         b = boxes[k]
         a, z = b[0] + 2 * tol, b[1] - 2 * tol  # shrunk: what lies on a face it shares is its neighbour's as well
@@ -264,12 +322,30 @@ def uncovered(pieces, boxes, T, tol: float) -> list:
         c = c[np.all((c >= V.min(axis=0)) & (c <= V.max(axis=0)), axis=1)]  # beyond the mesh's box: outside
         if len(c):
             c = c[_winding(c, T) > 0.25]
-        P = np.unique(np.vstack([box_points(T, a, z, tol), c]), axis=0)
+        P = np.unique(np.vstack([box_points(T, a, z, tol, bounds), c]), axis=0)
         if len(P):
-            bad = outside([(v, f)], P, tol)[:, 0] > tol
-            if bad.any():
-                out.append((k, P[bad]))
+            bad = _beyond(v, f, P, tol)
+            if len(bad):
+                out.append((k, bad))
     return out
+
+
+def _beyond(v, f, P, tol: float) -> np.ndarray:
+    """The points of ``P`` that decide whether conv(``v``) (triangles ``f``) holds them all within ``tol``: those
+    of the vertices of conv(v ∪ P) that are more than ``tol`` outside (none: it holds them; the tol-neighbourhood
+    of a convex set is convex, so a point that is no such vertex lies within tol of conv(v ∪ the rest))."""
+    from scipy.spatial import ConvexHull, QhullError
+
+    from scipy.spatial import cKDTree
+
+    try:
+        h = ConvexHull(np.vstack([v, P]))
+        cand = P[h.vertices[h.vertices >= len(v)] - len(v)]
+    except (QhullError, ValueError):
+        cand = P
+    if len(cand):  # within tol of one of the piece's own vertices: inside without its planes
+        cand = cand[~np.isfinite(cKDTree(v).query(cand, distance_upper_bound=tol)[0])]
+    return cand[outside([(v, f)], cand, tol)[:, 0] > tol] if len(cand) else cand
 
 
 def grow(pieces, boxes, T, tol: float) -> int:

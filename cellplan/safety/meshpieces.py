@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
+SLAB_FACES = 20_000  # larger meshes are not tried as slabs (build)
 TOLERANCE = 0.10  # the schema's default of collision.decomposition_tolerance (the UR slab hulls are 0-8 % air)
 
 
@@ -39,9 +40,27 @@ def _hull_volume(v) -> float:
 
 def build(mesh, tolerance: float = TOLERANCE):
     """The covering pieces of ``mesh`` (a trimesh.Trimesh, its own units): a convex.Pieces of kind "slabs" or "cut"
-    (see the module's text)."""
+    (see the module's text). A mesh of more than :data:`SLAB_FACES` triangles is not tried as slabs (choosing
+    them slices it 35 times): its one hull when that is within the tolerance, else the cut."""
     from . import concave, convex
 
+    if len(mesh.faces) > SLAB_FACES and mesh.is_watertight:
+        V = np.unique(np.asarray(mesh.vertices, float), axis=0)
+        hull, solid = _hull_volume(V), abs(float(mesh.volume))
+        if hull - solid <= tolerance * hull:
+            from scipy.spatial import ConvexHull
+
+            h = ConvexHull(V)
+            keep = np.unique(h.simplices)
+            index = np.full(len(V), -1)
+            index[keep] = np.arange(len(keep))
+            return convex.Pieces([(V[keep], index[h.simplices])], kind="exact" if hull <= solid * (1 + 1e-9)
+                                 else "slabs")
+        try:
+            d = concave.decompose(mesh.vertices, mesh.faces, tolerance)
+            return convex.Pieces(d.pieces, kind="cut", boxes=d.boxes)
+        except (ValueError, RuntimeError):  # not a manifold the booleans take: the slabs below
+            pass
     slabs = convex.covering_pieces(mesh)
     if not mesh.is_watertight:
         slabs.kind = "open"
