@@ -148,3 +148,26 @@ def test_a_stored_entry_that_misses_the_solid_is_rebuilt():
     shrunk = list(d.pieces)
     shrunk[big] = (c + (v - c) * 0.5, f)
     assert [k for k, _ in concave.uncovered(shrunk, d.boxes, T, tol)] == [big]
+
+
+def test_a_signed_entry_that_shrinks_the_enclosure_is_rebuilt(tmp_path, cache_dir):
+    """A stored entry under the enclosure's key, signed (the key leaked, or a bug wrote it), whose cut pieces are
+    shrunk to their middles: it no longer holds the solid, so it is decomposed again and the wall is still hit."""
+    from cellplan import cache
+    from cellplan.model import meshes
+    from cellplan.safety import bodies, convex, meshpieces
+
+    text = slide_cell(tmp_path, 500)
+    mesh = enclosure()
+    d = concave.decompose(mesh.vertices, mesh.faces, meshpieces.TOLERANCE)
+    small = [((v - v.mean(axis=0)) * 0.2 + v.mean(axis=0), f) for v, f in d.pieces]
+    key = meshpieces.cache_key(meshes.sha256(str(tmp_path / "mill.stl")), meshpieces.TOLERANCE)
+    assert cache.write_entry("mesh-pieces", key, convex.to_bytes(convex.Pieces(small, kind="cut", boxes=d.boxes)))
+    bodies.use_store(cache.mesh_pieces)
+    try:
+        before = concave.BUILDS
+        rep, _, _ = run(text)
+        assert concave.BUILDS == before + 1  # the planted entry was not used
+        assert [c for c in rep.collisions if c.b == "mill_enclosure"]
+    finally:
+        bodies.use_store(None)
