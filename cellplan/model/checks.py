@@ -15,7 +15,6 @@ from .. import yamlio
 from . import frames as F
 from . import schema as S
 from .checks_products import check_products
-from .checks_pallets import check_pallets
 from .checks_safety import check_safety
 from .checks_programs import check_payloads, check_program_lines
 from .checks_units import check_unit_slips
@@ -60,11 +59,15 @@ def check_cell(cell: S.Cell, doc: yamlio.Document) -> list[Finding]:
     _targets(cell, rep)
     _tasks(cell, rep)
     check_payloads(cell, rep)
-    from .payload import check_payload_diagram
+    if any(r.payload_diagram or r.max_inertia is not None for r in cell.robots):  # numpy: only when there is one
+        from .payload import check_payload_diagram
 
-    check_payload_diagram(cell, rep)
+        check_payload_diagram(cell, rep)
     check_program_lines(cell, rep)
-    check_pallets(cell, rep)
+    if any(f.pallet is not None for f in cell.feeders):  # numpy: only for a cell with pallets (validate starts fast)
+        from .checks_pallets import check_pallets
+
+        check_pallets(cell, rep)
     check_unit_slips(cell, rep)
     _shapes(cell, rep)
     _io(cell, rep)
