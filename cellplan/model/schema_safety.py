@@ -47,6 +47,7 @@ class FloorMat(Model):
 
 
 MAX_ZONE_VERTICES = 256  # a prism zone's floor polygon (docs/limits.md): every zone check passes over its edges
+MAX_ZONES = 100  # zones of a cell (docs/limits.md): each is checked over every move, its samples kept for the run
 
 
 class Zone(Model):
@@ -96,6 +97,14 @@ class Safety(Model):
     supplementary_distance: Length = Field(0.0, ge=0, description="ISO 13855:2024 Z added to every device distance")
     sensor_uncertainty: Length = Field(0.0, ge=0, description="ISO/TS 15066 Z_d of the person-detecting sensor")
     robot_uncertainty: Length = Field(0.0, ge=0, description="ISO/TS 15066 Z_r of the robot's position")
+
+    @field_validator("zones", mode="before")
+    @classmethod
+    def _few_zones(cls, v):
+        if isinstance(v, (list, tuple)) and len(v) > MAX_ZONES:  # #36 H2: counted before any is read
+            raise ValueError(f"a cell has at most {MAX_ZONES} zones, got {len(v)}: merge the zones that share a rule "
+                             "and robots (docs/limits.md)")
+        return v
 
 
 # --------------------------------------------------------------------------- #
