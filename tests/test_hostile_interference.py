@@ -110,3 +110,24 @@ def test_the_limit_is_a_located_warning_at_the_command_line(run, tmp_path):
     assert f"zone `handover` at {p}:{1 + text.splitlines().index(next(x for x in text.splitlines() if GRAZE in x))}" in line
     d = json.loads(run("simulate", p, "--collision", "off", "--json").stdout)
     assert [f for f in d["findings"] if f["code"] == "CP318" and f["line"] == where]
+
+
+def test_more_zones_than_the_limit_are_refused_before_any_is_read():
+    # each zone is checked over every move and its samples are kept for the run: 1,000 interference zones on the
+    # two-arm example took 21 s CPU and 361 MB, and about 13,000 fit the file limits. The count is checked first
+    from cellplan.model.schema_safety import MAX_ZONES
+
+    assert MAX_ZONES == 100  # docs/limits.md states this number
+
+    def with_zones(n):
+        zs = "".join(f"    - {{name: z{k}, rule: interference, box: [[900, -100, -100], [1100, 100, {400 + k}]], "
+                     "robots: [loader, unloader], applies_to: tcp}\n" for k in range(n))
+        return cell_text(zone=True, units=1).replace(
+            "    - {name: handover, rule: interference, box: [[900, -100, -100], [1100, 100, 400]], "
+            "robots: [loader, unloader], applies_to: tcp}\n", zs)
+
+    assert not parse_cell(with_zones(MAX_ZONES), "c.yaml").errors
+    text = with_zones(MAX_ZONES + 1)
+    (e,) = parse_cell(text, "c.yaml").errors
+    assert e.code == "CP010" and f"at most {MAX_ZONES} zones, got {MAX_ZONES + 1}" in e.message
+    assert text.splitlines()[e.line - 1].strip().startswith("- {name: z0")  # at the list, where it starts
