@@ -47,3 +47,18 @@ def test_a_mesh_too_large_for_slabs(monkeypatch):
     p = MP.build(mesh)  # its hull holds most of the room: cut
     assert p.kind == "cut" and _inside_all(p, np.asarray(mesh.vertices, float))
     assert MP.verify(p, np.asarray(mesh.triangles, float)) is p
+
+
+def test_without_the_booleans_the_slab_hulls_contain_it(monkeypatch):
+    """Where the cut cannot run (manifold3d missing, or a mesh its booleans refuse) the mesh keeps its slab hulls,
+    which contain it too (and say they fill its concavities), never an error."""
+    from cellplan.safety import concave
+
+    def missing(*a, **k):
+        raise ImportError("No module named 'manifold3d'")
+
+    monkeypatch.setattr(concave, "decompose", missing)
+    mesh = enclosure()
+    p = MP.build(mesh)
+    assert p.kind == "slabs" and all("fills the mesh's concavities" in x for x in MP.labels(p))
+    assert _inside_all(p, np.asarray(mesh.vertices, float))

@@ -59,7 +59,7 @@ def build(mesh, tolerance: float = TOLERANCE):
         try:
             d = concave.decompose(mesh.vertices, mesh.faces, tolerance)
             return convex.Pieces(d.pieces, kind="cut", boxes=d.boxes)
-        except (ValueError, RuntimeError):  # not a manifold the booleans take: the slabs below
+        except (ValueError, RuntimeError, ImportError):  # no booleans, or a mesh they refuse: the slabs below
             pass
     slabs = convex.covering_pieces(mesh)
     if not mesh.is_watertight:
@@ -73,7 +73,7 @@ def build(mesh, tolerance: float = TOLERANCE):
         return slabs
     try:
         d = concave.decompose(mesh.vertices, mesh.faces, tolerance)
-    except (ValueError, RuntimeError):  # not a manifold the booleans take: the slabs, which contain it too
+    except (ValueError, RuntimeError, ImportError):  # no booleans, or a mesh they refuse: the slabs contain it too
         return slabs
     return convex.Pieces(d.pieces, kind="cut", boxes=d.boxes)
 
