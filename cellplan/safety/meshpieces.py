@@ -84,8 +84,9 @@ def verify(pieces, triangles):
 
     T = np.asarray(triangles, float)
     tol = 1e-6 * max(1.0, float(np.abs(T).max()))
-    if getattr(pieces, "boxes", None) is not None:
-        if concave.uncovered(list(pieces), pieces.boxes, T, tol):
+    if getattr(pieces, "boxes", None) is not None:  # the tolerance the cut was grown to (concave.decompose)
+        size = float(np.ptp(T.reshape(-1, 3), axis=0).max())
+        if concave.uncovered(list(pieces), pieces.boxes, T, 1e-6 * size):
             raise ValueError("the stored pieces do not contain the mesh")
     elif not convex.covers_triangles(pieces, T, tol):
         raise ValueError("the stored pieces do not cover the mesh")
