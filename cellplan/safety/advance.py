@@ -60,7 +60,7 @@ def coarse_tolerance(best: float) -> float:
 
 
 def advance(n_pairs: int, place, distance, bound, breaks, eps: float, clearance_tol=None, evaluations=None,
-            active=None, tight=None, need=None, floor=None):
+            active=None, tight=None, need=None, floor=None, group=None):
     """Certify ``n_pairs`` pairs over the intervals between consecutive ``breaks``.
 
     Parameters
@@ -97,6 +97,12 @@ def advance(n_pairs: int, place, distance, bound, breaks, eps: float, clearance_
         the tolerance of that smallest sample is done, however far above it its own minimum lies (its lower
         bound x - tol(x) grows with x: what holds for the floor then holds for the final minimum).
 
+    group : array_like of int, shape (n_pairs,), optional
+        Pairs whose figure is one: the smallest lower bound over the group (an ISO 13855 device's nearest
+        approach over every body of the robots). A pair of group g is done once its lower bound is within the
+        tolerance of the smallest distance sampled over the whole group (the group's figure is then within it
+        too: the pair holding the true minimum is refined to its own); -1: a pair of its own.
+
     Returns
     -------
     list of PairOutcome
@@ -109,6 +115,10 @@ def advance(n_pairs: int, place, distance, bound, breaks, eps: float, clearance_
     upper = np.full(n_pairs, np.inf)  # the smallest sampled upper bound of each pair (its true minimum is below)
     if floor is not None:
         upper = np.minimum(upper, np.asarray(floor, dtype=float))
+    grp = None if group is None else np.asarray(group, dtype=int)
+    if grp is not None:  # the smallest sampled upper bound of each group
+        gup = np.full(int(grp.max(initial=-1)) + 1, np.inf)
+        np.minimum.at(gup, grp[grp >= 0], upper[grp >= 0])
     lowest = np.full(n_pairs, np.inf)  # the smallest sampled lower bound of each pair
     if tight is None:
         less = np.full(n_pairs, np.nan)
@@ -139,6 +149,8 @@ def advance(n_pairs: int, place, distance, bound, breaks, eps: float, clearance_
             if up < o.min_distance:
                 o.min_distance, o.min_time, o.min_points = up, t, (pa, pb)
                 upper[i] = min(upper[i], up)
+                if grp is not None and grp[i] >= 0 and up < gup[grp[i]]:
+                    gup[grp[i]] = up
         return d
 
     breaks = np.asarray(breaks, dtype=float)
@@ -174,6 +186,9 @@ def advance(n_pairs: int, place, distance, bound, breaks, eps: float, clearance_
             L = np.asarray(bound(a, b), dtype=float)[idx]
             lower = (da + db - L) / 2
             best = upper[idx]
+            if grp is not None:
+                g = grp[idx]
+                best = np.where(g >= 0, np.minimum(best, gup[np.maximum(g, 0)] if len(gup) else best), best)
             free = lower > 0
             tols = tol(best)
             ti = is_tight[idx]

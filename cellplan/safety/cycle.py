@@ -317,6 +317,11 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
         groups.append((cross, sorted({items[i].robot for k in cross for i in pairs[k]})))
     groups = [g for g in groups if g[0]]
     tight = _device_offsets(cell, items, pairs)  # ISO 13855 figures: within 0.05 mm + 1 % of the actual distance
+    mats = {d.name for d in cell.safety.floor_mats}  # a curtain's pairs are refined at once, as one figure; a mat's
+    dev_names = [items[j].body.name if items[j].body.kind == "device" else None for _, j in pairs]  # edges later
+    curtain = np.where([n is not None and n.split("#")[0] not in mats for n in dev_names], tight, np.nan)
+    names = sorted({n for n, c in zip(dev_names, curtain) if n is not None and not np.isnan(c)})
+    groups_of = np.array([names.index(n) if n in names else -1 for n in dev_names], dtype=int)
     refine = []  # (pairs, robots, breaks, key function) per group, for the second pass
     for g, (sel, robots) in enumerate(groups):
         tick = (lambda k, n, g=g: progress((g + k / max(n, 1)) / len(groups))) if progress else None
@@ -336,7 +341,7 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
             # first pass: every pair certified with its verdicts decided (contact, the clearances it is judged
             # against) and its minimum to coarse_tolerance
             outs = _advance_dedup(len(sel), place_s, distance_s, bound_s, breaks, eps, active_s, key_fn, ev, tick,
-                                  None, coarse_tolerance, need[sel])
+                                  curtain[sel], coarse_tolerance, need[sel], groups_of[sel])
             rep.evaluations += sum(ev)
             refine.append((sel, robots, breaks, key_fn))
         for k, o in zip(sel, outs):
@@ -344,10 +349,9 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
     # one robot's own links ("self"): their minima are its design (a verdict on them: need)
     kinds = ["self" if items[i].robot == items[j].robot else items[j].body.kind for i, j in pairs]
     close = set(closest_candidates(kinds, outcomes)) if refine else set()
-    if refine:  # the pairs an ISO 13855 figure may rest on, to 0.05 mm + 1 % of it (the first pass: coarse)
-        mats = {d.name for d in cell.safety.floor_mats}
-        dev_names = [items[j].body.name if items[j].body.kind == "device" else None for _, j in pairs]
-        close |= set(device_candidates(dev_names, outcomes, tight, mats))
+    if refine:  # the mat edges its ISO 13855 figure may rest on, to 0.05 mm + 1 % of it (the first pass: coarse)
+        close |= set(device_candidates([n if n is not None and n.split("#")[0] in mats else None
+                                        for n in dev_names], outcomes, tight, mats))
     for sel, robots, breaks, key_fn in refine:  # second pass: the pairs that may be among the report's rows
         sub = [k for k in sel if k in close]
         if sub:
@@ -466,7 +470,7 @@ def _judged_clearances(cell: S.Cell, items, pairs) -> np.ndarray:
 
 
 def _advance_dedup(n, place, distance, bound, breaks, eps, active, key_fn, ev, tick=None, tight=None,
-                   clearance_tol=None, need=None):
+                   clearance_tol=None, need=None, group=None):
     """[C2] over consecutive intervals, each distinct one once: repeated intervals reuse its outcome, shifted."""
     total = [PairOutcome() for _ in range(n)]
     cache: dict = {}
@@ -480,7 +484,7 @@ def _advance_dedup(n, place, distance, bound, breaks, eps, active, key_fn, ev, t
             outs = [_shifted(o, shift) for o in outs]
         else:
             outs = advance(n, place, distance, bound, [a, b], eps, clearance_tol, evaluations=ev, active=active,
-                           tight=tight, need=need, floor=np.array([t.min_distance for t in total]))
+                           tight=tight, need=need, floor=np.array([t.min_distance for t in total]), group=group)
             if key is not None:
                 cache[key] = (a, outs)
         for t, o in zip(total, outs):
