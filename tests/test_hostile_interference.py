@@ -131,3 +131,21 @@ def test_more_zones_than_the_limit_are_refused_before_any_is_read():
     (e,) = parse_cell(text, "c.yaml").errors
     assert e.code == "CP010" and f"at most {MAX_ZONES} zones, got {MAX_ZONES + 1}" in e.message
     assert text.splitlines()[e.line - 1].strip().startswith("- {name: z0")  # at the list, where it starts
+
+
+
+
+@pytest.mark.parametrize("first", ["", "      - move: {joints: [-60]}\n"])
+def test_a_robot_that_stays_in_a_zone_nobody_else_enters_does_not_stop_the_cell(first):
+    # the zone covers the loader's whole sweep (-60° to 0°, its tip in the plane z = 0) and not the unloader's tip
+    # (z = 300 mm): the loader stands in it from the start (first == ""), or enters it with its first move from
+    # -90° and stays (the zone is never released). Its look-ahead for the stations it meets inside then ran to the
+    # end of the run, to the free place at the buffer of unit 2, which needs the unloader's pick, which needs this
+    # unit's put: the cell stopped (CP303) though nobody else enters the zone. The zone-free cycle, 2T + max(2T, D)
+    text = cell_text(zone=True, units=3, loader_first=first).replace(
+        "box: [[900, -100, -100], [1100, 100, 400]]", "box: [[400, -950, -100], [1050, 50, 100]]")
+    if first:
+        text = text.replace("home: [-60]", "home: [-90]", 1)
+    run = _run(text)
+    assert not [f for f in run.findings if f.code == "CP303"], [f.message for f in run.findings]
+    assert run.sim.cycle_time == pytest.approx(4 * T(), abs=1e-6)

@@ -350,11 +350,12 @@ def schedule(programs: dict[str, list[Step]], st: Stations, units: int, holds: d
 
     progress = True
     forced: set = set()
+    looking: set = set()  # robots waiting, before a zone, for stations inside it not yet known
     while True:
         if not progress:
             if not pending:
                 break
-            r_first = min(pending, key=lambda x: (pending[x], order[x]))
+            r_first = min(pending, key=lambda x: (x in looking, pending[x], order[x]))  # a request before a look
             if r_first in forced:
                 break  # even granted first it cannot go on (the zone is held): a deadlock, left as stuck
             forced.add(r_first)  # nobody can move on otherwise: the earliest request goes first
@@ -378,9 +379,14 @@ def schedule(programs: dict[str, list[Step]], st: Stations, units: int, holds: d
                     # the zone while it waits
                     inner = _inside_gates(holds.get(r, {}), steps, k, acq)
                     later = [gate_time(r, j, steps[j]) for j in inner]
-                    if any(x is None for x in later):
+                    if any(x is None for x in later) and r not in forced:
+                        pending[r] = max(t_gate, free[r])  # (forced when no robot can move on otherwise: it enters
+                        looking.add(r)  # without waiting for the stations not yet known)
                         break
+                    looking.discard(r)
                     for x in later:
+                        if x is None:
+                            continue
                         if x[0] > t_gate + 1e-12:
                             t_gate, gpred, why = x[0], x[1], f"{x[2]} (before entering {', '.join(acq)})"
                     zg = zone_gate(r, acq, max(t_gate, free[r]), r in forced)
@@ -433,7 +439,7 @@ def schedule(programs: dict[str, list[Step]], st: Stations, units: int, holds: d
             continue
         s = programs[r][ptr[r]]
         acq = holds.get(r, {}).get(ptr[r], ((), ()))[0]
-        if r in pending and acq:
+        if r in pending and acq and r not in looking:
             held = [(z, holder.get(z)) for z in acq if holder.get(z) not in (None, r)]
             why = ("; ".join(f"interference zone `{z}`, held by {h}" for z, h in held) if held else
                    "interference zone " + ", ".join(f"`{z}`" for z in acq) + " (another robot asked first)")
