@@ -279,3 +279,25 @@ def test_segment_distance_by_hand():
     prism = KeepOut("p", "zone", np.eye(4), "prism", ([(0, 0), (1, 0), (1, 1), (0, 1)], (0.0, 1.0)))
     d = prism.segment_distance([[2, 0.5, 0.5], [0.5, 0.5, 2]], [[3, 0.5, 0.5], [0.5, 0.5, 0.5]])
     assert d[0] == pytest.approx(1.0, abs=1e-3) and d[0] <= 1.0 and d[1] == 0.0
+
+
+def test_segment_distance_to_a_prism_is_a_bound_within_half_a_step_and_does_not_scale_with_length():
+    # a non-convex (L-shaped) prism: the bound never above the distance of 10,000 points along each segment (the
+    # distance there is exact) and at most SEGMENT_STEP/2 below it; a 1 km segment far off is decided in a few
+    # points (#36: a 1 km tool line took 500,000 distance calls, 98 s)
+    from cellplan.safety import keepout as KO
+
+    L_shape = ([(0, 0), (2, 0), (2, 1), (1, 1), (1, 2), (0, 2)], (0.0, 1.0))
+    prism = KO.KeepOut("p", "zone", np.eye(4), "prism", L_shape)
+    rng = np.random.default_rng(3)
+    a, b = rng.uniform(-1, 3, (200, 3)), rng.uniform(-1, 3, (200, 3))
+    got = prism.segment_distance(a, b)
+    t = np.linspace(0, 1, 10001)
+    dense = np.min([prism.distance(a + x * (b - a)) for x in t], axis=0)
+    assert np.all(got <= dense + 1e-12) and np.all(got >= dense - KO.SEGMENT_STEP / 2 - 1e-12)
+    calls = []
+    real = prism.distance
+    object.__setattr__(prism, "distance", lambda p: calls.append(len(np.atleast_2d(p))) or real(p))
+    d = prism.segment_distance([[-5.0, 0.5, 0.5]], [[-5.0, 1000.5, 0.5]])  # 1 km, 5 m off the prism
+    assert d[0] == pytest.approx(5.0, abs=KO.SEGMENT_STEP) and d[0] <= 5.0
+    assert sum(calls) < 5000  # points every SEGMENT_STEP: 500,000

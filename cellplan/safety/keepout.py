@@ -53,14 +53,11 @@ class KeepOut:
         """(N,) a lower bound (m) of the distance of segments a_i–b_i ((N, 3) each, world frame) to the body, 0 when a
         segment enters it. Convex shapes: the distance along a segment is convex in its parameter, so a ternary
         search brackets its minimum; the bound is the bracket's value less the segment's length times its width
-        (1-Lipschitz), within 1e-9 m. A prism (maybe not convex): points every SEGMENT_STEP, less half the step."""
+        (1-Lipschitz), within 1e-9 m. A prism (maybe not convex): :meth:`_prism_segments`, within SEGMENT_STEP/2."""
         a, b = np.atleast_2d(np.asarray(a, float)), np.atleast_2d(np.asarray(b, float))
         L = np.linalg.norm(b - a, axis=1)
         if self.shape == "prism":
-            n = int(np.ceil(float(L.max(initial=0.0)) / SEGMENT_STEP)) + 1
-            t = np.linspace(0.0, 1.0, max(n, 2))
-            d = np.stack([self.distance(a + x * (b - a)) for x in t], axis=1)
-            return np.maximum(d.min(axis=1) - 0.5 * L / (len(t) - 1), 0.0)
+            return self._prism_segments(a, b, L)
         lo, hi = np.zeros(len(a)), np.ones(len(a))
         for _ in range(60):
             m1, m2 = lo + (hi - lo) / 3, hi - (hi - lo) / 3
@@ -70,6 +67,35 @@ class KeepOut:
         t = 0.5 * (lo + hi)
         d = np.minimum.reduce([self.distance(a + t[:, None] * (b - a)), self.distance(a), self.distance(b)])
         return np.maximum(d - L * (hi - lo), 0.0)
+
+    def _prism_segments(self, a, b, L) -> np.ndarray:
+        """:meth:`segment_distance` for a prism (maybe not convex), branch and bound on the 1-Lipschitz distance along
+        each segment: over a piece of length l with end distances f_a, f_b the distance is at least
+        (f_a + f_b - l)/2. A piece is halved (all pieces of a level in one call) until that bound is within
+        SEGMENT_STEP/2 of the smallest distance sampled on its segment, or it is SEGMENT_STEP long; the result is
+        the smallest bound of its pieces: never above the true distance, at most SEGMENT_STEP/2 below it (as
+        points every SEGMENT_STEP were), in as many points as the segment needs, not L/SEGMENT_STEP (a 1 km tool
+        line: 500,000 points)."""
+        n = len(a)
+        fa, fb = self.distance(a), self.distance(b)
+        best = np.minimum(fa, fb)  # the smallest sampled distance per segment
+        low = np.full(n, np.inf)  # the smallest final piece bound per segment
+        seg, ta, tb = np.arange(n), np.zeros(n), np.ones(n)
+        while len(seg):
+            ell = (tb - ta) * L[seg]
+            lb = 0.5 * (fa + fb - ell)
+            final = (ell <= SEGMENT_STEP) | (lb >= best[seg] - 0.5 * SEGMENT_STEP)
+            np.minimum.at(low, seg[final], lb[final])
+            k = ~final
+            seg, ta, tb, fa, fb = seg[k], ta[k], tb[k], fa[k], fb[k]
+            if not len(seg):
+                break
+            tm = 0.5 * (ta + tb)
+            fm = self.distance(a[seg] + tm[:, None] * (b[seg] - a[seg]))
+            np.minimum.at(best, seg, fm)
+            seg, ta, tb, fa, fb = (np.concatenate([seg, seg]), np.concatenate([ta, tm]), np.concatenate([tm, tb]),
+                                   np.concatenate([fa, fm]), np.concatenate([fm, fb]))
+        return np.maximum(low, 0.0)
 
     def distance(self, points) -> np.ndarray:
         """(N,) the Euclidean distance (m) of points (N, 3), world frame, to the body: 0 inside (exact for every
