@@ -78,8 +78,14 @@ def test_a_box_into_the_wall_touches_a_convex_piece(tmp_path):
     assert words[:2] == ["convex", "piece"] and words[3] == "of"
     k, n = int(words[2]), int(words[4])
     assert 1 <= k <= n <= 23
-    msgs = [f.message for f in assess(cell, sim, []).findings if f.code == "CP310"]
+    safety = assess(cell, sim, [])
+    msgs = [f.message for f in safety.findings if f.code == "CP310"]
     assert any(f"slide/link1 touches mill_enclosure (convex piece {k} of {n}) at " in m for m in msgs), msgs
+    from cellplan.render.safety import safety_json, safety_text  # the JSON row and the text table say so too
+
+    (row,) = [r for r in safety_json(safety)["collisions"] if r["b"] == "mill_enclosure"]
+    assert row["piece"] == f"convex piece {k} of {n}"
+    assert f"mill_enclosure (convex piece {k} of {n})" in "\n".join(safety_text(safety))
 
 
 def test_the_slab_hulls_said_so_where_the_tolerance_keeps_them(tmp_path):
