@@ -283,3 +283,23 @@ def test_validate_judges_a_multi_beam_curtain_as_check_does():
     (f,) = [f for f in checked(parse_cell(text)).errors if f.code == "CP120"]
     assert f"S = {1600 * 0.32 + 850:.0f} mm" in f.message and "600 mm from the hazard" in f.message
     assert checked(parse_cell((CELLS / "dual_arm_conveyor.yaml").read_text())).ok  # as it is: 14 mm, 600 mm
+
+
+def test_allowed_contacts_name_bodies_that_exist_and_the_documented_forms_work():
+    # #38: `deburr/nonsense` validated and allowed nothing; the documented `ROBOT/part` did nothing (only the
+    # printed "ROBOT/part NAME" worked)
+    from cellplan.model import parse_cell
+    from cellplan.safety.cycle import _matches
+
+    base = (CELLS / "gantry_palletizing.yaml").read_text()
+    bad = parse_cell(base + "collision:\n  allowed_contacts:\n    - {bodies: [gantry/nonsense, palet_body]}\n")
+    msgs = [f.text() for f in bad.errors if f.code == "CP102"]
+    assert any("nonsense" in m for m in msgs) and any("palet_body" in m and "did you mean `pallet_body`" in m
+                                                      for m in msgs), msgs
+    ok = parse_cell(base + "collision:\n  allowed_contacts:\n    - {bodies: [gantry/part, pallet_body]}\n"
+                    "    - {bodies: [gantry/gripper, infeed]}\n    - {bodies: [gantry/link3, gantry]}\n")
+    assert ok.ok, [f.text() for f in ok.errors]
+    assert _matches("gantry/part carton", "gantry/part", "part") and not _matches("gantry/link3", "gantry/part", "link")
+    assert _matches("gantry/suction", "gantry/gripper", "gripper") and not _matches("left/suction", "gantry/gripper",
+                                                                                    "gripper")
+    assert _matches("gantry/link3", "gantry", "link") and not _matches("gantryx/link3", "gantry", "link")

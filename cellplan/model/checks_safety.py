@@ -57,3 +57,33 @@ def check_safety(cell: S.Cell, rep) -> None:
         for k, r in enumerate(sc.robots):
             if r not in robots:
                 rep.unknown("robot", r, robots, ("scenarios", i, "robots", k))
+    _allowed_contacts(cell, rep)
+
+
+def _allowed_contacts(cell: S.Cell, rep) -> None:
+    """`collision.allowed_contacts` names bodies the check knows (#38: `deburr/nonsense` was accepted and allowed
+    nothing): an element, a robot, ROBOT/part, ROBOT/part NAME, ROBOT/gripper, ROBOT/GRIPPER or ROBOT/LINK (linkK,
+    or any link of a URDF robot: its names are the file's)."""
+    robots = {r.name: r for r in cell.robots}
+    elements = ([o.name for o in cell.obstacles] + [f.name for f in cell.feeders] + [c.name for c in cell.conveyors]
+                + [f.name for f in cell.safety.fences] + [d.name for d in cell.safety.light_curtains]
+                + [d.name for d in cell.safety.floor_mats] + [z.name for z in cell.safety.zones])
+    grippers = [g.name for g in cell.grippers]
+    for i, a in enumerate(cell.collision.allowed_contacts):
+        for k, name in enumerate(a.bodies):
+            loc = ("collision", "allowed_contacts", i, "bodies", k)
+            owner, _, what = name.partition("/")
+            if owner not in robots:
+                if owner not in elements:
+                    rep.unknown("robot or cell element", owner, list(robots) + elements, loc)
+                continue
+            if not what or what in ("part", "gripper") or what.startswith("part ") or what in grippers:
+                continue
+            r = robots[owner]
+            if what.startswith("link") and what[4:].isdigit():
+                continue
+            if getattr(r.kinematics, "urdf", None) is not None:
+                continue  # a URDF robot's links are named by its file
+            rep.unknown(f"body of robot `{owner}`", what, ["part", "gripper"] + grippers
+                        + [f"link{j}" for j in range(7)], loc)
+

@@ -111,8 +111,14 @@ class _Item:
     placed: object = None  # a placed part (safety.placed.Placed): there only over its window
 
 
-def _matches(name: str, pattern: str) -> bool:
-    return name == pattern or name.startswith(pattern + "/")
+def _matches(name: str, pattern: str, kind: str = "") -> bool:
+    """Whether body ``name`` (of ``kind``) is what an allowed contact names: the body, an element or robot
+    (all of its bodies), ROBOT/part (any part it holds: "ROBOT/part NAME"), ROBOT/gripper (its gripper)."""
+    if name == pattern or name.startswith(pattern + "/"):
+        return True
+    owner, _, what = pattern.partition("/")
+    return bool(what) and name.startswith(owner + "/") and (
+        what == "part" and name.startswith(pattern + " ") or what == "gripper" and kind == "gripper")
 
 
 def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.01, series: int = 0,
@@ -209,8 +215,9 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
             elif B.body.kind == "device":
                 if devices.get(B.body.owner) not in (None, A.robot) and devices[B.body.owner] in robot_names:
                     continue  # a device that protects another robot
-            why = next((r for (pa, pb), r in allowed_cfg if (_matches(A.body.name, pa) and _matches(B.body.name, pb))
-                        or (_matches(A.body.name, pb) and _matches(B.body.name, pa))), None)
+            na, ka, nb, kb = A.body.name, A.body.kind, B.body.name, B.body.kind
+            why = next((r for (pa, pb), r in allowed_cfg if (_matches(na, pa, ka) and _matches(nb, pb, kb))
+                        or (_matches(na, pb, ka) and _matches(nb, pa, kb))), None)
             if why is not None:
                 rep.allowed.append((A.body.name, B.body.name, why))
                 continue
