@@ -289,7 +289,7 @@ def test_allowed_contacts_name_bodies_that_exist_and_the_documented_forms_work()
     # #38: `deburr/nonsense` validated and allowed nothing; the documented `ROBOT/part` did nothing (only the
     # printed "ROBOT/part NAME" worked)
     from cellplan.model import parse_cell
-    from cellplan.safety.cycle import _matches
+    from cellplan.safety.refine import matches as _matches
 
     base = (CELLS / "gantry_palletizing.yaml").read_text()
     bad = parse_cell(base + "collision:\n  allowed_contacts:\n    - {bodies: [gantry/nonsense, palet_body]}\n")

@@ -23,7 +23,7 @@ from .advance import PairOutcome, advance, coarse_tolerance, figure_tolerance
 from .bodies import device_bodies, environment, piece_distance, robot_bodies, zone_bodies
 from .meshpieces import touching
 from .placed import part_shape, placed_parts, placed_key
-from .refine import closest_candidates, device_candidates
+from .refine import closest_candidates, device_candidates, matches as _matches
 from .bounds import under_base, upper
 from .sampled import body_distances, robot_frames, sampled
 
@@ -109,16 +109,6 @@ class _Item:
     spheres: tuple | None = None  # fixed bodies: (centres (N, 3), radii (N,)) as arrays (_distance)
     pending: np.ndarray | None = None  # the link frame (4, 4) its pieces are to be placed at (_place_all)
     placed: object = None  # a placed part (safety.placed.Placed): there only over its window
-
-
-def _matches(name: str, pattern: str, kind: str = "") -> bool:
-    """Whether body ``name`` (of ``kind``) is what an allowed contact names: the body, an element or robot
-    (all of its bodies), ROBOT/part (any part it holds: "ROBOT/part NAME"), ROBOT/gripper (its gripper)."""
-    if name == pattern or name.startswith(pattern + "/"):
-        return True
-    owner, _, what = pattern.partition("/")
-    return bool(what) and name.startswith(owner + "/") and (
-        what == "part" and name.startswith(pattern + " ") or what == "gripper" and kind == "gripper")
 
 
 def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.01, series: int = 0,

@@ -1,6 +1,7 @@
 """Which pairs the certified check's second pass refines (safety.cycle): the report's closest rows and the
 pairs an ISO 13855 figure rests on. The first pass decides every verdict; its minima are to coarse_tolerance.
-Only the pairs whose minimum can still be one of those figures are advanced again at their own tolerance."""
+Only the pairs whose minimum can still be one of those figures are advanced again at their own tolerance.
+And which bodies an allowed contact names (:func:`matches`)."""
 
 from __future__ import annotations
 
@@ -53,3 +54,13 @@ def device_candidates(names: list, outs, less, mats: set) -> list[int]:
             continue  # never the farthest edge
         out += [k for k in ks if outs[k].lower_bound < upper[n] and upper[n] > less[k]]
     return out
+
+
+def matches(name: str, pattern: str, kind: str = "") -> bool:
+    """Whether body ``name`` (of ``kind``) is what an allowed contact names: the body, an element or robot
+    (all of its bodies), ROBOT/part (any part it holds: "ROBOT/part NAME"), ROBOT/gripper (its gripper)."""
+    if name == pattern or name.startswith(pattern + "/"):
+        return True
+    owner, _, what = pattern.partition("/")
+    return bool(what) and name.startswith(owner + "/") and (
+        what == "part" and name.startswith(pattern + " ") or what == "gripper" and kind == "gripper")
