@@ -202,30 +202,37 @@ class ProgramBuilder:
 
     def _winding(self, mv, x) -> None:
         """CP306 (once per simulation and step): a revolute joint turning more than half a turn in one move (the
-        arm winds up; the way back turns as far, through what is beside the robot)."""
-        turn = mv.__dict__.get("_turn")  # once per move (the moves are shared by every unit and round)
-        if turn is None:
+        arm winds up; the way back turns as far, through what is beside the robot). CP307: a multi-turn joint
+        wound toward its limit, ending within WIND_MARGIN of it (the next move that way cannot follow)."""
+        got = mv.__dict__.get("_wind")  # once per move (the moves are shared by every unit and round)
+        if got is None:
+            c = self.chain
             turn = mv.variation(0.0, mv.duration) if mv.duration > 0 else np.zeros(len(mv.q0))
-            mv.__dict__["_turn"] = turn
-        for j in np.flatnonzero(self.chain.revolute & (turn > np.pi + 1e-9)):
-            if (x.task, x.label, "wind", int(j)) in self._reported:
+            q0, q1 = np.asarray(mv.q0, float), np.asarray(mv.q1, float)
+            winds = [(int(j), float(turn[j])) for j in np.flatnonzero(c.revolute & (turn > np.pi + 1e-9))]
+            near = [(int(j), float(q1[j]), float(lim)) for j in np.flatnonzero(c.revolute & (c.upper - c.lower > 2 * np.pi))
+                    for lim, toward in ((c.upper[j], q1[j] > q0[j]), (c.lower[j], q1[j] < q0[j]))
+                    if toward and abs(lim - q1[j]) < WIND_MARGIN]
+            got = mv.__dict__["_wind"] = (winds, near)
+        winds, near = got
+        if not winds and not near:
+            return
+        for j, turn in winds:
+            if (x.task, x.label, "wind", j) in self._reported:
                 continue  # once per step and joint (the first unit that winds it)
-            self._reported.add((x.task, x.label, "wind", int(j)))
+            self._reported.add((x.task, x.label, "wind", j))
             self.findings.append(Finding("info", "CP306", f"{x.owner}, {x.move_what}: joint {j + 1} turns "
-                                         f"{np.degrees(turn[j]):.0f}° (more than half a turn: the arm winds up, and "
+                                         f"{np.degrees(turn):.0f}° (more than half a turn: the arm winds up, and "
                                          "the way back turns as far); add a via point or another home", robot=self.robot.name,
                                          task=x.task, step=x.label))
-        c = self.chain  # CP307: a multi-turn joint wound toward its limit (the next move that way cannot follow)
-        q0, q1 = np.asarray(mv.q0, float), np.asarray(mv.q1, float)
-        for j in np.flatnonzero(c.revolute & (c.upper - c.lower > 2 * np.pi)):
-            for lim, toward in ((c.upper[j], q1[j] > q0[j]), (c.lower[j], q1[j] < q0[j])):
-                if toward and abs(lim - q1[j]) < WIND_MARGIN and (x.task, x.label, "limit", int(j)) not in self._reported:
-                    self._reported.add((x.task, x.label, "limit", int(j)))
-                    self.findings.append(Finding(
-                        "info", "CP307", f"{x.owner}, {x.move_what}: joint {j + 1} ends at {np.degrees(q1[j]):.0f}°, "
-                        f"{np.degrees(abs(lim - q1[j])):.0f}° from its limit {np.degrees(lim):.0f}° (wound toward it: a "
-                        "next move that way cannot follow); unwind it with a via point, or start from another home",
-                        robot=self.robot.name, task=x.task, step=x.label))
+        for j, q, lim in near:
+            if (x.task, x.label, "limit", j) not in self._reported:
+                self._reported.add((x.task, x.label, "limit", j))
+                self.findings.append(Finding(
+                    "info", "CP307", f"{x.owner}, {x.move_what}: joint {j + 1} ends at {np.degrees(q):.0f}°, "
+                    f"{np.degrees(abs(lim - q)):.0f}° from its limit {np.degrees(lim):.0f}° (wound toward it: a "
+                    "next move that way cannot follow); unwind it with a via point, or start from another home",
+                    robot=self.robot.name, task=x.task, step=x.label))
 
     def sphere_time(self, move, radius: float, at_end: bool) -> float:
         """How long ``move`` keeps its TCP within ``radius`` (m) of its end (or start) point, in s."""
