@@ -256,10 +256,10 @@ def retime(move: Move, cap: SpeedCap, coordinates, limits) -> Move:
     R = -2.0 * ds[:, None] * np.where(fin[:-1], L0[:-1], 0.0)
     use = fin[:-1] & (C > 1e-12)
     hi = np.minimum(xs, 1.0).tolist()
-    RC = [list(zip(r, c)) for r, c in zip(np.where(use, R, np.inf).tolist(), np.where(use, C, 1.0).tolist())]
+    Ru, Cu = np.where(use, R, np.inf)[:last].tolist(), np.where(use, C, 1.0)[:last].tolist()
     for i in range(last - 1, -1, -1):  # (plain floats: the rows are small; a row that does not bound: +inf)
         h1 = hi[i + 1]
-        lim = min((h1 + r) / c for r, c in RC[i])
+        lim = min([(h1 + r) / c for r, c in zip(Ru[i], Cu[i])])
         h = max(min(hi[i], lim), X_MIN)
         if i < first and h >= hi[i]:
             break  # back to the base's own rate: nothing before it is touched
@@ -272,14 +272,12 @@ def retime(move: Move, cap: SpeedCap, coordinates, limits) -> Move:
     start = max((int(below[0]) if len(below) else first) - 1, 0)
     x[: start + 1] = hi_a[: start + 1]
     xi = float(x[start])
-    rows = [list(zip(a, b, c)) for a, b, c in zip(np.where(fin, L0, -np.inf)[start:].tolist(),
-                                                  np.where(fin, U0, np.inf)[start:].tolist(),
-                                                  np.where(fin, L1, 0.0)[start:].tolist())]
+    L0s, U0s = np.where(fin, L0, -np.inf)[start:].tolist(), np.where(fin, U0, np.inf)[start:].tolist()
+    L1s = np.where(fin, L1, 0.0)[start:].tolist()  # u within [L0 + L1·x, U0 + L1·x], row by row
     for i in range(start, n):
-        lo_u, up_u = -math.inf, math.inf
-        for l0, u0, l1 in rows[i - start]:
-            lo_u = max(lo_u, l0 + l1 * xi)
-            up_u = min(up_u, u0 + l1 * xi)
+        l1s = L1s[i - start]
+        lo_u = max([l0 + l1 * xi for l0, l1 in zip(L0s[i - start], l1s)])
+        up_u = min([u0 + l1 * xi for u0, l1 in zip(U0s[i - start], l1s)])
         d2 = 2.0 * float(ds[i])
         ui = max(min(up_u, (hi[i + 1] - xi) / d2), lo_u)
         xn = min(max(xi + d2 * ui, X_MIN), hi[i + 1], 1.0)
