@@ -69,7 +69,7 @@ CODES: dict[str, tuple[str, str]] = {
     'CP118': ('error',
               'conveyor path of zero length, stop off the path or without position'),
     'CP119': ('error / warning',
-              'light curtain posts coincide; reduced speed above 250 mm/s; no stopping time; a fence gate beyond its fence'),
+              'light curtain posts coincide; reduced speed above 250 mm/s; no stopping time; a fence gate beyond its fence; a device name with `#`'),
     'CP120': ('error',
               'light curtain closer to its hazard than ISO 13855 allows (S = K·T + C)'),
     'CP121': ('error',

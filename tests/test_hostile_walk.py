@@ -303,3 +303,20 @@ def test_allowed_contacts_name_bodies_that_exist_and_the_documented_forms_work()
     assert _matches("gantry/suction", "gantry/gripper", "gripper") and not _matches("left/suction", "gantry/gripper",
                                                                                     "gripper")
     assert _matches("gantry/link3", "gantry", "link") and not _matches("gantryx/link3", "gantry", "link")
+
+
+def test_a_device_is_never_an_allowed_contact_and_has_no_hash_in_its_name():
+    # review findings: an allowed contact naming a curtain took its pairs out of ISO 13855 (89 mm, fail, became
+    # 1050 mm, pass); a curtain named `m#far` was read as an edge of mat `m` (its figure then the curtain's)
+    from cellplan.model import parse_cell
+
+    base = (CELLS / "dual_arm_conveyor.yaml").read_text()
+    res = parse_cell(base + "collision:\n  allowed_contacts:\n    - {bodies: [left/link1, loading]}\n")
+    (f,) = [f for f in res.errors if f.code == "CP102"]
+    assert "`loading` is a safety device" in f.message
+    res = parse_cell(base.replace("    - name: loading\n", "    - name: load#far\n"))
+    (f,) = [f for f in res.errors if f.code == "CP119"]
+    assert "`load#far` has a `#`" in f.message
+    res = parse_cell(base + "collision:\n  allowed_contacts:\n    - {bodies: [left/nonsense_gripper, table_disc/leg]}\n")
+    msgs = [f.text() for f in res.errors if f.code == "CP102"]
+    assert len(msgs) == 2 and any("nonsense_gripper" in m for m in msgs), msgs

@@ -40,3 +40,11 @@ def test_a_mat_edge_nearer_than_another_edge_is_proven_is_never_the_farthest():
 
 def test_a_pair_in_contact_is_not_refined():
     assert device_candidates(["lc"], [_o(0.0, 0.0, contact=1.5)], [0.0], set()) == []
+
+
+def test_an_edge_a_body_touches_counts_as_0_for_the_farthest_edge():
+    # review finding: edge 0 touched by one body (its figure 0 in the report) and 900 mm from another; edge 1 truly
+    # at 490 mm, known to 368-495 mm after the coarse pass: edge 1 may be the farthest and must be refined
+    names = ["mat#0", "mat#0", "mat#1"]
+    outs = [_o(0.0, 0.0, contact=2.0), _o(0.9, 0.95), _o(0.369, 0.495)]
+    assert device_candidates(names, outs, [0.0] * 3, {"mat"}) == [2]

@@ -301,3 +301,12 @@ def test_segment_distance_to_a_prism_is_a_bound_within_half_a_step_and_does_not_
     d = prism.segment_distance([[-5.0, 0.5, 0.5]], [[-5.0, 1000.5, 0.5]])  # 1 km, 5 m off the prism
     assert d[0] == pytest.approx(5.0, abs=KO.SEGMENT_STEP) and d[0] <= 5.0
     assert sum(calls) < 5000  # points every SEGMENT_STEP: 500,000
+
+
+def test_segment_distance_to_a_prism_with_a_non_finite_end_is_0_and_ends():
+    # review finding: a NaN end split its pieces for ever (memory); counted as inside (bound 0), never free
+    from cellplan.safety import keepout as KO
+
+    prism = KO.KeepOut("p", "zone", np.eye(4), "prism", ([(0, 0), (1, 0), (1, 1), (0, 1)], (0.0, 1.0)))
+    d = prism.segment_distance([[np.nan, 0, 0], [2, 0.5, 0.5]], [[3, 0.5, 0.5], [np.inf, 0.5, 0.5]])
+    assert list(d) == [0.0, 0.0]

@@ -31,6 +31,11 @@ def check_safety(cell: S.Cell, rep) -> None:
         if z.rule == "reduced_speed" and z.speed > 0.25 + 1e-12:
             rep.add(W, "CP119", f"zone `{z.name}` allows {z.speed * 1e3:.0f} mm/s; ISO 10218-1 reduced speed is "
                     "at most 250 mm/s", loc + ("speed",))
+    for section in ("light_curtains", "floor_mats"):  # a mat's edges are the bodies MAT#k (safety.bodies)
+        for i, d in enumerate(getattr(cell.safety, section)):
+            if "#" in d.name:
+                rep.add(E, "CP119", f"device name `{d.name}` has a `#`", ("safety", section, i, "name"),
+                        "name it without `#` (its bodies are named NAME#k: a `#` would mix it up with another's)")
     for i, lc in enumerate(cell.safety.light_curtains):
         loc = ("safety", "light_curtains", i)
         if math.dist(*lc.posts) <= 0:
@@ -66,24 +71,35 @@ def _allowed_contacts(cell: S.Cell, rep) -> None:
     or any link of a URDF robot: its names are the file's)."""
     robots = {r.name: r for r in cell.robots}
     elements = ([o.name for o in cell.obstacles] + [f.name for f in cell.feeders] + [c.name for c in cell.conveyors]
-                + [f.name for f in cell.safety.fences] + [d.name for d in cell.safety.light_curtains]
-                + [d.name for d in cell.safety.floor_mats] + [z.name for z in cell.safety.zones])
-    grippers = [g.name for g in cell.grippers]
+                + [f.name for f in cell.safety.fences])
+    devices = ([d.name for d in cell.safety.light_curtains] + [d.name for d in cell.safety.floor_mats]
+               + [z.name for z in cell.safety.zones])
+    feeders = {f.name for f in cell.feeders}
     for i, a in enumerate(cell.collision.allowed_contacts):
         for k, name in enumerate(a.bodies):
             loc = ("collision", "allowed_contacts", i, "bodies", k)
             owner, _, what = name.partition("/")
+            if owner in devices and owner not in robots:  # a safety device or zone is never exempt: its distance
+                rep.add(E, "CP102", f"`{owner}` is a safety device or zone: an allowed contact cannot exempt it "
+                        "(its ISO 13855 distance or its entries are what the check is for)", loc,
+                        "name the obstacle, feeder, conveyor or fence the contact is with")
+                continue
             if owner not in robots:
                 if owner not in elements:
                     rep.unknown("robot or cell element", owner, list(robots) + elements, loc)
-                continue
-            if not what or what in ("part", "gripper") or what.startswith("part ") or what in grippers:
+                elif what and not (owner in feeders and what.startswith("placed ")):  # an element is one body
+                    rep.add(E, "CP102", f"unknown body `{name}`: `{owner}` is one body", loc,
+                            f"name it `{owner}`" + (f" (or a part placed in it: `{owner}/placed PART N`)"
+                                                    if owner in feeders else ""))
                 continue
             r = robots[owner]
+            own = {r.tool.gripper} | {t.gripper for t in cell.tasks if t.robot == owner and t.gripper}
+            if not what or what in ("part", "gripper") or what.startswith("part ") or what in own:
+                continue
             if what.startswith("link") and what[4:].isdigit():
                 continue
             if getattr(r.kinematics, "urdf", None) is not None:
                 continue  # a URDF robot's links are named by its file
-            rep.unknown(f"body of robot `{owner}`", what, ["part", "gripper"] + grippers
+            rep.unknown(f"body of robot `{owner}`", what, ["part", "gripper"] + sorted(g for g in own if g)
                         + [f"link{j}" for j in range(7)], loc)
 

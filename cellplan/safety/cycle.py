@@ -206,8 +206,9 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
                 if devices.get(B.body.owner) not in (None, A.robot) and devices[B.body.owner] in robot_names:
                     continue  # a device that protects another robot
             na, ka, nb, kb = A.body.name, A.body.kind, B.body.name, B.body.kind
-            why = next((r for (pa, pb), r in allowed_cfg if (_matches(na, pa, ka) and _matches(nb, pb, kb))
-                        or (_matches(na, pb, ka) and _matches(nb, pa, kb))), None)
+            why = None if kb in ("device", "zone") else next(  # a device's distance, a zone's entries: never exempt
+                (r for (pa, pb), r in allowed_cfg if (_matches(na, pa, ka) and _matches(nb, pb, kb))
+                 or (_matches(na, pb, ka) and _matches(nb, pa, kb))), None)
             if why is not None:
                 rep.allowed.append((A.body.name, B.body.name, why))
                 continue

@@ -84,7 +84,9 @@ class KeepOut:
         while len(seg):
             ell = (tb - ta) * L[seg]
             lb = 0.5 * (fa + fb - ell)
-            final = (ell <= SEGMENT_STEP) | (lb >= best[seg] - 0.5 * SEGMENT_STEP)
+            bad = ~np.isfinite(ell) | ~np.isfinite(lb)  # a non-finite end: bound 0 (inside), never split for ever
+            lb = np.where(bad, 0.0, lb)
+            final = bad | (ell <= SEGMENT_STEP) | (lb >= best[seg] - 0.5 * SEGMENT_STEP)
             np.minimum.at(low, seg[final], lb[final])
             k = ~final
             seg, ta, tb, fa, fb = seg[k], ta[k], tb[k], fa[k], fb[k]

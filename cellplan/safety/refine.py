@@ -38,10 +38,15 @@ def device_candidates(names: list, outs, less, mats: set) -> list[int]:
     has the figure 0 whatever its minimum (max(approach - stopping, 0)). The rest is refined."""
     body: dict = {}
     for k, n in enumerate(names):
-        if n is not None and outs[k].contact_time is None:
+        if n is not None:
             body.setdefault(n, []).append(k)
-    upper = {n: min(outs[k].min_distance for k in ks) for n, ks in body.items()}
-    lower = {n: min(outs[k].lower_bound for k in ks) for n, ks in body.items()}
+
+    def bounds(k):  # a pair in contact: 0 (the report takes a touched body's figure as 0)
+        o = outs[k]
+        return (0.0, 0.0) if o.contact_time is not None else (o.lower_bound, o.min_distance)
+
+    upper = {n: min(bounds(k)[1] for k in ks) for n, ks in body.items()}
+    lower = {n: min(bounds(k)[0] for k in ks) for n, ks in body.items()}
     far = {}  # mat -> the largest proven lower bound over its edges
     for n in body:
         dev = n.split("#")[0]
@@ -52,7 +57,7 @@ def device_candidates(names: list, outs, less, mats: set) -> list[int]:
         dev = n.split("#")[0]
         if dev in mats and upper[n] < far[dev]:
             continue  # never the farthest edge
-        out += [k for k in ks if outs[k].lower_bound < upper[n] and upper[n] > less[k]]
+        out += [k for k in ks if outs[k].contact_time is None and outs[k].lower_bound < upper[n] and upper[n] > less[k]]
     return out
 
 
