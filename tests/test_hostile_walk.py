@@ -320,3 +320,17 @@ def test_a_device_is_never_an_allowed_contact_and_has_no_hash_in_its_name():
     res = parse_cell(base + "collision:\n  allowed_contacts:\n    - {bodies: [left/nonsense_gripper, table_disc/leg]}\n")
     msgs = [f.text() for f in res.errors if f.code == "CP102"]
     assert len(msgs) == 2 and any("nonsense_gripper" in m for m in msgs), msgs
+
+
+def test_a_zone_without_height_is_named_so():
+    # an equal z range was called "reversed"
+    from cellplan.model import parse_cell
+
+    base = (CELLS / "gantry_palletizing.yaml").read_text()
+    zone = "    - {name: flat, rule: monitored, polygon: [[0, 0], [100, 0], [100, 100]], z: [%s]}\n"
+    text = base.replace("  zones:\n", "  zones:\n" + zone % "500, 500", 1)
+    (f,) = [f for f in parse_cell(text).errors if f.code == "CP104"]
+    assert "[500, 500] mm: no height" in f.message
+    text = base.replace("  zones:\n", "  zones:\n" + zone % "600, 500", 1)
+    (f,) = [f for f in parse_cell(text).errors if f.code == "CP104"]
+    assert "[600, 500] mm: reversed" in f.message

@@ -21,7 +21,8 @@ def check_safety(cell: S.Cell, rep) -> None:
             rep.add(E, "CP104", f"zone `{z.name}` box corners are not [min, max]", loc + ("box",),
                     "give [[xmin, ymin, zmin], [xmax, ymax, zmax]]")
         if z.z is not None and z.z[0] >= z.z[1]:
-            rep.add(E, "CP104", f"zone `{z.name}` has z range [min, max] reversed", loc + ("z",))
+            rep.add(E, "CP104", f"zone `{z.name}` has z range [{z.z[0] * 1e3:g}, {z.z[1] * 1e3:g}] mm: "
+                    + ("reversed" if z.z[0] > z.z[1] else "no height"), loc + ("z",), "give z: [min, max] with min < max")
         for k, r in enumerate(z.robots):
             if r not in robots:
                 rep.unknown("robot", r, robots, loc + ("robots", k))
