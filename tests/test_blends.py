@@ -66,12 +66,15 @@ def _cut_corner_gap(ov: float, c: float) -> float:
 
 def test_the_blend_region_is_the_box_of_the_legs_inside_the_blend_sphere():
     """Hand-worked: the retreat enters the 30 mm sphere about R at z = -50 mm, the PTP leaves it at x = 30 mm: the
-    region is x in [0, 30] mm, y = 0, z in [-80, -50] mm."""
+    legs' box is x in [0, 30] mm, y = 0, z in [-80, -50] mm. The retreat is linear, so the region also holds the
+    sampled Cartesian corner paths (Bézier curves inside the legs' hull: within that box) widened by their
+    samples' second differences, at most 0.2 mm here."""
     cell = _cell(0.5)
     sim = simulate(cell)
     corner = next(c for c in blend_corners(cell, sim, robot_tracks(sim)) if c.steps[0][2].step == "pick retreat")
-    np.testing.assert_allclose(corner.lo, [0.0, 0.0, -0.080], atol=1e-6)
-    np.testing.assert_allclose(corner.hi, [R, 0.0, -0.080 + R], atol=1e-6)
+    legs_lo, legs_hi = np.array([0.0, 0.0, -0.080]), np.array([R, 0.0, -0.080 + R])
+    assert np.all(corner.lo <= legs_lo + 1e-6) and np.all(corner.lo >= legs_lo - 2e-4)
+    assert np.all(corner.hi >= legs_hi - 1e-6) and np.all(corner.hi <= legs_hi + 2e-4)
 
 
 def test_a_box_1mm_from_the_cut_corner_is_a_contact_1mm_outside_the_blend_region_is_not():
@@ -133,3 +136,38 @@ def test_another_robot_standing_in_the_blend_region_is_a_contact_beside_it_is_no
     gap = min(c.min_distance for c in rep.clearance if {c.a, c.b} == {"g/jaw", "h/pin"})
     true = R + 13e-3 / math.sqrt(2) - RHO - 0.002  # at x = 0, the incoming leg
     assert true - 1e-9 <= gap <= true + 5e-4 + 0.05 * true  # a reported row: within its figure tolerance above
+
+
+def test_the_two_arm_examples_cartesian_corner_paths_lie_in_their_regions():
+    """Every distinct corner of the two-arm example (each has a linear leg): the quadratic Bézier corner from the
+    entry to the exit TCP point through the corner's, orientation slerped end to end (scipy), 61 poses solved by the
+    simulation's own IK rule (sim.moves.nearest_solution, from the entry joints): every joint within the region
+    (without the Cartesian paths, joint 6 left the legs' box by 0.01°)."""
+    import os
+
+    from scipy.spatial.transform import Rotation, Slerp
+
+    from cellplan.check import require_located
+    from cellplan.run import RunOptions, run_cell
+    from cellplan.sim.moves import nearest_solution
+
+    cell, _ = require_located(os.path.join(os.path.dirname(__file__), "..", "cells", "dual_arm_conveyor.yaml"))
+    run = run_cell(cell, RunOptions(collision="off"))
+    seen, checked = set(), 0
+    for c in blend_corners(cell, run.sim, robot_tracks(run.sim)):
+        if c.key in seen:
+            continue
+        seen.add(c.key)
+        b = run.sim.builders[c.robot]
+        (a0, _, sa), (b0, _, sb) = c.steps[0], c.steps[-1]
+        q = sa.move.position(c.start - a0)
+        H = b.kin.tcp(np.array([q, sa.move.q1, sb.move.position(c.end - b0)]))
+        turn = Slerp([0.0, 1.0], Rotation.from_matrix(H[[0, 2], :3, :3]))
+        for u in np.linspace(0.0, 1.0, 61):
+            T = np.eye(4)
+            T[:3, :3] = turn(u).as_matrix()
+            T[:3, 3] = (1 - u) ** 2 * H[0, :3, 3] + 2 * u * (1 - u) * H[1, :3, 3] + u * u * H[2, :3, 3]
+            q = nearest_solution(b.chain, np.linalg.inv(b.kin.base) @ T, q)
+            assert np.all(q >= c.lo - 1e-12) and np.all(q <= c.hi + 1e-12), (c.robot, sa.step, u)
+        checked += 1
+    assert checked >= 4

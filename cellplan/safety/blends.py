@@ -87,6 +87,59 @@ def joint_range(move, ta: float, tb: float, n: int = SAMPLES) -> tuple[np.ndarra
     return (np.minimum(a, b) - slack).min(axis=0), (np.maximum(a, b) + slack).max(axis=0)
 
 
+def cartesian_paths(builder, q_in, q_c, q_out, n: int = 41) -> np.ndarray | None:
+    """Joints (2m, dof) that bound sampled Cartesian corner paths from the TCP pose at ``q_in`` to the one at
+    ``q_out``: cubic Bézier curves whose inner control points lie 1/3, 2/3 and all the way from each end towards the
+    corner's TCP point, the orientation slerped from end to end or through the corner's, ``n`` poses each, solved on
+    the arm configuration of ``q_in`` with each joint's turn nearest the pose before; the samples less and plus
+    each joint's largest second difference. None when a pose has no solution (the legs' box stays as it is)."""
+    from scipy.spatial.transform import Rotation, Slerp
+
+    from ..kinematics import ik
+    from ..sim.moves import branch_of
+
+    kin = builder.kin
+    H = kin.tcp(np.array([q_in, q_c, q_out], float))
+    p0, pc, p3 = H[0, :3, 3], H[1, :3, 3], H[2, :3, 3]
+    u = np.linspace(0.0, 1.0, n)[:, None]
+    turns = [Slerp([0.0, 1.0], Rotation.from_matrix(H[[0, 2], :3, :3])),
+             Slerp([0.0, 0.5, 1.0], Rotation.from_matrix(H[:, :3, :3]))]
+    poses = []
+    for alpha in (1 / 3, 2 / 3, 1.0):
+        p1, p2 = p0 + alpha * (pc - p0), p3 + alpha * (pc - p3)
+        P = (1 - u) ** 3 * p0 + 3 * u * (1 - u) ** 2 * p1 + 3 * u * u * (1 - u) * p2 + u ** 3 * p3
+        for turn in turns:
+            T = np.repeat(np.eye(4)[None], n, axis=0)
+            T[:, :3, :3], T[:, :3, 3] = turn(u[:, 0]).as_matrix(), P
+            poses.append(np.linalg.inv(kin.base) @ T)
+    poses = np.concatenate(poses)
+    chain = builder.chain
+    results = ik.solve(chain, poses, reference=np.asarray(q_in, float))
+    here = branch_of(chain, np.asarray(q_in, float))  # the arm configuration the corner keeps
+    rev = np.asarray(chain.revolute, bool)
+    lo, hi = np.asarray(chain.lower, float), np.asarray(chain.upper, float)
+    out, q = [], np.asarray(q_in, float)
+    for k, r in enumerate(results):
+        if k % n == 0:
+            q = np.asarray(q_in, float)
+        sols = [x.joints for x in r.solutions if here and x.branch == here] or [x.joints for x in r.solutions]
+        if not sols:
+            return None
+        S = np.array(sols, float)  # each solution's turn nearest to the pose before (the path is continuous)
+        S = np.where(rev, S + 2 * np.pi * np.round((q - S) / (2 * np.pi)), S)
+        ok = np.all((S >= lo - 1e-9) & (S <= hi + 1e-9), axis=1)
+        if not ok.any():
+            return None
+        S = S[ok]
+        q = S[int(np.argmin(np.max(np.abs(S - q), axis=1)))]
+        out.append(q)
+    out = np.array(out)
+    # between two samples a smooth path bulges past them by about an eighth of its second difference: widened by
+    # all of it, per joint
+    bulge = np.abs(np.diff(out.reshape(-1, n, out.shape[1]), 2, axis=1)).max(axis=(0, 1))
+    return np.concatenate([out - bulge, out + bulge])
+
+
 def blend_corners(cell, res, tracks) -> list[Corner]:
     """Every blend region of the simulated cycle ``res``: a move that blends into the next move (its step's
     ``overlap`` > 0: the export writes its radius), with the larger radius of the two steps' tasks; regions whose
@@ -94,9 +147,10 @@ def blend_corners(cell, res, tracks) -> list[Corner]:
     radius = {t.name: float(t.blend) for t in cell.tasks}
     out: list[Corner] = []
     cross: dict = {}  # (move, radius, at its end) -> the crossing time (moves are shared by units)
+    paths: dict = {}  # (the two moves, the crossings) -> the joints of a Cartesian corner's sampled paths
     for name, tr in tracks.items():
         kin = res.builders[name].kin
-        ev = [e for e in tr.events]
+        ev = list(tr.events)
         last = None  # (corner, the outgoing move's exit time) of the corner just made
         for (a0, a1, sa), (b0, b1, sb) in zip(ev[:-1], ev[1:]):
             if sa.move is None or sb.move is None or sa.duration <= 0 or sb.duration <= 0 or sa.overlap <= 0:
@@ -112,7 +166,15 @@ def blend_corners(cell, res, tracks) -> list[Corner]:
             ta, tb = cross[(id(sa.move), r, True)], cross[(id(sb.move), r, False)]
             lo_a, hi_a = joint_range(sa.move, ta, sa.duration)
             lo_b, hi_b = joint_range(sb.move, 0.0, tb)
-            c = Corner(name, a0 + ta, b0 + tb, np.minimum(lo_a, lo_b), np.maximum(hi_a, hi_b), ((a0, a1, sa),
+            lo, hi = np.minimum(lo_a, lo_b), np.maximum(hi_a, hi_b)
+            if "linear" in (sa.kind, sb.kind):  # a Cartesian corner: the joints of its sampled corner paths too
+                key = (id(sa.move), id(sb.move), ta, tb)
+                if key not in paths:
+                    paths[key] = cartesian_paths(res.builders[name], sa.move.position(ta), sa.move.q1,
+                                                 sb.move.position(tb))
+                if paths[key] is not None:
+                    lo, hi = np.minimum(lo, paths[key].min(axis=0)), np.maximum(hi, paths[key].max(axis=0))
+            c = Corner(name, a0 + ta, b0 + tb, lo, hi, ((a0, a1, sa),
                        (b0, b1, sb)), (name, id(sa.move), id(sb.move), round(ta, 9), round(tb, 9)))
             if last is not None and last[0].steps[-1][0] == a0 and last[1] >= ta:  # blends overlap on this move
                 p = last[0]
