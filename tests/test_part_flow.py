@@ -15,6 +15,7 @@ import pytest
 from cellplan.model import parse_cell
 from cellplan.run import RunOptions, run_cell
 from cellplan.sim.motion import trapezoid_time
+from cellplan.sim.simulate import simulate
 
 from .test_collision import A_DEG, V_DEG
 from .test_hostile_zones import ARM  # a one-joint arm of radius 1 m with a program
@@ -345,3 +346,28 @@ def test_a_carton_put_through_the_one_below_is_a_contact():
     assert not good.safety.collision.collisions
     placed = [name for name, _ in good.safety.collision.geometry if "/placed carton" in name]
     assert len(placed) == 12  # every carton put down is a body, none skipped
+
+
+def test_a_program_that_puts_on_a_rotating_table_is_timed_as_its_task_twin():
+    # reviewer's finding: a program's release at a target on a rotating table was no put there (the unloader took
+    # phantom parts from the table from t = 0), and how many indexes bring a part from where it is put to where it
+    # is picked was found from the tasks only. The reference: the same work written as a task (its twin), on
+    # test_simulate's table cell; the unloader's first grip waits for the first index after the first put
+    from .test_simulate import TABLE
+
+    task = "  - {name: load_table, robot: a, from: fixture, to: load, approach: 100, retreat: 100}\n"
+    twin_text = TABLE.replace("  - {name: load_table, robot: a, from: fixture, to: load}\n", task)
+    program = ("    program:\n      - move: {to: fixture, offset: 100}\n      - move: {to: fixture, motion: linear}\n"
+               "      - grip: true\n      - move: {to: fixture, offset: 100, motion: linear}\n"
+               "      - move: {to: load, offset: 100}\n      - move: {to: load, motion: linear}\n"
+               "      - release: true\n      - move: {to: load, offset: 100, motion: linear}\n")
+    text = TABLE.replace("    home: [0, 0, 0]\n    tool: {gripper: jaw}\n",
+                         "    home: [0, 0, 0]\n    tool: {gripper: jaw}\n" + program, 1)
+    text = text.replace("  - {name: load_table, robot: a, from: fixture, to: load}\n", "")
+    twin, prog = (simulate(parse_cell(t).cell, units=8) for t in (twin_text, text))
+    assert prog.cycle_time == pytest.approx(twin.cycle_time, abs=1e-6)
+    for r in (twin, prog):
+        put = min(e.end for e in r.entries if e.lane == "a" and e.kind == "release")
+        index = min(e.end for e in r.entries if e.kind == "index" and e.start >= put - 1e-9)
+        grip = min(e.start for e in r.entries if e.lane == "b" and e.kind == "grip")
+        assert grip >= index - 1e-9  # no phantom part: the first part reaches b with the first index

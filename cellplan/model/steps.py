@@ -185,6 +185,7 @@ def program_instructions(cell: S.Cell, robot: S.Robot) -> list[Instruction]:
     feeders = {f.name for f in cell.feeders}
     stops = {f"{c.name}.{s.name}" for c in cell.conveyors for s in c.stops}
     sources = {f.name: f.part for f in cell.feeders} | {c.name: c.part for c in cell.conveyors}
+    on_table = {t.name for t in cell.targets if t.relative_to in {f.name for f in cell.feeders if f.table}}
     out: list[Instruction] = []
     here, station = None, frozenset()  # the part where the program stands; the station the tool is at
     at = None  # the feeder or conveyor stop the last move went to (its pick or place), None elsewhere
@@ -198,7 +199,8 @@ def program_instructions(cell: S.Cell, robot: S.Robot) -> list[Instruction]:
             arrive = station_names(cell, mv.to) if mv.to and not mv.offset else frozenset()
             touches = station | arrive  # leaving a station, arriving at one
             station = arrive
-            at = _station_of(mv.to, feeders, stops) if mv.to and not mv.offset else None
+            at = ((mv.to if mv.to in on_table else _station_of(mv.to, feeders, stops)) if mv.to and not mv.offset
+                  else None)  # (a target on a rotating table is a station there, as a task's `to:` is)
             target = None
             if mv.to is not None:
                 off = f" offset {mv.offset * 1e3:g} mm" if mv.offset else ""

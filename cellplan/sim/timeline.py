@@ -28,6 +28,7 @@ from dataclasses import dataclass, field
 from .. import transforms as tf
 from ..model import frames as F
 from ..model import schema as S
+from ..model.steps import program_instructions
 from .program import Step
 
 
@@ -96,13 +97,15 @@ def stations(cell: S.Cell) -> Stations:
         f = next(x for x in cell.feeders if x.name == name)
         H_inv = tf.invert_transform(F.resolve(cell, name, table))
         step = 2 * math.pi / f.table.positions
-        place = [t for t in cell.tasks if st.table_of.get(t.to) == name]
+        place = [t.to for t in cell.tasks if st.table_of.get(t.to) == name] + [  # and a program's puts there
+            g[1] for r in cell.robots if r.program for x in program_instructions(cell, r)
+            for g in (x.gate, x.done) if g and g[0] == "place" and st.table_of.get(g[1]) == name]
         if not place:
             continue
-        if place[0].to == name:
+        if place[0] == name:
             p_place = None
         else:
-            tgt = next(x for x in cell.targets if x.name == place[0].to)
+            tgt = next(x for x in cell.targets if x.name == place[0])
             p_place = tf.apply(H_inv, F.world_pose(cell, tgt.pose, table)[:3, 3])
         wp = f.table.work_position
         a_pick = 2 * math.pi * (wp - 1) / f.table.positions
