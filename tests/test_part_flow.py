@@ -371,3 +371,25 @@ def test_a_program_that_puts_on_a_rotating_table_is_timed_as_its_task_twin():
         index = min(e.end for e in r.entries if e.kind == "index" and e.start >= put - 1e-9)
         grip = min(e.start for e in r.entries if e.lane == "b" and e.kind == "grip")
         assert grip >= index - 1e-9  # no phantom part: the first part reaches b with the first index
+
+
+def test_a_motion_without_a_builder_is_never_simulated_as_another():
+    # #38: an unknown motion fell through to PTP; the schema admits only ptp and linear, the simulator checks too
+    from dataclasses import replace
+
+    import cellplan.model.steps as ST
+    from cellplan.errors import AnalysisError
+    from cellplan.sim.program import MOTIONS
+
+    from .test_simulate import TABLE
+
+    assert MOTIONS == ("ptp", "linear")
+    cell = parse_cell(TABLE).cell
+    orig = ST.robot_instructions
+    ST.robot_instructions = lambda c, r: [replace(x, motion="circular") if x.kind == "move" else x
+                                          for x in orig(c, r)]
+    try:
+        with pytest.raises(AnalysisError, match="motion `circular` has no builder"):
+            simulate(cell, units=1)
+    finally:
+        ST.robot_instructions = orig

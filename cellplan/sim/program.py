@@ -10,7 +10,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import transforms as tf
-from ..errors import Finding
+from ..errors import AnalysisError, Finding
 from ..kinematics.robot import robot_kinematics
 from ..model import schema as S
 from .moves import branch_of, joint_move, linear_move, nearest_solution, robot_limits
@@ -50,6 +50,7 @@ def pose_key(H) -> bytes:
     return (np.round(np.asarray(H, dtype=float), 9) + 0.0).tobytes()
 
 
+MOTIONS = ("ptp", "linear")  # the moves the builder makes (model.schema's motion names)
 WIND_MARGIN = np.radians(30.0)  # CP307: a multi-turn joint this close to its limit after winding toward it
 
 
@@ -313,6 +314,9 @@ class ProgramBuilder:
                             return out + self._blend(out, group, blend)
                     if q is None:  # no home: the robot starts at its first pose
                         q = q1
+                    if x.motion not in MOTIONS:  # never simulated as another kind (#38: "else ptp")
+                        raise AnalysisError(f"{x.owner}: motion `{x.motion}` has no builder (known: "
+                                            f"{', '.join(MOTIONS)})")
                     mv = (self.linear(q, here if here is not None else self.tcp_at(q), H, x)
                           if x.motion == "linear" else self.ptp(q, q1, x.speed))
                     self._winding(mv, x)
