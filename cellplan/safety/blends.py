@@ -15,13 +15,12 @@ contact, never a pass).
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
 from ..kinematics.links import joint_variation_to_moving
-from .bodies import piece_distance
+from .bodies import nearest_pieces
 
 BUDGET = 20000  # box centres per corner before the rest is counted as undecided contacts
 SAMPLES = 64  # samples of each move's stretch inside the blend sphere (the range between them is bounded)
@@ -361,17 +360,6 @@ def _distance(A, B, frames, bound: float):
         lb = float(np.min(np.linalg.norm(cs - ca, axis=1) - rs)) - A.body.radius
     if lb > bound:
         return lb, None, None
-    import fcl
-
     _place(A, frames)
     _place(B, frames)
-    req = fcl.DistanceRequest(enable_nearest_points=True)
-    best = (math.inf, None, None)
-    for pa in A.body.pieces:
-        for pb in B.body.pieces:
-            got = piece_distance(pa, pb, req)
-            if got[0] <= 0:
-                return got
-            if got[0] < best[0]:
-                best = got
-    return best
+    return nearest_pieces(A.body.pieces, B.body.pieces)[0]

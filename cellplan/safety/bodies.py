@@ -151,6 +151,35 @@ def piece_distance(pa: Piece, pb: Piece, req) -> tuple:
     return min(low, up), p1, p2
 
 
+
+_REQ = None  # the fcl.DistanceRequest of every nearest-pieces query (made once)
+
+
+def nearest_pieces(pieces_a, pieces_b) -> tuple:
+    """[C6] The nearest pair of two bodies' placed pieces: (piece_distance's (lower bound, point on A, point on B),
+    piece of A, piece of B), the first pair found in contact as soon as one is; a pair whose pieces' spheres lie
+    farther apart than the best so far is skipped (it cannot be nearer). ((inf, None, None), None, None) without
+    pieces."""
+    import fcl
+
+    global _REQ
+    if _REQ is None:
+        _REQ = fcl.DistanceRequest(enable_nearest_points=True)
+    best, which = (math.inf, None, None), (None, None)
+    many = len(pieces_a) > 1 or len(pieces_b) > 1
+    for pa in pieces_a:
+        for pb in pieces_b:
+            if many and best[1] is not None:
+                z = pa.M3[:, 3] - pb.M3[:, 3]
+                if math.sqrt(float(z @ z)) - pa.gr - pb.gr >= best[0]:
+                    continue
+            got = piece_distance(pa, pb, _REQ)
+            if got[0] <= 0:
+                return got, pa, pb
+            if got[0] < best[0]:
+                best, which = got, (pa, pb)
+    return (best, *which)
+
 @dataclass
 class Body:
     """A named rigid body: convex pieces, and for a robot body the link frame it rides on."""

@@ -20,7 +20,7 @@ from ..model import schema as S
 from ..model.steps import robot_instructions
 from ..sim.track import robot_tracks
 from .advance import PairOutcome, advance, coarse_tolerance, figure_tolerance
-from .bodies import device_bodies, environment, piece_distance, robot_bodies, zone_bodies
+from .bodies import device_bodies, environment, nearest_pieces, robot_bodies, zone_bodies
 from .meshpieces import touching
 from .placed import part_shape, placed_parts, placed_key
 from .refine import closest_candidates, device_candidates, matches as _matches
@@ -558,29 +558,8 @@ def _distance(A, B, rbs, frames, far=FAR):
 
 
 def _exact(A, B):
-    """fcl distance of two bodies (min over their pieces, safety.bodies.piece_distance) and the closest points;
+    """fcl distance of two bodies (min over their pieces, safety.bodies.nearest_pieces) and the closest points;
     when they overlap, 0 and a contact point."""
-    import fcl
-
-    global _REQ
     _placed(A)
     _placed(B)
-    best = (np.inf, None, None)
-    if _REQ is None:
-        _REQ = fcl.DistanceRequest(enable_nearest_points=True)
-    many = len(A.body.pieces) > 1 or len(B.body.pieces) > 1
-    for pa in A.body.pieces:
-        for pb in B.body.pieces:
-            if many and best[1] is not None:  # the pieces' spheres already farther apart than the best: skip
-                z = pa.M3[:, 3] - pb.M3[:, 3]
-                if math.sqrt(float(z @ z)) - pa.gr - pb.gr >= best[0]:
-                    continue
-            got = piece_distance(pa, pb, _REQ)
-            if got[0] <= 0:
-                return got
-            if got[0] < best[0]:
-                best = got
-    return best
-
-
-_REQ = None  # the fcl.DistanceRequest of every exact distance (made once)
+    return nearest_pieces(A.body.pieces, B.body.pieces)[0]

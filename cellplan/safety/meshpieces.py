@@ -111,22 +111,14 @@ def labels(pieces) -> list[str]:
 def touching(A, B) -> str:
     """Which labelled pieces of the bodies ``A`` and ``B`` (safety.bodies.Body, placed where they touch) are the
     nearest pair: "" when neither is labelled, else e.g. "convex piece 3 of 12" (B's) or "ROBOT/LINK: …" (A's)."""
-    import fcl
-
-    from .bodies import piece_distance
+    from .bodies import nearest_pieces
 
     if not any(p.label for p in A.pieces) and not any(p.label for p in B.pieces):
         return ""
-    req = fcl.DistanceRequest(enable_nearest_points=True)
-    best = None
-    for pa in A.pieces:
-        for pb in B.pieces:
-            d = piece_distance(pa, pb, req)[0]
-            if best is None or d < best[0]:
-                best = (d, pa, pb)
-    if best is None:
+    _, pa, pb = nearest_pieces(A.pieces, B.pieces)
+    if pa is None:
         return ""
-    said = [best[2].label] if best[2].label else []
-    if best[1].label:
-        said.append(f"{A.name}: {best[1].label}")
+    said = [pb.label] if pb.label else []
+    if pa.label:
+        said.append(f"{A.name}: {pa.label}")
     return "; ".join(said)
