@@ -21,10 +21,9 @@ from cellplan.export.plan import export_plans  # noqa: E402
 from cellplan.export.rapid import rapid  # noqa: E402
 from cellplan.run import RunOptions, run_cell  # noqa: E402
 from cellplan.sim.motion import trapezoid_time  # noqa: E402
-from tests.test_export_vendors import ARMS, KRL, RAPID, _quat_matrix, _value  # noqa: E402
+from tests.test_export_vendors import (  # noqa: E402
+    ARMS, BASES, KRL, RAPID, _quat_matrix, _value, simulated_again)
 
-BASES = {"abb": [0.0, 0.0, 0.0], "kuka": [2000.0, 0.0, 0.0]}  # mm: the ARMS cell's bases (no rotation)
-MODELS = {"abb": "irb120", "kuka": "kr16"}
 
 
 def _header(text, comment, port):
@@ -154,15 +153,10 @@ def test_the_exported_rapid_and_krl_simulated_again_give_the_certified_cycle(arm
             home, prog, tg, tm = program_from_rapid(rapid(p, "arms")[0], p.name, BASES[p.name])
         else:
             home, prog, tg, tm = program_from_krl(krl(p, "arms")[0], p.name, BASES[p.name], p.vmax, p.amax)
-        robots.append(f"  - name: {p.name}\n    model: {MODELS[p.name]}\n    base: {{xyz: {BASES[p.name]}}}\n"
-                      f"    home: [{', '.join(map(repr, home))}]\n    program:\n" + "\n".join(prog))
+        robots.append((p.name, home, prog))
         targets += tg
         times[p.name] = tm
-    path = tmp_path / f"again_{fmt}.yaml"
-    path.write_text("cell:\n  name: again\n  units: {length: mm, angle: deg}\nrobots:\n" + "\n".join(robots)
-                    + "\ntargets:\n" + "\n".join(targets) + "\n")
-    cell, _ = require_located(str(path))
-    again = run_cell(cell, RunOptions(collision="off"))
+    again = simulated_again(tmp_path / f"again_{fmt}.yaml", robots, targets)
     assert again.sim.cycle_time == pytest.approx(arms.sim.cycle_time, abs=1e-9)
     for name in ("abb", "kuka"):
         kin = arms.sim.builders[name].kin

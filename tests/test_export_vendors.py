@@ -362,6 +362,21 @@ def _program_from_urscript(text, robot, base_xyz):
     return [math.degrees(v) for v in home], prog, targets
 
 
+BASES = {"abb": [0.0, 0.0, 0.0], "kuka": [2000.0, 0.0, 0.0]}  # mm: the ARMS cell's bases (no rotation)
+MODELS = {"abb": "irb120", "kuka": "kr16"}
+
+
+def simulated_again(path, robots, targets):
+    """The ARMS cell rebuilt from exported programs (``robots``: (name, home deg, program lines); ``targets``:
+    target lines), written to ``path`` and run (collision off)."""
+    rows = [f"  - name: {n}\n    model: {MODELS[n]}\n    base: {{xyz: {BASES[n]}}}\n"
+            f"    home: [{', '.join(map(repr, home))}]\n    program:\n" + "\n".join(prog) for n, home, prog in robots]
+    path.write_text("cell:\n  name: again\n  units: {length: mm, angle: deg}\nrobots:\n" + "\n".join(rows)
+                    + "\ntargets:\n" + "\n".join(targets) + "\n")
+    cell, _ = require_located(str(path))
+    return run_cell(cell, RunOptions(collision="off"))
+
+
 def test_the_exported_urscript_simulated_again_gives_the_certified_cycle(arms, tmp_path):
     """The round trip of the issue: each robot's URScript parsed, its moves rebuilt as a cellplan program (joint
     targets, linear targets, the waits and signals of its I/O table) and the cell simulated again: the same cycle
@@ -370,20 +385,12 @@ def test_the_exported_urscript_simulated_again_gives_the_certified_cycle(arms, t
     wrist at joint 4 ≈ 0 turns 1.8e-6 deg for a 1e-16 change of the orientation)."""
     from cellplan.export.urscript import urscript
 
-    bases = {"abb": [0.0, 0.0, 0.0], "kuka": [2000.0, 0.0, 0.0]}
     robots, targets = [], []
     for p in export_plans(arms)[0]:
-        home, prog, tg = _program_from_urscript(urscript(p, "arms")[0], p.name, bases[p.name])
-        model = {"abb": "irb120", "kuka": "kr16"}[p.name]
-        robots.append(f"  - name: {p.name}\n    model: {model}\n    base: {{xyz: {bases[p.name]}}}\n"
-                      f"    home: [{', '.join(map(repr, home))}]\n    program:\n" + "\n".join(prog))
+        home, prog, tg = _program_from_urscript(urscript(p, "arms")[0], p.name, BASES[p.name])
+        robots.append((p.name, home, prog))
         targets += tg
-    text = "cell:\n  name: again\n  units: {length: mm, angle: deg}\nrobots:\n" + "\n".join(robots) + \
-        "\ntargets:\n" + "\n".join(targets) + "\n"
-    path = tmp_path / "again.yaml"
-    path.write_text(text)
-    cell, _ = require_located(str(path))
-    again = run_cell(cell, RunOptions(collision="off"))
+    again = simulated_again(tmp_path / "again.yaml", robots, targets)
     assert again.sim.cycle_time == pytest.approx(arms.sim.cycle_time, abs=1e-9)
     for name in ("abb", "kuka"):
         kin = arms.sim.builders[name].kin
