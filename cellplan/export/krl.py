@@ -12,24 +12,18 @@ Grips, releases, waits and station signals are ``$OUT``/``$IN`` (KRL counts them
 from __future__ import annotations
 
 import math
-import re
+from functools import partial
 
 from .. import transforms as tf
 from .config import kuka_status_turn
 from .lints import common
-from .plan import RobotPlan
+from .plan import RobotPlan, identifier, number
 
 APO_DIS_PTP = math.radians(90.0)  # KUKA's machine datum the C_PTP percentage is of (the usual 90°: docs/export.md)
 
 
-def num(x: float) -> str:
-    x = float(x)
-    return "0" if abs(x) < 1e-9 else repr(x)
-
-
-def ident(name: str) -> str:
-    s = re.sub(r"[^A-Za-z0-9_]", "_", name)
-    return (s if s[:1].isalpha() else f"r_{s}")[:24]
+num = number
+ident = partial(identifier, length=24)  # KRL names: at most 24 characters
 
 
 def _axes(q, kinds) -> str:

@@ -8,6 +8,7 @@ SI inside: joints in rad / m, poses (4, 4) in m in the robot's base frame, times
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -268,6 +269,19 @@ def export_plans(run, robot: str | None = None) -> tuple[list[RobotPlan], list[F
     """Every moving robot's :class:`RobotPlan` (or only ``robot``'s)."""
     names = [n for n in run.sim.programs if robot is None or n == robot]
     return [robot_plan(run, n) for n in names], []
+
+
+def number(x: float, noise: float = 1e-9) -> str:
+    """A number as a controller file writes it: every digit of the double (a round trip gives it back exactly),
+    noise below ``noise`` written as 0."""
+    x = float(x)
+    return "0" if abs(x) < noise else repr(x)
+
+
+def identifier(name: str, length: int | None = None) -> str:
+    """A controller identifier from a robot name: letters, digits and `_`, a letter first, at most ``length``."""
+    s = re.sub(r"[^A-Za-z0-9_]", "_", name)
+    return (s if s[:1].isalpha() else f"r_{s}")[:length]
 
 
 def _num(x, nd=9):

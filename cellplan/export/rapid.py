@@ -11,27 +11,20 @@ configuration); a grip's part is ``GripLoad`` (its loaddata in the tool frame), 
 from __future__ import annotations
 
 import math
-import re
+from functools import partial
 
 import numpy as np
 
 from .config import abb_confdata
 from .lints import abb_zones, common
-from .plan import RobotPlan
+from .plan import RobotPlan, identifier, number
 
 ZONES = (0, 1, 5, 10, 15, 20, 30, 40, 50, 60, 80, 100, 150, 200)  # mm: RAPID's predefined zonedata zNN
 EXT = "[9E9,9E9,9E9,9E9,9E9,9E9]"
 
 
-def num(x: float) -> str:
-    """Every digit of the double (the controller stores a num in 32 bits: docs/export.md); noise below 1e-9 as 0."""
-    x = float(x)
-    return "0" if abs(x) < 1e-9 else repr(x)
-
-
-def ident(name: str) -> str:
-    s = re.sub(r"[^A-Za-z0-9_]", "_", name)
-    return (s if s[:1].isalpha() else f"r_{s}")[:32]
+num = number  # every digit of the double (the controller stores a num in 32 bits: docs/export.md)
+ident = partial(identifier, length=32)  # RAPID names: at most 32 characters
 
 
 def quaternion(R) -> list[float]:

@@ -8,23 +8,14 @@ grips and releases the gripper's standard digital output, waits loops on standar
 
 from __future__ import annotations
 
-import re
+from functools import partial
 
 from .lints import common, ur_blends
-from .plan import RobotPlan, rotvec
+from .plan import RobotPlan, identifier, number, rotvec
 
 
-def num(x: float) -> str:
-    """A number as URScript reads it: every digit of the double (a round trip gives it back exactly), noise below
-    1e-12 written as 0."""
-    x = float(x)
-    return "0" if abs(x) < 1e-12 else repr(x)
-
-
-def ident(name: str) -> str:
-    """A URScript identifier from a robot name."""
-    s = re.sub(r"[^A-Za-z0-9_]", "_", name)
-    return s if s[:1].isalpha() else f"r_{s}"
+num = partial(number, noise=1e-12)  # URScript: noise below 1e-12 written as 0
+ident = identifier
 
 
 def _timing(m) -> str:
