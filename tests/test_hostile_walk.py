@@ -1,6 +1,7 @@
 """Issue #36, hostile input of the folder walk: a cell file linked out of a checked folder is not read (U1), a
 finding never quotes an input that is not a cell and bounds every quoted value (U1), a `.cellplanignore` that is not
-UTF-8 is a located error (I6), and waivers come from YAML comments only (W9)."""
+UTF-8 is a located error (I6), and waivers come from YAML comments only (W9); issue #38, the safety section's
+names that point nowhere and a light curtain judged alike by `validate` and `check`."""
 
 from __future__ import annotations
 
@@ -9,6 +10,8 @@ import os
 import re
 
 import pytest
+
+from cellplan.model import parse_cell
 
 from .test_check import FAR, HIT, write
 from .conftest import CELLS
@@ -238,16 +241,12 @@ def test_waivers_come_from_comments_not_scalars():
 # names in the safety section that point nowhere (#38): each a located CP102 / CP119, never a silent default
 
 def _safety_cell(extra):
-    from cellplan.model import parse_cell
-
     base = (CELLS / "gantry_palletizing.yaml").read_text()
     return parse_cell(base + extra)
 
 
 def test_a_floor_mat_protecting_a_typo_is_an_error():
     # before: validated clean, and ISO 13855 dropped the gantry's stopping time (1,728 mm required became 1,248 mm)
-    from cellplan.model import parse_cell
-
     text = (CELLS / "gantry_palletizing.yaml").read_text().replace("protects: gantry}", "protects: gantyr}")
     res = parse_cell(text)
     (f,) = [f for f in res.errors if f.code == "CP102"]
@@ -265,8 +264,6 @@ def test_a_scenario_naming_no_device_is_an_error():
 
 
 def test_a_gate_beyond_its_fence_is_an_error():
-    from cellplan.model import parse_cell
-
     text = (CELLS / "gantry_palletizing.yaml").read_text().replace("at: 3600, width: 1400", "at: 15000, width: 1400")
     (f,) = [f for f in parse_cell(text).errors if f.code == "CP119"]
     assert "15000 mm along fence `perimeter`" in f.message and "11600 mm" in f.message
@@ -276,8 +273,6 @@ def test_validate_judges_a_multi_beam_curtain_as_check_does():
     # #38: `validate` was clean at 512 mm (the curtain formula) where `check` demanded 1,362 mm (CP315). By hand,
     # ISO 13855 multi-beam: S = 1600 mm/s x T + 850 mm, T = 20 ms response + 300 ms (the slower arm's stop)
     from cellplan.check import checked
-    from cellplan.model import parse_cell
-
     text = (CELLS / "dual_arm_conveyor.yaml").read_text().replace(
         "      resolution: 14\n", "      kind: multi_beam\n      resolution: 14\n")
     (f,) = [f for f in checked(parse_cell(text)).errors if f.code == "CP120"]
@@ -288,7 +283,6 @@ def test_validate_judges_a_multi_beam_curtain_as_check_does():
 def test_allowed_contacts_name_bodies_that_exist_and_the_documented_forms_work():
     # #38: `deburr/nonsense` validated and allowed nothing; the documented `ROBOT/part` did nothing (only the
     # printed "ROBOT/part NAME" worked)
-    from cellplan.model import parse_cell
     from cellplan.safety.refine import matches as _matches
 
     base = (CELLS / "gantry_palletizing.yaml").read_text()
@@ -308,8 +302,6 @@ def test_allowed_contacts_name_bodies_that_exist_and_the_documented_forms_work()
 def test_a_device_is_never_an_allowed_contact_and_has_no_hash_in_its_name():
     # review findings: an allowed contact naming a curtain took its pairs out of ISO 13855 (89 mm, fail, became
     # 1050 mm, pass); a curtain named `m#far` was read as an edge of mat `m` (its figure then the curtain's)
-    from cellplan.model import parse_cell
-
     base = (CELLS / "dual_arm_conveyor.yaml").read_text()
     res = parse_cell(base + "collision:\n  allowed_contacts:\n    - {bodies: [left/link1, loading]}\n")
     (f,) = [f for f in res.errors if f.code == "CP102"]
@@ -324,8 +316,6 @@ def test_a_device_is_never_an_allowed_contact_and_has_no_hash_in_its_name():
 
 def test_a_zone_without_height_is_named_so():
     # an equal z range was called "reversed"
-    from cellplan.model import parse_cell
-
     base = (CELLS / "gantry_palletizing.yaml").read_text()
     zone = "    - {name: flat, rule: monitored, polygon: [[0, 0], [100, 0], [100, 100]], z: [%s]}\n"
     text = base.replace("  zones:\n", "  zones:\n" + zone % "500, 500", 1)

@@ -32,21 +32,17 @@ def check_safety(cell: S.Cell, rep) -> None:
         if z.rule == "reduced_speed" and z.speed > 0.25 + 1e-12:
             rep.add(W, "CP119", f"zone `{z.name}` allows {z.speed * 1e3:.0f} mm/s; ISO 10218-1 reduced speed is "
                     "at most 250 mm/s", loc + ("speed",))
-    for section in ("light_curtains", "floor_mats"):  # a mat's edges are the bodies MAT#k (safety.bodies)
+    for section in ("light_curtains", "floor_mats"):  # every device: its name and what it protects
         for i, d in enumerate(getattr(cell.safety, section)):
-            if "#" in d.name:
-                rep.add(E, "CP119", f"device name `{d.name}` has a `#`", ("safety", section, i, "name"),
+            loc = ("safety", section, i)
+            if "#" in d.name:  # a mat's edges are the bodies MAT#k (safety.bodies)
+                rep.add(E, "CP119", f"device name `{d.name}` has a `#`", loc + ("name",),
                         "name it without `#` (its bodies are named NAME#k: a `#` would mix it up with another's)")
-    for i, lc in enumerate(cell.safety.light_curtains):
-        loc = ("safety", "light_curtains", i)
-        if math.dist(*lc.posts) <= 0:
-            rep.add(E, "CP119", f"light curtain `{lc.name}` has both posts at the same point", loc + ("posts",))
-            continue
-        if lc.protects is not None and lc.protects not in robots and lc.protects not in zones:
-            rep.unknown("robot or zone", lc.protects, robots + list(zones), loc + ("protects",))
-    for i, m in enumerate(cell.safety.floor_mats):
-        if m.protects is not None and m.protects not in robots and m.protects not in zones:
-            rep.unknown("robot or zone", m.protects, robots + list(zones), ("safety", "floor_mats", i, "protects"))
+            if section == "light_curtains" and math.dist(*d.posts) <= 0:
+                rep.add(E, "CP119", f"light curtain `{d.name}` has both posts at the same point", loc + ("posts",))
+                continue
+            if d.protects is not None and d.protects not in robots and d.protects not in zones:
+                rep.unknown("robot or zone", d.protects, robots + list(zones), loc + ("protects",))
     gates = []
     for i, f in enumerate(cell.safety.fences):
         length = sum(math.dist(a, b) for a, b in zip(f.path[:-1], f.path[1:]))
