@@ -38,8 +38,9 @@ def robot_joints(cell: S.Cell, robot: S.Robot) -> Joints | None:
         return None
     rows = kin.vector.joints if kin.vector is not None else kin.dh.joints if kin.dh is not None else None
     if rows is not None:
+        # `limits` are SI floats once validated (JointBase._limits_si), though typed as written (a raw quantity)
         lim = [j.limits or (-math.inf, math.inf) for j in rows]
-        return Joints(tuple(j.type for j in rows), tuple(a for a, _ in lim), tuple(b for _, b in lim),
+        return Joints(tuple(j.type for j in rows), tuple(float(a) for a, _ in lim), tuple(float(b) for _, b in lim),
                       tuple(j.name or f"j{k + 1}" for k, j in enumerate(rows)))
     from ..errors import CellplanError
     from ..kinematics.robot import robot_kinematics
@@ -60,6 +61,8 @@ def joint_kinds(cell: S.Cell, robot: S.Robot) -> tuple[str, ...] | None:
 
 def _joints_loc(robot: S.Robot, i: int) -> tuple:
     kin = robot.kinematics
+    if kin is None:  # (no joints are checked then)
+        return ("robots", i, "kinematics")
     which = "vector" if kin.vector is not None else "dh" if kin.dh is not None else "urdf"
     return ("robots", i, "kinematics", which) + (("joints",) if which != "urdf" else ("tip_link",))
 
@@ -74,7 +77,7 @@ def check_joint_lists(cell: S.Cell, rep) -> None:
     u = cell.cell.units
     d = U.defaults_for(u.length, u.angle)
     for i, r in enumerate(cell.robots):
-        lists = []
+        lists: list[tuple[tuple, str, tuple]] = []  # (data path, what it is, the values)
         if r.home is not None:
             lists.append((("robots", i, "home"), "`home`", r.home))
         for k, ins in enumerate(r.program):

@@ -45,11 +45,13 @@ def _edges(a_rpy, b_rpy, size) -> list:
     return [sum(abs(R[i][j]) * size[j] for j in range(3)) for i in range(3)]
 
 
-def _part(cell: S.Cell, name: str | None):
+def _part(cell: S.Cell, name: str | None) -> S.Part | None:
+    """The product part ``name`` (or the one part of product ``name``); None when there is none, or it is given by
+    its name alone (it has no shape)."""
     for p in cell.products:
         for part in p.parts:
-            if part.name == name or (p.name == name and len(p.parts) == 1):
-                return part
+            if (part if isinstance(part, str) else part.name) == name or (p.name == name and len(p.parts) == 1):
+                return None if isinstance(part, str) else part
     return None
 
 
@@ -71,15 +73,16 @@ def check_pallets(cell: S.Cell, rep) -> None:
                     "exchanges a pallet before it is full, or puts parts on one being exchanged)", ("feeders", i, "capacity"),
                     f"`capacity: {p.count}` (or leave it out)")
         part = _part(cell, f.part)
-        size = _extent(part.shape if part is not None else None)
-        if size is None:
+        shape = part.shape if part is not None else None
+        size = _extent(shape)
+        if part is None or shape is None or size is None:  # (no part or no shape: no size)
             continue
         _places_overlap(rep, f, p, part, size, loc)
         if p.slots:
             _pattern_overlaps(rep, f, p, part, size, loc)
-            _layers(rep, f, p, part, _edges(p.slots[0].rpy, part.shape.pose.rpy, size), loc)
+            _layers(rep, f, p, part, _edges(p.slots[0].rpy, shape.pose.rpy, size), loc)
             continue
-        ext = _edges(p.first.rpy, part.shape.pose.rpy, size)  # the part's box edges along the pallet's x, y, z
+        ext = _edges(p.first.rpy, shape.pose.rpy, size)  # the part's box edges along the pallet's x, y, z
         rows = [("columns", p.columns, pitch[1], ext[0], "x", 1), ("rows", p.rows, pitch[0], ext[1], "y", 0)]
         for what, n, d, need, axis, k in rows:
             if n > 1 and d < need - 1e-6:

@@ -48,8 +48,8 @@ def check_products(cell: S.Cell, rep: "Report"):
             rep.add(W, "CP123", f"product `{p.name}` falls apart: its connections join "
                     + " | ".join(", ".join(c) for c in comps), loc + ("connections",),
                     "add the missing connections, or split the product")
-        for k, b in enumerate(p.blocking):
-            for j, part in enumerate(b.parts):
+        for k, blk in enumerate(p.blocking):
+            for j, part in enumerate(blk.parts):
                 if part not in names:
                     rep.unknown("part", part, names, loc + ("blocking", k, "parts", j))
         for k, pr in enumerate(p.precedence):
@@ -58,7 +58,7 @@ def check_products(cell: S.Cell, rep: "Report"):
                 if ref not in conn_names:
                     rep.unknown("connection", ref, conn_names, loc + ("precedence", k, side))
         if p.precedence:
-            order = graphlib.TopologicalSorter()
+            order: graphlib.TopologicalSorter[str] = graphlib.TopologicalSorter()
             for pr in p.precedence:
                 order.add(pr.after, pr.before)
             try:

@@ -9,8 +9,8 @@ from . import schema as S
 from .steps import grips
 
 
-def part_mass(cell: S.Cell, name: str) -> float | None:
-    """The mass (kg) of the product part ``name``, None when it states none."""
+def part_mass(cell: S.Cell, name: str | None) -> float | None:
+    """The mass (kg) of the product part ``name``, None when it states none (or there is no such part)."""
     for p in cell.products:
         for part in p.parts:
             if isinstance(part, S.Part) and part.name == name:

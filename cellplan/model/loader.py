@@ -15,6 +15,10 @@ from ..errors import CellError, Finding, Severity
 from .. import yamlio
 from . import schema as S
 
+if typing.TYPE_CHECKING:
+    from pydantic_core import ErrorDetails
+
+
 def templates_root() -> Path:
     """The repository's templates/ (a checkout, an editable install) or the copy inside the wheel."""
     for d in (Path(__file__).resolve().parents[2] / "templates", Path(__file__).resolve().parents[1] / "templates"):
@@ -143,7 +147,7 @@ def _kind(value) -> str:
 def _schema_findings(exc: ValidationError, doc: yamlio.Document, root_model) -> list[Finding]:
     data = doc.data
     raw = exc.errors(include_url=False)
-    grouped: dict[tuple, list[dict]] = {}
+    grouped: dict[tuple, list[ErrorDetails]] = {}
     for err in raw:
         grouped.setdefault(_clean_loc(data, err["loc"]), []).append(err)
 
@@ -151,7 +155,7 @@ def _schema_findings(exc: ValidationError, doc: yamlio.Document, root_model) -> 
     def is_type_error(e):
         return e["type"].endswith("_type") or e["type"] in {"model_attributes_type", "dict_type"}
 
-    kept: list[tuple[tuple, dict]] = []
+    kept: list[tuple[tuple, ErrorDetails]] = []
     # every proper prefix of an error's path: "a deeper error exists" in O(1) (was quadratic in the errors)
     prefixes = {p[:k] for p in grouped for k in range(len(p))}
     for path, errs in grouped.items():
@@ -179,7 +183,7 @@ def _schema_findings(exc: ValidationError, doc: yamlio.Document, root_model) -> 
     return findings
 
 
-def _finding_for(err: dict, path: tuple, doc: yamlio.Document, root_model) -> Finding:
+def _finding_for(err: ErrorDetails, path: tuple, doc: yamlio.Document, root_model) -> Finding:
     etype = err["type"]
     key = yamlio.dotted(path)
     hint = ""
@@ -446,7 +450,8 @@ def require_cell(path: str | os.PathLike) -> S.Cell:
 
 def ensure_ok(result: LoadResult, path) -> S.Cell:
     """The cell of a load result; :class:`CellError` (exit 2) with every error when it has any."""
-    if not result.ok:
+    cell = result.cell
+    if cell is None or not result.ok:  # an ok result has a cell: `cell is None` says so to the type checker
         errs = result.errors
         raise CellError(f"{path}: {len(errs)} error(s); run `cellplan validate {path}` for details", errs)
-    return result.cell
+    return cell

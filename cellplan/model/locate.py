@@ -9,6 +9,7 @@ instruction or task) and ``related`` (the element the move met: SARIF ``relatedL
 from __future__ import annotations
 
 import re
+from collections.abc import Iterable
 from dataclasses import replace
 
 from ..errors import Finding
@@ -19,25 +20,27 @@ def locator(cell: S.Cell, doc, path: str):
     """``locate(section, name) -> (path, line, column)`` of an element's ``name`` key; ``section`` is a top-level
     list (``obstacles``) or a dotted one (``safety.zones``)."""
 
-    def locate(section: str, name: str | None):
-        if section == "key":  # name: the key's path, e.g. ("cycle", "takt")
-            line, col = doc.locate_key(tuple(name)) if doc else (None, None)
-            return str(path), line, col
-        if section == "path":  # name: a key path, e.g. ("robots", 0, "program", 3) (model.steps.Instruction.at)
-            line, col = doc.locate(tuple(name)) if doc and name else (None, None)
-            return str(path), line, col
-        if section == "program":  # name: (robot, instruction index)
-            robot, k = name
+    def locate(section: str, name: str | tuple | None):
+        if section in ("key", "path", "program"):  # name: a tuple
+            if not isinstance(name, tuple):
+                raise TypeError(f"locate({section!r}, name): the name is a tuple, got {name!r}")
+            if section == "key":  # the key's path, e.g. ("cycle", "takt")
+                line, col = doc.locate_key(name) if doc else (None, None)
+                return str(path), line, col
+            if section == "path":  # a key path, e.g. ("robots", 0, "program", 3) (model.steps.Instruction.at)
+                line, col = doc.locate(name) if doc and name else (None, None)
+                return str(path), line, col
+            robot, k = name  # "program": (robot, instruction index)
             i = next((i for i, r in enumerate(cell.robots) if r.name == robot), None)
             if i is None or not doc or not 0 <= k < len(cell.robots[i].program):
                 return str(path), None, None
             line, col = doc.locate(("robots", i, "program", k))
             return str(path), line, col
         parts = tuple(section.split("."))
-        items = cell
+        items: object = cell
         for p in parts:
             items = getattr(items, p, ())
-        for i, item in enumerate(items):
+        for i, item in enumerate(items if isinstance(items, Iterable) else ()):
             if getattr(item, "name", None) == name:
                 line, col = doc.locate_key(parts + (i, "name")) if doc else (None, None)
                 return str(path), line, col

@@ -11,6 +11,11 @@ from __future__ import annotations
 import os
 import stat
 import struct
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    import numpy as np
+    import trimesh
 
 MAX_MESH_BYTES = 100 * 1024 * 1024
 MAX_TRIANGLES = 2_000_000
@@ -41,7 +46,7 @@ def precheck(path: str) -> str | None:
     return None
 
 
-def load(path: str):
+def load(path: str) -> trimesh.Trimesh:
     """The mesh at ``path`` as a trimesh.Trimesh; ValueError saying what is wrong (limits checked first)."""
     problem = precheck(path)
     if problem:
@@ -57,9 +62,10 @@ def load(path: str):
     except Exception as exc:  # noqa: BLE001 - trimesh raises many kinds
         # the reader's message may quote the file's content: only its kind is said
         raise ValueError(f"it does not read as a mesh ({type(exc).__name__} from the mesh reader)") from None
-    faces = len(getattr(mesh, "faces", ()))
-    if mesh is None or faces == 0:
+    # force="mesh" makes a scene one Trimesh; anything else (none, a point cloud, a path) has no faces
+    if not isinstance(mesh, trimesh.Trimesh) or len(mesh.faces) == 0:
         raise ValueError("no triangles in the file")
+    faces = len(mesh.faces)
     if faces > MAX_TRIANGLES:
         raise ValueError(f"it has more triangles than the {MAX_TRIANGLES:,} limit")
     import numpy as np
@@ -90,7 +96,7 @@ def sha256(path: str) -> str:
     return file_sha256(path)
 
 
-def _binary_stl(path: str):
+def _binary_stl(path: str) -> np.ndarray | None:
     """The triangles (M, 3, 3) of a binary STL read directly (numpy, no mesh library), or None when ``path`` is not
     one (limits checked first)."""
     import numpy as np
@@ -111,7 +117,7 @@ def _binary_stl(path: str):
     return None
 
 
-def vertices(path: str):
+def vertices(path: str) -> np.ndarray:
     """The vertices (N, 3) of the mesh at ``path``, float: a binary STL read directly (numpy, no mesh library), any
     other file through :func:`load`."""
     import numpy as np
@@ -120,7 +126,7 @@ def vertices(path: str):
     return t.reshape(-1, 3) if t is not None else np.asarray(load(path).vertices, dtype=float)
 
 
-def triangles(path: str):
+def triangles(path: str) -> np.ndarray:
     """The triangles (M, 3, 3) of the mesh at ``path``, float: what checking a stored decomposition against its
     mesh needs, a binary STL read directly (numpy, no mesh library), any other file through :func:`load`."""
     import numpy as np

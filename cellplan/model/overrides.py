@@ -89,16 +89,18 @@ def is_override(kin) -> bool:
             and not any("type" in j for j in joints))
 
 
-def merge_overrides(doc: yamlio.Document, base_dir: str, findings: list[Finding]):
+def merge_overrides(doc: yamlio.Document, base_dir: str, findings: list[Finding]) -> object:
     """``doc.data`` with each template robot's per-joint override merged into the template's table (a copy when
     anything was merged); a finding for an override that cannot be merged (then the robot is left as written)."""
     from .loader import find_template
 
     data = doc.data
-    robots = data.get("robots") if isinstance(data, dict) else None
+    if not isinstance(data, dict):
+        return data
+    robots = data.get("robots")
     if not isinstance(robots, list):
         return data
-    out = None
+    out: dict | None = None
     for i, robot in enumerate(robots):
         if not (isinstance(robot, dict) and isinstance(robot.get("model"), str) and is_override(robot.get("kinematics"))):
             continue
@@ -123,7 +125,9 @@ def _template_table(path):
     tdata = tdoc.data
     if tdoc.findings or not isinstance(tdata, dict) or not isinstance(tdata.get("robot"), dict):
         return None, None
-    units = tdata.get("units") if isinstance(tdata.get("units"), dict) else {}
+    units = tdata.get("units")
+    if not isinstance(units, dict):
+        units = {}
     defaults = U.defaults_for(units.get("length", "mm"), units.get("angle", "deg"))
     return tdata["robot"].get("kinematics"), defaults
 

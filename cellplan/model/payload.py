@@ -112,8 +112,8 @@ def _load(robot: S.Robot, g: S.Gripper | None, part: S.Part | None, at: tuple) -
         c = T[:3, :3] @ np.asarray(part.com or (0.0, 0.0, 0.0), float) + T[:3, 3]
         masses.append((part.mass, c, T[:3, :3], _tensor(part.inertia)))
     mass = sum(m for m, *_ in masses)
-    cog = (sum(m * c for m, c, *_ in masses) / mass) if mass > 0 else np.zeros(3)
-    cog = tuple(float(x) for x in cog)
+    centre = np.asarray(sum(m * c for m, c, *_ in masses) / mass) if mass > 0 else np.zeros(3)
+    cog = (float(centre[0]), float(centre[1]), float(centre[2]))
     return Load(robot.name, g.name if g is not None else None, part.name if part is not None else None, mass, cog,
                 _inertia_z(masses), allowed_mass(robot.payload_diagram, cog), at)
 
@@ -161,14 +161,15 @@ def describe_use(use: PayloadUse, short: bool = False) -> str:
     x = use.load
     if x is None:
         return "nothing carried (no gripper, no part with a mass)"
-    rated = (f" of the rated {use.rated:.3g} kg ({use.fraction * 100:.0f} %)" if use.rated else
+    fraction = use.fraction if use.rated else None  # a load and a rated payload: a fraction (0 kg rated: none)
+    rated = (f" of the rated {use.rated:.3g} kg ({fraction * 100:.0f} %)" if fraction is not None else
              " (no rated payload stated)")
     what = (f"gripper `{x.gripper}` and part `{x.part}`" if x.gripper and x.part else
             f"part `{x.part}`" if x.part else f"gripper `{x.gripper}`")
     judged = {"no diagram": "not judged: no payload diagram", "within": "within the payload diagram",
               "outside": "OUTSIDE the payload diagram (CP112)"}[use.diagram]
     if short:
-        return (f"{x.mass:.3g} kg ({use.fraction * 100:.0f} %)" if use.rated else f"{x.mass:.3g} kg") + (
+        return (f"{x.mass:.3g} kg ({fraction * 100:.0f} %)" if fraction is not None else f"{x.mass:.3g} kg") + (
             f", centre of gravity {x.offset * 1e3:.0f} mm from the flange, "
             + {"no diagram": "no payload diagram"}.get(use.diagram, judged.replace(" (CP112)", "")))
     return (f"{x.mass:.3g} kg{rated}: {what}; centre of gravity {x.offset * 1e3:.0f} mm from the flange (lz "

@@ -134,7 +134,8 @@ def parse_direction(value: Any) -> tuple[float, float, float]:
         s = s.lstrip("+-")
         if s not in _AXES:
             raise ValueError(f"unknown direction {value!r}; use x, y, z, -x, -y, -z (or +x ...) or a vector [x, y, z]")
-        return tuple(sign * c for c in _AXES[s])
+        x, y, z = _AXES[s]
+        return (sign * x, sign * y, sign * z)
     if isinstance(value, (list, tuple)) and len(value) == 3:
         try:
             v = [float(c) for c in value]
@@ -145,7 +146,7 @@ def parse_direction(value: Any) -> tuple[float, float, float]:
         norm = math.sqrt(sum(c * c for c in v))
         if not math.isfinite(norm) or norm < 1e-12:
             raise ValueError(f"direction {list(value)} is a zero vector; give a non-zero axis such as [0, 0, 1]")
-        return tuple(c / norm for c in v)
+        return (v[0] / norm, v[1] / norm, v[2] / norm)
     raise ValueError(f"direction must be x, y, z, -x, -y, -z or a vector [x, y, z], got {value!r}")
 
 

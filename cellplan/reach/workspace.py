@@ -243,11 +243,13 @@ class Workspace:
         if self._edt is not None:
             # tenths of a voxel, clipped: compact and exact enough for margins
             extra["edt"] = _quantised(self._edt)
+        # allow_pickle: numpy's default, written out so that the type checker does not take `**extra` (arrays)
+        # for it; nothing stored is an object array
         np.savez_compressed(buf, origin=self.origin, resolution=self.resolution, reachable=self.reachable,
                             dexterity=self.dexterity, symmetric=self.symmetric, planar=self.planar,
                             max_reach=self.max_reach, max_distance=self.max_distance,
                             natural=self.natural_orientation,
-                            settings=np.array(repr(asdict(self.settings))), **extra)
+                            settings=np.array(repr(asdict(self.settings))), allow_pickle=True, **extra)
         return buf.getvalue()
 
     @classmethod
