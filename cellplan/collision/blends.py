@@ -332,22 +332,24 @@ def _certify_box(c: Corner, ks, items, pairs, rbs, tracks, corners, eps, other: 
         return [], 0
     rb = rbs[c.robot]
     chain = rb.kin.chain
-    mine, theirs = {}, {}
+    mine: dict[int, np.ndarray] = {}
+    theirs: dict[int, np.ndarray] = {}  # the pairs with ``other``'s bodies: the rows of its joints
     for k in ks:  # [C1] rows per pair: how far its bodies move for half widths h of the box (its robot's joints)
         A, B = items[pairs[k][0]], items[pairs[k][1]]
         if A.robot == B.robot:
             lo_b, hi_b = (A, B) if A.body.link <= B.body.link else (B, A)
             mine[k] = rb.relative_coefficients(lo_b.body, hi_b.body)
-            theirs[k] = None
         else:
             me, it = (A, B) if A.robot == c.robot else (B, A)
             mine[k] = rb.coefficients(me.body)[None]
-            theirs[k] = rbs[other].coefficients(it.body) if other is not None else None
-    ochain = rbs[other].kin.chain if other is not None else None
+            if other is not None:
+                theirs[k] = rbs[other].coefficients(it.body)
     found, evaluations = [], 0
-    olo, ohi = (None, None)
     if other is not None:
+        ochain = rbs[other].kin.chain
         olo, ohi, _ = _other_set(other, c.start, c.end, tracks, corners)
+    else:  # no other robot: never read
+        ochain, olo, ohi = chain, np.empty(0), np.empty(0)
     stack = [(c.lo.astype(float), c.hi.astype(float), c.start, c.end, olo, ohi, list(ks))]
     while stack:
         lo, hi, t0, t1, olo, ohi, left = stack.pop()
@@ -370,7 +372,8 @@ def _certify_box(c: Corner, ks, items, pairs, rbs, tracks, corners, eps, other: 
                     continue
             Ms = mine[k] @ hm
             r = int(np.argmin(Ms))
-            Mo = float(theirs[k] @ hom) if theirs[k] is not None else 0.0
+            tk = theirs.get(k)
+            Mo = float(tk @ hom) if tk is not None else 0.0
             M = float(Ms[r]) + Mo
             d, pa, pb = _distance(A, B, frames, M)
             evaluations += 1
@@ -385,7 +388,7 @@ def _certify_box(c: Corner, ks, items, pairs, rbs, tracks, corners, eps, other: 
             else:
                 keep.append(k)
                 weight += _per_joint(chain, mine[k][r], h)
-                if theirs[k] is not None:
+                if tk is not None:
                     oweight = max(oweight, Mo)
         if not keep:
             continue

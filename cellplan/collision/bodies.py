@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any, Callable, Literal, Sequence
 
 import numpy as np
 
@@ -30,14 +30,18 @@ from ..kinematics.robot import robot_kinematics
 from ..model import frames as F
 from ..model import schema as S
 
+if TYPE_CHECKING:
+    from .convex import Pieces
+
 BELT_DEPTH = 0.05  # m under the conveyor path
 BELT_WIDTH = 0.3  # m when a conveyor has no `width`
 TABLE_THICKNESS = 0.03  # m: a rotating table's disc, under its frame
-_HULLS: dict = {}
-_STORE = None  # (digest, build, verify) -> pieces: the caller's store of decompositions between runs (cache.py)
+_HULLS: dict[tuple[str, float, float], list[tuple[np.ndarray, np.ndarray, str]]] = {}
+Store = Callable[[str, Callable[[], "Pieces"], Callable[["Pieces"], "Pieces"]], "Pieces"]
+_STORE: Store | None = None  # (key, build, verify) -> pieces: the caller's store of decompositions (cache.py)
 
 
-def use_store(store) -> None:
+def use_store(store: Store | None) -> None:
     """Keep mesh decompositions between runs: ``store(key, build, verify)`` returns the pieces stored under ``key``
     (the mesh file's SHA-256 and the method) when ``verify`` accepts them, or builds and stores them; None: this
     process only."""
@@ -46,6 +50,8 @@ def use_store(store) -> None:
 
 
 CORE = 1e-12  # m: the radius of a capsule's core segment in fcl
+# a robot's body (its link, gripper, held part), the environment's, a safety device's or a part placed at a station
+BodyKind = Literal["link", "gripper", "part", "obstacle", "fence", "conveyor", "feeder", "zone", "device", "placed"]
 
 
 @dataclass
@@ -74,6 +80,7 @@ class Piece:
         import fcl
 
         geom = self.geom
+        sup: tuple[str, Sequence[float] | np.ndarray]  # collision.bounds.support_data's kind and dims
         if isinstance(geom, fcl.Sphere):
             self.prim = ("segment", 0.0, float(geom.radius))
             sup = ("sphere", (geom.radius,))
@@ -161,7 +168,6 @@ def piece_distance(pa: Piece, pb: Piece, req) -> tuple:
     return min(low, up), p1, p2
 
 
-
 _REQ = None  # the fcl.DistanceRequest of every nearest-pieces query (made once)
 
 
@@ -207,7 +213,7 @@ class Body:
     """A named rigid body: convex pieces, and for a robot body the link frame it rides on."""
 
     name: BodyId  # who it is (collision.ids); str(name): the name every report prints
-    kind: str  # link | gripper | part | obstacle | fence | conveyor | feeder | zone | device | placed
+    kind: BodyKind
     pieces: list
     link: int | None  # robot bodies: the link frame index
     owner: str | None  # robot bodies: the robot; environment: the element name; placed: "STATION (placed)"
@@ -215,7 +221,7 @@ class Body:
     source: str  # which geometry this is, for people (docs/collision.md: never skipped silently)
     radius: float  # ρ: a sphere about the body frame's origin holds every piece
 
-    def __init__(self, name: BodyId | str, kind: str, pieces: list | None = None, link: int | None = None,
+    def __init__(self, name: BodyId | str, kind: BodyKind, pieces: list | None = None, link: int | None = None,
                  owner: str | None = None, skeleton: bool = False, source: str = ""):
         self.name = name if isinstance(name, BodyId) else BodyId.element(name)  # a bare name: an element's
         self.kind, self.pieces, self.link, self.owner, self.skeleton, self.source = (
@@ -262,15 +268,21 @@ def shape_pieces(shape: S.Shape, H, skipped: list | None = None, label: BodyId |
     import fcl
 
     local = H @ F.pose_matrix(shape.pose)
+    r, length = shape.radius, shape.length  # each kind has its own fields: the schema requires them (Shape)
     if shape.kind == "box":
+        assert shape.size is not None
         sx, sy, sz = shape.size
         return [Piece(fcl.Box(sx, sy, sz), local, math.sqrt(sx * sx + sy * sy + sz * sz) / 2)]
     if shape.kind == "sphere":
-        return [Piece(fcl.Sphere(shape.radius), local, shape.radius)]
+        assert r is not None
+        return [Piece(fcl.Sphere(r), local, r)]
     if shape.kind == "cylinder":
-        return [Piece(fcl.Cylinder(shape.radius, shape.length), local, math.hypot(shape.radius, shape.length / 2))]
+        assert r is not None and length is not None
+        return [Piece(fcl.Cylinder(r, length), local, math.hypot(r, length / 2))]
     if shape.kind == "capsule":
-        return [Piece(fcl.Capsule(shape.radius, shape.length), local, shape.radius + shape.length / 2)]
+        assert r is not None and length is not None
+        return [Piece(fcl.Capsule(r, length), local, r + length / 2)]
+    assert shape.file is not None  # a mesh
     try:
         return [convex_piece(v, f, local, name) for v, f, name in
                 _covering(shape.file, shape.scale * (1e-3 if shape.mesh_units == "mm" else 1.0), tolerance)]
@@ -374,9 +386,10 @@ class RobotBodies:
         distance of a self pair does not depend on the frame it is watched from, so each row bounds the pair's
         relative motion and the smallest of them may be used (f = m: lo stands still)."""
         m, k = lo.link, hi.link
+        assert m is not None and k is not None  # a robot's bodies ride on its links
         rows = []
         for f in range(m, k):
-            back = KL.reverse_axis_radii(self.kin.chain, m, max(lo.radius, self.rho[m]))
+            back = KL.reverse_axis_radii(self.kin.chain, m, max(lo.radius, float(self.rho[m])))
             back[f:] = 0.0  # joints after f move hi, not lo
             rows.append(back + self.coefficients(hi, after=f))
         return np.array(rows)
@@ -417,7 +430,7 @@ def robot_bodies(cell: S.Cell, robot: S.Robot) -> RobotBodies:
                 urdf_skipped.append((BodyId.of_robot(robot.name, g.link), why))
             per_link[k] += pieces
             if pieces:
-                what = f"mesh {os.path.basename(g.file)}" if g.kind == "mesh" else g.kind
+                what = f"mesh {os.path.basename(g.file)}" if g.kind == "mesh" and g.file is not None else g.kind
                 source.setdefault(k, []).append(f"{what} ({_pieces(len(pieces))})")
             urdf_done = urdf_done or bool(pieces)
     then = "that geometry is not checked" if urdf_done else "the links are checked as skeleton capsules instead"
@@ -455,18 +468,20 @@ def robot_bodies(cell: S.Cell, robot: S.Robot) -> RobotBodies:
             unmodelled.append((gid, "the gripper has no `shapes`: not checked"))
     rho = np.zeros(n + 1)
     for b in bodies:
-        rho[b.link] = max(rho[b.link], b.radius)
+        k = b.link
+        assert k is not None  # a robot's bodies ride on its links
+        rho[k] = max(float(rho[k]), b.radius)
     coeff = KL.axis_radii(ch, rho)
     rb = RobotBodies(robot.name, kin, bodies, coeff, rho, flange @ kin.tool, skipped=skipped, unmodelled=unmodelled,
                      flange_local=np.asarray(flange, float))
     # adjacent links (consecutive bodies along the chain) and the gripper with the last link are never checked
-    links = [i for i, b in enumerate(bodies) if b.kind == "link"]
-    for a, b in zip(links, links[1:]):
-        rb.adjacent.add((a, b))
+    links = [(i, b.link) for i, b in enumerate(bodies) if b.kind == "link" and b.link is not None]  # (index, link)
+    for (i0, _), (i1, _) in zip(links, links[1:]):
+        rb.adjacent.add((i0, i1))
     for i, b in enumerate(bodies):
         if b.kind == "gripper":
-            for j in links:
-                if bodies[j].link >= n - 1:
+            for j, k in links:
+                if k >= n - 1:
                     rb.adjacent.add((j, i))
     return rb
 
@@ -526,8 +541,8 @@ def environment(cell: S.Cell, skipped: list | None = None) -> list[Body]:
     for c in cell.conveyors:
         H0 = F.world_pose(cell, c.pose, table)
         ps = []
-        for a, b in zip(c.path, c.path[1:]):
-            a, b = np.asarray(a, float), np.asarray(b, float)
+        for pa, pb in zip(c.path, c.path[1:]):
+            a, b = np.asarray(pa, float), np.asarray(pb, float)
             L = float(np.linalg.norm(b - a))
             if L <= 0:
                 continue

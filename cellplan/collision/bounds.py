@@ -20,6 +20,7 @@ the bracket is returned as it is, never narrowed by assumption. Used by collisio
 from __future__ import annotations
 
 import math
+from typing import Sequence
 
 import numpy as np
 
@@ -35,7 +36,8 @@ def gap(x):
     return GAP_ABS + GAP_REL * np.maximum(x, 0.0)
 
 
-def support_data(kind: str, dims) -> tuple:
+def support_data(kind: str, dims: Sequence[float] | np.ndarray
+                 ) -> tuple[str, np.ndarray, float, float, tuple[float, float, float]]:
     """(kind, points (k, 4) homogeneous in the piece's frame, ball radius, disc radius about its z axis, half
     extents (3,)) whose support is the piece's: a hull's vertices; a box's corners and half sides; a segment's
     ends (half-length along z) and radius, a sphere its centre; a cylinder's axis ends and radius. ``kind``: hull
@@ -46,8 +48,8 @@ def support_data(kind: str, dims) -> tuple:
     if kind == "hull":
         p = np.asarray(dims, float).reshape(-1, 3)
     elif kind == "box":
-        half = tuple(float(x) / 2 for x in dims)
-        hx, hy, hz = half
+        hx, hy, hz = (float(x) / 2 for x in dims)
+        half = (hx, hy, hz)
         p = np.array([[sx * hx, sy * hy, sz * hz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
     elif kind == "sphere":
         p, r, kind = np.zeros((1, 3)), float(dims[0]), "segment"

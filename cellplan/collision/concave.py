@@ -190,7 +190,7 @@ def decompose(vertices, faces, tolerance: float = TOLERANCE, max_pieces: int = M
     lo, hi = V.min(axis=0) - pad, V.max(axis=0) + pad
     first = _part(solid, lo, hi)
     todo = [(_hull_volume(first[0]) - first[1], lo, hi, first)] if first is not None else []
-    done = []
+    done: list[tuple[np.ndarray, np.ndarray, np.ndarray]] = []  # (part vertices, box lo, box hi)
     while todo:
         todo.sort(key=lambda c: -c[0])  # the part whose hull holds the most air first
         excess, lo, hi, (v, vol, part) = todo.pop(0)

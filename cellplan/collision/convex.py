@@ -22,6 +22,8 @@ not closed has no inside to cover: its single hull, as before.
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 MAX_SLABS = 8
@@ -30,10 +32,14 @@ METHOD = "pieces-3"  # bump when the decomposition changes (cache keys): slabs, 
 KINDS = ("slabs", "exact", "open", "cut")  # collision.meshpieces: what the pieces are (a contact says so)
 
 
-class Pieces(list):
+class Pieces(list[tuple[np.ndarray, np.ndarray]]):
     """A list of convex pieces (vertices (N, 3), triangles (M, 3)) and the axis ``axis`` (3,) of the planes that cut
     the slabs (None: one piece): what :func:`covers` splits a mesh's triangles by. ``kind`` "cut": the pieces of
     collision.concave, each holding the solid within its box of ``boxes`` (K, 2, 3) (the boxes tile one box)."""
+
+    axis: np.ndarray | None
+    kind: str  # one of KINDS
+    boxes: np.ndarray | None
 
     def __init__(self, pieces=(), axis=None, kind: str = "slabs", boxes=None):
         super().__init__(pieces)
@@ -66,7 +72,7 @@ def _slabs(mesh, u: np.ndarray, n: int) -> list | None:
     return out or None
 
 
-def covering_pieces(mesh) -> list[tuple[np.ndarray, np.ndarray]]:
+def covering_pieces(mesh) -> Pieces:
     """[C3] Convex pieces whose union contains the solid of ``mesh`` (a trimesh.Trimesh), as
     (vertices (N, 3), triangles (M, 3)) pairs in the mesh's frame and units.
 
@@ -76,7 +82,7 @@ def covering_pieces(mesh) -> list[tuple[np.ndarray, np.ndarray]]:
 
     Returns
     -------
-    list of (ndarray (N, 3) float, ndarray (M, 3) int)
+    Pieces: a list of (ndarray (N, 3) float, ndarray (M, 3) int)
         One hull when the mesh is not closed or is nearly convex, else 2..MAX_SLABS.
     """
     import trimesh
@@ -112,7 +118,7 @@ def to_bytes(pieces) -> bytes:
     import io
 
     buf = io.BytesIO()
-    arrays = {}
+    arrays: dict[str, Any] = {}  # arrays; Any, else mypy checks them against savez's allow_pickle: bool (no key is)
     for i, (v, f) in enumerate(pieces):
         arrays[f"v{i}"], arrays[f"f{i}"] = np.asarray(v, np.float64), np.asarray(f, np.int64)
     if getattr(pieces, "axis", None) is not None:
@@ -237,7 +243,7 @@ def covers_triangles(pieces, triangles: np.ndarray, tol: float) -> bool:
         return False
     hulls = [_planes(v, tol) for v in verts]
     ext = np.array([[(v @ axis).min(), (v @ axis).max()] for v in verts])  # each piece's extent along the axis
-    cuts = []
+    cuts: list[float] = []
     for c in np.sort(ext.ravel()):  # planes closer than tol are one
         if not cuts or c > cuts[-1] + tol:
             cuts.append(float(c))
@@ -262,7 +268,7 @@ def covers_triangles(pieces, triangles: np.ndarray, tol: float) -> bool:
                 ok |= inside[back.reshape(-1, 3)].all(axis=1)
         if not ok.all():
             return False
-    points = [[] for _ in pieces]
+    points: list[list[np.ndarray]] = [[] for _ in pieces]  # per piece: the points it must hold
     last = len(cuts) - 2
     for k in range(last + 1):  # the first interval reaches down to -inf, the last up to +inf
         lo, hi = cuts[k], cuts[k + 1]
@@ -290,11 +296,13 @@ def covers_triangles(pieces, triangles: np.ndarray, tol: float) -> bool:
                 w = (a[cross] / (a[cross] - b[cross]))[:, None]
                 got.append(t[cross, i] + w * (t[cross, j] - t[cross, i]))
         points[owner[0]].extend(got)
-    return all(_all_inside(verts[j], hulls[j], np.vstack(points[j]) if points[j] else np.empty((0, 3)), tol)
-               for j in range(len(pieces)) if points[j])
+    for v, eq, held in zip(verts, hulls, points):  # a piece given points has its planes (eq is None: never)
+        if held and (eq is None or not _all_inside(v, eq, np.vstack(held), tol)):
+            return False
+    return True
 
 
-def from_bytes(data: bytes, bound: float = 1e6) -> list[tuple[np.ndarray, np.ndarray]]:
+def from_bytes(data: bytes, bound: float = 1e6) -> Pieces:
     """Pieces back from :func:`to_bytes`; ValueError unless the arrays expand to at most :data:`MAX_PAYLOAD`,
     every array has its shape, finite vertices within ``bound`` and triangles that index them."""
     import io

@@ -14,7 +14,12 @@ every triangle, :func:`cellplan.collision.convex.covers_triangles`; the cut piec
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
+
+if TYPE_CHECKING:
+    from .convex import Pieces
 
 SLAB_FACES = 20_000  # larger meshes are not tried as slabs (build)
 TOLERANCE = 0.10  # the schema's default of collision.decomposition_tolerance (the UR slab hulls are 0-8 % air)
@@ -38,7 +43,7 @@ def _hull_volume(v) -> float:
         return 0.0
 
 
-def build(mesh, tolerance: float = TOLERANCE):
+def build(mesh, tolerance: float = TOLERANCE) -> Pieces:
     """The covering pieces of ``mesh`` (a trimesh.Trimesh, its own units): a convex.Pieces of kind "slabs" or "cut"
     (see the module's text). A mesh of more than :data:`SLAB_FACES` triangles is not tried as slabs (choosing
     them slices it 35 times): its one hull when that is within the tolerance, else the cut."""
@@ -78,7 +83,7 @@ def build(mesh, tolerance: float = TOLERANCE):
     return convex.Pieces(d.pieces, kind="cut", boxes=d.boxes)
 
 
-def verify(pieces, triangles):
+def verify(pieces: Pieces, triangles) -> Pieces:
     """``pieces`` when they contain the mesh of ``triangles`` (M, 3, 3), else ValueError (the caller rebuilds)."""
     from . import concave, convex
 

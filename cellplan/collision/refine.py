@@ -49,7 +49,7 @@ def device_candidates(names: list, outs, less, mats: set) -> list[int]:
 
     upper = {n: min(bounds(k)[1] for k in ks) for n, ks in body.items()}
     lower = {n: min(bounds(k)[0] for k in ks) for n, ks in body.items()}
-    far = {}  # mat -> the largest proven lower bound over its edges
+    far: dict[str, float] = {}  # mat -> the largest proven lower bound over its edges
     for n in body:
         dev = n.figure
         if dev in mats:
