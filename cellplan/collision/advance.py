@@ -60,7 +60,7 @@ def coarse_tolerance(best: float) -> float:
 
 
 def advance(n_pairs: int, place, distance, bound, breaks, eps: float, clearance_tol=None, evaluations=None,
-            active=None, tight=None, need=None, floor=None, group=None, first=None, last=None):
+            active=None, tight=None, need=None, floor=None, group=None, first=None, last=None, side=None):
     """Certify ``n_pairs`` pairs over the intervals between consecutive ``breaks``.
 
     Parameters
@@ -108,6 +108,9 @@ def advance(n_pairs: int, place, distance, bound, breaks, eps: float, clearance_
         within ε}. They are not made again (each interval's own outcome then covers its right end and inside).
     last : dict, optional
         Gets the samples at ``breaks[-1]`` in that form.
+    side : callable(a, b, idx, t) -> ndarray, shape (len(idx),), optional
+        Proven lower bounds (m) of pairs ``idx``' distances over [a, b] from their samples at ``t`` (a or b), -inf
+        where there is none ([C9] collision.directed): the interval's lower bound is the larger of that and [C2]'s.
 
     Returns
     -------
@@ -194,6 +197,8 @@ def advance(n_pairs: int, place, distance, bound, breaks, eps: float, clearance_
                 continue
             L = np.asarray(bound(a, b), dtype=float)[idx]
             lower = (da + db - L) / 2
+            if side is not None:  # [C9]: the motion along the direction the pair is nearest in
+                lower = np.maximum(lower, np.maximum(side(a, b, idx, a), side(a, b, idx, b)))
             best = upper[idx]
             if grp is not None:
                 g = grp[idx]

@@ -23,6 +23,7 @@ from .advance import PairOutcome, coarse_tolerance, figure_tolerance
 from .bodies import Body, environment, nearest_pieces, robot_bodies, zone_bodies
 from .devices import device_bodies
 from .ids import BodyId
+from .directed import axes_of, nearest_directed, revolute, side_bound
 from .intervals import advance_dedup, exact_min, interval_key, pruned
 from .meshpieces import touching
 from .placed import Stack, met, part_shape, placed_key, placed_parts, stacks
@@ -31,6 +32,7 @@ from .refine import (clearance_asked, clearance_class, closest_candidates, devic
 from .bounds import under_base, upper
 from .sampled import body_distances, robot_frames, sampled
 
+DIRECTED = True  # [C9] (collision.directed) on; bench/certified.py compares it off
 FAR = 0.2  # m: pairs whose bounding spheres are this far apart use the sphere distance (a lower bound)
 
 
@@ -304,12 +306,31 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
                     np.array([r for k, r in zip(*alt[n]) if k in where]).reshape(-1, len(rbs[n].kin.chain.types)))
                 for n in robots}
 
+        certs: dict = {}  # (pair, time) -> its [C9] certificate (collision.directed), robot bodies against fixed ones
+        now = [0.0]
+        fixed_b = [DIRECTED and items[pairs[k][1]].robot is None and items[pairs[k][1]].body.kind != "device"
+                   for k in sel]
+
         def place_s(t):
+            now[0] = t
             _place_all(items, rbs, sub, t, held_now, fk_memo)
 
         def distance_s(k):
             i, j = pairs[sel[k]]
-            return _distance(items[i], items[j], rbs, held_now, far)
+            if not fixed_b[k]:
+                return _distance(items[i], items[j], rbs, held_now, far)
+            got = _distance(items[i], items[j], rbs, held_now, far, cert := [None])
+            certs[(k, now[0])] = cert[0]
+            return got
+
+        def side_s(a, b, idx, t):
+            out = np.full(len(idx), -np.inf)
+            for m, k in enumerate(idx):
+                c = certs.get((k, t))
+                if c is not None:
+                    r = items[pairs[sel[k]][0]].robot
+                    out[m] = side_bound(c, Cs[r][k], _variation(r, a, b), revolute(rbs[r].kin.chain.types))
+            return out
 
         def bound_s(a, b):
             Vs = {n: _variation(n, a, b) for n in robots}
@@ -323,7 +344,7 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
         def active_s(a, b):
             return active(a, b, sel)[sel]
 
-        return place_s, distance_s, bound_s, active_s
+        return place_s, distance_s, bound_s, active_s, side_s
 
     outcomes = [PairOutcome() for _ in pairs]
     need = judged_clearances(cell, items, pairs)
@@ -344,7 +365,7 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
     refine = []  # (pairs, robots, breaks, key function) per group, for the second pass
     for g, (sel, robots) in enumerate(groups):
         tick = (lambda k, n, g=g: progress((g + k / max(n, 1)) / len(groups))) if progress else None
-        place_s, distance_s, bound_s, active_s = runner(sel, robots)
+        place_s, distance_s, bound_s, active_s, side_s = runner(sel, robots)
         if mode == "discrete":
             end = max(max(tracks[n].breaks(), default=0.0) for n in robots)
             times = np.arange(0.0, end + sample / 2, sample)
@@ -364,7 +385,7 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
             same = (lambda a, b, c, rs=tuple(robots): placed_key(items, a, b, rs) == placed_key(items, b, c, rs)) \
                 if stacked else None  # a stack's parts change where one is put or taken, a gripper's exemptions
             outs = advance_dedup(len(sel), place_s, distance_s, bound_s, breaks, eps, active_s, key_fn, ev, tick,
-                                  curtain[sel], coarse_tolerance, need[sel], groups_of[sel], same, lows)
+                                  curtain[sel], coarse_tolerance, need[sel], groups_of[sel], same, lows, side=side_s)
             rep.evaluations += sum(ev)
             refine.append((sel, robots, breaks, key_fn, same, lows))
         for k, o in zip(sel, outs):
@@ -378,7 +399,7 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
     for sel, robots, breaks, key_fn, same, lows in refine:  # second pass: the pairs that may be among the report's
         sub = [k for k in sel if k in close]  # rows (outcomes: still their first pass's)
         if sub:
-            place_r, distance_r, bound_r, active_r = runner(sub, robots, np.inf)  # exact samples: a figure's own
+            place_r, distance_r, bound_r, active_r, side_r = runner(sub, robots, np.inf)  # exact samples: a figure's own
             ev = []
             # an exact sample of the first pass bounds the minimum from above: the second looks only where a
             # smaller one may lie, and keeps that sample where none of its own is smaller
@@ -387,7 +408,7 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
             fine = advance_dedup(len(sub), place_r, distance_r, bound_r, breaks, eps,
                                   pruned(active_r, lows, [sel.index(k) for k in sub], upto),
                                   key_fn, ev, None, tight[sub], figure_tolerance, need[sub], None, same,
-                                  floor=np.array(upto))
+                                  floor=np.array(upto), side=side_r)
             rep.evaluations += sum(ev)
             for k, o, o1, u in zip(sub, fine, first, upto):
                 if u < o.min_distance:
@@ -412,7 +433,7 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
             if st is None or o.contact_time is None:
                 continue
             seen: list[BodyId] = []
-            place_m, distance_m, bound_m, active_m = runner([k], robots)
+            place_m, distance_m, bound_m, active_m, side_m = runner([k], robots)
             while o.contact_time is not None and len(seen) < len(st.members) - 1:
                 _place_all(items, rbs, tracks, o.contact_time, held_now)
                 _placed(items[i])
@@ -420,7 +441,7 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
                 st.exclude(seen)
                 counted: list = []
                 o = advance_dedup(1, place_m, distance_m, bound_m, breaks, eps, active_m, key_fn, counted, None,
-                                   tight[[k]], coarse_tolerance, need[[k]], None, same)[0]
+                                   tight[[k]], coarse_tolerance, need[[k]], None, same, side=side_m)[0]
                 rep.evaluations += sum(counted)
                 if o.contact_time is not None:
                     more.append((k, o, tuple(seen)))
@@ -515,9 +536,10 @@ def _placed(it) -> None:
         it.pending = None
 
 
-def _distance(A, B, rbs, frames, far=FAR):
+def _distance(A, B, rbs, frames, far=FAR, cert=None):
     """Distance of two bodies at the current placement: exact (fcl) when their spheres are within ``far`` (and to
-    a safety device, always), else the spheres' distance, a lower bound."""
+    a safety device, always), else the spheres' distance, a lower bound. ``cert`` (a robot body and a fixed one):
+    a list whose first item gets the exact distance's [C9] certificate (collision.directed; None: none)."""
     if B.body.kind == "device":
         return _exact(A, B)
     ca = frames[A.robot][A.body.link][:3, 3]
@@ -527,7 +549,10 @@ def _distance(A, B, rbs, frames, far=FAR):
         if float(low.min()) > far:
             return float(low.min()), None, None
         _placed(A)
-        return nearest_pieces(A.body.pieces, B.body.pieces, np.maximum(low, B.box_lows(A.body.pieces)))[0]
+        low = np.maximum(low, B.box_lows(A.body.pieces))
+        if cert is not None:
+            return _directed(A, B, rbs, frames, cert, low)
+        return nearest_pieces(A.body.pieces, B.body.pieces, low)[0]
     ra = A.body.radius
     if B.robot is not None:
         z = ca - frames[B.robot][B.body.link][:3, 3]
@@ -544,7 +569,19 @@ def _distance(A, B, rbs, frames, far=FAR):
             lb = float(np.min(np.sqrt(np.einsum("ij,ij->i", z, z)) - r)) - ra
     if lb > far:
         return lb, None, None
+    if cert is not None:
+        _placed(A)
+        return _directed(A, B, rbs, frames, cert)
     return _exact(A, B)
+
+
+def _directed(A, B, rbs, frames, cert, low=None):
+    """:func:`_exact` of robot body ``A`` (placed) and fixed body ``B`` with its [C9] certificate into ``cert[0]``."""
+    rb = rbs[A.robot]
+    n = len(rb.kin.chain.types)
+    got, cert[0] = nearest_directed(A.body.pieces, B.body.pieces, axes_of(frames[A.robot], n),
+                                    revolute(rb.kin.chain.types), low)
+    return got[0]
 
 
 def _exact(A, B):

@@ -22,12 +22,13 @@ def interval_key(tr, a, b, holds, tool):
 
 
 def advance_dedup(n, place, distance, bound, breaks, eps, active, key_fn, ev, tick=None, tight=None,
-                   clearance_tol=None, need=None, group=None, same=None, lows=None, floor=None):
+                   clearance_tol=None, need=None, group=None, same=None, lows=None, floor=None, side=None):
     """[C2] over consecutive intervals, each distinct one once: repeated intervals reuse its outcome, shifted; an
     interval after one just certified takes that one's samples at their common end (``same(a, b, c)``: whether
     the pairs' bodies at ``b`` are those of [a, b] and of [b, c]; default yes). ``lows`` gets each interval's
     proven lower bound per pair ((a, b) -> (n,) m; -inf: a contact in it, inf: the pair was not there); ``floor``
-    (n,) m: distances of the pairs sampled already (exact ones: their true minima are at most those)."""
+    (n,) m: distances of the pairs sampled already (exact ones: their true minima are at most those); ``side``:
+    collision.advance's [C9] bound."""
     total = [PairOutcome() for _ in range(n)]
     cache: dict = {}
     prev: dict = {}
@@ -46,7 +47,7 @@ def advance_dedup(n, place, distance, bound, breaks, eps, active, key_fn, ev, ti
             sampled = np.array([t.min_distance for t in total])
             outs = advance(n, place, distance, bound, [a, b], eps, clearance_tol, evaluations=ev, active=active,
                            tight=tight, need=need, floor=sampled if floor is None else np.minimum(floor, sampled),
-                           group=group, first=first, last=prev)
+                           group=group, first=first, last=prev, side=side)
             prev["a"] = a
             if key is not None:
                 cache[key] = (a, outs)

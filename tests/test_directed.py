@@ -1,0 +1,135 @@
+"""[C9] the directed bound (collision/directed.py, docs/collision.md): hand-worked on a Cartesian gantry, and held
+to the true distance along random UR5e motions (a bound above the distance somewhere in the interval is unsound)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from cellplan.collision.bodies import environment, nearest_pieces, robot_bodies
+from cellplan.collision.directed import axes_of, nearest_directed, revolute, side_bound
+from cellplan.kinematics.links import joint_variation_to_moving
+from cellplan.model import parse_cell
+
+GANTRY = """
+robots:
+  - name: g
+    kinematics:
+      vector:
+        joints:
+          - {name: x, type: T, e: x, limits: [-2000, 2000], velocity: 1000, acceleration: 5000}
+          - {name: y, type: T, e: y, limits: [-2000, 2000], velocity: 1000, acceleration: 5000}
+          - {name: z, type: T, e: z, limits: [-2000, 2000], velocity: 1000, acceleration: 5000}
+          - {name: c, type: R, e: z, limits: [-180, 180], velocity: 180, acceleration: 900}
+        end: [0, 0, 0]
+    links: [{link: 4, shapes: [{kind: box, size: [100, 100, 100]}]}]
+    home: [0, 0, 0, 0]
+    program: [{move: {joints: [0, 0, 0, 0]}}]
+obstacles:
+  - {name: block, kind: box, size: [100, 100, 100], pose: {xyz: [%s]}}
+cycle: {units: 1}
+"""
+
+UR5E = """
+robots:
+  - name: r
+    model: ur5e
+    home: [0, -90, 90, -90, -90, 0]
+    program: [{move: {joints: [0, -90, 90, -90, -90, 0]}}]
+obstacles:
+  - {name: block, kind: box, size: [300, 200, 400], pose: {xyz: [450, 150, 200], rpy: [10, 0, 30]}}
+cycle: {units: 1}
+"""
+
+
+def _scene(text):
+    cell = parse_cell(text).cell
+    rb = robot_bodies(cell, cell.robots[0])
+    fixed = environment(cell)[0]
+    for p in fixed.pieces:
+        p.place(np.eye(4))
+    return rb, fixed
+
+
+def _at(rb, body, q):
+    """Place ``body``'s pieces at joint values ``q`` (dof,); the world link frames."""
+    frames = rb.frames(np.asarray(q, float)[None])[0]
+    for p in body.pieces:
+        p.place(frames[body.link])
+    return frames
+
+
+def _bound(rb, body, fixed, qa, qb):
+    """[C9] from the end ``qa`` of a joint-space line qa -> qb (each joint monotone: its variation |qb - qa|)."""
+    frames = _at(rb, body, qa)
+    n = len(rb.kin.chain.types)
+    rev = revolute(rb.kin.chain.types)
+    got, cert = nearest_directed(body.pieces, fixed.pieces, axes_of(frames, n), rev)
+    V = joint_variation_to_moving(rb.kin.chain, np.abs(np.asarray(qb, float) - qa))
+    return got[0][0], cert, side_bound(cert, rb.coefficients(body), V, rev)
+
+
+@pytest.mark.parametrize("block, qb, expect_mm", [
+    ("0, 0, -121", [1.0, 0.6, 0.0, 1.5], 21.0),  # across the top of the block 21 mm below, turning about z: 21 mm
+    ("121, 0, 0", [0.0, 0.0, -0.8, 0.0], 21.0),  # down beside a block 21 mm off to the side: 21 mm
+    ("0, 0, -121", [0.0, 0.0, -0.010, 0.0], 11.0),  # 10 mm down towards it: 21 - 10
+])
+def test_a_gantry_moving_across_its_nearest_direction_keeps_its_distance(block, qb, expect_mm):
+    """Hand-worked: the boxes' faces are parallel and 21 mm apart, the direction between them is a world axis. A
+    prismatic joint across it moves no point along it (κ = |u·e| = 0), the turn about z neither (κ = |u × z| = 0
+    for vertical u; 1 for horizontal u, where the 4th joint does not turn: V = 0); [C2] alone proves nothing over
+    a move of 0.8 m or more."""
+    rb, fixed = _scene(GANTRY % block)
+    body = next(b for b in rb.bodies if b.link == 4)
+    d, cert, low = _bound(rb, body, fixed, np.zeros(4), qb)
+    assert d == pytest.approx(0.021, abs=1e-9)
+    assert low == pytest.approx(expect_mm / 1e3, abs=1e-9)
+    L = float(rb.coefficients(body) @ np.abs(qb))
+    if L > 0.5:
+        assert (2 * d - L) / 2 < 0  # [C2]'s bound of the same interval
+
+
+def _true_min(rb, body, fixed, qa, qb, n=400):
+    """The smallest distance sampled along qa -> qb (closest points' distance: at least the true distance)."""
+    best = np.inf
+    for s in np.linspace(0.0, 1.0, n):
+        _at(rb, body, qa + s * (qb - qa))
+        (low, p1, p2), _, _ = nearest_pieces(body.pieces, fixed.pieces)
+        best = min(best, 0.0 if p1 is None or low <= 0 else float(np.linalg.norm(p2 - p1)))
+    return best
+
+
+def test_the_directed_bound_never_exceeds_the_distance_along_a_ur5e_motion():
+    """Random joint-space moves of one or two of the UR5e's joints (UR's meshes) near a tilted box: from either
+    end, the [C9] bound is never above the distance sampled densely in between, and over some of them it proves
+    more than [C2]'s (d(a) + d(b) - L) / 2. (Swapping the prismatic and revolute κ breaks the first on 1 in 10.)"""
+    rb, fixed = _scene(UR5E)
+    rng = np.random.default_rng(9)
+    home = np.radians([0, -90, 90, -90, -90, 0])
+    tighter = checked = 0
+    for _ in range(40):
+        qa = home + rng.uniform(-0.6, 0.6, 6)
+        qb = qa.copy()
+        js = rng.choice(6, size=rng.integers(1, 3), replace=False)
+        qb[js] += rng.uniform(-0.6, 0.6, len(js))
+        for body in [b for b in rb.bodies if b.link and b.link >= 2]:
+            da, ca, la = _bound(rb, body, fixed, qa, qb)
+            db, cb, lb = _bound(rb, body, fixed, qb, qa)
+            if ca is None or cb is None:
+                continue
+            true = _true_min(rb, body, fixed, qa, qb, 100)
+            assert la <= true + 1e-9 and lb <= true + 1e-9, (body.name, la, lb, true)
+            L = float(rb.coefficients(body) @ joint_variation_to_moving(rb.kin.chain, np.abs(qb - qa)))
+            checked += 1
+            tighter += max(la, lb) > (da + db - L) / 2
+    assert checked >= 100 and tighter >= checked // 20, (checked, tighter)
+
+
+def test_a_joint_turned_by_the_joints_before_it_counts_their_turn():
+    """Hand-worked θ: a revolute joint (κ = 1, c = 2 m) turning 0.5 rad ahead of a prismatic one whose axis is
+    across the direction (κ = 0) moving 1 m: L_u = 2 x 1 x 0.5 + 1 x min(1, 0 + 0.5) x 1 = 1.5 m; a pair 2 m apart
+    along u keeps 0.5 m, and [C1]'s whole motion (2 m) bounds the pieces not looked at (3 m away: 1 m)."""
+    cert = (np.array([2.0]), np.array([2.0]), np.array([[1.0, 0.0]]), 3.0)
+    rev = np.array([True, False])
+    assert side_bound(cert, np.array([2.0, 1.0]), np.array([0.5, 1.0]), rev) == pytest.approx(0.5)
+    assert side_bound(cert[:3] + (2.2,), np.array([2.0, 1.0]), np.array([0.5, 1.0]), rev) == pytest.approx(0.2)
