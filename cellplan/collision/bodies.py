@@ -171,36 +171,31 @@ def piece_distance(pa: Piece, pb: Piece, req) -> tuple:
 _REQ = None  # the fcl.DistanceRequest of every nearest-pieces query (made once)
 
 
+def distance_request():
+    """The fcl.DistanceRequest (nearest points) of every nearest-pieces query, made once."""
+    global _REQ
+    if _REQ is None:
+        import fcl
+
+        _REQ = fcl.DistanceRequest(enable_nearest_points=True)
+    return _REQ
+
+
 def nearest_pieces(pieces_a, pieces_b, low_b=None) -> tuple:
     """[C6] The nearest pair of two bodies' placed pieces: (piece_distance's (lower bound, point on A, point on B),
     piece of A, piece of B), the first pair found in contact as soon as one is; a pair whose pieces' spheres lie
     farther apart than the best so far is skipped (it cannot be nearer; the pairs are taken nearest spheres first).
     ``low_b`` (len(pieces_b),): optional lower bounds (m) of the distance of all of A to each piece of B, a
     tighter skip. ((inf, None, None), None, None) without pieces."""
-    import fcl
-
-    global _REQ
-    if _REQ is None:
-        _REQ = fcl.DistanceRequest(enable_nearest_points=True)
+    req = distance_request()
     best, which = (math.inf, None, None), (None, None)
     nb = len(pieces_b)
-    if len(pieces_a) * nb > 1:  # nearest spheres first: once a pair's spheres lie beyond the best, the rest do
-        ca = np.array([p.M3[:, 3] for p in pieces_a])
-        cb = np.array([p.M3[:, 3] for p in pieces_b])
-        lb = (np.linalg.norm(ca[:, None] - cb[None], axis=2) - np.array([p.gr for p in pieces_a])[:, None]
-              - np.array([p.gr for p in pieces_b])[None])
-        if low_b is not None:
-            lb = np.maximum(lb, np.asarray(low_b, float)[None])
-        lb = lb.ravel()
-        order = np.argsort(lb, kind="stable").tolist()
-        lows = lb[order].tolist()
-    else:
-        order, lows = list(range(len(pieces_a) * nb)), [0.0] * (len(pieces_a) * nb)
+    order, lows = _B.sphere_order(pieces_a, pieces_b, low_b)  # once a pair's spheres lie beyond the best, the rest do
     for k, low in zip(order, lows):
         if low >= best[0]:
             break
         pa, pb = pieces_a[k // nb], pieces_b[k % nb]
-        got = piece_distance(pa, pb, _REQ)
+        got = piece_distance(pa, pb, req)
         if got[0] <= 0:
             return got, pa, pb
         if got[0] < best[0]:

@@ -219,3 +219,21 @@ def refine(pa, pb, a0, b0, lower: float = -np.inf):
         if d < up:
             up, pa_best, pb_best = d, av, bv
     return min(lower, up), up, pa_best, pb_best
+
+
+def sphere_order(pieces_a, pieces_b, low_b=None) -> tuple[list, list]:
+    """The pairs of two bodies' placed pieces nearest spheres first: their indices k (piece k // len(pieces_b) of A,
+    k % len(pieces_b) of B) and their spheres' distances (m, lower bounds of theirs; with ``low_b``
+    (len(pieces_b),), lower bounds of all of A to each piece of B, the larger), ascending. One pair: (0, 0.0)."""
+    n = len(pieces_a) * len(pieces_b)
+    if n <= 1:
+        return list(range(n)), [0.0] * n
+    ca = np.array([p.M3[:, 3] for p in pieces_a])
+    cb = np.array([p.M3[:, 3] for p in pieces_b])
+    lb = (np.linalg.norm(ca[:, None] - cb[None], axis=2) - np.array([p.gr for p in pieces_a])[:, None]
+          - np.array([p.gr for p in pieces_b])[None])
+    if low_b is not None:
+        lb = np.maximum(lb, np.asarray(low_b, float)[None])
+    lb = lb.ravel()
+    order = np.argsort(lb, kind="stable")
+    return order.tolist(), lb[order].tolist()

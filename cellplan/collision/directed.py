@@ -26,12 +26,11 @@ import math
 
 import numpy as np
 
-from .bodies import piece_distance
-from .bounds import separation
+from .bodies import distance_request, piece_distance
+from .bounds import separation, sphere_order
 
 MARGIN_REL, MARGIN_ABS = 0.5, 0.01  # m: pairs of pieces within best + max(0.5 x best, 10 mm) get their own direction
 MAX_PAIRS = 2  # and at most this many pairs of pieces looked at beyond those nearest_pieces looks at
-_REQ = None
 
 
 @functools.lru_cache(maxsize=64)
@@ -52,23 +51,10 @@ def nearest_directed(pieces_a, pieces_b, axes: np.ndarray, revolute: np.ndarray,
     """The nearest pair of a robot body's placed pieces and a fixed body's (as collision.bodies.nearest_pieces:
     ((lower bound, point on A, point on B), piece of A, piece of B)) and its [C9] certificate: (separations (P,),
     their pieces' distances (P,), factors κ (P, n), the rest's distance), or None (in contact; no pieces)."""
-    import fcl
-
-    global _REQ
-    if _REQ is None:
-        _REQ = fcl.DistanceRequest(enable_nearest_points=True)
     nb = len(pieces_b)
     if not len(pieces_a) or not nb:
         return ((math.inf, None, None), None, None), None
-    ca = np.array([p.M3[:, 3] for p in pieces_a])
-    cb = np.array([p.M3[:, 3] for p in pieces_b])
-    lb = (np.linalg.norm(ca[:, None] - cb[None], axis=2) - np.array([p.gr for p in pieces_a])[:, None]
-          - np.array([p.gr for p in pieces_b])[None])
-    if low_b is not None:
-        lb = np.maximum(lb, np.asarray(low_b, float)[None])
-    lb = lb.ravel()
-    order = np.argsort(lb, kind="stable").tolist()
-    lows = lb[order].tolist()
+    order, lows = sphere_order(pieces_a, pieces_b, low_b)
     best, which = (math.inf, None, None), (None, None)
     seen: list[tuple] = []
     rest = math.inf
@@ -77,7 +63,7 @@ def nearest_directed(pieces_a, pieces_b, axes: np.ndarray, revolute: np.ndarray,
             rest = low  # this pair and every one after it: at least this far apart
             break
         pa, pb = pieces_a[k // nb], pieces_b[k % nb]
-        got = piece_distance(pa, pb, _REQ)
+        got = piece_distance(pa, pb, distance_request())
         if low >= best[0]:  # beyond where nearest_pieces stops: for its direction only, the nearest stays its
             if got[0] > 0:
                 seen.append((got, pa, pb))
