@@ -483,3 +483,16 @@ def test_pallet_places_are_checked_on_every_layer_and_by_capacity():
     cap = parse_cell(flat.replace("part: carton\n", "part: carton\n    capacity: 3\n", 1))
     got = [f for f in cap.findings if f.code == "CP134"]
     assert len(got) == 1 and "`capacity: 3` with 2 places of 8 slots" in got[0].message and got[0].line is not None
+
+
+def test_a_pallet_of_a_product_whose_parts_are_named_only_is_validated():
+    """A product listing its part by name alone (no shape) on a pallet feeder: the pattern checks skip it as they
+    skip a shapeless part (it was an internal error, AttributeError, exit 3)."""
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parents[1] / "cells" / "palletizer_interlocked.yaml"
+    text = path.read_text()
+    shaped = "      - {name: carton, mass: 12 kg, shape: {kind: box, size: [280, 220, 120], pose: {xyz: [0, 0, 60]}}}"
+    assert shaped in text
+    res = parse_cell(text.replace(shaped, "      - carton"), str(path))
+    assert res.cell is not None and not [e for e in res.errors if e.code == "CP000"], res.errors
