@@ -10,7 +10,6 @@ comparison: it misses what passes between samples).
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -20,11 +19,12 @@ from ..model import schema as S
 from ..model.steps import robot_instructions
 from ..sim.track import robot_tracks
 from .advance import PairOutcome, coarse_tolerance, figure_tolerance
-from .bodies import Body, environment, nearest_pieces, robot_bodies, zone_bodies
+from .bodies import Body, environment, robot_bodies, zone_bodies
 from .devices import device_bodies
 from .ids import BodyId
-from .directed import axes_of, nearest_directed, revolute, side_bound
+from .directed import revolute, side_bound
 from .intervals import advance_dedup, exact_min, interval_key, pruned
+from .measure import FAR, _distance, _exact, _place_all, _placed
 from .meshpieces import touching
 from .placed import Stack, met, part_shape, placed_key, placed_parts, stacks
 from .refine import (clearance_asked, clearance_class, closest_candidates, device_candidates,  # noqa: F401
@@ -33,7 +33,6 @@ from .bounds import under_base, upper
 from .sampled import body_distances, robot_frames, sampled
 
 DIRECTED = True  # [C9] (collision.directed) on; bench/certified.py compares it off
-FAR = 0.2  # m: pairs whose bounding spheres are this far apart use the sphere distance (a lower bound)
 
 
 @dataclass(frozen=True)
@@ -213,7 +212,8 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
                 if z.robots and A.robot not in z.robots:
                     continue
             elif B.body.kind == "device":
-                if devices.get(B.body.owner) not in (None, A.robot) and devices[B.body.owner] in robot_names:
+                prot = devices.get(B.body.owner or "")
+                if prot not in (None, A.robot) and prot in robot_names:
                     continue  # a device that protects another robot
             na, ka, nb, kb = A.body.name, A.body.kind, B.body.name, B.body.kind
             why = None if kb in ("device", "zone") else next(  # a device's distance, a zone's entries: never exempt
@@ -228,15 +228,15 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
     _place_all(items, rbs, tracks, t0, {})
     keep = []
     stands_on = {(items[i].robot, items[j].body.name) for i, j in pairs
-                 if items[j].robot is None and items[j].body.kind != "device" and items[i].body.link is not None
-                 and items[i].body.link <= 1 and under_base(items[j].body.pieces, rbs[items[i].robot].kin.base)
+                 if items[j].robot is None and items[j].body.kind != "device" and _on_base(items[i])
+                 and under_base(items[j].body.pieces, rbs[items[i].robot].kin.base)
                  and _exact(items[i], items[j])[0] <= eps}
     for (i, j) in pairs:
         A, B = items[i], items[j]
         if A.robot is not None and A.robot == B.robot and _exact(A, B)[0] <= eps:
             rep.allowed.append((A.body.name, B.body.name, "touch at the first pose (neighbours)"))
             continue
-        if B.robot is None and A.body.link is not None and A.body.link <= 1 and (A.robot, B.body.name) in stands_on:
+        if B.robot is None and _on_base(A) and (A.robot, B.body.name) in stands_on:
             rep.allowed.append((A.body.name, B.body.name, "the robot stands on it"))
             continue
         keep.append((i, j))
@@ -276,7 +276,7 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
     for k, (i, j) in enumerate(pairs):
         A, B = items[i], items[j]
         if A.robot is not None and A.robot == B.robot:
-            lo, hi = (A, B) if A.body.link <= B.body.link else (B, A)
+            lo, hi = (A, B) if (A.body.link or 0) <= (B.body.link or 0) else (B, A)  # robot bodies: links
             rows = rbs[A.robot].relative_coefficients(lo.body, hi.body)
             C[A.robot][k] += rows[0] if len(rows) else 0.0
             alt[A.robot][0].extend([k] * (len(rows) - 1))
@@ -334,7 +334,9 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
 
         def bound_s(a, b):
             Vs = {n: _variation(n, a, b) for n in robots}
-            L = sum(Cs[n] @ Vs[n] for n in robots)
+            L = np.zeros(len(sel))
+            for n in robots:
+                L = L + Cs[n] @ Vs[n]
             for n in robots:
                 idx, rows = alts[n]
                 if len(idx):
@@ -449,7 +451,7 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
     for k, o, ex in [(k, o, None) for k, o in enumerate(outcomes)] + more:
         (i, j) = pairs[k]
         A, B = items[i], items[j]
-        if ex is not None:  # named among the parts it had not met before
+        if ex is not None and B.placed is not None:  # named among the parts it had not met before
             B.placed.exclude(ex)
         if B.body.kind == "device":
             d = 0.0 if o.contact_time is not None else float(o.lower_bound)
@@ -468,7 +470,7 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
                         o.certified, "zone" if B.body.kind == "zone" else "collision", touching(A.body, Bm.body),
                         corner_of.get(k, ""))
             (rep.zone_entries if c.kind == "zone" else rep.collisions).append(c)
-            if ex is not None:
+            if ex is not None and B.placed is not None:
                 B.placed.exclude(())
         elif ex is None and B.body.kind != "zone":
             d, Bm, b_name = float(o.min_distance), B, B.body.name
@@ -481,9 +483,12 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
                 d = max(upper(_exact(A, Bm)), d)  # a sphere bound: the exact distance then
             rep.clearance.append(Clearance(A.body.name, b_name, d, o.min_time, float(o.lower_bound)))
     if series and rep.clearance:
-        by_name = {(items[i].body.name, items[j].body.name): (items[i], items[j]) for i, j in pairs}
-        by_name.update({(items[i].body.name, m.body.name): (items[i], items[j].placed.view(items[i], (n,)))
-                        for i, j in pairs if items[j].placed for n, m in enumerate(items[j].placed.members)})
+        by_name: dict = {(items[i].body.name, items[j].body.name): (items[i], items[j]) for i, j in pairs}
+        for i, j in pairs:  # a stack's parts one by one
+            st = items[j].placed
+            if st is not None:
+                by_name.update({(items[i].body.name, m.body.name): (items[i], st.view(items[i], (n,)))
+                                for n, m in enumerate(st.members)})
         want = [(c.a, c.b) for c in sorted(rep.clearance, key=lambda c: c.min_distance)[:series]]
         end = max((max(tr.breaks(), default=0.0) for tr in tracks.values()), default=0.0)
         ts = np.arange(0.0, end + 1e-9, 0.02)
@@ -496,97 +501,22 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
             return np.any([(ts >= a) & (ts <= b) for a, b, p in holds[it.robot] if p == it.part_of[1]]
                           + [np.zeros(len(ts), bool)], axis=0)
 
-        rep.series = {k: (ts, np.where(held(by_name[k][0]) & held(by_name[k][1]),
-                                       np.maximum(body_distances(*by_name[k], frames, np.arange(len(ts)), None)[0],
-                                                  0.0), np.nan)) for k in want}
+        def series_of(k):
+            A, B = by_name[k]
+            d = body_distances(A, B, frames, np.arange(len(ts)), None)[0]
+            return ts, np.where(held(A) & held(B), np.maximum(d, 0.0), np.nan)
+
+        rep.series = {k: series_of(k) for k in want}
     rep.collisions.sort(key=lambda c: (c.time, c.a, c.b))
     rep.zone_entries.sort(key=lambda c: (c.time, c.a, c.b))
     rep.clearance.sort(key=lambda c: (c.min_distance, c.a, c.b))
     return rep
 
 
+def _on_base(it: _Item) -> bool:
+    """A robot's base or its first link (what may stand on a fixed body)."""
+    return it.body.link is not None and it.body.link <= 1
+
+
 def _moving_V(rb, V):
     return joint_variation_to_moving(rb.kin.chain, V)
-
-
-def _place_all(items, rbs, tracks, t, held_now, memo=None):
-    """The link frames of every robot of ``tracks`` at ``t`` (into ``held_now``; kept in ``memo`` by (robot, t));
-    each moving body's pieces are placed there when a distance first needs them (:func:`_placed`): most pairs are
-    decided by their spheres."""
-    memo = {} if memo is None else memo
-    frames = {}
-    for n, tr in tracks.items():
-        got = memo.get((n, t))
-        if got is None:
-            got = memo[(n, t)] = rbs[n].frames(tr.q(t))[0]
-        frames[n] = got
-    held_now.clear()
-    held_now.update(frames)
-    for it in items:
-        if it.robot in frames:
-            it.pending = frames[it.robot][it.body.link]
-
-
-def _placed(it) -> None:
-    """Put a body's pieces at the frame :func:`_place_all` gave it (once per placement)."""
-    H = it.pending
-    if H is not None:
-        for p in it.body.pieces:
-            p.place(H)
-        it.pending = None
-
-
-def _distance(A, B, rbs, frames, far=FAR, cert=None):
-    """Distance of two bodies at the current placement: exact (fcl) when their spheres are within ``far`` (and to
-    a safety device, always), else the spheres' distance, a lower bound. ``cert`` (a robot body and a fixed one):
-    a list whose first item gets the exact distance's [C9] certificate (collision.directed; None: none)."""
-    if B.body.kind == "device":
-        return _exact(A, B)
-    ca = frames[A.robot][A.body.link][:3, 3]
-    if B.placed is not None:  # the parts lying there now: each by its box first
-        B = B.placed.view(A)
-        low = B.lows(ca, A.body.radius) if B.members else np.array([math.inf])
-        if float(low.min()) > far:
-            return float(low.min()), None, None
-        _placed(A)
-        low = np.maximum(low, B.box_lows(A.body.pieces))
-        if cert is not None:
-            return _directed(A, B, rbs, frames, cert, low)
-        return nearest_pieces(A.body.pieces, B.body.pieces, low)[0]
-    ra = A.body.radius
-    if B.robot is not None:
-        z = ca - frames[B.robot][B.body.link][:3, 3]
-        lb = math.sqrt(float(z @ z)) - ra - B.body.radius
-    else:
-        if B.spheres is None:  # the fixed pieces' sphere centres (N, 3) and radii (N,), once
-            B.spheres = (np.array(B.centre, float).reshape(-1, 3), np.array([p.gr for p in B.body.pieces]))
-        c, r = B.spheres
-        if len(r) == 1:
-            z = c[0] - ca
-            lb = math.sqrt(float(z @ z)) - float(r[0]) - ra
-        else:
-            z = c - ca
-            lb = float(np.min(np.sqrt(np.einsum("ij,ij->i", z, z)) - r)) - ra
-    if lb > far:
-        return lb, None, None
-    if cert is not None:
-        _placed(A)
-        return _directed(A, B, rbs, frames, cert)
-    return _exact(A, B)
-
-
-def _directed(A, B, rbs, frames, cert, low=None):
-    """:func:`_exact` of robot body ``A`` (placed) and fixed body ``B`` with its [C9] certificate into ``cert[0]``."""
-    rb = rbs[A.robot]
-    n = len(rb.kin.chain.types)
-    got, cert[0] = nearest_directed(A.body.pieces, B.body.pieces, axes_of(frames[A.robot], n),
-                                    revolute(rb.kin.chain.types), low)
-    return got[0]
-
-
-def _exact(A, B):
-    """fcl distance of two bodies (min over their pieces, collision.bodies.nearest_pieces) and the closest points;
-    when they overlap, 0 and a contact point."""
-    _placed(A)
-    _placed(B)
-    return nearest_pieces(A.body.pieces, B.body.pieces)[0]

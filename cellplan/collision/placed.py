@@ -35,7 +35,7 @@ class Placed:
     """A placed part: its body (pieces placed in the world), when it lies there, and the grippers that may touch it
     then ((robot, start s, end s): the one that put it down, the one that picks it up)."""
 
-    body: object
+    body: Body
     start: float
     end: float
     exempt: list = field(default_factory=list)
@@ -46,7 +46,7 @@ class View:
     """The parts of a :class:`Stack` that count for one robot body at one time, as the check's items read a fixed
     body (``body``: a collision.bodies.Body of those parts' pieces; ``spheres``: their centres (N, 3) and radii)."""
 
-    body: object
+    body: Body
     spheres: tuple
     members: tuple  # indices into Stack.members
     window: tuple = (-math.inf, math.inf)  # s: when all of them lie there
@@ -81,7 +81,7 @@ class Stack:
     """Every part put down at one station (:class:`Placed` members) as one body of the certified check: at each
     time only the parts lying there count, less the one a robot's gripper has just put down or comes for."""
 
-    body: object  # a collision.bodies.Body of every member's pieces (named "STATION/placed")
+    body: Body  # every member's pieces (named "STATION/placed")
     members: list
     now: float = math.nan  # the time of the interval being checked (collision.cycle sets it: its midpoint)
     excluded: frozenset = frozenset()  # members left out (the parts a pair met already: its further contacts)
@@ -127,7 +127,7 @@ class Stack:
         """Leave the members named ``names`` out (none: every member counts again)."""
         self.excluded = frozenset(n for n, m in enumerate(self.members) if m.body.name in set(names))
 
-    def member(self, piece) -> str:
+    def member(self, piece) -> BodyId:
         """The name of the member whose piece ``piece`` is (the stack's name when it is none of theirs)."""
         return next((m.body.name for m in self.members if any(p is piece for p in m.body.pieces)), self.body.name)
 

@@ -98,8 +98,10 @@ def stations(cell: S.Cell) -> Stations:
     # how many indexes bring a part from where it is placed on a table to where it is picked
     for name in st.tables:
         f = next(x for x in cell.feeders if x.name == name)
+        tab = f.table
+        assert tab is not None  # st.tables holds the rotating tables only
         H_inv = tf.invert_transform(F.resolve(cell, name, table))
-        step = 2 * math.pi / f.table.positions
+        step = 2 * math.pi / tab.positions
         place = [t.to for t in cell.tasks if st.table_of.get(t.to) == name] + [  # and a program's puts there
             g[1] for r in cell.robots if r.program for x in program_instructions(cell, r)
             for g in (x.gate, x.done) if g and g[0] == "place" and st.table_of.get(g[1]) == name]
@@ -110,10 +112,10 @@ def stations(cell: S.Cell) -> Stations:
         else:
             tgt = next(x for x in cell.targets if x.name == place[0])
             p_place = tf.apply(H_inv, F.world_pose(cell, tgt.pose, table)[:3, 3])
-        wp = f.table.work_position
-        a_pick = 2 * math.pi * (wp - 1) / f.table.positions
+        wp = tab.work_position
+        a_pick = 2 * math.pi * (wp - 1) / tab.positions
         a_place = a_pick if p_place is None else math.atan2(p_place[1], p_place[0])
-        st.tables[name][1] = int(round(((a_pick - a_place) % (2 * math.pi)) / step)) % f.table.positions
+        st.tables[name][1] = int(round(((a_pick - a_place) % (2 * math.pi)) / step)) % tab.positions
     return st
 
 
@@ -164,7 +166,7 @@ def schedule(programs: dict[str, list[Step]], st: Stations, units: int, holds: d
     free = {r: 0.0 for r in programs}
     blend_from = {r: 0.0 for r in programs}  # the previous move may be left this early (fly-by)
     lat_total = {r: 0.0 for r in programs}
-    last = {r: None for r in programs}  # the robot's last entry id
+    last: dict[str, int | None] = {r: None for r in programs}  # the robot's last entry id
     ptr = {r: 0 for r in programs}
     done_time: dict = {}  # (task, unit) -> (end, entry id) of the task's last step
     task_last = {}
@@ -454,8 +456,8 @@ def schedule(programs: dict[str, list[Step]], st: Stations, units: int, holds: d
         s = programs[r][ptr[r]]
         acq = holds.get(r, {}).get(ptr[r], ((), ()))[0]
         if r in pending and acq and r not in looking:
-            held = [(z, holder.get(z)) for z in acq if holder.get(z) not in (None, r)]
-            why = ("; ".join(f"interference zone `{z}`, held by {h}" for z, h in held) if held else
+            taken = [(z, holder.get(z)) for z in acq if holder.get(z) not in (None, r)]
+            why = ("; ".join(f"interference zone `{z}`, held by {h}" for z, h in taken) if taken else
                    "interference zone " + ", ".join(f"`{z}`" for z in acq) + " (another robot asked first)")
         else:
             why = _gate_text(s, st, acq)
@@ -504,7 +506,7 @@ def handovers(programs: dict, st: Stations) -> dict[str, int]:
 
 def _inside_gates(by_step: dict, steps, k: int, zones) -> list[int]:
     """Indices of the gated steps after step ``k`` up to the release of ``zones`` (the hold that starts at k)."""
-    out = []
+    out: list[int] = []
     zones = [z for z in zones if z not in by_step.get(k, ((), ()))[1]]  # a move that enters and leaves: released
     if not zones:  # after k itself (the next hold's stations are its own)
         return out

@@ -1,0 +1,97 @@
+"""Where the certified check's bodies are and how far apart (collision.cycle's items, method.md §11): robots'
+link frames at a time, their pieces placed when a distance first needs them, and the distance of two bodies (a
+sphere bound when far, else exact with fcl; a robot body and a fixed one with its [C9] certificate)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .bodies import nearest_pieces
+from .directed import axes_of, nearest_directed, revolute
+
+FAR = 0.2  # m: pairs whose bounding spheres are this far apart use the sphere distance (a lower bound)
+
+
+def _place_all(items, rbs, tracks, t, held_now, memo=None):
+    """The link frames of every robot of ``tracks`` at ``t`` (into ``held_now``; kept in ``memo`` by (robot, t));
+    each moving body's pieces are placed there when a distance first needs them (:func:`_placed`): most pairs are
+    decided by their spheres."""
+    memo = {} if memo is None else memo
+    frames = {}
+    for n, tr in tracks.items():
+        got = memo.get((n, t))
+        if got is None:
+            got = memo[(n, t)] = rbs[n].frames(tr.q(t))[0]
+        frames[n] = got
+    held_now.clear()
+    held_now.update(frames)
+    for it in items:
+        if it.robot in frames:
+            it.pending = frames[it.robot][it.body.link]
+
+
+def _placed(it) -> None:
+    """Put a body's pieces at the frame :func:`_place_all` gave it (once per placement)."""
+    H = it.pending
+    if H is not None:
+        for p in it.body.pieces:
+            p.place(H)
+        it.pending = None
+
+
+def _distance(A, B, rbs, frames, far=FAR, cert=None):
+    """Distance of two bodies at the current placement: exact (fcl) when their spheres are within ``far`` (and to
+    a safety device, always), else the spheres' distance, a lower bound. ``cert`` (a robot body and a fixed one):
+    a list whose first item gets the exact distance's [C9] certificate (collision.directed; None: none)."""
+    if B.body.kind == "device":
+        return _exact(A, B)
+    ca = frames[A.robot][A.body.link][:3, 3]
+    if B.placed is not None:  # the parts lying there now: each by its box first
+        B = B.placed.view(A)
+        low = B.lows(ca, A.body.radius) if B.members else np.array([math.inf])
+        if float(low.min()) > far:
+            return float(low.min()), None, None
+        _placed(A)
+        low = np.maximum(low, B.box_lows(A.body.pieces))
+        if cert is not None:
+            return _directed(A, B, rbs, frames, cert, low)
+        return nearest_pieces(A.body.pieces, B.body.pieces, low)[0]
+    ra = A.body.radius
+    if B.robot is not None:
+        z = ca - frames[B.robot][B.body.link][:3, 3]
+        lb = math.sqrt(float(z @ z)) - ra - B.body.radius
+    else:
+        if B.spheres is None:  # the fixed pieces' sphere centres (N, 3) and radii (N,), once
+            B.spheres = (np.array(B.centre, float).reshape(-1, 3), np.array([p.gr for p in B.body.pieces]))
+        c, r = B.spheres
+        if len(r) == 1:
+            z = c[0] - ca
+            lb = math.sqrt(float(z @ z)) - float(r[0]) - ra
+        else:
+            z = c - ca
+            lb = float(np.min(np.sqrt(np.einsum("ij,ij->i", z, z)) - r)) - ra
+    if lb > far:
+        return lb, None, None
+    if cert is not None:
+        _placed(A)
+        return _directed(A, B, rbs, frames, cert)
+    return _exact(A, B)
+
+
+def _directed(A, B, rbs, frames, cert, low=None):
+    """:func:`_exact` of robot body ``A`` (placed) and fixed body ``B`` with its [C9] certificate into ``cert[0]``."""
+    rb = rbs[A.robot]
+    n = len(rb.kin.chain.types)
+    got, cert[0] = nearest_directed(A.body.pieces, B.body.pieces, axes_of(frames[A.robot], n),
+                                    revolute(rb.kin.chain.types), low)
+    return got[0]
+
+
+def _exact(A, B):
+    """fcl distance of two bodies (min over their pieces, collision.bodies.nearest_pieces) and the closest points;
+    when they overlap, 0 and a contact point."""
+    _placed(A)
+    _placed(B)
+    return nearest_pieces(A.body.pieces, B.body.pieces)[0]
