@@ -59,6 +59,15 @@ def coarse_tolerance(best: float) -> float:
     return 1e-3 + 0.25 * best
 
 
+def _done(lower, best, tols, need) -> np.ndarray:
+    """Which pairs an interval's lower bounds decide: proven free, within the tolerance of the pair's best sample, and
+    above the clearance it is judged against unless a sample is below that already."""
+    done = (lower > 0) & (lower >= best - tols)
+    if need is not None:
+        done &= (lower >= need) | (best < need)
+    return done
+
+
 def advance(n_pairs: int, place, distance, bound, breaks, eps: float, clearance_tol=None, evaluations=None,
             active=None, tight=None, need=None, floor=None, group=None, first=None, last=None, side=None):
     """Certify ``n_pairs`` pairs over the intervals between consecutive ``breaks``.
@@ -197,22 +206,23 @@ def advance(n_pairs: int, place, distance, bound, breaks, eps: float, clearance_
                 continue
             L = np.asarray(bound(a, b), dtype=float)[idx]
             lower = (da + db - L) / 2
-            if side is not None:  # [C9]: the motion along the direction the pair is nearest in
-                lower = np.maximum(lower, np.maximum(side(a, b, idx, a), side(a, b, idx, b)))
             best = upper[idx]
             if grp is not None:
                 g = grp[idx]
                 best = np.where(g >= 0, np.minimum(best, gup[np.maximum(g, 0)] if len(gup) else best), best)
-            free = lower > 0
             tols = tol(best)
             ti = is_tight[idx]
             if ti.any():  # an approach already proven within the stopping distance has the actual distance 0
                 # whatever its minimum (ISO 13855's figure is max(approach - stopping distance, 0)): not refined
                 tols = np.where(ti & (best > less[idx]), tight_tolerance(best, less[idx]), tols)
-            done = free & (lower >= best - tols)
-            if need is not None:
-                h = np.asarray(need, dtype=float)[idx]
-                done &= (lower >= h) | (best < h)
+            h = None if need is None else np.asarray(need, dtype=float)[idx]
+            done = _done(lower, best, tols, h)
+            if side is not None and not done.all():  # [C9] for the pairs [C2] left: the motion along their direction
+                k = ~done
+                sk = idx[k]
+                lower[k] = np.maximum(lower[k], np.maximum(side(a, b, sk, a), side(a, b, sk, b)))
+                done = _done(lower, best, tols, h)
+            free = lower > 0
             for i, lo in zip(idx[done], lower[done]):
                 out[i].lower_bound = min(out[i].lower_bound, lo)
             rest = ~done

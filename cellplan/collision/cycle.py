@@ -263,7 +263,7 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
             A, B = items[i], items[j]
             if B.placed is not None:  # none put down yet, or taken; or only the gripper's own put or pick
                 B.placed.now = m  # what lies there over this interval (_distance)
-                on[k] &= bool(B.placed.present(m, A.robot if A.body.kind == "gripper" else None))
+                on[k] &= bool(B.placed.present_at(m, A.robot if A.body.kind == "gripper" else None))
             if B.robot is None and A.body.kind in ("gripper", "part") and on[k] and B.body.owner in touching[A.robot]:
                 on[k] = False
                 exempt_pairs.add((A.body.name, B.body.name))

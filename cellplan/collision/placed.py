@@ -98,6 +98,14 @@ class Stack:
         return tuple(n for n, m in enumerate(self.members) if m.start <= t <= m.end and n not in self.excluded and not (
             robot is not None and any(r == robot and (a <= t <= b if edges else a < t < b) for r, a, b in m.exempt)))
 
+    def present_at(self, t: float, robot: str | None) -> tuple:
+        """:meth:`present`, kept by (time, robot, excluded): each interval asks it once per gripper, not per pair."""
+        key = (t, robot, self.excluded)
+        got = self._present.get(key)
+        if got is None:
+            got = self._present[key] = self.present(t, robot)
+        return got
+
     def present_over(self, a: float, b: float, robot: str | None = None) -> tuple:
         """The members lying there at any time of [a, b], less those ``robot``'s gripper may touch all that time."""
         return tuple(n for n, m in enumerate(self.members) if m.start <= b and m.end >= a and n not in self.excluded
@@ -107,10 +115,7 @@ class Stack:
         """What robot item ``item`` (a gripper may touch its own parts) meets: the members present at :attr:`now`,
         or the members ``at``."""
         if at is None:
-            who = item.robot if item.body.kind == "gripper" else None
-            at = self._present.get((self.now, who, self.excluded))
-            if at is None:
-                at = self._present[(self.now, who, self.excluded)] = self.present(self.now, who)
+            at = self.present_at(self.now, item.robot if item.body.kind == "gripper" else None)
         got = self._views.get(at)
         if got is None:
             pieces = [p for n in at for p in self.members[n].body.pieces]
