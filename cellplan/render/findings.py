@@ -5,7 +5,6 @@ from __future__ import annotations
 import json
 import os
 from collections.abc import Callable
-from xml.sax.saxutils import escape, quoteattr
 
 from ..errors import Severity, visible
 from .text import clip, paint
@@ -91,6 +90,8 @@ def as_junit(results, strict: bool, command: str = "validate", stages: list | No
         for stage, why in runs:
             mine = [f for f, s in zip(findings, of) if s == stage or (stage == "validate" and s not in dict(runs))]
             cases.append((f"cellplan.{command}.{stage}", path, mine, why, props.get(stage, [])))
+    from xml.sax.saxutils import escape, quoteattr  # here: it loads urllib (20 ms of every command's start)
+
     failures = sum(not file_ok(f, strict) for _, _, f, _, _ in cases)
     skipped = sum(why is not None and file_ok(f, strict) for _, _, f, why, _ in cases)
     out = ['<?xml version="1.0" encoding="UTF-8"?>',
