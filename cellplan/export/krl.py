@@ -47,13 +47,15 @@ def krl(p: RobotPlan, cell_name: str = "") -> tuple[str, list]:
     """(program text, lint findings) of robot plan ``p``."""
     name = f"cp_{ident(p.name)}"
     n = len(p.kinds)
+    vmax, amax = p.vmax, p.amax
+    assert vmax is not None and amax is not None  # a plan of export_plans has them ($VEL_AXIS in % of them)
     lines = [f"DEF {name}()",
              f"  ; cellplan export: robot {p.name} ({p.model or 'no model'}) of cell {cell_name or '-'}",
              f"  ; one loop = simulated unit(s) {', '.join(map(str, p.units))}, {p.loop_time:.3f} s simulated",
              "  ; axes in degrees; LIN targets in the robot's base frame, mm and Euler ZYX degrees",
              "  ; $VEL_AXIS / $ACC_AXIS in % of the joint limits the simulation used (" +
              ", ".join(f"A{i + 1} {num(math.degrees(v))}/{num(math.degrees(a))}"
-                       for i, (v, a) in enumerate(zip(p.vmax, p.amax))) + " deg/s, deg/s^2)",
+                       for i, (v, a) in enumerate(zip(vmax, amax))) + " deg/s, deg/s^2)",
              "  ; inputs: " + (", ".join(f"$IN[{v + 1}] = {k}" for k, v in p.inputs.items()) or "none"),
              "  ; outputs: " + (", ".join(f"$OUT[{v + 1}] = {k}" for k, v in p.outputs.items()) or "none"),
              "  $BASE = $NULLFRAME",
@@ -65,8 +67,8 @@ def krl(p: RobotPlan, cell_name: str = "") -> tuple[str, list]:
     for m in p.moves:
         if m.kind == "ptp":
             if m.trapezoid and m.speed and m.accel:
-                vp = 100.0 * m.speed / p.vmax[m.lead]
-                ap = 100.0 * m.accel / p.amax[m.lead]
+                vp = 100.0 * m.speed / vmax[m.lead]
+                ap = 100.0 * m.accel / amax[m.lead]
                 for i in range(n):
                     lines.append(f"    $VEL_AXIS[{i + 1}] = {num(vp if i == m.lead else 100.0)}")
                 lines += [f"    $ACC_AXIS[{i + 1}] = {num(ap if i == m.lead else 100.0)}" for i in range(n)]
@@ -78,6 +80,7 @@ def krl(p: RobotPlan, cell_name: str = "") -> tuple[str, list]:
                 apo = " C_PTP"
             lines.append(f"    PTP {_axes(m.q, p.kinds)}{apo} ; {m.label}")
         elif m.kind in ("linear", "circular"):
+            assert p.chain is not None  # a plan of export_plans has its chain (Status and Turn)
             s, t = kuka_status_turn(p.chain, m.q)
             fr = frame(m.pose)
             lines += [f"    $VEL.CP = {num(m.speed if m.speed else 0.0)}", f"    $ACC.CP = {num(m.accel if m.accel else 0.0)}"]

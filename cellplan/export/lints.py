@@ -33,7 +33,9 @@ def blended_stops(p) -> list[Finding]:
 
 def segments(p) -> list[tuple]:
     """(move, TCP length of the move in m, its blend, the blend of the move before) of each move, in order."""
-    out, prev_r, prev_pose = [], 0.0, None
+    out: list[tuple] = []
+    prev_r = 0.0
+    prev_pose: np.ndarray | None = None
     for m in p.moves:
         if m.kind not in MOTIONS:
             prev_r = prev_r if m.kind == "set" else 0.0  # a stop between: the next segment starts unblended

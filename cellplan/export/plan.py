@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..errors import Finding
+from ..kinematics import chain as K
 from ..sim.motions import MOTIONS
 
 GRIPPER_OUTPUT = 0  # the digital output a grip sets and a release clears (the default io table, docs/export.md)
@@ -69,7 +70,8 @@ class RobotPlan:
     inputs: dict = field(default_factory=dict)  # signal -> input number
     outputs: dict = field(default_factory=dict)  # signal -> output number
     loop_time: float = 0.0  # s: the simulated span of the loop's units (first start to last end)
-    chain: object = None  # the flange chain (kinematics.chain.Chain): the controllers' configuration data
+    # export_plans gives the three below; a plan made by hand (the lints' tests) may go without
+    chain: K.Chain | None = None  # the flange chain: the controllers' configuration data
     vmax: np.ndarray | None = None  # (n,) the joint speed limits the simulation used (rad/s, m/s)
     amax: np.ndarray | None = None  # (n,) its joint acceleration limits
 
@@ -210,7 +212,7 @@ def robot_plan(run, robot: str) -> RobotPlan:
                 # at most the certified ones everywhere; longer than simulated: docs/export.md)
                 cap, base_mv = getattr(mv, "cap", None), getattr(mv, "base", None)
                 rate = min(1.0, max(float(cap.lowest), 1e-6)) if cap is not None and base_mv is not None else 1.0
-                src = base_mv if rate < 1.0 else mv
+                src = base_mv if rate < 1.0 and base_mv is not None else mv  # (rate < 1: a base move)
                 if rate < 1.0:
                     common["duration"] = float(src.duration) / rate
                     common["simulated"] = float(s.duration)

@@ -44,9 +44,9 @@ def quaternion(R) -> list[float]:
         v[j] = (R[j, i] + R[i, j]) / s
         v[k] = (R[k, i] + R[i, k]) / s
         q = [(R[k, j] - R[j, k]) / s] + v
-    q = np.array(q)
-    q = q / np.linalg.norm(q)
-    return list(-q if q[0] < 0 else q)
+    u = np.array(q)
+    u = u / np.linalg.norm(u)
+    return list(-u if u[0] < 0 else u)
 
 
 def zone(r: float, declared: dict) -> str:
@@ -71,6 +71,7 @@ def _joints(q, kinds) -> str:
 
 def _robtarget(p: RobotPlan, H, q) -> str:
     """A robtarget: the pose ``H`` (4, 4, base frame) in mm and a quaternion, the confdata of joints ``q``."""
+    assert p.chain is not None  # a plan of export_plans has its chain (the confdata's arm)
     cf = abb_confdata(p.chain, q)
     xyz = ",".join(num(v * 1e3) for v in H[:3, 3])
     return f"[[{xyz}],[{','.join(num(v) for v in quaternion(H[:3, :3]))}],[{','.join(map(str, cf))}],{EXT}]"

@@ -3,8 +3,12 @@
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING, Any
 
 from .text import shorten
+
+if TYPE_CHECKING:
+    from matplotlib.transforms import Bbox
 
 
 def _r(x, nd=6):
@@ -181,8 +185,8 @@ def layout_figure(cell, res, rep, reach=None):
     zc = {"forbidden": "#d62728", "reduced_speed": "#ff7f0e", "monitored": "#1f77b4", "interference": "#9467bd"}
     for z in cell.safety.zones:  # above the obstacles and equipment, with their edges: none hidden by another fill
         hatch = "xx" if z.rule == "forbidden" else None
-        kw = {"alpha": 0.18, "fc": zc[z.rule], "ec": zc[z.rule], "lw": 1.2, "hatch": hatch, "zorder": 3,
-              "label": f"zone {z.name} ({z.rule})"}
+        kw: dict[str, Any] = {"alpha": 0.18, "fc": zc[z.rule], "ec": zc[z.rule], "lw": 1.2, "hatch": hatch,
+                              "zorder": 3, "label": f"zone {z.name} ({z.rule})"}
         if z.box is not None:
             (x0, y0, _), (x1, y1, _) = z.box
             ax.add_patch(Rectangle((x0 * 1e3, y0 * 1e3), (x1 - x0) * 1e3, (y1 - y0) * 1e3, **kw))
@@ -244,7 +248,7 @@ def declutter(fig, labels) -> None:
     overlaps no label placed before it."""
     fig.canvas.draw()
     r = fig.canvas.get_renderer()
-    placed = []
+    placed: list[Bbox] = []
     for t in labels:
         for dx in (0, 40, -40, 80, -80):
             for ox, oy in OFFSETS:

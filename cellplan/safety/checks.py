@@ -77,6 +77,7 @@ def _plane_distance(cell: S.Cell, dev, loc, rep: Report) -> None:
             (x0, y0, _), (x1, y1, _) = z.box
             hazard_pts = [(x0, y0), (x1, y0), (x1, y1), (x0, y1)]
         else:
+            assert z.polygon is not None  # a zone has exactly one of box or polygon (the schema's Zone)
             hazard_pts = list(z.polygon)
         if z.relative_to not in (None, "world"):
             try:

@@ -148,6 +148,7 @@ def keep_outs(cell: S.Cell, robot: str | None = None) -> list[KeepOut]:
         if o.kind == "box":
             out.append(KeepOut(o.name, "obstacle", tf.invert_transform(H), "box", tuple(np.asarray(o.size) / 2)))
         elif o.kind in ("cylinder", "capsule"):
+            assert o.radius is not None and o.length is not None  # the schema's Shape asks them of these kinds
             out.append(KeepOut(o.name, "obstacle", tf.invert_transform(H), o.kind, (o.radius, o.length / 2)))
         elif o.kind == "sphere":
             out.append(KeepOut(o.name, "obstacle", tf.invert_transform(H), "sphere", (o.radius,)))
@@ -180,6 +181,7 @@ def keep_outs_of_zones(cell: S.Cell, names, table=None) -> list[KeepOut]:
             out.append(KeepOut(z.name, "zone", tf.invert_transform(H @ tf.trans((lo + hi) / 2)), "box",
                                tuple((hi - lo) / 2)))
         else:
+            assert z.polygon is not None  # a zone has exactly one of box or polygon (the schema's Zone)
             out.append(KeepOut(z.name, "zone", tf.invert_transform(H), "prism",
                                (tuple(map(tuple, z.polygon)), tuple(z.z) if z.z else (0.0, 2.5))))
     return out

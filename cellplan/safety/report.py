@@ -313,6 +313,7 @@ def _findings(cell: S.Cell, rep: SafetyReport, res=None) -> list:
                            element=("obstacle", str(c.b)), **_at_step(res, c.a.owner, c.time)))
     for z in rep.zones:
         if z.rule == "reduced_speed" and z.verdict == "fail":
+            assert z.limit is not None  # a reduced-speed zone's result holds its limit (zones.zone_report)
             out.append(Finding(Severity.ERROR, "CP313", f"zone `{z.zone}`: {z.max_speed * 1e3:.0f} mm/s inside, the limit "
                                f"is {z.limit * 1e3:.0f} mm/s (after slowing down)", element=("zone", z.zone)))
         if z.rule == "interference" and z.overlaps:
@@ -335,6 +336,7 @@ def _findings(cell: S.Cell, rep: SafetyReport, res=None) -> list:
                            f"(to {worst * 100:.0f} % at most)", robot=robot))
     for d in rep.distances:
         if d.verdict == "fail":
+            assert d.actual is not None  # measured: an unmeasured distance is "not measured" (DeviceDistance.verdict)
             lock = APPROACHES[d.kind].remedy
             out.append(Finding(Severity.ERROR, "CP315", f"`{d.device}` is {d.actual * 1e3:.0f} mm from the nearest point "
                                f"{d.body} reaches (less its stopping distance); ISO 13855 ({d.kind}) needs "

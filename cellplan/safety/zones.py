@@ -9,6 +9,7 @@ intervals (method.md §14). Forbidden zones are certified with the collisions (c
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -41,6 +42,7 @@ class ZoneResult:
         """reduced_speed: pass or fail; forbidden: fail on any entry, "not measured" when only the TCP was
         checked (no collision check); monitored: info."""
         if self.rule == "reduced_speed":
+            assert self.limit is not None  # a reduced-speed zone's result holds its limit (zone_report)
             return "fail" if self.max_speed > self.limit * (1 + 1e-6) else "pass"
         if self.rule == "forbidden":
             return "fail" if self.entries else "pass" if self.shapes_checked else "not measured"
@@ -183,12 +185,17 @@ def _bodies(cell: S.Cell, memo: dict, robot: str):
 REFINE_MIN = 1e-6  # s: a gap between samples no bound decides below this is counted as an entry
 
 
-def _groups(z, rb):
+# what a zone watches: (name, link (None: the TCP, "line": the tool line) or (link, centre (3,)) of a body's piece
+# sphere, margin m, [C1] coefficients (n,)); the kinds are never mixed: a list of TCP and tool line, or of spheres
+Group = tuple[str, Any, float, np.ndarray]
+
+
+def _groups(z, rb) -> list[Group]:
     """(name, link (None: the TCP, "line": the tool line), margin m, [C1] coefficients (n,)) of what zone ``z`` watches: a
     forbidden zone the TCP point and, for a gripper without shapes, the tool's line from the flange to the TCP
     (RobotBodies.line_coefficients bound every point of it)."""
     if z.watches == "tcp" or z.rule == "forbidden":
-        out = [("TCP", None, 0.0, rb.tcp_coefficients())]
+        out: list[Group] = [("TCP", None, 0.0, rb.tcp_coefficients())]
         if (z.rule == "forbidden" and not any(b.kind == "gripper" for b in rb.bodies)
                 and float(np.linalg.norm(rb.tool_local[:3, 3])) > 0):
             out.append(("tool line", "line", 0.0, rb.line_coefficients()))
@@ -288,7 +295,7 @@ def _move_in_zone(z, ko: KeepOut, rb, move, duration: float):
     ds, inside, v, who = _watch(z, ko, rb, q, qd)
     chain = rb.kin.chain
     Vm = moving(chain, move.sample_variations(rel, q))
-    pre = (q, qd, ds, v, Vm)  # the samples' state, for the speed bound below while no sample is added
+    pre: tuple | None = (q, qd, ds, v, Vm)  # the samples' state, for the speed bound below while no sample is added
     extra: dict = {}  # time -> forced (an undecided gap counted as an entry)
     budget, limited = MAX_ENTRY_EVALUATIONS, 0
     for g, ((name, _, _, c), d) in enumerate(zip(_groups(z, rb), ds)):
@@ -397,12 +404,13 @@ def _speed_between_samples(z, ko, rb, move, rel, limit: float, pre=None) -> list
     may = ((D[:-1] <= 0) | (D[1:] <= 0) | (D[:-1] + D[1:] <= L))[:, :1 if tcp else None].any(axis=1)
     i = np.flatnonzero(may)
     a, b = rel[:-1][i], rel[1:][i]
-    Sa, Sb = (S[:-1][i], S[1:][i]) if tcp else (None, None)
+    Sa, Sb = (S[:-1][i], S[1:][i]) if S is not None else (None, None)  # (S: the TCP's speeds)
     B, B0, g = bounds(a, b, D[:-1][i], D[1:][i], Sa, Sb, Q[:-1][i], Q[1:][i], L[i])
     over = limit * (1 + 1e-6)
     sel = np.flatnonzero(B > over)
     # the intervals still open, as arrays: ends, distances (k, G), speeds (k,), joint speeds (k, n), bound, group
-    todo = (a[sel], b[sel], D[:-1][i][sel], D[1:][i][sel], (Sa[sel], Sb[sel]) if tcp else (None, None),
+    todo = (a[sel], b[sel], D[:-1][i][sel], D[1:][i][sel],
+            (Sa[sel], Sb[sel]) if Sa is not None and Sb is not None else (None, None),
             Q[:-1][i][sel], Q[1:][i][sel], B[sel], g[sel])
     out = []
     budget = MAX_SPEED_EVALUATIONS
@@ -428,8 +436,9 @@ def _speed_between_samples(z, ko, rb, move, rel, limit: float, pre=None) -> list
         out += [(0.5 * (x + y), float(bb), f"{groups[int(gg)][0]} (speed bound)")
                 for x, y, bb, gg in zip(ca[done], cb[done], bc[done], gc[done])]
         k = open_ & ~done
-        todo = (ca[k], cb[k], cDa[k], cDb[k], (cSa[k], cSb[k]) if tcp else (None, None), cQa[k], cQb[k], bc[k],
-                gc[k])
+        todo = (ca[k], cb[k], cDa[k], cDb[k],
+                (cSa[k], cSb[k]) if cSa is not None and cSb is not None else (None, None),
+                cQa[k], cQb[k], bc[k], gc[k])
     return out
 
 

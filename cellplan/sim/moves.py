@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import math
 from abc import ABC, abstractmethod
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -97,12 +98,13 @@ def nearest_solution(chain: K.Chain, T_base, q_ref, result=None, here: str | Non
         return None
     here = branch_of(chain, q_ref) if here is None else here
     same = [s for s in res.solutions if here and s.branch == here]
-    best = None
+    best: tuple[tuple[float, float], np.ndarray, str] | None = None
     for s in same or res.solutions:
         for q in ik.turn_variants(chain, s.joints) if s.turn_variants <= 64 else [s.joints]:
             d = (float(np.max(np.abs(q - q_ref))), float(np.linalg.norm(q - q_ref)))  # ties: the nearer overall
             if best is None or d[0] < best[0][0] - 1e-12 or (abs(d[0] - best[0][0]) <= 1e-12 and d[1] < best[0][1]):
                 best = (d, q, s.branch)
+    assert best is not None  # each solution has at least itself as a turn variant (ik.turn_variants)
     if branches is not None and best[2]:
         branches[np.asarray(best[1], dtype=float).tobytes()] = best[2]
     return best[1]
@@ -120,7 +122,7 @@ class Move(ABC):
     q0: np.ndarray
     q1: np.ndarray
     key: object = None
-    slowed_for_zone = 1.0
+    slowed_for_zone: float | str = 1.0  # a re-timed move: its SpeedCap's digest (sim.retime)
 
     @abstractmethod
     def at(self, t):
@@ -169,14 +171,14 @@ class JointMove(Move):
     q1: np.ndarray
     duration: float
     profile: PTP | None = None
-    sampler: object = None
+    sampler: Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]] | None = None  # ruckig's (motion.ptp_jerk_limited)
     vmax: np.ndarray | None = None  # the joint speeds it keeps under (ruckig's profile): its variation bound
     amax: np.ndarray | None = None  # the joint accelerations it keeps under (ruckig's profile)
 
     def at(self, t):
         if self.profile is not None:
             return self.profile.at(t)
-        return self.sampler(t)
+        return self._sampled(t)
 
     def variation(self, ta: float, tb: float) -> np.ndarray:
         """Trapezoids: each joint is monotone, so |q(tb) - q(ta)| exactly; ruckig's profile: vmax·Δt."""
@@ -190,7 +192,12 @@ class JointMove(Move):
     def position(self, t: float) -> np.ndarray:
         if self.profile is not None:
             return self.profile.position(t)
-        return self.sampler(np.array([float(t)]))[0][0]
+        return self._sampled(np.array([float(t)]))[0][0]
+
+    def _sampled(self, t) -> tuple[np.ndarray, np.ndarray]:
+        """(q, q̇) of ruckig's profile: a move without a PTP profile has its sampler (:func:`joint_move`)."""
+        assert self.sampler is not None
+        return self.sampler(t)
 
     def sample_variations(self, t, q) -> np.ndarray:
         t = np.asarray(t, dtype=float)

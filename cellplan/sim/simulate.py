@@ -110,7 +110,7 @@ class SimResult:
 
     @property
     def units_per_hour(self) -> float | None:
-        return 3600.0 / self.cycle_time if self.does_work else None
+        return 3600.0 / self.cycle_time if self.cycle_time is not None and self.does_work else None
 
     @property
     def takt_met(self) -> bool | None:
@@ -239,11 +239,12 @@ def simulate(cell: S.Cell, units: int | None = None, profile: str = "trapezoid",
     if plan.profile != profile:
         raise ValueError(f"the motion plan was built for {plan.profile} profiles, not {profile}")
     speed = speed if speed is not None else SpeedPlan()
-    if units is None and cell.cycle.units is None:
+    n_units = units or cell.cycle.units  # each at least 1 when given (the schema's and the CLI's range)
+    if n_units is None:
         res = _simulate(cell, DEFAULT_UNITS, plan, progress, speed, pauses, interference)
         return (res if res.steady or res.stopped is not None else
                 _simulate(cell, MAX_UNITS, plan, progress, speed, pauses, interference))
-    return _simulate(cell, units or cell.cycle.units, plan, progress, speed, pauses, interference)
+    return _simulate(cell, n_units, plan, progress, speed, pauses, interference)
 
 
 MAX_UNITS = 50
