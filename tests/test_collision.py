@@ -448,6 +448,7 @@ def test_a_capsule_is_checked_on_its_core_exactly_where_fcl_alone_is_long():
     import fcl
 
     from cellplan.collision import cycle as C
+    from cellplan.collision.measure import exact_distance
     from cellplan.collision.bodies import Body, Piece
 
     from cellplan.collision.primitives import segment_box
@@ -463,7 +464,7 @@ def test_a_capsule_is_checked_on_its_core_exactly_where_fcl_alone_is_long():
         cap = C._Item(Body("cap", "link", [Piece(fcl.Capsule(r[i], L[i]), Hc, r[i] + L[i] / 2)]), None)
         box = C._Item(Body("box", "obstacle", [Piece(fcl.Box(*(2 * h[i])), np.eye(4), float(np.linalg.norm(h[i])))]),
                       None)
-        d, pa, pb = C._exact(cap, box)
+        d, pa, pb = exact_distance(cap, box)
         ours.append(d)
         a = fcl.CollisionObject(fcl.Capsule(r[i], L[i]), fcl.Transform(R[i], c[i]))
         b = fcl.CollisionObject(fcl.Box(*(2 * h[i])), fcl.Transform(np.eye(3), np.zeros(3)))

@@ -24,7 +24,7 @@ from .devices import device_bodies
 from .ids import BodyId
 from .directed import revolute, side_bound
 from .intervals import advance_dedup, exact_min, interval_key, pruned
-from .measure import FAR, _distance, _exact, _place_all, _placed
+from .measure import FAR, pair_distance, exact_distance, place_all, place_pieces
 from .meshpieces import touching
 from .placed import Stack, met, part_shape, placed_key, placed_parts, stacks
 from .refine import (clearance_asked, clearance_class, closest_candidates, device_candidates,  # noqa: F401
@@ -117,8 +117,8 @@ class _Item:
     robot: str | None  # None: fixed
     part_of: tuple | None = None  # (task or "program", part) for a held part
     centre: list | None = None  # fixed bodies: piece sphere centres (world), (3,) each
-    spheres: tuple | None = None  # fixed bodies: (centres (N, 3), radii (N,)) as arrays (_distance)
-    pending: np.ndarray | None = None  # the link frame (4, 4) its pieces are to be placed at (_place_all)
+    spheres: tuple | None = None  # fixed bodies: (centres (N, 3), radii (N,)) as arrays (pair_distance)
+    pending: np.ndarray | None = None  # the link frame (4, 4) its pieces are to be placed at (place_all)
     placed: Stack | None = None  # a station's placed parts: each there only over its window
 
 
@@ -225,15 +225,15 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
             pairs.append((i, j))
     # self pairs touching at the first pose are neighbours by geometry
     t0 = 0.0
-    _place_all(items, rbs, tracks, t0, {})
+    place_all(items, rbs, tracks, t0, {})
     keep = []
     stands_on = {(items[i].robot, items[j].body.name) for i, j in pairs
                  if items[j].robot is None and items[j].body.kind != "device" and _on_base(items[i])
                  and under_base(items[j].body.pieces, rbs[items[i].robot].kin.base)
-                 and _exact(items[i], items[j])[0] <= eps}
+                 and exact_distance(items[i], items[j])[0] <= eps}
     for (i, j) in pairs:
         A, B = items[i], items[j]
-        if A.robot is not None and A.robot == B.robot and _exact(A, B)[0] <= eps:
+        if A.robot is not None and A.robot == B.robot and exact_distance(A, B)[0] <= eps:
             rep.allowed.append((A.body.name, B.body.name, "touch at the first pose (neighbours)"))
             continue
         if B.robot is None and _on_base(A) and (A.robot, B.body.name) in stands_on:
@@ -262,7 +262,7 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
                     on[k] = False
             A, B = items[i], items[j]
             if B.placed is not None:  # none put down yet, or taken; or only the gripper's own put or pick
-                B.placed.now = m  # what lies there over this interval (_distance)
+                B.placed.now = m  # what lies there over this interval (pair_distance)
                 on[k] &= bool(B.placed.present_at(m, A.robot if A.body.kind == "gripper" else None))
             if B.robot is None and A.body.kind in ("gripper", "part") and on[k] and B.body.owner in touching[A.robot]:
                 on[k] = False
@@ -313,13 +313,13 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
 
         def place_s(t):
             now[0] = t
-            _place_all(items, rbs, sub, t, held_now, fk_memo)
+            place_all(items, rbs, sub, t, held_now, fk_memo)
 
         def distance_s(k):
             i, j = pairs[sel[k]]
             if not fixed_b[k]:
-                return _distance(items[i], items[j], rbs, held_now, far)
-            got = _distance(items[i], items[j], rbs, held_now, far, cert := [None])
+                return pair_distance(items[i], items[j], rbs, held_now, far)
+            got = pair_distance(items[i], items[j], rbs, held_now, far, cert := [None])
             certs[(k, now[0])] = cert[0]
             return got
 
@@ -437,8 +437,8 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
             seen: list[BodyId] = []
             place_m, distance_m, bound_m, active_m, side_m = runner([k], robots)
             while o.contact_time is not None and len(seen) < len(st.members) - 1:
-                _place_all(items, rbs, tracks, o.contact_time, held_now)
-                _placed(items[i])
+                place_all(items, rbs, tracks, o.contact_time, held_now)
+                place_pieces(items[i])
                 seen.append(met(items[i], items[j], o.contact_time)[1])
                 st.exclude(seen)
                 counted: list = []
@@ -462,9 +462,9 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
         if o.contact_time is not None:
             pt = tuple(((np.asarray(o.contact_points[0]) + o.contact_points[1]) / 2).tolist()) \
                 if o.contact_points and o.contact_points[0] is not None else None
-            _place_all(items, rbs, tracks, o.contact_time, held_now)  # which mesh piece: meshpieces.touching
-            _placed(A)
-            _placed(B)
+            place_all(items, rbs, tracks, o.contact_time, held_now)  # which mesh piece: meshpieces.touching
+            place_pieces(A)
+            place_pieces(B)
             Bm, b_name = met(A, B, o.contact_time)  # a stack: the part it met
             c = Contact(round(o.contact_time, 6), A.body.name, b_name, pt, float(o.contact_distance),
                         o.certified, "zone" if B.body.kind == "zone" else "collision", touching(A.body, Bm.body),
@@ -476,11 +476,11 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
             d, Bm, b_name = float(o.min_distance), B, B.body.name
             if o.min_time is not None and (B.placed is not None or o.min_points is not None
                                            and o.min_points[0] is None):
-                _place_all(items, rbs, tracks, o.min_time, held_now)
-                _placed(A)
+                place_all(items, rbs, tracks, o.min_time, held_now)
+                place_pieces(A)
                 Bm, b_name = met(A, B, o.min_time)  # a stack: the part nearest then
             if o.min_time is not None and o.min_points is not None and o.min_points[0] is None:
-                d = max(upper(_exact(A, Bm)), d)  # a sphere bound: the exact distance then
+                d = max(upper(exact_distance(A, Bm)), d)  # a sphere bound: the exact distance then
             rep.clearance.append(Clearance(A.body.name, b_name, d, o.min_time, float(o.lower_bound)))
     if series and rep.clearance:
         by_name: dict = {(items[i].body.name, items[j].body.name): (items[i], items[j]) for i, j in pairs}

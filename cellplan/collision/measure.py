@@ -14,9 +14,9 @@ from .directed import axes_of, nearest_directed, revolute
 FAR = 0.2  # m: pairs whose bounding spheres are this far apart use the sphere distance (a lower bound)
 
 
-def _place_all(items, rbs, tracks, t, held_now, memo=None):
+def place_all(items, rbs, tracks, t, held_now, memo=None):
     """The link frames of every robot of ``tracks`` at ``t`` (into ``held_now``; kept in ``memo`` by (robot, t));
-    each moving body's pieces are placed there when a distance first needs them (:func:`_placed`): most pairs are
+    each moving body's pieces are placed there when a distance first needs them (:func:`place_pieces`): most pairs are
     decided by their spheres."""
     memo = {} if memo is None else memo
     frames = {}
@@ -32,8 +32,8 @@ def _place_all(items, rbs, tracks, t, held_now, memo=None):
             it.pending = frames[it.robot][it.body.link]
 
 
-def _placed(it) -> None:
-    """Put a body's pieces at the frame :func:`_place_all` gave it (once per placement)."""
+def place_pieces(it) -> None:
+    """Put a body's pieces at the frame :func:`place_all` gave it (once per placement)."""
     H = it.pending
     if H is not None:
         for p in it.body.pieces:
@@ -41,22 +41,22 @@ def _placed(it) -> None:
         it.pending = None
 
 
-def _distance(A, B, rbs, frames, far=FAR, cert=None):
+def pair_distance(A, B, rbs, frames, far=FAR, cert=None):
     """Distance of two bodies at the current placement: exact (fcl) when their spheres are within ``far`` (and to
     a safety device, always), else the spheres' distance, a lower bound. ``cert`` (a robot body and a fixed one):
     a list whose first item gets the exact distance's [C9] certificate (collision.directed; None: none)."""
     if B.body.kind == "device":
-        return _exact(A, B)
+        return exact_distance(A, B)
     ca = frames[A.robot][A.body.link][:3, 3]
     if B.placed is not None:  # the parts lying there now: each by its box first
         B = B.placed.view(A)
         low = B.lows(ca, A.body.radius) if B.members else np.array([math.inf])
         if float(low.min()) > far:
             return float(low.min()), None, None
-        _placed(A)
+        place_pieces(A)
         low = np.maximum(low, B.box_lows(A.body.pieces))
         if cert is not None:
-            return _directed(A, B, rbs, frames, cert, low)
+            return directed_distance(A, B, rbs, frames, cert, low)
         return nearest_pieces(A.body.pieces, B.body.pieces, low)[0]
     ra = A.body.radius
     if B.robot is not None:
@@ -75,13 +75,13 @@ def _distance(A, B, rbs, frames, far=FAR, cert=None):
     if lb > far:
         return lb, None, None
     if cert is not None:
-        _placed(A)
-        return _directed(A, B, rbs, frames, cert)
-    return _exact(A, B)
+        place_pieces(A)
+        return directed_distance(A, B, rbs, frames, cert)
+    return exact_distance(A, B)
 
 
-def _directed(A, B, rbs, frames, cert, low=None):
-    """:func:`_exact` of robot body ``A`` (placed) and fixed body ``B`` with its [C9] certificate into ``cert[0]``."""
+def directed_distance(A, B, rbs, frames, cert, low=None):
+    """:func:`exact_distance` of robot body ``A`` (placed) and fixed body ``B`` with its [C9] certificate into ``cert[0]``."""
     rb = rbs[A.robot]
     n = len(rb.kin.chain.types)
     got, cert[0] = nearest_directed(A.body.pieces, B.body.pieces, axes_of(frames[A.robot], n),
@@ -89,9 +89,9 @@ def _directed(A, B, rbs, frames, cert, low=None):
     return got[0]
 
 
-def _exact(A, B):
+def exact_distance(A, B):
     """fcl distance of two bodies (min over their pieces, collision.bodies.nearest_pieces) and the closest points;
     when they overlap, 0 and a contact point."""
-    _placed(A)
-    _placed(B)
+    place_pieces(A)
+    place_pieces(B)
     return nearest_pieces(A.body.pieces, B.body.pieces)[0]
