@@ -21,7 +21,7 @@ format does not compute poses; reach.taskposes.target_poses resolves them.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Literal
 
 from . import frames as F
 from . import schema as S
@@ -40,12 +40,15 @@ class Target:
     suffix: str = ""  # after a pick's label in that name (":approach", " offset 100 mm")
 
 
+InstructionKind = Literal["move", "grip", "release", "dwell", "wait", "set"]
+
+
 @dataclass(frozen=True)
 class Instruction:
     """One step of what a robot does, once per unit: a program line, or one step of a task's expansion."""
 
     robot: str
-    kind: str  # move | grip | release | dwell | wait | set
+    kind: InstructionKind
     label: str  # the step's label in the timeline ("to pick approach", "step 3: move to infeed")
     task: str | None = None  # the task it comes from; None: the robot's program
     at: tuple = ()  # where it is written: the key path of its task or program line
@@ -216,7 +219,7 @@ def program_instructions(cell: S.Cell, robot: S.Robot) -> list[Instruction]:
                                    tcp_speed=mv.tcp_speed,
                                    solve_what=f"{label} ({mv.to})", move_what="the move", touches=touches, **c))
         elif ins.grip or ins.release:
-            kind = "grip" if ins.grip else "release"
+            kind: InstructionKind = "grip" if ins.grip else "release"
             # a grip at a station is a pick of it, a release a put into it (docs/simulate.md, part flow): a program
             # loads a machine, feeds a buffer and takes from it as a task does (a pick a `wait:` took already: none)
             where = _station_of(ins.at, feeders, stops) if ins.at else at

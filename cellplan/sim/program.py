@@ -6,6 +6,7 @@ built once and reused, the waits for stations and signals, the fly-by blends of 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Literal
 
 import numpy as np
 
@@ -27,6 +28,9 @@ class Gate:
     unit: int
 
 
+StepKind = Literal[S.Motion, "grip", "release", "dwell"]  # a robot step's kind: a motion (sim.motions.MOTIONS) or not
+
+
 @dataclass(frozen=True)
 class Step:
     """One step of a robot's program for one unit."""
@@ -36,7 +40,7 @@ class Step:
     unit: int
     index: int  # which repetition of the task within the unit
     step: str  # e.g. "pick approach", "grip"
-    kind: str  # a motion (sim.motions.MOTIONS) | grip | release | dwell
+    kind: StepKind
     duration: float
     move: Move | None = None  # the motions' steps
     gate: Gate | None = None  # waited for before the step starts
@@ -347,7 +351,7 @@ class ProgramBuilder:
                                       touches=x.touches))
                     q, here = mv.q1, H
                 else:
-                    kind = x.kind if x.kind in ("grip", "release") else "dwell"
+                    kind: StepKind = "grip" if x.kind == "grip" else "release" if x.kind == "release" else "dwell"
                     group.append(Step(self.robot.name, task, u, r, x.label, kind, float(x.duration), gate=gate,
                                       done=done, part=x.part, touches=x.touches))
         return out + self._blend(out, group, blend)

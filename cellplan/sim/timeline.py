@@ -24,12 +24,15 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import Literal
 
 from .. import transforms as tf
 from ..model import frames as F
 from ..model import schema as S
 from ..model.steps import program_instructions
-from .program import Step
+from .program import Step, StepKind
+
+EntryKind = Literal[StepKind, "wait", "index", "reload", "process", "machine"]  # a robot's step or wait, equipment's
 
 
 EQUIPMENT_KINDS = ("index", "reload", "process", "machine")  # entries on an equipment lane
@@ -43,7 +46,7 @@ class Entry:
     lane: str  # robot or equipment name
     task: str
     step: str
-    kind: str  # ptp | linear | grip | release | dwell | wait | index | reload | process | machine
+    kind: EntryKind
     unit: int
     start: float
     end: float
