@@ -24,6 +24,7 @@ import numpy as np
 from ..kinematics.links import joint_variation_to_moving
 from ..sim.moves import sphere_samples
 from .bodies import nearest_pieces
+from .directed import axes_of, nearest_directed, revolute, side_bound
 from .ids import BodyId
 
 BUDGET = 20000  # box centres per corner before the rest is counted as undecided contacts
@@ -281,12 +282,15 @@ def _device_minimum(c: Corner, k, items, pairs, rbs, best: float, off: float) ->
         if evaluations >= DEVICE_BUDGET:
             return None, best, evaluations
         q, h = (lo + hi) / 2, (hi - lo) / 2
-        w = coef * joint_variation_to_moving(chain, h)
-        d = _distance(A, B, {c.robot: rb.frames(q[None])[0]}, np.inf)[0]
+        hm = joint_variation_to_moving(chain, h)
+        frames = {c.robot: rb.frames(q[None])[0]}
+        d = _distance(A, B, frames, np.inf)[0]
         evaluations += 1
         if d < best and c.admits(q):  # a distance a corner path takes
             best = float(d)
-        bound = float(d) - float(np.sum(w))
+        bound = float(d) - float(np.sum(coef * hm))
+        if bound < best - (5e-5 + 0.01 * max(best - off, 0.0)):  # [C9]: the box's motion along the nearest direction
+            bound = max(bound, _directed(A, B, frames, rb, coef, hm))
         if bound >= best - (5e-5 + 0.01 * max(best - off, 0.0)) or not np.any(h > 1e-12):
             lower = min(lower, bound)
             continue
@@ -383,6 +387,8 @@ def _certify_box(c: Corner, ks, items, pairs, rbs, tracks, corners, eps, other: 
                 found.append((k, float(d), (pa, pb), True))
             elif d > M:
                 continue
+            elif d > eps and B.robot is None and tk is None and _directed(A, B, frames, rb, mine[k][r], hm) > 0:
+                continue  # [C9]: the box moves its body less along the direction it is nearest the fixed one in
             elif evaluations >= BUDGET:
                 found.append((k, float(d), (pa, pb), False))  # undecided: a contact, never a pass
             else:
@@ -416,6 +422,16 @@ def _certify_box(c: Corner, ks, items, pairs, rbs, tracks, corners, eps, other: 
         stack.append((b_lo, hi, t0, t1, olo, ohi, keep))
         stack.append((lo, a_hi, t0, t1, olo, ohi, keep))
     return found, evaluations
+
+
+def _directed(A, B, frames, rb, coef, hm) -> float:
+    """[C9] (collision.directed) over a box of joint values with moving half widths ``hm`` about the configuration
+    ``frames`` were placed at: a lower bound of the distance of robot body ``A`` and fixed body ``B`` (its pieces
+    placed there by :func:`_distance`), -inf when no direction is known (in contact; no pieces)."""
+    n = len(rb.kin.chain.types)
+    rev = revolute(rb.kin.chain.types)
+    cert = nearest_directed(A.body.pieces, B.body.pieces, axes_of(frames[A.robot], n), rev)[1]
+    return -np.inf if cert is None else side_bound(cert, coef, hm, rev)
 
 
 def _per_joint(chain, row, h) -> np.ndarray:
