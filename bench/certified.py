@@ -5,7 +5,8 @@
   spheres, capsules and boxes: collision/sampled.py) on the example cells, and their ratio (target: ≤ 2);
 * distance queries per second: the certified check's (its distance evaluations over its CPU time, the
   sphere-decided ones included) against fcl's own loop (fcl.distance over the same cell's piece pairs,
-  placed, in a plain Python loop).
+  placed, in a plain Python loop);
+* the certified check without the [C9] directed bound (collision.directed.ENABLED off: [C2] alone) beside it.
 
     python bench/certified.py [CELL ...]
 """
@@ -72,9 +73,17 @@ def main():
         tc, rep = cpu(lambda: certify_cycle(cell, res, "certified"))
         td, _ = cpu(lambda: certify_cycle(cell, res, "discrete", 0.01))
         qps = rep.evaluations / tc
+        from cellplan.collision import directed
+
+        directed.ENABLED = False  # the check with [C2]'s bound alone, as before [C9] (collision/directed.py)
+        try:
+            t2, rep2 = cpu(lambda: certify_cycle(cell, res, "certified"))
+        finally:
+            directed.ENABLED = True
         print(f"{path.relative_to(ROOT)}: certified {tc:.2f} s CPU, sampled every 10 ms {td:.2f} s, ratio "
               f"{tc / td:.2f} (target ≤ 2); {rep.pairs} pairs, {rep.evaluations:,} distance evaluations, "
-              f"{qps:,.0f} queries/s against fcl's own loop {fcl_loop(cell, res):,.0f}/s")
+              f"{qps:,.0f} queries/s against fcl's own loop {fcl_loop(cell, res):,.0f}/s; without [C9] "
+              f"{t2:.2f} s, {rep2.evaluations:,} evaluations")
 
 
 if __name__ == "__main__":

@@ -24,6 +24,7 @@ import numpy as np
 from ..kinematics.links import joint_variation_to_moving
 from ..sim.moves import sphere_samples
 from .bodies import nearest_pieces
+from . import directed
 from .directed import axes_of, nearest_directed, revolute, side_bound
 from .ids import BodyId
 
@@ -428,6 +429,8 @@ def _directed(A, B, frames, rb, coef, hm) -> float:
     """[C9] (collision.directed) over a box of joint values with moving half widths ``hm`` about the configuration
     ``frames`` were placed at: a lower bound of the distance of robot body ``A`` and fixed body ``B`` (its pieces
     placed there by :func:`_distance`), -inf when no direction is known (in contact; no pieces)."""
+    if not directed.ENABLED:
+        return -np.inf
     n = len(rb.kin.chain.types)
     rev = revolute(rb.kin.chain.types)
     cert = nearest_directed(A.body.pieces, B.body.pieces, axes_of(frames[A.robot], n), rev)[1]

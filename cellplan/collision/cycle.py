@@ -22,6 +22,7 @@ from .advance import PairOutcome, coarse_tolerance, figure_tolerance
 from .bodies import Body, environment, robot_bodies, zone_bodies
 from .devices import device_bodies
 from .ids import BodyId
+from . import directed
 from .directed import revolute, side_bound
 from .intervals import advance_dedup, exact_min, interval_key, pruned
 from .measure import FAR, pair_distance, exact_distance, place_all, place_pieces
@@ -32,7 +33,6 @@ from .refine import (clearance_asked, clearance_class, closest_candidates, devic
 from .bounds import under_base, upper
 from .sampled import body_distances, robot_frames, sampled
 
-DIRECTED = True  # [C9] (collision.directed) on; bench/certified.py compares it off
 
 
 @dataclass(frozen=True)
@@ -308,7 +308,7 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
 
         certs: dict = {}  # (pair, time) -> its [C9] certificate (collision.directed), robot bodies against fixed ones
         now = [0.0]
-        fixed_b = [DIRECTED and items[pairs[k][1]].robot is None and items[pairs[k][1]].body.kind != "device"
+        fixed_b = [directed.ENABLED and items[pairs[k][1]].robot is None and items[pairs[k][1]].body.kind != "device"
                    for k in sel]
 
         def place_s(t):

@@ -30,6 +30,7 @@ from .bodies import distance_request, piece_distance
 from .bounds import separation, sphere_order
 
 MARGIN_REL, MARGIN_ABS = 0.5, 0.01  # m: pairs of pieces within best + max(0.5 x best, 10 mm) get their own direction
+ENABLED = True  # off: [C2]'s bound alone (bench/certified.py compares the two)
 MAX_PAIRS = 2  # and at most this many pairs of pieces looked at beyond those nearest_pieces looks at
 
 
