@@ -81,6 +81,9 @@ def _default(info) -> str:
     if dim is not None and isinstance(d, float):
         unit = U.BASE_DEFAULTS[dim]
         return f"`{d / U.UNITS[unit][1]:.6g} {unit}`"
+    f = info.default_factory
+    if d is PydanticUndefined and isinstance(f, type) and issubclass(f, BaseModel):  # a section made when left out
+        return "see section"
     if d is PydanticUndefined or d is None:
         return "—"
     if isinstance(d, BaseModel):
