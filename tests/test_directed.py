@@ -133,3 +133,28 @@ def test_a_joint_turned_by_the_joints_before_it_counts_their_turn():
     rev = np.array([True, False])
     assert side_bound(cert, np.array([2.0, 1.0]), np.array([0.5, 1.0]), rev) == pytest.approx(0.5)
     assert side_bound(cert[:3] + (2.2,), np.array([2.0, 1.0]), np.array([0.5, 1.0]), rev) == pytest.approx(0.2)
+
+
+def test_a_pair_beyond_the_nearest_that_cannot_be_told_from_touching_stays_in_the_rest(monkeypatch):
+    """Three spheres (r 50 mm) on a one-axis gantry against a fixed sphere (r 100 mm): 20 mm above it (the nearest),
+    25 mm beside it along the gantry's axis, 50 mm off along y. When the pair beside it cannot be told from touching
+    (piece_distance 0) it is bounded by its spheres, 25 mm, less the 10 mm the gantry moves towards it: 15 mm, the
+    true minimum (the pair the loop stops at, 50 mm, must not replace it). Found by a review of [C9]."""
+    import fcl
+
+    from cellplan import transforms as tf
+    from cellplan.collision import directed
+    from cellplan.collision.bodies import Piece, piece_distance
+
+    fixed = [Piece(fcl.Sphere(0.1), np.eye(4), 0.1)]
+    r = 0.05
+    above, beside, off = (Piece(fcl.Sphere(r), tf.trans(xyz), r)
+                          for xyz in ([0, 0, 0.17], [0.175, 0, 0], [0, 0.2, 0]))
+    for p in (above, beside, off):
+        p.place(np.eye(4))
+    monkeypatch.setattr(directed, "piece_distance",
+                        lambda pa, pb, req: (0.0, None, None) if pa is beside else piece_distance(pa, pb, req))
+    rev = np.array([False])
+    got, cert = directed.nearest_directed([above, beside, off], fixed, np.array([[1.0, 0.0, 0.0]]), rev)
+    assert got[0][0] == pytest.approx(0.020)
+    assert side_bound(cert, np.array([1.0]), np.array([0.010]), rev) == pytest.approx(0.015)

@@ -30,8 +30,8 @@ from .bodies import distance_request, piece_distance
 from .bounds import separation, sphere_order
 
 MARGIN_REL, MARGIN_ABS = 0.5, 0.01  # m: pairs of pieces within best + max(0.5 x best, 10 mm) get their own direction
+MAX_PAIRS = 2  # and past those nearest_pieces looks at, only while fewer pairs than this were looked at in all
 ENABLED = True  # off: [C2]'s bound alone (bench/certified.py compares the two)
-MAX_PAIRS = 2  # and at most this many pairs of pieces looked at beyond those nearest_pieces looks at
 
 
 @functools.lru_cache(maxsize=64)
@@ -61,7 +61,7 @@ def nearest_directed(pieces_a, pieces_b, axes: np.ndarray, revolute: np.ndarray,
     rest = math.inf
     for k, low in zip(order, lows):
         if low >= best[0] and (len(seen) >= MAX_PAIRS or low >= best[0] + max(MARGIN_ABS, MARGIN_REL * best[0])):
-            rest = low  # this pair and every one after it: at least this far apart
+            rest = min(rest, low)  # this pair and every one after it: at least this far apart
             break
         pa, pb = pieces_a[k // nb], pieces_b[k % nb]
         got = piece_distance(pa, pb, distance_request())
@@ -103,7 +103,7 @@ def side_bound(cert, c: np.ndarray, V: np.ndarray, revolute: np.ndarray) -> floa
     interval's ends (:func:`nearest_directed`), its [C1] coefficients ``c`` (n,) and the moving joints' variations
     ``V`` (n,) over the interval."""
     seps, dists, kappa, rest = cert
-    cv = c * V
+    cv = np.multiply(c, V, out=np.zeros(len(V)), where=V > 0)  # a joint that does not move adds nothing (c may be inf)
     full = float(cv.sum())
     theta = np.concatenate(([0.0], np.cumsum(np.where(revolute, V, 0.0))[:-1]))
     along = np.minimum(1.0, kappa + theta[None]) @ cv  # (P,) L_u of each pair's own direction
