@@ -1,7 +1,7 @@
 """Placed parts as bodies (#37): the certified check of a 3-layer palletizer with the stack's cartons as
 collision bodies against the same check without them, CPU seconds in one process (best of 3) and their ratio
 (target: at most 1.2), of the check alone (`collision.cycle.certify_cycle` on one simulated cycle: the issue's
-figure) and of the whole run (`run_cell`: simulation and zones, the same in both, included).
+figure; alternating, best of 5) and of the whole run (`run_cell`: simulation and zones, the same in both, included).
 
     python bench/placed.py [CELL]
 """
@@ -44,20 +44,21 @@ def main():
     from cellplan.sim.simulate import simulate
 
     res = simulate(cell)
-    alone = {}
-    for label, fn in (("with placed parts", real), ("without", lambda *a, **k: [])):
-        cycle.placed_parts = fn
-        try:
-            cycle.certify_cycle(cell, res)
-            best = 9e9
-            for _ in range(3):
+    alone: dict = {}
+    variants = (("with placed parts", real), ("without", lambda *a, **k: []))
+    for rnd in range(6):  # alternating, best of 5 after a warm round: this machine's CPU time drifts between runs
+        for label, fn in variants:
+            cycle.placed_parts = fn
+            try:
                 t = time.process_time()
                 cycle.certify_cycle(cell, res)
-                best = min(best, time.process_time() - t)
-        finally:
-            cycle.placed_parts = real
-        alone[label] = best
-        print(f"{path.name} certified check alone, {label}: {best:.2f} s CPU")
+                dt = time.process_time() - t
+            finally:
+                cycle.placed_parts = real
+            if rnd:
+                alone[label] = min(alone.get(label, 9e9), dt)
+    for label, _ in variants:
+        print(f"{path.name} certified check alone, {label}: {alone[label]:.2f} s CPU")
     print(f"ratio of the certified checks {alone['with placed parts'] / alone['without']:.2f} (target <= 1.2)")
 
 
