@@ -178,6 +178,8 @@ CODES: dict[str, tuple[str, str]] = {
               '(study files) an unknown key, metric or constraint, a value of the wrong kind'),
     'CP501': ('warning',
               '(export) the exported program would run differently from the certified plan: a blend into a wait, grip or dwell (the controller stops there), a UR blend over half a segment or overlapping the next, an ABB zone over half the distance to a neighbour, a KUKA output right after an approximated move (set by the advance run), a move re-timed for a reduced-speed zone (exported whole at the rate of the zone: longer than simulated)'),
+    'CP502': ('warning',
+              '(export) the simulated units never repeat: the loop replays them and starts over, which the cell does not do (a pallet pattern longer than the units simulated, joints that wind a little each unit)'),
 }
 
 # syntax, schema, units, references, unusable geometry and robots, an internal error, a stage that did not run:

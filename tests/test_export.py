@@ -356,3 +356,14 @@ def test_the_io_example_of_the_docs_numbers_the_two_arm_programs(tmp_path):
     assert p.inputs == {"source:belt.infeed": 4, "place:table_left": 5}
     assert p.outputs == {"vac": 2, "source_done:belt.infeed": 8, "place_done:table_left": 1}
     assert [m.port for m in p.moves if m.kind in ("grip", "release")] == [2, 2]
+
+
+def test_a_loop_of_units_that_never_repeat_is_a_warning(runs):
+    """The machine-tending arm winds a little more each unit: its 8 simulated units have no period, so the loop
+    replays units 1-7 and starts over, which the cell does not do (CP502, at the robot); the two-arm cell's units
+    repeat and export no such warning. (A 54-carton pallet simulated for 50 units was exported as a loop of 49
+    cartons, with no word.)"""
+    _, found = export_plans(runs["machine_tending"])
+    got = [f for f in found if f.code == "CP502"]
+    assert len(got) == 1 and got[0].robot == "arm" and "units 1-7" in got[0].message
+    assert not [f for f in export_plans(runs["dual_arm_conveyor"])[1] if f.code == "CP502"]

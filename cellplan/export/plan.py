@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..errors import Finding
+from ..errors import Finding, Severity
 from ..kinematics import chain as K
 from ..sim.motions import MOTIONS
 
@@ -86,6 +86,13 @@ def _units_of(steps) -> dict[int, list]:
 def _signature(steps) -> tuple:
     """What the program of a unit does, to find where the units repeat (joint targets to 1e-9 rad)."""
     return tuple((s.kind, s.step, None if s.move is None else tuple(np.round(s.move.q1, 9))) for s in steps)
+
+
+def repeats(steps) -> bool:
+    """Whether the simulated units are seen to repeat (:func:`loop_units` found a period shorter than the units after
+    the first)."""
+    later = sorted(_units_of(steps))[1:]
+    return len(later) > 1 and len(loop_units(steps)) < len(later)
 
 
 def loop_units(steps) -> list[int]:
@@ -269,7 +276,15 @@ def _load(mass: float, cog, held: float, tool) -> tuple:
 def export_plans(run, robot: str | None = None) -> tuple[list[RobotPlan], list[Finding]]:
     """Every moving robot's :class:`RobotPlan` (or only ``robot``'s)."""
     names = [n for n in run.sim.programs if robot is None or n == robot]
-    return [robot_plan(run, n) for n in names], []
+    plans = [robot_plan(run, n) for n in names]
+    findings = [Finding(Severity.WARNING, "CP502", f"robot `{p.name}`: its {len(p.units) + 1} simulated units never "
+                        f"repeat, so the exported loop replays units {p.units[0]}-{p.units[-1]} and starts over, "
+                        "which the cell does not do (a pallet pattern longer than the units simulated, or joints "
+                        "that wind a little each unit)",
+                        hint="simulate units enough for one whole period (`--units`), or see docs/export.md on "
+                        "where the loop starts over", robot=p.name)
+                for p in plans if p.units and not repeats(run.sim.programs.get(p.name, []))]
+    return plans, findings
 
 
 def number(x: float, noise: float = 1e-9) -> str:
