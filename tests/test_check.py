@@ -278,7 +278,12 @@ def test_the_ci_job_of_the_docs_passes_on_the_example_cells_and_fails_on_the_inv
     good = run("check", CELLS, "--format", "github", "--jobs", "2")
     assert good.exit_code == 0, good.output
     assert "::error" not in good.stdout
-    assert not [l for l in good.stdout.splitlines() if l.startswith("::warning")]  # nothing the proof leaves out
+    # nothing the proof leaves out but what the examples say of themselves: the held parts without a `shape`
+    warned = [l for l in good.stdout.splitlines() if l.startswith("::warning")]
+    assert warned and all("title=CP316" in l and "has no `shape`" in l for l in warned), warned
+    assert {l.split("file=")[1].split(",")[0].replace(str(CELLS) + "/", "") for l in warned} == {
+        "dual_arm_conveyor.yaml", "gantry_palletizing.yaml", "handover_buffer.yaml", "scara_flashlight.yaml",
+        "shared_robots/ur5_pallet.yaml"}
     files = {f["path"].replace(str(CELLS) + "/", ""): f["ok"] for f in json.loads(run("check", CELLS, "--format", "json",
                                                                                     "--jobs", "2").stdout)["files"]}
     assert files == {"dual_arm_conveyor.yaml": True, "gantry_palletizing.yaml": True, "scara_flashlight.yaml": True,

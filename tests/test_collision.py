@@ -251,8 +251,9 @@ def test_held_part_hits_the_fence_while_the_gripper_clears_it():
     # the rod's leading face (TCP x + 15 mm) meets the fence's face (x = 1000 - 25 mm)
     c = rep.collisions[0]
     assert c.point is not None and 0.970 <= c.point[0] <= 0.980
-    rep, _ = run(GANTRY_TASK.format(part="other"))  # a part without a shape: only the gripper, which clears
-    assert rep.collisions == [] and rep.certified
+    rep, _ = run(GANTRY_TASK.format(part="other"))  # a part without a shape: only the gripper, which clears;
+    assert rep.collisions == [] and not rep.certified  # the part is not checked, and the PASS says so (CP316)
+    assert [(str(w), "no `shape`" in why) for w, why in rep.unenclosed] == [("g/part other", True)]
     grip = next(c for c in rep.clearance if c.a == "g/jaw" and c.b == "low_fence")
     assert grip.min_distance == pytest.approx(0.150, abs=1e-3)
 

@@ -153,9 +153,14 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
         items += [_Item(b, name) for b in rb.bodies]
         for x in robot_instructions(cell, cell.robot(name)):  # what its grips hold: tasks and programs alike
             if x.kind == "grip" and x.part:
-                pb = rb.part_body(part_shape(cell, x.part, x.product), x.part)
+                shape = part_shape(cell, x.part, x.product)
+                pb = rb.part_body(shape, x.part)
                 if pb is not None and not any(i.body.name == pb.name for i in items):
                     items.append(_Item(pb, name, (x.task or "program", x.part)))
+                bid = BodyId.of_robot(name, f"part {x.part}")
+                if shape is None and not any(w == bid for w, _ in rep.unenclosed):  # never a silent pass
+                    rep.unenclosed.append((bid, "the part it holds has no `shape` (the product's part: give it one), "
+                                                "so it is not in the collision check"))
     n_moving = len(items)
     for rb in rbs.values():
         rep.skipped += [s for s in rb.skipped if s not in rep.skipped]  # a part held by several tasks: once
