@@ -314,8 +314,9 @@ def test_a_shapeless_gripper_qualifies_the_verdict(run, tmp_path):
     cell.write_text(text[:start] + text[end + 1:])
     d = strict(run("simulate", cell, "--json", "--units", "2").stdout)
     assert d["collisions"] == [] and d["certified"] is False
-    assert d["certified_except"] == ["right/jaw"]
-    cp316 = {f["line"] for f in d["findings"] if f["code"] == "CP316"}
+    housings = ["left/part housing", "right/part housing"]  # the example's own: its housing has no `shape`
+    assert d["certified_except"] == ["left/part housing", "right/jaw", "right/part housing"]
+    cp316 = {f["line"] for f in d["findings"] if f["code"] == "CP316" and not any(h in f["message"] for h in housings)}
     assert cp316 == {line_of(cell, "name: jaw")}
     pdf = tmp_path / "r.pdf"
     assert run("check", cell, "--report", pdf).exit_code == 0  # warnings: the check still passes

@@ -192,4 +192,5 @@ def test_cell_report_states_the_iso13855_inputs_and_the_input_hashes(run, tmp_pa
               ROOT / "templates" / "robots" / "ur5e.yaml"):
         assert hashlib.sha256(f.read_bytes()).hexdigest() in text.replace(" ", ""), f.name
     assert "Assumptions" in text and "CP130" in text and "What is not simulated" in text
-    assert "PASS" in text and "PASS, except" not in text  # every moving body enclosed: an unqualified PASS
+    # every robot link and gripper enclosed: the PASS is qualified only by the housing the example gives no `shape`
+    assert "PASS, except: left/part housing, right/part housing" in text
