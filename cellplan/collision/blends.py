@@ -25,7 +25,7 @@ from ..kinematics.links import joint_variation_to_moving
 from ..sim.moves import sphere_samples
 from .bodies import nearest_pieces
 from . import directed
-from .directed import axes_of, nearest_directed, revolute, side_bound
+from .directed import nearest_of, revolute, side_bound
 from .ids import BodyId
 
 BUDGET = 20000  # box centres per corner before the rest is counted as undecided contacts
@@ -290,9 +290,10 @@ def _device_minimum(c: Corner, k, items, pairs, rbs, best: float, off: float) ->
         if d < best and c.admits(q):  # a distance a corner path takes
             best = float(d)
         bound = float(d) - float(np.sum(coef * hm))
-        if bound < best - (5e-5 + 0.01 * max(best - off, 0.0)):  # [C9]: the box's motion along the nearest direction
+        enough = best - (5e-5 + 0.01 * max(best - off, 0.0))  # within the figure's tolerance of the smallest known
+        if bound < enough:  # [C9]: the box's motion along the nearest direction
             bound = max(bound, _directed(A, B, frames, rb, coef, hm))
-        if bound >= best - (5e-5 + 0.01 * max(best - off, 0.0)) or not np.any(h > 1e-12):
+        if bound >= enough or not np.any(h > 1e-12):
             lower = min(lower, bound)
             continue
         j = int(np.argmax(_per_joint(chain, coef, h)))
@@ -431,10 +432,8 @@ def _directed(A, B, frames, rb, coef, hm) -> float:
     placed there by :func:`_distance`), -inf when no direction is known (in contact; no pieces)."""
     if not directed.ENABLED:
         return -np.inf
-    n = len(rb.kin.chain.types)
-    rev = revolute(rb.kin.chain.types)
-    cert = nearest_directed(A.body.pieces, B.body.pieces, axes_of(frames[A.robot], n), rev)[1]
-    return -np.inf if cert is None else side_bound(cert, coef, hm, rev)
+    cert = nearest_of(A, B, frames, rb)[1]
+    return -np.inf if cert is None else side_bound(cert, coef, hm, revolute(rb.kin.chain.types))
 
 
 def _per_joint(chain, row, h) -> np.ndarray:

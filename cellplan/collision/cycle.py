@@ -34,7 +34,6 @@ from .bounds import under_base, upper
 from .sampled import body_distances, robot_frames, sampled
 
 
-
 @dataclass(frozen=True)
 class Contact:
     """The first contact of a pair: time (s), the two bodies, the point (m, world) and the distance (≤ ε, m)."""

@@ -98,6 +98,14 @@ def nearest_directed(pieces_a, pieces_b, axes: np.ndarray, revolute: np.ndarray,
     return (best, *which), (np.array(seps), np.array(dists), kappa, rest)
 
 
+def nearest_of(A, B, frames: dict, rb, low_b=None) -> tuple:
+    """:func:`nearest_directed` of robot item ``A`` and fixed item ``B`` (collision.cycle's items, their pieces
+    placed), with ``A``'s joint axes from its robot's world link frames ``frames[A.robot]`` and ``rb`` its
+    collision.bodies.RobotBodies."""
+    types = rb.kin.chain.types
+    return nearest_directed(A.body.pieces, B.body.pieces, axes_of(frames[A.robot], len(types)), revolute(types), low_b)
+
+
 def side_bound(cert, c: np.ndarray, V: np.ndarray, revolute: np.ndarray) -> float:
     """[C9] A proven lower bound (m) of the pair's distance over an interval from its certificate at one of the
     interval's ends (:func:`nearest_directed`), its [C1] coefficients ``c`` (n,) and the moving joints' variations

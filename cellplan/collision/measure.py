@@ -9,7 +9,7 @@ import math
 import numpy as np
 
 from .bodies import nearest_pieces
-from .directed import axes_of, nearest_directed, revolute
+from .directed import nearest_of
 
 FAR = 0.2  # m: pairs whose bounding spheres are this far apart use the sphere distance (a lower bound)
 
@@ -82,10 +82,7 @@ def pair_distance(A, B, rbs, frames, far=FAR, cert=None):
 
 def directed_distance(A, B, rbs, frames, cert, low=None):
     """:func:`exact_distance` of robot body ``A`` (placed) and fixed body ``B`` with its [C9] certificate into ``cert[0]``."""
-    rb = rbs[A.robot]
-    n = len(rb.kin.chain.types)
-    got, cert[0] = nearest_directed(A.body.pieces, B.body.pieces, axes_of(frames[A.robot], n),
-                                    revolute(rb.kin.chain.types), low)
+    got, cert[0] = nearest_of(A, B, frames, rbs[A.robot], low)
     return got[0]
 
 

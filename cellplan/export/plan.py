@@ -88,11 +88,11 @@ def _signature(steps) -> tuple:
     return tuple((s.kind, s.step, None if s.move is None else tuple(np.round(s.move.q1, 9))) for s in steps)
 
 
-def repeats(steps) -> bool:
-    """Whether the simulated units are seen to repeat (:func:`loop_units` found a period shorter than the units after
-    the first)."""
-    later = sorted(_units_of(steps))[1:]
-    return len(later) > 1 and len(loop_units(steps)) < len(later)
+def repeats(steps, loop) -> bool:
+    """Whether the simulated units are seen to repeat: the loop :func:`loop_units` gave (``loop``) is shorter than
+    the units after the first."""
+    later = len(_units_of(steps)) - 1
+    return later > 1 and len(loop) < later
 
 
 def loop_units(steps) -> list[int]:
@@ -283,7 +283,7 @@ def export_plans(run, robot: str | None = None) -> tuple[list[RobotPlan], list[F
                         "that wind a little each unit)",
                         hint="simulate units enough for one whole period (`--units`), or see docs/export.md on "
                         "where the loop starts over", robot=p.name)
-                for p in plans if p.units and not repeats(run.sim.programs.get(p.name, []))]
+                for p in plans if p.units and not repeats(run.sim.programs.get(p.name, []), p.units)]
     return plans, findings
 
 
