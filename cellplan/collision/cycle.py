@@ -27,7 +27,7 @@ from .directed import revolute, side_bound
 from .intervals import advance_dedup, exact_min, interval_key, pruned
 from .measure import FAR, pair_distance, exact_distance, place_all, place_pieces
 from .meshpieces import touching
-from .placed import Stack, met, part_shape, placed_key, placed_parts, stacks
+from .placed import Stack, far_intervals, met, part_shape, placed_key, placed_parts, stacks
 from .refine import (clearance_asked, clearance_class, closest_candidates, device_candidates,  # noqa: F401
                      device_offsets, judged_clearances, matches as _matches)  # (clearance_*: read from here too)
 from .bounds import under_base, upper
@@ -352,6 +352,27 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
 
         return place_s, distance_s, bound_s, active_s, side_s
 
+    def _nearer(active_s, sel, breaks, n, bound_s):
+        """``active_s`` less the intervals where stack pairs ``sel`` (of robot ``n``) are too far to matter."""
+        def frames_at(t):
+            got = fk_memo.get((n, t))
+            if got is None:
+                got = fk_memo[(n, t)] = rbs[n].frames(tracks[n].q(t))[0]
+            return got
+
+        skip = far_intervals([(items[pairs[k][0]], items[pairs[k][1]].placed) for k in sel], breaks, frames_at,
+                             bound_s, active_s, eps)
+        return lambda a, b: active_s(a, b) & ~skip[(a, b)] if (a, b) in skip else active_s(a, b)
+
+    pk_memo: dict = {}
+
+    def _pkey(a, b, rs):  # placed_key, once per interval, robots and parts left out
+        k = (a, b, rs, tuple(it.placed.excluded for it in items if it.placed is not None))
+        got = pk_memo.get(k)
+        if got is None:
+            got = pk_memo[k] = placed_key(items, a, b, rs)
+        return got
+
     outcomes = [PairOutcome() for _ in pairs]
     need = judged_clearances(cell, items, pairs)
     groups = [([k for k, (i, j) in enumerate(pairs) if items[j].robot in (None, items[i].robot)
@@ -382,13 +403,15 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
                 t for it in items if it.placed and stacked for t in it.placed.times()})
             if len(breaks) < 2:  # nothing moves (a cycle that does no work): the placement at 0 s is the cycle
                 breaks = [0.0, 0.0]
+            if stacked:  # where a stack's pairs cannot hold their minimum, nor a contact (placed.far_intervals)
+                active_s = _nearer(active_s, sel, breaks, robots[0], bound_s)
             key_fn = (lambda a, b, rs=tuple(robots), st=stacked: tuple(interval_key(tracks[r], a, b, holds, tool)
-                                                                        for r in rs) + (st and placed_key(items, a, b, rs),))
+                                                                        for r in rs) + (st and _pkey(a, b, rs),))
             ev: list = []
             lows: dict = {}
             # first pass: every pair certified with its verdicts decided (contact, the clearances it is judged
             # against) and its minimum to coarse_tolerance
-            same = (lambda a, b, c, rs=tuple(robots): placed_key(items, a, b, rs) == placed_key(items, b, c, rs)) \
+            same = (lambda a, b, c, rs=tuple(robots): _pkey(a, b, rs) == _pkey(b, c, rs)) \
                 if stacked else None  # a stack's parts change where one is put or taken, a gripper's exemptions
             outs = advance_dedup(len(sel), place_s, distance_s, bound_s, breaks, eps, active_s, key_fn, ev, tick,
                                   curtain[sel], coarse_tolerance, need[sel], groups_of[sel], same, lows, side=side_s)
@@ -439,13 +462,14 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
             if st is None or o.contact_time is None:
                 continue
             seen: list[BodyId] = []
-            place_m, distance_m, bound_m, active_m, side_m = runner([k], robots)
+            place_m, distance_m, bound_m, active_m0, side_m = runner([k], robots)
             while o.contact_time is not None and len(seen) < len(st.members) - 1:
                 place_all(items, rbs, tracks, o.contact_time, held_now)
                 place_pieces(items[i])
                 seen.append(met(items[i], items[j], o.contact_time)[1])
                 st.exclude(seen)
                 counted: list = []
+                active_m = _nearer(active_m0, [k], breaks, robots[0], bound_m)
                 o = advance_dedup(1, place_m, distance_m, bound_m, breaks, eps, active_m, key_fn, counted, None,
                                    tight[[k]], coarse_tolerance, need[[k]], None, same, side=side_m)[0]
                 rep.evaluations += sum(counted)

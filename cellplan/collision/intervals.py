@@ -36,16 +36,23 @@ def advance_dedup(n, place, distance, bound, breaks, eps, active, key_fn, ev, ti
         if tick is not None:
             tick(k, len(breaks) - 1)
         key = key_fn(a, b)
+        on = None
         if key is not None and key in cache:
             a_ref, outs = cache[key]
             shift = a - a_ref
             outs = [shifted(o, shift) for o in outs]
             prev = {}
+        elif active is not None and not (on := np.asarray(active(a, b), bool)).any():
+            prev = {}  # no pair there: nothing to sample (as advance would find)
+            if lows is not None:
+                lows[(a, b)] = np.full(n, np.inf)
+            continue
         else:
             first = prev if prev.get("t") == a and (same is None or same(prev["a"], a, b)) else None
             prev = {}
             sampled = np.array([t.min_distance for t in total])
-            outs = advance(n, place, distance, bound, [a, b], eps, clearance_tol, evaluations=ev, active=active,
+            outs = advance(n, place, distance, bound, [a, b], eps, clearance_tol, evaluations=ev,
+                           active=active if on is None else (lambda a_, b_, on=on: on),
                            tight=tight, need=need, floor=sampled if floor is None else np.minimum(floor, sampled),
                            group=group, first=first, last=prev, side=side)
             prev["a"] = a
@@ -79,9 +86,11 @@ def pruned(active, lows: dict, at: list, got: list):
     at_, got_ = np.asarray(at, int), np.asarray(got, float)
 
     def on(a, b):
-        keep = np.asarray(active(a, b), bool)
         lo = lows.get((a, b))
-        return keep if lo is None else keep & (lo[at_] <= got_)
+        if lo is None:
+            return np.asarray(active(a, b), bool)
+        near = lo[at_] <= got_
+        return np.asarray(active(a, b), bool) & near if near.any() else near
 
     return on
 

@@ -272,3 +272,59 @@ def placed_key(items, a: float, b: float, robots) -> tuple:
     return tuple((pl.body.name, any(r in robots and x <= m <= y for r, x, y in pl.exempt))
                  for it in items if getattr(it, "placed", None) is not None
                  for n, pl in enumerate(it.placed.members) if pl.start <= m <= pl.end and n not in it.placed.excluded)
+
+
+def far_intervals(pairs: list, breaks, frames_at, bound, active, eps: float) -> dict:
+    """The intervals of a robot's stack pairs that cannot hold their minimum (#37: a stack's pairs are cut at every
+    put, so no interval repeats; most are spent far from the stack). ``pairs``: (robot item, stack) per pair;
+    ``breaks`` (m,) s; ``frames_at(t)``: the robot's world link frames then; ``bound(a, b)``: the pairs' [C1] bounds
+    (m,) over [a, b]; ``active(a, b)``: which pairs exist then. Returns (a, b) -> bool (len(pairs),): skip.
+
+    Over [a, b] a pair is at least (d_a + d_b - L) / 2 apart ([C2]), with d the distance of the robot body's box
+    along the world axes to the boxes of the parts lying there (View.box_lows: a lower bound). One exact distance of the pair, U (taken where
+    those bounds are smallest, at a time the pair exists), bounds its true minimum from above: an interval whose
+    bound exceeds U (and ε) holds neither that minimum nor a contact, nor a lower bound below the pair's, so the
+    check need not look there (its lowest sample would be no smaller)."""
+    T = [float(t) for t in breaks]
+    if len(T) < 2 or not pairs:
+        return {}
+    F = [frames_at(t) for t in T]
+    L = np.array([np.asarray(bound(a, b), float) for a, b in zip(T[:-1], T[1:])])  # (K, n)
+    low = np.full(L.shape, -np.inf)
+    for s, (A, st) in enumerate(pairs):
+        robot = A.robot if A.body.kind == "gripper" else None
+        of = [n for n, m in enumerate(st.members) for _ in m.body.pieces]
+        boxes = [world_box(p) for m in st.members for p in m.body.pieces]
+        if not boxes:
+            continue
+        lo, hi = (np.array([b[k] for b in boxes], float) for k in (0, 1))
+        alo, ahi = np.empty((len(F), 3)), np.empty((len(F), 3))  # the robot body's box along the world axes
+        for q, f in enumerate(F):
+            for p in A.body.pieces:
+                p.place(f[A.body.link])
+            wb = [world_box(p) for p in A.body.pieces]
+            alo[q], ahi[q] = np.min([w[0] for w in wb], axis=0), np.max([w[1] for w in wb], axis=0)
+        A.pending = None
+        D = np.linalg.norm(np.maximum(np.maximum(lo[None] - ahi[:, None], alo[:, None] - hi[None]), 0.0), axis=2)
+        of_ = np.asarray(of)
+        near = []  # (smaller end's bound, interval, end)
+        for q, (a, b) in enumerate(zip(T[:-1], T[1:])):
+            at = st.present_at(0.5 * (a + b), robot)
+            if not at:
+                continue
+            mask = np.isin(of_, at)
+            da, db = float(D[q][mask].min()), float(D[q + 1][mask].min())
+            low[q, s] = (max(da, 0.0) + max(db, 0.0) - L[q, s]) / 2
+            near.append((min(da, db), q, q if da <= db else q + 1, at))
+        U = math.inf
+        for _, q, e, at in sorted(near, key=lambda x: x[0])[:3]:
+            if not active(T[q], T[q + 1])[s]:
+                continue
+            H = F[e][A.body.link]
+            for p in A.body.pieces:
+                p.place(H)
+            A.pending = None
+            d, pa, pb = nearest_pieces(A.body.pieces, st.view(A, at).body.pieces)[0]
+            U = min(U, 0.0 if d <= 0 else float(np.linalg.norm(pb - pa)) if pa is not None else float(d))
+        low[:, s] = np.where(low[:, s] > max(U, eps), low[:, s], -np.inf)
+    return {(a, b): low[q] > -np.inf for q, (a, b) in enumerate(zip(T[:-1], T[1:]))}
