@@ -82,6 +82,7 @@ def _default(info) -> str:
         unit = U.BASE_DEFAULTS[dim]
         return f"`{d / U.UNITS[unit][1]:.6g} {unit}`"
     f = info.default_factory
+    f = getattr(f, "__self__", f)  # a section's default is made by its model_construct (schema: no validator built)
     if d is PydanticUndefined and isinstance(f, type) and issubclass(f, BaseModel):  # a section made when left out
         return "see section"
     if d is PydanticUndefined or d is None:

@@ -425,7 +425,9 @@ def _validate(doc: yamlio.Document) -> LoadResult:
     if any(f.severity is Severity.ERROR for f in findings):
         return LoadResult(doc.path, None, findings, doc)
     try:
-        cell = S.Cell.model_validate(data, context=ctx)
+        safety = data.get("safety") if isinstance(data, dict) else None
+        core = isinstance(safety, dict) and not any(k in safety for k in S.CORE_ABSENT) or safety is None
+        cell = (S.CellCore if core else S.Cell).model_validate(data, context=ctx)
     except ValidationError as exc:
         from .rawchecks import raw_reference_findings
 

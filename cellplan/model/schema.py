@@ -122,7 +122,7 @@ class VectorJoint(JointBase):
 class VectorKinematics(Model):
     joints: tuple[VectorJoint, ...] = Field(..., min_length=1, description="joints from the base outwards")
     end: Vec3 = Field((0.0, 0.0, 0.0), description="b_n: from the last joint to the flange")
-    flange: Pose = Field(default_factory=Pose, description="orientation (and further offset) of the mechanical interface "
+    flange: Pose = Field(default_factory=Pose.model_construct, description="orientation (and further offset) of the mechanical interface "
                          "frame after b_n; ISO 9787 puts its z away from the flange, toward the tool")
 
 
@@ -144,7 +144,7 @@ class DHKinematics(Model):
         "standard", description="standard (distal) DH, or modified (proximal, Craig) DH"
     )
     joints: tuple[DHJoint, ...] = Field(..., min_length=1, description="one row per joint")
-    flange: Pose = Field(default_factory=Pose, description="from the last DH frame to the mechanical interface (flange)")
+    flange: Pose = Field(default_factory=Pose.model_construct, description="from the last DH frame to the mechanical interface (flange)")
 
 
 class URDFKinematics(Model):
@@ -271,7 +271,7 @@ class Robot(Model):
     model: str | None = Field(None, description="a template from templates/robots (e.g. ur5e) or a path to one")
     manufacturer: str | None = Field(None, description="shown in ISO 9946 / ISO 9283 reports")
     serial_number: str | None = Field(None, description="shown in ISO 9283 reports")
-    base: Pose = Field(default_factory=Pose, description="base frame in the world (or relative_to) frame")
+    base: Pose = Field(default_factory=Pose.model_construct, description="base frame in the world (or relative_to) frame")
     kinematics: Kinematics | None = Field(None, description="the kinematic model (or take it from `model`)")
     payload: Mass | None = Field(None, gt=0, description="rated payload")
     payload_diagram: tuple[PayloadPoint, ...] = diagram_field()
@@ -284,13 +284,13 @@ class Robot(Model):
     speed_override: SpeedRatio = Field(1.0, gt=0, le=1, description="speed override of every move, percent (100)")
     program: tuple[Instruction, ...] = Field((), description="an explicit program run once per unit (instead of "
                                              "the robot's tasks): move, grip, release, dwell, wait, set")
-    tool: Tool = Field(default_factory=Tool, description="the tool on the flange and its TCP")
+    tool: Tool = Field(default_factory=Tool.model_construct, description="the tool on the flange and its TCP")
     links: tuple[LinkGeometry, ...] = Field((), description="link geometry (collision) and mass data")
     encoders: tuple[Encoder, ...] = Field((), description="encoder data per joint, for ISO 9946 resolution")
-    stopping: Stopping = Field(default_factory=Stopping, description="stopping time and distance (safety distances)")
+    stopping: Stopping = Field(default_factory=Stopping.model_construct, description="stopping time and distance (safety distances)")
     drives: tuple[Drive, ...] = Field((), description="gears, motor inertia and friction per joint (virtual ISO 9283 "
                                       "test)")
-    control: Control = Field(default_factory=Control, description="the joint controller of the virtual ISO 9283 test")
+    control: Control = Field(default_factory=Control.model_construct, description="the joint controller of the virtual ISO 9283 test")
     applications: tuple[RobotApplication, ...] = Field((), description="ISO 9946 application classes")
     power: Power | None = Field(None, gt=0, description="maximum power drawn")
     power_source: Literal["electric", "hydraulic", "pneumatic"] | None = Field(None, description="ISO 9946 power source")
@@ -362,7 +362,7 @@ class Gripper(Model):
     force: Force | None = Field(None, gt=0, description="grip force")
     open_time: Time = Field(0.0, ge=0, description="time to release")
     close_time: Time = Field(0.0, ge=0, description="time to grip")
-    tcp: Pose = Field(default_factory=Pose, description="TCP in the flange frame")
+    tcp: Pose = Field(default_factory=Pose.model_construct, description="TCP in the flange frame")
     shapes: tuple[Shape, ...] = Field((), description="collision shapes in the flange frame")
     vacuum: Vacuum | None = Field(None, description="vacuum grippers: source, level, cups")
     magnetic: Magnetic | None = Field(None, description="magnetic grippers: magnet type, temperature limit")
@@ -388,7 +388,7 @@ class Part(Model):
     com: Vec3 | None = com_field("part")
     inertia: Inertia6 | None = inertia_field()
     shape: Shape | None = Field(None, description="shape or mesh, in the part frame")
-    pose: Pose = Field(default_factory=Pose, description="pose in the product frame")
+    pose: Pose = Field(default_factory=Pose.model_construct, description="pose in the product frame")
 
 
 class Connection(Model):
@@ -497,7 +497,7 @@ class Task(Model):
     motion: TaskMotion = Field("ptp", description="the long moves (to the pick and place approach)")
     speed: SpeedRatio = Field(1.0, gt=0, le=1, description="speed of the moves, percent of the robot's limits (100)")
     tcp_speed: Speed | None = Field(None, gt=0, description="TCP speed of the linear moves (default max_tcp_speed)")
-    leg_speed: LegSpeeds = Field(default_factory=LegSpeeds, description="TCP speed per linear leg (pick and place approach and "
+    leg_speed: LegSpeeds = Field(default_factory=LegSpeeds.model_construct, description="TCP speed per linear leg (pick and place approach and "
                                  "retreat), where it is not `tcp_speed`")
     blend: Length = Field(0.0, ge=0, description="fly-by radius at the approach points (0: stop there)")
     dwell: Time = Field(0.0, ge=0, description="a pause at the end of the task")
@@ -546,21 +546,21 @@ class IOTable(Model):
 class Cell(Model):
     """A whole cell file. Every section is optional."""
 
-    cell: CellInfo = Field(default_factory=CellInfo, description="name, units, world frame, check thresholds")
+    cell: CellInfo = Field(default_factory=CellInfo.model_construct, description="name, units, world frame, check thresholds")
     robots: tuple[Robot, ...] = Field((), description="the robots")
     targets: tuple[Target, ...] = Field((), description="named poses to reach")
     grippers: tuple[Gripper, ...] = Field((), description="end-effectors")
     feeders: tuple[Feeder, ...] = Field((), description="fixture tables, pallets, rotating tables, bowl and magazine feeders")
     conveyors: tuple[Conveyor, ...] = Field((), description="chain, belt and roller conveyors")
     obstacles: tuple[Obstacle, ...] = Field((), description="fixed obstacles")
-    safety: Safety = Field(default_factory=Safety, description="fences, light curtains, floor mats, zones")
+    safety: Safety = Field(default_factory=Safety.model_construct, description="fences, light curtains, floor mats, zones")
     products: tuple[Product, ...] = Field((), description="products: parts and connections")
     tasks: tuple[Task, ...] = Field((), description="pick-and-place tasks")
-    cycle: Cycle = Field(default_factory=Cycle, description="takt and how many units `cellplan simulate` runs")
-    collision: Collision = Field(default_factory=Collision, description="certified collision checking: link radius, tolerance, "
+    cycle: Cycle = Field(default_factory=Cycle.model_construct, description="takt and how many units `cellplan simulate` runs")
+    collision: Collision = Field(default_factory=Collision.model_construct, description="certified collision checking: link radius, tolerance, "
                                  "clearance, allowed contacts")
     scenarios: tuple[Scenario, ...] = Field((), description="presence scenarios: a person interrupts a device")
-    requirements: Requirements = Field(default_factory=Requirements, description="what `cellplan check` gates the cell on")
+    requirements: Requirements = Field(default_factory=Requirements.model_construct, description="what `cellplan check` gates the cell on")
     io: tuple[IOTable, ...] = Field((), description="the digital I/O numbers of the exported robot programs "
                                     "(docs/export.md; default: the gripper 0, then in the order of use)")
     robot_descriptions: tuple[FilePath, ...] = Field(
@@ -579,3 +579,20 @@ class Cell(Model):
             if g.name == name:
                 return g
         raise KeyError(name)
+
+
+class SafetyCore(Safety):
+    """:class:`Safety` of a file without area scanners and interlocked guards: those kinds' validators are built
+    only for a file that has them (start-up, #38: they are about a third of the schema's build)."""
+
+    area_scanners: tuple[()] = Field((), description="none in this file")
+    interlocked_guards: tuple[()] = Field((), description="none in this file")
+
+
+class CellCore(Cell):
+    """:class:`Cell` with :class:`SafetyCore` (model.loader: a file whose `safety` names neither section)."""
+
+    safety: SafetyCore = Field(default_factory=SafetyCore.model_construct, description=Cell.model_fields["safety"].description)
+
+
+CORE_ABSENT = ("area_scanners", "interlocked_guards")  # the sections CellCore leaves out

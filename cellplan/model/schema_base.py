@@ -57,15 +57,15 @@ class ReachChecks(Model):
 
 
 class Checks(Model):
-    reach: ReachChecks = Field(default_factory=ReachChecks, description="thresholds of `cellplan reach`")
+    reach: ReachChecks = Field(default_factory=ReachChecks.model_construct, description="thresholds of `cellplan reach`")
 
 
 class CellInfo(Model):
     name: Name = Field("cell", description="name of the cell, used in reports")
     description: str = Field("", description="free text, shown in reports")
-    units: Units = Field(default_factory=Units, description="default units of bare numbers in this file")
-    world: World = Field(default_factory=World, description="the world frame (ISO 9787: z against gravity)")
-    checks: Checks = Field(default_factory=Checks, description="thresholds of the analysis commands")
+    units: Units = Field(default_factory=Units.model_construct, description="default units of bare numbers in this file")
+    world: World = Field(default_factory=World.model_construct, description="the world frame (ISO 9787: z against gravity)")
+    checks: Checks = Field(default_factory=Checks.model_construct, description="thresholds of the analysis commands")
     follow_links: bool = Field(False, description="read files this cell names (meshes, URDFs, specs) through "
                                "symbolic links that lead out of the cell file's folder (default: refused, CP010)")
 
@@ -101,7 +101,7 @@ class Shape(Model):
     scale: float = Field(1.0, gt=0, le=1e6, allow_inf_nan=False,
                          description="mesh: factor applied to the mesh's coordinates (at most 10^6)")
     mesh_units: Literal["m", "mm"] = Field("m", description="mesh: unit of the file's coordinates")
-    pose: Pose = Field(default_factory=Pose, description="placement in the owner's frame")
+    pose: Pose = Field(default_factory=Pose.model_construct, description="placement in the owner's frame")
 
     @model_validator(mode="after")
     def _fields_of_kind(self):

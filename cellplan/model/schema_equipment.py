@@ -36,7 +36,7 @@ class Pallet(Model):
     pitch: Vec2 = Field((0.0, 0.0), description="[row pitch along y, column pitch along x] in the pallet frame "
                         "(needed for a grid of more than one slot)")
     layer_height: Length = Field(0.0, description="distance between layers")
-    first: Pose = Field(default_factory=Pose, description="pick pose of slot (row 1, column 1) in the pallet frame")
+    first: Pose = Field(default_factory=Pose.model_construct, description="pick pose of slot (row 1, column 1) in the pallet frame")
     slots: tuple[Pose, ...] = Field((), description="a pattern instead of the grid: the pick poses of one layer's "
                                     "slots (position and yaw) in the pallet frame, in the order they are filled")
     rotate: tuple[Angle, ...] = Field((), description="per layer, bottom-up and cycled: the layer's pattern turned by "
@@ -67,7 +67,7 @@ class RotatingTable(Model):
     radius: Length = Field(..., gt=0, description="radius of the pick poses about the table axis")
     index_time: Time = Field(0.0, ge=0, description="time to index one position")
     work_position: int = Field(1, ge=1, description="the position the robot works at")
-    pick: Pose = Field(default_factory=Pose, description="pick pose at position 1, in the table frame")
+    pick: Pose = Field(default_factory=Pose.model_construct, description="pick pose at position 1, in the table frame")
 
 
 class Door(Model):
@@ -95,7 +95,7 @@ class Process(Model):
 class Feeder(Model):
     name: Name = Field(..., description="unique name, also a frame name")
     kind: FeederKind = Field(..., description="feeder principle (method.md §8)")
-    pose: Pose = Field(default_factory=Pose, description="feeder frame")
+    pose: Pose = Field(default_factory=Pose.model_construct, description="feeder frame")
     part: Name | None = Field(None, description="the product part this feeder presents")
     product: Name | None = Field(None, description="the product the part belongs to (default: the only one)")
     picks: tuple[PickPose, ...] = Field((), description="pick poses in the feeder frame")
@@ -107,7 +107,7 @@ class Feeder(Model):
     tubes: int | None = Field(None, ge=1, description="magazine: number of tubes")
     process: Process | None = Field(None, description="kind machine: what it does with each part put into it")
     shapes: tuple[Shape, ...] = Field((), description="collision shapes in the feeder frame")
-    latency: Latency = Field(default_factory=Latency, description="signal latency of a part ready / the table in position")
+    latency: Latency = Field(default_factory=Latency.model_construct, description="signal latency of a part ready / the table in position")
 
 
 ConveyorKind = Literal["chain", "belt", "roller"]
@@ -124,7 +124,7 @@ class ConveyorStop(Model):
 class Conveyor(Model):
     name: Name = Field(..., description="unique name, also a frame name")
     kind: ConveyorKind = Field(..., description="sliding chain, belt or roller conveyor")
-    pose: Pose = Field(default_factory=Pose, description="conveyor frame; `path` is given in it")
+    pose: Pose = Field(default_factory=Pose.model_construct, description="conveyor frame; `path` is given in it")
     path: tuple[Vec3, ...] = Field(..., min_length=2, description="polyline of the transport path")
     width: Length | None = Field(None, gt=0, description="belt / chain width")
     speed: Speed = Field(..., gt=0, description="transport speed")
@@ -136,7 +136,7 @@ class Conveyor(Model):
                                   "a part is always waiting)")
     part: Name | None = Field(None, description="the part it carries")
     product: Name | None = Field(None, description="the product of that part")
-    latency: Latency = Field(default_factory=Latency, description="signal latency of a part arriving at a stop")
+    latency: Latency = Field(default_factory=Latency.model_construct, description="signal latency of a part arriving at a stop")
 
 
 

@@ -12,7 +12,7 @@ from .schema_base import Model, Name, Pose
 class MakerLink(Model):
     link: int = Field(..., ge=0, description="the template's link frame (0 = base, k = after joint k)")
     urdf_link: Name = Field(..., description="the maker's URDF link whose collision geometry rides on it")
-    pose: Pose = Field(default_factory=Pose, description="the URDF link's frame in the template's link frame")
+    pose: Pose = Field(default_factory=Pose.model_construct, description="the URDF link's frame in the template's link frame")
 
 
 class MakerGeometry(Model):
