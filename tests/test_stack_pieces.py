@@ -127,3 +127,29 @@ def test_an_interval_does_not_take_samples_whose_bodies_changed_at_its_start():
     out = intervals.advance_dedup(1, place, distance, bound, [0.0, 1.0, 2.0], 1e-5, active, lambda a, b: None, [],
                                None, None, coarse_tolerance, None, None, same)
     assert out[0].contact_time == pytest.approx(1.0)
+
+
+def test_skipping_far_intervals_changes_no_finding_and_no_bound_below_the_truth(monkeypatch):
+    """placed.far_intervals leaves out the intervals of a stack pair that cannot hold its minimum: the palletizer's
+    contacts, minima and their times are those of the check that looks at every interval; a lower bound may only
+    rise (the intervals left out were the loose ones) and never above its minimum; fewer distances are taken."""
+    from cellplan.collision import cycle
+    from cellplan.model import load_cell
+    from cellplan.sim.simulate import simulate
+
+    from .conftest import CELLS
+
+    cell = load_cell(CELLS / "palletizer_interlocked.yaml").cell
+    cell = cell.model_copy(update={"cycle": cell.cycle.model_copy(update={"units": 12})})
+    res = simulate(cell)
+    fast = cycle.certify_cycle(cell, res)
+    monkeypatch.setattr(cycle, "far_intervals", lambda *a, **k: {})
+    full = cycle.certify_cycle(cell, res)
+    assert [(c.time, c.a, c.b) for c in fast.collisions] == [(c.time, c.a, c.b) for c in full.collisions]
+    rows = {(str(c.a), str(c.b)): c for c in full.clearance}
+    assert any("placed" in b for _, b in rows)
+    for c in fast.clearance:
+        f = rows[(str(c.a), str(c.b))]
+        assert (c.min_distance, c.time) == (f.min_distance, f.time)
+        assert f.lower_bound - 1e-12 <= c.lower_bound <= c.min_distance + 1e-12
+    assert fast.evaluations < full.evaluations

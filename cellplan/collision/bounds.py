@@ -115,10 +115,10 @@ def face_separation(pa, pb) -> float:
     return best
 
 
-def world_box(piece) -> tuple:
+def world_box(piece, M=None) -> tuple:
     """[C6] The placed piece's box along the world axes: its lowest and highest corner (3,) twice, m (its support
-    points placed, grown by its ball, and by its disc across its axis)."""
-    M = piece.M3
+    points placed, grown by its ball, and by its disc across its axis); placed at ``M`` (3, 4) instead, if given."""
+    M = piece.M3 if M is None else M
     w = piece.pts @ M.T
     grow = piece.ball + (piece.disc * np.sqrt(np.maximum(0.0, 1.0 - M[:, 2] ** 2)) if piece.disc else 0.0)
     return w.min(axis=0) - grow, w.max(axis=0) + grow

@@ -352,16 +352,25 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
 
         return place_s, distance_s, bound_s, active_s, side_s
 
-    def _nearer(active_s, sel, breaks, n, bound_s):
-        """``active_s`` less the intervals where stack pairs ``sel`` (of robot ``n``) are too far to matter."""
+    def _nearer(run, sel, breaks, n):
+        """``run``'s active (runner's functions) less the intervals where stack pairs ``sel`` (of robot ``n``) are too
+        far to matter (placed.far_intervals; its distance evaluations counted)."""
+        place_s, distance_s, bound_s, active_s, _ = run
+
         def frames_at(t):
             got = fk_memo.get((n, t))
             if got is None:
                 got = fk_memo[(n, t)] = rbs[n].frames(tracks[n].q(t))[0]
             return got
 
+        def sample(t, k):  # pair k's distance at t as the check samples it
+            place_s(t)
+            return distance_s(k)[0]
+
+        ev: list = []
         skip = far_intervals([(items[pairs[k][0]], items[pairs[k][1]].placed) for k in sel], breaks, frames_at,
-                             bound_s, active_s, eps)
+                             bound_s, active_s, eps, sample, ev)
+        rep.evaluations += sum(ev)
         return lambda a, b: active_s(a, b) & ~skip[(a, b)] if (a, b) in skip else active_s(a, b)
 
     pk_memo: dict = {}
@@ -404,7 +413,7 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
             if len(breaks) < 2:  # nothing moves (a cycle that does no work): the placement at 0 s is the cycle
                 breaks = [0.0, 0.0]
             if stacked:  # where a stack's pairs cannot hold their minimum, nor a contact (placed.far_intervals)
-                active_s = _nearer(active_s, sel, breaks, robots[0], bound_s)
+                active_s = _nearer((place_s, distance_s, bound_s, active_s, side_s), sel, breaks, robots[0])
             key_fn = (lambda a, b, rs=tuple(robots), st=stacked: tuple(interval_key(tracks[r], a, b, holds, tool)
                                                                         for r in rs) + (st and _pkey(a, b, rs),))
             ev: list = []
@@ -469,7 +478,7 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
                 seen.append(met(items[i], items[j], o.contact_time)[1])
                 st.exclude(seen)
                 counted: list = []
-                active_m = _nearer(active_m0, [k], breaks, robots[0], bound_m)
+                active_m = _nearer((place_m, distance_m, bound_m, active_m0, side_m), [k], breaks, robots[0])
                 o = advance_dedup(1, place_m, distance_m, bound_m, breaks, eps, active_m, key_fn, counted, None,
                                    tight[[k]], coarse_tolerance, need[[k]], None, same, side=side_m)[0]
                 rep.evaluations += sum(counted)

@@ -49,15 +49,24 @@ def pair_distance(A, B, rbs, frames, far=FAR, cert=None):
         return exact_distance(A, B)
     ca = frames[A.robot][A.body.link][:3, 3]
     if B.placed is not None:  # the parts lying there now: each by its box first
-        B = B.placed.view(A)
+        st, B = B.placed, B.placed.view(A)
+        key = (A.body.name, B.members, far, cert is not None) if A.body.link == 0 else None  # a robot's base: it
+        if key is not None and key in st.still:  # never moves ([C1]: no joint moves it), so the parts decide
+            got, c = st.still[key]
+            if cert is not None:
+                cert[0] = c
+            return got
         low = B.lows(ca, A.body.radius) if B.members else np.array([math.inf])
         if float(low.min()) > far:
-            return float(low.min()), None, None
-        place_pieces(A)
-        low = np.maximum(low, B.box_lows(A.body.pieces))
-        if cert is not None:
-            return directed_distance(A, B, rbs, frames, cert, low)
-        return nearest_pieces(A.body.pieces, B.body.pieces, low)[0]
+            got = (float(low.min()), None, None)
+        else:
+            place_pieces(A)
+            low = np.maximum(low, B.box_lows(A.body.pieces))
+            got = directed_distance(A, B, rbs, frames, cert, low) if cert is not None else \
+                nearest_pieces(A.body.pieces, B.body.pieces, low)[0]
+        if key is not None:
+            st.still[key] = (got, cert[0] if cert is not None else None)
+        return got
     ra = A.body.radius
     if B.robot is not None:
         z = ca - frames[B.robot][B.body.link][:3, 3]

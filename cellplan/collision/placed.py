@@ -28,6 +28,8 @@ from .bounds import world_box
 from .ids import BodyId
 
 RESTING = 0.001  # m: each face of a placed part's shape moves in by this much (a part resting on another)
+TRIES = 200  # far_intervals: at most this many intervals are asked whether the pair exists there, nearest first
+SPLITS = 4  # far_intervals: an interval is halved at most this many times (16 pieces) before it is left to the check
 
 
 @dataclass
@@ -86,6 +88,7 @@ class Stack:
     now: float = math.nan  # the time of the interval being checked (collision.cycle sets it: its midpoint)
     excluded: frozenset = frozenset()  # members left out (the parts a pair met already: its further contacts)
     _views: dict = field(default_factory=dict)  # members present -> View
+    still: dict = field(default_factory=dict)  # (a robot's base, members, ...) -> its distance (collision.measure)
     _present: dict = field(default_factory=dict)  # (time, gripper's robot, excluded) -> members present
 
     def times(self) -> list:
@@ -274,11 +277,12 @@ def placed_key(items, a: float, b: float, robots) -> tuple:
                  for n, pl in enumerate(it.placed.members) if pl.start <= m <= pl.end and n not in it.placed.excluded)
 
 
-def far_intervals(pairs: list, breaks, frames_at, bound, active, eps: float) -> dict:
+def far_intervals(pairs: list, breaks, frames_at, bound, active, eps: float, sample=None, ev=None) -> dict:
     """The intervals of a robot's stack pairs that cannot hold their minimum (#37: a stack's pairs are cut at every
     put, so no interval repeats; most are spent far from the stack). ``pairs``: (robot item, stack) per pair;
     ``breaks`` (m,) s; ``frames_at(t)``: the robot's world link frames then; ``bound(a, b)``: the pairs' [C1] bounds
-    (m,) over [a, b]; ``active(a, b)``: which pairs exist then. Returns (a, b) -> bool (len(pairs),): skip.
+    (m,) over [a, b]; ``active(a, b)``: which pairs exist then; ``sample(t, s)``: pair s's distance at t as the check
+    samples it; ``ev`` gets the number of distances taken here. Returns (a, b) -> bool (len(pairs),): skip.
 
     Over [a, b] a pair is at least (d_a + d_b - L) / 2 apart ([C2]), with d the distance of the robot body's box
     along the world axes to the boxes of the parts lying there (View.box_lows: a lower bound). One exact distance of the pair, U (taken where
@@ -288,43 +292,91 @@ def far_intervals(pairs: list, breaks, frames_at, bound, active, eps: float) -> 
     T = [float(t) for t in breaks]
     if len(T) < 2 or not pairs:
         return {}
-    F = [frames_at(t) for t in T]
-    L = np.array([np.asarray(bound(a, b), float) for a, b in zip(T[:-1], T[1:])])  # (K, n)
-    low = np.full(L.shape, -np.inf)
+    Ls: dict = {}
+
+    def L(a, b):  # the pairs' [C1] bounds over [a, b], once
+        got = Ls.get((a, b))
+        if got is None:
+            got = Ls[(a, b)] = np.asarray(bound(a, b), float)
+        return got
+
+    link = {A.body.link for A, _ in pairs}
+    F = {t: frames_at(t)[sorted(link)] for t in T}  # only the links the pairs ride on
+    index = {n: k for k, n in enumerate(sorted(link))}
+    skip = np.zeros((len(T) - 1, len(pairs)), bool)
+    count = 0
     for s, (A, st) in enumerate(pairs):
         robot = A.robot if A.body.kind == "gripper" else None
-        of = [n for n, m in enumerate(st.members) for _ in m.body.pieces]
+        if A.body.link == 0 and sample is not None:  # a robot's base never moves ([C1]): over an interval it is as
+            # far from the parts as at its start, and only the first interval at its nearest need be looked at
+            seen: dict = {}
+            d = np.full(len(T) - 1, np.inf)
+            for q, (a, b) in enumerate(zip(T[:-1], T[1:])):
+                at = st.present_at(0.5 * (a + b), robot)
+                if at and active(a, b)[s]:
+                    if at not in seen:
+                        seen[at] = sample(a, s)
+                        count += 1
+                    d[q] = seen[at]
+            U = float(d.min(initial=np.inf))
+            if U > eps:
+                skip[:, s] = d > U
+                skip[np.flatnonzero(d == U)[1:], s] = True
+            continue
+        of = np.asarray([n for n, m in enumerate(st.members) for _ in m.body.pieces], int)
         boxes = [world_box(p) for m in st.members for p in m.body.pieces]
-        if not boxes:
+        local = [world_box(p, p.local[:3]) for p in A.body.pieces]
+        if not boxes or not local:
             continue
         lo, hi = (np.array([b[k] for b in boxes], float) for k in (0, 1))
-        alo, ahi = np.empty((len(F), 3)), np.empty((len(F), 3))  # the robot body's box along the world axes
-        for q, f in enumerate(F):
-            for p in A.body.pieces:
-                p.place(f[A.body.link])
-            wb = [world_box(p) for p in A.body.pieces]
-            alo[q], ahi[q] = np.min([w[0] for w in wb], axis=0), np.max([w[1] for w in wb], axis=0)
-        A.pending = None
-        D = np.linalg.norm(np.maximum(np.maximum(lo[None] - ahi[:, None], alo[:, None] - hi[None]), 0.0), axis=2)
-        of_ = np.asarray(of)
-        near = []  # (smaller end's bound, interval, end)
+        llo, lhi = np.min([w[0] for w in local], axis=0), np.max([w[1] for w in local], axis=0)
+        c_l, h_l, at_link = (llo + lhi) / 2, (lhi - llo) / 2, index[A.body.link]
+
+        def near(H, mask, lo=lo, hi=hi, c_l=c_l, h_l=h_l):  # the body's box at its link frame H to parts ``mask``
+            c, h = H[:3, :3] @ c_l + H[:3, 3], np.abs(H[:3, :3]) @ h_l
+            z = np.maximum(np.maximum(lo[mask] - (c + h), (c - h) - hi[mask]), 0.0)
+            return float(np.sqrt(np.einsum("ij,ij->i", z, z)).min())
+
+        H = np.array([F[t][at_link] for t in T])  # (m, 4, 4): the body's box at every break, to every part's box
+        c, h = H[:, :3, :3] @ c_l + H[:, :3, 3], np.abs(H[:, :3, :3]) @ h_l
+        z = np.maximum(np.maximum(lo[None] - (c + h)[:, None], (c - h)[:, None] - hi[None]), 0.0)
+        D = np.sqrt(np.einsum("mpi,mpi->mp", z, z))  # (m, P)
+        masks: dict = {}
+        ends = []  # (interval, its parts, their mask, d_a, d_b)
         for q, (a, b) in enumerate(zip(T[:-1], T[1:])):
             at = st.present_at(0.5 * (a + b), robot)
-            if not at:
-                continue
-            mask = np.isin(of_, at)
-            da, db = float(D[q][mask].min()), float(D[q + 1][mask].min())
-            low[q, s] = (max(da, 0.0) + max(db, 0.0) - L[q, s]) / 2
-            near.append((min(da, db), q, q if da <= db else q + 1, at))
-        U = math.inf
-        for _, q, e, at in sorted(near, key=lambda x: x[0])[:3]:
+            if at:
+                mask = masks.get(at)
+                if mask is None:
+                    mask = masks[at] = np.isin(of, at)
+                ends.append((q, at, mask, float(D[q, mask].min()), float(D[q + 1, mask].min())))
+        U, tried, found = math.inf, 0, 0
+        for q, at, _, da, db in sorted(ends, key=lambda x: min(x[3], x[4])):
+            if found == 3 or tried == TRIES:  # the three nearest intervals where the pair exists (a part: held)
+                break
+            tried += 1
             if not active(T[q], T[q + 1])[s]:
                 continue
-            H = F[e][A.body.link]
+            found += 1
             for p in A.body.pieces:
-                p.place(H)
+                p.place(frames_at(T[q] if da <= db else T[q + 1])[A.body.link])
             A.pending = None
             d, pa, pb = nearest_pieces(A.body.pieces, st.view(A, at).body.pieces)[0]
+            count += 1
             U = min(U, 0.0 if d <= 0 else float(np.linalg.norm(pb - pa)) if pa is not None else float(d))
-        low[:, s] = np.where(low[:, s] > max(U, eps), low[:, s], -np.inf)
-    return {(a, b): low[q] > -np.inf for q, (a, b) in enumerate(zip(T[:-1], T[1:]))}
+        thr = max(U, eps)
+
+        def proven(a, b, da, db, mask, depth, s=s, thr=thr, near=near, at_link=at_link):  # [C2] on halves, boxes only
+            if (max(da, 0.0) + max(db, 0.0) - L(a, b)[s]) / 2 > thr:
+                return True
+            if depth == 0:
+                return False
+            m = 0.5 * (a + b)
+            dm = near(frames_at(m)[A.body.link], mask)
+            return dm > thr and proven(a, m, da, dm, mask, depth - 1) and proven(m, b, dm, db, mask, depth - 1)
+
+        for q, _, mask, da, db in ends:
+            skip[q, s] = min(da, db) > thr and proven(T[q], T[q + 1], da, db, mask, SPLITS)
+    if ev is not None:
+        ev.append(count)
+    return {(a, b): skip[q] for q, (a, b) in enumerate(zip(T[:-1], T[1:]))}
