@@ -423,7 +423,8 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
             same = (lambda a, b, c, rs=tuple(robots): _pkey(a, b, rs) == _pkey(b, c, rs)) \
                 if stacked else None  # a stack's parts change where one is put or taken, a gripper's exemptions
             outs = advance_dedup(len(sel), place_s, distance_s, bound_s, breaks, eps, active_s, key_fn, ev, tick,
-                                  curtain[sel], coarse_tolerance, need[sel], groups_of[sel], same, lows, side=side_s)
+                                  curtain[sel], coarse_tolerance, need[sel], groups_of[sel], same, lows, side=side_s,
+                                  active_first=stacked)
             rep.evaluations += sum(ev)
             refine.append((sel, robots, breaks, key_fn, same, lows))
         for k, o in zip(sel, outs):
@@ -446,7 +447,7 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
             fine = advance_dedup(len(sub), place_r, distance_r, bound_r, breaks, eps,
                                   pruned(active_r, lows, [sel.index(k) for k in sub], upto),
                                   key_fn, ev, None, tight[sub], figure_tolerance, need[sub], None, same,
-                                  floor=np.array(upto), side=side_r)
+                                  floor=np.array(upto), side=side_r, active_first=same is not None)
             rep.evaluations += sum(ev)
             for k, o, o1, u in zip(sub, fine, first, upto):
                 if u < o.min_distance:
@@ -480,7 +481,8 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
                 counted: list = []
                 active_m = _nearer((place_m, distance_m, bound_m, active_m0, side_m), [k], breaks, robots[0])
                 o = advance_dedup(1, place_m, distance_m, bound_m, breaks, eps, active_m, key_fn, counted, None,
-                                   tight[[k]], coarse_tolerance, need[[k]], None, same, side=side_m)[0]
+                                   tight[[k]], coarse_tolerance, need[[k]], None, same, side=side_m,
+                                   active_first=True)[0]
                 rep.evaluations += sum(counted)
                 if o.contact_time is not None:
                     more.append((k, o, tuple(seen)))

@@ -22,27 +22,29 @@ def interval_key(tr, a, b, holds, tool):
 
 
 def advance_dedup(n, place, distance, bound, breaks, eps, active, key_fn, ev, tick=None, tight=None,
-                   clearance_tol=None, need=None, group=None, same=None, lows=None, floor=None, side=None):
+                   clearance_tol=None, need=None, group=None, same=None, lows=None, floor=None, side=None,
+                   active_first=False):
     """[C2] over consecutive intervals, each distinct one once: repeated intervals reuse its outcome, shifted; an
     interval after one just certified takes that one's samples at their common end (``same(a, b, c)``: whether
     the pairs' bodies at ``b`` are those of [a, b] and of [b, c]; default yes). ``lows`` gets each interval's
     proven lower bound per pair ((a, b) -> (n,) m; -inf: a contact in it, inf: the pair was not there); ``floor``
     (n,) m: distances of the pairs sampled already (exact ones: their true minima are at most those); ``side``:
-    collision.advance's [C9] bound."""
+    collision.advance's [C9] bound; ``active_first``: ask which pairs are there before the key (intervals that seldom
+    repeat and often hold no pair: a stack's)."""
     total = [PairOutcome() for _ in range(n)]
     cache: dict = {}
     prev: dict = {}
     for k, (a, b) in enumerate(zip(breaks[:-1], breaks[1:])):
         if tick is not None:
             tick(k, len(breaks) - 1)
-        key = key_fn(a, b)
-        on = None
+        on = np.asarray(active(a, b), bool) if active_first and active is not None else None
+        key = key_fn(a, b) if on is None or on.any() else None
         if key is not None and key in cache:
             a_ref, outs = cache[key]
             shift = a - a_ref
             outs = [shifted(o, shift) for o in outs]
             prev = {}
-        elif active is not None and not (on := np.asarray(active(a, b), bool)).any():
+        elif active is not None and not (on := np.asarray(active(a, b), bool) if on is None else on).any():
             prev = {}  # no pair there: nothing to sample (as advance would find)
             if lows is not None:
                 lows[(a, b)] = np.full(n, np.inf)
