@@ -11,6 +11,7 @@ import pytest
 from cellplan.model import parse_cell
 from cellplan.collision.blends import blend_corners
 from cellplan.collision.cycle import certify_cycle
+from cellplan.collision.placed import Placed, Stack
 from cellplan.sim.simulate import simulate
 from cellplan.sim.track import robot_tracks
 
@@ -298,3 +299,59 @@ def test_a_batch_of_boxes_is_judged_as_each_box_alone():
         asked += len(alone)
         empties += sum(alone)
     assert asked >= 160 and 0 < empties < asked  # both answers occur
+
+
+def _nest_cell():
+    """The gantry putting a 100 mm pin at a two-place nest under the place approach (one pick pose: the second pin
+    is put onto the first), nobody taking them."""
+    text = CELL.format(obstacles="  []").replace(
+        "  - {name: fixture, kind: fixture_table, picks: [{xyz: [0, 0, 0]}]}",
+        "  - {name: fixture, kind: fixture_table, picks: [{xyz: [0, 0, 0]}]}\n"
+        "  - {name: nest, kind: fixture_table, capacity: 2, picks: [{xyz: [1000, 0, 0]}]}").replace(
+        "to: drop", "to: nest").replace("{name: move, robot: g,", "{name: move, robot: g, part: pin,").replace(
+        "grippers:", "products:\n  - {name: p, parts: [{name: pin, shape: {kind: box, size: [20, 20, 100], "
+        "pose: {xyz: [0, 0, -50]}}}]}\ngrippers:")
+    res = parse_cell(text)
+    assert res.cell is not None, [f.text() for f in res.errors]
+    return res.cell
+
+
+def test_a_corner_path_meets_the_part_put_before():
+    # unit 2 flies by the place approach (80 mm above the nest) with its pin reaching 100 mm below the TCP: inside
+    # the blend region it is in the pin unit 1 left there (z from -100 mm to 0), so the first contact is the corner's,
+    # at the time the move enters the blend sphere, for the jaw and for the pin it holds
+    from cellplan.run import RunOptions, run_cell
+
+    run = run_cell(_nest_cell(), RunOptions(units=2))
+    hits = run.safety.collision.collisions
+    assert {(str(c.a), str(c.b)) for c in hits} == {("g/jaw", "nest/placed pin 1"), ("g/part pin", "nest/placed pin 1")}
+    assert all(c.corner.startswith("the corner `to place approach` → `place approach`") for c in hits)
+    put = [e for e in run.sim.entries if e.lane == "g" and e.kind == "release"]
+    assert put[0].end < hits[0].time < put[1].start
+
+
+def test_a_repeated_corner_is_not_reused_over_other_parts():
+    """blends._by_stack: a corner's outcome for a stack's pairs is reused only where the same parts lie about over
+    it (the moves repeat, the stack grows); the other pairs are keyed by the moves alone."""
+    from types import SimpleNamespace as NS
+
+    from cellplan.collision.blends import _by_stack
+    from cellplan.collision.bodies import Body
+    from cellplan.collision.ids import BodyId
+
+    def member(start, end):
+        return Placed(Body(BodyId.placed("nest", f"placed pin {start}"), "placed", [], None, "nest (placed)"), start,
+                      end, [])
+
+    st = Stack(Body(BodyId.placed("nest", "placed"), "placed", [], None, "nest (placed)"),
+               [member(1.0, 9.0), member(4.0, 9.0)])
+    items = [NS(robot="g", body=NS(kind="link")), NS(robot=None, placed=None), NS(robot=None, placed=st)]
+    pairs = [(0, 1), (0, 2)]
+
+    def corner(t):
+        return NS(start=t, end=t + 0.5)
+
+    two, three, late = (_by_stack(corner(t), [0, 1], items, pairs) for t in (2.0, 5.0, 6.0))
+    assert [g for g, _ in two] == [[0], [1]]  # the fixed body's pair, the stack's pair
+    assert two[0] == three[0] == ([0], ())  # nothing but the moves
+    assert two[1][1] != three[1][1] and three[1] == late[1]  # part 2 lies there since 4 s

@@ -242,12 +242,13 @@ def certify_blends(cell, res, items, pairs, rbs, tracks, active, outcomes, eps: 
                                     "there"))
         solo = [k for k in ks if {items[pairs[k][0]].robot, items[pairs[k][1]].robot} <= {None, c.robot}]
         cross = [k for k in ks if k not in set(solo)]
-        key = c.key + (tuple(solo),)
-        if key not in done:
-            found, ev = _certify_box(c, solo, items, pairs, rbs, tracks, corners, eps)
-            done[key] = found
-            out.evaluations += ev
-        hits = list(done[key])
+        hits = []
+        for group, parts in _by_stack(c, solo, items, pairs):  # a corner repeats with the same parts lying about
+            key = c.key + (tuple(group), parts)
+            if key not in done:
+                done[key], ev = _certify_box(c, group, items, pairs, rbs, tracks, corners, eps)
+                out.evaluations += ev
+            hits += done[key]
         for other in sorted({items[i].robot for k in cross for i in pairs[k]} - {c.robot}):
             sub = [k for k in cross if other in (items[pairs[k][0]].robot, items[pairs[k][1]].robot)]
             okey = c.key + (tuple(sub), other, _window_key(other, c, tracks, corners))
@@ -261,6 +262,16 @@ def certify_blends(cell, res, items, pairs, rbs, tracks, active, outcomes, eps: 
                 o.contact_time, o.contact_distance, o.contact_points, o.certified = c.start, d, pts, certified
                 out.corner_of[k] = c.label
     return out
+
+
+def _by_stack(c: Corner, ks, items, pairs) -> list:
+    """Pairs ``ks`` in two groups, each with what its outcome over corner ``c`` depends on beyond the corner's moves:
+    those with a station's placed parts and which parts lie there over the corner (``c`` repeats a corner of an
+    earlier unit only where they are the same: the stack grows), and the others (nothing more)."""
+    st = [k for k in ks if items[pairs[k][1]].placed is not None]
+    parts = tuple(items[pairs[k][1]].placed.present_over(
+        c.start, c.end, items[pairs[k][0]].robot if items[pairs[k][0]].body.kind == "gripper" else None) for k in st)
+    return [(g, p) for g, p in (([k for k in ks if k not in set(st)], ()), (st, parts)) if g]
 
 
 def _device_minimum(c: Corner, k, items, pairs, rbs, best: float, off: float) -> tuple[float | None, float, int]:
