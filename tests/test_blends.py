@@ -301,13 +301,13 @@ def test_a_batch_of_boxes_is_judged_as_each_box_alone():
     assert asked >= 160 and 0 < empties < asked  # both answers occur
 
 
-def _nest_cell():
-    """The gantry putting a 100 mm pin at a two-place nest under the place approach (one pick pose: the second pin
-    is put onto the first), nobody taking them."""
+def _nest_cell(capacity=2):
+    """The gantry putting a 100 mm pin at a nest of ``capacity`` places under the place approach (one pick pose: each
+    pin is put onto the one before), nobody taking them."""
     text = CELL.format(obstacles="  []").replace(
         "  - {name: fixture, kind: fixture_table, picks: [{xyz: [0, 0, 0]}]}",
         "  - {name: fixture, kind: fixture_table, picks: [{xyz: [0, 0, 0]}]}\n"
-        "  - {name: nest, kind: fixture_table, capacity: 2, picks: [{xyz: [1000, 0, 0]}]}").replace(
+        f"  - {{name: nest, kind: fixture_table, capacity: {capacity}, picks: [{{xyz: [1000, 0, 0]}}]}}").replace(
         "to: drop", "to: nest").replace("{name: move, robot: g,", "{name: move, robot: g, part: pin,").replace(
         "grippers:", "products:\n  - {name: p, parts: [{name: pin, shape: {kind: box, size: [20, 20, 100], "
         "pose: {xyz: [0, 0, -50]}}}]}\ngrippers:")
@@ -328,6 +328,22 @@ def test_a_corner_path_meets_the_part_put_before():
     assert all(c.corner.startswith("the corner `to place approach` → `place approach`") for c in hits)
     put = [e for e in run.sim.entries if e.lane == "g" and e.kind == "release"]
     assert put[0].end < hits[0].time < put[1].start
+
+
+def test_a_stack_s_further_contacts_on_corner_paths_are_each_named():
+    # three pins: unit 2's corner meets pin 1, unit 3's the same corner (one unit later) meets pins 1 and 2. The pair
+    # run again without pin 1 (each part's first contact) looks at the corner paths too, so pin 2's contact is the
+    # corner's, one unit after pin 1's, named so; the straight path meets pin 2 only 35 ms later
+    from cellplan.run import RunOptions, run_cell
+
+    run = run_cell(_nest_cell(3), RunOptions(units=3))
+    hits = {(str(c.a), str(c.b)): c for c in run.safety.collision.collisions}
+    put = [e for e in run.sim.entries if e.lane == "g" and e.kind == "release"]
+    for a in ("g/jaw", "g/part pin"):
+        one, two = hits[(a, "nest/placed pin 1")], hits[(a, "nest/placed pin 2")]
+        assert two.time == pytest.approx(one.time + put[2].start - put[1].start, abs=1e-6)
+        assert one.corner == two.corner and two.corner.startswith("the corner `to place approach`")
+    assert len(hits) == 4
 
 
 def test_a_repeated_corner_is_not_reused_over_other_parts():

@@ -193,18 +193,20 @@ class BlendResult:
     corner_of: dict = field(default_factory=dict)
     unproven: list = field(default_factory=list)
     figures: list = field(default_factory=list)
+    corners: list = field(default_factory=list)  # the blend regions (Corner), for a run again of some pairs
 
 
 def certify_blends(cell, res, items, pairs, rbs, tracks, active, outcomes, eps: float,
-                   offsets=None) -> BlendResult:
+                   offsets=None, corners=None) -> BlendResult:
     """[C7] Certify every blend region of the cycle for every pair of its robot (collision.cycle's ``items``,
     ``pairs``, ``rbs``, ``tracks``, ``active`` and ``outcomes``): a pair that an admissible corner path may bring
     within ``eps`` gets that contact in its outcome (at the time the incoming move enters the blend sphere) when
     it had none earlier; a pair with a safety device gets the smallest distance over the region as its lower
     bound when that is smaller (ISO 13855 reads the corner paths too), to 0.05 mm + 1 % of the actual distance
-    (``offsets``: per pair the stopping distance the actual distance is less, NaN for none)."""
+    (``offsets``: per pair the stopping distance the actual distance is less, NaN for none; ``corners``: the regions
+    of an earlier call, for pairs run again)."""
     out = BlendResult()
-    corners = blend_corners(cell, res, tracks, rbs)
+    corners = out.corners = blend_corners(cell, res, tracks, rbs) if corners is None else corners
     if not corners:
         return out
     done: dict = {}  # corner key and active pairs -> [(pair, distance, points, certified)] of its solo pairs

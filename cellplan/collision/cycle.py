@@ -453,6 +453,7 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
                 if u < o.min_distance:
                     o.min_distance, o.min_time, o.min_points = o1.min_distance, o1.min_time, o1.min_points
                 outcomes[k] = o
+    blends = None
     if mode == "certified":  # [C7] every corner path a controller may take inside a blend region
         from .blends import certify_blends
         blends = certify_blends(cell, res, items, pairs, rbs, tracks, active, outcomes, eps, tight)
@@ -472,11 +473,12 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
             if st is None or o.contact_time is None:
                 continue
             seen: list[BodyId] = []
+            label = corner_of.get(k, "")
             place_m, distance_m, bound_m, active_m0, side_m = runner([k], robots)
             while o.contact_time is not None and len(seen) < len(st.members) - 1:
                 place_all(items, rbs, tracks, o.contact_time, held_now)
                 place_pieces(items[i])
-                seen.append(met(items[i], items[j], o.contact_time)[1])
+                seen.append(met(items[i], items[j], o.contact_time, _at_corner(o, bool(label)))[1])
                 st.exclude(seen)
                 counted: list = []
                 active_m = _nearer((place_m, distance_m, bound_m, active_m0, side_m), [k], breaks, robots[0])
@@ -484,10 +486,16 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
                                    tight[[k]], coarse_tolerance, need[[k]], None, same, side=side_m,
                                    active_first=True)[0]
                 rep.evaluations += sum(counted)
+                label = ""
+                if blends is not None:  # and its corner paths, without the parts it met
+                    again = certify_blends(cell, res, items, [pairs[k]], rbs, tracks, lambda a, b, k=k: active(
+                        a, b, [k])[[k]], [o], eps, tight[[k]], blends.corners)
+                    rep.evaluations += again.evaluations
+                    label = again.corner_of.get(0, "")
                 if o.contact_time is not None:
-                    more.append((k, o, tuple(seen)))
+                    more.append((k, o, tuple(seen), label))
             st.exclude(())
-    for k, o, ex in [(k, o, None) for k, o in enumerate(outcomes)] + more:
+    for k, o, ex, label in [(k, o, None, corner_of.get(k, "")) for k, o in enumerate(outcomes)] + more:
         (i, j) = pairs[k]
         A, B = items[i], items[j]
         if ex is not None and B.placed is not None:  # named among the parts it had not met before
@@ -504,10 +512,10 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
             place_all(items, rbs, tracks, o.contact_time, held_now)  # which mesh piece: meshpieces.touching
             place_pieces(A)
             place_pieces(B)
-            Bm, b_name = met(A, B, o.contact_time)  # a stack: the part it met
+            Bm, b_name = met(A, B, o.contact_time, _at_corner(o, bool(label)))  # a stack: the part it met
             c = Contact(round(o.contact_time, 6), A.body.name, b_name, pt, float(o.contact_distance),
                         o.certified, "zone" if B.body.kind == "zone" else "collision", touching(A.body, Bm.body),
-                        corner_of.get(k, ""))
+                        label)
             (rep.zone_entries if c.kind == "zone" else rep.collisions).append(c)
             if ex is not None and B.placed is not None:
                 B.placed.exclude(())
@@ -550,6 +558,12 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
     rep.zone_entries.sort(key=lambda c: (c.time, c.a, c.b))
     rep.clearance.sort(key=lambda c: (c.min_distance, c.a, c.b))
     return rep
+
+
+def _at_corner(o, corner: bool):
+    """Where on the met body a contact found on a corner path lies (its part of a stack is the one there: the
+    simulated path at its time need not be near it), else None."""
+    return o.contact_points[1] if corner and o.contact_points and o.contact_points[1] is not None else None
 
 
 def _on_base(it: _Item) -> bool:

@@ -140,14 +140,17 @@ class Stack:
         return next((m.body.name for m in self.members if any(p is piece for p in m.body.pieces)), self.body.name)
 
 
-def met(A, B, t: float | None):
+def met(A, B, t: float | None, point=None):
     """What robot item ``A`` met at ``t`` when it met item ``B`` (both placed then), and its name: ``B`` itself, or
     for a stack the parts lying there at ``t`` (a :class:`View`; at the edge of a gripper's exemption, the parts of
-    the intervals on both sides: never fewer than the sample was taken with) and the name of the one nearest ``A``."""
+    the intervals on both sides: never fewer than the sample was taken with) and the name of the one nearest ``A``
+    (with ``point`` (3,), m, where the contact lies on ``B``: the one whose box is nearest it)."""
     st = getattr(B, "placed", None)
     if st is None or t is None:
         return B, B.body.name
     v = st.view(A, st.present(t, A.robot if A.body.kind == "gripper" else None, edges=False))
+    if point is not None and v.members:
+        return v, st.member(v.body.pieces[int(np.argmin(v.lows(np.asarray(point, float), 0.0)))])
     pb = nearest_pieces(A.body.pieces, v.body.pieces)[2] if v.members else None
     return v, (st.member(pb) if pb is not None else st.body.name)
 
