@@ -27,7 +27,7 @@ from .directed import revolute, side_bound
 from .intervals import advance_dedup, exact_min, interval_key, pruned
 from .measure import FAR, pair_distance, exact_distance, place_all, place_pieces
 from .meshpieces import touching
-from .placed import Stack, far_intervals, met, part_shape, placed_key, placed_parts, stacks
+from .placed import Stack, far_intervals, met, part_shape, placed_key, placed_parts, stacks, unfollowed
 from .refine import (clearance_asked, clearance_class, closest_candidates, device_candidates,  # noqa: F401
                      device_offsets, judged_clearances, matches as _matches)  # (clearance_*: read from here too)
 from .bounds import under_base, upper
@@ -176,9 +176,11 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
         for p in b.pieces:
             p.place(np.eye(4))
         items.append(it)
-    for st in stacks(placed_parts(cell, tracks, rbs)):  # parts where they were put down, until picked (§16)
+    gone: list = []  # parts put where no station holds them: never a silent pass
+    for st in stacks(placed_parts(cell, tracks, rbs, gone)):  # parts where they were put down, until picked (§16)
         items.append(_Item(st.body, None, centre=[p.M3[:, 3].copy() for p in st.body.pieces], placed=st))
         rep.geometry += [(pl.body.name, pl.body.source) for pl in st.members]
+    rep.unenclosed += [unfollowed(cell, *g) for g in sorted(set(gone), key=str)]
     zones = {z.name: z for z in cell.safety.zones if z.rule == "forbidden"}
     devices = {d.name: d.protects for d in cell.safety.devices}  # every kind (schema.DEVICES)
     robot_names = {r.name for r in cell.robots}

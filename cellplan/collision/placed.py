@@ -191,10 +191,11 @@ def part_shape(cell, part: str, product: str | None = None):
     return None
 
 
-def placed_parts(cell, tracks: dict, rbs: dict) -> list[Placed]:
+def placed_parts(cell, tracks: dict, rbs: dict, gone: list | None = None) -> list[Placed]:
     """Every put of a part with a shape in the simulated cycle (``tracks``: sim.track.robot_tracks; ``rbs``: robot
     bodies), as :class:`Placed` bodies: parts put into a feeder (a pallet, a nest, a buffer, a machine). A part
-    put at a bare target, on a conveyor or a rotating table is no body (where it goes is not modelled)."""
+    put at a bare target, on a conveyor or a rotating table is no body (where it goes is not modelled): ``gone``
+    gets (robot, station or None, part) of each such put of a part with a shape."""
     # only stations keep what is put there (a bare target's part goes where the cell does not say); a conveyor or a
     # rotating table carries it away. A station holds as many as its places: the put that reuses a place finds it
     # empty (its part was taken, or the full pallet exchanged)
@@ -223,14 +224,18 @@ def placed_parts(cell, tracks: dict, rbs: dict) -> list[Placed]:
                         j += 1
                     while i > 0 and _at(station, ev[i - 1][2]):
                         i -= 1
-                    puts.setdefault(station, []).append((b, name, held[0], ev[j][1], ev[i][0]))
+                    puts.setdefault(station, []).append((b, name, held[0], ev[j][1], ev[i][0], _frames(st)))
+                elif held is not None and held[0] and gone is not None and part_shape(cell, held[0]) is not None:
+                    gone.append((name, (), held[0]))
                 held = None
     out = []
     for station, ps in puts.items():
         taken = sorted(picks.get(station, []))
         ps = sorted(ps)
-        for n, (t, robot, part, left, _) in enumerate(ps):
+        for n, (t, robot, part, left, _, touched) in enumerate(ps):
             shape = part_shape(cell, part, None)
+            if shape is not None and station not in places and gone is not None:
+                gone.append((robot, touched, part))
             if shape is None or station not in places:
                 continue
             rb = rbs[robot]
@@ -258,11 +263,33 @@ def placed_parts(cell, tracks: dict, rbs: dict) -> list[Placed]:
     return out
 
 
+def unfollowed(cell, robot: str, touched: tuple, part: str) -> tuple[BodyId, str]:
+    """What the check says of a part with a shape that ``robot`` puts where no station holds it (``touched``: the
+    frames its release touches; collision.cycle: the PASS is qualified, CP316): the part, and why it is no body
+    after its release."""
+    conveyor = next((c.name for c in cell.conveyors if c.name in touched), None)
+    table = next((f.name for f in cell.feeders if f.table is not None and f.name in touched), None)
+    if conveyor:
+        where, why = f"on conveyor `{conveyor}`", "the conveyor carries it where the check does not follow"
+    elif table:
+        where, why = f"on rotating table `{table}`", "the table turns it where the check does not follow"
+    else:
+        where = f"at bare target `{touched[0]}`" if touched else "where no station is"
+        why = "no station holds what is put there"
+    return BodyId.of_robot(robot, f"part {part}"), f"the part it puts {where} is no collision body after its " \
+                                                   f"release ({why})"
+
+
 def _station(st) -> str | None:
     """The station a grip or release works at: the shortest name among the frames its step touches, up to its
     first dot (a put into FEEDER and a pick from FEEDER.PICK pair), never `world`; None where it touches none."""
     names = sorted((x.split(".")[0] for x in (st.touches or ()) if x != "world"), key=lambda x: (len(x), x))
     return names[0] if names else None
+
+
+def _frames(st) -> tuple:
+    """The frames step ``st`` touches (up to their first dot, `world` left out), the shortest name first."""
+    return tuple(sorted({x.split(".")[0] for x in (st.touches or ()) if x != "world"}, key=lambda x: (len(x), x)))
 
 
 def _at(station: str, st) -> bool:
