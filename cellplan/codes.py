@@ -141,7 +141,7 @@ CODES: dict[str, tuple[str, str]] = {
     'CP315': ('error',
               '(simulate) a safety device (a light curtain, mat, scanner field, interlocked guard without guard locking) nearer to what the robot reaches over the cycle than ISO 13855 allows'),
     'CP316': ('warning',
-              '(validate, simulate) collision geometry that could not be used (a mesh that does not load, a non-uniform URDF mesh scale, the link meshes of a template under kinematics the cell changed: they fit only its own, the maker meshes of a template whose robot description package is not found: `robot_descriptions`, docs/robots.md), and what is checked instead; a moving body the certified check does not cover (skeleton capsules, a gripper without shapes, a held part without a `shape`): `certified` is false and the cell report says "PASS, except: ..."'),
+              '(validate, simulate) collision geometry that could not be used (a mesh that does not load, a non-uniform URDF mesh scale, the link meshes of a template under kinematics the cell changed: they fit only its own, the maker meshes of a template whose robot description package is not found: `robot_descriptions`, docs/robots.md), and what is checked instead; a moving body the certified check does not cover (skeleton capsules, a gripper without shapes, a held part without a `shape`, a part with a `shape` put on a conveyor, on a rotating table or at a bare target: no body after its release): `certified` is false and the cell report says "PASS, except: ..."'),
     'CP317': ('error',
               '(simulate) two robots inside an interference zone at once (the exclusion could not be kept: the zone is entered by a motion the request did not cover)'),
     'CP318': ('warning',

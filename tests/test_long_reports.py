@@ -239,3 +239,16 @@ def test_thirteen_columns_of_numbers_keep_every_number_and_header_whole():
     assert any(line.split()[:2] == ["pose", "cycles"] for line in lines)
     for i in range(1, 6):
         assert any(line.split()[:5] == [f"P{i}", "30", "0.0635", "0.0509", "-0.0213"] for line in lines), text
+
+
+def test_numbered_bodies_of_one_geometry_are_one_range():
+    # the palletizer's 50 placed cartons were one 900-character row of the collision geometry table
+    from cellplan.collision.ids import BodyId
+    from cellplan.render.safety import geometry_rows
+
+    src = "a placed part's `shape`"
+    geo = [(BodyId.placed("pallet", f"placed carton {n}"), src) for n in range(1, 51)]
+    geo += [(BodyId.placed("nest", "placed pin 3"), src), (BodyId.placed("nest", "placed pin 4"), src),
+            (BodyId.placed("nest", "placed pin 7"), src)]
+    assert geometry_rows(geo) == [["pallet/placed carton 1–50", src],
+                                  ["nest/placed pin 3, placed pin 4, placed pin 7", src]]

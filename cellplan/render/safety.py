@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import re
 from typing import TYPE_CHECKING, Any
 
 from .text import shorten
@@ -71,7 +72,28 @@ def geometry_rows(geometry) -> list[list[str]]:
             rows[-1][1].append(name)
         else:
             rows.append([owner, [name], src])
-    return [[f"{o}/{', '.join(n)}" if o else ", ".join(n), src] for o, n, src in rows]
+    return [[f"{o}/{', '.join(_runs(n))}" if o else ", ".join(_runs(n)), src] for o, n, src in rows]
+
+
+def _runs(names: list[str]) -> list[str]:
+    """``names`` with each run of three or more numbered alike ("placed carton 1", "placed carton 2", ...) as one
+    ("placed carton 1–50")."""
+    out: list = []  # [prefix, first, last] or a name
+    for name in names:
+        m = re.fullmatch(r"(.*\D)(\d+)", name)
+        if m and out and isinstance(out[-1], list) and out[-1][0] == m[1] and out[-1][2] + 1 == int(m[2]):
+            out[-1][2] = int(m[2])
+        else:
+            out.append([m[1], int(m[2]), int(m[2])] if m else name)
+    text = []
+    for x in out:
+        if isinstance(x, str):
+            text.append(x)
+        elif x[2] - x[1] >= 2:
+            text.append(f"{x[0]}{x[1]}–{x[2]}")
+        else:
+            text += [f"{x[0]}{n}" for n in range(x[1], x[2] + 1)]
+    return text
 
 
 def safety_text(rep) -> list[str]:
@@ -227,7 +249,9 @@ def layout_figure(cell, res, rep, reach=None):
     ax.set_ylabel("y (mm)")
     ax.grid(True, lw=0.3)
     ax.legend(fontsize=7, loc="upper right")
-    ax.set_title(shorten(cell.cell.name or "", 60) + ": layout (top view); x: contacts", fontsize=10)
+    marks = "+: pick and place poses" + ("; red ×: contacts" if any(c.point is not None for c in rep.collision.collisions)
+                                          else "")
+    ax.set_title(shorten(cell.cell.name or "", 60) + f": layout (top view); {marks}", fontsize=10)
     fig.tight_layout()
     declutter(fig, labels)
     return fig
@@ -308,7 +332,7 @@ def _feeders(ax, cell) -> list:
                 ax.add_patch(Rectangle(((c[0] - sh.size[0] / 2) * 1e3, (c[1] - sh.size[1] / 2) * 1e3), sh.size[0] * 1e3,
                                        sh.size[1] * 1e3, fc="#c6dbef", ec="#3182bd", alpha=0.6, zorder=2))
         P = np.array(pts) * 1e3
-        ax.plot(P[:, 0], P[:, 1], "x", color="#3182bd", ms=4, zorder=4)
+        ax.plot(P[:, 0], P[:, 1], "+", color="#3182bd", ms=5, zorder=4)
         lo, hi = P.min(axis=0) - 40, P.max(axis=0) + 40
         ax.add_patch(Rectangle(lo, *(hi - lo), fill=False, ec="#3182bd", lw=1, ls="-" if f.kind == "machine" else "--",
                                zorder=4))
