@@ -111,6 +111,5 @@ def test_the_simulate_text_names_the_makers_package(run, tmp_path):
     assert run("init", "--robot", "kr16", "--descriptions", ROBOTS, "-o", out).exit_code == 0
     r = run("simulate", out)
     where = os.path.realpath(ROBOTS / "kuka_kr16_support")
-    row = [line for line in r.output.splitlines() if line.startswith("arm/link0, ")]
-    assert row == [f"arm/link0, link1, link2, link3, link4, link5, link6  {SOURCE['kr16'][0]}, read from {where}, "
-                   "1 convex piece"], r.output
+    row = [line for line in r.output.splitlines() if line.startswith("arm/link0–")]
+    assert row == [f"arm/link0–6  {SOURCE['kr16'][0]}, read from {where}, 1 convex piece"], r.output

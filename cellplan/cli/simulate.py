@@ -36,7 +36,7 @@ def _window(text: str):
 
 @cli.command()
 @click.argument("cell_file", metavar="CELL", type=click.Path(dir_okay=False))
-@click.option("--units", type=click.IntRange(1, 50), default=None, help="Units to simulate (default: cycle.units, else 20).")
+@click.option("--units", type=click.IntRange(1, 50), default=None, help="Units to simulate (default: cycle.units, else 20, and 50 when 20 do not reach a steady state).")
 @click.option("--profile", type=click.Choice(["trapezoid", "jerk_limited"]), default="trapezoid", show_default=True,
               help="PTP profiles: trapezoids, or ruckig's jerk-limited time-optimal profiles (needs joint `jerk`).")
 @click.option("--gantt", "gantt_file", type=click.Path(dir_okay=False), help="Write the Gantt chart (.png, .svg, .pdf).")

@@ -98,17 +98,19 @@ def cell_report_pdf(path_name: str, sha256: str, version: str, date: str | None,
     if sim is not None:
         rep.page_break()
         rep.heading("Cycle", 2)
-        ct = f"{sim.cycle_time:.3f} s" if sim.cycle_time is not None else "no unit finished"
-        rep.para(f"Cycle time {ct} ({'steady state' if sim.steady else 'not yet steady'}), {sim.units} units "
-                 f"simulated" + (f"; takt {sim.takt:.3f} s: {'met' if sim.takt_met else 'MISSED'}" if sim.takt else "")
+        ct = f"{sim.cycle_time:.3f} s" if sim.cycle_time is not None else "none (no unit finished)"
+        state = "" if sim.cycle_time is None else f" ({'steady state' if sim.steady else 'not yet steady'})"
+        verdict = {True: "met", False: "MISSED", None: "not judged"}[sim.takt_met]
+        rep.para(f"Cycle time {ct}{state}, {sim.units} units {'simulated' if sim.stopped is None else 'asked'}"
+                 + (f"; takt {sim.takt:.3f} s: {verdict}" if sim.takt else "")
                  + (f"; bottleneck {escape(sim.bottleneck)}" if sim.bottleneck else "") + ".", keep_with_next=True)
         rep.figure(gantt_figure(sim, short), 170)
         from .simulate import period_rows
 
         rows = period_rows(sim)
         if rows:
-            rep.para("The steps of the chart's last unit (steady state): start, duration and the wait before each "
-                     "step with its reason.", keep_with_next=True)
+            rep.para(f"The steps of the chart's last unit{' (steady state)' if sim.steady else ''}: start, duration "
+                     "and the wait before each step with its reason.", keep_with_next=True)
             rep.table([["lane", "step", "start s", "duration s", "wait before s"]] + rows)
         if safety.scenarios:
             rep.table([["presence scenario", "cycle time", "lost per stop"]] +
@@ -117,9 +119,11 @@ def cell_report_pdf(path_name: str, sha256: str, version: str, date: str | None,
         col = safety.collision
         rep.page_break()
         rep.heading("Collisions and clearance", 2)
+        stop = "" if sim.stopped is None else (f" <b>{escape(sim.stopped[:1].upper() + sim.stopped[1:])}</b>: only "
+                                                "the motions made before it stopped are checked, not a cycle.")
         if col.certified:
-            rep.para(f"Every motion of the cycle is certified collision-free ({col.pairs} pairs, conservative "
-                     "advancement, docs/collision.md).")
+            rep.para(f"Every motion {'of the cycle' if not stop else 'simulated'} is certified collision-free "
+                     f"({col.pairs} pairs, conservative advancement, docs/collision.md).{stop}")
         elif col.free:
             rep.para(f"No contact found ({col.pairs} pairs, conservative advancement, docs/collision.md), but "
                      f"<b>the certification does not cover</b> {escape(', '.join(uncovered))}: their "
@@ -153,6 +157,9 @@ def cell_report_pdf(path_name: str, sha256: str, version: str, date: str | None,
                          f"{d.required * 1e3:.0f} mm", d.verdict])
         if len(rows) > 1:
             rep.heading("Safety", 2)
+            if sim.stopped is not None:  # never a pass over a cycle that was not run
+                rep.para("<b>Measured over the motions made before the cell stopped</b>, not over a cycle: a pass "
+                         "here holds for those only.", keep_with_next=True)
             rep.table(rows)
     if safety is not None and safety.distances:
         rep.heading("ISO 13855 inputs", 2)

@@ -192,7 +192,7 @@ def gantt_figure(res, title: str = "", window: tuple[float, float] | None | Lite
 
     plt = mpl()
     shown_window = steady_window(res) if window == "steady" else window
-    lo, hi = shown_window if shown_window is not None else (0.0, max(res.makespan, 1e-9))
+    lo, hi = shown_window if shown_window is not None else (0.0, res.makespan if res.makespan > 1e-6 else 1.0)
     span = max(hi - lo, 1e-9)
     lanes = list(res.robots) + sorted({e.lane for e in res.entries if e.lane not in res.robots})
     crit = {e.id for e in res.critical_path}
@@ -239,10 +239,12 @@ def gantt_figure(res, title: str = "", window: tuple[float, float] | None | Lite
                              for k, c in KIND_COLOURS.items()]
     handles.append(Line2D([0], [0], color="#d62728", lw=1.6, label="critical path"))
     if res.cycle_time:
-        handles.append(Patch(facecolor="#4292c6", alpha=0.25, label=f"steady period ({res.cycle_time:.2f} s)"))
+        handles.append(Patch(facecolor="#4292c6", alpha=0.25, label=f"{'steady' if res.steady else 'last'} period "
+                             f"({res.cycle_time:.2f} s)"))
     handles.append(Line2D([0], [0], color="#555555", lw=0.8, ls=":", label="unit finished (uN)"))
     fig.legend(handles=handles, fontsize=7, ncol=min(len(handles), 8), loc="lower center", frameon=False)
-    ct = f"cycle time {res.cycle_time:.2f} s" if res.cycle_time else ""
+    ct = (f"cycle time {res.cycle_time:.2f} s" + ("" if res.steady else " (not yet steady)") if res.cycle_time else
+          f"no cycle time ({res.cycle_time_reason})" if res.cycle_time_reason else "")
     shown = ""
     if shown_window is not None:
         inside = [u for u, _, e in res.unit_times if lo + 1e-9 < e <= hi + 1e-9]  # units finished in the window
