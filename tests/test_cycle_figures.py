@@ -103,6 +103,21 @@ def test_check_judges_no_requirement_of_a_cell_that_stops(run, tmp_path):
     assert "CP403" in text  # requirements.takt: not judged, an error, never a pass
 
 
+def test_the_report_of_a_cell_that_stops_says_so(run, tmp_path):
+    # new-user try: the PDF said "takt 48.000 s: MISSED" and "Every motion of the cycle is certified" of a cell that
+    # stops at unit 3; the Gantt chart's axis ran to 1e-9 s
+    import pypdf
+
+    p = tmp_path / "stalled.yaml"
+    p.write_text(stalled_tending())
+    pdf = tmp_path / "r.pdf"
+    assert run("check", p, "--report", pdf, "--skip", "reach").exit_code == 1
+    text = " ".join(pg.extract_text() for pg in pypdf.PdfReader(pdf).pages).replace("\n", " ")
+    assert "takt 48.000 s: not judged" in text and "MISSED" not in text
+    assert "Every motion of the cycle" not in text and "The cell stops at unit 3" in text
+    assert "Measured over the motions made before the cell stopped" in text
+
+
 def test_the_examples_keep_their_cycles():
     # no zone, deadlock or drain involved: the two-arm example's cycle as before this change (3.754 s)
     run = run_cell(load_cell(CELLS / "dual_arm_conveyor.yaml").cell, RunOptions(collision="off"))
