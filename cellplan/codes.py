@@ -114,6 +114,8 @@ CODES: dict[str, tuple[str, str]] = {
               '(check) a fence too low for its distance from the hazard: ISO 13857 Table 2 (reaching over) at the TCP path over the cycle; a fence lower than 1000 mm'),
     'CP136': ('error',
               "a device's ISO 13855 approach outside its rules: a parallel field above 1000 mm or below 15 (d - 50) mm"),
+    'CP137': ('warning',
+              'a station a robot puts into holds more parts than it has places (`capacity` above its pick poses): the parts beyond are put where one lies'),
     'CP301': ('error',
               '(simulate) a task pose no joint solution reaches'),
     'CP302': ('error / warning',

@@ -123,6 +123,23 @@ def test_a_handover_under_an_interference_zone_runs_without_deadlock(dwell):
     assert not z.overlaps and z.verdict == "pass"
 
 
+TASKS = """
+robots:
+  - {{name: r, model: ur5e}}
+grippers:
+  - {{name: g, kind: two_finger_parallel, payload: 1 kg, mass: 0.5 kg, stroke: 10}}
+feeders:
+  - {{name: bin, kind: fixture_table, part: p, pose: {{xyz: [400, 0, 0]}}, picks: [{{xyz: [0, 0, 100], rpy: [180, 0, 0]}}]}}
+targets:
+  - {{name: drop, robot: r, xyz: [0, 400, 100], rpy: [180, 0, 0]}}
+products:
+  - {{name: p, parts: [{{name: p, mass: 0.1 kg}}]}}
+tasks:
+  - {{name: load, robot: r, from: bin, to: drop, part: p}}
+  - {{name: again, robot: r, from: bin, to: drop, part: p, {after}}}
+"""
+
+
 def test_a_typo_in_after_is_a_located_error():
     text = """
 robots:
@@ -234,11 +251,40 @@ products:
     ("[160, 210]", 2, "layer_height: -100, ", 0, {"CP134"}),  # filled top-down
     ("[160, 210]", 1, "", 90, {"CP134"}),  # turned 90°: 200 along y over a 160 mm pitch
     ("[210, 160]", 1, "", 90, set()),  # turned and its pitch swapped: fits
+    ("[160, 210]", 2, "layer_height: 0.12, ", 0, {"CP129", "CP134"}),  # metres: layers 0.12 mm apart
 ])
 def test_pallet_patterns_are_checked(pitch, layers, height, yaw, codes):
     res = parse_cell(PALLET.format(pitch=pitch, layers=layers, height=height, yaw=yaw))
     got = {f.code for f in res.findings if f.code in ("CP129", "CP134")}
     assert got == codes, [f.text() for f in res.findings]
+
+
+@pytest.mark.parametrize("height, codes", [("", {"CP134"}), ("layer_height: -100, ", {"CP134"}),
+                                           ("layer_height: 100, ", set())])
+def test_layers_of_a_part_without_a_shape_are_checked_for_their_height(height, codes):
+    # new-user try: `layers: 2` without `layer_height` for a part without a shape put every layer at one height
+    text = PALLET.format(pitch="[160, 210]", layers=2, height=height, yaw=0).replace(
+        ", shape: {kind: box, size: [200, 150, 100], pose: {xyz: [0, 0, 50]}}", "")
+    res = parse_cell(text)
+    got = [f for f in res.findings if f.code == "CP134"]
+    assert {f.code for f in got} == codes, [f.text() for f in res.findings]
+    assert all("(no `shape`)" in f.message for f in got)
+
+
+def test_a_station_put_into_with_fewer_pick_poses_than_its_capacity_is_named():
+    # new-user try: a two-part buffer with one pick pose put the second part where the first lay, with no word
+    warned = [f for f in parse_cell(cell_text(capacity=2)).findings if f.code == "CP137"]
+    assert len(warned) == 1 and "`buffer` holds 2 parts and has 1 pick pose" in warned[0].message
+    assert warned[0].line == 32 and "capacity: 1" in warned[0].hint
+    assert not [f for f in parse_cell(cell_text(capacity=1)).findings if f.code == "CP137"]
+
+
+def test_after_takes_one_name():
+    res = parse_cell(TASKS.format(after="after: load"))
+    assert res.ok, [f.text() for f in res.errors]
+    assert next(t for t in res.cell.tasks if t.name == "again").after == ("load",)
+    bad = parse_cell(TASKS.format(after="after: lod"))
+    assert [f.code for f in bad.errors] == ["CP102"] and "did you mean `load`" in bad.errors[0].hint
 
 
 def test_a_machine_counts_parts_not_units():

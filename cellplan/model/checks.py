@@ -65,9 +65,10 @@ def check_cell(cell: S.Cell, doc: yamlio.Document) -> list[Finding]:
 
         check_payload_diagram(cell, rep)
     check_program_lines(cell, rep)
-    if any(f.pallet is not None for f in cell.feeders):  # numpy: only for a cell with pallets (validate starts fast)
-        from .checks_pallets import check_pallets
+    from .checks_pallets import check_pallets, check_station_places
 
+    check_station_places(cell, rep)
+    if any(f.pallet is not None for f in cell.feeders):  # numpy: only for a cell with pallets (validate starts fast)
         check_pallets(cell, rep)
     check_unit_slips(cell, rep)
     _shapes(cell, rep)

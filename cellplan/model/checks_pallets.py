@@ -55,8 +55,21 @@ def _part(cell: S.Cell, name: str | None) -> S.Part | None:
     return None
 
 
+def check_station_places(cell: S.Cell, rep) -> None:
+    """CP137 for a station a robot puts into (a task's `to`, a program's `release` `at`) that holds more parts than it
+    has places: its `capacity` above its pick poses (no arrays: every cell)."""
+    into = {t.to.split(".")[0] for t in cell.tasks if t.to} | {x.at.split(".")[0] for r in cell.robots for x in r.program
+                                                       if x.release and x.at}
+    for i, f in enumerate(cell.feeders):
+        if f.pallet is None and f.table is None and f.name in into and f.capacity and len(f.picks) < f.capacity:
+            n = len(f.picks) or 1
+            rep.add(W, "CP137", f"`{f.name}` holds {f.capacity} parts and has {n} pick pose{'s' if n > 1 else ''}: a "
+                    "robot puts into it, and the parts beyond are put where one lies", ("feeders", i, "capacity"),
+                    f"one pick pose per place (`picks:`, {f.capacity} of them), or `capacity: {n}`")
+
+
 def check_pallets(cell: S.Cell, rep) -> None:
-    """CP134 (overlapping slots or layers), CP129 (a pitch in metres) for every pallet feeder."""
+    """CP134 (overlapping slots or layers), CP129 (a pitch or layer height in metres) for every pallet feeder."""
     mm = cell.cell.units.length == "mm"
     for i, f in enumerate(cell.feeders):
         p = f.pallet
@@ -72,10 +85,15 @@ def check_pallets(cell: S.Cell, rep) -> None:
                     f"{p.count} slots each: each place is filled and exchanged as one pallet (another capacity "
                     "exchanges a pallet before it is full, or puts parts on one being exchanged)", ("feeders", i, "capacity"),
                     f"`capacity: {p.count}` (or leave it out)")
+        if mm and p.layers > 1 and 0 < p.layer_height < 0.005:
+            rep.add(W, "CP129", f"pallet `{f.name}`: its layers are {p.layer_height * 1e3:.3g} mm apart: were metres "
+                    "meant?", loc + ("layer_height",), f"write `layer_height` in mm (e.g. {p.layer_height * 1e6:g})")
         part = _part(cell, f.part)
         shape = part.shape if part is not None else None
         size = _extent(shape)
         if part is None or shape is None or size is None:  # (no part or no shape: no size)
+            if p.layers > 1 and p.layer_height <= 0:  # whatever its size: layers at one height, or filled top-down
+                _layers(rep, f, p, part, (0.0, 0.0, 0.0), loc)
             continue
         _places_overlap(rep, f, p, part, size, loc)
         if p.slots:
@@ -93,13 +111,15 @@ def check_pallets(cell: S.Cell, rep) -> None:
 
 
 def _layers(rep, f, p, part, ext, loc) -> None:
-    """CP134 for layers closer than the part's height (or filled top-down)."""
-    if p.layers > 1 and p.layer_height < ext[2] - 1e-6:
+    """CP134 for layers closer than the part's height (or filled top-down; at one height, for a part of no known
+    height: ``ext`` zeros)."""
+    if p.layers > 1 and (p.layer_height < ext[2] - 1e-6 or not ext[2] and p.layer_height <= 0):
         how = ("layers are filled bottom-up: a negative `layer_height` puts the lower parts through the upper ones"
                if p.layer_height < 0 else f"each layer is {p.layer_height * 1e3:.1f} mm above the one below it")
-        rep.add(E, "CP134", f"pallet `{f.name}`: {p.layers} layers of a part {ext[2] * 1e3:.1f} mm high, and {how}: "
-                "the layers overlap", loc + ("layer_height",) if "layer_height" in p.model_fields_set else loc
-                + ("layers",), f"`layer_height: {ext[2] * 1e3:.1f}` at least")
+        of = f"a part {ext[2] * 1e3:.1f} mm high" if ext[2] else f"part `{part.name if part else f.part}` (no `shape`)"
+        rep.add(E, "CP134", f"pallet `{f.name}`: {p.layers} layers of {of}, and {how}: the layers overlap",
+                loc + ("layer_height",) if "layer_height" in p.model_fields_set else loc + ("layers",),
+                f"`layer_height: {ext[2] * 1e3:.1f}` at least" if ext[2] else "`layer_height`: the part's height")
 
 
 def _footprint(H, shape, size):

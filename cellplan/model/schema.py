@@ -501,12 +501,19 @@ class Task(Model):
                                  "retreat), where it is not `tcp_speed`")
     blend: Length = Field(0.0, ge=0, description="fly-by radius at the approach points (0: stop there)")
     dwell: Time = Field(0.0, ge=0, description="a pause at the end of the task")
-    after: tuple[Name, ...] = Field((), description="tasks (of the same unit) that must be done before this one starts")
+    after: tuple[Name, ...] = Field((), description="tasks (of the same unit) that must be done before this one starts "
+                                    "(a name or a list)")
     repeat: int = Field(1, ge=1, le=10000, description="how many times per unit (e.g. every slot of a pallet)")
     via: tuple[Via, ...] = Field((), description="points passed between the pick retreat and the place approach, "
                                  "in order (a target name or a pose each)")
     via_back: tuple[Via, ...] = Field((), description="points passed after the place retreat, on the way back to "
                                       "the next pick (in order)")
+
+    @field_validator("after", mode="before")
+    @classmethod
+    def _one_after(cls, v):
+        """`after: load` means `after: [load]`."""
+        return (v,) if isinstance(v, str) else v
 
     @field_validator("via", "via_back", mode="before")
     @classmethod
