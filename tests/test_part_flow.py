@@ -542,3 +542,12 @@ def test_a_pallet_of_a_product_whose_parts_are_named_only_is_validated():
     assert shaped in text
     res = parse_cell(text.replace(shaped, "      - carton"), str(path))
     assert res.cell is not None and not [e for e in res.errors if e.code == "CP000"], res.errors
+
+
+def test_a_station_nobody_takes_from_is_said_to_be_emptied_by_the_operator():
+    # new-user try: a buffer robots put into and none takes from took a part every unit past its capacity, without a
+    # word; the run takes the operator to empty it (a sink), and says so at the station
+    sink = cell_text(units=3).replace("      - grip: true\n        at: buffer\n", "      - dwell: 0.1 s\n")
+    said = [f for f in simulate(parse_cell(sink).cell).findings if f.code == "CP320"]
+    assert len(said) == 1 and said[0].message.startswith("`buffer`: robots put into it and none takes from it")
+    assert not [f for f in simulate(parse_cell(cell_text(units=3)).cell).findings if f.code == "CP320"]

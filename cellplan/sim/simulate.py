@@ -303,6 +303,15 @@ def _simulate(cell: S.Cell, n_units: int, plan: MotionPlan, progress, speed: Spe
     res = SimResult(n_units, [(u, tl.unit_start[u], tl.unit_end[u]) for u in units_done], cycle, steady,
                     ends[0] if ends else None, takt, tl.entries, use, crit, bottleneck, findings, builders, programs,
                     makespan, tl.latency, stopped)
+    puts = {s.done.name for p in programs.values() for s in p if s.done is not None and s.done.kind == "place"}
+    picks = {s.gate.name for p in programs.values() for s in p if s.gate is not None and s.gate.kind == "source"}
+    for i, f in enumerate(cell.feeders):  # a sink: what the run takes for granted is said (method.md §16)
+        if f.name in puts - picks and f.table is None and f.process is None and f.reload_time is None:
+            findings.append(Finding(Severity.INFO, "CP320", f"`{f.name}`: robots put into it and none takes from it, so "
+                                    "the operator is taken to empty it: no put waits for a free place there (its "
+                                    "`capacity` is not kept), and a part put down is gone when the next part is put "
+                                    "in its place", element=("key", ("feeders", i, "name")),
+                                    hint="a task or program that picks from it, or `reload_time` for an exchange"))
     if res.cycle_time is not None and not res.does_work:
         moving = any(s.move is not None and s.duration > 0 for p in programs.values() for s in p)
         why = ("its steady state takes 0 s: after the first unit every step is a move to where the robot already is"
