@@ -404,3 +404,16 @@ def test_steady_cycle_leaves_out_the_drain_of_the_last_units():
     assert steady_cycle(ends([4, 4, 4, 4, 4, 4, 4, 4])) == (pytest.approx(4.0), True)  # no drain: as before
     t, steady = steady_cycle(ends([1, 7, 2, 9, 3, 3.5, 8, 1.5, 6, 2]))
     assert not steady and t == pytest.approx(np.mean([3.5, 8, 1.5, 6, 2]))
+
+
+def test_a_robot_s_time_adds_up_to_the_run_with_fly_bys():
+    # new-user try: busy time summed the blended moves' overlaps twice (right: 82.00 + 72.33 + 0 s in a 152.26 s run)
+    from cellplan.model import load_cell
+
+    from .conftest import CELLS
+
+    r = simulate(load_cell(CELLS / "handover_buffer.yaml").cell)
+    assert any(e.kind != "wait" and f.kind != "wait" and e.lane == f.lane and f.start < e.end - 1e-9 and e.id < f.id
+               and f.start >= e.start for e, f in zip(r.entries, r.entries[1:]))  # blended moves overlap
+    for name, u in r.robots.items():
+        assert u.busy + u.waiting + u.idle == pytest.approx(r.makespan, abs=1e-9), name

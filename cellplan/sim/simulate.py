@@ -284,7 +284,7 @@ def _simulate(cell: S.Cell, n_units: int, plan: MotionPlan, progress, speed: Spe
     use = {}
     for name in programs:
         mine = [e for e in tl.entries if e.lane == name]
-        busy = sum(e.end - e.start for e in mine if e.kind != "wait")
+        busy = _covered([(e.start, e.end) for e in mine if e.kind != "wait"])  # a fly-by's overlap once
         waits: dict = {}
         for e in mine:
             if e.kind == "wait":
@@ -330,6 +330,17 @@ def _simulate(cell: S.Cell, n_units: int, plan: MotionPlan, progress, speed: Spe
                                 f"(bottleneck: {bottleneck})", element=("key", ("cycle", "takt"))))
     progress(1.0, "done")
     return res
+
+
+def _covered(spans: list) -> float:
+    """The time (s) the (start, end) ``spans`` cover together: overlapping ones (moves blended into each other)
+    counted once."""
+    total, end = 0.0, -math.inf
+    for a, b in sorted(spans):
+        if b > end:
+            total += b - max(a, end)
+            end = b
+    return total
 
 
 def holds(programs: dict, interference: InterferencePlan | None) -> dict:
