@@ -551,3 +551,17 @@ def test_a_station_nobody_takes_from_is_said_to_be_emptied_by_the_operator():
     said = [f for f in simulate(parse_cell(sink).cell).findings if f.code == "CP320"]
     assert len(said) == 1 and said[0].message.startswith("`buffer`: robots put into it and none takes from it")
     assert not [f for f in simulate(parse_cell(cell_text(units=3)).cell).findings if f.code == "CP320"]
+
+
+def test_a_robot_that_waits_for_itself_is_told_how_to_order_its_tasks():
+    # new-user try: unload listed before load stops the cell at once ("waits for `mill` to finish part 1, which never
+    # happens") with no cause: the part is put there by this robot itself, later
+    from .conftest import CELLS
+
+    text = (CELLS / "machine_tending.yaml").read_text()
+    load = next(line for line in text.splitlines() if line.startswith("  - {name: load,"))
+    unload = next(line for line in text.splitlines() if line.startswith("  - {name: unload,"))
+    swapped = text.replace(load, "@@").replace(unload, load).replace("@@", unload)
+    stop = [f for f in simulate(parse_cell(swapped).cell, units=2).findings if f.code == "CP303"]
+    assert len(stop) == 1 and "put at `mill` by this robot itself, later (task `load`)" in stop[0].message
+    assert stop[0].hint == "order the robot's tasks (or program) so that `load` comes before `unload`"

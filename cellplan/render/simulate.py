@@ -58,7 +58,7 @@ def sim_json(res, safety=None, findings=None) -> dict:
         "slowed": [{"robot": r, "task": t if t != "program" else None, "step": st, "unit": u + 1, "start_s": _r(a),
                     "end_s": _r(b), "rate": _r(k, 4)}
                    for r, t, st, u, a, b, k in (res.slowed() if hasattr(res, "slowed") else ())],
-        "findings": [{"severity": f.severity.value, "code": f.code, "message": f.message, "task": f.task,
+        "findings": [{"severity": f.severity.value, "code": f.code, "message": f.message, "hint": f.hint, "task": f.task,
                       "robot": f.robot, "step": f.step, "line": f.line, "column": f.column,
                       "related": f.related_json()} for f in findings],
     }
@@ -119,7 +119,8 @@ def sim_text(res, cell_name: str = "", safety=None, findings=None) -> str:
         if f.severity != "info":
             loc = f"{f.path}:{f.line}:{f.column}: " if f.path and f.line else ""
             rel = "".join(f" [{what} at {p}:{line}:{col}]" for p, line, col, what in f.related)
-            lines.append(f"{loc}{f.severity.value}[{f.code}]: {f.message}{f.during()}{rel}")
+            lines.append(f"{loc}{f.severity.value}[{f.code}]: {f.message}{f.during()}{rel}" + (f"; {f.hint}" if f.hint
+                                                                                                else ""))
     return "\n".join(lines)
 
 

@@ -274,9 +274,11 @@ def _simulate(cell: S.Cell, n_units: int, plan: MotionPlan, progress, speed: Spe
     tl = schedule(programs, stations(cell), n_units, holds(programs, interference), first)
     tasks = {t.name for t in cell.tasks}
     for s in tl.stuck:
+        why = _own_later(programs[s.robot], tl.executed.get(s.robot, 0))
         findings.append(Finding(Severity.ERROR, "CP303", f"the cell stops: {s.robot}: {s.task} / {s.step} (unit {s.unit + 1}) "
-                                f"waits for {s.waits_for}, which never happens", robot=s.robot,
-                                task=s.task if s.task in tasks else None, step=s.step or None))
+                                f"waits for {s.waits_for}, which never happens" + (f": {why[0]}" if why else ""),
+                                robot=s.robot, task=s.task if s.task in tasks else None, step=s.step or None,
+                                hint=why[1] if why else ""))
     units_done, stopped = finished_units(programs, tl, n_units, builders)
     ends = [tl.unit_end[u] for u in units_done]
     cycle, steady = cell_cycle(programs, tl, units_done) if stopped is None else (None, False)
@@ -330,6 +332,22 @@ def _simulate(cell: S.Cell, n_units: int, plan: MotionPlan, progress, speed: Spe
                                 f"(bottleneck: {bottleneck})", element=("key", ("cycle", "takt"))))
     progress(1.0, "done")
     return res
+
+
+def _own_later(steps: list, k: int) -> tuple[str, str] | None:
+    """Why a robot stuck at its step ``k`` waits for itself, and the fix: what the step waits for (a part put at a
+    station, a task to finish) is done by a later step of the same robot."""
+    g = steps[k].gate if k < len(steps) else None
+    if g is None or g.kind not in ("source", "after"):
+        return None
+    for s in steps[k + 1:]:
+        if s.unit == g.unit and (g.kind == "source" and s.done is not None and s.done.kind == "place"
+                                 and s.done.name == g.name or g.kind == "after" and s.task in g.name.split(",")):
+            what = f"the part is put at `{g.name}`" if g.kind == "source" else "that task runs"
+            return (f"{what} by this robot itself, later (task `{s.task}`)",
+                    f"order the robot's tasks (or program) so that `{s.task}` comes before `{steps[k].task}`"
+                    + (", or drop the `after:`" if g.kind == "after" else ""))
+    return None
 
 
 def _covered(spans: list) -> float:
