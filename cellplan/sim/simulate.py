@@ -274,11 +274,11 @@ def _simulate(cell: S.Cell, n_units: int, plan: MotionPlan, progress, speed: Spe
     tl = schedule(programs, stations(cell), n_units, holds(programs, interference), first)
     tasks = {t.name for t in cell.tasks}
     for s in tl.stuck:
-        why = _own_later(programs[s.robot], tl.executed.get(s.robot, 0))
+        own = _own_later(programs[s.robot], tl.executed.get(s.robot, 0))
         findings.append(Finding(Severity.ERROR, "CP303", f"the cell stops: {s.robot}: {s.task} / {s.step} (unit {s.unit + 1}) "
-                                f"waits for {s.waits_for}, which never happens" + (f": {why[0]}" if why else ""),
+                                f"waits for {s.waits_for}, which never happens" + (f": {own[0]}" if own else ""),
                                 robot=s.robot, task=s.task if s.task in tasks else None, step=s.step or None,
-                                hint=why[1] if why else ""))
+                                hint=own[1] if own else ""))
     units_done, stopped = finished_units(programs, tl, n_units, builders)
     ends = [tl.unit_end[u] for u in units_done]
     cycle, steady = cell_cycle(programs, tl, units_done) if stopped is None else (None, False)
