@@ -254,7 +254,10 @@ def _best_sequence(pl) -> str:
     if not pl.sequences:
         return f"feasible ({pl.method})"
     cost, steps = pl.sequences[0]
-    return f"feasible: best sequence of {len(steps)} tasks, cost {cost:g} ({pl.method}; `cellplan assembly` details it)"
+    if not steps:
+        return f"feasible: nothing to join ({pl.method})"
+    return (f"feasible: best sequence of {len(steps)} task{'s' if len(steps) > 1 else ''}, cost {cost:g} ({pl.method}; "
+            "`cellplan assembly` details it)")
 
 
 def _simulate(cell, add, at, req, rsev, req_loc, locate, run):

@@ -173,8 +173,9 @@ def describe_use(use: PayloadUse, short: bool = False) -> str:
             f", centre of gravity {x.offset * 1e3:.0f} mm from the flange, "
             + {"no diagram": "no payload diagram"}.get(use.diagram, judged.replace(" (CP112)", "")))
     return (f"{x.mass:.3g} kg{rated}: {what}; centre of gravity {x.offset * 1e3:.0f} mm from the flange (lz "
-            f"{x.lz * 1e3:.0f} mm, lxy {x.lxy * 1e3:.0f} mm), {judged}; moment of inertia about the flange axis "
-            f"{x.inertia_z:.3g} kg m²")
+            f"{x.lz * 1e3:.0f} mm, lxy {x.lxy * 1e3:.0f} mm), {judged}; " + (
+                f"moment of inertia about the flange axis {x.inertia_z:.3g} kg m²" if x.inertia_z > 0 else
+                "no moment of inertia given (point masses)"))
 
 
 def check_payload_diagram(cell: S.Cell, rep) -> None:

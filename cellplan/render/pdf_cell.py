@@ -49,7 +49,7 @@ def cell_report_pdf(path_name: str, sha256: str, version: str, date: str | None,
                      ("Date", date), ("Result", verdict)
                      ])
     rep.heading("Summary", 2)
-    rep.para(f"<b>{escape(verdict.split(':')[0])}</b>: {len(errors)} error(s), {len(warnings)} warning(s)."
+    rep.para(f"<b>{escape(verdict.split(':')[0])}</b> with {len(errors)} error(s) and {len(warnings)} warning(s)."
              + (f" Not covered by the certified collision check: {escape(', '.join(uncovered))}." if uncovered else "")
              + (f" {len(stages)} stage(s) did not run (CP409)." if stages else ""))
     key = key_figures(got, verdict)
