@@ -116,6 +116,8 @@ CODES: dict[str, tuple[str, str]] = {
               "a device's ISO 13855 approach outside its rules: a parallel field above 1000 mm or below 15 (d - 50) mm"),
     'CP137': ('warning',
               'a station a robot puts into holds more parts than it has places (`capacity` above its pick poses): the parts beyond are put where one lies'),
+    'CP138': ('warning',
+              "a program's grip or release without `at:` after a move that stops at an offset from a station: no pick from it or put into it, so the part flow does not see that part"),
     'CP301': ('error',
               '(simulate) a task pose no joint solution reaches'),
     'CP302': ('error / warning',

@@ -565,3 +565,13 @@ def test_a_robot_that_waits_for_itself_is_told_how_to_order_its_tasks():
     stop = [f for f in simulate(parse_cell(swapped).cell, units=2).findings if f.code == "CP303"]
     assert len(stop) == 1 and "put at `mill` by this robot itself, later (task `load`)" in stop[0].message
     assert stop[0].hint == "order the robot's tasks (or program) so that `load` comes before `unload`"
+
+
+def test_a_program_grip_off_a_station_is_named():
+    # new-user try: a program gripping 80 mm above the buffer (its move stops at an offset) took its part from nowhere:
+    # no pick from the buffer, so the handover "worked" with nobody taking from it
+    off = cell_text().replace("      - move: {joints: [180]}\n      - grip: true\n        at: buffer\n",
+                              "      - move: {to: buffer, offset: 80}\n      - grip: true\n")
+    said = [f for f in parse_cell(off).findings if f.code == "CP138"]
+    assert len(said) == 1 and "a grip 80 mm off `buffer`" in said[0].message and "`at: buffer`" in said[0].hint
+    assert not [f for f in parse_cell(cell_text()).findings if f.code == "CP138"]

@@ -53,11 +53,30 @@ def check_program_lines(cell: S.Cell, rep) -> None:
             rep.add(Severity.ERROR, "CP010", f"robot `{r.name}`, program line {k + 1}: `{key}: false` is no "
                     "instruction (it neither closes nor opens the gripper)", ("robots", i, "program", k, key),
                     "write `grip: true` to close the gripper, `release: true` to open it, or remove the line")
+        _grips_off_station(cell, i, r, rep)
         if r.program and len(empty) == len(r.program):
             rep.add(Severity.ERROR, "CP010", f"robot `{r.name}`: the program has no move and no other instruction: "
                     "the robot would never leave its home", ("robots", i, "program"),
                     "give the program its moves (`move: {to: TARGET}` or `move: {joints: [...]}`) and grips",
                     key_loc=True)
+
+
+def _grips_off_station(cell: S.Cell, i: int, r, rep) -> None:
+    """CP138 for a program's grip or release, without `at:`, after a move that stops off a station (an `offset`
+    from it): no pick from it or put into it, so its part flow does not see the part (a part taken from nowhere)."""
+    stations = {f.name for f in cell.feeders} | {f"{c.name}.{s.name}" for c in cell.conveyors for s in c.stops}
+    last = None
+    for k, ins in enumerate(r.program):
+        if ins.move is not None:
+            last = ins.move
+        elif (ins.grip or ins.release) and not ins.at and last is not None and last.to and last.offset:
+            name = last.to if last.to in stations else last.to.split(".")[0]
+            if name in stations:
+                what = "grip" if ins.grip else "release"
+                rep.add(Severity.WARNING, "CP138", f"robot `{r.name}`, program line {k + 1}: a {what} {last.offset * 1e3:g} "
+                        f"mm off `{name}` (the move before stops at an offset) is no {'pick from' if ins.grip else 'put into'} "
+                        "it: the part flow does not see that part", ("robots", i, "program", k, what),
+                        f"move to `{last.to}` without the offset before the {what}, or write `at: {name}` on it")
 
 
 def check_arcs(cell: S.Cell, rep) -> None:
