@@ -154,6 +154,8 @@ CODES: dict[str, tuple[str, str]] = {
               "(simulate) a blend corner whose controller corner paths a safety device's ISO 13855 figure does not read (their distance to the device not bounded within 300 evaluations: the figure is the simulated path's there; docs/collision.md [C7])"),
     'CP320': ('info',
               "(simulate) a station robots put into and none takes from: the operator is taken to empty it, so its `capacity` makes no put wait (a pallet with `reload_time` is exchanged instead)"),
+    'CP321': ('warning',
+              "(simulate) a station robots put into and take from (a handover) with a `rate` or `reload_time`: it holds only what was put there, so they are not used"),
     'CP400': ('error',
               '(check) a stage could not finish (the message says why)'),
     'CP401': ('error / warning',

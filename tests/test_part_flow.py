@@ -575,3 +575,12 @@ def test_a_program_grip_off_a_station_is_named():
     said = [f for f in parse_cell(off).findings if f.code == "CP138"]
     assert len(said) == 1 and "a grip 80 mm off `buffer`" in said[0].message and "`at: buffer`" in said[0].hint
     assert not [f for f in parse_cell(cell_text()).findings if f.code == "CP138"]
+
+
+def test_a_handover_station_s_rate_is_said_to_be_unused():
+    # new-user try: `rate` and `reload_time` on the handover buffer were ignored without a word
+    text = cell_text(units=3).replace("{name: buffer, kind: fixture_table, capacity: 1,",
+                                      "{name: buffer, kind: fixture_table, capacity: 1, rate: 10, reload_time: 5 s,")
+    said = [f for f in simulate(parse_cell(text).cell).findings if f.code == "CP321"]
+    assert len(said) == 1 and "its `rate` and `reload_time` are not used" in said[0].message
+    assert not [f for f in simulate(parse_cell(cell_text(units=3)).cell).findings if f.code == "CP321"]

@@ -308,6 +308,14 @@ def _simulate(cell: S.Cell, n_units: int, plan: MotionPlan, progress, speed: Spe
     puts = {s.done.name for p in programs.values() for s in p if s.done is not None and s.done.kind == "place"}
     picks = {s.gate.name for p in programs.values() for s in p if s.gate is not None and s.gate.kind == "source"}
     for i, f in enumerate(cell.feeders):  # a sink: what the run takes for granted is said (method.md §16)
+        unused = [k for k in ("rate", "reload_time") if getattr(f, k) is not None]
+        if f.name in puts & picks and f.table is None and f.process is None and unused:
+            findings.append(Finding(Severity.WARNING, "CP321", f"`{f.name}`: robots put into it and take from it, so it "
+                                    "holds only what was put there: its " + " and ".join(f"`{k}`" for k in unused)
+                                    + f" {'is' if len(unused) == 1 else 'are'} not used",
+                                    element=("key", ("feeders", i, unused[0])),
+                                    hint="leave it out (a handover station), or let the operator fill it: no robot "
+                                    "puts into a source"))
         if f.name in puts - picks and f.table is None and f.process is None and f.reload_time is None:
             findings.append(Finding(Severity.INFO, "CP320", f"`{f.name}`: robots put into it and none takes from it, so "
                                     "the operator is taken to empty it: no put waits for a free place there (its "
