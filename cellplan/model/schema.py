@@ -41,7 +41,7 @@ from .schema_equipment import AllowedContact, Collision, Control, Drive, Require
 from .schema_base import Name, Vec2, Vec3, Model, Units, World, ReachChecks, Checks, CellInfo, Pose, Shape  # noqa: F401 - part of the schema
 from .schema_payload import PayloadPoint, Inertia6, com_field, inertia_field, diagram_field  # noqa: F401 - part of the schema
 from .schema_safety import (Gate, Fence, Approach, Device, DEVICES, LightCurtain, FloorMat, FieldSet, AreaScanner,  # noqa: F401
-                            InterlockedGuard, Zone, Safety)  # noqa: F401 - part of the schema
+                            InterlockedGuard, Zone, Safety, SafetyCore, CORE_ABSENT)  # noqa: F401 - of the schema
 from .schema_maker import MakerGeometry, MakerLink  # noqa: F401 - part of the schema
 
 
@@ -588,18 +588,8 @@ class Cell(Model):
         raise KeyError(name)
 
 
-class SafetyCore(Safety):
-    """:class:`Safety` of a file without area scanners and interlocked guards: those kinds' validators are built
-    only for a file that has them (start-up, #38: they are about a third of the schema's build)."""
-
-    area_scanners: tuple[()] = Field((), description="none in this file")
-    interlocked_guards: tuple[()] = Field((), description="none in this file")
-
-
 class CellCore(Cell):
     """:class:`Cell` with :class:`SafetyCore` (model.loader: a file whose `safety` names neither section)."""
 
     safety: SafetyCore = Field(default_factory=SafetyCore.model_construct, description=Cell.model_fields["safety"].description)
 
-
-CORE_ABSENT = ("area_scanners", "interlocked_guards")  # the sections CellCore leaves out

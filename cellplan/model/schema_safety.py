@@ -304,3 +304,14 @@ class Safety(Model):
 
 # --------------------------------------------------------------------------- #
 # products and tasks
+
+
+class SafetyCore(Safety):
+    """:class:`Safety` of a file without area scanners and interlocked guards (schema.CellCore): those kinds'
+    validators are built only for a file that has them (start-up, #38: about a third of the safety schema's build)."""
+
+    area_scanners: tuple[()] = Field((), description="none in this file")
+    interlocked_guards: tuple[()] = Field((), description="none in this file")
+
+
+CORE_ABSENT = ("area_scanners", "interlocked_guards")  # the sections SafetyCore leaves out
