@@ -314,12 +314,34 @@ def load_template(path: Path) -> tuple[S.RobotTemplate | None, list[Finding]]:
             sub = yamlio.Document(path=doc.path, data=data["robot"],
                                   values={k[1:]: v for k, v in doc.values.items() if k[:1] == ("robot",)},
                                   keys={k[1:]: v for k, v in doc.keys.items() if k[:1] == ("robot",)})
-            try:
-                template = S.RobotTemplate.model_validate(data["robot"], context=ctx)
-            except ValidationError as exc:
-                findings.extend(_schema_findings(exc, sub, S.RobotTemplate))
+            template = _through_cell(data["robot"], ctx)
+            if template is None:  # its findings as ever: the template's own schema
+                try:
+                    template = S.RobotTemplate.model_validate(data["robot"], context=ctx)
+                except ValidationError as exc:
+                    findings.extend(_schema_findings(exc, sub, S.RobotTemplate))
     _template_cache[key] = (template, findings)
     return template, findings
+
+
+def _through_cell(raw, ctx: dict) -> S.RobotTemplate | None:
+    """A template's robot validated by the cell's validator, built already (start-up, #38: a RobotTemplate validator
+    of its own is a second build of the robot schema, about 20 ms): the same robot (the robot schema is the same;
+    `maker_geometry` by its own small model); None where that does not go (the template's schema then says why)."""
+    if not isinstance(raw, dict):
+        return None
+    raw = dict(raw)
+    mg = raw.pop("maker_geometry", None)
+    named = "name" in raw
+    raw.setdefault("name", "template")
+    try:
+        robot = S.CellCore.model_validate({"robots": [raw]}, context=ctx).robots[0]
+        extra = {} if mg is None else {"maker_geometry": S.MakerGeometry.model_validate(mg, context=ctx)}
+    except ValidationError:
+        return None
+    fields = (set(robot.model_fields_set) - ({"name"} if not named else set())) | set(extra)
+    return S.RobotTemplate.model_construct(_fields_set=fields, **{k: getattr(robot, k) for k in S.Robot.model_fields},
+                                           **extra)
 
 
 def _apply_templates(cell: S.Cell, doc: yamlio.Document, ctx: dict, findings: list[Finding]) -> S.Cell:
