@@ -336,12 +336,15 @@ def _through_cell(raw, ctx: dict) -> S.RobotTemplate | None:
     raw.setdefault("name", "template")
     try:
         robot = S.CellCore.model_validate({"robots": [raw]}, context=ctx).robots[0]
-        extra = {} if mg is None else {"maker_geometry": S.MakerGeometry.model_validate(mg, context=ctx)}
+        maker = None if mg is None else S.MakerGeometry.model_validate(mg, context=ctx)
     except ValidationError:
         return None
-    fields = (set(robot.model_fields_set) - ({"name"} if not named else set())) | set(extra)
-    return S.RobotTemplate.model_construct(_fields_set=fields, **{k: getattr(robot, k) for k in S.Robot.model_fields},
-                                           **extra)
+    values: dict[str, typing.Any] = {k: getattr(robot, k) for k in S.Robot.model_fields}
+    fields = set(robot.model_fields_set) - ({"name"} if not named else set())
+    if maker is not None:
+        values["maker_geometry"] = maker
+        fields.add("maker_geometry")
+    return S.RobotTemplate.model_construct(_fields_set=fields, **values)
 
 
 def _apply_templates(cell: S.Cell, doc: yamlio.Document, ctx: dict, findings: list[Finding]) -> S.Cell:
