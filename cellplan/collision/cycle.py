@@ -25,7 +25,7 @@ from .ids import BodyId
 from . import directed
 from .directed import revolute, side_bound
 from .intervals import advance_dedup, exact_min, interval_key, pruned
-from .measure import FAR, pair_distance, exact_distance, place_all, place_pieces
+from .measure import FAR, exact_distance, link_frames, pair_distance, place_all, place_pieces
 from .meshpieces import touching
 from .placed import Stack, far_intervals, met, part_shape, placed_key, placed_parts, stacks, unfollowed
 from .refine import (clearance_asked, clearance_class, closest_candidates, device_candidates,  # noqa: F401
@@ -360,10 +360,7 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
         place_s, distance_s, bound_s, active_s, _ = run
 
         def frames_at(t):
-            got = fk_memo.get((n, t))
-            if got is None:
-                got = fk_memo[(n, t)] = rbs[n].frames(tracks[n].q(t))[0]
-            return got
+            return link_frames(rbs[n], tracks[n], t, fk_memo)
 
         def sample(t, k):  # pair k's distance at t as the check samples it
             place_s(t)

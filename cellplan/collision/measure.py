@@ -19,17 +19,21 @@ def place_all(items, rbs, tracks, t, held_now, memo=None):
     each moving body's pieces are placed there when a distance first needs them (:func:`place_pieces`): most pairs are
     decided by their spheres."""
     memo = {} if memo is None else memo
-    frames = {}
-    for n, tr in tracks.items():
-        got = memo.get((n, t))
-        if got is None:
-            got = memo[(n, t)] = rbs[n].frames(tr.q(t))[0]
-        frames[n] = got
+    frames = {n: link_frames(rbs[n], tr, t, memo) for n, tr in tracks.items()}
     held_now.clear()
     held_now.update(frames)
     for it in items:
         if it.robot in frames:
             it.pending = frames[it.robot][it.body.link]
+
+
+def link_frames(rb, tr, t: float, memo: dict) -> np.ndarray:
+    """A robot's world link frames (n + 1, 4, 4) at ``t`` (``rb``: its collision.bodies.RobotBodies, ``tr``: its
+    sim.track.Track), kept in ``memo`` by (robot, t)."""
+    got = memo.get((tr.robot, t))
+    if got is None:
+        got = memo[(tr.robot, t)] = rb.frames(tr.q(t))[0]
+    return got
 
 
 def place_pieces(it) -> None:

@@ -312,13 +312,17 @@ def far_intervals(pairs: list, breaks, frames_at, bound, active, eps: float, sam
     put, so no interval repeats; most are spent far from the stack). ``pairs``: (robot item, stack) per pair;
     ``breaks`` (m,) s; ``frames_at(t)``: the robot's world link frames then; ``bound(a, b)``: the pairs' [C1] bounds
     (m,) over [a, b]; ``active(a, b)``: which pairs exist then; ``sample(t, s)``: pair s's distance at t as the check
-    samples it; ``ev`` gets the number of distances taken here. Returns (a, b) -> bool (len(pairs),): skip.
+    samples it (a lower bound of the true one); ``ev`` gets the number of distances taken here. Returns (a, b) ->
+    bool (len(pairs),): skip.
 
-    Over [a, b] a pair is at least (d_a + d_b - L) / 2 apart ([C2]), with d the distance of the robot body's box
-    along the world axes to the boxes of the parts lying there (View.box_lows: a lower bound). One exact distance of the pair, U (taken where
-    those bounds are smallest, at a time the pair exists), bounds its true minimum from above: an interval whose
-    bound exceeds U (and ε) holds neither that minimum nor a contact, nor a lower bound below the pair's, so the
-    check need not look there (its lowest sample would be no smaller)."""
+    One exact distance of the pair, U (taken where the bounds below are smallest, at a time the pair exists), bounds
+    its true minimum from above: an interval proven farther than U (and ε) holds neither that minimum nor a contact,
+    nor a lower bound below the pair's, so the check need not look there (its lowest sample would be no smaller).
+    Over [a, b] a pair is at least (d_a + d_b - L) / 2 apart ([C2]), with d the distance of the robot body's box along
+    the world axes to the boxes of the parts lying there (View.box_lows: a lower bound), on halves of the interval
+    where the whole is not enough (at most :data:`SPLITS` times; a half whose end comes within U ends it). A robot's
+    base never moves: over an interval it is as far from the parts as at its start (its sample there bounds it), and
+    an interval with the parts of an earlier one adds nothing."""
     T = [float(t) for t in breaks]
     if len(T) < 2 or not pairs:
         return {}
@@ -330,28 +334,33 @@ def far_intervals(pairs: list, breaks, frames_at, bound, active, eps: float, sam
             got = Ls[(a, b)] = np.asarray(bound(a, b), float)
         return got
 
-    link = {A.body.link for A, _ in pairs}
-    F = {t: frames_at(t)[sorted(link)] for t in T}  # only the links the pairs ride on
-    index = {n: k for k, n in enumerate(sorted(link))}
+    def exact(A, st, t, at) -> float:  # an upper bound of the pair's distance at t: the exact one (0 in contact)
+        for p in A.body.pieces:
+            p.place(frames_at(t)[A.body.link])
+        A.pending = None
+        d, pa, pb = nearest_pieces(A.body.pieces, st.view(A, at).body.pieces)[0]
+        return 0.0 if d <= 0 else float(np.linalg.norm(pb - pa)) if pa is not None else float(d)
+
     skip = np.zeros((len(T) - 1, len(pairs)), bool)
     count = 0
     for s, (A, st) in enumerate(pairs):
         robot = A.robot if A.body.kind == "gripper" else None
-        if A.body.link == 0 and sample is not None:  # a robot's base never moves ([C1]): over an interval it is as
-            # far from the parts as at its start, and only the first interval at its nearest need be looked at
-            seen: dict = {}
-            d = np.full(len(T) - 1, np.inf)
+        if A.body.link == 0 and sample is not None:
+            first: dict = {}  # parts lying there -> (the first interval with them, its sample)
             for q, (a, b) in enumerate(zip(T[:-1], T[1:])):
                 at = st.present_at(0.5 * (a + b), robot)
                 if at and active(a, b)[s]:
-                    if at not in seen:
-                        seen[at] = sample(a, s)
+                    if at in first:
+                        skip[q, s] = True
+                    else:
+                        first[at] = (q, sample(a, s))
                         count += 1
-                    d[q] = seen[at]
-            U = float(d.min(initial=np.inf))
-            if U > eps:
-                skip[:, s] = d > U
-                skip[np.flatnonzero(d == U)[1:], s] = True
+            if first:
+                at, (q, _) = min(first.items(), key=lambda x: x[1][1])
+                thr = max(exact(A, st, T[q], at), eps)
+                count += 1
+                for q, d in first.values():
+                    skip[q, s] |= d > thr
             continue
         of = np.asarray([n for n, m in enumerate(st.members) for _ in m.body.pieces], int)
         boxes = [world_box(p) for m in st.members for p in m.body.pieces]
@@ -360,15 +369,15 @@ def far_intervals(pairs: list, breaks, frames_at, bound, active, eps: float, sam
             continue
         lo, hi = (np.array([b[k] for b in boxes], float) for k in (0, 1))
         llo, lhi = np.min([w[0] for w in local], axis=0), np.max([w[1] for w in local], axis=0)
-        c_l, h_l, at_link = (llo + lhi) / 2, (lhi - llo) / 2, index[A.body.link]
+        c_l, h_l = (llo + lhi) / 2, (lhi - llo) / 2
 
         def near(H, mask, lo=lo, hi=hi, c_l=c_l, h_l=h_l):  # the body's box at its link frame H to parts ``mask``
             c, h = H[:3, :3] @ c_l + H[:3, 3], np.abs(H[:3, :3]) @ h_l
             z = np.maximum(np.maximum(lo[mask] - (c + h), (c - h) - hi[mask]), 0.0)
             return float(np.sqrt(np.einsum("ij,ij->i", z, z)).min())
 
-        H = np.array([F[t][at_link] for t in T])  # (m, 4, 4): the body's box at every break, to every part's box
-        c, h = H[:, :3, :3] @ c_l + H[:, :3, 3], np.abs(H[:, :3, :3]) @ h_l
+        H = np.array([frames_at(t)[A.body.link] for t in T])  # (m, 4, 4): the body's box at every break, to every
+        c, h = H[:, :3, :3] @ c_l + H[:, :3, 3], np.abs(H[:, :3, :3]) @ h_l  # part's box
         z = np.maximum(np.maximum(lo[None] - (c + h)[:, None], (c - h)[:, None] - hi[None]), 0.0)
         D = np.sqrt(np.einsum("mpi,mpi->mp", z, z))  # (m, P)
         masks: dict = {}
@@ -388,21 +397,17 @@ def far_intervals(pairs: list, breaks, frames_at, bound, active, eps: float, sam
             if not active(T[q], T[q + 1])[s]:
                 continue
             found += 1
-            for p in A.body.pieces:
-                p.place(frames_at(T[q] if da <= db else T[q + 1])[A.body.link])
-            A.pending = None
-            d, pa, pb = nearest_pieces(A.body.pieces, st.view(A, at).body.pieces)[0]
+            U = min(U, exact(A, st, T[q] if da <= db else T[q + 1], at))
             count += 1
-            U = min(U, 0.0 if d <= 0 else float(np.linalg.norm(pb - pa)) if pa is not None else float(d))
         thr = max(U, eps)
 
-        def proven(a, b, da, db, mask, depth, s=s, thr=thr, near=near, at_link=at_link):  # [C2] on halves, boxes only
+        def proven(a, b, da, db, mask, depth, s=s, thr=thr, near=near, link=A.body.link):  # [C2] on halves, boxes only
             if (max(da, 0.0) + max(db, 0.0) - L(a, b)[s]) / 2 > thr:
                 return True
             if depth == 0:
                 return False
             m = 0.5 * (a + b)
-            dm = near(frames_at(m)[A.body.link], mask)
+            dm = near(frames_at(m)[link], mask)
             return dm > thr and proven(a, m, da, dm, mask, depth - 1) and proven(m, b, dm, db, mask, depth - 1)
 
         for q, _, mask, da, db in ends:

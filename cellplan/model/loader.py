@@ -451,7 +451,7 @@ def _validate(doc: yamlio.Document) -> LoadResult:
         return LoadResult(doc.path, None, findings, doc)
     try:
         safety = data.get("safety") if isinstance(data, dict) else None
-        core = isinstance(safety, dict) and not any(k in safety for k in S.CORE_ABSENT) or safety is None
+        core = safety is None or (isinstance(safety, dict) and not any(k in safety for k in S.CORE_ABSENT))
         cell = (S.CellCore if core else S.Cell).model_validate(data, context=ctx)
     except ValidationError as exc:
         from .rawchecks import raw_reference_findings

@@ -16,7 +16,7 @@ from ..model import schema as S
 from .plan import InterferencePlan, MotionPlan, Pause, SpeedPlan
 from ..errors import Finding, Severity
 from .program import ProgramBuilder, Step, robot_steps
-from .timeline import EQUIPMENT_KINDS, Entry, schedule, stations
+from .timeline import EQUIPMENT_KINDS, Entry, put_and_picked, schedule, stations
 
 DEFAULT_UNITS = 20
 _AT_TIME = re.compile(r" at [0-9.]+ s\)")  # "(put by loader at 85.600 s)": the time of one wait, not its reason
@@ -305,8 +305,7 @@ def _simulate(cell: S.Cell, n_units: int, plan: MotionPlan, progress, speed: Spe
     res = SimResult(n_units, [(u, tl.unit_start[u], tl.unit_end[u]) for u in units_done], cycle, steady,
                     ends[0] if ends else None, takt, tl.entries, use, crit, bottleneck, findings, builders, programs,
                     makespan, tl.latency, stopped)
-    puts = {s.done.name for p in programs.values() for s in p if s.done is not None and s.done.kind == "place"}
-    picks = {s.gate.name for p in programs.values() for s in p if s.gate is not None and s.gate.kind == "source"}
+    puts, picks = put_and_picked(programs)
     for i, f in enumerate(cell.feeders):  # a sink: what the run takes for granted is said (method.md §16)
         unused = [k for k in ("rate", "reload_time") if getattr(f, k) is not None]
         if f.name in puts & picks and f.table is None and f.process is None and unused:

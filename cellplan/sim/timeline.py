@@ -492,13 +492,19 @@ def _gate_text(s: Step, st: Stations, zones) -> str:
     return (f"a part at `{g.name}`" if g.kind == "source" else f"a free place at `{g.name}`") + unit + where
 
 
+def put_and_picked(programs: dict) -> tuple[set, set]:
+    """The stations the robots' ``programs`` put into, and those they pick from."""
+    puts = {s.done.name for p in programs.values() for s in p if s.done is not None and s.done.kind == "place"}
+    picks = {s.gate.name for p in programs.values() for s in p if s.gate is not None and s.gate.kind == "source"}
+    return puts, picks
+
+
 def handovers(programs: dict, st: Stations) -> dict[str, int]:
     """Stations (feeders that are neither machines nor tables) that a robot puts into and a robot picks from →
     how many parts they hold (`capacity`, else the pallet's slots, else its pick poses, at least 1). A station no
     robot puts into is filled by the operator (a source as before); one a robot puts into holds only what was put
     there, so a pick from it waits for a put (method.md §16)."""
-    puts = {s.done.name for p in programs.values() for s in p if s.done is not None and s.done.kind == "place"}
-    picks = {s.gate.name for p in programs.values() for s in p if s.gate is not None and s.gate.kind == "source"}
+    puts, picks = put_and_picked(programs)
     out = {}
     for f in st.cell.feeders:
         if f.name in puts and f.name in picks and f.name in st.feeders:
