@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from ..errors import Severity
 from . import schema as S
-from .steps import grips
+from .steps import grips, station_of
 
 
 def part_mass(cell: S.Cell, name: str | None) -> float | None:
@@ -64,14 +64,15 @@ def check_program_lines(cell: S.Cell, rep) -> None:
 def _grips_off_station(cell: S.Cell, i: int, r, rep) -> None:
     """CP138 for a program's grip or release, without `at:`, after a move that stops off a station (an `offset`
     from it): no pick from it or put into it, so its part flow does not see the part (a part taken from nowhere)."""
-    stations = {f.name for f in cell.feeders} | {f"{c.name}.{s.name}" for c in cell.conveyors for s in c.stops}
+    feeders = {f.name for f in cell.feeders}
+    stops = {f"{c.name}.{s.name}" for c in cell.conveyors for s in c.stops}
     last = None
     for k, ins in enumerate(r.program):
         if ins.move is not None:
             last = ins.move
         elif (ins.grip or ins.release) and not ins.at and last is not None and last.to and last.offset:
-            name = last.to if last.to in stations else last.to.split(".")[0]
-            if name in stations:
+            name = station_of(last.to, feeders, stops)
+            if name is not None:
                 what = "grip" if ins.grip else "release"
                 rep.add(Severity.WARNING, "CP138", f"robot `{r.name}`, program line {k + 1}: a {what} {last.offset * 1e3:g} "
                         f"mm off `{name}` (the move before stops at an offset) is no {'pick from' if ins.grip else 'put into'} "

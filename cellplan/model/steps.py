@@ -206,7 +206,7 @@ def program_instructions(cell: S.Cell, robot: S.Robot) -> list[Instruction]:
             arrive = station_names(cell, mv.to) if mv.to and not mv.offset else frozenset()
             touches = station | arrive  # leaving a station, arriving at one
             station = arrive
-            at = ((mv.to if mv.to in on_table else _station_of(mv.to, feeders, stops)) if mv.to and not mv.offset
+            at = ((mv.to if mv.to in on_table else station_of(mv.to, feeders, stops)) if mv.to and not mv.offset
                   else None)  # (a target on a rotating table is a station there, as a task's `to:` is)
             target = None
             if mv.to is not None:
@@ -222,7 +222,7 @@ def program_instructions(cell: S.Cell, robot: S.Robot) -> list[Instruction]:
             kind: InstructionKind = "grip" if ins.grip else "release"
             # a grip at a station is a pick of it, a release a put into it (docs/simulate.md, part flow): a program
             # loads a machine, feeds a buffer and takes from it as a task does (a pick a `wait:` took already: none)
-            where = _station_of(ins.at, feeders, stops) if ins.at else at
+            where = station_of(ins.at, feeders, stops) if ins.at else at
             if ins.at:  # the station named: its part, and the tool there may touch it
                 here = sources.get(ins.at.split(".")[0], here) if ins.grip else here
                 station = station | station_names(cell, ins.at)
@@ -277,7 +277,7 @@ def _as_tasks_do(out: list[Instruction]) -> list[Instruction]:
     return out
 
 
-def _station_of(to: str, feeders: set, stops: set) -> str | None:
+def station_of(to: str, feeders: set, stops: set) -> str | None:
     """The feeder or conveyor stop a move's `to` names (FEEDER, FEEDER.PICK or CONVEYOR.STOP), else None."""
     if to in stops:
         return to
