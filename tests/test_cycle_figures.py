@@ -116,6 +116,7 @@ def test_the_report_of_a_cell_that_stops_says_so(run, tmp_path):
     assert "takt 48.000 s: not judged" in text and "MISSED" not in text
     assert "Every motion of the cycle" not in text and "The cell stops at unit 3" in text
     assert "Measured over the motions made before the cell stopped" in text
+    assert "pass (the motions before the cell stopped only)" in text  # the key figure of the curtain's distance
 
 
 def test_the_examples_keep_their_cycles():

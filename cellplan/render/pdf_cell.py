@@ -276,11 +276,14 @@ def key_figures(got, verdict: str) -> list:
             rows.append([f"smallest clearance ({cls})", f"{c['min_mm']:.1f} mm",
                          f"{c['a']} / {c['b']}" + ("" if c["time_s"] is None else f" at {c['time_s']:.3f} s"),
                          "contact" if c["min_mm"] <= 0 else f"proven ≥ {c['lower_bound_mm']:.1f} mm"])
+    stopped = got.sim is not None and got.sim.stopped is not None  # a pass over the motions before a stop only
     for d in f["safety_devices"]:
         rows.append([f"safety distance {d['device']}",
                      "—" if d["actual_mm"] is None else f"{d['actual_mm']:.0f} mm",
                      f"S = {d['required_mm']:.0f} mm" + ("" if d["margin_mm"] is None else
-                                                         f", margin {d['margin_mm']:+.0f} mm"), d["verdict"]])
+                                                         f", margin {d['margin_mm']:+.0f} mm"),
+                     d["verdict"] + (" (the motions before the cell stopped only)" if stopped and d["verdict"] == "pass"
+                                     else "")])
     for u in f["payload"]:
         if u["percent_of_rated"] is not None:
             rows.append([f"payload {u['robot']}", f"{u['mass_kg'] or 0:.2f} kg",
