@@ -371,3 +371,65 @@ def test_a_repeated_corner_is_not_reused_over_other_parts():
     assert [g for g, _ in two] == [[0], [1]]  # the fixed body's pair, the stack's pair
     assert two[0] == three[0] == ([0], ())  # nothing but the moves
     assert two[1][1] != three[1][1] and three[1] == late[1]  # part 2 lies there since 4 s
+
+
+def test_a_corner_and_its_reverse_are_proven_once_for_a_region_holding_both():
+    """On the two-arm example each robot goes pick → place → pick, so a corner into a linear leg is the reverse of
+    the corner out of it (the joint move back is the one there, reversed): 9 distinct Cartesian corners, 4 pairs of
+    reverses, 5 proofs. A pair shares its box and its set of corner paths, whose region holds both corners' regions
+    (their own hull points, built from each corner's legs, lie inside its facets; its radius is the larger), and
+    every pose of either corner lies in the box (the test above draws them)."""
+    import os
+
+    import cellplan.collision.corners as corners_mod
+    from cellplan.collision.bodies import robot_bodies
+    from cellplan.load import require_located
+    from cellplan.run import RunOptions, run_cell
+
+    cell, _ = require_located(os.path.join(os.path.dirname(__file__), "..", "cells", "dual_arm_conveyor.yaml"))
+    run = run_cell(cell, RunOptions(collision="off"))
+    proofs = []
+    real = corners_mod.proven_box
+
+    def counted(*a):
+        proofs.append(a[1])
+        return real(*a)
+
+    corners_mod.proven_box = counted
+    try:
+        got = blend_corners(cell, run.sim, robot_tracks(run.sim))
+    finally:
+        corners_mod.proven_box = real
+    distinct = {c.key: c for c in got}
+    assert len(distinct) == 9 and len(proofs) == 5
+    by_set: dict = {}
+    for c in distinct.values():
+        by_set.setdefault(id(c.sets[0]), []).append(c)
+    pairs = [cs for cs in by_set.values() if len(cs) == 2]
+    assert len(pairs) == 4 and sum(len(cs) for cs in by_set.values()) == 9
+    rbs = {name: robot_bodies(cell, cell.robot(name)) for name in {c.robot for c in got}}
+    proven = list(proofs)
+    for a, b in pairs:
+        assert np.array_equal(a.lo, b.lo) and np.array_equal(a.hi, b.hi) and a.robot == b.robot
+        (_, _, sa), (_, _, sb) = a.steps[0], a.steps[-1]
+        (_, _, ra), (_, _, rb_) = b.steps[0], b.steps[-1]
+        assert np.allclose(sa.move.q0, rb_.move.q1) and np.allclose(sb.move.q1, ra.move.q0)  # reverses
+        assert any(r is a.sets[0].region for r in proven)
+        # the two corners' legs again, proven together: one proof, and its region holds each corner's own
+        legs = []
+        for c in (a, b):
+            (a0, _, s0), (b0, _, s1) = c.steps[0], c.steps[-1]
+            legs.append(([(s0.move, c.start - a0, s0.duration), (s1.move, 0.0, c.end - b0)], s0.move.q1))
+        proofs.clear()
+        corners_mod.proven_box = counted
+        try:
+            one, two = corners_mod.cartesian_boxes(run.sim.builders[a.robot], rbs[a.robot],
+                                                   [(lg, qc, a.lo, a.hi) for lg, qc in legs])
+        finally:
+            corners_mod.proven_box = real
+        assert len(proofs) == 1 and one is two and not one[2]
+        region = one[3].region
+        for lg, qc in legs:
+            own = corners_mod.cartesian_region(rbs[a.robot], lg, qc)
+            assert np.max(own.points @ region.facets[:, :3].T + region.facets[:, 3]) <= 0
+            assert own.theta <= region.theta and np.array_equal(own.Rc, region.Rc)

@@ -49,6 +49,12 @@ class Corner:
     sets: tuple = ()  # per corner it joins, its collision.corners.CornerSet (None: no pruning): where its paths are
     seen: dict = field(default_factory=dict, repr=False, compare=False)  # boxes already asked (empty)
 
+    @property
+    def content(self) -> tuple:
+        """What a pair's outcome over the corner's box depends on, beyond the pair and the parts lying there: the
+        robot, the box and where in it the paths are (equal for a corner and its reverse, proven as one)."""
+        return self.robot, self.lo.tobytes(), self.hi.tobytes(), tuple(id(s) for s in self.sets)
+
     def _askable(self, lo, hi) -> bool:
         """Whether the [C8] pruning may be asked of the box: every corner has its set, and the box is less than half
         the region's width (the bounds would not tell)."""
@@ -124,62 +130,85 @@ def _label(steps, r: float) -> str:
     return f"the corner {names}{'' if task in (None, 'program') else f' of task `{task}`'}, blend {r * 1e3:g} mm"
 
 
+def _fly_bys(cell, tracks):
+    """Each fly-by of the simulated tracks: (robot, (a0, a1, sa), (b0, b1, sb), radius) of a move that blends into
+    the next (its step's ``overlap`` > 0), with the larger blend radius of the two steps' tasks; None between two
+    moves that do not (the robot waited at the point: a controller stops there)."""
+    radius = {t.name: float(t.blend) for t in cell.tasks}
+    for name, tr in tracks.items():
+        ev = list(tr.events)
+        for (a0, a1, sa), (b0, b1, sb) in zip(ev[:-1], ev[1:]):
+            if sa.move is None or sb.move is None or sa.duration <= 0 or sb.duration <= 0 or sa.overlap <= 0 \
+                    or b0 >= a1 - 1e-9:
+                yield None
+                continue
+            r = max(radius.get(sa.task, 0.0), radius.get(sb.task, 0.0))
+            yield (name, (a0, a1, sa), (b0, b1, sb), r) if r > 0 else None
+
+
 def blend_corners(cell, res, tracks, rbs=None) -> list[Corner]:
     """Every blend region of the simulated cycle ``res``: a move that blends into the next move (its step's
     ``overlap`` > 0: the export writes its radius), with the larger radius of the two steps' tasks; regions whose
     stretches meet on one move (the blends at its two ends overlap) are merged into one box. A corner with a
-    linear leg gets the proven box of its Cartesian corner paths ([C8], collision.corners); ``rbs``: the robots'
-    bodies (collision.bodies.robot_bodies), made when not given."""
+    linear leg gets the proven box of its Cartesian corner paths ([C8], collision.corners: a corner and its
+    reverse are proven once); ``rbs``: the robots' bodies (collision.bodies.robot_bodies), made when not given."""
     from .bodies import robot_bodies
-    from .corners import cartesian_box
+    from .corners import cartesian_boxes
 
-    radius = {t.name: float(t.blend) for t in cell.tasks}
     rbs = dict(rbs or {})
-    out: list[Corner] = []
     cross: dict = {}  # (move, radius, at its end) -> the crossing time (moves are shared by units)
-    paths: dict = {}  # (the two moves, the crossings) -> a Cartesian corner's proven box
-    for name, tr in tracks.items():
+    flys: list[tuple | None] = []  # per fly-by: (robot, (a0, a1, sa), (b0, b1, sb), ta, tb, lo, hi, key of its Cartesian corner)
+    todo: dict = {}  # robot -> {key of a Cartesian corner: (legs, corner, lo, hi)}, in the order met
+    for fly in _fly_bys(cell, tracks):
+        if fly is None:
+            flys.append(None)
+            continue
+        name, (a0, a1, sa), (b0, b1, sb), r = fly
         kin = res.builders[name].kin
-        ev = list(tr.events)
-        last = None  # (corner, the outgoing move's exit time) of the corner just made
-        for (a0, a1, sa), (b0, b1, sb) in zip(ev[:-1], ev[1:]):
-            if sa.move is None or sb.move is None or sa.duration <= 0 or sb.duration <= 0 or sa.overlap <= 0 \
-                    or b0 >= a1 - 1e-9:  # no fly-by here: the robot waited at the point (a controller stops there)
-                last = None
-                continue
-            r = max(radius.get(sa.task, 0.0), radius.get(sb.task, 0.0))
-            if r <= 0:
-                last = None
-                continue
-            for mv, end in ((sa.move, True), (sb.move, False)):
-                if (id(mv), r, end) not in cross:
-                    cross[(id(mv), r, end)] = _sphere_crossing(kin, mv, r, end)
-            ta, tb = cross[(id(sa.move), r, True)], cross[(id(sb.move), r, False)]
-            lo_a, hi_a = joint_range(sa.move, ta, sa.duration)
-            lo_b, hi_b = joint_range(sb.move, 0.0, tb)
-            lo, hi = np.minimum(lo_a, lo_b), np.maximum(hi_a, hi_b)
-            why, cset = "", None
-            if "linear" in (sa.kind, sb.kind):  # a Cartesian corner: the proven box of its corner paths ([C8])
-                key = (id(sa.move), id(sb.move), ta, tb)
-                if key not in paths:
-                    if name not in rbs:
-                        rbs[name] = robot_bodies(cell, cell.robot(name))
-                    paths[key] = cartesian_box(res.builders[name], rbs[name], [(sa.move, ta, sa.duration),
-                                               (sb.move, 0.0, tb)], sa.move.q1, lo, hi)
-                lo, hi, why, cset = paths[key]
-            steps = ((a0, a1, sa), (b0, b1, sb))
-            c = Corner(name, a0 + ta, b0 + tb, lo, hi, steps, (name, id(sa.move), id(sb.move), round(ta, 9),
-                       round(tb, 9)), _label(steps, r), why, (cset,))
-            if last is not None and last[0].steps[-1][0] == a0 and last[1] >= ta:  # blends overlap on this move
-                p = last[0]
-                steps = p.steps + c.steps[1:]
-                c = Corner(name, p.start, c.end, np.minimum(p.lo, c.lo), np.maximum(p.hi, c.hi), steps,
-                           p.key + c.key[1:], _label(steps, r), "; ".join(w for w in (p.why, c.why) if w),
-                           p.sets + c.sets)
-                out[-1] = c
-            else:
-                out.append(c)
-            last = (c, tb)
+        for mv, end in ((sa.move, True), (sb.move, False)):
+            if (id(mv), r, end) not in cross:
+                cross[(id(mv), r, end)] = _sphere_crossing(kin, mv, r, end)
+        ta, tb = cross[(id(sa.move), r, True)], cross[(id(sb.move), r, False)]
+        lo_a, hi_a = joint_range(sa.move, ta, sa.duration)
+        lo_b, hi_b = joint_range(sb.move, 0.0, tb)
+        lo, hi = np.minimum(lo_a, lo_b), np.maximum(hi_a, hi_b)
+        key = None
+        if "linear" in (sa.kind, sb.kind):  # a Cartesian corner: the proven box of its corner paths ([C8])
+            key = (id(sa.move), id(sb.move), ta, tb)
+            todo.setdefault(name, {}).setdefault(key, ([(sa.move, ta, sa.duration), (sb.move, 0.0, tb)],
+                                                       sa.move.q1, lo, hi))
+        flys.append((name, (a0, a1, sa), (b0, b1, sb), r, ta, tb, lo, hi, key))
+    paths: dict = {}  # (robot, key) -> a Cartesian corner's proven box (lo, hi, why, set)
+    for name, got in todo.items():
+        if name not in rbs:
+            rbs[name] = robot_bodies(cell, cell.robot(name))
+        for key, box in zip(got, cartesian_boxes(res.builders[name], rbs[name], list(got.values()))):
+            paths[(name, key)] = box
+    out: list[Corner] = []
+    last = None  # (corner, the outgoing move's exit time) of the corner just made
+    for fly in flys:
+        if fly is None:
+            last = None
+            continue
+        name, (a0, a1, sa), (b0, b1, sb), r, ta, tb, lo, hi, key = fly
+        if last is not None and last[0].robot != name:
+            last = None
+        why, cset = "", None
+        if key is not None:
+            lo, hi, why, cset = paths[(name, key)]
+        steps = ((a0, a1, sa), (b0, b1, sb))
+        c = Corner(name, a0 + ta, b0 + tb, lo, hi, steps, (name, id(sa.move), id(sb.move), round(ta, 9),
+                   round(tb, 9)), _label(steps, r), why, (cset,))
+        if last is not None and last[0].steps[-1][0] == a0 and last[1] >= ta:  # blends overlap on this move
+            p = last[0]
+            steps = p.steps + c.steps[1:]
+            c = Corner(name, p.start, c.end, np.minimum(p.lo, c.lo), np.maximum(p.hi, c.hi), steps,
+                       p.key + c.key[1:], _label(steps, r), "; ".join(w for w in (p.why, c.why) if w),
+                       p.sets + c.sets)
+            out[-1] = c
+        else:
+            out.append(c)
+        last = (c, tb)
     return out
 
 
@@ -227,7 +256,7 @@ def certify_blends(cell, res, items, pairs, rbs, tracks, active, outcomes, eps: 
         ks = [k for k in mine if items[pairs[k][1]].body.kind != "device"]
         devices = [k for k in mine if items[pairs[k][1]].body.kind == "device" and items[pairs[k][0]].robot == c.robot]
         for k in devices:
-            dkey = c.key + ("device", k)
+            dkey = c.content + ("device", k)
             name = items[pairs[k][1]].body.name
             if dkey not in done:
                 off = 0.0 if offsets is None or not np.isfinite(offsets[k]) else float(offsets[k])
@@ -246,7 +275,7 @@ def certify_blends(cell, res, items, pairs, rbs, tracks, active, outcomes, eps: 
         cross = [k for k in ks if k not in set(solo)]
         hits = []
         for group, parts in _by_stack(c, solo, items, pairs):  # a corner repeats with the same parts lying about
-            key = c.key + (tuple(group), parts)
+            key = c.content + (tuple(group), parts)
             if key not in done:
                 done[key], ev = _certify_box(c, group, items, pairs, rbs, tracks, corners, eps)
                 out.evaluations += ev
@@ -312,6 +341,7 @@ def _device_minimum(c: Corner, k, items, pairs, rbs, best: float, off: float) ->
         j = int(np.argmax(_per_joint(chain, coef, h)))
         a_hi, b_lo = hi.copy(), lo.copy()
         a_hi[j] = b_lo[j] = q[j]
+        c.prime([(b_lo, hi), (lo, a_hi)])  # both halves' [C8] question at once
         stack += [(b_lo, hi), (lo, a_hi)]
     return max(lower, 0.0) if np.isfinite(lower) else lower, best, evaluations
 

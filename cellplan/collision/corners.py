@@ -354,11 +354,67 @@ class CornerSet:
         return bool(_evaluate(self.rb, self.region, self.Bp, self.Bo, q[None], q[None])[1][0])
 
 
+SAME = 1e-6  # m and rad: regions this near to holding each other are proven as one (a corner and its reverse)
+
+
+def _holds(a: Region, b: Region, tol: float) -> bool:
+    """Whether region ``a`` holds region ``b`` to within ``tol`` (its hull's points, its orientation radius)."""
+    return bool(a.oriented == b.oriented and np.array_equal(a.Rc, b.Rc) and b.theta <= a.theta + tol
+                and np.max(b.points @ a.facets[:, :3].T + a.facets[:, 3]) <= tol)
+
+
+def merged_region(regions) -> Region:
+    """One region that holds every region of ``regions`` (the same corner rotation R_c): the hull of all their
+    points, the largest orientation radius."""
+    from scipy.spatial import ConvexHull
+
+    if len(regions) == 1:
+        return regions[0]
+    P = np.concatenate([r.points for r in regions])
+    eq = ConvexHull(P).equations
+    eq = eq / np.linalg.norm(eq[:, :3], axis=1, keepdims=True)
+    eq[:, 3] -= 1e-9  # Qhull's rounding, as in cartesian_region
+    return Region(eq, regions[0].Rc, max(r.theta for r in regions), P, regions[0].oriented)
+
+
+def cartesian_boxes(builder, rb, corners) -> list:
+    """:func:`cartesian_box` of each corner of one robot, ``corners`` [(legs, q_corner, lo, hi)]: corners whose
+    regions hold each other to within SAME (a corner and the same corner taken backwards: its legs the other's,
+    reversed, sampled at other times) are proven once, for the region that holds all of them, about the box of
+    all their legs; they share the box and its :class:`CornerSet` (sound for each: its region and legs are
+    inside). Deterministic: groups in the order of ``corners``."""
+    regions = [cartesian_region(rb, legs, qc) for legs, qc, _, _ in corners]
+    groups: list[list[int]] = []
+    for i, r in enumerate(regions):
+        if r is None:
+            groups.append([i])
+            continue
+        for g in groups:
+            first = regions[g[0]]
+            if first is not None and _holds(first, r, SAME) and _holds(r, first, SAME):
+                g.append(i)
+                break
+        else:
+            groups.append([i])
+    out: list = [None] * len(corners)
+    for g in groups:
+        lo = np.min([corners[i][2] for i in g], axis=0)
+        hi = np.max([corners[i][3] for i in g], axis=0)
+        res = _proven(builder, rb, None if regions[g[0]] is None else merged_region([regions[i] for i in g]),
+                      corners[g[0]][1], lo, hi)
+        for i in g:
+            out[i] = res
+    return out
+
+
 def cartesian_box(builder, rb, legs, q_corner, lo, hi):
     """The proven box of a Cartesian corner (:func:`proven_box` about the legs' box [lo, hi] and the region's
     linearised extremes): (lo, hi, why, set) with ``why`` empty when proven, else what the proof could not do,
     and ``set`` the :class:`CornerSet` inside the box (None when not proven)."""
-    region = cartesian_region(rb, legs, q_corner)
+    return _proven(builder, rb, cartesian_region(rb, legs, q_corner), q_corner, lo, hi)
+
+
+def _proven(builder, rb, region, q_corner, lo, hi):
     if region is None:
         return lo, hi, "the legs' orientations inside the blend sphere turn 90° or more from the corner's", None
     X = extremes(builder, rb, region, q_corner)
