@@ -153,3 +153,25 @@ def test_skipping_far_intervals_changes_no_finding_and_no_bound_below_the_truth(
         assert (c.min_distance, c.time) == (f.min_distance, f.time)
         assert f.lower_bound - 1e-12 <= c.lower_bound <= c.min_distance + 1e-12
     assert fast.evaluations < full.evaluations
+
+
+def test_a_stacks_rows_are_figures_to_their_tolerance():
+    """A stack's pairs are certified in one pass to the report's figure tolerance with exact samples (their
+    intervals never repeat: a coarse first pass saves nothing): on the machine-tending example every row with a
+    placed part has its proven lower bound within 0.5 mm + 5 % of its minimum (rows with none: the held blank
+    and the mill's own blank never exist together). Before, a row such as arm/link3 to the blank in the mill was
+    coarse: 269.2 mm, proven only above 239.1 mm."""
+    from cellplan.collision import cycle
+    from cellplan.collision.advance import figure_tolerance
+    from cellplan.model import load_cell
+    from cellplan.sim.simulate import simulate
+
+    from .conftest import CELLS
+
+    cell = load_cell(CELLS / "machine_tending.yaml").cell
+    cell = cell.model_copy(update={"cycle": cell.cycle.model_copy(update={"units": 3})})
+    rep = cycle.certify_cycle(cell, simulate(cell))
+    rows = [c for c in rep.clearance if "placed" in str(c.b) and math.isfinite(c.min_distance)]
+    assert rows
+    for c in rows:
+        assert c.lower_bound >= c.min_distance - figure_tolerance(c.min_distance) - 1e-12, (str(c.a), str(c.b))

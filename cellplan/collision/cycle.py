@@ -254,11 +254,16 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
     held_now: dict = {}
     exempt_pairs: set = set()
 
+    at_m: dict = {}  # a time -> (what each robot holds, the stations its tool touches): groups ask the same times
+
     def active(a, b, ks=None):
         """Which pairs exist over [a, b] (of ``ks`` only, the others False: a group asks of its own)."""
         m = (a + b) / 2
-        held = {n: {p for s, e, p in hs if s <= m <= e} for n, hs in holds.items()}  # once per robot, not per pair
-        touching = {n: set().union(*(names for s, e, names in ts if s <= m <= e)) for n, ts in tool.items()}
+        got = at_m.get(m)
+        if got is None:  # once per robot and time, not per pair
+            got = at_m[m] = ({n: {p for s, e, p in hs if s <= m <= e} for n, hs in holds.items()},
+                             {n: set().union(*(names for s, e, names in ts if s <= m <= e)) for n, ts in tool.items()})
+        held, touching = got
         on = np.ones(len(pairs), bool) if ks is None else np.zeros(len(pairs), bool)
         for k in range(len(pairs)) if ks is None else ks:
             i, j = pairs[k]
@@ -400,13 +405,13 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
     refine = []  # (pairs, robots, breaks, key function) per group, for the second pass
     for g, (sel, robots) in enumerate(groups):
         tick = (lambda k, n, g=g: progress((g + k / max(n, 1)) / len(groups))) if progress else None
-        place_s, distance_s, bound_s, active_s, side_s = runner(sel, robots)
+        stacked = any(items[pairs[k][1]].placed is not None for k in sel)
+        place_s, distance_s, bound_s, active_s, side_s = runner(sel, robots, np.inf if stacked else FAR)
         if mode == "discrete":
             end = max(max(tracks[n].breaks(), default=0.0) for n in robots)
             times = np.arange(0.0, end + sample / 2, sample)
             outs = sampled(items, pairs, sel, robot_frames(rbs, tracks, robots, times), times, eps, active_s, FAR)
         else:
-            stacked = any(items[pairs[k][1]].placed is not None for k in sel)
             breaks = sorted({t for n in robots for t in tracks[n].breaks()} | {0.0} | {  # and where a part is put
                 t for it in items if it.placed and stacked for t in it.placed.times()})
             if len(breaks) < 2:  # nothing moves (a cycle that does no work): the placement at 0 s is the cycle
@@ -422,7 +427,8 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
             same = (lambda a, b, c, rs=tuple(robots): _pkey(a, b, rs) == _pkey(b, c, rs)) \
                 if stacked else None  # a stack's parts change where one is put or taken, a gripper's exemptions
             outs = advance_dedup(len(sel), place_s, distance_s, bound_s, breaks, eps, active_s, key_fn, ev, tick,
-                                  curtain[sel], coarse_tolerance, need[sel], groups_of[sel], same, lows, side=side_s,
+                                  curtain[sel], figure_tolerance if stacked else coarse_tolerance, need[sel],
+                                  groups_of[sel], same, lows, side=side_s,
                                   active_first=stacked)
             rep.evaluations += sum(ev)
             refine.append((sel, robots, breaks, key_fn, same, lows))
