@@ -19,9 +19,20 @@ sys.path.insert(0, str(ROOT))
 
 def main():
     cell = ROOT / "cells" / "dual_arm_conveyor.yaml"
-    best = min(_timed([sys.executable, "-m", "cellplan.cli", "simulate", str(cell), "--units", "20", "--json"])
-               for _ in range(5))
+    cmd = [sys.executable, "-m", "cellplan.cli", "simulate", str(cell), "--units", "20", "--json"]
+    best = min(_timed(cmd) for _ in range(5))
     print(f"cellplan simulate dual_arm_conveyor.yaml --units 20 (whole process, best of 5): {best:.3f} s")
+    # the same run with the blend corners' certification ([C7], [C8]: #39's corner paths) left out, alternating
+    # with the whole one: what the rest of the pipeline costs (the figure the refactorings of #38 are held to)
+    bare = [sys.executable, "-c", "import cellplan.collision.blends as b; "
+            "b.certify_blends = lambda *a, **k: b.BlendResult(); from cellplan.cli import main; main()",
+            "simulate", str(cell), "--units", "20", "--json"]
+    full, without = 9e9, 9e9
+    for _ in range(5):
+        full = min(full, _timed(cmd))
+        without = min(without, _timed(bare))
+    print(f"  the same without certifying the blend corners: {without:.3f} s; the corners add {full - without:.3f} s "
+          f"(alternating, best of 5)")
 
     from cellplan.sim.motion import ptp_jerk_limited, trapezoid_time
 
