@@ -59,3 +59,23 @@ def test_a_part_put_on_a_conveyor_qualifies_the_pass():
     said, _ = _said(text, 2)
     assert said == {"right/part housing": "the part it puts on conveyor `belt` is no collision body after its "
                                           "release (the conveyor carries it where the check does not follow)"}
+
+
+def test_the_finding_points_at_the_task_that_puts_the_part_there(run, tmp_path):
+    """The CP316 of a part put on a conveyor is located at the task whose release puts it there (its line in the
+    file), with the conveyor as its related location, not at the robot."""
+    import json
+
+    from .conftest import CELLS
+
+    p = tmp_path / "cell.yaml"
+    p.write_text((CELLS / "handover_buffer.yaml").read_text().replace(
+        "{name: housing, mass: 1.2 kg}", "{name: housing, mass: 1.2 kg, shape: {kind: box, size: [120, 80, 60]}}"))
+    r = run("simulate", p, "--json", "--units", "2")
+    d = json.loads(r.stdout)
+    (f,) = [f for f in d["findings"] if f["code"] == "CP316" and "after its release" in f["message"]]
+    lines = p.read_text().splitlines()
+    assert f["line"] == next(i for i, t in enumerate(lines, 1) if "name: buffer_to_belt" in t)
+    assert f["task"] == "buffer_to_belt" and f["robot"] == "right"
+    belt = next(i for i, t in enumerate(lines, 1) if t.strip() == "- name: belt")
+    assert [rel["line"] for rel in f["related"]] == [belt], f

@@ -78,6 +78,8 @@ class CollisionReport:
     geometry: list = field(default_factory=list)  # (body, which geometry) of every moving body, or why it has none
     skipped: list = field(default_factory=list)  # (body or element, why): geometry that could not be used
     unenclosed: list = field(default_factory=list)  # (body, why): moving bodies the proof does not cover
+    unfollowed: dict = field(default_factory=dict)  # (part, why) of those -> (the task putting it, the conveyor or
+    # table it is put on, or None): a part no station holds after its release
     figures_except: list = field(default_factory=list)  # (corner, why): blend corners a device's figure misses
     # every body above is a collision.ids.BodyId (a corner: its robot's, the corner's label as its part)
 
@@ -180,7 +182,10 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
     for st in stacks(placed_parts(cell, tracks, rbs, gone)):  # parts where they were put down, until picked (§16)
         items.append(_Item(st.body, None, centre=[p.M3[:, 3].copy() for p in st.body.pieces], placed=st))
         rep.geometry += [(pl.body.name, pl.body.source) for pl in st.members]
-    rep.unenclosed += [unfollowed(cell, *g) for g in sorted(set(gone), key=str)]
+    for robot, touched, part, task in sorted(set(gone), key=str):
+        what, why, on = unfollowed(cell, robot, touched, part)
+        rep.unenclosed.append((what, why))
+        rep.unfollowed.setdefault((what, why), (task, on))  # where the finding points: the task that puts it there
     zones = {z.name: z for z in cell.safety.zones if z.rule == "forbidden"}
     devices = {d.name: d.protects for d in cell.safety.devices}  # every kind (schema.DEVICES)
     robot_names = {r.name for r in cell.robots}

@@ -195,7 +195,7 @@ def placed_parts(cell, tracks: dict, rbs: dict, gone: list | None = None) -> lis
     """Every put of a part with a shape in the simulated cycle (``tracks``: sim.track.robot_tracks; ``rbs``: robot
     bodies), as :class:`Placed` bodies: parts put into a feeder (a pallet, a nest, a buffer, a machine). A part
     put at a bare target, on a conveyor or a rotating table is no body (where it goes is not modelled): ``gone``
-    gets (robot, station or None, part) of each such put of a part with a shape."""
+    gets (robot, the frames its release touches, part, task) of each such put of a part with a shape."""
     # only stations keep what is put there (a bare target's part goes where the cell does not say); a conveyor or a
     # rotating table carries it away. A station holds as many as its places: the put that reuses a place finds it
     # empty (its part was taken, or the full pallet exchanged)
@@ -224,18 +224,18 @@ def placed_parts(cell, tracks: dict, rbs: dict, gone: list | None = None) -> lis
                         j += 1
                     while i > 0 and _at(station, ev[i - 1][2]):
                         i -= 1
-                    puts.setdefault(station, []).append((b, name, held[0], ev[j][1], ev[i][0], _frames(st)))
+                    puts.setdefault(station, []).append((b, name, held[0], ev[j][1], ev[i][0], _frames(st), st.task))
                 elif held is not None and held[0] and gone is not None and part_shape(cell, held[0]) is not None:
-                    gone.append((name, (), held[0]))
+                    gone.append((name, (), held[0], st.task))
                 held = None
     out = []
     for station, ps in puts.items():
         taken = sorted(picks.get(station, []))
         ps = sorted(ps)
-        for n, (t, robot, part, left, _, touched) in enumerate(ps):
+        for n, (t, robot, part, left, _, touched, task) in enumerate(ps):
             shape = part_shape(cell, part, None)
             if shape is not None and station not in places and gone is not None:
-                gone.append((robot, touched, part))
+                gone.append((robot, touched, part, task))
             if shape is None or station not in places:
                 continue
             rb = rbs[robot]
@@ -263,10 +263,10 @@ def placed_parts(cell, tracks: dict, rbs: dict, gone: list | None = None) -> lis
     return out
 
 
-def unfollowed(cell, robot: str, touched: tuple, part: str) -> tuple[BodyId, str]:
+def unfollowed(cell, robot: str, touched: tuple, part: str) -> tuple[BodyId, str, str | None]:
     """What the check says of a part with a shape that ``robot`` puts where no station holds it (``touched``: the
-    frames its release touches; collision.cycle: the PASS is qualified, CP316): the part, and why it is no body
-    after its release."""
+    frames its release touches; collision.cycle: the PASS is qualified, CP316): the part, why it is no body after
+    its release, and the conveyor or rotating table it is put on (None: a bare target)."""
     conveyor = next((c.name for c in cell.conveyors if c.name in touched), None)
     table = next((f.name for f in cell.feeders if f.table is not None and f.name in touched), None)
     if conveyor:
@@ -277,7 +277,7 @@ def unfollowed(cell, robot: str, touched: tuple, part: str) -> tuple[BodyId, str
         where = f"at bare target `{touched[0]}`" if touched else "where no station is"
         why = "no station holds what is put there"
     return BodyId.of_robot(robot, f"part {part}"), f"the part it puts {where} is no collision body after its " \
-                                                   f"release ({why})"
+                                                   f"release ({why})", conveyor or table
 
 
 def _station(st) -> str | None:

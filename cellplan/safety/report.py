@@ -283,9 +283,12 @@ def _findings(cell: S.Cell, rep: SafetyReport, res=None) -> list:
     for (robot, why), bodies in grouped.items():
         body = bodies[0].part
         names = ", ".join(map(str, bodies))
+        task, on = getattr(col, "unfollowed", {}).get((bodies[0], why), (None, None))
+        at = {"task": task, "step": "release"} if task not in (None, "program") else {}  # the put, not the robot
+        element = ("gripper", body) if len(bodies) == 1 and _is_gripper(cell, body) else \
+            ("obstacle", on) if on else None
         out.append(Finding(Severity.WARNING, "CP316", f"{names}: {why}; the certification does not cover "
-                           f"{'it' if len(bodies) == 1 else 'them'}", robot=robot,
-                           element=("gripper", body) if len(bodies) == 1 and _is_gripper(cell, body) else None))
+                           f"{'it' if len(bodies) == 1 else 'them'}", robot=robot, element=element, **at))
     for what, why in getattr(col, "figures_except", []):  # a device's figure that misses a corner's paths
         robot, corner = what.owner, what.part
         out.append(Finding(Severity.INFO, "CP319", f"{corner} of {robot}: {why}", robot=robot))
