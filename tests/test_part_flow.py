@@ -526,6 +526,11 @@ def test_pallet_places_are_checked_on_every_layer_and_by_capacity():
     assert not [f for f in parse_cell(flat).findings if f.code == "CP134"]
     got = [f for f in parse_cell(turned).findings if f.code == "CP134"]
     assert len(got) == 1 and "places 1 and 2 overlap" in got[0].message
+    # only the turned layers overlap: the finding names the layer and points at `rotate`, not at `places`
+    assert "in layer 2, which `rotate` turns 90°" in got[0].message and got[0].key == "feeders[0].pallet.rotate"
+    assert got[0].hint == "move the places apart by the turned layer's extent"
+    half = [f for f in parse_cell(flat.replace("places:", "rotate: [0, 80], places:")).findings if f.code == "CP134"]
+    assert len(half) == 1 and "turns 80°" in half[0].message and half[0].hint.startswith("turn by 90° steps")
     cap = parse_cell(flat.replace("part: carton\n", "part: carton\n    capacity: 3\n", 1))
     got = [f for f in cap.findings if f.code == "CP134"]
     assert len(got) == 1 and "`capacity: 3` with 2 places of 8 slots" in got[0].message and got[0].line is not None
