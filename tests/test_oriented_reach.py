@@ -122,3 +122,22 @@ def test_boundary_margin_requirement_reads_the_oriented_margin(run, tmp_path):
     t = json.loads(r.output)["robots"][0]["targets"][0]
     assert t["oriented_margin_mm"] == pytest.approx(160.2, abs=1.0) and t["oriented_direction"] == [0, 0, 1]
     assert t["boundary_distance_mm"] > 600
+
+
+def test_the_search_runs_for_the_first_poses_of_a_run_and_says_so_for_the_rest(monkeypatch):
+    """The orientation search costs up to a second a pose on a numeric arm; a run searches the first
+    orient.SEARCHED failing poses and finds the rest's error by a position-first solve, saying so. The planar arm
+    of the hand-worked case, the same pose twice with the budget at one: the first by the search (124.6°, the tool's
+    axis named); the second by the position-first solve, which misses this position (what the search is for), so
+    it is a search failure that says the orientation search did not run for it."""
+    import cellplan.reach.orient as orient
+
+    monkeypatch.setattr(orient, "SEARCHED", 1)
+    r = reach(PLANAR)
+    T = pose((1100, 0, 0), (0, 0, 180))
+    first, second = r.check(np.stack([T, T]))
+    want = 180 - math.degrees(math.acos(0.25 / 0.44))
+    assert first.verdict is Verdict.ORIENTATION and "the tool turned about" in first.reason
+    assert math.degrees(first.orientation_error) == pytest.approx(want, abs=0.05)
+    assert second.verdict is Verdict.SEARCH_FAILED, second.reason
+    assert second.reason.endswith("; the orientation search runs for the first 1 such poses of a run")

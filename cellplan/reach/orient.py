@@ -20,9 +20,12 @@ from .. import transforms as tf
 from ..kinematics import ik
 
 AXES = 64
+SEARCHED = 32  # poses per run searched (reach.verdicts: the rest by a position-first solve, as it says)
+NUMERIC_AXES = 24  # a numeric arm's tilt axes (64, 256 for an analytic solver)
 LEVELS = np.radians([1, 2, 5, 10, 15, 20, 30, 45, 60, 90, 120, 150, 180])
 BISECTIONS = 10
 NUMERIC_STAGES = ((4, 60),)  # one short numeric stage per turned pose (a search over many poses)
+CONTINUE = 20  # iterations of a bisection's solve from the last turn that reached (a near start converges in fewer)
 
 
 def fibonacci_axes(n: int = AXES) -> np.ndarray:
@@ -51,12 +54,27 @@ def _solve(chain, T, position_tol, orientation_tol):
     return ok, b.q[np.arange(len(T)), k]
 
 
+def _solve_from(chain, T, q_start, position_tol, orientation_tol):
+    """:func:`_solve` of a numeric arm from one start per pose (``q_start`` (N, n): the solution of a nearby turn
+    of the same axis): damped least squares continues from there, stopping once it converges or stalls, where the
+    seed table's starts cost the full iterations of every pose (most of a bisection's time)."""
+    q = ik.numeric_solve(chain, T, seeds=0, iterations=CONTINUE, tol=1e-9, first_only=True,
+                         starts=np.asarray(q_start, float)[:, None, :])[0][:, 0]
+    q = ik.wrap_into_limits(chain, q[:, None, :])[:, 0]
+    dp, dR = ik.pose_errors(chain, q, T)
+    return (dp <= position_tol) & (dR <= orientation_tol) & chain.within_limits(q), q
+
+
 def _bisect(chain, Ti, axes, lo, hi, position_tol, orientation_tol, q0):
-    """Per axis: the smallest turn in (lo, hi] found reaching (hi reaches), with its joints, by bisection."""
+    """Per axis: the smallest turn in (lo, hi] found reaching (hi reaches), with its joints, by bisection (a
+    numeric arm's solve of each turn starts from the axis's last turn that reached)."""
     best_q = list(q0)
+    numeric = ik.analytic_solver(chain) is None
     for _ in range(BISECTIONS):
         mid = (lo + hi) / 2
-        good, qm = _solve(chain, _turned(Ti, axes, mid), position_tol, orientation_tol)
+        T = _turned(Ti, axes, mid)
+        good, qm = _solve_from(chain, T, np.array(best_q), position_tol, orientation_tol) if numeric else \
+            _solve(chain, T, position_tol, orientation_tol)
         for j in np.nonzero(good)[0]:
             best_q[j] = qm[j]
         hi, lo = np.where(good, mid, hi), np.where(good, lo, mid)
@@ -74,8 +92,8 @@ def smallest_orientation_error(chain, T, position_tol: float, orientation_tol: f
     the smallest orientation error the search finds with the position held, or None (no turned orientation
     reaches the position within the joint limits). ``axes``: default :data:`AXES`, x4 for an analytic solver."""
     T = np.asarray(T, float).reshape(-1, 4, 4)
-    if axes is None:
-        axes = AXES * (4 if ik.analytic_solver(chain) is not None else 1)
+    if axes is None:  # a numeric arm's turned poses cost damped least squares each: fewer axes (the second round
+        axes = AXES * 4 if ik.analytic_solver(chain) is not None else NUMERIC_AXES  # scatters about the best)
     F = fibonacci_axes(axes)
     out = []
     for Ti in T:
@@ -108,7 +126,10 @@ def _search(chain, Ti, A, position_tol, orientation_tol):
     best = (qs[j], float(hi[j]), A[reach[j]])
     # a second round about the best axis: turns it reaches by, below the best so far
     near = _around(best[2], 0.25, max((nA - 12) // 4, 16))
-    good, qn = _solve(chain, _turned(Ti, near, np.full(len(near), best[1])), position_tol, orientation_tol)
+    Tn = _turned(Ti, near, np.full(len(near), best[1]))  # a numeric arm starts from the best turn's joints
+    good, qn = _solve_from(chain, Tn, np.repeat(np.asarray(best[0], float)[None], len(near), axis=0),
+                           position_tol, orientation_tol) if ik.analytic_solver(chain) is None else \
+        _solve(chain, Tn, position_tol, orientation_tol)
     if good.any():
         sel = np.nonzero(good)[0]
         hi2, qs2 = _bisect(chain, Ti, near[sel], np.full(len(sel), lo), np.full(len(sel), best[1]),

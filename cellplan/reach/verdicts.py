@@ -362,7 +362,11 @@ class RobotReach:
                             f"({self._starts()} starts); without the limits the pose is reached with {reason[8:]}"))
                 else:
                     rest.append(i)
-            for i, pos in zip(rest, self._position_only(T[rest]) if rest else []):
+            from .orient import SEARCHED
+
+            for n, (i, pos) in enumerate(zip(rest, self._position_only(T[rest]) if rest else [])):
+                unsearched = "" if n < SEARCHED else f"; the orientation search runs for the first {SEARCHED} such " \
+                    "poses of a run"
                 if pos is not None:
                     q, ori, how = pos
                     if self.exhaustive or ori > 10 * self.th.orientation_tolerance + math.radians(1.0):
@@ -383,7 +387,8 @@ class RobotReach:
                     generic = why.startswith("position outside the workspace")
                     fields[i].update(verdict=Verdict.SEARCH_FAILED, reason=(
                         f"no solution found by the numeric search ({self._starts()} starts) for a pose no bound "
-                        "rules out" + (": the search, not necessarily the pose, failed" if generic else f" ({why})")))
+                        "rules out" + (": the search, not necessarily the pose, failed" if generic else f" ({why})")
+                        + unsearched))
         return [PoseCheck(**f) for f in fields]
 
     def _unlimited(self, T_world) -> list[list[ik.Solution]]:
@@ -422,14 +427,19 @@ class RobotReach:
         else None: the search of reach.orient first, a position-first numeric solve where it finds nothing."""
         from .orient import smallest_orientation_error
 
+        from .orient import SEARCHED
+
         T = self.to_base(T_world)
-        found = smallest_orientation_error(self.chain, T, self.th.position_tolerance, self.th.orientation_tolerance)
+        found = smallest_orientation_error(self.chain, T[:SEARCHED], self.th.position_tolerance,
+                                           self.th.orientation_tolerance)  # a search costs up to a second a pose
         out = [None if f is None else (f[0], f[1], f" (the tool turned about [{', '.join(f'{x:.2f}' for x in f[2])}]"
                                        " of its own frame)") for f in found]
-        rest = [i for i, f in enumerate(out) if f is None]
+        rest = [i for i, f in enumerate(out) if f is None] + list(range(len(out), len(T)))
+        out += [None] * (len(T) - len(out))
         if rest:
             for i, f in zip(rest, self._position_first(T[rest])):
-                out[i] = f
+                out[i] = f if f is None or i < SEARCHED else (f[0], f[1], f" (by a position-first solve: the search "
+                                                              f"runs for the first {SEARCHED} such poses of a run)")
         return out
 
     def _position_first(self, T) -> list:
