@@ -141,3 +141,20 @@ def test_the_search_runs_for_the_first_poses_of_a_run_and_says_so_for_the_rest(m
     assert math.degrees(first.orientation_error) == pytest.approx(want, abs=0.05)
     assert second.verdict is Verdict.SEARCH_FAILED, second.reason
     assert second.reason.endswith("; the orientation search runs for the first 1 such poses of a run")
+
+
+def test_the_margins_of_many_targets_at_once_are_each_targets_own():
+    """oriented_margins batches every target's ladder and each bisection round (one IK per round, not per target):
+    30 UR10e targets at once give each the margin and direction it has alone."""
+    from cellplan.reach.orient import oriented_margins
+
+    r = reach(UR10E)
+    rng = np.random.default_rng(7)
+    T = r.kin.tcp(rng.uniform(-np.pi, np.pi, (40, 6)))
+    checks = r.check(T)
+    have = [i for i, c in enumerate(checks) if c.solutions and c.joints is not None][:30]
+    Tb, Q = r.to_base(T[have]), [checks[i].joints for i in have]
+    tol = (r.th.position_tolerance, r.th.orientation_tolerance)
+    together = oriented_margins(r.chain, Tb, Q, *tol)
+    assert len(have) >= 20 and any(m is not None and m[0] < 0.5 for m in together)
+    assert together == [oriented_margins(r.chain, Tb[k:k + 1], Q[k:k + 1], *tol)[0] for k in range(len(have))]

@@ -160,8 +160,8 @@ def margin_directions(chain, T, q) -> np.ndarray:
     dq, *_ = np.linalg.lstsq(J, want, rcond=None)
     ok = np.linalg.norm(J @ dq - want, axis=0) < 0.1
     keep: list[np.ndarray] = []
-    for d in D[ok]:
-        if not any(np.allclose(d, k, atol=1e-9) for k in keep):
+    for d in D[ok]:  # np.allclose(d, k, atol=1e-9) of each kept k, without its per-call cost
+        if not any(bool(np.all(np.abs(d - k) <= 1e-9 + 1e-5 * np.abs(k))) for k in keep):
             keep.append(d)
     return np.array(keep).reshape(-1, 3)
 
@@ -169,32 +169,53 @@ def margin_directions(chain, T, q) -> np.ndarray:
 def oriented_margins(chain, T, Q, position_tol: float, orientation_tol: float) -> list:
     """Per reachable TCP target of ``T`` ((N, 4, 4), base frame) with its solution ``Q`` ((N, n)): (margin m,
     direction) — how far the position can move, the orientation held, before it is unreachable within the joint
-    limits, the smallest over :func:`margin_directions` (at most :data:`MARGIN_CAP`); None without a direction."""
-    out: list[tuple[float, tuple[float, ...]] | None] = []
-    for Ti, qi in zip(np.asarray(T, float).reshape(-1, 4, 4), Q):
-        D = margin_directions(chain, Ti, qi)
-        if not len(D):
-            out.append(None)
+    limits, the smallest over :func:`margin_directions` (at most :data:`MARGIN_CAP`); None without a direction.
+    Every target's ladder is one batched IK, and so is each round of the bisections (a solve per target and
+    round cost a thousand UR10e poses 35 s)."""
+    T = np.asarray(T, float).reshape(-1, 4, 4)
+    Ds = [margin_directions(chain, Ti, qi) for Ti, qi in zip(T, Q)]
+    nL = len(MARGIN_LADDER)
+    out: list[tuple[float, tuple[float, ...]] | None] = [None] * len(T)
+    have = [i for i, D in enumerate(Ds) if len(D)]
+    if not have:
+        return out
+    # up the ladder, each level asked of the directions that passed every level below (where each first fails)
+    who0 = np.concatenate([np.full(len(Ds[i]), i) for i in have])
+    dir0 = np.concatenate([np.arange(len(Ds[i])) for i in have])
+    vec0 = np.concatenate([Ds[i] for i in have])
+    first = np.full(len(who0), nL)
+    on = np.arange(len(who0))
+    for k in range(nL):
+        if not len(on):
+            break
+        P = T[who0[on]].copy()
+        P[:, :3, 3] += MARGIN_LADDER[k] * vec0[on]
+        good, _ = _solve(chain, P, position_tol, orientation_tol)
+        first[on[~good]] = k
+        on = on[good]
+    items = []  # (target, direction, lo, hi) of every direction that fails on the ladder
+    for i in have:
+        rows = np.nonzero(who0 == i)[0]
+        if np.all(first[rows] == nL):
+            out[i] = (MARGIN_CAP, tuple(float(x) for x in Ds[i][0]))
             continue
-        nD, nL = len(D), len(MARGIN_LADDER)
-        steps = np.repeat(Ti[None], nD * nL, axis=0)
-        steps[:, :3, 3] += np.repeat(MARGIN_LADDER, nD)[:, None] * np.tile(D, (nL, 1))
-        ok, _ = _solve(chain, steps, position_tol, orientation_tol)
-        ok = ok.reshape(nL, nD)
-        fails = ~ok.all(axis=0)
-        first = np.where(fails, np.argmin(ok, axis=0), nL)  # the first level that fails, per direction
-        if not fails.any():
-            out.append((MARGIN_CAP, tuple(float(x) for x in D[0])))
-            continue
-        sel = np.nonzero(fails)[0]
-        lo = np.array([MARGIN_LADDER[k - 1] if k > 0 else 0.0 for k in first[sel]])
-        hi = MARGIN_LADDER[first[sel]].astype(float)
-        for _ in range(MARGIN_BISECTIONS):
-            mid = (lo + hi) / 2
-            P = np.repeat(Ti[None], len(sel), axis=0)
-            P[:, :3, 3] += mid[:, None] * D[sel]
-            good, _ = _solve(chain, P, position_tol, orientation_tol)
-            lo, hi = np.where(good, mid, lo), np.where(good, hi, mid)
-        j = int(np.argmin(lo))
-        out.append((float(lo[j]), tuple(float(x) for x in D[sel[j]])))
+        for r in rows[first[rows] < nL]:
+            k = int(first[r])
+            items.append((i, int(dir0[r]), MARGIN_LADDER[k - 1] if k > 0 else 0.0, float(MARGIN_LADDER[k])))
+    if not items:
+        return out
+    who = np.array([i for i, _, _, _ in items])
+    dirs = np.array([Ds[i][d] for i, d, _, _ in items])
+    lo = np.array([x for _, _, x, _ in items], float)
+    hi = np.array([x for _, _, _, x in items], float)
+    for _ in range(MARGIN_BISECTIONS):
+        mid = (lo + hi) / 2
+        P = T[who].copy()
+        P[:, :3, 3] += mid[:, None] * dirs
+        good, _ = _solve(chain, P, position_tol, orientation_tol)
+        lo, hi = np.where(good, mid, lo), np.where(good, hi, mid)
+    for i in sorted(set(who.tolist())):
+        rows = np.nonzero(who == i)[0]
+        j = int(rows[np.argmin(lo[rows])])
+        out[i] = (float(lo[j]), tuple(float(x) for x in dirs[j]))
     return out
