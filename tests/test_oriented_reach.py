@@ -158,3 +158,26 @@ def test_the_margins_of_many_targets_at_once_are_each_targets_own():
     together = oriented_margins(r.chain, Tb, Q, *tol)
     assert len(have) >= 20 and any(m is not None and m[0] < 0.5 for m in together)
     assert together == [oriented_margins(r.chain, Tb[k:k + 1], Q[k:k + 1], *tol)[0] for k in range(len(have))]
+
+
+def test_a_study_reads_no_reasons_so_its_poses_get_no_search_and_count_the_same():
+    """A layout study counts the poses reached (study.score: an error verdict or no solution is not reached), so its
+    reach runs without the orientation search (cell_reach(search=False)): on the reach-verdicts example the same
+    poses are reached and not reached as with the search, and a pose the search would explain says none ran."""
+    from cellplan.model import load_cell
+    from cellplan.reach.cells import cell_reach
+
+    from .conftest import CELLS
+
+    cell = load_cell(CELLS / "reach_verdicts.yaml").cell
+
+    def reached(search):
+        return {(name, c.name): not (c.severity == "error" or not c.solutions)
+                for name, _, checks, _ in cell_reach(cell, branches=False, search=search) for c in checks}, \
+            [c for _, _, checks, _ in cell_reach(cell, branches=False, search=search) for c in checks]
+
+    with_search, checks_s = reached(True)
+    without, checks_n = reached(False)
+    assert with_search == without and not all(with_search.values())
+    explained = [a for a, b in zip(checks_s, checks_n) if "the tool turned about" in (a.reason or "")]
+    assert explained and all("the tool turned about" not in (b.reason or "") for b in checks_n)

@@ -111,13 +111,14 @@ def with_planned(checks: list, reach: RobotReach, planned: dict, key) -> list:
 
 
 def cell_reach(cell, robot: str | None = None, workspace=None, branches: bool = True, progress=None,
-               planned: dict | None = None, key=None) -> list:
+               planned: dict | None = None, key=None, search: bool = True) -> list:
     """Every robot's task poses of ``cell`` checked: [(robot name, RobotReach, [PoseCheck], workspace or None)].
 
     ``robot`` limits it to one robot; ``workspace`` (chain -> model) gives the boundary distances (a planar
     model is returned but not used); ``branches`` applies :func:`configuration_changes`; ``progress``
     (fraction, text) is told before and after each robot's poses. ``planned`` (robot -> {key(pose): joints},
     sim.plan.MotionPlan.planned) and ``key`` judge the poses a program moves to at the joints it moves to.
+    ``search`` False: no orientation search for a pose without a solution (RobotReach.check).
     """
     from ..kinematics.robot import robot_kinematics
     from .taskposes import task_poses
@@ -136,7 +137,7 @@ def cell_reach(cell, robot: str | None = None, workspace=None, branches: bool = 
         tell = (lambda f, said=said: progress(f, said)) if progress else None
         checks = rr.check(np.array([p.pose for p in poses]), [p.name for p in poses], [p.tolerance for p in poses],
                           workspace=None if ws is None or ws.planar else ws,
-                          tasks=[p.task for p in poses], progress=tell) if poses else []
+                          tasks=[p.task for p in poses], progress=tell, search=search) if poses else []
         if branches:
             checks, _ = configuration_changes(checks, rr)
         if planned and r.name in planned and key is not None:

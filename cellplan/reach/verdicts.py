@@ -126,9 +126,19 @@ class RobotReach:
 
     @cached_property
     def reach_range(self) -> tuple[float, float]:
-        """(min, max) TCP distance from the shoulder over sampled joint values (m)."""
+        """(min, max) TCP distance from the shoulder over sampled joint values (m), once per chain and shoulder in
+        a process (a layout study's variants move the base, not the chain: 40,000 FK samples each before)."""
         if self.shoulder is None:
             return (0.0, np.inf)
+        key = (self.chain.geometry_key, np.asarray(self.shoulder, float).tobytes())
+        got = _RANGES.get(key)
+        if got is None:
+            if len(_RANGES) > 256:
+                _RANGES.clear()
+            got = _RANGES[key] = self._sampled_range()
+        return got
+
+    def _sampled_range(self) -> tuple[float, float]:
         ch = self.chain
         lo, hi = ch.sampling_limits()
         q = sample_joints(ch, 40000)
@@ -159,14 +169,16 @@ class RobotReach:
                         self.th.orientation_tolerance, reference=reference, progress=progress)
 
     def check(self, T_world, names=None, tolerances=None, reference=None, workspace=None, tasks=None,
-              progress=None) -> list[PoseCheck]:
+              progress=None, search: bool = True) -> list[PoseCheck]:
         """Verdicts for TCP targets (N, 4, 4) in the world frame (every step batched over the targets).
 
         ``tolerances``: per target an orientation tolerance (rad) or None; ``tasks``: per
         target the task it belongs to (for :func:`configuration_changes`); ``workspace``:
         a model whose boundary distance is reported; ``progress(fraction)``: told as the stages
         end (the numeric solver's three, the searches without limits and clear of them, the verdicts),
-        at fractions of the whole that the stages' usual shares give (:data:`PHASES`).
+        at fractions of the whole that the stages' usual shares give (:data:`PHASES`). ``search`` False: a pose
+        without a solution gets no orientation search (reach.orient), only the position-first solve (a caller
+        that counts the poses reached, a layout study, reads none of their reasons).
         """
         T_world = np.asarray(T_world, dtype=float).reshape(-1, 4, 4)
         N = T_world.shape[0]
@@ -203,7 +215,8 @@ class RobotReach:
         for i, c in zip(good, self._verdicts([names[i] for i in good], T_world[good], [results[i] for i in good])):
             verdict[i] = c
         bad = [i for i, r in enumerate(results) if not r.solutions]
-        for i, c in zip(bad, self._explain_all([names[i] for i in bad], T_world[bad], [results[i] for i in bad])):
+        for i, c in zip(bad, self._explain_all([names[i] for i in bad], T_world[bad], [results[i] for i in bad],
+                                                          search)):
             verdict[i] = c
         out = [verdict[i] for i in range(N)]  # every target is good or bad
         d = (workspace.boundary_distance(self.to_base(T_world)[:, :3, 3]) if workspace is not None
@@ -328,7 +341,7 @@ class RobotReach:
             start += n
         return out
 
-    def _explain_all(self, names, T, results) -> list[PoseCheck]:
+    def _explain_all(self, names, T, results, search: bool = True) -> list[PoseCheck]:
         """Why each target has no solution: a joint limit, the orientation, or the distance."""
         fields = []
         for name, Ti, res in zip(names, T, results):
@@ -364,9 +377,10 @@ class RobotReach:
                     rest.append(i)
             from .orient import SEARCHED
 
-            for n, (i, pos) in enumerate(zip(rest, self._position_only(T[rest]) if rest else [])):
-                unsearched = "" if n < SEARCHED else f"; the orientation search runs for the first {SEARCHED} such " \
-                    "poses of a run"
+            searched = SEARCHED if search else 0
+            for n, (i, pos) in enumerate(zip(rest, self._position_only(T[rest], searched) if rest else [])):
+                unsearched = "" if n < searched else "; no orientation search" if not search else \
+                    f"; the orientation search runs for the first {SEARCHED} such poses of a run"
                 if pos is not None:
                     q, ori, how = pos
                     if self.exhaustive or ori > 10 * self.th.orientation_tolerance + math.radians(1.0):
@@ -422,24 +436,26 @@ class RobotReach:
         joints = ", ".join(str(j + 1) for j in bad)
         return f"outside joint {joints} limits ({'; '.join(parts)})"
 
-    def _position_only(self, T_world) -> list:
+    def _position_only(self, T_world, searched: int | None = None) -> list:
         """Per target: (joints, smallest orientation error, how it was found) when the position alone is reachable,
-        else None: the search of reach.orient first, a position-first numeric solve where it finds nothing."""
-        from .orient import smallest_orientation_error
+        else None: the search of reach.orient first (for the first ``searched`` targets, default orient.SEARCHED:
+        a search costs up to a second a pose), a position-first numeric solve where it finds nothing or did not
+        run (and the reason says so)."""
+        from .orient import SEARCHED, smallest_orientation_error
 
-        from .orient import SEARCHED
-
+        budget = SEARCHED if searched is None else searched
         T = self.to_base(T_world)
-        found = smallest_orientation_error(self.chain, T[:SEARCHED], self.th.position_tolerance,
-                                           self.th.orientation_tolerance)  # a search costs up to a second a pose
+        found = smallest_orientation_error(self.chain, T[:budget], self.th.position_tolerance,
+                                           self.th.orientation_tolerance) if budget else []
         out = [None if f is None else (f[0], f[1], f" (the tool turned about [{', '.join(f'{x:.2f}' for x in f[2])}]"
                                        " of its own frame)") for f in found]
         rest = [i for i, f in enumerate(out) if f is None] + list(range(len(out), len(T)))
         out += [None] * (len(T) - len(out))
+        skipped = " (by a position-first solve: no orientation search)" if not budget else \
+            f" (by a position-first solve: the search runs for the first {budget} such poses of a run)"
         if rest:
             for i, f in zip(rest, self._position_first(T[rest])):
-                out[i] = f if f is None or i < SEARCHED else (f[0], f[1], f" (by a position-first solve: the search "
-                                                              f"runs for the first {SEARCHED} such poses of a run)")
+                out[i] = f if f is None or i < budget else (f[0], f[1], skipped)
         return out
 
     def _position_first(self, T) -> list:
@@ -505,6 +521,9 @@ class RobotReach:
             if d < lo:
                 return f"{d * 1e3:.0f} mm from the shoulder, the arm reaches no closer than {lo * 1e3:.0f} mm"
         return "position outside the workspace within the joint limits"
+
+
+_RANGES: dict = {}  # (chain geometry, shoulder) -> RobotReach.reach_range
 
 
 def sample_joints(chain: K.Chain, n: int, seed: int = 0) -> np.ndarray:

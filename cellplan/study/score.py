@@ -134,7 +134,7 @@ def _metrics(cell, metrics) -> dict:
             return cached_workspace(chain, W.Settings(resolution=0.02))[0]
 
         for _, rr, checks, _ in cell_reach(cell, workspace=model if "boundary_margin" in metrics else None,
-                                          branches=False):
+                                          branches=False, search=False):  # a pose not reached: its reason unread
             n += len(checks)
             for c in checks:
                 if c.severity == "error" or not c.solutions:  # unreachable, or no solution found: not reached
