@@ -152,18 +152,30 @@ def margin_directions(chain, T, q) -> np.ndarray:
     """The directions (base frame, unit) the oriented margin is measured in: the base's ±x, ±y, ±z and the tool's
     ±z (its approach and retreat), those the TCP can move in with its orientation held at the solution ``q``
     (the 6-D Jacobian reaches [d; 0] within 10 %: a planar arm's out-of-plane directions do not count)."""
+    return margin_directions_many(chain, np.asarray(T, float)[None], np.asarray(q, float)[None])[0]
+
+
+def margin_directions_many(chain, T, Q) -> list:
+    """:func:`margin_directions` of targets ``T`` (N, 4, 4) at their solutions ``Q`` (N, n): one batched Jacobian
+    and pseudo-inverse (the least-squares step to each [d; 0], as ``lstsq`` gives it), the directions per target."""
     from ..kinematics import chain as K
 
-    D = np.concatenate([np.eye(3), -np.eye(3), [T[:3, 2], -T[:3, 2]]])
-    J = K.jacobian(chain, np.asarray(q, float))
-    want = np.concatenate([D, np.zeros_like(D)], axis=1).T  # (6, m)
-    dq, *_ = np.linalg.lstsq(J, want, rcond=None)
-    ok = np.linalg.norm(J @ dq - want, axis=0) < 0.1
-    keep: list[np.ndarray] = []
-    for d in D[ok]:  # np.allclose(d, k, atol=1e-9) of each kept k, without its per-call cost
-        if not any(bool(np.all(np.abs(d - k) <= 1e-9 + 1e-5 * np.abs(k))) for k in keep):
-            keep.append(d)
-    return np.array(keep).reshape(-1, 3)
+    T, Q = np.asarray(T, float).reshape(-1, 4, 4), np.asarray(Q, float).reshape(len(T), -1)
+    E = np.eye(3)
+    D = np.concatenate([np.broadcast_to(E, (len(T), 3, 3)), np.broadcast_to(-E, (len(T), 3, 3)),
+                        T[:, None, :3, 2], -T[:, None, :3, 2]], axis=1)  # (N, 8, 3)
+    J = K.jacobian(chain, Q).reshape(len(T), 6, -1)
+    want = np.concatenate([D, np.zeros_like(D)], axis=2).transpose(0, 2, 1)  # (N, 6, 8)
+    dq = np.linalg.pinv(J) @ want
+    ok = np.linalg.norm(J @ dq - want, axis=1) < 0.1  # (N, 8)
+    out = []
+    for Di, oki in zip(D, ok):
+        keep: list[np.ndarray] = []
+        for d in Di[oki]:  # np.allclose(d, k, atol=1e-9) of each kept k, without its per-call cost
+            if not any(bool(np.all(np.abs(d - k) <= 1e-9 + 1e-5 * np.abs(k))) for k in keep):
+                keep.append(d)
+        out.append(np.array(keep).reshape(-1, 3))
+    return out
 
 
 def oriented_margins(chain, T, Q, position_tol: float, orientation_tol: float) -> list:
@@ -173,7 +185,7 @@ def oriented_margins(chain, T, Q, position_tol: float, orientation_tol: float) -
     Every target's ladder is one batched IK, and so is each round of the bisections (a solve per target and
     round cost a thousand UR10e poses 35 s)."""
     T = np.asarray(T, float).reshape(-1, 4, 4)
-    Ds = [margin_directions(chain, Ti, qi) for Ti, qi in zip(T, Q)]
+    Ds = margin_directions_many(chain, T, np.asarray(Q, float).reshape(len(T), -1)) if len(T) else []
     nL = len(MARGIN_LADDER)
     out: list[tuple[float, tuple[float, ...]] | None] = [None] * len(T)
     have = [i for i, D in enumerate(Ds) if len(D)]
