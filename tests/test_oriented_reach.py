@@ -140,7 +140,7 @@ def test_the_search_runs_for_the_first_poses_of_a_run_and_says_so_for_the_rest(m
     assert first.verdict is Verdict.ORIENTATION and "the tool turned about" in first.reason
     assert math.degrees(first.orientation_error) == pytest.approx(want, abs=0.05)
     assert second.verdict is Verdict.SEARCH_FAILED, second.reason
-    assert second.reason.endswith("; the orientation search runs for the first 1 such poses of a run")
+    assert second.reason.endswith("; the orientation search runs for the first 1 such poses of a robot in a run")
 
 
 def test_the_margins_of_many_targets_at_once_are_each_targets_own():
@@ -172,12 +172,24 @@ def test_a_study_reads_no_reasons_so_its_poses_get_no_search_and_count_the_same(
     cell = load_cell(CELLS / "reach_verdicts.yaml").cell
 
     def reached(search):
-        return {(name, c.name): not (c.severity == "error" or not c.solutions)
-                for name, _, checks, _ in cell_reach(cell, branches=False, search=search) for c in checks}, \
-            [c for _, _, checks, _ in cell_reach(cell, branches=False, search=search) for c in checks]
+        got = [(name, c) for name, _, checks, _ in cell_reach(cell, branches=False, search=search) for c in checks]
+        return {(name, c.name): not (c.severity == "error" or not c.solutions) for name, c in got}, [c for _, c in got]
 
     with_search, checks_s = reached(True)
     without, checks_n = reached(False)
     assert with_search == without and not all(with_search.values())
-    explained = [a for a, b in zip(checks_s, checks_n) if "the tool turned about" in (a.reason or "")]
+    explained = [(a, b) for a, b in zip(checks_s, checks_n) if "the tool turned about" in (a.reason or "")]
     assert explained and all("the tool turned about" not in (b.reason or "") for b in checks_n)
+    assert all("no orientation search" in (b.reason or "") for _, b in explained)
+
+
+def test_an_analytic_arm_is_searched_in_full_whatever_the_budget(monkeypatch):
+    """The budget is for numeric arms: an arm with an analytic solver has a final verdict without the search (its
+    solver misses nothing), so past a budget it would call a position it reaches with another orientation
+    unreachable. The reporter's UR10e pose twice, the budget at one: both name the orientation."""
+    import cellplan.reach.orient as orient
+
+    monkeypatch.setattr(orient, "SEARCHED", 1)
+    T = pose((0, -850, 1500), (180, 0, 0))
+    for c in reach(UR10E).check(np.stack([T, T])):
+        assert c.verdict is Verdict.ORIENTATION and "the tool turned about" in c.reason, c.reason

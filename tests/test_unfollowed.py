@@ -79,3 +79,17 @@ def test_the_finding_points_at_the_task_that_puts_the_part_there(run, tmp_path):
     assert f["task"] == "buffer_to_belt" and f["robot"] == "right"
     belt = next(i for i, t in enumerate(lines, 1) if t.strip() == "- name: belt")
     assert [rel["line"] for rel in f["related"]] == [belt], f
+
+
+def test_two_tasks_that_put_the_part_at_one_bare_target_give_one_finding():
+    """The same part put at the same bare target by two tasks is one qualification (the finding names the first
+    task met), not the part twice."""
+    text = GANTRY_TASK.format(part="rod").replace(
+        "  - {name: move_rod, robot: g, part: rod, from: f, to: drop, approach: 500, retreat: 500}",
+        "  - {name: move_rod, robot: g, part: rod, from: f, to: drop, approach: 500, retreat: 500}\n"
+        "  - {name: move_rod2, robot: g, part: rod, from: f, to: drop, approach: 500, retreat: 500}")
+    assert "move_rod2" in text
+    said, rep = _said(text, 1)
+    assert list(said) == ["g/part rod"]
+    assert [str(w) for w, why in rep.unenclosed if "after its release" in why] == ["g/part rod"]
+    assert [t for t, _ in rep.unfollowed.values()] == ["move_rod"]

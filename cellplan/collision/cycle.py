@@ -182,10 +182,11 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
     for st in stacks(placed_parts(cell, tracks, rbs, gone)):  # parts where they were put down, until picked (§16)
         items.append(_Item(st.body, None, centre=[p.M3[:, 3].copy() for p in st.body.pieces], placed=st))
         rep.geometry += [(pl.body.name, pl.body.source) for pl in st.members]
-    for putter, touched, part, task in sorted(set(gone), key=str):
+    for putter, touched, part, task in gone:  # in the order met; two tasks that put it there: one finding
         what, reason, on = unfollowed(cell, putter, touched, part)
-        rep.unenclosed.append((what, reason))
-        rep.unfollowed.setdefault((what, reason), (task, on))  # where the finding points: the task that puts it there
+        if (what, reason) not in rep.unfollowed:
+            rep.unenclosed.append((what, reason))
+            rep.unfollowed[(what, reason)] = (task, on)  # where the finding points: the first task that puts it there
     zones = {z.name: z for z in cell.safety.zones if z.rule == "forbidden"}
     devices = {d.name: d.protects for d in cell.safety.devices}  # every kind (schema.DEVICES)
     robot_names = {r.name for r in cell.robots}

@@ -20,8 +20,9 @@ from .. import transforms as tf
 from ..kinematics import ik
 
 AXES = 64
-SEARCHED = 32  # poses per run searched (reach.verdicts: the rest by a position-first solve, as it says)
-NUMERIC_AXES = 24  # a numeric arm's tilt axes (64, 256 for an analytic solver)
+SEARCHED = 32  # a numeric arm's poses searched per robot and run (reach.verdicts: the rest by a position-first
+# solve, as their reason says; an analytic arm's are all searched)
+NUMERIC_AXES = 24  # tilt axes of an arm solved numerically (each turned pose a damped least squares solve)
 LEVELS = np.radians([1, 2, 5, 10, 15, 20, 30, 45, 60, 90, 120, 150, 180])
 BISECTIONS = 10
 NUMERIC_STAGES = ((4, 60),)  # one short numeric stage per turned pose (a search over many poses)
@@ -90,7 +91,8 @@ def _around(axis: np.ndarray, spread: float, n: int, seed: int = 0) -> np.ndarra
 def smallest_orientation_error(chain, T, position_tol: float, orientation_tol: float, axes: int | None = None):
     """For each TCP target of ``T`` ((N, 4, 4), base frame): (joints, error rad, tilt axis in the tool frame) of
     the smallest orientation error the search finds with the position held, or None (no turned orientation
-    reaches the position within the joint limits). ``axes``: default :data:`AXES`, x4 for an analytic solver."""
+    reaches the position within the joint limits). ``axes``: default 4 x :data:`AXES` for an analytic solver,
+    :data:`NUMERIC_AXES` else."""
     T = np.asarray(T, float).reshape(-1, 4, 4)
     if axes is None:  # a numeric arm's turned poses cost damped least squares each: fewer axes (the second round
         axes = AXES * 4 if ik.analytic_solver(chain) is not None else NUMERIC_AXES  # scatters about the best)

@@ -377,10 +377,11 @@ class RobotReach:
                     rest.append(i)
             from .orient import SEARCHED
 
-            searched = SEARCHED if search else 0
+            # an arm with an analytic solver is searched in full: past the search its verdict would be final
+            searched = (len(rest) if self.exhaustive else SEARCHED) if search else 0
             for n, (i, pos) in enumerate(zip(rest, self._position_only(T[rest], searched) if rest else [])):
                 unsearched = "" if n < searched else "; no orientation search" if not search else \
-                    f"; the orientation search runs for the first {SEARCHED} such poses of a run"
+                    f"; the orientation search runs for the first {SEARCHED} such poses of a robot in a run"
                 if pos is not None:
                     q, ori, how = pos
                     if self.exhaustive or ori > 10 * self.th.orientation_tolerance + math.radians(1.0):
@@ -452,7 +453,7 @@ class RobotReach:
         rest = [i for i, f in enumerate(out) if f is None] + list(range(len(out), len(T)))
         out += [None] * (len(T) - len(out))
         skipped = " (by a position-first solve: no orientation search)" if not budget else \
-            f" (by a position-first solve: the search runs for the first {budget} such poses of a run)"
+            f" (by a position-first solve: the search runs for the first {budget} such poses of a robot in a run)"
         if rest:
             for i, f in zip(rest, self._position_first(T[rest])):
                 out[i] = f if f is None or i < budget else (f[0], f[1], skipped)
