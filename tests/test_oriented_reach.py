@@ -183,13 +183,17 @@ def test_a_study_reads_no_reasons_so_its_poses_get_no_search_and_count_the_same(
     assert all("no orientation search" in (b.reason or "") for _, b in explained)
 
 
-def test_an_analytic_arm_is_searched_in_full_whatever_the_budget(monkeypatch):
-    """The budget is for numeric arms: an arm with an analytic solver has a final verdict without the search (its
-    solver misses nothing), so past a budget it would call a position it reaches with another orientation
-    unreachable. The reporter's UR10e pose twice, the budget at one: both name the orientation."""
+def test_an_analytic_arm_past_the_budget_is_unreachable_without_claiming_its_position_is(monkeypatch):
+    """An arm with an analytic solver misses no solution, so a pose without one is unreachable; past the search
+    budget nothing says whether its position is reachable with another orientation, and the reason must not claim
+    the position lies outside the workspace. The reporter's UR10e pose twice, the budget at one: the first names the
+    orientation, the second is unreachable and says the search did not run."""
     import cellplan.reach.orient as orient
 
     monkeypatch.setattr(orient, "SEARCHED", 1)
     T = pose((0, -850, 1500), (180, 0, 0))
-    for c in reach(UR10E).check(np.stack([T, T])):
-        assert c.verdict is Verdict.ORIENTATION and "the tool turned about" in c.reason, c.reason
+    first, second = reach(UR10E).check(np.stack([T, T]))
+    assert first.verdict is Verdict.ORIENTATION and "the tool turned about" in first.reason, first.reason
+    assert second.verdict is Verdict.UNREACHABLE and "outside the workspace" not in second.reason, second.reason
+    assert second.reason.endswith("was not searched; the orientation search runs for the first 1 such poses of a "
+                                  "robot in a run")

@@ -20,8 +20,8 @@ from .. import transforms as tf
 from ..kinematics import ik
 
 AXES = 64
-SEARCHED = 32  # a numeric arm's poses searched per robot and run (reach.verdicts: the rest by a position-first
-# solve, as their reason says; an analytic arm's are all searched)
+SEARCHED = 32  # poses searched per robot and run (reach.verdicts: the rest by a position-first solve, as their
+# reason says)
 NUMERIC_AXES = 24  # tilt axes of an arm solved numerically (each turned pose a damped least squares solve)
 LEVELS = np.radians([1, 2, 5, 10, 15, 20, 30, 45, 60, 90, 120, 150, 180])
 BISECTIONS = 10

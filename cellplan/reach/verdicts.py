@@ -377,8 +377,7 @@ class RobotReach:
                     rest.append(i)
             from .orient import SEARCHED
 
-            # an arm with an analytic solver is searched in full: past the search its verdict would be final
-            searched = (len(rest) if self.exhaustive else SEARCHED) if search else 0
+            searched = SEARCHED if search else 0
             for n, (i, pos) in enumerate(zip(rest, self._position_only(T[rest], searched) if rest else [])):
                 unsearched = "" if n < searched else "; no orientation search" if not search else \
                     f"; the orientation search runs for the first {SEARCHED} such poses of a robot in a run"
@@ -395,8 +394,12 @@ class RobotReach:
                                          reason=f"the position is reached with the orientation {math.degrees(ori):.3f}° "
                                          f"off; no exact solution found by the numeric search ({self._starts()} "
                                          "starts): the search, not the pose, failed")
-                elif self.exhaustive:
-                    fields[i]["reason"] = self._distance_reason(self.to_base(T[i]))
+                elif self.exhaustive:  # the analytic solver misses nothing: the pose is unreachable, but past
+                    why = self._distance_reason(self.to_base(T[i]))  # the search nothing says whether its position is
+                    if unsearched and why.startswith("position outside the workspace"):
+                        why = "no solution within the joint limits with this orientation (the analytic solver is " \
+                            "complete); whether another orientation reaches the position was not searched" + unsearched
+                    fields[i]["reason"] = why
                 else:
                     why = self._distance_reason(self.to_base(T[i]))
                     generic = why.startswith("position outside the workspace")
