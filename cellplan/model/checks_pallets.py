@@ -175,20 +175,20 @@ def _places_overlap(rep, f, p, part, size, loc) -> None:
     feet = [[(k // per_layer, _footprint(H, part.shape, size)) for k, (_, H) in enumerate(slots[i * n:(i + 1) * n])]
             for i in range(len(p.places))]
     turns = [math.degrees(float(r)) for r in (p.rotate or [])]  # per layer, repeated (schema: `rotate`, rad)
+    turn = [turns[la % len(turns)] if turns else 0.0 for la in range(p.layers)]  # each layer's, deg
     for i in range(len(feet)):
         for j in range(i + 1, len(feet)):
             layers = sorted({la for la, a in feet[i] for lb, b in feet[j] if la == lb and not _apart(a, b)})
             if not layers:
                 continue
-            turn = [turns[la % len(turns)] if turns else 0.0 for la in range(p.layers)]
             if all(abs(turn[la]) > 1e-9 for la in layers) and any(abs(t) <= 1e-9 for t in turn):  # turned only
                 la = layers[0]
+                right_angle = abs(turn[la] / 90 - round(turn[la] / 90)) < 1e-9
                 rep.add(E, "CP134", f"pallet `{f.name}`: places {i + 1} and {j + 1} overlap by the part "
                         f"`{part.name}`'s footprint in layer {la + 1}, which `rotate` turns {turn[la]:g}° (its "
                         "unturned layers do not overlap)", loc + ("rotate",),
-                        "move the places apart by the turned layer's extent" if abs(turn[la] / 90 - round(turn[la] / 90))
-                        < 1e-9 else "turn by 90° steps (a square pattern keeps its extent) or move the places apart by "
-                        "the turned layer's extent")
+                        ("" if right_angle else "turn by 90° steps (a square pattern keeps its extent) or ")
+                        + "move the places apart by the turned layer's extent")
             else:
                 rep.add(E, "CP134", f"pallet `{f.name}`: places {i + 1} and {j + 1} overlap by the part "
                         f"`{part.name}`'s footprint: two pallets in one place", loc + ("places", j),

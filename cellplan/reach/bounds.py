@@ -85,16 +85,22 @@ def limited_reach(chain: K.Chain, shoulder: np.ndarray | None, tol: float = 5e-4
 _REACH: dict = {}  # chain and shoulder bytes -> limited_reach (a template's chain recurs across cells and variants)
 
 
+def per_chain(store: dict, chain: K.Chain, shoulder, compute):
+    """``compute()`` once per chain geometry and shoulder in a process, kept in ``store`` (at most 256 entries:
+    a template's chain recurs across cells and a layout study's variants)."""
+    key = (chain.geometry_key, np.asarray(shoulder, float).tobytes())
+    if key not in store:
+        if len(store) > 256:
+            store.clear()
+        store[key] = compute()
+    return store[key]
+
+
 def cached_reach(chain: K.Chain, shoulder: np.ndarray | None) -> float:
     """:func:`limited_reach`, computed once per chain and shoulder in a process."""
     if shoulder is None:
         return math.inf
-    key = (chain.geometry_key, np.asarray(shoulder, float).tobytes())
-    if key not in _REACH:
-        if len(_REACH) > 256:
-            _REACH.clear()
-        _REACH[key] = limited_reach(chain, shoulder)
-    return _REACH[key]
+    return per_chain(_REACH, chain, shoulder, lambda: limited_reach(chain, shoulder))
 
 
 def _largest_distance(chain, s, k, dims, R, base, lo, hi, tol, budget) -> float:

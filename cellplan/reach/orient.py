@@ -66,16 +66,21 @@ def _solve_from(chain, T, q_start, position_tol, orientation_tol):
     return (dp <= position_tol) & (dR <= orientation_tol) & chain.within_limits(q), q
 
 
+def _solve_near(chain, T, q_start, position_tol, orientation_tol):
+    """Per pose of ``T``, near the joints ``q_start`` (N, n) of a turn that reached: a numeric arm continues from
+    them (:func:`_solve_from`), an analytic one solves as ever (:func:`_solve`)."""
+    if ik.analytic_solver(chain) is None:
+        return _solve_from(chain, T, q_start, position_tol, orientation_tol)
+    return _solve(chain, T, position_tol, orientation_tol)
+
+
 def _bisect(chain, Ti, axes, lo, hi, position_tol, orientation_tol, q0):
-    """Per axis: the smallest turn in (lo, hi] found reaching (hi reaches), with its joints, by bisection (a
-    numeric arm's solve of each turn starts from the axis's last turn that reached)."""
+    """Per axis: the smallest turn in (lo, hi] found reaching (hi reaches), with its joints, by bisection (each
+    turn solved near the axis's last turn that reached: :func:`_solve_near`)."""
     best_q = list(q0)
-    numeric = ik.analytic_solver(chain) is None
     for _ in range(BISECTIONS):
         mid = (lo + hi) / 2
-        T = _turned(Ti, axes, mid)
-        good, qm = _solve_from(chain, T, np.array(best_q), position_tol, orientation_tol) if numeric else \
-            _solve(chain, T, position_tol, orientation_tol)
+        good, qm = _solve_near(chain, _turned(Ti, axes, mid), np.array(best_q), position_tol, orientation_tol)
         for j in np.nonzero(good)[0]:
             best_q[j] = qm[j]
         hi, lo = np.where(good, mid, hi), np.where(good, lo, mid)
@@ -128,10 +133,9 @@ def _search(chain, Ti, A, position_tol, orientation_tol):
     best = (qs[j], float(hi[j]), A[reach[j]])
     # a second round about the best axis: turns it reaches by, below the best so far
     near = _around(best[2], 0.25, max((nA - 12) // 4, 16))
-    Tn = _turned(Ti, near, np.full(len(near), best[1]))  # a numeric arm starts from the best turn's joints
-    good, qn = _solve_from(chain, Tn, np.repeat(np.asarray(best[0], float)[None], len(near), axis=0),
-                           position_tol, orientation_tol) if ik.analytic_solver(chain) is None else \
-        _solve(chain, Tn, position_tol, orientation_tol)
+    good, qn = _solve_near(chain, _turned(Ti, near, np.full(len(near), best[1])),
+                           np.repeat(np.asarray(best[0], float)[None], len(near), axis=0), position_tol,
+                           orientation_tol)  # near the best turn's joints
     if good.any():
         sel = np.nonzero(good)[0]
         hi2, qs2 = _bisect(chain, Ti, near[sel], np.full(len(sel), lo), np.full(len(sel), best[1]),

@@ -130,13 +130,9 @@ class RobotReach:
         a process (a layout study's variants move the base, not the chain: 40,000 FK samples each before)."""
         if self.shoulder is None:
             return (0.0, np.inf)
-        key = (self.chain.geometry_key, np.asarray(self.shoulder, float).tobytes())
-        got = _RANGES.get(key)
-        if got is None:
-            if len(_RANGES) > 256:
-                _RANGES.clear()
-            got = _RANGES[key] = self._sampled_range()
-        return got
+        from .bounds import per_chain
+
+        return per_chain(_RANGES, self.chain, self.shoulder, self._sampled_range)
 
     def _sampled_range(self) -> tuple[float, float]:
         ch = self.chain
@@ -375,12 +371,9 @@ class RobotReach:
                             f"({self._starts()} starts); without the limits the pose is reached with {reason[8:]}"))
                 else:
                     rest.append(i)
-            from .orient import SEARCHED
-
-            searched = SEARCHED if search else 0
+            searched = _budget(search)
             for n, (i, pos) in enumerate(zip(rest, self._position_only(T[rest], searched) if rest else [])):
-                unsearched = "" if n < searched else "; no orientation search" if not search else \
-                    f"; the orientation search runs for the first {SEARCHED} such poses of a robot in a run"
+                unsearched = "" if n < searched else f"; {_unsearched(searched)}"
                 if pos is not None:
                     q, ori, how = pos
                     if self.exhaustive or ori > 10 * self.th.orientation_tolerance + math.radians(1.0):
@@ -440,14 +433,13 @@ class RobotReach:
         joints = ", ".join(str(j + 1) for j in bad)
         return f"outside joint {joints} limits ({'; '.join(parts)})"
 
-    def _position_only(self, T_world, searched: int | None = None) -> list:
+    def _position_only(self, T_world, budget: int) -> list:
         """Per target: (joints, smallest orientation error, how it was found) when the position alone is reachable,
-        else None: the search of reach.orient first (for the first ``searched`` targets, default orient.SEARCHED:
-        a search costs up to a second a pose), a position-first numeric solve where it finds nothing or did not
-        run (and the reason says so)."""
-        from .orient import SEARCHED, smallest_orientation_error
+        else None: the search of reach.orient first (for the first ``budget`` targets: a search costs up to a
+        second a pose), a position-first numeric solve where it finds nothing or did not run (and the reason says
+        so)."""
+        from .orient import smallest_orientation_error
 
-        budget = SEARCHED if searched is None else searched
         T = self.to_base(T_world)
         found = smallest_orientation_error(self.chain, T[:budget], self.th.position_tolerance,
                                            self.th.orientation_tolerance) if budget else []
@@ -455,8 +447,7 @@ class RobotReach:
                                        " of its own frame)") for f in found]
         rest = [i for i, f in enumerate(out) if f is None] + list(range(len(out), len(T)))
         out += [None] * (len(T) - len(out))
-        skipped = " (by a position-first solve: no orientation search)" if not budget else \
-            f" (by a position-first solve: the search runs for the first {budget} such poses of a robot in a run)"
+        skipped = f" (by a position-first solve: {_unsearched(budget)})"
         if rest:
             for i, f in zip(rest, self._position_first(T[rest])):
                 out[i] = f if f is None or i < budget else (f[0], f[1], skipped)
@@ -527,7 +518,20 @@ class RobotReach:
         return "position outside the workspace within the joint limits"
 
 
-_RANGES: dict = {}  # (chain geometry, shoulder) -> RobotReach.reach_range
+_RANGES: dict = {}  # (chain geometry, shoulder) -> RobotReach.reach_range (bounds.per_chain)
+
+
+def _budget(search: bool) -> int:
+    """How many poses without a solution a robot's check searches for the orientation (reach.orient.SEARCHED)."""
+    from .orient import SEARCHED
+
+    return SEARCHED if search else 0
+
+
+def _unsearched(budget: int) -> str:
+    """What a reason says of a pose the orientation search did not run for (past ``budget`` poses)."""
+    return ("no orientation search" if not budget else
+            f"the orientation search runs for the first {budget} such poses of a robot in a run")
 
 
 def sample_joints(chain: K.Chain, n: int, seed: int = 0) -> np.ndarray:
