@@ -139,3 +139,33 @@ def test_every_motion_s_bounds_hold(name):
     qq, _ = mv.at(tt)
     X = mv.rate_bounds()[0]
     assert np.all(np.abs(np.diff(qq, axis=0)) / np.diff(tt)[:, None] <= X[None, :] + 1e-9)
+
+
+def test_a_track_s_batched_joints_and_variations_are_the_single_ones_and_bound_the_motion():
+    """Track.qs and Track.variations (all times, all intervals at once: the stack check's far intervals) against
+    Track.q and Track.variation one by one, on a track with a fly-by overlap of two moves, a stand-still between
+    moves and a jump: the same, and at least the variation measured on a fine sampling of q."""
+    from cellplan.sim.track import Segment, Track
+
+    lim = Limits(np.full(3, 2.0), np.full(3, 8.0), None, 1.0, 4.0)
+    a = joint_move(np.zeros(3), np.array([1.0, -0.5, 0.2]), lim)
+    b = joint_move(a.q1, np.array([0.2, 0.4, 0.2]), lim)
+    c = joint_move(b.q1 + 0.05, np.array([0.0, 0.0, 1.0]), lim)  # starts 0.05 rad off where b ended: a jump
+    sb = a.duration - 0.1  # b starts 0.1 s before a ends (the overlap superposes)
+    sc = sb + b.duration + 0.3
+    tr = Track("r", np.zeros(3), [Segment(0.0, a.duration, a, None), Segment(sb, sb + b.duration, b, None),
+                                  Segment(sc, sc + c.duration, c, None)])
+    end = sc + c.duration
+    t = np.concatenate([np.linspace(-0.2, end + 0.2, 301), [sb, sb + b.duration, sc]])
+    assert np.allclose(tr.qs(t), [tr.q(float(x)) for x in t], atol=1e-12)
+    x = sb + 0.05  # inside the overlap, by hand: q_a(x) + q_b(x - sb) - q_b(0)
+    assert np.allclose(tr.qs(np.array([x]))[0], a.position(x) + b.position(x - sb) - b.q0, atol=1e-12)
+    rng = np.random.default_rng(11)
+    lo = rng.uniform(-0.1, end, 60)
+    hi = lo + rng.uniform(0, end / 3, 60)
+    V = tr.variations(lo, hi)
+    assert np.allclose(V, [tr.variation(float(p), float(q)) for p, q in zip(lo, hi)], atol=1e-12)
+    for p, q, v in zip(lo, hi, V):
+        qq = tr.qs(np.linspace(p, q, 2001))
+        assert np.all(v >= np.abs(np.diff(qq, axis=0)).sum(axis=0) - 1e-9)
+    assert tr.variations(np.zeros(0), np.zeros(0)).shape == (0, 3)

@@ -237,3 +237,15 @@ def sphere_order(pieces_a, pieces_b, low_b=None) -> tuple[list, list]:
     lb = lb.ravel()
     order = np.argsort(lb, kind="stable")
     return order.tolist(), lb[order].tolist()
+
+
+def many_bounds(Cs: dict, alts: dict, Vs: dict) -> np.ndarray:
+    """[C1] L (k, p) of p pairs over k intervals: the sum over robots of V (k, n) @ Cᵀ (``Cs``: robot -> (p, n)
+    coefficients; ``Vs``: robot -> its moving joints' variations (k, n)), a pair with other rows (``alts``: robot ->
+    (pairs (r,), rows (r, n)), collision.cycle's relative coefficients) at the least of them."""
+    L = sum(V @ Cs[n].T for n, V in Vs.items())
+    for n, V in Vs.items():
+        idx, rows = alts[n]
+        if len(idx):
+            np.minimum.at(L, (slice(None), idx), V @ rows.T)
+    return L

@@ -30,7 +30,7 @@ from .meshpieces import touching
 from .placed import Stack, far_intervals, met, part_shape, placed_key, placed_parts, stacks, unfollowed
 from .refine import (clearance_asked, clearance_class, closest_candidates, device_candidates,  # noqa: F401
                      device_offsets, judged_clearances, matches as _matches)  # (clearance_*: read from here too)
-from .bounds import under_base, upper
+from .bounds import many_bounds, under_base, upper
 from .sampled import body_distances, robot_frames, sampled
 
 
@@ -349,7 +349,9 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
                     out[m] = side_bound(c, Cs[r][k], _variation(r, a, b), revolute(rbs[r].kin.chain.types))
             return out
 
-        def bound_s(a, b):
+        def bound_s(a, b):  # (len(sel),) over [a, b]; a, b arrays (k,): (k, len(sel)) over each [a_i, b_i]
+            if isinstance(a, np.ndarray):
+                return many_bounds(Cs, alts, {n: _moving_V(rbs[n], tracks[n].variations(a, b)) for n in robots})
             Vs = {n: _variation(n, a, b) for n in robots}
             L = np.zeros(len(sel))
             for n in robots:
@@ -370,7 +372,9 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
         far to matter (placed.far_intervals; its distance evaluations counted)."""
         place_s, distance_s, bound_s, active_s, _ = run
 
-        def frames_at(t):
+        def frames_at(t):  # (n + 1, 4, 4) at t, or (k, n + 1, 4, 4) at each of times t (k,)
+            if isinstance(t, np.ndarray):
+                return rbs[n].frames(np.array([tracks[n].q(float(x)) for x in t]).reshape(len(t), -1))
             return link_frames(rbs[n], tracks[n], t, fk_memo)
 
         def sample(t, k):  # pair k's distance at t as the check samples it

@@ -310,8 +310,9 @@ def placed_key(items, a: float, b: float, robots) -> tuple:
 def far_intervals(pairs: list, breaks, frames_at, bound, active, eps: float, sample=None, ev=None) -> dict:
     """The intervals of a robot's stack pairs that cannot hold their minimum (#37: a stack's pairs are cut at every
     put, so no interval repeats; most are spent far from the stack). ``pairs``: (robot item, stack) per pair;
-    ``breaks`` (m,) s; ``frames_at(t)``: the robot's world link frames then; ``bound(a, b)``: the pairs' [C1] bounds
-    (m,) over [a, b]; ``active(a, b)``: which pairs exist then; ``sample(t, s)``: pair s's distance at t as the check
+    ``breaks`` (m,) s; ``frames_at(t)``: the robot's world link frames (n + 1, 4, 4) then, or (k, n + 1, 4, 4) at
+    each of times t (k,); ``bound(A, B)``: the pairs' [C1] bounds (k, len(pairs)) over each [A_i, B_i] (arrays (k,));
+    ``active(a, b)``: which pairs exist then; ``sample(t, s)``: pair s's distance at t as the check
     samples it (a lower bound of the true one); ``ev`` gets the number of distances taken here. Returns (a, b) ->
     bool (len(pairs),): skip.
 
@@ -326,13 +327,8 @@ def far_intervals(pairs: list, breaks, frames_at, bound, active, eps: float, sam
     T = [float(t) for t in breaks]
     if len(T) < 2 or not pairs:
         return {}
-    Ls: dict = {}
-
-    def L(a, b):  # the pairs' [C1] bounds over [a, b], once
-        got = Ls.get((a, b))
-        if got is None:
-            got = Ls[(a, b)] = np.asarray(bound(a, b), float)
-        return got
+    geo: dict = {}  # pair -> (its boxes, its threshold U)
+    todo: list = []  # (pair, interval, a, b, d_a, d_b, parts mask): asked whether [C2] proves them far
 
     def exact(A, st, t, at) -> float:  # an upper bound of the pair's distance at t: the exact one (0 in contact)
         for p in A.body.pieces:
@@ -369,18 +365,9 @@ def far_intervals(pairs: list, breaks, frames_at, bound, active, eps: float, sam
             continue
         lo, hi = (np.array([b[k] for b in boxes], float) for k in (0, 1))
         llo, lhi = np.min([w[0] for w in local], axis=0), np.max([w[1] for w in local], axis=0)
-        c_l, h_l = (llo + lhi) / 2, (lhi - llo) / 2
-
-        def near(H, mask, lo=lo, hi=hi, c_l=c_l, h_l=h_l):  # the body's box at its link frame H to parts ``mask``
-            c, h = H[:3, :3] @ c_l + H[:3, 3], np.abs(H[:3, :3]) @ h_l
-            z = np.maximum(np.maximum(lo[mask] - (c + h), (c - h) - hi[mask]), 0.0)
-            return float(np.sqrt(np.einsum("ij,ij->i", z, z)).min())
-
-        H = np.array([frames_at(t)[A.body.link] for t in T])  # (m, 4, 4): the body's box at every break, to every
-        c, h = H[:, :3, :3] @ c_l + H[:, :3, 3], np.abs(H[:, :3, :3]) @ h_l  # part's box
-        z = np.maximum(np.maximum(lo[None] - (c + h)[:, None], (c - h)[:, None] - hi[None]), 0.0)
-        D = np.sqrt(np.einsum("mpi,mpi->mp", z, z))  # (m, P)
-        masks: dict = {}
+        box = (lo, hi, (llo + lhi) / 2, (lhi - llo) / 2, A.body.link)
+        D = _box_distances(box, np.array([frames_at(t)[A.body.link] for t in T]), None)  # (m, P): the body's box
+        masks: dict = {}  # at every break, to every part's box
         ends = []  # (interval, its parts, their mask, d_a, d_b)
         for q, (a, b) in enumerate(zip(T[:-1], T[1:])):
             at = st.present_at(0.5 * (a + b), robot)
@@ -400,18 +387,70 @@ def far_intervals(pairs: list, breaks, frames_at, bound, active, eps: float, sam
             U = min(U, exact(A, st, T[q] if da <= db else T[q + 1], at))
             count += 1
         thr = max(U, eps)
-
-        def proven(a, b, da, db, mask, depth, s=s, thr=thr, near=near, link=A.body.link):  # [C2] on halves, boxes only
-            if (max(da, 0.0) + max(db, 0.0) - L(a, b)[s]) / 2 > thr:
-                return True
-            if depth == 0:
-                return False
-            m = 0.5 * (a + b)
-            dm = near(frames_at(m)[link], mask)
-            return dm > thr and proven(a, m, da, dm, mask, depth - 1) and proven(m, b, dm, db, mask, depth - 1)
-
-        for q, _, mask, da, db in ends:
-            skip[q, s] = min(da, db) > thr and proven(T[q], T[q + 1], da, db, mask, SPLITS)
+        geo[s] = (box, thr)
+        todo += [(s, q, T[q], T[q + 1], da, db, mask) for q, _, mask, da, db in ends if min(da, db) > thr]
+    for q, s in _proven(todo, geo, frames_at, bound):
+        skip[q, s] = True
     if ev is not None:
         ev.append(count)
     return {(a, b): skip[q] for q, (a, b) in enumerate(zip(T[:-1], T[1:]))}
+
+
+def _box_distances(box, H, masks):
+    """The distances (k, P) of a robot body's box at its link frames ``H`` (k, 4, 4) along the world axes to the P
+    parts' boxes (``box``: their lows and highs (P, 3), the body's box centre and half extents in its link frame);
+    with ``masks`` (k, P) of bool, each frame's least over its parts (k,) (View.box_lows: lower bounds)."""
+    lo, hi, c_l, h_l, _ = box
+    c, h = H[:, :3, :3] @ c_l + H[:, :3, 3], np.abs(H[:, :3, :3]) @ h_l
+    z = np.maximum(np.maximum(lo[None] - (c + h)[:, None], (c - h)[:, None] - hi[None]), 0.0)
+    D = np.sqrt(np.einsum("mpi,mpi->mp", z, z))
+    return D if masks is None else np.where(masks, D, np.inf).min(axis=1)
+
+
+def _proven(todo: list, geo: dict, frames_at, bound) -> list:
+    """The (interval, pair) of ``todo`` (far_intervals) that [C2] proves farther than their pair's threshold: over
+    [a, b] at least (d_a + d_b - L) / 2 from the parts' boxes, on halves where the whole is not enough (at most
+    :data:`SPLITS` times; a half whose end comes within the threshold ends it). All at once: one bound of every
+    interval, then of every half down to the last level, and one forward kinematics of every point between."""
+    iv: dict = {}
+    at = [iv.setdefault((x[2], x[3]), len(iv)) for x in todo]
+    L0 = bound(np.array([k[0] for k in iv]), np.array([k[1] for k in iv])) if iv else None  # (intervals, pairs)
+    out, deep = [], []
+    for x, u in zip(todo, at):
+        s, q, a, b, da, db, _ = x
+        if (max(da, 0.0) + max(db, 0.0) - L0[u, s]) / 2 > geo[s][1]:
+            out.append((q, s))
+        elif SPLITS:
+            deep.append(x)
+    if not deep:
+        return out
+    n = 2 ** SPLITS
+    ivs = sorted({(x[2], x[3]) for x in deep})
+    row = {k: r for r, k in enumerate(ivs)}
+    G = np.array([a + (b - a) * np.arange(n + 1) / n for a, b in ivs])  # (I, n + 1): every piece's ends
+    G[:, 0], G[:, -1] = [a for a, _ in ivs], [b for _, b in ivs]
+    spans = [(d, j * (n >> d), (j + 1) * (n >> d)) for d in range(1, SPLITS + 1) for j in range(1 << d)]
+    Ls = bound(G[:, [x[1] for x in spans]].ravel(), G[:, [x[2] for x in spans]].ravel()).reshape(len(ivs),
+                                                                                                 len(spans), -1)
+    inner = np.unique(G[:, 1:-1])
+    F = frames_at(inner)  # (K, n + 1, 4, 4)
+    for s in sorted({x[0] for x in deep}):
+        mine = [x for x in deep if x[0] == s]
+        box, thr = geo[s]
+        r = np.array([row[(x[2], x[3])] for x in mine])
+        k = np.searchsorted(inner, G[r, 1:-1])  # (E, n - 1)
+        d = _box_distances(box, F[k.ravel(), box[4]], np.repeat([x[6] for x in mine], n - 1, axis=0))
+        d = np.column_stack([[x[4] for x in mine], d.reshape(len(mine), n - 1), [x[5] for x in mine]])  # (E, n + 1)
+        d0 = np.maximum(d, 0.0)
+        ok = None  # the level below's verdicts (E, 2^(depth + 1))
+        for depth in range(SPLITS, 0, -1):
+            w = n >> depth
+            first = (1 << depth) - 2  # this level's spans in ``spans``
+            L = Ls[r][:, first:first + (1 << depth), s]
+            test = (d0[:, 0:n:w] + d0[:, w::w] - L) / 2 > thr
+            if ok is not None:  # or its middle is farther and both its halves are proven
+                test |= (d[:, w // 2:n:w] > thr) & ok[:, 0::2] & ok[:, 1::2]
+            ok = test
+        top = (d[:, n // 2] > thr) & ok[:, 0] & ok[:, 1]
+        out += [(x[1], s) for x, v in zip(mine, top) if v]
+    return out

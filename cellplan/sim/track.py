@@ -63,6 +63,28 @@ class Track:
             q = q + s.move.position(t - s.start) - s.move.q0
         return q
 
+    def qs(self, times) -> np.ndarray:
+        """:meth:`q` at each of ``times`` (k,): (k, dof), each move's times at once."""
+        t = np.asarray(times, float)
+        k = np.searchsorted(self.starts, t, side="right")  # bisect_right of every time
+        Q = np.vstack([self.q_start[None]] + [s.move.q1[None] for s in self.segments])[k]  # where no move is on
+        if not len(t):
+            return Q
+        seen = np.zeros(len(t), bool)
+        lo, hi = float(t.min()), float(t.max())
+        for i in range(max(bisect.bisect_right(self.starts, lo) - 3, 0), len(self.segments)):
+            s = self.segments[i]
+            if s.start > hi:
+                break
+            on = (s.start <= t) & (t <= s.end) & (k - 3 <= i)  # q's own window of the moves that may be on
+            if not on.any():
+                continue
+            p = s.move.at(t[on] - s.start)[0]
+            fresh = ~seen[on]  # the first move on at a time gives q, the others add what they moved (a blend)
+            Q[on] = np.where(fresh[:, None], p, Q[on] + p - s.move.q0)
+            seen |= on
+        return Q
+
     def qd(self, t: float) -> np.ndarray:
         """Joint velocities (dof,) at time ``t``: the sum over the moves active then."""
         out = np.zeros(len(self.q_start))
@@ -83,6 +105,26 @@ class Track:
         for t, gap in self.jumps:
             if a <= t <= b:
                 V = V + gap
+        return V
+
+    def variations(self, a, b) -> np.ndarray:
+        """[C1] :meth:`variation` over each interval [a_i, b_i] (arrays (k,)): (k, dof), a move's intervals at once
+        (its own ``variations``, clipped to it)."""
+        a, b = np.asarray(a, float), np.asarray(b, float)
+        V = np.zeros((len(a), len(self.q_start)))
+        if not len(a):
+            return V
+        lo, hi = float(a.min()), float(b.max())
+        for s in self.segments[max(bisect.bisect_right(self.starts, lo) - 3, 0):]:
+            if s.start > hi:
+                break
+            on = (s.start <= b) & (s.end >= a)
+            if s.end < lo or not on.any():
+                continue
+            d = s.move.duration
+            V[on] += s.move.variations(np.clip(a[on] - s.start, 0.0, d), np.clip(b[on] - s.start, 0.0, d))  # [C1]
+        for t, gap in self.jumps:
+            V[(a <= t) & (t <= b)] += gap
         return V
 
     def breaks(self) -> list[float]:
