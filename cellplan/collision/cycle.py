@@ -33,6 +33,9 @@ from .refine import (clearance_asked, clearance_class, closest_candidates, devic
 from .bounds import many_bounds, under_base, upper
 from .sampled import body_distances, robot_frames, sampled
 
+ADAPT = 2.0  # a stack's pair is sampled exactly where its parts' boxes are within this many times its nearest
+# exact sample so far (beyond: the boxes' distance, a lower bound, as a pair beyond FAR is measured by its spheres)
+
 
 @dataclass(frozen=True)
 class Contact:
@@ -332,12 +335,18 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
             now[0] = t
             place_all(items, rbs, sub, t, held_now, fk_memo)
 
+        near = np.full(len(sel), np.inf)  # far None: each pair's smallest exact sample so far
+
         def distance_s(k):
             i, j = pairs[sel[k]]
+            f = far if far is not None else ADAPT * near[k]
             if not fixed_b[k]:
-                return pair_distance(items[i], items[j], rbs, held_now, far)
-            got = pair_distance(items[i], items[j], rbs, held_now, far, cert := [None])
-            certs[(k, now[0])] = cert[0]
+                got = pair_distance(items[i], items[j], rbs, held_now, f)
+            else:
+                got = pair_distance(items[i], items[j], rbs, held_now, f, cert := [None])
+                certs[(k, now[0])] = cert[0]
+            if far is None and got[1] is not None:
+                near[k] = min(near[k], max(float(np.linalg.norm(got[2] - got[1])), 0.0) if got[0] > 0 else 0.0)
             return got
 
         def side_s(a, b, idx, t):
@@ -374,7 +383,7 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
 
         def frames_at(t):  # (n + 1, 4, 4) at t, or (k, n + 1, 4, 4) at each of times t (k,)
             if isinstance(t, np.ndarray):
-                return rbs[n].frames(np.array([tracks[n].q(float(x)) for x in t]).reshape(len(t), -1))
+                return rbs[n].frames(tracks[n].qs(t))
             return link_frames(rbs[n], tracks[n], t, fk_memo)
 
         def sample(t, k):  # pair k's distance at t as the check samples it
@@ -416,7 +425,7 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
     for g, (sel, robots) in enumerate(groups):
         tick = (lambda k, n, g=g: progress((g + k / max(n, 1)) / len(groups))) if progress else None
         stacked = any(items[pairs[k][1]].placed is not None for k in sel)
-        place_s, distance_s, bound_s, active_s, side_s = runner(sel, robots, np.inf if stacked else FAR)
+        place_s, distance_s, bound_s, active_s, side_s = runner(sel, robots, None if stacked else FAR)
         if mode == "discrete":
             end = max(max(tracks[n].breaks(), default=0.0) for n in robots)
             times = np.arange(0.0, end + sample / 2, sample)

@@ -312,10 +312,9 @@ class LinearMove(Move):
         cum = self._cum()
         ta = np.clip(np.asarray(ta, float), 0.0, self.duration)
         tb = np.clip(np.asarray(tb, float), 0.0, self.duration)
-        sa, _ = self.path.at(ta)
-        sb, _ = self.path.at(tb)
-        ca, cb = _lerp(sa, self.s, cum), _lerp(sb, self.s, cum)
-        return np.where((tb > ta)[:, None], np.abs(cb - ca), 0.0)
+        s, _ = self.path.at(np.concatenate([ta, tb]))  # both ends in one evaluation
+        c = _lerp(s, self.s, cum)
+        return np.where((tb > ta)[:, None], np.abs(c[len(ta):] - c[:len(ta)]), 0.0)
 
     def _cum(self) -> np.ndarray:
         c = self.__dict__.get("_cumvar")
