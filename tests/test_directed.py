@@ -99,19 +99,25 @@ def _true_min(rb, body, fixed, qa, qb, n=400):
     return best
 
 
+def _ur5e_moves(seed: int, n: int):
+    """``n`` random joint-space moves (qa, qb) of one or two UR5e joints by up to 0.6 rad about a pose near home."""
+    rng = np.random.default_rng(seed)
+    home = np.radians([0, -90, 90, -90, -90, 0])
+    for _ in range(n):
+        qa = home + rng.uniform(-0.6, 0.6, 6)
+        qb = qa.copy()
+        js = rng.choice(6, size=rng.integers(1, 3), replace=False)
+        qb[js] += rng.uniform(-0.6, 0.6, len(js))
+        yield qa, qb
+
+
 def test_the_directed_bound_never_exceeds_the_distance_along_a_ur5e_motion():
     """Random joint-space moves of one or two of the UR5e's joints (UR's meshes) near a tilted box: from either
     end, the [C9] bound is never above the distance sampled densely in between, and over some of them it proves
     more than [C2]'s (d(a) + d(b) - L) / 2. (Swapping the prismatic and revolute κ breaks the first on 1 in 10.)"""
     rb, fixed = _scene(UR5E)
-    rng = np.random.default_rng(9)
-    home = np.radians([0, -90, 90, -90, -90, 0])
     tighter = checked = 0
-    for _ in range(40):
-        qa = home + rng.uniform(-0.6, 0.6, 6)
-        qb = qa.copy()
-        js = rng.choice(6, size=rng.integers(1, 3), replace=False)
-        qb[js] += rng.uniform(-0.6, 0.6, len(js))
+    for qa, qb in _ur5e_moves(9, 40):
         for body in [b for b in rb.bodies if b.link and b.link >= 2]:
             da, ca, la = _bound(rb, body, fixed, qa, qb)
             db, cb, lb = _bound(rb, body, fixed, qb, qa)
@@ -158,3 +164,63 @@ def test_a_pair_beyond_the_nearest_that_cannot_be_told_from_touching_stays_in_th
     got, cert = directed.nearest_directed([above, beside, off], fixed, np.array([[1.0, 0.0, 0.0]]), rev)
     assert got[0][0] == pytest.approx(0.020)
     assert side_bound(cert, np.array([1.0]), np.array([0.010]), rev) == pytest.approx(0.015)
+
+
+def _gap_bound(rb, body, fixed, qa, qb):
+    """[C9] from the boxes along the world axes at the end ``qa`` of qa -> qb (collision.directed.gap_certificate:
+    the body's link-local box turned into the world, the fixed pieces' world boxes): the bound and the gaps' least."""
+    from cellplan.collision.bounds import world_box
+    from cellplan.collision.directed import gap_certificate
+    from cellplan.collision.measure import body_box
+    from cellplan.collision.placed import View
+
+    frames = _at(rb, body, qa)
+    n = len(rb.kin.chain.types)
+    rev = revolute(rb.kin.chain.types)
+    boxes = [world_box(p) for p in fixed.pieces]
+    view = View(fixed, (), (), boxes=tuple(np.array([b[k] for b in boxes]) for k in (0, 1)))
+    G = view.gaps(*body_box(body, frames[body.link]))
+    low = np.sqrt((G * G).sum(axis=1))
+    if not (low > 0).any():
+        return None, None
+    cert = gap_certificate(G, low, axes_of(frames, n), rev)
+    V = joint_variation_to_moving(rb.kin.chain, np.abs(np.asarray(qb, float) - qa))
+    return float(low.min()), side_bound(cert, rb.coefficients(body), V, rev)
+
+
+_CORNER = float(np.sqrt(2 * 50.0 ** 2 + 21.0 ** 2))  # mm: the gap off a corner, 50 x 50 mm across and 21 mm down
+
+
+@pytest.mark.parametrize("block, qb, gap_mm, expect_mm", [
+    ("0, 0, -121", [1.0, 0.6, 0.0, 0.0], 21.0, 21.0),  # across the top of the block 21 mm below
+    ("121, 0, 0", [0.0, 0.0, -0.8, 0.0], 21.0, 21.0),  # down beside it, 21 mm off to the side
+    ("0, 0, -121", [0.0, 0.0, -0.010, 0.0], 21.0, 11.0),  # 10 mm down towards it
+    ("150, 150, -121", [0.0, 0.0, -0.010, 0.0], _CORNER, _CORNER - 10.0 * 21.0 / _CORNER),  # off a corner, 10 down
+])
+def test_the_boxes_gap_bounds_the_distance_along_its_own_direction(block, qb, gap_mm, expect_mm):
+    """Hand-worked on the gantry's 100 mm cube, from the boxes alone (no exact distance, a stack's far samples): the
+    gap vector is across the faces (or from the corner), and only the motion along it counts: 21 mm across a face
+    whatever the gantry does across it, 21 - 10 mm moving 10 mm towards it, and off a corner (gap (50, 50, 21) mm,
+    73.8 mm) 73.8 - 10 x 21 / 73.8 = 70.9 mm, which [C1]'s whole motion (10 mm) would give as 63.8."""
+    rb, fixed = _scene(GANTRY % block)
+    body = next(b for b in rb.bodies if b.link == 4)
+    gap, low = _gap_bound(rb, body, fixed, np.zeros(4), qb)
+    assert gap == pytest.approx(gap_mm / 1e3, abs=1e-9)
+    assert low == pytest.approx(expect_mm / 1e3, abs=1e-9)
+
+
+def test_the_boxes_gap_bound_never_exceeds_the_distance_along_a_ur5e_motion():
+    """Random joint-space moves of one or two UR5e joints near a tilted box (UR's meshes): from either end, the [C9]
+    bound from the boxes along the world axes is never above the distance sampled densely in between."""
+    rb, fixed = _scene(UR5E)
+    checked = 0
+    for qa, qb in _ur5e_moves(11, 30):
+        for body in [b for b in rb.bodies if b.link and b.link >= 2]:
+            _, la = _gap_bound(rb, body, fixed, qa, qb)
+            _, lb = _gap_bound(rb, body, fixed, qb, qa)
+            if la is None or lb is None or max(la, lb) <= 0:
+                continue
+            true = _true_min(rb, body, fixed, qa, qb, 100)
+            assert la <= true + 1e-9 and lb <= true + 1e-9, (body.name, la, lb, true)
+            checked += 1
+    assert checked >= 40, checked

@@ -9,7 +9,8 @@ import math
 import numpy as np
 
 from .bodies import nearest_pieces
-from .directed import nearest_of
+from .bounds import world_box
+from .directed import axes_of, gap_certificate, nearest_of, revolute
 
 FAR = 0.2  # m: pairs whose bounding spheres are this far apart use the sphere distance (a lower bound)
 
@@ -61,8 +62,15 @@ def pair_distance(A, B, rbs, frames, far=FAR, cert=None):
                 cert[0] = c
             return got
         low = B.lows(ca, A.body.radius) if B.members else np.array([math.inf])
+        G = None
+        if B.members:  # and by the body's box along the world axes (its link-local box turned there)
+            G = B.gaps(*body_box(A.body, frames[A.robot][A.body.link]))
+            low = np.maximum(low, np.sqrt(np.einsum("ij,ij->i", G, G)))
         if float(low.min()) > far:
             got = (float(low.min()), None, None)
+            if cert is not None:  # [C9] from the boxes: the body's motion along the way across each gap
+                types = rbs[A.robot].kin.chain.types
+                cert[0] = gap_certificate(G, low, axes_of(frames[A.robot], len(types)), revolute(types))
         else:
             place_pieces(A)
             low = np.maximum(low, B.box_lows(A.body.pieces))
@@ -91,6 +99,18 @@ def pair_distance(A, B, rbs, frames, far=FAR, cert=None):
         place_pieces(A)
         return directed_distance(A, B, rbs, frames, cert)
     return exact_distance(A, B)
+
+
+def body_box(body, H) -> tuple:
+    """The centre (3,) and half extents (3,) of a box along the world axes holding robot body ``body``'s pieces at its
+    link frame ``H`` (4, 4): its box in the link frame (kept on the body), turned and moved there."""
+    got = getattr(body, "local_box", None)
+    if got is None:
+        boxes = [world_box(p, p.local[:3]) for p in body.pieces]
+        lo, hi = np.min([b[0] for b in boxes], axis=0), np.max([b[1] for b in boxes], axis=0)
+        got = body.local_box = ((lo + hi) / 2, (hi - lo) / 2)
+    c, h = got
+    return H[:3, :3] @ c + H[:3, 3], np.abs(H[:3, :3]) @ h
 
 
 def directed_distance(A, B, rbs, frames, cert, low=None):

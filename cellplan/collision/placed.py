@@ -68,6 +68,13 @@ class View:
         lo, hi = self.boxes
         return np.linalg.norm(np.maximum(np.maximum(lo - c, c - hi), 0.0), axis=1) - r
 
+    def gaps(self, c, h) -> np.ndarray:
+        """The vectors (N, 3) across the gap from a box along the world axes (centre ``c`` (3,), half extents ``h``
+        (3,)) to each piece's box: per axis the gap (signed: towards the piece), 0 where they overlap along it (their
+        lengths: lower bounds of the distances)."""
+        lo, hi = self.boxes
+        return np.maximum(lo - (c + h), 0.0) - np.maximum((c - h) - hi, 0.0)
+
     def box_lows(self, pieces) -> np.ndarray:
         """Lower bounds (m) of the distance of placed ``pieces`` (a robot body's) to each piece: their boxes along the
         world axes apart (collision.bounds.world_box)."""
@@ -339,6 +346,7 @@ def far_intervals(pairs: list, breaks, frames_at, bound, active, eps: float, sam
 
     skip = np.zeros((len(T) - 1, len(pairs)), bool)
     count = 0
+    FT = None
     for s, (A, st) in enumerate(pairs):
         robot = A.robot if A.body.kind == "gripper" else None
         if A.body.link == 0 and sample is not None:
@@ -366,16 +374,21 @@ def far_intervals(pairs: list, breaks, frames_at, bound, active, eps: float, sam
         lo, hi = (np.array([b[k] for b in boxes], float) for k in (0, 1))
         llo, lhi = np.min([w[0] for w in local], axis=0), np.max([w[1] for w in local], axis=0)
         box = (lo, hi, (llo + lhi) / 2, (lhi - llo) / 2, A.body.link)
-        D = _box_distances(box, np.array([frames_at(t)[A.body.link] for t in T]), None)  # (m, P): the body's box
-        masks: dict = {}  # at every break, to every part's box
+        if FT is None:  # the robot's link frames at every break (m, n + 1, 4, 4), once for all its pairs
+            FT = np.array([frames_at(t) for t in T])
+        D = _box_distances(box, FT[:, A.body.link], None)  # (m, P): the body's box at every break, to every part's
+        least: dict = {}  # parts lying there -> their mask (P,), the least of D over them at every break (m,)
         ends = []  # (interval, its parts, their mask, d_a, d_b)
         for q, (a, b) in enumerate(zip(T[:-1], T[1:])):
             at = st.present_at(0.5 * (a + b), robot)
             if at:
-                mask = masks.get(at)
-                if mask is None:
-                    mask = masks[at] = np.isin(of, at)
-                ends.append((q, at, mask, float(D[q, mask].min()), float(D[q + 1, mask].min())))
+                got = least.get(at)
+                if got is None:
+                    on = np.zeros(len(st.members), bool)
+                    on[list(at)] = True
+                    mask = on[of]
+                    got = least[at] = (mask, np.where(mask, D, np.inf).min(axis=1).tolist())
+                ends.append((q, at, got[0], got[1][q], got[1][q + 1]))
         U, tried, found = math.inf, 0, 0
         for q, at, _, da, db in sorted(ends, key=lambda x: min(x[3], x[4])):
             if found == 3 or tried == TRIES:  # the three nearest intervals where the pair exists (a part: held)
@@ -411,28 +424,28 @@ def _proven(todo: list, geo: dict, frames_at, bound) -> list:
     """The (interval, pair) of ``todo`` (far_intervals) that [C2] proves farther than their pair's threshold: over
     [a, b] at least (d_a + d_b - L) / 2 from the parts' boxes, on halves where the whole is not enough (at most
     :data:`SPLITS` times; a half whose end comes within the threshold ends it). All at once: one bound of every
-    interval, then of every half down to the last level, and one forward kinematics of every point between."""
-    iv: dict = {}
-    at = [iv.setdefault((x[2], x[3]), len(iv)) for x in todo]
-    L0 = bound(np.array([k[0] for k in iv]), np.array([k[1] for k in iv])) if iv else None  # (intervals, pairs)
+    interval's 2^SPLITS pieces ([C1]: what a body moves over a span is at most the sum of what it moves over its
+    pieces, so every half's L and the whole's are their pieces' sums), one forward kinematics of every point between."""
+    if not todo:
+        return []
+    n = 2 ** SPLITS
+    ivs = sorted({(x[2], x[3]) for x in todo})
+    row = {k: r for r, k in enumerate(ivs)}
+    G = np.array([a + (b - a) * np.arange(n + 1) / n for a, b in ivs])  # (I, n + 1): every piece's ends
+    G[:, 0], G[:, -1] = [a for a, _ in ivs], [b for _, b in ivs]
+    Lp = bound(G[:, :-1].ravel(), G[:, 1:].ravel()).reshape(len(ivs), n, -1)  # (I, n, pairs): each piece's
+    L0 = Lp.sum(axis=1)  # (I, pairs): each whole interval's
     out, deep = [], []
-    for x, u in zip(todo, at):
+    for x in todo:
         s, q, a, b, da, db, _ = x
-        if (max(da, 0.0) + max(db, 0.0) - L0[u, s]) / 2 > geo[s][1]:
+        if (max(da, 0.0) + max(db, 0.0) - L0[row[(a, b)], s]) / 2 > geo[s][1]:
             out.append((q, s))
         elif SPLITS:
             deep.append(x)
     if not deep:
         return out
-    n = 2 ** SPLITS
-    ivs = sorted({(x[2], x[3]) for x in deep})
-    row = {k: r for r, k in enumerate(ivs)}
-    G = np.array([a + (b - a) * np.arange(n + 1) / n for a, b in ivs])  # (I, n + 1): every piece's ends
-    G[:, 0], G[:, -1] = [a for a, _ in ivs], [b for _, b in ivs]
-    spans = [(d, j * (n >> d), (j + 1) * (n >> d)) for d in range(1, SPLITS + 1) for j in range(1 << d)]
-    Ls = bound(G[:, [x[1] for x in spans]].ravel(), G[:, [x[2] for x in spans]].ravel()).reshape(len(ivs),
-                                                                                                 len(spans), -1)
-    inner = np.unique(G[:, 1:-1])
+    levels = {depth: Lp.reshape(len(ivs), 1 << depth, n >> depth, -1).sum(axis=2) for depth in range(1, SPLITS + 1)}
+    inner = np.unique(G[sorted({row[(x[2], x[3])] for x in deep}), 1:-1])
     F = frames_at(inner)  # (K, n + 1, 4, 4)
     for s in sorted({x[0] for x in deep}):
         mine = [x for x in deep if x[0] == s]
@@ -445,8 +458,7 @@ def _proven(todo: list, geo: dict, frames_at, bound) -> list:
         ok = None  # the level below's verdicts (E, 2^(depth + 1))
         for depth in range(SPLITS, 0, -1):
             w = n >> depth
-            first = (1 << depth) - 2  # this level's spans in ``spans``
-            L = Ls[r][:, first:first + (1 << depth), s]
+            L = levels[depth][r][:, :, s]
             test = (d0[:, 0:n:w] + d0[:, w::w] - L) / 2 > thr
             if ok is not None:  # or its middle is farther and both its halves are proven
                 test |= (d[:, w // 2:n:w] > thr) & ok[:, 0::2] & ok[:, 1::2]
