@@ -4,6 +4,8 @@ what the first proved."""
 
 from __future__ import annotations
 
+import bisect
+
 import numpy as np
 
 from .advance import PairOutcome, advance
@@ -13,8 +15,12 @@ def interval_key(tr, a, b, holds, tool):
     """What decides a robot's solo pairs over [a, b]: the moves active (and where in them), else its pose,
     and what it holds and where it works. Equal keys give equal outcomes (shifted in time)."""
     m = (a + b) / 2
-    act = [(id(s.move), round(a - s.start, 9), round(b - s.start, 9)) for s in tr.segments
-           if s.start < b and s.end > a]
+    act = []  # the moves on over [a, b]: from 3 before the last to start by a (at most 3 overlap: sim.track.Track)
+    for s in tr.segments[max(bisect.bisect_right(tr.starts, a) - 3, 0):]:
+        if s.start >= b:
+            break
+        if s.end > a:
+            act.append((id(s.move), round(a - s.start, 9), round(b - s.start, 9)))
     pose = tuple(np.round(tr.q(m), 12)) if not act else ()
     held = tuple(p for s, e, p in holds[tr.robot] if s <= m <= e)
     at = tuple(sorted(n for s, e, names in tool[tr.robot] if s <= m <= e for n in names))
