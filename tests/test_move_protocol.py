@@ -169,3 +169,9 @@ def test_a_track_s_batched_joints_and_variations_are_the_single_ones_and_bound_t
         qq = tr.qs(np.linspace(p, q, 2001))
         assert np.all(v >= np.abs(np.diff(qq, axis=0)).sum(axis=0) - 1e-9)
     assert tr.variations(np.zeros(0), np.zeros(0)).shape == (0, 3)
+    # times and a partition's pieces in increasing order (the far intervals' grid): each move's a slice of them
+    ts = np.sort(t)
+    assert np.allclose(tr.qs(ts), [tr.q(float(x)) for x in ts], atol=1e-12)
+    grid = np.concatenate([np.linspace(-0.2, sb, 7), np.linspace(sb, sc + 0.1, 40)[1:], [end, end + 0.5]])
+    assert np.allclose(tr.variations(grid[:-1], grid[1:]),
+                       [tr.variation(float(p), float(q)) for p, q in zip(grid[:-1], grid[1:])], atol=1e-12)

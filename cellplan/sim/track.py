@@ -64,25 +64,36 @@ class Track:
         return q
 
     def qs(self, times) -> np.ndarray:
-        """:meth:`q` at each of ``times`` (k,): (k, dof), each move's times at once."""
+        """:meth:`q` at each of ``times`` (k,): (k, dof), each move's times at once (in increasing order, each
+        move's a slice of them, found by bisection: the same values, at less cost than a mask of all)."""
         t = np.asarray(times, float)
         k = np.searchsorted(self.starts, t, side="right")  # bisect_right of every time
         Q = np.vstack([self.q_start[None]] + [s.move.q1[None] for s in self.segments])[k]  # where no move is on
         if not len(t):
             return Q
+        ordered = bool(np.all(t[1:] >= t[:-1]))
         seen = np.zeros(len(t), bool)
         lo, hi = float(t.min()), float(t.max())
         for i in range(max(bisect.bisect_right(self.starts, lo) - 3, 0), len(self.segments)):
             s = self.segments[i]
             if s.start > hi:
                 break
-            on = (s.start <= t) & (t <= s.end) & (k - 3 <= i)  # q's own window of the moves that may be on
-            if not on.any():
-                continue
+            if ordered:  # the times within [start, end]: one slice
+                j0, j1 = int(np.searchsorted(t, s.start, "left")), int(np.searchsorted(t, s.end, "right"))
+                if j1 <= j0:
+                    continue
+                ok = k[j0:j1] - 3 <= i
+                if not ok.any():
+                    continue
+                on = slice(j0, j1) if ok.all() else np.flatnonzero(ok) + j0
+            else:
+                on = (s.start <= t) & (t <= s.end) & (k - 3 <= i)  # q's own window of the moves that may be on
+                if not on.any():
+                    continue
             p = s.move.at(t[on] - s.start)[0]
             fresh = ~seen[on]  # the first move on at a time gives q, the others add what they moved (a blend)
             Q[on] = np.where(fresh[:, None], p, Q[on] + p - s.move.q0)
-            seen |= on
+            seen[on] = True
         return Q
 
     def qd(self, t: float) -> np.ndarray:
@@ -109,19 +120,29 @@ class Track:
 
     def variations(self, a, b) -> np.ndarray:
         """[C1] :meth:`variation` over each interval [a_i, b_i] (arrays (k,)): (k, dof), a move's intervals at once
-        (its own ``variations``, clipped to it)."""
+        (its own ``variations``, clipped to it; intervals in increasing order of both ends, as a partition's pieces
+        are: each move's a slice of them, found by bisection)."""
         a, b = np.asarray(a, float), np.asarray(b, float)
         V = np.zeros((len(a), len(self.q_start)))
         if not len(a):
             return V
+        ordered = bool(np.all(a[1:] >= a[:-1]) and np.all(b[1:] >= b[:-1]))
         lo, hi = float(a.min()), float(b.max())
         for s in self.segments[max(bisect.bisect_right(self.starts, lo) - 3, 0):]:
             if s.start > hi:
                 break
-            on = (s.start <= b) & (s.end >= a)
-            if s.end < lo or not on.any():
+            if s.end < lo:
                 continue
             d = s.move.duration
+            if ordered:  # the intervals with b >= start and a <= end: one slice
+                j0, j1 = int(np.searchsorted(b, s.start, "left")), int(np.searchsorted(a, s.end, "right"))
+                if j1 > j0:
+                    V[j0:j1] += s.move.variations(np.clip(a[j0:j1] - s.start, 0.0, d),
+                                                  np.clip(b[j0:j1] - s.start, 0.0, d))  # [C1]
+                continue
+            on = (s.start <= b) & (s.end >= a)
+            if not on.any():
+                continue
             V[on] += s.move.variations(np.clip(a[on] - s.start, 0.0, d), np.clip(b[on] - s.start, 0.0, d))  # [C1]
         for t, gap in self.jumps:
             V[(a <= t) & (t <= b)] += gap
