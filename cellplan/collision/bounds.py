@@ -243,9 +243,11 @@ def many_bounds(Cs: dict, alts: dict, Vs: dict) -> np.ndarray:
     """[C1] L (k, p) of p pairs over k intervals: the sum over robots of V (k, n) @ Cᵀ (``Cs``: robot -> (p, n)
     coefficients; ``Vs``: robot -> its moving joints' variations (k, n)), a pair with other rows (``alts``: robot ->
     (pairs (r,), rows (r, n)), collision.cycle's relative coefficients) at the least of them."""
-    L = sum(V @ Cs[n].T for n, V in Vs.items())
+    L = np.zeros(0)
+    for k, (n, V) in enumerate(Vs.items()):
+        L = V @ Cs[n].T if k == 0 else L + V @ Cs[n].T
     for n, V in Vs.items():
         idx, rows = alts[n]
         if len(idx):
-            np.minimum.at(L, (slice(None), idx), V @ rows.T)
+            np.minimum.at(L.T, idx, (V @ rows.T).T)  # L's columns idx (a view: in place), repeats each counted
     return L

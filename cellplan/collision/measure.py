@@ -68,7 +68,7 @@ def pair_distance(A, B, rbs, frames, far=FAR, cert=None):
             low = np.maximum(low, np.sqrt(np.einsum("ij,ij->i", G, G)))
         if float(low.min()) > far:
             got = (float(low.min()), None, None)
-            if cert is not None:  # [C9] from the boxes: the body's motion along the way across each gap
+            if cert is not None and G is not None:  # [C9] from the boxes: the body's motion along the way across each gap
                 types = rbs[A.robot].kin.chain.types
                 cert[0] = gap_certificate(G, low, axes_of(frames[A.robot], len(types)), revolute(types))
         else:

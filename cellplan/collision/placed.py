@@ -463,6 +463,7 @@ def _proven(todo: list, geo: dict, frames_at, bound) -> list:
             if ok is not None:  # or its middle is farther and both its halves are proven
                 test |= (d[:, w // 2:n:w] > thr) & ok[:, 0::2] & ok[:, 1::2]
             ok = test
+        assert ok is not None  # SPLITS >= 1 here
         top = (d[:, n // 2] > thr) & ok[:, 0] & ok[:, 1]
         out += [(x[1], s) for x, v in zip(mine, top) if v]
     return out

@@ -78,6 +78,7 @@ class Track:
             s = self.segments[i]
             if s.start > hi:
                 break
+            on: slice | np.ndarray
             if ordered:  # the times within [start, end]: one slice
                 j0, j1 = int(np.searchsorted(t, s.start, "left")), int(np.searchsorted(t, s.end, "right"))
                 if j1 <= j0:
