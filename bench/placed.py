@@ -1,13 +1,24 @@
 """Placed parts as bodies (#37): the certified check of a 3-layer palletizer with the stack's cartons as
-collision bodies against the same check without them, CPU seconds in one process (best of 3) and their ratio
-(target: at most 1.2), of the check alone (`collision.cycle.certify_cycle` on one simulated cycle: the issue's
-figure; alternating, best of 5) and of the whole run (`run_cell`: simulation and zones, the same in both, included).
+collision bodies against the same check without them, CPU seconds in one process and their ratio (target: at most
+1.2), of the check alone (`collision.cycle.certify_cycle` on one simulated cycle: the issue's figure; alternating,
+best of 9, and the median of each round's ratio) and of the whole run (`run_cell`: simulation and zones, the same in
+both, included; best of 3).
 
     python bench/placed.py [CELL]
+
+CPU time on a shared 2-core VM drifts by 2x between runs, so the figure that holds still is the instructions of one
+check under callgrind, with and without the placed parts (about 6 minutes each):
+
+    valgrind --tool=callgrind --collect-atstart=no --toggle-collect=functools_reduce python SCRIPT
+
+where SCRIPT loads the cell, simulates it, runs certify_cycle once (warm) and then once inside
+``functools.reduce(lambda x, y: cycle.certify_cycle(cell, res), [0], None)`` (the collected call), with
+``cycle.placed_parts = lambda *a, **k: []`` for the run without.
 """
 
 from __future__ import annotations
 
+import statistics
 import sys
 import time
 from pathlib import Path
@@ -45,21 +56,28 @@ def main():
 
     res = simulate(cell)
     alone: dict = {}
+    pairs: list = []  # each round's ratio, with and without timed back to back
     variants = (("with placed parts", real), ("without", lambda *a, **k: []))
-    for rnd in range(6):  # alternating, best of 5 after a warm round: this machine's CPU time drifts between runs
+    for rnd in range(10):  # alternating, after a warm round: this machine's CPU time drifts between runs (2x seen)
+        got = {}
         for label, fn in variants:
             cycle.placed_parts = fn
             try:
                 t = time.process_time()
                 cycle.certify_cycle(cell, res)
-                dt = time.process_time() - t
+                got[label] = time.process_time() - t
             finally:
                 cycle.placed_parts = real
-            if rnd:
+        if rnd:
+            for label, dt in got.items():
                 alone[label] = min(alone.get(label, 9e9), dt)
+            pairs.append(got["with placed parts"] / got["without"])
     for label, _ in variants:
-        print(f"{path.name} certified check alone, {label}: {alone[label]:.2f} s CPU")
-    print(f"ratio of the certified checks {alone['with placed parts'] / alone['without']:.2f} (target <= 1.2)")
+        print(f"{path.name} certified check alone, {label}: {alone[label]:.2f} s CPU (best of 9)")
+    print(f"ratio of the certified checks, round by round: median {statistics.median(pairs):.2f}, "
+          f"{min(pairs):.2f} to {max(pairs):.2f}")
+    print(f"ratio of the certified checks' best {alone['with placed parts'] / alone['without']:.2f} (target <= 1.2; "
+          "the instructions of one check under callgrind are the steady figure: see this file's docstring)")
 
 
 if __name__ == "__main__":
