@@ -224,3 +224,18 @@ def test_the_boxes_gap_bound_never_exceeds_the_distance_along_a_ur5e_motion():
             assert la <= true + 1e-9 and lb <= true + 1e-9, (body.name, la, lb, true)
             checked += 1
     assert checked >= 40, checked
+
+
+def test_no_gap_among_the_nearest_boxes_gives_no_certificate():
+    """A body's ball 0.42 m from a part's box whose box along the world axes overlaps the body's (its corner sticks out
+    past the ball): no direction to bound along, so no certificate (the check then keeps [C2]), never an empty one
+    that [C9] would fail on (found by a review); beside a near box with a gap, the overlapping one is the rest."""
+    from cellplan.collision.directed import gap_certificate
+
+    axes, rev = np.array([[1.0, 0.0, 0.0]]), np.array([False])
+    assert gap_certificate(np.zeros((1, 3)), np.array([0.422]), axes, rev) is None
+    cert = gap_certificate(np.array([[0.0, 0.0, 0.0], [0.0, 0.3, 0.0]]), np.array([0.31, 0.30]), axes, rev)
+    assert cert is not None
+    seps, dists, kappa, rest = cert
+    assert seps.tolist() == [0.3] and dists.tolist() == [0.30] and rest == 0.31
+    assert side_bound(cert, np.array([1.0]), np.array([0.05]), rev) == pytest.approx(0.26)  # the rest less 0.05

@@ -106,16 +106,19 @@ def nearest_of(A, B, frames: dict, rb, low_b=None) -> tuple:
     return nearest_directed(A.body.pieces, B.body.pieces, axes_of(frames[A.robot], len(types)), revolute(types), low_b)
 
 
-def gap_certificate(G: np.ndarray, low: np.ndarray, axes: np.ndarray, revolute: np.ndarray) -> tuple:
+def gap_certificate(G: np.ndarray, low: np.ndarray, axes: np.ndarray, revolute: np.ndarray) -> tuple | None:
     """[C9] certificate of a robot body and a fixed one's pieces from boxes along the world axes about them: ``G``
     (N, 3) the vectors across the gap from the body's box to each piece's (collision.placed.View.gaps), ``low`` (N,)
     > 0 lower bounds of the distances (at least the gaps' lengths): (separations, distances, κ, the rest's
-    distance) as :func:`nearest_directed`'s. Along u = G / |G| two such boxes are |G| apart (their nearest points
-    differ by G), and so at least are the pieces inside them; the pieces past best + max(0.5 x best, 10 mm), and
-    those whose boxes overlap the body's, count as the rest (by ``low``)."""
+    distance) as :func:`nearest_directed`'s, or None where none of the nearest has a gap. Along u = G / |G| two
+    such boxes are |G| apart (their nearest points differ by G), and so at least are the pieces inside them; the
+    pieces past best + max(0.5 x best, 10 mm), and those whose boxes overlap the body's, count as the rest (by
+    ``low``)."""
     g = np.sqrt(np.einsum("ij,ij->i", G, G))
     best = float(low.min())
     near = (low < best + max(MARGIN_ABS, MARGIN_REL * best)) & (g > 0)
+    if not near.any():  # the nearest boxes overlap the body's (its ball's distance was the larger): no direction
+        return None
     u = G[near] / g[near][:, None]
     dots = u @ axes.T  # (P, n)
     kappa = np.where(revolute[None], np.sqrt(np.maximum(0.0, 1.0 - dots * dots)), np.abs(dots))

@@ -15,7 +15,7 @@ def interval_key(tr, a, b, holds, tool):
     """What decides a robot's solo pairs over [a, b]: the moves active (and where in them), else its pose,
     and what it holds and where it works. Equal keys give equal outcomes (shifted in time)."""
     m = (a + b) / 2
-    act = []  # the moves on over [a, b]: from 3 before the last to start by a (at most 3 overlap: sim.track.Track)
+    act = []  # the moves on over [a, b]: from 3 before the last to start by a (a blend overlaps only the next move)
     for s in tr.segments[max(bisect.bisect_right(tr.starts, a) - 3, 0):]:
         if s.start >= b:
             break
