@@ -124,6 +124,17 @@ def world_box(piece, M=None) -> tuple:
     return w.min(axis=0) - grow, w.max(axis=0) + grow
 
 
+def local_box(body) -> tuple | None:
+    """[C6] The centre (3,) and half extents (3,) of a box along the axes of a robot body's link frame holding its
+    pieces (their :func:`world_box` at their frames in the link's), kept on the body; None without pieces."""
+    got = getattr(body, "local_box", None)
+    if got is None and body.pieces:
+        boxes = [world_box(p, p.local[:3]) for p in body.pieces]
+        lo, hi = np.min([b[0] for b in boxes], axis=0), np.max([b[1] for b in boxes], axis=0)
+        got = body.local_box = ((lo + hi) / 2, (hi - lo) / 2)
+    return got
+
+
 def top(piece, n) -> float:
     """The piece's highest point along unit ``n`` (world): its support, m."""
     return extent(piece, *(float(x) for x in n))

@@ -102,8 +102,14 @@ def nearest_of(A, B, frames: dict, rb, low_b=None) -> tuple:
     """:func:`nearest_directed` of robot item ``A`` and fixed item ``B`` (collision.cycle's items, their pieces
     placed), with ``A``'s joint axes from its robot's world link frames ``frames[A.robot]`` and ``rb`` its
     collision.bodies.RobotBodies."""
+    return nearest_directed(A.body.pieces, B.body.pieces, *joint_axes(frames[A.robot], rb), low_b)
+
+
+def joint_axes(frames: np.ndarray, rb) -> tuple[np.ndarray, np.ndarray]:
+    """A robot's moving joints' world axes (n, 3) from its world link frames (n + 1, 4, 4) (:func:`axes_of`), and
+    which are revolute (n,) (``rb``: its collision.bodies.RobotBodies)."""
     types = rb.kin.chain.types
-    return nearest_directed(A.body.pieces, B.body.pieces, axes_of(frames[A.robot], len(types)), revolute(types), low_b)
+    return axes_of(frames, len(types)), revolute(types)
 
 
 def gap_certificate(G: np.ndarray, low: np.ndarray, axes: np.ndarray, revolute: np.ndarray) -> tuple | None:

@@ -4,8 +4,6 @@ what the first proved."""
 
 from __future__ import annotations
 
-import bisect
-
 import numpy as np
 
 from .advance import PairOutcome, advance
@@ -15,8 +13,8 @@ def interval_key(tr, a, b, holds, tool):
     """What decides a robot's solo pairs over [a, b]: the moves active (and where in them), else its pose,
     and what it holds and where it works. Equal keys give equal outcomes (shifted in time)."""
     m = (a + b) / 2
-    act = []  # the moves on over [a, b]: from 3 before the last to start by a (a blend overlaps only the next move)
-    for s in tr.segments[max(bisect.bisect_right(tr.starts, a) - 3, 0):]:
+    act = []  # the moves on over [a, b]
+    for s in tr.segments[tr.first_on(a):]:
         if s.start >= b:
             break
         if s.end > a:

@@ -9,8 +9,8 @@ import math
 import numpy as np
 
 from .bodies import nearest_pieces
-from .bounds import world_box
-from .directed import axes_of, gap_certificate, nearest_of, revolute
+from .bounds import local_box
+from .directed import gap_certificate, joint_axes, nearest_of
 
 FAR = 0.2  # m: pairs whose bounding spheres are this far apart use the sphere distance (a lower bound)
 
@@ -63,14 +63,14 @@ def pair_distance(A, B, rbs, frames, far=FAR, cert=None):
             return got
         low = B.lows(ca, A.body.radius) if B.members else np.array([math.inf])
         G = None
-        if B.members:  # and by the body's box along the world axes (its link-local box turned there)
-            G = B.gaps(*body_box(A.body, frames[A.robot][A.body.link]))
+        box = body_box(A.body, frames[A.robot][A.body.link]) if B.members else None
+        if box is not None:  # and by the body's box along the world axes (its link-local box turned there)
+            G = B.gaps(*box)
             low = np.maximum(low, np.sqrt(np.einsum("ij,ij->i", G, G)))
         if float(low.min()) > far:
             got = (float(low.min()), None, None)
-            if cert is not None and G is not None:  # [C9] from the boxes: the body's motion along the way across each gap
-                types = rbs[A.robot].kin.chain.types
-                cert[0] = gap_certificate(G, low, axes_of(frames[A.robot], len(types)), revolute(types))
+            if cert is not None and G is not None:  # [C9] from the boxes: the motion along the way across each gap
+                cert[0] = gap_certificate(G, low, *joint_axes(frames[A.robot], rbs[A.robot]))
         else:
             place_pieces(A)
             low = np.maximum(low, B.box_lows(A.body.pieces))
@@ -101,14 +101,13 @@ def pair_distance(A, B, rbs, frames, far=FAR, cert=None):
     return exact_distance(A, B)
 
 
-def body_box(body, H) -> tuple:
+def body_box(body, H) -> tuple | None:
     """The centre (3,) and half extents (3,) of a box along the world axes holding robot body ``body``'s pieces at its
-    link frame ``H`` (4, 4): its box in the link frame (kept on the body), turned and moved there."""
-    got = getattr(body, "local_box", None)
+    link frame ``H`` (4, 4): its box in the link frame (collision.bounds.local_box), turned and moved there; None
+    without pieces."""
+    got = local_box(body)
     if got is None:
-        boxes = [world_box(p, p.local[:3]) for p in body.pieces]
-        lo, hi = np.min([b[0] for b in boxes], axis=0), np.max([b[1] for b in boxes], axis=0)
-        got = body.local_box = ((lo + hi) / 2, (hi - lo) / 2)
+        return None
     c, h = got
     return H[:3, :3] @ c + H[:3, 3], np.abs(H[:3, :3]) @ h
 

@@ -24,7 +24,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .bodies import Body, nearest_pieces, shape_pieces
-from .bounds import world_box
+from .bounds import local_box, world_box
 from .ids import BodyId
 
 RESTING = 0.001  # m: each face of a placed part's shape moves in by this much (a part resting on another)
@@ -368,12 +368,11 @@ def far_intervals(pairs: list, breaks, frames_at, bound, active, eps: float, sam
             continue
         of = np.asarray([n for n, m in enumerate(st.members) for _ in m.body.pieces], int)
         boxes = [world_box(p) for m in st.members for p in m.body.pieces]
-        local = [world_box(p, p.local[:3]) for p in A.body.pieces]
-        if not boxes or not local:
+        local = local_box(A.body)
+        if not boxes or local is None:
             continue
         lo, hi = (np.array([b[k] for b in boxes], float) for k in (0, 1))
-        llo, lhi = np.min([w[0] for w in local], axis=0), np.max([w[1] for w in local], axis=0)
-        box = (lo, hi, (llo + lhi) / 2, (lhi - llo) / 2, A.body.link)
+        box = (lo, hi, *local, A.body.link)
         if FT is None:  # the robot's link frames at every break (m, n + 1, 4, 4), once for all its pairs
             FT = np.array([frames_at(t) for t in T])
         D = _box_distances(box, FT[:, A.body.link], None)  # (m, P): the body's box at every break, to every part's

@@ -44,6 +44,11 @@ class Track:
                 self.jumps.append((s.start, gap))
             prev = s.move.q1
 
+    def first_on(self, t: float) -> int:
+        """The index of the first segment that may still be on at ``t`` or after: 3 before the last to start by ``t``
+        (a fly-by overlaps only the next move: sim.program's blends take at most half of either)."""
+        return max(bisect.bisect_right(self.starts, t) - 3, 0)
+
     def _active(self, t: float) -> list[Segment]:
         k = bisect.bisect_right(self.starts, t)
         out = []
@@ -64,38 +69,32 @@ class Track:
         return q
 
     def qs(self, times) -> np.ndarray:
-        """:meth:`q` at each of ``times`` (k,): (k, dof), each move's times at once (in increasing order, each
-        move's a slice of them, found by bisection: the same values, at less cost than a mask of all)."""
-        t = np.asarray(times, float)
+        """:meth:`q` at each of ``times`` (k,): (k, dof), each move's times at once (taken in increasing order, so
+        that each move's are a slice of them, found by bisection: the same values as :meth:`q`'s)."""
+        t0 = np.asarray(times, float)
+        order = np.argsort(t0, kind="stable")
+        t = t0[order]
         k = np.searchsorted(self.starts, t, side="right")  # bisect_right of every time
         Q = np.vstack([self.q_start[None]] + [s.move.q1[None] for s in self.segments])[k]  # where no move is on
         if not len(t):
             return Q
-        ordered = bool(np.all(t[1:] >= t[:-1]))
         seen = np.zeros(len(t), bool)
-        lo, hi = float(t.min()), float(t.max())
-        for i in range(max(bisect.bisect_right(self.starts, lo) - 3, 0), len(self.segments)):
+        for i in range(self.first_on(float(t[0])), len(self.segments)):
             s = self.segments[i]
-            if s.start > hi:
+            if s.start > t[-1]:
                 break
-            on: slice | np.ndarray
-            if ordered:  # the times within [start, end]: one slice
-                j0, j1 = int(np.searchsorted(t, s.start, "left")), int(np.searchsorted(t, s.end, "right"))
-                if j1 <= j0:
-                    continue
-                ok = k[j0:j1] - 3 <= i
-                if not ok.any():
-                    continue
-                on = slice(j0, j1) if ok.all() else np.flatnonzero(ok) + j0
-            else:
-                on = (s.start <= t) & (t <= s.end) & (k - 3 <= i)  # q's own window of the moves that may be on
-                if not on.any():
-                    continue
+            j0, j1 = int(np.searchsorted(t, s.start, "left")), int(np.searchsorted(t, s.end, "right"))
+            ok = k[j0:j1] - 3 <= i  # the times within [start, end], in q's own window of the moves that may be on
+            if not ok.any():
+                continue
+            on: slice | np.ndarray = slice(j0, j1) if ok.all() else np.flatnonzero(ok) + j0
             p = s.move.at(t[on] - s.start)[0]
             fresh = ~seen[on]  # the first move on at a time gives q, the others add what they moved (a blend)
             Q[on] = np.where(fresh[:, None], p, Q[on] + p - s.move.q0)
             seen[on] = True
-        return Q
+        out = np.empty_like(Q)
+        out[order] = Q
+        return out
 
     def qd(self, t: float) -> np.ndarray:
         """Joint velocities (dof,) at time ``t``: the sum over the moves active then."""
@@ -107,8 +106,7 @@ class Track:
     def variation(self, a: float, b: float) -> np.ndarray:
         """[C1] Bound (dof,) of each joint's total variation over [a, b]."""
         V = np.zeros(len(self.q_start))
-        k0 = max(bisect.bisect_right(self.starts, a) - 3, 0)
-        for s in self.segments[k0:]:
+        for s in self.segments[self.first_on(a):]:
             if s.start > b:
                 break
             if s.end < a:
@@ -129,7 +127,7 @@ class Track:
             return V
         ordered = bool(np.all(a[1:] >= a[:-1]) and np.all(b[1:] >= b[:-1]))
         lo, hi = float(a.min()), float(b.max())
-        for s in self.segments[max(bisect.bisect_right(self.starts, lo) - 3, 0):]:
+        for s in self.segments[self.first_on(lo):]:
             if s.start > hi:
                 break
             if s.end < lo:
