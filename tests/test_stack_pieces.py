@@ -175,3 +175,34 @@ def test_a_stacks_rows_are_figures_to_their_tolerance():
     assert rows
     for c in rows:
         assert c.lower_bound >= c.min_distance - figure_tolerance(c.min_distance) - 1e-12, (str(c.a), str(c.b))
+
+
+def test_a_far_span_is_bounded_by_the_motion_along_the_boxes_gap():
+    """placed._gaps and _lows, hand-worked: a 10 cm cube on a prismatic axis along world x passes 15 cm over a part's
+    box (top at z = 0.2 m) from x = -0.05 to 0.05 m. At both ends the gap is (0, 0, -0.15): [C9] along it moves
+    nothing (κ = |u·e_x| = 0), so the span is at least 0.15 m from the part, the true minimum; [C2] alone gives only
+    (0.15 + 0.15 - 0.1) / 2 = 0.1 m. The same axis as a revolute joint (κ = |u × e_x| = 1) with c = 0.2 m turning
+    by 0.5 rad moves 0.1 m along u: 0.15 - 0.1 = 0.05 m, below [C2]'s 0.2 x 0.5 = 0.1 m -> (0.3 - 0.1) / 2 = 0.1 m."""
+    from cellplan.collision.placed import _cv, _gaps, _lows
+
+    R = np.array([[0.0, 0, 1], [0, 1, 0], [-1, 0, 0]])  # link 1's z axis (the joint's) along world x
+
+    def frames(x):
+        F = np.tile(np.eye(4), (2, 1, 1))
+        F[1, :3, :3], F[1, :3, 3] = R, (x, 0.0, 0.4)
+        return F
+
+    box = (np.array([[-0.1, -0.1, 0.0]]), np.array([[0.1, 0.1, 0.2]]), np.zeros(3), np.full(3, 0.05), 1)
+    F = np.array([frames(-0.05), frames(0.05)])
+    for rev, c, V, want in ((False, 1.0, 0.1, 0.15), (True, 0.2, 0.5, 0.1)):
+        g, kappa = _gaps(box, F, np.array([rev]))
+        assert g[:, 0] == pytest.approx([0.15, 0.15])
+        assert kappa[:, 0, 0] == pytest.approx([1.0 if rev else 0.0] * 2, abs=1e-12)
+        cv = _cv(np.array([c]), np.array([V]))
+        low = _lows(g[0], g[1], kappa[0], kappa[1], cv, np.array([V if rev else 0.0]))
+        assert low[0] == pytest.approx(want)
+    far = np.array([frames(-0.5), frames(0.5)])  # across the part: the gap (0.35, 0, -0.15), |u·e_x| = 0.919
+    g, kappa = _gaps(box, far, np.array([False]))
+    assert g[:, 0] == pytest.approx([math.hypot(0.35, 0.15)] * 2)
+    assert kappa[0, 0, 0] == pytest.approx(0.35 / math.hypot(0.35, 0.15))
+    assert _lows(g[0], g[1], kappa[0], kappa[1], _cv(np.array([1.0]), np.array([1.0])), np.zeros(1))[0] < 0.15

@@ -390,9 +390,14 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
             place_s(t)
             return distance_s(k)[0]
 
+        cs = C[n][np.asarray(sel, int)]  # robot bodies and fixed ones: one robot's terms, no other rows
+
+        def terms(a, b):  # [C1]'s moving variations over each [a_i, b_i], the coefficients, the revolute joints
+            return _moving_V(rbs[n], tracks[n].variations(a, b)), cs, revolute(rbs[n].kin.chain.types)
+
         ev: list = []
         skip = far_intervals([(items[pairs[k][0]], items[pairs[k][1]].placed) for k in sel], breaks, frames_at,
-                             bound_s, active_s, eps, sample, ev)
+                             terms, active_s, eps, sample, ev)
         rep.evaluations += sum(ev)
         return lambda a, b: active_s(a, b) & ~skip[(a, b)] if (a, b) in skip else active_s(a, b)
 

@@ -97,6 +97,16 @@ class Stack:
     _views: dict = field(default_factory=dict)  # members present -> View
     still: dict = field(default_factory=dict)  # (a robot's base, members, ...) -> its distance (collision.measure)
     _present: dict = field(default_factory=dict)  # (time, gripper's robot, excluded) -> members present
+    _boxes: tuple | None = None
+
+    def boxes(self) -> tuple:
+        """Every member's pieces' boxes along the world axes: their lowest and highest corners (P, 3) and the member
+        each piece is of (P,), in the order of the members and their pieces (once: the parts do not move)."""
+        if self._boxes is None:
+            wb = [world_box(p) for m in self.members for p in m.body.pieces]
+            of = np.asarray([n for n, m in enumerate(self.members) for _ in m.body.pieces], int)
+            self._boxes = (*(np.array([b[k] for b in wb], float).reshape(-1, 3) for k in (0, 1)), of)
+        return self._boxes
 
     def times(self) -> list:
         """Where what lies there changes (s): every member's put and take."""
@@ -133,8 +143,9 @@ class Stack:
             spheres = (np.array([p.M3[:, 3] for p in pieces], float).reshape(-1, 3), np.array([p.gr for p in pieces]))
             window = (max((self.members[n].start for n in at), default=0.0),
                       min((self.members[n].end for n in at), default=0.0))
-            wb = [world_box(p) for p in pieces]
-            boxes = tuple(np.array([b[k] for b in wb], float).reshape(-1, 3) for k in (0, 1))
+            lo, hi, of = self.boxes()
+            rows = np.concatenate([np.flatnonzero(of == n) for n in at] + [np.zeros(0, int)])  # in the pieces' order
+            boxes = (lo[rows], hi[rows])
             got = self._views[at] = View(body, spheres, at, window, boxes=boxes)
         return got
 
@@ -314,11 +325,12 @@ def placed_key(items, a: float, b: float, robots) -> tuple:
                  for n, pl in enumerate(it.placed.members) if pl.start <= m <= pl.end and n not in it.placed.excluded)
 
 
-def far_intervals(pairs: list, breaks, frames_at, bound, active, eps: float, sample=None, ev=None) -> dict:
+def far_intervals(pairs: list, breaks, frames_at, terms, active, eps: float, sample=None, ev=None) -> dict:
     """The intervals of a robot's stack pairs that cannot hold their minimum (#37: a stack's pairs are cut at every
     put, so no interval repeats; most are spent far from the stack). ``pairs``: (robot item, stack) per pair;
     ``breaks`` (m,) s; ``frames_at(t)``: the robot's world link frames (n + 1, 4, 4) then, or (k, n + 1, 4, 4) at
-    each of times t (k,); ``bound(A, B)``: the pairs' [C1] bounds (k, len(pairs)) over each [A_i, B_i] (arrays (k,));
+    each of times t (k,); ``terms(A, B)``: the robot's moving joints' [C1] variations (k, n) over each [A_i, B_i]
+    (arrays (k,)), the pairs' coefficients (len(pairs), n) and which joints are revolute (n,);
     ``active(a, b)``: which pairs exist then; ``sample(t, s)``: pair s's distance at t as the check
     samples it (a lower bound of the true one); ``ev`` gets the number of distances taken here. Returns (a, b) ->
     bool (len(pairs),): skip.
@@ -326,9 +338,10 @@ def far_intervals(pairs: list, breaks, frames_at, bound, active, eps: float, sam
     One exact distance of the pair, U (taken where the bounds below are smallest, at a time the pair exists), bounds
     its true minimum from above: an interval proven farther than U (and ε) holds neither that minimum nor a contact,
     nor a lower bound below the pair's, so the check need not look there (its lowest sample would be no smaller).
-    Over [a, b] a pair is at least (d_a + d_b - L) / 2 apart ([C2]), with d the distance of the robot body's box along
-    the world axes to the boxes of the parts lying there (View.box_lows: a lower bound), on halves of the interval
-    where the whole is not enough (at most :data:`SPLITS` times; a half whose end comes within U ends it). A robot's
+    Over [a, b] a pair is at least as far apart as the least over the parts lying there of [C2]'s (g_a + g_b - L) / 2
+    and [C9]'s bound along the gap (g: the gap of the robot body's box along the world axes to the part's, a lower
+    bound of their distance: :func:`_lows`), on halves of the interval where the whole is not enough (at most
+    :data:`SPLITS` times; a half whose end comes within U ends it). A robot's
     base never moves: over an interval it is as far from the parts as at its start (its sample there bounds it), and
     an interval with the parts of an earlier one adds nothing."""
     T = [float(t) for t in breaks]
@@ -347,16 +360,24 @@ def far_intervals(pairs: list, breaks, frames_at, bound, active, eps: float, sam
     skip = np.zeros((len(T) - 1, len(pairs)), bool)
     count = 0
     FT = None
+    acts: dict = {}
+
+    def on_at(q: int) -> np.ndarray:  # which pairs exist over interval q (asked once per interval)
+        got = acts.get(q)
+        if got is None:
+            got = acts[q] = np.asarray(active(T[q], T[q + 1]), bool)
+        return got
     for s, (A, st) in enumerate(pairs):
         robot = A.robot if A.body.kind == "gripper" else None
         if A.body.link == 0 and sample is not None:
             first: dict = {}  # parts lying there -> (the first interval with them, its sample)
             for q, (a, b) in enumerate(zip(T[:-1], T[1:])):
                 at = st.present_at(0.5 * (a + b), robot)
-                if at and active(a, b)[s]:
+                if at and on_at(q)[s]:
                     if at in first:
                         skip[q, s] = True
                     else:
+                        st.now = 0.5 * (a + b)  # what lies there over this interval (the sample's view)
                         first[at] = (q, sample(a, s))
                         count += 1
             if first:
@@ -366,16 +387,15 @@ def far_intervals(pairs: list, breaks, frames_at, bound, active, eps: float, sam
                 for q, d in first.values():
                     skip[q, s] |= d > thr
             continue
-        of = np.asarray([n for n, m in enumerate(st.members) for _ in m.body.pieces], int)
-        boxes = [world_box(p) for m in st.members for p in m.body.pieces]
+        lo, hi, of = st.boxes()
         local = local_box(A.body)
-        if not boxes or local is None:
+        if not len(of) or local is None:
             continue
-        lo, hi = (np.array([b[k] for b in boxes], float) for k in (0, 1))
         box = (lo, hi, *local, A.body.link)
         if FT is None:  # the robot's link frames at every break (m, n + 1, 4, 4), once for all its pairs
-            FT = np.array([frames_at(t) for t in T])
-        D = _box_distances(box, FT[:, A.body.link], None)  # (m, P): the body's box at every break, to every part's
+            FT = frames_at(np.asarray(T))
+            rev = terms(np.zeros(0), np.zeros(0))[2]
+        D, K = _gaps(box, FT, rev)  # (m, P), (m, P, n): the body's box at every break, to every part's
         least: dict = {}  # parts lying there -> their mask (P,), the least of D over them at every break (m,)
         ends = []  # (interval, its parts, their mask, d_a, d_b)
         for q, (a, b) in enumerate(zip(T[:-1], T[1:])):
@@ -393,38 +413,62 @@ def far_intervals(pairs: list, breaks, frames_at, bound, active, eps: float, sam
             if found == 3 or tried == TRIES:  # the three nearest intervals where the pair exists (a part: held)
                 break
             tried += 1
-            if not active(T[q], T[q + 1])[s]:
+            if not on_at(q)[s]:
                 continue
             found += 1
             U = min(U, exact(A, st, T[q] if da <= db else T[q + 1], at))
             count += 1
         thr = max(U, eps)
-        geo[s] = (box, thr)
-        todo += [(s, q, T[q], T[q + 1], da, db, mask) for q, _, mask, da, db in ends if min(da, db) > thr]
-    for q, s in _proven(todo, geo, frames_at, bound):
+        geo[s] = (box, thr, D, K)
+        todo += [(s, q, T[q], T[q + 1], da, db, mask) for q, _, mask, da, db in ends
+                 if min(da, db) > thr and on_at(q)[s]]  # where the pair is not, the check does not look anyway
+    for q, s in _proven(todo, geo, frames_at, terms):
         skip[q, s] = True
     if ev is not None:
         ev.append(count)
     return {(a, b): skip[q] for q, (a, b) in enumerate(zip(T[:-1], T[1:]))}
 
 
-def _box_distances(box, H, masks):
-    """The distances (k, P) of a robot body's box at its link frames ``H`` (k, 4, 4) along the world axes to the P
-    parts' boxes (``box``: their lows and highs (P, 3), the body's box centre and half extents in its link frame);
-    with ``masks`` (k, P) of bool, each frame's least over its parts (k,) (View.box_lows: lower bounds)."""
-    lo, hi, c_l, h_l, _ = box
-    c, h = H[:, :3, :3] @ c_l + H[:, :3, 3], np.abs(H[:, :3, :3]) @ h_l
-    z = np.maximum(np.maximum(lo[None] - (c + h)[:, None], (c - h)[:, None] - hi[None]), 0.0)
-    D = np.sqrt(np.einsum("mpi,mpi->mp", z, z))
-    return D if masks is None else np.where(masks, D, np.inf).min(axis=1)
+def _gaps(box, F, rev, cols=None):
+    """The gaps of a robot body's box along the world axes to the parts' boxes, and their [C9] factors: at link frames
+    ``F`` (..., n + 1, 4, 4) (the robot's), ``box`` (the parts' lows and highs (P, 3), the body's box centre and half
+    extents in its link frame, its link), ``rev`` (n,) which joints are revolute; ``cols`` (..., K) the parts to look
+    at (default all). Returns g (..., P) the gaps' lengths (View.box_lows: lower bounds of the distances) and κ (...,
+    P, n) of u = G / |G| (collision.directed.gap_certificate: the boxes, and the pieces in them, are |G| apart along
+    u)."""
+    lo, hi, c_l, h_l, link = box
+    if cols is not None:
+        lo, hi = lo[cols], hi[cols]
+    H = F[..., link, :, :]
+    c = (H[..., :3, :3] @ c_l + H[..., :3, 3])[..., None, :]  # (..., 1, 3)
+    h = (np.abs(H[..., :3, :3]) @ h_l)[..., None, :]
+    G = np.maximum(lo - (c + h), 0.0) - np.maximum((c - h) - hi, 0.0)  # (..., P, 3): towards each part
+    g = np.sqrt(np.einsum("...i,...i->...", G, G))
+    dots = np.einsum("...ki,...ji->...kj", G / np.where(g > 0, g, 1.0)[..., None], F[..., 1:len(rev) + 1, :3, 2])
+    return g, np.where(rev, np.sqrt(np.maximum(0.0, 1.0 - dots * dots)), np.abs(dots))
 
 
-def _proven(todo: list, geo: dict, frames_at, bound) -> list:
-    """The (interval, pair) of ``todo`` (far_intervals) that [C2] proves farther than their pair's threshold: over
-    [a, b] at least (d_a + d_b - L) / 2 from the parts' boxes, on halves where the whole is not enough (at most
-    :data:`SPLITS` times; a half whose end comes within the threshold ends it). All at once: one bound of every
-    interval's 2^SPLITS pieces ([C1]: what a body moves over a span is at most the sum of what it moves over its
-    pieces, so every half's L and the whole's are their pieces' sums), one forward kinematics of every point between."""
+def _lows(ga, gb, ka, kb, cv, rev_v):
+    """Lower bounds (..., P) of the distances over a span to each part from its gaps at the span's ends ``ga``, ``gb``
+    (..., P) and their factors ``ka``, ``kb`` (..., P, n) (:func:`_gaps`), the span's [C1] terms ``cv`` (..., n)
+    (:func:`_cv`) and its revolute joints' variations ``rev_v`` (..., n): the largest of [C2]'s (g_a + g_b - L) / 2
+    and [C9]'s g - L_u from either end (L_u = Σ_j c_j min(1, κ_j + θ_j) V_j, θ_j what the revolute joints before j
+    turn by: collision.directed.side_bound)."""
+    theta = (np.cumsum(rev_v, axis=-1) - rev_v)[..., None, :]
+    cvp = cv[..., None, :]
+    along_a = np.sum(np.minimum(1.0, ka + theta) * cvp, axis=-1)
+    along_b = np.sum(np.minimum(1.0, kb + theta) * cvp, axis=-1)
+    return np.maximum(np.maximum((ga + gb - cv.sum(axis=-1)[..., None]) / 2, ga - along_a), gb - along_b)
+
+
+def _proven(todo: list, geo: dict, frames_at, terms) -> list:
+    """The (interval, pair) of ``todo`` (far_intervals) that are proven farther than their pair's threshold, on
+    halves where the whole is not enough (at most :data:`SPLITS` times; a half whose end comes within the threshold
+    ends it): over a span, per part lying there, the larger of [C2]'s and [C9]'s bounds from the boxes' gaps
+    (:func:`_lows`), the least over the parts. All at once: one variation of every interval's 2^SPLITS pieces ([C1]:
+    what a body moves over a span is at most the sum of what it moves over its pieces, so every half's V and the
+    whole's are their pieces' sums), one forward kinematics of every point between; past the whole interval only the
+    parts it did not prove far."""
     if not todo:
         return []
     n = 2 ** SPLITS
@@ -432,33 +476,41 @@ def _proven(todo: list, geo: dict, frames_at, bound) -> list:
     row = {k: r for r, k in enumerate(ivs)}
     G = np.array([a + (b - a) * np.arange(n + 1) / n for a, b in ivs])  # (I, n + 1): every piece's ends
     G[:, 0], G[:, -1] = [a for a, _ in ivs], [b for _, b in ivs]
-    Lp = bound(G[:, :-1].ravel(), G[:, 1:].ravel()).reshape(len(ivs), n, -1)  # (I, n, pairs): each piece's
-    L0 = Lp.sum(axis=1)  # (I, pairs): each whole interval's
-    out, deep = [], []
-    for x in todo:
-        s, q, a, b, da, db, _ = x
-        if (max(da, 0.0) + max(db, 0.0) - L0[row[(a, b)], s]) / 2 > geo[s][1]:
-            out.append((q, s))
-        elif SPLITS:
-            deep.append(x)
+    V, C, rev = terms(G[:, :-1].ravel(), G[:, 1:].ravel())
+    V = V.reshape(len(ivs), n, -1)  # (I, n, dof): each piece's moving joints' variations
+    whole = V.sum(axis=1)
+    out, deep = [], {}  # deep: pair -> (its intervals' rows in G (E,), their items, the parts near each (E, P))
+    for s in sorted({x[0] for x in todo}):  # first the whole interval, part by part: those it proves far count no more
+        mine = [x for x in todo if x[0] == s]
+        r = np.array([row[(x[2], x[3])] for x in mine])
+        q = np.array([x[1] for x in mine])
+        _, thr, D, K = geo[s]
+        low = _lows(D[q], D[q + 1], K[q], K[q + 1], _cv(C[s], whole[r]), np.where(rev, whole[r], 0.0))
+        near = np.array([x[6] for x in mine], bool) & (low <= thr)
+        left = near.any(axis=1)
+        out += [(x[1], s) for x, v in zip(mine, left) if not v]
+        if SPLITS and left.any():
+            deep[s] = (r[left], [x for x, v in zip(mine, left) if v], near[left])
     if not deep:
         return out
-    levels = {depth: Lp.reshape(len(ivs), 1 << depth, n >> depth, -1).sum(axis=2) for depth in range(1, SPLITS + 1)}
-    inner = np.unique(G[sorted({row[(x[2], x[3])] for x in deep}), 1:-1])
-    F = frames_at(inner)  # (K, n + 1, 4, 4)
-    for s in sorted({x[0] for x in deep}):
-        mine = [x for x in deep if x[0] == s]
-        box, thr = geo[s]
-        r = np.array([row[(x[2], x[3])] for x in mine])
-        k = np.searchsorted(inner, G[r, 1:-1])  # (E, n - 1)
-        d = _box_distances(box, F[k.ravel(), box[4]], np.repeat([x[6] for x in mine], n - 1, axis=0))
-        d = np.column_stack([[x[4] for x in mine], d.reshape(len(mine), n - 1), [x[5] for x in mine]])  # (E, n + 1)
-        d0 = np.maximum(d, 0.0)
+    points = np.unique(G[np.unique(np.concatenate([r for r, _, _ in deep.values()]))])
+    F = frames_at(points)  # (K, n + 1, 4, 4)
+    for s, (r, mine, near) in deep.items():
+        box, thr, _, _ = geo[s]
+        k = near.sum(axis=1)
+        cols = np.zeros((len(r), int(k.max())), int)  # each interval's near parts, the first repeated to fill
+        for e, c in enumerate(near):
+            got = np.flatnonzero(c)
+            cols[e] = np.concatenate([got, np.full(cols.shape[1] - len(got), got[0])])
+        g, kappa = _gaps(box, F[np.searchsorted(points, G[r])], rev, cols[:, None, :])  # (E, n + 1, K), (.., dof)
+        d = g.min(axis=2)  # (E, n + 1): the nearest part's gap at every point
+        Vs = V[r]
         ok = None  # the level below's verdicts (E, 2^(depth + 1))
         for depth in range(SPLITS, 0, -1):
-            w = n >> depth
-            L = levels[depth][r][:, :, s]
-            test = (d0[:, 0:n:w] + d0[:, w::w] - L) / 2 > thr
+            w, m = n >> depth, 1 << depth
+            Vm = Vs.reshape(len(r), m, w, -1).sum(axis=2)  # (E, m, dof): each span's
+            test = _lows(g[:, 0:n:w], g[:, w::w], kappa[:, 0:n:w], kappa[:, w::w], _cv(C[s], Vm),
+                         np.where(rev, Vm, 0.0)).min(axis=2) > thr
             if ok is not None:  # or its middle is farther and both its halves are proven
                 test |= (d[:, w // 2:n:w] > thr) & ok[:, 0::2] & ok[:, 1::2]
             ok = test
@@ -466,3 +518,9 @@ def _proven(todo: list, geo: dict, frames_at, bound) -> list:
         top = (d[:, n // 2] > thr) & ok[:, 0] & ok[:, 1]
         out += [(x[1], s) for x, v in zip(mine, top) if v]
     return out
+
+
+def _cv(c: np.ndarray, V: np.ndarray) -> np.ndarray:
+    """[C1]'s terms c_j V_j (..., n) of coefficients ``c`` (n,) and variations ``V`` (..., n); a joint that does not
+    move adds nothing (c may be inf: collision.directed.side_bound)."""
+    return np.multiply(c, V, out=np.zeros(np.shape(V)), where=V > 0)
