@@ -130,9 +130,12 @@ def test_an_interval_does_not_take_samples_whose_bodies_changed_at_its_start():
 
 
 def test_skipping_far_intervals_changes_no_finding_and_no_bound_below_the_truth(monkeypatch):
-    """placed.far_intervals leaves out the intervals of a stack pair that cannot hold its minimum: the palletizer's
-    contacts, minima and their times are those of the check that looks at every interval; a lower bound may only
-    rise (the intervals left out were the loose ones) and never above its minimum; fewer distances are taken."""
+    """placed.far_intervals leaves out the intervals of a stack pair proven farther than its minimum less 90 % of the
+    figure's tolerance: the palletizer's contacts are those of the check that looks at every interval; each row's
+    proven lower bound is never above the other check's sampled minimum (an exact distance: the truth is at most
+    that), its own minimum never below the other's lower bound, and a stack's row still within its tolerance (the
+    intervals left out give their bound); fewer distances are taken."""
+    from cellplan.collision.advance import figure_tolerance
     from cellplan.collision import cycle
     from cellplan.model import load_cell
     from cellplan.sim.simulate import simulate
@@ -142,16 +145,32 @@ def test_skipping_far_intervals_changes_no_finding_and_no_bound_below_the_truth(
     cell = load_cell(CELLS / "palletizer_interlocked.yaml").cell
     cell = cell.model_copy(update={"cycle": cell.cycle.model_copy(update={"units": 12})})
     res = simulate(cell)
+    real, floors = cycle.far_intervals, {}
+
+    def far(pairs, *a, **k):  # what it proved of the intervals it left out: each row's lower bound is at most that
+        skip, low = real(pairs, *a, **k)
+        floors.update({str(A.body.name): x for (A, _), x in zip(pairs, low)})
+        return skip, low
+
+    monkeypatch.setattr(cycle, "far_intervals", far)
     fast = cycle.certify_cycle(cell, res)
-    monkeypatch.setattr(cycle, "far_intervals", lambda *a, **k: {})
+    assert any(np.isfinite(x) for x in floors.values())
+    for c in fast.clearance:
+        assert "placed" not in str(c.b) or c.lower_bound <= floors[str(c.a)], str(c.a)
+    monkeypatch.setattr(cycle, "far_intervals", lambda pairs, *a, **k: ({}, np.full(len(pairs), np.inf)))
     full = cycle.certify_cycle(cell, res)
     assert [(c.time, c.a, c.b) for c in fast.collisions] == [(c.time, c.a, c.b) for c in full.collisions]
     rows = {(str(c.a), str(c.b)): c for c in full.clearance}
     assert any("placed" in b for _, b in rows)
+    by_pair = {(str(c.a), c.b.owner): c for c in full.clearance}  # a stack's row names its nearest part
     for c in fast.clearance:
-        f = rows[(str(c.a), str(c.b))]
-        assert (c.min_distance, c.time) == (f.min_distance, f.time)
-        assert f.lower_bound - 1e-12 <= c.lower_bound <= c.min_distance + 1e-12
+        f = rows.get((str(c.a), str(c.b))) or by_pair[(str(c.a), c.b.owner)]
+        assert "placed" in str(c.b) or (c.min_distance, c.time, c.lower_bound) == (f.min_distance, f.time,
+                                                                                 f.lower_bound)
+        assert c.lower_bound <= f.min_distance + 1e-12 and f.lower_bound <= c.min_distance + 1e-12
+        assert c.lower_bound <= c.min_distance + 1e-12
+        if "placed" in str(c.b):
+            assert c.lower_bound >= c.min_distance - figure_tolerance(c.min_distance) - 1e-12
     assert fast.evaluations < full.evaluations
 
 

@@ -24,14 +24,14 @@ from .devices import device_bodies
 from .ids import BodyId
 from . import directed
 from .directed import revolute, side_bound
-from .intervals import advance_dedup, exact_min, interval_key, pruned
+from .intervals import advance_dedup, exact_min, floored, interval_key, pruned
 from .measure import FAR, exact_distance, link_frames, pair_distance, place_all, place_pieces
 from .meshpieces import touching
 from .placed import Stack, far_intervals, met, part_shape, placed_key, placed_parts, stacks, unfollowed
 from .refine import (clearance_asked, clearance_class, closest_candidates, device_candidates,  # noqa: F401
                      device_offsets, judged_clearances, matches as _matches)  # (clearance_*: read from here too)
 from .bounds import many_bounds, under_base, upper
-from .sampled import body_distances, robot_frames, sampled
+from .sampled import clearance_series, robot_frames, sampled
 
 ADAPT = 2.0  # a stack's pair is sampled exactly where its parts' boxes are within this many times its nearest
 # exact sample so far (beyond: the boxes' distance, a lower bound, as a pair beyond FAR is measured by its spheres)
@@ -376,9 +376,11 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
 
         return place_s, distance_s, bound_s, active_s, side_s
 
-    def _nearer(run, sel, breaks, n):
+    def _nearer(run, sel, breaks, n, tol=None, floors=None):
         """``run``'s active (runner's functions) less the intervals where stack pairs ``sel`` (of robot ``n``) are too
-        far to matter (placed.far_intervals; its distance evaluations counted)."""
+        far to matter (placed.far_intervals; its distance evaluations counted); with ``tol`` (the pairs' tolerance)
+        also those proven within it of the pair's minimum, their least bound per pair into ``floors`` (pair ->
+        m: their outcomes' lower bounds, intervals.floored)."""
         place_s, distance_s, bound_s, active_s, _ = run
 
         def frames_at(t):  # (n + 1, 4, 4) at t, or (k, n + 1, 4, 4) at each of times t (k,)
@@ -396,9 +398,11 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
             return _moving_V(rbs[n], tracks[n].variations(a, b)), cs, revolute(rbs[n].kin.chain.types)
 
         ev: list = []
-        skip = far_intervals([(items[pairs[k][0]], items[pairs[k][1]].placed) for k in sel], breaks, frames_at,
-                             terms, active_s, eps, sample, ev)
+        skip, low = far_intervals([(items[pairs[k][0]], items[pairs[k][1]].placed) for k in sel], breaks, frames_at,
+                                  terms, active_s, eps, sample, ev, tol, need[sel] if tol is not None else None)
         rep.evaluations += sum(ev)
+        for k, x in zip(sel, low) if floors is not None else ():  # the proven bound of the intervals left out
+            floors[k] = min(floors.get(k, np.inf), float(x))
         return lambda a, b: active_s(a, b) & ~skip[(a, b)] if (a, b) in skip else active_s(a, b)
 
     pk_memo: dict = {}
@@ -411,6 +415,7 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
         return got
 
     outcomes = [PairOutcome() for _ in pairs]
+    floors: dict = {}  # a stack pair -> the least proven bound of the intervals far_intervals left out (_nearer)
     need = judged_clearances(cell, items, pairs)
     groups = [([k for k, (i, j) in enumerate(pairs) if items[j].robot in (None, items[i].robot)
                 and items[i].robot == n and (items[j].placed is not None) == st], [n]) for st in (False, True)
@@ -441,7 +446,8 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
             if len(breaks) < 2:  # nothing moves (a cycle that does no work): the placement at 0 s is the cycle
                 breaks = [0.0, 0.0]
             if stacked:  # where a stack's pairs cannot hold their minimum, nor a contact (placed.far_intervals)
-                active_s = _nearer((place_s, distance_s, bound_s, active_s, side_s), sel, breaks, robots[0])
+                active_s = _nearer((place_s, distance_s, bound_s, active_s, side_s), sel, breaks, robots[0],
+                                   figure_tolerance, floors)
             key_fn = (lambda a, b, rs=tuple(robots), st=stacked: tuple(interval_key(tracks[r], a, b, holds, tool)
                                                                         for r in rs) + (st and _pkey(a, b, rs),))
             ev: list = []
@@ -457,7 +463,7 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
             rep.evaluations += sum(ev)
             refine.append((sel, robots, breaks, key_fn, same, lows))
         for k, o in zip(sel, outs):
-            outcomes[k] = o
+            outcomes[k] = floored(o, floors.get(k))
     # one robot's own links ("self"): their minima are its design (a verdict on them: need)
     kinds = ["self" if items[i].robot == items[j].robot else items[j].body.kind for i, j in pairs]
     close = set(closest_candidates(kinds, outcomes)) if refine else set()
@@ -481,7 +487,7 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
             for k, o, o1, u in zip(sub, fine, first, upto):
                 if u < o.min_distance:
                     o.min_distance, o.min_time, o.min_points = o1.min_distance, o1.min_time, o1.min_points
-                outcomes[k] = o
+                outcomes[k] = floored(o, floors.get(k))
     blends = None
     if mode == "certified":  # [C7] every corner path a controller may take inside a blend region
         from .blends import certify_blends
@@ -559,30 +565,7 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
                 d = max(upper(exact_distance(A, Bm)), d)  # a sphere bound: the exact distance then
             rep.clearance.append(Clearance(A.body.name, b_name, d, o.min_time, float(o.lower_bound)))
     if series and rep.clearance:
-        by_name: dict = {(items[i].body.name, items[j].body.name): (items[i], items[j]) for i, j in pairs}
-        for i, j in pairs:  # a stack's parts one by one
-            st = items[j].placed
-            if st is not None:
-                by_name.update({(items[i].body.name, m.body.name): (items[i], st.view(items[i], (n,)))
-                                for n, m in enumerate(st.members)})
-        want = [(c.a, c.b) for c in sorted(rep.clearance, key=lambda c: c.min_distance)[:series]]
-        end = max((max(tr.breaks(), default=0.0) for tr in tracks.values()), default=0.0)
-        ts = np.arange(0.0, end + 1e-9, 0.02)
-        frames = robot_frames(rbs, tracks, list(tracks), ts)
-
-        def held(it):  # the times a held part is in the gripper (else it is nowhere to plot: NaN)
-            if it.part_of is None:  # a stack's part: while it lies there
-                w = getattr(it, "window", (-np.inf, np.inf))
-                return (ts >= w[0]) & (ts <= w[1])
-            return np.any([(ts >= a) & (ts <= b) for a, b, p in holds[it.robot] if p == it.part_of[1]]
-                          + [np.zeros(len(ts), bool)], axis=0)
-
-        def series_of(k):
-            A, B = by_name[k]
-            d = body_distances(A, B, frames, np.arange(len(ts)), None)[0]
-            return ts, np.where(held(A) & held(B), np.maximum(d, 0.0), np.nan)
-
-        rep.series = {k: series_of(k) for k in want}
+        rep.series = clearance_series(rep.clearance, items, pairs, rbs, tracks, holds, series)
     rep.collisions.sort(key=lambda c: (c.time, c.a, c.b))
     rep.zone_entries.sort(key=lambda c: (c.time, c.a, c.b))
     rep.clearance.sort(key=lambda c: (c.min_distance, c.a, c.b))

@@ -111,3 +111,11 @@ def shifted(o: PairOutcome, shift: float) -> PairOutcome:
     if o.min_time is not None:
         c.min_time = o.min_time + shift
     return c
+
+
+def floored(o: PairOutcome, floor: float | None) -> PairOutcome:
+    """``o`` with its lower bound no higher than ``floor`` (m; None: as it is): the proven bound of the intervals the
+    check left out (placed.far_intervals); a pair in contact, or never there, keeps its own."""
+    if floor is not None and o.contact_time is None and o.min_time is not None:
+        o.lower_bound = min(o.lower_bound, floor)
+    return o

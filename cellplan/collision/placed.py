@@ -30,6 +30,7 @@ from .ids import BodyId
 RESTING = 0.001  # m: each face of a placed part's shape moves in by this much (a part resting on another)
 TRIES = 200  # far_intervals: at most this many intervals are asked whether the pair exists there, nearest first
 SPLITS = 4  # far_intervals: an interval is halved at most this many times (16 pieces) before it is left to the check
+SLACK = 0.9  # far_intervals: intervals proven farther than U less this share of the pair's tolerance are left out
 
 
 @dataclass
@@ -325,19 +326,26 @@ def placed_key(items, a: float, b: float, robots) -> tuple:
                  for n, pl in enumerate(it.placed.members) if pl.start <= m <= pl.end and n not in it.placed.excluded)
 
 
-def far_intervals(pairs: list, breaks, frames_at, terms, active, eps: float, sample=None, ev=None) -> dict:
+def far_intervals(pairs: list, breaks, frames_at, terms, active, eps: float, sample=None, ev=None, tol=None,
+                  need=None) -> tuple[dict, np.ndarray]:
     """The intervals of a robot's stack pairs that cannot hold their minimum (#37: a stack's pairs are cut at every
     put, so no interval repeats; most are spent far from the stack). ``pairs``: (robot item, stack) per pair;
     ``breaks`` (m,) s; ``frames_at(t)``: the robot's world link frames (n + 1, 4, 4) then, or (k, n + 1, 4, 4) at
     each of times t (k,); ``terms(A, B)``: the robot's moving joints' [C1] variations (k, n) over each [A_i, B_i]
     (arrays (k,)), the pairs' coefficients (len(pairs), n) and which joints are revolute (n,);
     ``active(a, b)``: which pairs exist then; ``sample(t, s)``: pair s's distance at t as the check
-    samples it (a lower bound of the true one); ``ev`` gets the number of distances taken here. Returns (a, b) ->
-    bool (len(pairs),): skip.
+    samples it (a lower bound of the true one); ``ev`` gets the number of distances taken here; ``tol(x)``: the
+    tolerance (m) of the pairs' minima (collision.advance.figure_tolerance), ``need`` (len(pairs),) m: the clearance
+    each is judged against (0: none). Returns (a, b) -> bool (len(pairs),): skip; and (len(pairs),) m the least
+    proven lower bound of each pair over the intervals it left out (inf: none), for its outcome.
 
-    One exact distance of the pair, U (taken where the bounds below are smallest, at a time the pair exists), bounds
-    its true minimum from above: an interval proven farther than U (and ε) holds neither that minimum nor a contact,
-    nor a lower bound below the pair's, so the check need not look there (its lowest sample would be no smaller).
+    One exact distance of the pair, U (taken where the bounds below are smallest, at a time the pair exists, in up to
+    three intervals that are kept), bounds its true minimum from above: an interval proven farther than U (and ε)
+    holds neither that minimum nor a contact, nor a lower bound below the pair's, so the check need not look there
+    (its lowest sample would be no smaller). With ``tol``, one proven farther than U less :data:`SLACK` of its
+    tolerance (and than ``need``) is left out too: the pair's sampled minimum x is at most U, so its bound there is
+    at least x - tol(x) (x - tol(x) grows with x), and the check's figure stays within its tolerance with that bound
+    taken into its lower bound (the second value returned).
     Over [a, b] a pair is at least as far apart as the least over the parts lying there of [C2]'s (g_a + g_b - L) / 2
     and [C9]'s bound along the gap (g: the gap of the robot body's box along the world axes to the part's, a lower
     bound of their distance: :func:`_lows`), on halves of the interval where the whole is not enough (at most
@@ -346,7 +354,7 @@ def far_intervals(pairs: list, breaks, frames_at, terms, active, eps: float, sam
     an interval with the parts of an earlier one adds nothing."""
     T = [float(t) for t in breaks]
     if len(T) < 2 or not pairs:
-        return {}
+        return {}, np.full(len(pairs), np.inf)
     geo: dict = {}  # pair -> (its boxes, its threshold U)
     todo: list = []  # (pair, interval, a, b, d_a, d_b, parts mask): asked whether [C2] proves them far
 
@@ -358,6 +366,7 @@ def far_intervals(pairs: list, breaks, frames_at, terms, active, eps: float, sam
         return 0.0 if d <= 0 else float(np.linalg.norm(pb - pa)) if pa is not None else float(d)
 
     skip = np.zeros((len(T) - 1, len(pairs)), bool)
+    floor = np.full(len(pairs), np.inf)  # the least proven lower bound of each pair's intervals left out, below U
     count = 0
     FT = None
     acts: dict = {}
@@ -408,25 +417,27 @@ def far_intervals(pairs: list, breaks, frames_at, terms, active, eps: float, sam
                     mask = on[of]
                     got = least[at] = (mask, np.where(mask, D, np.inf).min(axis=1).tolist())
                 ends.append((q, at, got[0], got[1][q], got[1][q + 1]))
-        U, tried, found = math.inf, 0, 0
+        U, tried, kept = math.inf, 0, set[int]()
         for q, at, _, da, db in sorted(ends, key=lambda x: min(x[3], x[4])):
-            if found == 3 or tried == TRIES:  # the three nearest intervals where the pair exists (a part: held)
+            if len(kept) == 3 or tried == TRIES:  # the three nearest intervals where the pair exists (a part: held)
                 break
             tried += 1
             if not on_at(q)[s]:
                 continue
-            found += 1
+            kept.add(q)  # looked at: the exact distance U is sampled there
             U = min(U, exact(A, st, T[q] if da <= db else T[q + 1], at))
             count += 1
-        thr = max(U, eps)
+        thr = max(U - SLACK * tol(U), 0.0 if need is None else need[s], eps) if tol is not None and U > eps \
+            else max(U, eps)
         geo[s] = (box, thr, D, K)
         todo += [(s, q, T[q], T[q + 1], da, db, mask) for q, _, mask, da, db in ends
-                 if min(da, db) > thr and on_at(q)[s]]  # where the pair is not, the check does not look anyway
-    for q, s in _proven(todo, geo, frames_at, terms):
+                 if min(da, db) > thr and on_at(q)[s] and q not in kept]  # where the pair is not, nothing to look at
+    for q, s, v in _proven(todo, geo, frames_at, terms):
         skip[q, s] = True
+        floor[s] = min(floor[s], v)
     if ev is not None:
         ev.append(count)
-    return {(a, b): skip[q] for q, (a, b) in enumerate(zip(T[:-1], T[1:]))}
+    return {(a, b): skip[q] for q, (a, b) in enumerate(zip(T[:-1], T[1:]))}, floor
 
 
 def _gaps(box, F, rev, cols=None):
@@ -462,11 +473,11 @@ def _lows(ga, gb, ka, kb, cv, rev_v):
 
 
 def _proven(todo: list, geo: dict, frames_at, terms) -> list:
-    """The (interval, pair) of ``todo`` (far_intervals) that are proven farther than their pair's threshold, on
-    halves where the whole is not enough (at most :data:`SPLITS` times; a half whose end comes within the threshold
-    ends it): over a span, per part lying there, the larger of [C2]'s and [C9]'s bounds from the boxes' gaps
-    (:func:`_lows`), the least over the parts. All at once: one variation of every interval's 2^SPLITS pieces ([C1]:
-    what a body moves over a span is at most the sum of what it moves over its pieces, so every half's V and the
+    """The (interval, pair, lower bound m) of ``todo`` (far_intervals) that are proven farther than their pair's
+    threshold, on halves where the whole is not enough (at most :data:`SPLITS` times): over a span, per part lying
+    there, the larger of [C2]'s and [C9]'s bounds from the boxes' gaps (:func:`_lows`), the least over the parts; a
+    span's bound is also the lesser of its halves'. All at once: one variation of every interval's 2^SPLITS pieces
+    ([C1]: what a body moves over a span is at most the sum of what it moves over its pieces, so every half's V and the
     whole's are their pieces' sums), one forward kinematics of every point between; past the whole interval only the
     parts it did not prove far."""
     if not todo:
@@ -479,44 +490,43 @@ def _proven(todo: list, geo: dict, frames_at, terms) -> list:
     V, C, rev = terms(G[:, :-1].ravel(), G[:, 1:].ravel())
     V = V.reshape(len(ivs), n, -1)  # (I, n, dof): each piece's moving joints' variations
     whole = V.sum(axis=1)
-    out, deep = [], {}  # deep: pair -> (its intervals' rows in G (E,), their items, the parts near each (E, P))
+    out, deep = [], {}  # deep: pair -> (its intervals' rows in G (E,), their items, the parts near each (E, P), the
+    # least bound of the others (E,))
     for s in sorted({x[0] for x in todo}):  # first the whole interval, part by part: those it proves far count no more
         mine = [x for x in todo if x[0] == s]
         r = np.array([row[(x[2], x[3])] for x in mine])
         q = np.array([x[1] for x in mine])
         _, thr, D, K = geo[s]
         low = _lows(D[q], D[q + 1], K[q], K[q + 1], _cv(C[s], whole[r]), np.where(rev, whole[r], 0.0))
-        near = np.array([x[6] for x in mine], bool) & (low <= thr)
+        there = np.array([x[6] for x in mine], bool)
+        near = there & (low <= thr)
+        rest = np.where(there & ~near, low, np.inf).min(axis=1)
         left = near.any(axis=1)
-        out += [(x[1], s) for x, v in zip(mine, left) if not v]
+        out += [(x[1], s, float(v)) for x, v, f in zip(mine, rest, left) if not f]
         if SPLITS and left.any():
-            deep[s] = (r[left], [x for x, v in zip(mine, left) if v], near[left])
+            deep[s] = (r[left], [x for x, f in zip(mine, left) if f], near[left], rest[left])
     if not deep:
         return out
-    points = np.unique(G[np.unique(np.concatenate([r for r, _, _ in deep.values()]))])
+    points = np.unique(G[np.unique(np.concatenate([r for r, _, _, _ in deep.values()]))])
     F = frames_at(points)  # (K, n + 1, 4, 4)
-    for s, (r, mine, near) in deep.items():
+    for s, (r, mine, near, rest) in deep.items():
         box, thr, _, _ = geo[s]
-        k = near.sum(axis=1)
-        cols = np.zeros((len(r), int(k.max())), int)  # each interval's near parts, the first repeated to fill
+        cols = np.zeros((len(r), int(near.sum(axis=1).max())), int)  # each interval's near parts, the first repeated
         for e, c in enumerate(near):
             got = np.flatnonzero(c)
             cols[e] = np.concatenate([got, np.full(cols.shape[1] - len(got), got[0])])
         g, kappa = _gaps(box, F[np.searchsorted(points, G[r])], rev, cols[:, None, :])  # (E, n + 1, K), (.., dof)
-        d = g.min(axis=2)  # (E, n + 1): the nearest part's gap at every point
         Vs = V[r]
-        ok = None  # the level below's verdicts (E, 2^(depth + 1))
+        low = None  # the level below's bounds (E, 2^(depth + 1))
         for depth in range(SPLITS, 0, -1):
             w, m = n >> depth, 1 << depth
             Vm = Vs.reshape(len(r), m, w, -1).sum(axis=2)  # (E, m, dof): each span's
-            test = _lows(g[:, 0:n:w], g[:, w::w], kappa[:, 0:n:w], kappa[:, w::w], _cv(C[s], Vm),
-                         np.where(rev, Vm, 0.0)).min(axis=2) > thr
-            if ok is not None:  # or its middle is farther and both its halves are proven
-                test |= (d[:, w // 2:n:w] > thr) & ok[:, 0::2] & ok[:, 1::2]
-            ok = test
-        assert ok is not None  # SPLITS >= 1 here
-        top = (d[:, n // 2] > thr) & ok[:, 0] & ok[:, 1]
-        out += [(x[1], s) for x, v in zip(mine, top) if v]
+            here = _lows(g[:, 0:n:w], g[:, w::w], kappa[:, 0:n:w], kappa[:, w::w], _cv(C[s], Vm),
+                         np.where(rev, Vm, 0.0)).min(axis=2)
+            low = here if low is None else np.maximum(here, np.minimum(low[:, 0::2], low[:, 1::2]))
+        assert low is not None  # SPLITS >= 1 here
+        val = np.minimum(np.minimum(low[:, 0], low[:, 1]), rest)
+        out += [(x[1], s, float(v)) for x, v in zip(mine, val) if v > thr]
     return out
 
 

@@ -114,3 +114,34 @@ def sampled(items, pairs, sel, frames: dict, times, eps: float, active, far: flo
 
 def _points(a, b):
     return (None, None) if np.isnan(a).any() else (a, b)
+
+
+def clearance_series(clearance: list, items: list, pairs: list, rbs: dict, tracks: dict, holds: dict,
+                     series: int) -> dict:
+    """The distance every 20 ms of the ``series`` closest pairs of ``clearance`` (collision.cycle's rows; ``items``
+    and ``pairs`` its bodies, ``holds``: robot -> (start, end, part) of what it holds): (a, b) -> (times (T,) s,
+    distances (T,) m, NaN where either body is not there)."""
+    by_name: dict = {(items[i].body.name, items[j].body.name): (items[i], items[j]) for i, j in pairs}
+    for i, j in pairs:  # a stack's parts one by one
+        st = items[j].placed
+        if st is not None:
+            by_name.update({(items[i].body.name, m.body.name): (items[i], st.view(items[i], (n,)))
+                            for n, m in enumerate(st.members)})
+    want = [(c.a, c.b) for c in sorted(clearance, key=lambda c: c.min_distance)[:series]]
+    end = max((max(tr.breaks(), default=0.0) for tr in tracks.values()), default=0.0)
+    ts = np.arange(0.0, end + 1e-9, 0.02)
+    frames = robot_frames(rbs, tracks, list(tracks), ts)
+
+    def held(it):  # the times a held part is in the gripper (else it is nowhere to plot: NaN)
+        if it.part_of is None:  # a stack's part: while it lies there
+            w = getattr(it, "window", (-np.inf, np.inf))
+            return (ts >= w[0]) & (ts <= w[1])
+        return np.any([(ts >= a) & (ts <= b) for a, b, p in holds[it.robot] if p == it.part_of[1]]
+                      + [np.zeros(len(ts), bool)], axis=0)
+
+    def series_of(k):
+        A, B = by_name[k]
+        d = body_distances(A, B, frames, np.arange(len(ts)), None)[0]
+        return ts, np.where(held(A) & held(B), np.maximum(d, 0.0), np.nan)
+
+    return {k: series_of(k) for k in want}
