@@ -225,3 +225,30 @@ def test_a_far_span_is_bounded_by_the_motion_along_the_boxes_gap():
     assert g[:, 0] == pytest.approx([math.hypot(0.35, 0.15)] * 2)
     assert kappa[0, 0, 0] == pytest.approx(0.35 / math.hypot(0.35, 0.15))
     assert _lows(g[0], g[1], kappa[0], kappa[1], _cv(np.array([1.0]), np.array([1.0])), np.zeros(1))[0] < 0.15
+
+
+def test_a_far_span_with_an_unbounded_coefficient_is_never_proven():
+    """A joint whose [C1] coefficient has no bound (c = inf) and whose axis is along the gap (κ = 0) makes [C9]'s
+    term 0 x inf: not a proof. A cube 0.1 m over a part's box, a revolute joint about z (c = inf) then a prismatic
+    one along z lowering it 1 m through the part: the interval is not left out (review of #37: it was, its NaN bound
+    taken as far)."""
+    from cellplan.collision.placed import _cv, _gaps, _lows, _proven
+
+    def frames(z):
+        F = np.tile(np.eye(4), (3, 1, 1))
+        F[2, :3, 3] = (0.0, 0.0, z)
+        return F
+
+    rev = np.array([True, False])
+    box = (np.array([[-0.1, -0.1, 0.0]]), np.array([[0.1, 0.1, 0.2]]), np.zeros(3), np.full(3, 0.05), 2)
+    D, K = _gaps(box, np.array([frames(0.35), frames(0.35)]), rev)
+    assert D[:, 0] == pytest.approx([0.1, 0.1])
+    c, V = np.array([np.inf, 1.0]), np.array([0.1, 1.0])
+    low = _lows(D[0], D[1], K[0], K[1], _cv(c, V), np.where(rev, V, 0.0))
+    assert not low[0] > 0.01
+
+    def terms(a, b):
+        return np.tile(V / 16, (len(a), 1)), c[None], rev
+
+    todo = [(0, 0, 0.0, 1.0, float(D[0, 0]), float(D[1, 0]), np.array([True]))]
+    assert _proven(todo, {0: (box, 0.01, D, K)}, lambda t: np.array([frames(0.35)] * len(t)), terms) == []

@@ -43,6 +43,8 @@ def advance_dedup(n, place, distance, bound, breaks, eps, active, key_fn, ev, ti
             tick(k, len(breaks) - 1)
         on = np.asarray(active(a, b), bool) if active_first and active is not None else None
         key = key_fn(a, b) if on is None or on.any() else None
+        if key is not None and on is not None:  # and which pairs are there: an outcome holds only for those
+            key = (key, on.tobytes())
         if key is not None and key in cache:
             a_ref, outs = cache[key]
             shift = a - a_ref

@@ -427,8 +427,8 @@ def far_intervals(pairs: list, breaks, frames_at, terms, active, eps: float, sam
             kept.add(q)  # looked at: the exact distance U is sampled there
             U = min(U, exact(A, st, T[q] if da <= db else T[q + 1], at))
             count += 1
-        thr = max(U - SLACK * tol(U), 0.0 if need is None else need[s], eps) if tol is not None and U > eps \
-            else max(U, eps)
+        thr = max(U - SLACK * tol(U), 0.0 if need is None else need[s], eps) \
+            if tol is not None and eps < U < math.inf else max(U, eps)
         geo[s] = (box, thr, D, K)
         todo += [(s, q, T[q], T[q + 1], da, db, mask) for q, _, mask, da, db in ends
                  if min(da, db) > thr and on_at(q)[s] and q not in kept]  # where the pair is not, nothing to look at
@@ -467,9 +467,11 @@ def _lows(ga, gb, ka, kb, cv, rev_v):
     turn by: collision.directed.side_bound)."""
     theta = (np.cumsum(rev_v, axis=-1) - rev_v)[..., None, :]
     cvp = cv[..., None, :]
-    along_a = np.sum(np.minimum(1.0, ka + theta) * cvp, axis=-1)
-    along_b = np.sum(np.minimum(1.0, kb + theta) * cvp, axis=-1)
-    return np.maximum(np.maximum((ga + gb - cv.sum(axis=-1)[..., None]) / 2, ga - along_a), gb - along_b)
+    with np.errstate(invalid="ignore"):
+        along_a = np.sum(np.minimum(1.0, ka + theta) * cvp, axis=-1)
+        along_b = np.sum(np.minimum(1.0, kb + theta) * cvp, axis=-1)
+        low = np.maximum(np.maximum((ga + gb - cv.sum(axis=-1)[..., None]) / 2, ga - along_a), gb - along_b)
+    return np.where(np.isnan(low), -np.inf, low)  # 0 x inf (a coefficient without bound, c = inf): nothing proven
 
 
 def _proven(todo: list, geo: dict, frames_at, terms) -> list:
