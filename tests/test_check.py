@@ -284,13 +284,12 @@ def test_the_ci_job_of_the_docs_passes_on_the_example_cells_and_fails_on_the_inv
     assert {l.split("file=")[1].split(",")[0].replace(str(CELLS) + "/", "") for l in warned} == {
         "dual_arm_conveyor.yaml", "gantry_palletizing.yaml", "handover_buffer.yaml", "scara_flashlight.yaml",
         "shared_robots/ur5_pallet.yaml"}
-    files = {f["path"].replace(str(CELLS) + "/", ""): f["ok"] for f in json.loads(run("check", CELLS, "--format", "json",
-                                                                                    "--jobs", "2").stdout)["files"]}
-    assert files == {"dual_arm_conveyor.yaml": True, "gantry_palletizing.yaml": True, "scara_flashlight.yaml": True,
-                     "shared_robots/ur5_pallet.yaml": True, "machine_tending.yaml": True,
-                     "handover_buffer.yaml": True, "palletizer_interlocked.yaml": True}
     bad = run("check", CELLS / "invalid", "--format", "github", "--jobs", "2")
     assert bad.exit_code == 1 and bad.stdout.count("::error file=") >= 20
+    # the same folder as JSON (the examples' JSON: tests/test_strict_json.py): every file listed, none ok
+    files = {f["path"].replace(str(CELLS / "invalid") + "/", ""): f["ok"] for f in json.loads(
+        run("check", CELLS / "invalid", "--format", "json", "--jobs", "2").stdout)["files"]}
+    assert set(files) == {x.name for x in (CELLS / "invalid").glob("*.yaml")} and not any(files.values())
     sarif = json.loads(run("check", CELLS / "invalid", "--format", "sarif", "--jobs", "2").stdout)
     sarif_schema().validate(sarif)  # every kind of problem of the invalid cells, against OASIS's schema
     assert len(sarif["runs"][0]["results"]) >= 20
