@@ -202,7 +202,8 @@ def test_a_far_span_is_bounded_by_the_motion_along_the_boxes_gap():
     nothing (κ = |u·e_x| = 0), so the span is at least 0.15 m from the part, the true minimum; [C2] alone gives only
     (0.15 + 0.15 - 0.1) / 2 = 0.1 m. The same axis as a revolute joint (κ = |u × e_x| = 1) with c = 0.2 m turning
     by 0.5 rad moves 0.1 m along u: 0.15 - 0.1 = 0.05 m, below [C2]'s 0.2 x 0.5 = 0.1 m -> (0.3 - 0.1) / 2 = 0.1 m."""
-    from cellplan.collision.placed import _cv, _gaps, _lows
+    from cellplan.collision.directed import c_terms, turned
+    from cellplan.collision.placed import _gaps, _lows
 
     R = np.array([[0.0, 0, 1], [0, 1, 0], [-1, 0, 0]])  # link 1's z axis (the joint's) along world x
 
@@ -217,14 +218,14 @@ def test_a_far_span_is_bounded_by_the_motion_along_the_boxes_gap():
         g, kappa = _gaps(box, F, np.array([rev]))
         assert g[:, 0] == pytest.approx([0.15, 0.15])
         assert kappa[:, 0, 0] == pytest.approx([1.0 if rev else 0.0] * 2, abs=1e-12)
-        cv = _cv(np.array([c]), np.array([V]))
-        low = _lows(g[0], g[1], kappa[0], kappa[1], cv, np.array([V if rev else 0.0]))
+        cv = c_terms(np.array([c]), np.array([V]))
+        low = _lows(g[0], g[1], kappa[0], kappa[1], cv, turned(np.array([V]), np.array([rev])))
         assert low[0] == pytest.approx(want)
     far = np.array([frames(-0.5), frames(0.5)])  # across the part: the gap (0.35, 0, -0.15), |u·e_x| = 0.919
     g, kappa = _gaps(box, far, np.array([False]))
     assert g[:, 0] == pytest.approx([math.hypot(0.35, 0.15)] * 2)
     assert kappa[0, 0, 0] == pytest.approx(0.35 / math.hypot(0.35, 0.15))
-    assert _lows(g[0], g[1], kappa[0], kappa[1], _cv(np.array([1.0]), np.array([1.0])), np.zeros(1))[0] < 0.15
+    assert _lows(g[0], g[1], kappa[0], kappa[1], c_terms(np.array([1.0]), np.array([1.0])), np.zeros(1))[0] < 0.15
 
 
 def test_a_far_span_with_an_unbounded_coefficient_is_never_proven():
@@ -232,7 +233,8 @@ def test_a_far_span_with_an_unbounded_coefficient_is_never_proven():
     term 0 x inf: not a proof. A cube 0.1 m over a part's box, a revolute joint about z (c = inf) then a prismatic
     one along z lowering it 1 m through the part: the interval is not left out (review of #37: it was, its NaN bound
     taken as far)."""
-    from cellplan.collision.placed import _cv, _gaps, _lows, _proven
+    from cellplan.collision.directed import c_terms, turned
+    from cellplan.collision.placed import _gaps, _lows, _proven
 
     def frames(z):
         F = np.tile(np.eye(4), (3, 1, 1))
@@ -244,11 +246,12 @@ def test_a_far_span_with_an_unbounded_coefficient_is_never_proven():
     D, K = _gaps(box, np.array([frames(0.35), frames(0.35)]), rev)
     assert D[:, 0] == pytest.approx([0.1, 0.1])
     c, V = np.array([np.inf, 1.0]), np.array([0.1, 1.0])
-    low = _lows(D[0], D[1], K[0], K[1], _cv(c, V), np.where(rev, V, 0.0))
+    low = _lows(D[0], D[1], K[0], K[1], c_terms(c, V), turned(V, rev))
     assert not low[0] > 0.01
 
-    def terms(a, b):
-        return np.tile(V / 16, (len(a), 1)), c[None], rev
+    def variations(a, b):
+        return np.tile(V / 16, (len(a), 1))
 
     todo = [(0, 0, 0.0, 1.0, float(D[0, 0]), float(D[1, 0]), np.array([True]))]
-    assert _proven(todo, {0: (box, 0.01, D, K)}, lambda t: np.array([frames(0.35)] * len(t)), terms) == []
+    assert _proven(todo, {0: (box, 0.01, D, K)}, lambda t: np.array([frames(0.35)] * len(t)), variations,
+                   c[None], rev) == []

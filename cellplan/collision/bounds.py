@@ -135,6 +135,20 @@ def local_box(body) -> tuple | None:
     return got
 
 
+def turned_box(c: np.ndarray, h: np.ndarray, H: np.ndarray) -> tuple:
+    """A box of centre ``c`` (3,) and half extents ``h`` (3,) along a frame's axes, at that frame ``H`` (..., 4, 4):
+    the centre (..., 3) and half extents (..., 3) of the box along the world axes that holds it."""
+    return H[..., :3, :3] @ c + H[..., :3, 3], np.abs(H[..., :3, :3]) @ h
+
+
+def box_gaps(lo: np.ndarray, hi: np.ndarray, c: np.ndarray, h: np.ndarray) -> np.ndarray:
+    """The vectors (..., 3) across the gap from a box along the world axes (centre ``c``, half extents ``h``) to
+    boxes of lowest and highest corners ``lo``, ``hi`` (all broadcast, (..., 3)): per axis the gap, signed towards
+    the other box, 0 where they overlap along it. Their lengths are the boxes' distances; along u = G / |G| the
+    boxes, and whatever lies in them, are |G| apart."""
+    return np.maximum(lo - (c + h), 0.0) - np.maximum((c - h) - hi, 0.0)
+
+
 def top(piece, n) -> float:
     """The piece's highest point along unit ``n`` (world): its support, m."""
     return extent(piece, *(float(x) for x in n))

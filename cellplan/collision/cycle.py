@@ -392,14 +392,13 @@ def certify_cycle(cell: S.Cell, res, mode: str = "certified", sample: float = 0.
             place_s(t)
             return distance_s(k)[0]
 
-        cs = C[n][np.asarray(sel, int)]  # robot bodies and fixed ones: one robot's terms, no other rows
+        def variations(a, b):  # [C1]'s moving variations over each [a_i, b_i]
+            return _moving_V(rbs[n], tracks[n].variations(a, b))
 
-        def terms(a, b):  # [C1]'s moving variations over each [a_i, b_i], the coefficients, the revolute joints
-            return _moving_V(rbs[n], tracks[n].variations(a, b)), cs, revolute(rbs[n].kin.chain.types)
-
-        ev: list = []
+        ev: list = []  # robot bodies and fixed ones: one robot's coefficients, no other rows
         skip, low = far_intervals([(items[pairs[k][0]], items[pairs[k][1]].placed) for k in sel], breaks, frames_at,
-                                  terms, active_s, eps, sample, ev, tol, need[sel] if tol is not None else None)
+                                  variations, C[n][np.asarray(sel, int)], revolute(rbs[n].kin.chain.types), active_s,
+                                  eps, sample, ev, tol, need[sel] if tol is not None else None)
         rep.evaluations += sum(ev)
         for k, x in zip(sel, low) if floors is not None else ():  # the proven bound of the intervals left out
             floors[k] = min(floors.get(k, np.inf), float(x))

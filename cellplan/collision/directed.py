@@ -93,9 +93,7 @@ def nearest_directed(pieces_a, pieces_b, axes: np.ndarray, revolute: np.ndarray,
         dirs.append(u)
     if not dirs:
         return (best, *which), None
-    dots = np.asarray(dirs) @ axes.T  # (P, n)
-    kappa = np.where(revolute[None], np.sqrt(np.maximum(0.0, 1.0 - dots * dots)), np.abs(dots))
-    return (best, *which), (np.array(seps), np.array(dists), kappa, rest)
+    return (best, *which), (np.array(seps), np.array(dists), factors(np.asarray(dirs) @ axes.T, revolute), rest)
 
 
 def nearest_of(A, B, frames: dict, rb, low_b=None) -> tuple:
@@ -126,9 +124,25 @@ def gap_certificate(G: np.ndarray, low: np.ndarray, axes: np.ndarray, revolute: 
     if not near.any():  # the nearest boxes overlap the body's (its ball's distance was the larger): no direction
         return None
     u = G[near] / g[near][:, None]
-    dots = u @ axes.T  # (P, n)
-    kappa = np.where(revolute[None], np.sqrt(np.maximum(0.0, 1.0 - dots * dots)), np.abs(dots))
-    return g[near], low[near], kappa, float(low[~near].min(initial=math.inf))
+    return g[near], low[near], factors(u @ axes.T, revolute), float(low[~near].min(initial=math.inf))
+
+
+def factors(dots: np.ndarray, revolute: np.ndarray) -> np.ndarray:
+    """[C9]'s κ (..., n) of unit directions u from their dot products ``dots`` (..., n) with the joints' world axes:
+    |u·e_j| for a prismatic joint, |u × e_j| for a revolute one (``revolute`` (n,))."""
+    return np.where(revolute, np.sqrt(np.maximum(0.0, 1.0 - dots * dots)), np.abs(dots))
+
+
+def c_terms(c: np.ndarray, V: np.ndarray) -> np.ndarray:
+    """[C1]'s terms c_j V_j (..., n) of coefficients ``c`` (n,) and variations ``V`` (..., n): a joint that does not
+    move adds nothing (c may be inf)."""
+    return np.multiply(c, V, out=np.zeros(np.shape(V)), where=V > 0)
+
+
+def turned(V: np.ndarray, revolute: np.ndarray) -> np.ndarray:
+    """θ_j (..., n): what the revolute joints before joint j turn by, of variations ``V`` (..., n)."""
+    rv = np.where(revolute, V, 0.0)
+    return np.concatenate((np.zeros(rv.shape[:-1] + (1,)), np.cumsum(rv, axis=-1)[..., :-1]), axis=-1)
 
 
 def side_bound(cert, c: np.ndarray, V: np.ndarray, revolute: np.ndarray) -> float:
@@ -136,9 +150,9 @@ def side_bound(cert, c: np.ndarray, V: np.ndarray, revolute: np.ndarray) -> floa
     interval's ends (:func:`nearest_directed`), its [C1] coefficients ``c`` (n,) and the moving joints' variations
     ``V`` (n,) over the interval."""
     seps, dists, kappa, rest = cert
-    cv = np.multiply(c, V, out=np.zeros(len(V)), where=V > 0)  # a joint that does not move adds nothing (c may be inf)
+    cv = c_terms(c, V)
     full = float(cv.sum())
-    theta = np.concatenate(([0.0], np.cumsum(np.where(revolute, V, 0.0))[:-1]))
+    theta = turned(V, revolute)
     along = np.minimum(1.0, kappa + theta[None]) @ cv  # (P,) L_u of each pair's own direction
     each = np.maximum(seps - along, dists - full)
     return float(min(each.min(), rest - full))

@@ -9,7 +9,7 @@ import math
 import numpy as np
 
 from .bodies import nearest_pieces
-from .bounds import local_box
+from .bounds import local_box, turned_box
 from .directed import gap_certificate, joint_axes, nearest_of
 
 FAR = 0.2  # m: pairs whose bounding spheres are this far apart use the sphere distance (a lower bound)
@@ -109,7 +109,7 @@ def body_box(body, H) -> tuple | None:
     if got is None:
         return None
     c, h = got
-    return H[:3, :3] @ c + H[:3, 3], np.abs(H[:3, :3]) @ h
+    return turned_box(c, h, H)
 
 
 def directed_distance(A, B, rbs, frames, cert, low=None):

@@ -24,7 +24,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .bodies import Body, nearest_pieces, shape_pieces
-from .bounds import local_box, world_box
+from .bounds import box_gaps, local_box, turned_box, world_box
+from .directed import c_terms, factors, turned
 from .ids import BodyId
 
 RESTING = 0.001  # m: each face of a placed part's shape moves in by this much (a part resting on another)
@@ -74,7 +75,7 @@ class View:
         (3,)) to each piece's box: per axis the gap (signed: towards the piece), 0 where they overlap along it (their
         lengths: lower bounds of the distances)."""
         lo, hi = self.boxes
-        return np.maximum(lo - (c + h), 0.0) - np.maximum((c - h) - hi, 0.0)
+        return box_gaps(lo, hi, c, h)
 
     def box_lows(self, pieces) -> np.ndarray:
         """Lower bounds (m) of the distance of placed ``pieces`` (a robot body's) to each piece: their boxes along the
@@ -326,13 +327,14 @@ def placed_key(items, a: float, b: float, robots) -> tuple:
                  for n, pl in enumerate(it.placed.members) if pl.start <= m <= pl.end and n not in it.placed.excluded)
 
 
-def far_intervals(pairs: list, breaks, frames_at, terms, active, eps: float, sample=None, ev=None, tol=None,
-                  need=None) -> tuple[dict, np.ndarray]:
+def far_intervals(pairs: list, breaks, frames_at, variations, coeffs, rev, active, eps: float, sample=None, ev=None,
+                  tol=None, need=None) -> tuple[dict, np.ndarray]:
     """The intervals of a robot's stack pairs that cannot hold their minimum (#37: a stack's pairs are cut at every
     put, so no interval repeats; most are spent far from the stack). ``pairs``: (robot item, stack) per pair;
     ``breaks`` (m,) s; ``frames_at(t)``: the robot's world link frames (n + 1, 4, 4) then, or (k, n + 1, 4, 4) at
-    each of times t (k,); ``terms(A, B)``: the robot's moving joints' [C1] variations (k, n) over each [A_i, B_i]
-    (arrays (k,)), the pairs' coefficients (len(pairs), n) and which joints are revolute (n,);
+    each of times t (k,); ``variations(A, B)``: the robot's moving joints' [C1] variations (k, n) over each
+    [A_i, B_i] (arrays (k,)); ``coeffs`` (len(pairs), n): the pairs' [C1] coefficients; ``rev`` (n,): which joints
+    are revolute;
     ``active(a, b)``: which pairs exist then; ``sample(t, s)``: pair s's distance at t as the check
     samples it (a lower bound of the true one); ``ev`` gets the number of distances taken here; ``tol(x)``: the
     tolerance (m) of the pairs' minima (collision.advance.figure_tolerance), ``need`` (len(pairs),) m: the clearance
@@ -403,7 +405,6 @@ def far_intervals(pairs: list, breaks, frames_at, terms, active, eps: float, sam
         box = (lo, hi, *local, A.body.link)
         if FT is None:  # the robot's link frames at every break (m, n + 1, 4, 4), once for all its pairs
             FT = frames_at(np.asarray(T))
-            rev = terms(np.zeros(0), np.zeros(0))[2]
         D, K = _gaps(box, FT, rev)  # (m, P), (m, P, n): the body's box at every break, to every part's
         least: dict = {}  # parts lying there -> their mask (P,), the least of D over them at every break (m,)
         ends = []  # (interval, its parts, their mask, d_a, d_b)
@@ -432,7 +433,7 @@ def far_intervals(pairs: list, breaks, frames_at, terms, active, eps: float, sam
         geo[s] = (box, thr, D, K)
         todo += [(s, q, T[q], T[q + 1], da, db, mask) for q, _, mask, da, db in ends
                  if min(da, db) > thr and on_at(q)[s] and q not in kept]  # where the pair is not, nothing to look at
-    for q, s, v in _proven(todo, geo, frames_at, terms):
+    for q, s, v in _proven(todo, geo, frames_at, variations, coeffs, rev):
         skip[q, s] = True
         floor[s] = min(floor[s], v)
     if ev is not None:
@@ -450,22 +451,20 @@ def _gaps(box, F, rev, cols=None):
     lo, hi, c_l, h_l, link = box
     if cols is not None:
         lo, hi = lo[cols], hi[cols]
-    H = F[..., link, :, :]
-    c = (H[..., :3, :3] @ c_l + H[..., :3, 3])[..., None, :]  # (..., 1, 3)
-    h = (np.abs(H[..., :3, :3]) @ h_l)[..., None, :]
-    G = np.maximum(lo - (c + h), 0.0) - np.maximum((c - h) - hi, 0.0)  # (..., P, 3): towards each part
+    c, h = turned_box(c_l, h_l, F[..., link, :, :])  # the body's box at every frame (..., 3)
+    G = box_gaps(lo, hi, c[..., None, :], h[..., None, :])  # (..., P, 3): towards each part
     g = np.sqrt(np.einsum("...i,...i->...", G, G))
     dots = np.einsum("...ki,...ji->...kj", G / np.where(g > 0, g, 1.0)[..., None], F[..., 1:len(rev) + 1, :3, 2])
-    return g, np.where(rev, np.sqrt(np.maximum(0.0, 1.0 - dots * dots)), np.abs(dots))
+    return g, factors(dots, rev)
 
 
-def _lows(ga, gb, ka, kb, cv, rev_v):
+def _lows(ga, gb, ka, kb, cv, theta):
     """Lower bounds (..., P) of the distances over a span to each part from its gaps at the span's ends ``ga``, ``gb``
     (..., P) and their factors ``ka``, ``kb`` (..., P, n) (:func:`_gaps`), the span's [C1] terms ``cv`` (..., n)
-    (:func:`_cv`) and its revolute joints' variations ``rev_v`` (..., n): the largest of [C2]'s (g_a + g_b - L) / 2
-    and [C9]'s g - L_u from either end (L_u = Σ_j c_j min(1, κ_j + θ_j) V_j, θ_j what the revolute joints before j
-    turn by: collision.directed.side_bound)."""
-    theta = (np.cumsum(rev_v, axis=-1) - rev_v)[..., None, :]
+    (collision.directed.c_terms) and θ (..., n) (collision.directed.turned): the largest of [C2]'s
+    (g_a + g_b - L) / 2 and [C9]'s g - L_u from either end (L_u = Σ_j c_j min(1, κ_j + θ_j) V_j:
+    collision.directed.side_bound)."""
+    theta = theta[..., None, :]
     cvp = cv[..., None, :]
     with np.errstate(invalid="ignore"):
         along_a = np.sum(np.minimum(1.0, ka + theta) * cvp, axis=-1)
@@ -474,7 +473,7 @@ def _lows(ga, gb, ka, kb, cv, rev_v):
     return np.where(np.isnan(low), -np.inf, low)  # 0 x inf (a coefficient without bound, c = inf): nothing proven
 
 
-def _proven(todo: list, geo: dict, frames_at, terms) -> list:
+def _proven(todo: list, geo: dict, frames_at, variations, C, rev) -> list:
     """The (interval, pair, lower bound m) of ``todo`` (far_intervals) that are proven farther than their pair's
     threshold, on halves where the whole is not enough (at most :data:`SPLITS` times): over a span, per part lying
     there, the larger of [C2]'s and [C9]'s bounds from the boxes' gaps (:func:`_lows`), the least over the parts; a
@@ -489,8 +488,7 @@ def _proven(todo: list, geo: dict, frames_at, terms) -> list:
     row = {k: r for r, k in enumerate(ivs)}
     G = np.array([a + (b - a) * np.arange(n + 1) / n for a, b in ivs])  # (I, n + 1): every piece's ends
     G[:, 0], G[:, -1] = [a for a, _ in ivs], [b for _, b in ivs]
-    V, C, rev = terms(G[:, :-1].ravel(), G[:, 1:].ravel())
-    V = V.reshape(len(ivs), n, -1)  # (I, n, dof): each piece's moving joints' variations
+    V = variations(G[:, :-1].ravel(), G[:, 1:].ravel()).reshape(len(ivs), n, -1)  # (I, n, dof): each piece's moving joints' variations
     whole = V.sum(axis=1)
     out, deep = [], {}  # deep: pair -> (its intervals' rows in G (E,), their items, the parts near each (E, P), the
     # least bound of the others (E,))
@@ -499,7 +497,7 @@ def _proven(todo: list, geo: dict, frames_at, terms) -> list:
         r = np.array([row[(x[2], x[3])] for x in mine])
         q = np.array([x[1] for x in mine])
         _, thr, D, K = geo[s]
-        low = _lows(D[q], D[q + 1], K[q], K[q + 1], _cv(C[s], whole[r]), np.where(rev, whole[r], 0.0))
+        low = _lows(D[q], D[q + 1], K[q], K[q + 1], c_terms(C[s], whole[r]), turned(whole[r], rev))
         there = np.array([x[6] for x in mine], bool)
         near = there & (low <= thr)
         rest = np.where(there & ~near, low, np.inf).min(axis=1)
@@ -523,16 +521,10 @@ def _proven(todo: list, geo: dict, frames_at, terms) -> list:
         for depth in range(SPLITS, 0, -1):
             w, m = n >> depth, 1 << depth
             Vm = Vs.reshape(len(r), m, w, -1).sum(axis=2)  # (E, m, dof): each span's
-            here = _lows(g[:, 0:n:w], g[:, w::w], kappa[:, 0:n:w], kappa[:, w::w], _cv(C[s], Vm),
-                         np.where(rev, Vm, 0.0)).min(axis=2)
+            here = _lows(g[:, 0:n:w], g[:, w::w], kappa[:, 0:n:w], kappa[:, w::w], c_terms(C[s], Vm),
+                         turned(Vm, rev)).min(axis=2)
             low = here if low is None else np.maximum(here, np.minimum(low[:, 0::2], low[:, 1::2]))
         assert low is not None  # SPLITS >= 1 here
         val = np.minimum(np.minimum(low[:, 0], low[:, 1]), rest)
         out += [(x[1], s, float(v)) for x, v in zip(mine, val) if v > thr]
     return out
-
-
-def _cv(c: np.ndarray, V: np.ndarray) -> np.ndarray:
-    """[C1]'s terms c_j V_j (..., n) of coefficients ``c`` (n,) and variations ``V`` (..., n); a joint that does not
-    move adds nothing (c may be inf: collision.directed.side_bound)."""
-    return np.multiply(c, V, out=np.zeros(np.shape(V)), where=V > 0)
